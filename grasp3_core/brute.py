@@ -1,0 +1,51 @@
+"""The exact O(n^3) reference solver (paper, section IV).
+
+Every edge triple (i < j < k) is examined: its normals' ``rho_con`` from the
+unit-circle points, and whether its three open slabs intersect (the largest
+inscribed disk of the intersection has positive radius).  The optimum is the
+largest ``rho_con`` over feasible force-closure triples.  Work is vectorised
+per first index; the run time depends only on n.
+
+Among optimal triples (equal ``rho_con`` within
+:data:`~grasp3_core.metrics.RHO_TIE`), the one with the largest positional
+tolerance is returned, then the lexicographically smallest.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .geometry import Slabs, edge_slabs
+from .polygon import Polygon
+from .result import GraspResult, grasp_from_triple, no_grasp
+from .triples import best_feasible
+
+__all__ = ['all_triples', 'brute_optimal_triples', 'solve_brute']
+
+
+def all_triples(n: int):
+    """Yield every edge triple i < j < k of an n-gon, one chunk per first index i."""
+    for i in range(n - 2):
+        jj, kk = np.triu_indices(n - i - 1, 1)
+        yield np.column_stack((np.full(jj.size, i), jj + i + 1, kk + i + 1))
+
+
+def brute_optimal_triples(slabs: Slabs) -> tuple[float, np.ndarray, np.ndarray]:
+    """All feasible force-closure edge triples of maximal ``rho_con``, by exhaustion.
+
+    Returns ``(rho_star, triples, radii)``: see
+    :func:`grasp3_core.triples.best_feasible`; ``rho_star = 0`` and no triples
+    when the polygon has no force-closure grasp.
+    """
+    return best_feasible(slabs, all_triples(len(slabs.lo)))
+
+
+def solve_brute(polygon: Polygon) -> GraspResult:
+    """Optimal grasp of a validated polygon by exhaustive search over edge triples."""
+    slabs = edge_slabs(polygon.local, polygon.orientation)
+    rho, triples, _ = brute_optimal_triples(slabs)
+    n = polygon.n
+    stats = {'triples': n * (n - 1) * (n - 2) // 6, 'optimal_triples': len(triples)}
+    if len(triples) == 0:
+        return no_grasp(polygon, 'brute', stats)
+    return grasp_from_triple(polygon, slabs, triples[0], 'brute', stats)

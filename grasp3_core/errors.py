@@ -1,0 +1,69 @@
+"""One error tree for grasp3: callers catch :class:`Grasp3Error`.
+
+Every message says what is wrong and where (which vertex, which edges), so
+that the CLI can print it as one line and the ROS service can return it as
+``message`` unchanged.
+"""
+
+__all__ = [
+    'Grasp3Error',
+    'InputFormatError',
+    'InvalidPolygonError',
+    'MalformedVerticesError',
+    'TooFewVerticesError',
+    'TooManyVerticesError',
+    'NonFiniteCoordinateError',
+    'RepeatedVertexError',
+    'ZeroAreaError',
+    'SelfIntersectionError',
+    'NonPlanarError',
+    'UnknownAlgorithmError',
+]
+
+
+class Grasp3Error(Exception):
+    """Base of every error grasp3 raises on purpose."""
+
+
+class InputFormatError(Grasp3Error):
+    """Text that is not a polygon in any accepted format (JSON, GeoJSON, WKT)."""
+
+
+class UnknownAlgorithmError(Grasp3Error, ValueError):
+    """A solver name that is not one of :data:`grasp3_core.ALGORITHMS`."""
+
+
+class InvalidPolygonError(Grasp3Error, ValueError):
+    """The vertices do not describe a simple polygon grasp3 can plan on."""
+
+
+class MalformedVerticesError(InvalidPolygonError):
+    """Not an (n, 2) array of numbers."""
+
+
+class TooFewVerticesError(InvalidPolygonError):
+    """Fewer than three distinct vertices."""
+
+
+class TooManyVerticesError(InvalidPolygonError):
+    """More vertices than the configured limit."""
+
+
+class NonFiniteCoordinateError(InvalidPolygonError):
+    """A coordinate is NaN or infinite."""
+
+
+class RepeatedVertexError(InvalidPolygonError):
+    """Two vertices coincide (a zero-length edge or a pinch point)."""
+
+
+class ZeroAreaError(InvalidPolygonError):
+    """All vertices on one line: the polygon encloses no area."""
+
+
+class SelfIntersectionError(InvalidPolygonError):
+    """Two edges cross or touch, or consecutive edges fold back (a spike)."""
+
+
+class NonPlanarError(InvalidPolygonError):
+    """3-D points that do not lie in one plane within the tolerance."""

@@ -1,0 +1,196 @@
+"""Edge geometry of a polygon: inner normals, open slabs, unit-circle points.
+
+All functions take vertices in the local frame (see :mod:`grasp3_core.polygon`)
+and the polygon's orientation (+1 counter-clockwise, -1 clockwise).
+
+Paper, section IV.  For edge ``e = ab`` (``a`` = vertex i, ``b`` = vertex
+i+1) with unit direction ``u = (b - a)/|b - a|``, the *open slab*
+
+    slab(e) = HP(a, ab) ∩ HP(b, ab) = { x : u·a < u·x < u·b }
+
+is the open strip swept by the normal line of ``e`` as its foot runs over the
+open edge.  It is bounded by the two normal lines at ``a`` and ``b`` only; the
+edge's own line crosses it.  A point ``c`` is a valid concurrency centre for
+an edge triple iff it lies in all three open slabs; the contact on each edge
+is then the foot of the perpendicular from ``c``, strictly inside the edge.
+
+The *inner* normal ``n(e)`` points into the polygon: the left normal of ``u``
+for a counter-clockwise boundary, the right normal for a clockwise one.  Its
+direction is the point ``q(e)`` of the unit circle (paper, section IV).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = [
+    'TWO_PI',
+    'SLAB_TOL',
+    'Slabs',
+    'edge_slabs',
+    'inner_normals',
+    'normal_angles',
+    'slab_chebyshev_radius',
+    'slab_chebyshev_center',
+    'feet_on_edges',
+]
+
+TWO_PI = 2.0 * np.pi
+
+#: Open slabs intersect iff their common largest disk has a radius above this
+#: (local units: a fraction of the part's radius).  Touching slabs (a shared
+#: boundary line or a single common point) are disjoint as open sets.
+SLAB_TOL = 1e-9
+
+
+@dataclass(frozen=True)
+class Slabs:
+    """The open slabs of all edges, in the local frame.
+
+    ``slab(i) = { x : lo[i] < u[i]·x < hi[i] }``, with ``u[i]`` the unit edge
+    direction (from vertex i to vertex i+1), ``lo[i] = u[i]·vertex_i`` and
+    ``hi[i] = u[i]·vertex_{i+1}`` (so ``lo < hi``).
+    """
+
+    u: np.ndarray       # (n, 2) unit edge directions
+    lo: np.ndarray      # (n,)
+    hi: np.ndarray      # (n,)
+    normals: np.ndarray  # (n, 2) unit inner normals
+    angles: np.ndarray   # (n,) angle of each inner normal in [0, 2*pi)
+
+    @property
+    def mid(self) -> np.ndarray:
+        """Centre line offsets ``(lo + hi) / 2``."""
+        return 0.5 * (self.lo + self.hi)
+
+    @property
+    def half_width(self) -> np.ndarray:
+        """Half the edge lengths ``(hi - lo) / 2``."""
+        return 0.5 * (self.hi - self.lo)
+
+
+def inner_normals(P: np.ndarray, orientation: int) -> np.ndarray:
+    """Unit inner normals of the edges of the closed polygon ``P``.
+
+    Edge i runs from ``P[i]`` to ``P[(i+1) % n]``; its inner normal is the
+    edge direction turned by +90 degrees if ``orientation`` is +1 (interior on
+    the left) and by -90 degrees if it is -1.
+    """
+    D = np.roll(P, -1, axis=0) - P
+    L = np.hypot(D[:, 0], D[:, 1])
+    return orientation * np.column_stack((-D[:, 1], D[:, 0])) / L[:, None]
+
+
+def normal_angles(normals: np.ndarray) -> np.ndarray:
+    """Angles in [0, 2*pi) of unit vectors (the q_i of the paper)."""
+    a = np.arctan2(normals[:, 1], normals[:, 0])
+    return np.where(a < 0, a + TWO_PI, a) % TWO_PI
+
+
+def edge_slabs(P: np.ndarray, orientation: int) -> Slabs:
+    """Open slabs, inner normals and normal angles of every edge of ``P``."""
+    B = np.roll(P, -1, axis=0)
+    D = B - P
+    L = np.hypot(D[:, 0], D[:, 1])
+    u = D / L[:, None]
+    lo = np.einsum('ij,ij->i', u, P)
+    hi = lo + L
+    normals = orientation * np.column_stack((-u[:, 1], u[:, 0]))
+    return Slabs(u=u, lo=lo, hi=hi, normals=normals, angles=normal_angles(normals))
+
+
+def slab_chebyshev_radius(slabs: Slabs, i, j, k) -> np.ndarray:
+    """Radius of the largest disk inside ``slab(i) ∩ slab(j) ∩ slab(k)``.
+
+    Vectorised over index arrays.  The three edges must be pairwise
+    non-parallel (true for every force-closure triple).  A positive radius
+    means the open slabs intersect; a value <= 0 means they do not (its
+    magnitude is then meaningless).
+
+    Derivation: with ``s_m = u_m·x``, strip m shrunk by r is
+    ``|s_m - mid_m| <= h_m - r``.  Write ``u_k = alpha u_i + beta u_j``; then
+    ``s_k = alpha s_i + beta s_j`` ranges over an interval of centre
+    ``alpha mid_i + beta mid_j`` and half-width
+    ``|alpha|(h_i - r) + |beta|(h_j - r)``, which must meet strip k shrunk
+    by r.  This is linear in r, giving the closed form below.  The pair
+    (i, j) is chosen as the best-conditioned of the three.
+    """
+    i = np.asarray(i)
+    j = np.asarray(j)
+    k = np.asarray(k)
+    u = slabs.u
+    cij = np.abs(u[i, 0] * u[j, 1] - u[i, 1] * u[j, 0])
+    cjk = np.abs(u[j, 0] * u[k, 1] - u[j, 1] * u[k, 0])
+    cki = np.abs(u[k, 0] * u[i, 1] - u[k, 1] * u[i, 0])
+    # rotate (i, j, k) so that the first two are the least parallel pair
+    use_jk = (cjk > cij) & (cjk >= cki)
+    use_ki = (cki > cij) & (cki > cjk)
+    a = np.where(use_jk, j, np.where(use_ki, k, i))
+    b = np.where(use_jk, k, np.where(use_ki, i, j))
+    c = np.where(use_jk, i, np.where(use_ki, j, k))
+    ua, ub, uc = u[a], u[b], u[c]
+    det = ua[..., 0] * ub[..., 1] - ua[..., 1] * ub[..., 0]
+    alpha = (uc[..., 0] * ub[..., 1] - uc[..., 1] * ub[..., 0]) / det
+    beta = (ua[..., 0] * uc[..., 1] - ua[..., 1] * uc[..., 0]) / det
+    mid, h = slabs.mid, slabs.half_width
+    centre = alpha * mid[a] + beta * mid[b]
+    H = np.abs(alpha) * h[a] + np.abs(beta) * h[b] + h[c]
+    r = (H - np.abs(centre - mid[c])) / (1.0 + np.abs(alpha) + np.abs(beta))
+    return np.minimum(np.minimum(r, h[a]), np.minimum(h[b], h[c]))
+
+
+def _clip(poly: np.ndarray, normal: np.ndarray, offset: float) -> np.ndarray:
+    """Clip a convex polygon to the closed half-plane ``normal·x >= offset``."""
+    if len(poly) == 0:
+        return poly
+    s = poly @ normal - offset
+    out = []
+    m = len(poly)
+    for t in range(m):
+        p, q = poly[t], poly[(t + 1) % m]
+        sp, sq = s[t], s[(t + 1) % m]
+        if sp >= 0:
+            out.append(p)
+        if (sp >= 0) != (sq >= 0):
+            out.append(p + (q - p) * (sp / (sp - sq)))
+    return np.array(out).reshape(-1, 2)
+
+
+def slab_chebyshev_center(slabs: Slabs, triple) -> tuple[np.ndarray, float]:
+    """Centre and radius of the largest disk inside the triple's slab intersection.
+
+    When the largest disk can slide (its centres form a segment), the
+    midpoint of that segment is returned, so the choice is invariant under
+    rigid motions, scaling and relabelling.  Returns ``(center, radius)`` in
+    the local frame; radius <= 0 means the open slabs do not intersect.
+    """
+    i, j, k = (int(t) for t in triple)
+    r = float(slab_chebyshev_radius(slabs, np.array([i]), np.array([j]), np.array([k]))[0])
+    if r <= 0:
+        return np.full(2, np.nan), r
+    # the set of optimal centres, thickened by a hair so that clipping keeps it
+    slack = 1e-12 * max(1.0, r)
+    reach = 4.0 + float(np.max(np.abs(np.concatenate((slabs.lo, slabs.hi)))))
+    poly = np.array([[-reach, -reach], [reach, -reach], [reach, reach], [-reach, reach]]) * 4
+    for m in (i, j, k):
+        um = slabs.u[m]
+        poly = _clip(poly, um, slabs.lo[m] + r - slack)
+        poly = _clip(poly, -um, -(slabs.hi[m] - r + slack))
+    if len(poly) == 0:  # numerically impossible, but never return garbage
+        return np.full(2, np.nan), r
+    d2 = np.sum((poly[:, None, :] - poly[None, :, :]) ** 2, axis=-1)
+    a, b = np.unravel_index(np.argmax(d2), d2.shape)
+    return 0.5 * (poly[a] + poly[b]), r
+
+
+def feet_on_edges(slabs: Slabs, P: np.ndarray, edges, center: np.ndarray) -> np.ndarray:
+    """Feet of the perpendiculars from ``center`` onto the lines of ``edges``.
+
+    For a centre inside ``slab(e)`` the foot lies strictly inside edge e.
+    """
+    edges = np.asarray(edges, dtype=int)
+    u = slabs.u[edges]
+    t = u @ center - slabs.lo[edges]
+    return P[edges] + t[:, None] * u

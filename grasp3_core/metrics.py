@@ -1,0 +1,87 @@
+"""Grasp quality of three contact normals (paper, section II).
+
+For three unit inner normals with angular gaps ``alpha_1..3`` around the
+circle (summing to 2*pi), ``alpha_max`` is the largest gap.  The normals
+positively span the plane (force closure) iff ``alpha_max < pi``, and then
+
+    rho_con = cos(alpha_max / 2)    (sum of finger forces <= 1)
+    rho_max = sin(alpha_max)        (each finger force <= 1)
+
+Both decrease in ``alpha_max`` on [2*pi/3, pi], so maximising rho_con is
+minimising alpha_max.  The optimum over all normal triples is rho_con = 1/2
+(an equilateral triangle of normals).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .geometry import TWO_PI
+
+__all__ = [
+    'FORCE_CLOSURE_EPS',
+    'RHO_TIE',
+    'gaps_of_angles',
+    'alpha_max_of_angles',
+    'rho_con_of_alpha',
+    'rho_max_of_alpha',
+    'equilibrium_forces',
+]
+
+#: ``alpha_max`` must be below ``pi - FORCE_CLOSURE_EPS`` for force closure.
+FORCE_CLOSURE_EPS = 1e-12
+
+#: Two values of ``rho_con`` closer than this are the same optimum.
+RHO_TIE = 1e-12
+
+
+def gaps_of_angles(a, b, c) -> np.ndarray:
+    """Counter-clockwise gaps between three angles, vectorised.
+
+    Returns an array of shape (..., 3): the gaps between consecutive angles
+    in counter-clockwise order; they sum to 2*pi.
+    """
+    t = np.sort(np.stack(np.broadcast_arrays(a, b, c), axis=-1) % TWO_PI, axis=-1)
+    return np.stack((t[..., 1] - t[..., 0], t[..., 2] - t[..., 1],
+                     TWO_PI - (t[..., 2] - t[..., 0])), axis=-1)
+
+
+def alpha_max_of_angles(a, b, c) -> np.ndarray:
+    """Largest angular gap between three directions (radians, in [2*pi/3, 2*pi])."""
+    return gaps_of_angles(a, b, c).max(axis=-1)
+
+
+def rho_con_of_alpha(alpha_max):
+    """Residual radius under the sum-of-forces constraint: ``cos(alpha_max/2)``.
+
+    Returned as 0 where the triple is not force closure (``alpha_max >= pi``).
+    """
+    alpha_max = np.asarray(alpha_max, dtype=float)
+    return np.where(alpha_max < np.pi - FORCE_CLOSURE_EPS, np.cos(alpha_max / 2), 0.0)
+
+
+def rho_max_of_alpha(alpha_max):
+    """Residual radius under the max-force constraint: ``sin(alpha_max)`` (0 without closure)."""
+    alpha_max = np.asarray(alpha_max, dtype=float)
+    return np.where(alpha_max < np.pi - FORCE_CLOSURE_EPS, np.sin(alpha_max), 0.0)
+
+
+def equilibrium_forces(normals: np.ndarray) -> np.ndarray:
+    """Non-negative finger forces f, sum 1, with ``sum_i f_i n_i = 0``.
+
+    By Lami's theorem each force is proportional to the sine of the angle
+    between the other two normals (taken counter-clockwise), which is
+    positive for every force-closure triple.
+
+    >>> import numpy as np
+    >>> n = np.array([[1, 0], [-0.5, 3 ** 0.5 / 2], [-0.5, -3 ** 0.5 / 2]])
+    >>> np.round(equilibrium_forces(n), 6).tolist()
+    [0.333333, 0.333333, 0.333333]
+    """
+    n = np.asarray(normals, dtype=float)
+    cross = lambda p, q: p[0] * q[1] - p[1] * q[0]  # noqa: E731
+    w = np.array([cross(n[1], n[2]), cross(n[2], n[0]), cross(n[0], n[1])])
+    # all three cross products share the sign of the triple's orientation
+    w = w * np.sign(w.sum())
+    w = np.clip(w, 0.0, None)
+    return w / w.sum()

@@ -1,0 +1,243 @@
+"""The input polygon: parsing of vertex arrays and validation.
+
+A polygon is given by its vertices in boundary order, in either orientation.
+Edge ``i`` joins vertex ``i`` to vertex ``(i + 1) % n`` of the *input* order;
+every index grasp3 reports refers to that order.  A last vertex equal to the
+first (rings as GeoJSON and WKT write them) is dropped.
+
+Validation accepts exactly the simple polygons: closed, non-self-intersecting
+and non-self-touching boundaries enclosing positive area.  Consecutive
+collinear vertices are valid (a degenerate but simple polygon).
+
+Internally the solvers work in *local* coordinates: the vertices shifted to
+their centroid and divided by the largest vertex distance from it, so that
+every tolerance is relative to the part's size (a 0.1 mm part and a 10 km
+part are planned alike).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import shapely
+
+from .errors import (
+    MalformedVerticesError,
+    NonFiniteCoordinateError,
+    RepeatedVertexError,
+    SelfIntersectionError,
+    TooFewVerticesError,
+    TooManyVerticesError,
+    ZeroAreaError,
+)
+
+__all__ = [
+    'DEFAULT_MAX_VERTICES',
+    'Polygon',
+    'validate_polygon',
+    'find_self_intersection',
+]
+
+#: Default upper limit on the number of vertices (the sweep is O(n^2 log n)).
+DEFAULT_MAX_VERTICES = 5000
+
+# Relative tolerances, in local units (the part scaled to radius 1).
+_REPEAT_TOL = 1e-12      # vertices closer than this are the same vertex
+_AREA_TOL = 1e-12        # |area| below this is zero area
+_ORIENT_TOL = 1e-13      # |orientation determinant| below this is collinear
+
+
+@dataclass(frozen=True)
+class Polygon:
+    """A validated simple polygon.
+
+    Attributes
+    ----------
+    vertices : (n, 2) float64 array
+        Input coordinates, input order, closing duplicate removed.
+    orientation : int
+        +1 if the input order is counter-clockwise, -1 if clockwise.
+    origin, scale : the local frame: ``local = (vertices - origin) / scale``.
+    local : (n, 2) float64 array
+        Vertices in the local frame (centroid at 0, max radius 1).
+    """
+
+    vertices: np.ndarray
+    orientation: int
+    origin: np.ndarray
+    scale: float
+    local: np.ndarray = field(repr=False)
+
+    @property
+    def n(self) -> int:
+        """Number of vertices (= number of edges)."""
+        return len(self.vertices)
+
+    def to_world(self, points: np.ndarray) -> np.ndarray:
+        """Map local-frame points back to input coordinates."""
+        return self.origin + self.scale * np.asarray(points, dtype=float)
+
+    def to_local(self, points: np.ndarray) -> np.ndarray:
+        """Map input-coordinate points into the local frame."""
+        return (np.asarray(points, dtype=float) - self.origin) / self.scale
+
+
+def _as_vertex_array(vertices) -> np.ndarray:
+    """Return ``vertices`` as an (n, 2) float64 array or raise."""
+    if isinstance(vertices, Polygon):
+        return vertices.vertices
+    try:
+        arr = np.array(vertices, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise MalformedVerticesError(
+            f'vertices must be a list of [x, y] number pairs ({exc})') from None
+    if arr.ndim != 2 or (arr.size and arr.shape[1] != 2):
+        if arr.ndim == 2 and arr.shape[1] == 3:
+            raise MalformedVerticesError(
+                'vertices must be 2-D [x, y] pairs; got 3-D points '
+                '(fit their plane first: grasp3_core.planar)')
+        raise MalformedVerticesError(
+            f'vertices must be an (n, 2) array of [x, y] pairs, got shape {arr.shape}')
+    return arr
+
+
+def validate_polygon(vertices, *, max_vertices: int = DEFAULT_MAX_VERTICES) -> Polygon:
+    """Validate a simple polygon and build its local frame.
+
+    Parameters
+    ----------
+    vertices : array-like, shape (n, 2)
+        Vertices in boundary order, either orientation.  A last vertex equal
+        to the first is dropped.
+    max_vertices : int
+        Largest accepted n.
+
+    Returns
+    -------
+    Polygon
+
+    Raises
+    ------
+    MalformedVerticesError, TooFewVerticesError, TooManyVerticesError,
+    NonFiniteCoordinateError, RepeatedVertexError, ZeroAreaError,
+    SelfIntersectionError
+        All subclasses of :class:`~grasp3_core.errors.InvalidPolygonError`.
+
+    Examples
+    --------
+    >>> p = validate_polygon([[0, 0], [0, 1], [1, 0]])
+    >>> p.n, p.orientation
+    (3, -1)
+    """
+    V = _as_vertex_array(vertices)
+    if len(V) >= 2 and np.array_equal(V[0], V[-1]):
+        V = V[:-1]
+    n = len(V)
+    if n < 3:
+        raise TooFewVerticesError(f'a polygon needs at least 3 vertices, got {n}')
+    if n > max_vertices:
+        raise TooManyVerticesError(
+            f'polygon has {n} vertices, more than the limit of {max_vertices}')
+    bad = np.flatnonzero(~np.isfinite(V).all(axis=1))
+    if bad.size:
+        i = int(bad[0])
+        raise NonFiniteCoordinateError(
+            f'vertex {i} has a non-finite coordinate ({V[i, 0]!r}, {V[i, 1]!r})')
+
+    origin = V.mean(axis=0)
+    scale = float(np.max(np.hypot(*(V - origin).T)))
+    if not scale > 0 or not np.isfinite(scale):
+        # all vertices equal, or coordinates so large that their spread overflows
+        if scale == 0:
+            raise RepeatedVertexError('all vertices coincide')
+        raise NonFiniteCoordinateError('coordinates too large to represent their spread')
+    P = (V - origin) / scale
+
+    _check_repeated(P)
+    area2 = float(np.sum(P[:, 0] * np.roll(P[:, 1], -1) - np.roll(P[:, 0], -1) * P[:, 1]))
+    if abs(area2) <= 2 * _AREA_TOL:
+        raise ZeroAreaError('polygon has zero area (all vertices on one line)')
+    if not shapely.LinearRing(P).is_simple:
+        pair = find_self_intersection(P)
+        if pair is None:
+            raise SelfIntersectionError('polygon boundary is not simple')
+        i, j, how = pair
+        raise SelfIntersectionError(f'edges {i} and {j} {how}')
+    return Polygon(vertices=V, orientation=1 if area2 > 0 else -1,
+                   origin=origin, scale=scale, local=P)
+
+
+def _check_repeated(P: np.ndarray) -> None:
+    """Raise RepeatedVertexError naming the first pair of coinciding vertices."""
+    n = len(P)
+    step = np.hypot(*(np.roll(P, -1, axis=0) - P).T)
+    close = np.flatnonzero(step <= _REPEAT_TOL)
+    if close.size:
+        i = int(close[0])
+        raise RepeatedVertexError(f'vertices {i} and {(i + 1) % n} coincide (zero-length edge {i})')
+    order = np.lexsort((P[:, 1], P[:, 0]))
+    S = P[order]
+    gaps = np.hypot(*(S[1:] - S[:-1]).T)
+    for k in np.flatnonzero(gaps <= _REPEAT_TOL):
+        i, j = sorted((int(order[k]), int(order[k + 1])))
+        raise RepeatedVertexError(f'vertices {i} and {j} coincide (the boundary touches itself)')
+
+
+def _orient(ax, ay, bx, by, cx, cy):
+    """Twice the signed area of triangle abc (> 0: counter-clockwise)."""
+    return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+
+
+def find_self_intersection(P: np.ndarray) -> tuple[int, int, str] | None:
+    """Find a pair of edges of the closed polyline ``P`` that meet improperly.
+
+    Edge ``i`` is the closed segment ``P[i] P[i+1]``.  Adjacent edges may only
+    share their common vertex: they meet improperly when they fold back onto
+    each other (a zero-width spike).  Non-adjacent edges must be disjoint.
+
+    Returns
+    -------
+    (i, j, description) with i < j, or None when the boundary is simple.
+    """
+    n = len(P)
+    A = P
+    B = np.roll(P, -1, axis=0)
+    D = B - A
+    # adjacent edges i, i+1 folding back: collinear and opposite directions
+    Dn = np.roll(D, -1, axis=0)
+    cross = D[:, 0] * Dn[:, 1] - D[:, 1] * Dn[:, 0]
+    dot = np.einsum('ij,ij->i', D, Dn)
+    lens = np.hypot(*D.T) * np.hypot(*Dn.T)
+    spike = np.flatnonzero((np.abs(cross) <= _ORIENT_TOL * lens) & (dot < 0))
+    if spike.size:
+        i = int(spike[0])
+        j = (i + 1) % n
+        return min(i, j), max(i, j), f'fold back onto each other at vertex {j} (a zero-width spike)'
+    idx = np.arange(n)
+    for i in range(n - 2):
+        j = idx[i + 2:] if i > 0 else idx[2:n - 1]
+        if j.size == 0:
+            continue
+        ax, ay, bx, by = A[i, 0], A[i, 1], B[i, 0], B[i, 1]
+        cx, cy, dx, dy = A[j, 0], A[j, 1], B[j, 0], B[j, 1]
+        o1 = _orient(ax, ay, bx, by, cx, cy)
+        o2 = _orient(ax, ay, bx, by, dx, dy)
+        o3 = _orient(cx, cy, dx, dy, ax, ay)
+        o4 = _orient(cx, cy, dx, dy, bx, by)
+        proper = (o1 * o2 < 0) & (o3 * o4 < 0)
+        z1, z2, z3, z4 = (np.abs(o) <= _ORIENT_TOL for o in (o1, o2, o3, o4))
+
+        def on_seg(px, py, qx, qy, rx, ry):
+            # r lies in the bounding box of segment pq (used with collinearity)
+            return ((np.minimum(px, qx) - _ORIENT_TOL <= rx) & (rx <= np.maximum(px, qx) + _ORIENT_TOL)
+                    & (np.minimum(py, qy) - _ORIENT_TOL <= ry) & (ry <= np.maximum(py, qy) + _ORIENT_TOL))
+        touch = ((z1 & on_seg(ax, ay, bx, by, cx, cy)) | (z2 & on_seg(ax, ay, bx, by, dx, dy))
+                 | (z3 & on_seg(cx, cy, dx, dy, ax, ay)) | (z4 & on_seg(cx, cy, dx, dy, bx, by)))
+        hit = np.flatnonzero(proper | touch)
+        if hit.size:
+            k = int(hit[0])
+            jj = int(j[k])
+            how = 'cross' if proper[k] else 'touch'
+            return i, jj, how
+    return None

@@ -1,0 +1,123 @@
+"""The result type shared by every solver, and its assembly from an edge triple."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .geometry import Slabs, feet_on_edges, slab_chebyshev_center
+from .metrics import (alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha,
+                      rho_max_of_alpha)
+from .polygon import Polygon
+
+__all__ = ['GraspResult', 'grasp_from_triple', 'no_grasp']
+
+
+@dataclass(frozen=True)
+class GraspResult:
+    """An optimal three-finger frictionless grasp, or the finding that none exists.
+
+    All coordinates are in the input frame and units (metres for ROS input).
+
+    Attributes
+    ----------
+    feasible : bool
+        True iff the polygon has a force-closure three-finger grasp.  When
+        False: ``edges == ()``, ``contacts`` and ``normals`` have shape (0, 2),
+        ``center`` is None, ``forces`` has shape (0,), ``alpha_max = pi`` and
+        ``rho_con = rho_max = tolerance = 0``.
+    edges : tuple of 3 ints, ascending
+        Contacted edges; edge i joins input vertex i to vertex (i+1) % n.
+    contacts : (3, 2) array
+        Contact points, strictly inside their (open) edges, same order as ``edges``.
+    normals : (3, 2) array
+        Unit inner normals (finger push directions) at the contacts.
+    center : (2,) array
+        The common point of the three normal lines (torque equilibrium).
+    forces : (3,) array
+        Equilibrium finger force magnitudes, non-negative, summing to 1.
+    alpha_max : float
+        Largest angular gap between the three normals, radians.
+    rho_con, rho_max : float
+        ``cos(alpha_max / 2)`` and ``sin(alpha_max)``.
+    tolerance : float
+        Radius of the largest disk inside the triple's slab intersection,
+        centred at ``center``: every finger may slide this far along its edge
+        (and the centre move this far) while equilibrium stays reachable.
+    algorithm : str
+        Solver that produced the result.
+    vertices : (n, 2) array
+        The validated input vertices (input order, closing duplicate dropped).
+    stats : dict
+        Solver operation counts (for benchmarks); not part of the contract.
+    """
+
+    feasible: bool
+    edges: tuple
+    contacts: np.ndarray
+    normals: np.ndarray
+    center: np.ndarray | None
+    forces: np.ndarray
+    alpha_max: float
+    rho_con: float
+    rho_max: float
+    tolerance: float
+    algorithm: str
+    vertices: np.ndarray = field(repr=False)
+    stats: dict = field(default_factory=dict, repr=False, compare=False)
+
+    @property
+    def n_vertices(self) -> int:
+        """Number of polygon vertices."""
+        return len(self.vertices)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON fields of the CLI contract (plain Python types)."""
+        return {
+            'feasible': bool(self.feasible),
+            'rho_con': float(self.rho_con),
+            'rho_max': float(self.rho_max),
+            'alpha_max': float(self.alpha_max),
+            'edges': [int(e) for e in self.edges],
+            'contacts': np.asarray(self.contacts, dtype=float).tolist(),
+            'normals': np.asarray(self.normals, dtype=float).tolist(),
+            'center': None if self.center is None else np.asarray(self.center).tolist(),
+            'forces': np.asarray(self.forces, dtype=float).tolist(),
+            'tolerance': float(self.tolerance),
+            'n_vertices': int(self.n_vertices),
+            'algorithm': self.algorithm,
+        }
+
+
+def no_grasp(polygon: Polygon, algorithm: str, stats: dict | None = None) -> GraspResult:
+    """The result for a polygon without any force-closure three-finger grasp."""
+    return GraspResult(
+        feasible=False, edges=(), contacts=np.zeros((0, 2)), normals=np.zeros((0, 2)),
+        center=None, forces=np.zeros(0), alpha_max=float(np.pi), rho_con=0.0, rho_max=0.0,
+        tolerance=0.0, algorithm=algorithm, vertices=polygon.vertices, stats=dict(stats or {}))
+
+
+def grasp_from_triple(polygon: Polygon, slabs: Slabs, triple, algorithm: str,
+                      stats: dict | None = None) -> GraspResult:
+    """Assemble the grasp of a feasible force-closure edge triple.
+
+    The centre is the centre of the largest disk inside the open slab
+    intersection (see :func:`~grasp3_core.geometry.slab_chebyshev_center`),
+    the contacts are the feet of the normals from it.
+    """
+    edges = tuple(sorted(int(e) for e in triple))
+    center_local, radius = slab_chebyshev_center(slabs, edges)
+    if not radius > 0:
+        raise AssertionError(f'edge triple {edges} has no common slab point')
+    contacts = polygon.to_world(feet_on_edges(slabs, polygon.local, edges, center_local))
+    normals = slabs.normals[list(edges)]
+    ang = slabs.angles[list(edges)]
+    alpha = float(alpha_max_of_angles(*ang))
+    return GraspResult(
+        feasible=True, edges=edges, contacts=contacts, normals=normals.copy(),
+        center=polygon.to_world(center_local), forces=equilibrium_forces(normals),
+        alpha_max=alpha, rho_con=float(rho_con_of_alpha(alpha)),
+        rho_max=float(rho_max_of_alpha(alpha)), tolerance=radius * polygon.scale,
+        algorithm=algorithm, vertices=polygon.vertices, stats=dict(stats or {}))

@@ -1,0 +1,8 @@
+# Parameters of the grasp3 node. `/**:` applies them to the node under any name or namespace.
+/**:
+  ros__parameters:
+    algorithm: sweep            # 'sweep' (the paper's O(n^2 log n)) or 'brute' (O(n^3) reference)
+    max_vertices: 1000          # larger polygons are refused
+    planarity_tolerance: 0.001  # [m] largest distance of a point from the fitted plane
+    marker_scale: 0.01          # [m] shaft diameter of the contact arrows, line widths
+    publish_markers: true       # publish grasp_markers (visualization_msgs/MarkerArray)

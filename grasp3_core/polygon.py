@@ -156,7 +156,9 @@ def validate_polygon(vertices, *, max_vertices: int = DEFAULT_MAX_VERTICES) -> P
 
     _check_repeated(P)
     area2 = float(np.sum(P[:, 0] * np.roll(P[:, 1], -1) - np.roll(P[:, 0], -1) * P[:, 1]))
-    if abs(area2) <= 2 * _AREA_TOL:
+    # A zero signed area with vertices off one line is a crossing boundary (a
+    # bowtie's lobes cancel): report the crossing, not "zero area".
+    if abs(area2) <= 2 * _AREA_TOL and _all_on_one_line(P):
         raise ZeroAreaError('polygon has zero area (all vertices on one line)')
     if not shapely.LinearRing(P).is_simple:
         pair = find_self_intersection(P)
@@ -164,6 +166,8 @@ def validate_polygon(vertices, *, max_vertices: int = DEFAULT_MAX_VERTICES) -> P
             raise SelfIntersectionError('polygon boundary is not simple')
         i, j, how = pair
         raise SelfIntersectionError(f'edges {i} and {j} {how}')
+    if abs(area2) <= 2 * _AREA_TOL:
+        raise ZeroAreaError('polygon has zero area')
     return Polygon(vertices=V, orientation=1 if area2 > 0 else -1,
                    origin=origin, scale=scale, local=P)
 
@@ -182,6 +186,14 @@ def _check_repeated(P: np.ndarray) -> None:
     for k in np.flatnonzero(gaps <= _REPEAT_TOL):
         i, j = sorted((int(order[k]), int(order[k + 1])))
         raise RepeatedVertexError(f'vertices {i} and {j} coincide (the boundary touches itself)')
+
+
+def _all_on_one_line(P: np.ndarray) -> bool:
+    """True if every vertex lies within _AREA_TOL of the line through P[0] and the farthest one."""
+    d = P - P[0]
+    far = d[np.argmax(np.hypot(*d.T))]
+    dev = np.abs(far[0] * d[:, 1] - far[1] * d[:, 0]) / np.hypot(*far)
+    return bool(dev.max() <= _AREA_TOL)
 
 
 def _orient(ax, ay, bx, by, cx, cy):

@@ -1,0 +1,262 @@
+"""Polygon text formats: JSON, GeoJSON and WKT, parsed into a vertex array.
+
+Pure text to numbers: no file I/O and no geometric validation.  The vertex
+array returned is what the text says, in its order; a closing vertex equal to
+the first (as GeoJSON and WKT rings write it) is left for
+:func:`~grasp3_core.polygon.validate_polygon` to drop, and so are every
+geometric check (too few vertices, NaN, self-intersection, ...).
+
+Accepted formats (detected from the text):
+
+* JSON ``{"vertices": [[x, y], ...]}`` or a bare JSON list ``[[x, y], ...]``;
+* GeoJSON: a ``Polygon`` geometry, a ``Feature`` with a ``Polygon``
+  geometry, or a ``FeatureCollection`` with exactly one ``Polygon`` feature;
+* WKT ``POLYGON ((x y, x y, ...))``.
+
+Polygons with holes (more than one ring) are rejected: the grasp planner
+works on a full-bodied part (paper, section II, assumption 1).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+
+import numpy as np
+
+from .errors import InputFormatError
+
+__all__ = ['parse_polygon_text']
+
+_HOLES = 'polygons with holes are not supported'
+
+
+def parse_polygon_text(text: str) -> np.ndarray:
+    """Parse a polygon written as JSON, GeoJSON or WKT into its vertices.
+
+    Parameters
+    ----------
+    text : str
+        The whole text of the input (leading and trailing white space ignored).
+
+    Returns
+    -------
+    (n, 2) float64 array
+        The vertices in the order written (n may be 0; the closing vertex of
+        a ring, if written, is kept).
+
+    Raises
+    ------
+    InputFormatError
+        The text is not a polygon in an accepted format; the message says
+        what is wrong and where (JSON line and column, vertex number, WKT
+        character offset).
+
+    Examples
+    --------
+    >>> parse_polygon_text('{"vertices": [[0, 0], [1, 0], [0, 1]]}').tolist()
+    [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]
+    >>> parse_polygon_text('POLYGON ((0 0, 1 0, 0 1, 0 0))').shape
+    (4, 2)
+    """
+    if not isinstance(text, str):
+        raise InputFormatError(f'polygon text must be a string, got {type(text).__name__}')
+    s = text.strip()
+    if s.startswith('\ufeff'):  # a UTF-8 byte order mark left by some editors
+        s = s[1:].lstrip()
+    if not s:
+        raise InputFormatError('empty input: expected a JSON, GeoJSON or WKT polygon')
+    if s[0] in '{[':
+        return _from_json(s)
+    if re.match(r'[A-Za-z]', s):
+        return _from_wkt(s)
+    raise InputFormatError(
+        'unrecognised input: expected JSON {"vertices": [[x, y], ...]}, '
+        'a JSON list of [x, y] pairs, GeoJSON or WKT POLYGON')
+
+
+# --- JSON and GeoJSON -------------------------------------------------------
+
+def _from_json(s: str) -> np.ndarray:
+    try:
+        data = json.loads(s)
+    except json.JSONDecodeError as exc:
+        raise InputFormatError(
+            f'invalid JSON at line {exc.lineno} column {exc.colno}: {exc.msg}') from None
+    except RecursionError:
+        raise InputFormatError('invalid JSON: nested too deeply') from None
+    if isinstance(data, list):
+        return _pairs(data, 'vertex')
+    if not isinstance(data, dict):
+        raise InputFormatError(
+            f'JSON must be an object or a list of [x, y] pairs, got {_json_type(data)}')
+    if 'vertices' in data:
+        return _pairs(data['vertices'], 'vertex', where='"vertices"')
+    if 'type' in data:
+        return _from_geojson(data)
+    raise InputFormatError(
+        'JSON object has neither a "vertices" list nor a GeoJSON "type"')
+
+
+def _from_geojson(obj: dict) -> np.ndarray:
+    kind = obj.get('type')
+    if kind == 'FeatureCollection':
+        features = obj.get('features')
+        if not isinstance(features, list):
+            raise InputFormatError('GeoJSON FeatureCollection has no "features" list')
+        polys = [k for k, f in enumerate(features)
+                 if isinstance(f, dict) and isinstance(f.get('geometry'), dict)
+                 and f['geometry'].get('type') == 'Polygon']
+        if len(polys) != 1:
+            raise InputFormatError(
+                f'GeoJSON FeatureCollection has {len(polys)} Polygon features, '
+                'expected exactly one')
+        return _from_geojson(features[polys[0]])
+    if kind == 'Feature':
+        geometry = obj.get('geometry')
+        if not isinstance(geometry, dict):
+            raise InputFormatError('GeoJSON Feature has no geometry')
+        if geometry.get('type') != 'Polygon':
+            raise InputFormatError(
+                f'GeoJSON Feature geometry is {geometry.get("type")!r}, expected \'Polygon\'')
+        return _from_geojson(geometry)
+    if kind == 'Polygon':
+        rings = obj.get('coordinates')
+        if not isinstance(rings, list):
+            raise InputFormatError('GeoJSON Polygon has no "coordinates" list of rings')
+        if len(rings) == 0:
+            raise InputFormatError('GeoJSON Polygon has no rings')
+        if len(rings) > 1:
+            raise InputFormatError(f'{_HOLES} (GeoJSON Polygon has {len(rings) - 1} '
+                                   f'hole{"s" if len(rings) > 2 else ""})')
+        return _pairs(rings[0], 'vertex', where='the GeoJSON exterior ring')
+    if isinstance(kind, str):
+        raise InputFormatError(
+            f'GeoJSON type {kind!r} is not supported; expected Polygon, a Feature '
+            'with a Polygon geometry, or a FeatureCollection of one Polygon feature')
+    raise InputFormatError(f'GeoJSON "type" must be a string, got {_json_type(kind)}')
+
+
+def _pairs(items, what: str, where: str | None = None) -> np.ndarray:
+    """Check a JSON list of [x, y] number pairs and return it as an (n, 2) array."""
+    suffix = f' of {where}' if where else ''
+    if not isinstance(items, list):
+        raise InputFormatError(
+            f'{where or "vertices"} must be a list of [x, y] pairs, got {_json_type(items)}')
+    out = np.empty((len(items), 2), dtype=float)
+    for k, p in enumerate(items):
+        if not (isinstance(p, list) and len(p) == 2 and all(_is_number(v) for v in p)):
+            raise InputFormatError(
+                f'{what} {k}{suffix} is not a pair of numbers: {_short(p)}')
+        try:
+            out[k] = (float(p[0]), float(p[1]))
+        except OverflowError:
+            raise InputFormatError(
+                f'{what} {k}{suffix} has a coordinate too large for a float') from None
+    return out
+
+
+def _is_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _json_type(v) -> str:
+    return {dict: 'an object', list: 'a list', str: 'a string', bool: 'a boolean',
+            int: 'a number', float: 'a number', type(None): 'null'}.get(type(v), type(v).__name__)
+
+
+def _short(v, limit: int = 40) -> str:
+    r = json.dumps(v) if not isinstance(v, float) or math.isfinite(v) else repr(v)
+    return r if len(r) <= limit else r[:limit - 3] + '...'
+
+
+# --- WKT --------------------------------------------------------------------
+
+_NUMBER = r'[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?'
+_TOKEN = re.compile(rf'\s*(?:(?P<num>{_NUMBER})|(?P<word>[A-Za-z]+)|(?P<punct>[(),]))')
+
+
+def _wkt_tokens(s: str):
+    """(kind, text, offset) tokens of a WKT string; offsets count from 1."""
+    pos = 0
+    while True:
+        while pos < len(s) and s[pos].isspace():
+            pos += 1
+        if pos == len(s):
+            return
+        m = _TOKEN.match(s, pos)
+        if not m:
+            raise InputFormatError(f'invalid WKT at character {pos + 1}: '
+                                   f'unexpected {s[pos]!r}')
+        kind = m.lastgroup
+        yield kind, m.group(kind), m.start(kind) + 1
+        pos = m.end()
+
+
+def _from_wkt(s: str) -> np.ndarray:
+    tokens = list(_wkt_tokens(s))
+    tokens.append(('end', '', len(s) + 1))
+    at = 0
+
+    def peek():
+        return tokens[at]
+
+    def take(expected: str):
+        nonlocal at
+        kind, text, off = tokens[at]
+        if text != expected:
+            found = 'the end of the text' if kind == 'end' else repr(text)
+            raise InputFormatError(f'invalid WKT at character {off}: expected '
+                                   f'{expected!r}, found {found}')
+        at += 1
+
+    kind, word, off = peek()
+    if kind != 'word':
+        raise InputFormatError(f'invalid WKT at character {off}: expected POLYGON')
+    word = word.upper()
+    if word != 'POLYGON':
+        raise InputFormatError(f'WKT {word} is not supported; expected POLYGON')
+    at += 1
+    kind, word, off = peek()
+    if kind == 'word':
+        if word.upper() == 'EMPTY':
+            raise InputFormatError('WKT POLYGON EMPTY has no vertices')
+        raise InputFormatError(f'WKT POLYGON {word.upper()}: only 2-D [x y] coordinates '
+                               'are supported')
+    take('(')
+    rings = []
+    while True:
+        take('(')
+        ring = []
+        while True:
+            coords = []
+            while peek()[0] == 'num':
+                coords.append(peek())
+                at += 1
+            if len(coords) != 2:
+                where = coords[0][2] if coords else peek()[2]
+                raise InputFormatError(
+                    f'invalid WKT at character {where}: vertex {len(ring)} of ring '
+                    f'{len(rings)} is not a pair of numbers (got {len(coords)})')
+            # float() of an out-of-range literal is inf: validation reports it
+            ring.append((float(coords[0][1]), float(coords[1][1])))
+            if peek()[1] == ',':
+                at += 1
+                continue
+            take(')')
+            break
+        rings.append(ring)
+        if peek()[1] == ',':
+            at += 1
+            continue
+        take(')')
+        break
+    kind, text, off = peek()
+    if kind != 'end':
+        raise InputFormatError(f'invalid WKT at character {off}: unexpected {text!r} after '
+                               'the polygon')
+    if len(rings) > 1:
+        raise InputFormatError(f'{_HOLES} (WKT POLYGON has {len(rings) - 1} '
+                               f'hole{"s" if len(rings) > 2 else ""})')
+    return np.array(rings[0], dtype=float).reshape(-1, 2)

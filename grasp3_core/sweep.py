@@ -172,9 +172,10 @@ def _generic_direction(u: np.ndarray) -> np.ndarray:
 class _Lines:
     """The distinct normal lines of the arrangement, grouped by direction class.
 
-    Line ``{x : w·x = c}`` with unit normal w, ``w·g > 0``; its upper side is
-    ``w·x > c``.  For each line: the edges whose slab is bounded by it and
-    lies above it (``up``), and the class (set of parallel edges) it belongs to.
+    Line l is ``{x : w[l]·x = c[l]}`` with unit normal ``w[l]``, ``w·g > 0``;
+    its upper side is ``w·x > c``.  ``up[l]``: the edges whose slab is bounded
+    by line l and lies above it; ``own[l]``: all edges with a boundary on it;
+    ``cls[l]``: its direction class (edges in one class are parallel).
     """
 
     def __init__(self, slabs: Slabs):
@@ -184,23 +185,80 @@ class _Lines:
         sgn = np.where(u @ g > 0, 1.0, -1.0)
         W = u * sgn[:, None]
         psi = np.arctan2(g[0] * W[:, 1] - g[1] * W[:, 0], W @ g)
-        cls, _ = _clusters(psi, _DIR_EPS)
-        self.sgn = sgn
-        self.W = W
-        self.cls = cls
-        self.lines = []      # (w, c, up_edges, class id)
+        self.edge_class, _ = _clusters(psi, _DIR_EPS)
+        # each edge's slab along its class normal w: (span_lo, span_hi)
+        self.span_lo = np.minimum(sgn * lo, sgn * hi)
+        self.span_hi = np.maximum(sgn * lo, sgn * hi)
         edges2 = np.concatenate((np.arange(n), np.arange(n)))
         offs2 = np.concatenate((sgn * lo, sgn * hi))
         up2 = np.concatenate((sgn > 0, sgn < 0))
-        for k in range(int(cls.max()) + 1):
-            members = np.flatnonzero(cls[edges2] == k)
-            lab, order = _clusters(offs2[members], SLAB_TOL)
+        w, c, cls, self.up, self.own = [], [], [], [], []
+        for k in range(int(self.edge_class.max()) + 1):
+            members = np.flatnonzero(self.edge_class[edges2] == k)
+            lab, _ = _clusters(offs2[members], SLAB_TOL)
             for m in range(int(lab.max()) + 1):
                 sel = members[lab == m]
-                e0 = int(edges2[sel[0]])
-                c = float(offs2[sel].mean())
-                up = [int(e) for e in edges2[sel][up2[sel]]]
-                self.lines.append((W[e0], c, up, k, set(int(e) for e in edges2[sel])))
+                w.append(W[edges2[sel[0]]])
+                c.append(offs2[sel].mean())
+                cls.append(k)
+                self.up.append(edges2[sel][up2[sel]].tolist())
+                self.own.append(set(edges2[sel].tolist()))
+        self.w = np.array(w)
+        self.c = np.array(c)
+        self.cls = np.array(cls)
+
+    def __len__(self) -> int:
+        return len(self.c)
+
+    def zones(self, slabs: Slabs, chunk: int = 1 << 20):
+        """Yield, line by line, the walk along its upper side.
+
+        Yields ``(start, events, cells)``: ``start`` the edges active all
+        along the line (parallel slabs containing it, and ``up``); ``events``
+        the crossings in walking order as ints, ``e`` for the addition of
+        edge e and ``e + n`` for its deletion, deletions before additions at
+        a shared crossing; ``cells`` the number of upper-side cells.
+        """
+        u, lo, hi = slabs.u, slabs.lo, slabs.hi
+        n = len(lo)
+        rows = max(1, chunk // (2 * n))
+        first_add = np.concatenate((np.ones(n, dtype=np.int64), np.zeros(n, dtype=np.int64)))
+        for s in range(0, len(self), rows):
+            w, c, k = self.w[s:s + rows], self.c[s:s + rows], self.cls[s:s + rows]
+            m = len(c)
+            same = self.edge_class[None, :] == k[:, None]
+            d = np.column_stack((w[:, 1], -w[:, 0]))
+            a = d @ u.T                       # u_f · d: speed of u_f·x along the line
+            b = c[:, None] * (w @ u.T)        # u_f · x at the line's foot c*w
+            with np.errstate(divide='ignore', invalid='ignore'):
+                t1 = (lo[None, :] - b) / a
+                t2 = (hi[None, :] - b) / a
+            tin = np.where(same, np.inf, np.minimum(t1, t2))
+            tout = np.where(same, np.inf, np.maximum(t1, t2))
+            ts = np.concatenate((tin, tout), axis=1)
+            order = np.argsort(ts, axis=1, kind='stable')
+            tsorted = np.take_along_axis(ts, order, axis=1)
+            brk = np.ones(ts.shape, dtype=np.int64)
+            with np.errstate(invalid='ignore'):
+                brk[:, 1:] = np.diff(tsorted, axis=1) > _T_EPS * np.maximum(
+                    1.0, np.abs(tsorted[:, 1:]))
+            gid = np.empty_like(brk)
+            np.put_along_axis(gid, order, np.cumsum(brk, axis=1), axis=1)
+            live = (gid[:, :n] < gid[:, n:]) & ~same
+            live2 = np.concatenate((live, live), axis=1)
+            # deletions (flag 0) before additions (flag 1) at a shared crossing
+            key = np.where(live2, 2 * gid + first_add[None, :], np.iinfo(np.int64).max)
+            seq = np.argsort(key, axis=1, kind='stable')
+            nlive = 2 * live.sum(axis=1)
+            gseq = np.take_along_axis(gid, seq, axis=1)
+            inside = same & (self.span_lo[None, :] < c[:, None]) & (c[:, None] < self.span_hi[None, :])
+            for r in range(m):
+                L = int(nlive[r])
+                own = self.own[s + r]
+                start = [e for e in np.flatnonzero(inside[r]).tolist() if e not in own]
+                start += self.up[s + r]
+                cells = 1 + (int(np.count_nonzero(np.diff(gseq[r, :L]))) + 1 if L else 0)
+                yield start, seq[r, :L].tolist(), cells
 
 
 def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True,
@@ -275,89 +333,47 @@ def _walk(slabs: Slabs, st: dict):
 
     Returns ``(rho_star, (e1, e2, e3))`` or ``(0.0, None)``.
     """
-    u, lo, hi = slabs.u, slabs.lo, slabs.hi
-    n = len(lo)
+    n = len(slabs.lo)
     key_of, A = _direction_keys(slabs.angles)
     K = len(A)
     keys = key_of.tolist()
     TH = _pair_thresholds(A).tolist()
     nth = len(TH)
     lines = _Lines(slabs)
-    cls = lines.cls
-    W = lines.W
-    by_class = [np.flatnonzero(cls != k) for k in range(int(cls.max()) + 1)]
     ip = -1                 # TH[ip] is the alpha_max of rho~; -1: nothing yet
     best = None
     passed = failed = cells = events = 0
 
-    for (w, c, up, k, own) in lines.lines:
-        # slabs parallel to L (same class), active along all of its upper side
-        par = np.flatnonzero(cls == k)
-        a_par = np.minimum(lines.sgn[par] * lo[par], lines.sgn[par] * hi[par])
-        b_par = np.maximum(lines.sgn[par] * lo[par], lines.sgn[par] * hi[par])
-        inside = par[(a_par < c) & (c < b_par)]
-        start = [e for e in inside.tolist() if e not in own] + up
-        # slabs crossing L: open intervals of the parameter t along d
-        oth = by_class[k]
-        d = np.array([w[1], -w[0]])
-        if oth.size:
-            a = u[oth] @ d
-            b = c * (u[oth] @ w)
-            t1 = (lo[oth] - b) / a
-            t2 = (hi[oth] - b) / a
-            tin = np.minimum(t1, t2)
-            tout = np.maximum(t1, t2)
-            ts = np.concatenate((tin, tout))
-            order = np.argsort(ts, kind='stable')
-            tsorted = ts[order]
-            brk = np.empty(len(ts), dtype=bool)
-            brk[0] = True
-            brk[1:] = np.diff(tsorted) > _T_EPS * np.maximum(1.0, np.abs(tsorted[1:]))
-            gid = np.empty(len(ts), dtype=np.int64)
-            gid[order] = np.cumsum(brk)
-            m = oth.size
-            live = gid[:m] < gid[m:]        # intervals longer than the tolerance
-            ev_e = np.concatenate((oth, oth))
-            ev_add = np.concatenate((np.ones(m, dtype=bool), np.zeros(m, dtype=bool)))
-            ev_live = np.concatenate((live, live))
-            sel = np.flatnonzero(ev_live)
-            seq = sel[np.lexsort((ev_add[sel], gid[sel]))]
-            ev_edges = ev_e[seq].tolist()
-            ev_adds = ev_add[seq].tolist()
-            cells += int(len(np.unique(gid[sel]))) + 1
-        else:
-            ev_edges, ev_adds = [], []
-            cells += 1
-        events += len(ev_edges)
-
+    for start, seq, ncell in lines.zones(slabs):
+        cells += ncell
+        events += len(seq)
         active = ActiveSet(K)
-        members = [None] * K
+        members: list = [None] * K
         for e in start:
             ke = keys[e]
             active.add(ke)
             if members[ke] is None:
                 members[ke] = set()
             members[ke].add(e)
-
-        for e, add in zip(ev_edges, ev_adds):
-            ke = keys[e]
-            if not add:
+        for e in seq:
+            if e >= n:                       # deletion: rho~ cannot improve
+                e -= n
+                ke = keys[e]
                 active.remove(ke)
                 members[ke].discard(e)
                 continue
+            ke = keys[e]
             active.add(ke)
             mk = members[ke]
             if mk is None:
                 mk = members[ke] = set()
             mk.add(e)
             theta = A[ke]
-            while ip + 1 < nth:
+            while ip + 1 < nth:              # threshold tests, increasing radius
                 G = TH[ip + 1] + _GAP_EPS
-                j0 = bisect_left(A, (theta - G) % TWO_PI)
-                lp = active.next_from(j0)
+                lp = active.next_from(bisect_left(A, (theta - G) % TWO_PI))
                 if lp != ke:
-                    j1 = bisect_right(A, (theta + G) % TWO_PI) - 1
-                    rp = active.prev_from(j1)
+                    rp = active.prev_from(bisect_right(A, (theta + G) % TWO_PI) - 1)
                     if rp != ke and (A[lp] - A[rp]) % TWO_PI <= G:
                         ip += 1
                         passed += 1
@@ -365,7 +381,7 @@ def _walk(slabs: Slabs, st: dict):
                         continue
                 failed += 1
                 break
-    st.update(lines=len(lines.lines), cells=cells, events=events,
+    st.update(lines=len(lines), cells=cells, events=events,
               tests_passed=passed, tests_failed=failed)
     if best is None:
         return 0.0, None

@@ -4,5 +4,5 @@
     algorithm: sweep            # 'sweep' (the paper's O(n^2 log n)) or 'brute' (O(n^3) reference)
     max_vertices: 1000          # larger polygons are refused
     planarity_tolerance: 0.001  # [m] largest distance of a point from the fitted plane
-    marker_scale: 0.01          # [m] shaft diameter of the contact arrows, line widths
+    marker_scale: 0.005         # [m] shaft diameter of the contact arrows; other sizes follow it
     publish_markers: true       # publish grasp_markers (visualization_msgs/MarkerArray)

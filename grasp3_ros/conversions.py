@@ -1,0 +1,288 @@
+"""Conversions between ROS messages and grasp3_core arrays, and the polygon's plane.
+
+Data flows one way: ``PolygonStamped`` → :func:`planar_polygon_from_msg` (float64 points, the
+plane they lie in, 2-D coordinates in it) → :func:`grasp3_core.solve` → :func:`grasp_in_space`
+(the result mapped back into the message frame) → :func:`grasp_to_msg` (``grasp3/msg/Grasp``).
+
+Precision: ``geometry_msgs/Point32`` holds float32, so a point is already rounded in the message
+(about 6e-8 relative: a part 1e5 m from the frame origin is blurred by millimetres, one 2e7 m
+away by metres). Nothing here can undo that; what it avoids is losing more: points become
+float64 at once and all geometry runs relative to a local origin (the points' centroid).
+
+The plane: a polygon in a plane parallel to the frame's xy-plane (all z equal) is solved in
+the frame's own x and y, and its z is kept. Points in any other plane are fitted with a plane
+by SVD (total least squares), solved in an orthonormal in-plane basis and mapped back. Points
+farther from the fitted plane than the planarity tolerance are refused with
+:class:`grasp3_core.NonPlanarError`, naming the farthest point and its distance.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from geometry_msgs.msg import Point, Point32, PolygonStamped, Pose, Quaternion
+
+from grasp3_core import GraspResult, NonFiniteCoordinateError, NonPlanarError
+
+__all__ = [
+    'PlanarPolygon',
+    'SpatialGrasp',
+    'grasp_in_space',
+    'grasp_to_msg',
+    'plane_of_points',
+    'planar_polygon_from_msg',
+    'points_from_msg',
+    'polygon_msg_from_points',
+    'pose_from_contact',
+    'quaternion_from_matrix',
+]
+
+
+@dataclass(frozen=True)
+class PlanarPolygon:
+    """A polygon's 3-D points, the plane they lie in, and their 2-D coordinates in it.
+
+    Attributes
+    ----------
+    points : (n, 3) float64 array
+        The points in the message frame [m], message order.
+    origin : (3,) float64 array
+        Local origin in the plane (the points' centroid, projected onto the plane).
+    axes : (3, 3) float64 array
+        Rows ``u, v, n``: an orthonormal right-handed basis; ``u, v`` span the plane and ``n``
+        is its unit normal. For a plane parallel to the frame's xy-plane it is the identity.
+    xy : (n, 2) float64 array
+        In-plane coordinates ``((p - origin)·u, (p - origin)·v)``: what the core solves.
+        Orientation (clockwise or not) is the input's: the core accepts both.
+    deviation : float
+        Largest distance of a point from the plane [m] (0 for an exactly flat polygon).
+    """
+
+    points: np.ndarray
+    origin: np.ndarray
+    axes: np.ndarray
+    xy: np.ndarray
+    deviation: float
+
+    @property
+    def normal(self) -> np.ndarray:
+        """Unit normal of the plane (the z axis of the contact poses)."""
+        return self.axes[2]
+
+    def to_space(self, xy) -> np.ndarray:
+        """Map in-plane points (k, 2) back to the message frame (k, 3)."""
+        xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        return self.origin + xy @ self.axes[:2]
+
+    def direction_to_space(self, d) -> np.ndarray:
+        """Map in-plane directions (k, 2) to directions in the message frame (k, 3)."""
+        d = np.asarray(d, dtype=np.float64).reshape(-1, 2)
+        return d @ self.axes[:2]
+
+
+@dataclass(frozen=True)
+class SpatialGrasp:
+    """A core result mapped into the message frame (see :func:`grasp_in_space`).
+
+    Attributes
+    ----------
+    result : GraspResult
+        The core's result, in plane coordinates.
+    plane : PlanarPolygon
+        The polygon it was solved for.
+    contacts : (3, 3) array, or (0, 3) when not feasible
+        Contact points in the frame [m].
+    normals : (3, 3) array, or (0, 3)
+        Unit inward normals (finger push directions) in the frame.
+    center : (3,) array or None
+        Concurrency point of the normal lines in the frame [m].
+    """
+
+    result: GraspResult
+    plane: PlanarPolygon
+    contacts: np.ndarray
+    normals: np.ndarray
+    center: np.ndarray | None
+
+
+def points_from_msg(polygon: PolygonStamped) -> np.ndarray:
+    """The points of a ``PolygonStamped`` as an (n, 3) float64 array (float32 widened)."""
+    pts = polygon.polygon.points
+    return np.array([(p.x, p.y, p.z) for p in pts], dtype=np.float64).reshape(len(pts), 3)
+
+
+def polygon_msg_from_points(points, frame_id: str = '', stamp=None) -> PolygonStamped:
+    """A ``PolygonStamped`` from (n, 2) or (n, 3) points (z = 0 for 2-D points).
+
+    Coordinates are rounded to float32 by ``Point32``.
+    """
+    arr = np.asarray(points, dtype=np.float64)
+    msg = PolygonStamped()
+    msg.header.frame_id = frame_id
+    if stamp is not None:
+        msg.header.stamp = stamp
+    msg.polygon.points = [
+        Point32(x=float(p[0]), y=float(p[1]), z=float(p[2]) if len(p) > 2 else 0.0)
+        for p in arr]
+    return msg
+
+
+def _in_plane_axes(normal: np.ndarray) -> np.ndarray:
+    """Rows u, v, n: u is the frame's x axis projected into the plane (y if x is normal)."""
+    n = normal / np.linalg.norm(normal)
+    # Sign convention: the normal points to +z; a vertical plane's to its largest component.
+    ref = n[2] if n[2] != 0.0 else n[np.argmax(np.abs(n))]
+    if ref < 0:
+        n = -n
+    for axis in (np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])):
+        u = axis - np.dot(axis, n) * n
+        if np.linalg.norm(u) > 1e-6:
+            break
+    u /= np.linalg.norm(u)
+    v = np.cross(n, u)
+    return np.vstack([u, v, n])
+
+
+def plane_of_points(points, tolerance: float) -> PlanarPolygon:
+    """The plane of 3-D polygon points, within ``tolerance`` [m].
+
+    Parameters
+    ----------
+    points : (n, 3) array-like of float
+        Polygon points in boundary order, message frame.
+    tolerance : float
+        Largest accepted distance of a point from the plane [m].
+
+    Returns
+    -------
+    PlanarPolygon
+        All z equal: the frame's own axes (identity), z kept. Otherwise the SVD plane through
+        the centroid, with ``u`` along the frame's x axis projected into it.
+
+    Raises
+    ------
+    NonFiniteCoordinateError
+        A coordinate is NaN or infinite (named by point index).
+    NonPlanarError
+        A point lies farther than ``tolerance`` from the fitted plane.
+
+    Examples
+    --------
+    >>> pp = plane_of_points([[0, 0, 1], [1, 0, 1], [0, 1, 1]], tolerance=1e-6)
+    >>> pp.axes.tolist(), pp.origin[2], pp.deviation
+    ([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], 1.0, 0.0)
+    """
+    P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    bad = np.flatnonzero(~np.isfinite(P).all(axis=1))
+    if bad.size:
+        i = int(bad[0])
+        raise NonFiniteCoordinateError(
+            f'point {i} has a non-finite coordinate ({P[i, 0]!r}, {P[i, 1]!r}, {P[i, 2]!r})')
+    if len(P) == 0:
+        return PlanarPolygon(P, np.zeros(3), np.eye(3), np.zeros((0, 2)), 0.0)
+    centroid = P.mean(axis=0)
+    local = P - centroid
+    if len(P) < 3 or np.ptp(P[:, 2]) == 0.0:
+        # Parallel to the frame's xy-plane (or too few points for a plane: the core says so).
+        axes = np.eye(3)
+        deviation = 0.0 if len(P) < 3 else float(np.abs(local[:, 2]).max())
+    else:
+        # Total least squares plane: the normal is the right singular vector of the smallest
+        # singular value of the centred points.
+        _, _, vt = np.linalg.svd(local, full_matrices=False)
+        axes = _in_plane_axes(vt[2])
+        dist = local @ axes[2]
+        far = int(np.argmax(np.abs(dist)))
+        deviation = float(abs(dist[far]))
+        if deviation > tolerance:
+            raise NonPlanarError(
+                f'points are not planar: point {far} is {deviation:.6g} m from the fitted '
+                f'plane (planarity_tolerance is {tolerance:.6g} m)')
+    return PlanarPolygon(points=P, origin=centroid, axes=axes, xy=local @ axes[:2].T,
+                         deviation=deviation)
+
+
+def planar_polygon_from_msg(polygon: PolygonStamped, tolerance: float) -> PlanarPolygon:
+    """:func:`plane_of_points` of a ``PolygonStamped``'s points."""
+    return plane_of_points(points_from_msg(polygon), tolerance)
+
+
+def grasp_in_space(result: GraspResult, plane: PlanarPolygon) -> SpatialGrasp:
+    """Map a core result solved on ``plane.xy`` back into the message frame."""
+    if not result.feasible:
+        return SpatialGrasp(result, plane, np.zeros((0, 3)), np.zeros((0, 3)), None)
+    normals = plane.direction_to_space(result.normals)
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    return SpatialGrasp(result=result, plane=plane, contacts=plane.to_space(result.contacts),
+                        normals=normals, center=plane.to_space(result.center)[0])
+
+
+def quaternion_from_matrix(R) -> np.ndarray:
+    """Unit quaternion (x, y, z, w) of a 3x3 rotation matrix, w >= 0.
+
+    Examples
+    --------
+    >>> quaternion_from_matrix(np.eye(3)).tolist()
+    [0.0, 0.0, 0.0, 1.0]
+    """
+    R = np.asarray(R, dtype=np.float64)
+    # Shepperd's method: branch on the largest of the four squared components.
+    t = np.trace(R)
+    diag = np.diag(R)
+    k = int(np.argmax([t, *diag]))
+    if k == 0:
+        w = np.sqrt(1.0 + t) / 2.0
+        q = np.array([(R[2, 1] - R[1, 2]) / (4 * w), (R[0, 2] - R[2, 0]) / (4 * w),
+                      (R[1, 0] - R[0, 1]) / (4 * w), w])
+    else:
+        i = k - 1
+        j, m = (i + 1) % 3, (i + 2) % 3
+        s = np.sqrt(1.0 + R[i, i] - R[j, j] - R[m, m]) * 2.0
+        q = np.empty(4)
+        q[i] = s / 4.0
+        q[j] = (R[j, i] + R[i, j]) / s
+        q[m] = (R[m, i] + R[i, m]) / s
+        q[3] = (R[m, j] - R[j, m]) / s
+    q /= np.linalg.norm(q)
+    return -q if q[3] < 0 else q
+
+
+def pose_from_contact(position, inward_normal, plane_normal) -> Pose:
+    """Contact pose: at ``position``, x axis = inward normal, z axis = plane normal."""
+    x = np.asarray(inward_normal, dtype=np.float64)
+    z = np.asarray(plane_normal, dtype=np.float64)
+    x = x - np.dot(x, z) * z          # exactly in the plane, against rounding
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    q = quaternion_from_matrix(np.column_stack([x, y, z]))
+    p = np.asarray(position, dtype=np.float64)
+    return Pose(position=Point(x=float(p[0]), y=float(p[1]), z=float(p[2])),
+                orientation=Quaternion(x=float(q[0]), y=float(q[1]), z=float(q[2]),
+                                       w=float(q[3])))
+
+
+def grasp_to_msg(grasp: SpatialGrasp, header):
+    """The ``grasp3/msg/Grasp`` of a grasp, in the frame and stamp of ``header``.
+
+    When there is no force-closure grasp: ``force_closure`` false, empty ``contacts``,
+    ``edges`` and ``forces``, ``center`` at the origin, ``alpha_max`` pi, radii 0.
+    """
+    from grasp3.msg import Grasp   # generated by rosidl; imported late so the rest needs no build
+    r = grasp.result
+    msg = Grasp()
+    msg.header = header
+    msg.force_closure = bool(r.feasible)
+    msg.alpha_max = float(r.alpha_max)
+    msg.rho_con = float(r.rho_con)
+    msg.rho_max = float(r.rho_max)
+    msg.tolerance = float(r.tolerance)
+    if r.feasible:
+        msg.contacts = [pose_from_contact(c, n, grasp.plane.normal)
+                        for c, n in zip(grasp.contacts, grasp.normals)]
+        msg.edges = [int(e) for e in r.edges]
+        msg.forces = [float(f) for f in r.forces]
+        c = grasp.center
+        msg.center = Point(x=float(c[0]), y=float(c[1]), z=float(c[2]))
+    return msg

@@ -1,0 +1,104 @@
+"""RViz markers of a grasp: what ``grasp_markers`` publishes.
+
+One ``MarkerArray`` per plan, in the input polygon's frame:
+
+0. ``DELETEALL`` with an empty namespace: clears the previous plan's markers (of any ns).
+1. ``polygon``: the outline, a closed ``LINE_STRIP``.
+2. ``contacts``: three ``ARROW`` markers ending at the contacts, along the inward normals
+   (the direction each finger pushes).
+3. ``normals``: a ``LINE_LIST`` from each contact to the concurrency centre.
+4. ``center``: a ``SPHERE`` at the concurrency centre.
+5. ``text``: a ``TEXT_VIEW_FACING`` with rho_con (or "no force-closure grasp").
+
+Sizes scale with ``scale`` [m], the arrow shaft diameter (parameter ``marker_scale``). Colours
+are opaque (alpha 1). Items 2–4 are absent when the polygon has no force-closure grasp.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from geometry_msgs.msg import Point
+from std_msgs.msg import ColorRGBA
+from visualization_msgs.msg import Marker, MarkerArray
+
+from grasp3_ros.conversions import SpatialGrasp
+
+__all__ = ['MARKER_NAMESPACES', 'grasp_markers']
+
+#: Namespaces of the markers, in publishing order (after the DELETEALL).
+MARKER_NAMESPACES = ('polygon', 'contacts', 'normals', 'center', 'text')
+
+_OUTLINE = ColorRGBA(r=0.85, g=0.85, b=0.85, a=1.0)
+_ARROW = ColorRGBA(r=0.9, g=0.2, b=0.1, a=1.0)
+_NORMAL = ColorRGBA(r=0.2, g=0.5, b=0.95, a=1.0)
+_CENTER = ColorRGBA(r=1.0, g=0.8, b=0.1, a=1.0)
+_TEXT = ColorRGBA(r=1.0, g=1.0, b=1.0, a=1.0)
+
+
+def _point(p) -> Point:
+    return Point(x=float(p[0]), y=float(p[1]), z=float(p[2]))
+
+
+def _marker(header, ns: str, kind: int, scale, color: ColorRGBA) -> Marker:
+    m = Marker()
+    m.header = header
+    m.ns = ns
+    m.id = 0
+    m.type = kind
+    m.action = Marker.ADD
+    m.pose.orientation.w = 1.0       # points are given in the header frame itself
+    m.scale.x, m.scale.y, m.scale.z = (float(s) for s in scale)
+    m.color = color
+    return m
+
+
+def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005) -> MarkerArray:
+    """The marker array of a grasp (see the module docstring for its layout).
+
+    Parameters
+    ----------
+    grasp : SpatialGrasp
+        The grasp in the message frame (:func:`grasp3_ros.conversions.grasp_in_space`).
+    header : std_msgs.msg.Header
+        Frame and stamp of the input polygon, copied to every marker.
+    scale : float
+        Arrow shaft diameter [m]; line widths, arrow length and text height follow it.
+    """
+    s = float(scale)
+    clear = Marker()
+    clear.header = header
+    clear.ns = ''
+    clear.action = Marker.DELETEALL
+    markers = [clear]
+
+    outline = _marker(header, 'polygon', Marker.LINE_STRIP, (0.4 * s, 0.0, 0.0), _OUTLINE)
+    pts = grasp.plane.points
+    outline.points = [_point(p) for p in pts] + ([_point(pts[0])] if len(pts) else [])
+    markers.append(outline)
+
+    r = grasp.result
+    lift = grasp.plane.normal * 2.0 * s      # keeps the text off the part's face
+    if r.feasible:
+        length = 10.0 * s
+        for i, (c, n) in enumerate(zip(grasp.contacts, grasp.normals)):
+            arrow = _marker(header, 'contacts', Marker.ARROW, (s, 2.0 * s, 3.0 * s), _ARROW)
+            arrow.id = i
+            arrow.points = [_point(c - length * n), _point(c)]
+            markers.append(arrow)
+        normals = _marker(header, 'normals', Marker.LINE_LIST, (0.25 * s, 0.0, 0.0), _NORMAL)
+        normals.points = [q for c in grasp.contacts for q in (_point(c), _point(grasp.center))]
+        markers.append(normals)
+        center = _marker(header, 'center', Marker.SPHERE, (2.0 * s,) * 3, _CENTER)
+        center.pose.position = _point(grasp.center)
+        markers.append(center)
+        anchor = grasp.center + lift
+        label = f'rho_con = {r.rho_con:.4f}'
+    else:
+        anchor = (pts.mean(axis=0) if len(pts) else np.zeros(3)) + lift
+        label = 'no force-closure grasp'
+    text = _marker(header, 'text', Marker.TEXT_VIEW_FACING, (0.0, 0.0, 3.0 * s), _TEXT)
+    text.pose.position = _point(anchor)
+    text.text = label
+    markers.append(text)
+    return MarkerArray(markers=markers)

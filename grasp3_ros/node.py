@@ -1,0 +1,162 @@
+"""The grasp3 ROS 2 node: plans optimal three-finger grasps of polygons.
+
+Interface (names relative to the node's namespace):
+
+- subscribes ``polygon`` (``geometry_msgs/msg/PolygonStamped``): every message is planned;
+  results go to ``grasp`` and ``grasp_markers``; a bad polygon is logged and publishes nothing;
+- publishes ``grasp`` (``grasp3/msg/Grasp``) and ``grasp_markers``
+  (``visualization_msgs/msg/MarkerArray``), both reliable, transient local, depth 1, so a
+  subscriber that joins late still gets the last result;
+- serves ``plan_grasp`` (``grasp3/srv/PlanGrasp``): plans the request's polygon (an empty one:
+  the latest received on ``polygon``) and answers with it; a bad request answers
+  ``success: false`` with the core's message, and the node goes on. The service publishes
+  nothing: it may be asked about any polygon without disturbing ``grasp`` consumers.
+
+The subscription and the service live in separate callback groups on a multi-threaded
+executor, so a long plan on one does not hold up the other. Parameters: :mod:`grasp3_ros.params`.
+"""
+
+from __future__ import annotations
+
+import sys
+import threading
+import traceback
+
+import rclpy
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+from rclpy.exceptions import InvalidParameterValueException
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from geometry_msgs.msg import PolygonStamped
+from visualization_msgs.msg import MarkerArray
+
+from grasp3.msg import Grasp
+from grasp3.srv import PlanGrasp
+from grasp3_core import Grasp3Error, solve
+from grasp3_ros.conversions import grasp_in_space, grasp_to_msg, planar_polygon_from_msg
+from grasp3_ros.markers import grasp_markers
+from grasp3_ros.params import declare_parameters, settings_of
+
+__all__ = ['LATCHED_QOS', 'Grasp3Node', 'main']
+
+#: QoS of ``grasp`` and ``grasp_markers``: the last result stays available to late joiners.
+LATCHED_QOS = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
+                         reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+class Grasp3Node(Node):
+    """Thin node: convert the polygon, call :func:`grasp3_core.solve`, convert back."""
+
+    def __init__(self, *, node_name: str = 'grasp3', **kwargs) -> None:
+        super().__init__(node_name, **kwargs)
+        declare_parameters(self)
+        self._latest: PolygonStamped | None = None
+        self._latest_lock = threading.Lock()
+        self._grasp_pub = self.create_publisher(Grasp, 'grasp', LATCHED_QOS)
+        self._marker_pub = self.create_publisher(MarkerArray, 'grasp_markers', LATCHED_QOS)
+        self.create_subscription(
+            PolygonStamped, 'polygon', self._on_polygon, 10,
+            callback_group=MutuallyExclusiveCallbackGroup())
+        self.create_service(
+            PlanGrasp, 'plan_grasp', self._on_plan_grasp,
+            callback_group=MutuallyExclusiveCallbackGroup())
+        self.get_logger().info('ready: planning polygons from %s, service %s' % (
+            self.resolve_topic_name('polygon'), self.resolve_service_name('plan_grasp')))
+
+    def plan(self, polygon: PolygonStamped):
+        """Plan one polygon with the current parameters.
+
+        Returns
+        -------
+        (grasp3.msg.Grasp, visualization_msgs.msg.MarkerArray or None)
+            Markers are None when ``publish_markers`` is false.
+
+        Raises
+        ------
+        grasp3_core.Grasp3Error
+            The polygon cannot be planned (the message says why and where).
+        """
+        settings = settings_of(self)
+        plane = planar_polygon_from_msg(polygon, settings.planarity_tolerance)
+        result = solve(plane.xy, algorithm=settings.algorithm,
+                       max_vertices=settings.max_vertices)
+        grasp = grasp_in_space(result, plane)
+        markers = (grasp_markers(grasp, polygon.header, scale=settings.marker_scale)
+                   if settings.publish_markers else None)
+        return grasp_to_msg(grasp, polygon.header), markers
+
+    def _on_polygon(self, polygon: PolygonStamped) -> None:
+        with self._latest_lock:
+            self._latest = polygon
+        try:
+            grasp, markers = self.plan(polygon)
+        except Grasp3Error as exc:
+            self.get_logger().warning(f'polygon not planned: {exc}')
+            return
+        except Exception:   # a bug must not take the node down; say where it is
+            self.get_logger().error('polygon not planned, internal error:\n'
+                                    + traceback.format_exc())
+            return
+        self._grasp_pub.publish(grasp)
+        if markers is not None:
+            self._marker_pub.publish(markers)
+
+    def _on_plan_grasp(self, request: PlanGrasp.Request,
+                       response: PlanGrasp.Response) -> PlanGrasp.Response:
+        polygon = request.polygon
+        if not polygon.polygon.points:
+            with self._latest_lock:
+                polygon = self._latest
+            if polygon is None:
+                response.success = False
+                response.message = ('empty request polygon and no polygon received yet on '
+                                    + self.resolve_topic_name('polygon'))
+                return response
+        try:
+            grasp, _ = self.plan(polygon)
+        except Grasp3Error as exc:
+            response.success = False
+            response.message = str(exc)
+            return response
+        except Exception as exc:   # noqa: BLE001 -- answered and logged, never fatal
+            self.get_logger().error('plan_grasp internal error:\n' + traceback.format_exc())
+            response.success = False
+            response.message = f'internal error: {type(exc).__name__}: {exc}'
+            return response
+        response.success = True
+        response.grasp = grasp
+        response.message = (f'force-closure grasp on edges {list(grasp.edges)}, '
+                            f'rho_con {grasp.rho_con:.6f}' if grasp.force_closure
+                            else 'no force-closure three-finger grasp exists for this polygon')
+        return response
+
+
+def main(args=None) -> int:
+    """Run the node until SIGINT/SIGTERM; exit status 0, or 1 on a bad start-up parameter."""
+    rclpy.init(args=args)
+    node = None
+    status = 0
+    try:
+        try:
+            node = Grasp3Node()
+        except (InvalidParameterValueException, ValueError) as exc:
+            print(f'grasp3_node: error: {exc}', file=sys.stderr)
+            status = 1
+        else:
+            executor = MultiThreadedExecutor(num_threads=3)
+            executor.add_node(node)
+            executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return status
+
+
+if __name__ == '__main__':
+    sys.exit(main())

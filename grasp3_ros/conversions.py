@@ -246,7 +246,7 @@ def quaternion_from_matrix(R) -> np.ndarray:
         q[m] = (R[m, i] + R[i, m]) / s
         q[3] = (R[m, j] - R[j, m]) / s
     q /= np.linalg.norm(q)
-    return -q if q[3] < 0 else q
+    return (-q if q[3] < 0 else q) + 0.0     # + 0.0: no negative zeros
 
 
 def pose_from_contact(position, inward_normal, plane_normal) -> Pose:

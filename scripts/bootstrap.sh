@@ -57,7 +57,7 @@ want="$(hash_of "$root/setup.py" "$root/pyproject.toml" "$root/setup.cfg")-$root
 if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   [ -f "$root/setup.py" ] || [ -f "$root/pyproject.toml" ] || die "no setup.py in $root"
   say "pip install -e ."
-  quiet_pip install --no-deps --no-build-isolation -e "$root"
+  quiet_pip install --no-deps --no-build-isolation --use-pep517 -e "$root"
   echo "$want" > "$stamp"
 fi
 
@@ -85,6 +85,10 @@ env CMAKE_PREFIX_PATH="$venv" AMENT_PREFIX_PATH="$venv" \
   || { tail -40 "$build/build.log" >&2; die "CMake build failed (log: $build/build.log)"; }
 cmake --install "$build" > "$build/install.log" 2>&1 \
   || { tail -40 "$build/install.log" >&2; die "CMake install failed (log: $build/install.log)"; }
+# rosidl installs the generated module `grasp3` with an egg-info named `grasp3`, the name of
+# setup.py's distribution too; two distributions of one name confuse pip and entry points.
+# The module imports without it: drop it (the pip-installed `grasp3` is the venv's).
+rm -rf "$("$vpy" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')"/grasp3-*-py*.egg-info
 
 # --- check: the generated interfaces, rclpy with an RMW, and the node executable are there
 "$vpy" -c 'import rclpy, grasp3.msg, grasp3.srv, grasp3_core, grasp3_ros' \

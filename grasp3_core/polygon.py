@@ -143,7 +143,7 @@ def validate_polygon(vertices, *, max_vertices: int = DEFAULT_MAX_VERTICES) -> P
     if bad.size:
         i = int(bad[0])
         raise NonFiniteCoordinateError(
-            f'vertex {i} has a non-finite coordinate ({V[i, 0]!r}, {V[i, 1]!r})')
+            f'vertex {i} has a non-finite coordinate ({float(V[i, 0])!r}, {float(V[i, 1])!r})')
 
     origin = V.mean(axis=0)
     scale = float(np.max(np.hypot(*(V - origin).T)))

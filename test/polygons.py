@@ -1,0 +1,398 @@
+"""Polygon generators, hypothesis strategies and an independent grasp checker.
+
+Shared by the core, CLI and sweep tests.  Everything here is computed without
+grasp3_core (its own normals, slabs or metrics), so that a test comparing
+against these functions checks the core instead of repeating it:
+
+* generators: :func:`regular`, :func:`rectangle`, :func:`random_star`,
+  :func:`random_convex`, :func:`random_simple` (non-convex, 2-opt untangled),
+  :func:`with_collinear`, :func:`many_parallel` (comb, staircase, sawtooth);
+* hypothesis strategies: :func:`st_polygons` and friends;
+* independent geometry: :func:`inner_normals_shapely`,
+  :func:`slab_chebyshev_lp` (vertex enumeration of the 3-variable LP),
+  :func:`best_rho_of_angles`, :func:`sampled_best_rho`;
+* :func:`verify_grasp`: checks a returned grasp against the paper's
+  definitions and raises AssertionError saying which property fails.
+
+All generators return (n, 2) float64 arrays in counter-clockwise order unless
+stated; none repeats the first vertex at the end.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import shapely
+from hypothesis import strategies as st
+
+__all__ = [
+    'regular', 'rectangle', 'random_star', 'random_convex', 'random_simple',
+    'with_collinear', 'many_parallel', 'is_simple_polygon',
+    'st_seeds', 'st_polygons', 'st_rectangles',
+    'inner_normals_shapely', 'slab_chebyshev_lp', 'best_rho_of_angles',
+    'regular_rho_star', 'sampled_best_rho', 'verify_grasp',
+    'transform', 'map_edges_reversed', 'map_edges_rolled',
+]
+
+TWO_PI = 2.0 * math.pi
+
+
+# --- generators -------------------------------------------------------------
+
+def regular(n: int, r: float = 1.0, phase: float = 0.0, center=(0.0, 0.0)) -> np.ndarray:
+    """Regular n-gon of circumradius r, counter-clockwise, first vertex at angle ``phase``."""
+    t = phase + TWO_PI * np.arange(n) / n
+    return np.column_stack((center[0] + r * np.cos(t), center[1] + r * np.sin(t)))
+
+
+def rectangle(w: float, h: float, angle: float = 0.0, center=(0.0, 0.0)) -> np.ndarray:
+    """A w x h rectangle rotated by ``angle`` about its centre, counter-clockwise."""
+    P = np.array([[-w, -h], [w, -h], [w, h], [-w, h]], dtype=float) / 2
+    return transform(P, angle=angle, shift=center)
+
+
+def is_simple_polygon(V) -> bool:
+    """Simple closed boundary with positive area (shapely's opinion, not grasp3's)."""
+    V = np.asarray(V, dtype=float)
+    if len(V) < 3:
+        return False
+    ring = shapely.LinearRing(V)
+    return bool(ring.is_valid and ring.is_simple and shapely.Polygon(V).area > 0)
+
+
+def random_star(rng: np.random.Generator, n: int, rmin: float = 0.25) -> np.ndarray:
+    """Star-shaped polygon around the origin: jittered increasing angles, random radii.
+
+    Angles strictly increase and consecutive ones are less than pi apart (for
+    n >= 4), so the boundary is simple; it is usually non-convex.
+    """
+    t = (np.arange(n) + rng.uniform(0.15, 0.85, n)) * TWO_PI / n
+    r = rng.uniform(rmin, 1.0, n)
+    return np.column_stack((r * np.cos(t), r * np.sin(t)))
+
+
+def random_convex(rng: np.random.Generator, n: int) -> np.ndarray:
+    """Convex polygon: jittered points on a random ellipse (strictly convex)."""
+    t = (np.arange(n) + rng.uniform(0.1, 0.9, n)) * TWO_PI / n
+    a, b = rng.uniform(0.4, 1.0, 2)
+    return transform(np.column_stack((a * np.cos(t), b * np.sin(t))),
+                     angle=rng.uniform(0, TWO_PI))
+
+
+def _crossing_pair(P: np.ndarray):
+    """First pair (i, j) of non-adjacent edges of the closed polyline P that intersect."""
+    n = len(P)
+    A, B = P, np.roll(P, -1, axis=0)
+    i, j = np.triu_indices(n, 2)
+    keep = ~((i == 0) & (j == n - 1))
+    i, j = i[keep], j[keep]
+
+    def orient(p, q, r):
+        return ((q[:, 0] - p[:, 0]) * (r[:, 1] - p[:, 1])
+                - (q[:, 1] - p[:, 1]) * (r[:, 0] - p[:, 0]))
+    o1, o2 = orient(A[i], B[i], A[j]), orient(A[i], B[i], B[j])
+    o3, o4 = orient(A[j], B[j], A[i]), orient(A[j], B[j], B[i])
+    hit = np.flatnonzero((o1 * o2 <= 0) & (o3 * o4 <= 0))
+    return None if hit.size == 0 else (int(i[hit[0]]), int(j[hit[0]]))
+
+
+def random_simple(rng: np.random.Generator, n: int, *, max_tries: int = 50) -> np.ndarray:
+    """A random simple polygon, typically non-convex and not star-shaped.
+
+    Random points in the unit square, joined in random order, then untangled
+    by 2-opt moves (reversing the chain between two crossing edges shortens
+    the tour, so the process ends with a simple polygon).  Re-drawn in the
+    rare case the result is not strictly simple.  Returned counter-clockwise.
+    """
+    for _ in range(max_tries):
+        P = rng.uniform(-1.0, 1.0, (n, 2))
+        P = P[rng.permutation(n)]
+        for _step in range(50 * n * n):
+            pair = _crossing_pair(P)
+            if pair is None:
+                break
+            i, j = pair
+            P[i + 1:j + 1] = P[i + 1:j + 1][::-1].copy()
+        if is_simple_polygon(P) and _min_angle_ok(P):
+            return _ccw(P)
+    raise RuntimeError(f'could not draw a simple {n}-gon')
+
+
+def _min_angle_ok(P: np.ndarray, eps: float = 1e-9) -> bool:
+    """No vertex is (almost) on the line of its neighbours, no edge (almost) zero."""
+    A, B, C = np.roll(P, 1, axis=0), P, np.roll(P, -1, axis=0)
+    cross = (B[:, 0] - A[:, 0]) * (C[:, 1] - B[:, 1]) - (B[:, 1] - A[:, 1]) * (C[:, 0] - B[:, 0])
+    la, lb = np.hypot(*(B - A).T), np.hypot(*(C - B).T)
+    return bool(np.all(np.abs(cross) > eps * la * lb) and np.all(lb > eps))
+
+
+def _ccw(P: np.ndarray) -> np.ndarray:
+    return P if shapely.LinearRing(P).is_ccw else P[::-1].copy()
+
+
+def with_collinear(poly, rng: np.random.Generator, k: int = 1) -> tuple[np.ndarray, list]:
+    """Insert k extra vertices strictly inside k distinct random edges.
+
+    Returns ``(vertices, split)``: ``split`` lists the original edge indices
+    that were split, ascending.  The new vertices are collinear with their
+    neighbours up to rounding (exactly, for dyadic coordinates and t = 1/2).
+    """
+    P = np.asarray(poly, dtype=float)
+    n = len(P)
+    split = sorted(int(e) for e in rng.choice(n, size=min(k, n), replace=False))
+    out = []
+    for i in range(n):
+        out.append(P[i])
+        if i in split:
+            out.append(0.5 * (P[i] + P[(i + 1) % n]))
+    return np.array(out), split
+
+
+def many_parallel(kind: str = 'comb', k: int = 5, *, width: float = 1.0,
+                  depth: float = 2.0) -> np.ndarray:
+    """Polygons with many parallel (and coincident-line) edges, counter-clockwise.
+
+    ``'comb'``: a base bar with k rectangular teeth (all edges axis-parallel:
+    no force-closure grasp).  ``'staircase'``: k steps up then a slanted back
+    (two slab families of parallel lines).  ``'sawtooth'``: a base with k
+    triangular teeth, all left flanks parallel and all right flanks parallel.
+    """
+    top = 1.0 + depth
+    if kind == 'comb':
+        pts = [(0.0, 0.0), ((2 * k - 1) * width, 0.0)]
+        for t in range(k - 1, -1, -1):
+            x0, x1 = 2 * t * width, (2 * t + 1) * width
+            pts += [(x1, top), (x0, top)]
+            if t > 0:
+                pts += [(x0, 1.0), (x0 - width, 1.0)]
+        return np.array(pts)
+    if kind == 'staircase':
+        pts = [(0.0, 0.0)]
+        for t in range(k):
+            pts += [((t + 1) * width, t * width), ((t + 1) * width, (t + 1) * width)]
+        pts.append((-0.5 * k * width, k * width))   # a slanted back
+        return np.array(pts)
+    if kind == 'sawtooth':
+        pts = [(0.0, 0.0), (2 * k * width, 0.0)]
+        for t in range(k, 0, -1):
+            pts += [((2 * t - 1) * width, top), ((2 * t - 2) * width, 1.0)]
+        return np.array(pts)
+    raise ValueError(f'unknown kind {kind!r}')
+
+
+def transform(P, *, angle: float = 0.0, scale: float = 1.0, shift=(0.0, 0.0)) -> np.ndarray:
+    """Rotate by ``angle`` about the origin, scale, then translate."""
+    c, s = math.cos(angle), math.sin(angle)
+    R = np.array([[c, -s], [s, c]])
+    return scale * (np.asarray(P, dtype=float) @ R.T) + np.asarray(shift, dtype=float)
+
+
+def map_edges_reversed(edges, n: int) -> tuple:
+    """Edge indices after reversing the vertex order: edge i becomes n - 2 - i (mod n)."""
+    return tuple(sorted((n - 2 - e) % n for e in edges))
+
+
+def map_edges_rolled(edges, n: int, s: int) -> tuple:
+    """Edge indices after ``np.roll(V, -s, axis=0)`` (vertex s first): i becomes i - s."""
+    return tuple(sorted((e - s) % n for e in edges))
+
+
+# --- hypothesis strategies --------------------------------------------------
+
+st_seeds = st.integers(min_value=0, max_value=2 ** 32 - 1)
+
+_KINDS = {'star': random_star, 'convex': random_convex, 'simple': random_simple}
+
+
+@st.composite
+def st_polygons(draw, kinds=('star', 'convex', 'simple'), min_n: int = 3, max_n: int = 10):
+    """A random polygon (vertices, ccw) of a kind in ``kinds`` with min_n..max_n vertices."""
+    kind = draw(st.sampled_from(kinds))
+    n = draw(st.integers(min_value=min_n, max_value=max_n))
+    rng = np.random.default_rng(draw(st_seeds))
+    return _KINDS[kind](rng, n)
+
+
+st_rectangles = st.builds(
+    rectangle,
+    w=st.floats(1e-3, 1e3), h=st.floats(1e-3, 1e3),
+    angle=st.floats(0, TWO_PI),
+    center=st.tuples(st.floats(-1e3, 1e3), st.floats(-1e3, 1e3)))
+
+
+# --- independent geometry ---------------------------------------------------
+
+def inner_normals_shapely(V) -> np.ndarray:
+    """Unit inner normals of the edges of V, orientation taken from shapely."""
+    V = np.asarray(V, dtype=float)
+    D = np.roll(V, -1, axis=0) - V
+    sign = 1.0 if shapely.LinearRing(V).is_ccw else -1.0
+    N = sign * np.column_stack((-D[:, 1], D[:, 0]))
+    return N / np.hypot(*N.T)[:, None]
+
+
+def _slab_rows(V, edges):
+    """Half-planes ``a·x <= b`` (a unit) of the open slabs of ``edges``."""
+    V = np.asarray(V, dtype=float)
+    n = len(V)
+    rows = []
+    for e in edges:
+        A, B = V[e], V[(e + 1) % n]
+        u = (B - A) / np.hypot(*(B - A))
+        rows.append((-u, -u @ A))   # u·x > u·A
+        rows.append((u, u @ B))     # u·x < u·B
+    return rows
+
+
+def slab_chebyshev_lp(V, edges) -> tuple[float, np.ndarray]:
+    """Largest disk in the intersection of the closed slabs of ``edges``: (radius, centre).
+
+    Solves max r s.t. a·x + r <= b for every slab side, r <= big, by
+    enumerating the vertices of this 3-variable LP (every choice of three
+    tight constraints).  A negative radius means the slabs do not intersect.
+    Independent of grasp3_core's closed form.
+    """
+    rows = _slab_rows(V, edges)
+    best, centre = -np.inf, np.full(2, np.nan)
+    M = np.array([[a[0], a[1], 1.0] for a, _ in rows])
+    b = np.array([bb for _, bb in rows])
+    for tight in itertools.combinations(range(len(rows)), 3):
+        sub = M[list(tight)]
+        if abs(np.linalg.det(sub)) < 1e-12:
+            continue
+        x = np.linalg.solve(sub, b[list(tight)])
+        if np.all(M @ x <= b + 1e-9 * (1 + np.abs(b))) and x[2] > best:
+            best, centre = x[2], x[:2]
+    if not np.isfinite(best):
+        # the three strips are pairwise parallel in a way no vertex exists; not for
+        # force-closure triples (their directions span the plane)
+        raise ValueError('degenerate slab LP')
+    return float(best), centre
+
+
+def best_rho_of_angles(angles) -> float:
+    """Largest ``cos(alpha_max/2)`` over triples of the given directions (0 if none closes)."""
+    a = np.sort(np.asarray(angles, dtype=float) % TWO_PI)
+    if len(a) < 3:
+        return 0.0
+    T = np.array(list(itertools.combinations(range(len(a)), 3)))
+    t = a[T]
+    gaps = np.stack((t[:, 1] - t[:, 0], t[:, 2] - t[:, 1], TWO_PI - (t[:, 2] - t[:, 0])), axis=1)
+    alpha = gaps.max(axis=1)
+    ok = alpha < math.pi - 1e-12
+    return float(np.cos(alpha[ok] / 2).max()) if ok.any() else 0.0
+
+
+def regular_rho_star(n: int) -> float:
+    """rho* of a regular n-gon, from the paper's metric alone.
+
+    All n slabs contain the centre (each edge's foot from it is the edge's
+    midpoint), so rho* is the best triple of n equally spaced directions:
+    the largest gap is at least ceil(n/3) steps of 2*pi/n, and that is
+    reached, giving ``cos(pi * ceil(n/3) / n)`` (0 for the square).
+    """
+    rho = math.cos(math.pi * math.ceil(n / 3) / n)
+    return rho if rho > 1e-12 else 0.0
+
+
+def sampled_best_rho(V, points) -> np.ndarray:
+    """For each point c: the best rho_con over triples of edges whose open slab contains c.
+
+    The edges active at c are exactly those a finger can touch with its
+    normal line through c (paper, section IV), so no grasp concurrent at c
+    beats this value.
+    """
+    V = np.asarray(V, dtype=float)
+    n = len(V)
+    A, B = V, np.roll(V, -1, axis=0)
+    D = B - A
+    L = np.hypot(*D.T)
+    U = D / L[:, None]
+    ang = np.arctan2(*inner_normals_shapely(V)[:, ::-1].T) % TWO_PI
+    pts = np.asarray(points, dtype=float)
+    s = pts @ U.T - np.einsum('ij,ij->i', U, A)[None, :]   # (m, n): position along edge
+    active = (s > 0) & (s < L[None, :])
+    return np.array([best_rho_of_angles(ang[row]) for row in active])
+
+
+# --- the grasp checker ------------------------------------------------------
+
+def _cross(a, b) -> float:
+    return float(a[0] * b[1] - a[1] * b[0])
+
+
+def verify_grasp(V, result, *, rel_tol: float = 1e-7) -> None:
+    """Check a feasible grasp independently; AssertionError says which property fails.
+
+    Checks, with lengths relative to the part's size: edges are three
+    distinct valid indices; each contact lies on its edge, strictly inside
+    and at least ``tolerance`` from both ends; each normal is the unit inner
+    normal (shapely orientation) and points into the part; the three normal
+    lines pass through the centre; forces are >= 0, sum to 1 and balance;
+    alpha_max, rho_con and rho_max follow from the normals; the tolerance is
+    the radius of the largest disk at the centre inside the three slabs
+    (vertex-enumeration LP) and every centre within 0.99 * tolerance of it
+    lies in all three open slabs.
+    """
+    V = np.asarray(V, dtype=float)
+    if np.array_equal(V[0], V[-1]):
+        V = V[:-1]
+    n = len(V)
+    size = float(np.ptp(V, axis=0).max())
+    tol = rel_tol * size
+    assert result.feasible, 'result is not feasible'
+    edges = tuple(int(e) for e in result.edges)
+    assert len(set(edges)) == 3 and all(0 <= e < n for e in edges), f'bad edges {edges}'
+    assert result.n_vertices == n, f'n_vertices {result.n_vertices} != {n}'
+    N = inner_normals_shapely(V)
+    poly = shapely.Polygon(V)
+    c = np.asarray(result.center, dtype=float)
+    contacts = np.asarray(result.contacts, dtype=float)
+    normals = np.asarray(result.normals, dtype=float)
+    assert contacts.shape == (3, 2) and normals.shape == (3, 2)
+    r = float(result.tolerance)
+    assert r > 0, f'tolerance {r} is not positive'
+    for k, e in enumerate(edges):
+        A, B = V[e], V[(e + 1) % n]
+        L = float(np.hypot(*(B - A)))
+        u = (B - A) / L
+        p = contacts[k]
+        t = float((p - A) @ u)
+        off = abs(_cross(u, p - A))
+        assert off <= tol, f'contact {k} is {off:g} off the line of edge {e}'
+        assert 0 < t < L, f'contact {k} is not inside edge {e} (t={t:g}, length {L:g})'
+        assert min(t, L - t) >= r * (1 - 1e-6) - tol, (
+            f'contact {k} is {min(t, L - t):g} from an end of edge {e}, less than the '
+            f'tolerance {r:g}')
+        assert np.allclose(normals[k], N[e], atol=1e-9), (
+            f'normal {k} {normals[k]} is not the inner normal {N[e]} of edge {e}')
+        eps = 1e-6 * size
+        if min(t, L - t) > 10 * eps:
+            inside = shapely.Point(p + eps * N[e])
+            outside = shapely.Point(p - eps * N[e])
+            assert poly.contains(inside) and not poly.contains(outside), (
+                f'normal {k} does not point into the part at edge {e}')
+        dist = abs(_cross(N[e], c - p))
+        assert dist <= tol, f'normal line {k} misses the centre by {dist:g}'
+    f = np.asarray(result.forces, dtype=float)
+    assert f.shape == (3,) and np.all(f >= 0), f'forces {f} not non-negative'
+    assert abs(f.sum() - 1) <= 1e-12, f'forces sum to {f.sum()!r}'
+    balance = float(np.hypot(*(f @ N[list(edges)])))
+    assert balance <= 1e-9, f'forces do not balance: |sum f n| = {balance:g}'
+    ang = np.sort(np.arctan2(N[list(edges), 1], N[list(edges), 0]) % TWO_PI)
+    gaps = np.diff(np.append(ang, ang[0] + TWO_PI))
+    alpha = float(gaps.max())
+    assert alpha < math.pi, f'normals do not positively span (alpha_max {alpha})'
+    assert abs(result.alpha_max - alpha) <= 1e-9, f'alpha_max {result.alpha_max} != {alpha}'
+    assert abs(result.rho_con - math.cos(alpha / 2)) <= 1e-9, 'rho_con != cos(alpha_max/2)'
+    assert abs(result.rho_max - math.sin(alpha)) <= 1e-9, 'rho_max != sin(alpha_max)'
+    # the tolerance disk: its radius is the largest possible, and it fits at the centre
+    r_lp, _ = slab_chebyshev_lp(V, edges)
+    assert abs(r - r_lp) <= 1e-6 * r_lp + tol, f'tolerance {r:g} != largest disk {r_lp:g}'
+    rows = _slab_rows(V, edges)
+    for phi in np.linspace(0, TWO_PI, 12, endpoint=False):
+        q = c + 0.99 * r * np.array([math.cos(phi), math.sin(phi)])
+        for a, b in rows:
+            assert a @ q < b, f'centre moved by 0.99 * tolerance leaves a slab of {edges}'

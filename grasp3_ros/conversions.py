@@ -116,7 +116,7 @@ def points_from_msg(polygon: PolygonStamped) -> np.ndarray:
 def polygon_msg_from_points(points, frame_id: str = '', stamp=None) -> PolygonStamped:
     """A ``PolygonStamped`` from (n, 2) or (n, 3) points (z = 0 for 2-D points).
 
-    Coordinates are rounded to float32 by ``Point32``.
+    ``Point32`` fields are float32: coordinates are rounded when the message is serialized.
     """
     arr = np.asarray(points, dtype=np.float64)
     msg = PolygonStamped()

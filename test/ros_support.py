@@ -1,0 +1,157 @@
+"""Shared support of the ROS tests: skip rules, DDS isolation, the node as a process, a client.
+
+The node runs as a separate process started from its installed executable
+(``<venv>/lib/grasp3/grasp3_node``); the test process is the client. DDS is isolated: a random
+``ROS_DOMAIN_ID`` (unless one is set, as scripts/test.sh does) and
+``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``, and every node process gets a namespace of its own.
+
+Without rclpy or the generated ``grasp3`` interfaces the ROS tests skip, except when
+``GRASP3_REQUIRE_ROS=1`` (scripts/test.sh, CI): then a missing piece is an error.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+import uuid
+from pathlib import Path
+
+import pytest
+
+os.environ.setdefault('ROS_DOMAIN_ID', str(random.randint(1, 101)))
+os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def require_ros() -> None:
+    """Skip the calling test module when rclpy or the grasp3 interfaces are missing."""
+    for module in ('rclpy', 'grasp3.msg', 'grasp3.srv'):
+        if os.environ.get('GRASP3_REQUIRE_ROS') == '1':
+            __import__(module)      # must be there: fail loudly
+        else:
+            pytest.importorskip(module, reason=f'{module} is not installed (run '
+                                               'scripts/bootstrap.sh)')
+
+
+def node_executable() -> Path:
+    """The installed node executable of this venv."""
+    exe = Path(sys.prefix) / 'lib' / 'grasp3' / 'grasp3_node'
+    if not exe.is_file():
+        if os.environ.get('GRASP3_REQUIRE_ROS') == '1':
+            raise FileNotFoundError(f'{exe} is not installed')
+        pytest.skip(f'{exe} is not installed (run scripts/bootstrap.sh)')
+    return exe
+
+
+class NodeProcess:
+    """The grasp3 node in a process of its own, in a fresh namespace.
+
+    ``name(x)`` gives the fully qualified name of the node's topic/service ``x``.
+    """
+
+    def __init__(self, *ros_args: str, namespace: str | None = None) -> None:
+        self.namespace = namespace or f'/t{uuid.uuid4().hex[:10]}'
+        self.args = [sys.executable, str(node_executable()), '--ros-args',
+                     '-r', f'__ns:={self.namespace}', *ros_args]
+        self.process = subprocess.Popen(self.args, stdin=subprocess.DEVNULL,
+                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                        text=True)
+        self.stdout = self.stderr = ''
+
+    def name(self, relative: str) -> str:
+        return f'{self.namespace}/{relative}'
+
+    @property
+    def node_name(self) -> str:
+        return self.name('grasp3')
+
+    def alive(self) -> bool:
+        return self.process.poll() is None
+
+    def stop(self, sig: int = signal.SIGINT, timeout: float = 15.0) -> int:
+        """Send ``sig``, wait, collect the output; kill after ``timeout`` (then it's a fail)."""
+        if self.process.poll() is None:
+            self.process.send_signal(sig)
+        try:
+            self.stdout, self.stderr = self.process.communicate(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            self.stdout, self.stderr = self.process.communicate()
+            raise AssertionError(f'the node did not stop within {timeout} s of signal {sig}')
+        return self.process.returncode
+
+    def wait_exit(self, timeout: float = 15.0) -> int:
+        """Wait for the process to end by itself; return its status."""
+        self.stdout, self.stderr = self.process.communicate(timeout=timeout)
+        return self.process.returncode
+
+
+def spin_until(node, predicate, timeout: float = 10.0, executor=None) -> bool:
+    """Spin ``node`` until ``predicate()`` is true or ``timeout`` passes; return the predicate."""
+    import rclpy
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > deadline:
+            return False
+        if executor is not None:
+            executor.spin_once(timeout_sec=0.05)
+        else:
+            rclpy.spin_once(node, timeout_sec=0.05)
+    return True
+
+
+def call(node, client, request, timeout: float = 20.0):
+    """Call a service and return its response (fail the test on a time-out)."""
+    import rclpy
+    assert client.wait_for_service(timeout_sec=timeout), f'no service {client.srv_name}'
+    future = client.call_async(request)
+    rclpy.spin_until_future_complete(node, future, timeout_sec=timeout)
+    assert future.done(), f'{client.srv_name} did not answer within {timeout} s'
+    return future.result()
+
+
+@pytest.fixture(scope='module')
+def rclpy_context():
+    """rclpy initialised for the test process (one context per test module)."""
+    import rclpy
+    from rclpy.signals import SignalHandlerOptions
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
+    yield
+    rclpy.try_shutdown()
+
+
+@pytest.fixture(scope='module')
+def client_node(rclpy_context):
+    """A plain rclpy node of the test process, to call services and subscribe."""
+    import rclpy
+    node = rclpy.create_node(f'grasp3_test_{uuid.uuid4().hex[:8]}')
+    yield node
+    node.destroy_node()
+
+
+@pytest.fixture(scope='module')
+def grasp3_node():
+    """The node under test, one process per test module; it must stop cleanly at the end."""
+    proc = NodeProcess()
+    yield proc
+    status = proc.stop()
+    assert status == 0, f'node exit status {status}; stderr:\n{proc.stderr}'
+    assert 'Traceback' not in proc.stderr, proc.stderr
+
+
+def plan_client(node, grasp3):
+    from grasp3.srv import PlanGrasp
+    return node.create_client(PlanGrasp, grasp3.name('plan_grasp'))
+
+
+def plan(node, client, points, frame_id: str = 'part', timeout: float = 20.0):
+    """Call plan_grasp with ``points`` ((n, 2) or (n, 3); [] for the empty polygon)."""
+    from grasp3.srv import PlanGrasp
+    from grasp3_ros.conversions import polygon_msg_from_points
+    request = PlanGrasp.Request(polygon=polygon_msg_from_points(points, frame_id))
+    return call(node, client, request, timeout)

@@ -30,6 +30,7 @@ __all__ = [
     'SLAB_TOL',
     'Slabs',
     'edge_slabs',
+    'site_slabs',
     'inner_normals',
     'normal_angles',
     'slab_chebyshev_radius',
@@ -47,18 +48,22 @@ SLAB_TOL = 1e-9
 
 @dataclass(frozen=True)
 class Slabs:
-    """The open slabs of all edges, in the local frame.
+    """The open slabs of contact sites, in the local frame.
 
-    ``slab(i) = { x : lo[i] < u[i]·x < hi[i] }``, with ``u[i]`` the unit edge
-    direction (from vertex i to vertex i+1), ``lo[i] = u[i]·vertex_i`` and
-    ``hi[i] = u[i]·vertex_{i+1}`` (so ``lo < hi``).
+    A *site* is the part of an edge a finger may touch: the whole open edge
+    (:func:`edge_slabs`), or a sub-segment of it (forbidden regions, paper
+    section VI.A).  ``slab(i) = { x : lo[i] < u[i]·x < hi[i] }``, with
+    ``u[i]`` the unit direction of edge ``edge[i]`` (from its vertex to the
+    next), so ``lo <= hi``.  A site with ``lo == hi`` is a single point of
+    the edge; its slab degenerates to the (closed) normal line there.
     """
 
-    u: np.ndarray       # (n, 2) unit edge directions
-    lo: np.ndarray      # (n,)
-    hi: np.ndarray      # (n,)
-    normals: np.ndarray  # (n, 2) unit inner normals
-    angles: np.ndarray   # (n,) angle of each inner normal in [0, 2*pi)
+    u: np.ndarray       # (m, 2) unit edge directions
+    lo: np.ndarray      # (m,)
+    hi: np.ndarray      # (m,)
+    normals: np.ndarray  # (m, 2) unit inner normals
+    angles: np.ndarray   # (m,) angle of each inner normal in [0, 2*pi)
+    edge: np.ndarray     # (m,) polygon edge of each site
 
     @property
     def mid(self) -> np.ndarray:
@@ -98,7 +103,15 @@ def edge_slabs(P: np.ndarray, orientation: int) -> Slabs:
     lo = np.einsum('ij,ij->i', u, P)
     hi = lo + L
     normals = orientation * np.column_stack((-u[:, 1], u[:, 0]))
-    return Slabs(u=u, lo=lo, hi=hi, normals=normals, angles=normal_angles(normals))
+    return Slabs(u=u, lo=lo, hi=hi, normals=normals, angles=normal_angles(normals),
+                 edge=np.arange(len(P)))
+
+
+def site_slabs(edges: Slabs, edge, lo, hi) -> Slabs:
+    """Slabs of sub-segments ``lo <= u·x <= hi`` of the given edges (``edges`` from :func:`edge_slabs`)."""
+    edge = np.asarray(edge, dtype=np.int64)
+    return Slabs(u=edges.u[edge], lo=np.asarray(lo, dtype=float), hi=np.asarray(hi, dtype=float),
+                 normals=edges.normals[edge], angles=edges.angles[edge], edge=edge)
 
 
 def slab_chebyshev_radius(slabs: Slabs, i, j, k) -> np.ndarray:
@@ -108,6 +121,11 @@ def slab_chebyshev_radius(slabs: Slabs, i, j, k) -> np.ndarray:
     non-parallel (true for every force-closure triple).  A positive radius
     means the open slabs intersect; a value <= 0 means they do not (its
     magnitude is then meaningless).
+
+    Point sites (``lo == hi``) are lines: they take part as equalities and
+    are not shrunk, so the value is the largest margin the other members
+    allow (0 when all three are points and concurrent within SLAB_TOL, and
+    then reported as ``2 * SLAB_TOL`` so that the triple counts as feasible).
 
     Derivation: with ``s_m = u_m·x``, strip m shrunk by r is
     ``|s_m - mid_m| <= h_m - r``.  Write ``u_k = alpha u_i + beta u_j``; then
@@ -137,8 +155,16 @@ def slab_chebyshev_radius(slabs: Slabs, i, j, k) -> np.ndarray:
     mid, h = slabs.mid, slabs.half_width
     centre = alpha * mid[a] + beta * mid[b]
     H = np.abs(alpha) * h[a] + np.abs(beta) * h[b] + h[c]
-    r = (H - np.abs(centre - mid[c])) / (1.0 + np.abs(alpha) + np.abs(beta))
-    return np.minimum(np.minimum(r, h[a]), np.minimum(h[b], h[c]))
+    wa, wb, wc = (h[a] > 0), (h[b] > 0), (h[c] > 0)
+    slack = H - np.abs(centre - mid[c])
+    weight = np.abs(alpha) * wa + np.abs(beta) * wb + 1.0 * wc
+    with np.errstate(divide='ignore', invalid='ignore'):
+        r = np.where(weight > 0, slack / np.where(weight > 0, weight, 1.0),
+                     np.where(slack >= -SLAB_TOL, 2 * SLAB_TOL, -1.0))
+    big = np.inf
+    cap = np.minimum(np.minimum(np.where(wa, h[a], big), np.where(wb, h[b], big)),
+                     np.where(wc, h[c], big))
+    return np.minimum(r, cap)
 
 
 def _clip(poly: np.ndarray, normal: np.ndarray, offset: float) -> np.ndarray:
@@ -171,13 +197,14 @@ def slab_chebyshev_center(slabs: Slabs, triple) -> tuple[np.ndarray, float]:
     if r <= 0:
         return np.full(2, np.nan), r
     # the set of optimal centres, thickened by a hair so that clipping keeps it
-    slack = 1e-12 * max(1.0, r)
+    slack = 1e-12 * max(1.0, r) + (SLAB_TOL if r == 2 * SLAB_TOL else 0.0)
     reach = 4.0 + float(np.max(np.abs(np.concatenate((slabs.lo, slabs.hi)))))
     poly = np.array([[-reach, -reach], [reach, -reach], [reach, reach], [-reach, reach]]) * 4
     for m in (i, j, k):
         um = slabs.u[m]
-        poly = _clip(poly, um, slabs.lo[m] + r - slack)
-        poly = _clip(poly, -um, -(slabs.hi[m] - r + slack))
+        rm = r if slabs.hi[m] > slabs.lo[m] else 0.0    # point sites are not shrunk
+        poly = _clip(poly, um, slabs.lo[m] + rm - slack)
+        poly = _clip(poly, -um, -(slabs.hi[m] - rm + slack))
     if len(poly) == 0:  # numerically impossible, but never return garbage
         return np.full(2, np.nan), r
     d2 = np.sum((poly[:, None, :] - poly[None, :, :]) ** 2, axis=-1)
@@ -185,12 +212,14 @@ def slab_chebyshev_center(slabs: Slabs, triple) -> tuple[np.ndarray, float]:
     return 0.5 * (poly[a] + poly[b]), r
 
 
-def feet_on_edges(slabs: Slabs, P: np.ndarray, edges, center: np.ndarray) -> np.ndarray:
-    """Feet of the perpendiculars from ``center`` onto the lines of ``edges``.
+def feet_on_edges(slabs: Slabs, P: np.ndarray, sites, center: np.ndarray) -> np.ndarray:
+    """Feet of the perpendiculars from ``center`` onto the edge lines of ``sites``.
 
-    For a centre inside ``slab(e)`` the foot lies strictly inside edge e.
+    ``P`` are the polygon's local vertices.  For a centre inside
+    ``slab(site)`` the foot lies inside the site (strictly, for a segment).
     """
-    edges = np.asarray(edges, dtype=int)
-    u = slabs.u[edges]
-    t = u @ center - slabs.lo[edges]
-    return P[edges] + t[:, None] * u
+    sites = np.asarray(sites, dtype=int)
+    u = slabs.u[sites]
+    a = P[slabs.edge[sites]]
+    t = np.einsum('ij,ij->i', u, center[None, :] - a)
+    return a + t[:, None] * u

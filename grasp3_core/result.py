@@ -101,23 +101,27 @@ def no_grasp(polygon: Polygon, algorithm: str, stats: dict | None = None) -> Gra
 
 def grasp_from_triple(polygon: Polygon, slabs: Slabs, triple, algorithm: str,
                       stats: dict | None = None) -> GraspResult:
-    """Assemble the grasp of a feasible force-closure edge triple.
+    """Assemble the grasp of a feasible force-closure triple of sites.
 
+    ``triple`` indexes ``slabs`` (sites; for plain polygons site i is edge i).
     The centre is the centre of the largest disk inside the open slab
     intersection (see :func:`~grasp3_core.geometry.slab_chebyshev_center`),
-    the contacts are the feet of the normals from it.
+    the contacts are the feet of the normals from it.  The tolerance is that
+    disk's radius, or 0 when a site is a single point (that finger cannot
+    slide).
     """
-    edges = tuple(sorted(int(e) for e in triple))
-    center_local, radius = slab_chebyshev_center(slabs, edges)
+    sites = sorted((int(t) for t in triple), key=lambda t: (int(slabs.edge[t]), t))
+    center_local, radius = slab_chebyshev_center(slabs, sites)
     if not radius > 0:
-        raise AssertionError(f'edge triple {edges} has no common slab point')
-    contacts = polygon.to_world(feet_on_edges(slabs, polygon.local, edges, center_local))
-    normals = slabs.normals[list(edges)]
-    ang = slabs.angles[list(edges)]
-    alpha = float(alpha_max_of_angles(*ang))
+        raise AssertionError(f'site triple {sites} has no common slab point')
+    contacts = polygon.to_world(feet_on_edges(slabs, polygon.local, sites, center_local))
+    normals = slabs.normals[sites]
+    alpha = float(alpha_max_of_angles(*slabs.angles[sites]))
+    point_site = bool(np.any(slabs.hi[sites] <= slabs.lo[sites]))
     return GraspResult(
-        feasible=True, edges=edges, contacts=contacts, normals=normals.copy(),
-        center=polygon.to_world(center_local), forces=equilibrium_forces(normals),
-        alpha_max=alpha, rho_con=float(rho_con_of_alpha(alpha)),
-        rho_max=float(rho_max_of_alpha(alpha)), tolerance=radius * polygon.scale,
+        feasible=True, edges=tuple(int(e) for e in slabs.edge[sites]), contacts=contacts,
+        normals=normals.copy(), center=polygon.to_world(center_local),
+        forces=equilibrium_forces(normals), alpha_max=alpha,
+        rho_con=float(rho_con_of_alpha(alpha)), rho_max=float(rho_max_of_alpha(alpha)),
+        tolerance=0.0 if point_site else radius * polygon.scale,
         algorithm=algorithm, vertices=polygon.vertices, stats=dict(stats or {}))

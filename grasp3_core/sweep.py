@@ -189,10 +189,15 @@ class _Lines:
         # each edge's slab along its class normal w: (span_lo, span_hi)
         self.span_lo = np.minimum(sgn * lo, sgn * hi)
         self.span_hi = np.maximum(sgn * lo, sgn * hi)
-        edges2 = np.concatenate((np.arange(n), np.arange(n)))
-        offs2 = np.concatenate((sgn * lo, sgn * hi))
-        up2 = np.concatenate((sgn > 0, sgn < 0))
-        w, c, cls, self.up, self.own = [], [], [], [], []
+        # line entries: both boundary lines of a segment site, the one line of a point site
+        point = hi <= lo
+        seg = np.flatnonzero(~point)
+        pts = np.flatnonzero(point)
+        edges2 = np.concatenate((seg, seg, pts))
+        offs2 = np.concatenate((sgn[seg] * lo[seg], sgn[seg] * hi[seg], sgn[pts] * lo[pts]))
+        up2 = np.concatenate((sgn[seg] > 0, sgn[seg] < 0, np.zeros(len(pts), dtype=bool)))
+        on2 = np.concatenate((np.zeros(2 * len(seg), dtype=bool), np.ones(len(pts), dtype=bool)))
+        w, c, cls, self.up, self.on, self.own = [], [], [], [], [], []
         for k in range(int(self.edge_class.max()) + 1):
             members = np.flatnonzero(self.edge_class[edges2] == k)
             lab, _ = _clusters(offs2[members], SLAB_TOL)
@@ -202,6 +207,7 @@ class _Lines:
                 c.append(offs2[sel].mean())
                 cls.append(k)
                 self.up.append(edges2[sel][up2[sel]].tolist())
+                self.on.append(edges2[sel][on2[sel]].tolist())
                 self.own.append(set(edges2[sel].tolist()))
         self.w = np.array(w)
         self.c = np.array(c)
@@ -211,18 +217,29 @@ class _Lines:
         return len(self.c)
 
     def zones(self, slabs: Slabs, chunk: int = 1 << 20):
-        """Yield, line by line, the walk along its upper side.
+        """Yield the walks along the lines: the upper side of each, and, for
+        lines carrying point sites, the line itself.
 
-        Yields ``(start, events, cells)``: ``start`` the edges active all
-        along the line (parallel slabs containing it, and ``up``); ``events``
-        the crossings in walking order as ints, ``e`` for the addition of
-        edge e and ``e + n`` for its deletion, deletions before additions at
-        a shared crossing; ``cells`` the number of upper-side cells.
+        Yields ``(start, events, cells)``: ``start`` the sites active all
+        along the walk; ``events`` the crossings in walking order as ints,
+        ``e`` for the addition of site e and ``e + m`` for its deletion
+        (m sites); ``cells`` the number of faces visited.  At a shared
+        crossing the order is: deletions, then (walks on a line) the point
+        sites crossing there, added and then removed again, then additions.
+
+        Upper side: ``start`` is the parallel slabs containing the line and
+        the slabs above it bounded by it; point sites never hold a 2-D cell.
+        On the line: ``start`` is the parallel slabs containing it and its
+        point sites; the faces are the open pieces of the line and the
+        crossing points, where other point sites are active.
         """
         u, lo, hi = slabs.u, slabs.lo, slabs.hi
         n = len(lo)
         rows = max(1, chunk // (2 * n))
-        first_add = np.concatenate((np.ones(n, dtype=np.int64), np.zeros(n, dtype=np.int64)))
+        point = hi <= lo
+        DEL, PASS_ADD, PASS_DEL, ADD = 0, 1, 2, 3
+        kind_in = np.where(point, PASS_ADD, ADD)
+        kind_out = np.where(point, PASS_DEL, DEL)
         for s in range(0, len(self), rows):
             w, c, k = self.w[s:s + rows], self.c[s:s + rows], self.cls[s:s + rows]
             m = len(c)
@@ -244,21 +261,32 @@ class _Lines:
                     1.0, np.abs(tsorted[:, 1:]))
             gid = np.empty_like(brk)
             np.put_along_axis(gid, order, np.cumsum(brk, axis=1), axis=1)
-            live = (gid[:, :n] < gid[:, n:]) & ~same
-            live2 = np.concatenate((live, live), axis=1)
-            # deletions (flag 0) before additions (flag 1) at a shared crossing
-            key = np.where(live2, 2 * gid + first_add[None, :], np.iinfo(np.int64).max)
-            seq = np.argsort(key, axis=1, kind='stable')
-            nlive = 2 * live.sum(axis=1)
-            gseq = np.take_along_axis(gid, seq, axis=1)
+            gin, gout = gid[:, :n], gid[:, n:]
+            # segments crossing in more than a point; point sites crossing at all
+            seg_live = (gin < gout) & ~same & ~point[None, :]
+            pt_live = ~same & point[None, :] & np.isfinite(tin)
             inside = same & (self.span_lo[None, :] < c[:, None]) & (c[:, None] < self.span_hi[None, :])
-            for r in range(m):
-                L = int(nlive[r])
-                own = self.own[s + r]
-                start = [e for e in np.flatnonzero(inside[r]).tolist() if e not in own]
-                start += self.up[s + r]
-                cells = 1 + (int(np.count_nonzero(np.diff(gseq[r, :L]))) + 1 if L else 0)
-                yield start, seq[r, :L].tolist(), cells
+            codes = np.concatenate((np.arange(n), np.arange(n) + n))
+            kinds = np.concatenate((kind_in, kind_out))
+            for walk_on in (False, True):
+                if walk_on and not any(self.on[s + r] for r in range(m)):
+                    continue
+                live = seg_live | pt_live if walk_on else seg_live
+                live2 = np.concatenate((live, live), axis=1)
+                key = np.where(live2, 4 * gid + kinds[None, :], np.iinfo(np.int64).max)
+                seq = np.argsort(key, axis=1, kind='stable')
+                nlive = 2 * live.sum(axis=1)
+                gseq = np.take_along_axis(gid, seq, axis=1)
+                for r in range(m):
+                    if walk_on and not self.on[s + r]:
+                        continue
+                    L = int(nlive[r])
+                    own = self.own[s + r]
+                    start = [e for e in np.flatnonzero(inside[r]).tolist() if e not in own]
+                    start += self.on[s + r] if walk_on else self.up[s + r]
+                    groups = int(np.count_nonzero(np.diff(gseq[r, :L]))) + 1 if L else 0
+                    cells = 1 + (2 * groups if walk_on else groups)
+                    yield start, codes[seq[r, :L]].tolist(), cells
 
 
 def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True,

@@ -1,0 +1,106 @@
+"""Forbidden regions (paper, section VI.A): the parts of the boundary a finger may touch.
+
+Users state them the way a robot knows them:
+
+* **keep-out polygons** (input coordinates): every boundary point inside or
+  on a keep-out polygon is forbidden (a clamp, a label, a fragile area);
+* a **finger radius** R: a fingertip must fit on its edge, so every contact
+  stays at least R away from both ends of its edge.
+
+What is left of each edge is a set of *sites*: open sub-segments of the
+edge, or single points where the feasible part degenerates to one point
+(for example an edge of length exactly 2R).  The k sites replace the n edges
+in every solver: a site's slab is the strip of centres whose foot lies in
+it (a line for a point site), and the arrangement has the site's two normal
+lines, so the sweep runs in O(k^2 log k).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import shapely
+
+from .errors import InvalidPolygonError
+from .geometry import Slabs, edge_slabs, site_slabs
+from .polygon import Polygon, validate_polygon
+
+__all__ = ['InvalidKeepOutError', 'feasible_sites']
+
+_POINT_TOL = 1e-12     # local units: a site shorter than this is a point
+
+
+class InvalidKeepOutError(InvalidPolygonError):
+    """A keep-out polygon that is not a valid simple polygon, or a negative finger radius."""
+
+
+def _keep_out_union(polygon: Polygon, keep_out: Sequence) -> shapely.Geometry | None:
+    shapes = []
+    for i, ko in enumerate(keep_out):
+        try:
+            q = validate_polygon(ko)
+        except InvalidPolygonError as exc:
+            raise InvalidKeepOutError(f'keep-out polygon {i}: {exc}') from None
+        shapes.append(shapely.Polygon(polygon.to_local(q.vertices)))
+    return shapely.unary_union(shapes) if shapes else None
+
+
+def feasible_sites(polygon: Polygon, keep_out: Sequence = (), finger_radius: float = 0.0) -> Slabs:
+    """The sites of the boundary where fingers may be placed.
+
+    Parameters
+    ----------
+    polygon : Polygon
+        The validated part.
+    keep_out : sequence of (m, 2) array-likes
+        Keep-out polygons in input coordinates; closed (their boundary is
+        forbidden too).
+    finger_radius : float
+        Input units; contacts keep at least this distance from both ends of
+        their edge.
+
+    Returns
+    -------
+    Slabs
+        One entry per site, ``edge`` naming the polygon edge it lies on.
+        Segments are open (``lo < u·x < hi``), points have ``lo == hi``.
+    """
+    if not np.isfinite(finger_radius) or finger_radius < 0:
+        raise InvalidKeepOutError(f'finger radius must be a finite number >= 0, got {finger_radius!r}')
+    edges = edge_slabs(polygon.local, polygon.orientation)
+    R = finger_radius / polygon.scale
+    lo = edges.lo + R
+    hi = edges.hi - R
+    point = np.abs(hi - lo) <= _POINT_TOL
+    mid = 0.5 * (lo + hi)
+    lo = np.where(point, mid, lo)
+    hi = np.where(point, mid, hi)
+    keep = point | (hi > lo)
+    site_edge = np.flatnonzero(keep)
+    s_lo, s_hi = lo[keep], hi[keep]
+    union = _keep_out_union(polygon, keep_out)
+    if union is None or union.is_empty:
+        return site_slabs(edges, site_edge, s_lo, s_hi)
+    # cut each site by the keep-out union, in the local frame
+    P = polygon.local
+    u = edges.u[site_edge]
+    base = P[site_edge] - (edges.lo[site_edge])[:, None] * u   # point with u·x = 0 on the edge line
+    a = base + s_lo[:, None] * u
+    b = base + s_hi[:, None] * u
+    geoms = np.where(s_hi > s_lo, shapely.linestrings(np.stack((a, b), axis=1)), shapely.points(a))
+    left = shapely.difference(geoms, union)
+    out_e, out_lo, out_hi = [], [], []
+    for e, ue, g in zip(site_edge.tolist(), u, left):
+        for part in shapely.get_parts(g):
+            if part.is_empty:
+                continue
+            coords = shapely.get_coordinates(part)
+            proj = coords @ ue
+            s0, s1 = float(proj.min()), float(proj.max())
+            if s1 - s0 <= _POINT_TOL:
+                s0 = s1 = 0.5 * (s0 + s1)
+            out_e.append(e)
+            out_lo.append(s0)
+            out_hi.append(s1)
+    return site_slabs(edges, np.array(out_e, dtype=np.int64), np.array(out_lo), np.array(out_hi))

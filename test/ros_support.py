@@ -105,12 +105,18 @@ def spin_until(node, predicate, timeout: float = 10.0, executor=None) -> bool:
     return True
 
 
-def call(node, client, request, timeout: float = 20.0):
-    """Call a service and return its response (fail the test on a time-out)."""
+def call(node, client, request, timeout: float = 20.0, executor=None):
+    """Call a service and return its response (fail the test on a time-out).
+
+    ``executor``: spin that one instead of rclpy's global executor (needed in a second thread).
+    """
     import rclpy
     assert client.wait_for_service(timeout_sec=timeout), f'no service {client.srv_name}'
     future = client.call_async(request)
-    rclpy.spin_until_future_complete(node, future, timeout_sec=timeout)
+    if executor is not None:
+        executor.spin_until_future_complete(future, timeout_sec=timeout)
+    else:
+        rclpy.spin_until_future_complete(node, future, timeout_sec=timeout)
     assert future.done(), f'{client.srv_name} did not answer within {timeout} s'
     return future.result()
 
@@ -155,3 +161,23 @@ def plan(node, client, points, frame_id: str = 'part', timeout: float = 20.0):
     from grasp3_ros.conversions import polygon_msg_from_points
     request = PlanGrasp.Request(polygon=polygon_msg_from_points(points, frame_id))
     return call(node, client, request, timeout)
+
+
+def set_parameter(node, grasp3, name, value, type_=None):
+    """Set one parameter of the node under test; return its SetParametersResult."""
+    from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
+    from rcl_interfaces.srv import SetParameters
+    if type_ is None:
+        type_ = {bool: ParameterType.PARAMETER_BOOL, int: ParameterType.PARAMETER_INTEGER,
+                 float: ParameterType.PARAMETER_DOUBLE,
+                 str: ParameterType.PARAMETER_STRING}[type(value)]
+    client = node.create_client(SetParameters, grasp3.name('grasp3/set_parameters'))
+    field = {ParameterType.PARAMETER_STRING: 'string_value',
+             ParameterType.PARAMETER_INTEGER: 'integer_value',
+             ParameterType.PARAMETER_DOUBLE: 'double_value',
+             ParameterType.PARAMETER_BOOL: 'bool_value'}[type_]
+    value_msg = ParameterValue(type=type_, **{field: value})
+    response = call(node, client, SetParameters.Request(
+        parameters=[Parameter(name=name, value=value_msg)]))
+    node.destroy_client(client)
+    return response.results[0]

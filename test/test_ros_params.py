@@ -1,0 +1,151 @@
+"""Parameters: out-of-range or unknown values are refused and change nothing; valid changes take
+effect on the next plan; the params file (config/grasp3.yaml) is what the node starts with."""
+
+import numpy as np
+import pytest
+
+import ros_support
+from ros_support import (NodeProcess, client_node, grasp3_node, plan, plan_client,  # noqa: F401
+                         rclpy_context, set_parameter, spin_until)
+
+ros_support.require_ros()
+
+from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
+
+from geometry_msgs.msg import PolygonStamped  # noqa: E402
+from grasp3_core import DEFAULT_PART  # noqa: E402
+from grasp3_ros.conversions import polygon_msg_from_points  # noqa: E402
+from grasp3_ros.node import LATCHED_QOS  # noqa: E402
+
+#: A unit square with one corner lifted 2 mm: 0.5 mm from its best plane.
+WARPED = [[0, 0, 0], [1, 0, 0], [1, 1, 0.002], [0, 1, 0]]
+
+
+@pytest.fixture(scope='module')
+def client(client_node, grasp3_node):  # noqa: F811
+    return plan_client(client_node, grasp3_node)
+
+
+REFUSED = {
+    'max_vertices below 3': ('max_vertices', 2),
+    'max_vertices above its range': ('max_vertices', 10 ** 9),
+    'negative planarity_tolerance': ('planarity_tolerance', -0.1),
+    'marker_scale zero': ('marker_scale', 0.0),
+    'unknown algorithm': ('algorithm', 'quick'),
+    'wrong type': ('max_vertices', 'many'),
+}
+
+
+@pytest.mark.parametrize('name, value', REFUSED.values(), ids=REFUSED.keys())
+def test_bad_value_is_refused_and_changes_nothing(client_node, client, grasp3_node,  # noqa: F811
+                                                  name, value):
+    result = set_parameter(client_node, grasp3_node, name, value)
+    assert not result.successful
+    assert result.reason
+    response = plan(client_node, client, DEFAULT_PART)      # still planned with the defaults
+    assert response.success and response.grasp.force_closure
+
+
+def test_unknown_algorithm_reason_names_the_choices(client_node, grasp3_node):  # noqa: F811
+    result = set_parameter(client_node, grasp3_node, 'algorithm', 'quick')
+    assert 'sweep' in result.reason and 'brute' in result.reason
+
+
+def test_max_vertices_change_takes_effect_on_the_next_plan(client_node, client,  # noqa: F811
+                                                           grasp3_node):  # noqa: F811
+    assert set_parameter(client_node, grasp3_node, 'max_vertices', 10).successful
+    try:
+        response = plan(client_node, client, DEFAULT_PART)          # 12 vertices
+        assert not response.success
+        assert 'more than the limit of 10' in response.message
+    finally:
+        assert set_parameter(client_node, grasp3_node, 'max_vertices', 1000).successful
+    assert plan(client_node, client, DEFAULT_PART).success
+
+
+def test_planarity_tolerance_change_takes_effect(client_node, client, grasp3_node):  # noqa: F811
+    assert set_parameter(client_node, grasp3_node, 'planarity_tolerance', 1e-4).successful
+    refused = plan(client_node, client, WARPED)
+    assert not refused.success and 'not planar' in refused.message
+    assert set_parameter(client_node, grasp3_node, 'planarity_tolerance', 1e-3).successful
+    accepted = plan(client_node, client, WARPED)
+    assert accepted.success, accepted.message
+
+
+def test_algorithm_change_gives_the_same_optimum(client_node, client, grasp3_node):  # noqa: F811
+    sweep = plan(client_node, client, DEFAULT_PART).grasp
+    assert set_parameter(client_node, grasp3_node, 'algorithm', 'brute').successful
+    try:
+        brute = plan(client_node, client, DEFAULT_PART).grasp
+    finally:
+        assert set_parameter(client_node, grasp3_node, 'algorithm', 'sweep').successful
+    assert brute.rho_con == pytest.approx(sweep.rho_con, abs=1e-12)
+
+
+def markers_after(node, grasp3, frame_id):
+    """Publish the default part on the node's topic; the marker array it publishes."""
+    got = []
+    sub = node.create_subscription(MarkerArray, grasp3.name('grasp_markers'),
+                                   lambda m: got.append(m), LATCHED_QOS)
+    pub = node.create_publisher(PolygonStamped, grasp3.name('polygon'), 10)
+    try:
+        assert spin_until(node, lambda: pub.get_subscription_count() > 0, timeout=15)
+        pub.publish(polygon_msg_from_points(DEFAULT_PART, frame_id))
+        spin_until(node, lambda: any(m.markers[0].header.frame_id == frame_id for m in got),
+                   timeout=3)
+        return [m for m in got if m.markers[0].header.frame_id == frame_id]
+    finally:
+        node.destroy_subscription(sub)
+        node.destroy_publisher(pub)
+
+
+def test_marker_scale_and_publish_markers_take_effect(client_node, grasp3_node):  # noqa: F811
+    assert set_parameter(client_node, grasp3_node, 'marker_scale', 0.02).successful
+    arrays = markers_after(client_node, grasp3_node, 'scaled')
+    assert arrays, 'no markers published'
+    arrows = [m for m in arrays[-1].markers if m.ns == 'contacts']
+    assert [a.scale.x for a in arrows] == pytest.approx([0.02] * 3)
+    assert all(a.type == Marker.ARROW for a in arrows)
+
+    assert set_parameter(client_node, grasp3_node, 'publish_markers', False).successful
+    try:
+        assert markers_after(client_node, grasp3_node, 'silent') == []
+    finally:
+        assert set_parameter(client_node, grasp3_node, 'publish_markers', True).successful
+
+
+def test_params_file_sets_the_start_values(client_node, tmp_path):  # noqa: F811
+    params = tmp_path / 'grasp3.yaml'
+    params.write_text('/**:\n  ros__parameters:\n    max_vertices: 8\n    algorithm: brute\n')
+    node = NodeProcess('--params-file', str(params))
+    try:
+        response = plan(client_node, plan_client(client_node, node), DEFAULT_PART)
+        assert not response.success
+        assert 'more than the limit of 8' in response.message
+    finally:
+        assert node.stop() == 0, node.stderr
+
+
+def test_installed_params_file_matches_the_defaults(client_node):  # noqa: F811
+    import sys
+    from pathlib import Path
+    installed = Path(sys.prefix) / 'share' / 'grasp3' / 'config' / 'grasp3.yaml'
+    node = NodeProcess('--params-file', str(installed))
+    try:
+        response = plan(client_node, plan_client(client_node, node), DEFAULT_PART)
+        assert response.success and response.grasp.force_closure
+        assert response.grasp.rho_con == pytest.approx(np.cos(np.radians(67.5)), abs=1e-9)
+    finally:
+        assert node.stop() == 0, node.stderr
+
+
+@pytest.mark.parametrize('override, message', [
+    ('max_vertices:=1', 'max_vertices'),
+    ('algorithm:=quick', 'algorithm must be one of'),
+])
+def test_bad_start_value_ends_the_node_with_one_line(override, message):
+    node = NodeProcess('-p', override)
+    status = node.wait_exit(timeout=20)
+    assert status == 1
+    assert message in node.stderr
+    assert 'Traceback' not in node.stderr

@@ -1,0 +1,154 @@
+"""grasp3_ros.conversions: message ↔ float64 arrays, the polygon's plane, poses (no node)."""
+
+import numpy as np
+import pytest
+
+import ros_support
+
+ros_support.require_ros()
+
+from grasp3_core import (DEFAULT_PART, NonFiniteCoordinateError, NonPlanarError,  # noqa: E402
+                         solve)
+from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, plane_of_points,  # noqa: E402
+                                    points_from_msg, polygon_msg_from_points,
+                                    pose_from_contact, quaternion_from_matrix)
+from std_msgs.msg import Header  # noqa: E402
+
+
+def rotation(seed):
+    """A random proper rotation matrix."""
+    q, r = np.linalg.qr(np.random.default_rng(seed).normal(size=(3, 3)))
+    q *= np.sign(np.diag(r))
+    return q if np.linalg.det(q) > 0 else -q
+
+
+def matrix_of(q):
+    x, y, z, w = q
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def test_points_become_float64_and_2d_points_get_z_zero():
+    msg = polygon_msg_from_points([[0.1, 0.2], [0.3, 0.4], [0.5, 0.7]], 'f')
+    P = points_from_msg(msg)
+    assert P.dtype == np.float64 and P.shape == (3, 3)
+    assert P[:, 2].tolist() == [0.0, 0.0, 0.0]
+    assert msg.header.frame_id == 'f'
+
+
+def test_empty_polygon_gives_no_points():
+    assert points_from_msg(polygon_msg_from_points([])).shape == (0, 3)
+
+
+def test_flat_polygon_uses_the_frame_axes_and_keeps_z():
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.full(len(DEFAULT_PART), -2.5)], 1e-9)
+    assert pp.axes.tolist() == np.eye(3).tolist()
+    assert pp.deviation == 0.0
+    np.testing.assert_allclose(pp.xy + pp.origin[:2], DEFAULT_PART, atol=1e-15)
+    np.testing.assert_allclose(pp.to_space(pp.xy)[:, 2], -2.5)
+
+
+@pytest.mark.parametrize('seed', range(5))
+def test_tilted_plane_is_an_isometry_onto_the_plane(seed):
+    R = rotation(seed)
+    P = np.c_[DEFAULT_PART, np.zeros(len(DEFAULT_PART))] @ R.T + [1.0, -2.0, 3.0]
+    pp = plane_of_points(P, 1e-9)
+    assert abs(abs(np.dot(pp.normal, R[:, 2])) - 1) < 1e-12
+    assert pp.normal[2] >= 0                                   # normal towards +z
+    np.testing.assert_allclose(pp.axes @ pp.axes.T, np.eye(3), atol=1e-12)
+    assert np.linalg.det(pp.axes) == pytest.approx(1.0)        # right-handed u, v, n
+    np.testing.assert_allclose(pp.to_space(pp.xy), P, atol=1e-12)
+    # Distances are kept, so the optimum is the flat part's.
+    d2 = np.linalg.norm(pp.xy[:, None] - pp.xy[None], axis=2)
+    d0 = np.linalg.norm(DEFAULT_PART[:, None] - DEFAULT_PART[None], axis=2)
+    np.testing.assert_allclose(d2, d0, atol=1e-12)
+
+
+def test_vertical_plane_is_handled():
+    P = np.c_[DEFAULT_PART[:, 0], np.zeros(len(DEFAULT_PART)), DEFAULT_PART[:, 1]]   # xz-plane
+    pp = plane_of_points(P, 1e-9)
+    assert abs(pp.normal[1]) == pytest.approx(1.0)
+    res = solve(pp.xy)
+    assert res.rho_con == pytest.approx(solve(DEFAULT_PART).rho_con, abs=1e-12)
+
+
+def test_non_planar_points_name_the_farthest_point_and_its_distance():
+    P = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 1.5, 0.3]], float)
+    with pytest.raises(NonPlanarError, match=r'point 4 is 0\.\d+ m from the fitted plane'):
+        plane_of_points(P, 1e-3)
+
+
+def test_planarity_within_tolerance_is_accepted():
+    P = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 2e-4], [0, 1, 0]], float)
+    assert plane_of_points(P, 1e-3).deviation == pytest.approx(5e-5, rel=1e-3)
+
+
+def test_non_finite_point_is_named():
+    with pytest.raises(NonFiniteCoordinateError, match=r'point 1 has a non-finite coordinate'):
+        plane_of_points([[0, 0, 0], [1, np.inf, 0], [0, 1, 0]], 1e-3)
+
+
+@pytest.mark.parametrize('seed', range(20))
+def test_quaternion_from_matrix_round_trips(seed):
+    R = rotation(seed)
+    q = quaternion_from_matrix(R)
+    assert np.linalg.norm(q) == pytest.approx(1.0) and q[3] >= 0
+    np.testing.assert_allclose(matrix_of(q), R, atol=1e-12)
+
+
+@pytest.mark.parametrize('angle', [0, 90, 180, 270, 45, -135])
+def test_contact_pose_x_is_the_normal_and_z_the_plane_normal(angle):
+    a = np.radians(angle)
+    pose = pose_from_contact([1, 2, 3], [np.cos(a), np.sin(a), 0], [0, 0, 1])
+    q = pose.orientation
+    M = matrix_of([q.x, q.y, q.z, q.w])
+    np.testing.assert_allclose(M[:, 0], [np.cos(a), np.sin(a), 0], atol=1e-12)
+    np.testing.assert_allclose(M[:, 2], [0, 0, 1], atol=1e-12)
+    assert (pose.position.x, pose.position.y, pose.position.z) == (1.0, 2.0, 3.0)
+
+
+def test_grasp_msg_carries_the_result_in_the_input_frame():
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.zeros(len(DEFAULT_PART))], 1e-9)
+    res = solve(pp.xy)
+    header = Header(frame_id='part')
+    msg = grasp_to_msg(grasp_in_space(res, pp), header)
+    core = solve(DEFAULT_PART)
+    assert msg.header.frame_id == 'part' and msg.force_closure
+    assert list(msg.edges) == list(core.edges)
+    positions = [[c.position.x, c.position.y] for c in msg.contacts]
+    np.testing.assert_allclose(positions, core.contacts, atol=1e-12)
+    np.testing.assert_allclose(msg.forces, core.forces, atol=1e-12)
+    assert (msg.center.x, msg.center.y) == pytest.approx(tuple(core.center), abs=1e-12)
+    assert msg.rho_con == core.rho_con and msg.tolerance == pytest.approx(core.tolerance)
+
+
+def test_no_force_closure_gives_empty_lists():
+    pp = plane_of_points([[0, 0, 0], [2, 0, 0], [2, 1, 0], [0, 1, 0]], 1e-9)
+    msg = grasp_to_msg(grasp_in_space(solve(pp.xy), pp), Header(frame_id='r'))
+    assert not msg.force_closure
+    assert list(msg.contacts) == [] and list(msg.edges) == [] and list(msg.forces) == []
+    assert msg.alpha_max == pytest.approx(np.pi) and msg.rho_con == 0.0
+
+
+def test_far_from_the_origin_the_local_origin_keeps_float64_precision():
+    # 1e6 m away in float64 (no float32 on this path): the same grasp as at the origin.
+    offset = np.array([1e6, -1e6, 0.0])
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.zeros(len(DEFAULT_PART))] + offset, 1e-9)
+    g = grasp_in_space(solve(pp.xy), pp)
+    assert g.result.rho_con == pytest.approx(solve(DEFAULT_PART).rho_con, abs=1e-12)
+    # The part has several optimal triples; whichever is found, each contact is on its edge.
+    n = len(DEFAULT_PART)
+    for c, e in zip(g.contacts, g.result.edges):
+        a, b = pp.points[e], pp.points[(e + 1) % n]
+        t = np.dot(c - a, b - a) / np.dot(b - a, b - a)
+        assert 0 < t < 1 and np.linalg.norm(a + t * (b - a) - c) < 1e-9
+
+
+def test_float32_rounding_is_what_the_message_costs():
+    # What DESIGN warns about: Point32 rounds to float32 on the wire (~6e-8 relative).
+    far = DEFAULT_PART + 2e7
+    wire = far.astype(np.float32).astype(np.float64)
+    assert np.abs(wire - far).max() > 0.1       # metres of blur 2e7 m from the origin

@@ -1,0 +1,95 @@
+"""grasp3_ros.markers: the marker array's layout, frame, colours and sizes (no node)."""
+
+import numpy as np
+import pytest
+
+import ros_support
+
+ros_support.require_ros()
+
+from std_msgs.msg import Header  # noqa: E402
+from visualization_msgs.msg import Marker  # noqa: E402
+
+from grasp3_core import DEFAULT_PART, solve  # noqa: E402
+from grasp3_ros.conversions import grasp_in_space, plane_of_points  # noqa: E402
+from grasp3_ros.markers import MARKER_NAMESPACES, grasp_markers  # noqa: E402
+
+
+def markers_of(points, scale=0.005, frame='part'):
+    pp = plane_of_points(np.c_[points, np.zeros(len(points))], 1e-9)
+    grasp = grasp_in_space(solve(pp.xy), pp)
+    return grasp, grasp_markers(grasp, Header(frame_id=frame), scale=scale).markers
+
+
+def test_first_marker_deletes_all_with_empty_namespace():
+    _, markers = markers_of(DEFAULT_PART)
+    assert markers[0].action == Marker.DELETEALL and markers[0].ns == ''
+
+
+def test_namespaces_in_order_and_every_marker_in_the_input_frame():
+    _, markers = markers_of(DEFAULT_PART, frame='cell/part')
+    seen = []
+    for m in markers[1:]:
+        if m.ns not in seen:
+            seen.append(m.ns)
+    assert tuple(seen) == MARKER_NAMESPACES
+    assert all(m.header.frame_id == 'cell/part' for m in markers)
+
+
+def test_colours_are_opaque():
+    _, markers = markers_of(DEFAULT_PART)
+    assert all(m.color.a == 1.0 for m in markers[1:])
+
+
+def test_outline_is_closed():
+    _, markers = markers_of(DEFAULT_PART)
+    outline = next(m for m in markers if m.ns == 'polygon')
+    assert outline.type == Marker.LINE_STRIP
+    assert len(outline.points) == len(DEFAULT_PART) + 1
+    assert outline.points[0] == outline.points[-1]
+
+
+def test_arrows_end_at_the_contacts_along_the_inward_normals():
+    grasp, markers = markers_of(DEFAULT_PART)
+    arrows = [m for m in markers if m.ns == 'contacts']
+    assert [a.type for a in arrows] == [Marker.ARROW] * 3
+    assert sorted(a.id for a in arrows) == [0, 1, 2]
+    for arrow, contact, normal in zip(arrows, grasp.contacts, grasp.normals):
+        tail, tip = (np.array([p.x, p.y, p.z]) for p in arrow.points)
+        np.testing.assert_allclose(tip, contact, atol=1e-15)
+        direction = (tip - tail) / np.linalg.norm(tip - tail)
+        np.testing.assert_allclose(direction, normal, atol=1e-12)
+
+
+def test_normal_lines_meet_at_the_sphere_in_the_centre():
+    grasp, markers = markers_of(DEFAULT_PART)
+    lines = next(m for m in markers if m.ns == 'normals')
+    sphere = next(m for m in markers if m.ns == 'center')
+    assert lines.type == Marker.LINE_LIST and len(lines.points) == 6
+    ends = np.array([[p.x, p.y, p.z] for p in lines.points[1::2]])
+    np.testing.assert_allclose(ends, np.tile(grasp.center, (3, 1)), atol=1e-15)
+    assert sphere.type == Marker.SPHERE
+    p = sphere.pose.position
+    np.testing.assert_allclose([p.x, p.y, p.z], grasp.center, atol=1e-15)
+
+
+def test_text_shows_rho_con():
+    grasp, markers = markers_of(DEFAULT_PART)
+    text = next(m for m in markers if m.ns == 'text')
+    assert text.type == Marker.TEXT_VIEW_FACING
+    assert text.text == f'rho_con = {grasp.result.rho_con:.4f}'
+
+
+@pytest.mark.parametrize('scale', [0.001, 0.01, 0.1])
+def test_sizes_follow_the_scale(scale):
+    _, markers = markers_of(DEFAULT_PART, scale=scale)
+    arrows = [m for m in markers if m.ns == 'contacts']
+    assert all(a.scale.x == pytest.approx(scale) for a in arrows)
+    text = next(m for m in markers if m.ns == 'text')
+    assert text.scale.z == pytest.approx(3 * scale)
+
+
+def test_no_force_closure_shows_outline_and_text_only():
+    _, markers = markers_of([[0, 0], [2, 0], [2, 1], [0, 1]])
+    assert [m.ns for m in markers] == ['', 'polygon', 'text']
+    assert markers[-1].text == 'no force-closure grasp'

@@ -1,0 +1,93 @@
+"""The ROS package as built and installed: manifest, installed files, interfaces, launch file,
+parameters file (the launch test itself needs launch_ros, which PyPI does not have)."""
+
+import ast
+import sys
+from pathlib import Path
+
+import pytest
+
+import ros_support
+from ros_support import REPO
+
+ros_support.require_ros()
+
+PREFIX = Path(sys.prefix)
+
+
+def test_package_xml_is_a_valid_format_3_interface_package():
+    catkin_pkg = pytest.importorskip('catkin_pkg.package')
+    pkg = catkin_pkg.parse_package(str(REPO / 'package.xml'))
+    pkg.validate()
+    assert pkg.name == 'grasp3' and pkg.package_format == 3
+    assert pkg.get_build_type() == 'ament_cmake'
+    assert 'rosidl_interface_packages' in [g.name for g in pkg.member_of_groups]
+    assert {'rclpy', 'visualization_msgs', 'rosidl_default_runtime'} <= {
+        d.name for d in pkg.exec_depends}
+
+
+@pytest.mark.parametrize('path', [
+    'lib/grasp3/grasp3_node',
+    'share/grasp3/package.xml',
+    'share/grasp3/config/grasp3.yaml',
+    'share/grasp3/launch/grasp3.launch.py',
+    'share/grasp3/msg/Grasp.msg',
+    'share/grasp3/srv/PlanGrasp.srv',
+    'share/ament_index/resource_index/packages/grasp3',
+])
+def test_installed_into_the_prefix(path):
+    assert (PREFIX / path).is_file()
+
+
+def test_node_executable_runs_this_python():
+    first = (PREFIX / 'lib' / 'grasp3' / 'grasp3_node').read_text().splitlines()[0]
+    assert first.startswith('#!') and Path(first[2:]).resolve() == Path(sys.executable).resolve()
+
+
+def test_generated_interfaces_have_the_documented_fields():
+    from grasp3.msg import Grasp
+    from grasp3.srv import PlanGrasp
+    assert set(Grasp.get_fields_and_field_types()) == {
+        'header', 'force_closure', 'contacts', 'edges', 'center', 'forces', 'alpha_max',
+        'rho_con', 'rho_max', 'tolerance'}
+    assert Grasp.get_fields_and_field_types()['contacts'] == 'sequence<geometry_msgs/Pose>'
+    assert Grasp.get_fields_and_field_types()['edges'] == 'sequence<uint32>'
+    assert set(PlanGrasp.Request.get_fields_and_field_types()) == {'polygon'}
+    assert PlanGrasp.Response.get_fields_and_field_types() == {
+        'success': 'boolean', 'message': 'string', 'grasp': 'grasp3/Grasp'}
+
+
+def test_config_file_equals_the_node_defaults():
+    yaml = pytest.importorskip('yaml')
+    from grasp3_ros.params import DEFAULTS
+    config = yaml.safe_load((REPO / 'config' / 'grasp3.yaml').read_text())
+    assert list(config) == ['/**']
+    assert config['/**']['ros__parameters'] == DEFAULTS
+
+
+def launch_arguments(source: str) -> dict:
+    """DeclareLaunchArgument names in a launch file, read without importing launch."""
+    names = {}
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Call) and getattr(node.func, 'id', '') == 'DeclareLaunchArgument':
+            names[node.args[0].value] = node
+    return names
+
+
+def test_launch_file_declares_namespace_params_file_and_polygon_remap():
+    source = (REPO / 'launch' / 'grasp3.launch.py').read_text()
+    assert set(launch_arguments(source)) == {'namespace', 'params_file', 'polygon_topic'}
+    assert "('polygon', LaunchConfiguration('polygon_topic'))" in source
+    assert "executable='grasp3_node'" in source
+
+
+def test_launch_description_builds():
+    pytest.importorskip('launch_ros', reason='launch_ros is not on PyPI; needs a ROS install')
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        'grasp3_launch', PREFIX / 'share' / 'grasp3' / 'launch' / 'grasp3.launch.py')
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    description = module.generate_launch_description()
+    declared = {a.name for a in description.get_launch_arguments()}
+    assert declared == {'namespace', 'params_file', 'polygon_topic'}

@@ -138,7 +138,8 @@ def test_far_from_the_origin_the_local_origin_keeps_float64_precision():
     offset = np.array([1e6, -1e6, 0.0])
     pp = plane_of_points(np.c_[DEFAULT_PART, np.zeros(len(DEFAULT_PART))] + offset, 1e-9)
     g = grasp_in_space(solve(pp.xy), pp)
-    assert g.result.rho_con == pytest.approx(solve(DEFAULT_PART).rho_con, abs=1e-12)
+    # float64 spacing at 1e6 m is 1e-10 m: on a 0.1 m part, angles move by about 1e-9.
+    assert g.result.rho_con == pytest.approx(solve(DEFAULT_PART).rho_con, abs=1e-8)
     # The part has several optimal triples; whichever is found, each contact is on its edge.
     n = len(DEFAULT_PART)
     for c, e in zip(g.contacts, g.result.edges):

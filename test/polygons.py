@@ -215,11 +215,28 @@ def st_polygons(draw, kinds=('star', 'convex', 'simple'), min_n: int = 3, max_n:
     return _KINDS[kind](rng, n)
 
 
-st_rectangles = st.builds(
-    rectangle,
-    w=st.floats(1e-3, 1e3), h=st.floats(1e-3, 1e3),
-    angle=st.floats(0, TWO_PI),
-    center=st.tuples(st.floats(-1e3, 1e3), st.floats(-1e3, 1e3)))
+@st.composite
+def st_rectangles(draw, max_aspect: float = 100.0, max_offset: float = 10.0,
+                  exact: bool = False):
+    """A rectangle: size 1e-3..1e3, aspect ratio up to ``max_aspect``, centre up to
+    ``max_offset`` times its size from the origin, any rotation.
+
+    ``exact=True``: rotated by a multiple of 90 degrees only, so that the
+    floating-point vertices form an exact rectangle (no rounding in the edges'
+    directions).
+    """
+    w = draw(st.floats(1e-3, 1e3))
+    h = w * draw(st.floats(1.0, max_aspect)) ** draw(st.sampled_from([-1, 1]))
+    size = max(w, h)
+    c = draw(st.tuples(*[st.floats(-max_offset, max_offset)] * 2))
+    centre = (c[0] * size, c[1] * size)
+    if exact:
+        k = draw(st.integers(0, 3))
+        P = np.array([[-w, -h], [w, -h], [w, h], [-w, h]], dtype=float) / 2
+        for _ in range(k):  # exact quarter turns: (x, y) -> (-y, x)
+            P = np.column_stack((-P[:, 1], P[:, 0]))
+        return P + np.asarray(centre)
+    return rectangle(w, h, angle=draw(st.floats(0, TWO_PI)), center=centre)
 
 
 # --- independent geometry ---------------------------------------------------

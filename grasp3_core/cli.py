@@ -99,7 +99,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if argv and argv[0] == 'demo':
             return _demo(argv[1:])
-        args = _build_parser().parse_args(argv)
+        try:
+            args = _build_parser().parse_args(argv)
+        except SystemExit as exc:  # --help and --version: main returns, never exits
+            return EXIT_OK if exc.code is None else int(exc.code)
         if args.command is None:
             raise _UsageError('a command is required: plan or demo (see grasp3 --help)')
         return _plan(args)

@@ -1,0 +1,517 @@
+"""Friction: the closure quality of an optimal grasp with Coulomb friction (paper, section III).
+
+An optimal frictionless grasp (three contacts ``p_i`` with unit inner normals
+``n_i`` whose lines meet at the centre ``c``; equilibrium forces ``f_i >= 0``,
+``sum f_i = 1``, ``sum f_i n_i = 0``) becomes a force/torque *closure* grasp
+as soon as the contacts have any friction coefficient ``mu > 0``.  This
+module measures how good that closure grasp is.
+
+Frames and units
+----------------
+Wrench space is R^3: ``[F_x, F_y, tau]``.  Forces are dimensionless (each
+cone-edge force is a *unit* vector, one finger's unit push); the torque is
+taken about the centre ``c`` (the paper puts the origin there),
+
+    tau = ((p - c) x F) / L,
+
+in input length units (metres for ROS input) divided by ``L = torque_length``
+(same units as the polygon, default 1).  With ``L = 1`` the torque is in
+length x force, as printed in the paper; a characteristic length of the part
+(e.g. its radius) makes every quantity here scale-free: scaling the part and
+``L`` by the same factor changes nothing.
+
+Friction cone: half-angle ``a = atan(mu)``; its edge rays are the unit vectors
+``cos(a) n_i +/- sin(a) n_i_perp`` (``n_perp`` = ``n`` turned +90 degrees).
+With ``t_i = (p_i - c)·n_i`` (signed; ``p_i - c`` is parallel to ``n_i``)
+their wrenches are
+
+    w_i+/- = m_i +/- v_i,   m_i = [cos(a) n_i, 0],   v_i = sin(a) [n_i_perp, t_i / L],
+
+because ``n x n_perp = 1``.  The paper prints the torque as
+``|p_i| mu / sqrt(1 + mu)``; it lost a square: ``sin(atan mu) = mu / sqrt(1 + mu^2)``.
+(It also writes the edge rays as ``sqrt(1 - mu^2) n +/- mu n_perp``, which is
+a cone of half-angle ``asin(mu)``; we use ``atan(mu)``, the Coulomb cone.)
+
+Quality ``Q``: the radius of the largest ball centred at the origin inside
+the convex hull ``H`` of the six cone-edge wrenches (:func:`hull_quality`;
+negative distance when the origin is outside).  ``Q = min_{|z|=1} h(z)`` with
+the support function
+
+    h(z) = max_i (z·m_i + |z·v_i|).
+
+The paper's claim (section III)
+-------------------------------
+"The top facet of H is farther from the force plane by at least
+``min_i |p_i| sin(a)``, so for mu sufficiently small this is a lower bound on
+the quality": :func:`paper_bound` (corrected) and :func:`printed_paper_bound`
+(as printed).  For small mu the top facet of H passes above the origin at the
+height ``~ sin(a) sum_i f_i |t_i| / L``, a weighted *mean* of the ``|t_i|``,
+at least their minimum (and equal to it when all ``|t_i|`` are equal: then
+``Q`` equals the corrected bound exactly).  But "sufficiently small" is
+relative: the side facets are at a distance ``~ cos(a) rho_con``, so the
+claim fails once ``mu |t_i| / L`` is comparable to ``rho_con`` (for
+equilateral normals with ``|t_i| = L`` it holds up to ``mu ~ 0.9``; on
+random triples it held whenever ``mu min|t_i| / L <= 1.7 rho_con`` with the
+centre on the inner side of every contact, ``0.3 rho_con`` otherwise).  It is
+guaranteed by ``B1`` below (same-sign ``t_i``) when
+``mu <= rho sqrt(T^2 - t_min^2) / (t_min T)``, ``T = sum f_i |t_i| / L``.
+See ``docs/friction.md``.
+
+A lower bound valid for every mu (:func:`closure_lower_bound`)
+--------------------------------------------------------------
+Write ``s = sin a = mu / sqrt(1 + mu^2)``, ``k = cos a = 1 / sqrt(1 + mu^2)``,
+``rho = rho_con = cos(alpha_max / 2)``, ``z = [z_F, z_tau]`` a unit vector,
+``V_i = [n_i_perp, t_i / L]`` (so ``v_i = s V_i``) and ``y_i = z·V_i``.
+
+(A) Averaging the max with the weights ``f_i`` and using ``sum f_i n_i = 0``::
+
+    h(z) >= sum_i f_i (z·m_i + |z·v_i|) = s sum_i f_i |y_i|                 (1)
+         >= s |sum_i f_i sigma_i y_i| >= s (T_sigma |z_tau| - u_sigma |z_F|)
+
+for every sign pattern ``sigma``, with ``T_sigma = |sum_i sigma_i f_i t_i| / L``
+and ``u_sigma = |sum_i sigma_i f_i n_i_perp|`` (0 for ``sigma = (1, 1, 1)``).
+
+(B) Dropping ``|z·v_i| >= 0``: ``h(z) >= k max_i z_F·n_i >= k rho |z_F|``,
+because the triangle of the normals contains the disc of radius ``rho``.
+
+With ``|z_F| = cos(phi)``, ``|z_tau| = sin(phi)``, the larger of (A) and (B)
+is smallest where they are equal, so for every ``sigma``
+
+    Q >= B1 = s T k rho / sqrt((s T)^2 + (k rho + s u)^2)     (T, u = T_sigma, u_sigma).
+
+With ``sigma_i = sign(t_i)``, ``B1 -> s sum f_i |t_i| / L`` as mu -> 0, the
+height of the top facet: asymptotically exact.
+
+(C) (1) alone says ``Q >= s gamma_1``, ``gamma_1 = min_{|z|=1} sum_i f_i |y_i|``,
+the inradius of the parallelepiped ``{sum_i f_i lambda_i V_i : |lambda_i| <= 1}``,
+attained at a facet normal::
+
+    B2 = s min_i f_i |det(V_1, V_2, V_3)| / |V_j x V_k|.
+
+(D) For large mu: ``h(z) >= max_i (k z_F·n_i + s |y_i|) >= s gamma_inf - k |z_F|``
+with ``gamma_inf = min_{|z|=1} max_i |y_i| = 1 / max_sigma |V^{-1} sigma|``;
+balanced against (B): ``Q >= B3 = max(s gamma_inf rho / (1 + rho), s gamma_inf - k)``,
+which tends to ``gamma_inf rho / (1 + rho)`` as mu -> oo (while ``Q -> gamma_inf``).
+
+The reported bound is ``max(B1, B2, B3)``: closed form, O(1).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import Grasp3Error
+from .geometry import normal_angles
+from .metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
+from .result import GraspResult
+
+__all__ = [
+    'InvalidParameterError',
+    'FrictionQuality',
+    'cone_half_angle',
+    'cone_wrenches',
+    'hull_quality',
+    'support_function',
+    'paper_bound',
+    'printed_paper_bound',
+    'closure_lower_bound',
+    'friction_quality',
+]
+
+#: Relative tolerance for coplanarity and supporting planes in :func:`hull_quality`.
+HULL_TOL = 1e-12
+
+#: Relative distance of a normal line from the centre above which
+#: :func:`closure_lower_bound` rejects the contacts as not concurrent.
+CONCURRENCY_TOL = 1e-7
+
+#: The sign patterns sigma of three contacts, up to a global flip.
+_SIGNS = np.array([[1, 1, 1], [1, 1, -1], [1, -1, 1], [-1, 1, 1]], dtype=float)
+
+
+class InvalidParameterError(Grasp3Error, ValueError):
+    """A friction parameter (mu, torque length) or contact array grasp3 cannot use."""
+
+
+# --- validation -------------------------------------------------------------
+
+def _check_positive(value, name: str) -> float:
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise InvalidParameterError(f'{name} must be a number, got {value!r}') from None
+    if not math.isfinite(x) or x <= 0:
+        raise InvalidParameterError(f'{name} must be finite and > 0, got {x!r}')
+    return x
+
+
+def _check_array(value, shape: tuple, name: str) -> np.ndarray:
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidParameterError(f'{name} must be numeric') from None
+    if a.ndim != len(shape) or any(s is not None and s != d for s, d in zip(shape, a.shape)):
+        want = '(' + ', '.join('k' if s is None else str(s) for s in shape) + ')'
+        raise InvalidParameterError(f'{name} must have shape {want}, got {a.shape}')
+    if not np.all(np.isfinite(a)):
+        raise InvalidParameterError(f'{name} has non-finite entries')
+    return a
+
+
+def _check_contacts(contacts, normals, center):
+    P = _check_array(contacts, (None, 2), 'contacts')
+    N = _check_array(normals, (len(P), 2), 'normals')
+    c = _check_array(center, (2,), 'center')
+    norm = np.hypot(N[:, 0], N[:, 1])
+    if len(P) == 0 or not np.all(norm > 0):
+        raise InvalidParameterError('normals must be non-zero, one per contact (k >= 1)')
+    return P, N / norm[:, None], c
+
+
+def cone_half_angle(mu: float) -> float:
+    """Half-angle ``atan(mu)`` of the Coulomb friction cone, radians.
+
+    >>> round(cone_half_angle(1.0), 12) == round(math.pi / 4, 12)
+    True
+    """
+    return math.atan(_check_positive(mu, 'mu'))
+
+
+# --- wrenches ---------------------------------------------------------------
+
+def cone_wrenches(contacts, normals, center, mu: float, torque_length: float = 1.0) -> np.ndarray:
+    """Wrenches of the friction-cone edges of point contacts.
+
+    Parameters
+    ----------
+    contacts : (k, 2) array
+        Contact points, input frame and length units.
+    normals : (k, 2) array
+        Inner normals (finger push directions); normalised here.
+    center : (2,) array
+        Torque reference point (the concurrency point of an optimal grasp).
+    mu : float
+        Coulomb friction coefficient, > 0; cone half-angle ``atan(mu)``.
+    torque_length : float
+        ``L`` (polygon units, > 0): torques are divided by it.
+
+    Returns
+    -------
+    (2k, 3) array
+        Rows ``[F_x, F_y, tau]``: contact i gives rows ``2i`` (edge
+        ``cos(a) n_i + sin(a) n_i_perp``) and ``2i + 1`` (``- sin(a) n_i_perp``);
+        ``|F| = 1`` and ``tau = ((p_i - c) x F) / L``.
+
+    Raises
+    ------
+    InvalidParameterError
+        ``mu`` or ``torque_length`` not finite and > 0, or bad array shapes.
+
+    Examples
+    --------
+    >>> W = cone_wrenches([[1, 0]], [[-1, 0]], [0, 0], mu=1.0)
+    >>> np.round(W * 2 ** 0.5, 12).tolist()
+    [[-1.0, -1.0, -1.0], [-1.0, 1.0, 1.0]]
+    """
+    P, N, c = _check_contacts(contacts, normals, center)
+    a = cone_half_angle(mu)
+    L = _check_positive(torque_length, 'torque_length')
+    Np = np.column_stack((-N[:, 1], N[:, 0]))
+    F = np.stack((math.cos(a) * N + math.sin(a) * Np,
+                  math.cos(a) * N - math.sin(a) * Np), axis=1).reshape(-1, 2)
+    R = np.repeat(P - c, 2, axis=0)
+    tau = (R[:, 0] * F[:, 1] - R[:, 1] * F[:, 0]) / L
+    return np.column_stack((F, tau))
+
+
+# --- the exact quality ------------------------------------------------------
+
+def support_function(wrenches, directions) -> np.ndarray:
+    """Support function ``h(z) = max_j z·w_j`` of the hull, for each row ``z``."""
+    W = np.asarray(wrenches, dtype=float)
+    Z = np.atleast_2d(np.asarray(directions, dtype=float))
+    return (Z @ W.T).max(axis=1)
+
+
+def _dist_to_triangles(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> float:
+    """Smallest distance from the origin to the closed triangles ``ABC`` (rows).
+
+    Exact case analysis: the closest point is a vertex, the clamped foot on an
+    edge, or the foot on the plane if its barycentric coordinates are all
+    non-negative (non-degenerate triangles only).
+    """
+    best = np.min(np.linalg.norm(np.concatenate((A, B, C)), axis=1))
+    for X, Y in ((A, B), (B, C), (C, A)):
+        D = Y - X
+        dd = np.einsum('ij,ij->i', D, D)
+        ok = dd > 0
+        t = np.where(ok, -np.einsum('ij,ij->i', X, D) / np.where(ok, dd, 1.0), 0.0)
+        foot = X + np.clip(t, 0.0, 1.0)[:, None] * D
+        best = min(best, float(np.min(np.linalg.norm(foot, axis=1))))
+    E1, E2 = B - A, C - A
+    Nrm = np.cross(E1, E2)
+    nn = np.einsum('ij,ij->i', Nrm, Nrm)
+    scale = np.maximum(np.einsum('ij,ij->i', E1, E1), np.einsum('ij,ij->i', E2, E2))
+    ok = nn > (HULL_TOL * scale) ** 2
+    if np.any(ok):
+        A, E1, E2, Nrm, nn = A[ok], E1[ok], E2[ok], Nrm[ok], nn[ok]
+        # foot of the origin on the plane: X = A + u E1 + v E2, with -A = X - A + w Nrm
+        u = np.einsum('ij,ij->i', np.cross(-A, E2), Nrm) / nn
+        v = np.einsum('ij,ij->i', np.cross(E1, -A), Nrm) / nn
+        inside = (u >= 0) & (v >= 0) & (u + v <= 1)
+        if np.any(inside):
+            d = np.abs(np.einsum('ij,ij->i', A, Nrm))[inside] / np.sqrt(nn[inside])
+            best = min(best, float(np.min(d)))
+    return float(best)
+
+
+def hull_quality(wrenches) -> float:
+    """Signed distance from the origin to the boundary of the convex hull of points in R^3.
+
+    Exact enumeration for small point sets (O(m^4) for m points; meant for
+    the six cone edges): every plane through three of the points that has
+    all points on one side is a facet plane.
+
+    Parameters
+    ----------
+    wrenches : (m, 3) array, m >= 1
+        Points of wrench space ``[F_x, F_y, tau]``.
+
+    Returns
+    -------
+    float
+        If the origin is in the hull: the distance to its boundary, the radius
+        of the largest ball about the origin inside the hull (>= 0; 0 on the
+        boundary, and for every hull without interior: coplanar, collinear or
+        single points).  Otherwise minus the distance from the origin to the hull.
+
+    Examples
+    --------
+    The octahedron ``conv(+/- e_i)`` has inradius ``1/sqrt(3)``:
+
+    >>> W = np.vstack((np.eye(3), -np.eye(3)))
+    >>> round(hull_quality(W) * 3 ** 0.5, 12)
+    1.0
+    >>> hull_quality(W + [2, 0, 0])      # shifted: origin 1 away from the vertex (1, 0, 0)
+    -1.0
+    """
+    W = _check_array(wrenches, (None, 3), 'wrenches')
+    if len(W) == 0:
+        raise InvalidParameterError('wrenches must have at least one point')
+    m = len(W)
+    if m < 3:
+        W = np.vstack((W, np.repeat(W[-1:], 3 - m, axis=0)))
+        m = 3
+    triples = np.array(list(itertools.combinations(range(m), 3)))
+    A, B, C = W[triples[:, 0]], W[triples[:, 1]], W[triples[:, 2]]
+    spread = np.linalg.svd(W - W.mean(axis=0), compute_uv=False)
+    if spread[0] > 0 and spread[2] > HULL_TOL * spread[0]:
+        Nrm = np.cross(B - A, C - A)
+        length = np.linalg.norm(Nrm, axis=1)
+        ok = length > HULL_TOL * spread[0] ** 2
+        Nrm = Nrm[ok] / length[ok, None]
+        off = np.einsum('ij,ij->i', Nrm, A[ok])
+        S = W @ Nrm.T - off                       # (m, planes): side of each point
+        tol = HULL_TOL * spread[0]
+        below, above = np.all(S <= tol, axis=0), np.all(S >= -tol, axis=0)
+        # outward facet normal: all points on the side -Nrm
+        slack = np.concatenate((off[below], -off[above]))
+        q = float(np.min(slack))
+        if q >= 0:
+            return q
+    return -_dist_to_triangles(A, B, C)
+
+
+# --- the paper's bound and ours ---------------------------------------------
+
+def _lever_arms(contacts, center, torque_length) -> np.ndarray:
+    P = _check_array(contacts, (None, 2), 'contacts')
+    c = _check_array(center, (2,), 'center')
+    if len(P) == 0:
+        raise InvalidParameterError('contacts must have at least one point')
+    return np.hypot(*(P - c).T) / _check_positive(torque_length, 'torque_length')
+
+
+def paper_bound(contacts, center, mu: float, torque_length: float = 1.0) -> float:
+    """The paper's claimed quality bound, corrected: ``min_i |p_i - c| mu / sqrt(1 + mu^2) / L``.
+
+    This is the height above the force plane of the torques ``sin(atan mu) |p_i - c| / L``
+    of the cone edges (paper, section III).  It bounds :func:`hull_quality`
+    only for small enough ``mu`` and only when the centre is on the inner side
+    of every contacted edge line; see the module docstring.
+
+    >>> round(paper_bound([[1, 0], [0, 2]], [0, 0], mu=0.75), 12)
+    0.6
+    """
+    mu = _check_positive(mu, 'mu')
+    return float(np.min(_lever_arms(contacts, center, torque_length))) * mu / math.sqrt(1 + mu * mu)
+
+
+def printed_paper_bound(contacts, center, mu: float, torque_length: float = 1.0) -> float:
+    """The bound as printed in the paper: ``min_i |p_i - c| mu / sqrt(1 + mu) / L`` (a typo).
+
+    Kept so that the tests can show that the geometry gives :func:`paper_bound` instead.
+    """
+    mu = _check_positive(mu, 'mu')
+    return float(np.min(_lever_arms(contacts, center, torque_length))) * mu / math.sqrt(1 + mu)
+
+
+def closure_lower_bound(contacts, normals, center, mu: float,
+                        torque_length: float = 1.0) -> float:
+    """A lower bound on :func:`hull_quality` of the cone wrenches, valid for every ``mu > 0``.
+
+    ``max(B1, B2, B3)`` of the module docstring (closed form), with
+    ``s = sin(atan mu)``, ``k = cos(atan mu)``, ``rho = rho_con``, the
+    equilibrium forces ``f_i``, ``t_i = (p_i - c)·n_i`` and ``V_i = [n_i_perp, t_i / L]``:
+
+        B1 = max_sigma s T k rho / sqrt((s T)^2 + (k rho + s u)^2),
+             T = |sum sigma_i f_i t_i| / L,  u = |sum sigma_i f_i n_i_perp|,
+        B2 = s min_i f_i |det V| / |V_j x V_k|,
+        B3 = max(s g rho / (1 + rho), s g - k),  g = 1 / max_sigma |V^-1 sigma|.
+
+    Parameters
+    ----------
+    contacts, normals : (3, 2) arrays
+        Contacts and inner normals of a force-closure grasp (``alpha_max < pi``)
+        whose normal lines pass through ``center``.
+    center : (2,) array
+        The concurrency point.
+    mu, torque_length : float
+        As in :func:`cone_wrenches`.
+
+    Returns
+    -------
+    float
+        A number ``0 <= B <= hull_quality(cone_wrenches(...))``.
+
+    Raises
+    ------
+    InvalidParameterError
+        Bad ``mu``/``torque_length``/shapes, normals without force closure, or
+        normal lines that miss the centre.
+
+    Examples
+    --------
+    Equilateral normals, contacts at distance 1: for small mu ``B1`` is
+    within ``O(mu^3)`` of the exact quality ``sin(atan mu)``.
+
+    >>> t = np.radians([90, 210, 330])
+    >>> n = -np.column_stack((np.cos(t), np.sin(t)))
+    >>> b = closure_lower_bound(-n, n, [0, 0], mu=0.01)
+    >>> q = hull_quality(cone_wrenches(-n, n, [0, 0], mu=0.01))
+    >>> bool(b <= q < b * (1 + 1e-3))
+    True
+    """
+    P, N, c = _check_contacts(contacts, normals, center)
+    if len(P) != 3:
+        raise InvalidParameterError(f'contacts must have shape (3, 2), got {P.shape}')
+    a = cone_half_angle(mu)
+    L = _check_positive(torque_length, 'torque_length')
+    R = P - c
+    size = max(1.0, float(np.max(np.abs(P))), float(np.max(np.abs(c))))
+    miss = np.abs(R[:, 0] * N[:, 1] - R[:, 1] * N[:, 0])
+    if np.any(miss > CONCURRENCY_TOL * size):
+        raise InvalidParameterError(
+            f'normal lines miss the centre by {float(miss.max()):.3g} (not concurrent)')
+    rho = float(rho_con_of_alpha(alpha_max_of_angles(*normal_angles(N))))
+    if not rho > 0:
+        raise InvalidParameterError('normals are not force closure (alpha_max >= pi)')
+    f = equilibrium_forces(N)
+    t = np.einsum('ij,ij->i', R, N) / L
+    s, k = math.sin(a), math.cos(a)
+    Np = np.column_stack((-N[:, 1], N[:, 0]))
+    # B1 for every sign pattern (a global flip changes nothing)
+    T = np.abs(_SIGNS @ (f * t))
+    u = np.linalg.norm(_SIGNS @ (f[:, None] * Np), axis=1)
+    b1 = float(np.max(k * rho * s * T / np.maximum(np.hypot(s * T, k * rho + s * u), 1e-300)))
+    V = np.column_stack((Np, t))
+    cross = np.linalg.norm(np.cross(V[[1, 2, 0]], V[[2, 0, 1]]), axis=1)
+    det = abs(float(np.linalg.det(V)))
+    b2 = s * float(np.min(f * det / cross))
+    b3 = 0.0
+    if det > 0:
+        gamma = 1.0 / float(np.max(np.linalg.norm(np.linalg.solve(V, _SIGNS.T), axis=0)))
+        b3 = max(s * gamma * rho / (1 + rho), s * gamma - k)
+    return max(b1, b2, b3)
+
+
+# --- the grasp-level report -------------------------------------------------
+
+@dataclass(frozen=True)
+class FrictionQuality:
+    """Closure quality of a grasp with friction (wrench-space units of :func:`cone_wrenches`).
+
+    Attributes
+    ----------
+    mu : float
+        Friction coefficient used.
+    quality : float
+        Exact ``Q``: radius of the largest origin-centred ball in the hull of
+        the six cone-edge wrenches (:func:`hull_quality`).
+    paper_bound : float
+        The paper's corrected claim ``min_i |p_i - c| sin(atan mu) / L``;
+        *not* guaranteed to be <= ``quality`` (large mu, mixed-side centres).
+    lower_bound : float
+        :func:`closure_lower_bound`, guaranteed ``<= quality``.
+    torque_length : float
+        ``L`` used to divide torques (polygon units).
+    """
+
+    mu: float
+    quality: float
+    paper_bound: float
+    lower_bound: float
+    torque_length: float
+
+    def to_dict(self) -> dict:
+        """Plain-float fields, for JSON."""
+        return {'mu': self.mu, 'quality': self.quality, 'paper_bound': self.paper_bound,
+                'lower_bound': self.lower_bound, 'torque_length': self.torque_length}
+
+
+def friction_quality(result: GraspResult, mu: float,
+                     torque_length: float = 1.0) -> FrictionQuality | None:
+    """Closure quality of an optimal frictionless grasp once its contacts have friction ``mu``.
+
+    Parameters
+    ----------
+    result : GraspResult
+        A grasp from :func:`grasp3_core.solve` (contacts, normals, centre).
+    mu : float
+        Coulomb friction coefficient, finite and > 0.
+    torque_length : float
+        ``L`` in polygon units (metres for ROS input), finite and > 0.
+
+    Returns
+    -------
+    FrictionQuality or None
+        None when ``result.feasible`` is False (no grasp to rate).
+
+    Raises
+    ------
+    InvalidParameterError
+        ``mu`` or ``torque_length`` not finite and > 0 (checked also for
+        infeasible results).
+
+    Examples
+    --------
+    >>> from grasp3_core import solve
+    >>> r = solve([[0, 0], [1, 0], [0.5, 3 ** 0.5 / 2]])
+    >>> fq = friction_quality(r, mu=0.1, torque_length=1.0)
+    >>> bool(0 < fq.lower_bound <= fq.quality), round(fq.paper_bound, 12) == round(fq.quality, 12)
+    (True, True)
+    """
+    mu = _check_positive(mu, 'mu')
+    L = _check_positive(torque_length, 'torque_length')
+    if not result.feasible:
+        return None
+    W = cone_wrenches(result.contacts, result.normals, result.center, mu, L)
+    return FrictionQuality(
+        mu=mu, quality=hull_quality(W),
+        paper_bound=paper_bound(result.contacts, result.center, mu, L),
+        lower_bound=closure_lower_bound(result.contacts, result.normals, result.center, mu, L),
+        torque_length=L)

@@ -1,0 +1,57 @@
+"""The shared generators of test/polygons.py make what they promise (other tests rely on it)."""
+
+import numpy as np
+import pytest
+import shapely
+
+from grasp3_core import validate_polygon
+from polygons import (many_parallel, random_convex, random_simple, random_star, regular,
+                      is_simple_polygon, map_edges_reversed, map_edges_rolled, with_collinear)
+
+
+@pytest.mark.parametrize('make', [random_star, random_convex, random_simple])
+@pytest.mark.parametrize('n', [3, 4, 7, 25])
+def test_random_generators_give_valid_ccw_simple_polygons(make, n):
+    for seed in range(5):
+        V = make(np.random.default_rng(seed), n)
+        assert V.shape == (n, 2)
+        assert is_simple_polygon(V) and shapely.LinearRing(V).is_ccw
+        assert validate_polygon(V).orientation == 1
+
+
+def test_random_convex_is_convex_and_random_simple_usually_is_not():
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        V = random_convex(rng, 12)
+        assert shapely.Polygon(V).convex_hull.area == pytest.approx(shapely.Polygon(V).area)
+    nonconvex = sum(shapely.Polygon(V).convex_hull.area > 1.01 * shapely.Polygon(V).area
+                    for V in (random_simple(rng, 12) for _ in range(10)))
+    assert nonconvex >= 8
+
+
+@pytest.mark.parametrize('kind', ['comb', 'staircase', 'sawtooth'])
+def test_many_parallel_polygons_are_valid_and_have_few_directions(kind):
+    V = many_parallel(kind, 5)
+    assert validate_polygon(V).orientation == 1
+    D = np.roll(V, -1, axis=0) - V
+    directions = {tuple(np.round(d / np.hypot(*d), 9)) for d in D}
+    assert len(directions) <= 6 < len(V)
+
+
+def test_with_collinear_splits_the_named_edges_at_their_midpoints():
+    V = regular(6)
+    W, split = with_collinear(V, np.random.default_rng(1), k=2)
+    assert len(W) == 8 and len(split) == 2
+    assert shapely.Polygon(W).area == pytest.approx(shapely.Polygon(V).area)
+
+
+def test_edge_index_maps():
+    # edge i of V joins V[i], V[i+1]; reversed and rolled copies hold the same segment
+    V = regular(7)
+    n = len(V)
+    seg = lambda P, i: {tuple(np.round(P[i], 12)), tuple(np.round(P[(i + 1) % n], 12))}  # noqa
+    for i in range(n):
+        (j,) = map_edges_reversed((i,), n)
+        assert seg(V, i) == seg(V[::-1], j)
+        (k,) = map_edges_rolled((i,), n, 3)
+        assert seg(V, i) == seg(np.roll(V, -3, axis=0), k)

@@ -406,10 +406,12 @@ def verify_grasp(V, result, *, rel_tol: float = 1e-7) -> None:
     assert abs(result.rho_con - math.cos(alpha / 2)) <= 1e-9, 'rho_con != cos(alpha_max/2)'
     assert abs(result.rho_max - math.sin(alpha)) <= 1e-9, 'rho_max != sin(alpha_max)'
     # the tolerance disk: its radius is the largest possible, and it fits at the centre
-    r_lp, _ = slab_chebyshev_lp(V, edges)
+    # (in coordinates centred on the part: far from the origin the LP loses digits)
+    o = V.mean(axis=0)
+    r_lp, _ = slab_chebyshev_lp(V - o, edges)
     assert abs(r - r_lp) <= 1e-6 * r_lp + tol, f'tolerance {r:g} != largest disk {r_lp:g}'
-    rows = _slab_rows(V, edges)
+    rows = _slab_rows(V - o, edges)
     for phi in np.linspace(0, TWO_PI, 12, endpoint=False):
-        q = c + 0.99 * r * np.array([math.cos(phi), math.sin(phi)])
+        q = c - o + 0.99 * r * np.array([math.cos(phi), math.sin(phi)])
         for a, b in rows:
             assert a @ q < b, f'centre moved by 0.99 * tolerance leaves a slab of {edges}'

@@ -101,14 +101,13 @@ def _crossing_pair(P: np.ndarray):
 def random_simple(rng: np.random.Generator, n: int, *, max_tries: int = 50) -> np.ndarray:
     """A random simple polygon, typically non-convex and not star-shaped.
 
-    Random points in the unit square, joined in random order, then untangled
-    by 2-opt moves (reversing the chain between two crossing edges shortens
+    Random points in a square, joined by a greedy nearest-neighbour tour, then
+    untangled by 2-opt moves (reversing the chain between two crossing edges shortens
     the tour, so the process ends with a simple polygon).  Re-drawn in the
     rare case the result is not strictly simple.  Returned counter-clockwise.
     """
     for _ in range(max_tries):
-        P = rng.uniform(-1.0, 1.0, (n, 2))
-        P = P[rng.permutation(n)]
+        P = _nearest_neighbour_tour(rng.uniform(-1.0, 1.0, (n, 2)))
         for _step in range(50 * n * n):
             pair = _crossing_pair(P)
             if pair is None:
@@ -118,6 +117,16 @@ def random_simple(rng: np.random.Generator, n: int, *, max_tries: int = 50) -> n
         if is_simple_polygon(P) and _min_angle_ok(P):
             return _ccw(P)
     raise RuntimeError(f'could not draw a simple {n}-gon')
+
+
+def _nearest_neighbour_tour(X: np.ndarray) -> np.ndarray:
+    """X reordered by a greedy nearest-neighbour tour (few crossings left for 2-opt)."""
+    left = list(range(1, len(X)))
+    order = [0]
+    while left:
+        d = np.hypot(*(X[left] - X[order[-1]]).T)
+        order.append(left.pop(int(np.argmin(d))))
+    return X[order]
 
 
 def _min_angle_ok(P: np.ndarray, eps: float = 1e-9) -> bool:

@@ -331,7 +331,6 @@ def sampled_best_rho(V, points) -> np.ndarray:
     beats this value.
     """
     V = np.asarray(V, dtype=float)
-    n = len(V)
     A, B = V, np.roll(V, -1, axis=0)
     D = B - A
     L = np.hypot(*D.T)

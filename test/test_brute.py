@@ -12,7 +12,7 @@ from grasp3_core import DEFAULT_PART, solve, validate_polygon
 from grasp3_core.brute import brute_optimal_triples
 from grasp3_core.geometry import edge_slabs
 from polygons import (many_parallel, map_edges_reversed, map_edges_rolled, random_simple,
-                      random_star, rectangle, regular, regular_rho_star, sampled_best_rho,
+                      random_star, regular, regular_rho_star, sampled_best_rho,
                       slab_chebyshev_lp, st_polygons, st_rectangles, transform, verify_grasp,
                       with_collinear)
 

@@ -1,4 +1,4 @@
-"""Edge geometry (paper, section IV): inner normals, open slabs, the largest disk in three slabs."""
+"""Edge geometry (paper, section IV): inner normals, open slabs, largest disk in three slabs."""
 
 import itertools
 import math

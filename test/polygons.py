@@ -366,7 +366,8 @@ def verify_grasp(V, result, *, rel_tol: float = 1e-7) -> None:
         V = V[:-1]
     n = len(V)
     size = float(np.ptp(V, axis=0).max())
-    tol = rel_tol * size
+    # lengths relative to the part, plus what float64 can resolve at its distance from 0
+    tol = rel_tol * size + 64 * np.finfo(float).eps * float(np.abs(V).max())
     assert result.feasible, 'result is not feasible'
     edges = tuple(int(e) for e in result.edges)
     assert len(set(edges)) == 3 and all(0 <= e < n for e in edges), f'bad edges {edges}'

@@ -95,7 +95,7 @@ def plot_grasp(result: GraspResult, path) -> None:
         fig.suptitle(f'no force-closure grasp ({result.n_vertices} vertices): '
                      '$\\rho_{con}$ = 0', fontsize=12)
     try:
-        fig.savefig(os.fspath(path), format=fmt, dpi=130)
+        fig.savefig(os.fspath(path), format=fmt, dpi=130, bbox_inches='tight', pad_inches=0.15)
     except OSError as exc:
         raise PlotError(f'cannot write plot {os.fspath(path)!r}: '
                         f'{exc.strerror or exc}') from None
@@ -190,8 +190,7 @@ def _draw_circle(ax, result: GraspResult, normals_all: np.ndarray) -> None:
         _mark_largest_gap(ax, Q)
         ax.set_title('unit circle: normal directions, triangle, residual disk', fontsize=10)
     else:
-        ax.set_title('unit circle: no three q_i positively span the plane\n'
-                     'with intersecting open slabs', fontsize=10)
+        ax.set_title('unit circle: normal directions q_i', fontsize=10)
     ax.set_xlim(-1.3, 1.3)
     ax.set_ylim(-1.3, 1.3)
     ax.set_aspect('equal')

@@ -137,7 +137,7 @@ class Grasp3Node(Node):
 def main(args=None) -> int:
     """Run the node until SIGINT/SIGTERM; exit status 0, or 1 on a bad start-up parameter."""
     rclpy.init(args=args)
-    node = None
+    node = executor = None
     status = 0
     try:
         try:
@@ -152,10 +152,26 @@ def main(args=None) -> int:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
+        if executor is not None:
+            _shutdown_executor(executor)
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
     return status
+
+
+def _shutdown_executor(executor: MultiThreadedExecutor) -> None:
+    """Shut the executor down, its worker threads included.
+
+    Up to rclpy 7.1.6 (Jazzy), ``MultiThreadedExecutor.shutdown`` leaves its thread pool
+    running (ros2/rclpy#893, fixed by #1309/#1670), and the interpreter's exit may then wait
+    for an idle worker forever: the node would not end on SIGINT. Closing the pool lets idle
+    workers go; a plan still running finishes first.
+    """
+    executor.shutdown(timeout_sec=0)
+    pool = getattr(executor, '_executor', None)
+    if pool is not None:
+        pool.shutdown(wait=False, cancel_futures=True)
 
 
 if __name__ == '__main__':

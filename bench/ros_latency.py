@@ -1,0 +1,91 @@
+"""Round-trip latency of the grasp3 node's plan_grasp service on the default part.
+
+Starts the installed node (``<venv>/lib/grasp3/grasp3_node``) as its own process, on a private
+DDS domain kept on this machine, calls ``plan_grasp`` with the embedded default part ``--calls``
+times (after ``--warmup`` calls), and prints the median, quartiles and extremes of the
+round-trip time, next to the time the core alone takes to solve the same polygon.
+
+Run: ``.venv/bin/python bench/ros_latency.py [--calls 100] [--algorithm sweep]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import random
+import signal
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault('ROS_DOMAIN_ID', str(random.randint(1, 101)))
+os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+
+import rclpy  # noqa: E402
+from rclpy.signals import SignalHandlerOptions  # noqa: E402
+
+from grasp3.srv import PlanGrasp  # noqa: E402
+from grasp3_core import ALGORITHMS, DEFAULT_PART, solve  # noqa: E402
+from grasp3_ros.conversions import polygon_msg_from_points  # noqa: E402
+
+
+def quantiles(samples_ms):
+    q1, median, q3 = statistics.quantiles(samples_ms, n=4, method='inclusive')
+    return {'min': min(samples_ms), 'q1': q1, 'median': median, 'q3': q3,
+            'max': max(samples_ms)}
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    parser.add_argument('--calls', type=int, default=100)
+    parser.add_argument('--warmup', type=int, default=5)
+    parser.add_argument('--algorithm', choices=ALGORITHMS, default='sweep')
+    args = parser.parse_args(argv)
+
+    exe = Path(sys.prefix) / 'lib' / 'grasp3' / 'grasp3_node'
+    node_proc = subprocess.Popen(
+        [sys.executable, str(exe), '--ros-args', '-p', f'algorithm:={args.algorithm}',
+         '--log-level', 'warn'], stdin=subprocess.DEVNULL)
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        node = rclpy.create_node('grasp3_latency')
+        client = node.create_client(PlanGrasp, 'plan_grasp')
+        if not client.wait_for_service(timeout_sec=30):
+            print('ros_latency: error: no plan_grasp service within 30 s', file=sys.stderr)
+            return 1
+        request = PlanGrasp.Request(polygon=polygon_msg_from_points(DEFAULT_PART, 'part'))
+        samples = []
+        for i in range(args.warmup + args.calls):
+            start = time.perf_counter()
+            future = client.call_async(request)
+            rclpy.spin_until_future_complete(node, future, timeout_sec=30)
+            elapsed = time.perf_counter() - start
+            if not future.done() or not future.result().success:
+                print('ros_latency: error: a call failed', file=sys.stderr)
+                return 1
+            if i >= args.warmup:
+                samples.append(elapsed * 1e3)
+        core = []
+        for _ in range(args.calls):
+            start = time.perf_counter()
+            solve(DEFAULT_PART, algorithm=args.algorithm)
+            core.append((time.perf_counter() - start) * 1e3)
+        ros_q, core_q = quantiles(samples), quantiles(core)
+        print(f'plan_grasp round trip, default part ({len(DEFAULT_PART)} vertices), '
+              f'algorithm {args.algorithm}, {args.calls} calls after {args.warmup} warm-up:')
+        print('  service [ms]: ' + '  '.join(f'{k} {v:.3f}' for k, v in ros_q.items()))
+        print('  core solve alone [ms]: ' + '  '.join(f'{k} {v:.3f}' for k, v in core_q.items()))
+        print(f'  ROS overhead (median difference): {ros_q["median"] - core_q["median"]:.3f} ms; '
+              f'ratio service/core {ros_q["median"] / core_q["median"]:.2f}')
+        node.destroy_node()
+        return 0
+    finally:
+        rclpy.try_shutdown()
+        node_proc.send_signal(signal.SIGINT)
+        node_proc.wait(15)
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -51,8 +51,9 @@ at least their minimum (and equal to it when all ``|t_i|`` are equal: then
 relative: the side facets are at a distance ``~ cos(a) rho_con``, so the
 claim fails once ``mu |t_i| / L`` is comparable to ``rho_con`` (for
 equilateral normals with ``|t_i| = L`` it holds up to ``mu ~ 0.9``; on
-random triples it held whenever ``mu min|t_i| / L <= 1.7 rho_con`` with the
-centre on the inner side of every contact, ``0.3 rho_con`` otherwise).  It is
+random triples the smallest failing ``mu min|t_i| / L`` was ``1.79 rho_con``
+with the centre on the inner side of every contacted edge line, ``0.20 rho_con``
+otherwise).  It is
 guaranteed by ``B1`` below (same-sign ``t_i``) when
 ``mu <= rho sqrt(T^2 - t_min^2) / (t_min T)``, ``T = sum f_i |t_i| / L``.
 See ``docs/friction.md``.

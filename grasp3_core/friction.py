@@ -349,7 +349,8 @@ def paper_bound(contacts, center, mu: float, torque_length: float = 1.0) -> floa
     0.6
     """
     mu = _check_positive(mu, 'mu')
-    return float(np.min(_lever_arms(contacts, center, torque_length))) * mu / math.sqrt(1 + mu * mu)
+    d = float(np.min(_lever_arms(contacts, center, torque_length)))
+    return d * mu / math.sqrt(1 + mu * mu)
 
 
 def printed_paper_bound(contacts, center, mu: float, torque_length: float = 1.0) -> float:
@@ -358,7 +359,8 @@ def printed_paper_bound(contacts, center, mu: float, torque_length: float = 1.0)
     Kept so that the tests can show that the geometry gives :func:`paper_bound` instead.
     """
     mu = _check_positive(mu, 'mu')
-    return float(np.min(_lever_arms(contacts, center, torque_length))) * mu / math.sqrt(1 + mu)
+    d = float(np.min(_lever_arms(contacts, center, torque_length)))
+    return d * mu / math.sqrt(1 + mu)
 
 
 def closure_lower_bound(contacts, normals, center, mu: float,

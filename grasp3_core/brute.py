@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .geometry import Slabs, edge_slabs
+from .geometry import Slabs
 from .polygon import Polygon
 from .result import GraspResult, grasp_from_triple, no_grasp
 from .triples import best_feasible
@@ -42,7 +42,7 @@ def brute_optimal_triples(slabs: Slabs) -> tuple[float, np.ndarray, np.ndarray]:
 
 def solve_brute(polygon: Polygon) -> GraspResult:
     """Optimal grasp of a validated polygon by exhaustive search over edge triples."""
-    slabs = edge_slabs(polygon.local, polygon.orientation)
+    slabs = polygon.slabs()
     rho, triples, _ = brute_optimal_triples(slabs)
     n = polygon.n
     stats = {'triples': n * (n - 1) * (n - 2) // 6, 'optimal_triples': len(triples)}

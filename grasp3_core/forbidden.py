@@ -23,7 +23,7 @@ import numpy as np
 import shapely
 
 from .errors import InvalidPolygonError
-from .geometry import Slabs, edge_slabs, site_slabs
+from .geometry import Slabs, site_slabs
 from .polygon import Polygon, validate_polygon
 
 __all__ = ['InvalidKeepOutError', 'feasible_sites']
@@ -68,7 +68,7 @@ def feasible_sites(polygon: Polygon, keep_out: Sequence = (), finger_radius: flo
     """
     if not np.isfinite(finger_radius) or finger_radius < 0:
         raise InvalidKeepOutError(f'finger radius must be a finite number >= 0, got {finger_radius!r}')
-    edges = edge_slabs(polygon.local, polygon.orientation)
+    edges = polygon.slabs()
     R = finger_radius / polygon.scale
     lo = edges.lo + R
     hi = edges.hi - R

@@ -28,6 +28,7 @@ import numpy as np
 __all__ = [
     'TWO_PI',
     'SLAB_TOL',
+    'FORCE_CLOSURE_EPS',
     'Slabs',
     'edge_slabs',
     'site_slabs',
@@ -39,6 +40,9 @@ __all__ = [
 ]
 
 TWO_PI = 2.0 * np.pi
+
+#: Smallest margin below pi that ``alpha_max`` needs for force closure.
+FORCE_CLOSURE_EPS = 1e-12
 
 #: Open slabs intersect iff their common largest disk has a radius above this
 #: (local units: a fraction of the part's radius).  Touching slabs (a shared
@@ -64,6 +68,10 @@ class Slabs:
     normals: np.ndarray  # (m, 2) unit inner normals
     angles: np.ndarray   # (m,) angle of each inner normal in [0, 2*pi)
     edge: np.ndarray     # (m,) polygon edge of each site
+    #: force closure needs ``alpha_max < pi - closure_eps``: at least
+    #: FORCE_CLOSURE_EPS, more when float64 input cannot pin the normals down
+    #: (short edges far from the origin; see :func:`edge_slabs`)
+    closure_eps: float = FORCE_CLOSURE_EPS
 
     @property
     def mid(self) -> np.ndarray:
@@ -94,8 +102,17 @@ def normal_angles(normals: np.ndarray) -> np.ndarray:
     return np.where(a < 0, a + TWO_PI, a) % TWO_PI
 
 
-def edge_slabs(P: np.ndarray, orientation: int) -> Slabs:
-    """Open slabs, inner normals and normal angles of every edge of ``P``."""
+def edge_slabs(P: np.ndarray, orientation: int, *, extent: float = 1.0) -> Slabs:
+    """Open slabs, inner normals and normal angles of every edge of ``P``.
+
+    ``extent`` is the largest input coordinate magnitude in local units
+    (``1 + |origin| / scale``).  Input rounding moves a vertex by about
+    ``eps * extent`` local units, which turns the normal of an edge of local
+    length L by up to about ``eps * extent / L``; two normals that are
+    antiparallel in the part the user meant (a rotated thin rectangle) may
+    then come out a hair less than pi apart.  ``closure_eps`` is set well
+    above that noise so that such triples are not taken for force closure.
+    """
     B = np.roll(P, -1, axis=0)
     D = B - P
     L = np.hypot(D[:, 0], D[:, 1])
@@ -103,15 +120,17 @@ def edge_slabs(P: np.ndarray, orientation: int) -> Slabs:
     lo = np.einsum('ij,ij->i', u, P)
     hi = lo + L
     normals = orientation * np.column_stack((-u[:, 1], u[:, 0]))
+    noise = 1024 * np.finfo(float).eps * extent / float(L.min())
     return Slabs(u=u, lo=lo, hi=hi, normals=normals, angles=normal_angles(normals),
-                 edge=np.arange(len(P)))
+                 edge=np.arange(len(P)), closure_eps=max(FORCE_CLOSURE_EPS, noise))
 
 
 def site_slabs(edges: Slabs, edge, lo, hi) -> Slabs:
     """Slabs of sub-segments ``lo <= u·x <= hi`` of the given edges (``edges`` from :func:`edge_slabs`)."""
     edge = np.asarray(edge, dtype=np.int64)
     return Slabs(u=edges.u[edge], lo=np.asarray(lo, dtype=float), hi=np.asarray(hi, dtype=float),
-                 normals=edges.normals[edge], angles=edges.angles[edge], edge=edge)
+                 normals=edges.normals[edge], angles=edges.angles[edge], edge=edge,
+                 closure_eps=edges.closure_eps)
 
 
 def slab_chebyshev_radius(slabs: Slabs, i, j, k) -> np.ndarray:

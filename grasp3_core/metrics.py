@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .geometry import TWO_PI
+from .geometry import FORCE_CLOSURE_EPS, TWO_PI
 
 __all__ = [
     'FORCE_CLOSURE_EPS',
@@ -27,9 +27,6 @@ __all__ = [
     'rho_max_of_alpha',
     'equilibrium_forces',
 ]
-
-#: ``alpha_max`` must be below ``pi - FORCE_CLOSURE_EPS`` for force closure.
-FORCE_CLOSURE_EPS = 1e-12
 
 #: Two values of ``rho_con`` closer than this are the same optimum.
 RHO_TIE = 1e-12

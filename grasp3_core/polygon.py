@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import shapely
 
+from .geometry import Slabs, edge_slabs
 from .errors import (
     MalformedVerticesError,
     NonFiniteCoordinateError,
@@ -73,6 +74,11 @@ class Polygon:
     def n(self) -> int:
         """Number of vertices (= number of edges)."""
         return len(self.vertices)
+
+    def slabs(self) -> 'Slabs':
+        """The open slabs of its edges in the local frame (see :mod:`grasp3_core.geometry`)."""
+        extent = 1.0 + float(np.hypot(*self.origin)) / self.scale
+        return edge_slabs(self.local, self.orientation, extent=extent)
 
     def to_world(self, points: np.ndarray) -> np.ndarray:
         """Map local-frame points back to input coordinates."""

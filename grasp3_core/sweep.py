@@ -90,8 +90,8 @@ from math import cos, pi
 import numpy as np
 
 from .active_set import ActiveSet
-from .geometry import SLAB_TOL, TWO_PI, Slabs, edge_slabs, slab_chebyshev_radius
-from .metrics import FORCE_CLOSURE_EPS, alpha_max_of_angles
+from .geometry import SLAB_TOL, TWO_PI, Slabs, slab_chebyshev_radius
+from .metrics import alpha_max_of_angles
 from .polygon import Polygon
 from .result import GraspResult, grasp_from_triple, no_grasp
 from .triples import AngleIndex, best_feasible_within
@@ -143,13 +143,13 @@ def _direction_keys(angles: np.ndarray) -> tuple[np.ndarray, list[float]]:
     return labels, first.tolist()
 
 
-def _pair_thresholds(key_angles: list[float]) -> np.ndarray:
+def _pair_thresholds(key_angles: list[float], closure_eps: float) -> np.ndarray:
     """Candidate values of alpha_max, decreasing (rho increasing): pair gaps in [2pi/3, pi)."""
     A = np.asarray(key_angles)
     a, b = np.triu_indices(len(A), 1)
     d = A[b] - A[a]
     gap = np.minimum(d, TWO_PI - d)
-    gap = gap[(gap >= _MIN_ALPHA - 1e-9) & (gap < pi - FORCE_CLOSURE_EPS)]
+    gap = gap[(gap >= _MIN_ALPHA - 1e-9) & (gap < pi - closure_eps)]
     gap = np.unique(gap)
     return gap[::-1]
 
@@ -327,7 +327,7 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True,
 def _shortcut(slabs: Slabs, index: AngleIndex, st: dict):
     """Best-first listing of triples by their normals; None if it cannot decide."""
     n = len(slabs.lo)
-    top = pi - FORCE_CLOSURE_EPS
+    top = pi - slabs.closure_eps
     batch = 16 * n
     while True:
         if index.count_within(top) <= batch:
@@ -365,7 +365,7 @@ def _walk(slabs: Slabs, st: dict):
     key_of, A = _direction_keys(slabs.angles)
     K = len(A)
     keys = key_of.tolist()
-    TH = _pair_thresholds(A).tolist()
+    TH = _pair_thresholds(A, slabs.closure_eps).tolist()
     nth = len(TH)
     lines = _Lines(slabs)
     ip = -1                 # TH[ip] is the alpha_max of rho~; -1: nothing yet
@@ -421,7 +421,7 @@ def solve_sweep(polygon: Polygon, *, shortcut: bool = True) -> GraspResult:
 
     ``shortcut=False`` runs the paper's walk alone (for tests and benchmarks).
     """
-    slabs = edge_slabs(polygon.local, polygon.orientation)
+    slabs = polygon.slabs()
     stats: dict = {}
     rho, triples, _ = sweep_optimal_triples(slabs, shortcut=shortcut, stats=stats)
     if len(triples) == 0:

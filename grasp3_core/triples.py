@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from .geometry import SLAB_TOL, TWO_PI, Slabs, slab_chebyshev_radius
-from .metrics import FORCE_CLOSURE_EPS, RHO_TIE, alpha_max_of_angles
+from .metrics import RHO_TIE, alpha_max_of_angles
 
 __all__ = ['AngleIndex', 'best_feasible', 'best_feasible_within', 'select_optimal']
 
@@ -119,7 +119,7 @@ def best_feasible(slabs: Slabs, chunks) -> tuple[float, np.ndarray, np.ndarray]:
     for T in chunks:
         alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
                                     slabs.angles[T[:, 2]])
-        ok = alpha < np.pi - FORCE_CLOSURE_EPS
+        ok = alpha < np.pi - slabs.closure_eps
         T, alpha = T[ok], alpha[ok]
         if len(T) == 0:
             continue

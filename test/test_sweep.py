@@ -1,0 +1,152 @@
+"""The arrangement sweep equals the exact reference (paper, section V, Theorem 2).
+
+Every family below is solved three ways: ``brute`` (the O(n^3) reference),
+the sweep's walk alone (the paper's algorithm: ``shortcut=False``), and the
+default sweep (walk behind the exact best-first shortcut).  The sweep must
+give the same ``rho_con`` to 1e-9, its triple must be one of the optimal
+triples of the reference, and its grasp must verify independently.
+
+About 10^4 polygons run in the normal suite; ``-m slow`` runs ten times more.
+"""
+
+from __future__ import annotations
+
+import math
+import zlib
+
+import numpy as np
+import pytest
+
+import polygons as pg
+from grasp3_core import solve, validate_polygon
+from grasp3_core.brute import brute_optimal_triples
+from grasp3_core.sweep import solve_sweep
+
+BLOCK = 100        # polygons per test item
+
+
+def _grid(rng, n):
+    """Star polygon snapped to a coarse grid: many parallel, coincident and concurrent lines."""
+    while True:
+        t = np.sort(rng.choice(np.arange(0, 360, 15), size=min(n, 24), replace=False))
+        r = rng.integers(1, 4, size=len(t))
+        V = np.round(np.column_stack((r * np.cos(t * math.pi / 180),
+                                      r * np.sin(t * math.pi / 180))) * 2) / 2
+        if pg.is_simple_polygon(V) and len(np.unique(V, axis=0)) == len(V):
+            return V
+
+
+def _family(name: str, rng: np.random.Generator, k: int):
+    """The k-th polygon of a family (vertex array)."""
+    n = int(rng.integers(3, 13))
+    if name == 'convex':
+        return pg.random_convex(rng, n)
+    if name == 'star':
+        return pg.random_star(rng, n)
+    if name == 'simple':
+        return pg.random_simple(rng, max(n, 4))
+    if name == 'regular':
+        m = 3 + k % 58
+        return pg.transform(pg.regular(m), angle=float(rng.uniform(0, 2 * math.pi)),
+                            scale=float(rng.uniform(0.5, 2)))
+    if name == 'parallel':
+        kind = ('comb', 'staircase', 'sawtooth')[k % 3]
+        P = pg.many_parallel(kind, int(rng.integers(1, 7)), width=float(rng.uniform(0.3, 2)),
+                             depth=float(rng.uniform(0.3, 3)))
+        return pg.transform(P, angle=float(rng.choice([0.0, rng.uniform(0, math.pi)])))
+    if name == 'collinear':
+        base = pg.random_star(rng, n) if k % 2 else pg.random_convex(rng, n)
+        return pg.with_collinear(base, rng, int(rng.integers(1, n + 1)))[0]
+    if name == 'grid':
+        return _grid(rng, n)
+    if name == 'scaled':
+        base = (pg.random_star, pg.random_convex, pg.random_simple)[k % 3](rng, max(n, 4))
+        return pg.transform(base, angle=float(rng.uniform(0, 2 * math.pi)),
+                            scale=float(10 ** rng.uniform(-4, 5)),
+                            shift=10 ** rng.uniform(-3, 6) * rng.normal(size=2))
+    raise ValueError(name)
+
+
+FAMILIES = {          # family: number of blocks of BLOCK polygons
+    'convex': 15, 'star': 20, 'simple': 20, 'regular': 3, 'parallel': 5,
+    'collinear': 15, 'grid': 15, 'scaled': 10,
+}
+CASES = [(f, b) for f, blocks in FAMILIES.items() for b in range(blocks)]
+
+
+def _check_block(family: str, block: int, size: int) -> int:
+    rng = np.random.default_rng([zlib.crc32(family.encode()), block])
+    checked = 0
+    for k in range(size):
+        V = _family(family, rng, block * size + k)
+        P = validate_polygon(V)
+        rho_ref, optimal, _ = brute_optimal_triples(P.slabs())
+        optimal = {tuple(t) for t in optimal.tolist()}
+        walk = solve_sweep(P, shortcut=False)
+        default = solve(P, algorithm='sweep')
+        for res in (walk, default):
+            where = f'{family} polygon {k} of block {block} ({res.stats.get("path")}): {V.tolist()}'
+            assert res.feasible == (rho_ref > 0), where
+            assert abs(res.rho_con - rho_ref) <= 1e-9, where
+            if res.feasible:
+                assert tuple(res.edges) in optimal, where
+        if default.feasible:
+            pg.verify_grasp(V, default)
+        checked += 1
+    return checked
+
+
+@pytest.mark.parametrize('family,block', CASES)
+def test_sweep_equals_brute(family, block):
+    assert _check_block(family, block, BLOCK) == BLOCK
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize('family,block', [(f, b) for f in FAMILIES for b in range(100, 200)])
+def test_sweep_equals_brute_long(family, block):
+    assert _check_block(family, block, BLOCK) == BLOCK
+
+
+def test_normal_suite_checks_ten_thousand_polygons():
+    assert sum(FAMILIES.values()) * BLOCK >= 10_000
+
+
+@pytest.mark.parametrize('n', [3, 4, 5, 6, 7, 8, 9, 12, 17, 24, 30, 60])
+def test_regular_polygons_many_concurrent_lines(n):
+    """All 2n normal lines of a regular n-gon meet at its centre: deletions before additions."""
+    P = validate_polygon(pg.regular(n))
+    walk = solve_sweep(P, shortcut=False)
+    assert walk.rho_con == pytest.approx(pg.regular_rho_star(n), abs=1e-12)
+
+
+@pytest.mark.parametrize('angle', [0.0, 0.3, math.pi / 4, 1.0])
+def test_no_rectangle_has_a_grasp_under_the_sweep(angle):
+    for w, h in [(1, 1), (2, 1), (10, 0.1)]:
+        P = validate_polygon(pg.rectangle(w, h, angle))
+        assert not solve_sweep(P, shortcut=False).feasible
+        assert not solve(P).feasible
+
+
+@pytest.mark.parametrize('n', [10, 20, 40])
+def test_walk_operation_counts_follow_the_bound(n):
+    """O(n) lines, O(n) crossings per line; at most one failed test per addition,
+    at most one passed test per candidate radius."""
+    rng = np.random.default_rng(n)
+    P = validate_polygon(pg.random_star(rng, n))
+    res = solve_sweep(P, shortcut=False)
+    st = res.stats
+    assert st['path'] == 'walk'
+    assert st['lines'] <= 2 * n
+    assert st['events'] <= st['lines'] * 2 * (n - 1)
+    assert st['cells'] <= st['lines'] * (2 * n - 1)
+    additions = st['events'] // 2
+    assert st['tests_failed'] <= additions
+    assert st['tests_passed'] <= n * (n - 1) // 2
+
+
+def test_shortcut_certifies_typical_parts_without_walking():
+    rng = np.random.default_rng(7)
+    P = validate_polygon(pg.random_star(rng, 60))
+    res = solve(P)
+    assert res.stats['path'] == 'shortcut'
+    assert res.rho_con == pytest.approx(solve(P, algorithm='brute').rho_con, abs=1e-12)

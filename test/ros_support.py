@@ -181,3 +181,15 @@ def set_parameter(node, grasp3, name, value, type_=None):
         parameters=[Parameter(name=name, value=value_msg)]))
     node.destroy_client(client)
     return response.results[0]
+
+
+def matrix_of_quaternion(q):
+    """Rotation matrix (columns: the rotated x, y, z axes) of a quaternion: a
+    ``geometry_msgs/Quaternion`` or a sequence (x, y, z, w)."""
+    import numpy as np
+    x, y, z, w = (q.x, q.y, q.z, q.w) if hasattr(q, 'w') else q
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import ros_support
+from ros_support import matrix_of_quaternion
 
 ros_support.require_ros()
 
@@ -20,15 +21,6 @@ def rotation(seed):
     q, r = np.linalg.qr(np.random.default_rng(seed).normal(size=(3, 3)))
     q *= np.sign(np.diag(r))
     return q if np.linalg.det(q) > 0 else -q
-
-
-def matrix_of(q):
-    x, y, z, w = q
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])
 
 
 def test_points_become_float64_and_2d_points_get_z_zero():
@@ -96,7 +88,7 @@ def test_quaternion_from_matrix_round_trips(seed):
     R = rotation(seed)
     q = quaternion_from_matrix(R)
     assert np.linalg.norm(q) == pytest.approx(1.0) and q[3] >= 0
-    np.testing.assert_allclose(matrix_of(q), R, atol=1e-12)
+    np.testing.assert_allclose(matrix_of_quaternion(q), R, atol=1e-12)
 
 
 @pytest.mark.parametrize('angle', [0, 90, 180, 270, 45, -135])
@@ -104,7 +96,7 @@ def test_contact_pose_x_is_the_normal_and_z_the_plane_normal(angle):
     a = np.radians(angle)
     pose = pose_from_contact([1, 2, 3], [np.cos(a), np.sin(a), 0], [0, 0, 1])
     q = pose.orientation
-    M = matrix_of([q.x, q.y, q.z, q.w])
+    M = matrix_of_quaternion([q.x, q.y, q.z, q.w])
     np.testing.assert_allclose(M[:, 0], [np.cos(a), np.sin(a), 0], atol=1e-12)
     np.testing.assert_allclose(M[:, 2], [0, 0, 1], atol=1e-12)
     assert (pose.position.x, pose.position.y, pose.position.z) == (1.0, 2.0, 3.0)

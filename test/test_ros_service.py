@@ -6,7 +6,8 @@ import pytest
 from matplotlib.path import Path
 
 import ros_support
-from ros_support import client_node, grasp3_node, plan, plan_client, rclpy_context  # noqa: F401
+from ros_support import (client_node, grasp3_node, matrix_of_quaternion, plan,  # noqa: F401
+                         plan_client, rclpy_context)
 
 ros_support.require_ros()
 
@@ -19,16 +20,6 @@ BOWTIE = [[0, 0], [1, 1], [1, 0], [0, 1]]
 @pytest.fixture(scope='module')
 def client(client_node, grasp3_node):  # noqa: F811
     return plan_client(client_node, grasp3_node)
-
-
-def axes_of(q):
-    """Columns x, y, z of the rotation of a geometry_msgs Quaternion."""
-    x, y, z, w = q.x, q.y, q.z, q.w
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])
 
 
 def test_empty_request_before_any_polygon_is_refused(client_node, client):  # noqa: F811
@@ -59,7 +50,7 @@ def test_default_part_equals_the_core(client_node, client):  # noqa: F811
     for pose, contact, normal in zip(g.contacts, core.contacts, core.normals):
         p = pose.position
         assert [p.x, p.y, p.z] == pytest.approx([*contact, 0.0], abs=eps)
-        R = axes_of(pose.orientation)
+        R = matrix_of_quaternion(pose.orientation)
         np.testing.assert_allclose(R[:, 0], [*normal, 0.0], atol=eps)   # x: inward normal
         np.testing.assert_allclose(R[:, 2], [0.0, 0.0, 1.0], atol=eps)  # z: plane normal
 
@@ -95,8 +86,8 @@ BAD_REQUESTS = {
 
 
 @pytest.mark.parametrize('points, message', BAD_REQUESTS.values(), ids=BAD_REQUESTS.keys())
-def test_bad_request_is_answered_and_the_node_goes_on(client_node, client, grasp3_node,  # noqa: F811
-                                                      points, message):
+def test_bad_request_is_answered_and_the_node_goes_on(
+        client_node, client, grasp3_node, points, message):  # noqa: F811
     response = plan(client_node, client, points)
     assert not response.success
     assert message in response.message
@@ -128,7 +119,7 @@ def test_tilted_plane_contacts_lie_on_the_plane(client_node, client):  # noqa: F
         a, b = points3[edge], points3[(edge + 1) % n]
         t = np.dot(p - a, b - a) / np.dot(b - a, b - a)
         assert 0 < t < 1 and np.linalg.norm(a + t * (b - a) - p) < 1e-6  # inside its edge
-        axes = axes_of(pose.orientation)
+        axes = matrix_of_quaternion(pose.orientation)
         assert abs(abs(np.dot(axes[:, 2], normal)) - 1) < 1e-9          # z: the plane normal
         assert abs(np.dot(axes[:, 0], b - a)) < 1e-6                    # x: normal to the edge,
         inward = R.T @ (p + 1e-4 * axes[:, 0] - offset)                  # pointing inside

@@ -16,7 +16,8 @@ import numpy as np
 from .geometry import SLAB_TOL, TWO_PI, Slabs, slab_chebyshev_radius
 from .metrics import RHO_TIE, alpha_max_of_angles
 
-__all__ = ['AngleIndex', 'best_feasible', 'best_feasible_within', 'select_optimal']
+__all__ = ['AngleIndex', 'best_feasible', 'best_feasible_within', 'feasible_in_band',
+           'select_optimal']
 
 _ANGLE_EPS = 1e-12
 _CHUNK = 1 << 20
@@ -147,3 +148,64 @@ def best_feasible(slabs: Slabs, chunks) -> tuple[float, np.ndarray, np.ndarray]:
 def best_feasible_within(slabs: Slabs, index: AngleIndex, G: float):
     """:func:`best_feasible` over the triples whose largest normal gap is at most G."""
     return best_feasible(slabs, index.triples_within(G))
+
+
+def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float):
+    """Yield chunks of the edge triples whose largest normal gap lies in [G_lo, G_hi].
+
+    The largest gap of a triple is the arc between two of its members with
+    the third beyond it: enumerate those *limiting pairs* (p, q), arc
+    ``A[q] - A[p]`` in the band (q up to one turn past p), then the thirds r
+    whose two other gaps do not exceed the arc.  A triple with two equal
+    largest gaps is listed twice; callers deduplicate.
+    """
+    A = index.sorted
+    n = index.n
+    A2 = np.concatenate((A, A + TWO_PI))
+    p = np.arange(n)
+    q_lo = np.maximum(np.searchsorted(A2, A + G_lo - _ANGLE_EPS, 'left'), p + 1)
+    q_hi = np.minimum(np.searchsorted(A2, A + G_hi + _ANGLE_EPS, 'right'), p + n)
+    cnt = np.clip(q_hi - q_lo, 0, None)
+    P = np.repeat(p, cnt)
+    Q = np.repeat(q_lo, cnt) + (np.arange(P.size) - np.repeat(np.cumsum(cnt) - cnt, cnt))
+    for s in range(0, P.size, _CHUNK // 8):
+        pp, qq = P[s:s + _CHUNK // 8], Q[s:s + _CHUNK // 8]
+        arc = A2[qq] - A[pp]
+        r0 = np.maximum(qq + 1, np.searchsorted(A2, A[pp] + TWO_PI - arc - _ANGLE_EPS, 'left'))
+        r1 = np.minimum(pp + n, np.searchsorted(A2, A2[qq] + arc + _ANGLE_EPS, 'right'))
+        c = np.clip(r1 - r0, 0, None)
+        if not c.any():
+            continue
+        p3 = np.repeat(pp, c)
+        q3 = np.repeat(qq, c)
+        r3 = np.repeat(r0, c) + (np.arange(p3.size) - np.repeat(np.cumsum(c) - c, c))
+        yield np.sort(index.order[np.column_stack((p3, q3 % n, r3 % n))], axis=1)
+
+
+def feasible_in_band(slabs: Slabs, index: AngleIndex, G_lo: float, G_hi: float):
+    """All feasible force-closure triples whose ``alpha_max`` lies in [G_lo, G_hi].
+
+    Returns ``(triples, rho, radii)`` sorted best first: decreasing
+    ``rho_con`` (ties within RHO_TIE by decreasing radius, then
+    lexicographically); each triple once.
+    """
+    keep_t, keep_r, keep_rho = [], [], []
+    for T in _band_chunks(index, G_lo, G_hi):
+        alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
+                                    slabs.angles[T[:, 2]])
+        ok = alpha < np.pi - slabs.closure_eps
+        T, alpha = T[ok], alpha[ok]
+        R = slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
+        ok = R > SLAB_TOL
+        keep_t.append(T[ok])
+        keep_r.append(R[ok])
+        keep_rho.append(np.cos(alpha[ok] / 2))
+    if not keep_t:
+        return np.zeros((0, 3), dtype=int), np.zeros(0), np.zeros(0)
+    T, first = np.unique(np.concatenate(keep_t), axis=0, return_index=True)
+    rho = np.concatenate(keep_rho)[first]
+    R = np.concatenate(keep_r)[first]
+    # rank: rho rounded to the tie tolerance, then radius, then the triple
+    level = np.round(rho / RHO_TIE)
+    order = np.lexsort((T[:, 2], T[:, 1], T[:, 0], -R, -level))
+    return T[order], rho[order], R[order]

@@ -1,0 +1,87 @@
+"""All optimal grasps, the epsilon band, and the k best (paper, section VI.C).
+
+The sweep gives the optimum ``rho*`` and one optimal triple.  Every optimal
+triple has ``alpha_max = alpha* = 2 arccos(rho*)``, attained as the arc
+between two of its unit-circle points (the *limiting pair*: their chord is
+tangent to the circle of radius ``rho*``), with the third point mutually
+visible to both.  Enumerating the limiting pairs of that arc and, for each,
+the visible thirds, then testing the three slabs, lists all optimal triples:
+this is the paper's enumeration step of VI.C.  The paper finds ``rho*`` by a
+binary search over the sorted pair radii, each step enumerating the triples
+of one radius; as printed, that predicate ("some feasible triple has exactly
+radius rho_i") is not monotone in i, so here the sweep supplies ``rho*``
+(O(n^2 log n), like the search) and the enumeration runs once.
+
+Cost: O(n^2 log n) for the sweep plus O(m) for the m candidate triples of
+the band (limiting pairs times their visible thirds).  For a convex polygon
+the paper counts O(n) limiting pairs per radius, so O(n^2) candidates and
+O(n^2 log n) in all; for a general polygon O(n^2) pairs, O(n^3) at worst.
+
+The epsilon band lists every feasible triple with ``rho_con >= rho* - eps``
+(band of arcs [alpha*, 2 arccos(rho* - eps)]); top-k widens the band until
+it holds k feasible triples.  Both are exact: triples with ``alpha_max <
+alpha*`` are all infeasible (``rho*`` is optimal), and every triple outside
+the band is worse than every triple inside it.
+"""
+
+from __future__ import annotations
+
+from math import acos, pi
+
+import numpy as np
+
+from .geometry import Slabs
+from .triples import AngleIndex, feasible_in_band
+
+__all__ = ['optimal_band', 'top_triples']
+
+_BAND_SLACK = 1e-9      # radians around alpha*: the exact ties and rounding
+
+
+def _alpha(rho: float) -> float:
+    return 2.0 * acos(min(1.0, max(0.0, rho)))
+
+
+def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0):
+    """Every feasible triple with ``rho_con >= rho_star - eps``, best first.
+
+    Parameters
+    ----------
+    slabs : Slabs
+        The contact sites.
+    rho_star : float
+        The optimum (from the sweep or the reference); 0 means no grasp.
+    eps : float
+        Width of the band below the optimum (0: the optimal triples only,
+        up to the solvers' tie tolerance).
+
+    Returns
+    -------
+    (triples, rho, radii) sorted best first; empty when ``rho_star == 0``.
+    """
+    if not rho_star > 0:
+        return np.zeros((0, 3), dtype=int), np.zeros(0), np.zeros(0)
+    a_star = _alpha(rho_star)
+    top = pi - slabs.closure_eps
+    a_hi = min(top, _alpha(rho_star - eps) + _BAND_SLACK) if eps > 0 else a_star + _BAND_SLACK
+    T, rho, R = feasible_in_band(slabs, AngleIndex(slabs.angles), a_star - _BAND_SLACK, a_hi)
+    keep = rho >= rho_star - max(eps, 0.0) - 1e-12
+    return T[keep], rho[keep], R[keep]
+
+
+def top_triples(slabs: Slabs, rho_star: float, k: int):
+    """The k best feasible triples (fewer if the part has fewer), best first."""
+    if k < 1:
+        raise ValueError(f'k must be >= 1, got {k}')
+    if not rho_star > 0:
+        return np.zeros((0, 3), dtype=int), np.zeros(0), np.zeros(0)
+    index = AngleIndex(slabs.angles)
+    a_star = _alpha(rho_star)
+    top = pi - slabs.closure_eps
+    width = 1e-3
+    while True:
+        a_hi = min(top, a_star + width)
+        T, rho, R = feasible_in_band(slabs, index, a_star - _BAND_SLACK, a_hi)
+        if len(T) >= k or a_hi >= top:
+            return T[:k], rho[:k], R[:k]
+        width *= 4

@@ -39,13 +39,14 @@ def require_ros() -> None:
 
 
 def node_executable() -> Path:
-    """The installed node executable of this venv."""
-    exe = Path(sys.prefix) / 'lib' / 'grasp3' / 'grasp3_node'
-    if not exe.is_file():
+    """The installed node executable: this venv's, else the ament index's (colcon, /opt/ros)."""
+    from grasp3_ros.demo import DemoError, node_executable as find
+    try:
+        return find()
+    except DemoError as exc:
         if os.environ.get('GRASP3_REQUIRE_ROS') == '1':
-            raise FileNotFoundError(f'{exe} is not installed')
-        pytest.skip(f'{exe} is not installed (run scripts/bootstrap.sh)')
-    return exe
+            raise FileNotFoundError(str(exc)) from None
+        pytest.skip(str(exc))
 
 
 class NodeProcess:

@@ -12,7 +12,8 @@ from ros_support import REPO
 
 ros_support.require_ros()
 
-PREFIX = Path(sys.prefix)
+#: The install prefix: the venv (scripts/bootstrap.sh) or a colcon install space.
+PREFIX = ros_support.node_executable().parents[2]
 
 
 def test_package_xml_is_a_valid_format_3_interface_package():

@@ -127,9 +127,8 @@ def test_params_file_sets_the_start_values(client_node, tmp_path):  # noqa: F811
 
 
 def test_installed_params_file_matches_the_defaults(client_node):  # noqa: F811
-    import sys
-    from pathlib import Path
-    installed = Path(sys.prefix) / 'share' / 'grasp3' / 'config' / 'grasp3.yaml'
+    prefix = ros_support.node_executable().parents[2]
+    installed = prefix / 'share' / 'grasp3' / 'config' / 'grasp3.yaml'
     node = NodeProcess('--params-file', str(installed))
     try:
         response = plan(client_node, plan_client(client_node, node), DEFAULT_PART)

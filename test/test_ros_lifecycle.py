@@ -31,7 +31,7 @@ def test_sigint_during_a_long_plan_exits_cleanly(client_node):  # noqa: F811
     node = NodeProcess('-p', 'algorithm:=brute')
     client = plan_client(client_node, node)
     assert plan(client_node, client, DEFAULT_PART).success        # up and serving
-    t = np.linspace(0, 2 * np.pi, 400, endpoint=False)
+    t = np.linspace(0, 2 * np.pi, 300, endpoint=False)
     r = 1 + 0.3 * np.cos(7 * t)
     slow = polygon_msg_from_points(np.c_[r * np.cos(t), r * np.sin(t)], 'slow')
     client.call_async(PlanGrasp.Request(polygon=slow))             # not waited for

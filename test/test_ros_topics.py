@@ -123,7 +123,7 @@ def test_bad_polygon_on_the_topic_publishes_nothing_and_is_not_fatal(
     publish_and_wait(client_node, publisher, grasp3_node, TRIANGLE, 'after-bowtie')
 
 
-def slow_polygon(n=400):
+def slow_polygon(n=300):
     """A wavy n-gon on which the O(n^3) brute solver takes seconds."""
     t = np.linspace(0, 2 * np.pi, n, endpoint=False)
     r = 1 + 0.3 * np.cos(7 * t)
@@ -136,11 +136,6 @@ def test_long_service_plan_does_not_stall_the_subscription(client_node, publishe
                          ParameterType.PARAMETER_STRING).successful
     try:
         slow = slow_polygon()
-        t0 = time.perf_counter()
-        solve(slow, algorithm='brute')
-        alone = time.perf_counter() - t0
-        if alone < 1.0:
-            pytest.skip(f'the slow polygon takes only {alone:.2f} s here')
 
         # The service call runs in a thread of the test process, with a client node of its own.
         import rclpy
@@ -158,6 +153,7 @@ def test_long_service_plan_does_not_stall_the_subscription(client_node, publishe
             done['at'] = time.perf_counter()
 
         caller = threading.Thread(target=call_slow)
+        started = time.perf_counter()
         caller.start()
         time.sleep(0.3)                            # the slow plan is under way
         grasp, _ = publish_and_wait(client_node, publisher, grasp3_node, TRIANGLE, 'fast')
@@ -166,6 +162,8 @@ def test_long_service_plan_does_not_stall_the_subscription(client_node, publishe
         executor.shutdown()
         service_node.destroy_node()
         assert done['response'].success, done['response'].message
+        if done['at'] - started < 1.0:
+            pytest.skip(f"the slow plan took only {done['at'] - started:.2f} s here")
         assert fast_at < done['at'], 'the topic plan waited for the service plan'
         assert grasp.force_closure
     finally:

@@ -3,7 +3,8 @@
 ::
 
     grasp3 plan [FILE] [--algorithm sweep|brute] [--json] [--plot OUT.png|OUT.svg]
-                [--max-vertices N]
+                [--max-vertices N] [--keep-out FILE] [--finger-radius R]
+                [--center=X,Y] [--all] [--eps E] [--top K] [--mu MU] [--torque-length L]
     grasp3 demo [ARGS...]       the ROS 2 demo (needs rclpy and the built interfaces)
     grasp3 --version
 
@@ -28,10 +29,10 @@ from typing import NoReturn, Sequence
 from ._version import __version__
 from .default_part import DEFAULT_PART
 from .errors import Grasp3Error, InputFormatError
-from .parsing import parse_polygon_text
+from .parsing import parse_polygon_text, parse_polygons_text
+from .plan import ALGORITHMS, DEFAULT_ALGORITHM, PlanOptions, plan
 from .polygon import DEFAULT_MAX_VERTICES, validate_polygon
 from .result import GraspResult
-from .solve import ALGORITHMS, DEFAULT_ALGORITHM, solve
 
 __all__ = ['main', 'EXIT_OK', 'EXIT_ERROR']
 
@@ -78,9 +79,70 @@ def _build_parser() -> argparse.ArgumentParser:
                       metavar='N',
                       help=f'reject polygons with more than N vertices '
                            f'(default: {DEFAULT_MAX_VERTICES})')
+    v = plan.add_argument_group('variants (paper, sections III and VI)')
+    v.add_argument('--keep-out', metavar='FILE',
+                   help='keep-out polygons (JSON {"keep_out": [[[x, y], ...], ...]}, a JSON '
+                        'list of polygons, GeoJSON, or one polygon): boundary inside or on '
+                        'them is not touched')
+    v.add_argument('--finger-radius', type=_nonnegative, default=0.0, metavar='R',
+                   help='keep every contact at least R from both ends of its edge')
+    v.add_argument('--center', type=_point, metavar='X,Y',
+                   help='fixed concurrency point: the best grasp whose normals meet there '
+                        '(write --center=X,Y when X is negative)')
+    v.add_argument('--all', action='store_true',
+                   help='also list every optimal grasp in "grasps"')
+    v.add_argument('--eps', type=_nonnegative, default=0.0, metavar='E',
+                   help='with --all: list every grasp with rho_con >= rho* - E')
+    v.add_argument('--top', type=_positive_int, default=0, metavar='K',
+                   help='also list the K best distinct edge triples in "grasps"')
+    v.add_argument('--mu', type=_positive, metavar='MU',
+                   help='friction coefficient: report the closure quality with friction')
+    v.add_argument('--torque-length', type=_positive, default=1.0, metavar='L',
+                   help='with --mu: torques are divided by L (default 1, polygon units)')
     sub.add_parser('demo', add_help=False,
                    help='run the ROS 2 demo (node and client); arguments go to the demo')
     return parser
+
+
+def _number(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'not a number: {text!r}') from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f'not a finite number: {text!r}')
+    return value
+
+
+def _nonnegative(text: str) -> float:
+    value = _number(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f'must be >= 0, got {text}')
+    return value
+
+
+def _positive(text: str) -> float:
+    value = _number(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f'must be > 0, got {text}')
+    return value
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'not an integer: {text!r}') from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f'must be at least 1, got {value}')
+    return value
+
+
+def _point(text: str) -> tuple[float, float]:
+    parts = text.split(',')
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f'expected X,Y, got {text!r}')
+    return _number(parts[0]), _number(parts[1])
 
 
 def _vertex_limit(text: str) -> int:
@@ -145,6 +207,15 @@ def _read_input(path: str | None):
     """Return ``(label, vertices)`` for FILE, '-' or the default part."""
     if path is None:
         return 'default part', DEFAULT_PART
+    label, text = _read_text(path)
+    try:
+        return label, parse_polygon_text(text)
+    except InputFormatError as exc:
+        raise InputFormatError(f'{label}: {exc}') from None
+
+
+def _read_text(path: str) -> tuple[str, str]:
+    """``(label, text)`` of a file, or of standard input for '-'."""
     if path == '-':
         label = '<stdin>'
         try:
@@ -166,8 +237,15 @@ def _read_input(path: str | None):
             raise InputFormatError(f'{path}: not UTF-8 text (byte {exc.start})') from None
         except OSError as exc:
             raise InputFormatError(f'{path}: cannot read ({exc.strerror or exc})') from None
+    return label, text
+
+
+def _read_keep_out(path: str | None) -> list:
+    if path is None:
+        return []
+    label, text = _read_text(path)
     try:
-        return label, parse_polygon_text(text)
+        return parse_polygons_text(text)
     except InputFormatError as exc:
         raise InputFormatError(f'{label}: {exc}') from None
 
@@ -181,22 +259,49 @@ def _plan(args: argparse.Namespace) -> int:
         polygon = validate_polygon(vertices, max_vertices=args.max_vertices)
     except Grasp3Error as exc:
         raise type(exc)(f'{label}: {exc}') from None
+    if (args.eps or 0) > 0 and not args.all:
+        raise _UsageError('--eps goes with --all')
+    options = PlanOptions(
+        algorithm=args.algorithm, max_vertices=args.max_vertices,
+        keep_out=_read_keep_out(args.keep_out), finger_radius=args.finger_radius,
+        center=args.center, all_optimal=args.all, eps=args.eps, top=args.top, mu=args.mu,
+        torque_length=args.torque_length)
     start = time.perf_counter()
-    result = solve(polygon, algorithm=args.algorithm)
+    result_plan = plan(polygon, options)
     elapsed = time.perf_counter() - start
+    result = result_plan.best
     if args.plot is not None:
         from .plot import plot_grasp
         plot_grasp(result, args.plot)
     if args.json:
-        out = result.to_dict()
+        out = result_plan.to_dict()
         out['time_s'] = elapsed
         print(json.dumps(out))
     else:
         print(format_summary(result, label, elapsed))
+        extras = _format_extras(result_plan)
+        if extras:
+            print(extras)
     if args.plot is not None and not args.json:
         print(f'plot written to {args.plot}')
     sys.stdout.flush()
     return EXIT_OK
+
+
+def _format_extras(p) -> str:
+    """Friction report and listed grasps for the human-readable summary."""
+    lines = []
+    if p.options.mu is not None and p.friction and p.friction[0] is not None:
+        f = p.friction[0]
+        lines.append(f'  friction mu {_g(f.mu)}: closure quality {_g(f.quality)} '
+                     f'(guaranteed bound {_g(f.lower_bound)}, paper bound {_g(f.paper_bound)}, '
+                     f'torque length {_g(f.torque_length)})')
+    if p.listed:
+        lines.append(f'{len(p.grasps)} listed grasp(s), best first:')
+        for k, g in enumerate(p.grasps):
+            lines.append(f'  {k + 1:<3} edges {", ".join(map(str, g.edges)):<14} '
+                         f'rho_con {_g(g.rho_con):<10} tolerance {_g(g.tolerance)}')
+    return '\n'.join(lines)
 
 
 def _g(x: float) -> str:

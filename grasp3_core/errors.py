@@ -18,6 +18,9 @@ __all__ = [
     'SelfIntersectionError',
     'NonPlanarError',
     'UnknownAlgorithmError',
+    'InvalidParameterError',
+    'InvalidCenterError',
+    'InvalidKeepOutError',
 ]
 
 
@@ -67,3 +70,15 @@ class SelfIntersectionError(InvalidPolygonError):
 
 class NonPlanarError(InvalidPolygonError):
     """3-D points that do not lie in one plane within the tolerance."""
+
+
+class InvalidParameterError(Grasp3Error, ValueError):
+    """A planning parameter grasp3 cannot use (friction coefficient, band width, k, ...)."""
+
+
+class InvalidCenterError(InvalidParameterError):
+    """A fixed centre that is not one finite point ``[x, y]``."""
+
+
+class InvalidKeepOutError(InvalidPolygonError):
+    """A keep-out polygon that is not a valid simple polygon, or a bad finger radius."""

@@ -22,17 +22,13 @@ from collections.abc import Sequence
 import numpy as np
 import shapely
 
-from .errors import InvalidPolygonError
+from .errors import InvalidKeepOutError, InvalidPolygonError
 from .geometry import Slabs, site_slabs
 from .polygon import Polygon, validate_polygon
 
 __all__ = ['InvalidKeepOutError', 'feasible_sites']
 
 _POINT_TOL = 1e-12     # local units: a site shorter than this is a point
-
-
-class InvalidKeepOutError(InvalidPolygonError):
-    """A keep-out polygon that is not a valid simple polygon, or a negative finger radius."""
 
 
 def _keep_out_union(polygon: Polygon, keep_out: Sequence) -> shapely.Geometry | None:

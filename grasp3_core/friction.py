@@ -105,7 +105,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import Grasp3Error
+from .errors import InvalidParameterError
 from .geometry import normal_angles
 from .metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
 from .result import GraspResult
@@ -132,10 +132,6 @@ CONCURRENCY_TOL = 1e-7
 
 #: The sign patterns sigma of three contacts, up to a global flip.
 _SIGNS = np.array([[1, 1, 1], [1, 1, -1], [1, -1, 1], [-1, 1, 1]], dtype=float)
-
-
-class InvalidParameterError(Grasp3Error, ValueError):
-    """A friction parameter (mu, torque length) or contact array grasp3 cannot use."""
 
 
 # --- validation -------------------------------------------------------------

@@ -27,7 +27,7 @@ import numpy as np
 
 from .errors import InputFormatError
 
-__all__ = ['parse_polygon_text']
+__all__ = ['parse_polygon_text', 'parse_polygons_text']
 
 _HOLES = 'polygons with holes are not supported'
 
@@ -74,6 +74,58 @@ def parse_polygon_text(text: str) -> np.ndarray:
     raise InputFormatError(
         'unrecognised input: expected JSON {"vertices": [[x, y], ...]}, '
         'a JSON list of [x, y] pairs, GeoJSON or WKT POLYGON')
+
+
+def parse_polygons_text(text: str) -> list[np.ndarray]:
+    """Parse a list of polygons (keep-out regions) written as JSON, GeoJSON or WKT.
+
+    Accepts ``{"keep_out": [polygon, ...]}`` (each polygon a list of pairs or
+    ``{"vertices": ...}``), a JSON list of such polygons, a GeoJSON
+    FeatureCollection (every Polygon feature) or MultiPolygon, and anything
+    :func:`parse_polygon_text` accepts (one polygon).
+
+    >>> [p.shape for p in parse_polygons_text('[[[0, 0], [1, 0], [0, 1]], [[5, 5], [6, 5], [5, 6]]]')]
+    [(3, 2), (3, 2)]
+    """
+    if not isinstance(text, str):
+        raise InputFormatError(f'polygon text must be a string, got {type(text).__name__}')
+    s = text.strip().lstrip('\ufeff')
+    if not s or s[0] not in '{[':
+        return [parse_polygon_text(text)]
+    try:
+        data = json.loads(s)
+    except json.JSONDecodeError as exc:
+        raise InputFormatError(
+            f'invalid JSON at line {exc.lineno} column {exc.colno}: {exc.msg}') from None
+    except RecursionError:
+        raise InputFormatError('invalid JSON: nested too deeply') from None
+    if isinstance(data, dict) and 'keep_out' in data:
+        items = data['keep_out']
+        if not isinstance(items, list):
+            raise InputFormatError('"keep_out" must be a list of polygons')
+        return [_one_polygon(item, f'keep-out polygon {k}') for k, item in enumerate(items)]
+    if isinstance(data, list) and data and isinstance(data[0], (list, dict)) and not (
+            isinstance(data[0], list) and data[0] and _is_number(data[0][0])):
+        return [_one_polygon(item, f'keep-out polygon {k}') for k, item in enumerate(data)]
+    if isinstance(data, dict) and data.get('type') == 'FeatureCollection':
+        features = data.get('features')
+        if not isinstance(features, list):
+            raise InputFormatError('GeoJSON FeatureCollection has no "features" list')
+        return [_from_geojson(f) for f in features]
+    if isinstance(data, dict) and data.get('type') == 'MultiPolygon':
+        polys = data.get('coordinates')
+        if not isinstance(polys, list):
+            raise InputFormatError('GeoJSON MultiPolygon has no "coordinates" list')
+        return [_from_geojson({'type': 'Polygon', 'coordinates': rings}) for rings in polys]
+    return [parse_polygon_text(text)]
+
+
+def _one_polygon(item, what: str) -> np.ndarray:
+    if isinstance(item, dict) and 'vertices' in item:
+        return _pairs(item['vertices'], 'vertex', where=f'{what} "vertices"')
+    if isinstance(item, dict):
+        return _from_geojson(item)
+    return _pairs(item, 'vertex', where=what)
 
 
 # --- JSON and GeoJSON -------------------------------------------------------

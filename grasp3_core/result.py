@@ -12,7 +12,7 @@ from .metrics import (alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha,
                       rho_max_of_alpha)
 from .polygon import Polygon
 
-__all__ = ['GraspResult', 'grasp_from_triple', 'no_grasp']
+__all__ = ['GraspResult', 'grasp_at_center', 'grasp_from_triple', 'no_grasp']
 
 
 @dataclass(frozen=True)
@@ -124,4 +124,30 @@ def grasp_from_triple(polygon: Polygon, slabs: Slabs, triple, algorithm: str,
         forces=equilibrium_forces(normals), alpha_max=alpha,
         rho_con=float(rho_con_of_alpha(alpha)), rho_max=float(rho_max_of_alpha(alpha)),
         tolerance=0.0 if point_site else radius * polygon.scale,
+        algorithm=algorithm, vertices=polygon.vertices, stats=dict(stats or {}))
+
+
+def grasp_at_center(polygon: Polygon, slabs: Slabs, triple, center_local: np.ndarray,
+                    algorithm: str, stats: dict | None = None) -> GraspResult:
+    """The grasp of a force-closure triple of sites whose normals meet at a given centre.
+
+    Like :func:`grasp_from_triple`, but the centre is given (local frame; it
+    must lie in the three slabs) and the tolerance is the largest disk *at
+    that centre* inside them: the distance to the nearest slab boundary line
+    (0 for a point site).
+    """
+    sites = sorted((int(t) for t in triple), key=lambda t: (int(slabs.edge[t]), t))
+    c = np.asarray(center_local, dtype=float)
+    s = slabs.u[sites] @ c
+    margin = np.minimum(s - slabs.lo[sites], slabs.hi[sites] - s)
+    margin = np.where(slabs.hi[sites] > slabs.lo[sites], margin, 0.0)
+    normals = slabs.normals[sites]
+    alpha = float(alpha_max_of_angles(*slabs.angles[sites]))
+    return GraspResult(
+        feasible=True, edges=tuple(int(e) for e in slabs.edge[sites]),
+        contacts=polygon.to_world(feet_on_edges(slabs, polygon.local, sites, c)),
+        normals=normals.copy(), center=polygon.to_world(c),
+        forces=equilibrium_forces(normals), alpha_max=alpha,
+        rho_con=float(rho_con_of_alpha(alpha)), rho_max=float(rho_max_of_alpha(alpha)),
+        tolerance=max(0.0, float(margin.min())) * polygon.scale,
         algorithm=algorithm, vertices=polygon.vertices, stats=dict(stats or {}))

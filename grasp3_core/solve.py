@@ -1,21 +1,19 @@
-"""Solver selection: validate, then run the named exact solver."""
+"""The one-call API: validate, then run the named exact solver."""
 
 from __future__ import annotations
 
-from .brute import solve_brute
-from .errors import UnknownAlgorithmError
-from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
+from typing import Sequence
+
+from .plan import ALGORITHMS, DEFAULT_ALGORITHM, PlanOptions, plan
+from .polygon import DEFAULT_MAX_VERTICES
 from .result import GraspResult
 
 __all__ = ['ALGORITHMS', 'DEFAULT_ALGORITHM', 'solve']
 
-#: Solver names accepted by :func:`solve`.
-ALGORITHMS = ('sweep', 'brute')
-DEFAULT_ALGORITHM = 'sweep'
-
 
 def solve(vertices, *, algorithm: str = DEFAULT_ALGORITHM,
-          max_vertices: int = DEFAULT_MAX_VERTICES) -> GraspResult:
+          max_vertices: int = DEFAULT_MAX_VERTICES, keep_out: Sequence = (),
+          finger_radius: float = 0.0, center: Sequence[float] | None = None) -> GraspResult:
     """Optimal three-finger frictionless grasp of a simple polygon.
 
     Parameters
@@ -28,6 +26,12 @@ def solve(vertices, *, algorithm: str = DEFAULT_ALGORITHM,
         ``'brute'``: the O(n^3) reference (section IV).  Both are exact.
     max_vertices : int
         Largest accepted number of vertices.
+    keep_out, finger_radius :
+        Forbidden regions (section VI.A): keep-out polygons (their inside and
+        boundary may not be touched) and the distance every contact keeps
+        from both ends of its edge.
+    center : [x, y] or None
+        Fixed concurrency point (section VI.B, last paragraph).
 
     Returns
     -------
@@ -47,12 +51,6 @@ def solve(vertices, *, algorithm: str = DEFAULT_ALGORITHM,
     >>> round(r.rho_con, 12), r.edges
     (0.5, (0, 1, 2))
     """
-    if algorithm not in ALGORITHMS:
-        raise UnknownAlgorithmError(
-            f"unknown algorithm {algorithm!r}; choose one of {', '.join(ALGORITHMS)}")
-    polygon = vertices if isinstance(vertices, Polygon) else validate_polygon(
-        vertices, max_vertices=max_vertices)
-    if algorithm == 'brute':
-        return solve_brute(polygon)
-    from .sweep import solve_sweep
-    return solve_sweep(polygon)
+    return plan(vertices, PlanOptions(algorithm=algorithm, max_vertices=max_vertices,
+                                      keep_out=keep_out, finger_radius=finger_radius,
+                                      center=center)).best

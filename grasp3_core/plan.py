@@ -1,0 +1,207 @@
+"""One planning request, every variant: the entry point of the CLI and the ROS node.
+
+:func:`plan` validates the polygon and the options, builds the contact sites
+(forbidden regions, section VI.A), runs the chosen exact solver (or the
+fixed-centre method of VI.B), optionally lists all optimal / the epsilon
+band / the k best grasps (VI.C), and rates them with friction (III).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Sequence
+
+import numpy as np
+
+from .brute import brute_optimal_triples
+from .errors import InvalidCenterError, InvalidParameterError, UnknownAlgorithmError
+from .forbidden import feasible_sites
+from .geometry import Slabs
+from .optima import optimal_band, top_triples
+from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
+from .result import GraspResult, grasp_at_center, grasp_from_triple, no_grasp
+from .sweep import sweep_optimal_triples
+
+__all__ = ['ALGORITHMS', 'DEFAULT_ALGORITHM', 'PlanOptions', 'Plan', 'plan']
+
+#: Solver names.
+ALGORITHMS = ('sweep', 'brute')
+DEFAULT_ALGORITHM = 'sweep'
+
+
+@dataclass(frozen=True)
+class PlanOptions:
+    """What to plan.  Lengths are in the polygon's units (metres for ROS).
+
+    Attributes
+    ----------
+    algorithm : 'sweep' (O(n^2 log n)) or 'brute' (O(n^3) reference); both exact.
+    max_vertices : largest accepted polygon.
+    keep_out : keep-out polygons; boundary inside or on them is forbidden.
+    finger_radius : contacts stay at least this far from both ends of their edge.
+    center : a fixed concurrency point [x, y], or None (optimise it).
+    all_optimal : also list every optimal grasp.
+    eps : with ``all_optimal``, list every grasp with rho_con >= rho* - eps.
+    top : also list the ``top`` best grasps (0: don't).
+    mu : friction coefficient for the closure-quality report, or None.
+    torque_length : torques are divided by it in the friction report.
+    """
+
+    algorithm: str = DEFAULT_ALGORITHM
+    max_vertices: int = DEFAULT_MAX_VERTICES
+    keep_out: Sequence = ()
+    finger_radius: float = 0.0
+    center: Sequence[float] | None = None
+    all_optimal: bool = False
+    eps: float = 0.0
+    top: int = 0
+    mu: float | None = None
+    torque_length: float = 1.0
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The answer to a :class:`PlanOptions` request.
+
+    ``best`` is the optimal grasp (``feasible = False`` if none); ``grasps``
+    the listed grasps, best first, when ``all_optimal`` or ``top`` was asked
+    (else empty); ``friction`` the friction report of each listed grasp and
+    of ``best`` (``friction[0]`` belongs to ``best``), when ``mu`` was given.
+    """
+
+    best: GraspResult
+    grasps: tuple = ()
+    listed: bool = False
+    friction: tuple = ()
+    options: PlanOptions = field(default_factory=PlanOptions)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The CLI's JSON: the best grasp's fields, plus ``grasps`` and ``friction`` when asked."""
+        out = self.best.to_dict()
+        if self.options.mu is not None:
+            out['friction'] = _friction_dict(self.friction[0] if self.friction else None)
+        if self.listed:
+            items = []
+            for k, g in enumerate(self.grasps):
+                d = g.to_dict()
+                if self.options.mu is not None:
+                    d['friction'] = _friction_dict(self.friction[k + 1])
+                items.append(d)
+            out['grasps'] = items
+        return out
+
+
+def _friction_dict(fq) -> dict | None:
+    return None if fq is None else fq.to_dict()
+
+
+def _check_options(o: PlanOptions) -> None:
+    if o.algorithm not in ALGORITHMS:
+        raise UnknownAlgorithmError(
+            f"unknown algorithm {o.algorithm!r}; choose one of {', '.join(ALGORITHMS)}")
+    if not (isinstance(o.top, (int, np.integer)) and o.top >= 0):
+        raise InvalidParameterError(f'top must be a whole number >= 0, got {o.top!r}')
+    if not (math.isfinite(o.eps) and o.eps >= 0):
+        raise InvalidParameterError(f'eps must be a finite number >= 0, got {o.eps!r}')
+    if o.mu is not None and not (math.isfinite(o.mu) and o.mu > 0):
+        raise InvalidParameterError(f'mu must be finite and > 0, got {o.mu!r}')
+    if not (math.isfinite(o.torque_length) and o.torque_length > 0):
+        raise InvalidParameterError(
+            f'torque_length must be finite and > 0, got {o.torque_length!r}')
+
+
+def _center(c) -> np.ndarray:
+    try:
+        arr = np.array(c, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InvalidCenterError(f'centre must be a point [x, y] ({exc})') from None
+    if arr.shape != (2,):
+        raise InvalidCenterError(f'centre must be a point [x, y], got shape {arr.shape}')
+    if not np.all(np.isfinite(arr)):
+        raise InvalidCenterError(
+            f'centre has a non-finite coordinate ({float(arr[0])!r}, {float(arr[1])!r})')
+    return arr
+
+
+def _subset(slabs: Slabs, keep: np.ndarray) -> Slabs:
+    return Slabs(u=slabs.u[keep], lo=slabs.lo[keep], hi=slabs.hi[keep],
+                 normals=slabs.normals[keep], angles=slabs.angles[keep],
+                 edge=slabs.edge[keep], closure_eps=slabs.closure_eps)
+
+
+def plan(vertices, options: PlanOptions | None = None) -> Plan:
+    """Plan the optimal three-finger grasp(s) of a simple polygon under ``options``.
+
+    Raises the specific :class:`~grasp3_core.errors.Grasp3Error` subclass for
+    a bad polygon, keep-out polygon, centre or parameter.
+
+    Examples
+    --------
+    >>> p = plan([[0, 0], [2, 0], [1, 3 ** 0.5]], PlanOptions(top=2, mu=0.2))
+    >>> round(p.best.rho_con, 9), len(p.grasps), p.friction[0].mu
+    (0.5, 1, 0.2)
+    """
+    o = options or PlanOptions()
+    _check_options(o)
+    polygon = vertices if isinstance(vertices, Polygon) else validate_polygon(
+        vertices, max_vertices=o.max_vertices)
+    if o.keep_out or o.finger_radius:
+        slabs = feasible_sites(polygon, o.keep_out, o.finger_radius)
+    else:
+        slabs = polygon.slabs()
+    stats: dict = {'sites': int(len(slabs.lo))}
+    if o.center is not None:
+        best, listed = _plan_at_center(polygon, slabs, _center(o.center), o, stats)
+    else:
+        best, listed = _plan_free(polygon, slabs, o, stats)
+    friction: tuple = ()
+    if o.mu is not None:
+        from .friction import friction_quality
+        friction = tuple(friction_quality(g, o.mu, o.torque_length) for g in (best, *listed))
+    return Plan(best=best, grasps=tuple(listed), listed=bool(o.all_optimal or o.top),
+                friction=friction, options=o)
+
+
+def _listing(slabs: Slabs, rho: float, o: PlanOptions):
+    """Triples to list (best first) for all_optimal / eps / top; the best one first."""
+    if o.all_optimal:
+        T, _, _ = optimal_band(slabs, rho, o.eps)
+        if o.top:
+            T = T[:o.top]
+        return T
+    if o.top:
+        return top_triples(slabs, rho, o.top)[0]
+    return np.zeros((0, 3), dtype=int)
+
+
+def _plan_free(polygon: Polygon, slabs: Slabs, o: PlanOptions, stats: dict):
+    if len(slabs.lo) < 3:
+        return no_grasp(polygon, o.algorithm, stats), []
+    if o.algorithm == 'brute':
+        rho, T, _ = brute_optimal_triples(slabs)
+    else:
+        rho, T, _ = sweep_optimal_triples(slabs, stats=stats)
+    if len(T) == 0:
+        return no_grasp(polygon, o.algorithm, stats), []
+    best = grasp_from_triple(polygon, slabs, T[0], o.algorithm, stats)
+    listed = [grasp_from_triple(polygon, slabs, t, o.algorithm) for t in _listing(slabs, rho, o)]
+    return best, listed
+
+
+def _plan_at_center(polygon: Polygon, slabs: Slabs, c: np.ndarray, o: PlanOptions,
+                    stats: dict):
+    """Paper VI.B: only the sites whose slab holds c; the best triple of their normals."""
+    from .centered import active_edges_at
+    from .circle import best_triple_on_circle
+    c_local = polygon.to_local(c)
+    active = active_edges_at(slabs, c_local)
+    stats['active_sites'] = int(active.size)
+    name = 'fixed-center'
+    found = best_triple_on_circle(slabs.angles[active]) if active.size >= 3 else None
+    if found is None or not (found[0] > 0):
+        return no_grasp(polygon, name, stats), []
+    sub = _subset(slabs, active)
+    best = grasp_at_center(polygon, sub, found[1], c_local, name, stats)
+    listed = [grasp_at_center(polygon, sub, t, c_local, name) for t in _listing(sub, found[0], o)]
+    return best, listed

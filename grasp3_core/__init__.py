@@ -11,19 +11,22 @@ False
 """
 
 from .default_part import DEFAULT_PART
-from .errors import (Grasp3Error, InputFormatError, InvalidPolygonError,
-                     MalformedVerticesError, NonFiniteCoordinateError, NonPlanarError,
-                     RepeatedVertexError, SelfIntersectionError, TooFewVerticesError,
-                     TooManyVerticesError, UnknownAlgorithmError, ZeroAreaError)
+from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidKeepOutError,
+                     InvalidParameterError, InvalidPolygonError, MalformedVerticesError,
+                     NonFiniteCoordinateError, NonPlanarError, RepeatedVertexError,
+                     SelfIntersectionError, TooFewVerticesError, TooManyVerticesError,
+                     UnknownAlgorithmError, ZeroAreaError)
+from .plan import Plan, PlanOptions, plan
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
 from .result import GraspResult
 from .solve import ALGORITHMS, DEFAULT_ALGORITHM, solve
 
 __all__ = [
     'ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_VERTICES', 'DEFAULT_PART',
-    'Grasp3Error', 'GraspResult', 'InputFormatError', 'InvalidPolygonError',
+    'Grasp3Error', 'GraspResult', 'InputFormatError', 'InvalidCenterError',
+    'InvalidKeepOutError', 'InvalidParameterError', 'InvalidPolygonError', 'Plan', 'PlanOptions',
     'MalformedVerticesError', 'NonFiniteCoordinateError', 'NonPlanarError', 'Polygon',
     'RepeatedVertexError', 'SelfIntersectionError', 'TooFewVerticesError',
-    'TooManyVerticesError', 'UnknownAlgorithmError', 'ZeroAreaError', 'solve',
+    'TooManyVerticesError', 'UnknownAlgorithmError', 'ZeroAreaError', 'plan', 'solve',
     'validate_polygon',
 ]

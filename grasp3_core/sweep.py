@@ -303,6 +303,9 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True,
     st = stats if stats is not None else {}
     n = len(slabs.lo)
     st.update(lines=0, cells=0, events=0, tests_passed=0, tests_failed=0, shortcut_triples=0)
+    if n < 3:
+        st['path'] = 'none'
+        return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
     index = AngleIndex(slabs.angles)
     if shortcut:
         found = _shortcut(slabs, index, st)

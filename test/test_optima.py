@@ -1,0 +1,112 @@
+"""All optimal grasps, the epsilon band and the k best (paper, section VI.C).
+
+Reference: every feasible force-closure triple, enumerated exhaustively.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import polygons as pg
+from grasp3_core import validate_polygon
+from grasp3_core.brute import all_triples, brute_optimal_triples
+from grasp3_core.forbidden import feasible_sites
+from grasp3_core.geometry import SLAB_TOL, slab_chebyshev_radius
+from grasp3_core.metrics import alpha_max_of_angles
+from grasp3_core.optima import optimal_band, top_triples
+
+
+def _all_feasible(S):
+    """(triples, rho) of every feasible force-closure triple, by exhaustion."""
+    T = np.concatenate(list(all_triples(len(S.lo))))
+    a = alpha_max_of_angles(*S.angles[T].T)
+    ok = a < np.pi - S.closure_eps
+    T, a = T[ok], a[ok]
+    R = slab_chebyshev_radius(S, *T.T)
+    ok = R > SLAB_TOL
+    return T[ok], np.cos(a[ok] / 2)
+
+
+def _cases(seed, count):
+    rng = np.random.default_rng(seed)
+    for k in range(count):
+        kind = k % 4
+        if kind == 0:
+            V = pg.random_convex(rng, int(rng.integers(4, 14)))
+        elif kind == 1:
+            V = pg.random_star(rng, int(rng.integers(4, 14)))
+        elif kind == 2:
+            V = pg.random_simple(rng, int(rng.integers(4, 12)))
+        else:
+            V = pg.regular(int(rng.integers(3, 25)))
+        yield V
+
+
+@pytest.mark.parametrize('seed', range(4))
+def test_band_lists_exactly_the_feasible_triples_within_eps_of_the_optimum(seed):
+    checked = 0
+    for V in _cases(seed, 60):
+        S = validate_polygon(V).slabs()
+        rho, _, _ = brute_optimal_triples(S)
+        if rho == 0:
+            continue
+        T, r = _all_feasible(S)
+        for eps in (0.0, 1e-3, 0.05, 0.2):
+            got, got_rho, _ = optimal_band(S, rho, eps)
+            want = {tuple(t) for t, x in zip(T.tolist(), r) if x >= rho - eps - 1e-12}
+            assert {tuple(t) for t in got.tolist()} == want
+            assert len(got) == len(want)                      # each triple once
+            assert np.all(np.diff(got_rho) <= 1e-12)           # best first
+        checked += 1
+    assert checked > 30
+
+
+@pytest.mark.parametrize('seed', range(3))
+def test_top_k_are_the_k_best_feasible_triples(seed):
+    rng = np.random.default_rng(100 + seed)
+    for V in _cases(100 + seed, 50):
+        S = validate_polygon(V).slabs()
+        rho, _, _ = brute_optimal_triples(S)
+        if rho == 0:
+            continue
+        _, r = _all_feasible(S)
+        k = int(rng.integers(1, 12))
+        got, got_rho, _ = top_triples(S, rho, k)
+        best = np.sort(r)[::-1][:k]
+        assert len(got) == min(k, len(r))
+        assert np.allclose(got_rho, best, atol=1e-12)
+        assert len({tuple(t) for t in got.tolist()}) == len(got)
+
+
+@pytest.mark.parametrize('m', [3, 4, 5, 8])
+def test_regular_3m_gon_has_m_optimal_triples(m):
+    """Rotations of (i, i+m, i+2m): m of them, each with rho_con = 1/2."""
+    S = validate_polygon(pg.regular(3 * m)).slabs()
+    got, rho, _ = optimal_band(S, 0.5)
+    assert sorted(map(tuple, got.tolist())) == [(i, i + m, i + 2 * m) for i in range(m)]
+    assert np.allclose(rho, 0.5)
+
+
+def test_no_grasp_lists_nothing():
+    S = validate_polygon(pg.rectangle(2, 1)).slabs()
+    assert len(optimal_band(S, 0.0)[0]) == 0
+    assert len(top_triples(S, 0.0, 5)[0]) == 0
+
+
+def test_band_over_forbidden_sites_matches_exhaustion():
+    rng = np.random.default_rng(9)
+    for _ in range(30):
+        V = pg.random_star(rng, int(rng.integers(5, 12)))
+        P = validate_polygon(V)
+        c = rng.uniform(-0.5, 0.5, 2)
+        S = feasible_sites(P, [c + 0.3 * np.array([[-1, -1], [1, -1], [1, 1], [-1, 1.0]])], 0.02)
+        if len(S.lo) < 3:
+            continue
+        rho, _, _ = brute_optimal_triples(S)
+        if rho == 0:
+            continue
+        T, r = _all_feasible(S)
+        got, _, _ = optimal_band(S, rho, 0.1)
+        assert {tuple(t) for t in got.tolist()} == {
+            tuple(t) for t, x in zip(T.tolist(), r) if x >= rho - 0.1 - 1e-12}

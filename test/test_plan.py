@@ -1,0 +1,91 @@
+"""plan(): one request for every variant, as the CLI and the ROS service use it."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import polygons as pg
+from grasp3_core import (DEFAULT_PART, InvalidCenterError, InvalidParameterError,
+                         UnknownAlgorithmError, plan, solve)
+from grasp3_core.plan import PlanOptions
+
+
+def test_default_request_is_solve():
+    p = plan(DEFAULT_PART)
+    r = solve(DEFAULT_PART)
+    assert p.best.edges == r.edges and p.best.rho_con == r.rho_con
+    assert p.grasps == () and not p.listed and p.friction == ()
+    d = p.to_dict()
+    assert 'grasps' not in d and 'friction' not in d
+
+
+def test_listing_keeps_top_level_fields_of_the_best_grasp():
+    p = plan(DEFAULT_PART, PlanOptions(all_optimal=True, eps=0.1, mu=0.3, torque_length=0.1))
+    d = json.loads(json.dumps(p.to_dict()))
+    best = solve(DEFAULT_PART).to_dict()
+    for key in ('feasible', 'rho_con', 'rho_max', 'alpha_max', 'edges', 'contacts', 'center'):
+        assert d[key] == best[key]
+    assert d['grasps'][0]['edges'] == best['edges']
+    rhos = [g['rho_con'] for g in d['grasps']]
+    assert rhos == sorted(rhos, reverse=True) and rhos[-1] >= rhos[0] - 0.1 - 1e-12
+    assert d['friction']['mu'] == 0.3 and d['friction']['torque_length'] == 0.1
+    assert all(g['friction']['quality'] > 0 for g in d['grasps'])
+    assert set(d['grasps'][0]) == set(best) | {'friction'}
+
+
+def test_fixed_centre_at_the_optimal_centre_gives_the_optimum():
+    r = solve(DEFAULT_PART)
+    c = plan(DEFAULT_PART, PlanOptions(center=r.center)).best
+    assert c.algorithm == 'fixed-center'
+    assert c.rho_con == pytest.approx(r.rho_con, abs=1e-12)
+    assert np.allclose(c.center, r.center)
+
+
+def test_fixed_centre_never_beats_the_free_optimum_and_lists_top_k():
+    rng = np.random.default_rng(4)
+    for _ in range(40):
+        V = pg.random_star(rng, int(rng.integers(4, 15)))
+        free = solve(V).rho_con
+        c = rng.uniform(-0.7, 0.7, 2)
+        p = plan(V, PlanOptions(center=c, top=3))
+        assert p.best.rho_con <= free + 1e-12
+        if p.best.feasible:
+            assert np.allclose(p.best.center, c)
+            assert p.grasps[0].rho_con == pytest.approx(p.best.rho_con)
+            for q, nrm in zip(p.best.contacts, p.best.normals):   # normal lines through c
+                assert abs(nrm[0] * (c[1] - q[1]) - nrm[1] * (c[0] - q[0])) < 1e-9
+            assert p.best.tolerance > 0
+
+
+def test_fixed_centre_with_keep_out_uses_only_feasible_sites():
+    V = pg.regular(6)
+    free = plan(V, PlanOptions(center=(0, 0))).best
+    keep = [free.contacts[0] + 0.05 * np.array([[-1, -1], [1, -1], [1, 1], [-1, 1.0]])]
+    p = plan(V, PlanOptions(center=(0, 0), keep_out=keep)).best
+    assert p.feasible and p.rho_con == pytest.approx(0.5)
+    assert free.edges[0] not in p.edges
+
+
+@pytest.mark.parametrize('options,error,match', [
+    (dict(algorithm='fast'), UnknownAlgorithmError, "unknown algorithm 'fast'"),
+    (dict(top=-1), InvalidParameterError, 'top must be a whole number >= 0'),
+    (dict(eps=-0.1), InvalidParameterError, 'eps must be a finite number >= 0'),
+    (dict(mu=0.0), InvalidParameterError, 'mu must be finite and > 0'),
+    (dict(mu=math.inf), InvalidParameterError, 'mu must be finite and > 0'),
+    (dict(torque_length=0.0), InvalidParameterError, 'torque_length must be finite and > 0'),
+    (dict(center=(1, math.nan)), InvalidCenterError, 'non-finite coordinate'),
+    (dict(center=(1, 2, 3)), InvalidCenterError, r'got shape \(3,\)'),
+])
+def test_bad_options_are_specific_errors(options, error, match):
+    with pytest.raises(error, match=match):
+        plan(DEFAULT_PART, PlanOptions(**options))
+
+
+def test_infeasible_part_reports_no_friction_and_lists_nothing():
+    p = plan(pg.rectangle(3, 1), PlanOptions(all_optimal=True, top=4, mu=0.5))
+    d = p.to_dict()
+    assert d['feasible'] is False and d['grasps'] == [] and d['friction'] is None

@@ -37,14 +37,12 @@ from dataclasses import replace
 import numpy as np
 
 from .circle import best_triple_on_circle
-from .errors import Grasp3Error
-from .geometry import SLAB_TOL, Slabs, edge_slabs, feet_on_edges
-from .metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha, rho_max_of_alpha
+from .errors import InvalidCenterError
+from .geometry import SLAB_TOL, Slabs
 from .polygon import Polygon, validate_polygon
-from .result import GraspResult, grasp_from_triple, no_grasp
+from .result import GraspResult, grasp_at_center, grasp_from_triple, no_grasp
 
 __all__ = [
-    'InvalidCenterError',
     'active_edges_at',
     'common_slab_point',
     'is_circular_convex',
@@ -63,10 +61,6 @@ _LP_TOL = 1e-13
 _LP_EPS = 1e-14
 
 _LP_SEED = 0x67726173   # fixed: the LP's constraint order, hence its result, is deterministic
-
-
-class InvalidCenterError(Grasp3Error, ValueError):
-    """A fixed centre that is not one finite point ``[x, y]``."""
 
 
 # --- the active set at a point ----------------------------------------------
@@ -103,13 +97,6 @@ def active_edges_at(slabs: Slabs, c_local) -> np.ndarray:
     return np.flatnonzero((s - slabs.lo > SLAB_TOL) & (slabs.hi - s > SLAB_TOL))
 
 
-def _margins(slabs: Slabs, edges, c_local: np.ndarray) -> np.ndarray:
-    """Distance from c to the nearer boundary line of each edge's slab (local units)."""
-    edges = np.asarray(edges, dtype=int)
-    s = slabs.u[edges] @ c_local
-    return np.minimum(s - slabs.lo[edges], slabs.hi[edges] - s)
-
-
 # --- the fixed-centre grasp ---------------------------------------------------
 
 def _as_polygon(polygon) -> Polygon:
@@ -127,28 +114,6 @@ def _as_center(center) -> np.ndarray:
         raise InvalidCenterError(
             f'centre has a non-finite coordinate ({float(c[0])!r}, {float(c[1])!r})')
     return c
-
-
-def _grasp_at_center(polygon: Polygon, slabs: Slabs, edges: tuple, c_local: np.ndarray,
-                     algorithm: str, stats: dict) -> GraspResult:
-    """The grasp of a force-closure triple concurrent at the given (active) centre.
-
-    Like :func:`~grasp3_core.result.grasp_from_triple`, but the centre is
-    given instead of the centre of the triple's largest slab disk; the
-    tolerance is the largest disk *at that centre* inside the three slabs.
-    """
-    idx = list(edges)
-    normals = slabs.normals[idx]
-    alpha = float(alpha_max_of_angles(*slabs.angles[idx]))
-    radius = float(_margins(slabs, edges, c_local).min())
-    return GraspResult(
-        feasible=True, edges=edges,
-        contacts=polygon.to_world(feet_on_edges(slabs, polygon.local, edges, c_local)),
-        normals=normals.copy(), center=polygon.to_world(c_local),
-        forces=equilibrium_forces(normals), alpha_max=alpha,
-        rho_con=float(rho_con_of_alpha(alpha)), rho_max=float(rho_max_of_alpha(alpha)),
-        tolerance=radius * polygon.scale, algorithm=algorithm, vertices=polygon.vertices,
-        stats=dict(stats))
 
 
 def solve_fixed_center(polygon, center) -> GraspResult:
@@ -191,15 +156,15 @@ def solve_fixed_center(polygon, center) -> GraspResult:
     """
     polygon = _as_polygon(polygon)
     c = _as_center(center)
-    slabs = edge_slabs(polygon.local, polygon.orientation)
+    slabs = polygon.slabs()
     c_local = polygon.to_local(c)
     active = active_edges_at(slabs, c_local)
     stats = {'active_edges': int(active.size)}
-    best = best_triple_on_circle(slabs.angles[active])
+    best = best_triple_on_circle(slabs.angles[active], closure_eps=slabs.closure_eps)
     if best is None:
         return no_grasp(polygon, 'fixed-center', stats)
-    edges = tuple(int(e) for e in active[list(best[1])])   # ascending, as active is
-    result = _grasp_at_center(polygon, slabs, edges, c_local, 'fixed-center', stats)
+    result = grasp_at_center(polygon, slabs, active[list(best[1])], c_local,
+                             'fixed-center', stats)
     # report the centre exactly as given (to_world(to_local(c)) may round)
     return replace(result, center=c)
 
@@ -388,7 +353,7 @@ def is_circular_convex(polygon) -> bool:
     False
     """
     polygon = _as_polygon(polygon)
-    slabs = edge_slabs(polygon.local, polygon.orientation)
+    slabs = polygon.slabs()
     if not _is_convex(polygon, slabs):
         return False
     # interior of convex P with margin r:  n_e·(x - v_e) >= r,  i.e. -n_e·x + r <= -n_e·v_e
@@ -423,12 +388,12 @@ def solve_circular(polygon) -> GraspResult | None:
     0.5
     """
     polygon = _as_polygon(polygon)
-    slabs = edge_slabs(polygon.local, polygon.orientation)
+    slabs = polygon.slabs()
     c = common_slab_point(slabs)
     if c is None:
         return None
     stats = {'active_edges': polygon.n}
-    best = best_triple_on_circle(slabs.angles)
+    best = best_triple_on_circle(slabs.angles, closure_eps=slabs.closure_eps)
     if best is None:
         return no_grasp(polygon, 'circular', stats)
     return grasp_from_triple(polygon, slabs, best[1], 'circular', stats)

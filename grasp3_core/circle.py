@@ -36,7 +36,7 @@ Two monotonicities make it linear:
 
 Three pointers rotate forwards only: p (the backward point of the limiting
 gap) over ``0..m-1``; q (its forward point), advanced while ``(p, q)`` is
-infeasible and ``g < pi - FORCE_CLOSURE_EPS``; and r, the first position
+infeasible and ``g < pi - closure_eps``; and r, the first position
 with ``a_r >= M(p, q)``, which only advances because ``M`` grows with both
 p and q.
 
@@ -54,13 +54,14 @@ Ties and tolerances
 Exact ties (a regular hexagon: ``r`` exactly on an end of ``I``) are common,
 so the test accepts ``|a_r - M| <= half_width + RHO_TIE / 2``: a triple
 whose largest gap exceeds g by at most ``RHO_TIE / 2`` radians, which moves
-``rho_con = cos(alpha / 2)`` by at most ``RHO_TIE / 4``.  The returned ``alpha_max`` is recomputed from
+``rho_con = cos(alpha / 2)`` by at most ``RHO_TIE / 4``.  The returned triple's ``alpha_max`` is recomputed from
 the three input angles by :func:`~grasp3_core.metrics.alpha_max_of_angles`,
-exactly as the brute-force solvers do.  Among the triples the rotation meets
+exactly as the brute-force solvers do, and reported as
+``rho_con = cos(alpha_max / 2)``.  Among the triples the rotation meets
 (one per p) within ``RHO_TIE`` radians of the best, the lexicographically
 smallest sorted index triple wins; equal angles are represented by their
-smallest index.  Altogether the returned ``alpha_max`` exceeds the exact
-optimum by at most ``1.5 * RHO_TIE`` radians, so its ``rho_con`` is within
+smallest index.  Altogether the returned triple's ``alpha_max`` exceeds the
+exact optimum by at most ``1.5 * RHO_TIE`` radians, so its ``rho_con`` is within
 ``0.75 * RHO_TIE`` of the best: among the optimal triples as
 :func:`grasp3_core.triples.select_optimal` defines them.
 """
@@ -78,7 +79,8 @@ __all__ = ['best_triple_on_circle']
 _ALPHA_SLACK = 0.5 * RHO_TIE
 
 
-def best_triple_on_circle(angles) -> tuple[float, tuple[int, int, int]] | None:
+def best_triple_on_circle(angles, *, closure_eps: float = FORCE_CLOSURE_EPS,
+                          ) -> tuple[float, tuple[int, int, int]] | None:
     """The three directions with the smallest largest gap, in O(m) after a sort.
 
     Parameters
@@ -86,21 +88,27 @@ def best_triple_on_circle(angles) -> tuple[float, tuple[int, int, int]] | None:
     angles : array-like, shape (m,)
         Directions in radians (any real values; taken modulo 2*pi), any
         order, duplicates allowed.
+    closure_eps : float
+        Force closure needs ``alpha_max < pi - closure_eps`` (pass
+        ``slabs.closure_eps`` for a polygon's normals).
 
     Returns
     -------
-    (alpha_max, (i, j, k)) or None
-        The smallest largest counter-clockwise gap over triples of distinct
-        indices, and such a triple (indices into ``angles``, ascending);
-        None if no triple has ``alpha_max < pi - FORCE_CLOSURE_EPS`` (no
-        force closure), in particular when ``m < 3``.
+    (rho_con, (i, j, k)) or None
+        The largest residual radius ``rho_con = cos(alpha_max / 2)`` over
+        triples of distinct indices (``alpha_max`` = the triple's largest
+        counter-clockwise gap, minimised), and such a triple (indices into
+        ``angles``, ascending), as :func:`~grasp3_core.brute.brute_optimal_triples`
+        reports its optimum; None if no triple has
+        ``alpha_max < pi - closure_eps`` (no force closure), in particular
+        when ``m < 3``.
 
     Examples
     --------
     >>> import numpy as np
-    >>> alpha, triple = best_triple_on_circle(np.radians([0, 90, 180, 270, 45, 200]))
-    >>> round(float(np.degrees(alpha)), 6), triple
-    (135.0, (2, 3, 4))
+    >>> rho, triple = best_triple_on_circle(np.radians([0, 90, 180, 270, 45, 200]))
+    >>> round(rho, 12) == round(float(np.cos(np.radians(135 / 2))), 12), triple
+    (True, (2, 3, 4))
     >>> best_triple_on_circle(np.radians([0, 90, 180, 270])) is None  # a rectangle's normals
     True
     """
@@ -117,7 +125,7 @@ def best_triple_on_circle(angles) -> tuple[float, tuple[int, int, int]] | None:
     if m < 3:
         return None
     A = np.concatenate((s, s + TWO_PI, s + 2 * TWO_PI)).tolist()
-    limit = np.pi - FORCE_CLOSURE_EPS
+    limit = np.pi - float(closure_eps)
     slack = _ALPHA_SLACK
 
     found = []                              # (p, q, r) in sorted positions, one per p at most
@@ -147,4 +155,4 @@ def best_triple_on_circle(angles) -> tuple[float, tuple[int, int, int]] | None:
     k = ok[np.lexsort((T[ok, 2], T[ok, 1], T[ok, 0]))[0]]
     if not alpha[k] < limit:
         return None
-    return float(alpha[k]), (int(T[k, 0]), int(T[k, 1]), int(T[k, 2]))
+    return float(np.cos(alpha[k] / 2)), (int(T[k, 0]), int(T[k, 1]), int(T[k, 2]))

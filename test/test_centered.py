@@ -9,11 +9,11 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from grasp3_core import Grasp3Error, solve, validate_polygon
+from grasp3_core import Grasp3Error, InvalidCenterError, solve, validate_polygon
 from grasp3_core.brute import brute_optimal_triples
-from grasp3_core.centered import (InvalidCenterError, active_edges_at, common_slab_point,
-                                  is_circular_convex, solve_circular, solve_fixed_center)
-from grasp3_core.geometry import SLAB_TOL, edge_slabs
+from grasp3_core.centered import (active_edges_at, common_slab_point, is_circular_convex,
+                                  solve_circular, solve_fixed_center)
+from grasp3_core.geometry import SLAB_TOL
 from polygons import (inner_normals_shapely, is_simple_polygon, many_parallel, random_convex,
                       random_simple, random_star, rectangle, regular, regular_rho_star,
                       st_polygons, st_seeds, transform, verify_grasp, with_collinear)
@@ -155,7 +155,7 @@ def check_fixed_grasp(V, c, r):
 def check_fixed_equals_brute(V, c):
     """solve_fixed_center = best over all triples of the edges active at c."""
     p = validate_polygon(V)
-    S = edge_slabs(p.local, p.orientation)
+    S = p.slabs()
     active = active_edges_at(S, p.to_local(np.asarray(c, dtype=float)))
     r = solve_fixed_center(p, c)
     rho = brute_over(V, active)
@@ -192,7 +192,7 @@ def test_active_edges_are_those_whose_normal_foot_from_c_is_inside_the_edge(kind
     for _ in range(40):
         V = KINDS[kind](rng, int(rng.integers(3, 15)))
         p = validate_polygon(V)
-        S = edge_slabs(p.local, p.orientation)
+        S = p.slabs()
         for c in rng.uniform(-1.3, 1.3, (20, 2)):
             t, L = foot_params(V, c)
             if np.min(np.abs(np.concatenate((t, L - t)))) < 1e-6:
@@ -206,7 +206,7 @@ def test_a_centre_on_a_slab_boundary_does_not_activate_that_edge():
     for V in [random_star(rng, 9), random_convex(rng, 7), regular(6, r=3.0),
               transform(random_simple(rng, 8), scale=1e4, shift=(5e5, -2e5))]:
         p = validate_polygon(V)
-        S = edge_slabs(p.local, p.orientation)
+        S = p.slabs()
         for e, c in slab_boundary_points(V, rng):
             assert e not in active_edges_at(S, p.to_local(c)).tolist()
 
@@ -214,7 +214,7 @@ def test_a_centre_on_a_slab_boundary_does_not_activate_that_edge():
 def test_the_activity_margin_is_slab_tol_in_local_units():
     V = transform(regular(5), scale=250.0, shift=(40.0, -7.0))
     p = validate_polygon(V)
-    S = edge_slabs(p.local, p.orientation)
+    S = p.slabs()
     u, mid = S.u[0], S.mid[0]
     x0 = p.to_local(0.5 * (V[0] + V[1]))      # edge 0's midpoint: foot at the middle
     n = S.normals[0]
@@ -334,7 +334,7 @@ def test_a_cyclic_polygon_containing_its_centre_is_circular_convex(n):
         V = V[::-1].copy()                        # either orientation
     assert is_circular_convex(V)
     p = validate_polygon(V)
-    c = common_slab_point(edge_slabs(p.local, p.orientation))
+    c = common_slab_point(p.slabs())
     t, L = foot_params(V, p.to_world(c))
     assert np.min(np.minimum(t, L - t)) > SLAB_TOL * p.scale     # every foot inside its edge
 
@@ -348,7 +348,7 @@ def test_the_common_slab_point_is_the_centre_of_the_largest_disk_in_all_slabs():
         if t % 5 == 0:
             V = cyclic(rng, int(rng.integers(3, 9)), contain=bool(t % 2))
         p = validate_polygon(V)
-        S = edge_slabs(p.local, p.orientation)
+        S = p.slabs()
         r_star = largest_disk_lp(V)
         c = common_slab_point(S)
         if r_star < -1e-9:
@@ -441,7 +441,7 @@ def test_a_sheared_parallelogram_is_circular_iff_its_top_and_bottom_slabs_overla
                   angle=0.7, scale=30.0, shift=(-4.0, 9.0))
     assert is_circular_convex(V) == circular
     p = validate_polygon(V)
-    assert (common_slab_point(edge_slabs(p.local, p.orientation)) is not None) == circular
+    assert (common_slab_point(p.slabs()) is not None) == circular
 
 
 @pytest.mark.parametrize('seed', range(20))
@@ -458,7 +458,7 @@ def test_a_collinear_split_makes_a_cyclic_polygon_not_circular():
     rng = np.random.default_rng(29)
     V, _ = with_collinear(cyclic(rng, 9), rng, 1)
     p = validate_polygon(V)
-    assert common_slab_point(edge_slabs(p.local, p.orientation)) is None
+    assert common_slab_point(p.slabs()) is None
     assert not is_circular_convex(V)
     assert solve_circular(V) is None
 
@@ -471,7 +471,7 @@ def test_a_non_convex_pentagon_with_a_common_slab_point_is_not_circular_convex()
     assert largest_disk_lp(V) == pytest.approx(1.293e-3, abs=1e-6)
     assert not is_circular_convex(V)
     p = validate_polygon(V)
-    assert common_slab_point(edge_slabs(p.local, p.orientation)) is not None
+    assert common_slab_point(p.slabs()) is not None
     r, b = solve_circular(V), solve(V, algorithm='brute')
     assert r.rho_con == pytest.approx(b.rho_con, abs=1e-12)
 
@@ -490,7 +490,7 @@ def check_circular_equals_brute(V):
     p = validate_polygon(V)
     r = solve_circular(p)
     assert r is not None
-    rho, T, _ = brute_optimal_triples(edge_slabs(p.local, p.orientation))
+    rho, T, _ = brute_optimal_triples(p.slabs())
     assert r.rho_con == pytest.approx(rho, abs=1e-12)
     if rho > 0:
         assert r.feasible and r.algorithm == 'circular'

@@ -50,14 +50,15 @@ def check_against_exhaustive(angles, *, independent=False):
         assert got is None, f'found {got} where no triple closes'
         return
     assert got is not None, f'missed the optimum {ref}'
-    alpha, triple = got
+    rho, triple = got
     assert len(set(triple)) == 3 and list(triple) == sorted(triple)
     assert all(0 <= i < len(angles) for i in triple)
-    assert alpha == pytest.approx(largest_gap(angles, triple), abs=1e-15)
+    alpha = largest_gap(angles, triple)
+    assert rho == pytest.approx(math.cos(alpha / 2), abs=1e-15)
     # within the tie tolerance: rho_con differs by at most metrics.RHO_TIE = 1e-12
     assert ref - 1e-15 <= alpha <= ref + 1.5e-12
     if independent:   # the shared test helper, once more (slow: a Python list of triples)
-        assert math.cos(alpha / 2) == pytest.approx(best_rho_of_angles(angles), abs=1e-12)
+        assert rho == pytest.approx(best_rho_of_angles(angles), abs=1e-12)
 
 
 # --- random point sets against exhaustive search ------------------------------
@@ -121,13 +122,13 @@ def test_best_gap_of_m_equally_spaced_directions_is_ceil_m_over_3_steps(m):
     if m == 4:                       # a square's normals: the best gap is pi, no closure
         assert got is None
         return
-    assert got is not None and got[0] == pytest.approx(expected, abs=1e-12)
+    assert got is not None and got[0] == pytest.approx(math.cos(expected / 2), abs=1e-12)
 
 
 def test_equilateral_directions_give_rho_one_half():
-    alpha, triple = best_triple_on_circle(np.radians([10.0, 130.0, 250.0]))
+    rho, triple = best_triple_on_circle(np.radians([10.0, 130.0, 250.0]))
     assert triple == (0, 1, 2)
-    assert math.cos(alpha / 2) == pytest.approx(0.5, abs=1e-12)
+    assert rho == pytest.approx(0.5, abs=1e-12)
 
 
 def test_a_rectangles_normals_have_no_closing_triple():
@@ -143,9 +144,9 @@ def test_fewer_than_three_distinct_directions_have_no_triple(angles):
 
 def test_duplicates_are_represented_by_their_smallest_index():
     angles = np.radians([240.0, 0.0, 120.0, 0.0, 240.0, 120.0])
-    alpha, triple = best_triple_on_circle(angles)
+    rho, triple = best_triple_on_circle(angles)
     assert triple == (0, 1, 2)
-    assert alpha == pytest.approx(TWO_PI / 3, abs=1e-12)
+    assert rho == pytest.approx(0.5, abs=1e-12)
 
 
 def test_exactly_antipodal_pair_plus_one_point_is_not_force_closure():
@@ -156,10 +157,10 @@ def test_exactly_antipodal_pair_plus_one_point_is_not_force_closure():
 def test_indices_follow_a_permutation_of_the_input():
     rng = np.random.default_rng(3)
     a = rng.uniform(0, TWO_PI, 30)
-    alpha, triple = best_triple_on_circle(a)
+    rho, triple = best_triple_on_circle(a)
     perm = rng.permutation(30)
-    alpha2, triple2 = best_triple_on_circle(a[perm])
-    assert alpha2 == pytest.approx(alpha, abs=1e-15)
+    rho2, triple2 = best_triple_on_circle(a[perm])
+    assert rho2 == pytest.approx(rho, abs=1e-15)
     assert sorted(int(perm[i]) for i in triple2) == list(triple)
 
 
@@ -167,9 +168,17 @@ def test_indices_follow_a_permutation_of_the_input():
 def test_the_optimum_is_invariant_under_rotation_and_full_turns(shift):
     rng = np.random.default_rng(11)
     a = rng.uniform(0, TWO_PI, 25)
-    alpha, _ = best_triple_on_circle(a)
-    alpha2, _ = best_triple_on_circle(a + shift)
-    assert alpha2 == pytest.approx(alpha, abs=1e-10)
+    rho, _ = best_triple_on_circle(a)
+    rho2, _ = best_triple_on_circle(a + shift)
+    assert rho2 == pytest.approx(rho, abs=1e-10)
+
+
+@pytest.mark.parametrize('eps, closes', [(1e-12, True), (1e-6, False)])
+def test_a_larger_closure_margin_rejects_a_nearly_antipodal_triple(eps, closes):
+    # gaps pi/2, pi/2 + 1e-9, pi - 1e-9: alpha_max = pi - 1e-9
+    a = np.array([0.0, math.pi / 2, math.pi + 1e-9])
+    got = best_triple_on_circle(a, closure_eps=eps)
+    assert (got is not None) == closes
 
 
 def test_a_non_finite_angle_is_a_value_error():
@@ -181,6 +190,6 @@ def test_ten_thousand_directions_take_well_under_a_second():
     import time
     a = np.random.default_rng(0).uniform(0, TWO_PI, 10_000)
     t = time.perf_counter()
-    alpha, _ = best_triple_on_circle(a)
+    rho, _ = best_triple_on_circle(a)
     assert time.perf_counter() - t < 1.0
-    assert alpha == pytest.approx(TWO_PI / 3, abs=1e-2)
+    assert rho == pytest.approx(0.5, abs=1e-3)

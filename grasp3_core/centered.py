@@ -89,8 +89,10 @@ def active_edges_at(slabs: Slabs, c_local) -> np.ndarray:
     >>> from grasp3_core.geometry import edge_slabs
     >>> square = np.array([[0., 0.], [1., 0.], [1., 1.], [0., 1.]])
     >>> s = edge_slabs(square, 1)
-    >>> active_edges_at(s, np.array([0.5, 0.5])).tolist(), active_edges_at(s, np.array([1., 0.5])).tolist()
-    ([0, 1, 2, 3], [1, 3])
+    >>> active_edges_at(s, np.array([0.5, 0.5])).tolist()
+    [0, 1, 2, 3]
+    >>> active_edges_at(s, np.array([1.0, 0.5])).tolist()   # on the slab boundaries of 0 and 2
+    [1, 3]
     """
     c = np.asarray(c_local, dtype=float)
     s = slabs.u @ c
@@ -318,7 +320,7 @@ def common_slab_point(slabs: Slabs) -> np.ndarray | None:
     >>> square = np.array([[-1., -1.], [1., -1.], [1., 1.], [-1., 1.]])
     >>> np.round(common_slab_point(edge_slabs(square, 1)), 12).tolist()
     [0.0, 0.0]
-    >>> sheared = np.array([[0., 0.], [1., 0.], [3., 1.], [2., 1.]])   # top and bottom slabs disjoint
+    >>> sheared = np.array([[0., 0.], [1., 0.], [3., 1.], [2., 1.]])  # top, bottom slabs disjoint
     >>> common_slab_point(edge_slabs(sheared, 1)) is None
     True
     """

@@ -54,16 +54,17 @@ Ties and tolerances
 Exact ties (a regular hexagon: ``r`` exactly on an end of ``I``) are common,
 so the test accepts ``|a_r - M| <= half_width + RHO_TIE / 2``: a triple
 whose largest gap exceeds g by at most ``RHO_TIE / 2`` radians, which moves
-``rho_con = cos(alpha / 2)`` by at most ``RHO_TIE / 4``.  The returned triple's ``alpha_max`` is recomputed from
-the three input angles by :func:`~grasp3_core.metrics.alpha_max_of_angles`,
-exactly as the brute-force solvers do, and reported as
-``rho_con = cos(alpha_max / 2)``.  Among the triples the rotation meets
-(one per p) within ``RHO_TIE`` radians of the best, the lexicographically
-smallest sorted index triple wins; equal angles are represented by their
-smallest index.  Altogether the returned triple's ``alpha_max`` exceeds the
-exact optimum by at most ``1.5 * RHO_TIE`` radians, so its ``rho_con`` is within
-``0.75 * RHO_TIE`` of the best: among the optimal triples as
-:func:`grasp3_core.triples.select_optimal` defines them.
+``rho_con = cos(alpha / 2)`` by at most ``RHO_TIE / 4``.  The returned
+triple's ``alpha_max`` is recomputed from the three input angles by
+:func:`~grasp3_core.metrics.alpha_max_of_angles`, exactly as the
+brute-force solvers do, and reported as ``rho_con = cos(alpha_max / 2)``.
+Among the triples the rotation meets (one per p) within ``RHO_TIE`` radians
+of the best, the lexicographically smallest sorted index triple wins; equal
+angles are represented by their smallest index.  Altogether the returned
+triple's ``alpha_max`` exceeds the exact optimum by at most ``1.5 * RHO_TIE``
+radians, so its ``rho_con`` is within ``0.75 * RHO_TIE`` of the best: among
+the optimal triples as :func:`grasp3_core.triples.select_optimal` defines
+them.
 """
 
 from __future__ import annotations

@@ -30,7 +30,7 @@ def local_scale(V):
 
 
 def foot_params(V, c):
-    """Per edge: (t, L), the foot of c on the edge line at distance t from its start, L its length."""
+    """Per edge (t, L): the foot of c on the edge line is t from the edge's start; L: length."""
     V = np.asarray(V, dtype=float)
     A, B = V, np.roll(V, -1, axis=0)
     L = np.hypot(*(B - A).T)

@@ -44,6 +44,7 @@ from .result import GraspResult, grasp_at_center, grasp_from_triple, no_grasp
 
 __all__ = [
     'active_edges_at',
+    'check_center',
     'common_slab_point',
     'is_circular_convex',
     'solve_circular',
@@ -105,7 +106,12 @@ def _as_polygon(polygon) -> Polygon:
     return polygon if isinstance(polygon, Polygon) else validate_polygon(polygon)
 
 
-def _as_center(center) -> np.ndarray:
+def check_center(center) -> np.ndarray:
+    """A fixed centre as a (2,) float64 array; InvalidCenterError if it is not one finite point.
+
+    >>> check_center((1, 2)).tolist()
+    [1.0, 2.0]
+    """
     try:
         c = np.array(center, dtype=float)
     except (TypeError, ValueError) as exc:
@@ -157,7 +163,7 @@ def solve_fixed_center(polygon, center) -> GraspResult:
     False
     """
     polygon = _as_polygon(polygon)
-    c = _as_center(center)
+    c = check_center(center)
     slabs = polygon.slabs()
     c_local = polygon.to_local(c)
     active = active_edges_at(slabs, c_local)

@@ -15,7 +15,9 @@ from typing import Any, Sequence
 import numpy as np
 
 from .brute import brute_optimal_triples
-from .errors import InvalidCenterError, InvalidParameterError, UnknownAlgorithmError
+from .centered import active_edges_at, check_center
+from .circle import best_triple_on_circle
+from .errors import InvalidParameterError, UnknownAlgorithmError
 from .forbidden import feasible_sites
 from .geometry import Slabs
 from .optima import optimal_band, top_triples
@@ -111,19 +113,6 @@ def _check_options(o: PlanOptions) -> None:
             f'torque_length must be finite and > 0, got {o.torque_length!r}')
 
 
-def _center(c) -> np.ndarray:
-    try:
-        arr = np.array(c, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise InvalidCenterError(f'centre must be a point [x, y] ({exc})') from None
-    if arr.shape != (2,):
-        raise InvalidCenterError(f'centre must be a point [x, y], got shape {arr.shape}')
-    if not np.all(np.isfinite(arr)):
-        raise InvalidCenterError(
-            f'centre has a non-finite coordinate ({float(arr[0])!r}, {float(arr[1])!r})')
-    return arr
-
-
 def _subset(slabs: Slabs, keep: np.ndarray) -> Slabs:
     return Slabs(u=slabs.u[keep], lo=slabs.lo[keep], hi=slabs.hi[keep],
                  normals=slabs.normals[keep], angles=slabs.angles[keep],
@@ -152,7 +141,7 @@ def plan(vertices, options: PlanOptions | None = None) -> Plan:
         slabs = polygon.slabs()
     stats: dict = {'sites': int(len(slabs.lo))}
     if o.center is not None:
-        best, listed = _plan_at_center(polygon, slabs, _center(o.center), o, stats)
+        best, listed = _plan_at_center(polygon, slabs, check_center(o.center), o, stats)
     else:
         best, listed = _plan_free(polygon, slabs, o, stats)
     friction: tuple = ()
@@ -192,14 +181,12 @@ def _plan_free(polygon: Polygon, slabs: Slabs, o: PlanOptions, stats: dict):
 def _plan_at_center(polygon: Polygon, slabs: Slabs, c: np.ndarray, o: PlanOptions,
                     stats: dict):
     """Paper VI.B: only the sites whose slab holds c; the best triple of their normals."""
-    from .centered import active_edges_at
-    from .circle import best_triple_on_circle
     c_local = polygon.to_local(c)
     active = active_edges_at(slabs, c_local)
     stats['active_sites'] = int(active.size)
     name = 'fixed-center'
-    found = best_triple_on_circle(slabs.angles[active]) if active.size >= 3 else None
-    if found is None or not (found[0] > 0):
+    found = best_triple_on_circle(slabs.angles[active], closure_eps=slabs.closure_eps)
+    if found is None:
         return no_grasp(polygon, name, stats), []
     sub = _subset(slabs, active)
     best = grasp_at_center(polygon, sub, found[1], c_local, name, stats)

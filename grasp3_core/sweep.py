@@ -69,9 +69,11 @@ Gaps filled (where the paper is silent or loose), and why it is correct
    (:class:`~grasp3_core.triples.AngleIndex`) when there are at most
    :func:`_budget` of them; otherwise the walk's triple is reported.
 
-Output-sensitive shortcut (exact; worst case unchanged)
--------------------------------------------------------
-Before walking, the triples whose normals alone would beat a bound G are
+Output-sensitive shortcuts (exact; worst case unchanged)
+--------------------------------------------------------
+First, circular parts (paper VI.B): when all open slabs share a point (found
+by a small LP), every edge is active there and the optimum is the best
+triple of all normals, found in O(n) after a sort.  Otherwise, before walking, the triples whose normals alone would beat a bound G are
 listed best-first in growing batches (at most O(n^2) triples in all) and
 checked directly for a common slab point.  If one is feasible, the best of
 them is the optimum: every better triple has a smaller ``alpha_max`` and is
@@ -308,6 +310,10 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True,
         return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
     index = AngleIndex(slabs.angles)
     if shortcut:
+        found = _circular(slabs, index)
+        if found is not None:
+            st['path'] = 'circular'
+            return found
         found = _shortcut(slabs, index, st)
         if found is not None:
             st['path'] = 'shortcut'
@@ -325,6 +331,25 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True,
     T = np.array([sorted(triple)])
     R = slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
     return rho, T, R
+
+
+def _circular(slabs: Slabs, index: AngleIndex):
+    """Paper VI.B: if all open slabs share a point, every edge is active there.
+
+    Then rho* is the best triple of all normals (O(n) after the sort,
+    :func:`~grasp3_core.circle.best_triple_on_circle`); the ties are listed
+    by their normals to report the reference's choice.  None when the slabs
+    share no point.
+    """
+    from .centered import common_slab_point
+    from .circle import best_triple_on_circle
+    if common_slab_point(slabs) is None:
+        return None
+    best = best_triple_on_circle(slabs.angles, closure_eps=slabs.closure_eps)
+    if best is None:
+        return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
+    alpha = float(alpha_max_of_angles(*slabs.angles[list(best[1])]))
+    return best_feasible_within(slabs, index, alpha)
 
 
 def _shortcut(slabs: Slabs, index: AngleIndex, st: dict):

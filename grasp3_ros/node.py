@@ -18,6 +18,7 @@ executor, so a long plan on one does not hold up the other. Parameters: :mod:`gr
 
 from __future__ import annotations
 
+import signal
 import sys
 import threading
 import traceback
@@ -28,6 +29,7 @@ from rclpy.exceptions import InvalidParameterValueException
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
 
 from geometry_msgs.msg import PolygonStamped
 from visualization_msgs.msg import MarkerArray
@@ -66,13 +68,13 @@ class Grasp3Node(Node):
         self.get_logger().info('ready: planning polygons from %s, service %s' % (
             self.resolve_topic_name('polygon'), self.resolve_service_name('plan_grasp')))
 
-    def plan(self, polygon: PolygonStamped):
+    def plan(self, polygon: PolygonStamped, *, markers: bool = True):
         """Plan one polygon with the current parameters.
 
         Returns
         -------
         (grasp3.msg.Grasp, visualization_msgs.msg.MarkerArray or None)
-            Markers are None when ``publish_markers`` is false.
+            Markers are None when ``markers`` or the parameter ``publish_markers`` is false.
 
         Raises
         ------
@@ -84,9 +86,9 @@ class Grasp3Node(Node):
         result = solve(plane.xy, algorithm=settings.algorithm,
                        max_vertices=settings.max_vertices)
         grasp = grasp_in_space(result, plane)
-        markers = (grasp_markers(grasp, polygon.header, scale=settings.marker_scale)
-                   if settings.publish_markers else None)
-        return grasp_to_msg(grasp, polygon.header), markers
+        array = (grasp_markers(grasp, polygon.header, scale=settings.marker_scale)
+                 if markers and settings.publish_markers else None)
+        return grasp_to_msg(grasp, polygon.header), array
 
     def _on_polygon(self, polygon: PolygonStamped) -> None:
         with self._latest_lock:
@@ -116,7 +118,7 @@ class Grasp3Node(Node):
                                     + self.resolve_topic_name('polygon'))
                 return response
         try:
-            grasp, _ = self.plan(polygon)
+            grasp, _ = self.plan(polygon, markers=False)
         except Grasp3Error as exc:
             response.success = False
             response.message = str(exc)
@@ -135,8 +137,16 @@ class Grasp3Node(Node):
 
 
 def main(args=None) -> int:
-    """Run the node until SIGINT/SIGTERM; exit status 0, or 1 on a bad start-up parameter."""
-    rclpy.init(args=args)
+    """Run the node until SIGINT/SIGTERM; exit status 0, or 1 on a bad start-up parameter.
+
+    The signals set a flag that the spin loop polls (every 0.25 s) instead of going through
+    rclpy's signal handlers: with those, rclpy 7.1.6 now and then missed a SIGINT/SIGTERM and
+    its executor went on waiting forever (a few stops in a hundred, here).
+    """
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stop.set())
     node = executor = None
     status = 0
     try:
@@ -148,7 +158,8 @@ def main(args=None) -> int:
         else:
             executor = MultiThreadedExecutor(num_threads=3)
             executor.add_node(node)
-            executor.spin()
+            while not stop.is_set() and rclpy.ok():
+                executor.spin_once(timeout_sec=0.25)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

@@ -215,10 +215,18 @@ def slab_chebyshev_center(slabs: Slabs, triple) -> tuple[np.ndarray, float]:
     r = float(slab_chebyshev_radius(slabs, np.array([i]), np.array([j]), np.array([k]))[0])
     if r <= 0:
         return np.full(2, np.nan), r
-    # the set of optimal centres, thickened by a hair so that clipping keeps it
+    # the set of optimal centres, thickened by a hair so that clipping keeps it; clipping
+    # starts from the parallelogram of the least parallel pair (it can lie far away when
+    # the edges are nearly parallel, so no fixed box would do)
     slack = 1e-12 * max(1.0, r) + (SLAB_TOL if r == 2 * SLAB_TOL else 0.0)
-    reach = 4.0 + float(np.max(np.abs(np.concatenate((slabs.lo, slabs.hi)))))
-    poly = np.array([[-reach, -reach], [reach, -reach], [reach, reach], [-reach, reach]]) * 4
+    u = slabs.u
+    pairs = ((i, j), (j, k), (k, i))
+    a, b = max(pairs, key=lambda p: abs(u[p[0], 0] * u[p[1], 1] - u[p[0], 1] * u[p[1], 0]))
+    M = np.array([u[a], u[b]])
+    grow = 2 * slack + 1e-9
+    corners = [(slabs.lo[a] - grow, slabs.lo[b] - grow), (slabs.hi[a] + grow, slabs.lo[b] - grow),
+               (slabs.hi[a] + grow, slabs.hi[b] + grow), (slabs.lo[a] - grow, slabs.hi[b] + grow)]
+    poly = np.array([np.linalg.solve(M, np.array(cv)) for cv in corners])
     for m in (i, j, k):
         um = slabs.u[m]
         rm = r if slabs.hi[m] > slabs.lo[m] else 0.0    # point sites are not shrunk

@@ -150,3 +150,18 @@ def test_shortcut_certifies_typical_parts_without_walking():
     res = solve(P)
     assert res.stats['path'] == 'shortcut'
     assert res.rho_con == pytest.approx(solve(P, algorithm='brute').rho_con, abs=1e-12)
+
+
+@pytest.mark.parametrize('V', [
+    [[0.5, 1.0], [-1.0, 3.0], [2.5, -1.5]],
+    [[1.0, 0.5], [-1.0, 3.0], [2.5, -1.5]],
+    [[0.9985469306241215, 0.5551338162278736], [0.42320619556496886, 0.553494659658017],
+     [0.1253069156272384, 0.5446159033300022], [-0.6168880773479932, 0.5166663616400937]],
+])
+def test_nearly_parallel_edges_meet_far_away_and_the_grasp_still_verifies(V):
+    """The slabs of nearly collinear edges overlap far from the part (tens of radii)."""
+    V = np.array(V)
+    for res in (solve(V), solve(V, algorithm='brute'), solve_sweep(validate_polygon(V), shortcut=False)):
+        assert res.feasible
+        pg.verify_grasp(V, res)
+        assert np.hypot(*(res.center - V.mean(axis=0))) > 10 * np.ptp(V, axis=0).max()

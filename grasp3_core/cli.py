@@ -128,16 +128,6 @@ def _positive(text: str) -> float:
     return value
 
 
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'not an integer: {text!r}') from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f'must be at least 1, got {value}')
-    return value
-
-
 def _point(text: str) -> tuple[float, float]:
     parts = text.split(',')
     if len(parts) != 2:
@@ -145,14 +135,21 @@ def _point(text: str) -> tuple[float, float]:
     return _number(parts[0]), _number(parts[1])
 
 
-def _vertex_limit(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'not an integer: {text!r}') from None
-    if value < 3:
-        raise argparse.ArgumentTypeError(f'must be at least 3, got {value}')
-    return value
+def _int_at_least(minimum: int):
+    """An argparse type: a whole number >= minimum."""
+    def convert(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f'not an integer: {text!r}') from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f'must be at least {minimum}, got {value}')
+        return value
+    return convert
+
+
+_vertex_limit = _int_at_least(3)
+_positive_int = _int_at_least(1)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -92,13 +92,7 @@ def parse_polygons_text(text: str) -> list[np.ndarray]:
     s = text.strip().lstrip('\ufeff')
     if not s or s[0] not in '{[':
         return [parse_polygon_text(text)]
-    try:
-        data = json.loads(s)
-    except json.JSONDecodeError as exc:
-        raise InputFormatError(
-            f'invalid JSON at line {exc.lineno} column {exc.colno}: {exc.msg}') from None
-    except RecursionError:
-        raise InputFormatError('invalid JSON: nested too deeply') from None
+    data = _load_json(s)
     if isinstance(data, dict) and 'keep_out' in data:
         items = data['keep_out']
         if not isinstance(items, list):
@@ -130,14 +124,18 @@ def _one_polygon(item, what: str) -> np.ndarray:
 
 # --- JSON and GeoJSON -------------------------------------------------------
 
-def _from_json(s: str) -> np.ndarray:
+def _load_json(s: str):
     try:
-        data = json.loads(s)
+        return json.loads(s)
     except json.JSONDecodeError as exc:
         raise InputFormatError(
             f'invalid JSON at line {exc.lineno} column {exc.colno}: {exc.msg}') from None
     except RecursionError:
         raise InputFormatError('invalid JSON: nested too deeply') from None
+
+
+def _from_json(s: str) -> np.ndarray:
+    data = _load_json(s)
     if isinstance(data, list):
         return _pairs(data, 'vertex')
     if not isinstance(data, dict):

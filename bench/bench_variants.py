@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""Timings of the paper's variants (sections III, VI) at n = 200 (k = 200 sites).
+
+Each row is the median of a few runs of ``grasp3_core.plan`` (or the named
+function) on a random star-shaped 200-gon (fixed seed), with the reference
+time where one exists.  Usage: bench/bench_variants.py [--n N] [--repeat R]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, '..'))
+sys.path.insert(0, os.path.join(HERE, '..', 'test'))
+
+import polygons as pg  # noqa: E402
+from grasp3_core import plan, validate_polygon  # noqa: E402
+from grasp3_core.brute import brute_optimal_triples  # noqa: E402
+from grasp3_core.forbidden import feasible_sites  # noqa: E402
+from grasp3_core.plan import PlanOptions  # noqa: E402
+
+
+def med(fn, repeat):
+    ts = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        out = fn()
+        ts.append(time.perf_counter() - t)
+    return statistics.median(ts), out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('--n', type=int, default=200)
+    ap.add_argument('--repeat', type=int, default=3)
+    a = ap.parse_args()
+    n, rep = a.n, a.repeat
+    rng = np.random.default_rng(2026)
+    V = pg.random_star(rng, n)
+    P = validate_polygon(V)
+    # keep-outs that cut every second edge in two: k = n sites from n/2 + n/2 * 2 ... exactly n
+    mids = 0.5 * (V + np.roll(V, -1, axis=0))
+    L = np.hypot(*(np.roll(V, -1, axis=0) - V).T)
+    keep = [m + 0.05 * L[i] * np.array([[-1, -1], [1, -1], [1, 1], [-1, 1.0]])
+            for i, m in enumerate(mids) if i % 2 == 0]
+    R = 0.01 * float(L.min())
+    S = feasible_sites(P, keep, R)
+    base = plan(P).best
+    rows = []
+    t, p = med(lambda: plan(P, PlanOptions(keep_out=keep, finger_radius=R)), rep)
+    tb, ref = med(lambda: brute_optimal_triples(S), 1)
+    assert abs(p.best.rho_con - ref[0]) <= 1e-9
+    rows.append((f'forbidden regions (k = {len(S.lo)} sites)', t, tb))
+    t, p = med(lambda: plan(P, PlanOptions(center=base.center)), rep)
+    rows.append(('fixed centre (the optimal one)', t, None))
+    cyc = pg.regular(n)
+    cyc = np.column_stack((np.cos(np.sort(rng.uniform(0, 2 * np.pi, n))),
+                           np.sin(np.sort(rng.uniform(0, 2 * np.pi, n)))))
+    t, p = med(lambda: plan(cyc), rep)
+    rows.append((f'circular convex (cyclic {n}-gon), path {p.best.stats.get("path")}', t, None))
+    t, p = med(lambda: plan(P, PlanOptions(all_optimal=True)), rep)
+    rows.append((f'all optimal ({len(p.grasps)} grasps)', t, None))
+    t, p = med(lambda: plan(P, PlanOptions(all_optimal=True, eps=0.01)), rep)
+    rows.append((f'epsilon band 0.01 ({len(p.grasps)} grasps)', t, None))
+    t, p = med(lambda: plan(P, PlanOptions(top=10)), rep)
+    rows.append(('top 10', t, None))
+    t, p = med(lambda: plan(P, PlanOptions(mu=0.3, torque_length=float(P.scale))), rep)
+    rows.append(('friction report (mu = 0.3)', t, None))
+    t0, _ = med(lambda: plan(P), rep)
+    print(f'# n = {n}; plain optimal grasp (sweep): {t0 * 1e3:.1f} ms')
+    print(f'{"variant":50} {"time ms":>9} {"brute ms":>9}')
+    for name, t, tb in rows:
+        print(f'{name:50} {t * 1e3:9.1f} {tb * 1e3 if tb else float("nan"):9.1f}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -14,6 +14,11 @@ the frame's own x and y, and its z is kept. Points in any other plane are fitted
 by SVD (total least squares), solved in an orthonormal in-plane basis and mapped back. Points
 farther from the fitted plane than the planarity tolerance are refused with
 :class:`grasp3_core.NonPlanarError`, naming the farthest point and its distance.
+
+Request extras (``PlanGrasp`` keep-out polygons and fixed centre) are given in the same frame
+and mapped into the *polygon's* plane coordinates (:func:`points_in_plane`,
+:func:`keep_out_in_plane`, :func:`point_in_plane`), so that the core sees one consistent 2-D
+frame. Keep-out points must lie on that plane within the tolerance; the centre is projected.
 """
 
 from __future__ import annotations
@@ -24,16 +29,21 @@ import numpy as np
 
 from geometry_msgs.msg import Point, Point32, PolygonStamped, Pose, Quaternion
 
-from grasp3_core import GraspResult, NonFiniteCoordinateError, NonPlanarError
+from grasp3_core import (GraspResult, InvalidCenterError, InvalidKeepOutError,
+                         NonFiniteCoordinateError, NonPlanarError, PlanOptions)
 
 __all__ = [
     'PlanarPolygon',
     'SpatialGrasp',
+    'plan_options_from_request',
     'grasp_in_space',
     'grasp_to_msg',
+    'keep_out_in_plane',
     'plane_of_points',
     'planar_polygon_from_msg',
+    'point_in_plane',
     'points_from_msg',
+    'points_in_plane',
     'polygon_msg_from_points',
     'pose_from_contact',
     'quaternion_from_matrix',
@@ -75,6 +85,16 @@ class PlanarPolygon:
         """Map in-plane points (k, 2) back to the message frame (k, 3)."""
         xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
         return self.origin + xy @ self.axes[:2]
+
+    def to_plane(self, points) -> np.ndarray:
+        """In-plane coordinates (k, 2) of frame points (k, 3): their orthogonal projection."""
+        P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        return (P - self.origin) @ self.axes[:2].T
+
+    def distance(self, points) -> np.ndarray:
+        """Signed distances (k,) of frame points (k, 3) from the plane [m]."""
+        P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        return (P - self.origin) @ self.axes[2]
 
     def direction_to_space(self, d) -> np.ndarray:
         """Map in-plane directions (k, 2) to directions in the message frame (k, 3)."""
@@ -209,6 +229,133 @@ def planar_polygon_from_msg(polygon: PolygonStamped, tolerance: float) -> Planar
     return plane_of_points(points_from_msg(polygon), tolerance)
 
 
+def points_in_plane(points, plane: PlanarPolygon, tolerance: float, *,
+                    what: str = 'points') -> np.ndarray:
+    """In-plane coordinates (k, 2) of frame points (k, 3) that lie on ``plane``.
+
+    Parameters
+    ----------
+    points : (k, 3) array-like of float
+        Points in the message frame [m].
+    plane : PlanarPolygon
+        The polygon's plane (its local origin and axes are used, as for the polygon).
+    tolerance : float
+        Largest accepted distance of a point from the plane [m].
+    what : str
+        How the error messages name the point set (e.g. ``'keep-out polygon 0'``).
+
+    Raises
+    ------
+    NonFiniteCoordinateError
+        A coordinate is NaN or infinite.
+    NonPlanarError
+        A point lies farther than ``tolerance`` from the plane (the farthest one is named).
+    """
+    P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    bad = np.flatnonzero(~np.isfinite(P).all(axis=1))
+    if bad.size:
+        i = int(bad[0])
+        raise NonFiniteCoordinateError(
+            f'{what}: point {i} has a non-finite coordinate '
+            f'({P[i, 0]!r}, {P[i, 1]!r}, {P[i, 2]!r})')
+    if len(P):
+        dist = np.abs(plane.distance(P))
+        far = int(np.argmax(dist))
+        if dist[far] > tolerance:
+            raise NonPlanarError(
+                f"{what}: point {far} is {dist[far]:.6g} m from the polygon's plane "
+                f'(planarity_tolerance is {tolerance:.6g} m)')
+    return plane.to_plane(P)
+
+
+def keep_out_in_plane(polygons, plane: PlanarPolygon, tolerance: float) -> list[np.ndarray]:
+    """Keep-out ``geometry_msgs/Polygon`` messages as (m, 2) arrays in ``plane``'s coordinates.
+
+    Each keep-out polygon's points must lie on the polygon's plane within ``tolerance``
+    (:func:`points_in_plane`); their validity as polygons is the core's to check.
+
+    Raises
+    ------
+    InvalidKeepOutError
+        A point is not finite or lies off the plane; the message names the keep-out polygon
+        and its point.
+    """
+    out = []
+    for i, poly in enumerate(polygons):
+        P = np.array([(p.x, p.y, p.z) for p in poly.points],
+                     dtype=np.float64).reshape(len(poly.points), 3)
+        try:
+            out.append(points_in_plane(P, plane, tolerance, what=f'keep-out polygon {i}'))
+        except (NonFiniteCoordinateError, NonPlanarError) as exc:
+            raise InvalidKeepOutError(str(exc)) from None
+    return out
+
+
+def point_in_plane(point, plane: PlanarPolygon) -> np.ndarray:
+    """In-plane coordinates (2,) of one frame point (a ``Point`` or (3,) array), projected.
+
+    A point off the plane is projected along the plane normal (no tolerance check): a fixed
+    centre only matters through the lines normal to the edges, which lie in the plane.
+
+    Raises
+    ------
+    InvalidCenterError
+        A coordinate is NaN or infinite.
+    """
+    p = np.asarray((point.x, point.y, point.z) if hasattr(point, 'x') else point,
+                   dtype=np.float64).reshape(3)
+    if not np.isfinite(p).all():
+        raise InvalidCenterError(
+            f'centre has a non-finite coordinate ({p[0]!r}, {p[1]!r}, {p[2]!r})')
+    return plane.to_plane(p)[0]
+
+
+def plan_options_from_request(request, plane: PlanarPolygon, *, algorithm: str,
+                              max_vertices: int, tolerance: float):
+    """The core's :class:`grasp3_core.PlanOptions` for a ``PlanGrasp`` request.
+
+    Parameters
+    ----------
+    request : grasp3.srv.PlanGrasp.Request, or None
+        None (the ``polygon`` topic path): the plain optimal grasp.
+    plane : PlanarPolygon
+        The request polygon's plane: keep-out polygons and the centre are mapped into its
+        coordinates, the ones the core solves ``plane.xy`` in.
+    algorithm, max_vertices :
+        The node's parameters.
+    tolerance : float
+        ``planarity_tolerance`` [m], for the keep-out points.
+
+    Returns
+    -------
+    (PlanOptions, list of (m, 2) arrays)
+        The options, and the keep-out polygons in plane coordinates (for the markers).
+        Request values are passed on unchecked (a negative ``finger_radius``, a NaN ``mu``):
+        the core refuses them with a specific :class:`grasp3_core.Grasp3Error`. ``mu == 0``
+        means no friction report and ``torque_length == 0`` means 1.0.
+
+    Raises
+    ------
+    InvalidKeepOutError
+        A keep-out point is not finite or lies off the plane.
+    InvalidCenterError
+        ``use_center`` with a non-finite centre.
+    """
+    if request is None:
+        return PlanOptions(algorithm=algorithm, max_vertices=max_vertices), []
+    keep_out = keep_out_in_plane(request.keep_out, plane, tolerance)
+    center = point_in_plane(request.center, plane) if request.use_center else None
+    mu = float(request.mu)
+    torque_length = float(request.torque_length)
+    options = PlanOptions(
+        algorithm=algorithm, max_vertices=max_vertices, keep_out=tuple(keep_out),
+        finger_radius=float(request.finger_radius), center=center,
+        all_optimal=bool(request.all_optimal), eps=float(request.eps), top=int(request.top_k),
+        mu=None if mu == 0.0 else mu,
+        torque_length=1.0 if torque_length == 0.0 else torque_length)
+    return options, keep_out
+
+
 def grasp_in_space(result: GraspResult, plane: PlanarPolygon) -> SpatialGrasp:
     """Map a core result solved on ``plane.xy`` back into the message frame."""
     if not result.feasible:
@@ -263,16 +410,25 @@ def pose_from_contact(position, inward_normal, plane_normal) -> Pose:
                                        w=float(q[3])))
 
 
-def grasp_to_msg(grasp: SpatialGrasp, header):
+def grasp_to_msg(grasp: SpatialGrasp, header, friction=None):
     """The ``grasp3/msg/Grasp`` of a grasp, in the frame and stamp of ``header``.
 
     When there is no force-closure grasp: ``force_closure`` false, empty ``contacts``,
     ``edges`` and ``forces``, ``center`` at the origin, ``alpha_max`` pi, radii 0.
+
+    ``friction``: the grasp's :class:`grasp3_core.friction.FrictionQuality`, or None (no
+    friction asked, or no grasp to rate): then the five friction fields are NaN.
     """
     from grasp3.msg import Grasp   # generated by rosidl; imported late so the rest needs no build
     r = grasp.result
     msg = Grasp()
     msg.header = header
+    nan = float('nan')
+    msg.mu = nan if friction is None else float(friction.mu)
+    msg.friction_quality = nan if friction is None else float(friction.quality)
+    msg.friction_lower_bound = nan if friction is None else float(friction.lower_bound)
+    msg.friction_paper_bound = nan if friction is None else float(friction.paper_bound)
+    msg.torque_length = nan if friction is None else float(friction.torque_length)
     msg.force_closure = bool(r.feasible)
     msg.alpha_max = float(r.alpha_max)
     msg.rho_con = float(r.rho_con)

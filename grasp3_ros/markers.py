@@ -4,6 +4,9 @@ One ``MarkerArray`` per plan, in the input polygon's frame:
 
 0. ``DELETEALL`` with an empty namespace: clears the previous plan's markers (of any ns).
 1. ``polygon``: the outline, a closed ``LINE_STRIP``.
+1b. ``keep_out`` (only for a plan with keep-out polygons): one closed red ``LINE_STRIP`` per
+   keep-out polygon (ids 0, 1, ...), as projected into the polygon's plane
+   (:func:`keep_out_markers`).
 2. ``contacts``: three ``ARROW`` markers ending at the contacts, along the inward normals
    (the direction each finger pushes).
 3. ``normals``: a ``LINE_LIST`` from each contact to the concurrency centre.
@@ -24,16 +27,20 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from grasp3_ros.conversions import SpatialGrasp
 
-__all__ = ['MARKER_NAMESPACES', 'grasp_markers']
+__all__ = ['KEEP_OUT_NAMESPACE', 'MARKER_NAMESPACES', 'grasp_markers', 'keep_out_markers']
 
 #: Namespaces of the markers, in publishing order (after the DELETEALL).
 MARKER_NAMESPACES = ('polygon', 'contacts', 'normals', 'center', 'text')
+#: Namespace of the keep-out outlines (present only when the plan had keep-out polygons; they
+#: come right after ``polygon``).
+KEEP_OUT_NAMESPACE = 'keep_out'
 
 _OUTLINE = ColorRGBA(r=0.85, g=0.85, b=0.85, a=1.0)
 _ARROW = ColorRGBA(r=0.9, g=0.2, b=0.1, a=1.0)
 _NORMAL = ColorRGBA(r=0.2, g=0.5, b=0.95, a=1.0)
 _CENTER = ColorRGBA(r=1.0, g=0.8, b=0.1, a=1.0)
 _TEXT = ColorRGBA(r=1.0, g=1.0, b=1.0, a=1.0)
+_KEEP_OUT = ColorRGBA(r=1.0, g=0.0, b=0.0, a=1.0)
 
 
 def _point(p) -> Point:
@@ -53,7 +60,32 @@ def _marker(header, ns: str, kind: int, scale, color: ColorRGBA) -> Marker:
     return m
 
 
-def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005) -> MarkerArray:
+def keep_out_markers(keep_out, header, *, scale: float = 0.005) -> list[Marker]:
+    """Closed red ``LINE_STRIP`` markers (namespace ``keep_out``, ids 0, 1, ...), one per polygon.
+
+    Parameters
+    ----------
+    keep_out : sequence of (m, 3) array-likes
+        Keep-out polygons in the message frame [m] (e.g. ``plane.to_space`` of the in-plane
+        coordinates the core used).
+    header : std_msgs.msg.Header
+        Frame and stamp, copied to every marker.
+    scale : float
+        Arrow shaft diameter of the grasp markers [m]; the line width is 0.4 of it.
+    """
+    out = []
+    for i, poly in enumerate(keep_out):
+        pts = np.asarray(poly, dtype=np.float64).reshape(-1, 3)
+        m = _marker(header, KEEP_OUT_NAMESPACE, Marker.LINE_STRIP, (0.4 * float(scale), 0.0, 0.0),
+                    _KEEP_OUT)
+        m.id = i
+        m.points = [_point(p) for p in pts] + ([_point(pts[0])] if len(pts) else [])
+        out.append(m)
+    return out
+
+
+def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005,
+                  keep_out=()) -> MarkerArray:
     """The marker array of a grasp (see the module docstring for its layout).
 
     Parameters
@@ -64,6 +96,9 @@ def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005) -> Marke
         Frame and stamp of the input polygon, copied to every marker.
     scale : float
         Arrow shaft diameter [m]; line widths, arrow length and text height follow it.
+    keep_out : sequence of (m, 3) array-likes
+        Keep-out polygons of the plan in the message frame, drawn by :func:`keep_out_markers`
+        right after the outline (none: no ``keep_out`` markers).
     """
     s = float(scale)
     clear = Marker()
@@ -76,6 +111,7 @@ def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005) -> Marke
     pts = grasp.plane.points
     outline.points = [_point(p) for p in pts] + ([_point(pts[0])] if len(pts) else [])
     markers.append(outline)
+    markers.extend(keep_out_markers(keep_out, header, scale=s))
 
     r = grasp.result
     lift = grasp.plane.normal * 2.0 * s      # keeps the text off the part's face

@@ -8,9 +8,12 @@ Interface (names relative to the node's namespace):
   (``visualization_msgs/msg/MarkerArray``), both reliable, transient local, depth 1, so a
   subscriber that joins late still gets the last result;
 - serves ``plan_grasp`` (``grasp3/srv/PlanGrasp``): plans the request's polygon (an empty one:
-  the latest received on ``polygon``) and answers with it; a bad request answers
-  ``success: false`` with the core's message, and the node goes on. The service publishes
-  nothing: it may be asked about any polygon without disturbing ``grasp`` consumers.
+  the latest received on ``polygon``) with the request's variants (keep-out polygons, finger
+  radius, fixed centre, all optimal / epsilon band / top k, friction report) through
+  :func:`grasp3_core.plan`, and answers with the best grasp and the listed ones; a bad request
+  answers ``success: false`` with the core's message, and the node goes on. The service
+  publishes nothing unless the request sets ``publish``: then its result also goes to
+  ``grasp`` and ``grasp_markers`` (with the keep-out outlines), for RViz.
 
 The subscription and the service live in separate callback groups on a multi-threaded
 executor, so a long plan on one does not hold up the other. Parameters: :mod:`grasp3_ros.params`.
@@ -36,8 +39,9 @@ from visualization_msgs.msg import MarkerArray
 
 from grasp3.msg import Grasp
 from grasp3.srv import PlanGrasp
-from grasp3_core import Grasp3Error, solve
-from grasp3_ros.conversions import grasp_in_space, grasp_to_msg, planar_polygon_from_msg
+from grasp3_core import Grasp3Error, plan
+from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, plan_options_from_request,
+                                    planar_polygon_from_msg)
 from grasp3_ros.markers import grasp_markers
 from grasp3_ros.params import declare_parameters, settings_of
 
@@ -50,7 +54,7 @@ LATCHED_QOS = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
 
 
 class Grasp3Node(Node):
-    """Thin node: convert the polygon, call :func:`grasp3_core.solve`, convert back."""
+    """Thin node: convert the polygon and request, call :func:`grasp3_core.plan`, convert back."""
 
     def __init__(self, *, node_name: str = 'grasp3', **kwargs) -> None:
         super().__init__(node_name, **kwargs)
@@ -68,33 +72,54 @@ class Grasp3Node(Node):
         self.get_logger().info('ready: planning polygons from %s, service %s' % (
             self.resolve_topic_name('polygon'), self.resolve_service_name('plan_grasp')))
 
-    def plan(self, polygon: PolygonStamped, *, markers: bool = True):
-        """Plan one polygon with the current parameters.
+    def plan(self, polygon: PolygonStamped, request: PlanGrasp.Request | None = None, *,
+             markers: bool = True):
+        """Plan one polygon with the current parameters and the request's variants.
+
+        Parameters
+        ----------
+        polygon : PolygonStamped
+            The part.
+        request : PlanGrasp.Request or None
+            Its keep-out polygons, finger radius, centre, listing and friction fields (the
+            polygon field is not read); None: the plain optimal grasp (the topic path).
+        markers : bool
+            Build the marker array (also needs the parameter ``publish_markers``).
 
         Returns
         -------
-        (grasp3.msg.Grasp, visualization_msgs.msg.MarkerArray or None)
-            Markers are None when ``markers`` or the parameter ``publish_markers`` is false.
+        (grasp3.msg.Grasp, list of grasp3.msg.Grasp, visualization_msgs.msg.MarkerArray or None)
+            The best grasp; the listed grasps, best first (empty unless the request asked for
+            ``all_optimal`` or ``top_k``); the markers of the best grasp, or None when
+            ``markers`` or ``publish_markers`` is false.
 
         Raises
         ------
         grasp3_core.Grasp3Error
-            The polygon cannot be planned (the message says why and where).
+            The request cannot be planned (the message says why and where).
         """
         settings = settings_of(self)
         plane = planar_polygon_from_msg(polygon, settings.planarity_tolerance)
-        result = solve(plane.xy, algorithm=settings.algorithm,
-                       max_vertices=settings.max_vertices)
-        grasp = grasp_in_space(result, plane)
-        array = (grasp_markers(grasp, polygon.header, scale=settings.marker_scale)
+        options, keep_out = plan_options_from_request(
+            request, plane, algorithm=settings.algorithm, max_vertices=settings.max_vertices,
+            tolerance=settings.planarity_tolerance)
+        result = plan(plane.xy, options)
+        friction = result.friction or (None,) * (1 + len(result.grasps))
+        header = polygon.header
+        best = grasp_in_space(result.best, plane)
+        grasp = grasp_to_msg(best, header, friction[0])
+        grasps = [grasp_to_msg(grasp_in_space(g, plane), header, f)
+                  for g, f in zip(result.grasps, friction[1:])]
+        array = (grasp_markers(best, header, scale=settings.marker_scale,
+                               keep_out=[plane.to_space(k) for k in keep_out])
                  if markers and settings.publish_markers else None)
-        return grasp_to_msg(grasp, polygon.header), array
+        return grasp, grasps, array
 
     def _on_polygon(self, polygon: PolygonStamped) -> None:
         with self._latest_lock:
             self._latest = polygon
         try:
-            grasp, markers = self.plan(polygon)
+            grasp, _, markers = self.plan(polygon)
         except Grasp3Error as exc:
             self.get_logger().warning(f'polygon not planned: {exc}')
             return
@@ -118,7 +143,7 @@ class Grasp3Node(Node):
                                     + self.resolve_topic_name('polygon'))
                 return response
         try:
-            grasp, _ = self.plan(polygon, markers=False)
+            grasp, grasps, markers = self.plan(polygon, request, markers=request.publish)
         except Grasp3Error as exc:
             response.success = False
             response.message = str(exc)
@@ -128,11 +153,23 @@ class Grasp3Node(Node):
             response.success = False
             response.message = f'internal error: {type(exc).__name__}: {exc}'
             return response
+        if request.publish:
+            self._grasp_pub.publish(grasp)
+            if markers is not None:
+                self._marker_pub.publish(markers)
         response.success = True
         response.grasp = grasp
-        response.message = (f'force-closure grasp on edges {list(grasp.edges)}, '
-                            f'rho_con {grasp.rho_con:.6f}' if grasp.force_closure
-                            else 'no force-closure three-finger grasp exists for this polygon')
+        response.grasps = grasps
+        if grasp.force_closure:
+            response.message = (f'force-closure grasp on edges {list(grasp.edges)}, '
+                                f'rho_con {grasp.rho_con:.6f}')
+        elif request.keep_out or request.finger_radius or request.use_center:
+            response.message = ('no force-closure three-finger grasp exists for this polygon '
+                                'with these keep-out polygons, finger radius or centre')
+        else:
+            response.message = 'no force-closure three-finger grasp exists for this polygon'
+        if request.all_optimal or request.top_k:
+            response.message += f'; {len(grasps)} grasps listed'
         return response
 
 

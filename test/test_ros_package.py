@@ -50,12 +50,20 @@ def test_generated_interfaces_have_the_documented_fields():
     from grasp3.srv import PlanGrasp
     assert set(Grasp.get_fields_and_field_types()) == {
         'header', 'force_closure', 'contacts', 'edges', 'center', 'forces', 'alpha_max',
-        'rho_con', 'rho_max', 'tolerance'}
+        'rho_con', 'rho_max', 'tolerance',
+        'mu', 'friction_quality', 'friction_lower_bound', 'friction_paper_bound',
+        'torque_length'}
     assert Grasp.get_fields_and_field_types()['contacts'] == 'sequence<geometry_msgs/Pose>'
     assert Grasp.get_fields_and_field_types()['edges'] == 'sequence<uint32>'
-    assert set(PlanGrasp.Request.get_fields_and_field_types()) == {'polygon'}
+    assert PlanGrasp.Request.get_fields_and_field_types() == {
+        'polygon': 'geometry_msgs/PolygonStamped',
+        'keep_out': 'sequence<geometry_msgs/Polygon>', 'finger_radius': 'double',
+        'use_center': 'boolean', 'center': 'geometry_msgs/Point', 'all_optimal': 'boolean',
+        'eps': 'double', 'top_k': 'uint32', 'mu': 'double', 'torque_length': 'double',
+        'publish': 'boolean'}
     assert PlanGrasp.Response.get_fields_and_field_types() == {
-        'success': 'boolean', 'message': 'string', 'grasp': 'grasp3/Grasp'}
+        'success': 'boolean', 'message': 'string', 'grasp': 'grasp3/Grasp',
+        'grasps': 'sequence<grasp3/Grasp>'}
 
 
 def test_config_file_equals_the_node_defaults():

@@ -45,24 +45,26 @@ def main() -> int:
     rng = np.random.default_rng(2026)
     V = pg.random_star(rng, n)
     P = validate_polygon(V)
-    # keep-outs that cut every second edge in two: k = n sites from n/2 + n/2 * 2 ... exactly n
-    mids = 0.5 * (V + np.roll(V, -1, axis=0))
-    L = np.hypot(*(np.roll(V, -1, axis=0) - V).T)
-    keep = [m + 0.05 * L[i] * np.array([[-1, -1], [1, -1], [1, 1], [-1, 1.0]])
-            for i, m in enumerate(mids) if i % 2 == 0]
+    # k = n sites: a star-shaped n/2-gon, every edge cut in two by a small keep-out square
+    # at its midpoint, and a finger radius
+    H = pg.random_star(np.random.default_rng(7), n // 2)
+    PH = validate_polygon(H)
+    mids = 0.5 * (H + np.roll(H, -1, axis=0))
+    L = np.hypot(*(np.roll(H, -1, axis=0) - H).T)
+    keep = [m + 0.02 * L[i] * np.array([[-1, -1], [1, -1], [1, 1], [-1, 1.0]])
+            for i, m in enumerate(mids)]
     R = 0.01 * float(L.min())
-    S = feasible_sites(P, keep, R)
+    S = feasible_sites(PH, keep, R)
     base = plan(P).best
     rows = []
-    t, p = med(lambda: plan(P, PlanOptions(keep_out=keep, finger_radius=R)), rep)
+    t, p = med(lambda: plan(PH, PlanOptions(keep_out=keep, finger_radius=R)), rep)
     tb, ref = med(lambda: brute_optimal_triples(S), 1)
     assert abs(p.best.rho_con - ref[0]) <= 1e-9
     rows.append((f'forbidden regions (k = {len(S.lo)} sites)', t, tb))
     t, p = med(lambda: plan(P, PlanOptions(center=base.center)), rep)
     rows.append(('fixed centre (the optimal one)', t, None))
-    cyc = pg.regular(n)
-    cyc = np.column_stack((np.cos(np.sort(rng.uniform(0, 2 * np.pi, n))),
-                           np.sin(np.sort(rng.uniform(0, 2 * np.pi, n)))))
+    phi = np.sort(rng.uniform(0, 2 * np.pi, n))
+    cyc = np.column_stack((np.cos(phi), np.sin(phi)))
     t, p = med(lambda: plan(cyc), rep)
     rows.append((f'circular convex (cyclic {n}-gon), path {p.best.stats.get("path")}', t, None))
     t, p = med(lambda: plan(P, PlanOptions(all_optimal=True)), rep)

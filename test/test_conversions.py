@@ -8,11 +8,14 @@ from ros_support import matrix_of_quaternion
 
 ros_support.require_ros()
 
-from grasp3_core import (DEFAULT_PART, NonFiniteCoordinateError, NonPlanarError,  # noqa: E402
-                         solve)
-from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, plane_of_points,  # noqa: E402
-                                    points_from_msg, polygon_msg_from_points,
+from grasp3_core import (DEFAULT_PART, InvalidCenterError, InvalidKeepOutError,  # noqa: E402
+                         NonFiniteCoordinateError, NonPlanarError, PlanOptions, plan, solve)
+from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg,  # noqa: E402
+                                    keep_out_in_plane, plan_options_from_request,
+                                    plane_of_points, point_in_plane, points_from_msg,
+                                    points_in_plane, polygon_msg_from_points,
                                     pose_from_contact, quaternion_from_matrix)
+from geometry_msgs.msg import Point, Point32, Polygon  # noqa: E402
 from std_msgs.msg import Header  # noqa: E402
 
 
@@ -145,3 +148,141 @@ def test_float32_rounding_is_what_the_message_costs():
     far = DEFAULT_PART + 2e7
     wire = far.astype(np.float32).astype(np.float64)
     assert np.abs(wire - far).max() > 0.1       # metres of blur 2e7 m from the origin
+
+
+# --- request extras: keep-out polygons and the centre in the polygon's plane; PlanOptions
+
+def polygon_msg(points):
+    return Polygon(points=[Point32(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in points])
+
+
+def tilted(seed=3, offset=(0.5, -0.2, 1.0)):
+    """A rotation, an offset, and a function lifting 2-D points into that plane."""
+    R = rotation(seed)
+    off = np.asarray(offset, dtype=float)
+    return R, off, lambda xy: np.c_[xy, np.zeros(len(xy))] @ R.T + off
+
+
+def test_points_in_plane_use_the_polygons_local_frame():
+    _, _, lift = tilted()
+    pp = plane_of_points(lift(DEFAULT_PART), 1e-9)
+    keep = np.array([[0.09, 0.02], [0.11, 0.02], [0.11, 0.04]])
+    xy = points_in_plane(lift(keep), pp, 1e-9)
+    # The polygon's own map (an isometry): distances between keep-out and polygon points kept.
+    d = np.linalg.norm(xy[:, None] - pp.xy[None], axis=2)
+    d0 = np.linalg.norm(keep[:, None] - DEFAULT_PART[None], axis=2)
+    np.testing.assert_allclose(d, d0, atol=1e-12)
+    np.testing.assert_allclose(pp.to_space(xy), lift(keep), atol=1e-12)
+
+
+def test_flat_plane_keep_out_is_the_frame_xy_about_the_local_origin():
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.full(len(DEFAULT_PART), 0.4)], 1e-9)
+    [xy] = keep_out_in_plane([polygon_msg([[0, 0, 0.4], [0.01, 0, 0.4], [0, 0.01, 0.4]])],
+                             pp, 1e-3)
+    np.testing.assert_allclose(xy + pp.origin[:2], [[0, 0], [0.01, 0], [0, 0.01]], atol=1e-9)
+
+
+def test_keep_out_point_off_the_plane_is_refused_by_name():
+    _, _, lift = tilted()
+    pp = plane_of_points(lift(DEFAULT_PART), 1e-9)
+    good = lift(np.array([[0, 0], [0.01, 0], [0, 0.01]]))
+    bad = good.copy()
+    bad[2] += 0.02 * pp.normal
+    with pytest.raises(InvalidKeepOutError,
+                       match=r"keep-out polygon 1: point 2 is 0\.02 m from the polygon's plane "
+                             r'\(planarity_tolerance is 0\.001 m\)'):
+        keep_out_in_plane([polygon_msg(good), polygon_msg(bad)], pp, 1e-3)
+    # Within the tolerance: accepted (projected).
+    near = good.copy()
+    near[1] += 5e-4 * pp.normal
+    [xy] = keep_out_in_plane([polygon_msg(near)], pp, 1e-3)
+    np.testing.assert_allclose(pp.to_space(xy), good, atol=1e-12)
+
+
+def test_keep_out_non_finite_point_is_refused_by_name():
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.zeros(len(DEFAULT_PART))], 1e-9)
+    with pytest.raises(InvalidKeepOutError,
+                       match=r'keep-out polygon 0: point 1 has a non-finite coordinate'):
+        keep_out_in_plane([polygon_msg([[0, 0, 0], [np.nan, 0, 0], [0, 1, 0]])], pp, 1e-3)
+
+
+def test_empty_keep_out_polygon_is_left_to_the_core():
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.zeros(len(DEFAULT_PART))], 1e-9)
+    [xy] = keep_out_in_plane([Polygon()], pp, 1e-3)
+    assert xy.shape == (0, 2)
+    with pytest.raises(InvalidKeepOutError, match='keep-out polygon 0'):
+        plan(pp.xy, PlanOptions(keep_out=[xy]))
+
+
+def test_centre_is_projected_into_the_plane():
+    _, _, lift = tilted()
+    pp = plane_of_points(lift(DEFAULT_PART), 1e-9)
+    c3 = lift(np.array([[0.06, 0.05]]))[0]
+    c = point_in_plane(Point(x=c3[0], y=c3[1], z=c3[2]), pp)
+    off = point_in_plane(c3 + 0.3 * pp.normal, pp)
+    np.testing.assert_allclose(off, c, atol=1e-12)
+    np.testing.assert_allclose(pp.to_space(c)[0], c3, atol=1e-12)
+    with pytest.raises(InvalidCenterError, match='centre has a non-finite coordinate'):
+        point_in_plane(Point(x=float('inf')), pp)
+
+
+def test_no_request_gives_the_plain_options():
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.zeros(len(DEFAULT_PART))], 1e-9)
+    options, keep = plan_options_from_request(None, pp, algorithm='brute', max_vertices=50,
+                                              tolerance=1e-3)
+    assert options == PlanOptions(algorithm='brute', max_vertices=50) and keep == []
+
+
+def test_default_request_gives_the_plain_options():
+    from grasp3.srv import PlanGrasp
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.zeros(len(DEFAULT_PART))], 1e-9)
+    options, keep = plan_options_from_request(PlanGrasp.Request(), pp, algorithm='sweep',
+                                              max_vertices=1000, tolerance=1e-3)
+    assert options == PlanOptions(algorithm='sweep', max_vertices=1000) and keep == []
+
+
+def test_request_fields_map_to_the_options():
+    from grasp3.srv import PlanGrasp
+    _, _, lift = tilted()
+    pp = plane_of_points(lift(DEFAULT_PART), 1e-9)
+    keep = np.array([[0.09, 0.02], [0.11, 0.02], [0.11, 0.04]])
+    c3 = lift(np.array([[0.06, 0.05]]))[0]
+    req = PlanGrasp.Request(keep_out=[polygon_msg(lift(keep))], finger_radius=0.004,
+                            use_center=True, center=Point(x=c3[0], y=c3[1], z=c3[2]),
+                            all_optimal=True, eps=0.01, top_k=4, mu=0.25, torque_length=0.1)
+    options, [xy] = plan_options_from_request(req, pp, algorithm='sweep', max_vertices=99,
+                                              tolerance=1e-6)
+    assert options.algorithm == 'sweep' and options.max_vertices == 99
+    assert options.finger_radius == 0.004 and options.all_optimal and options.eps == 0.01
+    assert options.top == 4 and isinstance(options.top, int)
+    assert options.mu == 0.25 and options.torque_length == 0.1
+    np.testing.assert_allclose(options.keep_out[0], xy)
+    np.testing.assert_allclose(pp.to_space(options.center)[0], c3, atol=1e-12)
+
+
+def test_zero_mu_means_no_friction_and_zero_torque_length_means_one():
+    from grasp3.srv import PlanGrasp
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.zeros(len(DEFAULT_PART))], 1e-9)
+    options, _ = plan_options_from_request(PlanGrasp.Request(mu=0.0, torque_length=0.0), pp,
+                                           algorithm='sweep', max_vertices=9, tolerance=1e-3)
+    assert options.mu is None and options.torque_length == 1.0
+    # Bad values pass through unchanged: the core names them.
+    options, _ = plan_options_from_request(
+        PlanGrasp.Request(mu=float('nan'), finger_radius=-1.0, torque_length=-2.0), pp,
+        algorithm='sweep', max_vertices=9, tolerance=1e-3)
+    assert np.isnan(options.mu) and options.finger_radius == -1.0
+    assert options.torque_length == -2.0
+
+
+def test_grasp_msg_friction_fields_nan_without_and_filled_with_friction():
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.zeros(len(DEFAULT_PART))], 1e-9)
+    result = plan(pp.xy, PlanOptions(mu=0.3, torque_length=0.2))
+    plain = grasp_to_msg(grasp_in_space(result.best, pp), Header())
+    assert all(np.isnan(getattr(plain, f)) for f in (
+        'mu', 'friction_quality', 'friction_lower_bound', 'friction_paper_bound',
+        'torque_length'))
+    fq = result.friction[0]
+    msg = grasp_to_msg(grasp_in_space(result.best, pp), Header(), fq)
+    assert (msg.mu, msg.friction_quality, msg.friction_lower_bound, msg.friction_paper_bound,
+            msg.torque_length) == (fq.mu, fq.quality, fq.lower_bound, fq.paper_bound, 0.2)
+    assert msg.friction_quality >= msg.friction_lower_bound > 0

@@ -12,7 +12,8 @@ from visualization_msgs.msg import Marker  # noqa: E402
 
 from grasp3_core import DEFAULT_PART, solve  # noqa: E402
 from grasp3_ros.conversions import grasp_in_space, plane_of_points  # noqa: E402
-from grasp3_ros.markers import MARKER_NAMESPACES, grasp_markers  # noqa: E402
+from grasp3_ros.markers import (KEEP_OUT_NAMESPACE, MARKER_NAMESPACES,  # noqa: E402
+                                grasp_markers, keep_out_markers)
 
 
 def markers_of(points, scale=0.005, frame='part'):
@@ -93,3 +94,34 @@ def test_no_force_closure_shows_outline_and_text_only():
     _, markers = markers_of([[0, 0], [2, 0], [2, 1], [0, 1]])
     assert [m.ns for m in markers] == ['', 'polygon', 'text']
     assert markers[-1].text == 'no force-closure grasp'
+
+
+KEEP = [np.array([[0.09, 0.02, 0.0], [0.11, 0.02, 0.0], [0.11, 0.04, 0.0]]),
+        np.array([[0.02, 0.04, 0.0], [0.04, 0.04, 0.0], [0.04, 0.06, 0.0], [0.02, 0.06, 0.0]])]
+
+
+def test_keep_out_markers_are_closed_red_line_strips_one_per_polygon():
+    markers = keep_out_markers(KEEP, Header(frame_id='cell'), scale=0.01)
+    assert [m.ns for m in markers] == [KEEP_OUT_NAMESPACE] * 2 == ['keep_out'] * 2
+    assert [m.id for m in markers] == [0, 1]
+    for m, k in zip(markers, KEEP):
+        assert m.type == Marker.LINE_STRIP and m.action == Marker.ADD
+        assert (m.color.r, m.color.g, m.color.b, m.color.a) == (1.0, 0.0, 0.0, 1.0)
+        assert m.header.frame_id == 'cell'
+        assert m.scale.x == pytest.approx(0.004)
+        pts = np.array([[p.x, p.y, p.z] for p in m.points])
+        np.testing.assert_array_equal(pts, np.vstack([k, k[:1]]))
+
+
+def test_no_keep_out_gives_no_markers():
+    assert keep_out_markers([], Header()) == []
+
+
+def test_grasp_markers_draw_keep_outs_right_after_the_outline():
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.zeros(len(DEFAULT_PART))], 1e-9)
+    grasp = grasp_in_space(solve(pp.xy), pp)
+    markers = grasp_markers(grasp, Header(frame_id='part'), keep_out=KEEP).markers
+    assert [m.ns for m in markers[:4]] == ['', 'polygon', 'keep_out', 'keep_out']
+    assert all(m.header.frame_id == 'part' for m in markers)
+    rest = [m.ns for m in markers[4:]]
+    assert KEEP_OUT_NAMESPACE not in rest and 'contacts' in rest

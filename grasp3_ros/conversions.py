@@ -1,8 +1,9 @@
 """Conversions between ROS messages and grasp3_core arrays, and the polygon's plane.
 
 Data flows one way: ``PolygonStamped`` → :func:`planar_polygon_from_msg` (float64 points, the
-plane they lie in, 2-D coordinates in it) → :func:`grasp3_core.solve` → :func:`grasp_in_space`
-(the result mapped back into the message frame) → :func:`grasp_to_msg` (``grasp3/msg/Grasp``).
+plane they lie in, 2-D coordinates in it) and :func:`plan_options_from_request` (the request's
+variants in that plane) → :func:`grasp3_core.plan` → :func:`grasp_in_space` (each result mapped
+back into the message frame) → :func:`grasp_to_msg` (``grasp3/msg/Grasp``, friction fields).
 
 Precision: ``geometry_msgs/Point32`` holds float32, so a point is already rounded in the message
 (about 6e-8 relative: a part 1e5 m from the frame origin is blurred by millimetres, one 2e7 m

@@ -105,6 +105,7 @@ _DIR_EPS = 1e-12      # arrangement lines with directions closer than this are p
 _GAP_EPS = 1e-12      # slack of the threshold test on angles
 _T_EPS = 1e-9         # crossings along a line closer than this (relative) coincide
 _MIN_ALPHA = 2 * pi / 3
+_CIRCULAR_MIN_N = 64  # smallest n for which the circular test runs first
 
 
 def _budget(n: int) -> int:
@@ -310,7 +311,8 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True,
         return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
     index = AngleIndex(slabs.angles)
     if shortcut:
-        found = _circular(slabs, index)
+        # the LP costs a few ms whatever n; below _CIRCULAR_MIN_N the listing is cheaper
+        found = _circular(slabs, index) if n >= _CIRCULAR_MIN_N else None
         if found is not None:
             st['path'] = 'circular'
             return found

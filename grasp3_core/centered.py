@@ -124,7 +124,7 @@ def check_center(center) -> np.ndarray:
     return c
 
 
-def solve_fixed_center(polygon, center) -> GraspResult:
+def solve_fixed_center(polygon, center, *, slabs: Slabs | None = None) -> GraspResult:
     """The optimal grasp whose three normal lines pass through ``center`` (paper, VI.B).
 
     The edges a finger can touch with its normal through c are the *active*
@@ -139,6 +139,9 @@ def solve_fixed_center(polygon, center) -> GraspResult:
         A validated polygon, or vertices to validate.
     center : (2,) array-like
         The concurrency point, input coordinates (anywhere in the plane).
+    slabs : Slabs, optional
+        The contact sites (e.g. :func:`~grasp3_core.forbidden.feasible_sites`);
+        default: the polygon's edges.
 
     Returns
     -------
@@ -164,7 +167,7 @@ def solve_fixed_center(polygon, center) -> GraspResult:
     """
     polygon = _as_polygon(polygon)
     c = check_center(center)
-    slabs = polygon.slabs()
+    slabs = polygon.slabs() if slabs is None else slabs
     c_local = polygon.to_local(c)
     active = active_edges_at(slabs, c_local)
     stats = {'active_edges': int(active.size)}

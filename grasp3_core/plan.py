@@ -9,14 +9,13 @@ band / the k best grasps (VI.C), and rates them with friction (III).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Sequence
 
 import numpy as np
 
 from .brute import brute_optimal_triples
-from .centered import active_edges_at, check_center
-from .circle import best_triple_on_circle
+from .centered import active_edges_at, check_center, solve_fixed_center
 from .errors import InvalidParameterError, UnknownAlgorithmError
 from .forbidden import feasible_sites
 from .geometry import Slabs
@@ -181,14 +180,13 @@ def _plan_free(polygon: Polygon, slabs: Slabs, o: PlanOptions, stats: dict):
 def _plan_at_center(polygon: Polygon, slabs: Slabs, c: np.ndarray, o: PlanOptions,
                     stats: dict):
     """Paper VI.B: only the sites whose slab holds c; the best triple of their normals."""
+    best = solve_fixed_center(polygon, c, slabs=slabs)
+    stats.update(best.stats)
+    best = replace(best, stats=dict(stats))
+    if not best.feasible:
+        return best, []
     c_local = polygon.to_local(c)
-    active = active_edges_at(slabs, c_local)
-    stats['active_sites'] = int(active.size)
-    name = 'fixed-center'
-    found = best_triple_on_circle(slabs.angles[active], closure_eps=slabs.closure_eps)
-    if found is None:
-        return no_grasp(polygon, name, stats), []
-    sub = _subset(slabs, active)
-    best = grasp_at_center(polygon, sub, found[1], c_local, name, stats)
-    listed = [grasp_at_center(polygon, sub, t, c_local, name) for t in _listing(sub, found[0], o)]
+    sub = _subset(slabs, active_edges_at(slabs, c_local))
+    listed = [grasp_at_center(polygon, sub, t, c_local, best.algorithm)
+              for t in _listing(sub, best.rho_con, o)]
     return best, listed

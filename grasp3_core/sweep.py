@@ -269,7 +269,6 @@ class _Lines:
             seg_live = (gin < gout) & ~same & ~point[None, :]
             pt_live = ~same & point[None, :] & np.isfinite(tin)
             inside = same & (self.span_lo[None, :] < c[:, None]) & (c[:, None] < self.span_hi[None, :])
-            codes = np.concatenate((np.arange(n), np.arange(n) + n))
             kinds = np.concatenate((kind_in, kind_out))
             for walk_on in (False, True):
                 if walk_on and not any(self.on[s + r] for r in range(m)):
@@ -289,7 +288,7 @@ class _Lines:
                     start += self.on[s + r] if walk_on else self.up[s + r]
                     groups = int(np.count_nonzero(np.diff(gseq[r, :L]))) + 1 if L else 0
                     cells = 1 + (2 * groups if walk_on else groups)
-                    yield start, codes[seq[r, :L]].tolist(), cells
+                    yield start, seq[r, :L].tolist(), cells
 
 
 def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True,

@@ -99,6 +99,26 @@ def no_grasp(polygon: Polygon, algorithm: str, stats: dict | None = None) -> Gra
         tolerance=0.0, algorithm=algorithm, vertices=polygon.vertices, stats=dict(stats or {}))
 
 
+def _ordered_sites(slabs: Slabs, triple) -> list[int]:
+    """The triple's sites ordered by their edge (the result's ``edges`` ascend)."""
+    return sorted((int(t) for t in triple), key=lambda t: (int(slabs.edge[t]), t))
+
+
+def _assemble(polygon: Polygon, slabs: Slabs, sites: list[int], center_local: np.ndarray,
+              tolerance_local: float, algorithm: str, stats: dict | None) -> GraspResult:
+    """The grasp of ``sites`` (ordered) concurrent at ``center_local``: contacts, metrics, forces."""
+    normals = slabs.normals[sites]
+    alpha = float(alpha_max_of_angles(*slabs.angles[sites]))
+    return GraspResult(
+        feasible=True, edges=tuple(int(e) for e in slabs.edge[sites]),
+        contacts=polygon.to_world(feet_on_edges(slabs, polygon.local, sites, center_local)),
+        normals=normals.copy(), center=polygon.to_world(center_local),
+        forces=equilibrium_forces(normals), alpha_max=alpha,
+        rho_con=float(rho_con_of_alpha(alpha)), rho_max=float(rho_max_of_alpha(alpha)),
+        tolerance=tolerance_local * polygon.scale,
+        algorithm=algorithm, vertices=polygon.vertices, stats=dict(stats or {}))
+
+
 def grasp_from_triple(polygon: Polygon, slabs: Slabs, triple, algorithm: str,
                       stats: dict | None = None) -> GraspResult:
     """Assemble the grasp of a feasible force-closure triple of sites.
@@ -110,21 +130,13 @@ def grasp_from_triple(polygon: Polygon, slabs: Slabs, triple, algorithm: str,
     disk's radius, or 0 when a site is a single point (that finger cannot
     slide).
     """
-    sites = sorted((int(t) for t in triple), key=lambda t: (int(slabs.edge[t]), t))
+    sites = _ordered_sites(slabs, triple)
     center_local, radius = slab_chebyshev_center(slabs, sites)
     if not radius > 0:
         raise AssertionError(f'site triple {sites} has no common slab point')
-    contacts = polygon.to_world(feet_on_edges(slabs, polygon.local, sites, center_local))
-    normals = slabs.normals[sites]
-    alpha = float(alpha_max_of_angles(*slabs.angles[sites]))
     point_site = bool(np.any(slabs.hi[sites] <= slabs.lo[sites]))
-    return GraspResult(
-        feasible=True, edges=tuple(int(e) for e in slabs.edge[sites]), contacts=contacts,
-        normals=normals.copy(), center=polygon.to_world(center_local),
-        forces=equilibrium_forces(normals), alpha_max=alpha,
-        rho_con=float(rho_con_of_alpha(alpha)), rho_max=float(rho_max_of_alpha(alpha)),
-        tolerance=0.0 if point_site else radius * polygon.scale,
-        algorithm=algorithm, vertices=polygon.vertices, stats=dict(stats or {}))
+    return _assemble(polygon, slabs, sites, center_local, 0.0 if point_site else radius,
+                     algorithm, stats)
 
 
 def grasp_at_center(polygon: Polygon, slabs: Slabs, triple, center_local: np.ndarray,
@@ -136,18 +148,9 @@ def grasp_at_center(polygon: Polygon, slabs: Slabs, triple, center_local: np.nda
     that centre* inside them: the distance to the nearest slab boundary line
     (0 for a point site).
     """
-    sites = sorted((int(t) for t in triple), key=lambda t: (int(slabs.edge[t]), t))
+    sites = _ordered_sites(slabs, triple)
     c = np.asarray(center_local, dtype=float)
     s = slabs.u[sites] @ c
     margin = np.minimum(s - slabs.lo[sites], slabs.hi[sites] - s)
     margin = np.where(slabs.hi[sites] > slabs.lo[sites], margin, 0.0)
-    normals = slabs.normals[sites]
-    alpha = float(alpha_max_of_angles(*slabs.angles[sites]))
-    return GraspResult(
-        feasible=True, edges=tuple(int(e) for e in slabs.edge[sites]),
-        contacts=polygon.to_world(feet_on_edges(slabs, polygon.local, sites, c)),
-        normals=normals.copy(), center=polygon.to_world(c),
-        forces=equilibrium_forces(normals), alpha_max=alpha,
-        rho_con=float(rho_con_of_alpha(alpha)), rho_max=float(rho_max_of_alpha(alpha)),
-        tolerance=max(0.0, float(margin.min())) * polygon.scale,
-        algorithm=algorithm, vertices=polygon.vertices, stats=dict(stats or {}))
+    return _assemble(polygon, slabs, sites, c, max(0.0, float(margin.min())), algorithm, stats)

@@ -1,9 +1,9 @@
 cmake_minimum_required(VERSION 3.16)
 project(grasp3)
 
-# ON for colcon users: install grasp3_core and grasp3_ros into the install space.
+# ON for colcon users: install grasp3_core, grasp3_cli and grasp3_ros into the install space.
 # scripts/bootstrap.sh passes OFF because its venv uses an editable pip install instead.
-option(GRASP3_INSTALL_PYTHON "Install the grasp3_core and grasp3_ros Python packages" ON)
+option(GRASP3_INSTALL_PYTHON "Install the grasp3_core, grasp3_cli and grasp3_ros Python packages" ON)
 
 find_package(ament_cmake REQUIRED)
 find_package(ament_cmake_python REQUIRED)
@@ -18,29 +18,13 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   DEPENDENCIES geometry_msgs std_msgs
 )
 
-# ROS wheels from PyPI export CMake targets whose INTERFACE_INCLUDE_DIRECTORIES name
-# directories of the machine that built them; CMake's generate step rejects missing ones.
-# Keep only existing directories (and generator expressions). On a normal ROS install every
-# directory exists, so this changes nothing.
-get_directory_property(_grasp3_imported IMPORTED_TARGETS)
-foreach(_target IN LISTS _grasp3_imported)
-  get_target_property(_dirs ${_target} INTERFACE_INCLUDE_DIRECTORIES)
-  if(NOT _dirs)
-    continue()
-  endif()
-  set(_kept "")
-  foreach(_dir IN LISTS _dirs)
-    if(_dir MATCHES "^\\$<" OR EXISTS "${_dir}")
-      list(APPEND _kept "${_dir}")
-    endif()
-  endforeach()
-  if(NOT "${_kept}" STREQUAL "${_dirs}")
-    set_property(TARGET ${_target} PROPERTY INTERFACE_INCLUDE_DIRECTORIES "${_kept}")
-  endif()
-endforeach()
+# The PyPI wheels' stale include directories (a no-op on a real ROS install): cmake/.
+include(cmake/drop_missing_include_dirs.cmake)
+grasp3_drop_missing_include_dirs()
 
 if(GRASP3_INSTALL_PYTHON)
   ament_python_install_package(grasp3_core)
+  ament_python_install_package(grasp3_cli)
   ament_python_install_package(grasp3_ros)
 endif()
 
@@ -55,6 +39,8 @@ endfunction()
 
 # The node (`ros2 run grasp3 grasp3_node`).
 grasp3_install_script(grasp3_node lib/${PROJECT_NAME})
+# The demo (`ros2 run grasp3 grasp3_demo`): the node on the default part, through its service.
+grasp3_install_script(grasp3_demo lib/${PROJECT_NAME})
 if(GRASP3_INSTALL_PYTHON)
   # The CLI, as pip's console script provides it in the venv.
   grasp3_install_script(grasp3 bin)

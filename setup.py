@@ -1,8 +1,10 @@
-"""Plain pip install of the pure grasp3 library and CLI (no ROS needed).
+"""Plain pip install of grasp3's Python packages: grasp3_core, grasp3_cli and grasp3_ros.
 
-``pip install -e .`` gives ``import grasp3_core`` and the ``grasp3`` command.
-The ROS 2 package (interfaces, node) is built by CMake instead: see
-CMakeLists.txt and scripts/setup.sh.
+``pip install -e .`` gives ``import grasp3_core`` and the ``grasp3`` command, which need no ROS.
+``grasp3_ros`` is installed too, but it needs rclpy and the package's interfaces (the
+``grasp3`` module rosidl generates), which the CMake build provides: see CMakeLists.txt and
+scripts/setup.sh. The distribution is named ``grasp3-planner`` so that it does not clash with
+the egg-info ``grasp3`` that rosidl installs for the generated interfaces.
 """
 
 import re
@@ -15,18 +17,19 @@ _VERSION = re.search(r"^__version__ = '([^']+)'",
                      (_HERE / 'grasp3_core' / '_version.py').read_text(), re.M).group(1)
 
 setup(
-    name='grasp3',
+    name='grasp3-planner',
     version=_VERSION,
     description='Exact optimal three-finger frictionless planar grasps of simple polygons',
     long_description=(_HERE / 'README.md').read_text() if (_HERE / 'README.md').exists() else '',
     long_description_content_type='text/markdown',
     license='BSD-3-Clause',
-    packages=find_packages(include=['grasp3_core', 'grasp3_core.*',
+    packages=find_packages(include=['grasp3_core', 'grasp3_core.*', 'grasp3_cli', 'grasp3_cli.*',
                                     'grasp3_ros', 'grasp3_ros.*']),
-    package_data={'grasp3_core': ['py.typed']},
+    package_data={'grasp3_core': ['py.typed'], 'grasp3_cli': ['py.typed'],
+                  'grasp3_ros': ['py.typed']},
     python_requires='>=3.10',
     install_requires=['numpy', 'shapely', 'matplotlib'],
-    entry_points={'console_scripts': ['grasp3 = grasp3_core.cli:main']},
+    entry_points={'console_scripts': ['grasp3 = grasp3_cli:main']},
     classifiers=[
         'Programming Language :: Python :: 3',
         'Topic :: Scientific/Engineering :: Mathematics',

@@ -6,7 +6,7 @@ fixed seeds; 2-opt untangled random polygons up to n = 400) and on regular
 polygons, times in the same run:
 
 * ``sweep``  the default solver: the paper's walk behind the exact best-first
-  shortcut (grasp3_core.sweep, module docstring);
+  shortcut (grasp3_core.three_finger.sweep, module docstring);
 * ``walk``   the paper's algorithm alone (``shortcut=False``);
 * ``brute``  the exhaustive reference;
 
@@ -35,8 +35,8 @@ sys.path.insert(0, os.path.join(HERE, '..', 'test'))
 
 import polygons as pg  # noqa: E402  (the test suite's generators)
 from grasp3_core import validate_polygon  # noqa: E402
-from grasp3_core.brute import solve_brute  # noqa: E402
-from grasp3_core.sweep import solve_sweep  # noqa: E402
+from grasp3_core.three_finger.brute import solve_brute  # noqa: E402
+from grasp3_core.three_finger.sweep import solve_sweep  # noqa: E402
 
 SIZES = [25, 50, 100, 200, 400, 800, 1600, 3200]
 

@@ -22,8 +22,8 @@ sys.path.insert(0, os.path.join(HERE, '..', 'test'))
 
 import polygons as pg  # noqa: E402
 from grasp3_core import plan, validate_polygon  # noqa: E402
-from grasp3_core.brute import brute_optimal_triples  # noqa: E402
-from grasp3_core.forbidden import feasible_sites  # noqa: E402
+from grasp3_core.three_finger.brute import brute_optimal_triples  # noqa: E402
+from grasp3_core.polygon.sites import feasible_sites  # noqa: E402
 from grasp3_core.plan import PlanOptions  # noqa: E402
 
 

@@ -10,7 +10,7 @@ maximising the residual radius ``rho_con = cos(alpha_max / 2)``.
 False
 """
 
-from .default_part import DEFAULT_PART
+from .polygon.default_part import DEFAULT_PART
 from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidKeepOutError,
                      InvalidParameterError, InvalidPolygonError, MalformedVerticesError,
                      NonFiniteCoordinateError, NonPlanarError, RepeatedVertexError,

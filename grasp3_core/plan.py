@@ -14,15 +14,15 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from .brute import brute_optimal_triples
-from .centered import active_edges_at, check_center, solve_fixed_center
+from .three_finger.brute import brute_optimal_triples
+from .three_finger.centered import active_edges_at, check_center, solve_fixed_center
 from .errors import InvalidParameterError, UnknownAlgorithmError
-from .forbidden import feasible_sites
-from .geometry import Slabs
-from .optima import optimal_band, top_triples
+from .polygon.sites import feasible_sites
+from .geometry.slabs import Slabs
+from .three_finger.optima import optimal_band, top_triples
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
 from .result import GraspResult, grasp_at_center, grasp_from_triple, no_grasp
-from .sweep import sweep_optimal_triples
+from .three_finger.sweep import sweep_optimal_triples
 
 __all__ = ['ALGORITHMS', 'DEFAULT_ALGORITHM', 'PlanOptions', 'Plan', 'plan']
 
@@ -145,7 +145,7 @@ def plan(vertices, options: PlanOptions | None = None) -> Plan:
         best, listed = _plan_free(polygon, slabs, o, stats)
     friction: tuple = ()
     if o.mu is not None:
-        from .friction import friction_quality
+        from .three_finger.friction import friction_quality
         friction = tuple(friction_quality(g, o.mu, o.torque_length) for g in (best, *listed))
     return Plan(best=best, grasps=tuple(listed), listed=bool(o.all_optimal or o.top),
                 friction=friction, options=o)

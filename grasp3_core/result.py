@@ -7,8 +7,8 @@ from typing import Any
 
 import numpy as np
 
-from .geometry import Slabs, feet_on_edges, slab_chebyshev_center
-from .metrics import (alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha,
+from .geometry.slabs import Slabs, feet_on_edges, slab_chebyshev_center
+from .geometry.metrics import (alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha,
                       rho_max_of_alpha)
 from .polygon import Polygon
 

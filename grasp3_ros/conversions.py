@@ -10,11 +10,9 @@ Precision: ``geometry_msgs/Point32`` holds float32, so a point is already rounde
 away by metres). Nothing here can undo that; what it avoids is losing more: points become
 float64 at once and all geometry runs relative to a local origin (the points' centroid).
 
-The plane: a polygon in a plane parallel to the frame's xy-plane (all z equal) is solved in
-the frame's own x and y, and its z is kept. Points in any other plane are fitted with a plane
-by SVD (total least squares), solved in an orthonormal in-plane basis and mapped back. Points
-farther from the fitted plane than the planarity tolerance are refused with
-:class:`grasp3_core.NonPlanarError`, naming the farthest point and its distance.
+The plane: :func:`grasp3_core.polygon.plane_of_points` fits it (all z equal: the frame's own x
+and y, z kept; otherwise an SVD plane) and refuses points farther from it than the planarity
+tolerance with :class:`grasp3_core.NonPlanarError`; results are mapped back into the frame.
 
 Request extras (``PlanGrasp`` keep-out polygons and fixed centre) are given in the same frame
 and mapped into the *polygon's* plane coordinates (:func:`points_in_plane`,
@@ -32,6 +30,7 @@ from geometry_msgs.msg import Point, Point32, PolygonStamped, Pose, Quaternion
 
 from grasp3_core import (GraspResult, InvalidCenterError, InvalidKeepOutError,
                          NonFiniteCoordinateError, NonPlanarError, PlanOptions)
+from grasp3_core.polygon import PlanarPolygon, plane_of_points, points_in_plane
 
 __all__ = [
     'PlanarPolygon',
@@ -49,58 +48,6 @@ __all__ = [
     'pose_from_contact',
     'quaternion_from_matrix',
 ]
-
-
-@dataclass(frozen=True)
-class PlanarPolygon:
-    """A polygon's 3-D points, the plane they lie in, and their 2-D coordinates in it.
-
-    Attributes
-    ----------
-    points : (n, 3) float64 array
-        The points in the message frame [m], message order.
-    origin : (3,) float64 array
-        Local origin in the plane (the points' centroid, projected onto the plane).
-    axes : (3, 3) float64 array
-        Rows ``u, v, n``: an orthonormal right-handed basis; ``u, v`` span the plane and ``n``
-        is its unit normal. For a plane parallel to the frame's xy-plane it is the identity.
-    xy : (n, 2) float64 array
-        In-plane coordinates ``((p - origin)·u, (p - origin)·v)``: what the core solves.
-        Orientation (clockwise or not) is the input's: the core accepts both.
-    deviation : float
-        Largest distance of a point from the plane [m] (0 for an exactly flat polygon).
-    """
-
-    points: np.ndarray
-    origin: np.ndarray
-    axes: np.ndarray
-    xy: np.ndarray
-    deviation: float
-
-    @property
-    def normal(self) -> np.ndarray:
-        """Unit normal of the plane (the z axis of the contact poses)."""
-        return self.axes[2]
-
-    def to_space(self, xy) -> np.ndarray:
-        """Map in-plane points (k, 2) back to the message frame (k, 3)."""
-        xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
-        return self.origin + xy @ self.axes[:2]
-
-    def to_plane(self, points) -> np.ndarray:
-        """In-plane coordinates (k, 2) of frame points (k, 3): their orthogonal projection."""
-        P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-        return (P - self.origin) @ self.axes[:2].T
-
-    def distance(self, points) -> np.ndarray:
-        """Signed distances (k,) of frame points (k, 3) from the plane [m]."""
-        P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-        return (P - self.origin) @ self.axes[2]
-
-    def direction_to_space(self, d) -> np.ndarray:
-        """Map in-plane directions (k, 2) to directions in the message frame (k, 3)."""
-        d = np.asarray(d, dtype=np.float64).reshape(-1, 2)
-        return d @ self.axes[:2]
 
 
 @dataclass(frozen=True)
@@ -150,123 +97,9 @@ def polygon_msg_from_points(points, frame_id: str = '', stamp=None) -> PolygonSt
     return msg
 
 
-def _in_plane_axes(normal: np.ndarray) -> np.ndarray:
-    """Rows u, v, n: u is the frame's x axis projected into the plane (y if x is normal)."""
-    n = normal / np.linalg.norm(normal)
-    # Sign convention: the normal points to +z; a vertical plane's to its largest component.
-    ref = n[2] if n[2] != 0.0 else n[np.argmax(np.abs(n))]
-    if ref < 0:
-        n = -n
-    for axis in (np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])):
-        u = axis - np.dot(axis, n) * n
-        if np.linalg.norm(u) > 1e-6:
-            break
-    u /= np.linalg.norm(u)
-    v = np.cross(n, u)
-    return np.vstack([u, v, n])
-
-
-def plane_of_points(points, tolerance: float) -> PlanarPolygon:
-    """The plane of 3-D polygon points, within ``tolerance`` [m].
-
-    Parameters
-    ----------
-    points : (n, 3) array-like of float
-        Polygon points in boundary order, message frame.
-    tolerance : float
-        Largest accepted distance of a point from the plane [m].
-
-    Returns
-    -------
-    PlanarPolygon
-        All z equal: the frame's own axes (identity), z kept. Otherwise the SVD plane through
-        the centroid, with ``u`` along the frame's x axis projected into it.
-
-    Raises
-    ------
-    NonFiniteCoordinateError
-        A coordinate is NaN or infinite (named by point index).
-    NonPlanarError
-        A point lies farther than ``tolerance`` from the fitted plane.
-
-    Examples
-    --------
-    >>> pp = plane_of_points([[0, 0, 1], [1, 0, 1], [0, 1, 1]], tolerance=1e-6)
-    >>> pp.axes.tolist(), pp.origin[2], pp.deviation
-    ([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], 1.0, 0.0)
-    """
-    P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-    bad = np.flatnonzero(~np.isfinite(P).all(axis=1))
-    if bad.size:
-        i = int(bad[0])
-        raise NonFiniteCoordinateError(
-            f'point {i} has a non-finite coordinate ({P[i, 0]!r}, {P[i, 1]!r}, {P[i, 2]!r})')
-    if len(P) == 0:
-        return PlanarPolygon(P, np.zeros(3), np.eye(3), np.zeros((0, 2)), 0.0)
-    centroid = P.mean(axis=0)
-    local = P - centroid
-    if len(P) < 3 or np.ptp(P[:, 2]) == 0.0:
-        # Parallel to the frame's xy-plane (or too few points for a plane: the core says so).
-        axes = np.eye(3)
-        deviation = 0.0 if len(P) < 3 else float(np.abs(local[:, 2]).max())
-    else:
-        # Total least squares plane: the normal is the right singular vector of the smallest
-        # singular value of the centred points.
-        _, _, vt = np.linalg.svd(local, full_matrices=False)
-        axes = _in_plane_axes(vt[2])
-        dist = local @ axes[2]
-        far = int(np.argmax(np.abs(dist)))
-        deviation = float(abs(dist[far]))
-        if deviation > tolerance:
-            raise NonPlanarError(
-                f'points are not planar: point {far} is {deviation:.6g} m from the fitted '
-                f'plane (planarity_tolerance is {tolerance:.6g} m)')
-    return PlanarPolygon(points=P, origin=centroid, axes=axes, xy=local @ axes[:2].T,
-                         deviation=deviation)
-
-
 def planar_polygon_from_msg(polygon: PolygonStamped, tolerance: float) -> PlanarPolygon:
     """:func:`plane_of_points` of a ``PolygonStamped``'s points."""
     return plane_of_points(points_from_msg(polygon), tolerance)
-
-
-def points_in_plane(points, plane: PlanarPolygon, tolerance: float, *,
-                    what: str = 'points') -> np.ndarray:
-    """In-plane coordinates (k, 2) of frame points (k, 3) that lie on ``plane``.
-
-    Parameters
-    ----------
-    points : (k, 3) array-like of float
-        Points in the message frame [m].
-    plane : PlanarPolygon
-        The polygon's plane (its local origin and axes are used, as for the polygon).
-    tolerance : float
-        Largest accepted distance of a point from the plane [m].
-    what : str
-        How the error messages name the point set (e.g. ``'keep-out polygon 0'``).
-
-    Raises
-    ------
-    NonFiniteCoordinateError
-        A coordinate is NaN or infinite.
-    NonPlanarError
-        A point lies farther than ``tolerance`` from the plane (the farthest one is named).
-    """
-    P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-    bad = np.flatnonzero(~np.isfinite(P).all(axis=1))
-    if bad.size:
-        i = int(bad[0])
-        raise NonFiniteCoordinateError(
-            f'{what}: point {i} has a non-finite coordinate '
-            f'({P[i, 0]!r}, {P[i, 1]!r}, {P[i, 2]!r})')
-    if len(P):
-        dist = np.abs(plane.distance(P))
-        far = int(np.argmax(dist))
-        if dist[far] > tolerance:
-            raise NonPlanarError(
-                f"{what}: point {far} is {dist[far]:.6g} m from the polygon's plane "
-                f'(planarity_tolerance is {tolerance:.6g} m)')
-    return plane.to_plane(P)
 
 
 def keep_out_in_plane(polygons, plane: PlanarPolygon, tolerance: float) -> list[np.ndarray]:
@@ -417,7 +250,7 @@ def grasp_to_msg(grasp: SpatialGrasp, header, friction=None):
     When there is no force-closure grasp: ``force_closure`` false, empty ``contacts``,
     ``edges`` and ``forces``, ``center`` at the origin, ``alpha_max`` pi, radii 0.
 
-    ``friction``: the grasp's :class:`grasp3_core.friction.FrictionQuality`, or None (no
+    ``friction``: the grasp's :class:`grasp3_core.three_finger.friction.FrictionQuality`, or None (no
     friction asked, or no grasp to rate): then the five friction fields are NaN.
     """
     from grasp3.msg import Grasp   # generated by rosidl; imported late so the rest needs no build

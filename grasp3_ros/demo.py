@@ -1,10 +1,10 @@
-"""``grasp3 demo``: the node on the embedded default part, planned through its service.
+"""``grasp3_demo``: the node on the embedded default part, planned through its service.
 
 Starts the installed node (``<prefix>/lib/grasp3/grasp3_node``) as a separate process, calls
 ``plan_grasp`` with the default part, prints the three contact poses and rho_con, and stops
 the node with SIGINT. Unless ``ROS_DOMAIN_ID`` is set, the demo picks a random domain and keeps
 DDS on this machine, so it neither disturbs nor is disturbed by other ROS programs.
-Exit status 0 on success; otherwise 1, with one line ``grasp3 demo: error: ...`` on stderr.
+Exit status 0 on success; otherwise 1, with one line ``grasp3_demo: error: ...`` on stderr.
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ from grasp3_ros.conversions import polygon_msg_from_points
 
 __all__ = ['DemoError', 'format_response', 'main', 'node_executable', 'plan_once']
 
-PROG = 'grasp3 demo'
+PROG = 'grasp3_demo'
 
 
 class DemoError(Exception):
@@ -102,7 +102,7 @@ def _stop(process: subprocess.Popen, timeout: float = 10.0) -> int:
 
 
 def main(argv=None) -> int:
-    """Run the demo; ``argv`` are the arguments after ``grasp3 demo``."""
+    """Run the demo; ``argv`` are its command-line arguments (default: ``sys.argv[1:]``)."""
     parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split('\n')[0])
     parser.add_argument('--algorithm', choices=ALGORITHMS, default='sweep')
     parser.add_argument('--timeout', type=float, default=30.0,

@@ -4,4 +4,4 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/bootstrap.sh"
-exec "$root/.venv/bin/grasp3" demo "$@"
+exec "$root/.venv/lib/grasp3/grasp3_demo" "$@"

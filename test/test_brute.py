@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from grasp3_core import DEFAULT_PART, solve, validate_polygon
-from grasp3_core.brute import brute_optimal_triples
+from grasp3_core.three_finger.brute import brute_optimal_triples
 from grasp3_core.geometry import edge_slabs
 from polygons import (many_parallel, map_edges_reversed, map_edges_rolled, random_simple,
                       random_star, regular, regular_rho_star, sampled_best_rho,

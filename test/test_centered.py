@@ -10,8 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from grasp3_core import Grasp3Error, InvalidCenterError, solve, validate_polygon
-from grasp3_core.brute import brute_optimal_triples
-from grasp3_core.centered import (active_edges_at, common_slab_point, is_circular_convex,
+from grasp3_core.three_finger.brute import brute_optimal_triples
+from grasp3_core.three_finger.centered import (active_edges_at, common_slab_point, is_circular_convex,
                                   solve_circular, solve_fixed_center)
 from grasp3_core.geometry import SLAB_TOL
 from polygons import (inner_normals_shapely, is_simple_polygon, many_parallel, random_convex,

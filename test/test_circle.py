@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from grasp3_core.circle import best_triple_on_circle
+from grasp3_core.three_finger.circular import best_triple_on_circle
 from polygons import best_rho_of_angles
 
 TWO_PI = 2 * math.pi

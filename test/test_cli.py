@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from grasp3_core import DEFAULT_PART, solve
-from grasp3_core.cli import main
+from grasp3_cli.main import main
 from polygons import regular, verify_grasp
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -30,7 +30,7 @@ RECTANGLE = {'vertices': [[0, 0], [3, 0], [3, 1], [0, 1]]}
 
 def _run_subprocess(args, stdin=None, cwd=None):
     env = dict(os.environ, PYTHONPATH=str(ROOT))
-    p = subprocess.run([sys.executable, '-m', 'grasp3_core', *args], input=stdin,
+    p = subprocess.run([sys.executable, '-m', 'grasp3_cli', *args], input=stdin,
                        capture_output=True, text=True, cwd=cwd, env=env, timeout=120)
     return p.returncode, p.stdout, p.stderr
 
@@ -249,7 +249,7 @@ def test_version(cli):
 def test_help_lists_the_commands(cli_in):
     cli = cli_in
     status, out, _ = cli(['--help'])
-    assert status == 0 and 'plan' in out and 'demo' in out
+    assert status == 0 and 'plan' in out and 'demo' not in out
     status, out, _ = cli(['plan', '--help'])
     assert status == 0
     for option in ('--algorithm', '--json', '--plot', '--max-vertices', 'FILE'):
@@ -276,22 +276,21 @@ def test_plot_writes_a_png_or_svg(cli_in, tmp_path, polygon, ext, magic):
     json.loads(out)  # --json output stays one clean object
 
 
-# --- the demo subcommand ----------------------------------------------------------
+# --- the demo moved to the ROS side (0.2.0) ------------------------------------------
 
-def test_demo_without_ros_is_one_line_error(monkeypatch, capsys):
-    monkeypatch.setitem(sys.modules, 'grasp3_ros.demo', None)  # import raises ImportError
-    status = main(['demo'])
+def test_demo_is_refused_with_a_pointer_to_its_new_home(capsys):
+    status = main(['demo', '--algorithm', 'brute'])
     out, err = capsys.readouterr()
-    assert_one_error_line(status, out, err, 'the ROS demo needs rclpy')
+    assert_one_error_line(status, out, err, 'ros2 run grasp3 grasp3_demo')
 
 
-def test_demo_passes_its_arguments_on(monkeypatch):
-    seen = []
-    fake = types.ModuleType('grasp3_ros.demo')
-    fake.main = lambda argv: seen.append(argv) or 7
-    monkeypatch.setitem(sys.modules, 'grasp3_ros.demo', fake)
-    assert main(['demo', '--count', '3', '-h']) == 7
-    assert seen == [['--count', '3', '-h']]
+def test_the_cli_never_imports_ros():
+    code = ('import sys, grasp3_cli; grasp3_cli.main(["plan", "--json"]); '
+            'bad = sorted(m for m in sys.modules if m.split(".")[0] in '
+            '("rclpy", "grasp3_ros", "grasp3", "geometry_msgs")); print(bad)')
+    p = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.strip().splitlines()[-1] == '[]'
 
 
 def test_console_script_is_installed(tmp_path):

@@ -16,10 +16,10 @@ import shapely
 
 import polygons as pg
 from grasp3_core import InvalidKeepOutError, plan, solve, validate_polygon
-from grasp3_core.brute import brute_optimal_triples
-from grasp3_core.forbidden import feasible_sites
+from grasp3_core.three_finger.brute import brute_optimal_triples
+from grasp3_core.polygon.sites import feasible_sites
 from grasp3_core.plan import PlanOptions
-from grasp3_core.sweep import sweep_optimal_triples
+from grasp3_core.three_finger.sweep import sweep_optimal_triples
 
 
 def _square(c, s):

@@ -12,10 +12,10 @@ import numpy as np
 import pytest
 
 from grasp3_core import Grasp3Error, solve
-from grasp3_core.friction import (FrictionQuality, InvalidParameterError, closure_lower_bound,
+from grasp3_core.three_finger.friction import (FrictionQuality, InvalidParameterError, closure_lower_bound,
                                   cone_wrenches, friction_quality, hull_quality, paper_bound,
                                   printed_paper_bound, support_function)
-from grasp3_core.metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
+from grasp3_core.geometry.metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
 from polygons import random_convex, random_star, regular, transform
 
 REL = 1e-9

@@ -7,7 +7,7 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from grasp3_core.metrics import (alpha_max_of_angles, equilibrium_forces, gaps_of_angles,
+from grasp3_core.geometry.metrics import (alpha_max_of_angles, equilibrium_forces, gaps_of_angles,
                                  rho_con_of_alpha, rho_max_of_alpha)
 
 TWO_PI = 2 * math.pi

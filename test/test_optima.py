@@ -10,11 +10,11 @@ import pytest
 
 import polygons as pg
 from grasp3_core import validate_polygon
-from grasp3_core.brute import all_triples, brute_optimal_triples
-from grasp3_core.forbidden import feasible_sites
+from grasp3_core.three_finger.brute import all_triples, brute_optimal_triples
+from grasp3_core.polygon.sites import feasible_sites
 from grasp3_core.geometry import SLAB_TOL, slab_chebyshev_radius
-from grasp3_core.metrics import alpha_max_of_angles
-from grasp3_core.optima import optimal_band, top_triples
+from grasp3_core.geometry.metrics import alpha_max_of_angles
+from grasp3_core.three_finger.optima import optimal_band, top_triples
 
 
 def _all_feasible(S):

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from grasp3_core import DEFAULT_PART, Grasp3Error, solve
-from grasp3_core.plot import PlotError, check_plot_path, plot_grasp
+from grasp3_cli.plot import PlotError, check_plot_path, plot_grasp
 from polygons import many_parallel, random_simple, rectangle
 
 PNG_MAGIC = b'\x89PNG\r\n\x1a\n'

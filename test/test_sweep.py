@@ -19,8 +19,8 @@ import pytest
 
 import polygons as pg
 from grasp3_core import solve, validate_polygon
-from grasp3_core.brute import brute_optimal_triples
-from grasp3_core.sweep import solve_sweep
+from grasp3_core.three_finger.brute import brute_optimal_triples
+from grasp3_core.three_finger.sweep import solve_sweep
 
 BLOCK = 100        # polygons per test item
 

@@ -9,7 +9,7 @@ The algorithm, as in the paper
   radius of a triple of active points, over all cells.
 * Cells are visited so that consecutive cells differ by the slabs of the
   lines between them; the active set is kept in angular order in a balanced
-  structure (:class:`~grasp3_core.active_set.ActiveSet`).
+  structure (:class:`~grasp3_core.three_finger.active_set.ActiveSet`).
 * Only the global best ``rho~`` is kept.  A deletion cannot create a better
   triple; after an addition of q the sorted pair radii above ``rho~`` are
   tested in increasing order, each in O(log n): with ``G`` the largest gap
@@ -66,7 +66,7 @@ Gaps filled (where the paper is silent or loose), and why it is correct
    optimal triple.  To report the same grasp as the reference solver
    (largest positional tolerance among ties), the triples with
    ``alpha_max <= alpha*`` are then listed by their normals
-   (:class:`~grasp3_core.triples.AngleIndex`) when there are at most
+   (:class:`~grasp3_core.three_finger.triples.AngleIndex`) when there are at most
    :func:`_budget` of them; otherwise the walk's triple is reported.
 
 Output-sensitive shortcuts (exact; worst case unchanged)
@@ -92,10 +92,10 @@ from math import cos, pi
 import numpy as np
 
 from .active_set import ActiveSet
-from .geometry import SLAB_TOL, TWO_PI, Slabs, slab_chebyshev_radius
-from .metrics import alpha_max_of_angles
-from .polygon import Polygon
-from .result import GraspResult, grasp_from_triple, no_grasp
+from ..geometry.slabs import SLAB_TOL, TWO_PI, Slabs, slab_chebyshev_radius
+from ..geometry.metrics import alpha_max_of_angles
+from ..polygon import Polygon
+from ..result import GraspResult, grasp_from_triple, no_grasp
 from .triples import AngleIndex, best_feasible_within
 
 __all__ = ['solve_sweep', 'sweep_optimal_triples']
@@ -296,7 +296,7 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True,
     """Optimal value and triple(s) of the arrangement sweep.
 
     Returns ``(rho_star, triples, radii)`` like
-    :func:`grasp3_core.brute.brute_optimal_triples`: all optimal triples
+    :func:`grasp3_core.three_finger.brute.brute_optimal_triples`: all optimal triples
     when they could be listed within budget (see module docs), else the
     single triple the walk found.  ``stats`` (a dict) receives operation
     counts: ``lines``, ``cells``, ``events``, ``tests_passed``,
@@ -338,12 +338,12 @@ def _circular(slabs: Slabs, index: AngleIndex):
     """Paper VI.B: if all open slabs share a point, every edge is active there.
 
     Then rho* is the best triple of all normals (O(n) after the sort,
-    :func:`~grasp3_core.circle.best_triple_on_circle`); the ties are listed
+    :func:`~grasp3_core.three_finger.circular.best_triple_on_circle`); the ties are listed
     by their normals to report the reference's choice.  None when the slabs
     share no point.
     """
     from .centered import common_slab_point
-    from .circle import best_triple_on_circle
+    from .circular import best_triple_on_circle
     if common_slab_point(slabs) is None:
         return None
     best = best_triple_on_circle(slabs.angles, closure_eps=slabs.closure_eps)

@@ -1,14 +1,13 @@
-"""The ``grasp3`` command line: the only module of grasp3_core that does I/O.
+"""The ``grasp3`` command line: reads files, prints JSON and text, draws plots.
 
 ::
 
     grasp3 plan [FILE] [--algorithm sweep|brute] [--json] [--plot OUT.png|OUT.svg]
                 [--max-vertices N] [--keep-out FILE] [--finger-radius R]
                 [--center=X,Y] [--all] [--eps E] [--top K] [--mu MU] [--torque-length L]
-    grasp3 demo [ARGS...]       the ROS 2 demo (needs rclpy and the built interfaces)
     grasp3 --version
 
-``FILE`` holds a polygon as JSON, GeoJSON or WKT (see :mod:`grasp3_core.parsing`);
+``FILE`` holds a polygon as JSON, GeoJSON or WKT (see :mod:`grasp3_core.polygon.parsing`);
 ``-`` reads standard input; no ``FILE`` plans the embedded default part.
 
 Exit status: 0 when a plan was made (also when the polygon has no force-closure
@@ -26,13 +25,13 @@ import sys
 import time
 from typing import NoReturn, Sequence
 
-from ._version import __version__
-from .default_part import DEFAULT_PART
-from .errors import Grasp3Error, InputFormatError
-from .parsing import parse_polygon_text, parse_polygons_text
-from .plan import ALGORITHMS, DEFAULT_ALGORITHM, PlanOptions, plan
-from .polygon import DEFAULT_MAX_VERTICES, validate_polygon
-from .result import GraspResult
+from grasp3_core._version import __version__
+from grasp3_core.polygon.default_part import DEFAULT_PART
+from grasp3_core.errors import Grasp3Error, InputFormatError
+from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
+from grasp3_core.plan import ALGORITHMS, DEFAULT_ALGORITHM, PlanOptions, plan
+from grasp3_core.polygon import DEFAULT_MAX_VERTICES, validate_polygon
+from grasp3_core.result import GraspResult
 
 __all__ = ['main', 'EXIT_OK', 'EXIT_ERROR']
 
@@ -40,8 +39,9 @@ PROG = 'grasp3'
 EXIT_OK = 0
 EXIT_ERROR = 2
 
-_DEMO_MISSING = ('the ROS demo needs rclpy and the built grasp3 interfaces '
-                 '(run scripts/setup.sh)')
+# `grasp3 demo` moved to the ROS side in 0.2.0 (the core and CLI never import ROS).
+_DEMO_MOVED = ('the ROS demo is no longer part of the grasp3 command: run '
+               '`ros2 run grasp3 grasp3_demo` (.venv/lib/grasp3/grasp3_demo after scripts/setup.sh)')
 
 
 class _UsageError(Exception):
@@ -99,8 +99,6 @@ def _build_parser() -> argparse.ArgumentParser:
                    help='friction coefficient: report the closure quality with friction')
     v.add_argument('--torque-length', type=_positive, default=1.0, metavar='L',
                    help='with --mu: torques are divided by L (default 1, polygon units)')
-    sub.add_parser('demo', add_help=False,
-                   help='run the ROS 2 demo (node and client); arguments go to the demo')
     return parser
 
 
@@ -157,13 +155,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         if argv and argv[0] == 'demo':
-            return _demo(argv[1:])
+            raise _UsageError(_DEMO_MOVED)
         try:
             args = _build_parser().parse_args(argv)
         except SystemExit as exc:  # --help and --version: main returns, never exits
             return EXIT_OK if exc.code is None else int(exc.code)
         if args.command is None:
-            raise _UsageError('a command is required: plan or demo (see grasp3 --help)')
+            raise _UsageError('a command is required: plan (see grasp3 --help)')
         return _plan(args)
     except _UsageError as exc:
         return _fail(str(exc))
@@ -189,15 +187,6 @@ def _silence_stdout() -> None:
         os.dup2(devnull, sys.stdout.fileno())
     except (OSError, ValueError):
         pass
-
-
-def _demo(rest: list[str]) -> int:
-    try:
-        from grasp3_ros.demo import main as demo_main
-    except ImportError:
-        return _fail(_DEMO_MISSING)
-    status = demo_main(rest)
-    return EXIT_OK if status is None else int(status)
 
 
 def _read_input(path: str | None):

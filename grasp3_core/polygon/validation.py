@@ -22,8 +22,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import shapely
 
-from .geometry import Slabs, edge_slabs
-from .errors import (
+from ..geometry.slabs import Slabs, edge_slabs
+from ..errors import (
     MalformedVerticesError,
     NonFiniteCoordinateError,
     RepeatedVertexError,
@@ -102,7 +102,7 @@ def _as_vertex_array(vertices) -> np.ndarray:
         if arr.ndim == 2 and arr.shape[1] == 3:
             raise MalformedVerticesError(
                 'vertices must be 2-D [x, y] pairs; got 3-D points '
-                '(fit their plane first: grasp3_core.planar)')
+                '(fit their plane first: grasp3_core.polygon.plane_of_points)')
         raise MalformedVerticesError(
             f'vertices must be an (n, 2) array of [x, y] pairs, got shape {arr.shape}')
     return arr

@@ -4,7 +4,7 @@ If the concurrency point c of the three normal lines is known, the feasible
 edges are exactly those whose open slab contains c (paper, section IV: the
 foot of the normal from c is then strictly inside the edge), and the best
 grasp through c is the best triple of their unit-circle points q(e):
-:func:`~grasp3_core.circle.best_triple_on_circle`, O(n) after a sort.
+:func:`~grasp3_core.three_finger.circular.best_triple_on_circle`, O(n) after a sort.
 
 * :func:`solve_fixed_center`: the optimal grasp whose normals pass through a
   given centre (the last paragraph of VI.B).
@@ -36,11 +36,11 @@ from dataclasses import replace
 
 import numpy as np
 
-from .circle import best_triple_on_circle
-from .errors import InvalidCenterError
-from .geometry import SLAB_TOL, Slabs
-from .polygon import Polygon, validate_polygon
-from .result import GraspResult, grasp_at_center, grasp_from_triple, no_grasp
+from .circular import best_triple_on_circle
+from ..errors import InvalidCenterError
+from ..geometry.slabs import SLAB_TOL, Slabs
+from ..polygon import Polygon, validate_polygon
+from ..result import GraspResult, grasp_at_center, grasp_from_triple, no_grasp
 
 __all__ = [
     'active_edges_at',
@@ -129,7 +129,7 @@ def solve_fixed_center(polygon, center, *, slabs: Slabs | None = None) -> GraspR
 
     The edges a finger can touch with its normal through c are the *active*
     edges at c (:func:`active_edges_at`); the optimum is the best triple of
-    their normals (:func:`~grasp3_core.circle.best_triple_on_circle`).  O(n)
+    their normals (:func:`~grasp3_core.three_finger.circular.best_triple_on_circle`).  O(n)
     for the active set, O(k log k) for the sort of its k normals, O(k) for
     the rotation.
 
@@ -140,7 +140,7 @@ def solve_fixed_center(polygon, center, *, slabs: Slabs | None = None) -> GraspR
     center : (2,) array-like
         The concurrency point, input coordinates (anywhere in the plane).
     slabs : Slabs, optional
-        The contact sites (e.g. :func:`~grasp3_core.forbidden.feasible_sites`);
+        The contact sites (e.g. :func:`~grasp3_core.polygon.sites.feasible_sites`);
         default: the polygon's edges.
 
     Returns
@@ -378,7 +378,7 @@ def solve_circular(polygon) -> GraspResult | None:
 
     Every edge triple is then feasible, so the optimum is the best triple of
     all normals, found in O(n) after the sort
-    (:func:`~grasp3_core.circle.best_triple_on_circle`); the grasp is
+    (:func:`~grasp3_core.three_finger.circular.best_triple_on_circle`); the grasp is
     assembled like every other solver's
     (:func:`~grasp3_core.result.grasp_from_triple`: centre of the largest
     disk in the triple's slab intersection).  Convexity is not needed.

@@ -7,7 +7,7 @@ largest ``rho_con`` over feasible force-closure triples.  Work is vectorised
 per first index; the run time depends only on n.
 
 Among optimal triples (equal ``rho_con`` within
-:data:`~grasp3_core.metrics.RHO_TIE`), the one with the largest positional
+:data:`~grasp3_core.geometry.metrics.RHO_TIE`), the one with the largest positional
 tolerance is returned, then the lexicographically smallest.
 """
 
@@ -15,9 +15,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .geometry import Slabs
-from .polygon import Polygon
-from .result import GraspResult, grasp_from_triple, no_grasp
+from ..geometry.slabs import Slabs
+from ..polygon import Polygon
+from ..result import GraspResult, grasp_from_triple, no_grasp
 from .triples import best_feasible
 
 __all__ = ['all_triples', 'brute_optimal_triples', 'solve_brute']
@@ -34,7 +34,7 @@ def brute_optimal_triples(slabs: Slabs) -> tuple[float, np.ndarray, np.ndarray]:
     """All feasible force-closure edge triples of maximal ``rho_con``, by exhaustion.
 
     Returns ``(rho_star, triples, radii)``: see
-    :func:`grasp3_core.triples.best_feasible`; ``rho_star = 0`` and no triples
+    :func:`grasp3_core.three_finger.triples.best_feasible`; ``rho_star = 0`` and no triples
     when the polygon has no force-closure grasp.
     """
     return best_feasible(slabs, all_triples(len(slabs.lo)))

@@ -19,8 +19,8 @@ import os
 
 import numpy as np
 
-from .errors import Grasp3Error
-from .result import GraspResult
+from grasp3_core.errors import Grasp3Error
+from grasp3_core.result import GraspResult
 
 __all__ = ['PLOT_FORMATS', 'PlotError', 'check_plot_path', 'plot_grasp']
 

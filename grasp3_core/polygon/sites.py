@@ -22,9 +22,9 @@ from collections.abc import Sequence
 import numpy as np
 import shapely
 
-from .errors import InvalidKeepOutError, InvalidPolygonError
-from .geometry import Slabs, site_slabs
-from .polygon import Polygon, validate_polygon
+from ..errors import InvalidKeepOutError, InvalidPolygonError
+from ..geometry.slabs import Slabs, site_slabs
+from .validation import Polygon, validate_polygon
 
 __all__ = ['InvalidKeepOutError', 'feasible_sites']
 

@@ -6,7 +6,7 @@ duplicates allowed), find three of them whose largest counter-clockwise gap
 ``rho_con = cos(alpha_max / 2)`` is largest (paper, section II).  When every
 edge of a polygon can be touched with its normal through one point (a
 *circular* polygon, or a fixed centre), this is the whole optimal-grasp
-problem: :mod:`grasp3_core.centered` feeds it the active normals.
+problem: :mod:`grasp3_core.three_finger.centered` feeds it the active normals.
 
 The algorithm
 -------------
@@ -56,14 +56,14 @@ so the test accepts ``|a_r - M| <= half_width + RHO_TIE / 2``: a triple
 whose largest gap exceeds g by at most ``RHO_TIE / 2`` radians, which moves
 ``rho_con = cos(alpha / 2)`` by at most ``RHO_TIE / 4``.  The returned
 triple's ``alpha_max`` is recomputed from the three input angles by
-:func:`~grasp3_core.metrics.alpha_max_of_angles`, exactly as the
+:func:`~grasp3_core.geometry.metrics.alpha_max_of_angles`, exactly as the
 brute-force solvers do, and reported as ``rho_con = cos(alpha_max / 2)``.
 Among the triples the rotation meets (one per p) within ``RHO_TIE`` radians
 of the best, the lexicographically smallest sorted index triple wins; equal
 angles are represented by their smallest index.  Altogether the returned
 triple's ``alpha_max`` exceeds the exact optimum by at most ``1.5 * RHO_TIE``
 radians, so its ``rho_con`` is within ``0.75 * RHO_TIE`` of the best: among
-the optimal triples as :func:`grasp3_core.triples.select_optimal` defines
+the optimal triples as :func:`grasp3_core.three_finger.triples.select_optimal` defines
 them.
 """
 
@@ -71,8 +71,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .geometry import TWO_PI
-from .metrics import FORCE_CLOSURE_EPS, RHO_TIE, alpha_max_of_angles
+from ..geometry.slabs import TWO_PI
+from ..geometry.metrics import FORCE_CLOSURE_EPS, RHO_TIE, alpha_max_of_angles
 
 __all__ = ['best_triple_on_circle']
 
@@ -99,7 +99,7 @@ def best_triple_on_circle(angles, *, closure_eps: float = FORCE_CLOSURE_EPS,
         The largest residual radius ``rho_con = cos(alpha_max / 2)`` over
         triples of distinct indices (``alpha_max`` = the triple's largest
         counter-clockwise gap, minimised), and such a triple (indices into
-        ``angles``, ascending), as :func:`~grasp3_core.brute.brute_optimal_triples`
+        ``angles``, ascending), as :func:`~grasp3_core.three_finger.brute.brute_optimal_triples`
         reports its optimum; None if no triple has
         ``alpha_max < pi - closure_eps`` (no force closure), in particular
         when ``m < 3``.

@@ -105,10 +105,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import InvalidParameterError
-from .geometry import normal_angles
-from .metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
-from .result import GraspResult
+from ..errors import InvalidParameterError
+from ..geometry.slabs import normal_angles
+from ..geometry.metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
+from ..result import GraspResult
 
 __all__ = [
     'InvalidParameterError',

@@ -30,7 +30,7 @@ from math import acos, pi
 
 import numpy as np
 
-from .geometry import Slabs
+from ..geometry.slabs import Slabs
 from .triples import AngleIndex, feasible_in_band
 
 __all__ = ['optimal_band', 'top_triples']

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .geometry import FORCE_CLOSURE_EPS, TWO_PI
+from .slabs import FORCE_CLOSURE_EPS, TWO_PI
 
 __all__ = [
     'FORCE_CLOSURE_EPS',

@@ -25,7 +25,7 @@ import re
 
 import numpy as np
 
-from .errors import InputFormatError
+from ..errors import InputFormatError
 
 __all__ = ['parse_polygon_text', 'parse_polygons_text']
 

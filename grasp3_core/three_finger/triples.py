@@ -5,7 +5,7 @@ points q (paper, section II): ``rho_con = cos(alpha_max / 2)``.  This module
 enumerates, for a bound G on ``alpha_max``, every edge triple whose largest
 normal gap is at most G, in time proportional to n log n plus their number;
 and picks, among feasible triples, the optimum the way every solver reports
-it (largest ``rho_con``; ties within :data:`~grasp3_core.metrics.RHO_TIE`
+it (largest ``rho_con``; ties within :data:`~grasp3_core.geometry.metrics.RHO_TIE`
 broken by the largest positional tolerance, then lexicographically).
 """
 
@@ -13,8 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .geometry import SLAB_TOL, TWO_PI, Slabs, slab_chebyshev_radius
-from .metrics import RHO_TIE, alpha_max_of_angles
+from ..geometry.slabs import SLAB_TOL, TWO_PI, Slabs, slab_chebyshev_radius
+from ..geometry.metrics import RHO_TIE, alpha_max_of_angles
 
 __all__ = ['AngleIndex', 'best_feasible', 'best_feasible_within', 'feasible_in_band',
            'select_optimal']

@@ -32,7 +32,8 @@
 
     grasp3 plan [FILE] [--algorithm sweep|brute] [--json] [--plot OUT.png|OUT.svg]
                 [--max-vertices N] [--keep-out FILE] [--finger-radius R]
-                [--center=X,Y] [--all] [--eps E] [--top K] [--mu MU] [--torque-length L]
+                [--center=X,Y] [--all] [--eps E] [--top K] [--max-grasps N]
+                [--mu MU] [--torque-length L]
     grasp3 --version
 
 ``FILE`` holds a polygon as JSON, GeoJSON or WKT (see :mod:`grasp3_core.polygon.parsing`);
@@ -57,7 +58,7 @@ from grasp3_core._version import __version__
 from grasp3_core.polygon.default_part import DEFAULT_PART
 from grasp3_core.errors import Grasp3Error, InputFormatError
 from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
-from grasp3_core.plan import ALGORITHMS, DEFAULT_ALGORITHM, PlanOptions, plan
+from grasp3_core.plan import ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS, PlanOptions, plan
 from grasp3_core.polygon import DEFAULT_MAX_VERTICES, validate_polygon
 from grasp3_core.result import GraspResult
 
@@ -121,6 +122,9 @@ def _build_parser() -> argparse.ArgumentParser:
                    help='also list every optimal grasp in "grasps"')
     v.add_argument('--eps', type=_nonnegative, default=0.0, metavar='E',
                    help='with --all: list every grasp with rho_con >= rho* - E')
+    v.add_argument('--max-grasps', type=_positive_int, default=DEFAULT_MAX_GRASPS, metavar='N',
+                   help='list at most N grasps with --all/--top; a longer listing is cut '
+                        f'("truncated": true) (default {DEFAULT_MAX_GRASPS})')
     v.add_argument('--top', type=_positive_int, default=0, metavar='K',
                    help='also list the K best distinct edge triples in "grasps"')
     v.add_argument('--mu', type=_positive, metavar='MU',
@@ -278,7 +282,8 @@ def _plan(args: argparse.Namespace) -> int:
     options = PlanOptions(
         algorithm=args.algorithm, max_vertices=args.max_vertices,
         keep_out=_read_keep_out(args.keep_out), finger_radius=args.finger_radius,
-        center=args.center, all_optimal=args.all, eps=args.eps, top=args.top, mu=args.mu,
+        center=args.center, all_optimal=args.all, eps=args.eps, top=args.top,
+        max_grasps=args.max_grasps, mu=args.mu,
         torque_length=args.torque_length)
     start = time.perf_counter()
     result_plan = plan(polygon, options)

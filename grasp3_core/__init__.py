@@ -44,13 +44,13 @@ from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidK
                      NonFiniteCoordinateError, NonPlanarError, RepeatedVertexError,
                      SelfIntersectionError, TooFewVerticesError, TooManyVerticesError,
                      UnknownAlgorithmError, ZeroAreaError)
-from .plan import Plan, PlanOptions, plan
+from .plan import DEFAULT_MAX_GRASPS, Plan, PlanOptions, plan
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
 from .result import GraspResult
 from .solve import ALGORITHMS, DEFAULT_ALGORITHM, solve
 
 __all__ = [
-    'ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_VERTICES', 'DEFAULT_PART',
+    'ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_GRASPS', 'DEFAULT_MAX_VERTICES', 'DEFAULT_PART',
     'Grasp3Error', 'GraspResult', 'InputFormatError', 'InvalidCenterError',
     'InvalidKeepOutError', 'InvalidParameterError', 'InvalidPolygonError', 'Plan', 'PlanOptions',
     'MalformedVerticesError', 'NonFiniteCoordinateError', 'NonPlanarError', 'Polygon',

@@ -52,11 +52,13 @@ from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
 from .result import GraspResult, grasp_at_center, grasp_from_triple, no_grasp
 from .three_finger.sweep import sweep_optimal_triples
 
-__all__ = ['ALGORITHMS', 'DEFAULT_ALGORITHM', 'PlanOptions', 'Plan', 'plan']
+__all__ = ['ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_GRASPS', 'Plan', 'PlanOptions', 'plan']
 
 #: Solver names.
 ALGORITHMS = ('sweep', 'brute')
 DEFAULT_ALGORITHM = 'sweep'
+#: Default cap on the grasps one request lists (``top``, ``all_optimal``/``eps``).
+DEFAULT_MAX_GRASPS = 1000
 
 
 @dataclass(frozen=True)
@@ -73,6 +75,9 @@ class PlanOptions:
     all_optimal : also list every optimal grasp.
     eps : with ``all_optimal``, list every grasp with rho_con >= rho* - eps.
     top : also list the ``top`` best grasps (0: don't).
+    max_grasps : at most this many grasps are listed; a longer listing is cut
+        (``Plan.truncated``): ``top`` gives the true best ``min(top, max_grasps)``,
+        ``all_optimal``/``eps`` the first ``max_grasps`` in best-first order.
     mu : friction coefficient for the closure-quality report, or None.
     torque_length : torques are divided by it in the friction report.
     """
@@ -85,6 +90,7 @@ class PlanOptions:
     all_optimal: bool = False
     eps: float = 0.0
     top: int = 0
+    max_grasps: int = DEFAULT_MAX_GRASPS
     mu: float | None = None
     torque_length: float = 1.0
 
@@ -95,13 +101,16 @@ class Plan:
 
     ``best`` is the optimal grasp (``feasible = False`` if none); ``grasps``
     the listed grasps, best first, when ``all_optimal`` or ``top`` was asked
-    (else empty); ``friction`` the friction report of each listed grasp and
-    of ``best`` (``friction[0]`` belongs to ``best``), when ``mu`` was given.
+    (else empty); ``truncated`` tells that the listing was cut at
+    ``options.max_grasps``; ``friction`` the friction report of each listed
+    grasp and of ``best`` (``friction[0]`` belongs to ``best``), when ``mu``
+    was given.
     """
 
     best: GraspResult
     grasps: tuple = ()
     listed: bool = False
+    truncated: bool = False
     friction: tuple = ()
     options: PlanOptions = field(default_factory=PlanOptions)
 
@@ -118,6 +127,7 @@ class Plan:
                     d['friction'] = _friction_dict(self.friction[k + 1])
                 items.append(d)
             out['grasps'] = items
+            out['truncated'] = self.truncated
         return out
 
 
@@ -131,6 +141,9 @@ def _check_options(o: PlanOptions) -> None:
             f"unknown algorithm {o.algorithm!r}; choose one of {', '.join(ALGORITHMS)}")
     if not (isinstance(o.top, (int, np.integer)) and o.top >= 0):
         raise InvalidParameterError(f'top must be a whole number >= 0, got {o.top!r}')
+    if not (isinstance(o.max_grasps, (int, np.integer)) and o.max_grasps >= 1):
+        raise InvalidParameterError(
+            f'max_grasps must be a whole number >= 1, got {o.max_grasps!r}')
     if not (math.isfinite(o.eps) and o.eps >= 0):
         raise InvalidParameterError(f'eps must be a finite number >= 0, got {o.eps!r}')
     if o.mu is not None and not (math.isfinite(o.mu) and o.mu > 0):
@@ -168,41 +181,45 @@ def plan(vertices, options: PlanOptions | None = None) -> Plan:
         slabs = polygon.slabs()
     stats: dict = {'sites': int(len(slabs.lo))}
     if o.center is not None:
-        best, listed = _plan_at_center(polygon, slabs, check_center(o.center), o, stats)
+        best, listed, truncated = _plan_at_center(polygon, slabs, check_center(o.center), o,
+                                                  stats)
     else:
-        best, listed = _plan_free(polygon, slabs, o, stats)
+        best, listed, truncated = _plan_free(polygon, slabs, o, stats)
     friction: tuple = ()
     if o.mu is not None:
         from .three_finger.friction import friction_quality
         friction = tuple(friction_quality(g, o.mu, o.torque_length) for g in (best, *listed))
     return Plan(best=best, grasps=tuple(listed), listed=bool(o.all_optimal or o.top),
-                friction=friction, options=o)
+                truncated=truncated, friction=friction, options=o)
 
 
-def _listing(slabs: Slabs, rho: float, o: PlanOptions):
-    """Triples to list (best first) for all_optimal / eps / top; the best one first."""
+def _listing(slabs: Slabs, rho: float, o: PlanOptions) -> tuple[np.ndarray, bool]:
+    """Triples to list (best first) for all_optimal / eps / top, and whether the cap cut them."""
     if o.all_optimal:
         T, _, _ = optimal_band(slabs, rho, o.eps)
         if o.top:
             T = T[:o.top]
-        return T
-    if o.top:
-        return top_triples(slabs, rho, o.top)[0]
-    return np.zeros((0, 3), dtype=int)
+    elif o.top:
+        T = top_triples(slabs, rho, min(o.top, o.max_grasps))[0]
+        return T, bool(o.top > o.max_grasps and len(T) == o.max_grasps)
+    else:
+        T = np.zeros((0, 3), dtype=int)
+    return T[:o.max_grasps], bool(len(T) > o.max_grasps)
 
 
 def _plan_free(polygon: Polygon, slabs: Slabs, o: PlanOptions, stats: dict):
     if len(slabs.lo) < 3:
-        return no_grasp(polygon, o.algorithm, stats), []
+        return no_grasp(polygon, o.algorithm, stats), [], False
     if o.algorithm == 'brute':
         rho, T, _ = brute_optimal_triples(slabs)
     else:
         rho, T, _ = sweep_optimal_triples(slabs, stats=stats)
     if len(T) == 0:
-        return no_grasp(polygon, o.algorithm, stats), []
+        return no_grasp(polygon, o.algorithm, stats), [], False
     best = grasp_from_triple(polygon, slabs, T[0], o.algorithm, stats)
-    listed = [grasp_from_triple(polygon, slabs, t, o.algorithm) for t in _listing(slabs, rho, o)]
-    return best, listed
+    triples, truncated = _listing(slabs, rho, o)
+    listed = [grasp_from_triple(polygon, slabs, t, o.algorithm) for t in triples]
+    return best, listed, truncated
 
 
 def _plan_at_center(polygon: Polygon, slabs: Slabs, c: np.ndarray, o: PlanOptions,
@@ -212,9 +229,9 @@ def _plan_at_center(polygon: Polygon, slabs: Slabs, c: np.ndarray, o: PlanOption
     stats.update(best.stats)
     best = replace(best, stats=dict(stats))
     if not best.feasible:
-        return best, []
+        return best, [], False
     c_local = polygon.to_local(c)
     sub = _subset(slabs, active_edges_at(slabs, c_local))
-    listed = [grasp_at_center(polygon, sub, t, c_local, best.algorithm)
-              for t in _listing(sub, best.rho_con, o)]
-    return best, listed
+    triples, truncated = _listing(sub, best.rho_con, o)
+    listed = [grasp_at_center(polygon, sub, t, c_local, best.algorithm) for t in triples]
+    return best, listed, truncated

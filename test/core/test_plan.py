@@ -117,3 +117,28 @@ def test_infeasible_part_reports_no_friction_and_lists_nothing():
     p = plan(pg.rectangle(3, 1), PlanOptions(all_optimal=True, top=4, mu=0.5))
     d = p.to_dict()
     assert d['feasible'] is False and d['grasps'] == [] and d['friction'] is None
+
+
+# --- the listing cap: max_grasps ------------------------------------------------------
+
+def test_top_k_beyond_the_cap_is_the_true_best_prefix_and_says_truncated():
+    P = pg.regular(12)
+    full = plan(P, PlanOptions(top=60, max_grasps=1000))
+    cut = plan(P, PlanOptions(top=60, max_grasps=7))
+    assert not full.truncated and cut.truncated and len(cut.grasps) == 7
+    assert [g.rho_con for g in cut.grasps] == pytest.approx([g.rho_con for g in full.grasps[:7]])
+
+
+def test_all_optimal_beyond_the_cap_keeps_the_best_first_order():
+    P = pg.regular(12)
+    full = plan(P, PlanOptions(all_optimal=True, eps=1.0))
+    cut = plan(P, PlanOptions(all_optimal=True, eps=1.0, max_grasps=5))
+    assert len(full.grasps) > 5 and cut.truncated and not full.truncated
+    assert [g.edges for g in cut.grasps] == [g.edges for g in full.grasps[:5]]
+    assert cut.to_dict()['truncated'] is True and full.to_dict()['truncated'] is False
+
+
+@pytest.mark.parametrize('bad', [0, -1, 2.5, None, 'x'])
+def test_max_grasps_must_be_a_whole_number_of_at_least_one(bad):
+    with pytest.raises(InvalidParameterError, match='max_grasps'):
+        plan(pg.regular(5), PlanOptions(top=2, max_grasps=bad))

@@ -36,20 +36,26 @@ band / the k best grasps (VI.C), and rates them with friction (III).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, replace
+import math
+import numbers
 from typing import Any, Sequence
 
 import numpy as np
+import numpy.typing as npt
 
+from ._typing import FloatArray, IntArray
+from ._values import FrozenArrays, plain
+from .errors import InvalidParameterError, UnknownAlgorithmError
+from .geometry.slabs import Slabs
+from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
+from .polygon.sites import feasible_sites
+from .result import (best_grasp, grasp_at_center, grasp_from_triple, GraspResult, no_grasp,
+                     no_triples)
 from .three_finger.brute import brute_optimal_triples
 from .three_finger.centered import active_edges_at, check_center, solve_fixed_center
-from .errors import InvalidParameterError, UnknownAlgorithmError
-from .polygon.sites import feasible_sites
-from .geometry.slabs import Slabs
+from .three_finger.friction import friction_quality, FrictionQuality
 from .three_finger.optima import optimal_band, top_triples
-from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
-from .result import GraspResult, grasp_at_center, grasp_from_triple, no_grasp
 from .three_finger.sweep import sweep_optimal_triples
 
 __all__ = ['ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_GRASPS', 'Plan', 'PlanOptions', 'plan']
@@ -61,9 +67,13 @@ DEFAULT_ALGORITHM = 'sweep'
 DEFAULT_MAX_GRASPS = 1000
 
 
-@dataclass(frozen=True)
-class PlanOptions:
+@dataclass(frozen=True, eq=False)
+class PlanOptions(FrozenArrays):
     """What to plan.  Lengths are in the polygon's units (metres for ROS).
+
+    ``==`` compares the options by value (arrays in ``keep_out`` and
+    ``center`` by shape and elements); not hashable.  The caller's arrays
+    are kept as given (not copied: they are read, never written).
 
     Attributes
     ----------
@@ -84,9 +94,9 @@ class PlanOptions:
 
     algorithm: str = DEFAULT_ALGORITHM
     max_vertices: int = DEFAULT_MAX_VERTICES
-    keep_out: Sequence = ()
+    keep_out: Sequence[npt.ArrayLike] = ()
     finger_radius: float = 0.0
-    center: Sequence[float] | None = None
+    center: npt.ArrayLike | None = None
     all_optimal: bool = False
     eps: float = 0.0
     top: int = 0
@@ -95,8 +105,8 @@ class PlanOptions:
     torque_length: float = 1.0
 
 
-@dataclass(frozen=True)
-class Plan:
+@dataclass(frozen=True, eq=False)
+class Plan(FrozenArrays):
     """The answer to a :class:`PlanOptions` request.
 
     ``best`` is the optimal grasp (``feasible = False`` if none); ``grasps``
@@ -105,13 +115,16 @@ class Plan:
     ``options.max_grasps``; ``friction`` the friction report of each listed
     grasp and of ``best`` (``friction[0]`` belongs to ``best``), when ``mu``
     was given.
+
+    A value like its grasps: ``==`` compares every field by value; not
+    hashable.
     """
 
     best: GraspResult
-    grasps: tuple = ()
+    grasps: tuple[GraspResult, ...] = ()
     listed: bool = False
     truncated: bool = False
-    friction: tuple = ()
+    friction: tuple[FrictionQuality | None, ...] = ()
     options: PlanOptions = field(default_factory=PlanOptions)
 
     def to_dict(self) -> dict[str, Any]:
@@ -131,35 +144,38 @@ class Plan:
         return out
 
 
-def _friction_dict(fq) -> dict | None:
+def _friction_dict(fq: FrictionQuality | None) -> dict[str, float] | None:
     return None if fq is None else fq.to_dict()
+
+
+def _is_whole(x: object) -> bool:
+    return isinstance(x, (int, np.integer)) and not isinstance(x, (bool, np.bool_))
+
+
+def _is_real(x: object) -> bool:
+    return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
 
 
 def _check_options(o: PlanOptions) -> None:
     if o.algorithm not in ALGORITHMS:
         raise UnknownAlgorithmError(
             f"unknown algorithm {o.algorithm!r}; choose one of {', '.join(ALGORITHMS)}")
-    if not (isinstance(o.top, (int, np.integer)) and o.top >= 0):
-        raise InvalidParameterError(f'top must be a whole number >= 0, got {o.top!r}')
-    if not (isinstance(o.max_grasps, (int, np.integer)) and o.max_grasps >= 1):
+    if not (_is_whole(o.top) and o.top >= 0):
+        raise InvalidParameterError(f'top must be a whole number >= 0, got {plain(o.top)}')
+    if not (_is_whole(o.max_grasps) and o.max_grasps >= 1):
         raise InvalidParameterError(
-            f'max_grasps must be a whole number >= 1, got {o.max_grasps!r}')
-    if not (math.isfinite(o.eps) and o.eps >= 0):
-        raise InvalidParameterError(f'eps must be a finite number >= 0, got {o.eps!r}')
-    if o.mu is not None and not (math.isfinite(o.mu) and o.mu > 0):
-        raise InvalidParameterError(f'mu must be finite and > 0, got {o.mu!r}')
-    if not (math.isfinite(o.torque_length) and o.torque_length > 0):
+            f'max_grasps must be a whole number >= 1, got {plain(o.max_grasps)}')
+    if not (_is_real(o.eps) and math.isfinite(o.eps) and o.eps >= 0):
+        raise InvalidParameterError(f'eps must be a finite number >= 0, got {plain(o.eps)}')
+    if o.mu is not None and not (_is_real(o.mu) and math.isfinite(o.mu) and o.mu > 0):
+        raise InvalidParameterError(f'mu must be finite and > 0, got {plain(o.mu)}')
+    if not (_is_real(o.torque_length) and math.isfinite(o.torque_length)
+            and o.torque_length > 0):
         raise InvalidParameterError(
-            f'torque_length must be finite and > 0, got {o.torque_length!r}')
+            f'torque_length must be finite and > 0, got {plain(o.torque_length)}')
 
 
-def _subset(slabs: Slabs, keep: np.ndarray) -> Slabs:
-    return Slabs(u=slabs.u[keep], lo=slabs.lo[keep], hi=slabs.hi[keep],
-                 normals=slabs.normals[keep], angles=slabs.angles[keep],
-                 edge=slabs.edge[keep], closure_eps=slabs.closure_eps)
-
-
-def plan(vertices, options: PlanOptions | None = None) -> Plan:
+def plan(vertices: object, options: PlanOptions | None = None) -> Plan:
     """Plan the optimal three-finger grasp(s) of a simple polygon under ``options``.
 
     Raises the specific :class:`~grasp3_core.errors.Grasp3Error` subclass for
@@ -179,21 +195,20 @@ def plan(vertices, options: PlanOptions | None = None) -> Plan:
         slabs = feasible_sites(polygon, o.keep_out, o.finger_radius)
     else:
         slabs = polygon.slabs()
-    stats: dict = {'sites': int(len(slabs.lo))}
+    stats: dict[str, Any] = {'sites': int(len(slabs.lo))}
     if o.center is not None:
         best, listed, truncated = _plan_at_center(polygon, slabs, check_center(o.center), o,
                                                   stats)
     else:
         best, listed, truncated = _plan_free(polygon, slabs, o, stats)
-    friction: tuple = ()
+    friction: tuple[FrictionQuality | None, ...] = ()
     if o.mu is not None:
-        from .three_finger.friction import friction_quality
         friction = tuple(friction_quality(g, o.mu, o.torque_length) for g in (best, *listed))
     return Plan(best=best, grasps=tuple(listed), listed=bool(o.all_optimal or o.top),
                 truncated=truncated, friction=friction, options=o)
 
 
-def _listing(slabs: Slabs, rho: float, o: PlanOptions) -> tuple[np.ndarray, bool]:
+def _listing(slabs: Slabs, rho: float, o: PlanOptions) -> tuple[IntArray, bool]:
     """Triples to list (best first) for all_optimal / eps / top, and whether the cap cut them."""
     if o.all_optimal:
         T, _, _ = optimal_band(slabs, rho, o.eps)
@@ -203,27 +218,31 @@ def _listing(slabs: Slabs, rho: float, o: PlanOptions) -> tuple[np.ndarray, bool
         T = top_triples(slabs, rho, min(o.top, o.max_grasps))[0]
         return T, bool(o.top > o.max_grasps and len(T) == o.max_grasps)
     else:
-        T = np.zeros((0, 3), dtype=int)
+        T = no_triples()[0]
     return T[:o.max_grasps], bool(len(T) > o.max_grasps)
 
 
-def _plan_free(polygon: Polygon, slabs: Slabs, o: PlanOptions, stats: dict):
+_Planned = tuple[GraspResult, list[GraspResult], bool]
+
+
+def _plan_free(polygon: Polygon, slabs: Slabs, o: PlanOptions,
+               stats: dict[str, Any]) -> _Planned:
     if len(slabs.lo) < 3:
         return no_grasp(polygon, o.algorithm, stats), [], False
     if o.algorithm == 'brute':
         rho, T, _ = brute_optimal_triples(slabs)
     else:
         rho, T, _ = sweep_optimal_triples(slabs, stats=stats)
-    if len(T) == 0:
-        return no_grasp(polygon, o.algorithm, stats), [], False
-    best = grasp_from_triple(polygon, slabs, T[0], o.algorithm, stats)
+    best = best_grasp(polygon, slabs, T, o.algorithm, stats)
+    if not best.feasible:
+        return best, [], False
     triples, truncated = _listing(slabs, rho, o)
     listed = [grasp_from_triple(polygon, slabs, t, o.algorithm) for t in triples]
     return best, listed, truncated
 
 
-def _plan_at_center(polygon: Polygon, slabs: Slabs, c: np.ndarray, o: PlanOptions,
-                    stats: dict):
+def _plan_at_center(polygon: Polygon, slabs: Slabs, c: FloatArray, o: PlanOptions,
+                    stats: dict[str, Any]) -> _Planned:
     """Paper VI.B: only the sites whose slab holds c; the best triple of their normals."""
     best = solve_fixed_center(polygon, c, slabs=slabs)
     stats.update(best.stats)
@@ -231,7 +250,7 @@ def _plan_at_center(polygon: Polygon, slabs: Slabs, c: np.ndarray, o: PlanOption
     if not best.feasible:
         return best, [], False
     c_local = polygon.to_local(c)
-    sub = _subset(slabs, active_edges_at(slabs, c_local))
+    sub = slabs.subset(active_edges_at(slabs, c_local))
     triples, truncated = _listing(sub, best.rho_con, o)
     listed = [grasp_at_center(polygon, sub, t, c_local, best.algorithm) for t in triples]
     return best, listed, truncated

@@ -34,20 +34,30 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
-from .geometry.slabs import Slabs, feet_on_edges, slab_chebyshev_center
+from ._typing import FloatArray, IntArray
+from ._values import FrozenArrays
 from .geometry.metrics import (alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha,
-                      rho_max_of_alpha)
+                               rho_max_of_alpha)
+from .geometry.slabs import Slabs, feet_on_edges, slab_chebyshev_center
 from .polygon import Polygon
 
-__all__ = ['GraspResult', 'grasp_at_center', 'grasp_from_triple', 'no_grasp']
+__all__ = ['GraspResult', 'best_grasp', 'grasp_at_center', 'grasp_from_triple', 'no_grasp',
+           'no_optimum', 'no_triples']
 
 
-@dataclass(frozen=True)
-class GraspResult:
+@dataclass(frozen=True, eq=False)
+class GraspResult(FrozenArrays):
     """An optimal three-finger frictionless grasp, or the finding that none exists.
 
     All coordinates are in the input frame and units (metres for ROS input).
+
+    A value: the arrays are read-only copies (writing raises ``ValueError``),
+    ``==`` compares every field but ``stats`` by value (arrays by shape and
+    elements, NaN equal to NaN; two failed results of the same polygon and
+    algorithm are equal).  Not hashable (``__hash__ = None``), like a numpy
+    array; key dicts by ``id`` or by :meth:`to_dict` contents instead.
 
     Attributes
     ----------
@@ -79,22 +89,32 @@ class GraspResult:
     vertices : (n, 2) array
         The validated input vertices (input order, closing duplicate dropped).
     stats : dict
-        Solver operation counts (for benchmarks); not part of the contract.
+        Solver operation counts (for benchmarks); not part of the contract,
+        not compared.
+
+    Examples
+    --------
+    >>> from grasp3_core import solve
+    >>> r = solve([[0, 0], [1, 0], [0.5, 3 ** 0.5 / 2]])
+    >>> r == solve([[0, 0], [1, 0], [0.5, 3 ** 0.5 / 2]]), r.contacts.flags.writeable
+    (True, False)
     """
 
     feasible: bool
-    edges: tuple
-    contacts: np.ndarray
-    normals: np.ndarray
-    center: np.ndarray | None
-    forces: np.ndarray
+    edges: tuple[int, ...]
+    contacts: FloatArray
+    normals: FloatArray
+    center: FloatArray | None
+    forces: FloatArray
     alpha_max: float
     rho_con: float
     rho_max: float
     tolerance: float
     algorithm: str
-    vertices: np.ndarray = field(repr=False)
-    stats: dict = field(default_factory=dict, repr=False, compare=False)
+    vertices: FloatArray = field(repr=False)
+    stats: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
+
+    _array_fields = ('contacts', 'normals', 'center', 'forces', 'vertices')
 
     @property
     def n_vertices(self) -> int:
@@ -119,7 +139,19 @@ class GraspResult:
         }
 
 
-def no_grasp(polygon: Polygon, algorithm: str, stats: dict | None = None) -> GraspResult:
+def no_triples() -> tuple[IntArray, FloatArray, FloatArray]:
+    """An empty listing ``(triples, rho, radii)``: shapes (0, 3), (0,) and (0,)."""
+    return np.zeros((0, 3), dtype=np.intp), np.zeros(0), np.zeros(0)
+
+
+def no_optimum() -> tuple[float, IntArray, FloatArray]:
+    """The optimum ``(rho_star, triples, radii)`` of a part without grasp: ``(0.0, (0, 3), (0,))``."""
+    triples, _, radii = no_triples()
+    return 0.0, triples, radii
+
+
+def no_grasp(polygon: Polygon, algorithm: str,
+             stats: dict[str, Any] | None = None) -> GraspResult:
     """The result for a polygon without any force-closure three-finger grasp."""
     return GraspResult(
         feasible=False, edges=(), contacts=np.zeros((0, 2)), normals=np.zeros((0, 2)),
@@ -127,28 +159,30 @@ def no_grasp(polygon: Polygon, algorithm: str, stats: dict | None = None) -> Gra
         tolerance=0.0, algorithm=algorithm, vertices=polygon.vertices, stats=dict(stats or {}))
 
 
-def _ordered_sites(slabs: Slabs, triple) -> list[int]:
+def _ordered_sites(slabs: Slabs, triple: npt.ArrayLike) -> list[int]:
     """The triple's sites ordered by their edge (the result's ``edges`` ascend)."""
-    return sorted((int(t) for t in triple), key=lambda t: (int(slabs.edge[t]), t))
+    return sorted((int(t) for t in np.asarray(triple).ravel()),
+                  key=lambda t: (int(slabs.edge[t]), t))
 
 
-def _assemble(polygon: Polygon, slabs: Slabs, sites: list[int], center_local: np.ndarray,
-              tolerance_local: float, algorithm: str, stats: dict | None) -> GraspResult:
+def _assemble(polygon: Polygon, slabs: Slabs, sites: list[int], center_local: FloatArray,
+              tolerance_local: float, algorithm: str,
+              stats: dict[str, Any] | None) -> GraspResult:
     """The grasp of ``sites`` (ordered) concurrent at ``center_local``: contacts, metrics, forces."""
     normals = slabs.normals[sites]
     alpha = float(alpha_max_of_angles(*slabs.angles[sites]))
     return GraspResult(
         feasible=True, edges=tuple(int(e) for e in slabs.edge[sites]),
         contacts=polygon.to_world(feet_on_edges(slabs, polygon.local, sites, center_local)),
-        normals=normals.copy(), center=polygon.to_world(center_local),
+        normals=normals, center=polygon.to_world(center_local),
         forces=equilibrium_forces(normals), alpha_max=alpha,
         rho_con=float(rho_con_of_alpha(alpha)), rho_max=float(rho_max_of_alpha(alpha)),
         tolerance=tolerance_local * polygon.scale,
         algorithm=algorithm, vertices=polygon.vertices, stats=dict(stats or {}))
 
 
-def grasp_from_triple(polygon: Polygon, slabs: Slabs, triple, algorithm: str,
-                      stats: dict | None = None) -> GraspResult:
+def grasp_from_triple(polygon: Polygon, slabs: Slabs, triple: npt.ArrayLike, algorithm: str,
+                      stats: dict[str, Any] | None = None) -> GraspResult:
     """Assemble the grasp of a feasible force-closure triple of sites.
 
     ``triple`` indexes ``slabs`` (sites; for plain polygons site i is edge i).
@@ -160,15 +194,29 @@ def grasp_from_triple(polygon: Polygon, slabs: Slabs, triple, algorithm: str,
     """
     sites = _ordered_sites(slabs, triple)
     center_local, radius = slab_chebyshev_center(slabs, sites)
-    if not radius > 0:
+    if not np.all(np.isfinite(center_local)):
         raise AssertionError(f'site triple {sites} has no common slab point')
     point_site = bool(np.any(slabs.hi[sites] <= slabs.lo[sites]))
     return _assemble(polygon, slabs, sites, center_local, 0.0 if point_site else radius,
                      algorithm, stats)
 
 
-def grasp_at_center(polygon: Polygon, slabs: Slabs, triple, center_local: np.ndarray,
-                    algorithm: str, stats: dict | None = None) -> GraspResult:
+def best_grasp(polygon: Polygon, slabs: Slabs, triples: npt.ArrayLike, algorithm: str,
+               stats: dict[str, Any] | None = None) -> GraspResult:
+    """The grasp of the first (best) of the ranked ``triples``, or :func:`no_grasp` if none.
+
+    The last step of every solver: ``triples`` (k, 3) indexes ``slabs``, best
+    first (as the solvers' ``*_optimal_triples`` return them).
+    """
+    T = np.asarray(triples).reshape(-1, 3)
+    if len(T) == 0:
+        return no_grasp(polygon, algorithm, stats)
+    return grasp_from_triple(polygon, slabs, T[0], algorithm, stats)
+
+
+def grasp_at_center(polygon: Polygon, slabs: Slabs, triple: npt.ArrayLike,
+                    center_local: npt.ArrayLike, algorithm: str,
+                    stats: dict[str, Any] | None = None) -> GraspResult:
     """The grasp of a force-closure triple of sites whose normals meet at a given centre.
 
     Like :func:`grasp_from_triple`, but the centre is given (local frame; it

@@ -43,8 +43,11 @@ minimising alpha_max.  The optimum over all normal triples is rho_con = 1/2
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
-from .slabs import FORCE_CLOSURE_EPS, TWO_PI
+from .._typing import FloatArray
+from ..tolerances import FORCE_CLOSURE_EPS, RHO_TIE
+from .slabs import TWO_PI
 
 __all__ = [
     'FORCE_CLOSURE_EPS',
@@ -56,42 +59,43 @@ __all__ = [
     'equilibrium_forces',
 ]
 
-#: Two values of ``rho_con`` closer than this are the same optimum.
-RHO_TIE = 1e-12
 
-
-def gaps_of_angles(a, b, c) -> np.ndarray:
+def gaps_of_angles(a: npt.ArrayLike, b: npt.ArrayLike, c: npt.ArrayLike) -> FloatArray:
     """Counter-clockwise gaps between three angles, vectorised.
 
     Returns an array of shape (..., 3): the gaps between consecutive angles
     in counter-clockwise order; they sum to 2*pi.
     """
     t = np.sort(np.stack(np.broadcast_arrays(a, b, c), axis=-1) % TWO_PI, axis=-1)
-    return np.stack((t[..., 1] - t[..., 0], t[..., 2] - t[..., 1],
-                     TWO_PI - (t[..., 2] - t[..., 0])), axis=-1)
+    out: FloatArray = np.stack((t[..., 1] - t[..., 0], t[..., 2] - t[..., 1],
+                                TWO_PI - (t[..., 2] - t[..., 0])), axis=-1)
+    return out
 
 
-def alpha_max_of_angles(a, b, c) -> np.ndarray:
+def alpha_max_of_angles(a: npt.ArrayLike, b: npt.ArrayLike, c: npt.ArrayLike) -> FloatArray:
     """Largest angular gap between three directions (radians, in [2*pi/3, 2*pi])."""
-    return gaps_of_angles(a, b, c).max(axis=-1)
+    out: FloatArray = gaps_of_angles(a, b, c).max(axis=-1)
+    return out
 
 
-def rho_con_of_alpha(alpha_max):
+def rho_con_of_alpha(alpha_max: npt.ArrayLike) -> FloatArray:
     """Residual radius under the sum-of-forces constraint: ``cos(alpha_max/2)``.
 
     Returned as 0 where the triple is not force closure (``alpha_max >= pi``).
     """
-    alpha_max = np.asarray(alpha_max, dtype=float)
-    return np.where(alpha_max < np.pi - FORCE_CLOSURE_EPS, np.cos(alpha_max / 2), 0.0)
+    a = np.asarray(alpha_max, dtype=float)
+    out: FloatArray = np.where(a < np.pi - FORCE_CLOSURE_EPS, np.cos(a / 2), 0.0)
+    return out
 
 
-def rho_max_of_alpha(alpha_max):
+def rho_max_of_alpha(alpha_max: npt.ArrayLike) -> FloatArray:
     """Residual radius under the max-force constraint: ``sin(alpha_max)`` (0 without closure)."""
-    alpha_max = np.asarray(alpha_max, dtype=float)
-    return np.where(alpha_max < np.pi - FORCE_CLOSURE_EPS, np.sin(alpha_max), 0.0)
+    a = np.asarray(alpha_max, dtype=float)
+    out: FloatArray = np.where(a < np.pi - FORCE_CLOSURE_EPS, np.sin(a), 0.0)
+    return out
 
 
-def equilibrium_forces(normals: np.ndarray) -> np.ndarray:
+def equilibrium_forces(normals: npt.ArrayLike) -> FloatArray:
     """Non-negative finger forces f, sum 1, with ``sum_i f_i n_i = 0``.
 
     By Lami's theorem each force is proportional to the sine of the angle
@@ -104,9 +108,13 @@ def equilibrium_forces(normals: np.ndarray) -> np.ndarray:
     [0.333333, 0.333333, 0.333333]
     """
     n = np.asarray(normals, dtype=float)
-    cross = lambda p, q: p[0] * q[1] - p[1] * q[0]  # noqa: E731
+
+    def cross(p: FloatArray, q: FloatArray) -> float:
+        return float(p[0] * q[1] - p[1] * q[0])
+
     w = np.array([cross(n[1], n[2]), cross(n[2], n[0]), cross(n[0], n[1])])
     # all three cross products share the sign of the triple's orientation
     w = w * np.sign(w.sum())
     w = np.clip(w, 0.0, None)
-    return w / w.sum()
+    out: FloatArray = w / w.sum()
+    return out

@@ -49,14 +49,22 @@ direction is the point ``q(e)`` of the unit circle (paper, section IV).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
+from typing import NamedTuple
 
 import numpy as np
+import numpy.typing as npt
+
+from .._typing import BoolArray, FloatArray, IntArray
+from .._values import FrozenArrays
+from ..tolerances import (CENTER_GROW, CENTER_SLACK, CLOSURE_NOISE_FACTOR, FORCE_CLOSURE_EPS,
+                          SLAB_TOL)
 
 __all__ = [
     'TWO_PI',
     'SLAB_TOL',
     'FORCE_CLOSURE_EPS',
+    'SlabFit',
     'Slabs',
     'edge_slabs',
     'site_slabs',
@@ -64,22 +72,15 @@ __all__ = [
     'normal_angles',
     'slab_chebyshev_radius',
     'slab_chebyshev_center',
+    'slab_triple_fit',
     'feet_on_edges',
 ]
 
 TWO_PI = 2.0 * np.pi
 
-#: Smallest margin below pi that ``alpha_max`` needs for force closure.
-FORCE_CLOSURE_EPS = 1e-12
 
-#: Open slabs intersect iff their common largest disk has a radius above this
-#: (local units: a fraction of the part's radius).  Touching slabs (a shared
-#: boundary line or a single common point) are disjoint as open sets.
-SLAB_TOL = 1e-9
-
-
-@dataclass(frozen=True)
-class Slabs:
+@dataclass(frozen=True, eq=False)
+class Slabs(FrozenArrays):
     """The open slabs of contact sites, in the local frame.
 
     A *site* is the part of an edge a finger may touch: the whole open edge
@@ -88,49 +89,83 @@ class Slabs:
     ``u[i]`` the unit direction of edge ``edge[i]`` (from its vertex to the
     next), so ``lo <= hi``.  A site with ``lo == hi`` is a single point of
     the edge; its slab degenerates to the (closed) normal line there.
+
+    A value: the arrays are read-only copies, ``==`` compares them by value
+    (see :class:`~grasp3_core._values.FrozenArrays`); not hashable.
+
+    Attributes
+    ----------
+    u : (m, 2) float array
+        Unit edge directions.
+    lo, hi : (m,) float arrays
+        The slab's bounds along ``u``.
+    normals : (m, 2) float array
+        Unit inner normals.
+    angles : (m,) float array
+        Angle of each inner normal in [0, 2*pi).
+    edge : (m,) int array
+        Polygon edge of each site.
+    closure_eps : float
+        Force closure needs ``alpha_max < pi - closure_eps``: at least
+        FORCE_CLOSURE_EPS, more when float64 input cannot pin the normals
+        down (short edges far from the origin; see :func:`edge_slabs`).
     """
 
-    u: np.ndarray       # (m, 2) unit edge directions
-    lo: np.ndarray      # (m,)
-    hi: np.ndarray      # (m,)
-    normals: np.ndarray  # (m, 2) unit inner normals
-    angles: np.ndarray   # (m,) angle of each inner normal in [0, 2*pi)
-    edge: np.ndarray     # (m,) polygon edge of each site
-    #: force closure needs ``alpha_max < pi - closure_eps``: at least
-    #: FORCE_CLOSURE_EPS, more when float64 input cannot pin the normals down
-    #: (short edges far from the origin; see :func:`edge_slabs`)
-    closure_eps: float = FORCE_CLOSURE_EPS
+    u: FloatArray
+    lo: FloatArray
+    hi: FloatArray
+    normals: FloatArray
+    angles: FloatArray
+    edge: IntArray
+    closure_eps: float = field(default=FORCE_CLOSURE_EPS)
+
+    _array_fields = ('u', 'lo', 'hi', 'normals', 'angles', 'edge')
 
     @property
-    def mid(self) -> np.ndarray:
+    def mid(self) -> FloatArray:
         """Centre line offsets ``(lo + hi) / 2``."""
         return 0.5 * (self.lo + self.hi)
 
     @property
-    def half_width(self) -> np.ndarray:
+    def half_width(self) -> FloatArray:
         """Half the edge lengths ``(hi - lo) / 2``."""
         return 0.5 * (self.hi - self.lo)
 
+    def subset(self, keep: npt.ArrayLike) -> Slabs:
+        """The sites selected by ``keep`` (an index array or a boolean mask), same closure_eps.
 
-def inner_normals(P: np.ndarray, orientation: int) -> np.ndarray:
+        >>> s = edge_slabs(np.array([[0., 0.], [1., 0.], [0., 1.]]), 1)
+        >>> s.subset([2, 0]).edge.tolist()
+        [2, 0]
+        """
+        k = np.asarray(keep)
+        return Slabs(u=self.u[k], lo=self.lo[k], hi=self.hi[k], normals=self.normals[k],
+                     angles=self.angles[k], edge=self.edge[k], closure_eps=self.closure_eps)
+
+
+def inner_normals(P: npt.ArrayLike, orientation: int) -> FloatArray:
     """Unit inner normals of the edges of the closed polygon ``P``.
 
     Edge i runs from ``P[i]`` to ``P[(i+1) % n]``; its inner normal is the
     edge direction turned by +90 degrees if ``orientation`` is +1 (interior on
     the left) and by -90 degrees if it is -1.
     """
-    D = np.roll(P, -1, axis=0) - P
+    V = np.asarray(P, dtype=float)
+    D = np.roll(V, -1, axis=0) - V
     L = np.hypot(D[:, 0], D[:, 1])
-    return orientation * np.column_stack((-D[:, 1], D[:, 0])) / L[:, None]
+    out: FloatArray = orientation * np.column_stack((-D[:, 1], D[:, 0])) / L[:, None]
+    return out
 
 
-def normal_angles(normals: np.ndarray) -> np.ndarray:
+def normal_angles(normals: npt.ArrayLike) -> FloatArray:
     """Angles in [0, 2*pi) of unit vectors (the q_i of the paper)."""
-    a = np.arctan2(normals[:, 1], normals[:, 0])
-    return np.where(a < 0, a + TWO_PI, a) % TWO_PI
+    N = np.asarray(normals, dtype=float)
+    a = np.arctan2(N[:, 1], N[:, 0])
+    out: FloatArray = np.where(a < 0, a + TWO_PI, a) % TWO_PI
+    return out
 
 
-def edge_slabs(P: np.ndarray, orientation: int, *, extent: float = 1.0) -> Slabs:
+def edge_slabs(P: FloatArray, orientation: int, *, extent: float = 1.0) -> Slabs:
     """Open slabs, inner normals and normal angles of every edge of ``P``.
 
     ``extent`` is the largest input coordinate magnitude in local units
@@ -139,7 +174,8 @@ def edge_slabs(P: np.ndarray, orientation: int, *, extent: float = 1.0) -> Slabs
     length L by up to about ``eps * extent / L``; two normals that are
     antiparallel in the part the user meant (a rotated thin rectangle) may
     then come out a hair less than pi apart.  ``closure_eps`` is set well
-    above that noise so that such triples are not taken for force closure.
+    above that noise (:data:`~grasp3_core.tolerances.CLOSURE_NOISE_FACTOR`
+    times it) so that such triples are not taken for force closure.
     """
     B = np.roll(P, -1, axis=0)
     D = B - P
@@ -148,53 +184,72 @@ def edge_slabs(P: np.ndarray, orientation: int, *, extent: float = 1.0) -> Slabs
     lo = np.einsum('ij,ij->i', u, P)
     hi = lo + L
     normals = orientation * np.column_stack((-u[:, 1], u[:, 0]))
-    noise = 1024 * np.finfo(float).eps * extent / float(L.min())
+    noise = CLOSURE_NOISE_FACTOR * float(np.finfo(float).eps) * extent / float(L.min())
     return Slabs(u=u, lo=lo, hi=hi, normals=normals, angles=normal_angles(normals),
                  edge=np.arange(len(P)), closure_eps=max(FORCE_CLOSURE_EPS, noise))
 
 
-def site_slabs(edges: Slabs, edge, lo, hi) -> Slabs:
-    """Slabs of sub-segments ``lo <= u·x <= hi`` of the given edges (``edges`` from :func:`edge_slabs`)."""
-    edge = np.asarray(edge, dtype=np.int64)
-    return Slabs(u=edges.u[edge], lo=np.asarray(lo, dtype=float), hi=np.asarray(hi, dtype=float),
-                 normals=edges.normals[edge], angles=edges.angles[edge], edge=edge,
-                 closure_eps=edges.closure_eps)
+def site_slabs(edges: Slabs, edge: npt.ArrayLike, lo: npt.ArrayLike,
+               hi: npt.ArrayLike) -> Slabs:
+    """Slabs of sub-segments ``lo <= u·x <= hi`` of the given edges.
+
+    ``edges`` comes from :func:`edge_slabs`; ``edge[i]`` names the edge of
+    site i, ``lo[i]``, ``hi[i]`` its bounds along that edge's direction.
+    """
+    e = np.asarray(edge, dtype=np.int64)
+    return replace(edges.subset(e), lo=np.asarray(lo, dtype=float),
+                   hi=np.asarray(hi, dtype=float), edge=e)
 
 
-def slab_chebyshev_radius(slabs: Slabs, i, j, k) -> np.ndarray:
-    """Radius of the largest disk inside ``slab(i) ∩ slab(j) ∩ slab(k)``.
+class SlabFit(NamedTuple):
+    """How three slabs meet (see :func:`slab_triple_fit`).
+
+    Attributes
+    ----------
+    radius : float array
+        Radius of the largest disk inside the intersection (local units);
+        <= 0 (magnitude meaningless) when the open slabs do not intersect; 0
+        when all three sites are points (lines) meeting in one point.
+    feasible : bool array
+        The open slabs share a point: ``radius > SLAB_TOL``, or, for three
+        point sites, their lines are concurrent within SLAB_TOL.
+    """
+
+    radius: FloatArray
+    feasible: BoolArray
+
+
+def slab_triple_fit(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike,
+                    k: npt.ArrayLike) -> SlabFit:
+    """Largest disk inside ``slab(i) ∩ slab(j) ∩ slab(k)``, and whether they intersect.
 
     Vectorised over index arrays.  The three edges must be pairwise
-    non-parallel (true for every force-closure triple).  A positive radius
-    means the open slabs intersect; a value <= 0 means they do not (its
-    magnitude is then meaningless).
+    non-parallel (true for every force-closure triple).
 
     Point sites (``lo == hi``) are lines: they take part as equalities and
-    are not shrunk, so the value is the largest margin the other members
-    allow (0 when all three are points and concurrent within SLAB_TOL, and
-    then reported as ``2 * SLAB_TOL`` so that the triple counts as feasible).
+    are not shrunk, so the radius is the largest margin the other members
+    allow (0 when all three are points; such a triple is feasible when its
+    lines are concurrent within SLAB_TOL).
 
     Derivation: with ``s_m = u_m·x``, strip m shrunk by r is
     ``|s_m - mid_m| <= h_m - r``.  Write ``u_k = alpha u_i + beta u_j``; then
     ``s_k = alpha s_i + beta s_j`` ranges over an interval of centre
     ``alpha mid_i + beta mid_j`` and half-width
     ``|alpha|(h_i - r) + |beta|(h_j - r)``, which must meet strip k shrunk
-    by r.  This is linear in r, giving the closed form below.  The pair
-    (i, j) is chosen as the best-conditioned of the three.
+    by r.  This is linear in r, giving a closed form.  The pair (i, j) is
+    chosen as the best-conditioned of the three.
     """
-    i = np.asarray(i)
-    j = np.asarray(j)
-    k = np.asarray(k)
+    ia, ja, ka = np.asarray(i), np.asarray(j), np.asarray(k)
     u = slabs.u
-    cij = np.abs(u[i, 0] * u[j, 1] - u[i, 1] * u[j, 0])
-    cjk = np.abs(u[j, 0] * u[k, 1] - u[j, 1] * u[k, 0])
-    cki = np.abs(u[k, 0] * u[i, 1] - u[k, 1] * u[i, 0])
+    cij = np.abs(u[ia, 0] * u[ja, 1] - u[ia, 1] * u[ja, 0])
+    cjk = np.abs(u[ja, 0] * u[ka, 1] - u[ja, 1] * u[ka, 0])
+    cki = np.abs(u[ka, 0] * u[ia, 1] - u[ka, 1] * u[ia, 0])
     # rotate (i, j, k) so that the first two are the least parallel pair
     use_jk = (cjk > cij) & (cjk >= cki)
     use_ki = (cki > cij) & (cki > cjk)
-    a = np.where(use_jk, j, np.where(use_ki, k, i))
-    b = np.where(use_jk, k, np.where(use_ki, i, j))
-    c = np.where(use_jk, i, np.where(use_ki, j, k))
+    a = np.where(use_jk, ja, np.where(use_ki, ka, ia))
+    b = np.where(use_jk, ka, np.where(use_ki, ia, ja))
+    c = np.where(use_jk, ia, np.where(use_ki, ja, ka))
     ua, ub, uc = u[a], u[b], u[c]
     det = ua[..., 0] * ub[..., 1] - ua[..., 1] * ub[..., 0]
     alpha = (uc[..., 0] * ub[..., 1] - uc[..., 1] * ub[..., 0]) / det
@@ -205,16 +260,36 @@ def slab_chebyshev_radius(slabs: Slabs, i, j, k) -> np.ndarray:
     wa, wb, wc = (h[a] > 0), (h[b] > 0), (h[c] > 0)
     slack = H - np.abs(centre - mid[c])
     weight = np.abs(alpha) * wa + np.abs(beta) * wb + 1.0 * wc
+    points_only = ~(weight > 0)
+    concurrent = slack >= -SLAB_TOL
     with np.errstate(divide='ignore', invalid='ignore'):
-        r = np.where(weight > 0, slack / np.where(weight > 0, weight, 1.0),
-                     np.where(slack >= -SLAB_TOL, 2 * SLAB_TOL, -1.0))
+        r = np.where(points_only, np.where(concurrent, 0.0, -1.0),
+                     slack / np.where(points_only, 1.0, weight))
     big = np.inf
     cap = np.minimum(np.minimum(np.where(wa, h[a], big), np.where(wb, h[b], big)),
                      np.where(wc, h[c], big))
-    return np.minimum(r, cap)
+    radius: FloatArray = np.minimum(r, cap)
+    feasible: BoolArray = np.where(points_only, concurrent, radius > SLAB_TOL)
+    return SlabFit(radius=radius, feasible=feasible)
 
 
-def _clip(poly: np.ndarray, normal: np.ndarray, offset: float) -> np.ndarray:
+def slab_chebyshev_radius(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike,
+                          k: npt.ArrayLike) -> FloatArray:
+    """Radius of the largest disk inside ``slab(i) ∩ slab(j) ∩ slab(k)``, for ``R > SLAB_TOL``.
+
+    :func:`slab_triple_fit`'s radius, for callers whose feasibility test is
+    ``R > SLAB_TOL``: a feasible triple of three point sites (true radius
+    0) is reported as ``2 * SLAB_TOL`` so that it passes that test.  That
+    value is a stand-in, not a radius: use :func:`slab_triple_fit` (its
+    ``feasible`` flag) to tell such triples apart.
+    """
+    fit = slab_triple_fit(slabs, i, j, k)
+    out: FloatArray = np.where(fit.feasible & ~(fit.radius > SLAB_TOL), 2 * SLAB_TOL,
+                               fit.radius)
+    return out
+
+
+def _clip(poly: FloatArray, normal: FloatArray, offset: float) -> FloatArray:
     """Clip a convex polygon to the closed half-plane ``normal·x >= offset``."""
     if len(poly) == 0:
         return poly
@@ -228,30 +303,36 @@ def _clip(poly: np.ndarray, normal: np.ndarray, offset: float) -> np.ndarray:
             out.append(p)
         if (sp >= 0) != (sq >= 0):
             out.append(p + (q - p) * (sp / (sp - sq)))
-    return np.array(out).reshape(-1, 2)
+    return np.array(out, dtype=float).reshape(-1, 2)
 
 
-def slab_chebyshev_center(slabs: Slabs, triple) -> tuple[np.ndarray, float]:
+def slab_chebyshev_center(slabs: Slabs, triple: npt.ArrayLike) -> tuple[FloatArray, float]:
     """Centre and radius of the largest disk inside the triple's slab intersection.
 
     When the largest disk can slide (its centres form a segment), the
     midpoint of that segment is returned, so the choice is invariant under
     rigid motions, scaling and relabelling.  Returns ``(center, radius)`` in
-    the local frame; radius <= 0 means the open slabs do not intersect.
+    the local frame (radius as :func:`slab_triple_fit`'s: 0 for three
+    concurrent point sites); the centre is NaN when the slabs do not
+    intersect (radius <= 0, not three concurrent points).
     """
-    i, j, k = (int(t) for t in triple)
-    r = float(slab_chebyshev_radius(slabs, np.array([i]), np.array([j]), np.array([k]))[0])
-    if r <= 0:
+    i, j, k = (int(t) for t in np.asarray(triple).ravel())
+    fit = slab_triple_fit(slabs, np.array([i]), np.array([j]), np.array([k]))
+    r = float(fit.radius[0])
+    feasible = bool(fit.feasible[0])
+    if not (r > 0 or feasible):
         return np.full(2, np.nan), r
-    # the set of optimal centres, thickened by a hair so that clipping keeps it; clipping
-    # starts from the parallelogram of the least parallel pair (it can lie far away when
-    # the edges are nearly parallel, so no fixed box would do)
-    slack = 1e-12 * max(1.0, r) + (SLAB_TOL if r == 2 * SLAB_TOL else 0.0)
+    points_only = bool(np.all(slabs.hi[[i, j, k]] <= slabs.lo[[i, j, k]]))
+    # the set of optimal centres, thickened by a hair so that clipping keeps it (by SLAB_TOL
+    # for three point lines: they are only concurrent within it); clipping starts from the
+    # parallelogram of the least parallel pair (it can lie far away when the edges are nearly
+    # parallel, so no fixed box would do)
+    slack = CENTER_SLACK * max(1.0, r) + (SLAB_TOL if points_only else 0.0)
     u = slabs.u
     pairs = ((i, j), (j, k), (k, i))
     a, b = max(pairs, key=lambda p: abs(u[p[0], 0] * u[p[1], 1] - u[p[0], 1] * u[p[1], 0]))
     M = np.array([u[a], u[b]])
-    grow = 2 * slack + 1e-9
+    grow = 2 * slack + CENTER_GROW
     corners = [(slabs.lo[a] - grow, slabs.lo[b] - grow), (slabs.hi[a] + grow, slabs.lo[b] - grow),
                (slabs.hi[a] + grow, slabs.hi[b] + grow), (slabs.lo[a] - grow, slabs.hi[b] + grow)]
     poly = np.array([np.linalg.solve(M, np.array(cv)) for cv in corners])
@@ -263,18 +344,21 @@ def slab_chebyshev_center(slabs: Slabs, triple) -> tuple[np.ndarray, float]:
     if len(poly) == 0:  # numerically impossible, but never return garbage
         return np.full(2, np.nan), r
     d2 = np.sum((poly[:, None, :] - poly[None, :, :]) ** 2, axis=-1)
-    a, b = np.unravel_index(np.argmax(d2), d2.shape)
-    return 0.5 * (poly[a] + poly[b]), r
+    p, q = np.unravel_index(np.argmax(d2), d2.shape)
+    center: FloatArray = 0.5 * (poly[p] + poly[q])
+    return center, r
 
 
-def feet_on_edges(slabs: Slabs, P: np.ndarray, sites, center: np.ndarray) -> np.ndarray:
+def feet_on_edges(slabs: Slabs, P: FloatArray, sites: npt.ArrayLike,
+                  center: FloatArray) -> FloatArray:
     """Feet of the perpendiculars from ``center`` onto the edge lines of ``sites``.
 
     ``P`` are the polygon's local vertices.  For a centre inside
     ``slab(site)`` the foot lies inside the site (strictly, for a segment).
     """
-    sites = np.asarray(sites, dtype=int)
-    u = slabs.u[sites]
-    a = P[slabs.edge[sites]]
+    idx = np.asarray(sites, dtype=int)
+    u = slabs.u[idx]
+    a = P[slabs.edge[idx]]
     t = np.einsum('ij,ij->i', u, center[None, :] - a)
-    return a + t[:, None] * u
+    out: FloatArray = a + t[:, None] * u
+    return out

@@ -41,14 +41,23 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
-from ..errors import NonFiniteCoordinateError, NonPlanarError
+from .._typing import FloatArray
+from .._values import FrozenArrays
+from ..errors import NonPlanarError
+from ..tolerances import AXIS_TOL
+from .validation import check_finite
 
 __all__ = ['PlanarPolygon', 'plane_of_points', 'points_in_plane']
 
-@dataclass(frozen=True)
-class PlanarPolygon:
+
+@dataclass(frozen=True, eq=False)
+class PlanarPolygon(FrozenArrays):
     """A polygon's 3-D points, the plane they lie in, and their 2-D coordinates in it.
+
+    A value: the arrays are read-only copies, ``==`` compares them by value
+    (see :class:`~grasp3_core._values.FrozenArrays`); not hashable.
 
     Attributes
     ----------
@@ -66,39 +75,45 @@ class PlanarPolygon:
         Largest distance of a point from the plane [m] (0 for an exactly flat polygon).
     """
 
-    points: np.ndarray
-    origin: np.ndarray
-    axes: np.ndarray
-    xy: np.ndarray
+    points: FloatArray
+    origin: FloatArray
+    axes: FloatArray
+    xy: FloatArray
     deviation: float
 
+    _array_fields = ('points', 'origin', 'axes', 'xy')
+
     @property
-    def normal(self) -> np.ndarray:
+    def normal(self) -> FloatArray:
         """Unit normal of the plane (the z axis of the contact poses)."""
         return self.axes[2]
 
-    def to_space(self, xy) -> np.ndarray:
+    def to_space(self, xy: npt.ArrayLike) -> FloatArray:
         """Map in-plane points (k, 2) back to the message frame (k, 3)."""
-        xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
-        return self.origin + xy @ self.axes[:2]
+        Q = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        out: FloatArray = self.origin + Q @ self.axes[:2]
+        return out
 
-    def to_plane(self, points) -> np.ndarray:
+    def to_plane(self, points: npt.ArrayLike) -> FloatArray:
         """In-plane coordinates (k, 2) of frame points (k, 3): their orthogonal projection."""
         P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-        return (P - self.origin) @ self.axes[:2].T
+        out: FloatArray = (P - self.origin) @ self.axes[:2].T
+        return out
 
-    def distance(self, points) -> np.ndarray:
+    def distance(self, points: npt.ArrayLike) -> FloatArray:
         """Signed distances (k,) of frame points (k, 3) from the plane [m]."""
         P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-        return (P - self.origin) @ self.axes[2]
+        out: FloatArray = (P - self.origin) @ self.axes[2]
+        return out
 
-    def direction_to_space(self, d) -> np.ndarray:
+    def direction_to_space(self, d: npt.ArrayLike) -> FloatArray:
         """Map in-plane directions (k, 2) to directions in the message frame (k, 3)."""
-        d = np.asarray(d, dtype=np.float64).reshape(-1, 2)
-        return d @ self.axes[:2]
+        D = np.asarray(d, dtype=np.float64).reshape(-1, 2)
+        out: FloatArray = D @ self.axes[:2]
+        return out
 
 
-def _in_plane_axes(normal: np.ndarray) -> np.ndarray:
+def _in_plane_axes(normal: FloatArray) -> FloatArray:
     """Rows u, v, n: u is the frame's x axis projected into the plane (y if x is normal)."""
     n = normal / np.linalg.norm(normal)
     # Sign convention: the normal points to +z; a vertical plane's to its largest component.
@@ -107,14 +122,15 @@ def _in_plane_axes(normal: np.ndarray) -> np.ndarray:
         n = -n
     for axis in (np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])):
         u = axis - np.dot(axis, n) * n
-        if np.linalg.norm(u) > 1e-6:
+        if np.linalg.norm(u) > AXIS_TOL:
             break
     u /= np.linalg.norm(u)
     v = np.cross(n, u)
-    return np.vstack([u, v, n])
+    out: FloatArray = np.vstack([u, v, n])
+    return out
 
 
-def plane_of_points(points, tolerance: float) -> PlanarPolygon:
+def plane_of_points(points: npt.ArrayLike, tolerance: float) -> PlanarPolygon:
     """The plane of 3-D polygon points, within ``tolerance`` [m].
 
     Parameters
@@ -144,11 +160,7 @@ def plane_of_points(points, tolerance: float) -> PlanarPolygon:
     ([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], 1.0, 0.0)
     """
     P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-    bad = np.flatnonzero(~np.isfinite(P).all(axis=1))
-    if bad.size:
-        i = int(bad[0])
-        raise NonFiniteCoordinateError(
-            f'point {i} has a non-finite coordinate ({P[i, 0]!r}, {P[i, 1]!r}, {P[i, 2]!r})')
+    check_finite(P, 'point')
     if len(P) == 0:
         return PlanarPolygon(P, np.zeros(3), np.eye(3), np.zeros((0, 2)), 0.0)
     centroid = P.mean(axis=0)
@@ -173,8 +185,8 @@ def plane_of_points(points, tolerance: float) -> PlanarPolygon:
                          deviation=deviation)
 
 
-def points_in_plane(points, plane: PlanarPolygon, tolerance: float, *,
-                    what: str = 'points') -> np.ndarray:
+def points_in_plane(points: npt.ArrayLike, plane: PlanarPolygon, tolerance: float, *,
+                    what: str = 'points') -> FloatArray:
     """In-plane coordinates (k, 2) of frame points (k, 3) that lie on ``plane``.
 
     Parameters
@@ -196,12 +208,7 @@ def points_in_plane(points, plane: PlanarPolygon, tolerance: float, *,
         A point lies farther than ``tolerance`` from the plane (the farthest one is named).
     """
     P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-    bad = np.flatnonzero(~np.isfinite(P).all(axis=1))
-    if bad.size:
-        i = int(bad[0])
-        raise NonFiniteCoordinateError(
-            f'{what}: point {i} has a non-finite coordinate '
-            f'({P[i, 0]!r}, {P[i, 1]!r}, {P[i, 2]!r})')
+    check_finite(P, 'point', context=f'{what}: ')
     if len(P):
         dist = np.abs(plane.distance(P))
         far = int(np.argmax(dist))

@@ -46,20 +46,23 @@ lines, so the sweep runs in O(k^2 log k).
 from __future__ import annotations
 
 from collections.abc import Sequence
+import math
 
 import numpy as np
+import numpy.typing as npt
 import shapely
 
+from .._values import plain
 from ..errors import InvalidKeepOutError, InvalidPolygonError
-from ..geometry.slabs import Slabs, site_slabs
+from ..geometry.slabs import site_slabs, Slabs
+from ..tolerances import POINT_SITE_TOL
 from .validation import Polygon, validate_polygon
 
 __all__ = ['InvalidKeepOutError', 'feasible_sites']
 
-_POINT_TOL = 1e-12     # local units: a site shorter than this is a point
 
-
-def _keep_out_union(polygon: Polygon, keep_out: Sequence) -> shapely.Geometry | None:
+def _keep_out_union(polygon: Polygon,
+                    keep_out: Sequence[npt.ArrayLike]) -> shapely.Geometry | None:
     shapes = []
     for i, ko in enumerate(keep_out):
         try:
@@ -70,7 +73,8 @@ def _keep_out_union(polygon: Polygon, keep_out: Sequence) -> shapely.Geometry | 
     return shapely.unary_union(shapes) if shapes else None
 
 
-def feasible_sites(polygon: Polygon, keep_out: Sequence = (), finger_radius: float = 0.0) -> Slabs:
+def feasible_sites(polygon: Polygon, keep_out: Sequence[npt.ArrayLike] = (),
+                   finger_radius: float = 0.0) -> Slabs:
     """The sites of the boundary where fingers may be placed.
 
     Parameters
@@ -90,13 +94,18 @@ def feasible_sites(polygon: Polygon, keep_out: Sequence = (), finger_radius: flo
         One entry per site, ``edge`` naming the polygon edge it lies on.
         Segments are open (``lo < u·x < hi``), points have ``lo == hi``.
     """
-    if not np.isfinite(finger_radius) or finger_radius < 0:
-        raise InvalidKeepOutError(f'finger radius must be a finite number >= 0, got {finger_radius!r}')
+    try:
+        radius = float(finger_radius)
+    except (TypeError, ValueError):
+        radius = math.nan
+    if not math.isfinite(radius) or radius < 0:
+        raise InvalidKeepOutError(
+            f'finger radius must be a finite number >= 0, got {plain(finger_radius)}')
     edges = polygon.slabs()
-    R = finger_radius / polygon.scale
+    R = radius / polygon.scale
     lo = edges.lo + R
     hi = edges.hi - R
-    point = np.abs(hi - lo) <= _POINT_TOL
+    point = np.abs(hi - lo) <= POINT_SITE_TOL
     mid = 0.5 * (lo + hi)
     lo = np.where(point, mid, lo)
     hi = np.where(point, mid, hi)
@@ -114,7 +123,9 @@ def feasible_sites(polygon: Polygon, keep_out: Sequence = (), finger_radius: flo
     b = base + s_hi[:, None] * u
     geoms = np.where(s_hi > s_lo, shapely.linestrings(np.stack((a, b), axis=1)), shapely.points(a))
     left = shapely.difference(geoms, union)
-    out_e, out_lo, out_hi = [], [], []
+    out_e: list[int] = []
+    out_lo: list[float] = []
+    out_hi: list[float] = []
     for e, ue, g in zip(site_edge.tolist(), u, left):
         for part in shapely.get_parts(g):
             if part.is_empty:
@@ -122,7 +133,7 @@ def feasible_sites(polygon: Polygon, keep_out: Sequence = (), finger_radius: flo
             coords = shapely.get_coordinates(part)
             proj = coords @ ue
             s0, s1 = float(proj.min()), float(proj.max())
-            if s1 - s0 <= _POINT_TOL:
+            if s1 - s0 <= POINT_SITE_TOL:
                 s0 = s1 = 0.5 * (s0 + s1)
             out_e.append(e)
             out_lo.append(s0)

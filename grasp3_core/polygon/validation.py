@@ -26,7 +26,7 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The input polygon: parsing of vertex arrays and validation.
+"""The input polygon: validation of a vertex array and its local frame.
 
 A polygon is given by its vertices in boundary order, in either orientation.
 Edge ``i`` joins vertex ``i`` to vertex ``(i + 1) % n`` of the *input* order;
@@ -48,10 +48,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+import numpy.typing as npt
 import shapely
 
-from ..geometry.slabs import Slabs, edge_slabs
+from .._typing import BoolArray, FloatArray
+from .._values import FrozenArrays, plain
 from ..errors import (
+    Grasp3Error,
     MalformedVerticesError,
     NonFiniteCoordinateError,
     RepeatedVertexError,
@@ -60,10 +63,13 @@ from ..errors import (
     TooManyVerticesError,
     ZeroAreaError,
 )
+from ..geometry.slabs import edge_slabs, Slabs
+from ..tolerances import AREA_TOL, ORIENT_TOL, REPEAT_TOL
 
 __all__ = [
     'DEFAULT_MAX_VERTICES',
     'Polygon',
+    'check_finite',
     'validate_polygon',
     'find_self_intersection',
 ]
@@ -71,15 +77,13 @@ __all__ = [
 #: Default upper limit on the number of vertices (the sweep is O(n^2 log n)).
 DEFAULT_MAX_VERTICES = 5000
 
-# Relative tolerances, in local units (the part scaled to radius 1).
-_REPEAT_TOL = 1e-12      # vertices closer than this are the same vertex
-_AREA_TOL = 1e-12        # |area| below this is zero area
-_ORIENT_TOL = 1e-13      # |orientation determinant| below this is collinear
 
-
-@dataclass(frozen=True)
-class Polygon:
+@dataclass(frozen=True, eq=False)
+class Polygon(FrozenArrays):
     """A validated simple polygon.
+
+    A value: the arrays are read-only copies, ``==`` compares them by value
+    (see :class:`~grasp3_core._values.FrozenArrays`); not hashable.
 
     Attributes
     ----------
@@ -92,37 +96,75 @@ class Polygon:
         Vertices in the local frame (centroid at 0, max radius 1).
     """
 
-    vertices: np.ndarray
+    vertices: FloatArray
     orientation: int
-    origin: np.ndarray
+    origin: FloatArray
     scale: float
-    local: np.ndarray = field(repr=False)
+    local: FloatArray = field(repr=False)
+
+    _array_fields = ('vertices', 'origin', 'local')
 
     @property
     def n(self) -> int:
         """Number of vertices (= number of edges)."""
         return len(self.vertices)
 
-    def slabs(self) -> 'Slabs':
+    def slabs(self) -> Slabs:
         """The open slabs of its edges in the local frame (see :mod:`grasp3_core.geometry`)."""
         extent = 1.0 + float(np.hypot(*self.origin)) / self.scale
         return edge_slabs(self.local, self.orientation, extent=extent)
 
-    def to_world(self, points: np.ndarray) -> np.ndarray:
+    def to_world(self, points: npt.ArrayLike) -> FloatArray:
         """Map local-frame points back to input coordinates."""
-        return self.origin + self.scale * np.asarray(points, dtype=float)
+        out: FloatArray = self.origin + self.scale * np.asarray(points, dtype=float)
+        return out
 
-    def to_local(self, points: np.ndarray) -> np.ndarray:
+    def to_local(self, points: npt.ArrayLike) -> FloatArray:
         """Map input-coordinate points into the local frame."""
-        return (np.asarray(points, dtype=float) - self.origin) / self.scale
+        out: FloatArray = (np.asarray(points, dtype=float) - self.origin) / self.scale
+        return out
 
 
-def _as_vertex_array(vertices) -> np.ndarray:
+def check_finite(points: npt.ArrayLike, what: str = 'vertex', *, context: str = '',
+                 error: type[Grasp3Error] = NonFiniteCoordinateError) -> None:
+    """Raise ``error`` naming the first point with a NaN or infinite coordinate.
+
+    Parameters
+    ----------
+    points : (k, d) or (d,) array-like of float
+        Points, one per row; a 1-D array is one point, named without an index.
+    what : str
+        How the message names a point (``'vertex'``, ``'point'``, ``'centre'``).
+    context : str
+        Prefix of the message (e.g. ``'keep-out polygon 0: '``).
+    error : Grasp3Error subclass
+        The exception raised.
+
+    The message shows the coordinates as plain numbers (``nan``, ``inf``).
+
+    Examples
+    --------
+    >>> check_finite([[0, 0], [1, float('nan')]])
+    Traceback (most recent call last):
+    ...
+    grasp3_core.errors.NonFiniteCoordinateError: vertex 1 has a non-finite coordinate (1.0, nan)
+    """
+    P = np.asarray(points, dtype=float)
+    rows = P.reshape(1, -1) if P.ndim == 1 else P.reshape(len(P), -1)
+    bad = np.flatnonzero(~np.isfinite(rows).all(axis=1))
+    if bad.size:
+        i = int(bad[0])
+        name = what if P.ndim == 1 else f'{what} {i}'
+        coords = ', '.join(plain(float(v)) for v in rows[i])
+        raise error(f'{context}{name} has a non-finite coordinate ({coords})')
+
+
+def _as_vertex_array(vertices: object) -> FloatArray:
     """Return ``vertices`` as an (n, 2) float64 array or raise."""
     if isinstance(vertices, Polygon):
         return vertices.vertices
     try:
-        arr = np.array(vertices, dtype=float)
+        arr: FloatArray = np.array(vertices, dtype=float)
     except (TypeError, ValueError) as exc:
         raise MalformedVerticesError(
             f'vertices must be a list of [x, y] number pairs ({exc})') from None
@@ -136,7 +178,7 @@ def _as_vertex_array(vertices) -> np.ndarray:
     return arr
 
 
-def validate_polygon(vertices, *, max_vertices: int = DEFAULT_MAX_VERTICES) -> Polygon:
+def validate_polygon(vertices: object, *, max_vertices: int = DEFAULT_MAX_VERTICES) -> Polygon:
     """Validate a simple polygon and build its local frame.
 
     Parameters
@@ -173,11 +215,7 @@ def validate_polygon(vertices, *, max_vertices: int = DEFAULT_MAX_VERTICES) -> P
     if n > max_vertices:
         raise TooManyVerticesError(
             f'polygon has {n} vertices, more than the limit of {max_vertices}')
-    bad = np.flatnonzero(~np.isfinite(V).all(axis=1))
-    if bad.size:
-        i = int(bad[0])
-        raise NonFiniteCoordinateError(
-            f'vertex {i} has a non-finite coordinate ({float(V[i, 0])!r}, {float(V[i, 1])!r})')
+    check_finite(V)
 
     origin = V.mean(axis=0)
     scale = float(np.max(np.hypot(*(V - origin).T)))
@@ -192,7 +230,7 @@ def validate_polygon(vertices, *, max_vertices: int = DEFAULT_MAX_VERTICES) -> P
     area2 = float(np.sum(P[:, 0] * np.roll(P[:, 1], -1) - np.roll(P[:, 0], -1) * P[:, 1]))
     # A zero signed area with vertices off one line is a crossing boundary (a
     # bowtie's lobes cancel): report the crossing, not "zero area".
-    if abs(area2) <= 2 * _AREA_TOL and _all_on_one_line(P):
+    if abs(area2) <= 2 * AREA_TOL and _all_on_one_line(P):
         raise ZeroAreaError('polygon has zero area (all vertices on one line)')
     if not shapely.LinearRing(P).is_simple:
         pair = find_self_intersection(P)
@@ -200,42 +238,54 @@ def validate_polygon(vertices, *, max_vertices: int = DEFAULT_MAX_VERTICES) -> P
             raise SelfIntersectionError('polygon boundary is not simple')
         i, j, how = pair
         raise SelfIntersectionError(f'edges {i} and {j} {how}')
-    if abs(area2) <= 2 * _AREA_TOL:
+    if abs(area2) <= 2 * AREA_TOL:
         raise ZeroAreaError('polygon has zero area')
     return Polygon(vertices=V, orientation=1 if area2 > 0 else -1,
                    origin=origin, scale=scale, local=P)
 
 
-def _check_repeated(P: np.ndarray) -> None:
+def _check_repeated(P: FloatArray) -> None:
     """Raise RepeatedVertexError naming the first pair of coinciding vertices."""
     n = len(P)
     step = np.hypot(*(np.roll(P, -1, axis=0) - P).T)
-    close = np.flatnonzero(step <= _REPEAT_TOL)
+    close = np.flatnonzero(step <= REPEAT_TOL)
     if close.size:
         i = int(close[0])
         raise RepeatedVertexError(f'vertices {i} and {(i + 1) % n} coincide (zero-length edge {i})')
     order = np.lexsort((P[:, 1], P[:, 0]))
     S = P[order]
     gaps = np.hypot(*(S[1:] - S[:-1]).T)
-    for k in np.flatnonzero(gaps <= _REPEAT_TOL):
+    for k in np.flatnonzero(gaps <= REPEAT_TOL):
         i, j = sorted((int(order[k]), int(order[k + 1])))
         raise RepeatedVertexError(f'vertices {i} and {j} coincide (the boundary touches itself)')
 
 
-def _all_on_one_line(P: np.ndarray) -> bool:
-    """True if every vertex lies within _AREA_TOL of the line through P[0] and the farthest one."""
+def _all_on_one_line(P: FloatArray) -> bool:
+    """True if every vertex lies within AREA_TOL of the line through P[0] and the farthest one."""
     d = P - P[0]
     far = d[np.argmax(np.hypot(*d.T))]
     dev = np.abs(far[0] * d[:, 1] - far[1] * d[:, 0]) / np.hypot(*far)
-    return bool(dev.max() <= _AREA_TOL)
+    return bool(dev.max() <= AREA_TOL)
 
 
-def _orient(ax, ay, bx, by, cx, cy):
+def _orient(ax: npt.ArrayLike, ay: npt.ArrayLike, bx: npt.ArrayLike, by: npt.ArrayLike,
+            cx: npt.ArrayLike, cy: npt.ArrayLike) -> FloatArray:
     """Twice the signed area of triangle abc (> 0: counter-clockwise)."""
-    return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+    out: FloatArray = ((np.asarray(bx) - ax) * (np.asarray(cy) - ay)
+                       - (np.asarray(by) - ay) * (np.asarray(cx) - ax))
+    return out
 
 
-def find_self_intersection(P: np.ndarray) -> tuple[int, int, str] | None:
+def _on_seg(px: npt.ArrayLike, py: npt.ArrayLike, qx: npt.ArrayLike, qy: npt.ArrayLike,
+            rx: npt.ArrayLike, ry: npt.ArrayLike) -> BoolArray:
+    """r lies in the bounding box of segment pq, within ORIENT_TOL (used with collinearity)."""
+    t = ORIENT_TOL
+    out: BoolArray = ((np.minimum(px, qx) - t <= rx) & (np.asarray(rx) <= np.maximum(px, qx) + t)
+                      & (np.minimum(py, qy) - t <= ry) & (np.asarray(ry) <= np.maximum(py, qy) + t))
+    return out
+
+
+def find_self_intersection(P: FloatArray) -> tuple[int, int, str] | None:
     """Find a pair of edges of the closed polyline ``P`` that meet improperly.
 
     Edge ``i`` is the closed segment ``P[i] P[i+1]``.  Adjacent edges may only
@@ -255,7 +305,7 @@ def find_self_intersection(P: np.ndarray) -> tuple[int, int, str] | None:
     cross = D[:, 0] * Dn[:, 1] - D[:, 1] * Dn[:, 0]
     dot = np.einsum('ij,ij->i', D, Dn)
     lens = np.hypot(*D.T) * np.hypot(*Dn.T)
-    spike = np.flatnonzero((np.abs(cross) <= _ORIENT_TOL * lens) & (dot < 0))
+    spike = np.flatnonzero((np.abs(cross) <= ORIENT_TOL * lens) & (dot < 0))
     if spike.size:
         i = int(spike[0])
         j = (i + 1) % n
@@ -272,12 +322,8 @@ def find_self_intersection(P: np.ndarray) -> tuple[int, int, str] | None:
         o3 = _orient(cx, cy, dx, dy, ax, ay)
         o4 = _orient(cx, cy, dx, dy, bx, by)
         proper = (o1 * o2 < 0) & (o3 * o4 < 0)
-        z1, z2, z3, z4 = (np.abs(o) <= _ORIENT_TOL for o in (o1, o2, o3, o4))
-
-        def on_seg(px, py, qx, qy, rx, ry):
-            # r lies in the bounding box of segment pq (used with collinearity)
-            return ((np.minimum(px, qx) - _ORIENT_TOL <= rx) & (rx <= np.maximum(px, qx) + _ORIENT_TOL)
-                    & (np.minimum(py, qy) - _ORIENT_TOL <= ry) & (ry <= np.maximum(py, qy) + _ORIENT_TOL))
+        z1, z2, z3, z4 = (np.abs(o) <= ORIENT_TOL for o in (o1, o2, o3, o4))
+        on_seg = _on_seg
         touch = ((z1 & on_seg(ax, ay, bx, by, cx, cy)) | (z2 & on_seg(ax, ay, bx, by, dx, dy))
                  | (z3 & on_seg(cx, cy, dx, dy, ax, ay)) | (z4 & on_seg(cx, cy, dx, dy, bx, by)))
         hit = np.flatnonzero(proper | touch)

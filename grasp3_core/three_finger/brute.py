@@ -41,24 +41,27 @@ tolerance is returned, then the lexicographically smallest.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 import numpy as np
 
+from .._typing import FloatArray, IntArray
 from ..geometry.slabs import Slabs
 from ..polygon import Polygon
-from ..result import GraspResult, grasp_from_triple, no_grasp
+from ..result import best_grasp, GraspResult
 from .triples import best_feasible
 
 __all__ = ['all_triples', 'brute_optimal_triples', 'solve_brute']
 
 
-def all_triples(n: int):
+def all_triples(n: int) -> Iterator[IntArray]:
     """Yield every edge triple i < j < k of an n-gon, one chunk per first index i."""
     for i in range(n - 2):
         jj, kk = np.triu_indices(n - i - 1, 1)
         yield np.column_stack((np.full(jj.size, i), jj + i + 1, kk + i + 1))
 
 
-def brute_optimal_triples(slabs: Slabs) -> tuple[float, np.ndarray, np.ndarray]:
+def brute_optimal_triples(slabs: Slabs) -> tuple[float, IntArray, FloatArray]:
     """All feasible force-closure edge triples of maximal ``rho_con``, by exhaustion.
 
     Returns ``(rho_star, triples, radii)``: see
@@ -74,6 +77,4 @@ def solve_brute(polygon: Polygon) -> GraspResult:
     rho, triples, _ = brute_optimal_triples(slabs)
     n = polygon.n
     stats = {'triples': n * (n - 1) * (n - 2) // 6, 'optimal_triples': len(triples)}
-    if len(triples) == 0:
-        return no_grasp(polygon, 'brute', stats)
-    return grasp_from_triple(polygon, slabs, triples[0], 'brute', stats)
+    return best_grasp(polygon, slabs, triples, 'brute', stats)

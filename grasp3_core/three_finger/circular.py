@@ -28,87 +28,31 @@
 
 """The best triple of unit-circle points: the rotating algorithm (paper, section VI.B).
 
-Given m directions ``a_0..a_{m-1}`` (points of the unit circle, any order,
-duplicates allowed), find three of them whose largest counter-clockwise gap
-``alpha_max`` is smallest, i.e. whose residual radius
-``rho_con = cos(alpha_max / 2)`` is largest (paper, section II).  When every
+Given m directions (points of the unit circle, any order, duplicates
+allowed), find three whose largest counter-clockwise gap ``alpha_max`` is
+smallest, i.e. whose ``rho_con = cos(alpha_max / 2)`` is largest.  When every
 edge of a polygon can be touched with its normal through one point (a
-*circular* polygon, or a fixed centre), this is the whole optimal-grasp
+circular polygon, or a fixed centre), this is the whole optimal-grasp
 problem: :mod:`grasp3_core.three_finger.centered` feeds it the active normals.
-
-The algorithm
--------------
-Sort the angles (O(m log m)) and extend them periodically,
-``a_{t+m} = a_t + 2*pi``.  Label a triple ``p < q < r < p + m`` so that the
-arc from ``p`` to ``q`` is its *largest* gap ``g = a_q - a_p`` (the paper's
-"limiting edge" ``u_{i-1} u_i``).  The other two gaps are at most ``g`` iff
-``a_r`` lies in
-
-    I(p, q) = [a_p + 2*pi - g,  a_q + g],
-
-an interval centred at ``M(p, q) = (a_p + a_q) / 2 + pi`` of half-width
-``(3g - 2*pi) / 2``.  Call ``(p, q)`` *feasible* if some point lies in
-``I(p, q)``; then ``alpha* = min { g(p, q) : (p, q) feasible }``, and only
-the point nearest ``M(p, q)`` -- one of the two neighbours of ``M`` in sorted
-order -- needs testing.  For ``g < pi`` the interval lies strictly between
-``a_q`` and ``a_p + 2*pi``, so that point is a third, distinct direction.
-
-Two monotonicities make it linear:
-
-* in q: ``I(p, q + 1) ⊇ I(p, q)`` (both ends move outwards), so for fixed p
-  the feasible q form a suffix, starting at ``Q(p)``; the best triple with
-  p as the start of its largest gap has ``alpha = g(p, Q(p))``;
-* in p: ``I(p, q) ⊇ I(p + 1, q)`` (the lower end ``2 a_p + 2 pi - a_q`` and
-  the upper end ``2 a_q - a_p`` both move inwards as ``a_p`` grows), so
-  ``Q(p) <= Q(p + 1)``.
-
-Three pointers rotate forwards only: p (the backward point of the limiting
-gap) over ``0..m-1``; q (its forward point), advanced while ``(p, q)`` is
-infeasible and ``g < pi - closure_eps``; and r, the first position
-with ``a_r >= M(p, q)``, which only advances because ``M`` grows with both
-p and q.
-
-*Invariant*: when p is current, every ``q' < q`` is infeasible for p (for
-``q' <= p`` trivially; for the others it was found infeasible for some
-``p' <= p``, hence is infeasible for p), and r is the first position with
-``a_r >= M(p, q)``.  So the first feasible q the inner loop reaches is
-``Q(p)``, and the minimum over p of ``g(p, Q(p))`` is ``alpha*``: the
-optimal triple, labelled by its largest gap, is met at its own p.  The
-pointers never move backwards and stay below ``p + m`` (q) and ``p + 2m``
-(r), so the work after the sort is O(m).
-
-Ties and tolerances
--------------------
-Exact ties (a regular hexagon: ``r`` exactly on an end of ``I``) are common,
-so the test accepts ``|a_r - M| <= half_width + RHO_TIE / 2``: a triple
-whose largest gap exceeds g by at most ``RHO_TIE / 2`` radians, which moves
-``rho_con = cos(alpha / 2)`` by at most ``RHO_TIE / 4``.  The returned
-triple's ``alpha_max`` is recomputed from the three input angles by
-:func:`~grasp3_core.geometry.metrics.alpha_max_of_angles`, exactly as the
-brute-force solvers do, and reported as ``rho_con = cos(alpha_max / 2)``.
-Among the triples the rotation meets (one per p) within ``RHO_TIE`` radians
-of the best, the lexicographically smallest sorted index triple wins; equal
-angles are represented by their smallest index.  Altogether the returned
-triple's ``alpha_max`` exceeds the exact optimum by at most ``1.5 * RHO_TIE``
-radians, so its ``rho_con`` is within ``0.75 * RHO_TIE`` of the best: among
-the optimal triples as :func:`grasp3_core.three_finger.triples.select_optimal` defines
-them.
+Three pointers rotate forwards only, so the work after the sort is O(m).
+The algorithm, its invariant and its tie tolerance (``rho_con`` within
+``0.75 * RHO_TIE`` of the optimum): ``docs/circular.md``.
 """
 
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
+from .._values import plain
+from ..geometry.metrics import alpha_max_of_angles
 from ..geometry.slabs import TWO_PI
-from ..geometry.metrics import FORCE_CLOSURE_EPS, RHO_TIE, alpha_max_of_angles
+from ..tolerances import ALPHA_SLACK, FORCE_CLOSURE_EPS, RHO_TIE
 
 __all__ = ['best_triple_on_circle']
 
-#: Slack of the interval test, radians (moves rho_con by at most RHO_TIE / 4).
-_ALPHA_SLACK = 0.5 * RHO_TIE
 
-
-def best_triple_on_circle(angles, *, closure_eps: float = FORCE_CLOSURE_EPS,
+def best_triple_on_circle(angles: npt.ArrayLike, *, closure_eps: float = FORCE_CLOSURE_EPS,
                           ) -> tuple[float, tuple[int, int, int]] | None:
     """The three directions with the smallest largest gap, in O(m) after a sort.
 
@@ -143,7 +87,7 @@ def best_triple_on_circle(angles, *, closure_eps: float = FORCE_CLOSURE_EPS,
     """
     raw = np.asarray(angles, dtype=float).ravel()
     if not np.all(np.isfinite(raw)):
-        raise ValueError(f'angles must be finite, got {raw[~np.isfinite(raw)][0]!r}')
+        raise ValueError(f'angles must be finite, got {plain(raw[~np.isfinite(raw)][0])}')
     a = raw % TWO_PI
     order = np.argsort(a, kind='stable')
     s = a[order]
@@ -155,9 +99,9 @@ def best_triple_on_circle(angles, *, closure_eps: float = FORCE_CLOSURE_EPS,
         return None
     A = np.concatenate((s, s + TWO_PI, s + 2 * TWO_PI)).tolist()
     limit = np.pi - float(closure_eps)
-    slack = _ALPHA_SLACK
+    slack = ALPHA_SLACK
 
-    found = []                              # (p, q, r) in sorted positions, one per p at most
+    found: list[tuple[int, int, int]] = []  # (p, q, r) in sorted positions, one per p at most
     q = 1
     r = 2
     for p in range(m):

@@ -28,115 +28,33 @@
 
 """Friction: the closure quality of an optimal grasp with Coulomb friction (paper, section III).
 
-An optimal frictionless grasp (three contacts ``p_i`` with unit inner normals
-``n_i`` whose lines meet at the centre ``c``; equilibrium forces ``f_i >= 0``,
-``sum f_i = 1``, ``sum f_i n_i = 0``) becomes a force/torque *closure* grasp
-as soon as the contacts have any friction coefficient ``mu > 0``.  This
-module measures how good that closure grasp is.
-
-Frames and units
-----------------
-Wrench space is R^3: ``[F_x, F_y, tau]``.  Forces are dimensionless (each
-cone-edge force is a *unit* vector, one finger's unit push); the torque is
-taken about the centre ``c`` (the paper puts the origin there),
-
-    tau = ((p - c) x F) / L,
-
-in input length units (metres for ROS input) divided by ``L = torque_length``
-(same units as the polygon, default 1).  With ``L = 1`` the torque is in
-length x force, as printed in the paper; a characteristic length of the part
-(e.g. its radius) makes every quantity here scale-free: scaling the part and
-``L`` by the same factor changes nothing.
-
-Friction cone: half-angle ``a = atan(mu)``; its edge rays are the unit vectors
-``cos(a) n_i +/- sin(a) n_i_perp`` (``n_perp`` = ``n`` turned +90 degrees).
-With ``t_i = (p_i - c)·n_i`` (signed; ``p_i - c`` is parallel to ``n_i``)
-their wrenches are
-
-    w_i+/- = m_i +/- v_i,   m_i = [cos(a) n_i, 0],   v_i = sin(a) [n_i_perp, t_i / L],
-
-because ``n x n_perp = 1``.  The paper prints the torque as
-``|p_i| mu / sqrt(1 + mu)``; it lost a square: ``sin(atan mu) = mu / sqrt(1 + mu^2)``.
-(It also writes the edge rays as ``sqrt(1 - mu^2) n +/- mu n_perp``, which is
-a cone of half-angle ``asin(mu)``; we use ``atan(mu)``, the Coulomb cone.)
-
-Quality ``Q``: the radius of the largest ball centred at the origin inside
-the convex hull ``H`` of the six cone-edge wrenches (:func:`hull_quality`;
-negative distance when the origin is outside).  ``Q = min_{|z|=1} h(z)`` with
-the support function
-
-    h(z) = max_i (z·m_i + |z·v_i|).
-
-The paper's claim (section III)
--------------------------------
-"The top facet of H is farther from the force plane by at least
-``min_i |p_i| sin(a)``, so for mu sufficiently small this is a lower bound on
-the quality": :func:`paper_bound` (corrected) and :func:`printed_paper_bound`
-(as printed).  For small mu the top facet of H passes above the origin at the
-height ``~ sin(a) sum_i f_i |t_i| / L``, a weighted *mean* of the ``|t_i|``,
-at least their minimum (and equal to it when all ``|t_i|`` are equal: then
-``Q`` equals the corrected bound exactly).  But "sufficiently small" is
-relative: the side facets are at a distance ``~ cos(a) rho_con``, so the
-claim fails once ``mu |t_i| / L`` is comparable to ``rho_con`` (for
-equilateral normals with ``|t_i| = L`` it holds up to ``mu ~ 0.9``; on
-random triples the smallest failing ``mu min|t_i| / L`` was ``1.79 rho_con``
-with the centre on the inner side of every contacted edge line, ``0.20 rho_con``
-otherwise).  It is
-guaranteed by ``B1`` below (same-sign ``t_i``) when
-``mu <= rho sqrt(T^2 - t_min^2) / (t_min T)``, ``T = sum f_i |t_i| / L``.
-See ``docs/friction.md``.
-
-A lower bound valid for every mu (:func:`closure_lower_bound`)
---------------------------------------------------------------
-Write ``s = sin a = mu / sqrt(1 + mu^2)``, ``k = cos a = 1 / sqrt(1 + mu^2)``,
-``rho = rho_con = cos(alpha_max / 2)``, ``z = [z_F, z_tau]`` a unit vector,
-``V_i = [n_i_perp, t_i / L]`` (so ``v_i = s V_i``) and ``y_i = z·V_i``.
-
-(A) Averaging the max with the weights ``f_i`` and using ``sum f_i n_i = 0``::
-
-    h(z) >= sum_i f_i (z·m_i + |z·v_i|) = s sum_i f_i |y_i|                 (1)
-         >= s |sum_i f_i sigma_i y_i| >= s (T_sigma |z_tau| - u_sigma |z_F|)
-
-for every sign pattern ``sigma``, with ``T_sigma = |sum_i sigma_i f_i t_i| / L``
-and ``u_sigma = |sum_i sigma_i f_i n_i_perp|`` (0 for ``sigma = (1, 1, 1)``).
-
-(B) Dropping ``|z·v_i| >= 0``: ``h(z) >= k max_i z_F·n_i >= k rho |z_F|``,
-because the triangle of the normals contains the disc of radius ``rho``.
-
-With ``|z_F| = cos(phi)``, ``|z_tau| = sin(phi)``, the larger of (A) and (B)
-is smallest where they are equal, so for every ``sigma``
-
-    Q >= B1 = s T k rho / sqrt((s T)^2 + (k rho + s u)^2)     (T, u = T_sigma, u_sigma).
-
-With ``sigma_i = sign(t_i)``, ``B1 -> s sum f_i |t_i| / L`` as mu -> 0, the
-height of the top facet: asymptotically exact.
-
-(C) (1) alone says ``Q >= s gamma_1``, ``gamma_1 = min_{|z|=1} sum_i f_i |y_i|``,
-the inradius of the parallelepiped ``{sum_i f_i lambda_i V_i : |lambda_i| <= 1}``,
-attained at a facet normal::
-
-    B2 = s min_i f_i |det(V_1, V_2, V_3)| / |V_j x V_k|.
-
-(D) For large mu: ``h(z) >= max_i (k z_F·n_i + s |y_i|) >= s gamma_inf - k |z_F|``
-with ``gamma_inf = min_{|z|=1} max_i |y_i| = 1 / max_sigma |V^{-1} sigma|``;
-balanced against (B): ``Q >= B3 = max(s gamma_inf rho / (1 + rho), s gamma_inf - k)``,
-which tends to ``gamma_inf rho / (1 + rho)`` as mu -> oo (while ``Q -> gamma_inf``).
-
-The reported bound is ``max(B1, B2, B3)``: closed form, O(1).
+An optimal frictionless grasp becomes a force/torque *closure* grasp as soon as
+its contacts have any friction coefficient ``mu > 0``.  This module measures
+how good that grasp is: the exact quality ``Q`` (the largest origin-centred
+ball inside the hull of the six cone-edge wrenches ``[F_x, F_y, tau]``, torque
+about the centre divided by ``torque_length``), the paper's claimed bound (as
+printed, and corrected: it lost a square), and a closed-form lower bound
+``max(B1, B2, B3)`` valid for every ``mu``.  Wrench conventions, the
+derivation of the bounds, where the paper's claim holds and how tight the
+bounds are: ``docs/friction.md``.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 import itertools
 import math
-from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
+from .._typing import FloatArray
+from .._values import plain
 from ..errors import InvalidParameterError
-from ..geometry.slabs import normal_angles
 from ..geometry.metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
+from ..geometry.slabs import normal_angles
 from ..result import GraspResult
+from ..tolerances import CONCURRENCY_TOL, HULL_TOL, TINY
 
 __all__ = [
     'InvalidParameterError',
@@ -151,32 +69,25 @@ __all__ = [
     'friction_quality',
 ]
 
-#: Relative tolerance for coplanarity and supporting planes in :func:`hull_quality`.
-HULL_TOL = 1e-12
-
-#: Relative distance of a normal line from the centre above which
-#: :func:`closure_lower_bound` rejects the contacts as not concurrent.
-CONCURRENCY_TOL = 1e-7
-
 #: The sign patterns sigma of three contacts, up to a global flip.
 _SIGNS = np.array([[1, 1, 1], [1, 1, -1], [1, -1, 1], [-1, 1, 1]], dtype=float)
 
 
 # --- validation -------------------------------------------------------------
 
-def _check_positive(value, name: str) -> float:
+def _check_positive(value: object, name: str) -> float:
     try:
-        x = float(value)
+        x = float(value)  # type: ignore[arg-type]
     except (TypeError, ValueError):
-        raise InvalidParameterError(f'{name} must be a number, got {value!r}') from None
+        raise InvalidParameterError(f'{name} must be a number, got {plain(value)}') from None
     if not math.isfinite(x) or x <= 0:
-        raise InvalidParameterError(f'{name} must be finite and > 0, got {x!r}')
+        raise InvalidParameterError(f'{name} must be finite and > 0, got {plain(x)}')
     return x
 
 
-def _check_array(value, shape: tuple, name: str) -> np.ndarray:
+def _check_array(value: npt.ArrayLike, shape: tuple[int | None, ...], name: str) -> FloatArray:
     try:
-        a = np.asarray(value, dtype=float)
+        a: FloatArray = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
         raise InvalidParameterError(f'{name} must be numeric') from None
     if a.ndim != len(shape) or any(s is not None and s != d for s, d in zip(shape, a.shape)):
@@ -187,7 +98,8 @@ def _check_array(value, shape: tuple, name: str) -> np.ndarray:
     return a
 
 
-def _check_contacts(contacts, normals, center):
+def _check_contacts(contacts: npt.ArrayLike, normals: npt.ArrayLike,
+                    center: npt.ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
     P = _check_array(contacts, (None, 2), 'contacts')
     N = _check_array(normals, (len(P), 2), 'normals')
     c = _check_array(center, (2,), 'center')
@@ -208,7 +120,8 @@ def cone_half_angle(mu: float) -> float:
 
 # --- wrenches ---------------------------------------------------------------
 
-def cone_wrenches(contacts, normals, center, mu: float, torque_length: float = 1.0) -> np.ndarray:
+def cone_wrenches(contacts: npt.ArrayLike, normals: npt.ArrayLike, center: npt.ArrayLike,
+                  mu: float, torque_length: float = 1.0) -> FloatArray:
     """Wrenches of the friction-cone edges of point contacts.
 
     Parameters
@@ -255,14 +168,14 @@ def cone_wrenches(contacts, normals, center, mu: float, torque_length: float = 1
 
 # --- the exact quality ------------------------------------------------------
 
-def support_function(wrenches, directions) -> np.ndarray:
+def support_function(wrenches: npt.ArrayLike, directions: npt.ArrayLike) -> FloatArray:
     """Support function ``h(z) = max_j z·w_j`` of the hull, for each row ``z``."""
     W = np.asarray(wrenches, dtype=float)
     Z = np.atleast_2d(np.asarray(directions, dtype=float))
     return (Z @ W.T).max(axis=1)
 
 
-def _dist_to_triangles(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> float:
+def _dist_to_triangles(A: FloatArray, B: FloatArray, C: FloatArray) -> float:
     """Smallest distance from the origin to the closed triangles ``ABC`` (rows).
 
     Exact case analysis: the closest point is a vertex, the clamped foot on an
@@ -294,7 +207,7 @@ def _dist_to_triangles(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> float:
     return float(best)
 
 
-def hull_quality(wrenches) -> float:
+def hull_quality(wrenches: npt.ArrayLike) -> float:
     """Signed distance from the origin to the boundary of the convex hull of points in R^3.
 
     Exact enumeration for small point sets (O(m^4) for m points; meant for
@@ -353,7 +266,8 @@ def hull_quality(wrenches) -> float:
 
 # --- the paper's bound and ours ---------------------------------------------
 
-def _lever_arms(contacts, center, torque_length) -> np.ndarray:
+def _lever_arms(contacts: npt.ArrayLike, center: npt.ArrayLike,
+                torque_length: float) -> FloatArray:
     P = _check_array(contacts, (None, 2), 'contacts')
     c = _check_array(center, (2,), 'center')
     if len(P) == 0:
@@ -361,13 +275,14 @@ def _lever_arms(contacts, center, torque_length) -> np.ndarray:
     return np.hypot(*(P - c).T) / _check_positive(torque_length, 'torque_length')
 
 
-def paper_bound(contacts, center, mu: float, torque_length: float = 1.0) -> float:
+def paper_bound(contacts: npt.ArrayLike, center: npt.ArrayLike, mu: float,
+                torque_length: float = 1.0) -> float:
     """The paper's claimed quality bound, corrected: ``min_i |p_i - c| mu / sqrt(1 + mu^2) / L``.
 
     This is the height above the force plane of the torques ``sin(atan mu) |p_i - c| / L``
     of the cone edges (paper, section III).  It bounds :func:`hull_quality`
     only for small enough ``mu`` and only when the centre is on the inner side
-    of every contacted edge line; see the module docstring.
+    of every contacted edge line; see ``docs/friction.md``.
 
     >>> round(paper_bound([[1, 0], [0, 2]], [0, 0], mu=0.75), 12)
     0.6
@@ -377,7 +292,8 @@ def paper_bound(contacts, center, mu: float, torque_length: float = 1.0) -> floa
     return d * mu / math.sqrt(1 + mu * mu)
 
 
-def printed_paper_bound(contacts, center, mu: float, torque_length: float = 1.0) -> float:
+def printed_paper_bound(contacts: npt.ArrayLike, center: npt.ArrayLike, mu: float,
+                        torque_length: float = 1.0) -> float:
     """The bound as printed in the paper: ``min_i |p_i - c| mu / sqrt(1 + mu) / L`` (a typo).
 
     Kept so that the tests can show that the geometry gives :func:`paper_bound` instead.
@@ -387,11 +303,12 @@ def printed_paper_bound(contacts, center, mu: float, torque_length: float = 1.0)
     return d * mu / math.sqrt(1 + mu)
 
 
-def closure_lower_bound(contacts, normals, center, mu: float,
+def closure_lower_bound(contacts: npt.ArrayLike, normals: npt.ArrayLike, center: npt.ArrayLike,
+                        mu: float,
                         torque_length: float = 1.0) -> float:
     """A lower bound on :func:`hull_quality` of the cone wrenches, valid for every ``mu > 0``.
 
-    ``max(B1, B2, B3)`` of the module docstring (closed form), with
+    ``max(B1, B2, B3)`` of ``docs/friction.md`` (closed form), with
     ``s = sin(atan mu)``, ``k = cos(atan mu)``, ``rho = rho_con``, the
     equilibrium forces ``f_i``, ``t_i = (p_i - c)·n_i`` and ``V_i = [n_i_perp, t_i / L]``:
 
@@ -454,7 +371,7 @@ def closure_lower_bound(contacts, normals, center, mu: float,
     # B1 for every sign pattern (a global flip changes nothing)
     T = np.abs(_SIGNS @ (f * t))
     u = np.linalg.norm(_SIGNS @ (f[:, None] * Np), axis=1)
-    b1 = float(np.max(k * rho * s * T / np.maximum(np.hypot(s * T, k * rho + s * u), 1e-300)))
+    b1 = float(np.max(k * rho * s * T / np.maximum(np.hypot(s * T, k * rho + s * u), TINY)))
     V = np.column_stack((Np, t))
     cross = np.linalg.norm(np.cross(V[[1, 2, 0]], V[[2, 0, 1]]), axis=1)
     det = abs(float(np.linalg.det(V)))
@@ -471,6 +388,8 @@ def closure_lower_bound(contacts, normals, center, mu: float,
 @dataclass(frozen=True)
 class FrictionQuality:
     """Closure quality of a grasp with friction (wrench-space units of :func:`cone_wrenches`).
+
+    A value of plain floats: the dataclass's ``==`` and ``hash`` (by value).
 
     Attributes
     ----------
@@ -494,7 +413,7 @@ class FrictionQuality:
     lower_bound: float
     torque_length: float
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, float]:
         """Plain-float fields, for JSON."""
         return {'mu': self.mu, 'quality': self.quality, 'paper_bound': self.paper_bound,
                 'lower_bound': self.lower_bound, 'torque_length': self.torque_length}

@@ -56,21 +56,22 @@ from __future__ import annotations
 
 from math import acos, pi
 
-import numpy as np
-
+from .._typing import FloatArray, IntArray
 from ..geometry.slabs import Slabs
+from ..result import no_triples
+from ..tolerances import BAND_RHO_SLACK, BAND_SLACK, BAND_START_WIDTH
 from .triples import AngleIndex, feasible_in_band
 
 __all__ = ['optimal_band', 'top_triples']
 
-_BAND_SLACK = 1e-9      # radians around alpha*: the exact ties and rounding
+_Listing = tuple[IntArray, FloatArray, FloatArray]
 
 
 def _alpha(rho: float) -> float:
     return 2.0 * acos(min(1.0, max(0.0, rho)))
 
 
-def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0):
+def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0) -> _Listing:
     """Every feasible triple with ``rho_con >= rho_star - eps``, best first.
 
     Parameters
@@ -88,28 +89,28 @@ def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0):
     (triples, rho, radii) sorted best first; empty when ``rho_star == 0``.
     """
     if not rho_star > 0:
-        return np.zeros((0, 3), dtype=int), np.zeros(0), np.zeros(0)
+        return no_triples()
     a_star = _alpha(rho_star)
     top = pi - slabs.closure_eps
-    a_hi = min(top, _alpha(rho_star - eps) + _BAND_SLACK) if eps > 0 else a_star + _BAND_SLACK
-    T, rho, R = feasible_in_band(slabs, AngleIndex(slabs.angles), a_star - _BAND_SLACK, a_hi)
-    keep = rho >= rho_star - max(eps, 0.0) - 1e-12
+    a_hi = min(top, _alpha(rho_star - eps) + BAND_SLACK) if eps > 0 else a_star + BAND_SLACK
+    T, rho, R = feasible_in_band(slabs, AngleIndex(slabs.angles), a_star - BAND_SLACK, a_hi)
+    keep = rho >= rho_star - max(eps, 0.0) - BAND_RHO_SLACK
     return T[keep], rho[keep], R[keep]
 
 
-def top_triples(slabs: Slabs, rho_star: float, k: int):
+def top_triples(slabs: Slabs, rho_star: float, k: int) -> _Listing:
     """The k best feasible triples (fewer if the part has fewer), best first."""
     if k < 1:
         raise ValueError(f'k must be >= 1, got {k}')
     if not rho_star > 0:
-        return np.zeros((0, 3), dtype=int), np.zeros(0), np.zeros(0)
+        return no_triples()
     index = AngleIndex(slabs.angles)
     a_star = _alpha(rho_star)
     top = pi - slabs.closure_eps
-    width = 1e-3
+    width = BAND_START_WIDTH
     while True:
         a_hi = min(top, a_star + width)
-        T, rho, R = feasible_in_band(slabs, index, a_star - _BAND_SLACK, a_hi)
+        T, rho, R = feasible_in_band(slabs, index, a_star - BAND_SLACK, a_hi)
         if len(T) >= k or a_hi >= top:
             return T[:k], rho[:k], R[:k]
         width *= 4

@@ -1,0 +1,190 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""Every numerical tolerance of grasp3_core, named once, with its unit and meaning.
+
+Lengths are in *local units*: the polygon shifted to its centroid and scaled to radius 1
+(:mod:`grasp3_core.polygon.validation`), so every length tolerance is relative to the part's
+size.  Angles are in radians.  Solver modules import their tolerances from here; a change of a
+value here is a change of what the solvers call equal, touching, parallel or feasible.
+"""
+
+__all__ = [
+    'ALPHA_SLACK',
+    'ANGLE_EPS',
+    'AREA_TOL',
+    'AXIS_TOL',
+    'BAND_RHO_SLACK',
+    'BAND_SLACK',
+    'BAND_START_WIDTH',
+    'BOX_MARGIN',
+    'CENTER_GROW',
+    'CENTER_SLACK',
+    'CLOSURE_NOISE_FACTOR',
+    'CONCURRENCY_TOL',
+    'CONVEX_TOL',
+    'COS_CAP',
+    'DIR_EPS',
+    'FORCE_CLOSURE_EPS',
+    'GAP_EPS',
+    'HULL_TOL',
+    'KEY_EPS',
+    'LP_EPS',
+    'LP_TOL',
+    'ORIENT_TOL',
+    'POINT_SITE_TOL',
+    'REPEAT_TOL',
+    'RHO_TIE',
+    'SLAB_TOL',
+    'THRESHOLD_SLACK',
+    'TINY',
+    'T_EPS',
+]
+
+# --- polygon validation (grasp3_core.polygon) ------------------------------
+
+#: Local units.  Two vertices closer than this are the same vertex (RepeatedVertexError).
+REPEAT_TOL = 1e-12
+
+#: Local units squared (half the |signed area|).  A polygon with area below this, all of whose
+#: vertices lie within this distance of one line, has zero area (ZeroAreaError).
+AREA_TOL = 1e-12
+
+#: Local units squared (a cross product of edge vectors).  An orientation determinant below
+#: this (times the edge lengths, for the spike test) means collinear: touching, not crossing.
+ORIENT_TOL = 1e-13
+
+#: Local units.  A feasible piece of an edge shorter than this is a single point site
+#: (forbidden regions, paper VI.A).
+POINT_SITE_TOL = 1e-12
+
+#: Dimensionless (a norm of a unit vector's projection).  Plane fitting uses the frame's x axis
+#: as the in-plane u axis unless its projection into the plane is shorter than this (then y).
+AXIS_TOL = 1e-6
+
+# --- slabs and force closure (grasp3_core.geometry) ------------------------
+
+#: Radians.  Force closure needs ``alpha_max < pi - closure_eps`` with ``closure_eps`` at least
+#: this (more for parts whose float64 input cannot pin the normals down, see next).
+FORCE_CLOSURE_EPS = 1e-12
+
+#: Dimensionless, in units of float64 machine epsilon.  ``closure_eps`` of a part is at least
+#: ``CLOSURE_NOISE_FACTOR * eps * extent / shortest edge``: the turn of a normal by input
+#: rounding (:func:`grasp3_core.geometry.edge_slabs`), with a wide margin.
+CLOSURE_NOISE_FACTOR = 1024
+
+#: Local units.  Open slabs intersect iff their common largest disk has a radius above this.
+#: Touching slabs (a shared boundary line or a single common point) are disjoint as open sets.
+#: Also: a point's margin inside an open slab must exceed this for the slab to be active there.
+SLAB_TOL = 1e-9
+
+#: Relative (times ``max(1, r)``, local units).  The optimal centres of a slab triple's largest
+#: disk are thickened by this before clipping, so that a segment of centres is not clipped away.
+CENTER_SLACK = 1e-12
+
+#: Local units.  The starting parallelogram of that clipping is grown by this (plus twice the
+#: slack), so that no optimal centre lies on its boundary.
+CENTER_GROW = 1e-9
+
+#: Two values of ``rho_con`` closer than this are the same optimum (dimensionless).
+RHO_TIE = 1e-12
+
+# --- the small LP (grasp3_core.geometry.lp) and convexity ------------------
+
+#: Local units, times the LP's box size ``max(1, B)``.  A constraint violated by less is met.
+LP_TOL = 1e-13
+
+#: Dimensionless.  A projected constraint coefficient below this is parallel to the subspace.
+LP_EPS = 1e-14
+
+#: Dimensionless.  ``|cos|`` of the two least parallel slab directions is capped at
+#: ``1 - COS_CAP`` when bounding the slab intersection (never divide by zero).
+COS_CAP = 1e-16
+
+#: Relative and absolute (local units).  The LP's bounding box is enlarged by this factor and
+#: this length, so that the optimum is strictly inside it.
+BOX_MARGIN = 1e-9
+
+#: Dimensionless (cross product of unit edge directions).  Interior angles this close to pi
+#: count as straight, not reflex, in the convexity test (circular convex parts, paper VI.B).
+CONVEX_TOL = 1e-12
+
+# --- rotating triple on the circle, optima (grasp3_core.three_finger) ------
+
+#: Radians.  Slack of the rotating algorithm's interval test (moves rho_con by at most
+#: ``RHO_TIE / 4``; :mod:`grasp3_core.three_finger.circular`).
+ALPHA_SLACK = 0.5 * RHO_TIE
+
+#: Radians.  Band of ``alpha_max`` around ``alpha*`` that still counts as optimal when listing
+#: all optima (exact ties and rounding; :mod:`grasp3_core.three_finger.optima`).
+BAND_SLACK = 1e-9
+
+#: Dimensionless (rho_con).  A listed triple of an epsilon band is kept if its rho_con is at
+#: least ``rho* - eps - BAND_RHO_SLACK``.
+BAND_RHO_SLACK = 1e-12
+
+#: Radians.  The first band width above ``alpha*`` tried by the top-k listing (then times 4).
+#: A search step, not a tolerance: results do not depend on it.
+BAND_START_WIDTH = 1e-3
+
+#: Radians.  Slack of the angle comparisons of the triple listing by normals
+#: (:mod:`grasp3_core.three_finger.triples`, there ``_ANGLE_EPS``).
+ANGLE_EPS = 1e-12
+
+# --- the arrangement sweep (grasp3_core.three_finger.sweep; there _KEY_EPS etc.) ----
+
+#: Radians.  Normal directions closer than this are one point of the circle.
+KEY_EPS = 1e-12
+
+#: Radians.  Arrangement lines with directions closer than this are parallel.
+DIR_EPS = 1e-12
+
+#: Radians.  Slack of the sweep's threshold test on angles.
+GAP_EPS = 1e-12
+
+#: Relative (times ``max(1, |t|)``, local units along a line).  Crossings along an arrangement
+#: line closer than this coincide.
+T_EPS = 1e-9
+
+#: Radians.  Pair gaps down to ``2*pi/3 - THRESHOLD_SLACK`` are candidate values of alpha_max
+#: (the literal ``1e-9`` of ``_pair_thresholds``).
+THRESHOLD_SLACK = 1e-9
+
+# --- friction (grasp3_core.three_finger.friction) --------------------------
+
+#: Relative (times the wrench set's spread).  Coplanarity and supporting planes of the hull of
+#: cone wrenches.
+HULL_TOL = 1e-12
+
+#: Relative (times ``max(1, |coordinates|)``, input units).  A normal line farther than this from
+#: the centre is not concurrent (closure_lower_bound refuses the contacts).
+CONCURRENCY_TOL = 1e-7
+
+#: A positive floor for denominators that are zero only in degenerate cases (never a
+#: comparison threshold).
+TINY = 1e-300

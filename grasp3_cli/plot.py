@@ -48,6 +48,8 @@ import os
 import numpy as np
 
 from grasp3_core.errors import Grasp3Error
+from grasp3_core.geometry import inner_normals
+from grasp3_core.polygon import validate_polygon
 from grasp3_core.result import GraspResult
 
 __all__ = ['PLOT_FORMATS', 'PlotError', 'check_plot_path', 'plot_grasp']
@@ -130,12 +132,8 @@ def plot_grasp(result: GraspResult, path) -> None:
 
 
 def _inner_normals(V: np.ndarray) -> np.ndarray:
-    """Unit inner normals of the edges of V (either orientation), for drawing only."""
-    V = np.asarray(V, dtype=float)
-    D = np.roll(V, -1, axis=0) - V
-    area2 = np.sum(V[:, 0] * np.roll(V[:, 1], -1) - np.roll(V[:, 0], -1) * V[:, 1])
-    left = np.column_stack((-D[:, 1], D[:, 0])) * (1.0 if area2 > 0 else -1.0)
-    return left / np.hypot(*left.T)[:, None]
+    """Unit inner normals of the edges of the (validated) vertices V, either orientation."""
+    return inner_normals(V, validate_polygon(V, max_vertices=len(V)).orientation)
 
 
 def _draw_part(ax, result: GraspResult) -> None:

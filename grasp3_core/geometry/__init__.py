@@ -29,33 +29,39 @@
 """Shared planar geometry: inner normals, open slabs, their largest inscribed disk, metrics.
 
 Below every hand: :mod:`.slabs` holds the edge geometry of paper section IV (inner normals,
-open slabs, the largest disk inside an intersection of slabs, feet of normals) and
+open slabs, the largest disk inside an intersection of three slabs, feet of normals),
+:mod:`.lp` the largest disk inside *all* slabs (a small exact LP; paper VI.B) and
 :mod:`.metrics` the grasp quality of section II (``alpha_max``, ``rho_con``, ``rho_max``,
 equilibrium forces).
 """
 
-from .metrics import (RHO_TIE, alpha_max_of_angles, equilibrium_forces, gaps_of_angles,
+from .lp import common_slab_point, largest_disk
+from .metrics import (alpha_max_of_angles, equilibrium_forces, gaps_of_angles, RHO_TIE,
                       rho_con_of_alpha, rho_max_of_alpha)
-from .slabs import (FORCE_CLOSURE_EPS, SLAB_TOL, TWO_PI, Slabs, edge_slabs, feet_on_edges,
-                    inner_normals, normal_angles, site_slabs, slab_chebyshev_center,
-                    slab_chebyshev_radius)
+from .slabs import (edge_slabs, feet_on_edges, FORCE_CLOSURE_EPS, inner_normals, normal_angles,
+                    site_slabs, SLAB_TOL, slab_chebyshev_center, slab_chebyshev_radius,
+                    slab_triple_fit, SlabFit, Slabs, TWO_PI)
 
 __all__ = [
     'FORCE_CLOSURE_EPS',
     'RHO_TIE',
     'SLAB_TOL',
     'TWO_PI',
+    'SlabFit',
     'Slabs',
     'alpha_max_of_angles',
+    'common_slab_point',
     'edge_slabs',
     'equilibrium_forces',
     'feet_on_edges',
     'gaps_of_angles',
     'inner_normals',
+    'largest_disk',
     'normal_angles',
     'rho_con_of_alpha',
     'rho_max_of_alpha',
     'site_slabs',
     'slab_chebyshev_center',
     'slab_chebyshev_radius',
+    'slab_triple_fit',
 ]

@@ -53,7 +53,7 @@ import numpy.typing as npt
 __all__ = ['FrozenArrays', 'frozen_copy', 'plain', 'values_equal']
 
 
-def frozen_copy(value: npt.ArrayLike, dtype: npt.DTypeLike = None) -> npt.NDArray[Any]:
+def frozen_copy(value: npt.ArrayLike, dtype: npt.DTypeLike | None = None) -> npt.NDArray[Any]:
     """A read-only copy of ``value`` as a numpy array (the input is left writable).
 
     >>> a = np.zeros(2)

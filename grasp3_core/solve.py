@@ -30,7 +30,9 @@
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
+
+import numpy.typing as npt
 
 from .plan import ALGORITHMS, DEFAULT_ALGORITHM, PlanOptions, plan
 from .polygon import DEFAULT_MAX_VERTICES
@@ -39,9 +41,9 @@ from .result import GraspResult
 __all__ = ['ALGORITHMS', 'DEFAULT_ALGORITHM', 'solve']
 
 
-def solve(vertices, *, algorithm: str = DEFAULT_ALGORITHM,
-          max_vertices: int = DEFAULT_MAX_VERTICES, keep_out: Sequence = (),
-          finger_radius: float = 0.0, center: Sequence[float] | None = None) -> GraspResult:
+def solve(vertices: object, *, algorithm: str = DEFAULT_ALGORITHM,
+          max_vertices: int = DEFAULT_MAX_VERTICES, keep_out: Sequence[npt.ArrayLike] = (),
+          finger_radius: float = 0.0, center: npt.ArrayLike | None = None) -> GraspResult:
     """Optimal three-finger frictionless grasp of a simple polygon.
 
     Parameters

@@ -47,12 +47,15 @@ works on a full-bodied part (paper, section II, assumption 1).
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 import json
 import math
 import re
+from typing import Any
 
 import numpy as np
 
+from .._typing import FloatArray
 from ..errors import InputFormatError
 
 __all__ = ['parse_polygon_text', 'parse_polygons_text']
@@ -60,7 +63,7 @@ __all__ = ['parse_polygon_text', 'parse_polygons_text']
 _HOLES = 'polygons with holes are not supported'
 
 
-def parse_polygon_text(text: str) -> np.ndarray:
+def parse_polygon_text(text: str) -> FloatArray:
     """Parse a polygon written as JSON, GeoJSON or WKT into its vertices.
 
     Parameters
@@ -104,7 +107,7 @@ def parse_polygon_text(text: str) -> np.ndarray:
         'a JSON list of [x, y] pairs, GeoJSON or WKT POLYGON')
 
 
-def parse_polygons_text(text: str) -> list[np.ndarray]:
+def parse_polygons_text(text: str) -> list[FloatArray]:
     """Parse a list of polygons (keep-out regions) written as JSON, GeoJSON or WKT.
 
     Accepts ``{"keep_out": [polygon, ...]}`` (each polygon a list of pairs or
@@ -142,7 +145,7 @@ def parse_polygons_text(text: str) -> list[np.ndarray]:
     return [parse_polygon_text(text)]
 
 
-def _one_polygon(item, what: str) -> np.ndarray:
+def _one_polygon(item: object, what: str) -> FloatArray:
     if isinstance(item, dict) and 'vertices' in item:
         return _pairs(item['vertices'], 'vertex', where=f'{what} "vertices"')
     if isinstance(item, dict):
@@ -152,7 +155,7 @@ def _one_polygon(item, what: str) -> np.ndarray:
 
 # --- JSON and GeoJSON -------------------------------------------------------
 
-def _load_json(s: str):
+def _load_json(s: str) -> Any:
     try:
         return json.loads(s)
     except json.JSONDecodeError as exc:
@@ -162,7 +165,7 @@ def _load_json(s: str):
         raise InputFormatError('invalid JSON: nested too deeply') from None
 
 
-def _from_json(s: str) -> np.ndarray:
+def _from_json(s: str) -> FloatArray:
     data = _load_json(s)
     if isinstance(data, list):
         return _pairs(data, 'vertex')
@@ -177,7 +180,7 @@ def _from_json(s: str) -> np.ndarray:
         'JSON object has neither a "vertices" list nor a GeoJSON "type"')
 
 
-def _from_geojson(obj: dict) -> np.ndarray:
+def _from_geojson(obj: dict[str, Any]) -> FloatArray:
     kind = obj.get('type')
     if kind == 'FeatureCollection':
         features = obj.get('features')
@@ -216,7 +219,7 @@ def _from_geojson(obj: dict) -> np.ndarray:
     raise InputFormatError(f'GeoJSON "type" must be a string, got {_json_type(kind)}')
 
 
-def _pairs(items, what: str, where: str | None = None) -> np.ndarray:
+def _pairs(items: object, what: str, where: str | None = None) -> FloatArray:
     """Check a JSON list of [x, y] number pairs and return it as an (n, 2) array."""
     suffix = f' of {where}' if where else ''
     if not isinstance(items, list):
@@ -235,16 +238,16 @@ def _pairs(items, what: str, where: str | None = None) -> np.ndarray:
     return out
 
 
-def _is_number(v) -> bool:
+def _is_number(v: object) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
-def _json_type(v) -> str:
+def _json_type(v: object) -> str:
     return {dict: 'an object', list: 'a list', str: 'a string', bool: 'a boolean',
             int: 'a number', float: 'a number', type(None): 'null'}.get(type(v), type(v).__name__)
 
 
-def _short(v, limit: int = 40) -> str:
+def _short(v: object, limit: int = 40) -> str:
     r = json.dumps(v) if not isinstance(v, float) or math.isfinite(v) else repr(v)
     return r if len(r) <= limit else r[:limit - 3] + '...'
 
@@ -255,7 +258,7 @@ _NUMBER = r'[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?'
 _TOKEN = re.compile(rf'\s*(?:(?P<num>{_NUMBER})|(?P<word>[A-Za-z]+)|(?P<punct>[(),]))')
 
 
-def _wkt_tokens(s: str):
+def _wkt_tokens(s: str) -> Iterator[tuple[str, str, int]]:
     """(kind, text, offset) tokens of a WKT string; offsets count from 1."""
     pos = 0
     while True:
@@ -267,20 +270,20 @@ def _wkt_tokens(s: str):
         if not m:
             raise InputFormatError(f'invalid WKT at character {pos + 1}: '
                                    f'unexpected {s[pos]!r}')
-        kind = m.lastgroup
+        kind = m.lastgroup or ''     # one of the three groups always matches
         yield kind, m.group(kind), m.start(kind) + 1
         pos = m.end()
 
 
-def _from_wkt(s: str) -> np.ndarray:
+def _from_wkt(s: str) -> FloatArray:
     tokens = list(_wkt_tokens(s))
     tokens.append(('end', '', len(s) + 1))
     at = 0
 
-    def peek():
+    def peek() -> tuple[str, str, int]:
         return tokens[at]
 
-    def take(expected: str):
+    def take(expected: str) -> None:
         nonlocal at
         kind, text, off = tokens[at]
         if text != expected:
@@ -303,10 +306,10 @@ def _from_wkt(s: str) -> np.ndarray:
         raise InputFormatError(f'WKT POLYGON {word.upper()}: only 2-D [x y] coordinates '
                                'are supported')
     take('(')
-    rings = []
+    rings: list[list[tuple[float, float]]] = []
     while True:
         take('(')
-        ring = []
+        ring: list[tuple[float, float]] = []
         while True:
             coords = []
             while peek()[0] == 'num':

@@ -86,7 +86,8 @@ class PlanarPolygon(FrozenArrays):
     @property
     def normal(self) -> FloatArray:
         """Unit normal of the plane (the z axis of the contact poses)."""
-        return self.axes[2]
+        out: FloatArray = self.axes[2]
+        return out
 
     def to_space(self, xy: npt.ArrayLike) -> FloatArray:
         """Map in-plane points (k, 2) back to the message frame (k, 3)."""

@@ -268,20 +268,21 @@ def _all_on_one_line(P: FloatArray) -> bool:
     return bool(dev.max() <= AREA_TOL)
 
 
-def _orient(ax: npt.ArrayLike, ay: npt.ArrayLike, bx: npt.ArrayLike, by: npt.ArrayLike,
-            cx: npt.ArrayLike, cy: npt.ArrayLike) -> FloatArray:
+_Coord = FloatArray | float
+
+
+def _orient(ax: _Coord, ay: _Coord, bx: _Coord, by: _Coord, cx: _Coord,
+            cy: _Coord) -> FloatArray:
     """Twice the signed area of triangle abc (> 0: counter-clockwise)."""
-    out: FloatArray = ((np.asarray(bx) - ax) * (np.asarray(cy) - ay)
-                       - (np.asarray(by) - ay) * (np.asarray(cx) - ax))
+    out: FloatArray = np.asarray((bx - ax) * (cy - ay) - (by - ay) * (cx - ax), dtype=float)
     return out
 
 
-def _on_seg(px: npt.ArrayLike, py: npt.ArrayLike, qx: npt.ArrayLike, qy: npt.ArrayLike,
-            rx: npt.ArrayLike, ry: npt.ArrayLike) -> BoolArray:
+def _on_seg(px: _Coord, py: _Coord, qx: _Coord, qy: _Coord, rx: _Coord, ry: _Coord) -> BoolArray:
     """r lies in the bounding box of segment pq, within ORIENT_TOL (used with collinearity)."""
     t = ORIENT_TOL
-    out: BoolArray = ((np.minimum(px, qx) - t <= rx) & (np.asarray(rx) <= np.maximum(px, qx) + t)
-                      & (np.minimum(py, qy) - t <= ry) & (np.asarray(ry) <= np.maximum(py, qy) + t))
+    out: BoolArray = ((np.minimum(px, qx) - t <= rx) & (rx <= np.maximum(px, qx) + t)
+                      & (np.minimum(py, qy) - t <= ry) & (ry <= np.maximum(py, qy) + t))
     return out
 
 
@@ -308,8 +309,9 @@ def find_self_intersection(P: FloatArray) -> tuple[int, int, str] | None:
     spike = np.flatnonzero((np.abs(cross) <= ORIENT_TOL * lens) & (dot < 0))
     if spike.size:
         i = int(spike[0])
-        j = (i + 1) % n
-        return min(i, j), max(i, j), f'fold back onto each other at vertex {j} (a zero-width spike)'
+        nxt = (i + 1) % n
+        return (min(i, nxt), max(i, nxt),
+                f'fold back onto each other at vertex {nxt} (a zero-width spike)')
     idx = np.arange(n)
     for i in range(n - 2):
         j = idx[i + 2:] if i > 0 else idx[2:n - 1]
@@ -323,9 +325,9 @@ def find_self_intersection(P: FloatArray) -> tuple[int, int, str] | None:
         o4 = _orient(cx, cy, dx, dy, bx, by)
         proper = (o1 * o2 < 0) & (o3 * o4 < 0)
         z1, z2, z3, z4 = (np.abs(o) <= ORIENT_TOL for o in (o1, o2, o3, o4))
-        on_seg = _on_seg
-        touch = ((z1 & on_seg(ax, ay, bx, by, cx, cy)) | (z2 & on_seg(ax, ay, bx, by, dx, dy))
-                 | (z3 & on_seg(cx, cy, dx, dy, ax, ay)) | (z4 & on_seg(cx, cy, dx, dy, bx, by)))
+        touch = ((z1 & _on_seg(ax, ay, bx, by, cx, cy)) | (z2 & _on_seg(ax, ay, bx, by, dx, dy))
+                 | (z3 & _on_seg(cx, cy, dx, dy, ax, ay))
+                 | (z4 & _on_seg(cx, cy, dx, dy, bx, by)))
         hit = np.flatnonzero(proper | touch)
         if hit.size:
             k = int(hit[0])

@@ -172,7 +172,8 @@ def support_function(wrenches: npt.ArrayLike, directions: npt.ArrayLike) -> Floa
     """Support function ``h(z) = max_j z·w_j`` of the hull, for each row ``z``."""
     W = np.asarray(wrenches, dtype=float)
     Z = np.atleast_2d(np.asarray(directions, dtype=float))
-    return (Z @ W.T).max(axis=1)
+    out: FloatArray = (Z @ W.T).max(axis=1)
+    return out
 
 
 def _dist_to_triangles(A: FloatArray, B: FloatArray, C: FloatArray) -> float:
@@ -272,7 +273,8 @@ def _lever_arms(contacts: npt.ArrayLike, center: npt.ArrayLike,
     c = _check_array(center, (2,), 'center')
     if len(P) == 0:
         raise InvalidParameterError('contacts must have at least one point')
-    return np.hypot(*(P - c).T) / _check_positive(torque_length, 'torque_length')
+    out: FloatArray = np.hypot(*(P - c).T) / _check_positive(torque_length, 'torque_length')
+    return out
 
 
 def paper_bound(contacts: npt.ArrayLike, center: npt.ArrayLike, mu: float,
@@ -453,11 +455,12 @@ def friction_quality(result: GraspResult, mu: float,
     """
     mu = _check_positive(mu, 'mu')
     L = _check_positive(torque_length, 'torque_length')
-    if not result.feasible:
+    if not result.feasible or result.center is None:
         return None
-    W = cone_wrenches(result.contacts, result.normals, result.center, mu, L)
+    c = result.center
+    W = cone_wrenches(result.contacts, result.normals, c, mu, L)
     return FrictionQuality(
         mu=mu, quality=hull_quality(W),
-        paper_bound=paper_bound(result.contacts, result.center, mu, L),
-        lower_bound=closure_lower_bound(result.contacts, result.normals, result.center, mu, L),
+        paper_bound=paper_bound(result.contacts, c, mu, L),
+        lower_bound=closure_lower_bound(result.contacts, result.normals, c, mu, L),
         torque_length=L)

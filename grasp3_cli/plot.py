@@ -132,7 +132,7 @@ def plot_grasp(result: GraspResult, path) -> None:
 
 
 def _inner_normals(V: np.ndarray) -> np.ndarray:
-    """Unit inner normals of the edges of the (validated) vertices V, either orientation."""
+    """Return the unit inner normals of the edges of the (validated) vertices V."""
     return inner_normals(V, validate_polygon(V, max_vertices=len(V)).orientation)
 
 

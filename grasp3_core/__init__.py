@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""grasp3_core: exact optimal three-finger frictionless planar grasps (no ROS).
+"""
+grasp3_core: exact optimal three-finger frictionless planar grasps (no ROS).
 
 Given a simple polygon, find three contact points on the open interiors of
 three edges whose inner normals are concurrent and positively span the plane,
@@ -38,19 +39,20 @@ maximising the residual radius ``rho_con = cos(alpha_max / 2)``.
 False
 """
 
-from .polygon.default_part import DEFAULT_PART
 from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidKeepOutError,
                      InvalidParameterError, InvalidPolygonError, MalformedVerticesError,
                      NonFiniteCoordinateError, NonPlanarError, RepeatedVertexError,
                      SelfIntersectionError, TooFewVerticesError, TooManyVerticesError,
                      UnknownAlgorithmError, ZeroAreaError)
-from .plan import DEFAULT_MAX_GRASPS, Plan, PlanOptions, plan
+from .plan import DEFAULT_MAX_GRASPS, Plan, plan, PlanOptions
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
+from .polygon.default_part import DEFAULT_PART
 from .result import GraspResult
 from .solve import ALGORITHMS, DEFAULT_ALGORITHM, solve
 
 __all__ = [
-    'ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_GRASPS', 'DEFAULT_MAX_VERTICES', 'DEFAULT_PART',
+    'ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_GRASPS', 'DEFAULT_MAX_VERTICES',
+    'DEFAULT_PART',
     'Grasp3Error', 'GraspResult', 'InputFormatError', 'InvalidCenterError',
     'InvalidKeepOutError', 'InvalidParameterError', 'InvalidPolygonError', 'Plan', 'PlanOptions',
     'MalformedVerticesError', 'NonFiniteCoordinateError', 'NonPlanarError', 'Polygon',

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Values, not objects: read-only arrays and equality by value for the result dataclasses.
+"""
+Values, not objects: read-only arrays and equality by value for the result dataclasses.
 
 The result types (:class:`~grasp3_core.GraspResult`, :class:`~grasp3_core.Polygon`,
 :class:`~grasp3_core.geometry.Slabs`, ...) are frozen dataclasses holding numpy arrays.  A
@@ -54,7 +55,8 @@ __all__ = ['FrozenArrays', 'frozen_copy', 'plain', 'values_equal']
 
 
 def frozen_copy(value: npt.ArrayLike, dtype: npt.DTypeLike | None = None) -> npt.NDArray[Any]:
-    """A read-only copy of ``value`` as a numpy array (the input is left writable).
+    """
+    Copy ``value`` into a read-only numpy array (the input is left writable).
 
     >>> a = np.zeros(2)
     >>> b = frozen_copy(a)
@@ -67,7 +69,8 @@ def frozen_copy(value: npt.ArrayLike, dtype: npt.DTypeLike | None = None) -> npt
 
 
 def values_equal(a: object, b: object) -> bool:
-    """Equality by value: arrays by shape and elements, NaN equal to NaN, recursively.
+    """
+    Equality by value: arrays by shape and elements, NaN equal to NaN, recursively.
 
     Arrays (and array-likes inside tuples, lists and dicts) are equal when they have the same
     shape and equal elements, NaN matching NaN; floats likewise; everything else by ``==``.
@@ -97,7 +100,8 @@ def values_equal(a: object, b: object) -> bool:
 
 
 class FrozenArrays:
-    """Mixin for ``@dataclass(frozen=True, eq=False)`` classes holding numpy arrays.
+    """
+    Mixin for ``@dataclass(frozen=True, eq=False)`` classes holding numpy arrays.
 
     Subclasses list their array fields in ``_array_fields``; ``__post_init__`` replaces each
     (when not None) by a read-only copy (:func:`frozen_copy`).  ``==`` is
@@ -126,7 +130,8 @@ class FrozenArrays:
 
 
 def plain(x: object) -> str:
-    """A number as plain text for messages: ``nan``, ``1.5``, ``3``, never ``np.float64(...)``.
+    """
+    Format a number for messages: ``nan``, ``1.5``, ``3``, never ``np.float64(...)``.
 
     >>> plain(np.float64('nan')), plain(np.int64(3)), plain(2.5), plain('a')
     ('nan', '3', '2.5', "'a'")

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""One error tree for grasp3: callers catch :class:`Grasp3Error`.
+"""
+One error tree for grasp3: callers catch :class:`Grasp3Error`.
 
 Every message says what is wrong and where (which vertex, which edges), so
 that the CLI can print it as one line and the ROS service can return it as

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""One planning request, every variant: the entry point of the CLI and the ROS node.
+"""
+One planning request, every variant: the entry point of the CLI and the ROS node.
 
 :func:`plan` validates the polygon and the options, builds the contact sites
 (forbidden regions, section VI.A), runs the chosen exact solver (or the
@@ -44,7 +45,7 @@ from typing import Any, Sequence
 import numpy as np
 import numpy.typing as npt
 
-from ._typing import FloatArray, IntArray
+from ._arrays import FloatArray, IntArray
 from ._values import FrozenArrays, plain
 from .errors import InvalidParameterError, UnknownAlgorithmError
 from .geometry.slabs import Slabs
@@ -69,7 +70,8 @@ DEFAULT_MAX_GRASPS = 1000
 
 @dataclass(frozen=True, eq=False)
 class PlanOptions(FrozenArrays):
-    """What to plan.  Lengths are in the polygon's units (metres for ROS).
+    """
+    What to plan.  Lengths are in the polygon's units (metres for ROS).
 
     ``==`` compares the options by value (arrays in ``keep_out`` and
     ``center`` by shape and elements); not hashable.  The caller's arrays
@@ -90,6 +92,7 @@ class PlanOptions(FrozenArrays):
         ``all_optimal``/``eps`` the first ``max_grasps`` in best-first order.
     mu : friction coefficient for the closure-quality report, or None.
     torque_length : torques are divided by it in the friction report.
+
     """
 
     algorithm: str = DEFAULT_ALGORITHM
@@ -107,7 +110,8 @@ class PlanOptions(FrozenArrays):
 
 @dataclass(frozen=True, eq=False)
 class Plan(FrozenArrays):
-    """The answer to a :class:`PlanOptions` request.
+    """
+    The answer to a :class:`PlanOptions` request.
 
     ``best`` is the optimal grasp (``feasible = False`` if none); ``grasps``
     the listed grasps, best first, when ``all_optimal`` or ``top`` was asked
@@ -128,7 +132,7 @@ class Plan(FrozenArrays):
     options: PlanOptions = field(default_factory=PlanOptions)
 
     def to_dict(self) -> dict[str, Any]:
-        """The CLI's JSON: the best grasp's fields, plus ``grasps`` and ``friction`` when asked."""
+        """Return the CLI's JSON: the best grasp's fields, ``grasps`` and ``friction`` if asked."""
         out = self.best.to_dict()
         if self.options.mu is not None:
             out['friction'] = _friction_dict(self.friction[0] if self.friction else None)
@@ -176,7 +180,8 @@ def _check_options(o: PlanOptions) -> None:
 
 
 def plan(vertices: object, options: PlanOptions | None = None) -> Plan:
-    """Plan the optimal three-finger grasp(s) of a simple polygon under ``options``.
+    """
+    Plan the optimal three-finger grasp(s) of a simple polygon under ``options``.
 
     Raises the specific :class:`~grasp3_core.errors.Grasp3Error` subclass for
     a bad polygon, keep-out polygon, centre or parameter.
@@ -186,6 +191,7 @@ def plan(vertices: object, options: PlanOptions | None = None) -> Plan:
     >>> p = plan([[0, 0], [2, 0], [1, 3 ** 0.5]], PlanOptions(top=2, mu=0.2))
     >>> round(p.best.rho_con, 9), len(p.grasps), p.friction[0].mu
     (0.5, 1, 0.2)
+
     """
     o = options or PlanOptions()
     _check_options(o)

@@ -36,11 +36,11 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from ._typing import FloatArray, IntArray
+from ._arrays import FloatArray, IntArray
 from ._values import FrozenArrays
 from .geometry.metrics import (alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha,
                                rho_max_of_alpha)
-from .geometry.slabs import Slabs, feet_on_edges, slab_chebyshev_center
+from .geometry.slabs import feet_on_edges, slab_chebyshev_center, Slabs
 from .polygon import Polygon
 
 __all__ = ['GraspResult', 'best_grasp', 'grasp_at_center', 'grasp_from_triple', 'no_grasp',
@@ -49,7 +49,8 @@ __all__ = ['GraspResult', 'best_grasp', 'grasp_at_center', 'grasp_from_triple', 
 
 @dataclass(frozen=True, eq=False)
 class GraspResult(FrozenArrays):
-    """An optimal three-finger frictionless grasp, or the finding that none exists.
+    """
+    An optimal three-finger frictionless grasp, or the finding that none exists.
 
     All coordinates are in the input frame and units (metres for ROS input).
 
@@ -98,6 +99,7 @@ class GraspResult(FrozenArrays):
     >>> r = solve([[0, 0], [1, 0], [0.5, 3 ** 0.5 / 2]])
     >>> r == solve([[0, 0], [1, 0], [0.5, 3 ** 0.5 / 2]]), r.contacts.flags.writeable
     (True, False)
+
     """
 
     feasible: bool
@@ -118,11 +120,11 @@ class GraspResult(FrozenArrays):
 
     @property
     def n_vertices(self) -> int:
-        """Number of polygon vertices."""
+        """Return the number of polygon vertices."""
         return len(self.vertices)
 
     def to_dict(self) -> dict[str, Any]:
-        """The JSON fields of the CLI contract (plain Python types)."""
+        """Return the JSON fields of the CLI contract (plain Python types)."""
         return {
             'feasible': bool(self.feasible),
             'rho_con': float(self.rho_con),
@@ -140,19 +142,19 @@ class GraspResult(FrozenArrays):
 
 
 def no_triples() -> tuple[IntArray, FloatArray, FloatArray]:
-    """An empty listing ``(triples, rho, radii)``: shapes (0, 3), (0,) and (0,)."""
+    """Return an empty listing ``(triples, rho, radii)``: shapes (0, 3), (0,) and (0,)."""
     return np.zeros((0, 3), dtype=np.intp), np.zeros(0), np.zeros(0)
 
 
 def no_optimum() -> tuple[float, IntArray, FloatArray]:
-    """The optimum ``(rho_star, triples, radii)`` of a part without grasp: ``(0.0, (0, 3), (0,))``."""
+    """Return the optimum ``(rho_star, triples, radii)`` of no grasp: 0.0, (0, 3), (0,)."""
     triples, _, radii = no_triples()
     return 0.0, triples, radii
 
 
 def no_grasp(polygon: Polygon, algorithm: str,
              stats: dict[str, Any] | None = None) -> GraspResult:
-    """The result for a polygon without any force-closure three-finger grasp."""
+    """Return the result for a polygon without any force-closure three-finger grasp."""
     return GraspResult(
         feasible=False, edges=(), contacts=np.zeros((0, 2)), normals=np.zeros((0, 2)),
         center=None, forces=np.zeros(0), alpha_max=float(np.pi), rho_con=0.0, rho_max=0.0,
@@ -160,7 +162,7 @@ def no_grasp(polygon: Polygon, algorithm: str,
 
 
 def _ordered_sites(slabs: Slabs, triple: npt.ArrayLike) -> list[int]:
-    """The triple's sites ordered by their edge (the result's ``edges`` ascend)."""
+    """Order the triple's sites by their edge (the result's ``edges`` ascend)."""
     return sorted((int(t) for t in np.asarray(triple).ravel()),
                   key=lambda t: (int(slabs.edge[t]), t))
 
@@ -168,7 +170,7 @@ def _ordered_sites(slabs: Slabs, triple: npt.ArrayLike) -> list[int]:
 def _assemble(polygon: Polygon, slabs: Slabs, sites: list[int], center_local: FloatArray,
               tolerance_local: float, algorithm: str,
               stats: dict[str, Any] | None) -> GraspResult:
-    """The grasp of ``sites`` (ordered) concurrent at ``center_local``: contacts, metrics, forces."""
+    """Assemble the grasp of ``sites`` (ordered) concurrent at ``center_local``."""
     normals = slabs.normals[sites]
     alpha = float(alpha_max_of_angles(*slabs.angles[sites]))
     return GraspResult(
@@ -183,7 +185,8 @@ def _assemble(polygon: Polygon, slabs: Slabs, sites: list[int], center_local: Fl
 
 def grasp_from_triple(polygon: Polygon, slabs: Slabs, triple: npt.ArrayLike, algorithm: str,
                       stats: dict[str, Any] | None = None) -> GraspResult:
-    """Assemble the grasp of a feasible force-closure triple of sites.
+    """
+    Assemble the grasp of a feasible force-closure triple of sites.
 
     ``triple`` indexes ``slabs`` (sites; for plain polygons site i is edge i).
     The centre is the centre of the largest disk inside the open slab
@@ -203,7 +206,8 @@ def grasp_from_triple(polygon: Polygon, slabs: Slabs, triple: npt.ArrayLike, alg
 
 def best_grasp(polygon: Polygon, slabs: Slabs, triples: npt.ArrayLike, algorithm: str,
                stats: dict[str, Any] | None = None) -> GraspResult:
-    """The grasp of the first (best) of the ranked ``triples``, or :func:`no_grasp` if none.
+    """
+    Assemble the grasp of the first (best) ranked triple, or :func:`no_grasp` if none.
 
     The last step of every solver: ``triples`` (k, 3) indexes ``slabs``, best
     first (as the solvers' ``*_optimal_triples`` return them).
@@ -217,7 +221,8 @@ def best_grasp(polygon: Polygon, slabs: Slabs, triples: npt.ArrayLike, algorithm
 def grasp_at_center(polygon: Polygon, slabs: Slabs, triple: npt.ArrayLike,
                     center_local: npt.ArrayLike, algorithm: str,
                     stats: dict[str, Any] | None = None) -> GraspResult:
-    """The grasp of a force-closure triple of sites whose normals meet at a given centre.
+    """
+    Assemble the grasp of a force-closure triple whose normals meet at a given centre.
 
     Like :func:`grasp_from_triple`, but the centre is given (local frame; it
     must lie in the three slabs) and the tolerance is the largest disk *at

@@ -34,7 +34,7 @@ from collections.abc import Sequence
 
 import numpy.typing as npt
 
-from .plan import ALGORITHMS, DEFAULT_ALGORITHM, PlanOptions, plan
+from .plan import ALGORITHMS, DEFAULT_ALGORITHM, plan, PlanOptions
 from .polygon import DEFAULT_MAX_VERTICES
 from .result import GraspResult
 
@@ -44,7 +44,8 @@ __all__ = ['ALGORITHMS', 'DEFAULT_ALGORITHM', 'solve']
 def solve(vertices: object, *, algorithm: str = DEFAULT_ALGORITHM,
           max_vertices: int = DEFAULT_MAX_VERTICES, keep_out: Sequence[npt.ArrayLike] = (),
           finger_radius: float = 0.0, center: npt.ArrayLike | None = None) -> GraspResult:
-    """Optimal three-finger frictionless grasp of a simple polygon.
+    """
+    Optimal three-finger frictionless grasp of a simple polygon.
 
     Parameters
     ----------
@@ -80,6 +81,7 @@ def solve(vertices: object, *, algorithm: str = DEFAULT_ALGORITHM,
     >>> r = solve([[0, 0], [1, 0], [0.5, 3 ** 0.5 / 2]], algorithm='brute')
     >>> round(r.rho_con, 12), r.edges
     (0.5, (0, 1, 2))
+
     """
     return plan(vertices, PlanOptions(algorithm=algorithm, max_vertices=max_vertices,
                                       keep_out=keep_out, finger_radius=finger_radius,

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Every numerical tolerance of grasp3_core, named once, with its unit and meaning.
+"""
+Every numerical tolerance of grasp3_core, named once, with its unit and meaning.
 
 Lengths are in *local units*: the polygon shifted to its centroid and scaled to radius 1
 (:mod:`grasp3_core.polygon.validation`), so every length tolerance is relative to the part's

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Shared planar geometry: inner normals, open slabs, their largest inscribed disk, metrics.
+"""
+Shared planar geometry: inner normals, open slabs, their largest inscribed disk, metrics.
 
 Below every hand: :mod:`.slabs` holds the edge geometry of paper section IV (inner normals,
 open slabs, the largest disk inside an intersection of three slabs, feet of normals),
@@ -36,10 +37,10 @@ equilibrium forces).
 """
 
 from .lp import common_slab_point, largest_disk
-from .metrics import (alpha_max_of_angles, equilibrium_forces, gaps_of_angles, RHO_TIE,
-                      rho_con_of_alpha, rho_max_of_alpha)
+from .metrics import (alpha_max_of_angles, equilibrium_forces, gaps_of_angles, rho_con_of_alpha,
+                      rho_max_of_alpha, RHO_TIE)
 from .slabs import (edge_slabs, feet_on_edges, FORCE_CLOSURE_EPS, inner_normals, normal_angles,
-                    site_slabs, SLAB_TOL, slab_chebyshev_center, slab_chebyshev_radius,
+                    site_slabs, slab_chebyshev_center, slab_chebyshev_radius, SLAB_TOL,
                     slab_triple_fit, SlabFit, Slabs, TWO_PI)
 
 __all__ = [

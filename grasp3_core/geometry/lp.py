@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The largest disk inside many open slabs: a small exact linear programme (paper, VI.B).
+"""
+The largest disk inside many open slabs: a small exact linear programme (paper, VI.B).
 
 ``max r`` subject to ``lo_e + r <= u_e·x <= hi_e - r`` for every slab (and optional
 half-planes ``a·x + r <= b``), in three variables ``(x, y, r)``, solved by Seidel's randomised
@@ -42,9 +43,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._typing import FloatArray
-from ..tolerances import BOX_MARGIN, COS_CAP, LP_EPS, LP_TOL, SLAB_TOL
 from .slabs import Slabs
+from .._arrays import FloatArray
+from ..tolerances import BOX_MARGIN, COS_CAP, LP_EPS, LP_TOL, SLAB_TOL
 
 __all__ = ['common_slab_point', 'largest_disk']
 
@@ -97,7 +98,8 @@ def _lp_line(h: FloatArray, g: FloatArray, objs: list[FloatArray], B: float) -> 
 
 
 def _lp(H: FloatArray, g: FloatArray, objs: list[FloatArray], B: float) -> FloatArray | None:
-    """Seidel's incremental LP: lexicographic max of ``objs`` s.t. ``H t <= g``, ``|t_i| <= B``.
+    """
+    Seidel's incremental LP: lexicographic max of ``objs`` s.t. ``H t <= g``, ``|t_i| <= B``.
 
     ``H`` is (k, d) with d in 1..3, rows in the (random) order to add them.
     Returns the optimum ``t`` or None if infeasible.
@@ -133,7 +135,8 @@ def _lp(H: FloatArray, g: FloatArray, objs: list[FloatArray], B: float) -> Float
 
 
 def _box_of_strips(slabs: Slabs) -> tuple[FloatArray, float]:
-    """A square (centre, half-side) containing the intersection of all closed slabs.
+    """
+    Bound the intersection of all closed slabs by a square: (centre, half-side).
 
     Two slabs of least parallel directions bound it: with ``d = x - x0``
     (``x0`` on both centre lines) and ``|u_i·d| <= h_i``,
@@ -152,7 +155,8 @@ def _box_of_strips(slabs: Slabs) -> tuple[FloatArray, float]:
 
 def largest_disk(slabs: Slabs, extra_a: FloatArray | None = None,
                  extra_b: FloatArray | None = None) -> tuple[FloatArray, float] | None:
-    """Centre and radius of the largest disk in all closed slabs and half-planes.
+    """
+    Centre and radius of the largest disk in all closed slabs and half-planes.
 
     The half-planes are ``extra_a[m]·x + r <= extra_b[m]`` (the disk inside
     ``extra_a[m]·x <= extra_b[m]``); ``extra_a`` rows must be unit vectors.
@@ -186,7 +190,8 @@ def largest_disk(slabs: Slabs, extra_a: FloatArray | None = None,
 
 
 def common_slab_point(slabs: Slabs) -> FloatArray | None:
-    """A point in every open slab with margin > SLAB_TOL, or None (paper, VI.B).
+    """
+    Find a point in every open slab with margin > SLAB_TOL, or None (paper, VI.B).
 
     Returns the centre of the largest disk inside the intersection of all
     slabs (local frame), if that disk's radius exceeds SLAB_TOL: the point
@@ -204,10 +209,9 @@ def common_slab_point(slabs: Slabs) -> FloatArray | None:
     >>> sheared = np.array([[0., 0.], [1., 0.], [3., 1.], [2., 1.]])  # top, bottom slabs disjoint
     >>> common_slab_point(edge_slabs(sheared, 1)) is None
     True
+
     """
     disk = largest_disk(slabs)
     if disk is None or not disk[1] > SLAB_TOL:
         return None
     return disk[0]
-
-

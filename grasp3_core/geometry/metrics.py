@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Grasp quality of three contact normals (paper, section II).
+"""
+Grasp quality of three contact normals (paper, section II).
 
 For three unit inner normals with angular gaps ``alpha_1..3`` around the
 circle (summing to 2*pi), ``alpha_max`` is the largest gap.  The normals
@@ -45,9 +46,9 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-from .._typing import FloatArray
-from ..tolerances import FORCE_CLOSURE_EPS, RHO_TIE
 from .slabs import TWO_PI
+from .._arrays import FloatArray
+from ..tolerances import FORCE_CLOSURE_EPS, RHO_TIE
 
 __all__ = [
     'FORCE_CLOSURE_EPS',
@@ -61,7 +62,8 @@ __all__ = [
 
 
 def gaps_of_angles(a: npt.ArrayLike, b: npt.ArrayLike, c: npt.ArrayLike) -> FloatArray:
-    """Counter-clockwise gaps between three angles, vectorised.
+    """
+    Counter-clockwise gaps between three angles, vectorised.
 
     Returns an array of shape (..., 3): the gaps between consecutive angles
     in counter-clockwise order; they sum to 2*pi.
@@ -79,7 +81,8 @@ def alpha_max_of_angles(a: npt.ArrayLike, b: npt.ArrayLike, c: npt.ArrayLike) ->
 
 
 def rho_con_of_alpha(alpha_max: npt.ArrayLike) -> FloatArray:
-    """Residual radius under the sum-of-forces constraint: ``cos(alpha_max/2)``.
+    """
+    Residual radius under the sum-of-forces constraint: ``cos(alpha_max/2)``.
 
     Returned as 0 where the triple is not force closure (``alpha_max >= pi``).
     """
@@ -96,7 +99,8 @@ def rho_max_of_alpha(alpha_max: npt.ArrayLike) -> FloatArray:
 
 
 def equilibrium_forces(normals: npt.ArrayLike) -> FloatArray:
-    """Non-negative finger forces f, sum 1, with ``sum_i f_i n_i = 0``.
+    """
+    Non-negative finger forces f, sum 1, with ``sum_i f_i n_i = 0``.
 
     By Lami's theorem each force is proportional to the sine of the angle
     between the other two normals (taken counter-clockwise), which is

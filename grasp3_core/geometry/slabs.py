@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Edge geometry of a polygon: inner normals, open slabs, unit-circle points.
+"""
+Edge geometry of a polygon: inner normals, open slabs, unit-circle points.
 
 All functions take vertices in the local frame (see :mod:`grasp3_core.polygon`)
 and the polygon's orientation (+1 counter-clockwise, -1 clockwise).
@@ -55,7 +56,7 @@ from typing import NamedTuple
 import numpy as np
 import numpy.typing as npt
 
-from .._typing import BoolArray, FloatArray, IntArray
+from .._arrays import BoolArray, FloatArray, IntArray
 from .._values import FrozenArrays
 from ..tolerances import (CENTER_GROW, CENTER_SLACK, CLOSURE_NOISE_FACTOR, FORCE_CLOSURE_EPS,
                           SLAB_TOL)
@@ -81,7 +82,8 @@ TWO_PI = 2.0 * np.pi
 
 @dataclass(frozen=True, eq=False)
 class Slabs(FrozenArrays):
-    """The open slabs of contact sites, in the local frame.
+    """
+    The open slabs of contact sites, in the local frame.
 
     A *site* is the part of an edge a finger may touch: the whole open edge
     (:func:`edge_slabs`), or a sub-segment of it (forbidden regions, paper
@@ -109,6 +111,7 @@ class Slabs(FrozenArrays):
         Force closure needs ``alpha_max < pi - closure_eps``: at least
         FORCE_CLOSURE_EPS, more when float64 input cannot pin the normals
         down (short edges far from the origin; see :func:`edge_slabs`).
+
     """
 
     u: FloatArray
@@ -132,7 +135,8 @@ class Slabs(FrozenArrays):
         return 0.5 * (self.hi - self.lo)
 
     def subset(self, keep: npt.ArrayLike) -> Slabs:
-        """The sites selected by ``keep`` (an index array or a boolean mask), same closure_eps.
+        """
+        Select the sites ``keep`` (an index array or a boolean mask), same closure_eps.
 
         >>> s = edge_slabs(np.array([[0., 0.], [1., 0.], [0., 1.]]), 1)
         >>> s.subset([2, 0]).edge.tolist()
@@ -144,7 +148,8 @@ class Slabs(FrozenArrays):
 
 
 def inner_normals(P: npt.ArrayLike, orientation: int) -> FloatArray:
-    """Unit inner normals of the edges of the closed polygon ``P``.
+    """
+    Compute the unit inner normals of the edges of the closed polygon ``P``.
 
     Edge i runs from ``P[i]`` to ``P[(i+1) % n]``; its inner normal is the
     edge direction turned by +90 degrees if ``orientation`` is +1 (interior on
@@ -166,7 +171,8 @@ def normal_angles(normals: npt.ArrayLike) -> FloatArray:
 
 
 def edge_slabs(P: FloatArray, orientation: int, *, extent: float = 1.0) -> Slabs:
-    """Open slabs, inner normals and normal angles of every edge of ``P``.
+    """
+    Open slabs, inner normals and normal angles of every edge of ``P``.
 
     ``extent`` is the largest input coordinate magnitude in local units
     (``1 + |origin| / scale``).  Input rounding moves a vertex by about
@@ -191,7 +197,8 @@ def edge_slabs(P: FloatArray, orientation: int, *, extent: float = 1.0) -> Slabs
 
 def site_slabs(edges: Slabs, edge: npt.ArrayLike, lo: npt.ArrayLike,
                hi: npt.ArrayLike) -> Slabs:
-    """Slabs of sub-segments ``lo <= u·x <= hi`` of the given edges.
+    """
+    Slabs of sub-segments ``lo <= u·x <= hi`` of the given edges.
 
     ``edges`` comes from :func:`edge_slabs`; ``edge[i]`` names the edge of
     site i, ``lo[i]``, ``hi[i]`` its bounds along that edge's direction.
@@ -202,7 +209,8 @@ def site_slabs(edges: Slabs, edge: npt.ArrayLike, lo: npt.ArrayLike,
 
 
 class SlabFit(NamedTuple):
-    """How three slabs meet (see :func:`slab_triple_fit`).
+    """
+    How three slabs meet (see :func:`slab_triple_fit`).
 
     Attributes
     ----------
@@ -213,6 +221,7 @@ class SlabFit(NamedTuple):
     feasible : bool array
         The open slabs share a point: ``radius > SLAB_TOL``, or, for three
         point sites, their lines are concurrent within SLAB_TOL.
+
     """
 
     radius: FloatArray
@@ -221,7 +230,8 @@ class SlabFit(NamedTuple):
 
 def slab_triple_fit(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike,
                     k: npt.ArrayLike) -> SlabFit:
-    """Largest disk inside ``slab(i) ∩ slab(j) ∩ slab(k)``, and whether they intersect.
+    """
+    Largest disk inside ``slab(i) ∩ slab(j) ∩ slab(k)``, and whether they intersect.
 
     Vectorised over index arrays.  The three edges must be pairwise
     non-parallel (true for every force-closure triple).
@@ -275,7 +285,8 @@ def slab_triple_fit(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike,
 
 def slab_chebyshev_radius(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike,
                           k: npt.ArrayLike) -> FloatArray:
-    """Radius of the largest disk inside ``slab(i) ∩ slab(j) ∩ slab(k)``, for ``R > SLAB_TOL``.
+    """
+    Radius of the largest disk inside ``slab(i) ∩ slab(j) ∩ slab(k)``, for ``R > SLAB_TOL``.
 
     :func:`slab_triple_fit`'s radius, for callers whose feasibility test is
     ``R > SLAB_TOL``: a feasible triple of three point sites (true radius
@@ -307,7 +318,8 @@ def _clip(poly: FloatArray, normal: FloatArray, offset: float) -> FloatArray:
 
 
 def slab_chebyshev_center(slabs: Slabs, triple: npt.ArrayLike) -> tuple[FloatArray, float]:
-    """Centre and radius of the largest disk inside the triple's slab intersection.
+    """
+    Centre and radius of the largest disk inside the triple's slab intersection.
 
     When the largest disk can slide (its centres form a segment), the
     midpoint of that segment is returned, so the choice is invariant under
@@ -351,7 +363,8 @@ def slab_chebyshev_center(slabs: Slabs, triple: npt.ArrayLike) -> tuple[FloatArr
 
 def feet_on_edges(slabs: Slabs, P: FloatArray, sites: npt.ArrayLike,
                   center: FloatArray) -> FloatArray:
-    """Feet of the perpendiculars from ``center`` onto the edge lines of ``sites``.
+    """
+    Feet of the perpendiculars from ``center`` onto the edge lines of ``sites``.
 
     ``P`` are the polygon's local vertices.  For a centre inside
     ``slab(site)`` the foot lies inside the site (strictly, for a segment).

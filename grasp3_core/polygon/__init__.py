@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The input polygon: parsing, validation, its plane, the default part, feasible boundary sites.
+"""
+The input polygon: parsing, validation, its plane, the default part, feasible boundary sites.
 
 Everything a planner needs to know about the part before any hand is chosen: the vertex
 array checked to be a simple polygon (:func:`validate_polygon`), text formats
@@ -38,7 +39,7 @@ from .default_part import DEFAULT_PART
 from .parsing import parse_polygon_text, parse_polygons_text
 from .plane import PlanarPolygon, plane_of_points, points_in_plane
 from .sites import feasible_sites
-from .validation import DEFAULT_MAX_VERTICES, Polygon, find_self_intersection, validate_polygon
+from .validation import DEFAULT_MAX_VERTICES, find_self_intersection, Polygon, validate_polygon
 
 __all__ = [
     'DEFAULT_MAX_VERTICES',

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Polygon text formats: JSON, GeoJSON and WKT, parsed into a vertex array.
+"""
+Polygon text formats: JSON, GeoJSON and WKT, parsed into a vertex array.
 
 Pure text to numbers: no file I/O and no geometric validation.  The vertex
 array returned is what the text says, in its order; a closing vertex equal to
@@ -55,7 +56,7 @@ from typing import Any
 
 import numpy as np
 
-from .._typing import FloatArray
+from .._arrays import FloatArray
 from ..errors import InputFormatError
 
 __all__ = ['parse_polygon_text', 'parse_polygons_text']
@@ -64,7 +65,8 @@ _HOLES = 'polygons with holes are not supported'
 
 
 def parse_polygon_text(text: str) -> FloatArray:
-    """Parse a polygon written as JSON, GeoJSON or WKT into its vertices.
+    """
+    Parse a polygon written as JSON, GeoJSON or WKT into its vertices.
 
     Parameters
     ----------
@@ -90,6 +92,7 @@ def parse_polygon_text(text: str) -> FloatArray:
     [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]
     >>> parse_polygon_text('POLYGON ((0 0, 1 0, 0 1, 0 0))').shape
     (4, 2)
+
     """
     if not isinstance(text, str):
         raise InputFormatError(f'polygon text must be a string, got {type(text).__name__}')
@@ -108,14 +111,16 @@ def parse_polygon_text(text: str) -> FloatArray:
 
 
 def parse_polygons_text(text: str) -> list[FloatArray]:
-    """Parse a list of polygons (keep-out regions) written as JSON, GeoJSON or WKT.
+    """
+    Parse a list of polygons (keep-out regions) written as JSON, GeoJSON or WKT.
 
     Accepts ``{"keep_out": [polygon, ...]}`` (each polygon a list of pairs or
     ``{"vertices": ...}``), a JSON list of such polygons, a GeoJSON
     FeatureCollection (every Polygon feature) or MultiPolygon, and anything
     :func:`parse_polygon_text` accepts (one polygon).
 
-    >>> [p.shape for p in parse_polygons_text('[[[0, 0], [1, 0], [0, 1]], [[5, 5], [6, 5], [5, 6]]]')]
+    >>> two = '[[[0, 0], [1, 0], [0, 1]], [[5, 5], [6, 5], [5, 6]]]'
+    >>> [p.shape for p in parse_polygons_text(two)]
     [(3, 2), (3, 2)]
     """
     if not isinstance(text, str):

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The plane of 3-D polygon points: fitting, in-plane coordinates and the map back.
+"""
+The plane of 3-D polygon points: fitting, in-plane coordinates and the map back.
 
 A polygon whose points are 3-D (a ROS ``PolygonStamped``, a segmented point cloud's outline) is
 solved in its own plane: points in a plane parallel to the frame's xy-plane (all z equal) keep
@@ -43,18 +44,19 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from .._typing import FloatArray
+from .validation import check_finite
+from .._arrays import FloatArray
 from .._values import FrozenArrays
 from ..errors import NonPlanarError
 from ..tolerances import AXIS_TOL
-from .validation import check_finite
 
 __all__ = ['PlanarPolygon', 'plane_of_points', 'points_in_plane']
 
 
 @dataclass(frozen=True, eq=False)
 class PlanarPolygon(FrozenArrays):
-    """A polygon's 3-D points, the plane they lie in, and their 2-D coordinates in it.
+    """
+    A polygon's 3-D points, the plane they lie in, and their 2-D coordinates in it.
 
     A value: the arrays are read-only copies, ``==`` compares them by value
     (see :class:`~grasp3_core._values.FrozenArrays`); not hashable.
@@ -73,6 +75,7 @@ class PlanarPolygon(FrozenArrays):
         Orientation (clockwise or not) is the input's: the core accepts both.
     deviation : float
         Largest distance of a point from the plane [m] (0 for an exactly flat polygon).
+
     """
 
     points: FloatArray
@@ -85,7 +88,7 @@ class PlanarPolygon(FrozenArrays):
 
     @property
     def normal(self) -> FloatArray:
-        """Unit normal of the plane (the z axis of the contact poses)."""
+        """Return the unit normal of the plane (the z axis of the contact poses)."""
         out: FloatArray = self.axes[2]
         return out
 
@@ -132,7 +135,8 @@ def _in_plane_axes(normal: FloatArray) -> FloatArray:
 
 
 def plane_of_points(points: npt.ArrayLike, tolerance: float) -> PlanarPolygon:
-    """The plane of 3-D polygon points, within ``tolerance`` [m].
+    """
+    Fit the plane of 3-D polygon points, within ``tolerance`` [m].
 
     Parameters
     ----------
@@ -159,6 +163,7 @@ def plane_of_points(points: npt.ArrayLike, tolerance: float) -> PlanarPolygon:
     >>> pp = plane_of_points([[0, 0, 1], [1, 0, 1], [0, 1, 1]], tolerance=1e-6)
     >>> pp.axes.tolist(), float(pp.origin[2]), pp.deviation
     ([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], 1.0, 0.0)
+
     """
     P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     check_finite(P, 'point')
@@ -188,7 +193,8 @@ def plane_of_points(points: npt.ArrayLike, tolerance: float) -> PlanarPolygon:
 
 def points_in_plane(points: npt.ArrayLike, plane: PlanarPolygon, tolerance: float, *,
                     what: str = 'points') -> FloatArray:
-    """In-plane coordinates (k, 2) of frame points (k, 3) that lie on ``plane``.
+    """
+    In-plane coordinates (k, 2) of frame points (k, 3) that lie on ``plane``.
 
     Parameters
     ----------
@@ -207,6 +213,7 @@ def points_in_plane(points: npt.ArrayLike, plane: PlanarPolygon, tolerance: floa
         A coordinate is NaN or infinite.
     NonPlanarError
         A point lies farther than ``tolerance`` from the plane (the farthest one is named).
+
     """
     P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     check_finite(P, 'point', context=f'{what}: ')

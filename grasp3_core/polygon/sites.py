@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Forbidden regions (paper, section VI.A): the parts of the boundary a finger may touch.
+"""
+Forbidden regions (paper, section VI.A): the parts of the boundary a finger may touch.
 
 Users state them the way a robot knows them:
 
@@ -52,11 +53,11 @@ import numpy as np
 import numpy.typing as npt
 import shapely
 
+from .validation import Polygon, validate_polygon
 from .._values import plain
 from ..errors import InvalidKeepOutError, InvalidPolygonError
 from ..geometry.slabs import site_slabs, Slabs
 from ..tolerances import POINT_SITE_TOL
-from .validation import Polygon, validate_polygon
 
 __all__ = ['InvalidKeepOutError', 'feasible_sites']
 
@@ -75,7 +76,8 @@ def _keep_out_union(polygon: Polygon,
 
 def feasible_sites(polygon: Polygon, keep_out: Sequence[npt.ArrayLike] = (),
                    finger_radius: float = 0.0) -> Slabs:
-    """The sites of the boundary where fingers may be placed.
+    """
+    Find the sites of the boundary where fingers may be placed.
 
     Parameters
     ----------
@@ -93,6 +95,7 @@ def feasible_sites(polygon: Polygon, keep_out: Sequence[npt.ArrayLike] = (),
     Slabs
         One entry per site, ``edge`` naming the polygon edge it lies on.
         Segments are open (``lo < u·x < hi``), points have ``lo == hi``.
+
     """
     try:
         radius = float(finger_radius)
@@ -118,7 +121,7 @@ def feasible_sites(polygon: Polygon, keep_out: Sequence[npt.ArrayLike] = (),
     # cut each site by the keep-out union, in the local frame
     P = polygon.local
     u = edges.u[site_edge]
-    base = P[site_edge] - (edges.lo[site_edge])[:, None] * u   # point with u·x = 0 on the edge line
+    base = P[site_edge] - (edges.lo[site_edge])[:, None] * u   # the point of u·x = 0 on the line
     a = base + s_lo[:, None] * u
     b = base + s_hi[:, None] * u
     geoms = np.where(s_hi > s_lo, shapely.linestrings(np.stack((a, b), axis=1)), shapely.points(a))

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The input polygon: validation of a vertex array and its local frame.
+"""
+The input polygon: validation of a vertex array and its local frame.
 
 A polygon is given by its vertices in boundary order, in either orientation.
 Edge ``i`` joins vertex ``i`` to vertex ``(i + 1) % n`` of the *input* order;
@@ -51,18 +52,11 @@ import numpy as np
 import numpy.typing as npt
 import shapely
 
-from .._typing import BoolArray, FloatArray
+from .._arrays import BoolArray, FloatArray
 from .._values import FrozenArrays, plain
-from ..errors import (
-    Grasp3Error,
-    MalformedVerticesError,
-    NonFiniteCoordinateError,
-    RepeatedVertexError,
-    SelfIntersectionError,
-    TooFewVerticesError,
-    TooManyVerticesError,
-    ZeroAreaError,
-)
+from ..errors import (Grasp3Error, MalformedVerticesError, NonFiniteCoordinateError,
+                      RepeatedVertexError, SelfIntersectionError, TooFewVerticesError,
+                      TooManyVerticesError, ZeroAreaError)
 from ..geometry.slabs import edge_slabs, Slabs
 from ..tolerances import AREA_TOL, ORIENT_TOL, REPEAT_TOL
 
@@ -80,7 +74,8 @@ DEFAULT_MAX_VERTICES = 5000
 
 @dataclass(frozen=True, eq=False)
 class Polygon(FrozenArrays):
-    """A validated simple polygon.
+    """
+    A validated simple polygon.
 
     A value: the arrays are read-only copies, ``==`` compares them by value
     (see :class:`~grasp3_core._values.FrozenArrays`); not hashable.
@@ -94,6 +89,7 @@ class Polygon(FrozenArrays):
     origin, scale : the local frame: ``local = (vertices - origin) / scale``.
     local : (n, 2) float64 array
         Vertices in the local frame (centroid at 0, max radius 1).
+
     """
 
     vertices: FloatArray
@@ -106,11 +102,11 @@ class Polygon(FrozenArrays):
 
     @property
     def n(self) -> int:
-        """Number of vertices (= number of edges)."""
+        """Return the number of vertices (= number of edges)."""
         return len(self.vertices)
 
     def slabs(self) -> Slabs:
-        """The open slabs of its edges in the local frame (see :mod:`grasp3_core.geometry`)."""
+        """Return the open slabs of its edges, local frame (see :mod:`grasp3_core.geometry`)."""
         extent = 1.0 + float(np.hypot(*self.origin)) / self.scale
         return edge_slabs(self.local, self.orientation, extent=extent)
 
@@ -127,7 +123,8 @@ class Polygon(FrozenArrays):
 
 def check_finite(points: npt.ArrayLike, what: str = 'vertex', *, context: str = '',
                  error: type[Grasp3Error] = NonFiniteCoordinateError) -> None:
-    """Raise ``error`` naming the first point with a NaN or infinite coordinate.
+    """
+    Raise ``error`` naming the first point with a NaN or infinite coordinate.
 
     Parameters
     ----------
@@ -148,6 +145,7 @@ def check_finite(points: npt.ArrayLike, what: str = 'vertex', *, context: str = 
     Traceback (most recent call last):
     ...
     grasp3_core.errors.NonFiniteCoordinateError: vertex 1 has a non-finite coordinate (1.0, nan)
+
     """
     P = np.asarray(points, dtype=float)
     rows = P.reshape(1, -1) if P.ndim == 1 else P.reshape(len(P), -1)
@@ -179,7 +177,8 @@ def _as_vertex_array(vertices: object) -> FloatArray:
 
 
 def validate_polygon(vertices: object, *, max_vertices: int = DEFAULT_MAX_VERTICES) -> Polygon:
-    """Validate a simple polygon and build its local frame.
+    """
+    Validate a simple polygon and build its local frame.
 
     Parameters
     ----------
@@ -205,6 +204,7 @@ def validate_polygon(vertices: object, *, max_vertices: int = DEFAULT_MAX_VERTIC
     >>> p = validate_polygon([[0, 0], [0, 1], [1, 0]])
     >>> p.n, p.orientation
     (3, -1)
+
     """
     V = _as_vertex_array(vertices)
     if len(V) >= 2 and np.array_equal(V[0], V[-1]):
@@ -251,7 +251,8 @@ def _check_repeated(P: FloatArray) -> None:
     close = np.flatnonzero(step <= REPEAT_TOL)
     if close.size:
         i = int(close[0])
-        raise RepeatedVertexError(f'vertices {i} and {(i + 1) % n} coincide (zero-length edge {i})')
+        raise RepeatedVertexError(
+            f'vertices {i} and {(i + 1) % n} coincide (zero-length edge {i})')
     order = np.lexsort((P[:, 1], P[:, 0]))
     S = P[order]
     gaps = np.hypot(*(S[1:] - S[:-1]).T)
@@ -261,7 +262,7 @@ def _check_repeated(P: FloatArray) -> None:
 
 
 def _all_on_one_line(P: FloatArray) -> bool:
-    """True if every vertex lies within AREA_TOL of the line through P[0] and the farthest one."""
+    """Tell whether every vertex is within AREA_TOL of the line from P[0] to the farthest."""
     d = P - P[0]
     far = d[np.argmax(np.hypot(*d.T))]
     dev = np.abs(far[0] * d[:, 1] - far[1] * d[:, 0]) / np.hypot(*far)
@@ -279,7 +280,7 @@ def _orient(ax: _Coord, ay: _Coord, bx: _Coord, by: _Coord, cx: _Coord,
 
 
 def _on_seg(px: _Coord, py: _Coord, qx: _Coord, qy: _Coord, rx: _Coord, ry: _Coord) -> BoolArray:
-    """r lies in the bounding box of segment pq, within ORIENT_TOL (used with collinearity)."""
+    """Test that r lies in the bounding box of segment pq, within ORIENT_TOL (if collinear)."""
     t = ORIENT_TOL
     out: BoolArray = ((np.minimum(px, qx) - t <= rx) & (rx <= np.maximum(px, qx) + t)
                       & (np.minimum(py, qy) - t <= ry) & (ry <= np.maximum(py, qy) + t))
@@ -287,7 +288,8 @@ def _on_seg(px: _Coord, py: _Coord, qx: _Coord, qy: _Coord, rx: _Coord, ry: _Coo
 
 
 def find_self_intersection(P: FloatArray) -> tuple[int, int, str] | None:
-    """Find a pair of edges of the closed polyline ``P`` that meet improperly.
+    """
+    Find a pair of edges of the closed polyline ``P`` that meet improperly.
 
     Edge ``i`` is the closed segment ``P[i] P[i+1]``.  Adjacent edges may only
     share their common vertex: they meet improperly when they fold back onto
@@ -296,6 +298,7 @@ def find_self_intersection(P: FloatArray) -> tuple[int, int, str] | None:
     Returns
     -------
     (i, j, description) with i < j, or None when the boundary is simple.
+
     """
     n = len(P)
     A = P

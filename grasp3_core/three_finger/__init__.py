@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The paper's hand: three frictionless point fingers, optimal under ``rho_con``.
+"""
+The paper's hand: three frictionless point fingers, optimal under ``rho_con``.
 
 One module per idea of *Three Finger Optimal Planar Grasp*:
 

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The exact O(n^3) reference solver (paper, section IV).
+"""
+The exact O(n^3) reference solver (paper, section IV).
 
 Every edge triple (i < j < k) is examined: its normals' ``rho_con`` from the
 unit-circle points, and whether its three open slabs intersect (the largest
@@ -45,11 +46,11 @@ from collections.abc import Iterator
 
 import numpy as np
 
-from .._typing import FloatArray, IntArray
+from .triples import best_feasible
+from .._arrays import FloatArray, IntArray
 from ..geometry.slabs import Slabs
 from ..polygon import Polygon
 from ..result import best_grasp, GraspResult
-from .triples import best_feasible
 
 __all__ = ['all_triples', 'brute_optimal_triples', 'solve_brute']
 
@@ -62,7 +63,8 @@ def all_triples(n: int) -> Iterator[IntArray]:
 
 
 def brute_optimal_triples(slabs: Slabs) -> tuple[float, IntArray, FloatArray]:
-    """All feasible force-closure edge triples of maximal ``rho_con``, by exhaustion.
+    """
+    All feasible force-closure edge triples of maximal ``rho_con``, by exhaustion.
 
     Returns ``(rho_star, triples, radii)``: see
     :func:`grasp3_core.three_finger.triples.best_feasible`; ``rho_star = 0`` and no triples

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Grasps concurrent at a known point: fixed centre and circular convex parts (paper, VI.B).
+"""
+Grasps concurrent at a known point: fixed centre and circular convex parts (paper, VI.B).
 
 If the concurrency point c of the three normal lines is known, the feasible
 edges are exactly those whose open slab contains c (paper, section IV: the
@@ -54,15 +55,15 @@ from dataclasses import replace
 import numpy as np
 import numpy.typing as npt
 
-from .._typing import FloatArray, IntArray
+from .circular import best_triple_on_circle
+from .._arrays import FloatArray, IntArray
 from ..errors import InvalidCenterError
 from ..geometry.lp import common_slab_point, largest_disk
 from ..geometry.slabs import Slabs
 from ..polygon import Polygon, validate_polygon
 from ..polygon.validation import check_finite
-from ..result import best_grasp, GraspResult, grasp_at_center, no_grasp
+from ..result import best_grasp, grasp_at_center, GraspResult, no_grasp
 from ..tolerances import CONVEX_TOL, SLAB_TOL
-from .circular import best_triple_on_circle
 
 __all__ = [
     'active_edges_at',
@@ -77,7 +78,8 @@ __all__ = [
 # --- the active set at a point ----------------------------------------------
 
 def active_edges_at(slabs: Slabs, c_local: npt.ArrayLike) -> IntArray:
-    """Edges whose open slab contains the point ``c_local`` with margin > SLAB_TOL.
+    """
+    Edges whose open slab contains the point ``c_local`` with margin > SLAB_TOL.
 
     Parameters
     ----------
@@ -104,6 +106,7 @@ def active_edges_at(slabs: Slabs, c_local: npt.ArrayLike) -> IntArray:
     [0, 1, 2, 3]
     >>> active_edges_at(s, np.array([1.0, 0.5])).tolist()   # on the slab boundaries of 0 and 2
     [1, 3]
+
     """
     c = np.asarray(c_local, dtype=float)
     s = slabs.u @ c
@@ -118,7 +121,8 @@ def _as_polygon(polygon: Polygon | npt.ArrayLike) -> Polygon:
 
 
 def check_center(center: object) -> FloatArray:
-    """A fixed centre as a (2,) float64 array; InvalidCenterError if it is not one finite point.
+    """
+    Check a fixed centre: a (2,) float64 array, InvalidCenterError if not one finite point.
 
     >>> check_center((1, 2)).tolist()
     [1.0, 2.0]
@@ -135,7 +139,8 @@ def check_center(center: object) -> FloatArray:
 
 def solve_fixed_center(polygon: Polygon | npt.ArrayLike, center: object, *,
                        slabs: Slabs | None = None) -> GraspResult:
-    """The optimal grasp whose three normal lines pass through ``center`` (paper, VI.B).
+    """
+    Find the optimal grasp whose three normal lines pass through ``center`` (paper, VI.B).
 
     The edges a finger can touch with its normal through c are the *active*
     edges at c (:func:`active_edges_at`); the optimum is the best triple of
@@ -174,6 +179,7 @@ def solve_fixed_center(polygon: Polygon | npt.ArrayLike, center: object, *,
     (0.5, (0, 1, 2), 'fixed-center')
     >>> solve_fixed_center([[0, 0], [2, 0], [1, 3 ** 0.5]], [5, 5]).feasible
     False
+
     """
     polygon = _as_polygon(polygon)
     c = check_center(center)
@@ -199,7 +205,8 @@ def _is_convex(polygon: Polygon, slabs: Slabs) -> bool:
 
 
 def is_circular_convex(polygon: Polygon | npt.ArrayLike) -> bool:
-    """True iff the polygon is *circular convex* (paper, VI.B).
+    """
+    Tell whether the polygon is *circular convex* (paper, VI.B).
 
     Convex, and some point c of the interior of P sees every edge's normal
     foot inside the edge: c lies in every open slab and in the open polygon,
@@ -213,6 +220,7 @@ def is_circular_convex(polygon: Polygon | npt.ArrayLike) -> bool:
     True
     >>> is_circular_convex([[0, 0], [1, 0], [3, 1], [2, 1]])     # a sheared parallelogram
     False
+
     """
     polygon = _as_polygon(polygon)
     slabs = polygon.slabs()
@@ -225,7 +233,8 @@ def is_circular_convex(polygon: Polygon | npt.ArrayLike) -> bool:
 
 
 def solve_circular(polygon: Polygon | npt.ArrayLike) -> GraspResult | None:
-    """Optimal grasp of a polygon whose open slabs all share a point (paper, VI.B).
+    """
+    Optimal grasp of a polygon whose open slabs all share a point (paper, VI.B).
 
     Every edge triple is then feasible, so the optimum is the best triple of
     all normals, found in O(n) after the sort
@@ -248,6 +257,7 @@ def solve_circular(polygon: Polygon | npt.ArrayLike) -> GraspResult | None:
     (False, 'circular')
     >>> round(solve_circular([[0, 0], [2, 0], [1, 3 ** 0.5]]).rho_con, 12)
     0.5
+
     """
     polygon = _as_polygon(polygon)
     slabs = polygon.slabs()

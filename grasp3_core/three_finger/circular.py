@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The best triple of unit-circle points: the rotating algorithm (paper, section VI.B).
+"""
+The best triple of unit-circle points: the rotating algorithm (paper, section VI.B).
 
 Given m directions (points of the unit circle, any order, duplicates
 allowed), find three whose largest counter-clockwise gap ``alpha_max`` is
@@ -54,7 +55,8 @@ __all__ = ['best_triple_on_circle']
 
 def best_triple_on_circle(angles: npt.ArrayLike, *, closure_eps: float = FORCE_CLOSURE_EPS,
                           ) -> tuple[float, tuple[int, int, int]] | None:
-    """The three directions with the smallest largest gap, in O(m) after a sort.
+    """
+    Find the three directions with the smallest largest gap, in O(m) after a sort.
 
     Parameters
     ----------
@@ -84,6 +86,7 @@ def best_triple_on_circle(angles: npt.ArrayLike, *, closure_eps: float = FORCE_C
     (True, (2, 3, 4))
     >>> best_triple_on_circle(np.radians([0, 90, 180, 270])) is None  # a rectangle's normals
     True
+
     """
     raw = np.asarray(angles, dtype=float).ravel()
     if not np.all(np.isfinite(raw)):

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Friction: the closure quality of an optimal grasp with Coulomb friction (paper, section III).
+"""
+Friction: the closure quality of an optimal grasp with Coulomb friction (paper, section III).
 
 An optimal frictionless grasp becomes a force/torque *closure* grasp as soon as
 its contacts have any friction coefficient ``mu > 0``.  This module measures
@@ -48,7 +49,7 @@ import math
 import numpy as np
 import numpy.typing as npt
 
-from .._typing import FloatArray
+from .._arrays import FloatArray
 from .._values import plain
 from ..errors import InvalidParameterError
 from ..geometry.metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
@@ -110,7 +111,8 @@ def _check_contacts(contacts: npt.ArrayLike, normals: npt.ArrayLike,
 
 
 def cone_half_angle(mu: float) -> float:
-    """Half-angle ``atan(mu)`` of the Coulomb friction cone, radians.
+    """
+    Half-angle ``atan(mu)`` of the Coulomb friction cone, radians.
 
     >>> round(cone_half_angle(1.0), 12) == round(math.pi / 4, 12)
     True
@@ -122,7 +124,8 @@ def cone_half_angle(mu: float) -> float:
 
 def cone_wrenches(contacts: npt.ArrayLike, normals: npt.ArrayLike, center: npt.ArrayLike,
                   mu: float, torque_length: float = 1.0) -> FloatArray:
-    """Wrenches of the friction-cone edges of point contacts.
+    """
+    Wrenches of the friction-cone edges of point contacts.
 
     Parameters
     ----------
@@ -154,6 +157,7 @@ def cone_wrenches(contacts: npt.ArrayLike, normals: npt.ArrayLike, center: npt.A
     >>> W = cone_wrenches([[1, 0]], [[-1, 0]], [0, 0], mu=1.0)
     >>> np.round(W * 2 ** 0.5, 12).tolist()
     [[-1.0, -1.0, -1.0], [-1.0, 1.0, 1.0]]
+
     """
     P, N, c = _check_contacts(contacts, normals, center)
     a = cone_half_angle(mu)
@@ -177,7 +181,8 @@ def support_function(wrenches: npt.ArrayLike, directions: npt.ArrayLike) -> Floa
 
 
 def _dist_to_triangles(A: FloatArray, B: FloatArray, C: FloatArray) -> float:
-    """Smallest distance from the origin to the closed triangles ``ABC`` (rows).
+    """
+    Smallest distance from the origin to the closed triangles ``ABC`` (rows).
 
     Exact case analysis: the closest point is a vertex, the clamped foot on an
     edge, or the foot on the plane if its barycentric coordinates are all
@@ -209,7 +214,8 @@ def _dist_to_triangles(A: FloatArray, B: FloatArray, C: FloatArray) -> float:
 
 
 def hull_quality(wrenches: npt.ArrayLike) -> float:
-    """Signed distance from the origin to the boundary of the convex hull of points in R^3.
+    """
+    Signed distance from the origin to the boundary of the convex hull of points in R^3.
 
     Exact enumeration for small point sets (O(m^4) for m points; meant for
     the six cone edges): every plane through three of the points that has
@@ -237,6 +243,7 @@ def hull_quality(wrenches: npt.ArrayLike) -> float:
     1.0
     >>> hull_quality(W + [2, 0, 0])      # shifted: origin 1 away from the vertex (1, 0, 0)
     -1.0
+
     """
     W = _check_array(wrenches, (None, 3), 'wrenches')
     if len(W) == 0:
@@ -279,7 +286,8 @@ def _lever_arms(contacts: npt.ArrayLike, center: npt.ArrayLike,
 
 def paper_bound(contacts: npt.ArrayLike, center: npt.ArrayLike, mu: float,
                 torque_length: float = 1.0) -> float:
-    """The paper's claimed quality bound, corrected: ``min_i |p_i - c| mu / sqrt(1 + mu^2) / L``.
+    """
+    Evaluate the paper's quality bound, corrected: ``min_i |p_i - c| mu / sqrt(1 + mu^2) / L``.
 
     This is the height above the force plane of the torques ``sin(atan mu) |p_i - c| / L``
     of the cone edges (paper, section III).  It bounds :func:`hull_quality`
@@ -296,7 +304,8 @@ def paper_bound(contacts: npt.ArrayLike, center: npt.ArrayLike, mu: float,
 
 def printed_paper_bound(contacts: npt.ArrayLike, center: npt.ArrayLike, mu: float,
                         torque_length: float = 1.0) -> float:
-    """The bound as printed in the paper: ``min_i |p_i - c| mu / sqrt(1 + mu) / L`` (a typo).
+    """
+    Evaluate the bound as printed: ``min_i |p_i - c| mu / sqrt(1 + mu) / L`` (a typo).
 
     Kept so that the tests can show that the geometry gives :func:`paper_bound` instead.
     """
@@ -308,7 +317,8 @@ def printed_paper_bound(contacts: npt.ArrayLike, center: npt.ArrayLike, mu: floa
 def closure_lower_bound(contacts: npt.ArrayLike, normals: npt.ArrayLike, center: npt.ArrayLike,
                         mu: float,
                         torque_length: float = 1.0) -> float:
-    """A lower bound on :func:`hull_quality` of the cone wrenches, valid for every ``mu > 0``.
+    """
+    Bound :func:`hull_quality` of the cone wrenches from below, for every ``mu > 0``.
 
     ``max(B1, B2, B3)`` of ``docs/friction.md`` (closed form), with
     ``s = sin(atan mu)``, ``k = cos(atan mu)``, ``rho = rho_con``, the
@@ -351,6 +361,7 @@ def closure_lower_bound(contacts: npt.ArrayLike, normals: npt.ArrayLike, center:
     >>> q = hull_quality(cone_wrenches(-n, n, [0, 0], mu=0.01))
     >>> bool(b <= q < b * (1 + 1e-3))
     True
+
     """
     P, N, c = _check_contacts(contacts, normals, center)
     if len(P) != 3:
@@ -389,7 +400,8 @@ def closure_lower_bound(contacts: npt.ArrayLike, normals: npt.ArrayLike, center:
 
 @dataclass(frozen=True)
 class FrictionQuality:
-    """Closure quality of a grasp with friction (wrench-space units of :func:`cone_wrenches`).
+    """
+    Closure quality of a grasp with friction (wrench-space units of :func:`cone_wrenches`).
 
     A value of plain floats: the dataclass's ``==`` and ``hash`` (by value).
 
@@ -407,6 +419,7 @@ class FrictionQuality:
         :func:`closure_lower_bound`, guaranteed ``<= quality``.
     torque_length : float
         ``L`` used to divide torques (polygon units).
+
     """
 
     mu: float
@@ -423,7 +436,8 @@ class FrictionQuality:
 
 def friction_quality(result: GraspResult, mu: float,
                      torque_length: float = 1.0) -> FrictionQuality | None:
-    """Closure quality of an optimal frictionless grasp once its contacts have friction ``mu``.
+    """
+    Closure quality of an optimal frictionless grasp once its contacts have friction ``mu``.
 
     Parameters
     ----------
@@ -452,6 +466,7 @@ def friction_quality(result: GraspResult, mu: float,
     >>> fq = friction_quality(r, mu=0.1, torque_length=1.0)
     >>> bool(0 < fq.lower_bound <= fq.quality), round(fq.paper_bound, 12) == round(fq.quality, 12)
     (True, True)
+
     """
     mu = _check_positive(mu, 'mu')
     L = _check_positive(torque_length, 'torque_length')

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""All optimal grasps, the epsilon band, and the k best (paper, section VI.C).
+"""
+All optimal grasps, the epsilon band, and the k best (paper, section VI.C).
 
 The sweep gives the optimum ``rho*`` and one optimal triple.  Every optimal
 triple has ``alpha_max = alpha* = 2 arccos(rho*)``, attained as the arc
@@ -56,11 +57,11 @@ from __future__ import annotations
 
 from math import acos, pi
 
-from .._typing import FloatArray, IntArray
+from .triples import AngleIndex, feasible_in_band
+from .._arrays import FloatArray, IntArray
 from ..geometry.slabs import Slabs
 from ..result import no_triples
 from ..tolerances import BAND_RHO_SLACK, BAND_SLACK, BAND_START_WIDTH
-from .triples import AngleIndex, feasible_in_band
 
 __all__ = ['optimal_band', 'top_triples']
 
@@ -72,7 +73,8 @@ def _alpha(rho: float) -> float:
 
 
 def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0) -> _Listing:
-    """Every feasible triple with ``rho_con >= rho_star - eps``, best first.
+    """
+    Every feasible triple with ``rho_con >= rho_star - eps``, best first.
 
     Parameters
     ----------
@@ -87,6 +89,7 @@ def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0) -> _Listing:
     Returns
     -------
     (triples, rho, radii) sorted best first; empty when ``rho_star == 0``.
+
     """
     if not rho_star > 0:
         return no_triples()
@@ -99,7 +102,7 @@ def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0) -> _Listing:
 
 
 def top_triples(slabs: Slabs, rho_star: float, k: int) -> _Listing:
-    """The k best feasible triples (fewer if the part has fewer), best first."""
+    """List the k best feasible triples (fewer if the part has fewer), best first."""
     if k < 1:
         raise ValueError(f'k must be >= 1, got {k}')
     if not rho_star > 0:

@@ -33,18 +33,17 @@ import dataclasses
 import math
 from pathlib import Path
 
-import numpy as np
-import pytest
-
-from grasp3_core import (GraspResult, InvalidCenterError, NonFiniteCoordinateError, plan,
-                         PlanOptions, Polygon, solve, validate_polygon)
+from grasp3_core import (InvalidCenterError, NonFiniteCoordinateError, plan, PlanOptions, Polygon,
+                         solve, validate_polygon)
 from grasp3_core._values import FrozenArrays, plain, values_equal
-from grasp3_core.geometry import (edge_slabs, SLAB_TOL, slab_chebyshev_center,
-                                  slab_chebyshev_radius, slab_triple_fit, Slabs)
+from grasp3_core.geometry import (slab_chebyshev_center, slab_chebyshev_radius, SLAB_TOL,
+                                  slab_triple_fit, Slabs)
 from grasp3_core.polygon import feasible_sites, plane_of_points, points_in_plane
 from grasp3_core.result import best_grasp, no_grasp, no_optimum, no_triples
 from grasp3_core.three_finger.centered import check_center
 import grasp3_core.tolerances as tolerances
+import numpy as np
+import pytest
 
 TRIANGLE = [[0.0, 0.0], [2.0, 0.0], [1.0, 3 ** 0.5]]
 RECTANGLE = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]
@@ -310,5 +309,6 @@ def test_every_tolerance_is_documented_and_positive():
     for name in tolerances.__all__:
         value = getattr(tolerances, name)
         assert value > 0, name
-        line = next(k for k, text in enumerate(source.splitlines()) if text.startswith(f'{name} ='))
-        assert source.splitlines()[line - 1].startswith('#:'), f'{name} has no #: comment'
+        lines = source.splitlines()
+        line = next(k for k, text in enumerate(lines) if text.startswith(f'{name} ='))
+        assert lines[line - 1].startswith('#:'), f'{name} has no #: comment'

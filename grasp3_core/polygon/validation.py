@@ -148,6 +148,8 @@ def check_finite(points: npt.ArrayLike, what: str = 'vertex', *, context: str = 
 
     """
     P = np.asarray(points, dtype=float)
+    if P.size == 0:
+        return
     rows = P.reshape(1, -1) if P.ndim == 1 else P.reshape(len(P), -1)
     bad = np.flatnonzero(~np.isfinite(rows).all(axis=1))
     if bad.size:

@@ -39,6 +39,7 @@ from grasp3_core._values import FrozenArrays, plain, values_equal
 from grasp3_core.geometry import (slab_chebyshev_center, slab_chebyshev_radius, SLAB_TOL,
                                   slab_triple_fit, Slabs)
 from grasp3_core.polygon import feasible_sites, plane_of_points, points_in_plane
+from grasp3_core.polygon.validation import check_finite
 from grasp3_core.result import best_grasp, no_grasp, no_optimum, no_triples
 from grasp3_core.three_finger.centered import check_center
 import grasp3_core.tolerances as tolerances
@@ -254,6 +255,12 @@ def test_non_finite_coordinates_are_named_in_plain_numbers(call, match):
     with pytest.raises(NonFiniteCoordinateError, match=match) as info:
         call()
     assert 'np.' not in str(info.value)
+
+
+def test_empty_point_sets_are_finite():
+    check_finite(np.zeros((0, 3)), 'point')
+    check_finite(np.zeros((0, 2)))
+    assert plane_of_points(np.zeros((0, 3)), 1e-6).xy.shape == (0, 2)
 
 
 def test_a_non_finite_centre_is_named_in_plain_numbers():

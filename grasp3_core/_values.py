@@ -51,6 +51,8 @@ from typing import Any, ClassVar
 import numpy as np
 import numpy.typing as npt
 
+from .checks import describe
+
 __all__ = ['FrozenArrays', 'frozen_copy', 'plain', 'values_equal']
 
 
@@ -131,15 +133,9 @@ class FrozenArrays:
 
 def plain(x: object) -> str:
     """
-    Format a number for messages: ``nan``, ``1.5``, ``3``, never ``np.float64(...)``.
+    Format a value for messages: ``nan``, ``1.5``, ``3``, never ``np.float64(...)``.
 
     >>> plain(np.float64('nan')), plain(np.int64(3)), plain(2.5), plain('a')
     ('nan', '3', '2.5', "'a'")
     """
-    if isinstance(x, (bool, np.bool_)):
-        return str(bool(x))
-    if isinstance(x, (int, np.integer)):
-        return str(int(x))
-    if isinstance(x, (float, np.floating)):
-        return repr(float(x))
-    return repr(x)
+    return describe(x)

@@ -42,6 +42,7 @@ __all__ = [
     'TooFewVerticesError',
     'TooManyVerticesError',
     'NonFiniteCoordinateError',
+    'CoordinateRangeError',
     'RepeatedVertexError',
     'ZeroAreaError',
     'SelfIntersectionError',
@@ -83,6 +84,10 @@ class TooManyVerticesError(InvalidPolygonError):
 
 class NonFiniteCoordinateError(InvalidPolygonError):
     """A coordinate is NaN or infinite."""
+
+
+class CoordinateRangeError(InvalidPolygonError):
+    """Coordinates outside the range the solver is exact for (too large, too small, too far)."""
 
 
 class RepeatedVertexError(InvalidPolygonError):

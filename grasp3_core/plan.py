@@ -40,14 +40,16 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 import math
 import numbers
-from typing import Any, Sequence
+from typing import Any, Iterable, Sequence
 
 import numpy as np
 import numpy.typing as npt
 
 from ._arrays import FloatArray, IntArray
 from ._values import FrozenArrays, plain
-from .errors import InvalidParameterError, UnknownAlgorithmError
+from .tolerances import TOP_MAX
+from .checks import check_count, check_flag, check_real
+from .errors import InvalidKeepOutError, InvalidParameterError, UnknownAlgorithmError
 from .geometry.slabs import Slabs
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
 from .polygon.sites import feasible_sites
@@ -55,7 +57,7 @@ from .result import (best_grasp, grasp_at_center, grasp_from_triple, GraspResult
                      no_triples)
 from .three_finger.brute import brute_optimal_triples
 from .three_finger.centered import active_edges_at, check_center, solve_fixed_center
-from .three_finger.friction import friction_quality, FrictionQuality
+from .three_finger.friction import check_torque_length, friction_quality, FrictionQuality
 from .three_finger.optima import optimal_band, top_triples
 from .three_finger.sweep import sweep_optimal_triples
 
@@ -152,31 +154,23 @@ def _friction_dict(fq: FrictionQuality | None) -> dict[str, float] | None:
     return None if fq is None else fq.to_dict()
 
 
-def _is_whole(x: object) -> bool:
-    return isinstance(x, (int, np.integer)) and not isinstance(x, (bool, np.bool_))
-
-
-def _is_real(x: object) -> bool:
-    return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
-
-
 def _check_options(o: PlanOptions) -> None:
-    if o.algorithm not in ALGORITHMS:
+    """Refuse every option that is not of its documented type and range (a Grasp3Error)."""
+    if not (isinstance(o.algorithm, str) and o.algorithm in ALGORITHMS):
         raise UnknownAlgorithmError(
-            f"unknown algorithm {o.algorithm!r}; choose one of {', '.join(ALGORITHMS)}")
-    if not (_is_whole(o.top) and o.top >= 0):
-        raise InvalidParameterError(f'top must be a whole number >= 0, got {plain(o.top)}')
-    if not (_is_whole(o.max_grasps) and o.max_grasps >= 1):
-        raise InvalidParameterError(
-            f'max_grasps must be a whole number >= 1, got {plain(o.max_grasps)}')
-    if not (_is_real(o.eps) and math.isfinite(o.eps) and o.eps >= 0):
-        raise InvalidParameterError(f'eps must be a finite number >= 0, got {plain(o.eps)}')
-    if o.mu is not None and not (_is_real(o.mu) and math.isfinite(o.mu) and o.mu > 0):
-        raise InvalidParameterError(f'mu must be finite and > 0, got {plain(o.mu)}')
-    if not (_is_real(o.torque_length) and math.isfinite(o.torque_length)
-            and o.torque_length > 0):
-        raise InvalidParameterError(
-            f'torque_length must be finite and > 0, got {plain(o.torque_length)}')
+            f"unknown algorithm {plain(o.algorithm)}; choose one of {', '.join(ALGORITHMS)}")
+    check_count(o.max_vertices, 'max_vertices', minimum=3)
+    if isinstance(o.keep_out, (str, bytes)) or not isinstance(o.keep_out, Iterable):
+        raise InvalidKeepOutError(
+            f'keep_out must be a list of polygons, got {plain(o.keep_out)}')
+    check_real(o.finger_radius, 'finger radius', minimum=0.0, error=InvalidKeepOutError)
+    check_flag(o.all_optimal, 'all_optimal')
+    check_real(o.eps, 'eps', minimum=0.0)
+    check_count(o.top, 'top', minimum=0, maximum=TOP_MAX)
+    check_count(o.max_grasps, 'max_grasps', minimum=1)
+    if o.mu is not None:
+        check_real(o.mu, 'mu', minimum=0.0, exclusive=True)
+    check_real(o.torque_length, 'torque_length', minimum=0.0, exclusive=True)
 
 
 def plan(vertices: object, options: PlanOptions | None = None) -> Plan:
@@ -197,8 +191,11 @@ def plan(vertices: object, options: PlanOptions | None = None) -> Plan:
     _check_options(o)
     polygon = vertices if isinstance(vertices, Polygon) else validate_polygon(
         vertices, max_vertices=o.max_vertices)
-    if o.keep_out or o.finger_radius:
-        slabs = feasible_sites(polygon, o.keep_out, o.finger_radius)
+    if o.mu is not None:
+        check_torque_length(o.torque_length, polygon.scale)
+    keep_out = list(o.keep_out)
+    if keep_out or o.finger_radius:
+        slabs = feasible_sites(polygon, keep_out, float(o.finger_radius))
     else:
         slabs = polygon.slabs()
     stats: dict[str, Any] = {'sites': int(len(slabs.lo))}

@@ -49,6 +49,7 @@ __all__ = [
     'CLOSURE_NOISE_FACTOR',
     'CONCURRENCY_TOL',
     'CONVEX_TOL',
+    'COORDINATE_MAX',
     'COS_CAP',
     'DIR_EPS',
     'FORCE_CLOSURE_EPS',
@@ -59,11 +60,16 @@ __all__ = [
     'LP_TOL',
     'ORIENT_TOL',
     'POINT_SITE_TOL',
+    'RADIUS_MIN',
+    'RADIUS_MIN_RELATIVE',
     'REPEAT_TOL',
     'RHO_TIE',
     'SLAB_TOL',
     'THRESHOLD_SLACK',
     'TINY',
+    'TOP_MAX',
+    'TORQUE_LENGTH_MAX_RELATIVE',
+    'TORQUE_LENGTH_MIN_RELATIVE',
     'T_EPS',
 ]
 
@@ -189,3 +195,31 @@ CONCURRENCY_TOL = 1e-7
 #: A positive floor for denominators that are zero only in degenerate cases (never a
 #: comparison threshold).
 TINY = 1e-300
+
+# --- the range the solver is exact for (input units; see docs/core.md, "Exact range") ---------
+
+#: Input units.  Largest accepted ``|coordinate|`` of a vertex, keep-out point or centre:
+#: products of two coordinates (areas, cross products) stay below 1e300, far from overflow.
+COORDINATE_MAX = 1e150
+
+#: Input units.  Smallest accepted part radius (largest vertex distance from the centroid):
+#: squares of local differences stay normal floats (above 1e-300), never subnormal.
+RADIUS_MIN = 1e-150
+
+#: Relative (times the largest ``|coordinate|``).  Smallest accepted part radius relative to
+#: its distance from the origin: below it the input's own rounding (2^-53 of a coordinate)
+#: exceeds 1e-4 of the part's size, and no tolerance of the solver can speak of it.
+RADIUS_MIN_RELATIVE = 1e-12
+
+#: Relative (times the part radius).  Smallest accepted torque length of the friction report:
+#: the torque components of the cone wrenches stay within 1e6 of the force components, where
+#: the hull computations keep their precision.
+TORQUE_LENGTH_MIN_RELATIVE = 1e-6
+
+#: Relative (times the part radius).  Largest accepted torque length of the friction report
+#: (torques at least 1e-6 of the forces).
+TORQUE_LENGTH_MAX_RELATIVE = 1e6
+
+#: Count.  Largest ``top`` request (the ROS field is a uint32); the listing itself is capped by
+#: ``max_grasps``.
+TOP_MAX = 2 ** 32 - 1

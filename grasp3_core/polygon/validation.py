@@ -54,11 +54,14 @@ import shapely
 
 from .._arrays import BoolArray, FloatArray
 from .._values import FrozenArrays, plain
-from ..errors import (Grasp3Error, MalformedVerticesError, NonFiniteCoordinateError,
+from ..checks import check_count, check_points
+from ..errors import (CoordinateRangeError, Grasp3Error, MalformedVerticesError,
+                      NonFiniteCoordinateError,
                       RepeatedVertexError, SelfIntersectionError, TooFewVerticesError,
                       TooManyVerticesError, ZeroAreaError)
 from ..geometry.slabs import edge_slabs, Slabs
-from ..tolerances import AREA_TOL, ORIENT_TOL, REPEAT_TOL
+from ..tolerances import (AREA_TOL, COORDINATE_MAX, ORIENT_TOL, RADIUS_MIN,
+                          RADIUS_MIN_RELATIVE, REPEAT_TOL)
 
 __all__ = [
     'DEFAULT_MAX_VERTICES',
@@ -160,22 +163,64 @@ def check_finite(points: npt.ArrayLike, what: str = 'vertex', *, context: str = 
 
 
 def _as_vertex_array(vertices: object) -> FloatArray:
-    """Return ``vertices`` as an (n, 2) float64 array or raise."""
+    """Return ``vertices`` as a new (n, 2) float64 array or raise MalformedVerticesError."""
     if isinstance(vertices, Polygon):
         return vertices.vertices
     try:
-        arr: FloatArray = np.array(vertices, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise MalformedVerticesError(
-            f'vertices must be a list of [x, y] number pairs ({exc})') from None
-    if arr.ndim != 2 or (arr.size and arr.shape[1] != 2):
-        if arr.ndim == 2 and arr.shape[1] == 3:
+        return check_points(vertices, 'vertices', dim=2)
+    except MalformedVerticesError:
+        if _looks_3d(vertices):
             raise MalformedVerticesError(
                 'vertices must be 2-D [x, y] pairs; got 3-D points '
-                '(fit their plane first: grasp3_core.polygon.plane_of_points)')
-        raise MalformedVerticesError(
-            f'vertices must be an (n, 2) array of [x, y] pairs, got shape {arr.shape}')
-    return arr
+                '(fit their plane first: grasp3_core.polygon.plane_of_points)') from None
+        raise
+
+
+def _looks_3d(vertices: object) -> bool:
+    try:
+        arr = np.asarray(vertices, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        return False
+    return arr.ndim == 2 and arr.shape[1] == 3
+
+
+def check_range(V: FloatArray, what: str = 'vertex', *, context: str = '') -> float:
+    """
+    Check finite points against the exact range; return their radius about their centroid.
+
+    Every ``|coordinate|`` must be at most :data:`~grasp3_core.tolerances.COORDINATE_MAX`
+    (1e150), and the radius (largest distance from the centroid) at least
+    :data:`~grasp3_core.tolerances.RADIUS_MIN` (1e-150) and at least
+    :data:`~grasp3_core.tolerances.RADIUS_MIN_RELATIVE` (1e-12) times the largest
+    ``|coordinate|``. Why these bounds: docs/core.md, "Exact range".
+
+    Raises
+    ------
+    CoordinateRangeError
+        Naming the offending point or the radius and the bound.
+    RepeatedVertexError
+        All points coincide (radius 0).
+    """
+    A = np.abs(V)
+    i, j = np.unravel_index(int(np.argmax(A)), A.shape)
+    big = float(A[i, j])
+    if big > COORDINATE_MAX:
+        raise CoordinateRangeError(
+            f'{context}{what} {i} has a coordinate of magnitude {plain(big)}, beyond the '
+            f'exact range (|coordinate| <= {COORDINATE_MAX:g})')
+    radius = float(np.max(np.hypot(*(V - V.mean(axis=0)).T)))
+    if radius == 0:
+        raise RepeatedVertexError(f"{context}all {'vertices' if what == 'vertex' else what + 's'} coincide")
+    if radius < RADIUS_MIN:
+        raise CoordinateRangeError(
+            f'{context}the part is too small: radius {plain(radius)} '
+            f'(the exact range needs a radius >= {RADIUS_MIN:g})')
+    if radius < RADIUS_MIN_RELATIVE * big:
+        raise CoordinateRangeError(
+            f'{context}the part is too small for its distance from the origin: radius '
+            f'{plain(radius)} at coordinates up to {plain(big)} (the radius must be >= '
+            f'{RADIUS_MIN_RELATIVE:g} of the largest |coordinate|: shift it towards the origin)')
+    return radius
 
 
 def validate_polygon(vertices: object, *, max_vertices: int = DEFAULT_MAX_VERTICES) -> Polygon:
@@ -212,20 +257,15 @@ def validate_polygon(vertices: object, *, max_vertices: int = DEFAULT_MAX_VERTIC
     if len(V) >= 2 and np.array_equal(V[0], V[-1]):
         V = V[:-1]
     n = len(V)
+    limit = check_count(max_vertices, 'max_vertices', minimum=3)
     if n < 3:
         raise TooFewVerticesError(f'a polygon needs at least 3 vertices, got {n}')
-    if n > max_vertices:
+    if n > limit:
         raise TooManyVerticesError(
-            f'polygon has {n} vertices, more than the limit of {max_vertices}')
+            f'polygon has {n} vertices, more than the limit of {limit}')
     check_finite(V)
-
+    scale = check_range(V)
     origin = V.mean(axis=0)
-    scale = float(np.max(np.hypot(*(V - origin).T)))
-    if not scale > 0 or not np.isfinite(scale):
-        # all vertices equal, or coordinates so large that their spread overflows
-        if scale == 0:
-            raise RepeatedVertexError('all vertices coincide')
-        raise NonFiniteCoordinateError('coordinates too large to represent their spread')
     P = (V - origin) / scale
 
     _check_repeated(P)

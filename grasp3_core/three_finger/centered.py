@@ -57,13 +57,15 @@ import numpy.typing as npt
 
 from .circular import best_triple_on_circle
 from .._arrays import FloatArray, IntArray
+from .._values import plain
+from ..checks import check_points
 from ..errors import InvalidCenterError
 from ..geometry.lp import common_slab_point, largest_disk
 from ..geometry.slabs import Slabs
 from ..polygon import Polygon, validate_polygon
 from ..polygon.validation import check_finite
 from ..result import best_grasp, grasp_at_center, GraspResult, no_grasp
-from ..tolerances import CONVEX_TOL, SLAB_TOL
+from ..tolerances import CONVEX_TOL, COORDINATE_MAX, SLAB_TOL
 
 __all__ = [
     'active_edges_at',
@@ -128,12 +130,15 @@ def check_center(center: object) -> FloatArray:
     [1.0, 2.0]
     """
     try:
-        c = np.array(center, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise InvalidCenterError(f'centre must be a point [x, y] ({exc})') from None
-    if c.shape != (2,):
-        raise InvalidCenterError(f'centre must be a point [x, y], got shape {c.shape}')
+        c: FloatArray = check_points([center] if not isinstance(center, np.ndarray) else center.reshape(1, -1),
+                         'centre', dim=2, error=InvalidCenterError)[0]
+    except InvalidCenterError:
+        raise InvalidCenterError(f'centre must be a point [x, y], got {plain(center)}') from None
     check_finite(c, 'centre', error=InvalidCenterError)
+    if np.abs(c).max() > COORDINATE_MAX:
+        raise InvalidCenterError(
+            f'centre ({plain(c[0])}, {plain(c[1])}) is beyond the exact range '
+            f'(|coordinate| <= {COORDINATE_MAX:g})')
     return c
 
 

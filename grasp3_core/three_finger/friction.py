@@ -51,11 +51,13 @@ import numpy.typing as npt
 
 from .._arrays import FloatArray
 from .._values import plain
+from ..checks import check_real
 from ..errors import InvalidParameterError
 from ..geometry.metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
 from ..geometry.slabs import normal_angles
 from ..result import GraspResult
-from ..tolerances import CONCURRENCY_TOL, HULL_TOL, TINY
+from ..tolerances import (CONCURRENCY_TOL, HULL_TOL, TINY, TORQUE_LENGTH_MAX_RELATIVE,
+                          TORQUE_LENGTH_MIN_RELATIVE)
 
 __all__ = [
     'InvalidParameterError',
@@ -66,6 +68,7 @@ __all__ = [
     'support_function',
     'paper_bound',
     'printed_paper_bound',
+    'check_torque_length',
     'closure_lower_bound',
     'friction_quality',
 ]
@@ -77,13 +80,28 @@ _SIGNS = np.array([[1, 1, 1], [1, 1, -1], [1, -1, 1], [-1, 1, 1]], dtype=float)
 # --- validation -------------------------------------------------------------
 
 def _check_positive(value: object, name: str) -> float:
-    try:
-        x = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise InvalidParameterError(f'{name} must be a number, got {plain(value)}') from None
-    if not math.isfinite(x) or x <= 0:
-        raise InvalidParameterError(f'{name} must be finite and > 0, got {plain(x)}')
-    return x
+    return check_real(value, name, minimum=0.0, exclusive=True)
+
+
+def check_torque_length(torque_length: object, radius: float) -> float:
+    """
+    Check the friction report's torque length ``L`` against the part's radius.
+
+    ``L`` must be finite and within ``TORQUE_LENGTH_MIN_RELATIVE..TORQUE_LENGTH_MAX_RELATIVE``
+    (1e-6..1e6) times ``radius`` (the largest vertex distance from the vertices' mean): there
+    the torque and force components of the wrenches keep the hull computation's precision, and
+    the guaranteed bound is never above the exact quality (test/core/test_friction.py).
+
+    >>> check_torque_length(0.5, radius=2.0)
+    0.5
+    """
+    L = _check_positive(torque_length, 'torque_length')
+    lo, hi = TORQUE_LENGTH_MIN_RELATIVE, TORQUE_LENGTH_MAX_RELATIVE
+    if not lo * radius <= L <= hi * radius:
+        raise InvalidParameterError(
+            f'torque_length {plain(L)} is outside {lo:g}..{hi:g} times '
+            f"the part's radius ({plain(radius)})")
+    return L
 
 
 def _check_array(value: npt.ArrayLike, shape: tuple[int | None, ...], name: str) -> FloatArray:
@@ -469,7 +487,8 @@ def friction_quality(result: GraspResult, mu: float,
 
     """
     mu = _check_positive(mu, 'mu')
-    L = _check_positive(torque_length, 'torque_length')
+    V = result.vertices
+    L = check_torque_length(torque_length, float(np.max(np.hypot(*(V - V.mean(axis=0)).T))))
     if not result.feasible or result.center is None:
         return None
     c = result.center

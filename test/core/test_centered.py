@@ -339,7 +339,9 @@ def test_fixed_centre_accepts_vertices_or_a_polygon_and_reports_the_centre_as_gi
 
 
 @pytest.mark.parametrize('center, match', [
-    ([1.0], 'got shape'), ([1.0, 2.0, 3.0], 'got shape'), ([[1.0, 2.0]], 'got shape'),
+    ([1.0], 'must be a point'), ([1.0, 2.0, 3.0], 'must be a point'),
+    ([[1.0, 2.0]], 'must be a point'), ([True, 0.0], 'must be a point'),
+    ([1e200, 0.0], 'beyond the exact range'),
     ([np.nan, 0.0], 'non-finite'), ([0.0, np.inf], 'non-finite'), (['a', 'b'], 'point'),
     (None, 'point'),
 ])

@@ -37,7 +37,10 @@ force-closure triples are generated directly (normals, signed distances
 
 import math
 
-from grasp3_core import Grasp3Error, solve
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+from grasp3_core import Grasp3Error, plan, PlanOptions, solve, validate_polygon
 from grasp3_core.geometry.metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
 from grasp3_core.three_finger.friction import (closure_lower_bound, cone_wrenches,
                                                friction_quality, FrictionQuality, hull_quality,
@@ -443,3 +446,30 @@ def test_bad_shapes_and_non_concurrent_contacts_are_rejected():
     flat = np.column_stack((np.cos(th), np.sin(th)))
     with pytest.raises(InvalidParameterError, match='not force closure'):
         closure_lower_bound(-flat, flat, c, 0.5)
+
+
+# --- robust for every valid torque length ----------------------------------------------
+
+@settings(max_examples=400, deadline=None)
+@given(st.integers(0, 2 ** 32 - 1), st.floats(-6, 6), st.floats(-2, 0.5), st.floats(-3, 3))
+def test_the_guaranteed_bound_never_exceeds_the_quality_over_the_valid_torque_lengths(
+        seed, log_ratio, log_mu, log_scale):
+    rng = np.random.default_rng(seed)
+    P = (random_convex(rng, int(rng.integers(5, 12))) if seed % 2
+         else random_star(rng, int(rng.integers(6, 14))))
+    P = P * 10 ** log_scale + rng.uniform(-1, 1, 2) * 10 ** rng.uniform(-2, 3)
+    r = solve(P)
+    assume(r.feasible)
+    L = validate_polygon(P).scale * 10 ** log_ratio
+    fq = friction_quality(r, 10 ** log_mu, L)
+    assert math.isfinite(fq.quality) and math.isfinite(fq.lower_bound)
+    assert 0 <= fq.lower_bound <= fq.quality + 1e-12
+
+
+@pytest.mark.parametrize('ratio', [1e-300, 1e-7, 2e6, 1e300])
+def test_a_torque_length_outside_the_valid_range_is_refused(ratio):
+    P = regular(5, r=0.05)
+    with pytest.raises(InvalidParameterError, match=r'torque_length .* is outside 1e-06\.\.1e\+06'):
+        plan(P, PlanOptions(mu=0.3, torque_length=0.05 * ratio))
+    with pytest.raises(InvalidParameterError, match='outside'):
+        friction_quality(solve(P), 0.3, 0.05 * ratio)

@@ -105,7 +105,7 @@ def test_fixed_centre_with_keep_out_uses_only_feasible_sites():
     ({'mu': math.inf}, InvalidParameterError, 'mu must be finite and > 0'),
     ({'torque_length': 0.0}, InvalidParameterError, 'torque_length must be finite and > 0'),
     ({'center': (1, math.nan)}, InvalidCenterError, 'non-finite coordinate'),
-    ({'center': (1, 2, 3)}, InvalidCenterError, r'got shape \(3,\)'),
+    ({'center': (1, 2, 3)}, InvalidCenterError, r'must be a point \[x, y\], got \(1, 2, 3\)'),
 ])
 def test_bad_options_are_specific_errors(options, error, match):
     with pytest.raises(error, match=match):

@@ -52,7 +52,7 @@ BAD = [
     ('string', [('a', 0), (1, 0), (1, 1)], MalformedVerticesError,
      r'list of \[x, y\] number pairs'),
     ('ragged', [(0, 0), (1,), (1, 1)], MalformedVerticesError, r'\[x, y\] number pairs'),
-    ('flat list', [0, 1, 2, 3], MalformedVerticesError, r'got shape \(4,\)'),
+    ('flat list', [0, 1, 2, 3], MalformedVerticesError, r'number pairs: row 0 is 0$'),
     ('3-D points', [(0, 0, 0), (1, 0, 0), (0, 1, 0)], MalformedVerticesError, r'3-D points'),
     ('(n, 4)', np.zeros((5, 4)), MalformedVerticesError, r'got shape \(5, 4\)'),
     ('consecutive repeat', [(0, 0), (1, 0), (1, 0), (0, 1)], RepeatedVertexError,

@@ -271,7 +271,7 @@ def test_a_non_finite_centre_is_named_in_plain_numbers():
 
 @pytest.mark.parametrize('options, match', [
     (PlanOptions(eps=np.float64(-1.0)), r'eps must be a finite number >= 0, got -1\.0$'),
-    (PlanOptions(top=np.int64(-2)), r'top must be a whole number >= 0, got -2$'),
+    (PlanOptions(top=np.int64(-2)), r'top must be a whole number >= 0 and <= 4294967295, got -2$'),
     (PlanOptions(mu=np.float64('nan')), r'mu must be finite and > 0, got nan$'),
     (PlanOptions(finger_radius=np.float64(-1.0)), r'finger radius .* got -1\.0$'),
 ])

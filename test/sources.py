@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The package's own source files, for the lint and copyright tests.
+"""
+The package's own source files, for the lint and copyright tests.
 
 Lint runs on explicit paths only (never ``.venv/``, ``build/`` or an install space): one target
 per top-level folder or file, so that a failure names its owner. The files come from
@@ -36,8 +37,8 @@ the tree that skips hidden, build and install folders.
 
 from __future__ import annotations
 
-import subprocess
 from pathlib import Path
+import subprocess
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -88,7 +89,7 @@ def python_sources(root: Path = REPO) -> list[str]:
 
 
 def lint_target_of(path: str) -> str | None:
-    """The :data:`LINT_TARGETS` name that covers ``path``, or None."""
+    """Name the :data:`LINT_TARGETS` entry that covers ``path`` (None: no entry)."""
     for name, paths in LINT_TARGETS.items():
         for p in paths:
             if path == p or path.startswith(p + '/'):

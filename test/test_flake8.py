@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""flake8 with ament's configuration (ament_flake8), as ROS 2 packages run it in ``colcon test``.
+"""
+flake8 with ament's configuration (ament_flake8), as ROS 2 packages run it in ``colcon test``.
 
 One test per lint target (a top-level folder or file: :data:`sources.LINT_TARGETS`), so that a
 failure names the files and their owner. The plugins ament_flake8's configuration expects are
@@ -39,7 +40,7 @@ import textwrap
 
 from ament_flake8.main import main_with_errors
 import pytest
-from sources import LINT_TARGETS, lint_target_of, python_sources, REPO
+from sources import lint_target_of, LINT_TARGETS, python_sources, REPO
 
 
 def flake8_errors(paths, cwd, monkeypatch):

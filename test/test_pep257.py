@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Docstring conventions with ament's rules (ament_pep257), as ROS 2 packages run it.
+"""
+Docstring conventions with ament's rules (ament_pep257), as ROS 2 packages run it.
 
 One test per lint target (:data:`sources.LINT_TARGETS`). ament_pep257 reads only ``*.py``
 names, so the extension-less scripts are checked through ``.py`` links in a temporary folder.
@@ -37,6 +38,7 @@ import re
 from ament_pep257.main import main
 import pytest
 from sources import LINT_TARGETS, REPO
+
 
 def pep257_errors(paths, capsys):
     """Run ament_pep257 on ``paths``; return (files checked, its error lines)."""
@@ -50,7 +52,7 @@ def pep257_errors(paths, capsys):
 
 
 def as_python_names(target, tmp_path):
-    """The target's paths; a file without the ``.py`` ending as a ``.py`` link to it."""
+    """List the target's paths, with a ``.py`` link for each file without that ending."""
     paths = []
     for rel in LINT_TARGETS[target]:
         path = REPO / rel

@@ -28,91 +28,21 @@
 
 """The ``grasp3`` command line: DESIGN.md's contract, run as a process and in-process."""
 
-import io
 import json
-import os
+from pathlib import Path
 import subprocess
 import sys
-import types
-from pathlib import Path
 
-import numpy as np
-import pytest
-
-from grasp3_core import DEFAULT_PART, solve
+from cli_support import as_result, assert_one_error_line, CONTRACT, run_subprocess, write
 from grasp3_cli.main import main
+from grasp3_core import DEFAULT_PART, solve
+import numpy as np
 from polygons import regular, verify_grasp
-
-ROOT = Path(__file__).resolve().parents[2]
-
-CONTRACT = {
-    'feasible': bool, 'rho_con': float, 'rho_max': float, 'alpha_max': float,
-    'edges': list, 'contacts': list, 'normals': list, 'center': list, 'forces': list,
-    'tolerance': float, 'n_vertices': int, 'algorithm': str, 'time_s': float,
-}
+import pytest
 
 SQUARE_WITH_DIAGONAL_CUT = {'vertices': [[0, 0], [4, 0], [4, 3], [1, 4], [0, 4]]}
 BOWTIE = {'vertices': [[0, 0], [1, 1], [1, 0], [0, 1]]}
 RECTANGLE = {'vertices': [[0, 0], [3, 0], [3, 1], [0, 1]]}
-
-
-def _run_subprocess(args, stdin=None, cwd=None):
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
-    p = subprocess.run([sys.executable, '-m', 'grasp3_cli', *args], input=stdin,
-                       capture_output=True, text=True, cwd=cwd, env=env, timeout=120)
-    return p.returncode, p.stdout, p.stderr
-
-
-def _runner(kind, capsys, monkeypatch, tmp_path):
-    if kind == 'subprocess':
-        return lambda args, stdin=None: _run_subprocess(args, stdin, cwd=tmp_path)
-
-    def run(args, stdin=None):
-        capsys.readouterr()
-        monkeypatch.setattr(sys, 'stdin', io.StringIO(stdin or ''))
-        status = main(list(args))
-        out, err = capsys.readouterr()
-        return status, out, err
-    monkeypatch.chdir(tmp_path)
-    return run
-
-
-@pytest.fixture(params=['subprocess', 'in-process'])
-def cli(request, capsys, monkeypatch, tmp_path):
-    """Run the CLI both ways: ``cli(args, stdin=None) -> (status, out, err)``."""
-    return _runner(request.param, capsys, monkeypatch, tmp_path)
-
-
-@pytest.fixture
-def cli_in(capsys, monkeypatch, tmp_path):
-    """Run the CLI through ``main(argv)`` only (fast: for the long error matrices)."""
-    return _runner('in-process', capsys, monkeypatch, tmp_path)
-
-
-def write(tmp_path, name, content):
-    path = tmp_path / name
-    if isinstance(content, bytes):
-        path.write_bytes(content)
-    else:
-        path.write_text(content if isinstance(content, str) else json.dumps(content))
-    return str(path)
-
-
-def as_result(d):
-    """The JSON object as an attribute bag that verify_grasp can read."""
-    return types.SimpleNamespace(**{k: (np.array(v) if isinstance(v, list) else v)
-                                    for k, v in d.items()})
-
-
-def assert_one_error_line(status, out, err, *fragments):
-    assert status == 2
-    assert out == ''
-    lines = err.splitlines()
-    assert len(lines) == 1, err
-    assert lines[0].startswith('grasp3: error: ')
-    assert 'Traceback' not in err
-    for f in fragments:
-        assert f in lines[0]
 
 
 # --- the plan ---------------------------------------------------------------------
@@ -258,7 +188,7 @@ def test_usage_errors_exit_2_with_one_line(cli_in, args, fragments):
 ])
 def test_errors_of_the_real_process_are_one_line_without_traceback(tmp_path, args, fragments):
     write(tmp_path, 'bowtie.json', BOWTIE)
-    status, out, err = _run_subprocess(args, cwd=tmp_path)
+    status, out, err = run_subprocess(args, cwd=tmp_path)
     assert_one_error_line(status, out, err, *fragments)
 
 

@@ -35,13 +35,12 @@ The top-level JSON fields keep their meaning and describe the best grasp;
 
 import json
 
-import numpy as np
-import pytest
-
+from cli_support import assert_one_error_line, CONTRACT, write
 from grasp3_core import DEFAULT_PART, plan, solve
 from grasp3_core.plan import PlanOptions
+import numpy as np
 from polygons import regular
-from test_cli import CONTRACT, assert_one_error_line, cli_in, write  # noqa: F401  (fixture)
+import pytest
 
 PER_GRASP = set(CONTRACT) - {'time_s'}
 

@@ -26,7 +26,11 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Shared support of the ROS tests: skip rules, DDS isolation, the node as a process, a client.
+"""
+Helpers of the ROS tests: skip rules, DDS isolation, the node as a process, waiting, a client.
+
+The fixtures (``rclpy_context``, ``client_node``, ``grasp3_node``) and the skip of the whole
+folder are in conftest.py.
 
 The node runs as a separate process started from its installed executable
 (``<venv>/lib/grasp3/grasp3_node``); the test process is the client. DDS is isolated: a random
@@ -114,10 +118,35 @@ class NodeProcess:
             raise AssertionError(f'the node did not stop within {timeout} s of signal {sig}')
         return self.process.returncode
 
+    def cpu_seconds(self) -> float:
+        """CPU time (user + system, seconds) the node process has used so far (Linux /proc)."""
+        fields = Path(f'/proc/{self.process.pid}/stat').read_text().rsplit(')', 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+
+    def wait_busy(self, cpu_seconds: float = 0.2, timeout: float = 20.0) -> bool:
+        """Wait until the node has used ``cpu_seconds`` more CPU time: a plan is under way."""
+        start = self.cpu_seconds()
+        return wait_for(lambda: not self.alive() or self.cpu_seconds() - start >= cpu_seconds,
+                        timeout)
+
     def wait_exit(self, timeout: float = 15.0) -> int:
         """Wait for the process to end by itself; return its status."""
         self.stdout, self.stderr = self.process.communicate(timeout=timeout)
         return self.process.returncode
+
+
+def wait_for(predicate, timeout: float = 10.0, interval: float = 0.02) -> bool:
+    """Poll ``predicate()`` until it is true or ``timeout`` seconds pass; return its last value.
+
+    The condition-based wait of the ROS tests (no fixed sleeps): it returns as soon as the
+    condition holds, and ``timeout`` only bounds a hang.
+    """
+    deadline = time.monotonic() + timeout
+    while True:
+        value = predicate()
+        if value or time.monotonic() > deadline:
+            return value
+        time.sleep(interval)
 
 
 def spin_until(node, predicate, timeout: float = 10.0, executor=None) -> bool:
@@ -148,35 +177,6 @@ def call(node, client, request, timeout: float = 20.0, executor=None):
         rclpy.spin_until_future_complete(node, future, timeout_sec=timeout)
     assert future.done(), f'{client.srv_name} did not answer within {timeout} s'
     return future.result()
-
-
-@pytest.fixture(scope='module')
-def rclpy_context():
-    """rclpy initialised for the test process (one context per test module)."""
-    import rclpy
-    from rclpy.signals import SignalHandlerOptions
-    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
-    yield
-    rclpy.try_shutdown()
-
-
-@pytest.fixture(scope='module')
-def client_node(rclpy_context):
-    """A plain rclpy node of the test process, to call services and subscribe."""
-    import rclpy
-    node = rclpy.create_node(f'grasp3_test_{uuid.uuid4().hex[:8]}')
-    yield node
-    node.destroy_node()
-
-
-@pytest.fixture(scope='module')
-def grasp3_node():
-    """The node under test, one process per test module; it must stop cleanly at the end."""
-    proc = NodeProcess()
-    yield proc
-    status = proc.stop()
-    assert status == 0, f'node exit status {status}; stderr:\n{proc.stderr}'
-    assert 'Traceback' not in proc.stderr, proc.stderr
 
 
 def plan_client(node, grasp3):

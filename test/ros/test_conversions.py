@@ -28,23 +28,17 @@
 
 """grasp3_ros.conversions: message ↔ float64 arrays, the polygon's plane, poses (no node)."""
 
+from geometry_msgs.msg import Point, Point32, Polygon
+from grasp3_core import (DEFAULT_PART, InvalidCenterError, InvalidKeepOutError,
+                         NonFiniteCoordinateError, NonPlanarError, plan, PlanOptions, solve)
+from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, keep_out_in_plane,
+                                    plan_options_from_request, plane_of_points, point_in_plane,
+                                    points_from_msg, points_in_plane, polygon_msg_from_points,
+                                    pose_from_contact, quaternion_from_matrix)
 import numpy as np
 import pytest
-
-import ros_support
 from ros_support import matrix_of_quaternion
-
-ros_support.require_ros()
-
-from grasp3_core import (DEFAULT_PART, InvalidCenterError, InvalidKeepOutError,  # noqa: E402
-                         NonFiniteCoordinateError, NonPlanarError, PlanOptions, plan, solve)
-from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg,  # noqa: E402
-                                    keep_out_in_plane, plan_options_from_request,
-                                    plane_of_points, point_in_plane, points_from_msg,
-                                    points_in_plane, polygon_msg_from_points,
-                                    pose_from_contact, quaternion_from_matrix)
-from geometry_msgs.msg import Point, Point32, Polygon  # noqa: E402
-from std_msgs.msg import Header  # noqa: E402
+from std_msgs.msg import Header
 
 
 def rotation(seed):

@@ -28,20 +28,14 @@
 
 """grasp3_ros.markers: the marker array's layout, frame, colours and sizes (no node)."""
 
+from grasp3_core import DEFAULT_PART, solve
+from grasp3_ros.conversions import grasp_in_space, plane_of_points
+from grasp3_ros.markers import (grasp_markers, keep_out_markers, KEEP_OUT_NAMESPACE,
+                                MARKER_NAMESPACES)
 import numpy as np
 import pytest
-
-import ros_support
-
-ros_support.require_ros()
-
-from std_msgs.msg import Header  # noqa: E402
-from visualization_msgs.msg import Marker  # noqa: E402
-
-from grasp3_core import DEFAULT_PART, solve  # noqa: E402
-from grasp3_ros.conversions import grasp_in_space, plane_of_points  # noqa: E402
-from grasp3_ros.markers import (KEEP_OUT_NAMESPACE, MARKER_NAMESPACES,  # noqa: E402
-                                grasp_markers, keep_out_markers)
+from std_msgs.msg import Header
+from visualization_msgs.msg import Marker
 
 
 def markers_of(points, scale=0.005, frame='part'):

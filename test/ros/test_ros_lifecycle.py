@@ -30,24 +30,17 @@
 status 0 and no traceback, also in the middle of a plan."""
 
 import signal
-import time
 
+from grasp3.srv import PlanGrasp
+from grasp3_core import DEFAULT_PART
+from grasp3_ros.conversions import polygon_msg_from_points
 import numpy as np
 import pytest
-
-import ros_support
-from ros_support import (NodeProcess, client_node, plan, plan_client,  # noqa: F401
-                         rclpy_context)
-
-ros_support.require_ros()
-
-from grasp3.srv import PlanGrasp  # noqa: E402
-from grasp3_core import DEFAULT_PART  # noqa: E402
-from grasp3_ros.conversions import polygon_msg_from_points  # noqa: E402
+from ros_support import NodeProcess, plan, plan_client
 
 
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
-def test_signal_stops_the_node_cleanly(client_node, sig):  # noqa: F811
+def test_signal_stops_the_node_cleanly(client_node, sig):
     node = NodeProcess()
     assert plan(client_node, plan_client(client_node, node), DEFAULT_PART).success
     status = node.stop(sig)
@@ -55,7 +48,7 @@ def test_signal_stops_the_node_cleanly(client_node, sig):  # noqa: F811
     assert 'Traceback' not in node.stderr, node.stderr
 
 
-def test_sigint_during_a_long_plan_exits_cleanly(client_node):  # noqa: F811
+def test_sigint_during_a_long_plan_exits_cleanly(client_node):
     node = NodeProcess('-p', 'algorithm:=brute')
     client = plan_client(client_node, node)
     assert plan(client_node, client, DEFAULT_PART).success        # up and serving
@@ -63,13 +56,13 @@ def test_sigint_during_a_long_plan_exits_cleanly(client_node):  # noqa: F811
     r = 1 + 0.3 * np.cos(7 * t)
     slow = polygon_msg_from_points(np.c_[r * np.cos(t), r * np.sin(t)], 'slow')
     client.call_async(PlanGrasp.Request(polygon=slow))             # not waited for
-    time.sleep(0.5)
+    assert node.wait_busy(), 'the node did not start the long plan'
     status = node.stop(signal.SIGINT, timeout=30)
     assert status == 0, node.stderr
     assert 'Traceback' not in node.stderr, node.stderr
 
 
-def test_node_logs_where_it_listens(client_node):  # noqa: F811
+def test_node_logs_where_it_listens(client_node):
     node = NodeProcess()
     assert plan(client_node, plan_client(client_node, node), DEFAULT_PART).success
     assert node.stop() == 0

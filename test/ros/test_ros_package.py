@@ -30,15 +30,12 @@
 parameters file (the launch test itself needs launch_ros, which PyPI does not have)."""
 
 import ast
-import sys
 from pathlib import Path
+import sys
 
 import pytest
-
 import ros_support
 from ros_support import REPO
-
-ros_support.require_ros()
 
 #: The install prefix: the venv (scripts/bootstrap.sh) or a colcon install space.
 PREFIX = ros_support.node_executable().parents[2]

@@ -29,28 +29,22 @@
 """Parameters: out-of-range or unknown values are refused and change nothing; valid changes take
 effect on the next plan; the params file (config/grasp3.yaml) is what the node starts with."""
 
+from geometry_msgs.msg import PolygonStamped
+from grasp3_core import DEFAULT_PART
+from grasp3_ros.conversions import polygon_msg_from_points
+from grasp3_ros.node import LATCHED_QOS
 import numpy as np
 import pytest
-
 import ros_support
-from ros_support import (NodeProcess, client_node, grasp3_node, plan, plan_client,  # noqa: F401
-                         rclpy_context, set_parameter, spin_until)
-
-ros_support.require_ros()
-
-from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
-
-from geometry_msgs.msg import PolygonStamped  # noqa: E402
-from grasp3_core import DEFAULT_PART  # noqa: E402
-from grasp3_ros.conversions import polygon_msg_from_points  # noqa: E402
-from grasp3_ros.node import LATCHED_QOS  # noqa: E402
+from ros_support import NodeProcess, plan, plan_client, set_parameter, spin_until
+from visualization_msgs.msg import Marker, MarkerArray
 
 #: A unit square with one corner lifted 2 mm: 0.5 mm from its best plane.
 WARPED = [[0, 0, 0], [1, 0, 0], [1, 1, 0.002], [0, 1, 0]]
 
 
 @pytest.fixture(scope='module')
-def client(client_node, grasp3_node):  # noqa: F811
+def client(client_node, grasp3_node):
     return plan_client(client_node, grasp3_node)
 
 
@@ -65,7 +59,7 @@ REFUSED = {
 
 
 @pytest.mark.parametrize('name, value', REFUSED.values(), ids=REFUSED.keys())
-def test_bad_value_is_refused_and_changes_nothing(client_node, client, grasp3_node,  # noqa: F811
+def test_bad_value_is_refused_and_changes_nothing(client_node, client, grasp3_node,
                                                   name, value):
     result = set_parameter(client_node, grasp3_node, name, value)
     assert not result.successful
@@ -74,13 +68,13 @@ def test_bad_value_is_refused_and_changes_nothing(client_node, client, grasp3_no
     assert response.success and response.grasp.force_closure
 
 
-def test_unknown_algorithm_reason_names_the_choices(client_node, grasp3_node):  # noqa: F811
+def test_unknown_algorithm_reason_names_the_choices(client_node, grasp3_node):
     result = set_parameter(client_node, grasp3_node, 'algorithm', 'quick')
     assert 'sweep' in result.reason and 'brute' in result.reason
 
 
-def test_max_vertices_change_takes_effect_on_the_next_plan(client_node, client,  # noqa: F811
-                                                           grasp3_node):  # noqa: F811
+def test_max_vertices_change_takes_effect_on_the_next_plan(client_node, client,
+                                                           grasp3_node):
     assert set_parameter(client_node, grasp3_node, 'max_vertices', 10).successful
     try:
         response = plan(client_node, client, DEFAULT_PART)          # 12 vertices
@@ -91,7 +85,7 @@ def test_max_vertices_change_takes_effect_on_the_next_plan(client_node, client, 
     assert plan(client_node, client, DEFAULT_PART).success
 
 
-def test_planarity_tolerance_change_takes_effect(client_node, client, grasp3_node):  # noqa: F811
+def test_planarity_tolerance_change_takes_effect(client_node, client, grasp3_node):
     assert set_parameter(client_node, grasp3_node, 'planarity_tolerance', 1e-4).successful
     refused = plan(client_node, client, WARPED)
     assert not refused.success and 'not planar' in refused.message
@@ -100,7 +94,7 @@ def test_planarity_tolerance_change_takes_effect(client_node, client, grasp3_nod
     assert accepted.success, accepted.message
 
 
-def test_algorithm_change_gives_the_same_optimum(client_node, client, grasp3_node):  # noqa: F811
+def test_algorithm_change_gives_the_same_optimum(client_node, client, grasp3_node):
     sweep = plan(client_node, client, DEFAULT_PART).grasp
     assert set_parameter(client_node, grasp3_node, 'algorithm', 'brute').successful
     try:
@@ -127,7 +121,7 @@ def markers_after(node, grasp3, frame_id):
         node.destroy_publisher(pub)
 
 
-def test_marker_scale_and_publish_markers_take_effect(client_node, grasp3_node):  # noqa: F811
+def test_marker_scale_and_publish_markers_take_effect(client_node, grasp3_node):
     assert set_parameter(client_node, grasp3_node, 'marker_scale', 0.02).successful
     arrays = markers_after(client_node, grasp3_node, 'scaled')
     assert arrays, 'no markers published'
@@ -142,7 +136,7 @@ def test_marker_scale_and_publish_markers_take_effect(client_node, grasp3_node):
         assert set_parameter(client_node, grasp3_node, 'publish_markers', True).successful
 
 
-def test_params_file_sets_the_start_values(client_node, tmp_path):  # noqa: F811
+def test_params_file_sets_the_start_values(client_node, tmp_path):
     params = tmp_path / 'grasp3.yaml'
     params.write_text('/**:\n  ros__parameters:\n    max_vertices: 8\n    algorithm: brute\n')
     node = NodeProcess('--params-file', str(params))
@@ -154,7 +148,7 @@ def test_params_file_sets_the_start_values(client_node, tmp_path):  # noqa: F811
         assert node.stop() == 0, node.stderr
 
 
-def test_installed_params_file_matches_the_defaults(client_node):  # noqa: F811
+def test_installed_params_file_matches_the_defaults(client_node):
     prefix = ros_support.node_executable().parents[2]
     installed = prefix / 'share' / 'grasp3' / 'config' / 'grasp3.yaml'
     node = NodeProcess('--params-file', str(installed))

@@ -29,35 +29,29 @@
 """plan_grasp, against the node running as its own process: results equal the core's, bad
 requests are answered (never fatal), 3-D polygons in a tilted plane are planned in that plane."""
 
+from grasp3_core import DEFAULT_PART, solve
+from matplotlib.path import Path
 import numpy as np
 import pytest
-from matplotlib.path import Path
-
-import ros_support
-from ros_support import (client_node, grasp3_node, matrix_of_quaternion, plan,  # noqa: F401
-                         plan_client, rclpy_context)
-
-ros_support.require_ros()
-
-from grasp3_core import DEFAULT_PART, solve  # noqa: E402
+from ros_support import matrix_of_quaternion, plan, plan_client
 
 #: A square with a bowtie's vertex order: edges 0 and 2 cross.
 BOWTIE = [[0, 0], [1, 1], [1, 0], [0, 1]]
 
 
 @pytest.fixture(scope='module')
-def client(client_node, grasp3_node):  # noqa: F811
+def client(client_node, grasp3_node):
     return plan_client(client_node, grasp3_node)
 
 
-def test_empty_request_before_any_polygon_is_refused(client_node, client):  # noqa: F811
+def test_empty_request_before_any_polygon_is_refused(client_node, client):
     # First in the module: this node has not received anything on its topic.
     response = plan(client_node, client, [])
     assert not response.success
     assert 'no polygon received yet' in response.message
 
 
-def test_default_part_equals_the_core(client_node, client):  # noqa: F811
+def test_default_part_equals_the_core(client_node, client):
     response = plan(client_node, client, DEFAULT_PART, frame_id='part')
     assert response.success, response.message
     g = response.grasp
@@ -83,14 +77,14 @@ def test_default_part_equals_the_core(client_node, client):  # noqa: F811
         np.testing.assert_allclose(R[:, 2], [0.0, 0.0, 1.0], atol=eps)  # z: plane normal
 
 
-def test_default_part_is_the_known_optimum(client_node, client):  # noqa: F811
+def test_default_part_is_the_known_optimum(client_node, client):
     # rho_con = cos(67.5°): normals 135°, 90° and 135° apart on the bracket's edges 2, 4, 9.
     g = plan(client_node, client, DEFAULT_PART).grasp
     assert g.rho_con == pytest.approx(np.cos(np.radians(67.5)), abs=1e-9)
     assert sum(g.forces) == pytest.approx(1.0)
 
 
-def test_polygon_without_force_closure_is_success_with_no_grasp(client_node, client):  # noqa: F811
+def test_polygon_without_force_closure_is_success_with_no_grasp(client_node, client):
     response = plan(client_node, client, [[0, 0], [2, 0], [2, 1], [0, 1]])
     assert response.success, response.message
     assert not response.grasp.force_closure
@@ -115,7 +109,7 @@ BAD_REQUESTS = {
 
 @pytest.mark.parametrize('points, message', BAD_REQUESTS.values(), ids=BAD_REQUESTS.keys())
 def test_bad_request_is_answered_and_the_node_goes_on(
-        client_node, client, grasp3_node, points, message):  # noqa: F811
+        client_node, client, grasp3_node, points, message):
     response = plan(client_node, client, points)
     assert not response.success
     assert message in response.message
@@ -124,7 +118,7 @@ def test_bad_request_is_answered_and_the_node_goes_on(
     assert good.success and good.grasp.force_closure
 
 
-def test_tilted_plane_contacts_lie_on_the_plane(client_node, client):  # noqa: F811
+def test_tilted_plane_contacts_lie_on_the_plane(client_node, client):
     # The default part rotated 30° about x then 20° about z, and moved away from the origin.
     a, b = np.radians(30), np.radians(20)
     Rx = np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
@@ -156,7 +150,7 @@ def test_tilted_plane_contacts_lie_on_the_plane(client_node, client):  # noqa: F
     assert abs(np.dot(c - offset, normal)) < 1e-6
 
 
-def test_flat_polygon_above_the_xy_plane_keeps_its_z(client_node, client):  # noqa: F811
+def test_flat_polygon_above_the_xy_plane_keeps_its_z(client_node, client):
     points3 = np.c_[DEFAULT_PART, np.full(len(DEFAULT_PART), 0.75)]
     g = plan(client_node, client, points3).grasp
     assert g.force_closure

@@ -33,24 +33,17 @@ on the service does not hold up the subscription."""
 import threading
 import time
 
+from geometry_msgs.msg import PolygonStamped
+from grasp3.msg import Grasp
+from grasp3.srv import PlanGrasp
+from grasp3_core import DEFAULT_PART, solve
+from grasp3_ros.conversions import polygon_msg_from_points
+from grasp3_ros.node import LATCHED_QOS
 import numpy as np
 import pytest
-
-import ros_support
-from ros_support import (call, client_node, grasp3_node, plan, plan_client,  # noqa: F401
-                         rclpy_context, set_parameter, spin_until)
-
-ros_support.require_ros()
-
-from geometry_msgs.msg import PolygonStamped  # noqa: E402
-from rcl_interfaces.msg import ParameterType  # noqa: E402
-from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
-
-from grasp3.msg import Grasp  # noqa: E402
-from grasp3.srv import PlanGrasp  # noqa: E402
-from grasp3_core import DEFAULT_PART, solve  # noqa: E402
-from grasp3_ros.conversions import polygon_msg_from_points  # noqa: E402
-from grasp3_ros.node import LATCHED_QOS  # noqa: E402
+from rcl_interfaces.msg import ParameterType
+from ros_support import call, plan, plan_client, set_parameter, spin_until
+from visualization_msgs.msg import Marker, MarkerArray
 
 TRIANGLE = [[0.0, 0.0], [0.2, 0.0], [0.1, 0.1 * 3 ** 0.5]]   # equilateral: rho_con = cos 60°
 
@@ -67,7 +60,7 @@ class Inbox:
 
 
 @pytest.fixture(scope='module')
-def publisher(client_node, grasp3_node):  # noqa: F811
+def publisher(client_node, grasp3_node):
     pub = client_node.create_publisher(PolygonStamped, grasp3_node.name('polygon'), 10)
     # Publish only once the node's subscription is matched, or the first message is lost.
     assert spin_until(client_node, lambda: pub.get_subscription_count() > 0, timeout=15)
@@ -94,8 +87,8 @@ def publish_and_wait(node, publisher, grasp3, points, frame_id):
         markers.close(node)
 
 
-def test_polygon_message_publishes_grasp_and_markers(client_node, publisher,  # noqa: F811
-                                                     grasp3_node):  # noqa: F811
+def test_polygon_message_publishes_grasp_and_markers(client_node, publisher,
+                                                     grasp3_node):
     grasp, markers = publish_and_wait(client_node, publisher, grasp3_node, DEFAULT_PART, 'cell')
     core = solve(DEFAULT_PART.astype(np.float32).astype(np.float64))
     assert grasp.force_closure
@@ -113,8 +106,8 @@ def test_polygon_message_publishes_grasp_and_markers(client_node, publisher,  # 
         assert (tip.x, tip.y) == pytest.approx((pose.position.x, pose.position.y), abs=1e-12)
 
 
-def test_late_subscriber_gets_the_last_markers(client_node, publisher,  # noqa: F811
-                                               grasp3_node):  # noqa: F811
+def test_late_subscriber_gets_the_last_markers(client_node, publisher,
+                                               grasp3_node):
     publish_and_wait(client_node, publisher, grasp3_node, TRIANGLE, 'late')
     late = Inbox(client_node, MarkerArray, grasp3_node.name('grasp_markers'))
     late_grasp = Inbox(client_node, Grasp, grasp3_node.name('grasp'))
@@ -129,8 +122,8 @@ def test_late_subscriber_gets_the_last_markers(client_node, publisher,  # noqa: 
         late_grasp.close(client_node)
 
 
-def test_empty_request_plans_the_latest_polygon(client_node, publisher,  # noqa: F811
-                                                grasp3_node):  # noqa: F811
+def test_empty_request_plans_the_latest_polygon(client_node, publisher,
+                                                grasp3_node):
     publish_and_wait(client_node, publisher, grasp3_node, DEFAULT_PART, 'latest')
     response = plan(client_node, plan_client(client_node, grasp3_node), [])
     assert response.success, response.message
@@ -139,16 +132,19 @@ def test_empty_request_plans_the_latest_polygon(client_node, publisher,  # noqa:
 
 
 def test_bad_polygon_on_the_topic_publishes_nothing_and_is_not_fatal(
-        client_node, publisher, grasp3_node):  # noqa: F811
+        client_node, publisher, grasp3_node):
     grasps = Inbox(client_node, Grasp, grasp3_node.name('grasp'))
     try:
         publisher.publish(polygon_msg_from_points([[0, 0], [1, 1], [1, 0], [0, 1]], 'bowtie'))
-        spin_until(client_node, lambda: False, timeout=1.0)
+        # The node plans the topic's messages in order and its publisher delivers in order:
+        # once the next polygon's grasp is here, a grasp of the bowtie would be here too.
+        publish_and_wait(client_node, publisher, grasp3_node, TRIANGLE, 'after-bowtie')
+        assert spin_until(client_node, lambda: any(
+            g.header.frame_id == 'after-bowtie' for g in grasps.messages))
         assert not any(g.header.frame_id == 'bowtie' for g in grasps.messages)
     finally:
         grasps.close(client_node)
     assert grasp3_node.alive()
-    publish_and_wait(client_node, publisher, grasp3_node, TRIANGLE, 'after-bowtie')
 
 
 def slow_polygon(n=300):
@@ -158,8 +154,8 @@ def slow_polygon(n=300):
     return np.c_[r * np.cos(t), r * np.sin(t)]
 
 
-def test_long_service_plan_does_not_stall_the_subscription(client_node, publisher,  # noqa: F811
-                                                           grasp3_node):  # noqa: F811
+def test_long_service_plan_does_not_stall_the_subscription(client_node, publisher,
+                                                           grasp3_node):
     assert set_parameter(client_node, grasp3_node, 'algorithm', 'brute',
                          ParameterType.PARAMETER_STRING).successful
     try:
@@ -183,7 +179,7 @@ def test_long_service_plan_does_not_stall_the_subscription(client_node, publishe
         caller = threading.Thread(target=call_slow)
         started = time.perf_counter()
         caller.start()
-        time.sleep(0.3)                            # the slow plan is under way
+        assert grasp3_node.wait_busy(), 'the slow plan did not start'
         grasp, _ = publish_and_wait(client_node, publisher, grasp3_node, TRIANGLE, 'fast')
         fast_at = time.perf_counter()
         caller.join(60)

@@ -33,25 +33,18 @@ message carries."""
 
 import math
 
+from geometry_msgs.msg import Point, Point32, Polygon
+from grasp3.msg import Grasp
+from grasp3.srv import PlanGrasp
+from grasp3_core import DEFAULT_PART, plan, PlanOptions
+from grasp3_ros.conversions import polygon_msg_from_points
+from grasp3_ros.markers import KEEP_OUT_NAMESPACE
+from grasp3_ros.node import LATCHED_QOS
 import numpy as np
 import pytest
+from ros_support import call, plan_client, spin_until
 import shapely
-
-import ros_support
-from ros_support import (call, client_node, grasp3_node, plan_client,  # noqa: F401
-                         rclpy_context, spin_until)
-
-ros_support.require_ros()
-
-from geometry_msgs.msg import Point, Point32, Polygon  # noqa: E402
-from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
-
-from grasp3.msg import Grasp  # noqa: E402
-from grasp3.srv import PlanGrasp  # noqa: E402
-from grasp3_core import DEFAULT_PART, PlanOptions, plan  # noqa: E402
-from grasp3_ros.conversions import polygon_msg_from_points  # noqa: E402
-from grasp3_ros.markers import KEEP_OUT_NAMESPACE  # noqa: E402
-from grasp3_ros.node import LATCHED_QOS  # noqa: E402
+from visualization_msgs.msg import Marker, MarkerArray
 
 F32 = 1e-6          # float32 tolerance on a 0.1 m part (Point32 rounding is ~1e-8 m here)
 FIELDS = ('mu', 'friction_quality', 'friction_lower_bound', 'friction_paper_bound',
@@ -88,7 +81,7 @@ def request(points=DEFAULT_PART, frame_id='part', **fields):
 
 
 @pytest.fixture(scope='module')
-def client(client_node, grasp3_node):  # noqa: F811
+def client(client_node, grasp3_node):
     return plan_client(client_node, grasp3_node)
 
 
@@ -120,14 +113,14 @@ def assert_equals_core(g, core, friction=None):
         assert g.friction_paper_bound == pytest.approx(friction.paper_bound, rel=1e-5)
 
 
-def test_plain_request_has_no_list_and_nan_friction(client_node, client):  # noqa: F811
+def test_plain_request_has_no_list_and_nan_friction(client_node, client):
     response = ask(client_node, client)
     assert response.success, response.message
     assert list(response.grasps) == []
     assert_equals_core(response.grasp, plan(wire(DEFAULT_PART)).best)
 
 
-def test_keep_out_over_the_first_contact_is_avoided(client_node, client):  # noqa: F811
+def test_keep_out_over_the_first_contact_is_avoided(client_node, client):
     first = plan(DEFAULT_PART).best.contacts[0]
     keep = square(first, 0.008)
     response = ask(client_node, client, keep_out=[keep])
@@ -142,7 +135,7 @@ def test_keep_out_over_the_first_contact_is_avoided(client_node, client):  # noq
     assert not np.allclose(contacts_of(g)[0, :2], first, atol=1e-3)
 
 
-def test_keep_out_in_a_tilted_plane_is_mapped_with_the_polygon(client_node, client):  # noqa: F811
+def test_keep_out_in_a_tilted_plane_is_mapped_with_the_polygon(client_node, client):
     a = np.radians(25)
     R = np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
     offset = np.array([0.3, 0.1, 0.5])
@@ -163,7 +156,7 @@ def test_keep_out_in_a_tilted_plane_is_mapped_with_the_polygon(client_node, clie
         assert not region.covers(shapely.Point(local[:2]))
 
 
-def test_finger_radius_keeps_contacts_off_the_edge_ends(client_node, client):  # noqa: F811
+def test_finger_radius_keeps_contacts_off_the_edge_ends(client_node, client):
     R = 0.012
     response = ask(client_node, client, finger_radius=R)
     assert response.success, response.message
@@ -175,7 +168,7 @@ def test_finger_radius_keeps_contacts_off_the_edge_ends(client_node, client):  #
         assert min(np.linalg.norm(c - a), np.linalg.norm(c - b)) >= R - F32
 
 
-def test_use_center_at_the_optimal_centre_gives_the_optimum(client_node, client):  # noqa: F811
+def test_use_center_at_the_optimal_centre_gives_the_optimum(client_node, client):
     best = plan(wire(DEFAULT_PART)).best
     response = ask(client_node, client, use_center=True, center=[*best.center, 0.0])
     assert response.success, response.message
@@ -187,7 +180,7 @@ def test_use_center_at_the_optimal_centre_gives_the_optimum(client_node, client)
     assert_equals_core(g, core)
 
 
-def test_center_off_the_plane_is_projected(client_node, client):  # noqa: F811
+def test_center_off_the_plane_is_projected(client_node, client):
     best = plan(wire(DEFAULT_PART)).best
     response = ask(client_node, client, use_center=True, center=[*best.center, 0.3])
     assert response.success, response.message
@@ -195,7 +188,7 @@ def test_center_off_the_plane_is_projected(client_node, client):  # noqa: F811
     assert response.grasp.rho_con == pytest.approx(best.rho_con, abs=F32)
 
 
-def test_top_k_lists_three_grasps_best_first(client_node, client):  # noqa: F811
+def test_top_k_lists_three_grasps_best_first(client_node, client):
     response = ask(client_node, client, top_k=3)
     assert response.success, response.message
     grasps = list(response.grasps)
@@ -212,7 +205,7 @@ def test_top_k_lists_three_grasps_best_first(client_node, client):  # noqa: F811
     assert '3 grasps listed' in response.message
 
 
-def test_all_optimal_on_a_regular_hexagon_gives_its_two_grasps(client_node, client):  # noqa: F811
+def test_all_optimal_on_a_regular_hexagon_gives_its_two_grasps(client_node, client):
     t = np.linspace(0, 2 * np.pi, 6, endpoint=False)
     hexagon = 0.05 * np.c_[np.cos(t), np.sin(t)]
     response = ask(client_node, client, points=hexagon, all_optimal=True)
@@ -223,7 +216,7 @@ def test_all_optimal_on_a_regular_hexagon_gives_its_two_grasps(client_node, clie
     assert list(grasps[0].edges) == list(response.grasp.edges)
 
 
-def test_eps_band_lists_at_least_the_optimal_ones(client_node, client):  # noqa: F811
+def test_eps_band_lists_at_least_the_optimal_ones(client_node, client):
     exact = ask(client_node, client, all_optimal=True)
     band = ask(client_node, client, all_optimal=True, eps=0.05)
     assert exact.success and band.success, band.message
@@ -233,7 +226,7 @@ def test_eps_band_lists_at_least_the_optimal_ones(client_node, client):  # noqa:
     assert all(g.rho_con >= rho - 0.05 - 1e-9 for g in band.grasps)
 
 
-def test_mu_fills_the_friction_fields(client_node, client):  # noqa: F811
+def test_mu_fills_the_friction_fields(client_node, client):
     response = ask(client_node, client, mu=0.3, top_k=2)
     assert response.success, response.message
     g = response.grasp
@@ -247,19 +240,19 @@ def test_mu_fills_the_friction_fields(client_node, client):  # noqa: F811
         assert m.friction_quality >= m.friction_lower_bound > 0
 
 
-def test_torque_length_is_passed_on(client_node, client):  # noqa: F811
+def test_torque_length_is_passed_on(client_node, client):
     g = ask(client_node, client, mu=0.3, torque_length=0.05).grasp
     core = plan(wire(DEFAULT_PART), PlanOptions(mu=0.3, torque_length=0.05))
     assert_equals_core(g, core.best, core.friction[0])
 
 
-def test_friction_without_a_grasp_is_nan(client_node, client):  # noqa: F811
+def test_friction_without_a_grasp_is_nan(client_node, client):
     response = ask(client_node, client, points=[[0, 0], [0.2, 0], [0.2, 0.1], [0, 0.1]], mu=0.3)
     assert response.success and not response.grasp.force_closure
     assert all(math.isnan(getattr(response.grasp, f)) for f in FIELDS)
 
 
-def test_keep_out_everywhere_is_success_without_a_grasp(client_node, client):  # noqa: F811
+def test_keep_out_everywhere_is_success_without_a_grasp(client_node, client):
     response = ask(client_node, client, keep_out=[square((0.06, 0.055), 0.2)])
     assert response.success, response.message
     assert not response.grasp.force_closure
@@ -291,7 +284,7 @@ BAD = {
 
 @pytest.mark.parametrize('fields, message', BAD.values(), ids=BAD.keys())
 def test_bad_values_are_answered_and_the_node_goes_on(
-        client_node, client, grasp3_node, fields, message):  # noqa: F811
+        client_node, client, grasp3_node, fields, message):
     response = ask(client_node, client, **fields)
     assert not response.success
     assert message in response.message
@@ -300,23 +293,24 @@ def test_bad_values_are_answered_and_the_node_goes_on(
     assert good.success and good.grasp.force_closure and len(good.grasps) == 2
 
 
-def test_publish_sends_grasp_and_markers_with_keep_out(client_node, client,  # noqa: F811
-                                                       grasp3_node):  # noqa: F811
+def test_publish_sends_grasp_and_markers_with_keep_out(client_node, client,
+                                                       grasp3_node):
     grasps, arrays = [], []
     subs = [client_node.create_subscription(Grasp, grasp3_node.name('grasp'), grasps.append,
                                             LATCHED_QOS),
             client_node.create_subscription(MarkerArray, grasp3_node.name('grasp_markers'),
                                             arrays.append, LATCHED_QOS)]
     try:
-        # Without publish, nothing is published (this module never publishes on `polygon`).
+        # Without publish, nothing is published (this module never publishes on `polygon`):
+        # the 'shown' results, published in order after the 'quiet' request, come alone.
         ask(client_node, client, frame_id='quiet', keep_out=[square((0.1, 0.03), 0.005)])
-        spin_until(client_node, lambda: False, timeout=0.5)
-        assert not grasps and not arrays
         keep = [square((0.1025, 0.03), 0.008), square((0.03, 0.05), 0.004)]
         response = ask(client_node, client, frame_id='shown', keep_out=keep, mu=0.3,
                        publish=True)
         assert response.success, response.message
         assert spin_until(client_node, lambda: grasps and arrays, timeout=10)
+        assert [g.header.frame_id for g in grasps] == ['shown']
+        assert [a.markers[0].header.frame_id for a in arrays] == ['shown']
         assert grasps[-1].header.frame_id == 'shown'
         assert list(grasps[-1].edges) == list(response.grasp.edges)
         assert grasps[-1].mu == pytest.approx(0.3)

@@ -30,6 +30,10 @@
 # The whole test suite: set up (scripts/bootstrap.sh), then pytest over test/.
 # DDS traffic is kept on this machine and on a domain of its own, so that parallel runs and
 # other ROS programs do not see each other. Extra arguments go to pytest.
+# When ../shared/ros2-tools/ sits beside the repository (CI), its real `ros2` CLI, launch and
+# launch_ros are installed into the venv (about 35 s the first time, 1 s after) and the launch
+# and `ros2` CLI tests must run (GRASP3_REQUIRE_ROS2_TOOLS=1); without it (a user's fresh clone)
+# they skip.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/bootstrap.sh"
@@ -37,6 +41,18 @@ cd "$root"
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-$(( RANDOM % 100 + 1 ))}"
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 export GRASP3_REQUIRE_ROS=1   # the ROS tests must run here, not skip
+kit="$root/../shared/ros2-tools"
+if [ -f "$kit/install.sh" ]; then
+  started=$SECONDS
+  bash "$kit/install.sh" "$root/.venv"
+  # as the kit's env.sh: the venv is the one ament prefix, its bin/ first on PATH
+  export AMENT_PREFIX_PATH="$root/.venv"
+  export PATH="$root/.venv/bin:$PATH"
+  export GRASP3_REQUIRE_ROS2_TOOLS=1   # the launch and ros2 CLI tests must run, not skip
+  echo "test: ros2-tools from $(cd "$kit" && pwd) ready in $((SECONDS - started)) s"
+else
+  echo "test: no ../shared/ros2-tools beside the repository: the launch and ros2 CLI tests skip"
+fi
 echo "test: ROS_DOMAIN_ID=$ROS_DOMAIN_ID ROS_AUTOMATIC_DISCOVERY_RANGE=$ROS_AUTOMATIC_DISCOVERY_RANGE"
 status=0
 "$root/.venv/bin/python" -m pytest -q test "$@" || status=$?

@@ -39,7 +39,7 @@ import uuid
 
 import pytest
 import ros_support
-from ros_support import NodeProcess
+from ros_support import NodeProcess, ros2_environment
 
 try:
     ros_support.require_ros()           # GRASP3_REQUIRE_ROS=1: an ImportError here, loudly
@@ -90,3 +90,10 @@ def grasp3_node():
     status = proc.stop()
     assert status == 0, f'node exit status {status}; stderr:\n{proc.stderr}'
     assert 'Traceback' not in proc.stderr, proc.stderr
+
+
+@pytest.fixture
+def ament_index(monkeypatch):
+    """The package's prefix in ``AMENT_PREFIX_PATH``: launch_ros finds grasp3_node there."""
+    for key in ('AMENT_PREFIX_PATH', 'PATH'):
+        monkeypatch.setenv(key, ros2_environment()[key])

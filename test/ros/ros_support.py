@@ -45,6 +45,7 @@ from __future__ import annotations
 
 import os
 import random
+import shutil
 import signal
 import subprocess
 import sys
@@ -79,6 +80,42 @@ def node_executable() -> Path:
         if os.environ.get('GRASP3_REQUIRE_ROS') == '1':
             raise FileNotFoundError(str(exc)) from None
         pytest.skip(str(exc))
+
+
+def require_ros2_tools() -> Path:
+    """Skip (module or test) without launch_ros and the ``ros2`` command; return ``ros2``.
+
+    They come from ../shared/ros2-tools (scripts/test.sh installs them when that folder is
+    there, and sets ``GRASP3_REQUIRE_ROS2_TOOLS=1``: then a missing piece is an error).
+    """
+    required = os.environ.get('GRASP3_REQUIRE_ROS2_TOOLS') == '1'
+    if required:
+        __import__('launch_ros')            # must be there: fail loudly
+    else:
+        pytest.importorskip('launch_ros', reason='launch_ros is not installed (CI installs '
+                                                 '../shared/ros2-tools: scripts/test.sh)')
+    local = Path(sys.executable).parent / 'ros2'
+    found = local if local.is_file() else shutil.which('ros2')
+    if found is None:
+        if required:
+            raise FileNotFoundError('GRASP3_REQUIRE_ROS2_TOOLS=1 but no ros2 command')
+        pytest.skip('the ros2 command is not installed', allow_module_level=True)
+    return Path(found)
+
+
+def ros2_environment() -> dict[str, str]:
+    """This environment, with the install prefix of the node first in ``AMENT_PREFIX_PATH``.
+
+    The ``ros2`` verbs and launch_ros find the package through the ament index; the tools'
+    folder goes first on ``PATH``, as the kit's env.sh does.
+    """
+    prefix = str(node_executable().parents[2])
+    env = dict(os.environ)
+    paths = [p for p in env.get('AMENT_PREFIX_PATH', '').split(os.pathsep) if p]
+    if prefix not in paths:
+        env['AMENT_PREFIX_PATH'] = os.pathsep.join([prefix, *paths])
+    env['PATH'] = os.pathsep.join([str(Path(sys.executable).parent), env.get('PATH', '')])
+    return env
 
 
 class NodeProcess:

@@ -26,19 +26,22 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The ROS package as built and installed: manifest, installed files, interfaces, launch file,
-parameters file (the launch test itself needs launch_ros, which PyPI does not have)."""
+"""
+The ROS package as built and installed: manifest, installed files, interfaces, launch file.
+
+Also the parameters file. The launch description needs launch_ros, which PyPI does not have
+(CI installs it from ../shared/ros2-tools); running the launch file: test_launch.py.
+"""
 
 import ast
 from pathlib import Path
 import sys
 
 import pytest
-import ros_support
-from ros_support import REPO
+from ros_support import node_executable, REPO, require_ros2_tools
 
 #: The install prefix: the venv (scripts/bootstrap.sh) or a colcon install space.
-PREFIX = ros_support.node_executable().parents[2]
+PREFIX = node_executable().parents[2]
 
 
 def test_package_xml_is_a_valid_format_3_interface_package():
@@ -115,8 +118,8 @@ def test_launch_file_declares_namespace_params_file_and_polygon_remap():
     assert "executable='grasp3_node'" in source
 
 
-def test_launch_description_builds():
-    pytest.importorskip('launch_ros', reason='launch_ros is not on PyPI; needs a ROS install')
+def test_launch_description_builds(ament_index):
+    require_ros2_tools()                    # launch_ros: from ../shared/ros2-tools in CI
     import importlib.util
     spec = importlib.util.spec_from_file_location(
         'grasp3_launch', PREFIX / 'share' / 'grasp3' / 'launch' / 'grasp3.launch.py')

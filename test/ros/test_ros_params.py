@@ -35,8 +35,7 @@ from grasp3_ros.conversions import polygon_msg_from_points
 from grasp3_ros.node import LATCHED_QOS
 import numpy as np
 import pytest
-import ros_support
-from ros_support import NodeProcess, plan, plan_client, set_parameter, spin_until
+from ros_support import node_executable, NodeProcess, plan, plan_client, set_parameter, spin_until
 from visualization_msgs.msg import Marker, MarkerArray
 
 #: A unit square with one corner lifted 2 mm: 0.5 mm from its best plane.
@@ -149,7 +148,7 @@ def test_params_file_sets_the_start_values(client_node, tmp_path):
 
 
 def test_installed_params_file_matches_the_defaults(client_node):
-    prefix = ros_support.node_executable().parents[2]
+    prefix = node_executable().parents[2]
     installed = prefix / 'share' / 'grasp3' / 'config' / 'grasp3.yaml'
     node = NodeProcess('--params-file', str(installed))
     try:

@@ -1,0 +1,120 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+The installed launch file, run by ``launch.LaunchService`` from plain pytest.
+
+It brings the node up (namespace and polygon topic from its arguments), the node answers
+plan_grasp, and it stops with status 0 when the launch shuts down. launch_testing's pytest
+plugins do not load with pytest 9 (../shared/ros2-tools/README.md), so the service runs in
+``asyncio.run`` and the test talks to the node with rclpy from a worker thread of that loop.
+Skips without launch_ros (a user's clone); must run under ``GRASP3_REQUIRE_ROS2_TOOLS=1``.
+"""
+
+import asyncio
+import uuid
+
+from grasp3_core import DEFAULT_PART, solve
+from ros_support import node_executable, plan, plan_client, require_ros2_tools, wait_for
+
+require_ros2_tools()
+
+LAUNCH_FILE = node_executable().parents[2] / 'share' / 'grasp3' / 'launch' / 'grasp3.launch.py'
+
+
+class Launched:
+    """Names of the launched node's topics and services (as NodeProcess.name gives them)."""
+
+    def __init__(self, namespace: str) -> None:
+        self.namespace = namespace
+
+    def name(self, relative: str) -> str:
+        return f'{self.namespace}/{relative}'
+
+
+def run_launch(arguments: dict, work, timeout: float = 60.0):
+    """Launch grasp3.launch.py with ``arguments``, run ``work()`` meanwhile, then shut down.
+
+    Returns (``work()``'s result, the launch's status, the exit statuses of its processes).
+    """
+    from launch import LaunchDescription, LaunchService
+    from launch.actions import IncludeLaunchDescription, RegisterEventHandler
+    from launch.event_handlers import OnProcessExit
+    from launch.launch_description_sources import PythonLaunchDescriptionSource
+
+    exits = []
+    description = LaunchDescription([
+        IncludeLaunchDescription(PythonLaunchDescriptionSource(str(LAUNCH_FILE)),
+                                 launch_arguments=list(arguments.items())),
+        RegisterEventHandler(OnProcessExit(
+            on_exit=lambda event, context: exits.append(event.returncode))),
+    ])
+    service = LaunchService()
+    service.include_launch_description(description)
+
+    async def main():
+        running = asyncio.ensure_future(service.run_async())
+        try:
+            result = await asyncio.wait_for(
+                asyncio.get_running_loop().run_in_executor(None, work), timeout)
+        finally:
+            await service.shutdown()
+            status = await asyncio.wait_for(running, timeout)
+        return result, status
+
+    result, status = asyncio.run(main())
+    return result, status, exits
+
+
+def test_launch_brings_up_the_node_that_plans_and_stops_on_shutdown(client_node, ament_index):
+    namespace = f'/l{uuid.uuid4().hex[:10]}'
+    node = Launched(namespace)
+
+    def work():
+        return plan(client_node, plan_client(client_node, node), DEFAULT_PART, timeout=30)
+
+    response, status, exits = run_launch({'namespace': namespace}, work)
+    assert response.success, response.message
+    assert list(response.grasp.edges) == list(solve(DEFAULT_PART.astype('float32')).edges)
+    assert status == 0
+    assert exits == [0], f'the launched node exited with {exits}'
+
+
+def test_launch_arguments_remap_the_polygon_topic(client_node, ament_index):
+    """polygon_topic:=... moves the subscription; the node's own namespace holds the rest."""
+    namespace = f'/l{uuid.uuid4().hex[:10]}'
+    topic = f'/vision{uuid.uuid4().hex[:6]}/outline'
+
+    def work():
+        assert plan(client_node, plan_client(client_node, Launched(namespace)),
+                    DEFAULT_PART, timeout=30).success
+        return wait_for(lambda: client_node.count_subscribers(topic) == 1, timeout=10)
+
+    remapped, status, exits = run_launch({'namespace': namespace, 'polygon_topic': topic}, work)
+    assert remapped, f'no subscriber on {topic}'
+    assert status == 0 and exits == [0]

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Plain pip install of grasp3's Python packages: grasp3_core, grasp3_cli and grasp3_ros.
+"""
+Plain pip install of grasp3's Python packages: grasp3_core, grasp3_cli and grasp3_ros.
 
 ``pip install -e .`` gives ``import grasp3_core`` and the ``grasp3`` command, which need no ROS.
 ``grasp3_ros`` is installed too, but it needs rclpy and the package's interfaces (the
@@ -35,8 +36,8 @@ scripts/setup.sh. The distribution is named ``grasp3-planner`` so that it does n
 the egg-info ``grasp3`` that rosidl installs for the generated interfaces.
 """
 
-import re
 from pathlib import Path
+import re
 
 from setuptools import find_packages, setup
 

@@ -27,7 +27,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Benchmark: the arrangement sweep against the O(n^3) reference.
+"""
+Benchmark: the arrangement sweep against the O(n^3) reference.
 
 For n = 25 ... 3200 on random simple polygons (star-shaped with random radii,
 fixed seeds; 2-opt untangled random polygons up to n = 400) and on regular
@@ -55,16 +56,15 @@ import os
 import sys
 import time
 
-import numpy as np
-
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..'))
 sys.path.insert(0, os.path.join(HERE, '..', 'test'))
 
-import polygons as pg  # noqa: E402  (the test suite's generators)
 from grasp3_core import validate_polygon  # noqa: E402
 from grasp3_core.three_finger.brute import solve_brute  # noqa: E402
 from grasp3_core.three_finger.sweep import solve_sweep  # noqa: E402
+import numpy as np  # noqa: E402
+import polygons as pg  # noqa: E402  (the test suite's generators)
 
 SIZES = [25, 50, 100, 200, 400, 800, 1600, 3200]
 

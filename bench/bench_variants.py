@@ -27,7 +27,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Timings of the paper's variants (sections III, VI) at n = 200 (k = 200 sites).
+"""
+Timings of the paper's variants (sections III, VI) at n = 200 (k = 200 sites).
 
 Each row is the median of a few runs of ``grasp3_core.plan`` (or the named
 function) on a random star-shaped 200-gon (fixed seed), with the reference
@@ -42,17 +43,16 @@ import statistics
 import sys
 import time
 
-import numpy as np
-
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..'))
 sys.path.insert(0, os.path.join(HERE, '..', 'test'))
 
-import polygons as pg  # noqa: E402
 from grasp3_core import plan, validate_polygon  # noqa: E402
-from grasp3_core.three_finger.brute import brute_optimal_triples  # noqa: E402
-from grasp3_core.polygon.sites import feasible_sites  # noqa: E402
 from grasp3_core.plan import PlanOptions  # noqa: E402
+from grasp3_core.polygon.sites import feasible_sites  # noqa: E402
+from grasp3_core.three_finger.brute import brute_optimal_triples  # noqa: E402
+import numpy as np  # noqa: E402
+import polygons as pg  # noqa: E402  (the test suite's generators)
 
 
 def med(fn, repeat):

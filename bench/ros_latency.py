@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Round-trip latency of the grasp3 node's plan_grasp service on the default part.
+"""
+Round-trip latency of the grasp3 node's plan_grasp service on the default part.
 
 Starts the installed node (``<venv>/lib/grasp3/grasp3_node``) as its own process, on a private
 DDS domain kept on this machine, calls ``plan_grasp`` with the embedded default part ``--calls``
@@ -40,23 +41,22 @@ from __future__ import annotations
 
 import argparse
 import os
+from pathlib import Path
 import random
 import signal
 import statistics
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 os.environ.setdefault('ROS_DOMAIN_ID', str(random.randint(1, 101)))
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
-import rclpy  # noqa: E402
-from rclpy.signals import SignalHandlerOptions  # noqa: E402
-
 from grasp3.srv import PlanGrasp  # noqa: E402
 from grasp3_core import ALGORITHMS, DEFAULT_PART, solve  # noqa: E402
 from grasp3_ros.conversions import polygon_msg_from_points  # noqa: E402
+import rclpy  # noqa: E402
+from rclpy.signals import SignalHandlerOptions  # noqa: E402
 
 
 def quantiles(samples_ms):

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The ``grasp3`` command line: reads files, prints JSON and text, draws plots.
+"""
+The ``grasp3`` command line: reads files, prints JSON and text, draws plots.
 
 ::
 
@@ -55,11 +56,11 @@ import time
 from typing import NoReturn, Sequence
 
 from grasp3_core._version import __version__
-from grasp3_core.polygon.default_part import DEFAULT_PART
 from grasp3_core.errors import Grasp3Error, InputFormatError
-from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
-from grasp3_core.plan import ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS, PlanOptions, plan
+from grasp3_core.plan import ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS, plan, PlanOptions
 from grasp3_core.polygon import DEFAULT_MAX_VERTICES, validate_polygon
+from grasp3_core.polygon.default_part import DEFAULT_PART
+from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
 from grasp3_core.result import GraspResult
 
 __all__ = ['main', 'EXIT_OK', 'EXIT_ERROR']
@@ -70,7 +71,8 @@ EXIT_ERROR = 2
 
 # `grasp3 demo` moved to the ROS side in 0.2.0 (the core and CLI never import ROS).
 _DEMO_MOVED = ('the ROS demo is no longer part of the grasp3 command: run '
-               '`ros2 run grasp3 grasp3_demo` (.venv/lib/grasp3/grasp3_demo after scripts/setup.sh)')
+               '`ros2 run grasp3 grasp3_demo` '
+               '(.venv/lib/grasp3/grasp3_demo after scripts/setup.sh)')
 
 
 class _UsageError(Exception):
@@ -166,7 +168,7 @@ def _point(text: str) -> tuple[float, float]:
 
 
 def _int_at_least(minimum: int):
-    """An argparse type: a whole number >= minimum."""
+    """Make an argparse type: a whole number >= minimum."""
     def convert(text: str) -> int:
         try:
             value = int(text)
@@ -328,7 +330,7 @@ def _g(x: float) -> str:
 
 
 def format_summary(result: GraspResult, label: str, elapsed: float) -> str:
-    """The human-readable report of ``grasp3 plan`` (without --json)."""
+    """Format the human-readable report of ``grasp3 plan`` (without --json)."""
     lines = [f'{label}: {result.n_vertices} vertices, algorithm {result.algorithm}, '
              f'solved in {elapsed * 1e3:.3g} ms']
     if not result.feasible:

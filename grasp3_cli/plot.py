@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Drawing of a grasp result with matplotlib (PNG or SVG file, no display).
+"""
+Drawing of a grasp result with matplotlib (PNG or SVG file, no display).
 
 Two panels:
 
@@ -45,10 +46,9 @@ from __future__ import annotations
 
 import os
 
-import numpy as np
-
 from grasp3_core.errors import Grasp3Error
 from grasp3_core.result import GraspResult
+import numpy as np
 
 __all__ = ['PLOT_FORMATS', 'PlotError', 'check_plot_path', 'plot_grasp']
 
@@ -64,7 +64,8 @@ class PlotError(Grasp3Error, ValueError):
 
 
 def check_plot_path(path) -> str:
-    """Check that a grasp plot can be written to ``path``; return its format.
+    """
+    Check that a grasp plot can be written to ``path``; return its format.
 
     Raises
     ------
@@ -76,6 +77,7 @@ def check_plot_path(path) -> str:
     --------
     >>> check_plot_path('grasp.SVG')
     'svg'
+
     """
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower().lstrip('.')
@@ -89,7 +91,8 @@ def check_plot_path(path) -> str:
 
 
 def plot_grasp(result: GraspResult, path) -> None:
-    """Draw ``result`` into the PNG or SVG file ``path`` (format by extension).
+    """
+    Draw ``result`` into the PNG or SVG file ``path`` (format by extension).
 
     Parameters
     ----------
@@ -103,6 +106,7 @@ def plot_grasp(result: GraspResult, path) -> None:
     ------
     PlotError
         Unknown extension, missing directory, or the file cannot be written.
+
     """
     fmt = check_plot_path(path)
     from matplotlib.figure import Figure  # lazy: the CLI only pays for it with --plot
@@ -130,7 +134,7 @@ def plot_grasp(result: GraspResult, path) -> None:
 
 
 def _inner_normals(V: np.ndarray) -> np.ndarray:
-    """Unit inner normals of the edges of V (either orientation), for drawing only."""
+    """Compute unit inner normals of the edges of V (either orientation), for drawing only."""
     V = np.asarray(V, dtype=float)
     D = np.roll(V, -1, axis=0) - V
     area2 = np.sum(V[:, 0] * np.roll(V[:, 1], -1) - np.roll(V[:, 0], -1) * V[:, 1])
@@ -171,8 +175,8 @@ def _draw_part(ax, result: GraspResult) -> None:
             colour = _FINGER_COLOURS[k]
             ax.plot([p[0], c[0]], [p[1], c[1]], ls='--', lw=1.0, color=colour, zorder=5)
             ax.annotate('', xy=p, xytext=p - arrow * np.asarray(nrm),
-                        arrowprops=dict(arrowstyle='-|>', color=colour, lw=2.2,
-                                        mutation_scale=16), zorder=6)
+                        arrowprops={'arrowstyle': '-|>', 'color': colour, 'lw': 2.2,
+                                    'mutation_scale': 16}, zorder=6)
             ax.plot(*p, 'o', color=colour, ms=7, mec='white', mew=1.0, zorder=7,
                     label=f'finger {k + 1}: edge {result.edges[k]}, force {f:.3f}')
         ax.plot(*c, 'x', color='#212529', ms=8, mew=2.0, zorder=8, label='centre')

@@ -26,9 +26,10 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Launch the grasp3 node.
+"""
+Launch the grasp3 node.
 
-Arguments:
+Launch arguments:
   namespace      namespace of the node (default: none)
   params_file    parameters file (default: share/grasp3/config/grasp3.yaml)
   polygon_topic  topic the node subscribes to for polygons (default: polygon)

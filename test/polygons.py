@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Polygon generators, hypothesis strategies and an independent grasp checker.
+"""
+Polygon generators, hypothesis strategies and an independent grasp checker.
 
 Shared by the core, CLI and sweep tests.  Everything here is computed without
 grasp3_core (its own normals, slabs or metrics), so that a test comparing
@@ -51,9 +52,9 @@ from __future__ import annotations
 import itertools
 import math
 
+from hypothesis import strategies as st
 import numpy as np
 import shapely
-from hypothesis import strategies as st
 
 __all__ = [
     'regular', 'rectangle', 'random_star', 'random_convex', 'random_simple',
@@ -76,13 +77,13 @@ def regular(n: int, r: float = 1.0, phase: float = 0.0, center=(0.0, 0.0)) -> np
 
 
 def rectangle(w: float, h: float, angle: float = 0.0, center=(0.0, 0.0)) -> np.ndarray:
-    """A w x h rectangle rotated by ``angle`` about its centre, counter-clockwise."""
+    """Make a w x h rectangle rotated by ``angle`` about its centre, counter-clockwise."""
     P = np.array([[-w, -h], [w, -h], [w, h], [-w, h]], dtype=float) / 2
     return transform(P, angle=angle, shift=center)
 
 
 def is_simple_polygon(V) -> bool:
-    """Simple closed boundary with positive area (shapely's opinion, not grasp3's)."""
+    """Tell a simple closed boundary with positive area (shapely's opinion, not grasp3's)."""
     V = np.asarray(V, dtype=float)
     if len(V) < 3:
         return False
@@ -91,7 +92,8 @@ def is_simple_polygon(V) -> bool:
 
 
 def random_star(rng: np.random.Generator, n: int, rmin: float = 0.25) -> np.ndarray:
-    """Star-shaped polygon around the origin: jittered increasing angles, random radii.
+    """
+    Star-shaped polygon around the origin: jittered increasing angles, random radii.
 
     Angles strictly increase and consecutive ones are less than pi apart (for
     n >= 4), so the boundary is simple; it is usually non-convex.
@@ -127,7 +129,8 @@ def _crossing_pair(P: np.ndarray):
 
 
 def random_simple(rng: np.random.Generator, n: int, *, max_tries: int = 50) -> np.ndarray:
-    """A random simple polygon, typically non-convex and not star-shaped.
+    """
+    Draw a random simple polygon, typically non-convex and not star-shaped.
 
     Random points in a square, joined by a greedy nearest-neighbour tour, then
     untangled by 2-opt moves (reversing the chain between two crossing edges shortens
@@ -170,7 +173,8 @@ def _ccw(P: np.ndarray) -> np.ndarray:
 
 
 def with_collinear(poly, rng: np.random.Generator, k: int = 1) -> tuple[np.ndarray, list]:
-    """Insert k extra vertices strictly inside k distinct random edges.
+    """
+    Insert k extra vertices strictly inside k distinct random edges.
 
     Returns ``(vertices, split)``: ``split`` lists the original edge indices
     that were split, ascending.  The new vertices are collinear with their
@@ -189,7 +193,8 @@ def with_collinear(poly, rng: np.random.Generator, k: int = 1) -> tuple[np.ndarr
 
 def many_parallel(kind: str = 'comb', k: int = 5, *, width: float = 1.0,
                   depth: float = 2.0) -> np.ndarray:
-    """Polygons with many parallel (and coincident-line) edges, counter-clockwise.
+    """
+    Polygons with many parallel (and coincident-line) edges, counter-clockwise.
 
     ``'comb'``: a base bar with k rectangular teeth (all edges axis-parallel:
     no force-closure grasp).  ``'staircase'``: k steps up then a slanted back
@@ -245,7 +250,7 @@ _KINDS = {'star': random_star, 'convex': random_convex, 'simple': random_simple}
 
 @st.composite
 def st_polygons(draw, kinds=('star', 'convex', 'simple'), min_n: int = 3, max_n: int = 10):
-    """A random polygon (vertices, ccw) of a kind in ``kinds`` with min_n..max_n vertices."""
+    """Draw a random polygon (vertices, ccw) of a kind in ``kinds``, min_n..max_n vertices."""
     kind = draw(st.sampled_from(kinds))
     n = draw(st.integers(min_value=min_n, max_value=max_n))
     rng = np.random.default_rng(draw(st_seeds))
@@ -255,8 +260,11 @@ def st_polygons(draw, kinds=('star', 'convex', 'simple'), min_n: int = 3, max_n:
 @st.composite
 def st_rectangles(draw, max_aspect: float = 100.0, max_offset: float = 10.0,
                   exact: bool = False):
-    """A rectangle: size 1e-3..1e3, aspect ratio up to ``max_aspect``, centre up to
-    ``max_offset`` times its size from the origin, any rotation.
+    """
+    Draw a rectangle of any rotation.
+
+    Size 1e-3..1e3, aspect ratio up to ``max_aspect``, centre up to ``max_offset`` times its
+    size from the origin.
 
     ``exact=True``: rotated by a multiple of 90 degrees only, so that the
     floating-point vertices form an exact rectangle (no rounding in the edges'
@@ -279,7 +287,7 @@ def st_rectangles(draw, max_aspect: float = 100.0, max_offset: float = 10.0,
 # --- independent geometry ---------------------------------------------------
 
 def inner_normals_shapely(V) -> np.ndarray:
-    """Unit inner normals of the edges of V, orientation taken from shapely."""
+    """Compute unit inner normals of the edges of V, orientation taken from shapely."""
     V = np.asarray(V, dtype=float)
     D = np.roll(V, -1, axis=0) - V
     sign = 1.0 if shapely.LinearRing(V).is_ccw else -1.0
@@ -301,7 +309,8 @@ def _slab_rows(V, edges):
 
 
 def slab_chebyshev_lp(V, edges) -> tuple[float, np.ndarray]:
-    """Largest disk in the intersection of the closed slabs of ``edges``: (radius, centre).
+    """
+    Largest disk in the intersection of the closed slabs of ``edges``: (radius, centre).
 
     Solves max r s.t. a·x + r <= b for every slab side, r <= big, by
     enumerating the vertices of this 3-variable LP (every choice of three
@@ -340,7 +349,8 @@ def best_rho_of_angles(angles) -> float:
 
 
 def regular_rho_star(n: int) -> float:
-    """rho* of a regular n-gon, from the paper's metric alone.
+    """
+    rho* of a regular n-gon, from the paper's metric alone.
 
     All n slabs contain the centre (each edge's foot from it is the edge's
     midpoint), so rho* is the best triple of n equally spaced directions:
@@ -352,7 +362,8 @@ def regular_rho_star(n: int) -> float:
 
 
 def sampled_best_rho(V, points) -> np.ndarray:
-    """For each point c: the best rho_con over triples of edges whose open slab contains c.
+    """
+    For each point c: the best rho_con over triples of edges whose open slab contains c.
 
     The edges active at c are exactly those a finger can touch with its
     normal line through c (paper, section IV), so no grasp concurrent at c
@@ -377,7 +388,8 @@ def _cross(a, b) -> float:
 
 
 def verify_grasp(V, result, *, rel_tol: float = 1e-7) -> None:
-    """Check a feasible grasp independently; AssertionError says which property fails.
+    """
+    Check a feasible grasp independently; AssertionError says which property fails.
 
     Checks, with lengths relative to the part's size: edges are three
     distinct valid indices; each contact lies on its edge, strictly inside

@@ -32,10 +32,9 @@ import doctest
 import importlib
 import pkgutil
 
-import pytest
-
 import grasp3_cli
 import grasp3_core
+import pytest
 
 
 def _modules(package) -> list[str]:

@@ -33,11 +33,15 @@ One test per lint target (:data:`sources.LINT_TARGETS`). ament_pep257 reads only
 names, so the extension-less scripts are checked through ``.py`` links in a temporary folder.
 """
 
+import logging
 import re
 
 from ament_pep257.main import main
 import pytest
 from sources import LINT_TARGETS, REPO
+
+# pydocstyle logs every file it reads: keep the report of a failure to the errors
+logging.getLogger('pydocstyle').setLevel(logging.WARNING)
 
 
 def pep257_errors(paths, capsys):

@@ -50,6 +50,7 @@ CONTRACT = {
     'tolerance': float, 'n_vertices': int, 'algorithm': str, 'time_s': float,
 }
 
+
 def run_subprocess(args, stdin=None, cwd=None):
     """Run ``python -m grasp3_cli args``; return (status, stdout, stderr)."""
     env = dict(os.environ, PYTHONPATH=str(ROOT))
@@ -69,7 +70,7 @@ def write(tmp_path, name, content):
 
 
 def as_result(d):
-    """The JSON object as an attribute bag that verify_grasp can read."""
+    """Turn the JSON object into an attribute bag that verify_grasp can read."""
     return types.SimpleNamespace(**{k: (np.array(v) if isinstance(v, list) else v)
                                     for k, v in d.items()})
 

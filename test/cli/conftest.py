@@ -52,7 +52,11 @@ def _runner(kind, capsys, monkeypatch, tmp_path):
 
 @pytest.fixture(params=['subprocess', 'in-process'])
 def cli(request, capsys, monkeypatch, tmp_path):
-    """Run the CLI both ways: ``cli(args, stdin=None) -> (status, out, err)``."""
+    """
+    Run the CLI both ways: as a process and through ``main``.
+
+    ``cli(args, stdin=None)`` returns ``(status, out, err)``.
+    """
     return _runner(request.param, capsys, monkeypatch, tmp_path)
 
 

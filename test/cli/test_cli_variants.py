@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The CLI's variant flags (issue 5): keep-out, finger radius, fixed centre, --all, --top, --mu.
+"""
+The CLI's variant flags (issue 5): keep-out, finger radius, fixed centre, --all, --top, --mu.
 
 The top-level JSON fields keep their meaning and describe the best grasp;
 ``--all`` / ``--top K`` add ``grasps`` (same per-grasp fields, best first);

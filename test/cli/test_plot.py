@@ -28,12 +28,11 @@
 
 """Grasp plots: files of the requested format, clear errors for unwritable paths."""
 
-import numpy as np
-import pytest
-
+from grasp3_cli.plot import check_plot_path, plot_grasp, PlotError
 from grasp3_core import DEFAULT_PART, Grasp3Error, solve
-from grasp3_cli.plot import PlotError, check_plot_path, plot_grasp
+import numpy as np
 from polygons import many_parallel, random_simple, rectangle
+import pytest
 
 PNG_MAGIC = b'\x89PNG\r\n\x1a\n'
 
@@ -65,7 +64,7 @@ def test_large_polygon_is_drawn(tmp_path):
 
 
 @pytest.mark.parametrize('name, match', [
-    ('grasp.pdf', r"has \.pdf; use \.png or \.svg"),
+    ('grasp.pdf', r'has \.pdf; use \.png or \.svg'),
     ('grasp', r'has no extension'),
     ('missing/dir/grasp.png', r"directory '.*missing/dir' does not exist"),
 ])

@@ -31,18 +31,15 @@
 import itertools
 import math
 
-import numpy as np
-import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
-
 from grasp3_core import DEFAULT_PART, solve, validate_polygon
-from grasp3_core.three_finger.brute import brute_optimal_triples
 from grasp3_core.geometry import edge_slabs
+from grasp3_core.three_finger.brute import brute_optimal_triples
+from hypothesis import given, settings, strategies as st
+import numpy as np
 from polygons import (many_parallel, map_edges_reversed, map_edges_rolled, random_simple,
-                      random_star, regular, regular_rho_star, sampled_best_rho,
-                      slab_chebyshev_lp, st_polygons, st_rectangles, transform, verify_grasp,
-                      with_collinear)
+                      random_star, regular, regular_rho_star, sampled_best_rho, slab_chebyshev_lp,
+                      st_polygons, st_rectangles, transform, verify_grasp, with_collinear)
+import pytest
 
 
 def brute(V):
@@ -136,9 +133,13 @@ def test_no_rotated_rectangle_has_a_force_closure_grasp(V):
 @settings(max_examples=40, deadline=None)
 @given(st_rectangles(max_aspect=1e6, max_offset=1e3))
 def test_thin_far_rotated_rectangles_get_at_most_rounding_noise(V):
-    """Rotation rounds the vertices: the edges of a thin rectangle are then parallel only
+    """
+    Rotation rounding leaves thin far rectangles with at most a noise-sized grasp.
+
+    Rotation rounds the vertices: the edges of a thin rectangle are then parallel only
     to about eps * |coordinates| / (shortest edge).  Whatever grasp the solver finds in
-    that noise must have a residual radius of that order, never a real one."""
+    that noise must have a residual radius of that order, never a real one.
+    """
     r = brute(V)
     edge = np.hypot(*(np.roll(V, -1, axis=0) - V).T).min()
     noise = np.finfo(float).eps * np.abs(V).max() / edge

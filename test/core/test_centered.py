@@ -31,20 +31,19 @@
 import itertools
 import math
 
-import numpy as np
-import pytest
-import shapely
-from hypothesis import given, settings
-from hypothesis import strategies as st
-
 from grasp3_core import Grasp3Error, InvalidCenterError, solve, validate_polygon
-from grasp3_core.three_finger.brute import brute_optimal_triples
-from grasp3_core.three_finger.centered import (active_edges_at, common_slab_point, is_circular_convex,
-                                  solve_circular, solve_fixed_center)
 from grasp3_core.geometry import SLAB_TOL
+from grasp3_core.three_finger.brute import brute_optimal_triples
+from grasp3_core.three_finger.centered import (active_edges_at, common_slab_point,
+                                               is_circular_convex, solve_circular,
+                                               solve_fixed_center)
+from hypothesis import given, settings, strategies as st
+import numpy as np
 from polygons import (inner_normals_shapely, is_simple_polygon, many_parallel, random_convex,
                       random_simple, random_star, rectangle, regular, regular_rho_star,
                       st_polygons, st_seeds, transform, verify_grasp, with_collinear)
+import pytest
+import shapely
 
 TWO_PI = 2 * math.pi
 
@@ -52,7 +51,7 @@ TWO_PI = 2 * math.pi
 # --- independent definitions ------------------------------------------------------
 
 def local_scale(V):
-    """The local frame's unit (polygon.py): largest vertex distance from the vertex mean."""
+    """Return the local frame's unit (polygon.py): largest vertex distance from the vertex mean."""
     V = np.asarray(V, dtype=float)
     return float(np.max(np.hypot(*(V - V.mean(axis=0)).T)))
 
@@ -99,7 +98,8 @@ def disk_rows(V, *, with_polygon):
 
 
 def largest_disk_lp(V, *, with_polygon=False):
-    """Radius (local units) of the largest disk in all slabs (and P): every LP vertex tried.
+    """
+    Radius (local units) of the largest disk in all slabs (and P): every LP vertex tried.
 
     max r s.t. a·x + r <= b; the optimum is a vertex (three tight rows) because
     the rows' normals (a, 1) span R^3.  Negative: the closed region is empty.
@@ -124,7 +124,8 @@ def is_convex(V):
 
 
 def cyclic(rng, n, *, contain=True, radius=1.0, spread=5.0):
-    """n vertices on a circle about the origin, counter-clockwise.
+    """
+    Place n vertices on a circle about the origin, counter-clockwise.
 
     Consecutive angular gaps are random within a factor ``spread`` of each
     other.  ``contain``: the polygon contains the circle's centre (every gap
@@ -150,7 +151,7 @@ def random_similarity(rng, V):
 
 
 def check_fixed_grasp(V, c, r):
-    """A feasible fixed-centre grasp, checked from the definitions (world units)."""
+    """Check a feasible fixed-centre grasp from the definitions (world units)."""
     V = np.asarray(V, dtype=float)
     n = len(V)
     size = local_scale(V)
@@ -402,7 +403,8 @@ def test_circular_convex_detection_agrees_with_the_largest_disk_lp_on_random_con
 
 
 def near_threshold_cases(rng, count, max_tries=300):
-    """Cyclic polygons with one edge shortened until the common region just vanishes.
+    """
+    Cyclic polygons with one edge shortened until the common region just vanishes.
 
     Edge e is shortened by sliding its end vertex towards its start (the
     polygon stays convex); past some threshold its slab misses the region

@@ -32,13 +32,11 @@ import functools
 import itertools
 import math
 
-import numpy as np
-import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
-
 from grasp3_core.three_finger.circular import best_triple_on_circle
+from hypothesis import given, settings, strategies as st
+import numpy as np
 from polygons import best_rho_of_angles
+import pytest
 
 TWO_PI = 2 * math.pi
 CLOSURE = math.pi - 1e-12          # alpha_max must be below this (metrics.FORCE_CLOSURE_EPS)

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Friction (paper, section III): cone wrenches, the exact hull quality, the paper's bound, ours.
+"""
+Friction (paper, section III): cone wrenches, the exact hull quality, the paper's bound, ours.
 
 The direct computation is :func:`hull_quality` (facet enumeration), itself
 checked against a refined dense sampling of the support function.  Random
@@ -36,15 +37,15 @@ force-closure triples are generated directly (normals, signed distances
 
 import math
 
-import numpy as np
-import pytest
-
 from grasp3_core import Grasp3Error, solve
-from grasp3_core.three_finger.friction import (FrictionQuality, InvalidParameterError, closure_lower_bound,
-                                  cone_wrenches, friction_quality, hull_quality, paper_bound,
-                                  printed_paper_bound, support_function)
 from grasp3_core.geometry.metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
+from grasp3_core.three_finger.friction import (closure_lower_bound, cone_wrenches,
+                                               friction_quality, FrictionQuality, hull_quality,
+                                               InvalidParameterError, paper_bound,
+                                               printed_paper_bound, support_function)
+import numpy as np
 from polygons import random_convex, random_star, regular, transform
+import pytest
 
 REL = 1e-9
 
@@ -61,7 +62,8 @@ def equilateral(r=1.0, phase=0.0):
 
 
 def random_triple(rng, mixed=False, min_gap=1e-2):
-    """A force-closure triple: normals with alpha_max < pi - min_gap, lines through c.
+    """
+    Draw a force-closure triple: normals with alpha_max < pi - min_gap, lines through c.
 
     ``t_i = (p_i - c)·n_i`` is negative (c on the inner side of every contact)
     unless ``mixed``, where each sign is random.
@@ -97,7 +99,8 @@ def fibonacci_sphere(m):
 
 
 def sampled_min_support(W, rng, rounds=10):
-    """min over unit z of h(z) by dense sampling, refined around the best directions.
+    """
+    Minimise h(z) over unit z by dense sampling, refined around the best directions.
 
     Never below the true minimum (every sample is a real direction).
     """
@@ -232,9 +235,13 @@ def test_hull_quality_with_coplanar_points_on_facets():
 # --- the paper's claim, and where it holds -----------------------------------
 
 def test_paper_bound_holds_for_small_mu_when_mu_min_distance_is_below_rho_con(triples):
-    """The corrected bound <= Q whenever mu min|p_i - c| / L <= rho_con with the centre on the
+    """
+    The paper's corrected bound holds below the stated distances.
+
+    The corrected bound <= Q whenever mu min|p_i - c| / L <= rho_con with the centre on the
     inner side of every contacted edge line, 0.1 rho_con otherwise (smallest failures seen in
-    8000 triples: 1.79 rho_con and 0.20 rho_con)."""
+    8000 triples: 1.79 rho_con and 0.20 rho_con).
+    """
     checked = 0
     for k, (P, n, c) in enumerate(triples):
         rho, dmin = rho_of(n), float(np.min(np.abs(arms(P, n, c))))

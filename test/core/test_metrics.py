@@ -30,13 +30,11 @@
 
 import math
 
+from grasp3_core.geometry.metrics import (alpha_max_of_angles, equilibrium_forces, gaps_of_angles,
+                                          rho_con_of_alpha, rho_max_of_alpha)
+from hypothesis import assume, given, settings, strategies as st
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
-from hypothesis import strategies as st
-
-from grasp3_core.geometry.metrics import (alpha_max_of_angles, equilibrium_forces, gaps_of_angles,
-                                 rho_con_of_alpha, rho_max_of_alpha)
 
 TWO_PI = 2 * math.pi
 angles3 = st.tuples(*[st.floats(0, TWO_PI, exclude_max=True)] * 3)

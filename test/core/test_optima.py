@@ -26,23 +26,23 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""All optimal grasps, the epsilon band and the k best (paper, section VI.C).
+"""
+All optimal grasps, the epsilon band and the k best (paper, section VI.C).
 
 Reference: every feasible force-closure triple, enumerated exhaustively.
 """
 
 from __future__ import annotations
 
-import numpy as np
-import pytest
-
-import polygons as pg
 from grasp3_core import validate_polygon
-from grasp3_core.three_finger.brute import all_triples, brute_optimal_triples
-from grasp3_core.polygon.sites import feasible_sites
-from grasp3_core.geometry import SLAB_TOL, slab_chebyshev_radius
+from grasp3_core.geometry import slab_chebyshev_radius, SLAB_TOL
 from grasp3_core.geometry.metrics import alpha_max_of_angles
+from grasp3_core.polygon.sites import feasible_sites
+from grasp3_core.three_finger.brute import all_triples, brute_optimal_triples
 from grasp3_core.three_finger.optima import optimal_band, top_triples
+import numpy as np
+import polygons as pg
+import pytest
 
 
 def _all_feasible(S):

@@ -30,11 +30,10 @@
 
 import json
 
-import numpy as np
-import pytest
-
 from grasp3_core import Grasp3Error, InputFormatError, validate_polygon
 from grasp3_core.polygon.parsing import parse_polygon_text
+import numpy as np
+import pytest
 
 TRI = [[0.0, 0.0], [2.0, 0.0], [1.0, 1.5]]
 RING = TRI + [TRI[0]]

@@ -33,13 +33,12 @@ from __future__ import annotations
 import json
 import math
 
-import numpy as np
-import pytest
-
-import polygons as pg
-from grasp3_core import (DEFAULT_PART, InvalidCenterError, InvalidParameterError,
-                         UnknownAlgorithmError, plan, solve)
+from grasp3_core import (DEFAULT_PART, InvalidCenterError, InvalidParameterError, plan, solve,
+                         UnknownAlgorithmError)
 from grasp3_core.plan import PlanOptions
+import numpy as np
+import polygons as pg
+import pytest
 
 
 def test_default_request_is_solve():
@@ -99,14 +98,14 @@ def test_fixed_centre_with_keep_out_uses_only_feasible_sites():
 
 
 @pytest.mark.parametrize('options,error,match', [
-    (dict(algorithm='fast'), UnknownAlgorithmError, "unknown algorithm 'fast'"),
-    (dict(top=-1), InvalidParameterError, 'top must be a whole number >= 0'),
-    (dict(eps=-0.1), InvalidParameterError, 'eps must be a finite number >= 0'),
-    (dict(mu=0.0), InvalidParameterError, 'mu must be finite and > 0'),
-    (dict(mu=math.inf), InvalidParameterError, 'mu must be finite and > 0'),
-    (dict(torque_length=0.0), InvalidParameterError, 'torque_length must be finite and > 0'),
-    (dict(center=(1, math.nan)), InvalidCenterError, 'non-finite coordinate'),
-    (dict(center=(1, 2, 3)), InvalidCenterError, r'got shape \(3,\)'),
+    ({'algorithm': 'fast'}, UnknownAlgorithmError, "unknown algorithm 'fast'"),
+    ({'top': -1}, InvalidParameterError, 'top must be a whole number >= 0'),
+    ({'eps': -0.1}, InvalidParameterError, 'eps must be a finite number >= 0'),
+    ({'mu': 0.0}, InvalidParameterError, 'mu must be finite and > 0'),
+    ({'mu': math.inf}, InvalidParameterError, 'mu must be finite and > 0'),
+    ({'torque_length': 0.0}, InvalidParameterError, 'torque_length must be finite and > 0'),
+    ({'center': (1, math.nan)}, InvalidCenterError, 'non-finite coordinate'),
+    ({'center': (1, 2, 3)}, InvalidCenterError, r'got shape \(3,\)'),
 ])
 def test_bad_options_are_specific_errors(options, error, match):
     with pytest.raises(error, match=match):

@@ -28,13 +28,12 @@
 
 """The shared generators of test/polygons.py make what they promise (other tests rely on it)."""
 
+from grasp3_core import validate_polygon
 import numpy as np
+from polygons import (is_simple_polygon, many_parallel, map_edges_reversed, map_edges_rolled,
+                      random_convex, random_simple, random_star, regular, with_collinear)
 import pytest
 import shapely
-
-from grasp3_core import validate_polygon
-from polygons import (many_parallel, random_convex, random_simple, random_star, regular,
-                      is_simple_polygon, map_edges_reversed, map_edges_rolled, with_collinear)
 
 
 @pytest.mark.parametrize('make', [random_star, random_convex, random_simple])

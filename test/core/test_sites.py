@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Forbidden regions (paper, section VI.A): keep-out polygons and a finger radius.
+"""
+Forbidden regions (paper, section VI.A): keep-out polygons and a finger radius.
 
 The reference is the definition itself: every triple of feasible sites
 (sub-segments or points of edges) is enumerated with the exhaustive solver;
@@ -38,16 +39,15 @@ from __future__ import annotations
 
 import math
 
+from grasp3_core import InvalidKeepOutError, plan, solve, validate_polygon
+from grasp3_core.plan import PlanOptions
+from grasp3_core.polygon.sites import feasible_sites
+from grasp3_core.three_finger.brute import brute_optimal_triples
+from grasp3_core.three_finger.sweep import sweep_optimal_triples
 import numpy as np
+import polygons as pg
 import pytest
 import shapely
-
-import polygons as pg
-from grasp3_core import InvalidKeepOutError, plan, solve, validate_polygon
-from grasp3_core.three_finger.brute import brute_optimal_triples
-from grasp3_core.polygon.sites import feasible_sites
-from grasp3_core.plan import PlanOptions
-from grasp3_core.three_finger.sweep import sweep_optimal_triples
 
 
 def _square(c, s):
@@ -158,7 +158,7 @@ def test_bad_keep_out_and_radius_are_specific_errors():
 
 
 def test_sites_timing_case_k_200_runs_and_agrees():
-    """k = 200 sites (a 100-gon, every edge cut in two by keep-outs), sweep = brute."""
+    """Sweep equals brute on k = 200 sites (a 100-gon, every edge cut in two by keep-outs)."""
     rng = np.random.default_rng(3)
     V = pg.random_star(rng, 100)
     mids = 0.5 * (V + np.roll(V, -1, axis=0))

@@ -31,17 +31,15 @@
 import itertools
 import math
 
+from grasp3_core import validate_polygon
+from grasp3_core.geometry import (edge_slabs, feet_on_edges, inner_normals, normal_angles,
+                                  slab_chebyshev_center, slab_chebyshev_radius, Slabs)
+from grasp3_core.geometry.metrics import alpha_max_of_angles
+from hypothesis import given, settings
 import numpy as np
+from polygons import inner_normals_shapely, random_simple, regular, slab_chebyshev_lp, st_polygons
 import pytest
 import shapely
-from hypothesis import given, settings
-
-from grasp3_core import validate_polygon
-from grasp3_core.geometry import (Slabs, edge_slabs, feet_on_edges, inner_normals,
-                                  normal_angles, slab_chebyshev_center, slab_chebyshev_radius)
-from grasp3_core.geometry.metrics import alpha_max_of_angles
-from polygons import (inner_normals_shapely, random_simple, regular, slab_chebyshev_lp,
-                      st_polygons)
 
 
 def slabs_of(V):

@@ -28,15 +28,14 @@
 
 """Polygon validation: every bad input gets its own error, naming what and where."""
 
-import numpy as np
-import pytest
-from hypothesis import given, settings
-
 from grasp3_core import (Grasp3Error, InvalidPolygonError, MalformedVerticesError,
                          NonFiniteCoordinateError, RepeatedVertexError, SelfIntersectionError,
-                         TooFewVerticesError, TooManyVerticesError, ZeroAreaError,
-                         validate_polygon)
+                         TooFewVerticesError, TooManyVerticesError, validate_polygon,
+                         ZeroAreaError)
+from hypothesis import given, settings
+import numpy as np
 from polygons import random_simple, regular, st_polygons, with_collinear
+import pytest
 
 NAN, INF = float('nan'), float('inf')
 

@@ -64,7 +64,7 @@ def pytest_pycollect_makemodule(module_path, parent):
 
 @pytest.fixture(scope='module')
 def rclpy_context():
-    """rclpy initialised for the test process (one context per test module)."""
+    """Initialise rclpy for the test process (one context per test module)."""
     import rclpy
     from rclpy.signals import SignalHandlerOptions
 
@@ -75,7 +75,7 @@ def rclpy_context():
 
 @pytest.fixture(scope='module')
 def client_node(rclpy_context):
-    """A plain rclpy node of the test process, to call services and subscribe."""
+    """Give a plain rclpy node of the test process, to call services and subscribe."""
     import rclpy
     node = rclpy.create_node(f'grasp3_test_{uuid.uuid4().hex[:8]}')
     yield node
@@ -84,7 +84,7 @@ def client_node(rclpy_context):
 
 @pytest.fixture(scope='module')
 def grasp3_node():
-    """The node under test, one process per test module; it must stop cleanly at the end."""
+    """Run the node under test, one process per test module; it must stop cleanly at the end."""
     proc = NodeProcess()
     yield proc
     status = proc.stop()
@@ -94,6 +94,6 @@ def grasp3_node():
 
 @pytest.fixture
 def ament_index(monkeypatch):
-    """The package's prefix in ``AMENT_PREFIX_PATH``: launch_ros finds grasp3_node there."""
+    """Put the package's prefix in ``AMENT_PREFIX_PATH``: launch_ros finds grasp3_node there."""
     for key in ('AMENT_PREFIX_PATH', 'PATH'):
         monkeypatch.setenv(key, ros2_environment()[key])

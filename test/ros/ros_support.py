@@ -44,6 +44,7 @@ Without rclpy or the generated ``grasp3`` interfaces the ROS tests skip, except 
 from __future__ import annotations
 
 import os
+from pathlib import Path
 import random
 import shutil
 import signal
@@ -51,7 +52,6 @@ import subprocess
 import sys
 import time
 import uuid
-from pathlib import Path
 
 import pytest
 
@@ -72,7 +72,7 @@ def require_ros() -> None:
 
 
 def node_executable() -> Path:
-    """The installed node executable: this venv's, else the ament index's (colcon, /opt/ros)."""
+    """Find the installed node executable: this venv's, else the ament index's (colcon)."""
     from grasp3_ros.demo import DemoError, node_executable as find
     try:
         return find()
@@ -83,7 +83,8 @@ def node_executable() -> Path:
 
 
 def require_ros2_tools() -> Path:
-    """Skip (module or test) without launch_ros and the ``ros2`` command; return ``ros2``.
+    """
+    Skip (module or test) without launch_ros and the ``ros2`` command; return ``ros2``.
 
     They come from ../shared/ros2-tools (scripts/test.sh installs them when that folder is
     there, and sets ``GRASP3_REQUIRE_ROS2_TOOLS=1``: then a missing piece is an error).
@@ -104,7 +105,8 @@ def require_ros2_tools() -> Path:
 
 
 def ros2_environment() -> dict[str, str]:
-    """This environment, with the install prefix of the node first in ``AMENT_PREFIX_PATH``.
+    """
+    Copy this environment, with the node's install prefix first in ``AMENT_PREFIX_PATH``.
 
     The ``ros2`` verbs and launch_ros find the package through the ament index; the tools'
     folder goes first on ``PATH``, as the kit's env.sh does.
@@ -119,7 +121,8 @@ def ros2_environment() -> dict[str, str]:
 
 
 class NodeProcess:
-    """The grasp3 node in a process of its own, in a fresh namespace.
+    """
+    The grasp3 node in a process of its own, in a fresh namespace.
 
     ``name(x)`` gives the fully qualified name of the node's topic/service ``x``.
     """
@@ -173,7 +176,8 @@ class NodeProcess:
 
 
 def wait_for(predicate, timeout: float = 10.0, interval: float = 0.02) -> bool:
-    """Poll ``predicate()`` until it is true or ``timeout`` seconds pass; return its last value.
+    """
+    Poll ``predicate()`` until it is true or ``timeout`` seconds pass; return its last value.
 
     The condition-based wait of the ROS tests (no fixed sleeps): it returns as soon as the
     condition holds, and ``timeout`` only bounds a hang.
@@ -201,7 +205,8 @@ def spin_until(node, predicate, timeout: float = 10.0, executor=None) -> bool:
 
 
 def call(node, client, request, timeout: float = 20.0, executor=None):
-    """Call a service and return its response (fail the test on a time-out).
+    """
+    Call a service and return its response (fail the test on a time-out).
 
     ``executor``: spin that one instead of rclpy's global executor (needed in a second thread).
     """
@@ -250,8 +255,11 @@ def set_parameter(node, grasp3, name, value, type_=None):
 
 
 def matrix_of_quaternion(q):
-    """Rotation matrix (columns: the rotated x, y, z axes) of a quaternion: a
-    ``geometry_msgs/Quaternion`` or a sequence (x, y, z, w)."""
+    """
+    Give the rotation matrix (columns: the rotated x, y, z axes) of a quaternion.
+
+    ``q``: a ``geometry_msgs/Quaternion`` or a sequence (x, y, z, w).
+    """
     import numpy as np
     x, y, z, w = (q.x, q.y, q.z, q.w) if hasattr(q, 'w') else q
     return np.array([

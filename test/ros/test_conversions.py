@@ -42,7 +42,7 @@ from std_msgs.msg import Header
 
 
 def rotation(seed):
-    """A random proper rotation matrix."""
+    """Draw a random proper rotation matrix."""
     q, r = np.linalg.qr(np.random.default_rng(seed).normal(size=(3, 3)))
     q *= np.sign(np.diag(r))
     return q if np.linalg.det(q) > 0 else -q
@@ -179,7 +179,7 @@ def polygon_msg(points):
 
 
 def tilted(seed=3, offset=(0.5, -0.2, 1.0)):
-    """A rotation, an offset, and a function lifting 2-D points into that plane."""
+    """Give a rotation, an offset, and a function lifting 2-D points into that plane."""
     R = rotation(seed)
     off = np.asarray(offset, dtype=float)
     return R, off, lambda xy: np.c_[xy, np.zeros(len(xy))] @ R.T + off

@@ -58,7 +58,8 @@ class Launched:
 
 
 def run_launch(arguments: dict, work, timeout: float = 60.0):
-    """Launch grasp3.launch.py with ``arguments``, run ``work()`` meanwhile, then shut down.
+    """
+    Launch grasp3.launch.py with ``arguments``, run ``work()`` meanwhile, then shut down.
 
     Returns (``work()``'s result, the launch's status, the exit statuses of its processes).
     """

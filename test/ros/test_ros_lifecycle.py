@@ -26,8 +26,11 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The node process: starts from its installed executable, stops on SIGINT/SIGTERM with exit
-status 0 and no traceback, also in the middle of a plan."""
+"""
+The node process: starts from its installed executable, stops cleanly on a signal.
+
+SIGINT and SIGTERM stop it with exit status 0 and no traceback, also in the middle of a plan.
+"""
 
 import signal
 

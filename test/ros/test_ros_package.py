@@ -103,7 +103,7 @@ def test_config_file_equals_the_node_defaults():
 
 
 def launch_arguments(source: str) -> dict:
-    """DeclareLaunchArgument names in a launch file, read without importing launch."""
+    """Read the DeclareLaunchArgument names of a launch file without importing launch."""
     names = {}
     for node in ast.walk(ast.parse(source)):
         if isinstance(node, ast.Call) and getattr(node.func, 'id', '') == 'DeclareLaunchArgument':

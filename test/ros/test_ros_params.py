@@ -26,8 +26,12 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Parameters: out-of-range or unknown values are refused and change nothing; valid changes take
-effect on the next plan; the params file (config/grasp3.yaml) is what the node starts with."""
+"""
+The node's parameters: checked, applied on the next plan, and the params file's defaults.
+
+Out-of-range or unknown values are refused and change nothing; valid changes take effect on the
+next plan; the params file (config/grasp3.yaml) is what the node starts with.
+"""
 
 from geometry_msgs.msg import PolygonStamped
 from grasp3_core import DEFAULT_PART

@@ -26,8 +26,12 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""plan_grasp, against the node running as its own process: results equal the core's, bad
-requests are answered (never fatal), 3-D polygons in a tilted plane are planned in that plane."""
+"""
+The plan_grasp service, against the node running as its own process.
+
+Results equal the core's, bad requests are answered (never fatal), 3-D polygons in a tilted
+plane are planned in that plane.
+"""
 
 from grasp3_core import DEFAULT_PART, solve
 from matplotlib.path import Path

@@ -26,9 +26,13 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The polygon topic: each message is planned and published on grasp and grasp_markers (latched,
-so late subscribers get the last result); an empty service request then plans it; a long plan
-on the service does not hold up the subscription."""
+"""
+The polygon topic: each message is planned and its grasp and markers are published.
+
+Both go out on grasp and grasp_markers (latched, so late subscribers get the last result); an
+empty service request then plans the latest polygon; a long plan on the service does not hold
+up the subscription.
+"""
 
 import threading
 import time
@@ -115,7 +119,7 @@ def test_late_subscriber_gets_the_last_markers(client_node, publisher,
         assert spin_until(client_node, lambda: late.messages and late_grasp.messages, timeout=10)
         assert late.messages[-1].markers[0].header.frame_id == 'late'
         texts = [m.text for m in late.messages[-1].markers if m.type == Marker.TEXT_VIEW_FACING]
-        assert texts == ["rho_con = 0.5000"]
+        assert texts == ['rho_con = 0.5000']
         assert late_grasp.messages[-1].header.frame_id == 'late'
     finally:
         late.close(client_node)
@@ -148,7 +152,7 @@ def test_bad_polygon_on_the_topic_publishes_nothing_and_is_not_fatal(
 
 
 def slow_polygon(n=300):
-    """A wavy n-gon on which the O(n^3) brute solver takes seconds."""
+    """Make a wavy n-gon on which the O(n^3) brute solver takes seconds."""
     t = np.linspace(0, 2 * np.pi, n, endpoint=False)
     r = 1 + 0.3 * np.cos(7 * t)
     return np.c_[r * np.cos(t), r * np.sin(t)]

@@ -26,10 +26,13 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""plan_grasp's variant fields, against the node running as its own process: keep-out polygons,
-finger radius, fixed centre, top k, all optimal, friction, bad values, and ``publish``.
-Each answer equals :func:`grasp3_core.plan` with the same options on the float32 points the
-message carries."""
+"""
+The variant fields of plan_grasp, against the node running as its own process.
+
+Keep-out polygons, finger radius, fixed centre, top k, all optimal, friction, bad values, and
+``publish``. Each answer equals :func:`grasp3_core.plan` with the same options on the float32
+points the message carries.
+"""
 
 import math
 
@@ -52,7 +55,7 @@ FIELDS = ('mu', 'friction_quality', 'friction_lower_bound', 'friction_paper_boun
 
 
 def wire(points):
-    """What Point32 makes of the points: float32, widened back to float64."""
+    """Round the points as Point32 does: float32, widened back to float64."""
     return np.asarray(points, dtype=np.float64).astype(np.float32).astype(np.float64)
 
 
@@ -94,7 +97,7 @@ def contacts_of(g):
 
 
 def assert_equals_core(g, core, friction=None):
-    """A Grasp message equals a core GraspResult (flat polygon at z = 0)."""
+    """Assert that a Grasp message equals a core GraspResult (flat polygon at z = 0)."""
     assert g.force_closure == core.feasible
     if not core.feasible:
         return
@@ -260,24 +263,24 @@ def test_keep_out_everywhere_is_success_without_a_grasp(client_node, client):
 
 
 BAD = {
-    'negative finger radius': (dict(finger_radius=-1.0),
+    'negative finger radius': ({'finger_radius': -1.0},
                                'finger radius must be a finite number >= 0, got -1'),
-    'NaN finger radius': (dict(finger_radius=float('nan')), 'finger radius must be a finite'),
-    'NaN mu': (dict(mu=float('nan')), 'mu must be finite and > 0, got nan'),
-    'negative mu': (dict(mu=-0.2), 'mu must be finite and > 0'),
-    'negative eps': (dict(all_optimal=True, eps=-0.1), 'eps must be a finite number >= 0'),
-    'negative torque length': (dict(mu=0.3, torque_length=-1.0),
+    'NaN finger radius': ({'finger_radius': float('nan')}, 'finger radius must be a finite'),
+    'NaN mu': ({'mu': float('nan')}, 'mu must be finite and > 0, got nan'),
+    'negative mu': ({'mu': -0.2}, 'mu must be finite and > 0'),
+    'negative eps': ({'all_optimal': True, 'eps': -0.1}, 'eps must be a finite number >= 0'),
+    'negative torque length': ({'mu': 0.3, 'torque_length': -1.0},
                                'torque_length must be finite and > 0'),
-    'keep-out bowtie': (dict(keep_out=[[[0, 0], [0.01, 0.01], [0.01, 0], [0, 0.01]]]),
+    'keep-out bowtie': ({'keep_out': [[[0, 0], [0.01, 0.01], [0.01, 0], [0, 0.01]]]},
                         'keep-out polygon 0: edges 0 and 2 cross'),
-    'keep-out with two points': (dict(keep_out=[square((0, 0), 0.01), [[0, 0], [0.01, 0]]]),
+    'keep-out with two points': ({'keep_out': [square((0, 0), 0.01), [[0, 0], [0.01, 0]]]},
                                  'keep-out polygon 1: a polygon needs at least 3 vertices'),
     'keep-out point off the plane': (
-        dict(keep_out=[[[0, 0, 0], [0.01, 0, 0], [0.01, 0.01, 0.05], [0, 0.01, 0]]]),
+        {'keep_out': [[[0, 0, 0], [0.01, 0, 0], [0.01, 0.01, 0.05], [0, 0.01, 0]]]},
         "keep-out polygon 0: point 2 is 0.05 m from the polygon's plane"),
-    'keep-out NaN point': (dict(keep_out=[[[0, 0], [0.01, float('nan')], [0, 0.01]]]),
+    'keep-out NaN point': ({'keep_out': [[[0, 0], [0.01, float('nan')], [0, 0.01]]]},
                            'keep-out polygon 0: point 1 has a non-finite coordinate'),
-    'NaN centre': (dict(use_center=True, center=[float('nan'), 0.0]),
+    'NaN centre': ({'use_center': True, 'center': [float('nan'), 0.0]},
                    'centre has a non-finite coordinate'),
 }
 

@@ -40,13 +40,12 @@ from ament_pep257.main import main
 import pytest
 from sources import LINT_TARGETS, REPO
 
-# pydocstyle logs every file it reads: keep the report of a failure to the errors
-logging.getLogger('pydocstyle').setLevel(logging.WARNING)
-
 
 def pep257_errors(paths, capsys):
     """Run ament_pep257 on ``paths``; return (files checked, its error lines)."""
     capsys.readouterr()
+    # pydocstyle logs every file it reads: keep the report of a failure to the errors
+    logging.getLogger('pydocstyle.utils').setLevel(logging.WARNING)
     rc = main(argv=[str(p) for p in paths])
     out, err = capsys.readouterr()
     # stderr: one line per error (or unreadable file), then the count

@@ -26,7 +26,7 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""``python -m grasp3_core`` runs the ``grasp3`` command line."""
+"""``python -m grasp3_cli`` runs the ``grasp3`` command line."""
 
 import sys
 

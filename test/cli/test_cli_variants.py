@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The CLI's variant flags (issue 5): keep-out, finger radius, fixed centre, --all, --top, --mu.
+"""
+The CLI's variant flags (issue 5): keep-out, finger radius, fixed centre, --all, --top, --mu.
 
 The top-level JSON fields keep their meaning and describe the best grasp;
 ``--all`` / ``--top K`` add ``grasps`` (same per-grasp fields, best first);
@@ -35,13 +36,12 @@ The top-level JSON fields keep their meaning and describe the best grasp;
 
 import json
 
-import numpy as np
-import pytest
-
+from cli_support import assert_one_error_line, CONTRACT, write
 from grasp3_core import DEFAULT_PART, plan, solve
 from grasp3_core.plan import PlanOptions
+import numpy as np
 from polygons import regular
-from test_cli import CONTRACT, assert_one_error_line, cli_in, write  # noqa: F401  (fixture)
+import pytest
 
 PER_GRASP = set(CONTRACT) - {'time_s'}
 

@@ -26,7 +26,11 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Shared support of the ROS tests: skip rules, DDS isolation, the node as a process, a client.
+"""
+Helpers of the ROS tests: skip rules, DDS isolation, the node as a process, waiting, a client.
+
+The fixtures (``rclpy_context``, ``client_node``, ``grasp3_node``) and the skip of the whole
+folder are in conftest.py.
 
 The node runs as a separate process started from its installed executable
 (``<venv>/lib/grasp3/grasp3_node``); the test process is the client. DDS is isolated: a random
@@ -40,13 +44,14 @@ Without rclpy or the generated ``grasp3`` interfaces the ROS tests skip, except 
 from __future__ import annotations
 
 import os
+from pathlib import Path
 import random
+import shutil
 import signal
 import subprocess
 import sys
 import time
 import uuid
-from pathlib import Path
 
 import pytest
 
@@ -67,7 +72,7 @@ def require_ros() -> None:
 
 
 def node_executable() -> Path:
-    """The installed node executable: this venv's, else the ament index's (colcon, /opt/ros)."""
+    """Find the installed node executable: this venv's, else the ament index's (colcon)."""
     from grasp3_ros.demo import DemoError, node_executable as find
     try:
         return find()
@@ -77,8 +82,47 @@ def node_executable() -> Path:
         pytest.skip(str(exc))
 
 
+def require_ros2_tools() -> Path:
+    """
+    Skip (module or test) without launch_ros and the ``ros2`` command; return ``ros2``.
+
+    They come from ../shared/ros2-tools (scripts/test.sh installs them when that folder is
+    there, and sets ``GRASP3_REQUIRE_ROS2_TOOLS=1``: then a missing piece is an error).
+    """
+    required = os.environ.get('GRASP3_REQUIRE_ROS2_TOOLS') == '1'
+    if required:
+        __import__('launch_ros')            # must be there: fail loudly
+    else:
+        pytest.importorskip('launch_ros', reason='launch_ros is not installed (CI installs '
+                                                 '../shared/ros2-tools: scripts/test.sh)')
+    local = Path(sys.executable).parent / 'ros2'
+    found = local if local.is_file() else shutil.which('ros2')
+    if found is None:
+        if required:
+            raise FileNotFoundError('GRASP3_REQUIRE_ROS2_TOOLS=1 but no ros2 command')
+        pytest.skip('the ros2 command is not installed', allow_module_level=True)
+    return Path(found)
+
+
+def ros2_environment() -> dict[str, str]:
+    """
+    Copy this environment, with the node's install prefix first in ``AMENT_PREFIX_PATH``.
+
+    The ``ros2`` verbs and launch_ros find the package through the ament index; the tools'
+    folder goes first on ``PATH``, as the kit's env.sh does.
+    """
+    prefix = str(node_executable().parents[2])
+    env = dict(os.environ)
+    paths = [p for p in env.get('AMENT_PREFIX_PATH', '').split(os.pathsep) if p]
+    if prefix not in paths:
+        env['AMENT_PREFIX_PATH'] = os.pathsep.join([prefix, *paths])
+    env['PATH'] = os.pathsep.join([str(Path(sys.executable).parent), env.get('PATH', '')])
+    return env
+
+
 class NodeProcess:
-    """The grasp3 node in a process of its own, in a fresh namespace.
+    """
+    The grasp3 node in a process of its own, in a fresh namespace.
 
     ``name(x)`` gives the fully qualified name of the node's topic/service ``x``.
     """
@@ -114,10 +158,36 @@ class NodeProcess:
             raise AssertionError(f'the node did not stop within {timeout} s of signal {sig}')
         return self.process.returncode
 
+    def cpu_seconds(self) -> float:
+        """CPU time (user + system, seconds) the node process has used so far (Linux /proc)."""
+        fields = Path(f'/proc/{self.process.pid}/stat').read_text().rsplit(')', 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+
+    def wait_busy(self, cpu_seconds: float = 0.2, timeout: float = 20.0) -> bool:
+        """Wait until the node has used ``cpu_seconds`` more CPU time: a plan is under way."""
+        start = self.cpu_seconds()
+        return wait_for(lambda: not self.alive() or self.cpu_seconds() - start >= cpu_seconds,
+                        timeout)
+
     def wait_exit(self, timeout: float = 15.0) -> int:
         """Wait for the process to end by itself; return its status."""
         self.stdout, self.stderr = self.process.communicate(timeout=timeout)
         return self.process.returncode
+
+
+def wait_for(predicate, timeout: float = 10.0, interval: float = 0.02) -> bool:
+    """
+    Poll ``predicate()`` until it is true or ``timeout`` seconds pass; return its last value.
+
+    The condition-based wait of the ROS tests (no fixed sleeps): it returns as soon as the
+    condition holds, and ``timeout`` only bounds a hang.
+    """
+    deadline = time.monotonic() + timeout
+    while True:
+        value = predicate()
+        if value or time.monotonic() > deadline:
+            return value
+        time.sleep(interval)
 
 
 def spin_until(node, predicate, timeout: float = 10.0, executor=None) -> bool:
@@ -135,7 +205,8 @@ def spin_until(node, predicate, timeout: float = 10.0, executor=None) -> bool:
 
 
 def call(node, client, request, timeout: float = 20.0, executor=None):
-    """Call a service and return its response (fail the test on a time-out).
+    """
+    Call a service and return its response (fail the test on a time-out).
 
     ``executor``: spin that one instead of rclpy's global executor (needed in a second thread).
     """
@@ -148,35 +219,6 @@ def call(node, client, request, timeout: float = 20.0, executor=None):
         rclpy.spin_until_future_complete(node, future, timeout_sec=timeout)
     assert future.done(), f'{client.srv_name} did not answer within {timeout} s'
     return future.result()
-
-
-@pytest.fixture(scope='module')
-def rclpy_context():
-    """rclpy initialised for the test process (one context per test module)."""
-    import rclpy
-    from rclpy.signals import SignalHandlerOptions
-    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
-    yield
-    rclpy.try_shutdown()
-
-
-@pytest.fixture(scope='module')
-def client_node(rclpy_context):
-    """A plain rclpy node of the test process, to call services and subscribe."""
-    import rclpy
-    node = rclpy.create_node(f'grasp3_test_{uuid.uuid4().hex[:8]}')
-    yield node
-    node.destroy_node()
-
-
-@pytest.fixture(scope='module')
-def grasp3_node():
-    """The node under test, one process per test module; it must stop cleanly at the end."""
-    proc = NodeProcess()
-    yield proc
-    status = proc.stop()
-    assert status == 0, f'node exit status {status}; stderr:\n{proc.stderr}'
-    assert 'Traceback' not in proc.stderr, proc.stderr
 
 
 def plan_client(node, grasp3):
@@ -213,8 +255,11 @@ def set_parameter(node, grasp3, name, value, type_=None):
 
 
 def matrix_of_quaternion(q):
-    """Rotation matrix (columns: the rotated x, y, z axes) of a quaternion: a
-    ``geometry_msgs/Quaternion`` or a sequence (x, y, z, w)."""
+    """
+    Give the rotation matrix (columns: the rotated x, y, z axes) of a quaternion.
+
+    ``q``: a ``geometry_msgs/Quaternion`` or a sequence (x, y, z, w).
+    """
     import numpy as np
     x, y, z, w = (q.x, q.y, q.z, q.w) if hasattr(q, 'w') else q
     return np.array([

@@ -28,27 +28,21 @@
 
 """grasp3_ros.conversions: message ↔ float64 arrays, the polygon's plane, poses (no node)."""
 
+from geometry_msgs.msg import Point, Point32, Polygon
+from grasp3_core import (DEFAULT_PART, InvalidCenterError, InvalidKeepOutError,
+                         NonFiniteCoordinateError, NonPlanarError, plan, PlanOptions, solve)
+from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, keep_out_in_plane,
+                                    plan_options_from_request, plane_of_points, point_in_plane,
+                                    points_from_msg, points_in_plane, polygon_msg_from_points,
+                                    pose_from_contact, quaternion_from_matrix)
 import numpy as np
 import pytest
-
-import ros_support
 from ros_support import matrix_of_quaternion
-
-ros_support.require_ros()
-
-from grasp3_core import (DEFAULT_PART, InvalidCenterError, InvalidKeepOutError,  # noqa: E402
-                         NonFiniteCoordinateError, NonPlanarError, PlanOptions, plan, solve)
-from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg,  # noqa: E402
-                                    keep_out_in_plane, plan_options_from_request,
-                                    plane_of_points, point_in_plane, points_from_msg,
-                                    points_in_plane, polygon_msg_from_points,
-                                    pose_from_contact, quaternion_from_matrix)
-from geometry_msgs.msg import Point, Point32, Polygon  # noqa: E402
-from std_msgs.msg import Header  # noqa: E402
+from std_msgs.msg import Header
 
 
 def rotation(seed):
-    """A random proper rotation matrix."""
+    """Draw a random proper rotation matrix."""
     q, r = np.linalg.qr(np.random.default_rng(seed).normal(size=(3, 3)))
     q *= np.sign(np.diag(r))
     return q if np.linalg.det(q) > 0 else -q
@@ -185,7 +179,7 @@ def polygon_msg(points):
 
 
 def tilted(seed=3, offset=(0.5, -0.2, 1.0)):
-    """A rotation, an offset, and a function lifting 2-D points into that plane."""
+    """Give a rotation, an offset, and a function lifting 2-D points into that plane."""
     R = rotation(seed)
     off = np.asarray(offset, dtype=float)
     return R, off, lambda xy: np.c_[xy, np.zeros(len(xy))] @ R.T + off

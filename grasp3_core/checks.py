@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Checks of API arguments: clean Python numbers out, a specific Grasp3Error for anything else.
+"""
+Checks of API arguments: clean Python numbers out, a specific Grasp3Error for anything else.
 
 Every public function of grasp3_core that takes a number, a count or a flag checks it here, so
 that a bad argument (a string, None, a bool where a number is meant, a complex number, an
@@ -50,7 +51,8 @@ __all__ = ['check_count', 'check_flag', 'check_points', 'check_real', 'describe'
 
 
 def describe(value: Any, limit: int = 40) -> str:
-    """A short plain-text description of ``value`` for an error message.
+    """
+    Describe ``value`` in short plain text for an error message.
 
     Numbers print as Python numbers (``nan``, ``1e+400`` for a huge integer), never as
     ``np.float64(...)``; other values as their type and a shortened repr.
@@ -96,7 +98,8 @@ def _number(value: Any, name: str, error: type[Grasp3Error]) -> float:
 def check_real(value: Any, name: str, *, minimum: float | None = None,
                exclusive: bool = False, maximum: float | None = None,
                error: type[Grasp3Error] = InvalidParameterError) -> float:
-    """``value`` as a finite Python float within the given bounds, or ``error``.
+    """
+    ``value`` as a finite Python float within the given bounds, or ``error``.
 
     Parameters
     ----------
@@ -119,6 +122,7 @@ def check_real(value: Any, name: str, *, minimum: float | None = None,
     Traceback (most recent call last):
     ...
     grasp3_core.errors.InvalidParameterError: mu must be finite and > 0, got 0
+
     """
     x = _number(value, name, error)
     in_range = math.isfinite(x)
@@ -141,7 +145,8 @@ def check_real(value: Any, name: str, *, minimum: float | None = None,
 
 def check_count(value: Any, name: str, *, minimum: int = 0, maximum: int | None = None,
                 error: type[Grasp3Error] = InvalidParameterError) -> int:
-    """``value`` as a Python int within ``[minimum, maximum]``, or ``error``.
+    """
+    ``value`` as a Python int within ``[minimum, maximum]``, or ``error``.
 
     Whole numbers only: bools, floats (also ``2.0``), strings and None are refused.
 
@@ -164,7 +169,8 @@ def check_count(value: Any, name: str, *, minimum: int = 0, maximum: int | None 
 
 def check_flag(value: Any, name: str,
                error: type[Grasp3Error] = InvalidParameterError) -> bool:
-    """``value`` as a bool (Python or numpy bool only), or ``error``.
+    """
+    ``value`` as a bool (Python or numpy bool only), or ``error``.
 
     >>> check_flag(False, 'all_optimal')
     False
@@ -180,7 +186,8 @@ def _is_real(v: Any) -> bool:
 
 def check_points(value: Any, name: str = 'vertices', *, dim: int = 2,
                  error: type[Grasp3Error] = MalformedVerticesError) -> npt.NDArray[np.float64]:
-    """``value`` as a new (n, dim) float64 array of real coordinates, or ``error``.
+    """
+    ``value`` as a new (n, dim) float64 array of real coordinates, or ``error``.
 
     Accepts a numpy array of integers or floats, or a sequence of rows, each a sequence of
     ``dim`` real numbers. Refuses bools, strings, None, complex numbers, ragged or empty rows,

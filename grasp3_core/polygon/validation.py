@@ -200,6 +200,7 @@ def check_range(V: FloatArray, what: str = 'vertex', *, context: str = '') -> fl
         Naming the offending point or the radius and the bound.
     RepeatedVertexError
         All points coincide (radius 0).
+
     """
     A = np.abs(V)
     i, j = np.unravel_index(int(np.argmax(A)), A.shape)

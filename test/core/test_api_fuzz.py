@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The Python API refuses every bad argument with a Grasp3Error subclass (hypothesis fuzzing).
+"""
+The Python API refuses every bad argument with a Grasp3Error subclass (hypothesis fuzzing).
 
 Claims: whatever ``plan()`` and ``solve()`` are given (strings, None, bools where numbers are
 meant, complex numbers, integers too large for a float, NaN limits, empty or ragged rows,
@@ -39,12 +40,11 @@ from __future__ import annotations
 import math
 import warnings
 
+from grasp3_core import Grasp3Error, plan, PlanOptions, solve
 from hypothesis import given, HealthCheck, settings
 from hypothesis import strategies as st
 import numpy as np
 import pytest
-
-from grasp3_core import Grasp3Error, plan, PlanOptions, solve
 
 BASE = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.3, 1.4]]
 
@@ -134,12 +134,13 @@ def test_bad_vertices_are_malformed(v):
 
 @pytest.mark.parametrize('kw, match', [
     ({'mu': 'x'}, 'mu must be a number'),
-    ({'finger_radius': 10 ** 400}, 'finger radius is too large: an integer of 401 digits'),
+    ({'finger_radius': 10 ** 400}, 'finger radius is too large: an integer of 401 digit'),
     ({'keep_out': 5}, 'keep_out'),
     ({'max_vertices': None}, 'max_vertices'),
     ({'max_vertices': math.nan}, 'max_vertices'),
     ({'top': True}, 'top must be a whole number'),
-    ({'top': 2 ** 64}, r'top must be a whole number >= 0 and <= 4294967295, got 18446744073709551616'),
+    ({'top': 2 ** 64},
+     r'top must be a whole number >= 0 and <= 4294967295, got 18446744073709551616'),
     ({'eps': math.nan}, 'eps must be a finite number >= 0, got nan'),
 ])
 def test_bad_options_name_the_option(kw, match):

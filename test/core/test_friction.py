@@ -37,15 +37,14 @@ force-closure triples are generated directly (normals, signed distances
 
 import math
 
-from hypothesis import assume, given, settings
-from hypothesis import strategies as st
-
 from grasp3_core import Grasp3Error, plan, PlanOptions, solve, validate_polygon
 from grasp3_core.geometry.metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
 from grasp3_core.three_finger.friction import (closure_lower_bound, cone_wrenches,
                                                friction_quality, FrictionQuality, hull_quality,
                                                InvalidParameterError, paper_bound,
                                                printed_paper_bound, support_function)
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 import numpy as np
 from polygons import random_convex, random_star, regular, transform
 import pytest
@@ -469,7 +468,8 @@ def test_the_guaranteed_bound_never_exceeds_the_quality_over_the_valid_torque_le
 @pytest.mark.parametrize('ratio', [1e-300, 1e-7, 2e6, 1e300])
 def test_a_torque_length_outside_the_valid_range_is_refused(ratio):
     P = regular(5, r=0.05)
-    with pytest.raises(InvalidParameterError, match=r'torque_length .* is outside 1e-06\.\.1e\+06'):
+    with pytest.raises(InvalidParameterError,
+                       match=r'torque_length .* is outside 1e-06\.\.1e\+06'):
         plan(P, PlanOptions(mu=0.3, torque_length=0.05 * ratio))
     with pytest.raises(InvalidParameterError, match='outside'):
         friction_quality(solve(P), 0.3, 0.05 * ratio)

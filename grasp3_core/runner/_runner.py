@@ -1,0 +1,517 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+A bounded pool of worker processes: per-task deadline, memory limit, cancel, shutdown.
+
+Each of the ``workers`` slots owns one thread here and one worker process
+(:mod:`grasp3_core.runner._worker`, a fresh ``python -P`` that imports ``grasp3_core`` only,
+in a process group of its own and ignoring SIGINT). Tasks wait in one FIFO queue; a slot takes
+the next, sends it to its worker and waits for the reply, at most ``timeout`` seconds of
+running time. A task past its deadline, a cancelled running task and every task at
+:meth:`Runner.shutdown` get their worker killed (SIGKILL) at once; the slot starts a fresh
+worker for the next task. A worker that exceeds the task's memory limit answers ``memory``
+and is replaced too. Outcomes are values (:class:`Outcome`), never exceptions, so that a
+caller (the ROS node, ``grasp3 batch``) answers every request. Bounds: docs/ros.md.
+
+Why processes and not threads: Python threads cannot be stopped, and the interpreter's memory
+cannot be limited per request; a process can be killed at any moment, and the kernel enforces
+its ``RLIMIT_DATA``.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+import logging
+from multiprocessing.connection import Connection
+import os
+import pickle
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+from typing import Any, Callable, Generic, Literal, TypeVar
+
+from ._worker import EXIT_OUT_OF_MEMORY
+
+__all__ = ['Outcome', 'Runner', 'Status', 'Task']
+
+T = TypeVar('T')
+
+#: How a task ended.
+Status = Literal['ok', 'error', 'timeout', 'memory', 'cancelled', 'crashed', 'shutdown']
+#: Largest reply accepted from a worker when the task has no memory limit [bytes].
+_MAX_REPLY_BYTES = 2**30
+#: Environment defaults of the workers: one thread each (the pool is the parallelism).
+_WORKER_ENV = {'OPENBLAS_NUM_THREADS': '1', 'OMP_NUM_THREADS': '1', 'MKL_NUM_THREADS': '1'}
+_WORKER_CODE = ('import signal; signal.signal(signal.SIGINT, signal.SIG_IGN); '
+                'from grasp3_core.runner._worker import main; main()')
+_log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class Outcome(Generic[T]):
+    """
+    How one task ended.
+
+    Attributes
+    ----------
+    status : Status
+        ``ok`` (``value`` holds the return value), ``error`` (the function raised: ``error``
+        is the exception, re-created in this process, or None when it did not pickle),
+        ``timeout``, ``memory`` (the worker's memory limit was hit, or the worker was killed by
+        SIGKILL from outside, as the kernel's OOM killer does), ``cancelled``, ``crashed``
+        (the worker died otherwise) or ``shutdown`` (the runner was shut down first).
+    value : T or None
+        The function's return value (``ok`` only).
+    error : BaseException or None
+        The exception the function raised (``error`` only).
+    message : str
+        One line for a user: the exception's text, or what happened
+        (``timed out after 2 s``, ``ran out of memory (worker limit 512 MB)``, ...).
+    traceback : str
+        The worker's traceback of ``error`` ('' otherwise).
+    warnings : tuple of str
+        Distinct warnings the task raised in the worker (``'RuntimeWarning: ...'``), at most 20.
+    waited, elapsed : float
+        Seconds in the queue, and seconds running in a worker (0 if it never ran).
+
+    """
+
+    status: Status
+    value: T | None = None
+    error: BaseException | None = None
+    message: str = ''
+    traceback: str = ''
+    warnings: tuple[str, ...] = ()
+    waited: float = 0.0
+    elapsed: float = 0.0
+
+    @property
+    def ok(self) -> bool:
+        """Tell whether the function returned (``status == 'ok'``)."""
+        return self.status == 'ok'
+
+
+class Task(Generic[T]):
+    """
+    One submitted call: its phase, its :class:`Outcome` once done, and cancel.
+
+    Made by :meth:`Runner.submit`. Thread-safe.
+    """
+
+    def __init__(self, runner: Runner, fn: Callable[..., T], args: tuple[Any, ...],
+                 kwargs: dict[str, Any], timeout: float | None,
+                 memory_mb: float | None) -> None:
+        self._runner = runner
+        self.fn, self.args, self.kwargs = fn, args, kwargs
+        #: Deadline on running time [s], None: none.
+        self.timeout = timeout
+        #: Memory limit of the worker for this task [MiB], None: none.
+        self.memory_mb = memory_mb
+        self.submitted = time.monotonic()
+        self.started: float | None = None
+        self._slot: _Slot | None = None
+        self._cancel_requested = False
+        self._outcome: Outcome[T] | None = None
+        self._done = threading.Event()
+        self._callbacks: list[Callable[[Task[T]], None]] = []
+
+    @property
+    def phase(self) -> Literal['queued', 'running', 'done']:
+        """``queued`` (waiting for a free worker), ``running`` or ``done``."""
+        if self._done.is_set():
+            return 'done'
+        return 'queued' if self.started is None else 'running'
+
+    @property
+    def outcome(self) -> Outcome[T] | None:
+        """Return the outcome, or None while not done."""
+        return self._outcome
+
+    def elapsed(self) -> float:
+        """Seconds since submission."""
+        return time.monotonic() - self.submitted
+
+    def done(self) -> bool:
+        """Tell whether the task has an outcome."""
+        return self._done.is_set()
+
+    def wait(self, timeout: float | None = None) -> bool:
+        """Block until done or ``timeout`` seconds passed; return :meth:`done`."""
+        return self._done.wait(timeout)
+
+    def result(self, timeout: float | None = None) -> Outcome[T]:
+        """
+        Return the outcome, waiting for it at most ``timeout`` seconds (None: as long as it takes).
+
+        Raises
+        ------
+        TimeoutError
+            Not done within ``timeout``.
+
+        """
+        if not self._done.wait(timeout):
+            raise TimeoutError(f'task not done within {timeout} s')
+        assert self._outcome is not None
+        return self._outcome
+
+    def cancel(self) -> bool:
+        """
+        Cancel: a queued task leaves the queue, a running one has its worker killed at once.
+
+        Returns
+        -------
+        bool
+            False when the task was already done (its outcome stands).
+
+        """
+        return self._runner._cancel(self)
+
+    def add_done_callback(self, fn: Callable[[Task[T]], None]) -> None:
+        """Call ``fn(task)`` once done (at once when done already), in the finishing thread."""
+        with self._runner._cond:
+            if not self._done.is_set():
+                self._callbacks.append(fn)
+                return
+        self._call(fn)
+
+    def _call(self, fn: Callable[[Task[T]], None]) -> None:
+        try:
+            fn(self)
+        except Exception:   # noqa: BLE001 -- a callback's bug must not stop a slot
+            _log.exception('grasp3_core.runner: a done callback raised')
+
+    def _finish(self, status: Status, **fields: Any) -> bool:
+        """Set the outcome once (later calls do nothing and return False)."""
+        with self._runner._cond:
+            if self._done.is_set():
+                return False
+            now = time.monotonic()
+            start = self.started if self.started is not None else now
+            self._outcome = Outcome(status=status, waited=start - self.submitted,
+                                    elapsed=now - start, **fields)
+            self._done.set()
+            callbacks, self._callbacks = self._callbacks, []
+            self._slot = None
+        for fn in callbacks:
+            self._call(fn)
+        return True
+
+
+class _Slot:
+    """One worker process and the thread here that feeds it."""
+
+    def __init__(self, runner: Runner, index: int) -> None:
+        self.runner = runner
+        self.index = index
+        self.proc: subprocess.Popen[bytes] | None = None
+        self.conn: Connection | None = None
+        self.thread = threading.Thread(target=self._loop, name=f'grasp3-runner-{index}',
+                                       daemon=True)
+
+    # -- the worker process
+    def start_worker(self) -> None:
+        """Start a fresh worker (the old one, if any, is killed and reaped first)."""
+        self.stop_worker()
+        ours, theirs = socket.socketpair()
+        try:
+            env = dict(os.environ)
+            for key, value in _WORKER_ENV.items():
+                env.setdefault(key, value)
+            self.proc = subprocess.Popen(
+                [self.runner.python, '-P', '-c', _WORKER_CODE, str(theirs.fileno()),
+                 str(os.getpid())],
+                pass_fds=(theirs.fileno(),), stdin=subprocess.DEVNULL,
+                stdout=subprocess.DEVNULL, env=env, process_group=0, close_fds=True)
+        except BaseException:
+            ours.close()
+            raise
+        finally:
+            theirs.close()
+        self.conn = Connection(ours.detach())
+
+    def alive(self) -> bool:
+        return self.proc is not None and self.proc.poll() is None
+
+    def kill_worker(self) -> None:
+        """SIGKILL the worker now (any thread); the slot's thread reaps it."""
+        proc = self.proc
+        if proc is not None and proc.poll() is None:
+            try:
+                proc.kill()
+            except OSError:
+                pass
+
+    def stop_worker(self) -> int | None:
+        """Kill and reap the worker; return its exit status (None: there was none)."""
+        proc, conn = self.proc, self.conn
+        self.proc = self.conn = None
+        if conn is not None:
+            conn.close()
+        if proc is None:
+            return None
+        if proc.poll() is None:
+            try:
+                proc.kill()
+            except OSError:
+                pass
+        return proc.wait()
+
+    # -- the thread
+    def _loop(self) -> None:
+        # Blocked here, SIGINT stays blocked in the workers this thread starts (the mask is
+        # inherited through exec): a Ctrl-C cannot reach a worker even while its interpreter
+        # starts, before it sets SIG_IGN. The node's own SIGINT handling is unaffected (Python
+        # runs signal handlers in the main thread).
+        if hasattr(signal, 'pthread_sigmask'):
+            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        runner = self.runner
+        while True:
+            if not self.alive() and not runner._closing:
+                try:
+                    self.start_worker()
+                except OSError as exc:
+                    _log.error('grasp3_core.runner: cannot start a worker: %s', exc)
+            task = runner._take(self)
+            if task is None:
+                break
+            try:
+                self._run(task)
+            except Exception as exc:   # noqa: BLE001 -- the task is answered whatever happens
+                self.stop_worker()
+                task._finish('crashed', message=f'internal error of the runner: {exc!r}')
+        self.stop_worker()
+
+    def _run(self, task: Task[Any]) -> None:
+        if not self.alive():
+            try:
+                self.start_worker()
+            except OSError as exc:
+                task._finish('crashed', message=f'cannot start a worker process: {exc}')
+                return
+        assert self.conn is not None
+        limit = None if task.memory_mb is None else int(task.memory_mb * 2**20)
+        try:
+            payload = pickle.dumps((task.fn, task.args, task.kwargs, limit),
+                                   protocol=pickle.HIGHEST_PROTOCOL)
+        except Exception as exc:   # noqa: BLE001 -- e.g. a lambda: the caller's error
+            task._finish('error', error=None, message=f'cannot send the task to a worker: {exc}')
+            return
+        try:
+            self.conn.send_bytes(payload)
+        except OSError:
+            self._died(task)
+            return
+        del payload
+        deadline = None if task.timeout is None else task.started + task.timeout  # type: ignore
+        max_reply = _MAX_REPLY_BYTES if limit is None else max(limit, 2**26)
+        while True:
+            remaining = None if deadline is None else deadline - time.monotonic()
+            if remaining is not None and remaining <= 0:
+                self.stop_worker()
+                task._finish('timeout', message=f'timed out after {task.timeout:g} s '
+                                                '(the plan was stopped)')
+                return
+            if self.conn.poll(remaining):
+                break
+        try:
+            reply = pickle.loads(self.conn.recv_bytes(max_reply))
+        except (EOFError, ConnectionError):
+            self._died(task)
+            return
+        except OSError:      # longer than max_reply
+            self.stop_worker()
+            text = f'ran out of memory: the result is larger than {max_reply / 2**20:g} MB'
+            task._finish('memory', message=text)
+            return
+        kind = reply[0]
+        if kind == 'ok':
+            task._finish('ok', value=reply[1], warnings=reply[2])
+        elif kind == 'error':
+            _, error, name, text, tb, notes = reply
+            task._finish('error', error=error, message=text or name, traceback=tb,
+                         warnings=notes)
+        else:
+            self.stop_worker()      # its heap may be fragmented near the limit: a fresh one
+            task._finish('memory', message=reply[1])
+
+    def _died(self, task: Task[Any]) -> None:
+        """Answer a task whose worker went before replying: cancel, shutdown, memory, crash."""
+        status = self.stop_worker()
+        if task._cancel_requested:
+            task._finish('cancelled', message='cancelled')
+        elif self.runner._closing:
+            task._finish('shutdown', message='the runner is shutting down')
+        elif status == -signal.SIGKILL or status == EXIT_OUT_OF_MEMORY:
+            mb = 'none' if task.memory_mb is None else f'{task.memory_mb:g} MB'
+            task._finish('memory', message=f'ran out of memory: the worker was killed '
+                                           f'(worker limit {mb})')
+        else:
+            how = (f'signal {signal.Signals(-status).name}' if status is not None and status < 0
+                   else f'exit status {status}')
+            task._finish('crashed', message=f'the worker process died ({how})')
+
+
+class Runner:
+    """
+    A pool of ``workers`` worker processes that run picklable calls with bounds.
+
+    Parameters
+    ----------
+    workers : int
+        Number of worker processes, hence of tasks running at once (>= 1).
+    python : str
+        Interpreter of the workers (default: this one). It must import ``grasp3_core``.
+
+    Notes
+    -----
+    The function of a task and its arguments are pickled: the function must be importable in a
+    fresh interpreter that has only ``grasp3_core`` and the standard library (``grasp3_core.plan``
+    and its :class:`~grasp3_core.PlanOptions` are), and so must the return value.
+
+    Examples
+    --------
+    >>> with Runner(1) as runner:
+    ...     outcome = runner.run(pow, 2, 10, timeout=30)
+    >>> outcome.status, outcome.value
+    ('ok', 1024)
+
+    """
+
+    def __init__(self, workers: int = 2, *, python: str = sys.executable) -> None:
+        if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+            raise ValueError(f'workers must be a whole number >= 1, got {workers!r}')
+        self.python = python
+        self._cond = threading.Condition()
+        self._queue: deque[Task[Any]] = deque()
+        self._closing = False
+        self._slots = [_Slot(self, i) for i in range(workers)]
+        for slot in self._slots:
+            slot.thread.start()
+
+    @property
+    def workers(self) -> int:
+        """Return the number of worker slots."""
+        return len(self._slots)
+
+    def pids(self) -> list[int]:
+        """Return the process ids of the live workers."""
+        return [s.proc.pid for s in self._slots if s.proc is not None and s.alive()]
+
+    def queued(self) -> int:
+        """Return the number of tasks waiting for a free worker."""
+        with self._cond:
+            return len(self._queue)
+
+    def submit(self, fn: Callable[..., T], /, *args: Any, timeout: float | None = None,
+               memory_mb: float | None = None, **kwargs: Any) -> Task[T]:
+        """
+        Queue ``fn(*args, **kwargs)``; return its :class:`Task` at once.
+
+        Parameters
+        ----------
+        fn : callable
+            A picklable function (see the class notes).
+        timeout : float or None
+            Deadline on running time [s] (time in the queue does not count); None: none.
+        memory_mb : float or None
+            The worker's ``RLIMIT_DATA`` for this task [MiB]; None: unlimited.
+
+        After :meth:`shutdown` the task is done at once with status ``shutdown``.
+
+        """
+        task: Task[T] = Task(self, fn, args, kwargs, timeout, memory_mb)
+        with self._cond:
+            if not self._closing:
+                self._queue.append(task)
+                self._cond.notify()
+                return task
+        task._finish('shutdown', message='the runner is shutting down')
+        return task
+
+    def run(self, fn: Callable[..., T], /, *args: Any, timeout: float | None = None,
+            memory_mb: float | None = None, **kwargs: Any) -> Outcome[T]:
+        """:meth:`submit` and wait for the outcome."""
+        return self.submit(fn, *args, timeout=timeout, memory_mb=memory_mb,
+                           **kwargs).result()
+
+    def _take(self, slot: _Slot) -> Task[Any] | None:
+        with self._cond:
+            while not self._queue and not self._closing:
+                self._cond.wait()
+            if self._closing:
+                return None
+            task = self._queue.popleft()
+            task.started = time.monotonic()
+            task._slot = slot
+            return task
+
+    def _cancel(self, task: Task[Any]) -> bool:
+        with self._cond:
+            if task.done():
+                return False
+            task._cancel_requested = True
+            slot = task._slot
+            if slot is None:
+                self._queue.remove(task)
+        if slot is None:
+            return task._finish('cancelled', message='cancelled')
+        slot.kill_worker()
+        return True
+
+    def shutdown(self, timeout: float = 1.0) -> None:
+        """
+        Answer every task (``shutdown``), kill every worker, and stop the slots' threads.
+
+        Waits at most ``timeout`` seconds for the threads; idempotent.
+        """
+        with self._cond:
+            already = self._closing
+            self._closing = True
+            queued = list(self._queue)
+            self._queue.clear()
+            self._cond.notify_all()
+        for task in queued:
+            task._finish('shutdown', message='the runner is shutting down')
+        if already:
+            return
+        for slot in self._slots:
+            slot.kill_worker()
+        end = time.monotonic() + timeout
+        for slot in self._slots:
+            slot.thread.join(max(0.0, end - time.monotonic()))
+
+    def __enter__(self) -> Runner:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.shutdown()

@@ -1,0 +1,287 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+grasp3_core.runner: plans in worker processes, bounded by deadline, memory, cancel, shutdown.
+
+Tasks here are standard-library or grasp3_core functions: a worker is a fresh interpreter that
+imports nothing else (the test module is not importable there, by design).
+"""
+
+import os
+import pickle
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+import warnings
+
+from grasp3_core import DEFAULT_PART, plan, PlanOptions, SelfIntersectionError
+from grasp3_core.runner import Runner, worker_info
+import numpy as np
+import pytest
+
+#: Ceiling for waits that must not hang (never a performance claim).
+HANG = 30.0
+
+
+def _gone(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    return False
+
+
+def _wait_gone(pid: int, timeout: float = HANG) -> bool:
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if _gone(pid):
+            return True
+        time.sleep(0.02)
+    return False
+
+
+@pytest.fixture
+def runner():
+    r = Runner(2)
+    yield r
+    r.shutdown()
+
+
+def test_plan_in_a_worker_equals_the_plan_here(runner):
+    options = PlanOptions(top=5, mu=0.4)
+    here = plan(DEFAULT_PART, options)
+    outcome = runner.run(plan, DEFAULT_PART, options, timeout=HANG, memory_mb=1024)
+    assert outcome.status == 'ok' and outcome.ok, outcome.message
+    there = outcome.value
+    assert there.best.edges == here.best.edges
+    assert there.best.rho_con == here.best.rho_con
+    np.testing.assert_array_equal(there.best.contacts, here.best.contacts)
+    assert [g.edges for g in there.grasps] == [g.edges for g in here.grasps]
+    assert there.friction[0].quality == here.friction[0].quality
+    assert there.truncated == here.truncated is False
+
+
+def test_plan_results_pickle_round_trip():
+    p = plan(DEFAULT_PART, PlanOptions(top=3, max_grasps=2, mu=0.2))
+    q = pickle.loads(pickle.dumps(p))
+    assert q.truncated and len(q.grasps) == 2
+    assert q.best.edges == p.best.edges and q.options == p.options
+
+
+def test_a_grasp3_error_comes_back_as_itself(runner):
+    outcome = runner.run(plan, [[0, 0], [1, 1], [1, 0], [0, 1]], timeout=HANG)
+    assert outcome.status == 'error'
+    assert isinstance(outcome.error, SelfIntersectionError)
+    assert outcome.message == 'edges 0 and 2 cross'
+    assert 'SelfIntersectionError' in outcome.traceback
+
+
+def test_another_error_keeps_its_type_and_traceback(runner):
+    outcome = runner.run(int, 'x', timeout=HANG)
+    assert outcome.status == 'error' and isinstance(outcome.error, ValueError)
+    assert "invalid literal for int() with base 10: 'x'" in outcome.message
+    assert 'Traceback' in outcome.traceback
+
+
+def test_a_task_that_does_not_pickle_is_an_error_not_a_hang(runner):
+    outcome = runner.run(lambda: 1, timeout=HANG)
+    assert outcome.status == 'error' and 'cannot send the task to a worker' in outcome.message
+
+
+def test_timeout_kills_the_worker_and_a_fresh_one_serves_the_next():
+    with Runner(1) as r:
+        before = r.run(worker_info, timeout=HANG).value.pid
+        outcome = r.run(time.sleep, 60, timeout=0.3)
+        assert outcome.status == 'timeout'
+        assert outcome.message == 'timed out after 0.3 s (the plan was stopped)'
+        assert outcome.elapsed >= 0.3
+        assert _wait_gone(before)
+        after = r.run(worker_info, timeout=HANG).value.pid
+        assert after != before
+        assert r.run(pow, 3, 3, timeout=HANG).value == 27
+
+
+def test_the_timeout_counts_running_time_not_the_queue():
+    with Runner(1) as r:
+        first = r.submit(time.sleep, 0.5, timeout=HANG)
+        second = r.submit(pow, 2, 5, timeout=0.4)       # waits ~0.5 s, then runs at once
+        assert second.result(HANG).status == 'ok' and second.result().value == 32
+        assert first.result(HANG).status == 'ok'
+        assert second.result().waited > 0.2
+
+
+def test_the_memory_limit_answers_ran_out_of_memory_and_the_pool_goes_on(runner):
+    outcome = runner.run(bytearray, 2 * 2**30, timeout=HANG, memory_mb=256)
+    assert outcome.status == 'memory'
+    assert outcome.message == 'ran out of memory (worker limit 256 MB)'
+    assert runner.run(bytearray, 10, timeout=HANG, memory_mb=256).value == bytearray(10)
+
+
+def test_the_limit_is_the_tasks_and_applies_in_the_worker(runner):
+    info = runner.run(worker_info, timeout=HANG, memory_mb=300).value
+    assert info.data_limit_mb == 300
+    assert runner.run(worker_info, timeout=HANG).value.data_limit_mb is None
+
+
+def test_a_worker_killed_from_outside_answers_ran_out_of_memory(runner):
+    # What the kernel's OOM killer does: SIGKILL (here the worker sends it to itself).
+    outcome = runner.run(signal.raise_signal, signal.SIGKILL, timeout=HANG, memory_mb=512)
+    assert outcome.status == 'memory'
+    assert outcome.message.startswith('ran out of memory') and '512 MB' in outcome.message
+    assert runner.run(pow, 2, 3, timeout=HANG).value == 8
+
+
+def test_a_crashed_worker_is_answered_and_replaced(runner):
+    outcome = runner.run(os.abort, timeout=HANG)
+    assert outcome.status == 'crashed'
+    assert outcome.message == 'the worker process died (signal SIGABRT)'
+    assert runner.run(pow, 2, 4, timeout=HANG).value == 16
+
+
+def test_cancel_of_a_running_task_kills_its_worker_at_once(runner):
+    task = runner.submit(time.sleep, 60)
+    while task.phase != 'running':
+        time.sleep(0.01)
+    time.sleep(0.2)
+    pids = set(runner.pids())
+    assert task.cancel()
+    outcome = task.result(HANG)     # at once: the 60 s sleep is not waited for
+    assert outcome.status == 'cancelled' and outcome.message == 'cancelled'
+    assert outcome.elapsed < 60
+    killed = pids - set(runner.pids())
+    assert all(_wait_gone(p) for p in killed)
+    assert not task.cancel()        # done: the outcome stands
+    assert runner.run(pow, 2, 2, timeout=HANG).value == 4
+
+
+def test_cancel_of_a_queued_task_leaves_the_queue():
+    with Runner(1) as r:
+        running = r.submit(time.sleep, 0.5)
+        while running.phase != 'running':
+            time.sleep(0.01)
+        queued = r.submit(pow, 2, 6)
+        assert queued.phase == 'queued' and r.queued() == 1
+        assert queued.cancel()
+        assert queued.result(0).status == 'cancelled' and queued.result().elapsed == 0
+        assert r.queued() == 0
+        assert running.result(HANG).status == 'ok'
+
+
+def test_workers_run_at_once_and_the_rest_wait_their_turn():
+    with Runner(2) as r:
+        a, b, c = (r.submit(time.sleep, 0.6) for _ in range(3))
+        while not (a.phase == b.phase == 'running'):
+            assert not a.done() and not b.done()
+            time.sleep(0.01)
+        assert c.phase == 'queued'          # two workers: the third waits
+        assert c.result(HANG).status == 'ok'
+        assert c.outcome.waited > 0.3
+        assert a.done() and b.done()
+
+
+def test_done_callbacks_run_once_with_the_task(runner):
+    seen = []
+    task = runner.submit(pow, 2, 7)
+    task.add_done_callback(lambda t: seen.append(t.outcome.value))
+    task.wait(HANG)
+    task.add_done_callback(lambda t: seen.append(-t.outcome.value))   # done: at once
+    end = time.monotonic() + HANG
+    while len(seen) < 2 and time.monotonic() < end:
+        time.sleep(0.01)
+    assert sorted(seen) == [-128, 128]
+
+
+def test_warnings_of_a_task_are_returned_not_printed(runner, capfd):
+    outcome = runner.run(warnings.warn, 'overflow in multiply', RuntimeWarning, timeout=HANG)
+    assert outcome.status == 'ok'
+    assert outcome.warnings == ('RuntimeWarning: overflow in multiply',)
+    assert 'overflow' not in capfd.readouterr().err
+
+
+def test_workers_import_grasp3_core_only_and_ignore_sigint(runner):
+    info = runner.run(worker_info, timeout=HANG).value
+    assert 'grasp3_core' in info.modules and 'numpy' in info.modules
+    for name in ('rclpy', 'grasp3_ros', 'grasp3_cli', 'matplotlib', 'pytest'):
+        assert name not in info.modules
+    assert info.sigint_ignored
+    assert info.pid != os.getpid()
+
+
+def test_sigint_to_a_worker_does_not_stop_its_task(runner):
+    task = runner.submit(time.sleep, 0.6, timeout=HANG)
+    while task.phase != 'running':
+        time.sleep(0.01)
+    for pid in runner.pids():
+        os.kill(pid, signal.SIGINT)
+    assert task.result(HANG).status == 'ok'
+
+
+def test_shutdown_answers_every_task_and_kills_every_worker():
+    r = Runner(2)
+    running = [r.submit(time.sleep, 60) for _ in range(2)]
+    queued = r.submit(pow, 2, 2)
+    while not all(t.phase == 'running' for t in running):
+        time.sleep(0.01)
+    pids = r.pids()
+    assert len(pids) == 2
+    r.shutdown()
+    for task in (*running, queued):
+        outcome = task.result(0)        # answered by the time shutdown returns
+        assert outcome.status == 'shutdown'
+    assert all(_wait_gone(p) for p in pids)
+    assert r.pids() == []
+    late = r.submit(pow, 2, 2)
+    assert late.result(0).status == 'shutdown'
+    r.shutdown()                        # idempotent
+
+
+def test_workers_die_with_their_parent(tmp_path):
+    script = textwrap.dedent("""
+        import os, time
+        from grasp3_core.runner import Runner
+        r = Runner(2)
+        r.submit(time.sleep, 60)
+        while len(r.pids()) < 2:
+            time.sleep(0.01)
+        print(*r.pids(), flush=True)
+        os._exit(0)      # no shutdown: the kernel must end the workers
+    """)
+    out = subprocess.run([sys.executable, '-c', script], capture_output=True, text=True,
+                         timeout=HANG, check=True).stdout
+    pids = [int(p) for p in out.split()]
+    assert len(pids) == 2
+    assert all(_wait_gone(p) for p in pids)
+
+
+@pytest.mark.parametrize('bad', [0, -1, 1.5, True, '2'])
+def test_workers_must_be_a_positive_whole_number(bad):
+    with pytest.raises(ValueError, match='workers must be a whole number >= 1'):
+        Runner(bad)

@@ -53,8 +53,8 @@ import pickle
 import signal
 import sys
 import traceback
-import warnings
 from typing import Any, Callable
+import warnings
 
 __all__ = ['EXIT_OUT_OF_MEMORY', 'WorkerInfo', 'main', 'worker_info']
 

@@ -36,6 +36,7 @@ option(GRASP3_INSTALL_PYTHON "Install the grasp3_core, grasp3_cli and grasp3_ros
 find_package(ament_cmake REQUIRED)
 find_package(ament_cmake_python REQUIRED)
 find_package(rosidl_default_generators REQUIRED)
+find_package(action_msgs REQUIRED)
 find_package(geometry_msgs REQUIRED)
 find_package(std_msgs REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -43,7 +44,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Grasp.msg"
   "srv/PlanGrasp.srv"
-  DEPENDENCIES geometry_msgs std_msgs
+  "action/PlanGrasp.action"
+  DEPENDENCIES action_msgs geometry_msgs std_msgs
 )
 
 # The PyPI wheels' stale include directories (a no-op on a real ROS install): cmake/.
@@ -74,7 +76,7 @@ if(GRASP3_INSTALL_PYTHON)
   grasp3_install_script(grasp3 bin)
 endif()
 
-install(DIRECTORY launch config DESTINATION share/${PROJECT_NAME})
+install(DIRECTORY launch config rviz DESTINATION share/${PROJECT_NAME})
 
 if(BUILD_TESTING)
   find_package(ament_cmake_pytest QUIET)

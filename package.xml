@@ -6,7 +6,7 @@
   <description>
     Exact optimal three-finger frictionless grasps of planar polygons: a pure Python solver
     (grasp3_core), a CLI, and a ROS 2 node with its own interfaces (grasp3/msg/Grasp,
-    grasp3/srv/PlanGrasp).
+    grasp3/srv/PlanGrasp, grasp3/action/PlanGrasp).
   </description>
   <maintainer email="maintainers@grasp3.dev">grasp3 maintainers</maintainer>
   <license>BSD-3-Clause</license>
@@ -15,6 +15,7 @@
   <buildtool_depend>ament_cmake_python</buildtool_depend>
   <buildtool_depend>rosidl_default_generators</buildtool_depend>
 
+  <depend>action_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>std_msgs</depend>
 

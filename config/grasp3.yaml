@@ -6,3 +6,7 @@
     planarity_tolerance: 0.001  # [m] largest distance of a point from the fitted plane
     marker_scale: 0.005         # [m] shaft diameter of the contact arrows; other sizes follow it
     publish_markers: true       # publish grasp_markers (visualization_msgs/MarkerArray)
+    workers: 2                  # worker processes: plans running at once (start-up only)
+    plan_timeout: 10.0          # [s] a plan running longer is stopped: 'timed out'
+    worker_memory_mb: 2048      # [MiB] memory limit of each worker (RLIMIT_DATA), >= 256
+    max_grasps: 1000            # most grasps a top_k / all_optimal listing returns ('truncated')

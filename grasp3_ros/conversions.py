@@ -56,7 +56,7 @@ import numpy as np
 
 from geometry_msgs.msg import Point, Point32, PolygonStamped, Pose, Quaternion
 
-from grasp3_core import (GraspResult, InvalidCenterError, InvalidKeepOutError,
+from grasp3_core import (DEFAULT_MAX_GRASPS, GraspResult, InvalidCenterError, InvalidKeepOutError,
                          NonFiniteCoordinateError, NonPlanarError, PlanOptions)
 from grasp3_core.polygon import PlanarPolygon, plane_of_points, points_in_plane
 
@@ -168,22 +168,25 @@ def point_in_plane(point, plane: PlanarPolygon) -> np.ndarray:
                    dtype=np.float64).reshape(3)
     if not np.isfinite(p).all():
         raise InvalidCenterError(
-            f'centre has a non-finite coordinate ({p[0]!r}, {p[1]!r}, {p[2]!r})')
+            'centre has a non-finite coordinate '
+            f'({float(p[0])!r}, {float(p[1])!r}, {float(p[2])!r})')
     return plane.to_plane(p)[0]
 
 
 def plan_options_from_request(request, plane: PlanarPolygon, *, algorithm: str,
-                              max_vertices: int, tolerance: float):
+                              max_vertices: int, tolerance: float,
+                              max_grasps: int = DEFAULT_MAX_GRASPS):
     """The core's :class:`grasp3_core.PlanOptions` for a ``PlanGrasp`` request.
 
     Parameters
     ----------
-    request : grasp3.srv.PlanGrasp.Request, or None
-        None (the ``polygon`` topic path): the plain optimal grasp.
+    request : grasp3.srv.PlanGrasp.Request or grasp3.action.PlanGrasp.Goal, or None
+        The request's variants (the goal has the same fields). None (the ``polygon`` topic
+        path): the plain optimal grasp.
     plane : PlanarPolygon
         The request polygon's plane: keep-out polygons and the centre are mapped into its
         coordinates, the ones the core solves ``plane.xy`` in.
-    algorithm, max_vertices :
+    algorithm, max_vertices, max_grasps :
         The node's parameters.
     tolerance : float
         ``planarity_tolerance`` [m], for the keep-out points.
@@ -204,13 +207,15 @@ def plan_options_from_request(request, plane: PlanarPolygon, *, algorithm: str,
         ``use_center`` with a non-finite centre.
     """
     if request is None:
-        return PlanOptions(algorithm=algorithm, max_vertices=max_vertices), []
+        return PlanOptions(algorithm=algorithm, max_vertices=max_vertices,
+                           max_grasps=max_grasps), []
     keep_out = keep_out_in_plane(request.keep_out, plane, tolerance)
     center = point_in_plane(request.center, plane) if request.use_center else None
     mu = float(request.mu)
     torque_length = float(request.torque_length)
     options = PlanOptions(
-        algorithm=algorithm, max_vertices=max_vertices, keep_out=tuple(keep_out),
+        algorithm=algorithm, max_vertices=max_vertices, max_grasps=max_grasps,
+        keep_out=tuple(keep_out),
         finger_radius=float(request.finger_radius), center=center,
         all_optimal=bool(request.all_optimal), eps=float(request.eps), top=int(request.top_k),
         mu=None if mu == 0.0 else mu,

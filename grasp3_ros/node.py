@@ -26,205 +26,497 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The grasp3 ROS 2 node: plans optimal three-finger grasps of polygons.
+"""
+The grasp3 ROS 2 node: plans optimal three-finger grasps of polygons, bounded.
 
-Interface (names relative to the node's namespace):
+Interface (names relative to the node's namespace; docs/ros.md has all of it):
 
-- subscribes ``polygon`` (``geometry_msgs/msg/PolygonStamped``): every message is planned;
-  results go to ``grasp`` and ``grasp_markers``; a bad polygon is logged and publishes nothing;
-- publishes ``grasp`` (``grasp3/msg/Grasp``) and ``grasp_markers``
-  (``visualization_msgs/msg/MarkerArray``), both reliable, transient local, depth 1, so a
-  subscriber that joins late still gets the last result;
-- serves ``plan_grasp`` (``grasp3/srv/PlanGrasp``): plans the request's polygon (an empty one:
-  the latest received on ``polygon``) with the request's variants (keep-out polygons, finger
-  radius, fixed centre, all optimal / epsilon band / top k, friction report) through
-  :func:`grasp3_core.plan`, and answers with the best grasp and the listed ones; a bad request
-  answers ``success: false`` with the core's message, and the node goes on. The service
-  publishes nothing unless the request sets ``publish``: then its result also goes to
-  ``grasp`` and ``grasp_markers`` (with the keep-out outlines), for RViz.
+- subscribes ``polygon`` (``geometry_msgs/msg/PolygonStamped``; keep last 1, best effort, so
+  reliable and best-effort publishers both reach it; overridable through the
+  ``qos_overrides./<topic>.subscription.*`` parameters): the latest polygon is planned,
+  stale ones still waiting are dropped; results go to ``grasp`` and ``grasp_markers``;
+- publishes ``grasp`` and ``grasp_markers``: reliable, transient local, depth 1 (latched);
+- serves ``plan_grasp`` (``grasp3/srv/PlanGrasp``) and the action ``plan_grasp``
+  (``grasp3/action/PlanGrasp``: the same request as a goal, with feedback and cancel).
 
-The subscription and the service live in separate callback groups on a multi-threaded
-executor, so a long plan on one does not hold up the other. Parameters: :mod:`grasp3_ros.params`.
+Every plan runs in a worker process of :class:`grasp3_core.runner.Runner` (``workers`` of
+them), under ``plan_timeout`` and ``worker_memory_mb``, listings cut at ``max_grasps``; the
+node's own threads only convert messages and wait. ``workers`` service requests run at once,
+more wait in DDS's queue; parameter services, the topic and the action have their own
+callback groups and threads, so they are answered meanwhile. SIGINT/SIGTERM answer every
+request and goal in flight (``node shutting down``), kill the workers and exit 0.
 """
 
 from __future__ import annotations
 
+import math
 import signal
 import sys
 import threading
+import time
 import traceback
-
-import rclpy
-from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
-from rclpy.exceptions import InvalidParameterValueException
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
-from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.signals import SignalHandlerOptions
+from typing import Any, Callable
+import warnings
 
 from geometry_msgs.msg import PolygonStamped
-from visualization_msgs.msg import MarkerArray
-
+from grasp3.action import PlanGrasp as PlanGraspAction
 from grasp3.msg import Grasp
 from grasp3.srv import PlanGrasp
-from grasp3_core import Grasp3Error, plan
+from grasp3_core import Grasp3Error, Plan, plan
+from grasp3_core.runner import Outcome, Runner, Task
 from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, plan_options_from_request,
                                     planar_polygon_from_msg)
 from grasp3_ros.markers import grasp_markers
-from grasp3_ros.params import declare_parameters, settings_of
+from grasp3_ros.params import declare_parameters, ParameterError, settings_of
+import rclpy
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.callback_groups import (CallbackGroup, MutuallyExclusiveCallbackGroup,
+                                   ReentrantCallbackGroup)
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
+                       qos_profile_services_default)
+from rclpy.qos_overriding_options import QoSOverridingOptions
+from rclpy.signals import SignalHandlerOptions
+from visualization_msgs.msg import MarkerArray
 
-__all__ = ['LATCHED_QOS', 'Grasp3Node', 'main']
+__all__ = ['LATCHED_QOS', 'POLYGON_QOS', 'SHUTDOWN_MESSAGE', 'BoundedCallbackGroup',
+           'Grasp3Node', 'main']
 
-#: QoS of ``grasp`` and ``grasp_markers``: the last result stays available to late joiners.
+#: QoS of ``grasp`` and ``grasp_markers``: the last result stays available to late joiners
+#: that subscribe with durability TRANSIENT_LOCAL (RViz: set the display's Durability Policy
+#: to Transient Local, as rviz/grasp3.rviz does).
 LATCHED_QOS = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
                          reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
+#: QoS of the ``polygon`` subscription: only the latest polygon matters (keep last 1), and
+#: best effort is what both reliable and best-effort publishers can reach.
+POLYGON_QOS = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
+                         reliability=ReliabilityPolicy.BEST_EFFORT,
+                         durability=DurabilityPolicy.VOLATILE)
+#: The service's request queue: requests beyond ``workers`` wait there, not in a thread.
+SERVICE_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
+                         reliability=qos_profile_services_default.reliability,
+                         durability=qos_profile_services_default.durability)
+#: The message of every request and goal answered because the node stops.
+SHUTDOWN_MESSAGE = 'node shutting down'
+#: Goals accepted at once, per worker (more are rejected: each waits in a thread).
+GOALS_PER_WORKER = 2
+#: Seconds between two feedback messages of a goal.
+FEEDBACK_PERIOD = 0.25
+#: Seconds the node waits, after SIGINT/SIGTERM, for its answers to go out.
+SHUTDOWN_GRACE = 0.6
+
+
+class BoundedCallbackGroup(CallbackGroup):
+    """A reentrant callback group that runs at most ``limit`` callbacks at once."""
+
+    def __init__(self, limit: int) -> None:
+        super().__init__()
+        self.limit = limit
+        self._running = 0
+        self._lock = threading.Lock()
+
+    def can_execute(self, entity: Any) -> bool:
+        """Tell whether one more callback may start."""
+        with self._lock:
+            return self._running < self.limit
+
+    def beginning_execution(self, entity: Any) -> bool:
+        """Take a place, if there is one."""
+        with self._lock:
+            if self._running >= self.limit:
+                return False
+            self._running += 1
+            return True
+
+    def ending_execution(self, entity: Any) -> None:
+        """Give the place back."""
+        with self._lock:
+            self._running -= 1
+
+
+class _Refused(Exception):
+    """A request the node refuses before planning (the message is the answer)."""
+
+
+class _Job:
+    """One plan: its polygon's plane, options, keep-outs, settings and task."""
+
+    def __init__(self, polygon: PolygonStamped, plane: Any, options: Any, keep_out: list,
+                 settings: Any) -> None:
+        self.header = polygon.header
+        self.plane, self.options, self.keep_out, self.settings = (plane, options, keep_out,
+                                                                  settings)
+        self.task: Task[Plan] | None = None
+
+
+def failed_grasp(header: Any = None) -> Grasp:
+    """Return the ``grasp`` of a failed answer: nothing computed, so every float is NaN."""
+    g = Grasp()
+    if header is not None:
+        g.header = header
+    nan = math.nan
+    g.alpha_max = g.rho_con = g.rho_max = g.tolerance = nan
+    g.mu = g.friction_quality = g.friction_lower_bound = g.friction_paper_bound = nan
+    g.torque_length = nan
+    g.center.x = g.center.y = g.center.z = nan
+    return g
 
 
 class Grasp3Node(Node):
-    """Thin node: convert the polygon and request, call :func:`grasp3_core.plan`, convert back."""
+    """Thin node: convert, plan in a worker process (:mod:`grasp3_core.runner`), convert back."""
 
-    def __init__(self, *, node_name: str = 'grasp3', **kwargs) -> None:
+    def __init__(self, *, node_name: str = 'grasp3', **kwargs: Any) -> None:
         super().__init__(node_name, **kwargs)
-        declare_parameters(self)
+        settings = declare_parameters(self)
+        self.workers = settings.workers
+        self._runner = Runner(settings.workers)
+        self._closing = threading.Event()
+        self._publish_lock = threading.Lock()
+        self._published_closed = False
         self._latest: PolygonStamped | None = None
         self._latest_lock = threading.Lock()
+        self._topic_lock = threading.Lock()
+        self._topic_next: PolygonStamped | None = None
+        self._topic_busy = False
+        self.dropped = 0
+        self._inflight_lock = threading.Lock()
+        self._inflight = 0
+        self._goal_tasks: dict[bytes, Task[Plan]] = {}
+        self._goals = 0
         self._grasp_pub = self.create_publisher(Grasp, 'grasp', LATCHED_QOS)
         self._marker_pub = self.create_publisher(MarkerArray, 'grasp_markers', LATCHED_QOS)
         self.create_subscription(
-            PolygonStamped, 'polygon', self._on_polygon, 10,
-            callback_group=MutuallyExclusiveCallbackGroup())
+            PolygonStamped, 'polygon', self._on_polygon, POLYGON_QOS,
+            callback_group=MutuallyExclusiveCallbackGroup(),
+            qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self.create_service(
-            PlanGrasp, 'plan_grasp', self._on_plan_grasp,
-            callback_group=MutuallyExclusiveCallbackGroup())
-        self.get_logger().info('ready: planning polygons from %s, service %s' % (
-            self.resolve_topic_name('polygon'), self.resolve_service_name('plan_grasp')))
+            PlanGrasp, 'plan_grasp', self._on_plan_grasp, qos_profile=SERVICE_QOS,
+            callback_group=BoundedCallbackGroup(settings.workers))
+        self.max_goals = GOALS_PER_WORKER * settings.workers
+        self._action = ActionServer(
+            self, PlanGraspAction, 'plan_grasp', execute_callback=self._execute_goal,
+            goal_callback=self._on_goal, cancel_callback=self._on_cancel,
+            callback_group=ReentrantCallbackGroup())
+        self.get_logger().info(
+            'ready: planning polygons from %s, service and action %s, %d workers' % (
+                self.resolve_topic_name('polygon'), self.resolve_service_name('plan_grasp'),
+                settings.workers))
 
-    def plan(self, polygon: PolygonStamped, request: PlanGrasp.Request | None = None, *,
-             markers: bool = True):
-        """Plan one polygon with the current parameters and the request's variants.
+    @property
+    def executor_threads(self) -> int:
+        """Threads the node's executor needs: services, goals, topic, parameters, action."""
+        return self.workers + self.max_goals + 3
 
-        Parameters
-        ----------
-        polygon : PolygonStamped
-            The part.
-        request : PlanGrasp.Request or None
-            Its keep-out polygons, finger radius, centre, listing and friction fields (the
-            polygon field is not read); None: the plain optimal grasp (the topic path).
-        markers : bool
-            Build the marker array (also needs the parameter ``publish_markers``).
-
-        Returns
-        -------
-        (grasp3.msg.Grasp, list of grasp3.msg.Grasp, visualization_msgs.msg.MarkerArray or None)
-            The best grasp; the listed grasps, best first (empty unless the request asked for
-            ``all_optimal`` or ``top_k``); the markers of the best grasp, or None when
-            ``markers`` or ``publish_markers`` is false.
-
-        Raises
-        ------
-        grasp3_core.Grasp3Error
-            The request cannot be planned (the message says why and where).
-        """
+    # -- planning, shared by the topic, the service and the action
+    def _prepare(self, polygon: PolygonStamped, request: Any) -> _Job:
+        if not polygon.header.frame_id:
+            raise _Refused('polygon header.frame_id is empty: say which frame its points are '
+                           'in (tf and RViz cannot place a result without one)')
         settings = settings_of(self)
         plane = planar_polygon_from_msg(polygon, settings.planarity_tolerance)
         options, keep_out = plan_options_from_request(
             request, plane, algorithm=settings.algorithm, max_vertices=settings.max_vertices,
-            tolerance=settings.planarity_tolerance)
-        result = plan(plane.xy, options)
+            tolerance=settings.planarity_tolerance, max_grasps=settings.max_grasps)
+        return _Job(polygon, plane, options, keep_out, settings)
+
+    def _submit(self, job: _Job) -> Task[Plan]:
+        job.task = self._runner.submit(plan, job.plane.xy, job.options,
+                                       timeout=job.settings.plan_timeout,
+                                       memory_mb=job.settings.worker_memory_mb)
+        return job.task
+
+    def _messages(self, job: _Job, result: Plan, markers: bool):
         friction = result.friction or (None,) * (1 + len(result.grasps))
-        header = polygon.header
-        best = grasp_in_space(result.best, plane)
-        grasp = grasp_to_msg(best, header, friction[0])
-        grasps = [grasp_to_msg(grasp_in_space(g, plane), header, f)
+        best = grasp_in_space(result.best, job.plane)
+        grasp = grasp_to_msg(best, job.header, friction[0])
+        grasps = [grasp_to_msg(grasp_in_space(g, job.plane), job.header, f)
                   for g, f in zip(result.grasps, friction[1:])]
-        array = (grasp_markers(best, header, scale=settings.marker_scale,
-                               keep_out=[plane.to_space(k) for k in keep_out])
-                 if markers and settings.publish_markers else None)
+        array = (grasp_markers(best, job.header, scale=job.settings.marker_scale,
+                               keep_out=[job.plane.to_space(k) for k in job.keep_out])
+                 if markers and job.settings.publish_markers else None)
         return grasp, grasps, array
 
+    def _failure_message(self, outcome: Outcome[Plan], job: _Job) -> str:
+        if outcome.status == 'shutdown' or self._closing.is_set():
+            return SHUTDOWN_MESSAGE
+        if outcome.status == 'error':
+            if isinstance(outcome.error, Grasp3Error):
+                return outcome.message
+            self.get_logger().error('plan internal error:\n' + outcome.traceback)
+            return f'internal error: {outcome.message}'
+        if outcome.status == 'timeout':
+            return (f'plan timed out after {job.settings.plan_timeout:g} s (plan_timeout) '
+                    'and was stopped')
+        if outcome.status == 'memory':
+            return f'{outcome.message}; worker_memory_mb is {job.settings.worker_memory_mb}'
+        return outcome.message
+
+    def _publish(self, grasp: Grasp, markers: MarkerArray | None) -> None:
+        with self._publish_lock:
+            if self._published_closed:
+                return
+            self._grasp_pub.publish(grasp)
+            if markers is not None:
+                self._marker_pub.publish(markers)
+
+    # -- the topic: the latest polygon only
     def _on_polygon(self, polygon: PolygonStamped) -> None:
         with self._latest_lock:
             self._latest = polygon
-        try:
-            grasp, _, markers = self.plan(polygon)
-        except Grasp3Error as exc:
-            self.get_logger().warning(f'polygon not planned: {exc}')
+        with self._topic_lock:
+            if self._topic_next is not None:
+                self.dropped += 1
+            self._topic_next = polygon
+            if self._topic_busy:
+                return
+            self._topic_busy = True
+        self._topic_start()
+
+    def _topic_start(self) -> None:
+        """Plan the pending topic polygon, if any (else the topic path goes idle)."""
+        while True:
+            with self._topic_lock:
+                polygon, self._topic_next = self._topic_next, None
+                if polygon is None or self._closing.is_set():
+                    self._topic_busy = False
+                    return
+            try:
+                job = self._prepare(polygon, None)
+            except (Grasp3Error, _Refused) as exc:
+                self.get_logger().warning(f'polygon not planned: {exc}')
+                continue
+            except Exception:   # noqa: BLE001 -- a bug must not take the node down
+                self.get_logger().error('polygon not planned, internal error:\n'
+                                        + traceback.format_exc())
+                continue
+            self._submit(job).add_done_callback(lambda task, job=job: self._topic_done(job))
             return
-        except Exception:   # a bug must not take the node down; say where it is
+
+    def _topic_done(self, job: _Job) -> None:
+        """Publish a topic plan's result (in a runner thread), then plan the next polygon."""
+        try:
+            assert job.task is not None and job.task.outcome is not None
+            outcome = job.task.outcome
+            if outcome.ok and not self._closing.is_set():
+                assert outcome.value is not None
+                grasp, _, markers = self._messages(job, outcome.value, True)
+                self._publish(grasp, markers)
+            elif not self._closing.is_set():
+                self.get_logger().warning(
+                    f'polygon not planned: {self._failure_message(outcome, job)}')
+        except Exception:   # noqa: BLE001
             self.get_logger().error('polygon not planned, internal error:\n'
                                     + traceback.format_exc())
-            return
-        self._grasp_pub.publish(grasp)
-        if markers is not None:
-            self._marker_pub.publish(markers)
+        finally:
+            self._topic_start()
 
-    def _on_plan_grasp(self, request: PlanGrasp.Request,
-                       response: PlanGrasp.Response) -> PlanGrasp.Response:
+    # -- the service and the action
+    def _serve(self, request: Any, *, feedback: Callable[[Task[Plan]], None] | None = None,
+               accepted: Callable[[Task[Plan]], None] | None = None):
+        """Plan a request or goal; return ``(success, message, grasp, grasps)``."""
+        with self._inflight_lock:
+            self._inflight += 1
+        try:
+            return self._serve_inner(request, feedback, accepted)
+        finally:
+            with self._inflight_lock:
+                self._inflight -= 1
+
+    def _serve_inner(self, request, feedback, accepted):
+        if self._closing.is_set():
+            return False, SHUTDOWN_MESSAGE, failed_grasp(request.polygon.header), []
         polygon = request.polygon
         if not polygon.polygon.points:
             with self._latest_lock:
                 polygon = self._latest
             if polygon is None:
-                response.success = False
-                response.message = ('empty request polygon and no polygon received yet on '
-                                    + self.resolve_topic_name('polygon'))
-                return response
+                return (False, 'empty request polygon and no polygon received yet on '
+                        + self.resolve_topic_name('polygon'), failed_grasp(), [])
         try:
-            grasp, grasps, markers = self.plan(polygon, request, markers=request.publish)
-        except Grasp3Error as exc:
-            response.success = False
-            response.message = str(exc)
-            return response
+            job = self._prepare(polygon, request)
+        except (Grasp3Error, _Refused) as exc:
+            return False, str(exc), failed_grasp(polygon.header), []
         except Exception as exc:   # noqa: BLE001 -- answered and logged, never fatal
             self.get_logger().error('plan_grasp internal error:\n' + traceback.format_exc())
-            response.success = False
-            response.message = f'internal error: {type(exc).__name__}: {exc}'
-            return response
+            return (False, f'internal error: {type(exc).__name__}: {exc}',
+                    failed_grasp(polygon.header), [])
+        task = self._submit(job)
+        if accepted is not None:
+            accepted(task)
+        while not task.wait(FEEDBACK_PERIOD if feedback is not None else None):
+            if feedback is not None:
+                feedback(task)
+        outcome = task.outcome
+        assert outcome is not None
+        for note in outcome.warnings:
+            self.get_logger().debug(f'plan warning: {note}')
+        if not outcome.ok or self._closing.is_set():
+            return False, self._failure_message(outcome, job), failed_grasp(job.header), []
+        assert outcome.value is not None
+        if feedback is not None:
+            feedback(task)
+        try:
+            grasp, grasps, markers = self._messages(job, outcome.value, bool(request.publish))
+        except Exception as exc:   # noqa: BLE001
+            self.get_logger().error('plan_grasp internal error:\n' + traceback.format_exc())
+            return (False, f'internal error: {type(exc).__name__}: {exc}',
+                    failed_grasp(job.header), [])
         if request.publish:
-            self._grasp_pub.publish(grasp)
-            if markers is not None:
-                self._marker_pub.publish(markers)
-        response.success = True
-        response.grasp = grasp
-        response.grasps = grasps
+            self._publish(grasp, markers)
+        return True, self._summary(request, grasp, grasps, outcome.value), grasp, grasps
+
+    def _summary(self, request: Any, grasp: Grasp, grasps: list, result: Plan) -> str:
         if grasp.force_closure:
-            response.message = (f'force-closure grasp on edges {list(grasp.edges)}, '
-                                f'rho_con {grasp.rho_con:.6f}')
+            message = (f'force-closure grasp on edges {list(grasp.edges)}, '
+                       f'rho_con {grasp.rho_con:.6f}')
         elif request.keep_out or request.finger_radius or request.use_center:
-            response.message = ('no force-closure three-finger grasp exists for this polygon '
-                                'with these keep-out polygons, finger radius or centre')
+            message = ('no force-closure three-finger grasp exists for this polygon '
+                       'with these keep-out polygons, finger radius or centre')
         else:
-            response.message = 'no force-closure three-finger grasp exists for this polygon'
+            message = 'no force-closure three-finger grasp exists for this polygon'
         if request.all_optimal or request.top_k:
-            response.message += f'; {len(grasps)} grasps listed'
+            message += f'; {len(grasps)} grasps listed'
+            if result.truncated:
+                message += f' (truncated at max_grasps {result.options.max_grasps})'
+        return message
+
+    def _on_plan_grasp(self, request: PlanGrasp.Request,
+                       response: PlanGrasp.Response) -> PlanGrasp.Response:
+        response.success, response.message, response.grasp, response.grasps = \
+            self._serve(request)
         return response
 
+    def _on_goal(self, goal: Any) -> GoalResponse:
+        with self._inflight_lock:
+            if self._closing.is_set() or self._goals >= self.max_goals:
+                return GoalResponse.REJECT
+            self._goals += 1
+        return GoalResponse.ACCEPT
 
-def main(args=None) -> int:
-    """Run the node until SIGINT/SIGTERM; exit status 0, or 1 on a bad start-up parameter.
+    def _on_cancel(self, goal_handle: Any) -> CancelResponse:
+        task = self._goal_tasks.get(bytes(goal_handle.goal_id.uuid))
+        if task is not None:
+            task.cancel()       # kills its worker now; the goal ends as canceled
+        return CancelResponse.ACCEPT
 
-    The signals set a flag that the spin loop polls (every 0.25 s) instead of going through
-    rclpy's signal handlers: with those, rclpy 7.1.6 now and then missed a SIGINT/SIGTERM and
-    its executor went on waiting forever (a few stops in a hundred, here).
+    def _execute_goal(self, goal_handle: Any) -> PlanGraspAction.Result:
+        key = bytes(goal_handle.goal_id.uuid)
+        start = time.monotonic()
+        timeout = settings_of(self).plan_timeout
+
+        def accepted(task: Task[Plan]) -> None:
+            self._goal_tasks[key] = task
+            if goal_handle.is_cancel_requested:
+                task.cancel()
+
+        def feedback(task: Task[Plan]) -> None:
+            fb = PlanGraspAction.Feedback(elapsed=time.monotonic() - start)
+            phase = task.phase
+            if phase == 'queued':
+                fb.phase, fb.progress, fb.time_left = 'queued', 0.0, math.nan
+            elif phase == 'running':
+                ran = time.monotonic() - (task.started or start)
+                fb.phase, fb.progress, fb.time_left = 'planning', math.nan, max(0.0,
+                                                                               timeout - ran)
+            else:
+                fb.phase, fb.progress, fb.time_left = 'converting', 1.0, math.nan
+            try:
+                goal_handle.publish_feedback(fb)
+            except Exception:   # noqa: BLE001 -- the goal may be gone (shutdown): no feedback
+                pass
+
+        try:
+            success, message, grasp, grasps = self._serve(
+                goal_handle.request, feedback=feedback, accepted=accepted)
+            task = self._goal_tasks.get(key)
+            cancelled = (task is not None and task.outcome is not None
+                         and task.outcome.status == 'cancelled')
+            end = time.monotonic() + 1.0
+            while cancelled and not goal_handle.is_cancel_requested and time.monotonic() < end:
+                time.sleep(0.005)      # the cancel request's state change is on its way
+            if cancelled and goal_handle.is_cancel_requested:
+                goal_handle.canceled()
+            elif success:
+                goal_handle.succeed()
+            else:
+                goal_handle.abort()
+            return PlanGraspAction.Result(success=success, message=message, grasp=grasp,
+                                          grasps=grasps)
+        finally:
+            self._goal_tasks.pop(key, None)
+            with self._inflight_lock:
+                self._goals -= 1
+
+    # -- shutdown
+    def stop_planning(self) -> None:
+        """Answer everything in flight with ``node shutting down`` and kill the workers."""
+        self._closing.set()
+        self._runner.shutdown(timeout=0.5)
+
+    def busy(self) -> bool:
+        """Tell whether a request or goal is still being answered."""
+        with self._inflight_lock:
+            return self._inflight > 0 or self._goals > 0
+
+    def destroy_node(self) -> None:
+        """Stop planning, then destroy the action server and the node."""
+        self.stop_planning()
+        with self._publish_lock:
+            self._published_closed = True
+        self._action.destroy()
+        super().destroy_node()
+
+
+def _warnings_to_log(logger: Any) -> None:
+    """Send Python warnings (numpy's RuntimeWarnings) to the node's log, never raw stderr."""
+    def show(message, category, filename, lineno, file=None, line=None):
+        logger.debug(f'{category.__name__}: {message} ({filename}:{lineno})')
+    warnings.showwarning = show
+
+
+def main(args: list[str] | None = None) -> int:
+    """
+    Run the node until SIGINT/SIGTERM; exit status 0, or 2 on a bad start-up parameter.
+
+    The signals set a flag the main thread polls every 20 ms (the executor spins in a thread
+    of its own), not rclpy's handlers: with those, rclpy 7.1.6 now and then missed a SIGINT/SIGTERM.
+    On the flag every request and goal in flight is answered ``node shutting down``, the
+    workers are killed, the answers get up to ``SHUTDOWN_GRACE`` seconds to go out, and the
+    node exits (measured: docs/ros.md).
     """
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    stop = threading.Event()
+    stop: list[int] = []     # a handler only appends: no lock it could deadlock on
     for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.set())
-    node = executor = None
+        signal.signal(sig, lambda signum, _: stop.append(signum))
+    _warnings_to_log(rclpy.logging.get_logger('grasp3'))
+    node: Grasp3Node | None = None
+    executor: MultiThreadedExecutor | None = None
     status = 0
     try:
         try:
             node = Grasp3Node()
-        except (InvalidParameterValueException, ValueError) as exc:
+        except ParameterError as exc:
             print(f'grasp3_node: error: {exc}', file=sys.stderr)
-            status = 1
+            status = 2
         else:
-            executor = MultiThreadedExecutor(num_threads=3)
+            executor = MultiThreadedExecutor(num_threads=node.executor_threads)
             executor.add_node(node)
-            while not stop.is_set() and rclpy.ok():
-                executor.spin_once(timeout_sec=0.25)
+            spinning = threading.Event()
+            spinning.set()
+            spinner = threading.Thread(target=_spin, args=(executor, spinning), daemon=True)
+            spinner.start()
+            while not stop and rclpy.ok():
+                time.sleep(0.02)
+            node.stop_planning()
+            end = time.monotonic() + SHUTDOWN_GRACE
+            while node.busy() and time.monotonic() < end:
+                time.sleep(0.01)
+            time.sleep(min(0.1, max(0.0, end - time.monotonic())))   # answers on the wire
+            spinning.clear()
+            executor.wake()
+            spinner.join(0.5)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
@@ -236,13 +528,21 @@ def main(args=None) -> int:
     return status
 
 
+def _spin(executor: MultiThreadedExecutor, spinning: threading.Event) -> None:
+    while spinning.is_set():
+        try:
+            executor.spin_once(timeout_sec=0.1)
+        except Exception:   # noqa: BLE001 -- a failing callback must not stop the node
+            traceback.print_exc()
+
+
 def _shutdown_executor(executor: MultiThreadedExecutor) -> None:
-    """Shut the executor down, its worker threads included.
+    """
+    Shut the executor down, its worker threads included.
 
     Up to rclpy 7.1.6 (Jazzy), ``MultiThreadedExecutor.shutdown`` leaves its thread pool
     running (ros2/rclpy#893, fixed by #1309/#1670), and the interpreter's exit may then wait
-    for an idle worker forever: the node would not end on SIGINT. Closing the pool lets idle
-    workers go; a plan still running finishes first.
+    for an idle thread forever. Closing the pool lets idle threads go.
     """
     executor.shutdown(timeout_sec=0)
     pool = getattr(executor, '_executor', None)

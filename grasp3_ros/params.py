@@ -26,40 +26,89 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The grasp3 node's parameters: declarations with descriptors and ranges, run-time checks.
+"""
+The grasp3 node's parameters: declarations with descriptors and ranges, checks.
 
-All of them may change at run time; a change takes effect on the next plan. Values out of
-their range, of the wrong type, or an unknown algorithm are refused (``ros2 param set`` then
-prints the reason) and the old value stays. The defaults equal ``config/grasp3.yaml``.
+All but ``workers`` may change at run time; a change takes effect on the next plan. Values out
+of their range, of the wrong type, or an unknown algorithm are refused (``ros2 param set`` then
+prints the reason) and the old value stays. At start-up (a params file, ``-p``) such a value
+ends the node with one line, ``grasp3_node: error: parameter planarity_tolerance must be a
+double, got integer 1``, and exit status 2: types are strict, as ``ros2 param set`` is (write
+``1.0`` for a double). The defaults equal ``config/grasp3.yaml``; docs/ros.md has the table.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
+from grasp3_core import ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
+from rclpy.parameter import Parameter
 
-from grasp3_core import ALGORITHMS, DEFAULT_ALGORITHM
+__all__ = ['DEFAULTS', 'LIMITS', 'MIN_WORKER_MEMORY_MB', 'ParameterError', 'READ_ONLY', 'Settings',
+           'check_parameters', 'declare_parameters', 'problem_of', 'settings_of']
 
-__all__ = ['DEFAULTS', 'LIMITS', 'Settings', 'check_parameters', 'declare_parameters',
-           'settings_of']
+#: Smallest ``worker_memory_mb``: an idle worker with its imports takes about 53 MiB of
+#: ``VmData`` (what RLIMIT_DATA counts), 86 MiB after a plan with keep-outs and friction
+#: (measured with ``grasp3_core.runner.worker_info``, docs/ros.md); 256 leaves room to plan.
+MIN_WORKER_MEMORY_MB = 256
 
 #: Default value of each parameter (as in config/grasp3.yaml).
-DEFAULTS = {
+DEFAULTS: dict[str, Any] = {
     'algorithm': DEFAULT_ALGORITHM,
     'max_vertices': 1000,       # below the core's limit: a node should answer in seconds
     'planarity_tolerance': 1e-3,
     'marker_scale': 0.005,
     'publish_markers': True,
+    'workers': 2,
+    'plan_timeout': 10.0,
+    'worker_memory_mb': 2048,
+    'max_grasps': DEFAULT_MAX_GRASPS,
 }
 
 #: Closed ranges of the numeric parameters.
-LIMITS = {
+LIMITS: dict[str, tuple[Any, Any]] = {
     'max_vertices': (3, 100_000),
     'planarity_tolerance': (0.0, 1.0),
     'marker_scale': (1e-4, 1.0),
+    'workers': (1, 16),
+    'plan_timeout': (0.01, 3600.0),
+    'worker_memory_mb': (MIN_WORKER_MEMORY_MB, 1_048_576),
+    'max_grasps': (1, 100_000),
 }
+
+#: Parameters fixed at start-up (read only).
+READ_ONLY = frozenset({'workers'})
+
+_DESCRIPTIONS = {
+    'algorithm': "solver: 'sweep' (the paper's O(n^2 log n) arrangement sweep) or 'brute' "
+                 '(the O(n^3) reference); both exact',
+    'max_vertices': 'polygons with more points are refused',
+    'planarity_tolerance': 'largest distance [m] of a polygon point from the fitted plane',
+    'marker_scale': 'arrow shaft diameter [m] of grasp_markers; other sizes follow it',
+    'publish_markers': 'publish visualization markers on grasp_markers',
+    'workers': 'worker processes, hence plans running at once (start-up only)',
+    'plan_timeout': 'seconds a plan may run in its worker before it is stopped and answered '
+                    "'timed out'",
+    'worker_memory_mb': "memory limit of a worker process [MiB] (RLIMIT_DATA); a plan past it "
+                        "is answered 'ran out of memory'",
+    'max_grasps': 'most grasps one top_k / all_optimal listing returns; a longer one is cut '
+                  "and the message says 'truncated'",
+}
+
+_TYPE_NAMES = {
+    Parameter.Type.BOOL: 'bool', Parameter.Type.INTEGER: 'integer',
+    Parameter.Type.DOUBLE: 'double', Parameter.Type.STRING: 'string',
+    Parameter.Type.BYTE_ARRAY: 'byte array', Parameter.Type.BOOL_ARRAY: 'bool array',
+    Parameter.Type.INTEGER_ARRAY: 'integer array', Parameter.Type.DOUBLE_ARRAY: 'double array',
+    Parameter.Type.STRING_ARRAY: 'string array', Parameter.Type.NOT_SET: 'unset',
+}
+
+
+class ParameterError(ValueError):
+    """A start-up parameter value the node refuses (the message is the one line it prints)."""
 
 
 @dataclass(frozen=True)
@@ -71,75 +120,106 @@ class Settings:
     planarity_tolerance: float
     marker_scale: float
     publish_markers: bool
+    workers: int
+    plan_timeout: float
+    worker_memory_mb: int
+    max_grasps: int
 
 
-def _descriptors() -> dict[str, ParameterDescriptor]:
-    lo, hi = LIMITS['max_vertices']
-    tol_lo, tol_hi = LIMITS['planarity_tolerance']
-    sc_lo, sc_hi = LIMITS['marker_scale']
-    return {
-        'algorithm': ParameterDescriptor(
-            description="solver: 'sweep' (the paper's O(n^2 log n) arrangement sweep) or "
-                        "'brute' (the O(n^3) reference); both exact",
-            additional_constraints=f"one of: {', '.join(ALGORITHMS)}"),
-        'max_vertices': ParameterDescriptor(
-            description='polygons with more points are refused',
-            integer_range=[IntegerRange(from_value=lo, to_value=hi, step=1)]),
-        'planarity_tolerance': ParameterDescriptor(
-            description='largest distance [m] of a polygon point from the fitted plane',
-            floating_point_range=[FloatingPointRange(from_value=tol_lo, to_value=tol_hi,
-                                                     step=0.0)]),
-        'marker_scale': ParameterDescriptor(
-            description='arrow shaft diameter [m] of grasp_markers; other sizes follow it',
-            floating_point_range=[FloatingPointRange(from_value=sc_lo, to_value=sc_hi,
-                                                     step=0.0)]),
-        'publish_markers': ParameterDescriptor(
-            description='publish visualization markers on grasp_markers'),
-    }
+def _descriptor(name: str) -> ParameterDescriptor:
+    d = ParameterDescriptor(description=_DESCRIPTIONS[name], read_only=name in READ_ONLY)
+    if name == 'algorithm':
+        d.additional_constraints = f"one of: {', '.join(ALGORITHMS)}"
+    elif name in LIMITS:
+        lo, hi = LIMITS[name]
+        if isinstance(DEFAULTS[name], int):
+            d.integer_range = [IntegerRange(from_value=lo, to_value=hi, step=1)]
+        else:
+            d.floating_point_range = [FloatingPointRange(from_value=lo, to_value=hi, step=0.0)]
+    return d
 
 
-def check_parameters(parameters) -> SetParametersResult:
-    """Accept or refuse a set of parameter changes (``rclpy.Parameter`` objects).
+def _plain(value: Any) -> str:
+    """A value as a user wrote it: plain numbers, quoted strings, true/false."""
+    if isinstance(value, bool):
+        return 'true' if value else 'false'
+    if isinstance(value, str):
+        return repr(value)
+    if isinstance(value, float):
+        return f'{value:g}' if abs(value) < 1e16 else repr(value)
+    if isinstance(value, (list, tuple)) or hasattr(value, 'tolist'):
+        items = value.tolist() if hasattr(value, 'tolist') else value
+        return '[' + ', '.join(_plain(v) for v in items) + ']'
+    return str(value)
 
-    rclpy itself enforces the declared types and ranges; this adds what a descriptor cannot
-    say (the algorithm names) and repeats the ranges so the check holds on its own.
+
+def _type_of(value: Any) -> Parameter.Type:
+    return Parameter.Type.from_parameter_value(value)
+
+
+def problem_of(name: str, value: Any) -> str | None:
+    """Say what is wrong with ``value`` for parameter ``name``, or None when it is valid."""
+    if name not in DEFAULTS:
+        return None
+    want = _type_of(DEFAULTS[name])
+    got = _type_of(value)
+    if got != want:
+        article = 'an' if _TYPE_NAMES[want][0] in 'aeiou' else 'a'
+        return (f'parameter {name} must be {article} {_TYPE_NAMES[want]}, '
+                f'got {_TYPE_NAMES[got]} {_plain(value)}')
+    if name == 'algorithm' and value not in ALGORITHMS:
+        return f"parameter algorithm must be one of {', '.join(ALGORITHMS)}, got {value!r}"
+    if name in LIMITS:
+        lo, hi = LIMITS[name]
+        if not lo <= value <= hi:
+            return f'parameter {name} must be in [{_plain(lo)}, {_plain(hi)}], got {_plain(value)}'
+    return None
+
+
+def check_parameters(parameters: list[Parameter]) -> SetParametersResult:
+    """
+    Accept or refuse a set of parameter changes (``rclpy.Parameter`` objects).
+
+    rclpy itself enforces the declared types, ranges and read-only flags; this adds what a
+    descriptor cannot say (the algorithm names) and repeats the rest so the check holds on its
+    own.
     """
     for p in parameters:
-        value = p.value
-        if p.name == 'algorithm' and value not in ALGORITHMS:
-            return SetParametersResult(
-                successful=False,
-                reason=f"algorithm must be one of {', '.join(ALGORITHMS)}, got {value!r}")
-        if p.name in LIMITS:
-            lo, hi = LIMITS[p.name]
-            if isinstance(value, bool) or not isinstance(value, (int, float)) \
-                    or not lo <= value <= hi:
-                return SetParametersResult(
-                    successful=False, reason=f'{p.name} must be in [{lo}, {hi}], got {value!r}')
+        problem = problem_of(p.name, p.value)
+        if problem is not None:
+            return SetParametersResult(successful=False, reason=problem)
     return SetParametersResult(successful=True)
 
 
-def declare_parameters(node) -> Settings:
-    """Declare every parameter on ``node`` and register the run-time check.
+def declare_parameters(node: Any) -> Settings:
+    """
+    Declare every parameter on ``node`` and register the run-time check.
 
     Raises
     ------
-    rclpy.exceptions.InvalidParameterValueException
-        A value given at start-up (a params file, ``-p``) is out of range.
-    ValueError
-        The start-up algorithm is unknown.
+    ParameterError
+        A value given at start-up (a params file, ``-p``) has the wrong type, is out of range
+        or names no algorithm; the message is one line for the user.
+
     """
-    descriptors = _descriptors()
-    node.declare_parameters('', [(name, DEFAULTS[name], descriptors[name])
+    # Start-up values first, with our own message: rclpy's type and range errors are
+    # exceptions with long texts (and 'Type.INTEGER' names).
+    overrides = getattr(node, '_parameter_overrides', {})
+    for name in DEFAULTS:
+        if name in overrides:
+            problem = problem_of(name, overrides[name].value)
+            if problem is not None:
+                raise ParameterError(problem)
+    node.declare_parameters('', [(name, DEFAULTS[name], _descriptor(name))
                                  for name in DEFAULTS])
     result = check_parameters([node.get_parameter(name) for name in DEFAULTS])
     if not result.successful:
-        raise ValueError(result.reason)
+        raise ParameterError(result.reason)
     node.add_on_set_parameters_callback(check_parameters)
     return settings_of(node)
 
 
-def settings_of(node) -> Settings:
-    """The node's current parameter values."""
+def settings_of(node: Any) -> Settings:
+    """Return the node's current parameter values."""
     values = {p.name: p.value for p in node.get_parameters(list(DEFAULTS))}
     return Settings(**values)

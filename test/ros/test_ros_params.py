@@ -118,9 +118,12 @@ def markers_after(node, grasp3, frame_id):
     pub = node.create_publisher(PolygonStamped, grasp3.name('polygon'), 10)
     try:
         assert spin_until(node, lambda: pub.get_subscription_count() > 0, timeout=15)
-        pub.publish(polygon_msg_from_points(DEFAULT_PART, frame_id))
-        spin_until(node, lambda: any(m.markers[0].header.frame_id == frame_id for m in got),
-                   timeout=3)
+        # Best-effort subscription: republish (a lost first message is no answer).
+        for _ in range(6):
+            pub.publish(polygon_msg_from_points(DEFAULT_PART, frame_id))
+            if spin_until(node, lambda: any(m.markers[0].header.frame_id == frame_id
+                                            for m in got), timeout=0.5):
+                break
         return [m for m in got if m.markers[0].header.frame_id == frame_id]
     finally:
         node.destroy_subscription(sub)
@@ -173,6 +176,6 @@ def test_installed_params_file_matches_the_defaults(client_node):  # noqa: F811
 def test_bad_start_value_ends_the_node_with_one_line(override, message):
     node = NodeProcess('-p', override)
     status = node.wait_exit(timeout=20)
-    assert status == 1
+    assert status == 2
     assert message in node.stderr
     assert 'Traceback' not in node.stderr

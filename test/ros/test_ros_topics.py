@@ -82,10 +82,20 @@ def publish_and_wait(node, publisher, grasp3, points, frame_id):
     try:
         # The latched topics may first hand us the previous result: wait for this frame's.
         spin_until(node, lambda: publisher.get_subscription_count() > 0)
-        publisher.publish(polygon_msg_from_points(points, frame_id))
-        ok = spin_until(node, lambda: any(g.header.frame_id == frame_id for g in grasps.messages)
-                        and any(m.markers and m.markers[0].header.frame_id == frame_id
-                                for m in markers.messages), timeout=15)
+        msg = polygon_msg_from_points(points, frame_id)
+
+        def answered():
+            return (any(g.header.frame_id == frame_id for g in grasps.messages)
+                    and any(m.markers and m.markers[0].header.frame_id == frame_id
+                            for m in markers.messages))
+        # The subscription is best effort: a message sent before the node's side has matched
+        # the publisher is lost, as it would be from a sensor; publish again until answered.
+        ok = False
+        for _ in range(30):
+            publisher.publish(msg)
+            if spin_until(node, answered, timeout=0.5):
+                ok = True
+                break
         assert ok, f'no grasp/markers for frame {frame_id!r}'
         return ([g for g in grasps.messages if g.header.frame_id == frame_id][-1],
                 [m for m in markers.messages if m.markers[0].header.frame_id == frame_id][-1])

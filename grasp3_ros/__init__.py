@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""grasp3_ros: the ROS 2 face of grasp3.
+"""
+grasp3_ros: the ROS 2 face of grasp3.
 
 A thin rclpy node (:mod:`grasp3_ros.node`) that converts ``geometry_msgs`` polygons to arrays
 (:mod:`grasp3_ros.conversions`), calls :func:`grasp3_core.plan`, and converts the result back

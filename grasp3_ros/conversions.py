@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Conversions between ROS messages and grasp3_core arrays, and the polygon's plane.
+"""
+Conversions between ROS messages and grasp3_core arrays, and the polygon's plane.
 
 Data flows one way: ``PolygonStamped`` → :func:`planar_polygon_from_msg` (float64 points, the
 plane they lie in, 2-D coordinates in it) and :func:`plan_options_from_request` (the request's
@@ -52,13 +53,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-
 from geometry_msgs.msg import Point, Point32, PolygonStamped, Pose, Quaternion
 
 from grasp3_core import (DEFAULT_MAX_GRASPS, GraspResult, InvalidCenterError, InvalidKeepOutError,
                          NonFiniteCoordinateError, NonPlanarError, PlanOptions)
 from grasp3_core.polygon import PlanarPolygon, plane_of_points, points_in_plane
+import numpy as np
 
 __all__ = [
     'PlanarPolygon',
@@ -80,7 +80,8 @@ __all__ = [
 
 @dataclass(frozen=True)
 class SpatialGrasp:
-    """A core result mapped into the message frame (see :func:`grasp_in_space`).
+    """
+    A core result mapped into the message frame (see :func:`grasp_in_space`).
 
     Attributes
     ----------
@@ -94,6 +95,7 @@ class SpatialGrasp:
         Unit inward normals (finger push directions) in the frame.
     center : (3,) array or None
         Concurrency point of the normal lines in the frame [m].
+
     """
 
     result: GraspResult
@@ -104,13 +106,14 @@ class SpatialGrasp:
 
 
 def points_from_msg(polygon: PolygonStamped) -> np.ndarray:
-    """The points of a ``PolygonStamped`` as an (n, 3) float64 array (float32 widened)."""
+    """Return the points of a ``PolygonStamped``, an (n, 3) float64 array (float32 widened)."""
     pts = polygon.polygon.points
     return np.array([(p.x, p.y, p.z) for p in pts], dtype=np.float64).reshape(len(pts), 3)
 
 
 def polygon_msg_from_points(points, frame_id: str = '', stamp=None) -> PolygonStamped:
-    """A ``PolygonStamped`` from (n, 2) or (n, 3) points (z = 0 for 2-D points).
+    """
+    Make a ``PolygonStamped`` of (n, 2) or (n, 3) points (z = 0 for 2-D points).
 
     ``Point32`` fields are float32: coordinates are rounded when the message is serialized.
     """
@@ -131,7 +134,8 @@ def planar_polygon_from_msg(polygon: PolygonStamped, tolerance: float) -> Planar
 
 
 def keep_out_in_plane(polygons, plane: PlanarPolygon, tolerance: float) -> list[np.ndarray]:
-    """Keep-out ``geometry_msgs/Polygon`` messages as (m, 2) arrays in ``plane``'s coordinates.
+    """
+    Keep-out ``geometry_msgs/Polygon`` messages as (m, 2) arrays in ``plane``'s coordinates.
 
     Each keep-out polygon's points must lie on the polygon's plane within ``tolerance``
     (:func:`points_in_plane`); their validity as polygons is the core's to check.
@@ -141,6 +145,7 @@ def keep_out_in_plane(polygons, plane: PlanarPolygon, tolerance: float) -> list[
     InvalidKeepOutError
         A point is not finite or lies off the plane; the message names the keep-out polygon
         and its point.
+
     """
     out = []
     for i, poly in enumerate(polygons):
@@ -154,7 +159,8 @@ def keep_out_in_plane(polygons, plane: PlanarPolygon, tolerance: float) -> list[
 
 
 def point_in_plane(point, plane: PlanarPolygon) -> np.ndarray:
-    """In-plane coordinates (2,) of one frame point (a ``Point`` or (3,) array), projected.
+    """
+    In-plane coordinates (2,) of one frame point (a ``Point`` or (3,) array), projected.
 
     A point off the plane is projected along the plane normal (no tolerance check): a fixed
     centre only matters through the lines normal to the edges, which lie in the plane.
@@ -163,6 +169,7 @@ def point_in_plane(point, plane: PlanarPolygon) -> np.ndarray:
     ------
     InvalidCenterError
         A coordinate is NaN or infinite.
+
     """
     p = np.asarray((point.x, point.y, point.z) if hasattr(point, 'x') else point,
                    dtype=np.float64).reshape(3)
@@ -176,7 +183,8 @@ def point_in_plane(point, plane: PlanarPolygon) -> np.ndarray:
 def plan_options_from_request(request, plane: PlanarPolygon, *, algorithm: str,
                               max_vertices: int, tolerance: float,
                               max_grasps: int = DEFAULT_MAX_GRASPS):
-    """The core's :class:`grasp3_core.PlanOptions` for a ``PlanGrasp`` request.
+    """
+    Return the core's :class:`grasp3_core.PlanOptions` for a ``PlanGrasp`` request.
 
     Parameters
     ----------
@@ -205,6 +213,7 @@ def plan_options_from_request(request, plane: PlanarPolygon, *, algorithm: str,
         A keep-out point is not finite or lies off the plane.
     InvalidCenterError
         ``use_center`` with a non-finite centre.
+
     """
     if request is None:
         return PlanOptions(algorithm=algorithm, max_vertices=max_vertices,
@@ -216,7 +225,8 @@ def plan_options_from_request(request, plane: PlanarPolygon, *, algorithm: str,
     options = PlanOptions(
         algorithm=algorithm, max_vertices=max_vertices, max_grasps=max_grasps,
         keep_out=tuple(keep_out),
-        finger_radius=float(request.finger_radius), center=center,
+        finger_radius=float(request.finger_radius),
+        center=None if center is None else (float(center[0]), float(center[1])),
         all_optimal=bool(request.all_optimal), eps=float(request.eps), top=int(request.top_k),
         mu=None if mu == 0.0 else mu,
         torque_length=1.0 if torque_length == 0.0 else torque_length)
@@ -234,12 +244,14 @@ def grasp_in_space(result: GraspResult, plane: PlanarPolygon) -> SpatialGrasp:
 
 
 def quaternion_from_matrix(R) -> np.ndarray:
-    """Unit quaternion (x, y, z, w) of a 3x3 rotation matrix, w >= 0.
+    """
+    Return the unit quaternion (x, y, z, w) of a 3x3 rotation matrix, w >= 0.
 
     Examples
     --------
     >>> quaternion_from_matrix(np.eye(3)).tolist()
     [0.0, 0.0, 0.0, 1.0]
+
     """
     R = np.asarray(R, dtype=np.float64)
     # Shepperd's method: branch on the largest of the four squared components.
@@ -278,13 +290,14 @@ def pose_from_contact(position, inward_normal, plane_normal) -> Pose:
 
 
 def grasp_to_msg(grasp: SpatialGrasp, header, friction=None):
-    """The ``grasp3/msg/Grasp`` of a grasp, in the frame and stamp of ``header``.
+    """
+    Return the ``grasp3/msg/Grasp`` of a grasp, in the frame and stamp of ``header``.
 
     When there is no force-closure grasp: ``force_closure`` false, empty ``contacts``,
     ``edges`` and ``forces``, ``center`` at the origin, ``alpha_max`` pi, radii 0.
 
-    ``friction``: the grasp's :class:`grasp3_core.three_finger.friction.FrictionQuality`, or None (no
-    friction asked, or no grasp to rate): then the five friction fields are NaN.
+    ``friction``: the grasp's :class:`grasp3_core.three_finger.friction.FrictionQuality`, or
+    None (no friction asked, or no grasp to rate): then the five friction fields are NaN.
     """
     from grasp3.msg import Grasp   # generated by rosidl; imported late so the rest needs no build
     r = grasp.result
@@ -307,5 +320,6 @@ def grasp_to_msg(grasp: SpatialGrasp, header, friction=None):
         msg.edges = [int(e) for e in r.edges]
         msg.forces = [float(f) for f in r.forces]
         c = grasp.center
+        assert c is not None     # feasible: the concurrency point exists
         msg.center = Point(x=float(c[0]), y=float(c[1]), z=float(c[2]))
     return msg

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""``grasp3_demo``: the node on the embedded default part, planned through its service.
+"""
+``grasp3_demo``: the node on the embedded default part, planned through its service.
 
 Starts the installed node (``<prefix>/lib/grasp3/grasp3_node``) as a separate process, calls
 ``plan_grasp`` with the default part, prints the three contact poses and rho_con, and stops
@@ -39,20 +40,19 @@ from __future__ import annotations
 
 import argparse
 import os
+from pathlib import Path
 import random
 import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
-
-import rclpy
-from rclpy.node import Node
-from rclpy.signals import SignalHandlerOptions
 
 from grasp3.srv import PlanGrasp
 from grasp3_core import ALGORITHMS, DEFAULT_PART
 from grasp3_ros.conversions import polygon_msg_from_points
+import rclpy
+from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 
 __all__ = ['DemoError', 'format_response', 'main', 'node_executable', 'plan_once']
 
@@ -64,7 +64,7 @@ class DemoError(Exception):
 
 
 def node_executable() -> Path:
-    """The installed ``grasp3_node``: in this Python's prefix (the venv), else the ament index."""
+    """Find the installed ``grasp3_node``: this Python's prefix (venv), else the ament index."""
     local = Path(sys.prefix) / 'lib' / 'grasp3' / 'grasp3_node'
     if local.is_file():
         return local

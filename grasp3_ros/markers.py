@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""RViz markers of a grasp: what ``grasp_markers`` publishes.
+"""
+RViz markers of a grasp: what ``grasp_markers`` publishes.
 
 One ``MarkerArray`` per plan, in the input polygon's frame:
 
@@ -47,13 +48,11 @@ are opaque (alpha 1). Items 2–4 are absent when the polygon has no force-closu
 
 from __future__ import annotations
 
-import numpy as np
-
 from geometry_msgs.msg import Point
+from grasp3_ros.conversions import SpatialGrasp
+import numpy as np
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
-
-from grasp3_ros.conversions import SpatialGrasp
 
 __all__ = ['KEEP_OUT_NAMESPACE', 'MARKER_NAMESPACES', 'grasp_markers', 'keep_out_markers']
 
@@ -89,7 +88,8 @@ def _marker(header, ns: str, kind: int, scale, color: ColorRGBA) -> Marker:
 
 
 def keep_out_markers(keep_out, header, *, scale: float = 0.005) -> list[Marker]:
-    """Closed red ``LINE_STRIP`` markers (namespace ``keep_out``, ids 0, 1, ...), one per polygon.
+    """
+    Make red closed ``LINE_STRIP`` markers (ns ``keep_out``, ids 0, 1, ...), one per polygon.
 
     Parameters
     ----------
@@ -100,6 +100,7 @@ def keep_out_markers(keep_out, header, *, scale: float = 0.005) -> list[Marker]:
         Frame and stamp, copied to every marker.
     scale : float
         Arrow shaft diameter of the grasp markers [m]; the line width is 0.4 of it.
+
     """
     out = []
     for i, poly in enumerate(keep_out):
@@ -114,7 +115,8 @@ def keep_out_markers(keep_out, header, *, scale: float = 0.005) -> list[Marker]:
 
 def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005,
                   keep_out=()) -> MarkerArray:
-    """The marker array of a grasp (see the module docstring for its layout).
+    """
+    Make the marker array of a grasp (see the module docstring for its layout).
 
     Parameters
     ----------
@@ -127,6 +129,7 @@ def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005,
     keep_out : sequence of (m, 3) array-likes
         Keep-out polygons of the plan in the message frame, drawn by :func:`keep_out_markers`
         right after the outline (none: no ``keep_out`` markers).
+
     """
     s = float(scale)
     clear = Marker()
@@ -156,6 +159,7 @@ def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005,
         center = _marker(header, 'center', Marker.SPHERE, (2.0 * s,) * 3, _CENTER)
         center.pose.position = _point(grasp.center)
         markers.append(center)
+        assert grasp.center is not None      # feasible: the concurrency point exists
         anchor = grasp.center + lift
         label = f'rho_con = {r.rho_con:.4f}'
     else:

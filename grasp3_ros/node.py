@@ -74,8 +74,8 @@ from rclpy.callback_groups import (CallbackGroup, MutuallyExclusiveCallbackGroup
                                    ReentrantCallbackGroup)
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
-                       qos_profile_services_default)
+from rclpy.qos import (DurabilityPolicy, HistoryPolicy, qos_profile_services_default,
+                       QoSProfile, ReliabilityPolicy)
 from rclpy.qos_overriding_options import QoSOverridingOptions
 from rclpy.signals import SignalHandlerOptions
 from visualization_msgs.msg import MarkerArray
@@ -291,7 +291,10 @@ class Grasp3Node(Node):
                 self.get_logger().error('polygon not planned, internal error:\n'
                                         + traceback.format_exc())
                 continue
-            self._submit(job).add_done_callback(lambda task, job=job: self._topic_done(job))
+
+            def done(task: Task[Plan], job: _Job = job) -> None:
+                self._topic_done(job)
+            self._submit(job).add_done_callback(done)
             return
 
     def _topic_done(self, job: _Job) -> None:
@@ -418,8 +421,8 @@ class Grasp3Node(Node):
                 fb.phase, fb.progress, fb.time_left = 'queued', 0.0, math.nan
             elif phase == 'running':
                 ran = time.monotonic() - (task.started or start)
-                fb.phase, fb.progress, fb.time_left = 'planning', math.nan, max(0.0,
-                                                                               timeout - ran)
+                left = max(0.0, timeout - ran)
+                fb.phase, fb.progress, fb.time_left = 'planning', math.nan, left
             else:
                 fb.phase, fb.progress, fb.time_left = 'converting', 1.0, math.nan
             try:
@@ -481,7 +484,7 @@ def main(args: list[str] | None = None) -> int:
     Run the node until SIGINT/SIGTERM; exit status 0, or 2 on a bad start-up parameter.
 
     The signals set a flag the main thread polls every 20 ms (the executor spins in a thread
-    of its own), not rclpy's handlers: with those, rclpy 7.1.6 now and then missed a SIGINT/SIGTERM.
+    of its own), not rclpy's handlers: with those, rclpy 7.1.6 now and then missed a signal.
     On the flag every request and goal in flight is answered ``node shutting down``, the
     workers are killed, the answers get up to ``SHUTDOWN_GRACE`` seconds to go out, and the
     node exits (measured: docs/ros.md).

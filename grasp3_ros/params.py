@@ -91,11 +91,11 @@ _DESCRIPTIONS = {
     'publish_markers': 'publish visualization markers on grasp_markers',
     'workers': 'worker processes, hence plans running at once (start-up only)',
     'plan_timeout': 'seconds a plan may run in its worker before it is stopped and answered '
-                    "'timed out'",
-    'worker_memory_mb': "memory limit of a worker process [MiB] (RLIMIT_DATA); a plan past it "
-                        "is answered 'ran out of memory'",
+                    '"timed out"',
+    'worker_memory_mb': ('memory limit of a worker process [MiB] (RLIMIT_DATA); a plan past it '
+                         'is answered "ran out of memory"'),
     'max_grasps': 'most grasps one top_k / all_optimal listing returns; a longer one is cut '
-                  "and the message says 'truncated'",
+                  'and the message says "truncated"',
 }
 
 _TYPE_NAMES = {
@@ -140,7 +140,7 @@ def _descriptor(name: str) -> ParameterDescriptor:
 
 
 def _plain(value: Any) -> str:
-    """A value as a user wrote it: plain numbers, quoted strings, true/false."""
+    """Write a value as a user would: plain numbers, quoted strings, true/false."""
     if isinstance(value, bool):
         return 'true' if value else 'false'
     if isinstance(value, str):

@@ -26,22 +26,53 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Launch the grasp3 node.
+"""
+Launch the grasp3 node (and, with rviz:=true, RViz on its markers).
 
-Arguments:
+The launch arguments:
   namespace      namespace of the node (default: none)
   params_file    parameters file (default: share/grasp3/config/grasp3.yaml)
   polygon_topic  topic the node subscribes to for polygons (default: polygon)
+  log_level      the node's log level: debug, info, warn, error, fatal (default: info)
+  use_sim_time   use the /clock topic as time source (default: false)
+  rviz           also start rviz2 with share/grasp3/rviz/grasp3.rviz, in the node's namespace,
+                 when rviz2 is installed; otherwise say so and go on (default: false)
+  rviz_frame     RViz's fixed frame: the polygons' frame (default: part)
 
-Example: ros2 launch grasp3 grasp3.launch.py namespace:=cell1 polygon_topic:=/vision/part_outline
+Output goes to the screen; it is coloured only when this terminal is a tty (a redirected
+launch log has no ANSI escapes).
+
+Example: ros2 launch grasp3 grasp3.launch.py namespace:=cell1 polygon_topic:=/vision/outline
+
 """
+
 import os
+import shutil
+import sys
 
 from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument
+from launch.actions import DeclareLaunchArgument, LogInfo, OpaqueFunction
+from launch.conditions import IfCondition
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
+
+
+def rviz_actions(context, *args, **kwargs):
+    """Start rviz2 when it is installed; otherwise log one line and start nothing."""
+    if shutil.which('rviz2') is None:
+        try:
+            from ament_index_python.packages import get_package_prefix
+            get_package_prefix('rviz2')
+        except (ImportError, LookupError, KeyError, OSError):
+            return [LogInfo(msg='rviz:=true but rviz2 is not installed: not starting RViz')]
+    config = os.path.join(get_package_share_directory('grasp3'), 'rviz', 'grasp3.rviz')
+    return [Node(
+        package='rviz2', executable='rviz2', name='rviz2',
+        namespace=LaunchConfiguration('namespace'),
+        arguments=['-d', config, '-f', LaunchConfiguration('rviz_frame')],
+        parameters=[{'use_sim_time': LaunchConfiguration('use_sim_time')}],
+        output='screen')]
 
 
 def generate_launch_description() -> LaunchDescription:
@@ -56,14 +87,30 @@ def generate_launch_description() -> LaunchDescription:
         DeclareLaunchArgument(
             'polygon_topic', default_value='polygon',
             description='Topic of the input polygons (geometry_msgs/msg/PolygonStamped)'),
+        DeclareLaunchArgument(
+            'log_level', default_value='info',
+            description='Log level of the node: debug, info, warn, error or fatal'),
+        DeclareLaunchArgument(
+            'use_sim_time', default_value='false',
+            description='Use the /clock topic as the time source'),
+        DeclareLaunchArgument(
+            'rviz', default_value='false',
+            description='Also start rviz2 on the grasp markers (when rviz2 is installed)'),
+        DeclareLaunchArgument(
+            'rviz_frame', default_value='part',
+            description="RViz's fixed frame: the frame of the polygons"),
         Node(
             package='grasp3',
             executable='grasp3_node',
             name='grasp3',
             namespace=LaunchConfiguration('namespace'),
-            parameters=[LaunchConfiguration('params_file')],
+            parameters=[LaunchConfiguration('params_file'),
+                        {'use_sim_time': LaunchConfiguration('use_sim_time')}],
             remappings=[('polygon', LaunchConfiguration('polygon_topic'))],
+            arguments=['--ros-args', '--log-level', LaunchConfiguration('log_level')],
             output='screen',
-            emulate_tty=True,
+            # A pty only for a terminal: piped into a file, the log has no colour escapes.
+            emulate_tty=sys.stdout.isatty(),
         ),
+        OpaqueFunction(function=rviz_actions, condition=IfCondition(LaunchConfiguration('rviz'))),
     ])

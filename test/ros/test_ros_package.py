@@ -113,7 +113,7 @@ def launch_arguments(source: str) -> dict:
 
 def test_launch_file_declares_namespace_params_file_and_polygon_remap():
     source = (REPO / 'launch' / 'grasp3.launch.py').read_text()
-    assert set(launch_arguments(source)) == {'namespace', 'params_file', 'polygon_topic'}
+    assert {'namespace', 'params_file', 'polygon_topic'} <= set(launch_arguments(source))
     assert "('polygon', LaunchConfiguration('polygon_topic'))" in source
     assert "executable='grasp3_node'" in source
 
@@ -127,4 +127,5 @@ def test_launch_description_builds():
     spec.loader.exec_module(module)
     description = module.generate_launch_description()
     declared = {a.name for a in description.get_launch_arguments()}
-    assert declared == {'namespace', 'params_file', 'polygon_topic'}
+    assert declared == {'namespace', 'params_file', 'polygon_topic', 'log_level', 'use_sim_time',
+                        'rviz', 'rviz_frame'}

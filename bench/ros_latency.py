@@ -26,43 +26,72 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Round-trip latency of the grasp3 node's plan_grasp service on the default part.
+"""
+Round-trip latency of the grasp3 node's plan_grasp service on the default part.
 
 Starts the installed node (``<venv>/lib/grasp3/grasp3_node``) as its own process, on a private
 DDS domain kept on this machine, calls ``plan_grasp`` with the embedded default part ``--calls``
-times (after ``--warmup`` calls), and prints the median, quartiles and extremes of the
-round-trip time, next to the time the core alone takes to solve the same polygon.
+times (after ``--warmup`` calls), and prints the median (p50), p99, quartiles and extremes of
+the round-trip time, next to the time the core alone takes to solve the same polygon. With
+``--flood HZ`` a thread publishes random 200-vertex polygons on the node's ``polygon`` topic at
+HZ meanwhile (the node plans the latest of them in one of its workers).
 
-Run: ``.venv/bin/python bench/ros_latency.py [--calls 100] [--algorithm sweep]``
+Run: ``.venv/bin/python bench/ros_latency.py [--calls 100] [--algorithm sweep] [--flood 100]``
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+from pathlib import Path
 import random
 import signal
 import statistics
 import subprocess
 import sys
+import threading
 import time
-from pathlib import Path
 
 os.environ.setdefault('ROS_DOMAIN_ID', str(random.randint(1, 101)))
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
-import rclpy  # noqa: E402
-from rclpy.signals import SignalHandlerOptions  # noqa: E402
-
 from grasp3.srv import PlanGrasp  # noqa: E402
 from grasp3_core import ALGORITHMS, DEFAULT_PART, solve  # noqa: E402
 from grasp3_ros.conversions import polygon_msg_from_points  # noqa: E402
+import rclpy  # noqa: E402
+from rclpy.signals import SignalHandlerOptions  # noqa: E402
 
 
 def quantiles(samples_ms):
     q1, median, q3 = statistics.quantiles(samples_ms, n=4, method='inclusive')
-    return {'min': min(samples_ms), 'q1': q1, 'median': median, 'q3': q3,
+    p99 = statistics.quantiles(samples_ms, n=100, method='inclusive')[98]
+    return {'min': min(samples_ms), 'q1': q1, 'median': median, 'q3': q3, 'p99': p99,
             'max': max(samples_ms)}
+
+
+def random_star(rng, n=200):
+    import numpy as np
+    t = np.sort(rng.uniform(0, 2 * np.pi, n))
+    r = rng.uniform(0.5, 1.0, n)
+    return np.c_[r * np.cos(t), r * np.sin(t)]
+
+
+def flood(hz: float, stop: threading.Event, counter: list) -> None:
+    """Publish random 200-vertex polygons on ``polygon`` at ``hz`` until ``stop``."""
+    import numpy as np
+    from geometry_msgs.msg import PolygonStamped
+    node = rclpy.create_node('grasp3_flood')
+    pub = node.create_publisher(PolygonStamped, 'polygon', 10)
+    rng = np.random.default_rng(7)
+    msgs = [polygon_msg_from_points(random_star(rng), 'flood') for _ in range(50)]
+    period = 1.0 / hz
+    next_at = time.perf_counter()
+    while not stop.is_set():
+        pub.publish(msgs[counter[0] % len(msgs)])
+        counter[0] += 1
+        next_at += period
+        time.sleep(max(0.0, next_at - time.perf_counter()))
+    node.destroy_node()
 
 
 def main(argv=None) -> int:
@@ -70,6 +99,8 @@ def main(argv=None) -> int:
     parser.add_argument('--calls', type=int, default=100)
     parser.add_argument('--warmup', type=int, default=5)
     parser.add_argument('--algorithm', choices=ALGORITHMS, default='sweep')
+    parser.add_argument('--flood', type=float, default=0.0,
+                        help='also publish 200-vertex polygons on polygon at this rate [Hz]')
     args = parser.parse_args(argv)
 
     exe = Path(sys.prefix) / 'lib' / 'grasp3' / 'grasp3_node'
@@ -85,6 +116,12 @@ def main(argv=None) -> int:
             return 1
         request = PlanGrasp.Request(polygon=polygon_msg_from_points(DEFAULT_PART, 'part'))
         samples = []
+        stop, sent = threading.Event(), [0]
+        flooder = None
+        if args.flood > 0:
+            flooder = threading.Thread(target=flood, args=(args.flood, stop, sent))
+            flooder.start()
+            time.sleep(2.0)     # discovery, and the flood under way
         for i in range(args.warmup + args.calls):
             start = time.perf_counter()
             future = client.call_async(request)
@@ -95,6 +132,9 @@ def main(argv=None) -> int:
                 return 1
             if i >= args.warmup:
                 samples.append(elapsed * 1e3)
+        stop.set()
+        if flooder is not None:
+            flooder.join()
         core = []
         for _ in range(args.calls):
             start = time.perf_counter()
@@ -102,7 +142,9 @@ def main(argv=None) -> int:
             core.append((time.perf_counter() - start) * 1e3)
         ros_q, core_q = quantiles(samples), quantiles(core)
         print(f'plan_grasp round trip, default part ({len(DEFAULT_PART)} vertices), '
-              f'algorithm {args.algorithm}, {args.calls} calls after {args.warmup} warm-up:')
+              f'algorithm {args.algorithm}, {args.calls} calls after {args.warmup} warm-up'
+              + (f', flood {args.flood:g} Hz of 200-vertex polygons ({sent[0]} sent)'
+                 if args.flood else ', no flood') + ':')
         print('  service [ms]: ' + '  '.join(f'{k} {v:.3f}' for k, v in ros_q.items()))
         print('  core solve alone [ms]: ' + '  '.join(f'{k} {v:.3f}' for k, v in core_q.items()))
         print(f'  ROS overhead (median difference): {ros_q["median"] - core_q["median"]:.3f} ms; '

@@ -40,8 +40,7 @@ from grasp3_core import DEFAULT_PART
 from plans_support import request_of, star
 import pytest
 import ros_support
-from ros_support import (call, client_node, NodeProcess, plan, plan_client,  # noqa: F401
-                         rclpy_context, set_parameter, spin_until)
+from ros_support import call, NodeProcess, plan, plan_client, set_parameter, spin_until
 
 ros_support.require_ros()
 

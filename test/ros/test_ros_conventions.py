@@ -40,8 +40,7 @@ import re
 from grasp3_core import DEFAULT_PART
 import pytest
 import ros_support
-from ros_support import (client_node, grasp3_node, NodeProcess, rclpy_context,  # noqa: F401
-                         REPO, spin_until)
+from ros_support import NodeProcess, REPO, spin_until
 
 ros_support.require_ros()
 

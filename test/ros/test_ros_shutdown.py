@@ -42,8 +42,7 @@ from grasp3_core import DEFAULT_PART
 from plans_support import request_of, star
 import pytest
 import ros_support
-from ros_support import (client_node, NodeProcess, plan, plan_client,  # noqa: F401
-                         rclpy_context, spin_until)
+from ros_support import NodeProcess, plan, plan_client, spin_until
 
 ros_support.require_ros()
 

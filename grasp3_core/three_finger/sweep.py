@@ -28,116 +28,65 @@
 
 """The O(n^2 log n) arrangement sweep (paper, section V), exact.
 
-The algorithm, as in the paper
-------------------------------
-* The line arrangement of the slab boundaries: per edge ``ab`` the normal
-  lines at ``a`` and at ``b`` (see "Gaps filled" 1 for the edge's own line).
-* Every cell C has an active set ``active(C)``: the unit-circle points q(e)
-  of the edges whose open slab contains C.  ``rho*`` is the largest residual
-  radius of a triple of active points, over all cells.
-* Cells are visited so that consecutive cells differ by the slabs of the
-  lines between them; the active set is kept in angular order in a balanced
-  structure (:class:`~grasp3_core.three_finger.active_set.ActiveSet`).
-* Only the global best ``rho~`` is kept.  A deletion cannot create a better
-  triple; after an addition of q the sorted pair radii above ``rho~`` are
-  tested in increasing order, each in O(log n): with ``G`` the largest gap
-  allowed by the radius tested, q's leftmost partner LP (farthest active
-  point clockwise within G) and rightmost partner RP (farthest
-  counter-clockwise within G) must be mutually visible, i.e. the gap from RP
-  counter-clockwise to LP is at most G.  All tests but the last per addition
-  succeed, and each radius succeeds at most once: O(n^2 log n) in all.
-
-Gaps filled (where the paper is silent or loose), and why it is correct
-------------------------------------------------------------------------
-1. *The edge's own line is left out.*  The paper's arrangement has three
-   lines per edge, but ``slab(e) = HP(a, ab) ∩ HP(b, ab)`` is bounded only by
-   the two normal lines: crossing an edge line changes no active set, so the
-   cells it splits have equal active sets and the maximum over cells is the
-   same without it.  (The forbidden-region variant, section VI.A, keeps it
-   for the same reason: it is inert.)
-2. *Traversal by zone walks.*  The paper says "visit the cells" without a
-   method.  We walk along every distinct arrangement line L on its *upper*
-   side (w.r.t. a generic direction g with no arrangement line parallel or
-   perpendicular to it), sorting L's crossings.  Every bounded cell has a
-   unique lowest vertex v; of the two cell edges at v, at least one lies on a
-   line whose upper side holds the cell (if both rays from v leave at angles
-   phi1 < phi2 in (0, pi) from the rightward direction, the first line works
-   when phi1 < pi/2, the second when phi2 > pi/2).  So each bounded cell is
-   visited.  An unbounded cell contains a ray, so all its active slabs are
-   parallel to the ray: at most two antipodal points, no force closure,
-   rho = 0; those cells need no visit.  Each walk starts in the unbounded
-   cell at the far end of L, whose active set (slabs parallel to L) is built
-   directly and has rho = 0, so restarting keeps the invariant "rho~ is the
-   best over visited cells".  There are O(n) lines and O(n) crossings per
-   line: O(n^2) cell visits, O(n^2 log n) with the sorts and updates.
-3. *Active sets along L.*  A slab not parallel to L meets L in an open
-   interval; it is active on the upper side exactly between the interval's
-   ends.  A slab parallel to L is active all along L if L is strictly inside
-   it, or if L is one of its boundary lines and the slab lies above L.
-4. *Degeneracies.*  Coincident lines (rectangles, parallel edges sharing a
-   normal line) are merged into one line, snapping offsets closer than
-   :data:`~grasp3_core.geometry.SLAB_TOL`; several lines through one point
-   (regular polygons) give crossings at equal positions along L, grouped
-   within a relative tolerance, and inside a group all deletions are applied
-   before all additions (the paper's rule), each addition tested as it is
-   applied: every intermediate active set is a subset of the next cell's, so
-   no spurious triple appears, and the last addition of any new triple sees
-   its two partners.  A slab meeting L in an interval shorter than the
-   tolerance never becomes active (as open sets they only touch).  Equal
-   normals (parallel edges with the same inner side, collinear edges) share
-   one point of the circle, kept with its multiplicity.
-5. *The radius values.*  ``alpha_max`` of the optimal triple is the
-   angular distance of two of its points, so the candidate radii are the
-   pair values ``cos(phi/2)`` for pairwise angular distances ``phi`` in
-   [2*pi/3, pi); sorted once, O(n^2 log n).
-6. *Which optimal triple.*  The walk finds the optimal value and one
-   optimal triple.  To report the same grasp as the reference solver
-   (largest positional tolerance among ties), the triples with
-   ``alpha_max <= alpha*`` are then listed by their normals
-   (:class:`~grasp3_core.three_finger.triples.AngleIndex`) when there are at most
-   :func:`_budget` of them; otherwise the walk's triple is reported.
-
-Output-sensitive shortcuts (exact; worst case unchanged)
---------------------------------------------------------
-First, circular parts (paper VI.B): when all open slabs share a point (found
-by a small LP), every edge is active there and the optimum is the best
-triple of all normals, found in O(n) after a sort.  Otherwise, before walking, the triples whose normals alone would beat a bound G are
-listed best-first in growing batches (at most O(n^2) triples in all) and
-checked directly for a common slab point.  If one is feasible, the best of
-them is the optimum: every better triple has a smaller ``alpha_max`` and is
-in the batch.  If the batch already holds every force-closure triple and
-none is feasible, the polygon has no grasp.  Otherwise the walk runs.  The
-shortcut costs O(n^2) per batch and O(n^2 log n) at worst, so the sweep
-stays O(n^2 log n); on typical parts (good normals in all directions) it
-ends the search after a few thousand triples.
+The paper's walk: the cells of the arrangement of the slab boundary lines are
+visited by zone walks along every line, the active set kept in angular order
+(:class:`~grasp3_core.three_finger.active_set.ActiveSet`), and after each
+addition the candidate radii above the best so far are tested in increasing
+order, each in O(log n).  In front of it, exact output-sensitive shortcuts:
+circular parts (VI.B) and a best-first listing of triples by their normals,
+which gives up early when it would cost more than the walk.  Whichever path
+decides, the reported triple is the reference's choice among the optimal ones
+(largest ``tolerance``).  The walk runs compiled (numba, :mod:`._walk_kernel`)
+when available, else in pure Python; both are the same algorithm.  Memory is
+O(n) plus bounded chunks.  Derivation, the gaps the paper leaves and why each
+step is correct: docs/sweep.md.
 """
 
 from __future__ import annotations
 
+import importlib.util
+import logging
+import sys
 from bisect import bisect_left, bisect_right
 from math import cos, pi
+from typing import Any, Iterator
 
 import numpy as np
 
 from .active_set import ActiveSet
 from ..geometry.slabs import SLAB_TOL, TWO_PI, Slabs, slab_chebyshev_radius
-from ..geometry.metrics import alpha_max_of_angles
+from ..geometry.metrics import RHO_TIE, alpha_max_of_angles
 from ..polygon import Polygon
 from ..result import GraspResult, grasp_from_triple, no_grasp
-from .triples import AngleIndex, best_feasible_within
+from .triples import AngleIndex, BestTriples, best_in_band
 
-__all__ = ['solve_sweep', 'sweep_optimal_triples']
+__all__ = ['KERNELS', 'solve_sweep', 'sweep_optimal_triples']
+
+_log = logging.getLogger('grasp3_core')
+
+#: Walk implementations: ``'auto'`` (compiled when numba works and the walk is
+#: big enough to repay its import, else Python), ``'compiled'``, ``'python'``.
+KERNELS = ('auto', 'compiled', 'python')
 
 _KEY_EPS = 1e-12      # normal directions closer than this are one point of the circle
 _DIR_EPS = 1e-12      # arrangement lines with directions closer than this are parallel
 _GAP_EPS = 1e-12      # slack of the threshold test on angles
 _T_EPS = 1e-9         # crossings along a line closer than this (relative) coincide
+_BAND_SLACK = 1e-9    # radians around the walk's alpha*: the tie-break's band
 _MIN_ALPHA = 2 * pi / 3
+_LOW_ALPHA = _MIN_ALPHA - 1e-9   # smallest candidate alpha_max
 _CIRCULAR_MIN_N = 64  # smallest n for which the circular test runs first
+_CHUNK = 1 << 18      # crossings generated per chunk of lines
+#: Below this many crossings 'auto' walks in Python when numba is not loaded yet
+#: (importing numba costs about 0.3 s; the Python walk about 2 us per crossing).
+_COMPILED_MIN_EVENTS = 150_000
+#: Shortcut triples (listing + slab test, about 0.5 us each) a failed shortcut may
+#: spend per crossing of the walk it precedes: about half the walk's cost.
+_TRIPLES_PER_CROSSING = {'compiled': 0.1, 'python': 2.0}
 
 
 def _budget(n: int) -> int:
-    """Most triples the shortcut and the final tie-break may list: O(n^2)."""
+    """Most triples the shortcut may test without a walk estimate: O(n^2)."""
     return max(4096, 2 * n * n)
 
 
@@ -157,7 +106,7 @@ def _clusters(values: np.ndarray, eps: float) -> tuple[np.ndarray, np.ndarray]:
     return labels, order
 
 
-def _direction_keys(angles: np.ndarray) -> tuple[np.ndarray, list[float]]:
+def _direction_keys(angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """One key per distinct normal direction, keys in increasing angle.
 
     Returns ``(key of each edge, angle of each key)``.  Directions within
@@ -171,16 +120,20 @@ def _direction_keys(angles: np.ndarray) -> tuple[np.ndarray, list[float]]:
         labels = np.where(labels == K - 1, 0, labels)
         K -= 1
         first = first[:K]
-    return labels, first.tolist()
+    return labels, first
 
 
-def _pair_thresholds(key_angles: list[float], closure_eps: float) -> np.ndarray:
-    """Candidate values of alpha_max, decreasing (rho increasing): pair gaps in [2pi/3, pi)."""
+def _pair_thresholds(key_angles: np.ndarray, closure_eps: float) -> np.ndarray:
+    """Candidate values of alpha_max, decreasing (rho increasing): pair gaps in [2pi/3, pi).
+
+    O(K^2) memory: the Python walk's reference list (the compiled walk draws
+    the same values from a heap, :func:`._walk_kernel.init_thresholds`).
+    """
     A = np.asarray(key_angles)
     a, b = np.triu_indices(len(A), 1)
     d = A[b] - A[a]
     gap = np.minimum(d, TWO_PI - d)
-    gap = gap[(gap >= _MIN_ALPHA - 1e-9) & (gap < pi - closure_eps)]
+    gap = gap[(gap >= _LOW_ALPHA) & (gap < pi - closure_eps)]
     gap = np.unique(gap)
     return gap[::-1]
 
@@ -200,18 +153,36 @@ def _generic_direction(u: np.ndarray) -> np.ndarray:
     return np.array([np.cos(ang), np.sin(ang)])
 
 
+def _csr(lists: list[list[int]]) -> tuple[np.ndarray, np.ndarray]:
+    ptr = np.zeros(len(lists) + 1, dtype=np.int64)
+    ptr[1:] = np.cumsum([len(x) for x in lists])
+    idx = np.fromiter((e for x in lists for e in x), dtype=np.int64, count=int(ptr[-1]))
+    return ptr, idx
+
+
+class _Zones:
+    """One chunk of zone walks: row r starts with the sites ``sidx[sptr[r]:sptr[r+1]]``
+    active, then crosses ``seq[r, :nlive[r]]`` in order (site e added, ``e + m`` removed)."""
+
+    __slots__ = ('seq', 'nlive', 'sptr', 'sidx', 'cells')
+
+    def __init__(self, seq: np.ndarray, nlive: np.ndarray, sptr: np.ndarray, sidx: np.ndarray,
+                 cells: int):
+        self.seq, self.nlive, self.sptr, self.sidx, self.cells = seq, nlive, sptr, sidx, cells
+
+
 class _Lines:
     """The distinct normal lines of the arrangement, grouped by direction class.
 
     Line l is ``{x : w[l]·x = c[l]}`` with unit normal ``w[l]``, ``w·g > 0``;
     its upper side is ``w·x > c``.  ``up[l]``: the edges whose slab is bounded
-    by line l and lies above it; ``own[l]``: all edges with a boundary on it;
-    ``cls[l]``: its direction class (edges in one class are parallel).
+    by line l and lies above it; ``on[l]``: the point sites on it; ``own``:
+    all edges with a boundary on it (CSR); ``cls[l]``: its direction class
+    (edges in one class are parallel).
     """
 
     def __init__(self, slabs: Slabs):
         u, lo, hi = slabs.u, slabs.lo, slabs.hi
-        n = len(lo)
         g = _generic_direction(u)
         sgn = np.where(u @ g > 0, 1.0, -1.0)
         W = u * sgn[:, None]
@@ -228,49 +199,62 @@ class _Lines:
         offs2 = np.concatenate((sgn[seg] * lo[seg], sgn[seg] * hi[seg], sgn[pts] * lo[pts]))
         up2 = np.concatenate((sgn[seg] > 0, sgn[seg] < 0, np.zeros(len(pts), dtype=bool)))
         on2 = np.concatenate((np.zeros(2 * len(seg), dtype=bool), np.ones(len(pts), dtype=bool)))
-        w, c, cls, self.up, self.on, self.own = [], [], [], [], [], []
+        w: list[np.ndarray] = []
+        c: list[float] = []
+        cls: list[int] = []
+        up: list[list[int]] = []
+        on: list[list[int]] = []
+        own: list[list[int]] = []
         for k in range(int(self.edge_class.max()) + 1):
             members = np.flatnonzero(self.edge_class[edges2] == k)
             lab, _ = _clusters(offs2[members], SLAB_TOL)
             for m in range(int(lab.max()) + 1):
                 sel = members[lab == m]
                 w.append(W[edges2[sel[0]]])
-                c.append(offs2[sel].mean())
+                c.append(float(offs2[sel].mean()))
                 cls.append(k)
-                self.up.append(edges2[sel][up2[sel]].tolist())
-                self.on.append(edges2[sel][on2[sel]].tolist())
-                self.own.append(set(edges2[sel].tolist()))
+                up.append(edges2[sel][up2[sel]].tolist())
+                on.append(edges2[sel][on2[sel]].tolist())
+                own.append(sorted(set(edges2[sel].tolist())))
         self.w = np.array(w)
         self.c = np.array(c)
         self.cls = np.array(cls)
+        self.up_ptr, self.up_idx = _csr(up)
+        self.on_ptr, self.on_idx = _csr(on)
+        self.own_ptr, self.own_idx = _csr(own)
+        self.has_on = np.diff(self.on_ptr) > 0
+        self.class_size = np.bincount(self.edge_class)
 
     def __len__(self) -> int:
         return len(self.c)
 
-    def zones(self, slabs: Slabs, chunk: int = 1 << 20):
-        """Yield the walks along the lines: the upper side of each, and, for
-        lines carrying point sites, the line itself.
+    def crossings(self) -> int:
+        """Number of crossings the walks meet, at most (two per non-parallel slab and line)."""
+        m = len(self.edge_class)
+        per_line = 2 * (m - self.class_size[self.cls])
+        return int(per_line.sum() + per_line[self.has_on].sum())
 
-        Yields ``(start, events, cells)``: ``start`` the sites active all
-        along the walk; ``events`` the crossings in walking order as ints,
-        ``e`` for the addition of site e and ``e + m`` for its deletion
-        (m sites); ``cells`` the number of faces visited.  At a shared
-        crossing the order is: deletions, then (walks on a line) the point
-        sites crossing there, added and then removed again, then additions.
+    def zones(self, slabs: Slabs, chunk: int = _CHUNK) -> Iterator[_Zones]:
+        """Yield the walks along the lines, a chunk of lines at a time (bounded arrays).
 
-        Upper side: ``start`` is the parallel slabs containing the line and
-        the slabs above it bounded by it; point sites never hold a 2-D cell.
-        On the line: ``start`` is the parallel slabs containing it and its
-        point sites; the faces are the open pieces of the line and the
-        crossing points, where other point sites are active.
+        The upper side of each line, and, for lines carrying point sites, the
+        line itself.  At a shared crossing the order is: deletions, then
+        (walks on a line) the point sites crossing there, added and then
+        removed again, then additions.
+
+        Upper side: the walk starts with the parallel slabs containing the
+        line and the slabs above it bounded by it; point sites never hold a
+        2-D cell.  On the line: the parallel slabs containing it and its point
+        sites; the faces are the open pieces of the line and the crossing
+        points, where other point sites are active.
         """
         u, lo, hi = slabs.u, slabs.lo, slabs.hi
         n = len(lo)
         rows = max(1, chunk // (2 * n))
         point = hi <= lo
         DEL, PASS_ADD, PASS_DEL, ADD = 0, 1, 2, 3
-        kind_in = np.where(point, PASS_ADD, ADD)
-        kind_out = np.where(point, PASS_DEL, DEL)
+        kinds = np.concatenate((np.where(point, PASS_ADD, ADD), np.where(point, PASS_DEL, DEL)))
+        big = np.iinfo(np.int64).max
         for s in range(0, len(self), rows):
             w, c, k = self.w[s:s + rows], self.c[s:s + rows], self.cls[s:s + rows]
             m = len(c)
@@ -281,88 +265,165 @@ class _Lines:
             with np.errstate(divide='ignore', invalid='ignore'):
                 t1 = (lo[None, :] - b) / a
                 t2 = (hi[None, :] - b) / a
-            tin = np.where(same, np.inf, np.minimum(t1, t2))
-            tout = np.where(same, np.inf, np.maximum(t1, t2))
-            ts = np.concatenate((tin, tout), axis=1)
+            ts = np.concatenate((np.where(same, np.inf, np.minimum(t1, t2)),
+                                 np.where(same, np.inf, np.maximum(t1, t2))), axis=1)
+            finite_in = np.isfinite(ts[:, :n])
+            del t1, t2, a, b
             order = np.argsort(ts, axis=1, kind='stable')
             tsorted = np.take_along_axis(ts, order, axis=1)
             brk = np.ones(ts.shape, dtype=np.int64)
             with np.errstate(invalid='ignore'):
                 brk[:, 1:] = np.diff(tsorted, axis=1) > _T_EPS * np.maximum(
                     1.0, np.abs(tsorted[:, 1:]))
+            del tsorted, ts
             gid = np.empty_like(brk)
             np.put_along_axis(gid, order, np.cumsum(brk, axis=1), axis=1)
+            del brk, order
             gin, gout = gid[:, :n], gid[:, n:]
             # segments crossing in more than a point; point sites crossing at all
             seg_live = (gin < gout) & ~same & ~point[None, :]
-            pt_live = ~same & point[None, :] & np.isfinite(tin)
+            pt_live = ~same & point[None, :] & finite_in
             inside = same & (self.span_lo[None, :] < c[:, None]) & (c[:, None] < self.span_hi[None, :])
-            kinds = np.concatenate((kind_in, kind_out))
+            # own boundary lines are not "inside" their own slab
+            lr = np.arange(s, s + m)
+            cnt_own = np.diff(self.own_ptr)[lr]
+            own_rows = np.repeat(np.arange(m), cnt_own)
+            own_cols = self.own_idx[np.concatenate(
+                [np.arange(self.own_ptr[x], self.own_ptr[x + 1]) for x in lr])] if m else []
+            inside[own_rows, own_cols] = False
             for walk_on in (False, True):
-                if walk_on and not any(self.on[s + r] for r in range(m)):
+                sel = np.flatnonzero(self.has_on[lr]) if walk_on else np.arange(m)
+                if not len(sel):
                     continue
-                live = seg_live | pt_live if walk_on else seg_live
+                live = (seg_live | pt_live)[sel] if walk_on else seg_live
                 live2 = np.concatenate((live, live), axis=1)
-                key = np.where(live2, 4 * gid + kinds[None, :], np.iinfo(np.int64).max)
+                key = np.where(live2, 4 * gid[sel] + kinds[None, :], big)
                 seq = np.argsort(key, axis=1, kind='stable')
                 nlive = 2 * live.sum(axis=1)
-                gseq = np.take_along_axis(gid, seq, axis=1)
-                for r in range(m):
-                    if walk_on and not self.on[s + r]:
-                        continue
-                    L = int(nlive[r])
-                    own = self.own[s + r]
-                    start = [e for e in np.flatnonzero(inside[r]).tolist() if e not in own]
-                    start += self.on[s + r] if walk_on else self.up[s + r]
-                    groups = int(np.count_nonzero(np.diff(gseq[r, :L]))) + 1 if L else 0
-                    cells = 1 + (2 * groups if walk_on else groups)
-                    yield start, seq[r, :L].tolist(), cells
+                keys_sorted = np.take_along_axis(key, seq, axis=1)
+                valid = np.arange(2 * n)[None, :] < nlive[:, None]
+                groups = np.count_nonzero(
+                    (np.diff(keys_sorted // 4, axis=1) != 0) & valid[:, 1:], axis=1)
+                groups = np.where(nlive > 0, groups + 1, 0)
+                cells = int(np.sum(1 + (2 * groups if walk_on else groups)))
+                # start sets: parallel slabs containing the line, then up (or on) lists
+                ri, ei = np.nonzero(inside[sel])
+                lines = lr[sel]
+                ptr, idx = (self.on_ptr, self.on_idx) if walk_on else (self.up_ptr, self.up_idx)
+                extra_cnt = ptr[lines + 1] - ptr[lines]
+                extra_rows = np.repeat(np.arange(len(sel)), extra_cnt)
+                extra = idx[np.concatenate(
+                    [np.arange(ptr[x], ptr[x + 1]) for x in lines])] if len(lines) else idx[:0]
+                rows_all = np.concatenate((ri, extra_rows))
+                sidx = np.concatenate((ei, extra)).astype(np.int64)
+                o = np.argsort(rows_all, kind='stable')
+                sidx = sidx[o]
+                sptr = np.zeros(len(sel) + 1, dtype=np.int64)
+                sptr[1:] = np.cumsum(np.bincount(rows_all, minlength=len(sel)))
+                yield _Zones(seq, nlive, sptr, sidx, cells)
 
 
-def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True,
-                          stats: dict | None = None) -> tuple[float, np.ndarray, np.ndarray]:
+def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 'auto',
+                          stats: dict[str, Any] | None = None,
+                          ) -> tuple[float, np.ndarray, np.ndarray]:
     """Optimal value and triple(s) of the arrangement sweep.
 
     Returns ``(rho_star, triples, radii)`` like
-    :func:`grasp3_core.three_finger.brute.brute_optimal_triples`: all optimal triples
-    when they could be listed within budget (see module docs), else the
-    single triple the walk found.  ``stats`` (a dict) receives operation
-    counts: ``lines``, ``cells``, ``events``, ``tests_passed``,
-    ``tests_failed``, ``shortcut_triples``, ``path``.
+    :func:`grasp3_core.three_finger.brute.brute_optimal_triples`: ``triples[0]``
+    is the reference's choice (the optimal triple of largest tolerance, then
+    lexicographically first), possibly followed by other optimal triples.
+    ``kernel`` is one of :data:`KERNELS`.  ``stats`` (a dict) receives
+    operation counts: ``lines``, ``cells``, ``events``, ``tests_passed``,
+    ``tests_failed``, ``shortcut_triples``, ``tie_triples``, ``path``,
+    ``kernel``.
     """
+    if kernel not in KERNELS:
+        raise ValueError(f'kernel must be one of {KERNELS}, got {kernel!r}')
     st = stats if stats is not None else {}
     n = len(slabs.lo)
-    st.update(lines=0, cells=0, events=0, tests_passed=0, tests_failed=0, shortcut_triples=0)
+    st.update(lines=0, cells=0, events=0, tests_passed=0, tests_failed=0, shortcut_triples=0,
+              tie_triples=0)
     if n < 3:
         st['path'] = 'none'
         return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
     index = AngleIndex(slabs.angles)
+    lines = None
     if shortcut:
         # the LP costs a few ms whatever n; below _CIRCULAR_MIN_N the listing is cheaper
-        found = _circular(slabs, index) if n >= _CIRCULAR_MIN_N else None
+        found = _circular(slabs, index, st) if n >= _CIRCULAR_MIN_N else None
         if found is not None:
             st['path'] = 'circular'
             return found
-        found = _shortcut(slabs, index, st)
+        lines = _Lines(slabs)
+        impl = _predict_kernel(kernel, lines.crossings())
+        budget = max(16 * n, int(lines.crossings() * _TRIPLES_PER_CROSSING[impl]))
+        found = _shortcut(slabs, index, st, min(budget, _budget(n)))
         if found is not None:
             st['path'] = 'shortcut'
             return found
     st['path'] = 'walk'
-    rho, triple = _walk(slabs, st)
+    if lines is None:
+        lines = _Lines(slabs)
+    impl = _choose_kernel(kernel, lines.crossings())
+    st['kernel'] = impl
+    walk = _walk_compiled if impl == 'compiled' else _walk_python
+    alpha, triple = walk(slabs, lines, st)
     if triple is None:
         return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
-    # report the reference solver's choice among ties when they can be listed
-    alpha = float(alpha_max_of_angles(*slabs.angles[list(triple)]))
-    if index.count_within(alpha) <= _budget(n):
-        r2, T, R = best_feasible_within(slabs, index, alpha)
-        if len(T):
-            return r2, T, R
+    # the reference's choice among the ties: list the band of alpha* (output-sensitive)
+    best = BestTriples()
+    best.add(slabs, np.array([sorted(triple)], dtype=np.int64))
+    rho, T, R = best_in_band(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK)
+    st['tie_triples'] = len(T)
+    if len(T) and rho >= best.best_rho - RHO_TIE:
+        return rho, T, R
     T = np.array([sorted(triple)])
-    R = slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
-    return rho, T, R
+    return cos(alpha / 2), T, slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
 
 
-def _circular(slabs: Slabs, index: AngleIndex):
+_kernel_module: Any = None
+_kernel_failed = False
+
+
+def _load_kernel() -> Any:
+    """The compiled kernel module, or None (numba missing, too old, or failing)."""
+    global _kernel_module, _kernel_failed
+    if _kernel_module is None and not _kernel_failed:
+        try:
+            from . import _walk_kernel
+            _kernel_module = _walk_kernel
+        except Exception as exc:  # noqa: B902  (any numba failure: walk in Python)
+            _kernel_failed = True
+            _log.warning('grasp3: compiled sweep walk unavailable (%s); using the Python walk',
+                         exc)
+    return _kernel_module
+
+
+def _predict_kernel(kernel: str, crossings: int) -> str:
+    """The walk :func:`_choose_kernel` would pick, without importing numba."""
+    if kernel == 'python' or _kernel_failed:
+        return 'python'
+    if kernel == 'auto' and crossings < _COMPILED_MIN_EVENTS and (
+            'grasp3_core.three_finger._walk_kernel' not in sys.modules):
+        return 'python'
+    return 'compiled' if importlib.util.find_spec('numba') is not None else 'python'
+
+
+def _choose_kernel(kernel: str, crossings: int) -> str:
+    if kernel == 'python':
+        return 'python'
+    if kernel == 'auto':
+        loaded = 'grasp3_core.three_finger._walk_kernel' in sys.modules
+        if not loaded and (crossings < _COMPILED_MIN_EVENTS or _kernel_failed):
+            return 'python'
+    if _load_kernel() is None:
+        if kernel == 'compiled':
+            raise RuntimeError('the compiled sweep walk is unavailable (numba missing or old)')
+        return 'python'
+    return 'compiled'
+
+
+def _circular(slabs: Slabs, index: AngleIndex, st: dict[str, Any]):
     """Paper VI.B: if all open slabs share a point, every edge is active there.
 
     Then rho* is the best triple of all normals (O(n) after the sort,
@@ -378,109 +439,162 @@ def _circular(slabs: Slabs, index: AngleIndex):
     if best is None:
         return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
     alpha = float(alpha_max_of_angles(*slabs.angles[list(best[1])]))
-    return best_feasible_within(slabs, index, alpha)
+    rho, T, R = best_in_band(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK)
+    st['tie_triples'] = len(T)
+    return rho, T, R
 
 
-def _shortcut(slabs: Slabs, index: AngleIndex, st: dict):
-    """Best-first listing of triples by their normals; None if it cannot decide."""
+def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any], budget: int):
+    """Best-first listing of triples by their normals; None if it cannot decide.
+
+    Rounds of growing bounds G_1 < G_2 < ...: round k tests the triples with
+    ``alpha_max`` in (G_{k-1}, G_k] (counted first, in O(n log n), so a round
+    that would pass ``budget`` triples is not started; no triple is tested
+    twice).  It ends when a feasible triple is found whose ``rho_con`` beats
+    every untested triple by more than the tie tolerance, or when all
+    force-closure triples were tested (no grasp).
+    """
     n = len(slabs.lo)
     top = pi - slabs.closure_eps
+    best = BestTriples()
+    done = 0                  # triples within G_prev
+    G_prev: float | None = None
     batch = 16 * n
     while True:
-        if index.count_within(top) <= batch:
+        want = min(done + batch, budget)
+        total = index.count_within(top)
+        if total <= want:
             G = top
         else:
-            lo, hi = _MIN_ALPHA, top
-            if index.count_within(lo) > batch:
+            lo, hi = (G_prev if G_prev is not None else _MIN_ALPHA), top
+            if index.count_within(lo) > want:
                 G = None
             else:
                 for _ in range(40):
                     mid = 0.5 * (lo + hi)
-                    if index.count_within(mid) <= batch:
+                    if index.count_within(mid) <= want:
                         lo = mid
                     else:
                         hi = mid
                 G = lo
-        if G is not None:
-            st['shortcut_triples'] += index.count_within(G)
-            rho, T, R = best_feasible_within(slabs, index, G)
-            if len(T):
-                return rho, T, R
+        if G is not None and (G_prev is None or G > G_prev):
+            for T in index.triples_within(G, exclude=G_prev):
+                best.add(slabs, T)
+            st['shortcut_triples'] = best.examined
+            done = index.count_within(G)
+            G_prev = G
             if G >= top:
-                return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
-        if batch >= _budget(n):
-            return None
-        batch = min(8 * batch, _budget(n))
+                return best.result()
+            if len(best.T) and best.best_rho - RHO_TIE > cos(G / 2) + 4 * RHO_TIE:
+                return best.result()
+        if want >= budget:
+            return None     # the next round would pass the budget: walk instead
+        batch *= 8
 
 
-def _walk(slabs: Slabs, st: dict):
-    """The zone walks of the arrangement with the amortised threshold test.
+def _walk_python(slabs: Slabs, lines: _Lines, st: dict[str, Any]):
+    """The zone walks with the amortised threshold test, in plain Python (the reference).
 
-    Returns ``(rho_star, (e1, e2, e3))`` or ``(0.0, None)``.
+    Returns ``(alpha_star, (e1, e2, e3))`` or ``(pi, None)``.
     """
     n = len(slabs.lo)
-    key_of, A = _direction_keys(slabs.angles)
+    key_arr, A_arr = _direction_keys(slabs.angles)
+    A = A_arr.tolist()
     K = len(A)
-    keys = key_of.tolist()
-    TH = _pair_thresholds(A, slabs.closure_eps).tolist()
+    keys = key_arr.tolist()
+    TH = _pair_thresholds(A_arr, slabs.closure_eps).tolist()
     nth = len(TH)
-    lines = _Lines(slabs)
     ip = -1                 # TH[ip] is the alpha_max of rho~; -1: nothing yet
     best = None
     passed = failed = cells = events = 0
 
-    for start, seq, ncell in lines.zones(slabs):
-        cells += ncell
-        events += len(seq)
-        active = ActiveSet(K)
-        members: list = [None] * K
-        for e in start:
-            ke = keys[e]
-            active.add(ke)
-            if members[ke] is None:
-                members[ke] = set()
-            members[ke].add(e)
-        for e in seq:
-            if e >= n:                       # deletion: rho~ cannot improve
-                e -= n
+    for z in lines.zones(slabs):
+        cells += z.cells
+        sptr, sidx = z.sptr.tolist(), z.sidx.tolist()
+        for r in range(len(z.nlive)):
+            seq = z.seq[r, :z.nlive[r]].tolist()
+            events += len(seq)
+            active = ActiveSet(K)
+            members: list[set[int] | None] = [None] * K
+            for e in sidx[sptr[r]:sptr[r + 1]]:
                 ke = keys[e]
-                active.remove(ke)
-                members[ke].discard(e)
-                continue
-            ke = keys[e]
-            active.add(ke)
-            mk = members[ke]
-            if mk is None:
-                mk = members[ke] = set()
-            mk.add(e)
-            theta = A[ke]
-            while ip + 1 < nth:              # threshold tests, increasing radius
-                G = TH[ip + 1] + _GAP_EPS
-                lp = active.next_from(bisect_left(A, (theta - G) % TWO_PI))
-                if lp != ke:
-                    rp = active.prev_from(bisect_right(A, (theta + G) % TWO_PI) - 1)
-                    if rp != ke and (A[lp] - A[rp]) % TWO_PI <= G:
-                        ip += 1
-                        passed += 1
-                        best = (e, next(iter(members[lp])), next(iter(members[rp])))
-                        continue
-                failed += 1
-                break
+                active.add(ke)
+                mk = members[ke]
+                if mk is None:
+                    mk = members[ke] = set()
+                mk.add(e)
+            for e in seq:
+                if e >= n:                       # deletion: rho~ cannot improve
+                    e -= n
+                    ke = keys[e]
+                    active.remove(ke)
+                    mk = members[ke]
+                    assert mk is not None
+                    mk.discard(e)
+                    continue
+                ke = keys[e]
+                active.add(ke)
+                mk = members[ke]
+                if mk is None:
+                    mk = members[ke] = set()
+                mk.add(e)
+                theta = A[ke]
+                while ip + 1 < nth:              # threshold tests, increasing radius
+                    G = TH[ip + 1] + _GAP_EPS
+                    lp = active.next_from(bisect_left(A, (theta - G) % TWO_PI))
+                    if lp != ke:
+                        rp = active.prev_from(bisect_right(A, (theta + G) % TWO_PI) - 1)
+                        if rp != ke and (A[lp] - A[rp]) % TWO_PI <= G:
+                            ip += 1
+                            passed += 1
+                            ml, mr = members[lp], members[rp]
+                            assert ml is not None and mr is not None
+                            best = (e, min(ml), min(mr))
+                            continue
+                    failed += 1
+                    break
     st.update(lines=len(lines), cells=cells, events=events,
               tests_passed=passed, tests_failed=failed)
     if best is None:
-        return 0.0, None
-    return cos(TH[ip] / 2), best
+        return pi, None
+    return TH[ip], best
 
 
-def solve_sweep(polygon: Polygon, *, shortcut: bool = True) -> GraspResult:
+def _walk_compiled(slabs: Slabs, lines: _Lines, st: dict[str, Any]):
+    """The same walk by the compiled kernel (:mod:`._walk_kernel`), chunk by chunk."""
+    kern = _load_kernel()
+    n = len(slabs.lo)
+    key_arr, A = _direction_keys(slabs.angles)
+    K = len(A)
+    top = pi - slabs.closure_eps
+    s = kern.new_state(K, n, A, top, _LOW_ALPHA)
+    keys = key_arr.astype(np.int64)
+    cells = events = 0
+    for z in lines.zones(slabs):
+        cells += z.cells
+        events += int(z.nlive.sum())
+        kern.walk_rows(z.seq, z.nlive, z.sptr, z.sidx, keys, A, n, _GAP_EPS, _LOW_ALPHA,
+                       s['hg'], s['ha'], s['hb'], s['hd'], s['state_i'], s['state_f'],
+                       s['tree'], s['count'], s['head'], s['nxt'], s['prv'])
+    si = s['state_i']
+    st.update(lines=len(lines), cells=cells, events=events,
+              tests_passed=int(si[kern.S_PASSED]), tests_failed=int(si[kern.S_FAILED]))
+    if not si[kern.S_HAVE]:
+        return pi, None
+    return float(s['state_f'][kern.F_ALPHA]), (int(si[kern.S_E]), int(si[kern.S_F]),
+                                               int(si[kern.S_G]))
+
+
+def solve_sweep(polygon: Polygon, *, shortcut: bool = True, kernel: str = 'auto') -> GraspResult:
     """Optimal grasp of a validated polygon by the arrangement sweep.
 
-    ``shortcut=False`` runs the paper's walk alone (for tests and benchmarks).
+    ``shortcut=False`` runs the paper's walk alone (for tests and benchmarks);
+    ``kernel`` picks the walk's implementation (:data:`KERNELS`).
     """
     slabs = polygon.slabs()
-    stats: dict = {}
-    rho, triples, _ = sweep_optimal_triples(slabs, shortcut=shortcut, stats=stats)
+    stats: dict[str, Any] = {}
+    rho, triples, _ = sweep_optimal_triples(slabs, shortcut=shortcut, kernel=kernel,
+                                            stats=stats)
     if len(triples) == 0:
         return no_grasp(polygon, 'sweep', stats)
     return grasp_from_triple(polygon, slabs, triples[0], 'sweep', stats)

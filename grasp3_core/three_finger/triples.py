@@ -44,70 +44,123 @@ import numpy as np
 from ..geometry.slabs import SLAB_TOL, TWO_PI, Slabs, slab_chebyshev_radius
 from ..geometry.metrics import RHO_TIE, alpha_max_of_angles
 
-__all__ = ['AngleIndex', 'best_feasible', 'best_feasible_within', 'feasible_in_band',
-           'select_optimal']
+__all__ = ['AngleIndex', 'BestTriples', 'best_feasible', 'best_feasible_within',
+           'best_in_band', 'feasible_in_band', 'select_optimal']
 
 _ANGLE_EPS = 1e-12
 _CHUNK = 1 << 20
 
 
 class AngleIndex:
-    """Edges sorted by normal angle, for counting and listing triples by ``alpha_max``."""
+    """Edges sorted by normal angle, for counting and listing triples by ``alpha_max``.
+
+    Memory O(n) plus one chunk: triples and their pairs are produced in
+    blocks of at most about :data:`_CHUNK` entries, and :meth:`count_within`
+    counts without listing.
+    """
 
     def __init__(self, angles: np.ndarray):
         self.order = np.argsort(angles, kind='stable')
         self.sorted = angles[self.order]
         self.n = len(angles)
 
-    def _pairs(self, G: float):
-        """Sorted positions (p, q), p < q, that can start a triple of max gap <= G.
+    def _windows(self, G: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Per sorted position p: the range [qlo, qhi) of q, the bound s of r, and t(q).
 
         In counter-clockwise order p < q < r the gaps are A[q]-A[p], A[r]-A[q]
-        and 2*pi - (A[r]-A[p]).  Each <= G forces 2*pi - 2G <= A[q]-A[p] <= G.
-        Also returns, per pair, the half-open range [r0, r1) of valid r.
+        and 2*pi - (A[r]-A[p]).  Each <= G forces 2*pi - 2G <= A[q]-A[p] <= G;
+        the valid r of a pair are ``[max(q + 1, s[p]), max(t[q], that))``.
         """
         A = self.sorted
         n = self.n
         G = G + _ANGLE_EPS
-        qlo = np.searchsorted(A, A + (TWO_PI - 2 * G), 'left')
-        qhi = np.searchsorted(A, A + G, 'right')
-        qlo = np.maximum(qlo, np.arange(n) + 1)
-        cnt = np.clip(qhi - qlo, 0, None)
-        p = np.repeat(np.arange(n), cnt)
-        if p.size == 0:
-            e = np.zeros(0, dtype=np.int64)
-            return e, e, e, e
-        start = np.repeat(qlo, cnt)
-        offs = np.arange(p.size) - np.repeat(np.cumsum(cnt) - cnt, cnt)
-        q = start + offs
-        r0 = np.maximum(q + 1, np.searchsorted(A, A[p] + (TWO_PI - G), 'left'))
-        r1 = np.searchsorted(A, A[q] + G, 'right')
-        return p, q, r0, np.maximum(r1, r0)
+        qlo = np.maximum(np.searchsorted(A, A + (TWO_PI - 2 * G), 'left'), np.arange(n) + 1)
+        qhi = np.maximum(np.searchsorted(A, A + G, 'right'), qlo)
+        s = np.searchsorted(A, A + (TWO_PI - G), 'left')
+        t = np.searchsorted(A, A + G, 'right')
+        return qlo, qhi, s, t
 
     def count_within(self, G: float) -> int:
-        """Number of edge triples whose largest normal gap is at most G."""
-        p, q, r0, r1 = self._pairs(G)
-        return int(np.sum(r1 - r0))
+        """Number of edge triples whose largest normal gap is at most G, in O(n log n).
 
-    def triples_within(self, G: float):
-        """Yield chunks (m, 3) of edge triples (ascending indices) with max gap <= G."""
-        p, q, r0, r1 = self._pairs(G)
-        cnt = r1 - r0
-        keep = cnt > 0
-        p, q, r0, cnt = p[keep], q[keep], r0[keep], cnt[keep]
+        Per pair the count is ``max(0, t[q] - max(q + 1, s[p]))``; ``t`` is
+        non-decreasing and ``t[q] >= q + 1``, so the sum over q of each p
+        splits into two ranges read off prefix sums.
+        """
+        n = self.n
+        if n < 3:
+            return 0
+        qlo, qhi, s, t = self._windows(G)
+        q_idx = np.arange(n)
+        c1 = np.concatenate(([0], np.cumsum(t - q_idx - 1)))      # sum of t[q] - q - 1
+        c2 = np.concatenate(([0], np.cumsum(t)))                  # sum of t[q]
+        # q >= s - 1: term t[q] - q - 1
+        a = np.clip(np.maximum(qlo, s - 1), 0, n)
+        b = np.maximum(qhi, a)
+        total = np.sum(c1[b] - c1[a])
+        # q < s - 1 and t[q] >= s: term t[q] - s
+        q0 = np.searchsorted(t, s, 'left')
+        a2 = np.clip(np.maximum(qlo, q0), 0, n)
+        b2 = np.clip(np.minimum(qhi, s - 1), 0, n)
+        b2 = np.maximum(b2, a2)
+        total += np.sum(c2[b2] - c2[a2] - s * (b2 - a2))
+        return int(total)
+
+    def _pair_blocks(self, G: float):
+        """Yield blocks ``(p, q, r0, r1)`` of the pairs of :meth:`_windows`, bounded in size."""
+        qlo, qhi, s, t = self._windows(G)
+        cnt = qhi - qlo
         bounds = np.cumsum(cnt)
+        step = _CHUNK // 8
         start = 0
-        while start < len(p):
-            stop = int(np.searchsorted(bounds, bounds[start] - cnt[start] + _CHUNK, 'right'))
-            stop = max(stop, start + 1)
+        n = self.n
+        while start < n:
+            base = int(bounds[start] - cnt[start])
+            stop = int(np.searchsorted(bounds, base + step, 'right'))
+            stop = min(n, max(stop, start + 1))
             c = cnt[start:stop]
-            pp = np.repeat(p[start:stop], c)
-            qq = np.repeat(q[start:stop], c)
-            rr = np.repeat(r0[start:stop], c) + (
-                np.arange(pp.size) - np.repeat(np.cumsum(c) - c, c))
-            T = np.sort(self.order[np.column_stack((pp, qq, rr))], axis=1)
-            yield T
+            p = np.repeat(np.arange(start, stop), c)
+            if p.size:
+                q = np.repeat(qlo[start:stop], c) + (
+                    np.arange(p.size) - np.repeat(np.cumsum(c) - c, c))
+                r0 = np.maximum(q + 1, s[p])
+                r1 = np.maximum(t[q], r0)
+                yield p, q, r0, r1
             start = stop
+
+    def triples_within(self, G: float, exclude: float | None = None):
+        """Yield chunks (m, 3) of edge triples (ascending indices) with max gap <= G.
+
+        With ``exclude``, the triples also listed for that smaller bound are
+        left out (the same index arithmetic decides both lists, so successive
+        bounds never repeat a triple).
+        """
+        if exclude is not None:
+            e_lo, e_hi, e_s, e_t = self._windows(exclude)
+        for p, q, r0, r1 in self._pair_blocks(G):
+            if exclude is not None:
+                inside = (q >= e_lo[p]) & (q < e_hi[p])
+                x0 = np.maximum(q + 1, e_s[p])
+                x1 = np.where(inside, np.maximum(e_t[q], x0), x0)
+            cnt = r1 - r0
+            keep = cnt > 0
+            p, q, r0, cnt = p[keep], q[keep], r0[keep], cnt[keep]
+            if exclude is not None:
+                x0, x1 = x0[keep], x1[keep]
+            bounds = np.cumsum(cnt)
+            start = 0
+            while start < len(p):
+                stop = int(np.searchsorted(bounds, bounds[start] - cnt[start] + _CHUNK, 'right'))
+                stop = max(stop, start + 1)
+                c = cnt[start:stop]
+                rep = np.repeat(np.arange(start, stop), c)
+                rr = r0[rep] + (np.arange(rep.size) - np.repeat(np.cumsum(c) - c, c))
+                if exclude is not None:
+                    fresh = (rr < x0[rep]) | (rr >= x1[rep])
+                    rep, rr = rep[fresh], rr[fresh]
+                if rep.size:
+                    yield np.sort(self.order[np.column_stack((p[rep], q[rep], rr))], axis=1)
+                start = stop
 
 
 def select_optimal(T: np.ndarray, rho: np.ndarray, R: np.ndarray):
@@ -123,6 +176,68 @@ def select_optimal(T: np.ndarray, rho: np.ndarray, R: np.ndarray):
     sub = T[idx]
     order = np.lexsort((sub[:, 2], sub[:, 1], sub[:, 0], -R[idx]))
     return idx[order]
+
+
+class BestTriples:
+    """Streaming choice of the reference's optimum over chunks of candidate triples.
+
+    Keeps, of the feasible force-closure triples seen, only those that can
+    still be the reference's choice (:func:`select_optimal`: largest
+    ``rho_con``, ties within RHO_TIE by largest radius, then
+    lexicographically): a triple beaten both in ``rho_con`` and in (radius,
+    lexicographic) order by another is dropped, since whenever it ties with
+    the best, so does the other.  Memory: the chunk plus that front (one
+    triple per distinct ``rho_con`` level within RHO_TIE of the best).
+    """
+
+    def __init__(self) -> None:
+        self.T = np.zeros((0, 3), dtype=np.int64)
+        self.rho = np.zeros(0)
+        self.R = np.zeros(0)
+        self.examined = 0
+
+    def add(self, slabs: Slabs, T: np.ndarray) -> None:
+        """Test the triples T (ascending indices) and keep the candidates among them."""
+        self.examined += len(T)
+        alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
+                                    slabs.angles[T[:, 2]])
+        ok = alpha < np.pi - slabs.closure_eps
+        if not ok.all():
+            T, alpha = T[ok], alpha[ok]
+        if len(T) == 0:
+            return
+        R = slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
+        ok = R > SLAB_TOL
+        if not ok.any():
+            return
+        rho = np.cos(alpha[ok] / 2)
+        if len(self.rho) and rho.max() < self.rho.max() - RHO_TIE:
+            return
+        T = np.concatenate((self.T, T[ok]))
+        R = np.concatenate((self.R, R[ok]))
+        rho = np.concatenate((self.rho, rho))
+        near = np.flatnonzero(rho >= rho.max() - RHO_TIE)
+        T, R, rho = T[near], R[near], rho[near]
+        rank = np.empty(len(T), dtype=np.int64)
+        rank[np.lexsort((T[:, 2], T[:, 1], T[:, 0], -R))] = np.arange(len(T))
+        order = np.lexsort((rank, -rho))
+        r = rank[order]
+        front = np.ones(len(r), dtype=bool)
+        front[1:] = r[1:] < np.minimum.accumulate(r)[:-1]
+        keep = order[front]
+        self.T, self.R, self.rho = T[keep], R[keep], rho[keep]
+
+    @property
+    def best_rho(self) -> float:
+        """Largest ``rho_con`` of a feasible triple seen, 0.0 if none."""
+        return float(self.rho.max()) if len(self.rho) else 0.0
+
+    def result(self) -> tuple[float, np.ndarray, np.ndarray]:
+        """``(rho_star, triples, radii)``: the kept optimal triples, the reference's choice first."""
+        if not len(self.T):
+            return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
+        idx = select_optimal(self.T, self.rho, self.R)
+        return self.best_rho, self.T[idx], self.R[idx]
 
 
 def best_feasible(slabs: Slabs, chunks) -> tuple[float, np.ndarray, np.ndarray]:
@@ -185,29 +300,60 @@ def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float):
     the third beyond it: enumerate those *limiting pairs* (p, q), arc
     ``A[q] - A[p]`` in the band (q up to one turn past p), then the thirds r
     whose two other gaps do not exceed the arc.  A triple with two equal
-    largest gaps is listed twice; callers deduplicate.
+    largest gaps is listed twice; callers deduplicate.  Pairs are generated
+    in blocks of p, so memory stays bounded by the chunk size.
     """
     A = index.sorted
     n = index.n
     A2 = np.concatenate((A, A + TWO_PI))
-    p = np.arange(n)
-    q_lo = np.maximum(np.searchsorted(A2, A + G_lo - _ANGLE_EPS, 'left'), p + 1)
-    q_hi = np.minimum(np.searchsorted(A2, A + G_hi + _ANGLE_EPS, 'right'), p + n)
-    cnt = np.clip(q_hi - q_lo, 0, None)
-    P = np.repeat(p, cnt)
-    Q = np.repeat(q_lo, cnt) + (np.arange(P.size) - np.repeat(np.cumsum(cnt) - cnt, cnt))
-    for s in range(0, P.size, _CHUNK // 8):
-        pp, qq = P[s:s + _CHUNK // 8], Q[s:s + _CHUNK // 8]
+    p_all = np.arange(n)
+    q_lo = np.maximum(np.searchsorted(A2, A + G_lo - _ANGLE_EPS, 'left'), p_all + 1)
+    q_hi = np.minimum(np.searchsorted(A2, A + G_hi + _ANGLE_EPS, 'right'), p_all + n)
+    cnt_all = np.clip(q_hi - q_lo, 0, None)
+    bounds = np.cumsum(cnt_all)
+    step = _CHUNK // 8
+    b0 = 0
+    while b0 < n:
+        b1 = int(np.searchsorted(bounds, int(bounds[b0] - cnt_all[b0]) + step, 'right'))
+        b1 = min(n, max(b1, b0 + 1))
+        cnt = cnt_all[b0:b1]
+        pp = np.repeat(p_all[b0:b1], cnt)
+        qq = np.repeat(q_lo[b0:b1], cnt) + (np.arange(pp.size) - np.repeat(np.cumsum(cnt) - cnt,
+                                                                            cnt))
+        b0 = b1
+        if not pp.size:
+            continue
         arc = A2[qq] - A[pp]
         r0 = np.maximum(qq + 1, np.searchsorted(A2, A[pp] + TWO_PI - arc - _ANGLE_EPS, 'left'))
         r1 = np.minimum(pp + n, np.searchsorted(A2, A2[qq] + arc + _ANGLE_EPS, 'right'))
         c = np.clip(r1 - r0, 0, None)
-        if not c.any():
-            continue
-        p3 = np.repeat(pp, c)
-        q3 = np.repeat(qq, c)
-        r3 = np.repeat(r0, c) + (np.arange(p3.size) - np.repeat(np.cumsum(c) - c, c))
-        yield np.sort(index.order[np.column_stack((p3, q3 % n, r3 % n))], axis=1)
+        keep = c > 0
+        pp, qq, r0, c = pp[keep], qq[keep], r0[keep], c[keep]
+        cb = np.cumsum(c)
+        s0 = 0
+        while s0 < len(pp):
+            s1 = int(np.searchsorted(cb, int(cb[s0] - c[s0]) + _CHUNK, 'right'))
+            s1 = max(s1, s0 + 1)
+            cc = c[s0:s1]
+            p3 = np.repeat(pp[s0:s1], cc)
+            q3 = np.repeat(qq[s0:s1], cc)
+            r3 = np.repeat(r0[s0:s1], cc) + (np.arange(p3.size) - np.repeat(np.cumsum(cc) - cc,
+                                                                             cc))
+            yield np.sort(index.order[np.column_stack((p3, q3 % n, r3 % n))], axis=1)
+            s0 = s1
+
+
+def best_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
+                 G_hi: float) -> tuple[float, np.ndarray, np.ndarray]:
+    """:class:`BestTriples` over the triples whose ``alpha_max`` lies in [G_lo, G_hi].
+
+    Costs the listing of that band (limiting pairs times their thirds),
+    vectorised in bounded chunks; returns ``(rho_star, triples, radii)``.
+    """
+    best = BestTriples()
+    for T in _band_chunks(index, G_lo, G_hi):
+        best.add(slabs, T)
+    return best.result()
 
 
 def feasible_in_band(slabs: Slabs, index: AngleIndex, G_lo: float, G_hi: float):

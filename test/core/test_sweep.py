@@ -28,11 +28,13 @@
 
 """The arrangement sweep equals the exact reference (paper, section V, Theorem 2).
 
-Every family below is solved three ways: ``brute`` (the O(n^3) reference),
-the sweep's walk alone (the paper's algorithm: ``shortcut=False``), and the
-default sweep (walk behind the exact best-first shortcut).  The sweep must
-give the same ``rho_con`` to 1e-9, its triple must be one of the optimal
-triples of the reference, and its grasp must verify independently.
+Every family below is solved four ways: ``brute`` (the O(n^3) reference),
+the sweep's walk alone (the paper's algorithm: ``shortcut=False``) in pure
+Python and compiled (numba), and the default sweep (walk behind the exact
+shortcuts).  Each must give the same ``rho_con`` to 1e-9, a triple among the
+optimal triples of the reference and the reference's ``tolerance`` (the most
+robust optimum); the two walks must also make the same operation counts, and
+the default grasp must verify independently.
 
 About 10^4 polygons run in the normal suite; ``-m slow`` runs ten times more.
 """
@@ -109,15 +111,20 @@ def _check_block(family: str, block: int, size: int) -> int:
         V = _family(family, rng, block * size + k)
         P = validate_polygon(V)
         rho_ref, optimal, _ = brute_optimal_triples(P.slabs())
+        ref = solve(P, algorithm='brute')
         optimal = {tuple(t) for t in optimal.tolist()}
-        walk = solve_sweep(P, shortcut=False)
+        walk = solve_sweep(P, shortcut=False, kernel='python')
+        compiled = solve_sweep(P, shortcut=False, kernel='compiled')
         default = solve(P, algorithm='sweep')
-        for res in (walk, default):
+        for res in (walk, compiled, default):
             where = f'{family} polygon {k} of block {block} ({res.stats.get("path")}): {V.tolist()}'
             assert res.feasible == (rho_ref > 0), where
             assert abs(res.rho_con - rho_ref) <= 1e-9, where
             if res.feasible:
                 assert tuple(res.edges) in optimal, where
+                assert res.tolerance == pytest.approx(ref.tolerance, rel=1e-9, abs=1e-12), where
+        for key in ('cells', 'events', 'tests_passed', 'tests_failed'):
+            assert walk.stats[key] == compiled.stats[key], (key, V.tolist())
         if default.feasible:
             pg.verify_grasp(V, default)
         checked += 1

@@ -1,0 +1,385 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""The sweep's per-crossing loop compiled with numba (paper, section V).
+
+The same walk as :func:`grasp3_core.three_finger.sweep._walk_python` over flat
+arrays: the active set is a Fenwick tree over the direction keys (as
+:class:`~grasp3_core.three_finger.active_set.ActiveSet`), the edges of each key
+a doubly linked list, and the candidate radii come from a max-heap of pair gaps
+(O(K) memory instead of the sorted list of all K^2 pair radii).  Importing this
+module imports numba (about 0.3 s); :mod:`.sweep` does so only when a walk runs.
+See docs/sweep.md.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import tempfile
+from typing import Any, Callable, Mapping
+
+import numpy as np
+
+_log = logging.getLogger('grasp3_core')
+
+#: Oldest numba the kernel is tested with (older ones: the pure-Python walk).
+MIN_NUMBA = (0, 59)
+
+
+def cache_dir_choice(source_dir: str, environ: Mapping[str, str],
+                     writable: Callable[[str], bool]) -> str | None:
+    """Where numba should cache the compiled kernel, if not next to the source.
+
+    Returns None when numba's own choice works (``NUMBA_CACHE_DIR`` is set, or
+    ``source_dir`` is writable: numba writes ``__pycache__`` there); otherwise
+    the first writable of ``$XDG_CACHE_HOME/grasp3/numba`` (``~/.cache`` by
+    default) and ``<tmp>/grasp3-numba-<uid>``, or None when neither is
+    (then the kernel compiles without a cache).
+    """
+    if environ.get('NUMBA_CACHE_DIR'):
+        return None
+    if writable(source_dir):
+        return None
+    base = environ.get('XDG_CACHE_HOME') or os.path.join(os.path.expanduser('~'), '.cache')
+    uid = os.getuid() if hasattr(os, 'getuid') else 0
+    for cand in (os.path.join(base, 'grasp3', 'numba'),
+                 os.path.join(tempfile.gettempdir(), f'grasp3-numba-{uid}')):
+        parent = cand
+        while not os.path.exists(parent):
+            parent = os.path.dirname(parent)
+        if writable(parent):
+            return cand
+    return None
+
+
+def _dir_writable(path: str) -> bool:
+    pyc = os.path.join(path, '__pycache__')
+    target = pyc if os.path.isdir(pyc) else path
+    return os.access(target, os.W_OK | os.X_OK)
+
+
+_here = os.path.dirname(os.path.abspath(__file__))
+_fallback = cache_dir_choice(_here, os.environ, _dir_writable)
+if _fallback is not None:
+    os.makedirs(_fallback, exist_ok=True)
+    os.environ['NUMBA_CACHE_DIR'] = _fallback
+    _log.info('grasp3: numba cache in %s (the package folder is read-only)', _fallback)
+
+import numba  # noqa: E402  (after the cache directory is chosen)
+
+_version = tuple(int(p) for p in numba.__version__.split('.')[:2] if p.isdigit())
+if _version < MIN_NUMBA:
+    raise ImportError(f'numba {numba.__version__} is older than '
+                      f'{".".join(map(str, MIN_NUMBA))}')
+
+
+def _jit(fn: Any) -> Any:
+    try:
+        return numba.njit(cache=True, nogil=True)(fn)
+    except RuntimeError:  # no cache locator works: compile on every start
+        _log.info('grasp3: numba cannot cache the sweep kernel; compiling without a cache')
+        return numba.njit(cache=False, nogil=True)(fn)
+
+
+_TWO_PI = 2.0 * np.pi
+
+# state_i slots
+S_PASSED, S_FAILED, S_HAVE, S_E, S_F, S_G, S_HSIZE = 0, 1, 2, 3, 4, 5, 6
+# state_f slots
+F_ALPHA = 0
+
+
+@_jit
+def _gap(A: Any, a: int, b: int) -> float:   # pragma: no cover - compiled
+    d = A[b] - A[a]
+    e = _TWO_PI - d
+    return d if d <= e else e
+
+
+@_jit
+def _heap_push(hg: Any, ha: Any, hb: Any, hd: Any, size: int, g: float, a: int, b: int,
+               d: int) -> int:   # pragma: no cover - compiled
+    i = size
+    while i > 0:
+        p = (i - 1) // 2
+        if hg[p] >= g:
+            break
+        hg[i] = hg[p]
+        ha[i] = ha[p]
+        hb[i] = hb[p]
+        hd[i] = hd[p]
+        i = p
+    hg[i] = g
+    ha[i] = a
+    hb[i] = b
+    hd[i] = d
+    return size + 1
+
+
+@_jit
+def _heap_pop(hg: Any, ha: Any, hb: Any, hd: Any, size: int) -> int:  # pragma: no cover
+    size -= 1
+    g, a, b, d = hg[size], ha[size], hb[size], hd[size]
+    i = 0
+    while True:
+        c = 2 * i + 1
+        if c >= size:
+            break
+        if c + 1 < size and hg[c + 1] > hg[c]:
+            c += 1
+        if hg[c] <= g:
+            break
+        hg[i] = hg[c]
+        ha[i] = ha[c]
+        hb[i] = hb[c]
+        hd[i] = hd[c]
+        i = c
+    if size > 0:
+        hg[i] = g
+        ha[i] = a
+        hb[i] = b
+        hd[i] = d
+    return size
+
+
+@_jit
+def init_thresholds(A: Any, top: float, low: float, hg: Any, ha: Any, hb: Any,
+                    hd: Any) -> int:   # pragma: no cover - compiled
+    """Fill the heap with, per key a, the largest pair gap below ``top`` of each branch.
+
+    Pair (a, b), a < b, has gap ``min(d, 2 pi - d)``, ``d = A[b] - A[a]``:
+    the branch ``d <= 2 pi - d`` (b below the split) grows with b, the other
+    shrinks; each is walked from its largest value below ``top`` down to
+    ``low``.  Returns the heap size.
+    """
+    K = A.shape[0]
+    size = 0
+    for a in range(K - 1):
+        # split: first b > a with d > 2 pi - d
+        lo, hi = a + 1, K
+        while lo < hi:
+            m = (lo + hi) // 2
+            d = A[m] - A[a]
+            if d <= _TWO_PI - d:
+                lo = m + 1
+            else:
+                hi = m
+        split = lo
+        # rising branch b in (a, split): largest b with gap < top
+        lo, hi = a + 1, split
+        while lo < hi:
+            m = (lo + hi) // 2
+            if _gap(A, a, m) < top:
+                lo = m + 1
+            else:
+                hi = m
+        b = lo - 1
+        if b > a:
+            g = _gap(A, a, b)
+            if g >= low:
+                size = _heap_push(hg, ha, hb, hd, size, g, a, b, -1)
+        # falling branch b in [split, K): smallest b with gap < top
+        lo, hi = split, K
+        while lo < hi:
+            m = (lo + hi) // 2
+            if _gap(A, a, m) < top:
+                hi = m
+            else:
+                lo = m + 1
+        b = lo
+        if b < K:
+            g = _gap(A, a, b)
+            if g >= low:
+                size = _heap_push(hg, ha, hb, hd, size, g, a, b, 1)
+    return size
+
+
+@_jit
+def _advance(A: Any, low: float, hg: Any, ha: Any, hb: Any, hd: Any,
+             size: int) -> int:   # pragma: no cover - compiled
+    """Drop the current largest gap value (all its pairs); return the heap size."""
+    v = hg[0]
+    K = A.shape[0]
+    while size > 0 and hg[0] == v:
+        a, b, d = ha[0], hb[0], hd[0]
+        size = _heap_pop(hg, ha, hb, hd, size)
+        b2 = b + d
+        if a < b2 < K:
+            g = _gap(A, a, b2)
+            if g >= low:
+                size = _heap_push(hg, ha, hb, hd, size, g, a, b2, d)
+    return size
+
+
+@_jit
+def _fen_update(tree: Any, K: int, k: int, delta: int) -> None:   # pragma: no cover
+    i = k + 1
+    while i <= K:
+        tree[i] += delta
+        i += i & -i
+
+
+@_jit
+def _fen_rank(tree: Any, j: int) -> int:   # pragma: no cover - compiled
+    s = 0
+    while j > 0:
+        s += tree[j]
+        j -= j & -j
+    return s
+
+
+@_jit
+def _fen_select(tree: Any, K: int, top: int, r: int) -> int:   # pragma: no cover
+    pos = 0
+    bit = top
+    while bit:
+        nxt = pos + bit
+        if nxt <= K and tree[nxt] < r:
+            pos = nxt
+            r -= tree[nxt]
+        bit >>= 1
+    return pos
+
+
+@_jit
+def next_from(tree: Any, K: int, top: int, present: int, j: int) -> int:  # pragma: no cover
+    """First present key >= j, cyclically; -1 if none (as ActiveSet.next_from)."""
+    if present == 0:
+        return -1
+    r = _fen_rank(tree, j) if j < K else present
+    return _fen_select(tree, K, top, r + 1 if r < present else 1)
+
+
+@_jit
+def prev_from(tree: Any, K: int, top: int, present: int, j: int) -> int:  # pragma: no cover
+    """Last present key <= j, cyclically; -1 if none (as ActiveSet.prev_from)."""
+    if present == 0:
+        return -1
+    r = _fen_rank(tree, min(j, K - 1) + 1) if j >= 0 else 0
+    return _fen_select(tree, K, top, r if r > 0 else present)
+
+
+@_jit
+def walk_rows(seq: Any, nlive: Any, sptr: Any, sidx: Any, keys: Any, A: Any, n: int,
+              gap_eps: float, low: float, hg: Any, ha: Any, hb: Any, hd: Any,
+              state_i: Any, state_f: Any, tree: Any, count: Any, head: Any, nxt: Any,
+              prv: Any) -> None:   # pragma: no cover - compiled
+    """Walk the zones of one chunk of lines; the state arrays carry over between chunks.
+
+    Row r: the sites active all along (``sidx[sptr[r]:sptr[r+1]]``), then the
+    crossings ``seq[r, :nlive[r]]`` (site e added, ``e + n`` removed).
+    """
+    K = A.shape[0]
+    top = 1
+    while top * 2 <= K:
+        top *= 2
+    size = state_i[S_HSIZE]
+    passed = state_i[S_PASSED]
+    failed = state_i[S_FAILED]
+    for r in range(seq.shape[0]):
+        tree[:] = 0
+        count[:] = 0
+        head[:] = -1
+        present = 0
+        for s in range(sptr[r], sptr[r + 1]):
+            e = sidx[s]
+            k = keys[e]
+            nxt[e] = head[k]
+            prv[e] = -1
+            if head[k] >= 0:
+                prv[head[k]] = e
+            head[k] = e
+            count[k] += 1
+            if count[k] == 1:
+                _fen_update(tree, K, k, 1)
+                present += 1
+        for j in range(nlive[r]):
+            x = seq[r, j]
+            if x >= n:                      # deletion: rho~ cannot improve
+                e = x - n
+                k = keys[e]
+                if prv[e] >= 0:
+                    nxt[prv[e]] = nxt[e]
+                else:
+                    head[k] = nxt[e]
+                if nxt[e] >= 0:
+                    prv[nxt[e]] = prv[e]
+                count[k] -= 1
+                if count[k] == 0:
+                    _fen_update(tree, K, k, -1)
+                    present -= 1
+                continue
+            e = x
+            k = keys[e]
+            nxt[e] = head[k]
+            prv[e] = -1
+            if head[k] >= 0:
+                prv[head[k]] = e
+            head[k] = e
+            count[k] += 1
+            if count[k] == 1:
+                _fen_update(tree, K, k, 1)
+                present += 1
+            theta = A[k]
+            while size > 0:                 # threshold tests, increasing radius
+                G = hg[0] + gap_eps
+                lp = next_from(tree, K, top, present,
+                               np.searchsorted(A, (theta - G) % _TWO_PI, side='left'))
+                if lp != k:
+                    rp = prev_from(tree, K, top, present,
+                                   np.searchsorted(A, (theta + G) % _TWO_PI, side='right') - 1)
+                    if rp != k and (A[lp] - A[rp]) % _TWO_PI <= G:
+                        passed += 1
+                        state_f[F_ALPHA] = hg[0]
+                        state_i[S_HAVE] = 1
+                        state_i[S_E] = e
+                        state_i[S_F] = head[lp]
+                        state_i[S_G] = head[rp]
+                        size = _advance(A, low, hg, ha, hb, hd, size)
+                        continue
+                failed += 1
+                break
+    state_i[S_HSIZE] = size
+    state_i[S_PASSED] = passed
+    state_i[S_FAILED] = failed
+
+
+def new_state(K: int, n: int, A: np.ndarray, top: float, low: float) -> dict[str, Any]:
+    """The arrays :func:`walk_rows` works on, with the threshold heap filled."""
+    hg = np.empty(2 * K + 2)
+    ha = np.empty(2 * K + 2, dtype=np.int64)
+    hb = np.empty(2 * K + 2, dtype=np.int64)
+    hd = np.empty(2 * K + 2, dtype=np.int64)
+    size = init_thresholds(A, top, low, hg, ha, hb, hd)
+    state_i = np.zeros(8, dtype=np.int64)
+    state_i[S_HSIZE] = size
+    return {'hg': hg, 'ha': ha, 'hb': hb, 'hd': hd, 'state_i': state_i,
+            'state_f': np.zeros(2), 'tree': np.zeros(K + 1, dtype=np.int64),
+            'count': np.zeros(K, dtype=np.int64), 'head': np.full(K, -1, dtype=np.int64),
+            'nxt': np.full(n, -1, dtype=np.int64), 'prv': np.full(n, -1, dtype=np.int64)}

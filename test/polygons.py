@@ -452,3 +452,157 @@ def verify_grasp(V, result, *, rel_tol: float = 1e-7) -> None:
         q = c - o + 0.99 * r * np.array([math.cos(phi), math.sin(phi)])
         for a, b in rows:
             assert a @ q < b, f'centre moved by 0.99 * tolerance leaves a slab of {edges}'
+
+
+# --- adversarial families for the sweep (issue 10): parts the shortcut cannot decide ---------
+
+def thin_band(n: int, sweep: float = math.radians(340), width: float = 0.02,
+              growth: float = 3.0) -> np.ndarray:
+    """A thin band along a logarithmic spiral turning ``sweep`` radians (radius x ``growth``).
+
+    Outer and inner curve (the outer scaled by ``1 - width``), ``n // 2``
+    vertices each, joined by two straight end caps.  The normals take almost
+    every direction, but the spiral's normal lines are tangent to its evolute
+    (another spiral), so the thin slabs of three arc edges almost never share
+    a point: only triples with the end caps grasp.
+    """
+    m = max(2, n // 2)
+    t = np.linspace(0.0, sweep, m)
+    r = growth ** (t / sweep)
+    outer = np.column_stack((r * np.cos(t), r * np.sin(t)))
+    inner = (1.0 - width) * outer[::-1]
+    return _ccw(np.vstack((outer, inner)))
+
+
+def lattice_strip(n: int, thickness: float = 0.15) -> np.ndarray:
+    """A strip whose edges take only the 3 lattice directions 0, 60 and 120 degrees.
+
+    The top is a trapezoid wave (flat, up at 60 degrees, flat, down at -60);
+    the bottom is its offset by ``thickness`` (every edge line moved along its
+    normal, mitred), so it keeps the directions; both end caps lie along 60
+    degrees.  Huge sets of triples tie at 120 degrees.
+    """
+    k = max(1, (n - 4) // 8)
+    h = math.sqrt(3) / 2
+    top = [(0.0, 0.0)]
+    x = 0.0
+    for _ in range(k):
+        top += [(x + 1.0, 0.0), (x + 1.5, h), (x + 2.5, h), (x + 3.0, 0.0)]
+        x += 3.0
+    top_a = np.array(top)
+
+    def meet(p1, d1, p2, d2):
+        M = np.column_stack((d1, -np.asarray(d2)))
+        s_ = np.linalg.solve(M, np.asarray(p2) - np.asarray(p1))
+        return np.asarray(p1) + s_[0] * np.asarray(d1)
+
+    D = np.diff(top_a, axis=0)
+    D = D / np.hypot(D[:, 0], D[:, 1])[:, None]
+    right = np.column_stack((D[:, 1], -D[:, 0]))           # below the chain
+    base = top_a[:-1] + thickness * right
+    bottom = [meet(top_a[0], (0.5, h), base[0], D[0])]
+    for i in range(1, len(D)):
+        bottom.append(meet(base[i - 1], D[i - 1], base[i], D[i]))
+    bottom.append(meet(top_a[-1], (0.5, h), base[-1], D[-1]))
+    return _ccw(np.vstack((top_a, np.array(bottom)[::-1])))
+
+
+def koch_snowflake(n: int) -> np.ndarray:
+    """A Koch snowflake refined edge by edge (breadth-first) until it has at least n vertices."""
+    P = [np.array(p) for p in regular(3, phase=math.pi / 2).tolist()]
+    c, s = math.cos(-math.pi / 3), math.sin(-math.pi / 3)   # outward bump of a ccw edge
+    while len(P) < n:
+        out = []
+        m = len(P)
+        budget = (n - m + 2) // 3
+        for i in range(m):
+            a, b = P[i], P[(i + 1) % m]
+            out.append(a)
+            if budget > 0:
+                d = (b - a) / 3
+                p1, p3 = a + d, a + 2 * d
+                p2 = p1 + np.array([c * d[0] - s * d[1], s * d[0] + c * d[1]])
+                out += [p1, p2, p3]
+                budget -= 1
+        P = out
+    return _ccw(np.array(P))
+
+
+def tilted_comb(n: int, shear: float = 0.35, angle: float = 0.4) -> np.ndarray:
+    """A comb with slanted, fanning teeth, rotated off the axes: about 4 vertices per tooth.
+
+    :func:`many_parallel`'s comb under ``x -> x + shear y + 0.03 x y``: every
+    tooth leans a little more than the one before.
+    """
+    k = max(2, (n + 2) // 4)
+    P = many_parallel('comb', k, width=1.0, depth=3.0)
+    P = np.column_stack((P[:, 0] + shear * P[:, 1] + 0.03 * P[:, 0] * P[:, 1], P[:, 1]))
+    return _ccw(transform(P, angle=angle))
+
+
+def sawtooth(n: int) -> np.ndarray:
+    """:func:`many_parallel` sawtooth with about n vertices (2 per tooth)."""
+    return _ccw(many_parallel('sawtooth', max(1, (n - 2) // 2), width=0.5, depth=1.5))
+
+
+def zigzag_band(n: int, thickness: float = 0.3) -> np.ndarray:
+    """A zigzag strip: a zigzag top chain and the same chain shifted down, vertical ends."""
+    k = max(2, n // 2)
+    top = np.column_stack((np.arange(k, dtype=float), (np.arange(k) % 2) * 1.0))
+    bottom = (top - np.array([0.0, thickness]))[::-1]
+    return _ccw(np.vstack((top, bottom)))
+
+
+def gear(n: int, root: float = 0.8, tip: float = 1.0) -> np.ndarray:
+    """A gear with n // 4 trapezoid teeth (4 vertices each)."""
+    k = max(3, n // 4)
+    t = TWO_PI * np.arange(4 * k) / (4 * k)
+    r = np.tile([root, tip, tip, root], k)
+    t = t + np.tile([0.0, 0.25, -0.25, 0.0], k) * (TWO_PI / (4 * k))
+    return _ccw(np.column_stack((r * np.cos(t), r * np.sin(t))))
+
+
+def fine_ellipse(n: int, a: float = 1.0, b: float = 0.3) -> np.ndarray:
+    """A finely discretised ellipse (convex; the slabs share no point for b < a)."""
+    t = TWO_PI * np.arange(n) / n
+    return _ccw(np.column_stack((a * np.cos(t), b * np.sin(t))))
+
+
+def glyph_c(n: int, thickness: float = 0.3, sweep: float = math.radians(300)) -> np.ndarray:
+    """A glyph-like 'C': a thick arc with round caps, about n vertices."""
+    m = max(4, n // 3)
+    cap = max(2, (n - 2 * m) // 2)
+    t = np.linspace(0.0, sweep, m)
+    r_mid = 1.0 - thickness / 2
+    outer = np.column_stack((np.cos(t), np.sin(t)))
+    inner = (1.0 - thickness) * outer[::-1]
+    u = np.linspace(0.0, math.pi, cap + 2)[1:-1]
+
+    def round_cap(theta: float, sign: float) -> np.ndarray:
+        c = r_mid * np.array([math.cos(theta), math.sin(theta)])
+        radial = np.array([math.cos(theta), math.sin(theta)])
+        tangent = sign * np.array([-math.sin(theta), math.cos(theta)])
+        h = thickness / 2
+        return c + h * (np.cos(u)[:, None] * radial * sign + np.sin(u)[:, None] * tangent)
+
+    end_cap = round_cap(sweep, 1.0)     # from outer end to inner end
+    start_cap = round_cap(0.0, -1.0)    # from inner start to outer start
+    return _ccw(np.vstack((outer, end_cap, inner, start_cap)))
+
+
+#: Adversarial families: name -> (n, rng) -> vertices (about n of them).
+ADVERSARIAL = {
+    'band': lambda n, rng: thin_band(n),
+    'lattice': lambda n, rng: lattice_strip(n),
+    'koch': lambda n, rng: koch_snowflake(n),
+    'comb': lambda n, rng: tilted_comb(n),
+    'sawtooth': lambda n, rng: sawtooth(n),
+    'zigzag': lambda n, rng: zigzag_band(n),
+    'gear': lambda n, rng: gear(n),
+    'ellipse': lambda n, rng: fine_ellipse(n),
+    'glyph': lambda n, rng: glyph_c(n),
+    'twoopt': lambda n, rng: random_simple(rng, n),
+}
+
+__all__ += ['thin_band', 'lattice_strip', 'koch_snowflake', 'tilted_comb', 'sawtooth',
+            'zigzag_band', 'gear', 'fine_ellipse', 'glyph_c', 'ADVERSARIAL']

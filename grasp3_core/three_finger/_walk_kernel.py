@@ -383,3 +383,82 @@ def new_state(K: int, n: int, A: np.ndarray, top: float, low: float) -> dict[str
             'state_f': np.zeros(2), 'tree': np.zeros(K + 1, dtype=np.int64),
             'count': np.zeros(K, dtype=np.int64), 'head': np.full(K, -1, dtype=np.int64),
             'nxt': np.full(n, -1, dtype=np.int64), 'prv': np.full(n, -1, dtype=np.int64)}
+
+
+@_jit
+def _cheb(u: Any, mid: Any, h: Any, i: int, j: int, k: int,
+          slab_tol: float) -> float:   # pragma: no cover - compiled
+    """:func:`~grasp3_core.geometry.slabs.slab_chebyshev_radius` of one triple (a filter)."""
+    cij = abs(u[i, 0] * u[j, 1] - u[i, 1] * u[j, 0])
+    cjk = abs(u[j, 0] * u[k, 1] - u[j, 1] * u[k, 0])
+    cki = abs(u[k, 0] * u[i, 1] - u[k, 1] * u[i, 0])
+    a, b, c = i, j, k
+    if cjk > cij and cjk >= cki:
+        a, b, c = j, k, i
+    elif cki > cij and cki > cjk:
+        a, b, c = k, i, j
+    det = u[a, 0] * u[b, 1] - u[a, 1] * u[b, 0]
+    al = (u[c, 0] * u[b, 1] - u[c, 1] * u[b, 0]) / det
+    be = (u[a, 0] * u[c, 1] - u[a, 1] * u[c, 0]) / det
+    centre = al * mid[a] + be * mid[b]
+    H = abs(al) * h[a] + abs(be) * h[b] + h[c]
+    slack = H - abs(centre - mid[c])
+    weight = 0.0
+    cap = np.inf
+    if h[a] > 0:
+        weight += abs(al)
+        cap = min(cap, h[a])
+    if h[b] > 0:
+        weight += abs(be)
+        cap = min(cap, h[b])
+    if h[c] > 0:
+        weight += 1.0
+        cap = min(cap, h[c])
+    if weight > 0:
+        r = slack / weight
+    else:
+        r = 2 * slab_tol if slack >= -slab_tol else -1.0
+    return min(r, cap)
+
+
+@_jit
+def band_feasible(A: Any, A2: Any, order: Any, u: Any, mid: Any, h: Any, g_lo: float,
+                  g_hi: float, eps: float, keep: float, p_start: int,
+                  out: Any) -> tuple[int, int]:   # pragma: no cover - compiled
+    """The triples of :func:`~grasp3_core.three_finger.triples._band_chunks` whose slabs meet.
+
+    Same index arithmetic; writes the triples (sorted edge indices) whose
+    radius exceeds ``keep`` into ``out``, from sorted position ``p_start``
+    on, and stops before a p whose triples might not fit.  Returns
+    ``(next p, number written)``.
+    """
+    n = A.shape[0]
+    cap = out.shape[0]
+    cnt = 0
+    for p in range(p_start, n):
+        mark = cnt
+        q_lo = max(np.searchsorted(A2, A[p] + g_lo - eps, side='left'), p + 1)
+        q_hi = min(np.searchsorted(A2, A[p] + g_hi + eps, side='right'), p + n)
+        for q in range(q_lo, q_hi):
+            arc = A2[q] - A[p]
+            r0 = max(q + 1, np.searchsorted(A2, A[p] + _TWO_PI - arc - eps, side='left'))
+            r1 = min(p + n, np.searchsorted(A2, A2[q] + arc + eps, side='right'))
+            i = order[p]
+            j = order[q % n]
+            for r in range(r0, r1):
+                k = order[r % n]
+                if _cheb(u, mid, h, i, j, k, keep) > keep:
+                    if cnt >= cap:
+                        return p, mark
+                    x, y, z = i, j, k
+                    if x > y:
+                        x, y = y, x
+                    if y > z:
+                        y, z = z, y
+                    if x > y:
+                        x, y = y, x
+                    out[cnt, 0] = x
+                    out[cnt, 1] = y
+                    out[cnt, 2] = z
+                    cnt += 1
+    return n, cnt

@@ -373,7 +373,10 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
     # the reference's choice among the ties: list the band of alpha* (output-sensitive)
     best = BestTriples()
     best.add(slabs, np.array([sorted(triple)], dtype=np.int64))
-    rho, T, R = best_in_band(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK)
+    if impl == 'compiled':
+        rho, T, R = _band_compiled(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK, st)
+    else:
+        rho, T, R = best_in_band(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK)
     st['tie_triples'] = len(T)
     if len(T) and rho >= best.best_rho - RHO_TIE:
         return rho, T, R
@@ -583,6 +586,39 @@ def _walk_compiled(slabs: Slabs, lines: _Lines, st: dict[str, Any]):
         return pi, None
     return float(s['state_f'][kern.F_ALPHA]), (int(si[kern.S_E]), int(si[kern.S_F]),
                                                int(si[kern.S_G]))
+
+
+def _band_compiled(slabs: Slabs, index: AngleIndex, g_lo: float, g_hi: float,
+                   st: dict[str, Any]) -> tuple[float, np.ndarray, np.ndarray]:
+    """:func:`~.triples.best_in_band` with the compiled kernel listing the band.
+
+    The kernel keeps the triples whose slabs meet (radius above SLAB_TOL / 2,
+    a superset of the feasible ones); their exact values and the choice
+    among them are then computed as everywhere else (:class:`~.triples.BestTriples`).
+    So the cost is the band's listing at a few ns per triple plus the
+    feasible triples at the vectorised rate.
+    """
+    from .triples import _ANGLE_EPS
+    kern = _load_kernel()
+    A = index.sorted
+    A2 = np.concatenate((A, A + TWO_PI))
+    mid = np.ascontiguousarray(slabs.mid)
+    h = np.ascontiguousarray(slabs.half_width)
+    u = np.ascontiguousarray(slabs.u)
+    order = index.order.astype(np.int64)
+    best = BestTriples()
+    out = np.empty((1 << 16, 3), dtype=np.int64)
+    p = 0
+    while p < index.n:
+        p2, cnt = kern.band_feasible(A, A2, order, u, mid, h, g_lo, g_hi, _ANGLE_EPS,
+                                     0.5 * SLAB_TOL, p, out)
+        if cnt:
+            best.add(slabs, out[:cnt].copy())
+        elif p2 == p:
+            out = np.empty((2 * len(out), 3), dtype=np.int64)   # one p fills the buffer
+        p = p2
+    st['tie_feasible'] = best.examined
+    return best.result()
 
 
 def solve_sweep(polygon: Polygon, *, shortcut: bool = True, kernel: str = 'auto') -> GraspResult:

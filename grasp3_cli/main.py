@@ -30,7 +30,7 @@
 
 ::
 
-    grasp3 plan [FILE] [--algorithm sweep|brute] [--json] [--plot OUT.png|OUT.svg]
+    grasp3 plan [FILE] [--algorithm sweep|brute|walk] [--json] [--plot OUT.png|OUT.svg]
                 [--max-vertices N] [--keep-out FILE] [--finger-radius R]
                 [--center=X,Y] [--all] [--eps E] [--top K] [--max-grasps N]
                 [--mu MU] [--torque-length L]

@@ -54,8 +54,8 @@ from .three_finger.sweep import sweep_optimal_triples
 
 __all__ = ['ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_GRASPS', 'Plan', 'PlanOptions', 'plan']
 
-#: Solver names.
-ALGORITHMS = ('sweep', 'brute')
+#: Solver names ('walk': the sweep's walk alone, in pure Python: the readable reference).
+ALGORITHMS = ('sweep', 'brute', 'walk')
 DEFAULT_ALGORITHM = 'sweep'
 #: Default cap on the grasps one request lists (``top``, ``all_optimal``/``eps``).
 DEFAULT_MAX_GRASPS = 1000
@@ -67,7 +67,8 @@ class PlanOptions:
 
     Attributes
     ----------
-    algorithm : 'sweep' (O(n^2 log n)) or 'brute' (O(n^3) reference); both exact.
+    algorithm : 'sweep' (O(n^2 log n)), 'brute' (O(n^3) reference) or 'walk' (the
+        sweep's walk alone in pure Python, the reference of the compiled walk); all exact.
     max_vertices : largest accepted polygon.
     keep_out : keep-out polygons; boundary inside or on them is forbidden.
     finger_radius : contacts stay at least this far from both ends of their edge.
@@ -212,6 +213,8 @@ def _plan_free(polygon: Polygon, slabs: Slabs, o: PlanOptions, stats: dict):
         return no_grasp(polygon, o.algorithm, stats), [], False
     if o.algorithm == 'brute':
         rho, T, _ = brute_optimal_triples(slabs)
+    elif o.algorithm == 'walk':
+        rho, T, _ = sweep_optimal_triples(slabs, shortcut=False, kernel='python', stats=stats)
     else:
         rho, T, _ = sweep_optimal_triples(slabs, stats=stats)
     if len(T) == 0:

@@ -49,9 +49,11 @@ def solve(vertices, *, algorithm: str = DEFAULT_ALGORITHM,
     vertices : array-like (n, 2) or Polygon
         Vertices in boundary order, either orientation; edge i joins vertex i
         to vertex (i+1) % n.
-    algorithm : {'sweep', 'brute'}
+    algorithm : {'sweep', 'brute', 'walk'}
         ``'sweep'``: the O(n^2 log n) arrangement sweep (paper, section V);
-        ``'brute'``: the O(n^3) reference (section IV).  Both are exact.
+        ``'brute'``: the O(n^3) reference (section IV); ``'walk'``: the
+        sweep's walk alone in pure Python (the compiled walk's reference).
+        All are exact.
     max_vertices : int
         Largest accepted number of vertices.
     keep_out, finger_radius :

@@ -44,6 +44,7 @@ step is correct: docs/sweep.md.
 
 from __future__ import annotations
 
+import importlib
 import importlib.util
 import logging
 import sys
@@ -384,6 +385,7 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
     return cos(alpha / 2), T, slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
 
 
+_KERNEL_MODULE = __name__.rsplit('.', 1)[0] + '._walk_kernel'
 _kernel_module: Any = None
 _kernel_failed = False
 
@@ -393,8 +395,7 @@ def _load_kernel() -> Any:
     global _kernel_module, _kernel_failed
     if _kernel_module is None and not _kernel_failed:
         try:
-            from . import _walk_kernel
-            _kernel_module = _walk_kernel
+            _kernel_module = importlib.import_module(_KERNEL_MODULE)
         except Exception as exc:  # noqa: B902  (any numba failure: walk in Python)
             _kernel_failed = True
             _log.warning('grasp3: compiled sweep walk unavailable (%s); using the Python walk',
@@ -407,7 +408,7 @@ def _predict_kernel(kernel: str, crossings: int) -> str:
     if kernel == 'python' or _kernel_failed:
         return 'python'
     if kernel == 'auto' and crossings < _COMPILED_MIN_EVENTS and (
-            'grasp3_core.three_finger._walk_kernel' not in sys.modules):
+            sys.modules.get(_KERNEL_MODULE) is None):
         return 'python'
     return 'compiled' if importlib.util.find_spec('numba') is not None else 'python'
 
@@ -416,7 +417,7 @@ def _choose_kernel(kernel: str, crossings: int) -> str:
     if kernel == 'python':
         return 'python'
     if kernel == 'auto':
-        loaded = 'grasp3_core.three_finger._walk_kernel' in sys.modules
+        loaded = sys.modules.get(_KERNEL_MODULE) is not None
         if not loaded and (crossings < _COMPILED_MIN_EVENTS or _kernel_failed):
             return 'python'
     if _load_kernel() is None:

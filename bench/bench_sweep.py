@@ -26,32 +26,34 @@
 # CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
+"""Benchmark: the default sweep, the walk alone and the O(n^3) reference, family x n.
 
-"""Benchmark: the arrangement sweep against the O(n^3) reference.
+Every solve runs in a fresh child process (``--child``), which reports its
+wall time and its peak RSS (``resource.getrusage``, interpreter and numba
+included).  Families: the typical ones (``star``, ``simple`` = 2-opt,
+``regular``) and the adversarial ones of ``test/polygons.py`` (ADVERSARIAL).
+Columns: ``default`` (the default sweep: circular test, shortcut with
+bail-out, compiled walk) in a fresh process (numba's import and cached-code
+load included when the walk runs) and repeated in the same process
+(``rep``), its ``path``, ``walk`` (the compiled walk alone, ``shortcut=False``,
+repeat), ``brute``, ``brute/default`` for both, peak RSS of the default and
+of the walk solve (first call), the walk's crossings and ns per crossing
+(repeat: kernel, crossing generation and tie-break).  Slopes are fitted over
+n = 200..1600 (log-log).  All results are checked against each other
+(rho_con to 1e-9, tolerance to 1e-9 relative).  Numbers are noisy on a
+shared machine: compare ratios within one run.
 
-For n = 25 ... 3200 on random simple polygons (star-shaped with random radii,
-fixed seeds; 2-opt untangled random polygons up to n = 400) and on regular
-polygons, times in the same run:
-
-* ``sweep``  the default solver: the paper's walk behind the exact best-first
-  shortcut (grasp3_core.three_finger.sweep, module docstring);
-* ``walk``   the paper's algorithm alone (``shortcut=False``);
-* ``brute``  the exhaustive reference;
-
-skipping a solver where one run is predicted to exceed the time cap (default
-60 s) from the previous size.  Prints a table with the times and their
-ratios, the walk's operation counts (cells visited, threshold tests passed
-and failed) next to n^2 log2 n, and the fitted log-log slopes over n = 200 ..
-3200.  All results are checked against each other (rho_con to 1e-9).
-
-Usage: bench/bench_sweep.py [--max-n N] [--cap SECONDS] [--families star,simple,regular]
+Usage: bench/bench_sweep.py [--sizes 100,200,...] [--families a,b] [--cap SECONDS]
+       [--brute-max N]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import os
+import subprocess
 import sys
 import time
 
@@ -62,32 +64,56 @@ sys.path.insert(0, os.path.join(HERE, '..'))
 sys.path.insert(0, os.path.join(HERE, '..', 'test'))
 
 import polygons as pg  # noqa: E402  (the test suite's generators)
-from grasp3_core import validate_polygon  # noqa: E402
-from grasp3_core.three_finger.brute import solve_brute  # noqa: E402
-from grasp3_core.three_finger.sweep import solve_sweep  # noqa: E402
 
-SIZES = [25, 50, 100, 200, 400, 800, 1600, 3200]
-
-
-def make(family: str, n: int):
-    rng = np.random.default_rng(1000 + n)
-    if family == 'star':
-        return pg.random_star(rng, n)
-    if family == 'simple':
-        return pg.random_simple(rng, n)
-    if family == 'regular':
-        return pg.regular(n)
-    raise ValueError(family)
+SIZES = [100, 200, 300, 400, 800, 1000, 1600]
+TYPICAL = {
+    'star': lambda n, rng: pg.random_star(rng, n),
+    'simple': lambda n, rng: pg.random_simple(rng, n),
+    'regular': lambda n, rng: pg.regular(n),
+}
+FAMILIES = {**TYPICAL, **pg.ADVERSARIAL}
 
 
-def timed(fn, *args, **kw):
-    t = time.perf_counter()
-    r = fn(*args, **kw)
-    return time.perf_counter() - t, r
+def make(family: str, n: int) -> np.ndarray:
+    return FAMILIES[family](n, np.random.default_rng(1000 + n))
 
 
-def slope(ns, ts):
-    pts = [(math.log(n), math.log(t)) for n, t in zip(ns, ts) if t and 200 <= n <= 3200]
+def child(family: str, n: int, what: str) -> None:
+    """One solve in this process; print JSON with time, peak RSS and the result."""
+    import resource
+    from grasp3_core import validate_polygon
+    from grasp3_core.three_finger.brute import solve_brute
+    from grasp3_core.three_finger.sweep import solve_sweep
+    P = validate_polygon(make(family, n))
+    def once():
+        t = time.perf_counter()
+        if what == 'brute':
+            r = solve_brute(P)
+        else:
+            r = solve_sweep(P, shortcut=(what == 'default'))
+        return time.perf_counter() - t, r
+    dt, r = once()
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    dt2 = once()[0] if what != 'brute' else dt     # in-process repeat (numba loaded)
+    print(json.dumps({'t': dt, 't2': dt2, 'rss': rss, 'rho': r.rho_con, 'tol': r.tolerance,
+                      'n': P.n, 'path': r.stats.get('path', ''),
+                      'events': r.stats.get('events', 0)}))
+
+
+def run(family: str, n: int, what: str, cap: float) -> dict | None:
+    cmd = [sys.executable, os.path.abspath(__file__), '--child', family, str(n), what]
+    try:
+        out = subprocess.run(cmd, capture_output=True, text=True, timeout=cap * 3 + 60)
+    except subprocess.TimeoutExpired:
+        return None
+    if out.returncode != 0:
+        print(out.stderr, file=sys.stderr)
+        return None
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def slope(ns: list[int], ts: list[float | None]) -> float:
+    pts = [(math.log(n), math.log(t)) for n, t in zip(ns, ts) if t and 200 <= n <= 1600]
     if len(pts) < 2:
         return float('nan')
     x, y = np.array(pts).T
@@ -96,53 +122,72 @@ def slope(ns, ts):
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('--max-n', type=int, default=3200)
+    ap.add_argument('--child', nargs=3, help=argparse.SUPPRESS)
+    ap.add_argument('--sizes', default=','.join(map(str, SIZES)))
+    ap.add_argument('--families', default=','.join(FAMILIES))
     ap.add_argument('--cap', type=float, default=60.0, help='skip runs predicted above this (s)')
-    ap.add_argument('--families', default='star,simple,regular')
+    ap.add_argument('--brute-max', type=int, default=300, help='largest n for brute')
     args = ap.parse_args()
+    if args.child:
+        child(args.child[0], int(args.child[1]), args.child[2])
+        return 0
+    sizes = [int(s) for s in args.sizes.split(',')]
     print(f'# grasp3 sweep benchmark  (python {sys.version.split()[0]}, numpy {np.__version__}, '
-          f'{os.cpu_count()} cpus)')
-    header = (f'{"family":8} {"n":>5} {"sweep s":>9} {"path":>8} {"walk s":>9} {"brute s":>9} '
-              f'{"brute/sweep":>11} {"brute/walk":>10} {"cells":>9} {"passed":>7} '
-              f'{"failed":>8} {"n^2 log n":>10} {"cells/n2logn":>12}')
+          f'{os.cpu_count()} cpus; one fresh process per solve)')
+    # warm the numba cache so that compile time is not in the table (measured separately)
+    run('lattice', 60, 'walk', args.cap)
+    print(f'{"family":9} {"n":>5} {"default s":>10} {"rep s":>8} {"path":>9} {"walk s":>8} '
+          f'{"brute s":>8} {"b/def":>7} {"b/rep":>7} {"RSS MB":>6} {"walkRSS":>7} '
+          f'{"crossings":>10} {"ns/cross":>8}')
+    bad = 0
+    summary = []
     for family in args.families.split(','):
-        print()
-        print(header)
-        pred = {'walk': 0.0, 'brute': 0.0}
-        ns, t_sweep, t_walk = [], [], []
-        for n in SIZES:
-            if n > args.max_n or (family == 'simple' and n > 400):
+        ns, td, tw = [], [], []
+        pred = {'walk': 0.0, 'brute': 0.0, 'default': 0.0}
+        for n in sizes:
+            if family == 'simple' and n > 800:
                 continue
-            P = validate_polygon(make(family, n))
-            ts, rs = timed(solve_sweep, P)
-            tw = tb = None
-            rw = rb = None
-            if pred['walk'] <= args.cap:
-                tw, rw = timed(solve_sweep, P, shortcut=False)
-                pred['walk'] = tw * 4.6
-            if pred['brute'] <= args.cap:
-                tb, rb = timed(solve_brute, P)
-                pred['brute'] = tb * 8.5
-            for other in (rw, rb):
-                if other is not None and abs(other.rho_con - rs.rho_con) > 1e-9:
-                    print(f'MISMATCH at n={n}: {other.algorithm} {other.rho_con} vs {rs.rho_con}')
-                    return 1
-            nlog = n * n * math.log2(n)
-            st = rw.stats if rw is not None else {}
-            fmt = (lambda x: f'{x:9.4f}' if x is not None else f'{"skip":>9}')
-            ratio = (lambda a, b: f'{a / b:10.1f}x' if a is not None and b else f'{"-":>11}')
-            print(f'{family:8} {n:5d} {ts:9.4f} {rs.stats.get("path", ""):>8} {fmt(tw)} {fmt(tb)} '
-                  f'{ratio(tb, ts)} {ratio(tb, tw)[1:]} '
-                  f'{st.get("cells", 0):9d} {st.get("tests_passed", 0):7d} '
-                  f'{st.get("tests_failed", 0):8d} {nlog:10.0f} '
-                  f'{(st.get("cells", 0) / nlog if st else float("nan")):12.3f}')
-            sys.stdout.flush()
-            ns.append(n)
-            t_sweep.append(ts)
-            t_walk.append(tw)
-        print(f'{family:8} log-log slope over n=200..3200: sweep {slope(ns, t_sweep):.2f}, '
-              f'walk {slope(ns, t_walk):.2f}')
-    return 0
+            res = {}
+            for what in ('default', 'walk', 'brute'):
+                if what == 'brute' and n > args.brute_max:
+                    continue
+                if pred[what] > args.cap:
+                    continue
+                r = run(family, n, what, args.cap)
+                if r is None:
+                    pred[what] = math.inf
+                    continue
+                res[what] = r
+                pred[what] = r['t'] * (8.5 if what == 'brute' else 3.0)
+            d = res.get('default')
+            if d is None:
+                continue
+            for other in ('walk', 'brute'):
+                o = res.get(other)
+                if o and (abs(o['rho'] - d['rho']) > 1e-9
+                          or abs(o['tol'] - d['tol']) > 1e-9 * max(1.0, abs(d['tol']))):
+                    print(f'MISMATCH {family} n={n}: {other} {o["rho"]} {o["tol"]} vs '
+                          f'{d["rho"]} {d["tol"]}')
+                    bad += 1
+            w, b = res.get('walk'), res.get('brute')
+
+            def f(x: dict | None, key: str = 't') -> str:
+                return f'{x[key]:8.4f}' if x else f'{"-":>8}'
+            r1 = f'{b["t"] / d["t"]:6.1f}x' if b else f'{"-":>7}'
+            r2 = f'{b["t"] / d["t2"]:6.1f}x' if b else f'{"-":>7}'
+            nsx = (f'{1e9 * w["t2"] / w["events"]:8.0f}' if w and w['events'] else f'{"-":>8}')
+            print(f'{family:9} {d["n"]:5d} {d["t"]:10.4f} {d["t2"]:8.4f} {d["path"]:>9} '
+                  f'{f(w, "t2")} {f(b)} {r1} {r2} {d["rss"]:6.0f} '
+                  f'{(w["rss"] if w else float("nan")):7.0f} '
+                  f'{(w["events"] if w else 0):10d} {nsx}', flush=True)
+            ns.append(d['n'])
+            td.append(d['t'])
+            tw.append(w['t2'] if w else None)
+        summary.append(f'{family:9} slope (n=200..1600): default {slope(ns, td):.2f}, '
+                       f'walk {slope(ns, tw):.2f}')
+    print()
+    print('\n'.join(summary))
+    return 1 if bad else 0
 
 
 if __name__ == '__main__':

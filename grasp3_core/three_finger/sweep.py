@@ -81,6 +81,9 @@ _CHUNK = 1 << 18      # crossings generated per chunk of lines
 #: Below this many crossings 'auto' walks in Python when numba is not loaded yet
 #: (importing numba costs about 0.3 s; the Python walk about 2 us per crossing).
 _COMPILED_MIN_EVENTS = 150_000
+#: From this many triples in the tie-break's band 'auto' lists it compiled (a few ns per
+#: triple instead of about 0.5 us).
+_COMPILED_MIN_BAND = 200_000
 #: Shortcut triples (listing + slab test, about 0.5 us each) a failed shortcut may
 #: spend per crossing of the walk it precedes: about half the walk's cost.
 _TRIPLES_PER_CROSSING = {'compiled': 0.1, 'python': 2.0}
@@ -374,7 +377,10 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
     # the reference's choice among the ties: list the band of alpha* (output-sensitive)
     best = BestTriples()
     best.add(slabs, np.array([sorted(triple)], dtype=np.int64))
-    if impl == 'compiled':
+    band = index.count_within(alpha + _BAND_SLACK) - index.count_within(alpha - _BAND_SLACK)
+    st['band_triples'] = band
+    if impl == 'compiled' or (kernel == 'auto' and band >= _COMPILED_MIN_BAND
+                              and _choose_kernel('compiled_if_possible', 0) == 'compiled'):
         rho, T, R = _band_compiled(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK, st)
     else:
         rho, T, R = best_in_band(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK)
@@ -414,6 +420,8 @@ def _predict_kernel(kernel: str, crossings: int) -> str:
 
 
 def _choose_kernel(kernel: str, crossings: int) -> str:
+    if kernel == 'compiled_if_possible':
+        return 'compiled' if _load_kernel() is not None else 'python'
     if kernel == 'python':
         return 'python'
     if kernel == 'auto':

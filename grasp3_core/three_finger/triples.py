@@ -48,7 +48,7 @@ __all__ = ['AngleIndex', 'BestTriples', 'best_feasible', 'best_feasible_within',
            'best_in_band', 'feasible_in_band', 'select_optimal']
 
 _ANGLE_EPS = 1e-12
-_CHUNK = 1 << 20
+_CHUNK = 1 << 18      # triples per chunk: about 30 MB of temporaries
 
 
 class AngleIndex:

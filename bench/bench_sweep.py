@@ -84,8 +84,9 @@ def child(family: str, n: int, what: str) -> None:
     from grasp3_core import validate_polygon
     from grasp3_core.three_finger.brute import solve_brute
     from grasp3_core.three_finger.sweep import solve_sweep
-    P = validate_polygon(make(family, n))
-    def once():
+    P = validate_polygon(make(family, n), max_vertices=max(5000, n))
+
+    def once() -> tuple[float, object]:
         t = time.perf_counter()
         if what == 'brute':
             r = solve_brute(P)

@@ -91,7 +91,7 @@ if _fallback is not None:
     os.environ['NUMBA_CACHE_DIR'] = _fallback
     _log.info('grasp3: numba cache in %s (the package folder is read-only)', _fallback)
 
-import numba  # noqa: E402  (after the cache directory is chosen)
+import numba  # noqa: E402, I100  (after the cache directory is chosen)
 
 _version = tuple(int(p) for p in numba.__version__.split('.')[:2] if p.isdigit())
 if _version < MIN_NUMBA:
@@ -116,7 +116,7 @@ F_ALPHA = 0
 
 
 @_jit
-def _gap(A: Any, a: int, b: int) -> float:   # pragma: no cover - compiled
+def _gap(A: Any, a: int, b: int) -> Any:   # pragma: no cover - compiled
     d = A[b] - A[a]
     e = _TWO_PI - d
     return d if d <= e else e
@@ -246,7 +246,7 @@ def _fen_update(tree: Any, K: int, k: int, delta: int) -> None:   # pragma: no c
 
 
 @_jit
-def _fen_rank(tree: Any, j: int) -> int:   # pragma: no cover - compiled
+def _fen_rank(tree: Any, j: int) -> Any:   # pragma: no cover - compiled
     s = 0
     while j > 0:
         s += tree[j]
@@ -255,7 +255,7 @@ def _fen_rank(tree: Any, j: int) -> int:   # pragma: no cover - compiled
 
 
 @_jit
-def _fen_select(tree: Any, K: int, top: int, r: int) -> int:   # pragma: no cover
+def _fen_select(tree: Any, K: int, top: int, r: int) -> Any:   # pragma: no cover
     pos = 0
     bit = top
     while bit:
@@ -268,7 +268,7 @@ def _fen_select(tree: Any, K: int, top: int, r: int) -> int:   # pragma: no cove
 
 
 @_jit
-def next_from(tree: Any, K: int, top: int, present: int, j: int) -> int:  # pragma: no cover
+def next_from(tree: Any, K: int, top: int, present: int, j: int) -> Any:  # pragma: no cover
     """First present key >= j, cyclically; -1 if none (as ActiveSet.next_from)."""
     if present == 0:
         return -1
@@ -277,7 +277,7 @@ def next_from(tree: Any, K: int, top: int, present: int, j: int) -> int:  # prag
 
 
 @_jit
-def prev_from(tree: Any, K: int, top: int, present: int, j: int) -> int:  # pragma: no cover
+def prev_from(tree: Any, K: int, top: int, present: int, j: int) -> Any:  # pragma: no cover
     """Last present key <= j, cyclically; -1 if none (as ActiveSet.prev_from)."""
     if present == 0:
         return -1
@@ -371,7 +371,7 @@ def walk_rows(seq: Any, nlive: Any, sptr: Any, sidx: Any, keys: Any, A: Any, n: 
 
 
 def new_state(K: int, n: int, A: np.ndarray, top: float, low: float) -> dict[str, Any]:
-    """The arrays :func:`walk_rows` works on, with the threshold heap filled."""
+    """Allocate the arrays :func:`walk_rows` works on, with the threshold heap filled."""
     hg = np.empty(2 * K + 2)
     ha = np.empty(2 * K + 2, dtype=np.int64)
     hb = np.empty(2 * K + 2, dtype=np.int64)
@@ -387,7 +387,7 @@ def new_state(K: int, n: int, A: np.ndarray, top: float, low: float) -> dict[str
 
 @_jit
 def _cheb(u: Any, mid: Any, h: Any, i: int, j: int, k: int,
-          slab_tol: float) -> float:   # pragma: no cover - compiled
+          slab_tol: float) -> Any:   # pragma: no cover - compiled
     """:func:`~grasp3_core.geometry.slabs.slab_chebyshev_radius` of one triple (a filter)."""
     cij = abs(u[i, 0] * u[j, 1] - u[i, 1] * u[j, 0])
     cjk = abs(u[j, 0] * u[k, 1] - u[j, 1] * u[k, 0])
@@ -425,7 +425,7 @@ def _cheb(u: Any, mid: Any, h: Any, i: int, j: int, k: int,
 def band_feasible(A: Any, A2: Any, order: Any, u: Any, mid: Any, h: Any, g_lo: float,
                   g_hi: float, eps: float, keep: float, p_start: int,
                   out: Any) -> tuple[int, int]:   # pragma: no cover - compiled
-    """The triples of :func:`~grasp3_core.three_finger.triples._band_chunks` whose slabs meet.
+    """List the triples of :func:`~.triples._band_chunks` whose slabs meet.
 
     Same index arithmetic; writes the triples (sorted edge indices) whose
     radius exceeds ``keep`` into ``out``, from sorted position ``p_start``

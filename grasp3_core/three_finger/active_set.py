@@ -88,7 +88,7 @@ class ActiveSet:
         return False
 
     def _rank(self, j: int) -> int:
-        """Number of present keys among 0..j-1."""
+        """Count the present keys among 0..j-1."""
         tree = self.tree
         s = 0
         while j > 0:
@@ -97,7 +97,7 @@ class ActiveSet:
         return s
 
     def _select(self, r: int) -> int:
-        """The r-th present key (1-based), by descent of the implicit tree."""
+        """Find the r-th present key (1-based), by descent of the implicit tree."""
         tree = self.tree
         K = self.K
         pos = 0

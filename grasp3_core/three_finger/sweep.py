@@ -44,26 +44,28 @@ step is correct: docs/sweep.md.
 
 from __future__ import annotations
 
+from bisect import bisect_left, bisect_right
 import importlib
 import importlib.util
 import logging
-import sys
-from bisect import bisect_left, bisect_right
 from math import cos, pi
+import sys
 from typing import Any, Iterator
 
 import numpy as np
 
 from .active_set import ActiveSet
-from ..geometry.slabs import SLAB_TOL, TWO_PI, Slabs, slab_chebyshev_radius
-from ..geometry.metrics import RHO_TIE, alpha_max_of_angles
+from .triples import AngleIndex, best_in_band, BestTriples
+from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
+from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
 from ..polygon import Polygon
-from ..result import GraspResult, grasp_from_triple, no_grasp
-from .triples import AngleIndex, BestTriples, best_in_band
+from ..result import grasp_from_triple, GraspResult, no_grasp
 
 __all__ = ['KERNELS', 'solve_sweep', 'sweep_optimal_triples']
 
 _log = logging.getLogger('grasp3_core')
+_Found = tuple[float, np.ndarray, np.ndarray]
+_Walked = tuple[float, 'tuple[int, int, int] | None']
 
 #: Walk implementations: ``'auto'`` (compiled when numba works and the walk is
 #: big enough to repay its import, else Python), ``'compiled'``, ``'python'``.
@@ -128,7 +130,7 @@ def _direction_keys(angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _pair_thresholds(key_angles: np.ndarray, closure_eps: float) -> np.ndarray:
-    """Candidate values of alpha_max, decreasing (rho increasing): pair gaps in [2pi/3, pi).
+    """List the candidate values of alpha_max: pair gaps in [2pi/3, pi), decreasing.
 
     O(K^2) memory: the Python walk's reference list (the compiled walk draws
     the same values from a heap, :func:`._walk_kernel.init_thresholds`).
@@ -143,7 +145,7 @@ def _pair_thresholds(key_angles: np.ndarray, closure_eps: float) -> np.ndarray:
 
 
 def _generic_direction(u: np.ndarray) -> np.ndarray:
-    """A unit vector g no arrangement line is parallel or perpendicular to.
+    """Pick a unit vector g no arrangement line is parallel or perpendicular to.
 
     The normal lines of edge e have direction perpendicular to u[e]; g is
     put in the middle of the widest angular gap (mod pi) between all line
@@ -165,8 +167,11 @@ def _csr(lists: list[list[int]]) -> tuple[np.ndarray, np.ndarray]:
 
 
 class _Zones:
-    """One chunk of zone walks: row r starts with the sites ``sidx[sptr[r]:sptr[r+1]]``
-    active, then crosses ``seq[r, :nlive[r]]`` in order (site e added, ``e + m`` removed)."""
+    """One chunk of zone walks, as arrays.
+
+    Row r starts with the sites ``sidx[sptr[r]:sptr[r+1]]`` active, then
+    crosses ``seq[r, :nlive[r]]`` in order (site e added, ``e + m`` removed).
+    """
 
     __slots__ = ('seq', 'nlive', 'sptr', 'sidx', 'cells')
 
@@ -233,7 +238,7 @@ class _Lines:
         return len(self.c)
 
     def crossings(self) -> int:
-        """Number of crossings the walks meet, at most (two per non-parallel slab and line)."""
+        """Count the crossings the walks meet, at most (two per non-parallel slab and line)."""
         m = len(self.edge_class)
         per_line = 2 * (m - self.class_size[self.cls])
         return int(per_line.sum() + per_line[self.has_on].sum())
@@ -287,7 +292,8 @@ class _Lines:
             # segments crossing in more than a point; point sites crossing at all
             seg_live = (gin < gout) & ~same & ~point[None, :]
             pt_live = ~same & point[None, :] & finite_in
-            inside = same & (self.span_lo[None, :] < c[:, None]) & (c[:, None] < self.span_hi[None, :])
+            inside = (same & (self.span_lo[None, :] < c[:, None])
+                      & (c[:, None] < self.span_hi[None, :]))
             # own boundary lines are not "inside" their own slab
             lr = np.arange(s, s + m)
             cnt_own = np.diff(self.own_ptr)[lr]
@@ -397,7 +403,7 @@ _kernel_failed = False
 
 
 def _load_kernel() -> Any:
-    """The compiled kernel module, or None (numba missing, too old, or failing)."""
+    """Import the compiled kernel module; None if numba is missing, too old, or failing."""
     global _kernel_module, _kernel_failed
     if _kernel_module is None and not _kernel_failed:
         try:
@@ -410,7 +416,7 @@ def _load_kernel() -> Any:
 
 
 def _predict_kernel(kernel: str, crossings: int) -> str:
-    """The walk :func:`_choose_kernel` would pick, without importing numba."""
+    """Predict the walk :func:`_choose_kernel` would pick, without importing numba."""
     if kernel == 'python' or _kernel_failed:
         return 'python'
     if kernel == 'auto' and crossings < _COMPILED_MIN_EVENTS and (
@@ -435,7 +441,7 @@ def _choose_kernel(kernel: str, crossings: int) -> str:
     return 'compiled'
 
 
-def _circular(slabs: Slabs, index: AngleIndex, st: dict[str, Any]):
+def _circular(slabs: Slabs, index: AngleIndex, st: dict[str, Any]) -> _Found | None:
     """Paper VI.B: if all open slabs share a point, every edge is active there.
 
     Then rho* is the best triple of all normals (O(n) after the sort,
@@ -456,7 +462,8 @@ def _circular(slabs: Slabs, index: AngleIndex, st: dict[str, Any]):
     return rho, T, R
 
 
-def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any], budget: int):
+def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
+              budget: int) -> _Found | None:
     """Best-first listing of triples by their normals; None if it cannot decide.
 
     Rounds of growing bounds G_1 < G_2 < ...: round k tests the triples with
@@ -504,8 +511,8 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any], budget: int):
         batch *= 8
 
 
-def _walk_python(slabs: Slabs, lines: _Lines, st: dict[str, Any]):
-    """The zone walks with the amortised threshold test, in plain Python (the reference).
+def _walk_python(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
+    """Walk the zones with the amortised threshold test, in plain Python (the reference).
 
     Returns ``(alpha_star, (e1, e2, e3))`` or ``(pi, None)``.
     """
@@ -572,8 +579,8 @@ def _walk_python(slabs: Slabs, lines: _Lines, st: dict[str, Any]):
     return TH[ip], best
 
 
-def _walk_compiled(slabs: Slabs, lines: _Lines, st: dict[str, Any]):
-    """The same walk by the compiled kernel (:mod:`._walk_kernel`), chunk by chunk."""
+def _walk_compiled(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
+    """Walk the zones by the compiled kernel (:mod:`._walk_kernel`), chunk by chunk."""
     kern = _load_kernel()
     n = len(slabs.lo)
     key_arr, A = _direction_keys(slabs.angles)
@@ -609,6 +616,7 @@ def _band_compiled(slabs: Slabs, index: AngleIndex, g_lo: float, g_hi: float,
     """
     from .triples import _ANGLE_EPS
     kern = _load_kernel()
+    assert kern is not None
     A = index.sorted
     A2 = np.concatenate((A, A + TWO_PI))
     mid = np.ascontiguousarray(slabs.mid)
@@ -621,6 +629,7 @@ def _band_compiled(slabs: Slabs, index: AngleIndex, g_lo: float, g_hi: float,
     while p < index.n:
         p2, cnt = kern.band_feasible(A, A2, order, u, mid, h, g_lo, g_hi, _ANGLE_EPS,
                                      0.5 * SLAB_TOL, p, out)
+        p2, cnt = int(p2), int(cnt)
         if cnt:
             best.add(slabs, out[:cnt].copy())
         elif p2 == p:

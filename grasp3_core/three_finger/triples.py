@@ -39,10 +39,12 @@ broken by the largest positional tolerance, then lexicographically).
 
 from __future__ import annotations
 
+from typing import Iterable, Iterator
+
 import numpy as np
 
-from ..geometry.slabs import SLAB_TOL, TWO_PI, Slabs, slab_chebyshev_radius
-from ..geometry.metrics import RHO_TIE, alpha_max_of_angles
+from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
+from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
 
 __all__ = ['AngleIndex', 'BestTriples', 'best_feasible', 'best_feasible_within',
            'best_in_band', 'feasible_in_band', 'select_optimal']
@@ -81,7 +83,7 @@ class AngleIndex:
         return qlo, qhi, s, t
 
     def count_within(self, G: float) -> int:
-        """Number of edge triples whose largest normal gap is at most G, in O(n log n).
+        """Count the edge triples whose largest normal gap is at most G, in O(n log n).
 
         Per pair the count is ``max(0, t[q] - max(q + 1, s[p]))``; ``t`` is
         non-decreasing and ``t[q] >= q + 1``, so the sum over q of each p
@@ -106,7 +108,8 @@ class AngleIndex:
         total += np.sum(c2[b2] - c2[a2] - s * (b2 - a2))
         return int(total)
 
-    def _pair_blocks(self, G: float):
+    def _pair_blocks(
+            self, G: float) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
         """Yield blocks ``(p, q, r0, r1)`` of the pairs of :meth:`_windows`, bounded in size."""
         qlo, qhi, s, t = self._windows(G)
         cnt = qhi - qlo
@@ -128,7 +131,7 @@ class AngleIndex:
                 yield p, q, r0, r1
             start = stop
 
-    def triples_within(self, G: float, exclude: float | None = None):
+    def triples_within(self, G: float, exclude: float | None = None) -> Iterator[np.ndarray]:
         """Yield chunks (m, 3) of edge triples (ascending indices) with max gap <= G.
 
         With ``exclude``, the triples also listed for that smaller bound are
@@ -163,8 +166,8 @@ class AngleIndex:
                 start = stop
 
 
-def select_optimal(T: np.ndarray, rho: np.ndarray, R: np.ndarray):
-    """Indices into T of the optimal triples, best first.
+def select_optimal(T: np.ndarray, rho: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """Return the indices into T of the optimal triples, best first.
 
     Optimal: ``rho >= max(rho) - RHO_TIE``; ordered by decreasing radius R,
     then lexicographically by the (ascending) triple.
@@ -233,18 +236,21 @@ class BestTriples:
         return float(self.rho.max()) if len(self.rho) else 0.0
 
     def result(self) -> tuple[float, np.ndarray, np.ndarray]:
-        """``(rho_star, triples, radii)``: the kept optimal triples, the reference's choice first."""
+        """Return ``(rho_star, triples, radii)``: the kept optimal triples, the choice first."""
         if not len(self.T):
             return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
         idx = select_optimal(self.T, self.rho, self.R)
         return self.best_rho, self.T[idx], self.R[idx]
 
 
-def best_feasible(slabs: Slabs, chunks) -> tuple[float, np.ndarray, np.ndarray]:
-    """The feasible force-closure triples of largest ``rho_con`` among the given ones.
+def best_feasible(slabs: Slabs,
+                  chunks: Iterable[np.ndarray]) -> tuple[float, np.ndarray, np.ndarray]:
+    """Find the feasible force-closure triples of largest ``rho_con`` among the given ones.
 
     Parameters
     ----------
+    slabs : Slabs
+        The contact sites.
     chunks : iterable of (m, 3) int arrays
         Edge triples with ascending indices.
 
@@ -257,6 +263,7 @@ def best_feasible(slabs: Slabs, chunks) -> tuple[float, np.ndarray, np.ndarray]:
         :func:`select_optimal`).
     radii : (m,) float array
         Their inscribed-disk radii, local units.
+
     """
     keep_t, keep_r, keep_rho = [], [], []
     best = 0.0
@@ -288,12 +295,13 @@ def best_feasible(slabs: Slabs, chunks) -> tuple[float, np.ndarray, np.ndarray]:
     return float(rho.max()), T[idx], R[idx]
 
 
-def best_feasible_within(slabs: Slabs, index: AngleIndex, G: float):
+def best_feasible_within(slabs: Slabs, index: AngleIndex,
+                         G: float) -> tuple[float, np.ndarray, np.ndarray]:
     """:func:`best_feasible` over the triples whose largest normal gap is at most G."""
     return best_feasible(slabs, index.triples_within(G))
 
 
-def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float):
+def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float) -> Iterator[np.ndarray]:
     """Yield chunks of the edge triples whose largest normal gap lies in [G_lo, G_hi].
 
     The largest gap of a triple is the arc between two of its members with
@@ -318,8 +326,8 @@ def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float):
         b1 = min(n, max(b1, b0 + 1))
         cnt = cnt_all[b0:b1]
         pp = np.repeat(p_all[b0:b1], cnt)
-        qq = np.repeat(q_lo[b0:b1], cnt) + (np.arange(pp.size) - np.repeat(np.cumsum(cnt) - cnt,
-                                                                            cnt))
+        qq = np.repeat(q_lo[b0:b1], cnt) + (
+            np.arange(pp.size) - np.repeat(np.cumsum(cnt) - cnt, cnt))
         b0 = b1
         if not pp.size:
             continue
@@ -337,8 +345,8 @@ def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float):
             cc = c[s0:s1]
             p3 = np.repeat(pp[s0:s1], cc)
             q3 = np.repeat(qq[s0:s1], cc)
-            r3 = np.repeat(r0[s0:s1], cc) + (np.arange(p3.size) - np.repeat(np.cumsum(cc) - cc,
-                                                                             cc))
+            r3 = np.repeat(r0[s0:s1], cc) + (
+                np.arange(p3.size) - np.repeat(np.cumsum(cc) - cc, cc))
             yield np.sort(index.order[np.column_stack((p3, q3 % n, r3 % n))], axis=1)
             s0 = s1
 
@@ -356,7 +364,8 @@ def best_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
     return best.result()
 
 
-def feasible_in_band(slabs: Slabs, index: AngleIndex, G_lo: float, G_hi: float):
+def feasible_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
+                     G_hi: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """All feasible force-closure triples whose ``alpha_max`` lies in [G_lo, G_hi].
 
     Returns ``(triples, rho, radii)`` sorted best first: decreasing

@@ -37,11 +37,10 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
 
+from grasp3_core.three_finger.active_set import ActiveSet
 from hypothesis import given, settings, strategies as st
 import numpy as np
 import pytest
-
-from grasp3_core.three_finger.active_set import ActiveSet
 
 
 class SortedListSet:

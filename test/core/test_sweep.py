@@ -44,13 +44,12 @@ from __future__ import annotations
 import math
 import zlib
 
-import numpy as np
-import pytest
-
-import polygons as pg
 from grasp3_core import solve, validate_polygon
 from grasp3_core.three_finger.brute import brute_optimal_triples
 from grasp3_core.three_finger.sweep import solve_sweep
+import numpy as np
+import polygons as pg
+import pytest
 
 BLOCK = 100        # polygons per test item
 
@@ -67,7 +66,7 @@ def _grid(rng, n):
 
 
 def _family(name: str, rng: np.random.Generator, k: int):
-    """The k-th polygon of a family (vertex array)."""
+    """Draw the k-th polygon of a family (vertex array)."""
     n = int(rng.integers(3, 13))
     if name == 'convex':
         return pg.random_convex(rng, n)
@@ -117,7 +116,8 @@ def _check_block(family: str, block: int, size: int) -> int:
         compiled = solve_sweep(P, shortcut=False, kernel='compiled')
         default = solve(P, algorithm='sweep')
         for res in (walk, compiled, default):
-            where = f'{family} polygon {k} of block {block} ({res.stats.get("path")}): {V.tolist()}'
+            path = res.stats.get('path')
+            where = f'{family} polygon {k} of block {block} ({path}): {V.tolist()}'
             assert res.feasible == (rho_ref > 0), where
             assert abs(res.rho_con - rho_ref) <= 1e-9, where
             if res.feasible:
@@ -164,8 +164,10 @@ def test_no_rectangle_has_a_grasp_under_the_sweep(angle):
 
 @pytest.mark.parametrize('n', [10, 20, 40])
 def test_walk_operation_counts_follow_the_bound(n):
-    """O(n) lines, O(n) crossings per line; at most one failed test per addition,
-    at most one passed test per candidate radius."""
+    """Count O(n) lines and O(n) crossings per line.
+
+    At most one failed test per addition, at most one passed test per candidate radius.
+    """
     rng = np.random.default_rng(n)
     P = validate_polygon(pg.random_star(rng, n))
     res = solve_sweep(P, shortcut=False)
@@ -196,7 +198,8 @@ def test_shortcut_certifies_typical_parts_without_walking():
 def test_nearly_parallel_edges_meet_far_away_and_the_grasp_still_verifies(V):
     """The slabs of nearly collinear edges overlap far from the part (tens of radii)."""
     V = np.array(V)
-    for res in (solve(V), solve(V, algorithm='brute'), solve_sweep(validate_polygon(V), shortcut=False)):
+    for res in (solve(V), solve(V, algorithm='brute'),
+                solve_sweep(validate_polygon(V), shortcut=False)):
         assert res.feasible
         pg.verify_grasp(V, res)
         assert np.hypot(*(res.center - V.mean(axis=0))) > 10 * np.ptp(V, axis=0).max()

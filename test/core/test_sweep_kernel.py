@@ -46,15 +46,14 @@ import os
 import subprocess
 import sys
 
-import numpy as np
-import pytest
-
-import polygons as pg
 from grasp3_core import plan, PlanOptions, solve, validate_polygon
 from grasp3_core.three_finger import sweep
 from grasp3_core.three_finger.brute import brute_optimal_triples
 from grasp3_core.three_finger.sweep import solve_sweep, sweep_optimal_triples
 from grasp3_core.three_finger.triples import AngleIndex
+import numpy as np
+import polygons as pg
+import pytest
 
 kern = pytest.importorskip('grasp3_core.three_finger._walk_kernel')
 
@@ -195,7 +194,7 @@ def test_cache_dir_choice(tmp_path):
     assert kern.cache_dir_choice(pkg, env, lambda p: False) is None
 
 
-_CHILD = r'''
+_CHILD = r"""
 import json, sys
 import numpy as np
 sys.path.insert(0, sys.argv[1])
@@ -208,7 +207,7 @@ from grasp3_core.three_finger.sweep import solve_sweep
 w = solve_sweep(validate_polygon(pg.lattice_strip(30)), shortcut=False, kernel='compiled')
 print(json.dumps({'numba_before': before, 'numba_after': 'numba' in sys.modules,
                   'kernel': w.stats['kernel']}))
-'''
+"""
 
 
 def test_numba_is_imported_only_by_a_compiled_walk_and_caches_where_told(tmp_path):

@@ -26,7 +26,8 @@
 # CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
-"""Benchmark: the default sweep, the walk alone and the O(n^3) reference, family x n.
+"""
+Benchmark: the default sweep, the walk alone and the O(n^3) reference, family x n.
 
 Every solve runs in a fresh child process (``--child``), which reports its
 wall time and its peak RSS (``resource.getrusage``, interpreter and numba

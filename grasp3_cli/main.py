@@ -344,6 +344,7 @@ def format_summary(result: GraspResult, label: str, elapsed: float) -> str:
     lines.append(f'  rho_max   {_g(result.rho_max)}   (each finger force <= 1)')
     lines.append(f'  alpha_max {_g(result.alpha_max)} rad '
                  f'({math.degrees(result.alpha_max):.4g} deg)')
+    assert result.center is not None   # a feasible result has a centre
     cx, cy = result.center
     lines.append(f'  centre    ({_g(cx)}, {_g(cy)}), tolerance {_g(result.tolerance)}')
     lines.append('  finger  edge  contact (x, y)            inward normal         force')

@@ -165,7 +165,8 @@ def _draw_part(ax, result: GraspResult) -> None:
     if result.feasible:
         c = np.asarray(result.center, dtype=float)
         from matplotlib.patches import Circle
-        ax.add_patch(Circle(c, result.tolerance, facecolor='#ffd43b', alpha=0.45,
+        ax.add_patch(Circle((float(c[0]), float(c[1])), result.tolerance,
+                            facecolor='#ffd43b', alpha=0.45,
                             edgecolor='#f08c00', lw=1.0, zorder=4,
                             label=f'tolerance disk, r = {result.tolerance:.4g}'))
         arrow = 0.16 * span

@@ -76,7 +76,8 @@ def describe(value: Any, limit: int = 40) -> str:
     if isinstance(value, np.ndarray):
         value = value.tolist()
     if isinstance(value, (list, tuple)):
-        inner = ', '.join(describe(v, limit) for v in value[:8]) + (', ...' if len(value) > 8 else '')
+        inner = ', '.join(describe(v, limit) for v in value[:8])
+        inner += ', ...' if len(value) > 8 else ''
         if isinstance(value, list):
             text = f'[{inner}]'
         else:
@@ -196,10 +197,10 @@ def check_points(value: Any, name: str = 'vertices', *, dim: int = 2,
 
     >>> check_points([[0, 1], [2.5, 3]]).tolist()
     [[0.0, 1.0], [2.5, 3.0]]
-    >>> check_points([[0, 1], [2, True]])
+    >>> check_points([[0, 1], [2, True]])  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    grasp3_core.errors.MalformedVerticesError: vertices must be a list of [x, y] number pairs: row 1 is [2, True]
+    grasp3_core.errors.MalformedVerticesError: vertices must be a list ...: row 1 is [2, True]
     """
     axes = '[x, y]' if dim == 2 else '[x, y, z]'
     pairs = 'number pairs' if dim == 2 else 'number triples'

@@ -38,18 +38,14 @@ band / the k best grasps (VI.C), and rates them with friction (III).
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-import math
-import numbers
 from typing import Any, Iterable, Sequence
 
-import numpy as np
 import numpy.typing as npt
 
 from ._arrays import FloatArray, IntArray
 from ._values import FrozenArrays, plain
-from .tolerances import TOP_MAX
 from .checks import check_count, check_flag, check_real
-from .errors import InvalidKeepOutError, InvalidParameterError, UnknownAlgorithmError
+from .errors import InvalidKeepOutError, UnknownAlgorithmError
 from .geometry.slabs import Slabs
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
 from .polygon.sites import feasible_sites
@@ -60,6 +56,7 @@ from .three_finger.centered import active_edges_at, check_center, solve_fixed_ce
 from .three_finger.friction import check_torque_length, friction_quality, FrictionQuality
 from .three_finger.optima import optimal_band, top_triples
 from .three_finger.sweep import sweep_optimal_triples
+from .tolerances import TOP_MAX
 
 __all__ = ['ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_GRASPS', 'Plan', 'PlanOptions', 'plan']
 

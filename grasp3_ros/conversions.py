@@ -235,7 +235,7 @@ def plan_options_from_request(request, plane: PlanarPolygon, *, algorithm: str,
 
 def grasp_in_space(result: GraspResult, plane: PlanarPolygon) -> SpatialGrasp:
     """Map a core result solved on ``plane.xy`` back into the message frame."""
-    if not result.feasible:
+    if not result.feasible or result.center is None:
         return SpatialGrasp(result, plane, np.zeros((0, 3)), np.zeros((0, 3)), None)
     normals = plane.direction_to_space(result.normals)
     normals /= np.linalg.norm(normals, axis=1, keepdims=True)

@@ -470,7 +470,8 @@ def verify_grasp(V, result, *, rel_tol: float = 1e-7) -> None:
 
 def thin_band(n: int, sweep: float = math.radians(340), width: float = 0.02,
               growth: float = 3.0) -> np.ndarray:
-    """A thin band along a logarithmic spiral turning ``sweep`` radians (radius x ``growth``).
+    """
+    Make a thin band along a logarithmic spiral turning ``sweep`` radians (radius x ``growth``).
 
     Outer and inner curve (the outer scaled by ``1 - width``), ``n // 2``
     vertices each, joined by two straight end caps.  The normals take almost
@@ -487,7 +488,8 @@ def thin_band(n: int, sweep: float = math.radians(340), width: float = 0.02,
 
 
 def lattice_strip(n: int, thickness: float = 0.15) -> np.ndarray:
-    """A strip whose edges take only the 3 lattice directions 0, 60 and 120 degrees.
+    """
+    Make a strip whose edges take only the 3 lattice directions 0, 60 and 120 degrees.
 
     The top is a trapezoid wave (flat, up at 60 degrees, flat, down at -60);
     the bottom is its offset by ``thickness`` (every edge line moved along its
@@ -520,7 +522,7 @@ def lattice_strip(n: int, thickness: float = 0.15) -> np.ndarray:
 
 
 def koch_snowflake(n: int) -> np.ndarray:
-    """A Koch snowflake refined edge by edge (breadth-first) until it has at least n vertices."""
+    """Make a Koch snowflake, refined edge by edge (breadth-first) to at least n vertices."""
     P = [np.array(p) for p in regular(3, phase=math.pi / 2).tolist()]
     c, s = math.cos(-math.pi / 3), math.sin(-math.pi / 3)   # outward bump of a ccw edge
     while len(P) < n:
@@ -541,7 +543,8 @@ def koch_snowflake(n: int) -> np.ndarray:
 
 
 def tilted_comb(n: int, shear: float = 0.35, angle: float = 0.4) -> np.ndarray:
-    """A comb with slanted, fanning teeth, rotated off the axes: about 4 vertices per tooth.
+    """
+    Make a comb with slanted, fanning teeth, rotated off the axes: about 4 vertices per tooth.
 
     :func:`many_parallel`'s comb under ``x -> x + shear y + 0.03 x y``: every
     tooth leans a little more than the one before.
@@ -558,7 +561,7 @@ def sawtooth(n: int) -> np.ndarray:
 
 
 def zigzag_band(n: int, thickness: float = 0.3) -> np.ndarray:
-    """A zigzag strip: a zigzag top chain and the same chain shifted down, vertical ends."""
+    """Make a zigzag strip: a zigzag top chain and the same chain shifted down, vertical ends."""
     k = max(2, n // 2)
     top = np.column_stack((np.arange(k, dtype=float), (np.arange(k) % 2) * 1.0))
     bottom = (top - np.array([0.0, thickness]))[::-1]
@@ -566,7 +569,7 @@ def zigzag_band(n: int, thickness: float = 0.3) -> np.ndarray:
 
 
 def gear(n: int, root: float = 0.8, tip: float = 1.0) -> np.ndarray:
-    """A gear with n // 4 trapezoid teeth (4 vertices each)."""
+    """Make a gear with n // 4 trapezoid teeth (4 vertices each)."""
     k = max(3, n // 4)
     t = TWO_PI * np.arange(4 * k) / (4 * k)
     r = np.tile([root, tip, tip, root], k)
@@ -575,13 +578,13 @@ def gear(n: int, root: float = 0.8, tip: float = 1.0) -> np.ndarray:
 
 
 def fine_ellipse(n: int, a: float = 1.0, b: float = 0.3) -> np.ndarray:
-    """A finely discretised ellipse (convex; the slabs share no point for b < a)."""
+    """Make a finely discretised ellipse (convex; the slabs share no point for b < a)."""
     t = TWO_PI * np.arange(n) / n
     return _ccw(np.column_stack((a * np.cos(t), b * np.sin(t))))
 
 
 def glyph_c(n: int, thickness: float = 0.3, sweep: float = math.radians(300)) -> np.ndarray:
-    """A glyph-like 'C': a thick arc with round caps, about n vertices."""
+    """Make a glyph-like 'C': a thick arc with round caps, about n vertices."""
     m = max(4, n // 3)
     cap = max(2, (n - 2 * m) // 2)
     t = np.linspace(0.0, sweep, m)

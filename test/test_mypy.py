@@ -54,9 +54,6 @@ def test_mypy_strict_on_the_core(monkeypatch):
 
 
 @pytest.mark.mypy
-@pytest.mark.xfail(strict=False, reason='grasp3_cli and grasp3_ros still have 5 basic-mode '
-                   'errors (plot.py Circle centre, main.py None iteration, conversions.py and '
-                   'markers.py Optional centre); their owners fix them, then drop this mark')
 def test_mypy_basic_on_the_cli_and_the_node(monkeypatch):
     monkeypatch.chdir(ROOT)
     report, status = run_mypy('grasp3_cli', 'grasp3_ros')

@@ -211,7 +211,8 @@ def check_range(V: FloatArray, what: str = 'vertex', *, context: str = '') -> fl
             f'exact range (|coordinate| <= {COORDINATE_MAX:g})')
     radius = float(np.max(np.hypot(*(V - V.mean(axis=0)).T)))
     if radius == 0:
-        raise RepeatedVertexError(f"{context}all {'vertices' if what == 'vertex' else what + 's'} coincide")
+        points = 'vertices' if what == 'vertex' else what + 's'
+        raise RepeatedVertexError(f'{context}all {points} coincide')
     if radius < RADIUS_MIN:
         raise CoordinateRangeError(
             f'{context}the part is too small: radius {plain(radius)} '

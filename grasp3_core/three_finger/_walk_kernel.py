@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The sweep's per-crossing loop compiled with numba (paper, section V).
+"""
+The sweep's per-crossing loop compiled with numba (paper, section V).
 
 The same walk as :func:`grasp3_core.three_finger.sweep._walk_python` over flat
 arrays: the active set is a Fenwick tree over the direction keys (as
@@ -54,7 +55,8 @@ MIN_NUMBA = (0, 59)
 
 def cache_dir_choice(source_dir: str, environ: Mapping[str, str],
                      writable: Callable[[str], bool]) -> str | None:
-    """Where numba should cache the compiled kernel, if not next to the source.
+    """
+    Where numba should cache the compiled kernel, if not next to the source.
 
     Returns None when numba's own choice works (``NUMBA_CACHE_DIR`` is set, or
     ``source_dir`` is writable: numba writes ``__pycache__`` there); otherwise
@@ -171,7 +173,8 @@ def _heap_pop(hg: Any, ha: Any, hb: Any, hd: Any, size: int) -> int:  # pragma: 
 @_jit
 def init_thresholds(A: Any, top: float, low: float, hg: Any, ha: Any, hb: Any,
                     hd: Any) -> int:   # pragma: no cover - compiled
-    """Fill the heap with, per key a, the largest pair gap below ``top`` of each branch.
+    """
+    Fill the heap with, per key a, the largest pair gap below ``top`` of each branch.
 
     Pair (a, b), a < b, has gap ``min(d, 2 pi - d)``, ``d = A[b] - A[a]``:
     the branch ``d <= 2 pi - d`` (b below the split) grows with b, the other
@@ -290,7 +293,8 @@ def walk_rows(seq: Any, nlive: Any, sptr: Any, sidx: Any, keys: Any, A: Any, n: 
               gap_eps: float, low: float, hg: Any, ha: Any, hb: Any, hd: Any,
               state_i: Any, state_f: Any, tree: Any, count: Any, head: Any, nxt: Any,
               prv: Any) -> None:   # pragma: no cover - compiled
-    """Walk the zones of one chunk of lines; the state arrays carry over between chunks.
+    """
+    Walk the zones of one chunk of lines; the state arrays carry over between chunks.
 
     Row r: the sites active all along (``sidx[sptr[r]:sptr[r+1]]``), then the
     crossings ``seq[r, :nlive[r]]`` (site e added, ``e + n`` removed).
@@ -425,7 +429,8 @@ def _cheb(u: Any, mid: Any, h: Any, i: int, j: int, k: int,
 def band_feasible(A: Any, A2: Any, order: Any, u: Any, mid: Any, h: Any, g_lo: float,
                   g_hi: float, eps: float, keep: float, p_start: int,
                   out: Any) -> tuple[int, int]:   # pragma: no cover - compiled
-    """List the triples of :func:`~.triples._band_chunks` whose slabs meet.
+    """
+    List the triples of :func:`~.triples._band_chunks` whose slabs meet.
 
     Same index arithmetic; writes the triples (sorted edge indices) whose
     radius exceeds ``keep`` into ``out``, from sorted position ``p_start``

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The active set of a cell: unit-circle points kept in angular order.
+"""
+The active set of a cell: unit-circle points kept in angular order.
 
 Paper, section V: "we maintain the elements of each active(C) in a clockwise
 order in a dynamic balanced binary search tree".  The universe of points is
@@ -42,7 +43,8 @@ __all__ = ['ActiveSet']
 
 
 class ActiveSet:
-    """A multiset of direction keys 0..K-1 (sorted by angle) with cyclic order queries.
+    """
+    A multiset of direction keys 0..K-1 (sorted by angle) with cyclic order queries.
 
     A key is *present* while its multiplicity is positive; ``next_from`` and
     ``prev_from`` see present keys only, cyclically (after K-1 comes 0).

@@ -129,9 +129,9 @@ def check_center(center: object) -> FloatArray:
     >>> check_center((1, 2)).tolist()
     [1.0, 2.0]
     """
+    rows = center.reshape(1, -1) if isinstance(center, np.ndarray) else [center]
     try:
-        c: FloatArray = check_points([center] if not isinstance(center, np.ndarray) else center.reshape(1, -1),
-                         'centre', dim=2, error=InvalidCenterError)[0]
+        c: FloatArray = check_points(rows, 'centre', dim=2, error=InvalidCenterError)[0]
     except InvalidCenterError:
         raise InvalidCenterError(f'centre must be a point [x, y], got {plain(center)}') from None
     check_finite(c, 'centre', error=InvalidCenterError)

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The O(n^2 log n) arrangement sweep (paper, section V), exact.
+"""
+The O(n^2 log n) arrangement sweep (paper, section V), exact.
 
 The paper's walk: the cells of the arrangement of the slab boundary lines are
 visited by zone walks along every line, the active set kept in angular order
@@ -60,6 +61,7 @@ from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
 from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
 from ..polygon import Polygon
 from ..result import grasp_from_triple, GraspResult, no_grasp
+from ..tolerances import BAND_SLACK, DIR_EPS, GAP_EPS, KEY_EPS, T_EPS, THRESHOLD_SLACK
 
 __all__ = ['KERNELS', 'solve_sweep', 'sweep_optimal_triples']
 
@@ -71,13 +73,14 @@ _Walked = tuple[float, 'tuple[int, int, int] | None']
 #: big enough to repay its import, else Python), ``'compiled'``, ``'python'``.
 KERNELS = ('auto', 'compiled', 'python')
 
-_KEY_EPS = 1e-12      # normal directions closer than this are one point of the circle
-_DIR_EPS = 1e-12      # arrangement lines with directions closer than this are parallel
-_GAP_EPS = 1e-12      # slack of the threshold test on angles
-_T_EPS = 1e-9         # crossings along a line closer than this (relative) coincide
-_BAND_SLACK = 1e-9    # radians around the walk's alpha*: the tie-break's band
+# Tolerances (named once, with units, in grasp3_core/tolerances.py).
+_KEY_EPS = KEY_EPS
+_DIR_EPS = DIR_EPS
+_GAP_EPS = GAP_EPS
+_T_EPS = T_EPS
+_BAND_SLACK = BAND_SLACK      # radians around the walk's alpha*: the tie-break's band
 _MIN_ALPHA = 2 * pi / 3
-_LOW_ALPHA = _MIN_ALPHA - 1e-9   # smallest candidate alpha_max
+_LOW_ALPHA = _MIN_ALPHA - THRESHOLD_SLACK   # smallest candidate alpha_max
 _CIRCULAR_MIN_N = 64  # smallest n for which the circular test runs first
 _CHUNK = 1 << 18      # crossings generated per chunk of lines
 #: Below this many crossings 'auto' walks in Python when numba is not loaded yet
@@ -97,7 +100,8 @@ def _budget(n: int) -> int:
 
 
 def _clusters(values: np.ndarray, eps: float) -> tuple[np.ndarray, np.ndarray]:
-    """Group sorted-order neighbours closer than eps.
+    """
+    Group sorted-order neighbours closer than eps.
 
     Returns ``(label per value, order)``: labels 0.. in increasing value order.
     """
@@ -113,7 +117,8 @@ def _clusters(values: np.ndarray, eps: float) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _direction_keys(angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """One key per distinct normal direction, keys in increasing angle.
+    """
+    One key per distinct normal direction, keys in increasing angle.
 
     Returns ``(key of each edge, angle of each key)``.  Directions within
     _KEY_EPS are merged, also across the 0 / 2*pi seam.
@@ -130,7 +135,8 @@ def _direction_keys(angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _pair_thresholds(key_angles: np.ndarray, closure_eps: float) -> np.ndarray:
-    """List the candidate values of alpha_max: pair gaps in [2pi/3, pi), decreasing.
+    """
+    List the candidate values of alpha_max: pair gaps in [2pi/3, pi), decreasing.
 
     O(K^2) memory: the Python walk's reference list (the compiled walk draws
     the same values from a heap, :func:`._walk_kernel.init_thresholds`).
@@ -145,7 +151,8 @@ def _pair_thresholds(key_angles: np.ndarray, closure_eps: float) -> np.ndarray:
 
 
 def _generic_direction(u: np.ndarray) -> np.ndarray:
-    """Pick a unit vector g no arrangement line is parallel or perpendicular to.
+    """
+    Pick a unit vector g no arrangement line is parallel or perpendicular to.
 
     The normal lines of edge e have direction perpendicular to u[e]; g is
     put in the middle of the widest angular gap (mod pi) between all line
@@ -167,7 +174,8 @@ def _csr(lists: list[list[int]]) -> tuple[np.ndarray, np.ndarray]:
 
 
 class _Zones:
-    """One chunk of zone walks, as arrays.
+    """
+    One chunk of zone walks, as arrays.
 
     Row r starts with the sites ``sidx[sptr[r]:sptr[r+1]]`` active, then
     crosses ``seq[r, :nlive[r]]`` in order (site e added, ``e + m`` removed).
@@ -181,7 +189,8 @@ class _Zones:
 
 
 class _Lines:
-    """The distinct normal lines of the arrangement, grouped by direction class.
+    """
+    The distinct normal lines of the arrangement, grouped by direction class.
 
     Line l is ``{x : w[l]·x = c[l]}`` with unit normal ``w[l]``, ``w·g > 0``;
     its upper side is ``w·x > c``.  ``up[l]``: the edges whose slab is bounded
@@ -244,7 +253,8 @@ class _Lines:
         return int(per_line.sum() + per_line[self.has_on].sum())
 
     def zones(self, slabs: Slabs, chunk: int = _CHUNK) -> Iterator[_Zones]:
-        """Yield the walks along the lines, a chunk of lines at a time (bounded arrays).
+        """
+        Yield the walks along the lines, a chunk of lines at a time (bounded arrays).
 
         The upper side of each line, and, for lines carrying point sites, the
         line itself.  At a shared crossing the order is: deletions, then
@@ -336,7 +346,8 @@ class _Lines:
 def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 'auto',
                           stats: dict[str, Any] | None = None,
                           ) -> tuple[float, np.ndarray, np.ndarray]:
-    """Optimal value and triple(s) of the arrangement sweep.
+    """
+    Optimal value and triple(s) of the arrangement sweep.
 
     Returns ``(rho_star, triples, radii)`` like
     :func:`grasp3_core.three_finger.brute.brute_optimal_triples`: ``triples[0]``
@@ -442,7 +453,8 @@ def _choose_kernel(kernel: str, crossings: int) -> str:
 
 
 def _circular(slabs: Slabs, index: AngleIndex, st: dict[str, Any]) -> _Found | None:
-    """Paper VI.B: if all open slabs share a point, every edge is active there.
+    """
+    Paper VI.B: if all open slabs share a point, every edge is active there.
 
     Then rho* is the best triple of all normals (O(n) after the sort,
     :func:`~grasp3_core.three_finger.circular.best_triple_on_circle`); the ties are listed
@@ -464,7 +476,8 @@ def _circular(slabs: Slabs, index: AngleIndex, st: dict[str, Any]) -> _Found | N
 
 def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
               budget: int) -> _Found | None:
-    """Best-first listing of triples by their normals; None if it cannot decide.
+    """
+    Best-first listing of triples by their normals; None if it cannot decide.
 
     Rounds of growing bounds G_1 < G_2 < ...: round k tests the triples with
     ``alpha_max`` in (G_{k-1}, G_k] (counted first, in O(n log n), so a round
@@ -512,7 +525,8 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
 
 
 def _walk_python(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
-    """Walk the zones with the amortised threshold test, in plain Python (the reference).
+    """
+    Walk the zones with the amortised threshold test, in plain Python (the reference).
 
     Returns ``(alpha_star, (e1, e2, e3))`` or ``(pi, None)``.
     """
@@ -606,7 +620,8 @@ def _walk_compiled(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
 
 def _band_compiled(slabs: Slabs, index: AngleIndex, g_lo: float, g_hi: float,
                    st: dict[str, Any]) -> tuple[float, np.ndarray, np.ndarray]:
-    """:func:`~.triples.best_in_band` with the compiled kernel listing the band.
+    """
+    :func:`~.triples.best_in_band` with the compiled kernel listing the band.
 
     The kernel keeps the triples whose slabs meet (radius above SLAB_TOL / 2,
     a superset of the feasible ones); their exact values and the choice
@@ -640,7 +655,8 @@ def _band_compiled(slabs: Slabs, index: AngleIndex, g_lo: float, g_hi: float,
 
 
 def solve_sweep(polygon: Polygon, *, shortcut: bool = True, kernel: str = 'auto') -> GraspResult:
-    """Optimal grasp of a validated polygon by the arrangement sweep.
+    """
+    Optimal grasp of a validated polygon by the arrangement sweep.
 
     ``shortcut=False`` runs the paper's walk alone (for tests and benchmarks);
     ``kernel`` picks the walk's implementation (:data:`KERNELS`).

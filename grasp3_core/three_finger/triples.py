@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Edge triples selected by their normals alone, and the choice among optima.
+"""
+Edge triples selected by their normals alone, and the choice among optima.
 
 The residual radius of an edge triple depends only on its three unit-circle
 points q (paper, section II): ``rho_con = cos(alpha_max / 2)``.  This module
@@ -45,16 +46,18 @@ import numpy as np
 
 from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
 from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
+from ..tolerances import ANGLE_EPS
 
 __all__ = ['AngleIndex', 'BestTriples', 'best_feasible', 'best_feasible_within',
            'best_in_band', 'feasible_in_band', 'select_optimal']
 
-_ANGLE_EPS = 1e-12
+_ANGLE_EPS = ANGLE_EPS   # grasp3_core/tolerances.py
 _CHUNK = 1 << 18      # triples per chunk: about 30 MB of temporaries
 
 
 class AngleIndex:
-    """Edges sorted by normal angle, for counting and listing triples by ``alpha_max``.
+    """
+    Edges sorted by normal angle, for counting and listing triples by ``alpha_max``.
 
     Memory O(n) plus one chunk: triples and their pairs are produced in
     blocks of at most about :data:`_CHUNK` entries, and :meth:`count_within`
@@ -67,7 +70,8 @@ class AngleIndex:
         self.n = len(angles)
 
     def _windows(self, G: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Per sorted position p: the range [qlo, qhi) of q, the bound s of r, and t(q).
+        """
+        Per sorted position p: the range [qlo, qhi) of q, the bound s of r, and t(q).
 
         In counter-clockwise order p < q < r the gaps are A[q]-A[p], A[r]-A[q]
         and 2*pi - (A[r]-A[p]).  Each <= G forces 2*pi - 2G <= A[q]-A[p] <= G;
@@ -83,7 +87,8 @@ class AngleIndex:
         return qlo, qhi, s, t
 
     def count_within(self, G: float) -> int:
-        """Count the edge triples whose largest normal gap is at most G, in O(n log n).
+        """
+        Count the edge triples whose largest normal gap is at most G, in O(n log n).
 
         Per pair the count is ``max(0, t[q] - max(q + 1, s[p]))``; ``t`` is
         non-decreasing and ``t[q] >= q + 1``, so the sum over q of each p
@@ -132,7 +137,8 @@ class AngleIndex:
             start = stop
 
     def triples_within(self, G: float, exclude: float | None = None) -> Iterator[np.ndarray]:
-        """Yield chunks (m, 3) of edge triples (ascending indices) with max gap <= G.
+        """
+        Yield chunks (m, 3) of edge triples (ascending indices) with max gap <= G.
 
         With ``exclude``, the triples also listed for that smaller bound are
         left out (the same index arithmetic decides both lists, so successive
@@ -167,7 +173,8 @@ class AngleIndex:
 
 
 def select_optimal(T: np.ndarray, rho: np.ndarray, R: np.ndarray) -> np.ndarray:
-    """Return the indices into T of the optimal triples, best first.
+    """
+    Return the indices into T of the optimal triples, best first.
 
     Optimal: ``rho >= max(rho) - RHO_TIE``; ordered by decreasing radius R,
     then lexicographically by the (ascending) triple.
@@ -182,7 +189,8 @@ def select_optimal(T: np.ndarray, rho: np.ndarray, R: np.ndarray) -> np.ndarray:
 
 
 class BestTriples:
-    """Streaming choice of the reference's optimum over chunks of candidate triples.
+    """
+    Streaming choice of the reference's optimum over chunks of candidate triples.
 
     Keeps, of the feasible force-closure triples seen, only those that can
     still be the reference's choice (:func:`select_optimal`: largest
@@ -245,7 +253,8 @@ class BestTriples:
 
 def best_feasible(slabs: Slabs,
                   chunks: Iterable[np.ndarray]) -> tuple[float, np.ndarray, np.ndarray]:
-    """Find the feasible force-closure triples of largest ``rho_con`` among the given ones.
+    """
+    Find the feasible force-closure triples of largest ``rho_con`` among the given ones.
 
     Parameters
     ----------
@@ -302,7 +311,8 @@ def best_feasible_within(slabs: Slabs, index: AngleIndex,
 
 
 def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float) -> Iterator[np.ndarray]:
-    """Yield chunks of the edge triples whose largest normal gap lies in [G_lo, G_hi].
+    """
+    Yield chunks of the edge triples whose largest normal gap lies in [G_lo, G_hi].
 
     The largest gap of a triple is the arc between two of its members with
     the third beyond it: enumerate those *limiting pairs* (p, q), arc
@@ -353,7 +363,8 @@ def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float) -> Iterator[np.nda
 
 def best_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
                  G_hi: float) -> tuple[float, np.ndarray, np.ndarray]:
-    """:class:`BestTriples` over the triples whose ``alpha_max`` lies in [G_lo, G_hi].
+    """
+    :class:`BestTriples` over the triples whose ``alpha_max`` lies in [G_lo, G_hi].
 
     Costs the listing of that band (limiting pairs times their thirds),
     vectorised in bounded chunks; returns ``(rho_star, triples, radii)``.
@@ -366,7 +377,8 @@ def best_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
 
 def feasible_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
                      G_hi: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """All feasible force-closure triples whose ``alpha_max`` lies in [G_lo, G_hi].
+    """
+    All feasible force-closure triples whose ``alpha_max`` lies in [G_lo, G_hi].
 
     Returns ``(triples, rho, radii)`` sorted best first: decreasing
     ``rho_con`` (ties within RHO_TIE by decreasing radius, then

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The sweep's active set (a Fenwick tree, Python and compiled) against a sorted list.
+"""
+The sweep's active set (a Fenwick tree, Python and compiled) against a sorted list.
 
 ``next_from(j)`` is the first present key >= j, cyclically; ``prev_from(j)``
 the last present key <= j, cyclically; -1 when nothing is present.  The plain

@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The arrangement sweep equals the exact reference (paper, section V, Theorem 2).
+"""
+The arrangement sweep equals the exact reference (paper, section V, Theorem 2).
 
 Every family below is solved four ways: ``brute`` (the O(n^3) reference),
 the sweep's walk alone (the paper's algorithm: ``shortcut=False``) in pure
@@ -164,7 +165,8 @@ def test_no_rectangle_has_a_grasp_under_the_sweep(angle):
 
 @pytest.mark.parametrize('n', [10, 20, 40])
 def test_walk_operation_counts_follow_the_bound(n):
-    """Count O(n) lines and O(n) crossings per line.
+    """
+    Count O(n) lines and O(n) crossings per line.
 
     At most one failed test per addition, at most one passed test per candidate radius.
     """

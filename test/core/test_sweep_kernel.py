@@ -26,7 +26,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""The compiled walk, the shortcut's bail-out and the tie-break on adversarial parts.
+"""
+The compiled walk, the shortcut's bail-out and the tie-break on adversarial parts.
 
 Claims: on every adversarial family of :data:`polygons.ADVERSARIAL` at small
 n, the Python walk, the compiled walk and the default sweep give brute's

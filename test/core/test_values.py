@@ -288,11 +288,6 @@ def test_plain_formats_numbers_without_numpy_reprs():
 
 # --- tolerances live in one module ---------------------------------------------
 
-#: Modules another branch is rewriting; their constants are mirrored in tolerances.py
-#: (TEMPORARY: removed when that branch lands and imports them).
-_PENDING = {'sweep.py', 'triples.py', 'active_set.py'}
-
-
 def _small_float_literals(path: Path) -> list[tuple[int, float]]:
     tree = ast.parse(path.read_text(encoding='utf-8'))
     docstrings = {id(node.body[0].value) for node in ast.walk(tree)
@@ -306,7 +301,7 @@ def _small_float_literals(path: Path) -> list[tuple[int, float]]:
 def test_no_unnamed_tolerance_outside_tolerances_py():
     root = Path(tolerances.__file__).parent
     found = {str(p.relative_to(root)): lits for p in sorted(root.rglob('*.py'))
-             if p.name != 'tolerances.py' and p.name not in _PENDING
+             if p.name != 'tolerances.py'
              for lits in [_small_float_literals(p)] if lits}
     assert found == {}
 

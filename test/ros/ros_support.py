@@ -159,9 +159,27 @@ class NodeProcess:
         return self.process.returncode
 
     def cpu_seconds(self) -> float:
-        """CPU time (user + system, seconds) the node process has used so far (Linux /proc)."""
-        fields = Path(f'/proc/{self.process.pid}/stat').read_text().rsplit(')', 1)[1].split()
-        return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+        """
+        CPU time (user + system, seconds) of the node and its live descendants (Linux /proc).
+
+        Plans run in the node's worker processes, so a plan under way shows in its children.
+        """
+        parent, ticks = {}, {}
+        for stat in Path('/proc').glob('[0-9]*/stat'):
+            try:
+                fields = stat.read_text().rsplit(')', 1)[1].split()
+            except OSError:
+                continue   # the process ended meanwhile
+            pid = int(stat.parent.name)
+            parent[pid], ticks[pid] = int(fields[1]), int(fields[11]) + int(fields[12])
+        tree, frontier = {self.process.pid}, [self.process.pid]
+        while frontier:
+            pid = frontier.pop()
+            for child, ppid in parent.items():
+                if ppid == pid and child not in tree:
+                    tree.add(child)
+                    frontier.append(child)
+        return sum(ticks.get(pid, 0) for pid in tree) / os.sysconf('SC_CLK_TCK')
 
     def wait_busy(self, cpu_seconds: float = 0.2, timeout: float = 20.0) -> bool:
         """Wait until the node has used ``cpu_seconds`` more CPU time: a plan is under way."""

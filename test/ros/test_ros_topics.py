@@ -161,7 +161,7 @@ def test_bad_polygon_on_the_topic_publishes_nothing_and_is_not_fatal(
     assert grasp3_node.alive()
 
 
-def slow_polygon(n=300):
+def slow_polygon(n=450):
     """Make a wavy n-gon on which the O(n^3) brute solver takes seconds."""
     t = np.linspace(0, 2 * np.pi, n, endpoint=False)
     r = 1 + 0.3 * np.cos(7 * t)
@@ -172,6 +172,8 @@ def test_long_service_plan_does_not_stall_the_subscription(client_node, publishe
                                                            grasp3_node):
     assert set_parameter(client_node, grasp3_node, 'algorithm', 'brute',
                          ParameterType.PARAMETER_STRING).successful
+    assert set_parameter(client_node, grasp3_node, 'plan_timeout', 120.0,
+                         ParameterType.PARAMETER_DOUBLE).successful
     try:
         slow = slow_polygon()
 
@@ -207,3 +209,5 @@ def test_long_service_plan_does_not_stall_the_subscription(client_node, publishe
     finally:
         assert set_parameter(client_node, grasp3_node, 'algorithm', 'sweep',
                              ParameterType.PARAMETER_STRING).successful
+        assert set_parameter(client_node, grasp3_node, 'plan_timeout', 10.0,
+                             ParameterType.PARAMETER_DOUBLE).successful

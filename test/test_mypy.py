@@ -61,14 +61,9 @@ def test_mypy_basic_on_the_cli_and_the_node(monkeypatch):
     assert (status, errors) == (0, []), '\n' + report
 
 
-def test_the_configuration_is_strict_on_the_core_and_names_its_exceptions():
+def test_the_configuration_is_strict_on_the_core_and_exempts_nothing():
     text = CONFIG.read_text(encoding='utf-8')
     for flag in ('disallow_untyped_defs', 'disallow_any_generics', 'warn_return_any',
                  'no_implicit_reexport', 'disallow_untyped_calls'):
         assert f'{flag} = True' in text
-    # every per-module exemption is marked as temporary
-    for section in [s for s in text.split('[mypy-') if 'ignore_errors = True' in s]:
-        assert section.split(']')[0] in ('grasp3_core.three_finger.sweep',
-                                         'grasp3_core.three_finger.triples',
-                                         'grasp3_core.three_finger.active_set')
-    assert 'TEMPORARY' in text
+    assert 'ignore_errors' not in text

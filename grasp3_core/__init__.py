@@ -41,9 +41,10 @@ False
 
 from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidKeepOutError,
                      InvalidParameterError, InvalidPolygonError, MalformedVerticesError,
-                     NonFiniteCoordinateError, NonPlanarError, RepeatedVertexError,
+                     NonFiniteCoordinateError, NonPlanarError, OutlineError, RepeatedVertexError,
                      SelfIntersectionError, TooFewVerticesError, TooManyVerticesError,
                      UnknownAlgorithmError, ZeroAreaError)
+from .outline import extract_outline, Outline
 from .plan import DEFAULT_MAX_GRASPS, Plan, plan, PlanOptions
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
 from .polygon.default_part import DEFAULT_PART
@@ -55,8 +56,10 @@ __all__ = [
     'DEFAULT_PART',
     'Grasp3Error', 'GraspResult', 'InputFormatError', 'InvalidCenterError',
     'InvalidKeepOutError', 'InvalidParameterError', 'InvalidPolygonError', 'Plan', 'PlanOptions',
-    'MalformedVerticesError', 'NonFiniteCoordinateError', 'NonPlanarError', 'Polygon',
+    'MalformedVerticesError', 'NonFiniteCoordinateError', 'NonPlanarError', 'Outline',
+    'OutlineError', 'Polygon',
     'RepeatedVertexError', 'SelfIntersectionError', 'TooFewVerticesError',
-    'TooManyVerticesError', 'UnknownAlgorithmError', 'ZeroAreaError', 'plan', 'solve',
+    'TooManyVerticesError', 'UnknownAlgorithmError', 'ZeroAreaError', 'extract_outline', 'plan',
+    'solve',
     'validate_polygon',
 ]

@@ -51,6 +51,7 @@ __all__ = [
     'InvalidParameterError',
     'InvalidCenterError',
     'InvalidKeepOutError',
+    'OutlineError',
 ]
 
 
@@ -116,3 +117,7 @@ class InvalidCenterError(InvalidParameterError):
 
 class InvalidKeepOutError(InvalidPolygonError):
     """A keep-out polygon that is not a valid simple polygon, or a bad finger radius."""
+
+
+class OutlineError(Grasp3Error, ValueError):
+    """Points from which no outline can be extracted (too few, no object above the table)."""

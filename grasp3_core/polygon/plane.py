@@ -50,7 +50,7 @@ from .._values import FrozenArrays
 from ..errors import NonPlanarError
 from ..tolerances import AXIS_TOL
 
-__all__ = ['PlanarPolygon', 'plane_of_points', 'points_in_plane']
+__all__ = ['PlanarPolygon', 'in_plane_axes', 'plane_of_points', 'points_in_plane']
 
 
 @dataclass(frozen=True, eq=False)
@@ -117,7 +117,7 @@ class PlanarPolygon(FrozenArrays):
         return out
 
 
-def _in_plane_axes(normal: FloatArray) -> FloatArray:
+def in_plane_axes(normal: FloatArray) -> FloatArray:
     """Rows u, v, n: u is the frame's x axis projected into the plane (y if x is normal)."""
     n = normal / np.linalg.norm(normal)
     # Sign convention: the normal points to +z; a vertical plane's to its largest component.
@@ -179,7 +179,7 @@ def plane_of_points(points: npt.ArrayLike, tolerance: float) -> PlanarPolygon:
         # Total least squares plane: the normal is the right singular vector of the smallest
         # singular value of the centred points.
         _, _, vt = np.linalg.svd(local, full_matrices=False)
-        axes = _in_plane_axes(vt[2])
+        axes = in_plane_axes(vt[2])
         dist = local @ axes[2]
         far = int(np.argmax(np.abs(dist)))
         deviation = float(abs(dist[far]))

@@ -58,6 +58,10 @@ setup(
                   'grasp3_ros': ['py.typed']},
     python_requires='>=3.10',
     install_requires=['numpy', 'shapely', 'matplotlib'],
+    # Optional readers (DXF, mask images, PLY, PCD) and batch runs: grasp3-planner[inputs];
+    # Dask for catalogues beyond one machine: grasp3-planner[dask]. docs/inputs.md.
+    extras_require={'inputs': ['ezdxf', 'scikit-image', 'plyfile', 'pypcd4', 'tqdm'],
+                    'dask': ['dask[distributed]']},
     entry_points={'console_scripts': ['grasp3 = grasp3_cli:main']},
     classifiers=[
         'Programming Language :: Python :: 3',

@@ -63,6 +63,8 @@ from grasp3_core.polygon.default_part import DEFAULT_PART
 from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
 from grasp3_core.result import GraspResult
 
+from .formats import add_input_arguments, handles, read_part
+
 __all__ = ['main', 'EXIT_OK', 'EXIT_ERROR']
 
 PROG = 'grasp3'
@@ -133,6 +135,7 @@ def _build_parser() -> argparse.ArgumentParser:
                    help='friction coefficient: report the closure quality with friction')
     v.add_argument('--torque-length', type=_positive, default=1.0, metavar='L',
                    help='with --mu: torques are divided by L (default 1, polygon units)')
+    add_input_arguments(plan)
     return parser
 
 
@@ -274,7 +277,11 @@ def _plan(args: argparse.Namespace) -> int:
     if args.plot is not None:
         from .plot import check_plot_path
         check_plot_path(args.plot)
-    label, vertices = _read_input(args.file)
+    part = read_part(args.file, args, max_vertices=args.max_vertices) \
+        if handles(args.file) else None
+    label, vertices = (part.label, part.vertices) if part else _read_input(args.file)
+    for note in part.notes if part else ():
+        print(f'{PROG}: note: {note}', file=sys.stderr)
     try:
         polygon = validate_polygon(vertices, max_vertices=args.max_vertices)
     except Grasp3Error as exc:
@@ -297,6 +304,8 @@ def _plan(args: argparse.Namespace) -> int:
     if args.json:
         out = result_plan.to_dict()
         out['time_s'] = elapsed
+        if part is not None:
+            out['source'] = part.info()
         print(json.dumps(out))
     else:
         print(format_summary(result, label, elapsed))

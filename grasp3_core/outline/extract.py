@@ -78,6 +78,9 @@ MAX_INPUT_POINTS = 20_000_000
 PLANE_THRESHOLD_RELATIVE = 0.01
 #: Inlier band of the table fit when ``noise`` is given, in noise standard deviations.
 PLANE_THRESHOLD_SIGMAS = 3.0
+#: Least height of the object above the table, in the table's noise deviations (and at
+#: least the inlier band), when no ``min_height`` is given.
+HEIGHT_SIGMAS = 5.0
 #: Neighbour radius of the outlier removal and of the clusters, in median point spacings.
 OUTLIER_RADIUS_SPACINGS = 4.0
 #: A point with fewer neighbours than this within the radius is an outlier.
@@ -197,9 +200,10 @@ def _object_above_table(P: FloatArray, noise: float | None, min_height: float | 
     if extent == 0.0:
         raise OutlineError('all points coincide')
     threshold = (PLANE_THRESHOLD_SIGMAS * noise if noise else PLANE_THRESHOLD_RELATIVE * extent)
-    band = threshold if min_height is None else min_height
     table = fit_support_plane(P, threshold=threshold, iterations=iterations,
                               max_points=max_points, seed=seed)
+    # Above the band, the table's own noise leaves no point (a 5-sigma tail: 3e-7).
+    band = max(threshold, HEIGHT_SIGMAS * table.noise) if min_height is None else min_height
     off = np.abs(table.distance(P)) > band
     # The table surrounds the object: the off-plane points project inside its inliers' hull.
     # A large top face (as many points as the table) can be the dominant plane instead: then
@@ -318,8 +322,9 @@ def extract_outline(points: object, *, plane: npt.ArrayLike | None = None,
         shapely's ``concave_hull`` ratio in [0, 1] (0: most concave, 1: convex); None: chosen
         so that the longest boundary edge is ``HULL_LENGTH_SPACINGS`` point spacings.
     min_height : float or None
-        Points at most this high above the support are not the object's. None: the table's
-        inlier band (table mode), no limit (given plane).
+        Points at most this high above the support are not the object's. None: the larger of
+        the table's inlier band and ``HEIGHT_SIGMAS`` times its noise (table mode), no limit
+        (given plane).
     max_points : int
         Most points reaching outlier removal and the hull (grid downsampling above it).
     max_vertices : int

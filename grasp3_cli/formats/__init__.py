@@ -1,0 +1,172 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+Input files beyond polygon text: point clouds, mask images and DXF drawings.
+
+:func:`read_part` turns a file into the polygon to plan on, by its name's ending: point files
+(:mod:`.points`) go through :func:`grasp3_core.outline.extract_outline`, masks
+(:mod:`.mask`) and drawings (:mod:`.dxf`) give their outline directly. JSON, GeoJSON and WKT
+stay with :mod:`grasp3_core.polygon.parsing`. The optional readers are imported only for the
+files that need them (:mod:`._extra`). Formats and conventions: docs/inputs.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import dataclass, field
+import math
+from typing import Any
+
+from grasp3_core.errors import Grasp3Error, InputFormatError
+from grasp3_core.outline import extract_outline, Outline
+import numpy as np
+import numpy.typing as npt
+
+from .dxf import DEFAULT_CHORD, DXF_EXTENSIONS, read_dxf, UNITS
+from .mask import MASK_EXTENSIONS, read_mask
+from .points import POINT_EXTENSIONS, read_points
+
+__all__ = ['EXTENSIONS', 'Part', 'add_input_arguments', 'handles', 'read_part']
+
+#: Every file ending read here (lower case).
+EXTENSIONS = POINT_EXTENSIONS + MASK_EXTENSIONS + DXF_EXTENSIONS
+
+
+@dataclass
+class Part:
+    """
+    A part read from a file: its label, the polygon to plan on, and how it was found.
+
+    ``outline`` is the extraction's result for point files (the polygon is then in the
+    support plane's in-plane coordinates), None otherwise; ``notes`` say what was chosen.
+    """
+
+    label: str
+    vertices: npt.NDArray[np.float64]
+    outline: Outline | None = None
+    notes: list[str] = field(default_factory=list)
+
+    def info(self) -> dict[str, Any]:
+        """Return the JSON of the source: ``format``, ``notes`` and the outline's summary."""
+        out: dict[str, Any] = {'file': self.label, 'notes': list(self.notes)}
+        if self.outline is not None:
+            o = self.outline
+            out['outline'] = o.to_dict()
+            out['outline']['origin'] = o.plane.origin.tolist()
+            out['outline']['axes'] = o.plane.axes.tolist()
+            out['outline']['points_3d'] = o.plane.points.tolist()
+        return out
+
+
+def handles(path: str | None) -> bool:
+    """Tell whether ``path`` is a file this package reads (by its name's ending)."""
+    return path is not None and path.lower().endswith(EXTENSIONS)
+
+
+def _plane(text: str) -> tuple[float, float, float, float]:
+    parts = text.split(',')
+    try:
+        values = tuple(float(p) for p in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'expected A,B,C,D, got {text!r}') from None
+    if len(values) != 4 or not all(math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError(f'expected four finite numbers A,B,C,D, got {text!r}')
+    return values    # type: ignore[return-value]
+
+
+def _length(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'not a number: {text!r}') from None
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f'must be a finite number > 0, got {text}')
+    return value
+
+
+def _noise(text: str) -> float:
+    value = _length(text) if text.strip() not in ('0', '0.0') else 0.0
+    return value
+
+
+def add_input_arguments(parser: argparse.ArgumentParser) -> None:
+    """Add the options of point, mask and DXF files to a subcommand's parser."""
+    g = parser.add_argument_group(
+        'point clouds, masks and drawings (FILE ending in ' + ', '.join(EXTENSIONS) + ')')
+    g.add_argument('--plane', type=_plane, metavar='A,B,C,D',
+                   help='support plane ax+by+cz+d=0 of a cloud of the object alone; without '
+                        'it the cloud must hold the table, fitted by RANSAC')
+    g.add_argument('--noise', type=_noise, metavar='SIGMA',
+                   help="the points' noise (standard deviation, cloud units); default: "
+                        'estimated from the plane fit')
+    g.add_argument('--hull', choices=('concave', 'convex'), default='concave',
+                   help='outline of the points: concave (the silhouette, default) or convex')
+    g.add_argument('--pixel-size', type=_length, metavar='M',
+                   help='metres per pixel of a mask image (required for .png)')
+    g.add_argument('--units', choices=tuple(UNITS),
+                   help="a DXF drawing's unit (overrides $INSUNITS; required when unitless)")
+    g.add_argument('--chord', type=_length, default=DEFAULT_CHORD, metavar='M',
+                   help=f'chord tolerance of DXF curves in metres (default {DEFAULT_CHORD:g})')
+
+
+def read_part(path: str, args: argparse.Namespace | None = None, *,
+              max_vertices: int | None = None) -> Part:
+    """
+    Read a point, mask or DXF file into the :class:`Part` to plan.
+
+    ``args`` carries the options of :func:`add_input_arguments` (None: their defaults).
+
+    Raises
+    ------
+    InputFormatError, OutlineError
+        What is wrong, naming the file.
+
+    """
+    opts: dict[str, Any] = vars(args) if args is not None else {}
+    lower = path.lower()
+    if lower.endswith(MASK_EXTENSIONS):
+        vertices, notes = read_mask(path, opts.get('pixel_size'))
+        return Part(path, vertices, None, notes)
+    if lower.endswith(DXF_EXTENSIONS):
+        vertices, notes = read_dxf(path, units=opts.get('units'),
+                                   chord=opts.get('chord') or DEFAULT_CHORD)
+        return Part(path, vertices, None, notes)
+    if lower.endswith(POINT_EXTENSIONS):
+        points = read_points(path)
+        kwargs: dict[str, Any] = {'plane': opts.get('plane'), 'noise': opts.get('noise'),
+                                  'hull': opts.get('hull') or 'concave'}
+        if max_vertices is not None:
+            kwargs['max_vertices'] = max_vertices
+        try:
+            outline = extract_outline(points, **kwargs)
+        except Grasp3Error as exc:
+            raise type(exc)(f'{path}: {exc}') from None
+        notes = [f'{path}: {n}' for n in outline.notes]
+        return Part(path, outline.vertices, outline, notes)
+    raise InputFormatError(f'{path}: not a point, mask or DXF file')

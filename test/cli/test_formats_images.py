@@ -1,0 +1,227 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+Mask images and DXF drawings into ``grasp3 plan``: conventions, accuracy, notes and errors.
+
+Masks are rendered here from known polygons (a pixel is foreground when its centre is inside);
+their outline is within 1.2 pixels of the polygon (Hausdorff), in metres, with the origin at the
+image's lower-left corner and y up. DXF drawings are written with ezdxf: lines, arcs, bulged
+polylines, splines and block references, in millimetres or unitless.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+from cli_support import assert_one_error_line
+import clouds as cl
+from grasp3_cli.formats import read_part
+import numpy as np
+import pytest
+import shapely
+
+skimage_io = pytest.importorskip('skimage.io')
+ezdxf = pytest.importorskip('ezdxf')
+
+PIXEL = 0.0005     # m
+
+
+def _render(path, polygons, shape=(300, 400), grey=False):
+    """Write a mask: pixel (r, c) is on when its centre lies in one of ``polygons`` [m]."""
+    H, W = shape
+    rows, cols = np.mgrid[0:H, 0:W]
+    x, y = (cols + 0.5) * PIXEL, (H - rows - 0.5) * PIXEL
+    on = np.zeros(shape, dtype=bool)
+    for V in polygons:
+        on |= shapely.contains_xy(shapely.Polygon(V), x, y)
+    img = on.astype(np.uint8) * 255
+    if grey:
+        img = np.where(on, 200, 30).astype(np.uint8)
+        img[0, 0] = 128
+    skimage_io.imsave(str(path), img, check_contrast=False)
+
+
+PART = cl.PARTS['hexagon_notch'] + [0.04, 0.03]
+
+
+def test_mask_outline_is_within_a_pixel_in_metres_with_y_up(tmp_path):
+    _render(tmp_path / 'm.png', [PART])
+    part = read_part(str(tmp_path / 'm.png'), _args(pixel_size=PIXEL))
+    assert cl.hausdorff(PART, part.vertices) <= 1.2 * PIXEL
+    assert part.notes == []
+    assert shapely.Polygon(part.vertices).exterior.is_ccw
+
+
+def test_mask_origin_is_the_lower_left_corner(tmp_path):
+    # a 10 x 6 pixel block in the bottom-left corner of the image
+    img = np.zeros((50, 50), dtype=np.uint8)
+    img[-6:, :10] = 255
+    skimage_io.imsave(str(tmp_path / 'c.png'), img, check_contrast=False)
+    V = read_part(str(tmp_path / 'c.png'), _args(pixel_size=1.0)).vertices
+    lo, hi = V.min(axis=0), V.max(axis=0)
+    # the contour runs through the outer pixels' centres shifted by half a pixel at most
+    assert np.allclose(lo, [0.5, 0.5], atol=0.5) and np.allclose(hi, [9.5, 5.5], atol=0.5)
+
+
+def test_several_blobs_take_the_largest_and_say_so(tmp_path, cli_in):
+    small = 0.3 * cl.PARTS['triangle'] + [0.15, 0.11]
+    _render(tmp_path / 'two.png', [PART, small])
+    status, out, err = cli_in(['plan', str(tmp_path / 'two.png'), '--pixel-size', str(PIXEL),
+                               '--json'])
+    assert status == 0
+    assert '2 blobs: took the largest' in err and err.startswith('grasp3: note:')
+    d = json.loads(out)
+    assert d['feasible'] and np.asarray(d['contacts'])[:, 0].max() < 0.16
+
+
+def test_a_grey_image_is_thresholded_at_half_and_says_so(tmp_path):
+    _render(tmp_path / 'g.png', [PART], grey=True)
+    part = read_part(str(tmp_path / 'g.png'), _args(pixel_size=PIXEL))
+    assert any('thresholded at half' in n for n in part.notes)
+    assert cl.hausdorff(PART, part.vertices) <= 1.2 * PIXEL
+
+
+def test_mask_errors(tmp_path, cli_in):
+    skimage_io.imsave(str(tmp_path / 'empty.png'), np.zeros((20, 20), np.uint8),
+                      check_contrast=False)
+    assert_one_error_line(*cli_in(['plan', str(tmp_path / 'empty.png'), '--pixel-size', '1']),
+                          'empty.png', 'empty mask')
+    assert_one_error_line(*cli_in(['plan', str(tmp_path / 'empty.png')]), 'empty.png',
+                          '--pixel-size')
+    (tmp_path / 'junk.png').write_bytes(b'not a png')
+    assert_one_error_line(*cli_in(['plan', str(tmp_path / 'junk.png'), '--pixel-size', '1']),
+                          'junk.png', 'not a readable image')
+
+
+# --- DXF ---------------------------------------------------------------------------
+
+
+def _args(**kw):
+    import argparse
+    base = {'pixel_size': None, 'units': None, 'chord': 1e-4, 'plane': None, 'noise': None,
+            'hull': 'concave'}
+    base.update(kw)
+    return argparse.Namespace(**base)
+
+
+def _doc(units=4):
+    doc = ezdxf.new()
+    doc.header['$INSUNITS'] = units
+    return doc
+
+
+def _rounded_rectangle(msp, w, h, r, at=(0.0, 0.0)):
+    """Lines and quarter arcs (a slot with rounded corners), mm."""
+    x0, y0 = at
+    msp.add_line((x0 + r, y0), (x0 + w - r, y0))
+    msp.add_line((x0 + w, y0 + r), (x0 + w, y0 + h - r))
+    msp.add_line((x0 + w - r, y0 + h), (x0 + r, y0 + h))
+    msp.add_line((x0, y0 + h - r), (x0, y0 + r))
+    for (cx, cy), a in (((w - r, r), 270), ((w - r, h - r), 0), ((r, h - r), 90), ((r, r), 180)):
+        msp.add_arc((x0 + cx, y0 + cy), r, a, a + 90)
+
+
+def _truth_rounded(w, h, r, at=(0.0, 0.0)):
+    return shapely.box(at[0] + r, at[1] + r, at[0] + w - r, at[1] + h - r).buffer(
+        r, quad_segs=256)
+
+
+def test_dxf_lines_and_arcs_in_millimetres(tmp_path):
+    doc = _doc(units=4)
+    _rounded_rectangle(doc.modelspace(), 80.0, 40.0, 10.0)
+    doc.saveas(tmp_path / 'slot.dxf')
+    part = read_part(str(tmp_path / 'slot.dxf'), _args(chord=1e-5))
+    truth = shapely.affinity.scale(_truth_rounded(80.0, 40.0, 10.0), 1e-3, 1e-3, origin=(0, 0))
+    got = shapely.Polygon(part.vertices)
+    assert shapely.hausdorff_distance(got.exterior, truth.exterior, densify=0.01) <= 1.5e-5
+    assert got.exterior.is_ccw and part.notes == []
+
+
+def test_dxf_bulged_polyline_spline_and_block_reference(tmp_path):
+    doc = _doc(units=6)      # metres
+    msp = doc.modelspace()
+    # a D shape: a bulge of 1 on the closing segment is a half circle
+    msp.add_lwpolyline([(0, 0, 0, 0, 0), (0.1, 0, 0, 0, 1.0)], format='xyseb', close=True)
+    doc.saveas(tmp_path / 'd.dxf')
+    part = read_part(str(tmp_path / 'd.dxf'), _args())
+    assert abs(shapely.Polygon(part.vertices).area - math.pi * 0.05 ** 2 / 2) < 1e-5
+    # a spline through a circle's points, back to the first, in a block inserted rotated, scaled
+    doc = _doc(units=4)
+    block = doc.blocks.new('PART')
+    t = np.linspace(0, 2 * math.pi, 13)[:-1]
+    ring = [(10 * math.cos(a), 10 * math.sin(a)) for a in t]
+    block.add_spline(ring + ring[:1])
+    doc.modelspace().add_blockref('PART', (100, 50), dxfattribs={'xscale': 2.0, 'yscale': 2.0,
+                                                                 'rotation': 30})
+    doc.saveas(tmp_path / 'b.dxf')
+    V = read_part(str(tmp_path / 'b.dxf'), _args()).vertices
+    centre = V.mean(axis=0)
+    assert np.allclose(centre, [0.1, 0.05], atol=1e-3)
+    assert np.allclose(np.hypot(*(V - centre).T), 0.02, atol=1.5e-3)
+
+
+def test_dxf_outer_loop_ignores_holes_and_notes_separate_loops(tmp_path):
+    doc = _doc(units=4)
+    msp = doc.modelspace()
+    msp.add_lwpolyline([(0, 0), (60, 0), (60, 40), (0, 40)], close=True)
+    msp.add_circle((30, 20), 8)          # a hole
+    msp.add_lwpolyline([(100, 0), (110, 0), (105, 8)], close=True)   # a separate small part
+    doc.saveas(tmp_path / 'plate.dxf')
+    part = read_part(str(tmp_path / 'plate.dxf'), _args())
+    assert abs(shapely.Polygon(part.vertices).area - 0.06 * 0.04) < 1e-9
+    assert any('separate closed loops: took the largest' in n for n in part.notes)
+
+
+def test_dxf_units(tmp_path, cli_in):
+    doc = _doc(units=0)
+    doc.modelspace().add_lwpolyline([(0, 0), (4, 0), (2, 3)], close=True)
+    doc.saveas(tmp_path / 'unitless.dxf')
+    assert_one_error_line(*cli_in(['plan', str(tmp_path / 'unitless.dxf')]), 'unitless.dxf',
+                          'no length unit', '--units')
+    status, out, err = cli_in(['plan', str(tmp_path / 'unitless.dxf'), '--units', 'in',
+                               '--json'])
+    assert status == 0, err
+    d = json.loads(out)
+    assert np.asarray(d['contacts']).max() <= 4 * 0.0254 + 1e-12
+
+
+def test_dxf_errors(tmp_path, cli_in):
+    doc = _doc()
+    doc.modelspace().add_line((0, 0), (10, 0))
+    doc.modelspace().add_line((10, 0), (10, 10))
+    doc.saveas(tmp_path / 'open.dxf')
+    assert_one_error_line(*cli_in(['plan', str(tmp_path / 'open.dxf')]), 'open.dxf',
+                          'no closed outline')
+    _doc().saveas(tmp_path / 'blank.dxf')
+    assert_one_error_line(*cli_in(['plan', str(tmp_path / 'blank.dxf')]), 'blank.dxf',
+                          'no lines, arcs')
+    (tmp_path / 'junk.dxf').write_text('this is not a drawing')
+    assert_one_error_line(*cli_in(['plan', str(tmp_path / 'junk.dxf')]), 'junk.dxf',
+                          'not a readable DXF drawing')

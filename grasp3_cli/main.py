@@ -63,6 +63,7 @@ from grasp3_core.polygon.default_part import DEFAULT_PART
 from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
 from grasp3_core.result import GraspResult
 
+from .batch import add_batch_parser, run_batch
 from .formats import add_input_arguments, handles, read_part
 
 __all__ = ['main', 'EXIT_OK', 'EXIT_ERROR']
@@ -136,7 +137,17 @@ def _build_parser() -> argparse.ArgumentParser:
     v.add_argument('--torque-length', type=_positive, default=1.0, metavar='L',
                    help='with --mu: torques are divided by L (default 1, polygon units)')
     add_input_arguments(plan)
+    add_batch_parser(sub, _batch_options)
     return parser
+
+
+def _batch_options(parser: argparse.ArgumentParser) -> None:
+    """Add the options that ``grasp3 batch`` shares with ``grasp3 plan``."""
+    parser.add_argument('--algorithm', choices=ALGORITHMS, default=DEFAULT_ALGORITHM,
+                        help=f'exact solver to use (default: {DEFAULT_ALGORITHM})')
+    parser.add_argument('--max-vertices', type=_vertex_limit, default=DEFAULT_MAX_VERTICES,
+                        metavar='N', help='reject polygons with more than N vertices')
+    add_input_arguments(parser)
 
 
 def _number(text: str) -> float:
@@ -199,6 +210,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return EXIT_OK if exc.code is None else int(exc.code)
         if args.command is None:
             raise _UsageError('a command is required: plan (see grasp3 --help)')
+        if args.command == 'batch':
+            return run_batch(args)
         return _plan(args)
     except _UsageError as exc:
         return _fail(str(exc))

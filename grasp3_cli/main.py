@@ -209,7 +209,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         except SystemExit as exc:  # --help and --version: main returns, never exits
             return EXIT_OK if exc.code is None else int(exc.code)
         if args.command is None:
-            raise _UsageError('a command is required: plan (see grasp3 --help)')
+            raise _UsageError('a command is required: plan or batch (see grasp3 --help)')
         if args.command == 'batch':
             return run_batch(args)
         return _plan(args)

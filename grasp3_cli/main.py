@@ -63,6 +63,9 @@ from grasp3_core.polygon.default_part import DEFAULT_PART
 from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
 from grasp3_core.result import GraspResult
 
+from .batch import add_batch_parser, run_batch
+from .formats import add_input_arguments, handles, read_part
+
 __all__ = ['main', 'EXIT_OK', 'EXIT_ERROR']
 
 PROG = 'grasp3'
@@ -133,7 +136,18 @@ def _build_parser() -> argparse.ArgumentParser:
                    help='friction coefficient: report the closure quality with friction')
     v.add_argument('--torque-length', type=_positive, default=1.0, metavar='L',
                    help='with --mu: torques are divided by L (default 1, polygon units)')
+    add_input_arguments(plan)
+    add_batch_parser(sub, _batch_options)
     return parser
+
+
+def _batch_options(parser: argparse.ArgumentParser) -> None:
+    """Add the options that ``grasp3 batch`` shares with ``grasp3 plan``."""
+    parser.add_argument('--algorithm', choices=ALGORITHMS, default=DEFAULT_ALGORITHM,
+                        help=f'exact solver to use (default: {DEFAULT_ALGORITHM})')
+    parser.add_argument('--max-vertices', type=_vertex_limit, default=DEFAULT_MAX_VERTICES,
+                        metavar='N', help='reject polygons with more than N vertices')
+    add_input_arguments(parser)
 
 
 def _number(text: str) -> float:
@@ -195,7 +209,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         except SystemExit as exc:  # --help and --version: main returns, never exits
             return EXIT_OK if exc.code is None else int(exc.code)
         if args.command is None:
-            raise _UsageError('a command is required: plan (see grasp3 --help)')
+            raise _UsageError('a command is required: plan or batch (see grasp3 --help)')
+        if args.command == 'batch':
+            return run_batch(args)
         return _plan(args)
     except _UsageError as exc:
         return _fail(str(exc))
@@ -274,7 +290,11 @@ def _plan(args: argparse.Namespace) -> int:
     if args.plot is not None:
         from .plot import check_plot_path
         check_plot_path(args.plot)
-    label, vertices = _read_input(args.file)
+    part = read_part(args.file, args, max_vertices=args.max_vertices) \
+        if handles(args.file) else None
+    label, vertices = (part.label, part.vertices) if part else _read_input(args.file)
+    for note in part.notes if part else ():
+        print(f'{PROG}: note: {note}', file=sys.stderr)
     try:
         polygon = validate_polygon(vertices, max_vertices=args.max_vertices)
     except Grasp3Error as exc:
@@ -297,6 +317,8 @@ def _plan(args: argparse.Namespace) -> int:
     if args.json:
         out = result_plan.to_dict()
         out['time_s'] = elapsed
+        if part is not None:
+            out['source'] = part.info()
         print(json.dumps(out))
     else:
         print(format_summary(result, label, elapsed))

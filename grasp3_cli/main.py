@@ -42,7 +42,9 @@ The ``grasp3`` command line: reads files, prints JSON and text, draws plots.
 
 Exit status: 0 when a plan was made (also when the polygon has no force-closure
 grasp: ``feasible`` is then false), 2 for bad input or usage, with exactly one
-line ``grasp3: error: <what and where>`` on standard error and no traceback.
+line ``grasp3: error: <what and where>`` on standard error and no traceback;
+2 also for a bug of ours (one line ``grasp3: error: internal error: ...``), 130
+on Ctrl-C. Never 1 (docs/core.md, "Exit status").
 """
 
 from __future__ import annotations
@@ -207,6 +209,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         # the reader went away (grasp3 plan | head): not an error of ours
         _silence_stdout()
         return EXIT_OK
+    except Exception as exc:   # noqa: BLE001 -- the last resort: a bug, never a traceback
+        return _fail(f'internal error: {type(exc).__name__}: {_clip(str(exc))}')
+
+
+def _clip(text: str, limit: int = 300) -> str:
+    """Cut a message to ``limit`` characters (an internal error may quote a huge value)."""
+    return text if len(text) <= limit else text[:limit - 3] + '...'
 
 
 def _fail(message: str) -> int:
@@ -230,8 +239,8 @@ def _read_input(path: str | None):
     label, text = _read_text(path)
     try:
         return label, parse_polygon_text(text)
-    except InputFormatError as exc:
-        raise InputFormatError(f'{label}: {exc}') from None
+    except Grasp3Error as exc:      # InputFormatError, or CoordinateRangeError for 1e400
+        raise type(exc)(f'{label}: {exc}') from None
 
 
 def _read_text(path: str) -> tuple[str, str]:
@@ -266,8 +275,8 @@ def _read_keep_out(path: str | None) -> list:
     label, text = _read_text(path)
     try:
         return parse_polygons_text(text)
-    except InputFormatError as exc:
-        raise InputFormatError(f'{label}: {exc}') from None
+    except Grasp3Error as exc:
+        raise type(exc)(f'{label}: {exc}') from None
 
 
 def _plan(args: argparse.Namespace) -> int:

@@ -44,6 +44,12 @@ Accepted formats (detected from the text):
 
 Polygons with holes (more than one ring) are rejected: the grasp planner
 works on a full-bodied part (paper, section II, assumption 1).
+
+Numbers: a literal beyond the float range (``1e400``, or an integer of thousands
+of digits, which Python's int-string limit would otherwise turn into a
+``ValueError``) is refused with :class:`~grasp3_core.errors.CoordinateRangeError`
+naming the vertex and the exact range; JSON's ``NaN``/``Infinity`` are parsed
+and left to validation (non-finite coordinate).
 """
 
 from __future__ import annotations
@@ -57,11 +63,51 @@ from typing import Any
 import numpy as np
 
 from .._arrays import FloatArray
-from ..errors import InputFormatError
+from ..errors import CoordinateRangeError, InputFormatError
+from ..tolerances import COORDINATE_MAX
 
 __all__ = ['parse_polygon_text', 'parse_polygons_text']
 
 _HOLES = 'polygons with holes are not supported'
+#: Integer literals up to this many characters are converted with ``int`` (far below
+#: Python's int-string limit of 4300 digits); longer ones go through ``float``.
+_INT_CHARS = 300
+
+
+class _Huge:
+    """A number literal beyond the float range, kept as its text for the message."""
+
+    __slots__ = ('text',)
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+
+    def __str__(self) -> str:
+        t = self.text
+        return t if len(t) <= 24 else f'{t[:12]}... ({len(t)} characters)'
+
+
+def _parse_int(text: str) -> int | float | _Huge:
+    """Convert a JSON integer literal: an int, a float when long, :class:`_Huge` past floats."""
+    if len(text) <= _INT_CHARS:
+        return int(text)
+    return _parse_float(text)      # float() of digits has no length limit and is linear
+
+
+def _parse_float(text: str) -> float | _Huge:
+    value = float(text)
+    return _Huge(text) if math.isinf(value) else value
+
+
+def _coordinate(v: float | int | _Huge, what: str) -> float:
+    """Return a parsed number as a float; refuse one beyond the float range."""
+    try:
+        if not isinstance(v, _Huge):
+            return float(v)
+    except OverflowError:
+        pass
+    raise CoordinateRangeError(f'{what} has a coordinate {v}, beyond the exact range '
+                               f'(|coordinate| <= {COORDINATE_MAX:g})')
 
 
 def parse_polygon_text(text: str) -> FloatArray:
@@ -162,7 +208,7 @@ def _one_polygon(item: object, what: str) -> FloatArray:
 
 def _load_json(s: str) -> Any:
     try:
-        return json.loads(s)
+        return json.loads(s, parse_int=_parse_int, parse_float=_parse_float)
     except json.JSONDecodeError as exc:
         raise InputFormatError(
             f'invalid JSON at line {exc.lineno} column {exc.colno}: {exc.msg}') from None
@@ -235,25 +281,24 @@ def _pairs(items: object, what: str, where: str | None = None) -> FloatArray:
         if not (isinstance(p, list) and len(p) == 2 and all(_is_number(v) for v in p)):
             raise InputFormatError(
                 f'{what} {k}{suffix} is not a pair of numbers: {_short(p)}')
-        try:
-            out[k] = (float(p[0]), float(p[1]))
-        except OverflowError:
-            raise InputFormatError(
-                f'{what} {k}{suffix} has a coordinate too large for a float') from None
+        out[k] = (_coordinate(p[0], f'{what} {k}{suffix}'),
+                  _coordinate(p[1], f'{what} {k}{suffix}'))
     return out
 
 
 def _is_number(v: object) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool)
+    return isinstance(v, (int, float, _Huge)) and not isinstance(v, bool)
 
 
 def _json_type(v: object) -> str:
     return {dict: 'an object', list: 'a list', str: 'a string', bool: 'a boolean',
-            int: 'a number', float: 'a number', type(None): 'null'}.get(type(v), type(v).__name__)
+            int: 'a number', float: 'a number', _Huge: 'a number',
+            type(None): 'null'}.get(type(v), type(v).__name__)
 
 
 def _short(v: object, limit: int = 40) -> str:
-    r = json.dumps(v) if not isinstance(v, float) or math.isfinite(v) else repr(v)
+    r = (json.dumps(v, default=str) if not isinstance(v, float) or math.isfinite(v)
+         else repr(v))
     return r if len(r) <= limit else r[:limit - 3] + '...'
 
 
@@ -325,8 +370,9 @@ def _from_wkt(s: str) -> FloatArray:
                 raise InputFormatError(
                     f'invalid WKT at character {where}: vertex {len(ring)} of ring '
                     f'{len(rings)} is not a pair of numbers (got {len(coords)})')
-            # float() of an out-of-range literal is inf: validation reports it
-            ring.append((float(coords[0][1]), float(coords[1][1])))
+            vertex = f'vertex {len(ring)} of ring {len(rings)}'
+            ring.append((_coordinate(_parse_float(coords[0][1]), vertex),
+                         _coordinate(_parse_float(coords[1][1]), vertex)))
             if peek()[1] == ',':
                 at += 1
                 continue

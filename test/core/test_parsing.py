@@ -31,6 +31,7 @@
 import json
 
 from grasp3_core import Grasp3Error, InputFormatError, validate_polygon
+from grasp3_core.errors import CoordinateRangeError
 from grasp3_core.polygon.parsing import parse_polygon_text
 import numpy as np
 import pytest
@@ -99,8 +100,6 @@ BAD = [
     ('boolean', '[[0, 0], [1, 0], [true, 1]]', r'vertex 2 is not a pair of numbers'),
     ('null', '[[0, 0], null, [0, 1]]', r'vertex 1 is not a pair of numbers: null'),
     ('nested rings in a bare list', json.dumps([RING]), r'vertex 0 is not a pair of numbers'),
-    ('huge integer', '[[0, 0], [1, 0], [1' + '0' * 400 + ', 1]]',
-     r'vertex 2 has a coordinate too large'),
     ('GeoJSON holes', json.dumps(geo_polygon([RING, HOLE])),
      r'polygons with holes are not supported \(GeoJSON Polygon has 1 hole\)'),
     ('GeoJSON Feature with holes', json.dumps(feature(geo_polygon([RING, HOLE, HOLE]))),
@@ -148,6 +147,28 @@ def test_malformed_text_raises_input_format_error_saying_where(text, match):
         parse_polygon_text(text)
     assert isinstance(info.value, Grasp3Error)
     assert '\n' not in str(info.value)
+
+
+@pytest.mark.parametrize('text, vertex', [
+    ('[[0, 0], [1, 0], [1' + '0' * 400 + ', 1]]', 'vertex 2'),        # past floats, int-able
+    ('[[0, 0], [1, 0], [1, -' + '9' * 5001 + ']]', 'vertex 2'),       # past the int-string limit
+    ('{"vertices": [[0, 0], [1e400, 0], [0, 1]]}', 'vertex 1 of "vertices"'),
+    ('POLYGON ((0 0, 1 0, 0 ' + '9' * 5001 + ', 0 0))', 'vertex 2 of ring 0'),
+    ('POLYGON ((0 0, 1 0, -1e999 1, 0 0))', 'vertex 2 of ring 0'),
+])
+def test_numbers_past_the_float_range_are_out_of_the_exact_range(text, vertex):
+    with pytest.raises(CoordinateRangeError) as info:
+        parse_polygon_text(text)
+    message = str(info.value)
+    assert message.startswith(vertex + ' has a coordinate ')
+    assert message.endswith('beyond the exact range (|coordinate| <= 1e+150)')
+    assert len(message) < 150 and '\n' not in message
+
+
+def test_long_integers_within_the_float_range_are_read_exactly_as_floats():
+    big = '1' + '0' * 305                                    # 1e305: a long literal, a float
+    V = parse_polygon_text(f'[[0, 0], [{big}, 0], [0, 12345678901234567890]]')
+    assert V.tolist() == [[0.0, 0.0], [1e305, 0.0], [0.0, 12345678901234567890.0]]
 
 
 def test_non_string_input_is_rejected():

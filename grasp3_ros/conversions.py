@@ -57,6 +57,7 @@ from geometry_msgs.msg import Point, Point32, PolygonStamped, Pose, Quaternion
 
 from grasp3_core import (DEFAULT_MAX_GRASPS, GraspResult, InvalidCenterError, InvalidKeepOutError,
                          NonFiniteCoordinateError, NonPlanarError, PlanOptions)
+from grasp3_core._values import FrozenArrays
 from grasp3_core.polygon import PlanarPolygon, plane_of_points, points_in_plane
 import numpy as np
 
@@ -78,10 +79,13 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True)
-class SpatialGrasp:
+@dataclass(frozen=True, eq=False)
+class SpatialGrasp(FrozenArrays):
     """
     A core result mapped into the message frame (see :func:`grasp_in_space`).
+
+    A value like the core's results: the arrays are read-only copies and ``==`` compares by
+    value (:class:`grasp3_core._values.FrozenArrays`); not hashable.
 
     Attributes
     ----------
@@ -103,6 +107,8 @@ class SpatialGrasp:
     contacts: np.ndarray
     normals: np.ndarray
     center: np.ndarray | None
+
+    _array_fields = ('contacts', 'normals', 'center')
 
 
 def points_from_msg(polygon: PolygonStamped) -> np.ndarray:

@@ -308,3 +308,35 @@ def test_grasp_msg_friction_fields_nan_without_and_filled_with_friction():
     assert (msg.mu, msg.friction_quality, msg.friction_lower_bound, msg.friction_paper_bound,
             msg.torque_length) == (fq.mu, fq.quality, fq.lower_bound, fq.paper_bound, 0.2)
     assert msg.friction_quality >= msg.friction_lower_bound > 0
+
+
+def test_spatial_grasp_is_a_value_with_read_only_copies():
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.full(len(DEFAULT_PART), 0.5)], 1e-9)
+    result = solve(pp.xy)
+    a, b = grasp_in_space(result, pp), grasp_in_space(result, pp)
+    assert a == b and a is not b
+    assert a.contacts is not b.contacts
+    for name in ('contacts', 'normals', 'center'):
+        array = getattr(a, name)
+        assert not array.flags.writeable, name
+        with pytest.raises(ValueError):
+            array[0] = 1.0
+    with pytest.raises(TypeError):
+        hash(a)
+
+
+def test_spatial_grasp_copies_the_callers_arrays_and_compares_by_value():
+    from grasp3_ros.conversions import SpatialGrasp
+    pp = plane_of_points(np.c_[DEFAULT_PART, np.zeros(len(DEFAULT_PART))], 1e-9)
+    result = solve(pp.xy)
+    contacts, normals = np.zeros((3, 3)), np.eye(3)
+    center = np.array([np.nan, 0.0, 1.0])
+    g = SpatialGrasp(result, pp, contacts, normals, center)
+    contacts[0, 0] = 7.0                     # the caller's array stays the caller's
+    assert contacts.flags.writeable and g.contacts[0, 0] == 0.0
+    assert g == SpatialGrasp(result, pp, np.zeros((3, 3)), np.eye(3), center.copy())  # NaN == NaN
+    assert g != SpatialGrasp(result, pp, np.zeros((3, 3)), np.eye(3), np.zeros(3))
+    assert g != SpatialGrasp(result, pp, np.zeros((3, 3)), np.eye(3), None)
+    infeasible = SpatialGrasp(result, pp, np.zeros((0, 3)), np.zeros((0, 3)), None)
+    assert infeasible.center is None and infeasible == SpatialGrasp(
+        result, pp, np.zeros((0, 3)), np.zeros((0, 3)), None)

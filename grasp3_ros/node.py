@@ -50,6 +50,8 @@ request and goal in flight (``node shutting down``), kill the workers and exit 0
 from __future__ import annotations
 
 import math
+import os
+import select
 import signal
 import sys
 import threading
@@ -104,8 +106,11 @@ SHUTDOWN_MESSAGE = 'node shutting down'
 GOALS_PER_WORKER = 2
 #: Seconds between two feedback messages of a goal.
 FEEDBACK_PERIOD = 0.25
-#: Seconds the node waits, after SIGINT/SIGTERM, for its answers to go out.
+#: Seconds the node waits at most, after SIGINT/SIGTERM, for its answers to go out.
 SHUTDOWN_GRACE = 0.6
+#: Seconds with nothing in flight after which the answers are out: a request still in DDS's
+#: queue when the last one ended is taken by the executor well within it (docs/ros.md).
+SHUTDOWN_QUIET = 0.05
 
 
 class BoundedCallbackGroup(CallbackGroup):
@@ -134,6 +139,12 @@ class BoundedCallbackGroup(CallbackGroup):
         """Give the place back."""
         with self._lock:
             self._running -= 1
+
+    @property
+    def running(self) -> int:
+        """Callbacks running now (a service's until its response is sent)."""
+        with self._lock:
+            return self._running
 
 
 class _Refused(Exception):
@@ -191,9 +202,10 @@ class Grasp3Node(Node):
             PolygonStamped, 'polygon', self._on_polygon, POLYGON_QOS,
             callback_group=MutuallyExclusiveCallbackGroup(),
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
+        self._service_group = BoundedCallbackGroup(settings.workers)
         self.create_service(
             PlanGrasp, 'plan_grasp', self._on_plan_grasp, qos_profile=SERVICE_QOS,
-            callback_group=BoundedCallbackGroup(settings.workers))
+            callback_group=self._service_group)
         self.max_goals = GOALS_PER_WORKER * settings.workers
         self._action = ActionServer(
             self, PlanGraspAction, 'plan_grasp', execute_callback=self._execute_goal,
@@ -459,9 +471,11 @@ class Grasp3Node(Node):
         self._runner.shutdown(timeout=0.5)
 
     def busy(self) -> bool:
-        """Tell whether a request or goal is still being answered."""
+        """Tell whether a request or goal is still being answered (or its answer sent)."""
         with self._inflight_lock:
-            return self._inflight > 0 or self._goals > 0
+            if self._inflight > 0 or self._goals > 0:
+                return True
+        return self._service_group.running > 0
 
     def destroy_node(self) -> None:
         """Stop planning, then destroy the action server and the node."""
@@ -483,14 +497,19 @@ def main(args: list[str] | None = None) -> int:
     """
     Run the node until SIGINT/SIGTERM; exit status 0, or 2 on a bad start-up parameter.
 
-    The signals set a flag the main thread polls every 20 ms (the executor spins in a thread
-    of its own), not rclpy's handlers: with those, rclpy 7.1.6 now and then missed a signal.
-    On the flag every request and goal in flight is answered ``node shutting down``, the
-    workers are killed, the answers get up to ``SHUTDOWN_GRACE`` seconds to go out, and the
-    node exits (measured: docs/ros.md).
+    The signals set a flag and wake the main thread at once (``signal.set_wakeup_fd``; the
+    executor spins in a thread of its own), not rclpy's handlers: with those, rclpy 7.1.6 now
+    and then missed a signal. Then every request and goal in flight is answered ``node
+    shutting down``, the workers are killed, the answers go out (:func:`_drain`: nothing in
+    flight for ``SHUTDOWN_QUIET`` s, at most ``SHUTDOWN_GRACE`` s), a guard condition ends the
+    spinner's wait at once, and the node exits (measured: docs/ros.md).
     """
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     stop: list[int] = []     # a handler only appends: no lock it could deadlock on
+    wake_read, wake_write = os.pipe()
+    for fd in (wake_read, wake_write):
+        os.set_blocking(fd, False)
+    previous_fd = signal.set_wakeup_fd(wake_write, warn_on_full_buffer=False)
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda signum, _: stop.append(signum))
     _warnings_to_log(rclpy.logging.get_logger('grasp3'))
@@ -504,21 +523,20 @@ def main(args: list[str] | None = None) -> int:
             print(f'grasp3_node: error: {exc}', file=sys.stderr)
             status = 2
         else:
-            executor = MultiThreadedExecutor(num_threads=node.executor_threads)
-            executor.add_node(node)
             spinning = threading.Event()
             spinning.set()
+            # Triggered, it is work for the executor: the spinner's wait ends at once.
+            wake = node.create_guard_condition(lambda: None)
+            executor = MultiThreadedExecutor(num_threads=node.executor_threads)
+            executor.add_node(node)
             spinner = threading.Thread(target=_spin, args=(executor, spinning), daemon=True)
             spinner.start()
             while not stop and rclpy.ok():
-                time.sleep(0.02)
+                select.select([wake_read], [], [], 0.5)     # a signal's byte wakes it
             node.stop_planning()
-            end = time.monotonic() + SHUTDOWN_GRACE
-            while node.busy() and time.monotonic() < end:
-                time.sleep(0.01)
-            time.sleep(min(0.1, max(0.0, end - time.monotonic())))   # answers on the wire
+            _drain(node)
             spinning.clear()
-            executor.wake()
+            wake.trigger()
             spinner.join(0.5)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
@@ -528,13 +546,40 @@ def main(args: list[str] | None = None) -> int:
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
+        signal.set_wakeup_fd(previous_fd)
+        os.close(wake_read)
+        os.close(wake_write)
     return status
+
+
+def _drain(node: Grasp3Node, grace: float = SHUTDOWN_GRACE,
+           quiet: float = SHUTDOWN_QUIET) -> bool:
+    """
+    Wait until nothing was in flight for ``quiet`` seconds, at most ``grace``; say whether.
+
+    In flight: a request or goal being answered, or a service response not yet sent
+    (:meth:`Grasp3Node.busy`); a request still waiting in DDS's queue when the last one ends
+    is taken by the executor within ``quiet`` and answered ``node shutting down`` at once.
+    """
+    end = time.monotonic() + grace
+    idle_since: float | None = None
+    while True:
+        now = time.monotonic()
+        if node.busy():
+            idle_since = None
+        elif idle_since is None:
+            idle_since = now
+        elif now - idle_since >= quiet:
+            return True
+        if now >= end:
+            return False
+        time.sleep(0.005)
 
 
 def _spin(executor: MultiThreadedExecutor, spinning: threading.Event) -> None:
     while spinning.is_set():
         try:
-            executor.spin_once(timeout_sec=0.1)
+            executor.spin_once(timeout_sec=0.5)
         except Exception:   # noqa: BLE001 -- a failing callback must not stop the node
             traceback.print_exc()
 

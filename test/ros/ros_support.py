@@ -159,12 +159,25 @@ class NodeProcess:
         return self.process.returncode
 
     def cpu_seconds(self) -> float:
-        """CPU time (user + system, seconds) the node process has used so far (Linux /proc)."""
-        fields = Path(f'/proc/{self.process.pid}/stat').read_text().rsplit(')', 1)[1].split()
-        return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+        """
+        CPU time (user + system, seconds) of the node and its live workers so far (Linux /proc).
+
+        Plans run in the worker processes (the node's children), so they count.
+        """
+        total = 0
+        pids = [self.process.pid]
+        for task in Path(f'/proc/{self.process.pid}/task').glob('*/children'):
+            pids += [int(p) for p in task.read_text().split()]
+        for pid in pids:
+            try:
+                fields = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+            except OSError:             # a worker that just went
+                continue
+            total += int(fields[11]) + int(fields[12])
+        return total / os.sysconf('SC_CLK_TCK')
 
     def wait_busy(self, cpu_seconds: float = 0.2, timeout: float = 20.0) -> bool:
-        """Wait until the node has used ``cpu_seconds`` more CPU time: a plan is under way."""
+        """Wait until the node or its workers used ``cpu_seconds`` more CPU: a plan is under way."""
         start = self.cpu_seconds()
         return wait_for(lambda: not self.alive() or self.cpu_seconds() - start >= cpu_seconds,
                         timeout)

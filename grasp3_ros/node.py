@@ -104,6 +104,9 @@ SERVICE_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
 SHUTDOWN_MESSAGE = 'node shutting down'
 #: Goals accepted at once, per worker (more are rejected: each waits in a thread).
 GOALS_PER_WORKER = 2
+#: Seconds between two warnings about bad polygons on the topic (a 100 Hz stream of them
+#: would flood the log): at most one a second is logged.
+TOPIC_WARNING_PERIOD = 1.0
 #: Seconds between two feedback messages of a goal.
 FEEDBACK_PERIOD = 0.25
 #: Seconds the node waits at most, after SIGINT/SIGTERM, for its answers to go out.
@@ -265,6 +268,11 @@ class Grasp3Node(Node):
             return f'{outcome.message}; worker_memory_mb is {job.settings.worker_memory_mb}'
         return outcome.message
 
+    def _log_warnings(self, outcome: Outcome[Plan]) -> None:
+        """Log the warnings a worker sent back with its outcome (debug: never raw stderr)."""
+        for note in outcome.warnings:
+            self.get_logger().debug(f'plan warning: {note}')
+
     def _publish(self, grasp: Grasp, markers: MarkerArray | None) -> None:
         with self._publish_lock:
             if self._published_closed:
@@ -297,7 +305,8 @@ class Grasp3Node(Node):
             try:
                 job = self._prepare(polygon, None)
             except (Grasp3Error, _Refused) as exc:
-                self.get_logger().warning(f'polygon not planned: {exc}')
+                self.get_logger().warning(f'polygon not planned: {exc}',
+                                          throttle_duration_sec=TOPIC_WARNING_PERIOD)
                 continue
             except Exception:   # noqa: BLE001 -- a bug must not take the node down
                 self.get_logger().error('polygon not planned, internal error:\n'
@@ -314,13 +323,15 @@ class Grasp3Node(Node):
         try:
             assert job.task is not None and job.task.outcome is not None
             outcome = job.task.outcome
+            self._log_warnings(outcome)
             if outcome.ok and not self._closing.is_set():
                 assert outcome.value is not None
                 grasp, _, markers = self._messages(job, outcome.value, True)
                 self._publish(grasp, markers)
             elif not self._closing.is_set():
                 self.get_logger().warning(
-                    f'polygon not planned: {self._failure_message(outcome, job)}')
+                    f'polygon not planned: {self._failure_message(outcome, job)}',
+                    throttle_duration_sec=TOPIC_WARNING_PERIOD)
         except Exception:   # noqa: BLE001
             self.get_logger().error('polygon not planned, internal error:\n'
                                     + traceback.format_exc())
@@ -365,8 +376,7 @@ class Grasp3Node(Node):
                 feedback(task)
         outcome = task.outcome
         assert outcome is not None
-        for note in outcome.warnings:
-            self.get_logger().debug(f'plan warning: {note}')
+        self._log_warnings(outcome)
         if not outcome.ok or self._closing.is_set():
             return False, self._failure_message(outcome, job), failed_grasp(job.header), []
         assert outcome.value is not None

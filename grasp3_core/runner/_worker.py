@@ -209,6 +209,9 @@ def serve(conn: Connection) -> None:
 def main() -> None:
     """Entry point of a worker process: ``sys.argv[1:]`` are the connection fd and parent pid."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # Warnings outside a task (unpickling, say) are dropped: the worker's stderr is the
+    # node's. A task's own warnings are recorded and sent back (_run_one).
+    warnings.simplefilter('ignore')
     fd, parent = int(sys.argv[1]), int(sys.argv[2])
     _die_with_parent(parent)
     serve(Connection(fd))

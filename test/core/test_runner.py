@@ -219,11 +219,38 @@ def test_done_callbacks_run_once_with_the_task(runner):
     assert sorted(seen) == [-128, 128]
 
 
-def test_warnings_of_a_task_are_returned_not_printed(runner, capfd):
-    outcome = runner.run(warnings.warn, 'overflow in multiply', RuntimeWarning, timeout=HANG)
+def test_warnings_of_a_task_are_returned_not_printed(capfd):
+    with Runner(1) as runner:       # started under capfd: the worker's stderr is captured
+        outcome = runner.run(warnings.warn, 'overflow in multiply', RuntimeWarning,
+                             timeout=HANG)
     assert outcome.status == 'ok'
     assert outcome.warnings == ('RuntimeWarning: overflow in multiply',)
     assert 'overflow' not in capfd.readouterr().err
+
+
+def test_a_numpy_runtime_warning_comes_back_and_stderr_has_none(capfd):
+    with Runner(1) as runner:       # started under capfd: the worker's stderr is captured
+        outcome = runner.run(np.log, np.zeros(3), timeout=HANG)
+    assert outcome.status == 'ok' and np.isneginf(outcome.value).all()
+    assert outcome.warnings == ('RuntimeWarning: divide by zero encountered in log',)
+    err = capfd.readouterr().err
+    assert 'RuntimeWarning' not in err and 'divide by zero' not in err
+
+
+class _WarnsWhenUnpickled:
+    """Unpickles (in the worker, before its task runs) as ``warnings.warn(...)``: None."""
+
+    def __reduce__(self):
+        return warnings.warn, ('warned while unpickling', RuntimeWarning)
+
+
+def test_a_warning_outside_a_task_is_dropped_not_printed(capfd):
+    with Runner(1) as runner:       # started under capfd: the worker's stderr is captured
+        outcome = runner.run(len, [_WarnsWhenUnpickled(), None], timeout=HANG)
+    assert outcome.status == 'ok' and outcome.value == 2
+    assert outcome.warnings == ()
+    err = capfd.readouterr().err
+    assert 'RuntimeWarning' not in err and 'unpickling' not in err
 
 
 def test_workers_import_grasp3_core_only_and_ignore_sigint(runner):

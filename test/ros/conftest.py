@@ -90,6 +90,7 @@ def grasp3_node():
     status = proc.stop()
     assert status == 0, f'node exit status {status}; stderr:\n{proc.stderr}'
     assert 'Traceback' not in proc.stderr, proc.stderr
+    assert 'RuntimeWarning' not in proc.stderr + proc.stdout, proc.stderr     # never raw
 
 
 @pytest.fixture

@@ -33,12 +33,14 @@ The package through the real ``ros2`` command: interfaces, executables, ``ros2 l
 without the tools (a user's clone); must run under ``GRASP3_REQUIRE_ROS2_TOOLS=1`` (CI).
 """
 
+import os
 import signal
 import subprocess
 import uuid
 
 from grasp3_core import DEFAULT_PART
-from ros_support import plan, plan_client, require_ros2_tools, ros2_environment, wait_for
+from ros_support import (plan, plan_client, require_ros2_tools, ros2_environment, spin_until,
+                         wait_for)
 
 ROS2 = require_ros2_tools()
 
@@ -61,7 +63,8 @@ def test_interface_show_prints_the_plan_grasp_service():
 
 def test_interface_list_holds_the_package_interfaces():
     listed = ros2('interface', 'package', 'grasp3').split()
-    assert sorted(listed) == ['grasp3/action/PlanGrasp', 'grasp3/msg/Grasp', 'grasp3/srv/PlanGrasp']
+    assert sorted(listed) == ['grasp3/action/PlanGrasp', 'grasp3/msg/Grasp',
+                              'grasp3/srv/PlanGrasp']
 
 
 def test_pkg_executables_lists_the_node_and_the_demo():
@@ -76,7 +79,7 @@ class Launch:
         self.process = subprocess.Popen(
             [str(ROS2), 'launch', 'grasp3', 'grasp3.launch.py', *arguments],
             env=ros2_environment(), stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-            stderr=subprocess.STDOUT, text=True)
+            stderr=subprocess.STDOUT, text=True, start_new_session=True)   # its own group
         self.output = ''
 
     def stop(self, timeout: float = 30.0) -> int:
@@ -120,3 +123,28 @@ def test_ros2_launch_serves_plan_grasp_and_stops_on_sigint(client_node):
     # and the node has left the graph
     assert wait_for(lambda: ('grasp3', namespace) not in
                     client_node.get_node_names_and_namespaces(), timeout=15)
+
+
+def test_ctrl_c_under_ros2_launch_mid_plan_needs_no_sigterm(client_node, tmp_path):
+    """Ctrl-C (SIGINT to the whole process group) while a long plan runs: a clean stop."""
+    from plans_support import request_of, star
+    namespace = f'/c{uuid.uuid4().hex[:10]}'
+    params = tmp_path / 'brute.yaml'
+    params.write_text('/**:\n  ros__parameters:\n    algorithm: brute\n    workers: 1\n')
+    launch = Launch(f'namespace:={namespace}', f'params_file:={params}')
+    try:
+        client = plan_client(client_node, Names(namespace))
+        assert plan(client_node, client, DEFAULT_PART, timeout=60).success
+        long = client.call_async(request_of(star(600)))
+        spin_until(client_node, long.done, timeout=1.0)
+        assert not long.done(), 'the long plan ended before Ctrl-C'
+        os.killpg(launch.process.pid, signal.SIGINT)          # what a terminal's Ctrl-C does
+        assert spin_until(client_node, long.done, timeout=30), 'the request was not answered'
+        assert not long.result().success
+        assert long.result().message == 'node shutting down'
+    finally:
+        status = launch.stop()
+    assert status == 0, launch.output
+    assert 'SIGTERM' not in launch.output and 'escalating' not in launch.output, launch.output
+    assert 'process has finished cleanly' in launch.output, launch.output
+    assert 'Traceback' not in launch.output, launch.output

@@ -37,9 +37,12 @@ parameters at their defaults unless given) and prints:
    sizes 0-60, NaN/inf/huge/tiny coordinates, empty and long frame ids);
 3. the peak (sampled every 20 ms) during one 20,000-vertex ``plan_grasp`` request, and its
    answer (bounded by ``worker_memory_mb`` and ``plan_timeout``);
-4. the time from SIGINT to the node's exit while a long plan runs, and the exit status.
+4. the time from SIGINT to the node's exit while a long plan runs (brute on 600 vertices, one
+   worker), over ``--sigint`` fresh nodes: median and largest, the exit status, how soon the
+   request was answered and what.
 
-Run: ``.venv/bin/python bench/ros_bounds.py [--fuzz 10000] [--ros-args -p worker_memory_mb:=2048]``
+Run: ``.venv/bin/python bench/ros_bounds.py [--fuzz 10000] [--sigint 5]
+[--ros-args -p worker_memory_mb:=2048]``
 """
 
 from __future__ import annotations
@@ -115,10 +118,41 @@ def call(node, client, request, timeout=600.0):
     return future.result() if future.done() else None
 
 
+def sigint_mid_plan(node, exe: Path, k: int):
+    """SIGINT a fresh node (brute, 1 worker) mid-plan; return (exit, answer [s], status, reply)."""
+    namespace = f'/sigint{k}'
+    proc = subprocess.Popen([sys.executable, str(exe), '--ros-args', '-r', f'__ns:={namespace}',
+                             '-p', 'algorithm:=brute', '-p', 'workers:=1', '--log-level', 'error'],
+                            stdin=subprocess.DEVNULL)
+    client = node.create_client(PlanGrasp, f'{namespace}/plan_grasp')
+    try:
+        assert client.wait_for_service(timeout_sec=30), 'no plan_grasp service'
+        assert call(node, client, PlanGrasp.Request(polygon=polygon_msg_from_points(
+            star(12), 'part'))).success
+        future = client.call_async(PlanGrasp.Request(polygon=polygon_msg_from_points(
+            star(600), 'part')))
+        rclpy.spin_until_future_complete(node, future, timeout_sec=1.0)
+        assert not future.done(), 'the long plan ended within 1 s'
+        signalled = time.perf_counter()
+        proc.send_signal(signal.SIGINT)
+        rclpy.spin_until_future_complete(node, future, timeout_sec=10)
+        answered = time.perf_counter() - signalled
+        status = proc.wait(30)
+        exited = time.perf_counter() - signalled
+        reply = future.result().message if future.done() else 'no answer'
+        return exited, answered, status, reply
+    finally:
+        node.destroy_client(client)
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[1])
     parser.add_argument('--fuzz', type=int, default=10_000)
     parser.add_argument('--vertices', type=int, default=20_000)
+    parser.add_argument('--sigint', type=int, default=5, help='SIGINT runs (fresh nodes)')
     args, ros_args = parser.parse_known_args(argv)
     ros_args = [a for a in ros_args if a != '--ros-args']
     exe = Path(sys.prefix) / 'lib' / 'grasp3' / 'grasp3_node'
@@ -169,20 +203,20 @@ def main(argv=None) -> int:
         print(f'  {args.vertices}-vertex request: answered in {took:.1f} s ({answer}); '
               f'peak RSS node + workers {peak[0]:.0f} MiB, largest worker {peak[1]:.0f} MiB')
 
-        # SIGINT while a long plan runs (brute on 600 vertices: seconds).
-        long = PlanGrasp.Request(polygon=polygon_msg_from_points(star(600), 'part'))
-        set_brute = subprocess.run(
-            ['ros2', 'param', 'set', '/grasp3', 'algorithm', 'brute'], capture_output=True)
-        future = client.call_async(long)
-        rclpy.spin_until_future_complete(node, future, timeout_sec=1.0)
-        signalled = time.perf_counter()
         proc.send_signal(signal.SIGINT)
-        status = proc.wait(30)
-        exited = time.perf_counter() - signalled
-        rclpy.spin_until_future_complete(node, future, timeout_sec=5)
-        reply = future.result().message if future.done() else 'no answer'
-        print(f'  SIGINT during a long plan (brute set: {set_brute.returncode == 0}): exit '
-              f'status {status} after {exited * 1e3:.0f} ms; the request was answered: {reply!r}')
+        proc.wait(30)
+        exits, answers, statuses, replies = [], [], set(), set()
+        for k in range(args.sigint):
+            exited, answered, status, reply = sigint_mid_plan(node, exe, k)
+            exits.append(exited)
+            answers.append(answered)
+            statuses.add(status)
+            replies.add(reply)
+        exits.sort()
+        print(f'  SIGINT during a long plan (brute, 600 vertices), {args.sigint} fresh nodes: '
+              f'exit after median {exits[len(exits) // 2] * 1e3:.0f} ms, largest '
+              f'{exits[-1] * 1e3:.0f} ms; exit status {sorted(statuses)}; the request answered '
+              f'after at most {max(answers) * 1e3:.0f} ms with {sorted(replies)}')
         return 0
     finally:
         if proc.poll() is None:

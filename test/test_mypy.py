@@ -66,9 +66,10 @@ def test_the_configuration_is_strict_on_the_core_and_names_its_exceptions():
     for flag in ('disallow_untyped_defs', 'disallow_any_generics', 'warn_return_any',
                  'no_implicit_reexport', 'disallow_untyped_calls'):
         assert f'{flag} = True' in text
-    # every per-module exemption is marked as temporary
-    for section in [s for s in text.split('[mypy-') if 'ignore_errors = True' in s]:
+    # every per-module exemption (there are none now) is one of these, marked as temporary
+    exempt = [s for s in text.split('[mypy-') if 'ignore_errors = True' in s]
+    for section in exempt:
         assert section.split(']')[0] in ('grasp3_core.three_finger.sweep',
                                          'grasp3_core.three_finger.triples',
                                          'grasp3_core.three_finger.active_set')
-    assert 'TEMPORARY' in text
+    assert not exempt or 'TEMPORARY' in text

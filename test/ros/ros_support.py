@@ -177,7 +177,7 @@ class NodeProcess:
         return total / os.sysconf('SC_CLK_TCK')
 
     def wait_busy(self, cpu_seconds: float = 0.2, timeout: float = 20.0) -> bool:
-        """Wait until the node or its workers used ``cpu_seconds`` more CPU: a plan is under way."""
+        """Wait until the node and its workers used ``cpu_seconds`` more CPU: a plan runs."""
         start = self.cpu_seconds()
         return wait_for(lambda: not self.alive() or self.cpu_seconds() - start >= cpu_seconds,
                         timeout)

@@ -109,7 +109,7 @@ def test_a_signal_mid_plan_answers_every_request_and_goal(client_node, sig):  # 
     (['-p', 'plan_timeout:=fast'],
      "grasp3_node: error: parameter plan_timeout must be a double, got string 'fast'"),
     (['-p', 'algorithm:=quick'],
-     "grasp3_node: error: parameter algorithm must be one of "
+     'grasp3_node: error: parameter algorithm must be one of '
      f"{', '.join(ALGORITHMS)}, got 'quick'"),
 ], ids=['int-for-double', 'int-for-string', 'out-of-range', 'string-for-double', 'unknown'])
 def test_a_bad_start_up_parameter_is_one_line_and_exit_2(args, line):

@@ -261,13 +261,15 @@ def test_a_100_hz_flood_of_200_vertex_polygons_fails_no_call(client_node, wire, 
     publisher.start()
     try:
         best = solve(DEFAULT_PART)
-        for _ in range(50):
+        calls, end = 0, time.monotonic() + HANG
+        while (calls < 50 or sent[0] < 300) and time.monotonic() < end:   # >= 3 s of flood
             response = call_plan(client_node, client, DEFAULT_PART, timeout=HANG)
             assert response.success, response.message
             assert list(response.grasp.edges) == list(best.edges)
+            calls += 1
     finally:
         stop.set()
         publisher.join()
-    assert sent[0] >= 100
+    assert calls >= 50 and sent[0] >= 300, (calls, sent[0])
     assert spin_until(client_node, lambda: len(grasps) > before, timeout=HANG)   # it planned
     assert_still_serving(client_node, wire, grasp3_node)

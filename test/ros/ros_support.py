@@ -160,29 +160,24 @@ class NodeProcess:
 
     def cpu_seconds(self) -> float:
         """
-        CPU time (user + system, seconds) of the node and its live descendants (Linux /proc).
+        CPU time (user + system, seconds) of the node and its live workers so far (Linux /proc).
 
-        Plans run in the node's worker processes, so a plan under way shows in its children.
+        Plans run in the worker processes (the node's children), so they count.
         """
-        parent, ticks = {}, {}
-        for stat in Path('/proc').glob('[0-9]*/stat'):
+        total = 0
+        pids = [self.process.pid]
+        for task in Path(f'/proc/{self.process.pid}/task').glob('*/children'):
+            pids += [int(p) for p in task.read_text().split()]
+        for pid in pids:
             try:
-                fields = stat.read_text().rsplit(')', 1)[1].split()
-            except OSError:
-                continue   # the process ended meanwhile
-            pid = int(stat.parent.name)
-            parent[pid], ticks[pid] = int(fields[1]), int(fields[11]) + int(fields[12])
-        tree, frontier = {self.process.pid}, [self.process.pid]
-        while frontier:
-            pid = frontier.pop()
-            for child, ppid in parent.items():
-                if ppid == pid and child not in tree:
-                    tree.add(child)
-                    frontier.append(child)
-        return sum(ticks.get(pid, 0) for pid in tree) / os.sysconf('SC_CLK_TCK')
+                fields = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+            except OSError:             # a worker that just went
+                continue
+            total += int(fields[11]) + int(fields[12])
+        return total / os.sysconf('SC_CLK_TCK')
 
     def wait_busy(self, cpu_seconds: float = 0.2, timeout: float = 20.0) -> bool:
-        """Wait until the node has used ``cpu_seconds`` more CPU time: a plan is under way."""
+        """Wait until the node and its workers used ``cpu_seconds`` more CPU: a plan runs."""
         start = self.cpu_seconds()
         return wait_for(lambda: not self.alive() or self.cpu_seconds() - start >= cpu_seconds,
                         timeout)

@@ -209,18 +209,23 @@ def plan(vertices: object, options: PlanOptions | None = None) -> Plan:
                 truncated=truncated, friction=friction, options=o)
 
 
-def _listing(slabs: Slabs, rho: float, o: PlanOptions) -> tuple[IntArray, bool]:
-    """Triples to list (best first) for all_optimal / eps / top, and whether the cap cut them."""
+def _listing(slabs: Slabs, rho: float, o: PlanOptions,
+             stats: dict[str, Any] | None = None) -> tuple[IntArray, bool]:
+    """
+    Triples to list (best first) for all_optimal / eps / top, and whether the cap cut them.
+
+    The listing streams best first and stops one past the cap (to tell that
+    the cap cut it), so its cost follows the number listed, not the band's size.
+    """
+    cap = o.max_grasps
     if o.all_optimal:
-        T, _, _ = optimal_band(slabs, rho, o.eps)
-        if o.top:
-            T = T[:o.top]
+        limit = min(o.top, cap + 1) if o.top else cap + 1
+        T = optimal_band(slabs, rho, o.eps, limit=limit, stats=stats)[0]
     elif o.top:
-        T = top_triples(slabs, rho, min(o.top, o.max_grasps))[0]
-        return T, bool(o.top > o.max_grasps and len(T) == o.max_grasps)
+        T = top_triples(slabs, rho, min(o.top, cap + 1), stats=stats)[0]
     else:
         T = no_triples()[0]
-    return T[:o.max_grasps], bool(len(T) > o.max_grasps)
+    return T[:cap], bool(len(T) > cap)
 
 
 _Planned = tuple[GraspResult, list[GraspResult], bool]

@@ -47,21 +47,28 @@ the paper counts O(n) limiting pairs per radius, so O(n^2) candidates and
 O(n^2 log n) in all; for a general polygon O(n^2) pairs, O(n^3) at worst.
 
 The epsilon band lists every feasible triple with ``rho_con >= rho* - eps``
-(band of arcs [alpha*, 2 arccos(rho* - eps)]); top-k widens the band until
-it holds k feasible triples.  Both are exact: triples with ``alpha_max <
-alpha*`` are all infeasible (``rho*`` is optimal), and every triple outside
-the band is worse than every triple inside it.
+(band of arcs [alpha*, 2 arccos(rho* - eps)]); top-k lists the band up to
+force closure.  Both stream best first
+(:func:`~grasp3_core.three_finger.triples.feasible_best_first`: sub-bands of
+increasing ``alpha_max``, each tie level yielded once it is complete), so a
+capped listing (``limit``, ``k``) costs the candidates of the levels up to its
+last triple, not the whole band.  Exact: triples with ``alpha_max < alpha*``
+are all infeasible (``rho*`` is optimal), and every triple of a later
+sub-band is worse than every triple yielded before it.
 """
 
 from __future__ import annotations
 
 from math import acos, pi
+from typing import Iterator
 
-from .triples import AngleIndex, feasible_in_band
+import numpy as np
+
+from .triples import AngleIndex, feasible_best_first
 from .._arrays import FloatArray, IntArray
 from ..geometry.slabs import Slabs
 from ..result import no_triples
-from ..tolerances import BAND_RHO_SLACK, BAND_SLACK, BAND_START_WIDTH
+from ..tolerances import BAND_RHO_SLACK, BAND_SLACK
 
 __all__ = ['optimal_band', 'top_triples']
 
@@ -72,7 +79,27 @@ def _alpha(rho: float) -> float:
     return 2.0 * acos(min(1.0, max(0.0, rho)))
 
 
-def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0) -> _Listing:
+def _first(chunks: Iterator[_Listing], limit: int | None) -> _Listing:
+    """Concatenate the best-first chunks, stopping as soon as ``limit`` triples are in."""
+    parts: list[_Listing] = []
+    got = 0
+    for chunk in chunks:
+        parts.append(chunk)
+        got += len(chunk[0])
+        if limit is not None and got >= limit:
+            break
+    if not parts:
+        return no_triples()
+    T = np.concatenate([p[0] for p in parts])
+    rho = np.concatenate([p[1] for p in parts])
+    R = np.concatenate([p[2] for p in parts])
+    if limit is not None:
+        T, rho, R = T[:limit], rho[:limit], R[:limit]
+    return T, rho, R
+
+
+def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0, limit: int | None = None,
+                 stats: dict[str, int] | None = None) -> _Listing:
     """
     Every feasible triple with ``rho_con >= rho_star - eps``, best first.
 
@@ -85,10 +112,17 @@ def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0) -> _Listing:
     eps : float
         Width of the band below the optimum (0: the optimal triples only,
         up to the solvers' tie tolerance).
+    limit : int or None
+        List only the first ``limit`` triples of that order (exactly those);
+        the cost is then the candidates of the best ``alpha_max`` levels up to
+        the last one listed, not the whole band.
+    stats : dict or None
+        Receives ``candidates`` (triples examined by their normals) and ``bands``.
 
     Returns
     -------
-    (triples, rho, radii) sorted best first; empty when ``rho_star == 0``.
+    (triples, rho, radii) sorted best first (decreasing ``rho_con`` level,
+    then decreasing radius, then lexicographically); empty when ``rho_star == 0``.
 
     """
     if not rho_star > 0:
@@ -96,24 +130,25 @@ def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0) -> _Listing:
     a_star = _alpha(rho_star)
     top = pi - slabs.closure_eps
     a_hi = min(top, _alpha(rho_star - eps) + BAND_SLACK) if eps > 0 else a_star + BAND_SLACK
-    T, rho, R = feasible_in_band(slabs, AngleIndex(slabs.angles), a_star - BAND_SLACK, a_hi)
-    keep = rho >= rho_star - max(eps, 0.0) - BAND_RHO_SLACK
-    return T[keep], rho[keep], R[keep]
+    rho_min = rho_star - max(eps, 0.0) - BAND_RHO_SLACK
+    chunks = feasible_best_first(slabs, AngleIndex(slabs.angles), a_star - BAND_SLACK, a_hi,
+                                 rho_min=rho_min, want=2 * (limit or 0), stats=stats)
+    return _first(chunks, limit)
 
 
-def top_triples(slabs: Slabs, rho_star: float, k: int) -> _Listing:
-    """List the k best feasible triples (fewer if the part has fewer), best first."""
+def top_triples(slabs: Slabs, rho_star: float, k: int,
+                stats: dict[str, int] | None = None) -> _Listing:
+    """
+    List the k best feasible triples (fewer if the part has fewer), best first.
+
+    Exact: the first k of the order of :func:`optimal_band` over all feasible
+    force-closure triples; the cost grows with the candidates of the levels
+    up to the k-th triple's (``stats`` as there).
+    """
     if k < 1:
         raise ValueError(f'k must be >= 1, got {k}')
     if not rho_star > 0:
         return no_triples()
-    index = AngleIndex(slabs.angles)
-    a_star = _alpha(rho_star)
-    top = pi - slabs.closure_eps
-    width = BAND_START_WIDTH
-    while True:
-        a_hi = min(top, a_star + width)
-        T, rho, R = feasible_in_band(slabs, index, a_star - BAND_SLACK, a_hi)
-        if len(T) >= k or a_hi >= top:
-            return T[:k], rho[:k], R[:k]
-        width *= 4
+    chunks = feasible_best_first(slabs, AngleIndex(slabs.angles), _alpha(rho_star) - BAND_SLACK,
+                                 pi - slabs.closure_eps, want=2 * k, stats=stats)
+    return _first(chunks, k)

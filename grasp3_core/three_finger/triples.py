@@ -40,6 +40,7 @@ broken by the largest positional tolerance, then lexicographically).
 
 from __future__ import annotations
 
+import math
 from typing import Iterable, Iterator
 
 import numpy as np
@@ -49,7 +50,7 @@ from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
 from ..tolerances import ANGLE_EPS
 
 __all__ = ['AngleIndex', 'BestTriples', 'best_feasible', 'best_feasible_within',
-           'best_in_band', 'feasible_in_band', 'select_optimal']
+           'best_in_band', 'feasible_best_first', 'feasible_in_band', 'select_optimal']
 
 _ANGLE_EPS = ANGLE_EPS   # grasp3_core/tolerances.py
 _CHUNK = 1 << 18      # triples per chunk: about 30 MB of temporaries
@@ -375,6 +376,125 @@ def best_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
     return best.result()
 
 
+_Listing = tuple[np.ndarray, np.ndarray, np.ndarray]
+#: Candidate triples (by normals) the first band of :func:`feasible_best_first` aims at,
+#: at least; each next band aims at 4 times more.  A search step: results do not depend on it.
+_FIRST_BAND = 64
+
+
+def _best_first_order(T: np.ndarray, rho: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """Order of the listing: ``rho_con`` level (RHO_TIE), then decreasing radius, then T."""
+    level = np.round(rho / RHO_TIE)
+    return np.lexsort((T[:, 2], T[:, 1], T[:, 0], -R, -level))
+
+
+def _next_bound(index: AngleIndex, lo: float, c_lo: int, G_hi: float,
+                target: int) -> tuple[float, bool]:
+    """
+    Pick the upper end of the next band above ``lo``: about ``target`` triples by normals.
+
+    Returns ``(hi, final)``; ``final`` when ``hi`` is ``G_hi``.  The band holds at
+    least the next non-empty level of ``alpha_max`` however many triples that has.
+    """
+    if index.count_within(G_hi) - c_lo <= target:
+        return G_hi, True
+    a, b = lo, G_hi
+    for _ in range(60):
+        m = 0.5 * (a + b)
+        if m <= a or m >= b:
+            break
+        if index.count_within(m) - c_lo <= target:
+            a = m
+        else:
+            b = m
+    if index.count_within(a) > c_lo:
+        return a, False
+    # the next level alone passes the target: take all of it (b is just below it)
+    hi = b + 4 * _ANGLE_EPS
+    return (G_hi, True) if hi >= G_hi else (hi, False)
+
+
+def feasible_best_first(slabs: Slabs, index: AngleIndex, G_lo: float, G_hi: float,
+                        rho_min: float = 0.0, want: int = _FIRST_BAND,
+                        stats: dict[str, int] | None = None) -> Iterator[_Listing]:
+    """
+    Stream the feasible force-closure triples of :func:`feasible_in_band`, best first.
+
+    Yields chunks ``(triples, rho, radii)``; concatenated they are exactly
+    :func:`feasible_in_band`'s listing (restricted to ``rho_con >= rho_min``),
+    in the same order.  The band [G_lo, G_hi] is walked in sub-bands of
+    increasing ``alpha_max`` (sized by :meth:`AngleIndex.count_within`, about
+    ``want`` triples by normals first, then 4 times more each); a triple belongs
+    to the sub-band of its computed ``alpha_max``, so none is listed twice.
+    After a sub-band, every ``rho_con`` level (the order's tie classes) above
+    the largest ``rho_con`` an unseen triple can have is complete and is
+    yielded.  A consumer that stops after m triples has paid for the
+    candidates of the sub-bands up to the m-th triple's level only.
+
+    ``stats`` (a dict) counts ``candidates`` (triples listed by normals) and
+    ``bands``.
+    """
+    st = stats if stats is not None else {}
+    st['candidates'] = st.get('candidates', 0)
+    st['bands'] = st.get('bands', 0)
+    top = np.pi - slabs.closure_eps
+    pend_T = np.zeros((0, 3), dtype=np.int64)
+    pend_rho = np.zeros(0)
+    pend_R = np.zeros(0)
+    lo = G_lo
+    c_lo = index.count_within(lo) if G_lo > 0 else 0
+    target = max(int(want), _FIRST_BAND)
+    first = True
+    while True:
+        hi, final = _next_bound(index, lo, c_lo, G_hi, target)
+        st['bands'] += 1
+        parts_T, parts_rho, parts_R = [pend_T], [pend_rho], [pend_R]
+        fresh = []
+        for T in _band_chunks(index, lo, hi):
+            st['candidates'] += len(T)
+            alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
+                                        slabs.angles[T[:, 2]])
+            ok = alpha < top
+            if not first:
+                ok &= alpha >= lo
+            if not final:
+                ok &= alpha < hi
+            rho = np.cos(alpha / 2)
+            ok &= rho >= rho_min
+            T, rho = T[ok], rho[ok]
+            if not len(T):
+                continue
+            R = slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
+            ok = R > SLAB_TOL
+            fresh.append((T[ok], rho[ok], R[ok]))
+        if fresh:
+            T = np.concatenate([f[0] for f in fresh])
+            T, first_at = np.unique(T, axis=0, return_index=True)
+            parts_T.append(T)
+            parts_rho.append(np.concatenate([f[1] for f in fresh])[first_at])
+            parts_R.append(np.concatenate([f[2] for f in fresh])[first_at])
+        pend_T = np.concatenate(parts_T)
+        pend_rho = np.concatenate(parts_rho)
+        pend_R = np.concatenate(parts_R)
+        if final:
+            if len(pend_T):
+                o = _best_first_order(pend_T, pend_rho, pend_R)
+                yield pend_T[o], pend_rho[o], pend_R[o]
+            return
+        # an unseen triple has alpha_max >= hi: rho_con <= cos(hi / 2) (4 ulp of slack)
+        bound = float(np.cos(hi / 2))
+        bound += 4 * math.ulp(bound)
+        done = np.round(pend_rho / RHO_TIE) > np.round(bound / RHO_TIE)
+        if done.any():
+            T, rho, R = pend_T[done], pend_rho[done], pend_R[done]
+            o = _best_first_order(T, rho, R)
+            keep = ~done
+            pend_T, pend_rho, pend_R = pend_T[keep], pend_rho[keep], pend_R[keep]
+            yield T[o], rho[o], R[o]
+        lo, c_lo, first = hi, index.count_within(hi), False
+        target *= 4
+
+
 def feasible_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
                      G_hi: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """
@@ -400,7 +520,5 @@ def feasible_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
     T, first = np.unique(np.concatenate(keep_t), axis=0, return_index=True)
     rho = np.concatenate(keep_rho)[first]
     R = np.concatenate(keep_r)[first]
-    # rank: rho rounded to the tie tolerance, then radius, then the triple
-    level = np.round(rho / RHO_TIE)
-    order = np.lexsort((T[:, 2], T[:, 1], T[:, 0], -R, -level))
+    order = _best_first_order(T, rho, R)
     return T[order], rho[order], R[order]

@@ -40,6 +40,8 @@ from grasp3_core.geometry.metrics import alpha_max_of_angles
 from grasp3_core.polygon.sites import feasible_sites
 from grasp3_core.three_finger.brute import all_triples, brute_optimal_triples
 from grasp3_core.three_finger.optima import optimal_band, top_triples
+from grasp3_core.three_finger.triples import AngleIndex, feasible_in_band
+from grasp3_core.tolerances import BAND_RHO_SLACK, BAND_SLACK
 import numpy as np
 import polygons as pg
 import pytest
@@ -138,3 +140,63 @@ def test_band_over_forbidden_sites_matches_exhaustion():
         got, _, _ = optimal_band(S, rho, 0.1)
         assert {tuple(t) for t in got.tolist()} == {
             tuple(t) for t, x in zip(T.tolist(), r) if x >= rho - 0.1 - 1e-12}
+
+
+# --- streaming best first: the cap stops the work (issue 9) ------------------------------
+
+def _stream_cases(seed, count):
+    rng = np.random.default_rng(seed)
+    families = list(pg.ADVERSARIAL)
+    for k in range(count):
+        if k % 5 == 4:
+            yield pg.ADVERSARIAL[families[k % len(families)]](int(rng.integers(20, 50)), rng)
+        elif k % 5 == 3:
+            yield pg.regular(int(rng.integers(3, 40)))
+        else:
+            yield next(_cases(seed * 1000 + k, 3 - k % 3))
+
+
+@pytest.mark.parametrize('seed', range(3))
+def test_a_capped_listing_is_exactly_the_prefix_of_the_full_one(seed):
+    """Same triples, same order (ties by radius, then lexicographically) as the full band."""
+    checked = 0
+    for V in _stream_cases(200 + seed, 40):
+        S = validate_polygon(V, max_vertices=1000).slabs()
+        rho, _, _ = brute_optimal_triples(S)
+        if rho == 0:
+            continue
+        index = AngleIndex(S.angles)
+        a = 2 * np.arccos(rho)
+        for eps in (0.0, 0.02, 1.0):
+            a_hi = (min(np.pi - S.closure_eps, 2 * np.arccos(max(0.0, rho - eps)) + BAND_SLACK)
+                    if eps > 0 else a + BAND_SLACK)
+            T, r, R = feasible_in_band(S, index, a - BAND_SLACK, a_hi)
+            keep = r >= rho - eps - BAND_RHO_SLACK
+            T, r, R = T[keep], r[keep], R[keep]
+            for limit in (None, 1, 4, 25):
+                got, got_rho, got_R = optimal_band(S, rho, eps, limit=limit)
+                m = len(T) if limit is None else min(limit, len(T))
+                assert np.array_equal(got, T[:m])
+                assert np.array_equal(got_rho, r[:m]) and np.array_equal(got_R, R[:m])
+        full, _, _ = feasible_in_band(S, index, a - BAND_SLACK, np.pi - S.closure_eps)
+        for k in (1, 7, 40):
+            assert np.array_equal(top_triples(S, rho, k)[0], full[:k])
+        checked += 1
+    assert checked > 25
+
+
+def test_a_huge_band_capped_at_ten_costs_about_listing_ten():
+    """Regular 300-gon, eps = 1: about 1.1 million feasible triples; list 10 of them."""
+    S = validate_polygon(pg.regular(300)).slabs()
+    total = AngleIndex(S.angles).count_within(np.pi - S.closure_eps)
+    assert total > 10 ** 6
+    optimal: dict[str, int] = {}
+    assert len(optimal_band(S, 0.5, 0.0, stats=optimal)[0]) == 100   # rotations of (i, +100, +200)
+    capped: dict[str, int] = {}
+    got, rho, _ = optimal_band(S, 0.5, 1.0, limit=11, stats=capped)
+    assert len(got) == 11 and np.allclose(rho[:10], 0.5)   # the 100 optima come first
+    assert capped['candidates'] <= 4 * optimal['candidates']
+    assert capped['candidates'] * 500 < total
+    top: dict[str, int] = {}
+    assert len(top_triples(S, 0.5, 11, stats=top)[0]) == 11
+    assert top['candidates'] <= 4 * optimal['candidates']

@@ -30,6 +30,7 @@
 
 from __future__ import annotations
 
+import importlib
 import json
 import math
 
@@ -135,6 +136,34 @@ def test_all_optimal_beyond_the_cap_keeps_the_best_first_order():
     assert len(full.grasps) > 5 and cut.truncated and not full.truncated
     assert [g.edges for g in cut.grasps] == [g.edges for g in full.grasps[:5]]
     assert cut.to_dict()['truncated'] is True and full.to_dict()['truncated'] is False
+
+
+def test_a_huge_listing_capped_at_ten_stops_there(monkeypatch):
+    """Regular 300-gon, eps = 1 (1.1 million grasps): the cap, not the band, sets the work."""
+    plan_module = importlib.import_module('grasp3_core.plan')   # the name plan is the function
+    seen: list[dict] = []
+    real = plan_module.optimal_band
+
+    def counted(*args, **kwargs):
+        kwargs['stats'] = kwargs.get('stats') or {}
+        seen.append(kwargs['stats'])
+        return real(*args, **kwargs)
+    monkeypatch.setattr(plan_module, 'optimal_band', counted)
+    P = pg.regular(300)
+    cut = plan(P, PlanOptions(all_optimal=True, eps=1.0, max_grasps=10))
+    optimal = plan(P, PlanOptions(all_optimal=True))
+    assert cut.truncated and len(cut.grasps) == 10 and not optimal.truncated
+    assert [g.edges for g in cut.grasps] == [g.edges for g in optimal.grasps[:10]]
+    assert seen[0]['candidates'] <= 4 * seen[1]['candidates']
+    assert seen[0]['candidates'] < 2000     # of about 1.1 million by normals
+
+
+def test_exactly_the_cap_is_not_truncated():
+    P = pg.regular(12)
+    n_all = len(plan(P, PlanOptions(top=500)).grasps)
+    exact = plan(P, PlanOptions(top=n_all + 5, max_grasps=n_all))
+    assert len(exact.grasps) == n_all and not exact.truncated
+    assert plan(P, PlanOptions(top=n_all, max_grasps=n_all - 1)).truncated
 
 
 @pytest.mark.parametrize('bad', [0, -1, 2.5, None, 'x'])

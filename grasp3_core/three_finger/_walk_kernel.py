@@ -389,10 +389,20 @@ def new_state(K: int, n: int, A: np.ndarray, top: float, low: float) -> dict[str
             'nxt': np.full(n, -1, dtype=np.int64), 'prv': np.full(n, -1, dtype=np.int64)}
 
 
+# band_values' state slots (they carry over between calls)
+B_ALPHA_ALL, B_ALPHA_SURE, B_NEAR, B_R_STAR = 0, 1, 2, 3
+
+
 @_jit
 def _cheb(u: Any, mid: Any, h: Any, i: int, j: int, k: int,
           slab_tol: float) -> Any:   # pragma: no cover - compiled
-    """:func:`~grasp3_core.geometry.slabs.slab_chebyshev_radius` of one triple (a filter)."""
+    """
+    :func:`~grasp3_core.geometry.slabs.slab_chebyshev_radius` of one triple, same arithmetic.
+
+    Returns ``(radius, points_only)``; for three point sites the radius is
+    ``2 * slab_tol`` when their lines meet within ``1.5 * slab_tol`` (a
+    superset of the reference's test), else -1.
+    """
     cij = abs(u[i, 0] * u[j, 1] - u[i, 1] * u[j, 0])
     cjk = abs(u[j, 0] * u[k, 1] - u[j, 1] * u[k, 0])
     cki = abs(u[k, 0] * u[i, 1] - u[k, 1] * u[i, 0])
@@ -419,23 +429,69 @@ def _cheb(u: Any, mid: Any, h: Any, i: int, j: int, k: int,
         weight += 1.0
         cap = min(cap, h[c])
     if weight > 0:
-        r = slack / weight
-    else:
-        r = 2 * slab_tol if slack >= -slab_tol else -1.0
-    return min(r, cap)
+        return min(slack / weight, cap), False
+    return (2 * slab_tol if slack >= -1.5 * slab_tol else -1.0), True
 
 
 @_jit
-def band_feasible(A: Any, A2: Any, order: Any, u: Any, mid: Any, h: Any, g_lo: float,
-                  g_hi: float, eps: float, keep: float, p_start: int,
-                  out: Any) -> tuple[int, int]:   # pragma: no cover - compiled
-    """
-    List the triples of :func:`~.triples._band_chunks` whose slabs meet.
+def _alpha3(x: float, y: float, z: float) -> Any:   # pragma: no cover - compiled
+    """:func:`~grasp3_core.geometry.metrics.alpha_max_of_angles` of angles in [0, 2 pi)."""
+    if x > y:
+        x, y = y, x
+    if y > z:
+        y, z = z, y
+    if x > y:
+        x, y = y, x
+    return max(max(y - x, z - y), _TWO_PI - (z - x))
 
-    Same index arithmetic; writes the triples (sorted edge indices) whose
-    radius exceeds ``keep`` into ``out``, from sorted position ``p_start``
-    on, and stops before a p whose triples might not fit.  Returns
-    ``(next p, number written)``.
+
+@_jit
+def _lists(A: Any, A2: Any, n: int, g_lo: float, g_hi: float, eps: float, p: int, q: int,
+           r: int) -> bool:   # pragma: no cover - compiled
+    """
+    Whether the listing of :func:`band_values` at limiting pair (p, q) holds third r.
+
+    p in [0, n), p < q < r < p + n (positions in the doubled sorted angles); the
+    same float expressions as the listing's ``searchsorted`` bounds, as comparisons.
+    """
+    if not A2[q] >= A[p] + g_lo - eps:
+        return False
+    if not A2[q] <= A[p] + g_hi + eps:
+        return False
+    arc = A2[q] - A[p]
+    if not A2[r] >= A[p] + _TWO_PI - arc - eps:
+        return False
+    return bool(A2[r] <= A2[q] + arc + eps)
+
+
+@_jit
+def band_values(A: Any, A2: Any, order: Any, u: Any, mid: Any, h: Any, g_lo: float,
+                g_hi: float, eps: float, top: float, slab_tol: float, rho_tie: float,
+                margin: float, r_margin: float, alpha_sure: float, emit: bool, p_start: int,
+                state: Any, out: Any) -> tuple[int, int]:   # pragma: no cover - compiled
+    """
+    Value the triples of :func:`~.triples._band_chunks` compiled; pass on only possible winners.
+
+    The same index arithmetic as the listing, each triple once: a triple with
+    two or three equal largest gaps is kept only at the limiting pair of
+    smallest first position that lists it (:func:`_lists`, the listing's own
+    bounds).  ``alpha_max`` is the reference's arithmetic on the same angles;
+    the slab radius too (up to a few ulps: ``margin``, ``r_margin`` bound the
+    differences).
+
+    Pass 1 (``emit`` false) records in ``state[B_ALPHA_ALL]`` the smallest
+    ``alpha_max`` below ``top`` of the band: no feasible triple has a larger
+    ``rho_con`` than its.  Pass 2 (``emit`` true; ``alpha_sure``: the largest
+    ``alpha_max`` whose ``rho_con`` is surely within RHO_TIE of every optimum,
+    from pass 1) writes into ``out`` the possibly feasible (radius above
+    ``slab_tol / 2``) force-closure triples that can still be the reference's
+    choice: ``alpha_max <= state[B_NEAR]`` (within the tie of the best
+    surely feasible triple so far, with margins: others are below every
+    optimum) and radius at least ``state[B_R_STAR] - r_margin``, the largest
+    radius of a surely feasible triple with ``alpha_max <= alpha_sure`` so
+    far (a triple of smaller radius loses to that one).  Triples of three
+    point sites (radius a stand-in) always pass when near.  Stops before a p
+    whose triples might not fit; returns ``(next p, number written)``.
     """
     n = A.shape[0]
     cap = out.shape[0]
@@ -448,22 +504,51 @@ def band_feasible(A: Any, A2: Any, order: Any, u: Any, mid: Any, h: Any, g_lo: f
             arc = A2[q] - A[p]
             r0 = max(q + 1, np.searchsorted(A2, A[p] + _TWO_PI - arc - eps, side='left'))
             r1 = min(p + n, np.searchsorted(A2, A2[q] + arc + eps, side='right'))
+            pq = q - n if q >= n else q
             i = order[p]
-            j = order[q % n]
+            j = order[pq]
             for r in range(r0, r1):
-                k = order[r % n]
-                if _cheb(u, mid, h, i, j, k, keep) > keep:
-                    if cnt >= cap:
-                        return p, mark
-                    x, y, z = i, j, k
-                    if x > y:
-                        x, y = y, x
-                    if y > z:
-                        y, z = z, y
-                    if x > y:
-                        x, y = y, x
-                    out[cnt, 0] = x
-                    out[cnt, 1] = y
-                    out[cnt, 2] = z
-                    cnt += 1
+                pr = r - n if r >= n else r
+                # the other limiting pairs of this triple: (q, r) and (r, p + n)
+                if pq < p and _lists(A, A2, n, g_lo, g_hi, eps, pq, r - (q - pq),
+                                     p + n - (q - pq)):
+                    continue
+                if pr < p and _lists(A, A2, n, g_lo, g_hi, eps, pr, p + n - (r - pr),
+                                     q + n - (r - pr)):
+                    continue
+                alpha = _alpha3(A[p], A[pq], A[pr])
+                if not alpha < top:
+                    continue
+                if not emit:
+                    if alpha < state[B_ALPHA_ALL]:
+                        state[B_ALPHA_ALL] = alpha
+                    continue
+                if alpha > state[B_NEAR]:
+                    continue
+                k = order[pr]
+                R, pts = _cheb(u, mid, h, i, j, k, slab_tol)
+                if not R > 0.5 * slab_tol:
+                    continue
+                if not pts and R > slab_tol + r_margin:      # surely feasible
+                    if alpha < state[B_ALPHA_SURE]:
+                        state[B_ALPHA_SURE] = alpha
+                        near = np.cos(alpha / 2) - rho_tie - margin
+                        state[B_NEAR] = 2 * np.arccos(near) + margin if near > 0 else top
+                    if alpha <= alpha_sure and R > state[B_R_STAR]:
+                        state[B_R_STAR] = R
+                if not pts and R < state[B_R_STAR] - r_margin:
+                    continue
+                if cnt >= cap:
+                    return p, mark
+                x, y, z = i, j, k
+                if x > y:
+                    x, y = y, x
+                if y > z:
+                    y, z = z, y
+                if x > y:
+                    x, y = y, x
+                out[cnt, 0] = x
+                out[cnt, 1] = y
+                out[cnt, 2] = z
+                cnt += 1
     return n, cnt

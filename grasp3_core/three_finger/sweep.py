@@ -49,7 +49,7 @@ from bisect import bisect_left, bisect_right
 import importlib
 import importlib.util
 import logging
-from math import cos, pi
+from math import acos, cos, pi
 import sys
 from typing import Any, Iterator
 
@@ -83,14 +83,17 @@ _MIN_ALPHA = 2 * pi / 3
 _LOW_ALPHA = _MIN_ALPHA - THRESHOLD_SLACK   # smallest candidate alpha_max
 _CIRCULAR_MIN_N = 64  # smallest n for which the circular test runs first
 _CHUNK = 1 << 18      # crossings generated per chunk of lines
-#: Below this many crossings 'auto' walks in Python when numba is not loaded yet
-#: (importing numba costs about 0.3 s; the Python walk about 2 us per crossing).
-_COMPILED_MIN_EVENTS = 150_000
-#: From this many triples in the tie-break's band 'auto' lists it compiled (a few ns per
-#: triple instead of about 0.5 us).
-_COMPILED_MIN_BAND = 200_000
-#: Shortcut triples (listing + slab test, about 0.5 us each) a failed shortcut may
-#: spend per crossing of the walk it precedes: about half the walk's cost.
+#: Below this many crossings 'auto' walks in Python when numba is not loaded yet: importing
+#: numba and loading the cached kernel cost about 0.45 s in a fresh process; the Python walk
+#: about 2 us per crossing, the compiled one about 0.3 us (break-even near 260,000).
+_COMPILED_MIN_EVENTS = 250_000
+#: From this many triples in the tie-break's band 'auto' values it compiled (about 15 ns per
+#: triple instead of about 0.5 us in numpy), loading numba if needed (about 0.45 s).
+_COMPILED_MIN_BAND = 1_000_000
+#: Bounds on how far the compiled band's ``rho_con`` and radius may differ from the
+#: reference's values (the same arithmetic; a few ulps): margins of its filters.
+_RHO_MARGIN = RHO_TIE / 8
+_R_MARGIN = SLAB_TOL / 4
 _TRIPLES_PER_CROSSING = {'compiled': 0.1, 'python': 2.0}
 
 
@@ -396,7 +399,8 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
     best.add(slabs, np.array([sorted(triple)], dtype=np.int64))
     band = index.count_within(alpha + _BAND_SLACK) - index.count_within(alpha - _BAND_SLACK)
     st['band_triples'] = band
-    if impl == 'compiled' or (kernel == 'auto' and band >= _COMPILED_MIN_BAND
+    loaded = sys.modules.get(_KERNEL_MODULE) is not None
+    if impl == 'compiled' or (kernel == 'auto' and (loaded or band >= _COMPILED_MIN_BAND)
                               and _choose_kernel('compiled_if_possible', 0) == 'compiled'):
         rho, T, R = _band_compiled(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK, st)
     else:
@@ -621,29 +625,41 @@ def _walk_compiled(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
 def _band_compiled(slabs: Slabs, index: AngleIndex, g_lo: float, g_hi: float,
                    st: dict[str, Any]) -> tuple[float, np.ndarray, np.ndarray]:
     """
-    :func:`~.triples.best_in_band` with the compiled kernel listing the band.
+    :func:`~.triples.best_in_band` with the compiled kernel valuing the band.
 
-    The kernel keeps the triples whose slabs meet (radius above SLAB_TOL / 2,
-    a superset of the feasible ones); their exact values and the choice
-    among them are then computed as everywhere else (:class:`~.triples.BestTriples`).
-    So the cost is the band's listing at a few ns per triple plus the
-    feasible triples at the vectorised rate.
+    Two compiled passes over the band (:func:`._walk_kernel.band_values`, each
+    triple once): the first finds the smallest ``alpha_max`` (no slab test),
+    the second values the triples and passes on only those that can still be
+    the reference's choice (near the best surely feasible one, and not of
+    smaller radius than one surely optimal); their exact values and the
+    choice among them are then computed as everywhere else
+    (:class:`~.triples.BestTriples`).  The returned ``rho_star`` is the
+    largest among those survivors (within RHO_TIE of the band's best).
     """
     from .triples import _ANGLE_EPS
     kern = _load_kernel()
     assert kern is not None
     A = index.sorted
     A2 = np.concatenate((A, A + TWO_PI))
-    mid = np.ascontiguousarray(slabs.mid)
-    h = np.ascontiguousarray(slabs.half_width)
-    u = np.ascontiguousarray(slabs.u)
+    mid = np.ascontiguousarray(slabs.mid, dtype=float)
+    h = np.ascontiguousarray(slabs.half_width, dtype=float)
+    u = np.ascontiguousarray(slabs.u, dtype=float)
     order = index.order.astype(np.int64)
+    top = pi - slabs.closure_eps
+    state = np.array([np.inf, np.inf, top, -np.inf])
+    out = np.empty((1 << 12, 3), dtype=np.int64)
+    args = (A, A2, order, u, mid, h, g_lo, g_hi, _ANGLE_EPS, top, SLAB_TOL, RHO_TIE,
+            _RHO_MARGIN, _R_MARGIN)
+    kern.band_values(*args, 0.0, False, 0, state, out)
+    if not state[kern.B_ALPHA_ALL] < top:
+        return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
+    # every optimum's rho_con is at most that of the band's smallest alpha_max
+    sure = cos(float(state[kern.B_ALPHA_ALL]) / 2) - RHO_TIE + _RHO_MARGIN
+    alpha_sure = 2 * acos(min(1.0, sure)) - _RHO_MARGIN
     best = BestTriples()
-    out = np.empty((1 << 16, 3), dtype=np.int64)
     p = 0
     while p < index.n:
-        p2, cnt = kern.band_feasible(A, A2, order, u, mid, h, g_lo, g_hi, _ANGLE_EPS,
-                                     0.5 * SLAB_TOL, p, out)
+        p2, cnt = kern.band_values(*args, alpha_sure, True, p, state, out)
         p2, cnt = int(p2), int(cnt)
         if cnt:
             best.add(slabs, out[:cnt].copy())

@@ -48,6 +48,7 @@ import subprocess
 import sys
 
 from grasp3_core import plan, PlanOptions, solve, validate_polygon
+from grasp3_core.polygon.sites import feasible_sites
 from grasp3_core.three_finger import sweep
 from grasp3_core.three_finger.brute import brute_optimal_triples
 from grasp3_core.three_finger.sweep import solve_sweep, sweep_optimal_triples
@@ -220,3 +221,74 @@ def test_numba_is_imported_only_by_a_compiled_walk_and_caches_where_told(tmp_pat
     assert got == {'numba_before': False, 'numba_after': True, 'kernel': 'compiled'}
     cached = [f for _, _, files in os.walk(tmp_path) for f in files]
     assert any(f.endswith('.nbi') for f in cached), cached
+
+
+def _band_cases():
+    rng = np.random.default_rng(31)
+    families = sorted(pg.ADVERSARIAL)
+    for k in range(90):
+        n = int(rng.integers(6, 36))
+        if k % 3 == 0:
+            V = pg.random_star(rng, n)
+        elif k % 3 == 1:
+            V = pg.regular(n)
+        else:
+            V = pg.ADVERSARIAL[families[k % len(families)]](n + 8, rng)
+        P = validate_polygon(V)
+        if k % 4 == 0:   # point sites and shortened slabs
+            edge = float(np.min(np.linalg.norm(np.diff(P.local, axis=0), axis=1)))
+            yield feasible_sites(P, [], 0.5 * edge if k % 8 == 0 else 0.3 * edge)
+        else:
+            yield P.slabs()
+
+
+def test_compiled_band_lists_each_triple_of_the_numpy_band_once():
+    """The kernel's listing (value filters off) is the numpy listing, without repeats."""
+    from grasp3_core.geometry.metrics import alpha_max_of_angles
+    from grasp3_core.three_finger.triples import _ANGLE_EPS, _band_chunks
+    checked = 0
+    for S in _band_cases():
+        if len(S.lo) < 3:
+            continue
+        index = AngleIndex(S.angles)
+        A = index.sorted
+        A2 = np.concatenate((A, A + 2 * np.pi))
+        top = np.pi - S.closure_eps
+        for lo, hi in ((2 * np.pi / 3 - 1e-9, 2 * np.pi / 3 + 1e-9), (2.2, 2.5), (2.0, np.pi)):
+            chunks = list(_band_chunks(index, lo, hi))
+            want = np.unique(np.concatenate(chunks), axis=0) if chunks else np.zeros((0, 3))
+            if len(want):
+                want = want[alpha_max_of_angles(*S.angles[want].T) < top]
+            state = np.array([np.inf, np.inf, np.inf, -np.inf])
+            out = np.empty((1 << 16, 3), dtype=np.int64)
+            # slab_tol -inf and r_margin inf: every force-closure triple passes
+            p, cnt = kern.band_values(A, A2, index.order.astype(np.int64), S.u, S.mid,
+                                      S.half_width, lo, hi, _ANGLE_EPS, top, -np.inf, 1e-12,
+                                      1e-13, np.inf, 0.0, True, 0, state, out)
+            got = out[:cnt]
+            assert p == index.n
+            assert len(np.unique(got, axis=0)) == len(got)          # each triple once
+            assert {tuple(t) for t in got.tolist()} == {tuple(t) for t in want.tolist()}
+            checked += len(got)
+    assert checked > 10_000
+
+
+def test_compiled_band_makes_the_reference_choice():
+    """Valued compiled with survivors only: the same triple and tolerance as numpy's band."""
+    from grasp3_core.three_finger.triples import best_in_band
+    checked = 0
+    for S in _band_cases():
+        if len(S.lo) < 3:
+            continue
+        rho, T, R = brute_optimal_triples(S)
+        if rho == 0:
+            continue
+        index = AngleIndex(S.angles)
+        a = 2 * np.arccos(rho)
+        want = best_in_band(S, index, a - 1e-9, a + 1e-9)
+        got = sweep._band_compiled(S, index, a - 1e-9, a + 1e-9, {})
+        assert np.array_equal(got[1][0], want[1][0]) and np.array_equal(got[1][0], T[0])
+        assert got[2][0] == want[2][0]
+        assert abs(got[0] - rho) <= 1e-12
+        checked += 1
+    assert checked > 40

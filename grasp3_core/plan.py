@@ -38,7 +38,7 @@ band / the k best grasps (VI.C), and rates them with friction (III).
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Any, Iterable, Sequence
+from typing import Any, Iterable, Sequence, TYPE_CHECKING
 
 import numpy.typing as npt
 
@@ -53,10 +53,12 @@ from .result import (best_grasp, grasp_at_center, grasp_from_triple, GraspResult
                      no_triples)
 from .three_finger.brute import brute_optimal_triples
 from .three_finger.centered import active_edges_at, check_center, solve_fixed_center
-from .three_finger.friction import check_torque_length, friction_quality, FrictionQuality
 from .three_finger.optima import optimal_band, top_triples
 from .three_finger.sweep import sweep_optimal_triples
 from .tolerances import TOP_MAX
+
+if TYPE_CHECKING:   # the friction module is imported only when mu is given (start-up time)
+    from .three_finger.friction import FrictionQuality
 
 __all__ = ['ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_GRASPS', 'Plan', 'PlanOptions', 'plan']
 
@@ -190,6 +192,7 @@ def plan(vertices: object, options: PlanOptions | None = None) -> Plan:
     polygon = vertices if isinstance(vertices, Polygon) else validate_polygon(
         vertices, max_vertices=o.max_vertices)
     if o.mu is not None:
+        from .three_finger.friction import check_torque_length
         check_torque_length(o.torque_length, polygon.scale)
     keep_out = list(o.keep_out)
     if keep_out or o.finger_radius:
@@ -204,6 +207,7 @@ def plan(vertices: object, options: PlanOptions | None = None) -> Plan:
         best, listed, truncated = _plan_free(polygon, slabs, o, stats)
     friction: tuple[FrictionQuality | None, ...] = ()
     if o.mu is not None:
+        from .three_finger.friction import friction_quality
         friction = tuple(friction_quality(g, o.mu, o.torque_length) for g in (best, *listed))
     return Plan(best=best, grasps=tuple(listed), listed=bool(o.all_optimal or o.top),
                 truncated=truncated, friction=friction, options=o)

@@ -87,9 +87,10 @@ _CHUNK = 1 << 18      # crossings generated per chunk of lines
 #: numba and loading the cached kernel cost about 0.45 s in a fresh process; the Python walk
 #: about 2 us per crossing, the compiled one about 0.3 us (break-even near 260,000).
 _COMPILED_MIN_EVENTS = 250_000
-#: From this many triples in the tie-break's band 'auto' values it compiled (about 15 ns per
-#: triple instead of about 0.5 us in numpy), loading numba if needed (about 0.45 s).
-_COMPILED_MIN_BAND = 1_000_000
+#: From this many triples in the tie-break's band 'auto' values it compiled (about 15-40 ns per
+#: triple instead of about 0.4 us per listed triple in numpy, which lists a triple with equal
+#: largest gaps up to 3 times), loading numba if needed (about 0.45 s).
+_COMPILED_MIN_BAND = 300_000
 #: Bounds on how far the compiled band's ``rho_con`` and radius may differ from the
 #: reference's values (the same arithmetic; a few ulps): margins of its filters.
 _RHO_MARGIN = RHO_TIE / 8

@@ -42,7 +42,6 @@ __all__ = [
     'AXIS_TOL',
     'BAND_RHO_SLACK',
     'BAND_SLACK',
-    'BAND_START_WIDTH',
     'BOX_MARGIN',
     'CENTER_GROW',
     'CENTER_SLACK',
@@ -154,10 +153,6 @@ BAND_SLACK = 1e-9
 #: Dimensionless (rho_con).  A listed triple of an epsilon band is kept if its rho_con is at
 #: least ``rho* - eps - BAND_RHO_SLACK``.
 BAND_RHO_SLACK = 1e-12
-
-#: Radians.  The first band width above ``alpha*`` tried by the top-k listing (then times 4).
-#: A search step, not a tolerance: results do not depend on it.
-BAND_START_WIDTH = 1e-3
 
 #: Radians.  Slack of the angle comparisons of the triple listing by normals
 #: (:mod:`grasp3_core.three_finger.triples`, there ``_ANGLE_EPS``).

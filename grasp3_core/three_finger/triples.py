@@ -50,7 +50,8 @@ from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
 from ..tolerances import ANGLE_EPS
 
 __all__ = ['AngleIndex', 'BestTriples', 'best_feasible', 'best_feasible_within',
-           'best_in_band', 'feasible_best_first', 'feasible_in_band', 'select_optimal']
+           'best_in_band', 'feasible_best_first', 'feasible_in_band', 'feasible_triples',
+           'select_optimal']
 
 _ANGLE_EPS = ANGLE_EPS   # grasp3_core/tolerances.py
 _CHUNK = 1 << 18      # triples per chunk: about 30 MB of temporaries
@@ -173,6 +174,31 @@ class AngleIndex:
                 start = stop
 
 
+def feasible_triples(slabs: Slabs,
+                     T: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """
+    Keep the force-closure triples of ``T`` whose three open slabs meet.
+
+    A triple is kept when its normals' largest gap is below ``pi - closure_eps`` (force
+    closure, section II) and the largest disk in its three slabs has a radius above
+    ``SLAB_TOL`` (torque equilibrium, section IV).
+
+    Returns
+    -------
+    (triples, rho_con, radii) of the kept triples, in the order of ``T``.
+
+    """
+    alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
+                                slabs.angles[T[:, 2]])
+    ok = alpha < np.pi - slabs.closure_eps
+    T, alpha = T[ok], alpha[ok]
+    if len(T) == 0:
+        return T, np.zeros(0), np.zeros(0)
+    R = slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
+    ok = R > SLAB_TOL
+    return T[ok], np.cos(alpha[ok] / 2), R[ok]
+
+
 def select_optimal(T: np.ndarray, rho: np.ndarray, R: np.ndarray) -> np.ndarray:
     """
     Return the indices into T of the optimal triples, best first.
@@ -211,22 +237,13 @@ class BestTriples:
     def add(self, slabs: Slabs, T: np.ndarray) -> None:
         """Test the triples T (ascending indices) and keep the candidates among them."""
         self.examined += len(T)
-        alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
-                                    slabs.angles[T[:, 2]])
-        ok = alpha < np.pi - slabs.closure_eps
-        if not ok.all():
-            T, alpha = T[ok], alpha[ok]
+        T, rho, R = feasible_triples(slabs, T)
         if len(T) == 0:
             return
-        R = slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
-        ok = R > SLAB_TOL
-        if not ok.any():
-            return
-        rho = np.cos(alpha[ok] / 2)
         if len(self.rho) and rho.max() < self.rho.max() - RHO_TIE:
             return
-        T = np.concatenate((self.T, T[ok]))
-        R = np.concatenate((self.R, R[ok]))
+        T = np.concatenate((self.T, T))
+        R = np.concatenate((self.R, R))
         rho = np.concatenate((self.rho, rho))
         near = np.flatnonzero(rho >= rho.max() - RHO_TIE)
         T, R, rho = T[near], R[near], rho[near]
@@ -278,23 +295,13 @@ def best_feasible(slabs: Slabs,
     keep_t, keep_r, keep_rho = [], [], []
     best = 0.0
     for T in chunks:
-        alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
-                                    slabs.angles[T[:, 2]])
-        ok = alpha < np.pi - slabs.closure_eps
-        T, alpha = T[ok], alpha[ok]
-        if len(T) == 0:
-            continue
-        R = slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
-        ok = R > SLAB_TOL
-        if not ok.any():
-            continue
-        rho = np.cos(alpha[ok] / 2)
-        if rho.max() < best - RHO_TIE:
+        T, rho, R = feasible_triples(slabs, T)
+        if len(T) == 0 or rho.max() < best - RHO_TIE:
             continue
         best = max(best, float(rho.max()))
         sel = rho >= best - RHO_TIE
-        keep_t.append(T[ok][sel])
-        keep_r.append(R[ok][sel])
+        keep_t.append(T[sel])
+        keep_r.append(R[sel])
         keep_rho.append(rho[sel])
     if not keep_t:
         return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
@@ -506,15 +513,10 @@ def feasible_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
     """
     keep_t, keep_r, keep_rho = [], [], []
     for T in _band_chunks(index, G_lo, G_hi):
-        alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
-                                    slabs.angles[T[:, 2]])
-        ok = alpha < np.pi - slabs.closure_eps
-        T, alpha = T[ok], alpha[ok]
-        R = slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
-        ok = R > SLAB_TOL
-        keep_t.append(T[ok])
-        keep_r.append(R[ok])
-        keep_rho.append(np.cos(alpha[ok] / 2))
+        T, rho, R = feasible_triples(slabs, T)
+        keep_t.append(T)
+        keep_r.append(R)
+        keep_rho.append(rho)
     if not keep_t:
         return np.zeros((0, 3), dtype=int), np.zeros(0), np.zeros(0)
     T, first = np.unique(np.concatenate(keep_t), axis=0, return_index=True)

@@ -45,27 +45,8 @@ import warnings
 from grasp3_core import DEFAULT_PART, plan, PlanOptions, SelfIntersectionError
 from grasp3_core.runner import Runner, worker_info
 import numpy as np
+from processes import HANG, wait_gone
 import pytest
-
-#: Ceiling for waits that must not hang (never a performance claim).
-HANG = 30.0
-
-
-def _gone(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return True
-    return False
-
-
-def _wait_gone(pid: int, timeout: float = HANG) -> bool:
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if _gone(pid):
-            return True
-        time.sleep(0.02)
-    return False
 
 
 @pytest.fixture
@@ -123,7 +104,7 @@ def test_timeout_kills_the_worker_and_a_fresh_one_serves_the_next():
         assert outcome.status == 'timeout'
         assert outcome.message == 'timed out after 0.3 s (the plan was stopped)'
         assert outcome.elapsed >= 0.3
-        assert _wait_gone(before)
+        assert wait_gone(before)
         after = r.run(worker_info, timeout=HANG).value.pid
         assert after != before
         assert r.run(pow, 3, 3, timeout=HANG).value == 27
@@ -177,7 +158,7 @@ def test_cancel_of_a_running_task_kills_its_worker_at_once(runner):
     assert outcome.status == 'cancelled' and outcome.message == 'cancelled'
     assert outcome.elapsed < 60
     killed = pids - set(runner.pids())
-    assert all(_wait_gone(p) for p in killed)
+    assert all(wait_gone(p) for p in killed)
     assert not task.cancel()        # done: the outcome stands
     assert runner.run(pow, 2, 2, timeout=HANG).value == 4
 
@@ -283,7 +264,7 @@ def test_shutdown_answers_every_task_and_kills_every_worker():
     for task in (*running, queued):
         outcome = task.result(0)        # answered by the time shutdown returns
         assert outcome.status == 'shutdown'
-    assert all(_wait_gone(p) for p in pids)
+    assert all(wait_gone(p) for p in pids)
     assert r.pids() == []
     late = r.submit(pow, 2, 2)
     assert late.result(0).status == 'shutdown'
@@ -305,7 +286,7 @@ def test_workers_die_with_their_parent(tmp_path):
                          timeout=HANG, check=True).stdout
     pids = [int(p) for p in out.split()]
     assert len(pids) == 2
-    assert all(_wait_gone(p) for p in pids)
+    assert all(wait_gone(p) for p in pids)
 
 
 @pytest.mark.parametrize('bad', [0, -1, 1.5, True, '2'])

@@ -40,6 +40,7 @@ import time
 
 from grasp3_core import ALGORITHMS, DEFAULT_PART
 from plans_support import request_of, star
+from processes import gone
 import pytest
 import ros_support
 from ros_support import NodeProcess, plan, plan_client, spin_until
@@ -51,14 +52,6 @@ from rclpy.action import ActionClient  # noqa: E402
 
 #: Ceiling on the node's exit after the signal: catches a hang (measured: docs/ros.md).
 EXIT_CEILING = 10.0
-
-
-def _gone(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return True
-    return False
 
 
 def _worker_pids(node) -> list[int]:
@@ -96,7 +89,7 @@ def test_a_signal_mid_plan_answers_every_request_and_goal(client_node, sig):  # 
         assert not response.success
         assert response.message == 'node shutting down'
     assert 'Traceback' not in node.stderr and 'never retrieved' not in node.stderr, node.stderr
-    assert all(_gone(pid) for pid in workers)
+    assert all(gone(pid) for pid in workers)
     actions.destroy()
 
 

@@ -66,6 +66,7 @@ from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
 from grasp3_core.result import GraspResult
 
 from .batch import add_batch_parser, run_batch
+from .files import file_errors
 from .formats import add_input_arguments, handles, read_part
 
 __all__ = ['main', 'EXIT_OK', 'EXIT_ERROR']
@@ -269,19 +270,8 @@ def _read_text(path: str) -> tuple[str, str]:
             raise InputFormatError(f'{label}: not UTF-8 text (byte {exc.start})') from None
     else:
         label = path
-        try:
-            with open(path, encoding='utf-8') as fh:
-                text = fh.read()
-        except FileNotFoundError:
-            raise InputFormatError(f'{path}: no such file') from None
-        except IsADirectoryError:
-            raise InputFormatError(f'{path}: is a directory, not a polygon file') from None
-        except PermissionError:
-            raise InputFormatError(f'{path}: permission denied') from None
-        except UnicodeDecodeError as exc:
-            raise InputFormatError(f'{path}: not UTF-8 text (byte {exc.start})') from None
-        except OSError as exc:
-            raise InputFormatError(f'{path}: cannot read ({exc.strerror or exc})') from None
+        with file_errors(path, 'polygon file'), open(path, encoding='utf-8') as fh:
+            text = fh.read()
     return label, text
 
 

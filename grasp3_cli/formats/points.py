@@ -42,6 +42,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ._extra import require
+from ..files import file_errors
 
 __all__ = ['POINT_EXTENSIONS', 'read_points']
 
@@ -149,7 +150,7 @@ def read_points(path: str) -> npt.NDArray[np.float64]:
 
     """
     ext = path.lower().rsplit('.', 1)[-1]
-    try:
+    with file_errors(path, 'point file'):
         if ext == 'npy':
             return _read_npy(path)
         if ext in ('csv', 'xyz'):
@@ -158,12 +159,4 @@ def read_points(path: str) -> npt.NDArray[np.float64]:
             return _read_ply(path)
         if ext == 'pcd':
             return _read_pcd(path)
-    except FileNotFoundError:
-        raise InputFormatError(f'{path}: no such file') from None
-    except IsADirectoryError:
-        raise InputFormatError(f'{path}: is a directory, not a point file') from None
-    except PermissionError:
-        raise InputFormatError(f'{path}: permission denied') from None
-    except OSError as exc:
-        raise InputFormatError(f'{path}: cannot read ({exc.strerror or exc})') from None
     raise InputFormatError(f'{path}: not a point file (expected {", ".join(POINT_EXTENSIONS)})')

@@ -249,6 +249,23 @@ def _fen_update(tree: Any, K: int, k: int, delta: int) -> None:   # pragma: no c
 
 
 @_jit
+def _insert(e: int, keys: Any, tree: Any, K: int, count: Any, head: Any, nxt: Any,
+            prv: Any) -> int:   # pragma: no cover - compiled
+    """Put site e at the head of its key's list; return 1 if the key became present."""
+    k = keys[e]
+    nxt[e] = head[k]
+    prv[e] = -1
+    if head[k] >= 0:
+        prv[head[k]] = e
+    head[k] = e
+    count[k] += 1
+    if count[k] == 1:
+        _fen_update(tree, K, k, 1)
+        return 1
+    return 0
+
+
+@_jit
 def _fen_rank(tree: Any, j: int) -> Any:   # pragma: no cover - compiled
     s = 0
     while j > 0:
@@ -312,17 +329,7 @@ def walk_rows(seq: Any, nlive: Any, sptr: Any, sidx: Any, keys: Any, A: Any, n: 
         head[:] = -1
         present = 0
         for s in range(sptr[r], sptr[r + 1]):
-            e = sidx[s]
-            k = keys[e]
-            nxt[e] = head[k]
-            prv[e] = -1
-            if head[k] >= 0:
-                prv[head[k]] = e
-            head[k] = e
-            count[k] += 1
-            if count[k] == 1:
-                _fen_update(tree, K, k, 1)
-                present += 1
+            present += _insert(sidx[s], keys, tree, K, count, head, nxt, prv)
         for j in range(nlive[r]):
             x = seq[r, j]
             if x >= n:                      # deletion: rho~ cannot improve
@@ -341,15 +348,7 @@ def walk_rows(seq: Any, nlive: Any, sptr: Any, sidx: Any, keys: Any, A: Any, n: 
                 continue
             e = x
             k = keys[e]
-            nxt[e] = head[k]
-            prv[e] = -1
-            if head[k] >= 0:
-                prv[head[k]] = e
-            head[k] = e
-            count[k] += 1
-            if count[k] == 1:
-                _fen_update(tree, K, k, 1)
-                present += 1
+            present += _insert(e, keys, tree, K, count, head, nxt, prv)
             theta = A[k]
             while size > 0:                 # threshold tests, increasing radius
                 G = hg[0] + gap_eps

@@ -39,11 +39,13 @@ maximising the residual radius ``rho_con = cos(alpha_max / 2)``.
 False
 """
 
-from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidKeepOutError,
-                     InvalidParameterError, InvalidPolygonError, MalformedVerticesError,
-                     NonFiniteCoordinateError, NonPlanarError, RepeatedVertexError,
-                     SelfIntersectionError, TooFewVerticesError, TooManyVerticesError,
-                     UnknownAlgorithmError, ZeroAreaError)
+from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidGripperError,
+                     InvalidKeepOutError, InvalidParameterError, InvalidPolygonError,
+                     MalformedVerticesError, NonFiniteCoordinateError, NonPlanarError,
+                     RepeatedVertexError, SelfIntersectionError, TooFewVerticesError,
+                     TooManyVerticesError, UnknownAlgorithmError, UnknownHandError,
+                     ZeroAreaError)
+from .grippers import GripperGrasp, GripperOptions, GripperPlan, HANDS, plan_gripper
 from .plan import DEFAULT_MAX_GRASPS, Plan, plan, PlanOptions
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
 from .polygon.default_part import DEFAULT_PART
@@ -53,10 +55,12 @@ from .solve import ALGORITHMS, DEFAULT_ALGORITHM, solve
 __all__ = [
     'ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_GRASPS', 'DEFAULT_MAX_VERTICES',
     'DEFAULT_PART',
-    'Grasp3Error', 'GraspResult', 'InputFormatError', 'InvalidCenterError',
+    'Grasp3Error', 'GraspResult', 'GripperGrasp', 'GripperOptions', 'GripperPlan', 'HANDS',
+    'InputFormatError', 'InvalidCenterError', 'InvalidGripperError',
     'InvalidKeepOutError', 'InvalidParameterError', 'InvalidPolygonError', 'Plan', 'PlanOptions',
     'MalformedVerticesError', 'NonFiniteCoordinateError', 'NonPlanarError', 'Polygon',
     'RepeatedVertexError', 'SelfIntersectionError', 'TooFewVerticesError',
-    'TooManyVerticesError', 'UnknownAlgorithmError', 'ZeroAreaError', 'plan', 'solve',
+    'TooManyVerticesError', 'UnknownAlgorithmError', 'UnknownHandError', 'ZeroAreaError',
+    'plan', 'plan_gripper', 'solve',
     'validate_polygon',
 ]

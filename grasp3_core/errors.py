@@ -51,6 +51,8 @@ __all__ = [
     'InvalidParameterError',
     'InvalidCenterError',
     'InvalidKeepOutError',
+    'InvalidGripperError',
+    'UnknownHandError',
 ]
 
 
@@ -116,3 +118,11 @@ class InvalidCenterError(InvalidParameterError):
 
 class InvalidKeepOutError(InvalidPolygonError):
     """A keep-out polygon that is not a valid simple polygon, or a bad finger radius."""
+
+
+class InvalidGripperError(InvalidParameterError):
+    """A gripper parameter grasp3 cannot use (``mu <= 0``, an opening or radius range, ...)."""
+
+
+class UnknownHandError(InvalidParameterError):
+    """A hand name that is not one of :data:`grasp3_core.grippers.HANDS`."""

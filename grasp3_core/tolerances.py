@@ -52,9 +52,15 @@ __all__ = [
     'COORDINATE_MAX',
     'COS_CAP',
     'DIR_EPS',
+    'EPSILON_CERTIFY',
+    'EPSILON_TIE',
     'FORCE_CLOSURE_EPS',
     'GAP_EPS',
+    'GRIPPER_MAX_EVALUATIONS',
+    'GRIPPER_MAX_LIVE_CELLS',
     'HULL_TOL',
+    'INTERVAL_BISECTIONS',
+    'INTERVAL_STEPS',
     'KEY_EPS',
     'LP_EPS',
     'LP_TOL',
@@ -62,6 +68,7 @@ __all__ = [
     'POINT_SITE_TOL',
     'RADIUS_MIN',
     'RADIUS_MIN_RELATIVE',
+    'REFERENCE_SHRINK',
     'REPEAT_TOL',
     'RHO_TIE',
     'SLAB_TOL',
@@ -195,6 +202,34 @@ CONCURRENCY_TOL = 1e-7
 #: A positive floor for denominators that are zero only in degenerate cases (never a
 #: comparison threshold).
 TINY = 1e-300
+
+# --- grippers (grasp3_core.grippers; docs/grippers.md) ---------------------------------------
+
+#: Dimensionless (epsilon).  The gripper planners certify their optimum to this: no feasible
+#: grasp has an epsilon larger than the reported one by more than this.
+EPSILON_CERTIFY = 1e-9
+
+#: Dimensionless (epsilon).  Grasps whose epsilon is this close to the best are tied; the tie
+#: goes to the larger smallest robustness interval.
+EPSILON_TIE = 1e-9
+
+#: Count.  Most cells one gripper request may evaluate in its branch and bound (memory and
+#: time bound); past it the answer is the best found, marked ``certified = False``.
+GRIPPER_MAX_EVALUATIONS = 20_000_000
+
+#: Count.  Most cells alive at once in that branch and bound (memory bound, same rule).
+GRIPPER_MAX_LIVE_CELLS = 2_000_000
+
+#: Count.  A robustness interval is scanned in this many steps from the grasp outwards ...
+INTERVAL_STEPS = 256
+
+#: Count.  ... and its ends are then bisected this many times.
+INTERVAL_BISECTIONS = 60
+
+#: Relative.  The plain gripper reference (grasp3_core.grippers.reference) shrinks a swept
+#: fingertip disk by this before asking shapely whether it overlaps the part (its polygonal
+#: buffer and the contact's rounding), and allows this times R^2 of overlap area.
+REFERENCE_SHRINK = 1e-6
 
 # --- the range the solver is exact for (input units; see docs/core.md, "Exact range") ---------
 

@@ -43,7 +43,6 @@ bounds are: ``docs/friction.md``.
 from __future__ import annotations
 
 from dataclasses import dataclass
-import itertools
 import math
 
 import numpy as np
@@ -55,8 +54,11 @@ from ..checks import check_real
 from ..errors import InvalidParameterError
 from ..geometry.metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
 from ..geometry.slabs import normal_angles
+from ..geometry.wrenches import (check_array as _check_array, check_contacts as _check_contacts,
+                                 check_positive as _check_positive, cone_half_angle,
+                                 cone_wrenches, grasp_epsilon, hull_quality, support_function)
 from ..result import GraspResult
-from ..tolerances import (CONCURRENCY_TOL, HULL_TOL, TINY, TORQUE_LENGTH_MAX_RELATIVE,
+from ..tolerances import (CONCURRENCY_TOL, TINY, TORQUE_LENGTH_MAX_RELATIVE,
                           TORQUE_LENGTH_MIN_RELATIVE)
 
 __all__ = [
@@ -79,10 +81,6 @@ _SIGNS = np.array([[1, 1, 1], [1, 1, -1], [1, -1, 1], [-1, 1, 1]], dtype=float)
 
 # --- validation -------------------------------------------------------------
 
-def _check_positive(value: object, name: str) -> float:
-    return check_real(value, name, minimum=0.0, exclusive=True)
-
-
 def check_torque_length(torque_length: object, radius: float) -> float:
     """
     Check the friction report's torque length ``L`` against the part's radius.
@@ -103,191 +101,6 @@ def check_torque_length(torque_length: object, radius: float) -> float:
             f"the part's radius ({plain(radius)})")
     return L
 
-
-def _check_array(value: npt.ArrayLike, shape: tuple[int | None, ...], name: str) -> FloatArray:
-    try:
-        a: FloatArray = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidParameterError(f'{name} must be numeric') from None
-    if a.ndim != len(shape) or any(s is not None and s != d for s, d in zip(shape, a.shape)):
-        want = '(' + ', '.join('k' if s is None else str(s) for s in shape) + ')'
-        raise InvalidParameterError(f'{name} must have shape {want}, got {a.shape}')
-    if not np.all(np.isfinite(a)):
-        raise InvalidParameterError(f'{name} has non-finite entries')
-    return a
-
-
-def _check_contacts(contacts: npt.ArrayLike, normals: npt.ArrayLike,
-                    center: npt.ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
-    P = _check_array(contacts, (None, 2), 'contacts')
-    N = _check_array(normals, (len(P), 2), 'normals')
-    c = _check_array(center, (2,), 'center')
-    norm = np.hypot(N[:, 0], N[:, 1])
-    if len(P) == 0 or not np.all(norm > 0):
-        raise InvalidParameterError('normals must be non-zero, one per contact (k >= 1)')
-    return P, N / norm[:, None], c
-
-
-def cone_half_angle(mu: float) -> float:
-    """
-    Half-angle ``atan(mu)`` of the Coulomb friction cone, radians.
-
-    >>> round(cone_half_angle(1.0), 12) == round(math.pi / 4, 12)
-    True
-    """
-    return math.atan(_check_positive(mu, 'mu'))
-
-
-# --- wrenches ---------------------------------------------------------------
-
-def cone_wrenches(contacts: npt.ArrayLike, normals: npt.ArrayLike, center: npt.ArrayLike,
-                  mu: float, torque_length: float = 1.0) -> FloatArray:
-    """
-    Wrenches of the friction-cone edges of point contacts.
-
-    Parameters
-    ----------
-    contacts : (k, 2) array
-        Contact points, input frame and length units.
-    normals : (k, 2) array
-        Inner normals (finger push directions); normalised here.
-    center : (2,) array
-        Torque reference point (the concurrency point of an optimal grasp).
-    mu : float
-        Coulomb friction coefficient, > 0; cone half-angle ``atan(mu)``.
-    torque_length : float
-        ``L`` (polygon units, > 0): torques are divided by it.
-
-    Returns
-    -------
-    (2k, 3) array
-        Rows ``[F_x, F_y, tau]``: contact i gives rows ``2i`` (edge
-        ``cos(a) n_i + sin(a) n_i_perp``) and ``2i + 1`` (``- sin(a) n_i_perp``);
-        ``|F| = 1`` and ``tau = ((p_i - c) x F) / L``.
-
-    Raises
-    ------
-    InvalidParameterError
-        ``mu`` or ``torque_length`` not finite and > 0, or bad array shapes.
-
-    Examples
-    --------
-    >>> W = cone_wrenches([[1, 0]], [[-1, 0]], [0, 0], mu=1.0)
-    >>> np.round(W * 2 ** 0.5, 12).tolist()
-    [[-1.0, -1.0, -1.0], [-1.0, 1.0, 1.0]]
-
-    """
-    P, N, c = _check_contacts(contacts, normals, center)
-    a = cone_half_angle(mu)
-    L = _check_positive(torque_length, 'torque_length')
-    Np = np.column_stack((-N[:, 1], N[:, 0]))
-    F = np.stack((math.cos(a) * N + math.sin(a) * Np,
-                  math.cos(a) * N - math.sin(a) * Np), axis=1).reshape(-1, 2)
-    R = np.repeat(P - c, 2, axis=0)
-    tau = (R[:, 0] * F[:, 1] - R[:, 1] * F[:, 0]) / L
-    return np.column_stack((F, tau))
-
-
-# --- the exact quality ------------------------------------------------------
-
-def support_function(wrenches: npt.ArrayLike, directions: npt.ArrayLike) -> FloatArray:
-    """Support function ``h(z) = max_j z·w_j`` of the hull, for each row ``z``."""
-    W = np.asarray(wrenches, dtype=float)
-    Z = np.atleast_2d(np.asarray(directions, dtype=float))
-    out: FloatArray = (Z @ W.T).max(axis=1)
-    return out
-
-
-def _dist_to_triangles(A: FloatArray, B: FloatArray, C: FloatArray) -> float:
-    """
-    Smallest distance from the origin to the closed triangles ``ABC`` (rows).
-
-    Exact case analysis: the closest point is a vertex, the clamped foot on an
-    edge, or the foot on the plane if its barycentric coordinates are all
-    non-negative (non-degenerate triangles only).
-    """
-    best = np.min(np.linalg.norm(np.concatenate((A, B, C)), axis=1))
-    for X, Y in ((A, B), (B, C), (C, A)):
-        D = Y - X
-        dd = np.einsum('ij,ij->i', D, D)
-        ok = dd > 0
-        t = np.where(ok, -np.einsum('ij,ij->i', X, D) / np.where(ok, dd, 1.0), 0.0)
-        foot = X + np.clip(t, 0.0, 1.0)[:, None] * D
-        best = min(best, float(np.min(np.linalg.norm(foot, axis=1))))
-    E1, E2 = B - A, C - A
-    Nrm = np.cross(E1, E2)
-    nn = np.einsum('ij,ij->i', Nrm, Nrm)
-    scale = np.maximum(np.einsum('ij,ij->i', E1, E1), np.einsum('ij,ij->i', E2, E2))
-    ok = nn > (HULL_TOL * scale) ** 2
-    if np.any(ok):
-        A, E1, E2, Nrm, nn = A[ok], E1[ok], E2[ok], Nrm[ok], nn[ok]
-        # foot of the origin on the plane: X = A + u E1 + v E2, with -A = X - A + w Nrm
-        u = np.einsum('ij,ij->i', np.cross(-A, E2), Nrm) / nn
-        v = np.einsum('ij,ij->i', np.cross(E1, -A), Nrm) / nn
-        inside = (u >= 0) & (v >= 0) & (u + v <= 1)
-        if np.any(inside):
-            d = np.abs(np.einsum('ij,ij->i', A, Nrm))[inside] / np.sqrt(nn[inside])
-            best = min(best, float(np.min(d)))
-    return float(best)
-
-
-def hull_quality(wrenches: npt.ArrayLike) -> float:
-    """
-    Signed distance from the origin to the boundary of the convex hull of points in R^3.
-
-    Exact enumeration for small point sets (O(m^4) for m points; meant for
-    the six cone edges): every plane through three of the points that has
-    all points on one side is a facet plane.
-
-    Parameters
-    ----------
-    wrenches : (m, 3) array, m >= 1
-        Points of wrench space ``[F_x, F_y, tau]``.
-
-    Returns
-    -------
-    float
-        If the origin is in the hull: the distance to its boundary, the radius
-        of the largest ball about the origin inside the hull (>= 0; 0 on the
-        boundary, and for every hull without interior: coplanar, collinear or
-        single points).  Otherwise minus the distance from the origin to the hull.
-
-    Examples
-    --------
-    The octahedron ``conv(+/- e_i)`` has inradius ``1/sqrt(3)``:
-
-    >>> W = np.vstack((np.eye(3), -np.eye(3)))
-    >>> round(hull_quality(W) * 3 ** 0.5, 12)
-    1.0
-    >>> hull_quality(W + [2, 0, 0])      # shifted: origin 1 away from the vertex (1, 0, 0)
-    -1.0
-
-    """
-    W = _check_array(wrenches, (None, 3), 'wrenches')
-    if len(W) == 0:
-        raise InvalidParameterError('wrenches must have at least one point')
-    m = len(W)
-    if m < 3:
-        W = np.vstack((W, np.repeat(W[-1:], 3 - m, axis=0)))
-        m = 3
-    triples = np.array(list(itertools.combinations(range(m), 3)))
-    A, B, C = W[triples[:, 0]], W[triples[:, 1]], W[triples[:, 2]]
-    spread = np.linalg.svd(W - W.mean(axis=0), compute_uv=False)
-    if spread[0] > 0 and spread[2] > HULL_TOL * spread[0]:
-        Nrm = np.cross(B - A, C - A)
-        length = np.linalg.norm(Nrm, axis=1)
-        ok = length > HULL_TOL * spread[0] ** 2
-        Nrm = Nrm[ok] / length[ok, None]
-        off = np.einsum('ij,ij->i', Nrm, A[ok])
-        S = W @ Nrm.T - off                       # (m, planes): side of each point
-        tol = HULL_TOL * spread[0]
-        below, above = np.all(S <= tol, axis=0), np.all(S >= -tol, axis=0)
-        # outward facet normal: all points on the side -Nrm
-        slack = np.concatenate((off[below], -off[above]))
-        q = float(np.min(slack))
-        if q >= 0:
-            return q
-    return -_dist_to_triangles(A, B, C)
 
 
 # --- the paper's bound and ours ---------------------------------------------
@@ -437,6 +250,11 @@ class FrictionQuality:
         :func:`closure_lower_bound`, guaranteed ``<= quality``.
     torque_length : float
         ``L`` used to divide torques (polygon units).
+    epsilon : float
+        The quality every hand reports (:func:`~grasp3_core.geometry.wrenches.grasp_epsilon`):
+        the same six cone edges with torques about the part's area centroid divided by its
+        radius, so that three fingers and grippers compare on one number
+        (``docs/grippers.md``).
 
     """
 
@@ -445,11 +263,13 @@ class FrictionQuality:
     paper_bound: float
     lower_bound: float
     torque_length: float
+    epsilon: float = math.nan
 
     def to_dict(self) -> dict[str, float]:
         """Plain-float fields, for JSON."""
         return {'mu': self.mu, 'quality': self.quality, 'paper_bound': self.paper_bound,
-                'lower_bound': self.lower_bound, 'torque_length': self.torque_length}
+                'lower_bound': self.lower_bound, 'torque_length': self.torque_length,
+                'epsilon': self.epsilon}
 
 
 def friction_quality(result: GraspResult, mu: float,
@@ -497,4 +317,4 @@ def friction_quality(result: GraspResult, mu: float,
         mu=mu, quality=hull_quality(W),
         paper_bound=paper_bound(result.contacts, c, mu, L),
         lower_bound=closure_lower_bound(result.contacts, result.normals, c, mu, L),
-        torque_length=L)
+        torque_length=L, epsilon=grasp_epsilon(V, result.contacts, result.normals, mu))

@@ -39,6 +39,7 @@ import math
 
 from grasp3_core import Grasp3Error, plan, PlanOptions, solve, validate_polygon
 from grasp3_core.geometry.metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
+from grasp3_core.geometry.wrenches import grasp_epsilon
 from grasp3_core.three_finger.friction import (closure_lower_bound, cone_wrenches,
                                                friction_quality, FrictionQuality, hull_quality,
                                                InvalidParameterError, paper_bound,
@@ -402,7 +403,9 @@ def test_friction_quality_reports_all_fields_of_a_real_grasp(real_grasps):
     assert fq.quality == hull_quality(W)
     assert fq.paper_bound == paper_bound(r.contacts, r.center, 0.2, 2.0)
     assert 0 < fq.lower_bound <= fq.quality
-    assert set(fq.to_dict()) == {'mu', 'quality', 'paper_bound', 'lower_bound', 'torque_length'}
+    assert set(fq.to_dict()) == {'mu', 'quality', 'paper_bound', 'lower_bound', 'torque_length',
+                                 'epsilon'}
+    assert fq.epsilon == grasp_epsilon(r.vertices, r.contacts, r.normals, 0.2)
     with pytest.raises(AttributeError):
         fq.mu = 1.0   # frozen
 

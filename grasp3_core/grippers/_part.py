@@ -1,0 +1,118 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+The part as the gripper planners see it: edges, centroid and radius in the local frame.
+
+Local frame as everywhere in grasp3_core (vertices shifted to their mean and scaled to radius
+1), so that every length tolerance is relative to the part.  Torques use the *area* centroid
+``g`` and ``L``, the largest vertex distance from it (:mod:`grasp3_core.geometry.wrenches`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import math
+
+import numpy as np
+
+from .options import GripperOptions
+from .._arrays import FloatArray, IntArray
+from ..geometry.segments import is_convex_polygon, separation_from_edges
+from ..geometry.wrenches import part_frame
+from ..polygon import Polygon
+from ..tolerances import CONVEX_TOL
+
+__all__ = ['Part', 'part_of', 'wrenches_many']
+
+
+@dataclass(frozen=True)
+class Part:
+    """
+    Edges of a validated polygon in the local frame, and the gripper's lengths in it.
+
+    Edge e runs from ``A[e]`` along the unit ``T[e]`` for ``ell[e]``; ``N[e]`` is its unit
+    inner normal.  ``R``, ``open_lo``/``open_hi`` and ``rad_lo``/``rad_hi`` are the finger
+    radius, opening and radius ranges divided by the polygon's scale.
+    """
+
+    polygon: Polygon
+    P: FloatArray
+    T: FloatArray
+    N: FloatArray
+    ell: FloatArray
+    g: FloatArray
+    L: float
+    convex: bool
+    a: float
+    R: float
+    open_lo: float
+    open_hi: float
+    rad_lo: float
+    rad_hi: float
+
+    @property
+    def A(self) -> FloatArray:
+        """Return the edges' start vertices (local frame)."""
+        return self.P
+
+    def clearance(self, S0: FloatArray, S1: FloatArray, *skip: IntArray) -> FloatArray:
+        """Smallest signed separation of segments ``S0S1`` from the edges not in ``skip``."""
+        return separation_from_edges(S0, S1, self.P, list(skip))
+
+
+def part_of(polygon: Polygon, o: GripperOptions) -> Part:
+    """Build the local-frame view of ``polygon`` for the options ``o`` (already checked)."""
+    P = polygon.local
+    D = np.roll(P, -1, axis=0) - P
+    ell = np.hypot(D[:, 0], D[:, 1])
+    T = D / ell[:, None]
+    N = polygon.orientation * np.column_stack((-T[:, 1], T[:, 0]))
+    frame = part_frame(P)
+    s = polygon.scale
+    return Part(polygon=polygon, P=P, T=T, N=N, ell=ell, g=np.array(frame.centroid),
+                L=frame.radius, convex=is_convex_polygon(P, CONVEX_TOL), a=math.atan(o.mu),
+                R=o.finger_radius / s, open_lo=o.min_opening / s, open_hi=o.max_opening / s,
+                rad_lo=o.min_radius / s, rad_hi=o.max_radius / s)
+
+
+def wrenches_many(part: Part, p: FloatArray, n: FloatArray) -> FloatArray:
+    """
+    Cone-edge wrenches of B grasps of k contacts: (B, k, 2) points and normals -> (B, 2k, 3).
+
+    Torques about the area centroid, divided by ``L`` (:func:`grasp3_core.geometry.wrenches.\
+cone_wrenches` for one grasp).
+    """
+    c, s = math.cos(part.a), math.sin(part.a)
+    perp = np.stack((-n[..., 1], n[..., 0]), axis=-1)
+    F = np.stack((c * n + s * perp, c * n - s * perp), axis=2)          # (B, k, 2, 2)
+    r = (p - part.g)[:, :, None, :]
+    tau = (r[..., 0] * F[..., 1] - r[..., 1] * F[..., 0]) / part.L
+    W = np.concatenate((F, tau[..., None]), axis=-1)
+    out: FloatArray = W.reshape(len(p), -1, 3)
+    return out

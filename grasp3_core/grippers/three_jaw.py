@@ -1,0 +1,299 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+The optimal centric three-jaw grasp (paper VI.E): tips at ``c + r u(theta + 2 pi k / 3)``.
+
+For an ordered edge triple (tip k on edge ``e_k``) and a yaw theta, the three tips on the three
+edge lines are three linear equations in ``(c, r)``.  By Cramer's rule every tip then moves
+along its edge line *affinely* in ``tau = tan(theta - theta_0)`` (``theta_0`` where the
+system's determinant peaks) and ``r = r_0 sqrt(1 + tau^2)``, so a triple's grasps are a
+segment of ``tau``, bounded in closed form by the friction cones, ``r <= max_radius`` and the
+tips' edges.  Epsilon is maximised over every feasible ``tau`` of every candidate triple by
+the certified branch and bound of :mod:`._search`; model and proof: ``docs/grippers.md``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._part import Part, wrenches_many
+from ._search import branch_and_bound, CellValues, feasible_range, SearchResult
+from .results import GripperGrasp
+from .._arrays import BoolArray, FloatArray, IntArray
+from ..geometry.metrics import alpha_max_of_angles, rho_con_of_alpha
+from ..geometry.slabs import normal_angles
+from ..geometry.wrenches import hull_quality, hull_quality_many
+from ..tolerances import (CONCURRENCY_TOL, INTERVAL_BISECTIONS, INTERVAL_STEPS, TINY)
+
+__all__ = ['Triples', 'assemble_three_jaw', 'candidate_triples', 'search_three_jaw',
+           'three_jaw_rules']
+
+_TWO_PI = 2.0 * math.pi
+_GAMMA = np.array([0.0, _TWO_PI / 3, 2 * _TWO_PI / 3])
+
+
+def _wrap(x: FloatArray) -> FloatArray:
+    out: FloatArray = (x + math.pi) % _TWO_PI - math.pi
+    return out
+
+
+def _unit(t: FloatArray) -> FloatArray:
+    out: FloatArray = np.stack((np.cos(t), np.sin(t)), axis=-1)
+    return out
+
+
+class Triples:
+    """
+    Candidate ordered triples and their closed-form parametrisation (arrays of length K).
+
+    ``E`` (K, 3) edges of tips 0, 1, 2; ``theta0`` the yaw at ``tau = 0``; ``Q``, ``V``
+    (K, 3, 2): tip k is at ``Q[:, k] + tau V[:, k]``; ``r0``: ``r = r0 sqrt(1 + tau^2)``;
+    ``lo``, ``hi``: the closed tau range allowed by the cones, ``r <= max_radius`` and the
+    tips' edges (finger radius included).
+    """
+
+    def __init__(self, E: IntArray, theta0: FloatArray, Q: FloatArray, V: FloatArray,
+                 r0: FloatArray, lo: FloatArray, hi: FloatArray) -> None:
+        self.E, self.theta0, self.Q, self.V, self.r0, self.lo, self.hi = (
+            E, theta0, Q, V, r0, lo, hi)
+
+    def subset(self, keep: IntArray | BoolArray) -> 'Triples':
+        """Select some triples."""
+        return Triples(self.E[keep], self.theta0[keep], self.Q[keep], self.V[keep],
+                       self.r0[keep], self.lo[keep], self.hi[keep])
+
+
+def _solve(part: Part, E: IntArray, theta: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Tips (K, 3, 2) and radius (K,) of the centric grasp of triples ``E`` at yaw ``theta``."""
+    N = part.N[E]                                                 # (K, 3, 2)
+    b = np.einsum('kmj,kmj->km', N, part.A[E])
+    U = _unit(theta[:, None] + _GAMMA[None, :])
+    M = np.concatenate((N, np.einsum('kmj,kmj->km', N, U)[..., None]), axis=2)
+    det = np.linalg.det(M)
+    ok = np.abs(det) > TINY
+    M = np.where(ok[:, None, None], M, np.eye(3))
+    x = np.linalg.solve(M, b[..., None])[..., 0]
+    c, r = x[:, :2], np.where(ok, x[:, 2], np.nan)
+    return c[:, None, :] + r[:, None, None] * U, r
+
+
+def candidate_triples(part: Part) -> Triples:
+    """
+    Every ordered triple (tip 0 on the lowest edge index) with a non-empty closed tau range.
+
+    Directions first (tip k's closing direction ``-u_k`` within ``atan(mu)`` of ``n_k``: a
+    window over the normals sorted by angle), then the closed-form range of each triple.
+    """
+    n = len(part.N)
+    a = part.a
+    phi = np.arctan2(-part.N[:, 1], -part.N[:, 0])              # direction u_k must point
+    order = np.argsort(phi)
+    ext = np.concatenate((phi[order] - _TWO_PI, phi[order], phi[order] + _TWO_PI))
+    eidx = np.concatenate((order, order, order))
+    usable = part.ell >= 2 * part.R
+    rows: list[IntArray] = []
+    for i in range(n):
+        if not usable[i]:
+            continue
+        win = []
+        for g in _GAMMA[1:]:
+            a0, a1 = np.searchsorted(ext, [phi[i] + g - 2 * a, phi[i] + g + 2 * a])
+            w = np.unique(eidx[a0:a1])
+            win.append(w[(w > i) & usable[w]])
+        if not len(win[0]) or not len(win[1]):
+            continue
+        jj = np.repeat(win[0], len(win[1]))
+        kk = np.tile(win[1], len(win[0]))
+        keep = jj != kk
+        rows.append(np.column_stack((np.full(keep.sum(), i), jj[keep], kk[keep])))
+    E: IntArray = (np.concatenate(rows) if rows else np.zeros((0, 3))).astype(np.intp)
+    # the cones: theta in phi_k - gamma_k +/- a for every k (arcs narrower than pi)
+    ref = phi[E[:, 0]]
+    d1 = _wrap(phi[E[:, 1]] - _GAMMA[1] - ref)
+    d2 = _wrap(phi[E[:, 2]] - _GAMMA[2] - ref)
+    lo = np.maximum.reduce([np.full(len(E), -a), d1 - a, d2 - a])
+    hi = np.minimum.reduce([np.full(len(E), a), d1 + a, d2 + a])
+    ok = lo < hi
+    E, ref, lo, hi = E[ok], ref[ok], lo[ok], hi[ok]
+    # D(theta) = sum_m cof_m cos(theta + gamma_m - angle(n_m)) = rho cos(theta - theta0)
+    N = part.N[E]
+    cof = np.stack([N[:, (m + 1) % 3, 0] * N[:, (m + 2) % 3, 1]
+                    - N[:, (m + 1) % 3, 1] * N[:, (m + 2) % 3, 0] for m in range(3)], axis=1)
+    Z = np.sum(cof * np.exp(1j * (_GAMMA[None, :] - np.arctan2(N[..., 1], N[..., 0]))), axis=1)
+    rho = np.abs(Z)
+    theta0 = -np.angle(Z)
+    bvec = np.einsum('kmj,kmj->km', N, part.A[E])
+    num_r = np.linalg.det(np.concatenate((N, bvec[..., None]), axis=2))
+    # branch with r > 0 at tau = 0
+    theta0 = np.where(num_r < 0, theta0 + math.pi, theta0)
+    r0 = np.abs(num_r) / np.maximum(rho, TINY)
+    good = (rho > TINY) & (r0 > 0)
+    # phi = theta - theta0 must keep cos phi >= r0 / rad_hi
+    psi = np.arccos(np.clip(r0 / part.rad_hi, 0.0, 1.0))
+    good &= r0 <= part.rad_hi
+    mid = ref + 0.5 * (lo + hi)
+    w = 0.5 * (hi - lo)
+    delta = _wrap(theta0 - mid)
+    plo = np.maximum(-w, delta - psi) + mid - theta0               # phi range
+    phi_hi = np.minimum(w, delta + psi) + mid - theta0
+    good &= plo < phi_hi
+    plo, phi_hi = _wrap(plo), _wrap(phi_hi)
+    tlo, thi = np.tan(plo), np.tan(phi_hi)
+    T = Triples(E, theta0, np.zeros((len(E), 3, 2)), np.zeros((len(E), 3, 2)), r0, tlo, thi)
+    T = T.subset(np.flatnonzero(good & (tlo <= thi)))
+    if not len(T.E):
+        return T
+    p0, _ = _solve(part, T.E, T.theta0)
+    p1, _ = _solve(part, T.E, T.theta0 + 0.25 * math.pi)
+    T.Q, T.V = p0, p1 - p0
+    # the tips' edges: s_k(tau) = s0 + tau s1 within [R, ell - R]
+    tvec = part.T[T.E]
+    s0 = np.einsum('kmj,kmj->km', T.Q - part.A[T.E], tvec)
+    s1 = np.einsum('kmj,kmj->km', T.V, tvec)
+    ell = part.ell[T.E]
+    lo_s, hi_s = part.R - s0, ell - part.R - s0
+    with np.errstate(divide='ignore', invalid='ignore'):
+        a_ = np.where(s1 > 0, lo_s / s1, np.where(s1 < 0, hi_s / s1, -np.inf))
+        b_ = np.where(s1 > 0, hi_s / s1, np.where(s1 < 0, lo_s / s1, np.inf))
+    flat_bad = (s1 == 0) & ((lo_s > 0) | (hi_s < 0))
+    T.lo = np.maximum(T.lo, a_.max(axis=1))
+    T.hi = np.minimum(T.hi, b_.min(axis=1))
+    return T.subset(np.flatnonzero((T.lo <= T.hi) & ~flat_bad.any(axis=1)))
+
+
+def three_jaw_rules(part: Part, T: Triples, tau: FloatArray, h: FloatArray,
+                    clear: BoolArray | None = None) -> tuple[dict[str, FloatArray], CellValues]:
+    """
+    Rate centric grasps of triples ``T`` at ``tau`` (cells of half-width ``h``; 0: points).
+
+    Margins: the tips' edge positions, the cones, ``min_radius`` (``max_radius`` and the
+    cones' ranges are in ``T.lo..T.hi`` already but checked again) and, on non-convex parts,
+    each tip's radial approach.  Lipschitz bounds in tau: ``docs/grippers.md``, "Bounds".
+    """
+    p = T.Q + tau[:, None, None] * T.V
+    r = T.r0 * np.sqrt(1 + tau * tau)
+    theta = T.theta0 + np.arctan(tau)
+    U = _unit(theta[:, None] + _GAMMA[None, :])
+    N = part.N[T.E]
+    s = np.einsum('kmj,kmj->km', p - part.A[T.E], part.T[T.E])
+    ell = part.ell[T.E]
+    edge = np.minimum(s - part.R, ell - part.R - s)               # (B, 3)
+    cross = np.abs(N[..., 0] * U[..., 1] - N[..., 1] * U[..., 0])
+    cone = part.a - np.arctan2(cross, -np.einsum('kmj,kmj->km', N, U))
+    vlen = np.linalg.norm(T.V, axis=2)                             # (B, 3)
+    lip_p = vlen * h[:, None]
+    lip_r = T.r0 * h
+    margins = {'edge': edge, 'cone': cone, 'rad_lo': r - part.rad_lo, 'rad_hi': part.rad_hi - r}
+    feasible = ((edge >= 0).all(axis=1) & (cone > 0).all(axis=1) & (margins['rad_lo'] >= 0)
+                & (margins['rad_hi'] >= 0) & (r > 0))
+    excluded = ((edge + lip_p < 0).any(axis=1) | (cone + h[:, None] <= 0).any(axis=1)
+                | (margins['rad_lo'] + lip_r < 0) | (margins['rad_hi'] + lip_r < 0))
+    done = np.ones(len(tau), dtype=bool) if part.convex else (
+        np.zeros(len(tau), dtype=bool) if clear is None else clear.copy())
+    todo = np.flatnonzero(~done)
+    if len(todo):
+        t = todo
+        strict = part.R == 0
+        ok = np.ones(len(t), dtype=bool)
+        sure = np.ones(len(t), dtype=bool)
+        out = np.full((len(tau), 3), np.inf)
+        for k in range(3):
+            q = p[t, k] - part.R * N[t, k]
+            travel = np.maximum(part.rad_hi - r[t], 0.0)[:, None]
+            sw = part.clearance(q, q + travel * U[t, k], T.E[t, k]) - part.R
+            out[t, k] = sw
+            lip = lip_p[t, k] + lip_r[t] + (np.abs(part.rad_hi - r[t]) + lip_r[t]) * h[t]
+            hold = (sw > 0) if strict else (sw >= 0)
+            ok &= hold
+            excluded[t] |= (sw + lip <= 0) if strict else (sw + lip < 0)
+            sure &= (sw - lip > 0) if strict else (sw - lip >= 0)
+        margins['sweep'] = out
+        feasible[t] &= ok
+        done[t] = sure
+    W = wrenches_many(part, p, N)
+    eps = hull_quality_many(W)
+    lip = math.cos(part.a) * lip_p.max(axis=1) / part.L
+    return margins, CellValues(eps=eps, lip=lip, feasible=feasible, excluded=excluded,
+                               clear=done)
+
+
+def search_three_jaw(part: Part, keep: int) -> tuple[Triples, SearchResult]:
+    """Run the certified search over every candidate triple; see :mod:`._search`."""
+    T = candidate_triples(part)
+    K = len(T.E)
+
+    def evaluate(c: IntArray, x: FloatArray, h: FloatArray, clear: BoolArray) -> CellValues:
+        return three_jaw_rules(part, T.subset(c), x[:, 0], h[:, 0], clear)[1]
+
+    res = branch_and_bound(np.arange(K), T.lo[:, None], T.hi[:, None], K, evaluate, keep=keep)
+    return T, res
+
+
+def assemble_three_jaw(part: Part, T: Triples, params: FloatArray) -> list[GripperGrasp]:
+    """Build the gripper grasps of triples ``T`` at ``tau = params[:, 0]``."""
+    tau = params[:, 0]
+    margins, _ = three_jaw_rules(part, T, tau, np.zeros_like(tau))
+
+    def ok(ids: IntArray, x: FloatArray) -> BoolArray:
+        return three_jaw_rules(part, T.subset(ids), x, np.zeros_like(x))[1].feasible
+
+    arc = feasible_range(ok, tau, T.lo, T.hi, INTERVAL_STEPS, INTERVAL_BISECTIONS)
+    poly = part.polygon
+    out = []
+    for b in range(len(tau)):
+        E = T.E[b]
+        p = T.Q[b] + tau[b] * T.V[b]
+        r = float(T.r0[b] * math.sqrt(1 + tau[b] ** 2))
+        theta = float(T.theta0[b] + math.atan(tau[b]))
+        U = _unit(theta + _GAMMA)
+        c = p[0] - r * U[0]
+        N = part.N[E]
+        W = wrenches_many(part, p[None], N[None])[0]
+        # part offset: tip k's ray lands at s_k + delta . w_k
+        tv = part.T[E]
+        w = tv - N * (np.einsum('ij,ij->i', U, tv) / np.einsum('ij,ij->i', N, U))[:, None]
+        room = margins['edge'][b]
+        wlen = np.maximum(np.linalg.norm(w, axis=1), TINY)
+        shift = float(np.min(np.maximum(room, 0.0) / wlen))
+        concurrent = bool(np.all(np.abs(U[:, 0] * N[:, 1] - U[:, 1] * N[:, 0]) <=
+                                 CONCURRENCY_TOL))
+        rho = float(rho_con_of_alpha(alpha_max_of_angles(*normal_angles(N)))) \
+            if concurrent else None
+        ends = np.stack([T.Q[b] + t * T.V[b] for t in arc[b]], axis=1)   # (3, 2, 2)
+        th = T.theta0[b] + np.arctan(arc[b]) + math.pi                   # yaw of jaw 1
+        out.append(GripperGrasp(
+            hand='three-jaw', edges=tuple(int(e) for e in E), contacts=poly.to_world(p),
+            normals=N, closing=-U, epsilon=hull_quality(W), margins=margins['cone'][b],
+            intervals=poly.to_world(ends), position=poly.to_world(c),
+            yaw=float(_wrap(np.array(theta + math.pi))), opening=r * poly.scale,
+            robustness=shift * poly.scale, theta_arc=th, center_shift=shift * poly.scale,
+            rho_con=rho))
+    return out

@@ -50,7 +50,6 @@ import numpy.typing as npt
 
 from .._arrays import FloatArray
 from .._values import plain
-from ..checks import check_real
 from ..errors import InvalidParameterError
 from ..geometry.metrics import alpha_max_of_angles, equilibrium_forces, rho_con_of_alpha
 from ..geometry.slabs import normal_angles
@@ -100,7 +99,6 @@ def check_torque_length(torque_length: object, radius: float) -> float:
             f'torque_length {plain(L)} is outside {lo:g}..{hi:g} times '
             f"the part's radius ({plain(radius)})")
     return L
-
 
 
 # --- the paper's bound and ours ---------------------------------------------

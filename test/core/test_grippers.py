@@ -36,10 +36,6 @@ best and their answers must pass those checks.  Inputs are small (the references
 
 import math
 
-import numpy as np
-import pytest
-import shapely
-
 from grasp3_core import (Grasp3Error, GripperOptions, InvalidGripperError,
                          InvalidParameterError, plan_gripper, UnknownHandError)
 from grasp3_core.errors import TooFewVerticesError
@@ -47,7 +43,11 @@ from grasp3_core.geometry.wrenches import grasp_epsilon
 from grasp3_core.grippers.reference import (check_parallel, check_three_jaw, reference_parallel,
                                             reference_three_jaw)
 from grasp3_core.tolerances import EPSILON_CERTIFY
+import numpy as np
 from polygons import random_convex, random_star, regular, transform
+import pytest
+import shapely
+
 
 SQUARE = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)
 NOTCHED = np.array([[0, 0], [1, 0], [1, 1], [0.55, 1], [0.55, 0.5], [0.45, 0.5], [0.45, 1],
@@ -143,8 +143,9 @@ def test_epsilon_is_invariant_under_motion_scale_orientation_and_relabelling(han
     V = _parts(21, 2)[1]
     o = _options(hand)
     e0 = plan_gripper(V, o).best.epsilon
-    for W, scale in ((transform(V, angle=0.7, shift=(3.0, -2.0)), 1.0),
-                     (transform(V, scale=1e-3), 1e-3), (V[::-1], 1.0), (np.roll(V, 3, axis=0), 1.0)):
+    moved = ((transform(V, angle=0.7, shift=(3.0, -2.0)), 1.0), (transform(V, scale=1e-3), 1e-3),
+             (V[::-1], 1.0), (np.roll(V, 3, axis=0), 1.0))
+    for W, scale in moved:
         oo = _options(hand, max_opening=1.6 * scale, max_radius=1.0 * scale)
         assert plan_gripper(W, oo).best.epsilon == pytest.approx(e0, abs=2 * EPSILON_CERTIFY)
 

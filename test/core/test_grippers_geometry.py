@@ -28,13 +28,12 @@
 
 """The shared geometry of the hands: batch hull quality, segment separation, part frame."""
 
-import numpy as np
-import pytest
-import shapely
-
 from grasp3_core.geometry.segments import is_convex_polygon, segment_separation
 from grasp3_core.geometry.wrenches import hull_quality, hull_quality_many, part_frame
+import numpy as np
 from polygons import random_star, regular
+import pytest
+import shapely
 
 
 def test_batch_hull_quality_is_exact_where_positive_and_an_upper_bound_elsewhere():

@@ -48,6 +48,7 @@ __all__ = [
     'CENTER_SLACK',
     'CLOSURE_NOISE_FACTOR',
     'CONCURRENCY_TOL',
+    'CONTACT_INSET',
     'CONVEX_TOL',
     'COORDINATE_MAX',
     'COS_CAP',
@@ -213,9 +214,16 @@ EPSILON_CERTIFY = 1e-9
 #: goes to the larger smallest robustness interval.
 EPSILON_TIE = 1e-9
 
-#: Count.  Most cells one gripper request may evaluate in its branch and bound (memory and
-#: time bound); past it the answer is the best found, marked ``certified = False``.
-GRIPPER_MAX_EVALUATIONS = 20_000_000
+#: Local units.  Gripper contacts stay at least this far inside their edge even with a zero
+#: finger radius (the edges are open; at a vertex float64 cannot tell touching from crossing).
+#: It lowers the certified optimum by at most ``cos(atan mu) * CONTACT_INSET / L``, far below
+#: EPSILON_CERTIFY.
+CONTACT_INSET = 1e-12
+
+#: Count.  Most work one gripper request may do in its branch and bound (time bound): cells
+#: evaluated, each counted once on a convex part and n times (its clearance tests against
+#: every edge) on a non-convex one; past it the answer is the best found, ``certified = False``.
+GRIPPER_MAX_EVALUATIONS = 200_000_000
 
 #: Count.  Most cells alive at once in that branch and bound (memory bound, same rule).
 GRIPPER_MAX_LIVE_CELLS = 2_000_000

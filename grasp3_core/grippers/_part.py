@@ -46,7 +46,7 @@ from .._arrays import FloatArray, IntArray
 from ..geometry.segments import is_convex_polygon, separation_from_edges
 from ..geometry.wrenches import part_frame
 from ..polygon import Polygon
-from ..tolerances import CONVEX_TOL
+from ..tolerances import CONTACT_INSET, CONVEX_TOL
 
 __all__ = ['Part', 'part_of', 'wrenches_many']
 
@@ -75,6 +75,11 @@ class Part:
     open_hi: float
     rad_lo: float
     rad_hi: float
+
+    @property
+    def inset(self) -> float:
+        """Return the least distance of a contact from its edge's ends (local units)."""
+        return max(self.R, CONTACT_INSET)
 
     @property
     def A(self) -> FloatArray:

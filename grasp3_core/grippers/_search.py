@@ -92,7 +92,7 @@ def _kth_largest(values: FloatArray, k: int) -> float:
 
 
 def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int,
-                     evaluate: Evaluate, *, keep: int = 1, chunk: int = 65536,
+                     evaluate: Evaluate, *, keep: int = 1, chunk: int = 65536, cost: int = 1,
                      max_evaluations: int = GRIPPER_MAX_EVALUATIONS) -> SearchResult:
     """
     Maximise epsilon over the union of the candidates' boxes, certified.
@@ -112,8 +112,10 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
         Certify the best ``keep`` candidates' values (the top-K listing), not just the best.
     chunk : int
         Boxes per call of ``evaluate`` (memory bound).
+    cost : int
+        Work units per evaluated box (the number of edges when clearance is tested).
     max_evaluations : int
-        Work bound: past it the search stops, ``certified = False``.
+        Work bound (boxes times ``cost``): past it the search stops, ``certified = False``.
 
     Returns
     -------
@@ -126,7 +128,8 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
     certified, gap = True, 0.0
     clear = np.zeros(len(cand), dtype=bool)
     while len(cand):
-        if evaluations + len(cand) > max_evaluations or len(cand) > GRIPPER_MAX_LIVE_CELLS:
+        if ((evaluations + len(cand)) * cost > max_evaluations
+                or len(cand) > GRIPPER_MAX_LIVE_CELLS):
             certified = False
             break
         x, h = 0.5 * (lo + hi), 0.5 * (hi - lo)

@@ -160,13 +160,14 @@ def search_parallel(part: Part, keep: int) -> tuple[IntArray, IntArray, SearchRe
     """Run the certified search over every candidate pair; see :mod:`._search`."""
     pi, pj = candidate_pairs(part)
     K = len(pi)
-    lo = np.column_stack((np.full(K, part.R), np.full(K, part.R)))
-    hi = np.column_stack((part.ell[pi] - part.R, part.ell[pj] - part.R))
+    lo = np.full((K, 2), part.inset)
+    hi = np.column_stack((part.ell[pi] - part.inset, part.ell[pj] - part.inset))
 
     def evaluate(c: IntArray, x: FloatArray, h: FloatArray, clear: BoolArray) -> CellValues:
         return parallel_rules(part, pi[c], pj[c], x, h, clear)[1]
 
-    res = branch_and_bound(np.arange(K), lo, hi, K, evaluate, keep=keep)
+    res = branch_and_bound(np.arange(K), lo, hi, K, evaluate, keep=keep,
+                           cost=1 if part.convex else len(part.P))
     return pi, pj, res
 
 
@@ -184,6 +185,6 @@ def contact_intervals(part: Part, E1: IntArray, E2: IntArray, S: FloatArray) -> 
             return parallel_rules(part, E1[ids], E2[ids], X, np.zeros_like(X))[1].feasible
 
         E = E1 if k == 0 else E2
-        out[:, k] = feasible_range(ok, S[:, k], np.full(len(E1), part.R), part.ell[E] - part.R,
-                                   INTERVAL_STEPS, INTERVAL_BISECTIONS)
+        out[:, k] = feasible_range(ok, S[:, k], np.full(len(E1), part.inset),
+                                   part.ell[E] - part.inset, INTERVAL_STEPS, INTERVAL_BISECTIONS)
     return out

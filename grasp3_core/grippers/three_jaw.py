@@ -120,6 +120,8 @@ def candidate_triples(part: Part) -> Triples:
     eidx = np.concatenate((order, order, order))
     usable = part.ell >= 2 * part.R
     rows: list[IntArray] = []
+    los: list[FloatArray] = []
+    his: list[FloatArray] = []
     for i in range(n):
         if not usable[i]:
             continue
@@ -130,17 +132,28 @@ def candidate_triples(part: Part) -> Triples:
             win.append(w[(w > i) & usable[w]])
         if not len(win[0]) or not len(win[1]):
             continue
-        jj = np.repeat(win[0], len(win[1]))
-        kk = np.tile(win[1], len(win[0]))
-        keep = jj != kk
-        rows.append(np.column_stack((np.full(keep.sum(), i), jj[keep], kk[keep])))
+        # the cones: theta in phi_k - gamma_k +/- a for every tip k (arcs narrower than pi)
+        d1 = _wrap(phi[win[0]] - _GAMMA[1] - phi[i])
+        d2 = _wrap(phi[win[1]] - _GAMMA[2] - phi[i])
+        lo1, hi1 = np.maximum(-a, d1 - a), np.minimum(a, d1 + a)
+        o2 = np.argsort(d2)
+        d2s = d2[o2]
+        k0 = np.searchsorted(d2s, lo1 - a, side='right')
+        k1 = np.searchsorted(d2s, hi1 + a, side='left')
+        cnt = np.maximum(k1 - k0, 0)
+        if not cnt.sum():
+            continue
+        jj = np.repeat(np.arange(len(win[0])), cnt)
+        kk = o2[np.concatenate([np.arange(x, y) for x, y in zip(k0, k1) if y > x])]
+        keep = win[0][jj] != win[1][kk]
+        jj, kk = jj[keep], kk[keep]
+        rows.append(np.column_stack((np.full(len(jj), i), win[0][jj], win[1][kk])))
+        los.append(np.maximum(lo1[jj], d2[kk] - a))
+        his.append(np.minimum(hi1[jj], d2[kk] + a))
     E: IntArray = (np.concatenate(rows) if rows else np.zeros((0, 3))).astype(np.intp)
-    # the cones: theta in phi_k - gamma_k +/- a for every k (arcs narrower than pi)
+    lo = np.concatenate(los) if los else np.zeros(0)
+    hi = np.concatenate(his) if his else np.zeros(0)
     ref = phi[E[:, 0]]
-    d1 = _wrap(phi[E[:, 1]] - _GAMMA[1] - ref)
-    d2 = _wrap(phi[E[:, 2]] - _GAMMA[2] - ref)
-    lo = np.maximum.reduce([np.full(len(E), -a), d1 - a, d2 - a])
-    hi = np.minimum.reduce([np.full(len(E), a), d1 + a, d2 + a])
     ok = lo < hi
     E, ref, lo, hi = E[ok], ref[ok], lo[ok], hi[ok]
     # D(theta) = sum_m cof_m cos(theta + gamma_m - angle(n_m)) = rho cos(theta - theta0)
@@ -160,10 +173,10 @@ def candidate_triples(part: Part) -> Triples:
     psi = np.arccos(np.clip(r0 / part.rad_hi, 0.0, 1.0))
     good &= r0 <= part.rad_hi
     mid = ref + 0.5 * (lo + hi)
-    w = 0.5 * (hi - lo)
+    half = 0.5 * (hi - lo)
     delta = _wrap(theta0 - mid)
-    plo = np.maximum(-w, delta - psi) + mid - theta0               # phi range
-    phi_hi = np.minimum(w, delta + psi) + mid - theta0
+    plo = np.maximum(-half, delta - psi) + mid - theta0            # phi range
+    phi_hi = np.minimum(half, delta + psi) + mid - theta0
     good &= plo < phi_hi
     plo, phi_hi = _wrap(plo), _wrap(phi_hi)
     tlo, thi = np.tan(plo), np.tan(phi_hi)
@@ -179,7 +192,7 @@ def candidate_triples(part: Part) -> Triples:
     s0 = np.einsum('kmj,kmj->km', T.Q - part.A[T.E], tvec)
     s1 = np.einsum('kmj,kmj->km', T.V, tvec)
     ell = part.ell[T.E]
-    lo_s, hi_s = part.R - s0, ell - part.R - s0
+    lo_s, hi_s = part.inset - s0, ell - part.inset - s0
     with np.errstate(divide='ignore', invalid='ignore'):
         a_ = np.where(s1 > 0, lo_s / s1, np.where(s1 < 0, hi_s / s1, -np.inf))
         b_ = np.where(s1 > 0, hi_s / s1, np.where(s1 < 0, lo_s / s1, np.inf))
@@ -205,7 +218,7 @@ def three_jaw_rules(part: Part, T: Triples, tau: FloatArray, h: FloatArray,
     N = part.N[T.E]
     s = np.einsum('kmj,kmj->km', p - part.A[T.E], part.T[T.E])
     ell = part.ell[T.E]
-    edge = np.minimum(s - part.R, ell - part.R - s)               # (B, 3)
+    edge = np.minimum(s - part.inset, ell - part.inset - s)       # (B, 3)
     cross = np.abs(N[..., 0] * U[..., 1] - N[..., 1] * U[..., 0])
     cone = part.a - np.arctan2(cross, -np.einsum('kmj,kmj->km', N, U))
     vlen = np.linalg.norm(T.V, axis=2)                             # (B, 3)
@@ -253,7 +266,8 @@ def search_three_jaw(part: Part, keep: int) -> tuple[Triples, SearchResult]:
     def evaluate(c: IntArray, x: FloatArray, h: FloatArray, clear: BoolArray) -> CellValues:
         return three_jaw_rules(part, T.subset(c), x[:, 0], h[:, 0], clear)[1]
 
-    res = branch_and_bound(np.arange(K), T.lo[:, None], T.hi[:, None], K, evaluate, keep=keep)
+    res = branch_and_bound(np.arange(K), T.lo[:, None], T.hi[:, None], K, evaluate, keep=keep,
+                           cost=1 if part.convex else len(part.P))
     return T, res
 
 

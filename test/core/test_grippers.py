@@ -56,7 +56,7 @@ CHECK = {'parallel': check_parallel, 'three-jaw': check_three_jaw}
 
 
 def _options(hand, **kw):
-    base = dict(hand=hand, mu=0.5, max_opening=1.6, max_radius=1.0)
+    base = {'hand': hand, 'mu': 0.5, 'max_opening': 1.6, 'max_radius': 1.0}
     base.update(kw)
     return GripperOptions(**base)
 

@@ -39,11 +39,13 @@ maximising the residual radius ``rho_con = cos(alpha_max / 2)``.
 False
 """
 
-from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidKeepOutError,
-                     InvalidParameterError, InvalidPolygonError, MalformedVerticesError,
-                     NonFiniteCoordinateError, NonPlanarError, OutlineError, RepeatedVertexError,
-                     SelfIntersectionError, TooFewVerticesError, TooManyVerticesError,
-                     UnknownAlgorithmError, ZeroAreaError)
+from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidGripperError,
+                     InvalidKeepOutError, InvalidParameterError, InvalidPolygonError,
+                     MalformedVerticesError, NonFiniteCoordinateError, NonPlanarError,
+                     OutlineError, RepeatedVertexError, SelfIntersectionError,
+                     TooFewVerticesError, TooManyVerticesError, UnknownAlgorithmError,
+                     UnknownHandError, ZeroAreaError)
+from .grippers import GripperGrasp, GripperOptions, GripperPlan, HANDS, plan_gripper
 from .outline import extract_outline, Outline
 from .plan import DEFAULT_MAX_GRASPS, Plan, plan, PlanOptions
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
@@ -54,12 +56,13 @@ from .solve import ALGORITHMS, DEFAULT_ALGORITHM, solve
 __all__ = [
     'ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_GRASPS', 'DEFAULT_MAX_VERTICES',
     'DEFAULT_PART',
-    'Grasp3Error', 'GraspResult', 'InputFormatError', 'InvalidCenterError',
+    'Grasp3Error', 'GraspResult', 'GripperGrasp', 'GripperOptions', 'GripperPlan', 'HANDS',
+    'InputFormatError', 'InvalidCenterError', 'InvalidGripperError',
     'InvalidKeepOutError', 'InvalidParameterError', 'InvalidPolygonError', 'Plan', 'PlanOptions',
     'MalformedVerticesError', 'NonFiniteCoordinateError', 'NonPlanarError', 'Outline',
     'OutlineError', 'Polygon',
     'RepeatedVertexError', 'SelfIntersectionError', 'TooFewVerticesError',
-    'TooManyVerticesError', 'UnknownAlgorithmError', 'ZeroAreaError', 'extract_outline', 'plan',
-    'solve',
+    'TooManyVerticesError', 'UnknownAlgorithmError', 'UnknownHandError', 'ZeroAreaError',
+    'extract_outline', 'plan', 'plan_gripper', 'solve',
     'validate_polygon',
 ]

@@ -52,6 +52,8 @@ __all__ = [
     'InvalidCenterError',
     'InvalidKeepOutError',
     'OutlineError',
+    'InvalidGripperError',
+    'UnknownHandError',
 ]
 
 
@@ -121,3 +123,11 @@ class InvalidKeepOutError(InvalidPolygonError):
 
 class OutlineError(Grasp3Error, ValueError):
     """Points from which no outline can be extracted (too few, no object above the table)."""
+
+
+class InvalidGripperError(InvalidParameterError):
+    """A gripper parameter grasp3 cannot use (``mu <= 0``, an opening or radius range, ...)."""
+
+
+class UnknownHandError(InvalidParameterError):
+    """A hand name that is not one of :data:`grasp3_core.grippers.HANDS`."""

@@ -105,7 +105,9 @@ def feasible_sites(polygon: Polygon, keep_out: Sequence[npt.ArrayLike] = (),
         raise InvalidKeepOutError(
             f'finger radius must be a finite number >= 0, got {plain(finger_radius)}')
     edges = polygon.slabs()
-    R = radius / polygon.scale
+    # Local units (part radius 1): no edge is longer than 2, so any R above 1 keeps no site;
+    # capping it keeps lo + R and hi - R finite for a huge finger radius.
+    R = min(radius / polygon.scale, 3.0)
     lo = edges.lo + R
     hi = edges.hi - R
     point = np.abs(hi - lo) <= POINT_SITE_TOL

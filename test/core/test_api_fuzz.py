@@ -146,3 +146,11 @@ def test_bad_vertices_are_malformed(v):
 def test_bad_options_name_the_option(kw, match):
     with pytest.raises(Grasp3Error, match=match):
         plan(BASE, PlanOptions(**kw))
+
+
+@pytest.mark.parametrize('radius', [1e308, 1e200, 1e16])
+def test_a_huge_finger_radius_leaves_no_site_and_no_warning(radius):
+    with warnings.catch_warnings():
+        warnings.simplefilter('error')
+        p = plan(BASE, PlanOptions(finger_radius=radius))
+    assert not p.best.feasible and p.best.stats['sites'] == 0

@@ -10,3 +10,9 @@
     plan_timeout: 10.0          # [s] a plan running longer is stopped: 'timed out'
     worker_memory_mb: 2048      # [MiB] memory limit of each worker (RLIMIT_DATA), >= 256
     max_grasps: 1000            # most grasps a top_k / all_optimal listing returns ('truncated')
+    cloud_enabled: false        # subscribe to cloud (sensor_msgs/PointCloud2), publish outline
+    cloud_plane: [0.0, 0.0, 0.0, 0.0]   # support plane [a, b, c, d]; all zero: fit the table
+    cloud_noise: 0.0            # [m] noise standard deviation of the points; 0: estimated
+    cloud_hull: concave         # outline hull: 'concave' (the silhouette) or 'convex'
+    cloud_max_points: 20000     # most points the outline extraction keeps (grid downsampling)
+    cloud_point_limit: 1000000  # clouds with more points (width x height) are refused

@@ -36,6 +36,10 @@ Interface (names relative to the node's namespace; docs/ros.md has all of it):
   ``qos_overrides./<topic>.subscription.*`` parameters): the latest polygon is planned,
   stale ones still waiting are dropped; results go to ``grasp`` and ``grasp_markers``;
 - publishes ``grasp`` and ``grasp_markers``: reliable, transient local, depth 1 (latched);
+- with ``cloud_enabled``, subscribes ``cloud`` (``sensor_msgs/msg/PointCloud2``, QoS as
+  ``polygon``): the outline is extracted and planned in one worker task, in the topic path's
+  latest-only slot (shared with ``polygon``); it goes to ``outline`` (``PolygonStamped``,
+  latched), the grasp to ``grasp`` and ``grasp_markers``, in the cloud's frame;
 - serves ``plan_grasp`` (``grasp3/srv/PlanGrasp``) and the action ``plan_grasp``
   (``grasp3/action/PlanGrasp``: the same request as a goal, with feedback and cancel).
 
@@ -64,10 +68,12 @@ from geometry_msgs.msg import PolygonStamped
 from grasp3.action import PlanGrasp as PlanGraspAction
 from grasp3.msg import Grasp
 from grasp3.srv import PlanGrasp
-from grasp3_core import Grasp3Error, Plan, plan
+from grasp3_core import Grasp3Error, Plan, plan, PlanOptions
 from grasp3_core.runner import Outcome, Runner, Task
+from grasp3_core.runner.tasks import plan_points
+from grasp3_ros.cloud import read_xyz
 from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, plan_options_from_request,
-                                    planar_polygon_from_msg)
+                                    planar_polygon_from_msg, polygon_msg_from_points)
 from grasp3_ros.markers import grasp_markers
 from grasp3_ros.params import declare_parameters, ParameterError, settings_of
 import rclpy
@@ -80,6 +86,7 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, qos_profile_services_def
                        QoSProfile, ReliabilityPolicy)
 from rclpy.qos_overriding_options import QoSOverridingOptions
 from rclpy.signals import SignalHandlerOptions
+from sensor_msgs.msg import PointCloud2
 from visualization_msgs.msg import MarkerArray
 
 __all__ = ['LATCHED_QOS', 'POLYGON_QOS', 'SHUTDOWN_MESSAGE', 'BoundedCallbackGroup',
@@ -165,6 +172,19 @@ class _Job:
         self.task: Task[Plan] | None = None
 
 
+class _CloudJob:
+    """One cloud: its points, extraction and plan options; the plane once extracted."""
+
+    def __init__(self, cloud: PointCloud2, points: Any, extract: dict, options: Any,
+                 settings: Any) -> None:
+        self.header = cloud.header
+        self.points, self.extract, self.options, self.settings = (points, extract, options,
+                                                                  settings)
+        self.plane: Any = None
+        self.keep_out: list = []
+        self.task: Task[Any] | None = None
+
+
 def failed_grasp(header: Any = None) -> Grasp:
     """Return the ``grasp`` of a failed answer: nothing computed, so every float is NaN."""
     g = Grasp()
@@ -205,6 +225,13 @@ class Grasp3Node(Node):
             PolygonStamped, 'polygon', self._on_polygon, POLYGON_QOS,
             callback_group=MutuallyExclusiveCallbackGroup(),
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
+        self._outline_pub = None
+        if settings.cloud_enabled:
+            self._outline_pub = self.create_publisher(PolygonStamped, 'outline', LATCHED_QOS)
+            self.create_subscription(
+                PointCloud2, 'cloud', self._topic_offer, POLYGON_QOS,
+                callback_group=MutuallyExclusiveCallbackGroup(),
+                qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._service_group = BoundedCallbackGroup(settings.workers)
         self.create_service(
             PlanGrasp, 'plan_grasp', self._on_plan_grasp, qos_profile=SERVICE_QOS,
@@ -214,10 +241,12 @@ class Grasp3Node(Node):
             self, PlanGraspAction, 'plan_grasp', execute_callback=self._execute_goal,
             goal_callback=self._on_goal, cancel_callback=self._on_cancel,
             callback_group=ReentrantCallbackGroup())
+        clouds = (' and clouds from ' + self.resolve_topic_name('cloud')
+                  if settings.cloud_enabled else '')
         self.get_logger().info(
-            'ready: planning polygons from %s, service and action %s, %d workers' % (
-                self.resolve_topic_name('polygon'), self.resolve_service_name('plan_grasp'),
-                settings.workers))
+            'ready: planning polygons from %s%s, service and action %s, %d workers' % (
+                self.resolve_topic_name('polygon'), clouds,
+                self.resolve_service_name('plan_grasp'), settings.workers))
 
     @property
     def executor_threads(self) -> int:
@@ -236,9 +265,31 @@ class Grasp3Node(Node):
             tolerance=settings.planarity_tolerance, max_grasps=settings.max_grasps)
         return _Job(polygon, plane, options, keep_out, settings)
 
-    def _submit(self, job: _Job) -> Task[Plan]:
-        job.task = self._runner.submit(plan, job.plane.xy, job.options,
-                                       timeout=job.settings.plan_timeout,
+    def _prepare_cloud(self, cloud: PointCloud2) -> _CloudJob:
+        """Read a cloud's points (the extraction and the plan run in the worker)."""
+        if not cloud.header.frame_id:
+            raise _Refused('cloud header.frame_id is empty: say which frame its points are '
+                           'in (tf and RViz cannot place a result without one)')
+        settings = settings_of(self)
+        points = read_xyz(cloud, settings.cloud_point_limit)
+        if len(points) < 3:
+            raise _Refused(f'cloud has {len(points)} finite points of '
+                           f'{cloud.width * cloud.height} (an outline needs 3)')
+        extract = {'plane': list(settings.cloud_plane) if any(settings.cloud_plane) else None,
+                   'noise': settings.cloud_noise or None, 'hull': settings.cloud_hull,
+                   'max_points': settings.cloud_max_points,
+                   'max_vertices': settings.max_vertices}
+        options = PlanOptions(algorithm=settings.algorithm, max_vertices=settings.max_vertices,
+                              max_grasps=settings.max_grasps)
+        return _CloudJob(cloud, points, extract, options, settings)
+
+    def _submit(self, job: Any) -> Task[Any]:
+        if isinstance(job, _CloudJob):
+            fn: Callable[..., Any] = plan_points
+            args: tuple = (job.points, job.extract, job.options)
+        else:
+            fn, args = plan, (job.plane.xy, job.options)
+        job.task = self._runner.submit(fn, *args, timeout=job.settings.plan_timeout,
                                        memory_mb=job.settings.worker_memory_mb)
         return job.task
 
@@ -273,67 +324,83 @@ class Grasp3Node(Node):
         for note in outcome.warnings:
             self.get_logger().debug(f'plan warning: {note}')
 
-    def _publish(self, grasp: Grasp, markers: MarkerArray | None) -> None:
+    def _publish(self, grasp: Grasp, markers: MarkerArray | None,
+                 outline: PolygonStamped | None = None) -> None:
         with self._publish_lock:
             if self._published_closed:
                 return
+            if outline is not None and self._outline_pub is not None:
+                self._outline_pub.publish(outline)
             self._grasp_pub.publish(grasp)
             if markers is not None:
                 self._marker_pub.publish(markers)
 
-    # -- the topic: the latest polygon only
+    # -- the topics: the latest polygon or cloud only
     def _on_polygon(self, polygon: PolygonStamped) -> None:
         with self._latest_lock:
             self._latest = polygon
+        self._topic_offer(polygon)
+
+    def _topic_offer(self, message: PolygonStamped | PointCloud2) -> None:
+        """Make ``message`` (polygon or cloud) the next one planned; start if idle."""
         with self._topic_lock:
             if self._topic_next is not None:
                 self.dropped += 1
-            self._topic_next = polygon
+            self._topic_next = message
             if self._topic_busy:
                 return
             self._topic_busy = True
         self._topic_start()
 
     def _topic_start(self) -> None:
-        """Plan the pending topic polygon, if any (else the topic path goes idle)."""
+        """Plan the pending topic polygon or cloud, if any (else the topic path goes idle)."""
         while True:
             with self._topic_lock:
                 polygon, self._topic_next = self._topic_next, None
                 if polygon is None or self._closing.is_set():
                     self._topic_busy = False
                     return
+            cloud = isinstance(polygon, PointCloud2)
+            what = 'cloud' if cloud else 'polygon'
             try:
-                job = self._prepare(polygon, None)
+                job = self._prepare_cloud(polygon) if cloud else self._prepare(polygon, None)
             except (Grasp3Error, _Refused) as exc:
-                self.get_logger().warning(f'polygon not planned: {exc}',
+                self.get_logger().warning(f'{what} not planned: {exc}',
                                           throttle_duration_sec=TOPIC_WARNING_PERIOD)
                 continue
             except Exception:   # noqa: BLE001 -- a bug must not take the node down
-                self.get_logger().error('polygon not planned, internal error:\n'
+                self.get_logger().error(f'{what} not planned, internal error:\n'
                                         + traceback.format_exc())
                 continue
 
-            def done(task: Task[Plan], job: _Job = job) -> None:
+            def done(task: Task[Any], job: Any = job) -> None:
                 self._topic_done(job)
             self._submit(job).add_done_callback(done)
             return
 
-    def _topic_done(self, job: _Job) -> None:
-        """Publish a topic plan's result (in a runner thread), then plan the next polygon."""
+    def _topic_done(self, job: Any) -> None:
+        """Publish a topic plan's result (in a runner thread), then plan the next message."""
+        what = 'cloud' if isinstance(job, _CloudJob) else 'polygon'
         try:
             assert job.task is not None and job.task.outcome is not None
             outcome = job.task.outcome
             self._log_warnings(outcome)
             if outcome.ok and not self._closing.is_set():
                 assert outcome.value is not None
-                grasp, _, markers = self._messages(job, outcome.value, True)
-                self._publish(grasp, markers)
+                result, outline = outcome.value, None
+                if isinstance(job, _CloudJob):
+                    extracted, result = result
+                    job.plane = extracted.plane
+                    outline = polygon_msg_from_points(extracted.plane.points)
+                    outline.header = job.header
+                grasp, _, markers = self._messages(job, result, True)
+                self._publish(grasp, markers, outline)
             elif not self._closing.is_set():
                 self.get_logger().warning(
-                    f'polygon not planned: {self._failure_message(outcome, job)}',
+                    f'{what} not planned: {self._failure_message(outcome, job)}',
                     throttle_duration_sec=TOPIC_WARNING_PERIOD)
         except Exception:   # noqa: BLE001
-            self.get_logger().error('polygon not planned, internal error:\n'
+            self.get_logger().error(f'{what} not planned, internal error:\n'
                                     + traceback.format_exc())
         finally:
             self._topic_start()

@@ -35,20 +35,24 @@ prints the reason) and the old value stays. At start-up (a params file, ``-p``) 
 ends the node with one line, ``grasp3_node: error: parameter planarity_tolerance must be a
 double, got integer 1``, and exit status 2: types are strict, as ``ros2 param set`` is (write
 ``1.0`` for a double). The defaults equal ``config/grasp3.yaml``; docs/ros.md has the table.
+``cloud_enabled`` (it switches the cloud path on) is start-up only too, like ``workers``.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+import math
 from typing import Any
 
 from grasp3_core import ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS
+from grasp3_core.outline import DEFAULT_MAX_POINTS, MAX_INPUT_POINTS
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
 from rclpy.parameter import Parameter
 
-__all__ = ['DEFAULTS', 'LIMITS', 'MIN_WORKER_MEMORY_MB', 'ParameterError', 'READ_ONLY', 'Settings',
-           'check_parameters', 'declare_parameters', 'problem_of', 'settings_of']
+__all__ = ['CLOUD_HULLS', 'DEFAULTS', 'LIMITS', 'MIN_WORKER_MEMORY_MB', 'ParameterError',
+           'READ_ONLY', 'Settings', 'check_parameters', 'declare_parameters', 'problem_of',
+           'settings_of']
 
 #: Smallest ``worker_memory_mb``: an idle worker with its imports takes about 53 MiB of
 #: ``VmData`` (what RLIMIT_DATA counts), 86 MiB after a plan with keep-outs and friction
@@ -66,7 +70,17 @@ DEFAULTS: dict[str, Any] = {
     'plan_timeout': 10.0,
     'worker_memory_mb': 2048,
     'max_grasps': DEFAULT_MAX_GRASPS,
+    # The cloud path (docs/ros.md, "Point clouds").
+    'cloud_enabled': False,
+    'cloud_plane': [0.0, 0.0, 0.0, 0.0],     # all zero: fit the table in the cloud
+    'cloud_noise': 0.0,                      # 0: estimated from the cloud
+    'cloud_hull': 'concave',
+    'cloud_max_points': DEFAULT_MAX_POINTS,
+    'cloud_point_limit': 1_000_000,
 }
+
+#: Hull types of ``cloud_hull`` (:func:`grasp3_core.extract_outline`'s ``hull``).
+CLOUD_HULLS = ('concave', 'convex')
 
 #: Closed ranges of the numeric parameters.
 LIMITS: dict[str, tuple[Any, Any]] = {
@@ -77,10 +91,13 @@ LIMITS: dict[str, tuple[Any, Any]] = {
     'plan_timeout': (0.01, 3600.0),
     'worker_memory_mb': (MIN_WORKER_MEMORY_MB, 1_048_576),
     'max_grasps': (1, 100_000),
+    'cloud_noise': (0.0, 1.0),
+    'cloud_max_points': (100, 1_000_000),
+    'cloud_point_limit': (3, MAX_INPUT_POINTS),
 }
 
 #: Parameters fixed at start-up (read only).
-READ_ONLY = frozenset({'workers'})
+READ_ONLY = frozenset({'workers', 'cloud_enabled'})
 
 _DESCRIPTIONS = {
     'algorithm': "solver: 'sweep' (the paper's O(n^2 log n) arrangement sweep) or 'brute' "
@@ -96,6 +113,14 @@ _DESCRIPTIONS = {
                          'is answered "ran out of memory"'),
     'max_grasps': 'most grasps one top_k / all_optimal listing returns; a longer one is cut '
                   'and the message says "truncated"',
+    'cloud_enabled': 'subscribe to cloud (sensor_msgs/PointCloud2) and publish outline '
+                     '(start-up only)',
+    'cloud_plane': 'support plane [a, b, c, d] (a x + b y + c z + d = 0, cloud frame) of clouds '
+                   'of the object alone; all zero: fit the table in the cloud (RANSAC)',
+    'cloud_noise': 'noise standard deviation of the cloud points [m]; 0: estimated',
+    'cloud_hull': "outline hull: 'concave' (the silhouette) or 'convex'",
+    'cloud_max_points': 'most points the outline extraction keeps (grid downsampling above)',
+    'cloud_point_limit': 'clouds with more points (width x height) are refused',
 }
 
 _TYPE_NAMES = {
@@ -124,12 +149,23 @@ class Settings:
     plan_timeout: float
     worker_memory_mb: int
     max_grasps: int
+    cloud_enabled: bool
+    cloud_plane: tuple[float, ...]
+    cloud_noise: float
+    cloud_hull: str
+    cloud_max_points: int
+    cloud_point_limit: int
 
 
 def _descriptor(name: str) -> ParameterDescriptor:
     d = ParameterDescriptor(description=_DESCRIPTIONS[name], read_only=name in READ_ONLY)
     if name == 'algorithm':
         d.additional_constraints = f"one of: {', '.join(ALGORITHMS)}"
+    elif name == 'cloud_hull':
+        d.additional_constraints = f"one of: {', '.join(CLOUD_HULLS)}"
+    elif name == 'cloud_plane':
+        d.additional_constraints = ('4 finite numbers, [0, 0, 0, 0] or with (a, b, c) not all '
+                                    'zero')
     elif name in LIMITS:
         lo, hi = LIMITS[name]
         if isinstance(DEFAULTS[name], int):
@@ -169,6 +205,14 @@ def problem_of(name: str, value: Any) -> str | None:
                 f'got {_TYPE_NAMES[got]} {_plain(value)}')
     if name == 'algorithm' and value not in ALGORITHMS:
         return f"parameter algorithm must be one of {', '.join(ALGORITHMS)}, got {value!r}"
+    if name == 'cloud_hull' and value not in CLOUD_HULLS:
+        return f"parameter cloud_hull must be one of {', '.join(CLOUD_HULLS)}, got {value!r}"
+    if name == 'cloud_plane':
+        plane = [float(v) for v in value]
+        if (len(plane) != 4 or not all(math.isfinite(v) for v in plane)
+                or (any(plane) and not any(plane[:3]))):
+            return ('parameter cloud_plane must be 4 finite numbers [a, b, c, d] with (a, b, c) '
+                    f'not all zero, or all zero (fit the table), got {_plain(value)}')
     if name in LIMITS:
         lo, hi = LIMITS[name]
         if not lo <= value <= hi:
@@ -222,4 +266,5 @@ def declare_parameters(node: Any) -> Settings:
 def settings_of(node: Any) -> Settings:
     """Return the node's current parameter values."""
     values = {p.name: p.value for p in node.get_parameters(list(DEFAULTS))}
+    values['cloud_plane'] = tuple(float(v) for v in values['cloud_plane'])
     return Settings(**values)

@@ -33,6 +33,7 @@ The launch arguments:
   namespace      namespace of the node (default: none)
   params_file    parameters file (default: share/grasp3/config/grasp3.yaml)
   polygon_topic  topic the node subscribes to for polygons (default: polygon)
+  cloud_topic    topic of its point clouds, with the parameter cloud_enabled (default: cloud)
   log_level      the node's log level: debug, info, warn, error, fatal (default: info)
   use_sim_time   use the /clock topic as time source (default: false)
   rviz           also start rviz2 with share/grasp3/rviz/grasp3.rviz, in the node's namespace,
@@ -88,6 +89,10 @@ def generate_launch_description() -> LaunchDescription:
             'polygon_topic', default_value='polygon',
             description='Topic of the input polygons (geometry_msgs/msg/PolygonStamped)'),
         DeclareLaunchArgument(
+            'cloud_topic', default_value='cloud',
+            description='Topic of the input point clouds (sensor_msgs/msg/PointCloud2; '
+                        'with the parameter cloud_enabled: true)'),
+        DeclareLaunchArgument(
             'log_level', default_value='info',
             description='Log level of the node: debug, info, warn, error or fatal'),
         DeclareLaunchArgument(
@@ -106,7 +111,8 @@ def generate_launch_description() -> LaunchDescription:
             namespace=LaunchConfiguration('namespace'),
             parameters=[LaunchConfiguration('params_file'),
                         {'use_sim_time': LaunchConfiguration('use_sim_time')}],
-            remappings=[('polygon', LaunchConfiguration('polygon_topic'))],
+            remappings=[('polygon', LaunchConfiguration('polygon_topic')),
+                        ('cloud', LaunchConfiguration('cloud_topic'))],
             arguments=['--ros-args', '--log-level', LaunchConfiguration('log_level')],
             output='screen',
             # A pty only for a terminal: piped into a file, the log has no colour escapes.

@@ -47,7 +47,8 @@ from grasp3_ros.node import LATCHED_QOS
 import numpy as np
 import pytest
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from ros_support import call, NodeProcess, plan as plan_service, plan_client, spin_until
+from ros_support import (call, matrix_of_quaternion, NodeProcess, plan as plan_service,
+                         plan_client, spin_until)
 from sensor_msgs.msg import PointCloud2
 from visualization_msgs.msg import MarkerArray
 
@@ -112,8 +113,14 @@ def publish_cloud(node, grasp3, cloud, qos=10, attempts=20):
 
 
 def camera_cloud(part='pentagon', frame='camera', seed=0, **kwargs):
-    """(n, 3) points of ``part``'s top face (and the table) in the camera frame."""
-    args = {'n': 10_000, 'noise': NOISE, 'table': True, 'outliers': 50, 'nans': 200,
+    """
+    Make (n, 3) points of ``part``'s top face (and the table) in the camera frame.
+
+    About 10,000 points, 240 KB in a message: the node's subscription is best effort, and
+    DDS drops a large best-effort sample whenever one of its fragments is lost, which a busy
+    machine does often with clouds of megabytes (docs/ros.md).
+    """
+    args = {'n': 5000, 'noise': NOISE, 'table': True, 'outliers': 50, 'nans': 200,
             'rotation': ROTATION, 'shift': SHIFT, 'seed': seed}
     args.update(kwargs)
     return clouds.top_face_cloud(clouds.PARTS[part], **args)
@@ -143,6 +150,9 @@ def check_result(cloud, outline, grasp, markers, part, extract=EXTRACT):
         p = np.array([pose.position.x, pose.position.y, pose.position.z])
         t = np.dot(p - a, b - a) / np.dot(b - a, b - a)
         assert 0 < t < 1 and np.linalg.norm(a + t * (b - a) - p) < 1e-5
+        # z axis: the support's normal, away from the table (within the fit's tilt).
+        z = matrix_of_quaternion(pose.orientation)[:, 2]
+        assert np.dot(z, ROTATION[:, 2]) > 0.999
     # The claims of docs/inputs.md against the true part.
     truth = clouds.PARTS[part]
     assert clouds.hausdorff(truth, in_part_frame(published)) <= 4 * NOISE + 8 * local.spacing
@@ -159,10 +169,10 @@ def test_a_cloud_on_the_table_yields_its_outline_and_a_grasp(client_node, cloud_
 
 def test_an_organized_big_endian_cloud_with_nans_from_a_best_effort_publisher(
         client_node, cloud_node):
-    P = camera_cloud('triangle', seed=1, nans=2000)
+    P = camera_cloud('triangle', seed=1, nans=1000)
     height = 60
     P = P[:len(P) // height * height]
-    cloud = xyz_cloud(P, frame_id='camera_b', height=height, datatype=FLOAT64,
+    cloud = xyz_cloud(P, frame_id='camera_b', height=height, datatype=FLOAT64, extra=False,
                       row_padding=8, big_endian=True)
     assert cloud.height == height and np.isnan(P).any()
     outline, grasp, markers = publish_cloud(client_node, cloud_node, cloud, qos=BEST_EFFORT)
@@ -204,10 +214,10 @@ def test_bad_clouds_are_logged_and_the_node_keeps_serving(client_node, cloud_nod
                  QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
                             durability=DurabilityPolicy.TRANSIENT_LOCAL))
     publisher = client_node.create_publisher(PointCloud2, cloud_node.name('cloud'), 10)
-    no_z = xyz_cloud(camera_cloud(), frame_id='bad')
+    no_z = xyz_cloud(camera_cloud(n=1000), frame_id='bad')
     no_z.fields = [f for f in no_z.fields if f.name != 'z'] + [
         PointField(name='intensity', offset=8, datatype=7, count=1)]
-    short = xyz_cloud(camera_cloud(), frame_id='bad')
+    short = xyz_cloud(camera_cloud(n=1000), frame_id='bad')
     short.data = bytes(short.data)[:-1]
     huge = PointCloud2(height=2000, width=1000, point_step=16, row_step=16_000,
                        fields=list(short.fields))

@@ -125,6 +125,16 @@ def _gap(A: Any, a: int, b: int) -> Any:   # pragma: no cover - compiled
 
 
 @_jit
+def _heap_move(hg: Any, ha: Any, hb: Any, hd: Any, src: int,
+               dst: int) -> None:   # pragma: no cover - compiled
+    """Copy heap entry ``src`` (gap and its pair's keys and step) to slot ``dst``."""
+    hg[dst] = hg[src]
+    ha[dst] = ha[src]
+    hb[dst] = hb[src]
+    hd[dst] = hd[src]
+
+
+@_jit
 def _heap_push(hg: Any, ha: Any, hb: Any, hd: Any, size: int, g: float, a: int, b: int,
                d: int) -> int:   # pragma: no cover - compiled
     i = size
@@ -132,10 +142,7 @@ def _heap_push(hg: Any, ha: Any, hb: Any, hd: Any, size: int, g: float, a: int, 
         p = (i - 1) // 2
         if hg[p] >= g:
             break
-        hg[i] = hg[p]
-        ha[i] = ha[p]
-        hb[i] = hb[p]
-        hd[i] = hd[p]
+        _heap_move(hg, ha, hb, hd, p, i)
         i = p
     hg[i] = g
     ha[i] = a
@@ -157,10 +164,7 @@ def _heap_pop(hg: Any, ha: Any, hb: Any, hd: Any, size: int) -> int:  # pragma: 
             c += 1
         if hg[c] <= g:
             break
-        hg[i] = hg[c]
-        ha[i] = ha[c]
-        hb[i] = hb[c]
-        hd[i] = hd[c]
+        _heap_move(hg, ha, hb, hd, c, i)
         i = c
     if size > 0:
         hg[i] = g

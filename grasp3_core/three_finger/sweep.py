@@ -529,6 +529,15 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
         batch *= 8
 
 
+def _join(active: ActiveSet, members: list[set[int] | None], key: int, e: int) -> None:
+    """Add site e to the active set under its direction key (the walk's insertion)."""
+    active.add(key)
+    mk = members[key]
+    if mk is None:
+        mk = members[key] = set()
+    mk.add(e)
+
+
 def _walk_python(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
     """
     Walk the zones with the amortised threshold test, in plain Python (the reference).
@@ -555,12 +564,7 @@ def _walk_python(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
             active = ActiveSet(K)
             members: list[set[int] | None] = [None] * K
             for e in sidx[sptr[r]:sptr[r + 1]]:
-                ke = keys[e]
-                active.add(ke)
-                mk = members[ke]
-                if mk is None:
-                    mk = members[ke] = set()
-                mk.add(e)
+                _join(active, members, keys[e], e)
             for e in seq:
                 if e >= n:                       # deletion: rho~ cannot improve
                     e -= n
@@ -571,11 +575,7 @@ def _walk_python(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
                     mk.discard(e)
                     continue
                 ke = keys[e]
-                active.add(ke)
-                mk = members[ke]
-                if mk is None:
-                    mk = members[ke] = set()
-                mk.add(e)
+                _join(active, members, ke, e)
                 theta = A[ke]
                 while ip + 1 < nth:              # threshold tests, increasing radius
                     G = TH[ip + 1] + _GAP_EPS

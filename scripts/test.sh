@@ -55,7 +55,13 @@ else
 fi
 echo "test: ROS_DOMAIN_ID=$ROS_DOMAIN_ID ROS_AUTOMATIC_DISCOVERY_RANGE=$ROS_AUTOMATIC_DISCOVERY_RANGE"
 status=0
-"$root/.venv/bin/python" -m pytest -q test "$@" || status=$?
+# One pytest-xdist worker per core (at most 4; GRASP3_TEST_WORKERS=0 runs serially), a test file
+# per worker at a time so that a module's node process is started once.
+workers="${GRASP3_TEST_WORKERS:-$(nproc 2>/dev/null || echo 1)}"
+[ "$workers" -gt 4 ] && workers=4
+parallel=()
+[ "$workers" -gt 1 ] && parallel=(-n "$workers" --dist loadfile)
+"$root/.venv/bin/python" -m pytest -q "${parallel[@]}" test "$@" || status=$?
 if [ "$status" -eq 5 ]; then
   echo "test: error: pytest collected no tests" >&2
 fi

@@ -56,6 +56,11 @@ import uuid
 import pytest
 
 os.environ.setdefault('ROS_DOMAIN_ID', str(random.randint(1, 101)))
+if os.environ.get('PYTEST_XDIST_WORKER', '').startswith('gw'):
+    # pytest-xdist (scripts/test.sh runs one worker per core): a domain per worker, so that
+    # parallel test processes never see each other's nodes (ids 1..101 are all valid).
+    _worker = int(os.environ['PYTEST_XDIST_WORKER'][2:])
+    os.environ['ROS_DOMAIN_ID'] = str((int(os.environ['ROS_DOMAIN_ID']) + _worker) % 101 + 1)
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 REPO = Path(__file__).resolve().parents[2]

@@ -325,8 +325,9 @@ def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float) -> Iterator[np.nda
     The largest gap of a triple is the arc between two of its members with
     the third beyond it: enumerate those *limiting pairs* (p, q), arc
     ``A[q] - A[p]`` in the band (q up to one turn past p), then the thirds r
-    whose two other gaps do not exceed the arc.  A triple with two equal
-    largest gaps is listed twice; callers deduplicate.  Pairs are generated
+    whose two other gaps do not exceed the arc.  A triple with two or three
+    equal largest gaps is listed once, at the limiting pair of smallest first
+    position that lists it (:func:`_listed`).  Pairs are generated
     in blocks of p, so memory stays bounded by the chunk size.
     """
     A = index.sorted
@@ -365,8 +366,30 @@ def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float) -> Iterator[np.nda
             q3 = np.repeat(qq[s0:s1], cc)
             r3 = np.repeat(r0[s0:s1], cc) + (
                 np.arange(p3.size) - np.repeat(np.cumsum(cc) - cc, cc))
-            yield np.sort(index.order[np.column_stack((p3, q3 % n, r3 % n))], axis=1)
+            # each triple once: at the listing limiting pair of smallest first position
+            pq, pr = q3 % n, r3 % n
+            once = ~((pq < p3) & _listed(A, A2, G_lo, G_hi, pq, r3 - n, p3))
+            once &= ~((pr < p3) & _listed(A, A2, G_lo, G_hi, pr, p3, q3))
+            p3, pq, pr = p3[once], pq[once], pr[once]
+            if p3.size:
+                yield np.sort(index.order[np.column_stack((p3, pq, pr))], axis=1)
             s0 = s1
+
+
+def _listed(A: np.ndarray, A2: np.ndarray, G_lo: float, G_hi: float, p: np.ndarray,
+            q: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """
+    Whether :func:`_band_chunks` lists third r at limiting pair (p, q), elementwise.
+
+    ``p`` in [0, n), ``p < q < r < p + n`` (positions in the doubled sorted angles ``A2``):
+    the listing's ``searchsorted`` bounds, as the same float expressions compared.
+    """
+    Ap, Aq, Ar = A[p], A2[q], A2[r]
+    arc = Aq - Ap
+    out: np.ndarray = ((Aq >= Ap + G_lo - _ANGLE_EPS) & (Aq <= Ap + G_hi + _ANGLE_EPS)
+                       & (Ar >= Ap + TWO_PI - arc - _ANGLE_EPS)
+                       & (Ar <= Aq + arc + _ANGLE_EPS))
+    return out
 
 
 def best_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,

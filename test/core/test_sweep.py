@@ -205,3 +205,42 @@ def test_nearly_parallel_edges_meet_far_away_and_the_grasp_still_verifies(V):
         assert res.feasible
         pg.verify_grasp(V, res)
         assert np.hypot(*(res.center - V.mean(axis=0))) > 10 * np.ptp(V, axis=0).max()
+
+
+def test_band_listing_holds_each_triple_of_the_band_once():
+    """The band listing: every triple with alpha_max in the band, none far outside, each once."""
+    from itertools import combinations
+
+    from grasp3_core.geometry.metrics import alpha_max_of_angles
+    from grasp3_core.three_finger.triples import _band_chunks, AngleIndex
+    from grasp3_core.tolerances import ANGLE_EPS
+    rng = np.random.default_rng(20261216)
+    listed = 0
+    for trial in range(120):
+        n = int(rng.integers(3, 24))
+        kind = trial % 4    # free angles, the 6 lattice directions, 12 directions + noise
+        if kind == 0:
+            ang = rng.uniform(0, 2 * np.pi, n)
+        elif kind == 1:
+            ang = (rng.integers(0, 6, n) * np.pi / 3) % (2 * np.pi)
+        elif kind == 2:
+            ang = (rng.integers(0, 12, n) * np.pi / 6 + rng.normal(0, 1e-13, n)) % (2 * np.pi)
+        else:
+            ang = np.repeat(rng.uniform(0, 2 * np.pi, (n + 2) // 3), 3)[:n]
+        if trial % 2:       # around the exact ties at 120 degrees
+            lo, hi = 2 * np.pi / 3 - 1e-9, 2 * np.pi / 3 + float(rng.choice([1e-9, 0.3]))
+        else:
+            lo = float(rng.uniform(2 * np.pi / 3 - 0.1, np.pi))
+            hi = lo + float(rng.choice([0.0, 1e-9, 0.01, 0.5, 2.0]))
+        chunks = list(_band_chunks(AngleIndex(ang), lo, hi))
+        got = np.concatenate(chunks) if chunks else np.zeros((0, 3), dtype=int)
+        assert len({tuple(t) for t in got.tolist()}) == len(got)            # each once
+        every = np.array(list(combinations(range(n), 3)), dtype=int).reshape(-1, 3)
+        alpha = alpha_max_of_angles(*ang[every].T)
+        slack = 8 * ANGLE_EPS
+        inside = {tuple(t) for t in every[(alpha >= lo + slack) & (alpha <= hi - slack)]}
+        near = {tuple(t) for t in every[(alpha >= lo - slack) & (alpha <= hi + slack)]}
+        mine = {tuple(t) for t in got.tolist()}
+        assert inside <= mine <= near
+        listed += len(got)
+    assert listed > 5000

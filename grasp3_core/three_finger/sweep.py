@@ -88,9 +88,9 @@ _CHUNK = 1 << 18      # crossings generated per chunk of lines
 #: about 2 us per crossing, the compiled one about 0.3 us (break-even near 260,000).
 _COMPILED_MIN_EVENTS = 250_000
 #: From this many triples in the tie-break's band 'auto' values it compiled (about 15-40 ns per
-#: triple instead of about 0.4 us per listed triple in numpy, which lists a triple with equal
-#: largest gaps up to 3 times), loading numba if needed (about 0.45 s).
-_COMPILED_MIN_BAND = 300_000
+#: triple instead of about 0.5 us per triple in numpy), loading numba if needed (about 0.45 s:
+#: break-even near 900,000 triples).
+_COMPILED_MIN_BAND = 1_000_000
 #: Bounds on how far the compiled band's ``rho_con`` and radius may differ from the
 #: reference's values (the same arithmetic; a few ulps): margins of its filters.
 _RHO_MARGIN = RHO_TIE / 8

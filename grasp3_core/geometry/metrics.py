@@ -68,16 +68,27 @@ def gaps_of_angles(a: npt.ArrayLike, b: npt.ArrayLike, c: npt.ArrayLike) -> Floa
     Returns an array of shape (..., 3): the gaps between consecutive angles
     in counter-clockwise order; they sum to 2*pi.
     """
-    t = np.sort(np.stack(np.broadcast_arrays(a, b, c), axis=-1) % TWO_PI, axis=-1)
-    out: FloatArray = np.stack((t[..., 1] - t[..., 0], t[..., 2] - t[..., 1],
-                                TWO_PI - (t[..., 2] - t[..., 0])), axis=-1)
+    lo, mid, hi = _sorted3(a, b, c)
+    out: FloatArray = np.stack((mid - lo, hi - mid, TWO_PI - (hi - lo)), axis=-1)
     return out
 
 
 def alpha_max_of_angles(a: npt.ArrayLike, b: npt.ArrayLike, c: npt.ArrayLike) -> FloatArray:
     """Largest angular gap between three directions (radians, in [2*pi/3, 2*pi])."""
-    out: FloatArray = gaps_of_angles(a, b, c).max(axis=-1)
+    lo, mid, hi = _sorted3(a, b, c)
+    out: FloatArray = np.maximum(np.maximum(mid - lo, hi - mid), TWO_PI - (hi - lo))
     return out
+
+
+def _sorted3(a: npt.ArrayLike, b: npt.ArrayLike,
+             c: npt.ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Reduce the three angles to [0, 2*pi) and sort them elementwise: (min, median, max)."""
+    x = np.asarray(a, dtype=float) % TWO_PI
+    y = np.asarray(b, dtype=float) % TWO_PI
+    z = np.asarray(c, dtype=float) % TWO_PI
+    lo_xy, hi_xy = np.minimum(x, y), np.maximum(x, y)
+    return (np.minimum(lo_xy, z), np.maximum(lo_xy, np.minimum(hi_xy, z)),
+            np.maximum(hi_xy, z))
 
 
 def rho_con_of_alpha(alpha_max: npt.ArrayLike) -> FloatArray:

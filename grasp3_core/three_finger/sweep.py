@@ -99,8 +99,8 @@ _TRIPLES_PER_CROSSING = {'compiled': 0.1, 'python': 2.0}
 
 
 def _budget(n: int) -> int:
-    """Most triples the shortcut may test without a walk estimate: O(n^2)."""
-    return max(4096, 2 * n * n)
+    """Most triples the shortcut may test: O(n^2), whatever the walk would cost."""
+    return max(4096, 3 * n * n)
 
 
 def _clusters(values: np.ndarray, eps: float) -> tuple[np.ndarray, np.ndarray]:
@@ -382,6 +382,9 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
         lines = _Lines(slabs)
         impl = _predict_kernel(kernel, lines.crossings())
         budget = max(16 * n, int(lines.crossings() * _TRIPLES_PER_CROSSING[impl]))
+        # the ties at the least possible alpha_max (2 pi / 3): when the optimum is there the
+        # walk lists them too, for the tie-break (lattice-direction parts: about n^3 / 108)
+        budget += index.count_within(_MIN_ALPHA + _BAND_SLACK)
         found = _shortcut(slabs, index, st, min(budget, _budget(n)))
         if found is not None:
             st['path'] = 'shortcut'

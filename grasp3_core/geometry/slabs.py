@@ -250,34 +250,37 @@ def slab_triple_fit(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike,
     chosen as the best-conditioned of the three.
     """
     ia, ja, ka = np.asarray(i), np.asarray(j), np.asarray(k)
-    u = slabs.u
-    cij = np.abs(u[ia, 0] * u[ja, 1] - u[ia, 1] * u[ja, 0])
-    cjk = np.abs(u[ja, 0] * u[ka, 1] - u[ja, 1] * u[ka, 0])
-    cki = np.abs(u[ka, 0] * u[ia, 1] - u[ka, 1] * u[ia, 0])
+    ux, uy = slabs.u[:, 0], slabs.u[:, 1]
+    xi, yi, xj, yj, xk, yk = ux[ia], uy[ia], ux[ja], uy[ja], ux[ka], uy[ka]
+    cij = np.abs(xi * yj - yi * xj)
+    cjk = np.abs(xj * yk - yj * xk)
+    cki = np.abs(xk * yi - yk * xi)
     # rotate (i, j, k) so that the first two are the least parallel pair
     use_jk = (cjk > cij) & (cjk >= cki)
     use_ki = (cki > cij) & (cki > cjk)
     a = np.where(use_jk, ja, np.where(use_ki, ka, ia))
     b = np.where(use_jk, ka, np.where(use_ki, ia, ja))
     c = np.where(use_jk, ia, np.where(use_ki, ja, ka))
-    ua, ub, uc = u[a], u[b], u[c]
-    det = ua[..., 0] * ub[..., 1] - ua[..., 1] * ub[..., 0]
-    alpha = (uc[..., 0] * ub[..., 1] - uc[..., 1] * ub[..., 0]) / det
-    beta = (ua[..., 0] * uc[..., 1] - ua[..., 1] * uc[..., 0]) / det
+    xa, ya, xb, yb, xc, yc = ux[a], uy[a], ux[b], uy[b], ux[c], uy[c]
+    det = xa * yb - ya * xb
+    alpha = (xc * yb - yc * xb) / det
+    beta = (xa * yc - ya * xc) / det
     mid, h = slabs.mid, slabs.half_width
+    ha, hb, hc = h[a], h[b], h[c]
+    abs_a, abs_b = np.abs(alpha), np.abs(beta)
     centre = alpha * mid[a] + beta * mid[b]
-    H = np.abs(alpha) * h[a] + np.abs(beta) * h[b] + h[c]
-    wa, wb, wc = (h[a] > 0), (h[b] > 0), (h[c] > 0)
+    H = abs_a * ha + abs_b * hb + hc
+    wa, wb, wc = (ha > 0), (hb > 0), (hc > 0)
     slack = H - np.abs(centre - mid[c])
-    weight = np.abs(alpha) * wa + np.abs(beta) * wb + 1.0 * wc
+    weight = abs_a * wa + abs_b * wb + 1.0 * wc
     points_only = ~(weight > 0)
     concurrent = slack >= -SLAB_TOL
     with np.errstate(divide='ignore', invalid='ignore'):
         r = np.where(points_only, np.where(concurrent, 0.0, -1.0),
                      slack / np.where(points_only, 1.0, weight))
     big = np.inf
-    cap = np.minimum(np.minimum(np.where(wa, h[a], big), np.where(wb, h[b], big)),
-                     np.where(wc, h[c], big))
+    cap = np.minimum(np.minimum(np.where(wa, ha, big), np.where(wb, hb, big)),
+                     np.where(wc, hc, big))
     radius: FloatArray = np.minimum(r, cap)
     feasible: BoolArray = np.where(points_only, concurrent, radius > SLAB_TOL)
     return SlabFit(radius=radius, feasible=feasible)

@@ -35,10 +35,16 @@ The ``grasp3`` command line: reads files, prints JSON and text, draws plots.
                 [--max-vertices N] [--keep-out FILE] [--finger-radius R]
                 [--center=X,Y] [--all] [--eps E] [--top K] [--max-grasps N]
                 [--mu MU] [--torque-length L]
+    grasp3 plan [FILE] --gripper parallel|three-jaw [--mu MU] [--finger-radius R]
+                [--min-opening W] [--max-opening W] [--min-radius R] [--max-radius R]
+                [--top K] [--max-grasps N] [--json] [--plot OUT.png|OUT.svg]
     grasp3 --version
 
 ``FILE`` holds a polygon as JSON, GeoJSON or WKT (see :mod:`grasp3_core.polygon.parsing`);
 ``-`` reads standard input; no ``FILE`` plans the embedded default part.
+``--gripper`` plans a parallel-jaw or centric three-jaw gripper instead of three point
+fingers (:func:`grasp3_core.plan_gripper`; the CLI and its JSON: docs/grippers.md,
+"CLI and JSON").
 
 Exit status: 0 when a plan was made (also when the polygon has no force-closure
 grasp: ``feasible`` is then false), 2 for bad input or usage, with exactly one
@@ -59,6 +65,8 @@ from typing import NoReturn, Sequence
 
 from grasp3_core._version import __version__
 from grasp3_core.errors import Grasp3Error, InputFormatError
+from grasp3_core.grippers import (check_gripper_options, DEFAULT_GRIPPER_MU, GripperOptions,
+                                  GripperPlan, HANDS, plan_gripper)
 from grasp3_core.plan import ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS, plan, PlanOptions
 from grasp3_core.polygon import DEFAULT_MAX_VERTICES, validate_polygon
 from grasp3_core.polygon.default_part import DEFAULT_PART
@@ -68,6 +76,7 @@ from grasp3_core.result import GraspResult
 from .batch import add_batch_parser, run_batch
 from .files import file_errors
 from .formats import add_input_arguments, handles, read_part
+from .plot_gripper import HAND_NAMES
 
 __all__ = ['main', 'EXIT_OK', 'EXIT_ERROR']
 
@@ -135,10 +144,13 @@ def _build_parser() -> argparse.ArgumentParser:
                         f'("truncated": true) (default {DEFAULT_MAX_GRASPS})')
     v.add_argument('--top', type=_positive_int, default=0, metavar='K',
                    help='also list the K best distinct edge triples in "grasps"')
-    v.add_argument('--mu', type=_positive, metavar='MU',
-                   help='friction coefficient: report the closure quality with friction')
+    v.add_argument('--mu', type=_number, metavar='MU',
+                   help='friction coefficient (> 0): report the closure quality with '
+                        "friction; with --gripper: the fingertips' friction "
+                        f'(default {DEFAULT_GRIPPER_MU:g})')
     v.add_argument('--torque-length', type=_positive, default=1.0, metavar='L',
                    help='with --mu: torques are divided by L (default 1, polygon units)')
+    _add_gripper_arguments(plan)
     add_input_arguments(plan)
     add_batch_parser(sub, _batch_options)
     return parser
@@ -151,6 +163,44 @@ def _batch_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--max-vertices', type=_vertex_limit, default=DEFAULT_MAX_VERTICES,
                         metavar='N', help='reject polygons with more than N vertices')
     add_input_arguments(parser)
+
+
+#: Gripper-only options: (dest, flag, the hand they belong to; None: both).
+_GRIPPER_ONLY = (('min_opening', '--min-opening', 'parallel'),
+                 ('max_opening', '--max-opening', 'parallel'),
+                 ('min_radius', '--min-radius', 'three-jaw'),
+                 ('max_radius', '--max-radius', 'three-jaw'))
+#: Three-finger options of ``grasp3 plan`` a gripper refuses: (dest, flag, their default).
+_THREE_FINGER_ONLY = (('algorithm', '--algorithm', DEFAULT_ALGORITHM),
+                      ('keep_out', '--keep-out', None), ('center', '--center', None),
+                      ('all', '--all', False), ('eps', '--eps', 0.0),
+                      ('torque_length', '--torque-length', 1.0))
+
+
+def _add_gripper_arguments(parser: argparse.ArgumentParser) -> None:
+    """
+    Add ``--gripper`` and the gripper-only options (lengths in polygon units).
+
+    Their values are only parsed as finite numbers here: ranges and order are checked by
+    :func:`~grasp3_core.grippers.check_gripper_options`, whose message the CLI prints.
+    """
+    d = GripperOptions()
+    g = parser.add_argument_group('grippers (paper VI.E; docs/grippers.md)')
+    g.add_argument('--gripper', choices=HANDS,
+                   help='plan this gripper instead of three point fingers: a parallel-jaw or '
+                        'a centric three-jaw gripper (uses --mu, --finger-radius, --top, '
+                        '--max-grasps)')
+    g.add_argument('--min-opening', type=_number, metavar='W',
+                   help=f'parallel: the contacts are at least W apart (default {d.min_opening:g})')
+    g.add_argument('--max-opening', type=_number, metavar='W',
+                   help='parallel: the jaws open W wide and the contacts are at most W apart '
+                        f'(default {d.max_opening:g})')
+    g.add_argument('--min-radius', type=_number, metavar='R',
+                   help='three-jaw: the tips close to radius at least R '
+                        f'(default {d.min_radius:g})')
+    g.add_argument('--max-radius', type=_number, metavar='R',
+                   help='three-jaw: the tips open to radius R and close at most there '
+                        f'(default {d.max_radius:g})')
 
 
 def _number(text: str) -> float:
@@ -285,10 +335,8 @@ def _read_keep_out(path: str | None) -> list:
         raise type(exc)(f'{label}: {exc}') from None
 
 
-def _plan(args: argparse.Namespace) -> int:
-    if args.plot is not None:
-        from .plot import check_plot_path
-        check_plot_path(args.plot)
+def _read_polygon(args: argparse.Namespace):
+    """Return ``(part, label, polygon)`` of FILE, '-' or the default part (any format)."""
     part = read_part(args.file, args, max_vertices=args.max_vertices) \
         if handles(args.file) else None
     label, vertices = (part.label, part.vertices) if part else _read_input(args.file)
@@ -298,6 +346,19 @@ def _plan(args: argparse.Namespace) -> int:
         polygon = validate_polygon(vertices, max_vertices=args.max_vertices)
     except Grasp3Error as exc:
         raise type(exc)(f'{label}: {exc}') from None
+    return part, label, polygon
+
+
+def _plan(args: argparse.Namespace) -> int:
+    if args.gripper is not None:
+        return _plan_gripper(args)
+    _refuse_gripper_only(args)
+    if args.mu is not None and args.mu <= 0:
+        raise _UsageError(f'argument --mu: must be > 0, got {args.mu:g}')
+    if args.plot is not None:
+        from .plot import check_plot_path
+        check_plot_path(args.plot)
+    part, label, polygon = _read_polygon(args)
     if (args.eps or 0) > 0 and not args.all:
         raise _UsageError('--eps goes with --all')
     options = PlanOptions(
@@ -328,6 +389,114 @@ def _plan(args: argparse.Namespace) -> int:
         print(f'plot written to {args.plot}')
     sys.stdout.flush()
     return EXIT_OK
+
+
+def _refuse_gripper_only(args: argparse.Namespace) -> None:
+    """Refuse a gripper-only option given without ``--gripper``."""
+    for dest, flag, hand in _GRIPPER_ONLY:
+        if getattr(args, dest, None) is not None:
+            raise _UsageError(f'{flag} goes with --gripper {hand}')
+
+
+def _gripper_options(args: argparse.Namespace) -> GripperOptions:
+    """
+    Return the checked :class:`GripperOptions` of ``--gripper`` and its options.
+
+    Refuses (``_UsageError``) a three-finger option away from its default and an option of
+    the other hand; bad values raise the core's :class:`Grasp3Error` (its one-line message).
+    """
+    hand = args.gripper
+    for dest, flag, default in _THREE_FINGER_ONLY:
+        if hasattr(args, dest) and getattr(args, dest) != default:
+            raise _UsageError(f'{flag} is a three-finger option: it does not apply to '
+                              f'--gripper {hand}')
+    for dest, flag, owner in _GRIPPER_ONLY:
+        if getattr(args, dest, None) is not None and owner != hand:
+            raise _UsageError(f'{flag} goes with --gripper {owner}, not --gripper {hand}')
+    ranges = {dest: getattr(args, dest) for dest, _, _ in _GRIPPER_ONLY
+              if getattr(args, dest, None) is not None}
+    options = GripperOptions(
+        hand=hand, mu=DEFAULT_GRIPPER_MU if args.mu is None else args.mu,
+        finger_radius=args.finger_radius, top=getattr(args, 'top', 0),
+        max_grasps=getattr(args, 'max_grasps', DEFAULT_MAX_GRASPS),
+        max_vertices=args.max_vertices, **ranges)
+    check_gripper_options(options)
+    return options
+
+
+def _plan_gripper(args: argparse.Namespace) -> int:
+    """Run ``grasp3 plan --gripper HAND``: the same inputs and outputs as three fingers."""
+    options = _gripper_options(args)
+    if args.plot is not None:
+        from .plot import check_plot_path
+        check_plot_path(args.plot)
+    part, label, polygon = _read_polygon(args)
+    start = time.perf_counter()
+    result = plan_gripper(polygon, options)
+    elapsed = time.perf_counter() - start
+    if args.plot is not None:
+        from .plot_gripper import plot_gripper
+        plot_gripper(result, polygon.vertices, args.plot)
+    if args.json:
+        out = result.to_dict()
+        out['time_s'] = elapsed
+        if part is not None:
+            out['source'] = part.info()
+        print(json.dumps(out))
+    else:
+        print(format_gripper_summary(result, label, elapsed))
+        if args.plot is not None:
+            print(f'plot written to {args.plot}')
+    sys.stdout.flush()
+    return EXIT_OK
+
+
+def format_gripper_summary(p: GripperPlan, label: str, elapsed: float) -> str:
+    """Format the human-readable report of ``grasp3 plan --gripper`` (without --json)."""
+    o = p.options
+    name = HAND_NAMES[o.hand]
+    lines = [f'{label}: {p.n_vertices} vertices, {name} gripper, mu {_g(o.mu)}, '
+             f'planned in {elapsed * 1e3:.3g} ms']
+    certified = ('certified true (epsilon within 1e-9 of the optimum)' if p.certified else
+                 f'certified false (work bound hit: a better grasp may exist, by at most '
+                 f'{_g(p.gap)} in epsilon)')
+    g = p.best
+    if g is None:
+        lines.append(f'no {name} grasp: no contacts meet every rule (friction cones, '
+                     f'{"opening" if o.hand == "parallel" else "radius"} range, edge '
+                     'interiors, clear approach)')
+        lines.append(f'feasible false, epsilon 0, {certified}')
+        return '\n'.join(lines)
+    lines.append(f'{name} grasp on edges {", ".join(map(str, g.edges))}')
+    lines.append(f'  epsilon   {_g(g.epsilon)}   (dimensionless; > 0: force closure)')
+    if o.hand == 'parallel':
+        lines.append(f'  opening   {_g(g.opening)}   (distance of the contacts; the jaws open '
+                     f'{_g(o.max_opening)})')
+    else:
+        lines.append(f'  opening   {_g(g.opening)}   (radius of the tips; they open to '
+                     f'{_g(o.max_radius)})')
+    x, y = g.position
+    lines.append(f'  pose      position ({_g(x)}, {_g(y)}), yaw {_g(g.yaw)} rad '
+                 f'({math.degrees(g.yaw):.4g} deg)')
+    lines.append(f'  {certified}')
+    if g.theta_arc is not None:
+        lo, hi = g.theta_arc
+        rho = 'none' if g.rho_con is None else _g(g.rho_con)
+        lines.append(f'  yaw arc   [{_g(lo)}, {_g(hi)}] rad, centre shift '
+                     f'{_g(g.center_shift or 0.0)}, rho_con {rho}')
+    lines.append('  jaw  edge  contact (x, y)            closing direction      margin [rad]')
+    for k, (e, c, d, m) in enumerate(zip(g.edges, g.contacts, g.closing, g.margins)):
+        contact = f'({_g(c[0])}, {_g(c[1])})'
+        closing = f'({_g(d[0])}, {_g(d[1])})'
+        lines.append(f'  {k + 1:<3}  {e:<4}  {contact:<24}  {closing:<21}  {_g(m)}')
+    if o.top:
+        cut = ' (cut at --max-grasps)' if p.truncated else ''
+        lines.append(f'{len(p.grasps)} listed grasp(s), best first{cut}:')
+        for k, h in enumerate(p.grasps):
+            lines.append(f'  {k + 1:<3} edges {", ".join(map(str, h.edges)):<14} '
+                         f'epsilon {_g(h.epsilon):<10} opening {_g(h.opening):<10} '
+                         f'robustness {_g(h.robustness)}')
+    return '\n'.join(lines)
 
 
 def _format_extras(p) -> str:

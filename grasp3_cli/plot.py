@@ -52,7 +52,8 @@ from grasp3_core.polygon import validate_polygon
 from grasp3_core.result import GraspResult
 import numpy as np
 
-__all__ = ['PLOT_FORMATS', 'PlotError', 'check_plot_path', 'plot_grasp']
+__all__ = ['PLOT_FORMATS', 'PlotError', 'check_plot_path', 'draw_outline', 'frame_axes',
+           'plot_grasp', 'save_figure']
 
 #: File extensions :func:`plot_grasp` can write.
 PLOT_FORMATS = ('png', 'svg')
@@ -128,6 +129,11 @@ def plot_grasp(result: GraspResult, path) -> None:
     else:
         fig.suptitle(f'no force-closure grasp ({result.n_vertices} vertices): '
                      '$\\rho_{con}$ = 0', fontsize=12)
+    save_figure(fig, path, fmt)
+
+
+def save_figure(fig, path, fmt: str) -> None:
+    """Write ``fig`` to ``path`` in format ``fmt``; an I/O failure is a :class:`PlotError`."""
     try:
         fig.savefig(os.fspath(path), format=fmt, dpi=130, bbox_inches='tight', pad_inches=0.15)
     except OSError as exc:
@@ -140,8 +146,13 @@ def _inner_normals(V: np.ndarray) -> np.ndarray:
     return inner_normals(V, validate_polygon(V, max_vertices=len(V)).orientation)
 
 
-def _draw_part(ax, result: GraspResult) -> None:
-    V = np.asarray(result.vertices, dtype=float)
+def draw_outline(ax, V: np.ndarray, chosen) -> float:
+    """
+    Draw the polygon V (filled, its vertices, its edge indices); return its span.
+
+    Edge i (vertex i to i + 1, input order) is labelled just inside the part, in bold when
+    it is in ``chosen``; beyond ``_EDGE_LABEL_LIMIT`` edges only the chosen ones are.
+    """
     n = len(V)
     closed = np.vstack((V, V[:1]))
     span = float(np.ptp(V, axis=0).max())
@@ -149,7 +160,7 @@ def _draw_part(ax, result: GraspResult) -> None:
     ax.plot(closed[:, 0], closed[:, 1], color='#343a40', lw=1.4, zorder=2)
     ax.plot(V[:, 0], V[:, 1], 'o', color='#343a40', ms=2.5, zorder=2)
 
-    chosen = set(result.edges)
+    chosen = set(chosen)
     # labels just inside the part: the fingers come from outside
     inward = _inner_normals(V)
     mids = 0.5 * (V + np.roll(V, -1, axis=0))
@@ -161,6 +172,25 @@ def _draw_part(ax, result: GraspResult) -> None:
                 fontsize=8 if i not in chosen else 9,
                 color='#868e96' if i not in chosen else '#212529',
                 fontweight='bold' if i in chosen else 'normal')
+    return span
+
+
+def frame_axes(ax, pts: np.ndarray) -> None:
+    """Fit the view to the points ``pts`` with a margin: equal aspect, light grid."""
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    pad = 0.06 * float((hi - lo).max())
+    ax.set_xlim(lo[0] - pad, hi[0] + pad)
+    ax.set_ylim(lo[1] - pad, hi[1] + pad)
+    ax.set_aspect('equal', adjustable='box')
+    ax.grid(True, lw=0.4, color='#dee2e6')
+    ax.set_axisbelow(True)
+    ax.tick_params(labelsize=8)
+
+
+def _draw_part(ax, result: GraspResult) -> None:
+    V = np.asarray(result.vertices, dtype=float)
+    n = len(V)
+    span = draw_outline(ax, V, result.edges)
 
     if result.feasible:
         c = np.asarray(result.center, dtype=float)
@@ -183,14 +213,7 @@ def _draw_part(ax, result: GraspResult) -> None:
         pts = np.vstack((V, result.contacts - arrow * np.asarray(result.normals), c[None]))
     else:
         pts = V
-    lo, hi = pts.min(axis=0), pts.max(axis=0)
-    pad = 0.06 * float((hi - lo).max())
-    ax.set_xlim(lo[0] - pad, hi[0] + pad)
-    ax.set_ylim(lo[1] - pad, hi[1] + pad)
-    ax.set_aspect('equal', adjustable='box')
-    ax.grid(True, lw=0.4, color='#dee2e6')
-    ax.set_axisbelow(True)
-    ax.tick_params(labelsize=8)
+    frame_axes(ax, pts)
     ax.set_title(f'part ({n} vertices): contacts, inward normals, centre', fontsize=10)
     if result.feasible:
         ax.legend(loc='upper center', bbox_to_anchor=(0.5, -0.06), ncol=2, fontsize=8,

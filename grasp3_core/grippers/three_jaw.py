@@ -302,12 +302,14 @@ def assemble_three_jaw(part: Part, T: Triples, params: FloatArray) -> list[Gripp
         rho = float(rho_con_of_alpha(alpha_max_of_angles(*normal_angles(N)))) \
             if concurrent else None
         ends = np.stack([T.Q[b] + t * T.V[b] for t in arc[b]], axis=1)   # (3, 2, 2)
-        th = T.theta0[b] + np.arctan(arc[b]) + math.pi                   # yaw of jaw 1
+        yaw = float(_wrap(np.array(theta + math.pi)))
+        # yaw of jaw 1 over the arc, on the same 2 pi branch as the reported yaw
+        th = T.theta0[b] + np.arctan(arc[b]) + (yaw - theta)
         out.append(GripperGrasp(
             hand='three-jaw', edges=tuple(int(e) for e in E), contacts=poly.to_world(p),
             normals=N, closing=-U, epsilon=hull_quality(W), margins=margins['cone'][b],
             intervals=poly.to_world(ends), position=poly.to_world(c),
-            yaw=float(_wrap(np.array(theta + math.pi))), opening=r * poly.scale,
+            yaw=yaw, opening=r * poly.scale,
             robustness=shift * poly.scale, theta_arc=th, center_shift=shift * poly.scale,
             rho_con=rho))
     return out

@@ -33,6 +33,7 @@
 
     grasp3 batch PATH... [--list FILE] [--output OUT.jsonl] [--jobs N] [--timeout S]
                  [--memory-mb M] [--dask local|ADDRESS] [--no-progress] [plan and input options]
+                 [--gripper parallel|three-jaw [--mu MU] [--finger-radius R] [gripper ranges]]
 
 Each part (a file of any format ``grasp3 plan`` reads; a directory stands for its files, walked
 in sorted order) is read *and* planned in a worker process of :class:`grasp3_core.runner.Runner`
@@ -41,6 +42,9 @@ times out or runs out of memory is recorded with its status and message, and the
 on. One JSON line per part (``part``, ``status``, ``feasible``, ``rho_con``, ...) is appended
 to ``--output`` (or printed) as soon as it is done; parts already in the output are skipped,
 so an interrupted batch resumes where it stopped. A summary table goes to standard error.
+With ``--gripper`` every part is planned for that gripper instead (:func:`plan_gripper`; the
+record is ``GripperPlan.to_dict()`` with the same ``part``, ``status``, ... fields, the table
+summarises ``epsilon``; docs/grippers.md, "CLI and JSON").
 With ``--dask`` the parts go to a Dask cluster (``local``: a ``LocalCluster`` of ``--jobs``
 single-threaded worker processes; else a scheduler address), each Dask worker running them
 through a one-slot runner of its own, with the same bounds. docs/inputs.md has an example.
@@ -58,6 +62,7 @@ import time
 from typing import Any, Iterable, Iterator
 
 from grasp3_core.errors import Grasp3Error, InputFormatError
+from grasp3_core.grippers import GripperOptions, plan_gripper
 from grasp3_core.plan import plan, PlanOptions
 from grasp3_core.polygon.parsing import parse_polygon_text
 from grasp3_core.runner import Outcome, Runner
@@ -78,8 +83,9 @@ def plan_part(path: str, options: dict[str, Any]) -> dict[str, Any]:
     """
     Read and plan one part; return its JSON record (runs in a worker process).
 
-    ``options`` holds ``algorithm``, ``max_vertices`` and the input options. Raises the
-    reader's or the planner's :class:`~grasp3_core.errors.Grasp3Error` for a bad part.
+    ``options`` holds ``algorithm``, ``max_vertices``, the input options and ``gripper`` (a
+    checked :class:`GripperOptions`, or None for three fingers). Raises the reader's or the
+    planner's :class:`~grasp3_core.errors.Grasp3Error` for a bad part.
     """
     start = time.perf_counter()
     notes: list[str] = []
@@ -99,12 +105,15 @@ def plan_part(path: str, options: dict[str, Any]) -> dict[str, Any]:
         except InputFormatError as exc:
             raise InputFormatError(f'{path}: {exc}') from None
     read = time.perf_counter()
+    gripper: GripperOptions | None = options.get('gripper')
     try:
-        result = plan(vertices, PlanOptions(algorithm=options['algorithm'],
-                                            max_vertices=options['max_vertices'])).best
+        if gripper is not None:
+            out = plan_gripper(vertices, gripper).to_dict()
+        else:
+            out = plan(vertices, PlanOptions(algorithm=options['algorithm'],
+                                             max_vertices=options['max_vertices'])).best.to_dict()
     except Grasp3Error as exc:
         raise type(exc)(f'{path}: {exc}') from None
-    out = result.to_dict()
     out.update(part=path, status='ok', notes=notes, read_s=read - start,
                plan_s=time.perf_counter() - read)
     return out
@@ -209,13 +218,11 @@ def summarize(records: list[dict[str, Any]], wall: float) -> str:
     rows = [('parts', str(len(records))), ('planned', str(len(ok))),
             ('feasible', str(len(feasible))), ('no grasp', str(len(ok) - len(feasible)))]
     rows += [(f'failed: {k}', str(v)) for k, v in sorted(failed.items())]
-    if feasible:
-        rho = sorted(float(r['rho_con']) for r in feasible)
-
-        def q(f: float) -> str:
-            return f'{rho[min(len(rho) - 1, int(f * len(rho)))]:.4f}'
-        rows.append(('rho_con min/median/p90/max',
-                     f'{rho[0]:.4f} / {q(0.5)} / {q(0.9)} / {rho[-1]:.4f}'))
+    for key in ('rho_con', 'epsilon'):     # three fingers' records, grippers' (with 'hand')
+        values = sorted(float(r[key]) for r in feasible
+                        if (key == 'epsilon') == ('hand' in r))
+        if values:
+            rows.append((f'{key} min/median/p90/max', _quantiles(values)))
     times = [float(r.get('elapsed_s', 0.0)) for r in records]
     if times:
         rows.append(('time per part mean/max [s]',
@@ -223,6 +230,13 @@ def summarize(records: list[dict[str, Any]], wall: float) -> str:
     rows.append(('wall time [s]', f'{wall:.2f}'))
     width = max(len(k) for k, _ in rows)
     return '\n'.join(f'{k:<{width}}  {v}' for k, v in rows)
+
+
+def _quantiles(v: list[float]) -> str:
+    """Return ``min / median / p90 / max`` of the sorted values ``v``."""
+    def q(f: float) -> str:
+        return f'{v[min(len(v) - 1, int(f * len(v)))]:.4f}'
+    return f'{v[0]:.4f} / {q(0.5)} / {q(0.9)} / {v[-1]:.4f}'
 
 
 def _progress(total: int, enabled: bool):
@@ -236,8 +250,12 @@ def _progress(total: int, enabled: bool):
     return tqdm(total=total, unit='part', file=sys.stderr, disable=None)
 
 
-def run_batch(args: argparse.Namespace) -> int:
-    """Run ``grasp3 batch``; return the exit status (0: every part recorded)."""
+def run_batch(args: argparse.Namespace, gripper: GripperOptions | None = None) -> int:
+    """
+    Run ``grasp3 batch``; return the exit status (0: every part recorded).
+
+    ``gripper``: plan every part for this (checked) gripper instead of three fingers.
+    """
     paths = list(args.paths)
     if args.list is not None:
         try:
@@ -252,7 +270,8 @@ def run_batch(args: argparse.Namespace) -> int:
     seen = done_records(args.output)
     unique = list(dict.fromkeys(parts))
     todo = [p for p in unique if p not in seen]
-    options = {'algorithm': args.algorithm, 'max_vertices': args.max_vertices}
+    options: dict[str, Any] = {'algorithm': args.algorithm, 'max_vertices': args.max_vertices,
+                               'gripper': gripper}
     options.update({k: getattr(args, k) for k in _INPUT_OPTIONS})
     start = time.monotonic()
     bar = _progress(len(todo), not args.no_progress)

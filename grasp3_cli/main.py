@@ -162,6 +162,12 @@ def _batch_options(parser: argparse.ArgumentParser) -> None:
                         help=f'exact solver to use (default: {DEFAULT_ALGORITHM})')
     parser.add_argument('--max-vertices', type=_vertex_limit, default=DEFAULT_MAX_VERTICES,
                         metavar='N', help='reject polygons with more than N vertices')
+    _add_gripper_arguments(parser)
+    parser.add_argument('--mu', type=_number, metavar='MU',
+                        help=f"with --gripper: the fingertips' friction (default "
+                             f'{DEFAULT_GRIPPER_MU:g})')
+    parser.add_argument('--finger-radius', type=_number, metavar='R',
+                        help='with --gripper: the fingertip radius (default 0)')
     add_input_arguments(parser)
 
 
@@ -264,7 +270,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command is None:
             raise _UsageError('a command is required: plan or batch (see grasp3 --help)')
         if args.command == 'batch':
-            return run_batch(args)
+            return run_batch(args, _batch_gripper(args))
         return _plan(args)
     except _UsageError as exc:
         return _fail(str(exc))
@@ -422,6 +428,19 @@ def _gripper_options(args: argparse.Namespace) -> GripperOptions:
         max_vertices=args.max_vertices, **ranges)
     check_gripper_options(options)
     return options
+
+
+def _batch_gripper(args: argparse.Namespace) -> GripperOptions | None:
+    """Return the checked gripper of ``grasp3 batch --gripper``, None without it."""
+    if args.gripper is None:
+        _refuse_gripper_only(args)
+        for dest, flag in (('mu', '--mu'), ('finger_radius', '--finger-radius')):
+            if getattr(args, dest) is not None:
+                raise _UsageError(f'{flag} goes with --gripper in grasp3 batch')
+        return None
+    if args.finger_radius is None:
+        args.finger_radius = GripperOptions().finger_radius
+    return _gripper_options(args)
 
 
 def _plan_gripper(args: argparse.Namespace) -> int:

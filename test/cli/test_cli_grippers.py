@@ -333,3 +333,39 @@ def test_jaws_are_drawn_open_at_the_gripper_width(hand):
     g_r = plan_gripper(HEXAGON, o_r).best
     closed_r, _ = jaw_positions(g_r, o_r)
     assert np.allclose(closed_r, g_r.contacts - 0.002 * g_r.normals)   # the disk's centre
+
+
+# --- grasp3 batch --gripper -------------------------------------------------------------------
+
+def test_batch_plans_every_part_for_the_gripper(cli_in, tmp_path):
+    parts = {'hex.json': HEXAGON, 'tri.json': TRIANGLE, 'sq.json': SQUARE}
+    for name, V in parts.items():
+        write(tmp_path, name, V)
+    write(tmp_path, 'bad.json', [[0, 0], [1, 1]])
+    out = tmp_path / 'out.jsonl'
+    status, stdout, err = cli_in(['batch', str(tmp_path), '--gripper', 'three-jaw', '--mu', '0.6',
+                                  '--max-radius', '0.05', '--jobs', '1', '--output', str(out),
+                                  '--no-progress'])
+    assert status == 0, err
+    recs = {r['part']: r for r in map(json.loads, out.read_text().splitlines())}
+    assert len(recs) == 4
+    for name, V in parts.items():
+        rec = recs[str(tmp_path / name)]
+        assert rec['status'] == 'ok'
+        expected = _core(V, hand='three-jaw', mu=0.6, max_radius=0.05)
+        assert {k: rec[k] for k in expected} == expected
+    assert recs[str(tmp_path / 'bad.json')]['status'] == 'error'
+    assert 'epsilon min/median/p90/max' in err and 'rho_con' not in err
+
+
+@pytest.mark.parametrize('args, fragment', [
+    (['--mu', '0.3'], '--mu goes with --gripper in grasp3 batch'),
+    (['--finger-radius', '0.01'], '--finger-radius goes with --gripper in grasp3 batch'),
+    (['--max-opening', '0.1'], '--max-opening goes with --gripper parallel'),
+    (['--gripper', 'parallel', '--algorithm', 'brute'], '--algorithm is a three-finger option'),
+    (['--gripper', 'parallel', '--max-radius', '0.1'], '--max-radius goes with --gripper three'),
+    (['--gripper', 'parallel', '--mu', '0'], 'mu must be finite and > 0, got 0.0'),
+    (['--gripper', 'three-jaw', '--finger-radius', '-0.5'], 'finger_radius must be'),
+])
+def test_batch_refuses_what_does_not_apply(cli_in, args, fragment):
+    assert_one_error_line(*cli_in(['batch', 'parts', '--no-progress', *args]), fragment)

@@ -109,7 +109,8 @@ def _build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest='command', metavar='COMMAND', parser_class=_Parser)
     plan = sub.add_parser(
         'plan', help='plan the optimal grasp of a polygon',
-        description='Plan the optimal three-finger grasp of a simple polygon.',
+        description='Plan the optimal three-finger grasp of a simple polygon (with --gripper: '
+                    'the optimal parallel-jaw or centric three-jaw gripper grasp).',
         epilog='Exit status: 0 when a plan was made (also feasible: false), '
                '2 for bad input.')
     plan.add_argument(

@@ -172,7 +172,7 @@ def _batch_options(parser: argparse.ArgumentParser) -> None:
     add_input_arguments(parser)
 
 
-#: Gripper-only options: (dest, flag, the hand they belong to; None: both).
+#: Gripper-only options: (dest, flag, the hand they belong to).
 _GRIPPER_ONLY = (('min_opening', '--min-opening', 'parallel'),
                  ('max_opening', '--max-opening', 'parallel'),
                  ('min_radius', '--min-radius', 'three-jaw'),

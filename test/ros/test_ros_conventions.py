@@ -145,9 +145,9 @@ def test_launch_arguments_include_log_level_use_sim_time_and_rviz():
 
 
 def test_rviz_true_builds_and_skips_rviz_cleanly_without_rviz2(monkeypatch):
+    module = _launch_module()       # skips first without launch_ros (a fresh clone)
     from launch import LaunchContext
     from launch.actions import LogInfo
-    module = _launch_module()
     description = module.generate_launch_description()
     assert description.entities
     monkeypatch.setattr(module.shutil, 'which', lambda name: None)

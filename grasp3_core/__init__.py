@@ -45,6 +45,8 @@ from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidG
                      OutlineError, RepeatedVertexError, SelfIntersectionError,
                      TooFewVerticesError, TooManyVerticesError, UnknownAlgorithmError,
                      UnknownHandError, ZeroAreaError)
+from .errors import InvalidFixtureError
+from .fixtures import Fixture, FixtureOptions, FixturePlan, plan_fixture
 from .grippers import GripperGrasp, GripperOptions, GripperPlan, HANDS, plan_gripper
 from .outline import extract_outline, Outline
 from .plan import DEFAULT_MAX_GRASPS, Plan, plan, PlanOptions
@@ -65,4 +67,5 @@ __all__ = [
     'TooManyVerticesError', 'UnknownAlgorithmError', 'UnknownHandError', 'ZeroAreaError',
     'extract_outline', 'plan', 'plan_gripper', 'solve',
     'validate_polygon',
+    'Fixture', 'FixtureOptions', 'FixturePlan', 'InvalidFixtureError', 'plan_fixture',
 ]

@@ -54,6 +54,7 @@ __all__ = [
     'OutlineError',
     'InvalidGripperError',
     'UnknownHandError',
+    'InvalidFixtureError',
 ]
 
 
@@ -131,3 +132,7 @@ class InvalidGripperError(InvalidParameterError):
 
 class UnknownHandError(InvalidParameterError):
     """A hand name that is not one of :data:`grasp3_core.grippers.HANDS`."""
+
+
+class InvalidFixtureError(InvalidParameterError):
+    """A fixture parameter grasp3 cannot use (pitch, pin radius, plate, clamp travel, ...)."""

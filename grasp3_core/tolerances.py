@@ -54,6 +54,15 @@ __all__ = [
     'DIR_EPS',
     'EPSILON_CERTIFY',
     'EPSILON_TIE',
+    'FIXTURE_CLEAR_TOL',
+    'FIXTURE_EPSILON_MIN',
+    'FIXTURE_INSET',
+    'FIXTURE_MAX_WORK',
+    'FIXTURE_PARALLEL_TOL',
+    'FIXTURE_PLATE_MAX',
+    'FIXTURE_POSE_TOL',
+    'FIXTURE_PUSH_MIN',
+    'FIXTURE_ROOT_TOL',
     'FORCE_CLOSURE_EPS',
     'GAP_EPS',
     'GRIPPER_MAX_EVALUATIONS',
@@ -261,3 +270,46 @@ TORQUE_LENGTH_MAX_RELATIVE = 1e6
 #: Count.  Largest ``top`` request (the ROS field is a uint32); the listing itself is capped by
 #: ``max_grasps``.
 TOP_MAX = 2 ** 32 - 1
+
+# --- modular fixtures (grasp3_core.fixtures; docs/fixtures.md) ------------------------------
+
+#: Local units.  A locator's or the clamp tip's contact (the foot of its centre on the edge's
+#: line) stays at least this far inside the edge: edges are open, and at a vertex float64 cannot
+#: tell touching from missing.
+FIXTURE_INSET = 1e-9
+
+#: Local units.  A pin, the plunger or the clamp body overlaps the part's interior when its
+#: clearance from the boundary is below its radius by more than this (touching is allowed: a
+#: locator touches its own edge at exactly its radius).  Also the slack of "inside the plate"
+#: and of the plunger's travel range ``[0, T]``.
+FIXTURE_CLEAR_TOL = 1e-9
+
+#: Dimensionless (epsilon).  Four contacts hold the part in form closure when their epsilon
+#: exceeds this (epsilon > 0 up to rounding).
+FIXTURE_EPSILON_MIN = 1e-9
+
+#: Dimensionless (cross product of unit normals).  Three locator edges whose normals are all
+#: within this of parallel (or antiparallel) are skipped: with the clamp they have at most
+#: two force directions besides one, never form closure (docs/fixtures.md, "Poses").
+FIXTURE_PARALLEL_TOL = 1e-9
+
+#: Relative (times ``1 + |A| + |B| + |D|`` of the pose equation ``A cos + B sin = D``).  A root
+#: with ``|D| / hypot(A, B)`` this close to 1 is one (double) root; ``hypot(A, B)`` and ``|D|``
+#: both below it make a non-isolated family of poses (counted, then the plan is not
+#: complete).  Also the residual allowed of the third locator's line equation.
+FIXTURE_ROOT_TOL = 1e-12
+
+#: Radians.  Two poses of one fixture class whose angles differ by less are the same pose.
+FIXTURE_POSE_TOL = 1e-7
+
+#: Dimensionless (a dot product of unit vectors).  The plunger pushes into its edge: the
+#: plunger direction's component along the edge's inner normal exceeds this.
+FIXTURE_PUSH_MIN = 1e-9
+
+#: Count.  Largest plate side in holes (a 1000 x 1000 plate is 25 m at a 25 mm pitch).
+FIXTURE_PLATE_MAX = 1000
+
+#: Count.  Default work limit of one fixture search (hole pairs solved plus clamp placements
+#: tested); past it the search stops and reports ``complete = False`` (docs/fixtures.md,
+#: "Bounds").
+FIXTURE_MAX_WORK = 200_000_000

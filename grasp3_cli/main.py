@@ -67,6 +67,7 @@ from grasp3_core.result import GraspResult
 
 from .batch import add_batch_parser, run_batch
 from .files import file_errors
+from .fixture import add_fixture_parser
 from .formats import add_input_arguments, handles, read_part
 
 __all__ = ['main', 'EXIT_OK', 'EXIT_ERROR']
@@ -141,6 +142,7 @@ def _build_parser() -> argparse.ArgumentParser:
                    help='with --mu: torques are divided by L (default 1, polygon units)')
     add_input_arguments(plan)
     add_batch_parser(sub, _batch_options)
+    add_fixture_parser(sub)
     return parser
 
 
@@ -213,6 +215,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return EXIT_OK if exc.code is None else int(exc.code)
         if args.command is None:
             raise _UsageError('a command is required: plan or batch (see grasp3 --help)')
+        if getattr(args, 'handler', None) is not None:   # subcommands of their own modules
+            return args.handler(args)
         if args.command == 'batch':
             return run_batch(args)
         return _plan(args)

@@ -1,0 +1,84 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+Timings and fixture counts of the complete fixture search on a 20 x 20 plate.
+
+A 12-vertex part (target: under 10 s) and a 100-vertex part (random star polygons of the test
+suite's generator, fixed seed, scaled to the given radius) on the default plate: 25 mm pitch,
+5 mm pins, 10 mm clamp body, 50 mm plunger travel.  Prints the time, the classes found, the
+work and whether the search finished.  Usage:
+bench/bench_fixtures.py [--radius R] [--sizes 12,100] [--max-work N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, '..'))
+sys.path.insert(0, os.path.join(HERE, '..', 'test'))
+
+from grasp3_core import FixtureOptions, plan_fixture  # noqa: E402
+from grasp3_core.tolerances import FIXTURE_MAX_WORK  # noqa: E402
+import numpy as np  # noqa: E402
+import polygons as pg  # noqa: E402  (the test suite's generators)
+
+
+def part(n: int, radius: float, seed: int = 2026) -> np.ndarray:
+    """Return a random star polygon of ``n`` vertices and largest radius ``radius``."""
+    V = pg.random_star(np.random.default_rng(seed), n)
+    V = V - V.mean(axis=0)
+    return V * (radius / np.max(np.hypot(V[:, 0], V[:, 1])))
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('--radius', type=float, default=0.06, help='part radius [m] (0.06)')
+    ap.add_argument('--sizes', default='12,100', help='vertex counts (12,100)')
+    ap.add_argument('--max-work', type=int, default=FIXTURE_MAX_WORK)
+    args = ap.parse_args()
+    print(f'{"n":>4} {"time_s":>8} {"count":>7} {"best_eps":>9} {"work":>11} '
+          f'{"pairs":>9} {"poses":>7} {"complete":>8}')
+    for n in (int(s) for s in args.sizes.split(',')):
+        V = part(n, args.radius)
+        o = FixtureOptions(plate=(20, 20), max_work=args.max_work)
+        t0 = time.perf_counter()
+        p = plan_fixture(V, o)
+        dt = time.perf_counter() - t0
+        eps = p.best.epsilon if p.best else 0.0
+        print(f'{n:>4} {dt:>8.2f} {p.count:>7} {eps:>9.4f} {p.stats["work"]:>11} '
+              f'{p.stats["pairs"]:>9} {p.stats["poses"]:>7} {str(p.complete):>8}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -41,7 +41,9 @@ Interface (names relative to the node's namespace; docs/ros.md has all of it):
   latest-only slot (shared with ``polygon``); it goes to ``outline`` (``PolygonStamped``,
   latched), the grasp to ``grasp`` and ``grasp_markers``, in the cloud's frame;
 - serves ``plan_grasp`` (``grasp3/srv/PlanGrasp``) and the action ``plan_grasp``
-  (``grasp3/action/PlanGrasp``: the same request as a goal, with feedback and cancel).
+  (``grasp3/action/PlanGrasp``: the same request as a goal, with feedback and cancel);
+- serves ``plan_fixture`` (``grasp3/srv/PlanFixture``: modular fixtures on a lattice plate,
+  :mod:`grasp3_ros.fixture_service`).
 
 Every plan runs in a worker process of :class:`grasp3_core.runner.Runner` (``workers`` of
 them), under ``plan_timeout`` and ``worker_memory_mb``, listings cut at ``max_grasps``; the
@@ -67,13 +69,14 @@ import warnings
 from geometry_msgs.msg import PolygonStamped
 from grasp3.action import PlanGrasp as PlanGraspAction
 from grasp3.msg import Grasp
-from grasp3.srv import PlanGrasp
+from grasp3.srv import PlanFixture, PlanGrasp
 from grasp3_core import Grasp3Error, Plan, plan, PlanOptions
 from grasp3_core.runner import Outcome, Runner, Task
 from grasp3_core.runner.tasks import plan_points
 from grasp3_ros.cloud import read_xyz
 from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, plan_options_from_request,
                                     planar_polygon_from_msg, polygon_msg_from_points)
+from grasp3_ros.fixture_service import serve_fixture
 from grasp3_ros.markers import grasp_markers
 from grasp3_ros.params import declare_parameters, ParameterError, settings_of
 import rclpy
@@ -235,6 +238,9 @@ class Grasp3Node(Node):
         self._service_group = BoundedCallbackGroup(settings.workers)
         self.create_service(
             PlanGrasp, 'plan_grasp', self._on_plan_grasp, qos_profile=SERVICE_QOS,
+            callback_group=self._service_group)
+        self.create_service(
+            PlanFixture, 'plan_fixture', self._on_plan_fixture, qos_profile=SERVICE_QOS,
             callback_group=self._service_group)
         self.max_goals = GOALS_PER_WORKER * settings.workers
         self._action = ActionServer(
@@ -479,6 +485,10 @@ class Grasp3Node(Node):
         response.success, response.message, response.grasp, response.grasps = \
             self._serve(request)
         return response
+
+    def _on_plan_fixture(self, request: PlanFixture.Request,
+                         response: PlanFixture.Response) -> PlanFixture.Response:
+        return serve_fixture(self, request, response)
 
     def _on_goal(self, goal: Any) -> GoalResponse:
         with self._inflight_lock:

@@ -39,7 +39,7 @@ TINY = {'vertices': [[0, 0], [0.006, 0], [0.002, 0.005]]}
 
 def test_fixture_json(cli, tmp_path):
     path = write(tmp_path, 'rect.json', RECT)
-    status, out, err = cli(['fixture', path, '--plate', '6,4', '--top', '2', '--json'])
+    status, out, err = cli(['fixture', path, '--plate', '6,3', '--top', '2', '--json'])
     assert status == 0, err
     d = json.loads(out)
     assert d['feasible'] and d['complete'] and d['count'] > 2 and len(d['fixtures']) == 2
@@ -51,7 +51,7 @@ def test_fixture_json(cli, tmp_path):
 
 def test_fixture_text_plot_and_no_fixture(cli_in, tmp_path):
     path = write(tmp_path, 'rect.json', RECT)
-    status, out, err = cli_in(['fixture', path, '--plate', '6,4', '--plot', 'f.png'])
+    status, out, err = cli_in(['fixture', path, '--plate', '6,3', '--plot', 'f.png'])
     assert status == 0, err
     assert 'distinct fixtures' in out and 'plot written to f.png' in out
     assert (tmp_path / 'f.png').stat().st_size > 1000

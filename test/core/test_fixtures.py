@@ -75,9 +75,9 @@ def _both(vertices, plate):
     return found, brute_fixtures(part, plate_of(part, o))
 
 
-@pytest.mark.parametrize('vertices', [TRIANGLE, RECT], ids=['triangle', 'rectangle'])
+@pytest.mark.parametrize('vertices', [RECT, QUAD], ids=['rectangle', 'quad'])
 def test_complete_search_equals_brute_reference(vertices):
-    found, brute = _both(vertices, (5, 5))
+    found, brute = _both(vertices, (5, 4))
     assert found.complete
     assert brute.count > 0
     assert _classes(found.catalogue) == _classes(brute)

@@ -50,11 +50,11 @@ def _request(points, frame_id='plate', **kw):
 
 
 def test_fixture_service_equals_the_core(client_node, client):
-    response = call(client_node, client, _request(RECT, plate_width=6, plate_height=4,
+    response = call(client_node, client, _request(RECT, plate_width=6, plate_height=3,
                                                   top_k=3))
     assert response.success, response.message
     core = plan_fixture(np.asarray(RECT, np.float32).astype(float),
-                        FixtureOptions(plate=(6, 4), top=3))
+                        FixtureOptions(plate=(6, 3), top=3))
     assert response.count == core.count and response.complete
     assert len(response.poses) == len(response.epsilons) == 3
     assert len(response.locator_i) == 9 and len(response.contacts) == 12

@@ -75,6 +75,7 @@ from grasp3_core.result import GraspResult
 
 from .batch import add_batch_parser, run_batch
 from .files import file_errors
+from .fixture import add_fixture_parser
 from .formats import add_input_arguments, handles, read_part
 from .plot_gripper import HAND_NAMES
 
@@ -154,6 +155,7 @@ def _build_parser() -> argparse.ArgumentParser:
     _add_gripper_arguments(plan)
     add_input_arguments(plan)
     add_batch_parser(sub, _batch_options)
+    add_fixture_parser(sub)
     return parser
 
 
@@ -270,6 +272,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return EXIT_OK if exc.code is None else int(exc.code)
         if args.command is None:
             raise _UsageError('a command is required: plan or batch (see grasp3 --help)')
+        if getattr(args, 'handler', None) is not None:   # subcommands of their own modules
+            return args.handler(args)
         if args.command == 'batch':
             return run_batch(args, _batch_gripper(args))
         return _plan(args)

@@ -43,7 +43,9 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Grasp.msg"
+  "msg/GripperGrasp.msg"
   "srv/PlanGrasp.srv"
+  "srv/PlanGripperGrasp.srv"
   "action/PlanGrasp.action"
   DEPENDENCIES action_msgs geometry_msgs std_msgs
 )

@@ -6,7 +6,8 @@
   <description>
     Exact optimal three-finger frictionless grasps of planar polygons: a pure Python solver
     (grasp3_core), a CLI, and a ROS 2 node with its own interfaces (grasp3/msg/Grasp,
-    grasp3/srv/PlanGrasp, grasp3/action/PlanGrasp).
+    grasp3/srv/PlanGrasp, grasp3/action/PlanGrasp), and gripper grasps
+    (grasp3/msg/GripperGrasp, grasp3/srv/PlanGripperGrasp).
   </description>
   <maintainer email="maintainers@grasp3.dev">grasp3 maintainers</maintainer>
   <license>BSD-3-Clause</license>

@@ -16,3 +16,11 @@
     cloud_hull: concave         # outline hull: 'concave' (the silhouette) or 'convex'
     cloud_max_points: 20000     # most points the outline extraction keeps (grid downsampling)
     cloud_point_limit: 1000000  # clouds with more points (width x height) are refused
+    # Defaults of the plan_gripper_grasp service (a request field left at 0 or empty takes them).
+    gripper_hand: parallel      # 'parallel' (two jaws) or 'three-jaw' (a centric 3-jaw gripper)
+    gripper_mu: 0.5             # Coulomb friction of the fingertips, in [0.001, 10]
+    gripper_finger_radius: 0.0  # [m] fingertip disk radius; 0: point fingertips
+    gripper_min_opening: 0.0    # [m] parallel jaw: smallest distance between the contacts
+    gripper_max_opening: 0.085  # [m] parallel jaw: largest; the jaws start this far apart
+    gripper_min_radius: 0.0     # [m] three-jaw: smallest common radius of the tips
+    gripper_max_radius: 0.1     # [m] three-jaw: largest; the tips start there

@@ -44,20 +44,35 @@ One ``MarkerArray`` per plan, in the input polygon's frame:
 
 Sizes scale with ``scale`` [m], the arrow shaft diameter (parameter ``marker_scale``). Colours
 are opaque (alpha 1). Items 2–4 are absent when the polygon has no force-closure grasp.
+
+A gripper plan (``plan_gripper_grasp`` with ``publish``, :func:`gripper_markers`) is one array
+on the same topic: the ``DELETEALL``, ``polygon``, then ``gripper_tips`` (one ``CYLINDER``
+per jaw: its fingertip disk touching the part at the contact, axis the plane normal),
+``gripper_open`` (the same disks where the jaws start: ``max_opening / 2`` from the grasp
+centre for a parallel jaw, ``max_radius`` for a three-jaw gripper), ``gripper_approach``
+(a ``LINE_LIST``: each disk centre's path from open to closed), ``gripper_axes`` (three
+``ARROW`` markers, ids 0, 1, 2: the pose's x, y, z axes in red, green, blue) and ``text``
+(``parallel: epsilon = 0.2481``). Without a feasible grasp: ``polygon`` and ``text`` only.
 """
 
 from __future__ import annotations
 
+from typing import Any
+
 from geometry_msgs.msg import Point
-from grasp3_ros.conversions import SpatialGrasp
+from grasp3_ros.conversions import pose_from_contact, SpatialGrasp
 import numpy as np
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-__all__ = ['KEEP_OUT_NAMESPACE', 'MARKER_NAMESPACES', 'grasp_markers', 'keep_out_markers']
+__all__ = ['GRIPPER_NAMESPACES', 'KEEP_OUT_NAMESPACE', 'MARKER_NAMESPACES', 'grasp_markers',
+           'gripper_markers', 'keep_out_markers']
 
 #: Namespaces of the markers, in publishing order (after the DELETEALL).
 MARKER_NAMESPACES = ('polygon', 'contacts', 'normals', 'center', 'text')
+#: Namespaces of a gripper plan's markers, in publishing order (after the DELETEALL).
+GRIPPER_NAMESPACES = ('polygon', 'gripper_tips', 'gripper_open', 'gripper_approach',
+                      'gripper_axes', 'text')
 #: Namespace of the keep-out outlines (present only when the plan had keep-out polygons; they
 #: come right after ``polygon``).
 KEEP_OUT_NAMESPACE = 'keep_out'
@@ -68,6 +83,10 @@ _NORMAL = ColorRGBA(r=0.2, g=0.5, b=0.95, a=1.0)
 _CENTER = ColorRGBA(r=1.0, g=0.8, b=0.1, a=1.0)
 _TEXT = ColorRGBA(r=1.0, g=1.0, b=1.0, a=1.0)
 _KEEP_OUT = ColorRGBA(r=1.0, g=0.0, b=0.0, a=1.0)
+_TIP = ColorRGBA(r=0.3, g=0.3, b=0.35, a=1.0)
+_TIP_OPEN = ColorRGBA(r=0.65, g=0.65, b=0.7, a=1.0)
+_AXES = (ColorRGBA(r=1.0, g=0.0, b=0.0, a=1.0), ColorRGBA(r=0.0, g=1.0, b=0.0, a=1.0),
+         ColorRGBA(r=0.0, g=0.0, b=1.0, a=1.0))
 
 
 def _point(p) -> Point:
@@ -85,6 +104,25 @@ def _marker(header, ns: str, kind: int, scale, color: ColorRGBA) -> Marker:
     m.scale.x, m.scale.y, m.scale.z = (float(s) for s in scale)
     m.color = color
     return m
+
+
+def _start(plane: Any, header, s: float) -> list[Marker]:
+    """Give the first markers of every array: the ``DELETEALL`` and the outline."""
+    clear = Marker()
+    clear.header = header
+    clear.ns = ''
+    clear.action = Marker.DELETEALL
+    outline = _marker(header, 'polygon', Marker.LINE_STRIP, (0.4 * s, 0.0, 0.0), _OUTLINE)
+    pts = plane.points
+    outline.points = [_point(p) for p in pts] + ([_point(pts[0])] if len(pts) else [])
+    return [clear, outline]
+
+
+def _text(header, anchor, label: str, s: float) -> Marker:
+    text = _marker(header, 'text', Marker.TEXT_VIEW_FACING, (0.0, 0.0, 3.0 * s), _TEXT)
+    text.pose.position = _point(anchor)
+    text.text = label
+    return text
 
 
 def keep_out_markers(keep_out, header, *, scale: float = 0.005) -> list[Marker]:
@@ -132,16 +170,8 @@ def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005,
 
     """
     s = float(scale)
-    clear = Marker()
-    clear.header = header
-    clear.ns = ''
-    clear.action = Marker.DELETEALL
-    markers = [clear]
-
-    outline = _marker(header, 'polygon', Marker.LINE_STRIP, (0.4 * s, 0.0, 0.0), _OUTLINE)
+    markers = _start(grasp.plane, header, s)
     pts = grasp.plane.points
-    outline.points = [_point(p) for p in pts] + ([_point(pts[0])] if len(pts) else [])
-    markers.append(outline)
     markers.extend(keep_out_markers(keep_out, header, scale=s))
 
     r = grasp.result
@@ -165,8 +195,62 @@ def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005,
     else:
         anchor = (pts.mean(axis=0) if len(pts) else np.zeros(3)) + lift
         label = 'no force-closure grasp'
-    text = _marker(header, 'text', Marker.TEXT_VIEW_FACING, (0.0, 0.0, 3.0 * s), _TEXT)
-    text.pose.position = _point(anchor)
-    text.text = label
-    markers.append(text)
+    markers.append(_text(header, anchor, label, s))
+    return MarkerArray(markers=markers)
+
+
+def gripper_markers(grasp: Any, plane: Any, options: Any, header, *,
+                    scale: float = 0.005) -> MarkerArray:
+    """
+    Make the marker array of a gripper grasp (the module docstring has its layout).
+
+    Parameters
+    ----------
+    grasp : grasp3_ros.gripper_conversions.SpatialGripperGrasp or None
+        The best grasp in the message frame; None: the polygon has no feasible grasp.
+    plane : PlanarPolygon
+        The polygon's plane (its outline is drawn).
+    options : grasp3_core.GripperOptions
+        The plan's options: the hand, ``finger_radius`` (the tips' radius; drawn with radius
+        ``scale`` when 0), ``max_opening`` / ``max_radius`` (where the jaws start).
+    header : std_msgs.msg.Header
+        Frame and stamp of the input polygon, copied to every marker.
+    scale : float
+        Arrow shaft diameter [m]; tip heights, arrow lengths and the text height follow it.
+
+    """
+    s = float(scale)
+    markers = _start(plane, header, s)
+    lift = plane.normal * 2.0 * s
+    if grasp is None:
+        anchor = (plane.points.mean(axis=0) if len(plane.points) else np.zeros(3)) + lift
+        markers.append(_text(header, anchor, f'no feasible {options.hand} grasp', s))
+        return MarkerArray(markers=markers)
+    radius = float(options.finger_radius)
+    start = (0.5 * float(options.max_opening) if options.hand == 'parallel'
+             else float(options.max_radius))
+    orientation = pose_from_contact(grasp.position, grasp.x_axis, plane.normal).orientation
+    closed = grasp.contacts - radius * grasp.closing            # the tip disks' centres
+    opened = grasp.position - (start + radius) * grasp.closing
+    size = 2.0 * radius if radius > 0.0 else 2.0 * s
+    tips = (('gripper_tips', closed, _TIP), ('gripper_open', opened, _TIP_OPEN))
+    for ns, centres, color in tips:
+        for k, c in enumerate(centres):
+            tip = _marker(header, ns, Marker.CYLINDER, (size, size, s), color)
+            tip.id = k
+            tip.pose.position = _point(c)
+            tip.pose.orientation = orientation
+            markers.append(tip)
+    approach = _marker(header, 'gripper_approach', Marker.LINE_LIST, (0.25 * s, 0.0, 0.0),
+                       _NORMAL)
+    approach.points = [q for a, b in zip(opened, closed) for q in (_point(a), _point(b))]
+    markers.append(approach)
+    axes = (grasp.x_axis, np.cross(plane.normal, grasp.x_axis), plane.normal)
+    for k, (axis, color) in enumerate(zip(axes, _AXES)):
+        arrow = _marker(header, 'gripper_axes', Marker.ARROW, (s, 2.0 * s, 3.0 * s), color)
+        arrow.id = k
+        arrow.points = [_point(grasp.position), _point(grasp.position + 10.0 * s * axis)]
+        markers.append(arrow)
+    label = f'{options.hand}: epsilon = {grasp.result.epsilon:.4f}'
+    markers.append(_text(header, grasp.position + lift, label, s))
     return MarkerArray(markers=markers)

@@ -41,7 +41,9 @@ Interface (names relative to the node's namespace; docs/ros.md has all of it):
   latest-only slot (shared with ``polygon``); it goes to ``outline`` (``PolygonStamped``,
   latched), the grasp to ``grasp`` and ``grasp_markers``, in the cloud's frame;
 - serves ``plan_grasp`` (``grasp3/srv/PlanGrasp``) and the action ``plan_grasp``
-  (``grasp3/action/PlanGrasp``: the same request as a goal, with feedback and cancel).
+  (``grasp3/action/PlanGrasp``: the same request as a goal, with feedback and cancel);
+- serves ``plan_gripper_grasp`` (``grasp3/srv/PlanGripperGrasp``): a parallel-jaw or
+  three-jaw gripper (:func:`grasp3_core.plan_gripper`), in the same workers and bounds.
 
 Every plan runs in a worker process of :class:`grasp3_core.runner.Runner` (``workers`` of
 them), under ``plan_timeout`` and ``worker_memory_mb``, listings cut at ``max_grasps``; the
@@ -67,14 +69,16 @@ import warnings
 from geometry_msgs.msg import PolygonStamped
 from grasp3.action import PlanGrasp as PlanGraspAction
 from grasp3.msg import Grasp
-from grasp3.srv import PlanGrasp
-from grasp3_core import Grasp3Error, Plan, plan, PlanOptions
+from grasp3.srv import PlanGrasp, PlanGripperGrasp
+from grasp3_core import Grasp3Error, Plan, plan, plan_gripper, PlanOptions
 from grasp3_core.runner import Outcome, Runner, Task
 from grasp3_core.runner.tasks import plan_points
 from grasp3_ros.cloud import read_xyz
 from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, plan_options_from_request,
                                     planar_polygon_from_msg, polygon_msg_from_points)
-from grasp3_ros.markers import grasp_markers
+from grasp3_ros.gripper_conversions import (failed_gripper_grasp, gripper_messages,
+                                            gripper_options_from_request, gripper_summary)
+from grasp3_ros.markers import grasp_markers, gripper_markers
 from grasp3_ros.params import declare_parameters, ParameterError, settings_of
 import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
@@ -236,6 +240,9 @@ class Grasp3Node(Node):
         self.create_service(
             PlanGrasp, 'plan_grasp', self._on_plan_grasp, qos_profile=SERVICE_QOS,
             callback_group=self._service_group)
+        self.create_service(
+            PlanGripperGrasp, 'plan_gripper_grasp', self._on_plan_gripper_grasp,
+            qos_profile=SERVICE_QOS, callback_group=self._service_group)
         self.max_goals = GOALS_PER_WORKER * settings.workers
         self._action = ActionServer(
             self, PlanGraspAction, 'plan_grasp', execute_callback=self._execute_goal,
@@ -478,6 +485,55 @@ class Grasp3Node(Node):
                        response: PlanGrasp.Response) -> PlanGrasp.Response:
         response.success, response.message, response.grasp, response.grasps = \
             self._serve(request)
+        return response
+
+    def _on_plan_gripper_grasp(self, request: PlanGripperGrasp.Request,
+                               response: PlanGripperGrasp.Response) -> PlanGripperGrasp.Response:
+        """Plan a gripper in a worker, as ``plan_grasp`` (conversions: gripper_conversions)."""
+        with self._inflight_lock:
+            self._inflight += 1
+        polygon, response.success = request.polygon, False
+        response.grasp = failed_gripper_grasp(polygon.header)
+        try:
+            if not polygon.polygon.points:
+                with self._latest_lock:
+                    polygon = self._latest or polygon
+            if self._closing.is_set():
+                raise _Refused(SHUTDOWN_MESSAGE)
+            if not polygon.polygon.points:
+                raise _Refused('empty request polygon and no polygon received yet on '
+                               + self.resolve_topic_name('polygon'))
+            job = self._prepare(polygon, None)       # frame, plane, settings
+            job.options = gripper_options_from_request(request, job.settings)
+            response.grasp = failed_gripper_grasp(job.header)
+            task = self._runner.submit(plan_gripper, job.plane.xy, job.options,
+                                       timeout=job.settings.plan_timeout,
+                                       memory_mb=job.settings.worker_memory_mb)
+            outcome: Outcome[Any] = task.result()   # the checks are the plans' too
+            self._log_warnings(outcome)
+            if not outcome.ok or self._closing.is_set():
+                raise _Refused(self._failure_message(outcome, job))
+            result = outcome.value
+            assert result is not None
+            grasp, grasps, best = gripper_messages(result, job.plane, job.header)
+            message = gripper_summary(result, len(grasps))
+            if request.publish and job.settings.publish_markers:
+                markers = gripper_markers(best, job.plane, job.options, job.header,
+                                          scale=job.settings.marker_scale)
+                with self._publish_lock:
+                    if not self._published_closed:
+                        self._marker_pub.publish(markers)
+            response.grasp, response.grasps, response.truncated = grasp, grasps, result.truncated
+            response.success, response.message = True, message
+        except (Grasp3Error, _Refused) as exc:
+            response.message = str(exc)
+        except Exception as exc:   # noqa: BLE001 -- answered and logged, never fatal
+            self.get_logger().error('plan_gripper_grasp internal error:\n'
+                                    + traceback.format_exc())
+            response.message = f'internal error: {type(exc).__name__}: {exc}'
+        finally:
+            with self._inflight_lock:
+                self._inflight -= 1
         return response
 
     def _on_goal(self, goal: Any) -> GoalResponse:

@@ -36,6 +36,9 @@ ends the node with one line, ``grasp3_node: error: parameter planarity_tolerance
 double, got integer 1``, and exit status 2: types are strict, as ``ros2 param set`` is (write
 ``1.0`` for a double). The defaults equal ``config/grasp3.yaml``; docs/ros.md has the table.
 ``cloud_enabled`` (it switches the cloud path on) is start-up only too, like ``workers``.
+The ``gripper_*`` parameters are the defaults of the ``plan_gripper_grasp`` service (a request
+field left at 0 or empty takes them); they equal :class:`grasp3_core.GripperOptions`'s, and
+each minimum must not exceed its maximum (checked against the other's current value).
 """
 
 from __future__ import annotations
@@ -44,20 +47,23 @@ from dataclasses import dataclass
 import math
 from typing import Any
 
-from grasp3_core import ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS
+from grasp3_core import ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS, GripperOptions, HANDS
 from grasp3_core.outline import DEFAULT_MAX_POINTS, MAX_INPUT_POINTS
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
 from rclpy.parameter import Parameter
 
-__all__ = ['CLOUD_HULLS', 'DEFAULTS', 'LIMITS', 'MIN_WORKER_MEMORY_MB', 'ParameterError',
-           'READ_ONLY', 'Settings', 'check_parameters', 'declare_parameters', 'problem_of',
-           'settings_of']
+__all__ = ['CLOUD_HULLS', 'DEFAULTS', 'GRIPPER_RANGES', 'LIMITS', 'MIN_WORKER_MEMORY_MB',
+           'ParameterError', 'READ_ONLY', 'Settings', 'check_parameters', 'declare_parameters',
+           'problem_of', 'range_problem', 'settings_of']
 
 #: Smallest ``worker_memory_mb``: an idle worker with its imports takes about 53 MiB of
 #: ``VmData`` (what RLIMIT_DATA counts), 86 MiB after a plan with keep-outs and friction
 #: (measured with ``grasp3_core.runner.worker_info``, docs/ros.md); 256 leaves room to plan.
 MIN_WORKER_MEMORY_MB = 256
+
+#: The gripper defaults are the core's (one home: grasp3_core.GripperOptions).
+_GRIPPER = GripperOptions()
 
 #: Default value of each parameter (as in config/grasp3.yaml).
 DEFAULTS: dict[str, Any] = {
@@ -77,7 +83,19 @@ DEFAULTS: dict[str, Any] = {
     'cloud_hull': 'concave',
     'cloud_max_points': DEFAULT_MAX_POINTS,
     'cloud_point_limit': 1_000_000,
+    # The plan_gripper_grasp service's defaults (docs/ros.md, "Grippers").
+    'gripper_hand': _GRIPPER.hand,
+    'gripper_mu': _GRIPPER.mu,
+    'gripper_finger_radius': _GRIPPER.finger_radius,
+    'gripper_min_opening': _GRIPPER.min_opening,
+    'gripper_max_opening': _GRIPPER.max_opening,
+    'gripper_min_radius': _GRIPPER.min_radius,
+    'gripper_max_radius': _GRIPPER.max_radius,
 }
+
+#: Pairs of gripper parameters (minimum, maximum): the minimum may not exceed the maximum.
+GRIPPER_RANGES = (('gripper_min_opening', 'gripper_max_opening'),
+                  ('gripper_min_radius', 'gripper_max_radius'))
 
 #: Hull types of ``cloud_hull`` (:func:`grasp3_core.extract_outline`'s ``hull``).
 CLOUD_HULLS = ('concave', 'convex')
@@ -94,6 +112,13 @@ LIMITS: dict[str, tuple[Any, Any]] = {
     'cloud_noise': (0.0, 1.0),
     'cloud_max_points': (100, 1_000_000),
     'cloud_point_limit': (3, MAX_INPUT_POINTS),
+    # mu > 0 (grippers need friction); lengths [m]: a maximum opening or radius is > 0.
+    'gripper_mu': (1e-3, 10.0),
+    'gripper_finger_radius': (0.0, 1.0),
+    'gripper_min_opening': (0.0, 10.0),
+    'gripper_max_opening': (1e-4, 10.0),
+    'gripper_min_radius': (0.0, 10.0),
+    'gripper_max_radius': (1e-4, 10.0),
 }
 
 #: Parameters fixed at start-up (read only).
@@ -121,6 +146,17 @@ _DESCRIPTIONS = {
     'cloud_hull': "outline hull: 'concave' (the silhouette) or 'convex'",
     'cloud_max_points': 'most points the outline extraction keeps (grid downsampling above)',
     'cloud_point_limit': 'clouds with more points (width x height) are refused',
+    'gripper_hand': "plan_gripper_grasp's default hand: 'parallel' (two jaws) or 'three-jaw' "
+                    '(a centric three-jaw gripper)',
+    'gripper_mu': "plan_gripper_grasp's default Coulomb friction of the fingertips (> 0)",
+    'gripper_finger_radius': "plan_gripper_grasp's default fingertip disk radius [m]; 0: point "
+                             'fingertips',
+    'gripper_min_opening': "plan_gripper_grasp's default smallest parallel-jaw opening [m]",
+    'gripper_max_opening': "plan_gripper_grasp's default largest parallel-jaw opening [m]; the "
+                           'jaws start this far apart',
+    'gripper_min_radius': "plan_gripper_grasp's default smallest three-jaw radius [m]",
+    'gripper_max_radius': "plan_gripper_grasp's default largest three-jaw radius [m]; the tips "
+                          'start there',
 }
 
 _TYPE_NAMES = {
@@ -155,6 +191,13 @@ class Settings:
     cloud_hull: str
     cloud_max_points: int
     cloud_point_limit: int
+    gripper_hand: str
+    gripper_mu: float
+    gripper_finger_radius: float
+    gripper_min_opening: float
+    gripper_max_opening: float
+    gripper_min_radius: float
+    gripper_max_radius: float
 
 
 def _descriptor(name: str) -> ParameterDescriptor:
@@ -163,6 +206,8 @@ def _descriptor(name: str) -> ParameterDescriptor:
         d.additional_constraints = f"one of: {', '.join(ALGORITHMS)}"
     elif name == 'cloud_hull':
         d.additional_constraints = f"one of: {', '.join(CLOUD_HULLS)}"
+    elif name == 'gripper_hand':
+        d.additional_constraints = f"one of: {', '.join(HANDS)}"
     elif name == 'cloud_plane':
         d.additional_constraints = ('4 finite numbers, [0, 0, 0, 0] or with (a, b, c) not all '
                                     'zero')
@@ -207,6 +252,8 @@ def problem_of(name: str, value: Any) -> str | None:
         return f"parameter algorithm must be one of {', '.join(ALGORITHMS)}, got {value!r}"
     if name == 'cloud_hull' and value not in CLOUD_HULLS:
         return f"parameter cloud_hull must be one of {', '.join(CLOUD_HULLS)}, got {value!r}"
+    if name == 'gripper_hand' and value not in HANDS:
+        return f"parameter gripper_hand must be one of {', '.join(HANDS)}, got {value!r}"
     if name == 'cloud_plane':
         plane = [float(v) for v in value]
         if (len(plane) != 4 or not all(math.isfinite(v) for v in plane)
@@ -220,18 +267,32 @@ def problem_of(name: str, value: Any) -> str | None:
     return None
 
 
-def check_parameters(parameters: list[Parameter]) -> SetParametersResult:
+def range_problem(values: dict[str, Any]) -> str | None:
+    """Say which gripper minimum exceeds its maximum in ``values`` (name -> value), or None."""
+    for lo, hi in GRIPPER_RANGES:
+        if lo in values and hi in values and values[lo] > values[hi]:
+            return (f'parameter {lo} ({_plain(values[lo])}) must not exceed {hi} '
+                    f'({_plain(values[hi])})')
+    return None
+
+
+def check_parameters(parameters: list[Parameter],
+                     current: dict[str, Any] | None = None) -> SetParametersResult:
     """
     Accept or refuse a set of parameter changes (``rclpy.Parameter`` objects).
 
     rclpy itself enforces the declared types, ranges and read-only flags; this adds what a
-    descriptor cannot say (the algorithm names) and repeats the rest so the check holds on its
-    own.
+    descriptor cannot say (the algorithm and hand names, a gripper minimum not above its
+    maximum: ``current`` holds the other values, name -> value) and repeats the rest so the
+    check holds on its own.
     """
     for p in parameters:
         problem = problem_of(p.name, p.value)
         if problem is not None:
             return SetParametersResult(successful=False, reason=problem)
+    problem = range_problem({**(current or {}), **{p.name: p.value for p in parameters}})
+    if problem is not None:
+        return SetParametersResult(successful=False, reason=problem)
     return SetParametersResult(successful=True)
 
 
@@ -243,7 +304,8 @@ def declare_parameters(node: Any) -> Settings:
     ------
     ParameterError
         A value given at start-up (a params file, ``-p``) has the wrong type, is out of range
-        or names no algorithm; the message is one line for the user.
+        names no algorithm or hand, or a gripper minimum exceeds its maximum; the message
+        is one line for the user.
 
     """
     # Start-up values first, with our own message: rclpy's type and range errors are
@@ -259,7 +321,12 @@ def declare_parameters(node: Any) -> Settings:
     result = check_parameters([node.get_parameter(name) for name in DEFAULTS])
     if not result.successful:
         raise ParameterError(result.reason)
-    node.add_on_set_parameters_callback(check_parameters)
+
+    def check(parameters: list[Parameter]) -> SetParametersResult:
+        current = {p.name: p.value for p in node.get_parameters(list(DEFAULTS))}
+        return check_parameters(parameters, current)
+
+    node.add_on_set_parameters_callback(check)
     return settings_of(node)
 
 

@@ -64,7 +64,8 @@ def test_interface_show_prints_the_plan_grasp_service():
 def test_interface_list_holds_the_package_interfaces():
     listed = ros2('interface', 'package', 'grasp3').split()
     assert sorted(listed) == ['grasp3/action/PlanGrasp', 'grasp3/msg/Grasp',
-                              'grasp3/srv/PlanGrasp']
+                              'grasp3/msg/GripperGrasp', 'grasp3/srv/PlanGrasp',
+                              'grasp3/srv/PlanGripperGrasp']
 
 
 def test_pkg_executables_lists_the_node_and_the_demo():

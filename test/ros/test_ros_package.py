@@ -62,6 +62,8 @@ def test_package_xml_is_a_valid_format_3_interface_package():
     'share/grasp3/launch/grasp3.launch.py',
     'share/grasp3/msg/Grasp.msg',
     'share/grasp3/srv/PlanGrasp.srv',
+    'share/grasp3/msg/GripperGrasp.msg',
+    'share/grasp3/srv/PlanGripperGrasp.srv',
     'share/ament_index/resource_index/packages/grasp3',
 ])
 def test_installed_into_the_prefix(path):

@@ -61,8 +61,9 @@ float64 gap
 
 # Three-jaw only (NaN for a parallel grasp):
 # Turning the gripper about its pose's z axis by any angle in [theta_arc[0], theta_arc[1]]
-# [rad] (relative to gripper_pose, so theta_arc[0] <= 0 <= theta_arc[1]) keeps a feasible
-# grasp on the same edges (the chuck centre and radius follow).
+# [rad] (relative to gripper_pose, so theta_arc[0] <= 0 <= theta_arc[1] up to 1e-9, the
+# arc's bisection) keeps a feasible grasp on the same edges (the chuck centre and radius
+# follow).
 float64[2] theta_arc
 # Largest offset of the part from the chuck centre, in any in-plane direction, that still
 # lands every tip on its edge within the rules [m].

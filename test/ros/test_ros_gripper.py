@@ -125,6 +125,8 @@ def assert_equals_core(msg, grasp, plan, z=0.0):
     if grasp.hand == 'three-jaw':
         width = float(grasp.theta_arc[1] - grasp.theta_arc[0])
         assert msg.theta_arc[1] - msg.theta_arc[0] == pytest.approx(width, abs=1e-9)
+        turn = math.remainder(float(grasp.theta_arc[0]) - grasp.yaw, 2 * math.pi)
+        assert msg.theta_arc[0] == pytest.approx(turn, abs=1e-9)
         assert msg.theta_arc[0] <= 1e-9 and msg.theta_arc[1] >= -1e-9     # the pose is inside
         assert msg.center_shift == pytest.approx(grasp.center_shift, abs=1e-9)
         assert (math.isnan(msg.rho_con) if grasp.rho_con is None

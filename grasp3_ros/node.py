@@ -509,7 +509,7 @@ class Grasp3Node(Node):
             task = self._runner.submit(plan_gripper, job.plane.xy, job.options,
                                        timeout=job.settings.plan_timeout,
                                        memory_mb=job.settings.worker_memory_mb)
-            outcome: Outcome[Any] = task.result()   # the checks are the plans' too
+            outcome: Outcome[Any] = task.result()   # Any: the helpers below take any plan
             self._log_warnings(outcome)
             if not outcome.ok or self._closing.is_set():
                 raise _Refused(self._failure_message(outcome, job))

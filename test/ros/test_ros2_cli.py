@@ -39,8 +39,8 @@ import subprocess
 import uuid
 
 from grasp3_core import DEFAULT_PART
-from ros_support import (plan, plan_client, require_ros2_tools, ros2_environment, spin_until,
-                         wait_for)
+from ros_support import (plan, plan_client, REPO, require_ros2_tools, ros2_environment,
+                         spin_until, wait_for)
 
 ROS2 = require_ros2_tools()
 
@@ -63,8 +63,11 @@ def test_interface_show_prints_the_plan_grasp_service():
 
 def test_interface_list_holds_the_package_interfaces():
     listed = ros2('interface', 'package', 'grasp3').split()
-    assert sorted(listed) == ['grasp3/action/PlanGrasp', 'grasp3/msg/Grasp',
-                              'grasp3/srv/PlanFixture', 'grasp3/srv/PlanGrasp']
+    # every interface file of the package (action/, msg/, srv/), and nothing else
+    want = sorted(f'grasp3/{kind}/{path.stem}' for kind in ('action', 'msg', 'srv')
+                  for path in (REPO / kind).glob(f'*.{kind}'))
+    assert len(want) >= 4 and 'grasp3/srv/PlanGrasp' in want
+    assert sorted(listed) == want
 
 
 def test_pkg_executables_lists_the_node_and_the_demo():

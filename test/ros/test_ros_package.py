@@ -62,10 +62,19 @@ def test_package_xml_is_a_valid_format_3_interface_package():
     'share/grasp3/launch/grasp3.launch.py',
     'share/grasp3/msg/Grasp.msg',
     'share/grasp3/srv/PlanGrasp.srv',
+    'share/grasp3/msg/GripperGrasp.msg',
+    'share/grasp3/srv/PlanGripperGrasp.srv',
     'share/ament_index/resource_index/packages/grasp3',
 ])
 def test_installed_into_the_prefix(path):
     assert (PREFIX / path).is_file()
+
+
+@pytest.mark.parametrize('path', sorted(
+    f'{kind}/{p.name}' for kind in ('action', 'msg', 'srv')
+    for p in (Path(__file__).resolve().parents[2] / kind).glob(f'*.{kind}')))
+def test_every_interface_file_is_installed(path):
+    assert (PREFIX / 'share' / 'grasp3' / path).is_file()
 
 
 def test_node_executable_runs_this_python():

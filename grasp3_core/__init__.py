@@ -45,6 +45,7 @@ from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidG
                      OutlineError, RepeatedVertexError, SelfIntersectionError,
                      TooFewVerticesError, TooManyVerticesError, UnknownAlgorithmError,
                      UnknownHandError, ZeroAreaError)
+from .fingers import FingerGrasp, FingerOptions, FingerPlan, plan_fingers
 from .grippers import GripperGrasp, GripperOptions, GripperPlan, HANDS, plan_gripper
 from .outline import extract_outline, Outline
 from .plan import DEFAULT_MAX_GRASPS, Plan, plan, PlanOptions
@@ -65,4 +66,5 @@ __all__ = [
     'TooManyVerticesError', 'UnknownAlgorithmError', 'UnknownHandError', 'ZeroAreaError',
     'extract_outline', 'plan', 'plan_gripper', 'solve',
     'validate_polygon',
+    'FingerGrasp', 'FingerOptions', 'FingerPlan', 'plan_fingers',
 ]

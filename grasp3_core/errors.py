@@ -54,6 +54,9 @@ __all__ = [
     'OutlineError',
     'InvalidGripperError',
     'UnknownHandError',
+    'InvalidFingersError',
+    'InvalidCandidateError',
+    'TooManyCandidatesError',
 ]
 
 
@@ -131,3 +134,15 @@ class InvalidGripperError(InvalidParameterError):
 
 class UnknownHandError(InvalidParameterError):
     """A hand name that is not one of :data:`grasp3_core.grippers.HANDS`."""
+
+
+class InvalidFingersError(InvalidParameterError):
+    """An m-finger parameter grasp3 cannot use (``m`` outside 4..6, a spacing, a limit, ...)."""
+
+
+class InvalidCandidateError(InvalidFingersError):
+    """An explicit candidate contact: malformed, off its edge's open interior, or forbidden."""
+
+
+class TooManyCandidatesError(InvalidFingersError):
+    """More candidate contacts than the configured limit (``max_candidates``)."""

@@ -78,6 +78,13 @@ __all__ = [
     'TORQUE_LENGTH_MAX_RELATIVE',
     'TORQUE_LENGTH_MIN_RELATIVE',
     'T_EPS',
+    'CANDIDATE_ON_EDGE_TOL',
+    'FINGER_CLOSURE_MIN',
+    'FINGER_COVER_SLACK',
+    'FINGER_DIRECTIONS',
+    'FINGER_MAX_CANDIDATES',
+    'FINGER_MAX_EVALUATIONS',
+    'FORCE_RESIDUAL_TOL',
 ]
 
 # --- polygon validation (grasp3_core.polygon) ------------------------------
@@ -261,3 +268,36 @@ TORQUE_LENGTH_MAX_RELATIVE = 1e6
 #: Count.  Largest ``top`` request (the ROS field is a uint32); the listing itself is capped by
 #: ``max_grasps``.
 TOP_MAX = 2 ** 32 - 1
+
+
+# --- m fingers on preselected points (grasp3_core.fingers; docs/fingers.md) ------------------
+# (the optimum is certified to EPSILON_CERTIFY and ties are EPSILON_TIE, as for the grippers)
+
+#: Local units.  An explicit candidate contact farther than this from its edge's line is not
+#: on the edge (InvalidCandidateError); nearer, it is projected onto the line.
+CANDIDATE_ON_EDGE_TOL = 1e-9
+
+#: Dimensionless (epsilon).  m contacts hold the part in form closure iff their epsilon exceeds
+#: this: at or below it the origin is on the hull's boundary up to rounding of the wrenches.
+FINGER_CLOSURE_MIN = 1e-12
+
+#: Dimensionless (epsilon).  The branch and bound calls a direction z covered by a wrench w at
+#: the threshold t when ``z·w >= t - FINGER_COVER_SLACK``: rounding never prunes a set whose
+#: exact epsilon reaches t.
+FINGER_COVER_SLACK = 1e-12
+
+#: Count.  Directions of the fixed spherical grid on which the branch and bound tests coverage
+#: (more: sharper pruning, more work per node).
+FINGER_DIRECTIONS = 250
+
+#: Count.  Default largest number of candidate contacts of one m-finger request (memory and
+#: time bound; more raises TooManyCandidatesError).
+FINGER_MAX_CANDIDATES = 2000
+
+#: Count.  Default most work of one m-finger request: nodes expanded plus m-sets evaluated;
+#: past it the answer is the best found with ``certified = False`` and a gap.
+FINGER_MAX_EVALUATIONS = 20_000_000
+
+#: Dimensionless (a wrench norm).  The contact forces resisting the worst disturbance must
+#: reproduce its unit wrench to within this (else the force solve is refused as a bug).
+FORCE_RESIDUAL_TOL = 1e-9

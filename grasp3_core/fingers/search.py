@@ -1,0 +1,271 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+The exact m-finger optimiser: branch and bound over candidate sets by covering the sphere.
+
+The epsilon of a set T of unit normal wrenches is ``min_z h_T(z)`` over unit directions z,
+``h_T(z) = max_{j in T} z·w_j`` (the signed distance of the origin to the hull's boundary).
+So ``eps(T) >= t`` iff the caps ``{z : z·w_j >= t}``, j in T, cover the sphere.  The search
+branches on a direction z of a fixed grid that the chosen wrenches leave uncovered: some
+wrench still to choose must cover it, so the children are the allowed candidates covering z
+(the direction with the fewest is taken), and child i may not use children 1..i-1, so that
+every m-set is reached at most once.  A node is pruned when some grid direction has no
+allowed candidate covering it or when r more candidates cannot cover all uncovered ones; its
+last level evaluates the exact epsilon of every surviving m-set at once
+(:func:`~grasp3_core.geometry.wrenches.hull_quality_many`).  The threshold t is the K-th
+best epsilon found less the tie band: every set within the band of the K best is reached.
+Proof, bounds and costs: docs/fingers.md.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+import heapq
+import math
+
+import numpy as np
+import numpy.typing as npt
+
+from .._arrays import BoolArray, FloatArray, IntArray
+from ..geometry.wrenches import hull_quality_many
+from ..tolerances import EPSILON_TIE, FINGER_CLOSURE_MIN, FINGER_COVER_SLACK, FINGER_DIRECTIONS
+
+__all__ = ['SearchResult', 'search_sets', 'sphere_directions']
+
+#: m-sets evaluated per call of hull_quality_many (memory: about 1 kB per set at m = 6).
+_LEAF_BATCH = 16384
+#: Words per block of the pair test (memory: 8 bytes each).
+_PAIR_BLOCK = 1 << 21
+
+
+def _pack(B: BoolArray) -> npt.NDArray[np.uint64]:
+    """Pack the columns of a (u, k) bool array into (k, words) uint64 bit sets."""
+    words = (B.shape[0] + 63) // 64
+    padded = np.zeros((B.shape[1], words * 64), dtype=bool)
+    padded[:, :B.shape[0]] = B.T
+    out: npt.NDArray[np.uint64] = np.packbits(padded, axis=1).view(np.uint64)
+    return out
+
+
+def sphere_directions(count: int) -> FloatArray:
+    """
+    Return ``count`` unit vectors spread evenly over the sphere (a Fibonacci lattice).
+
+    Deterministic, with the six axis directions appended (pure forces and pure torques).
+
+    >>> D = sphere_directions(10)
+    >>> D.shape, bool(np.allclose(np.linalg.norm(D, axis=1), 1))
+    ((16, 3), True)
+    """
+    j = np.arange(count) + 0.5
+    z = 1.0 - 2.0 * j / count
+    phi = math.pi * (3.0 - math.sqrt(5.0)) * j
+    r = np.sqrt(1.0 - z * z)
+    grid = np.column_stack((r * np.cos(phi), r * np.sin(phi), z))
+    out: FloatArray = np.vstack((grid, np.eye(3), -np.eye(3)))
+    return out
+
+
+@dataclass
+class SearchResult:
+    """
+    What the search found: the kept m-sets (sorted index tuples) with their epsilon.
+
+    ``sets`` holds every set found with an epsilon at least the threshold in force at the
+    end (the K-th best less the tie band, at least the closure minimum), unsorted.
+    ``certified`` is False when the work bound stopped the search; ``bound`` is then an upper
+    bound of the epsilon of every set not examined (else -inf).  ``evaluations`` counts nodes
+    expanded plus m-sets evaluated.
+    """
+
+    sets: dict[tuple[int, ...], float] = field(default_factory=dict)
+    evaluations: int = 0
+    nodes: int = 0
+    certified: bool = True
+    bound: float = -math.inf
+
+
+class _Search:
+    """State of one branch and bound (see the module docstring)."""
+
+    def __init__(self, W: FloatArray, m: int, keep: int, max_evaluations: int) -> None:
+        self.W, self.m, self.keep, self.limit = W, m, keep, max_evaluations
+        self.k = len(W)
+        self.M = sphere_directions(FINGER_DIRECTIONS) @ W.T            # (d, k)
+        self.result = SearchResult()
+        self.best: list[float] = []                                    # min-heap of the K best
+        self.threshold = FINGER_CLOSURE_MIN
+        self.cover = self.M >= self.threshold - FINGER_COVER_SLACK
+
+    def _raise_threshold(self) -> None:
+        if len(self.best) < self.keep:
+            return
+        t = max(FINGER_CLOSURE_MIN, self.best[0] - EPSILON_TIE)
+        if t > self.threshold:
+            self.threshold = t
+            self.cover = self.M >= t - FINGER_COVER_SLACK
+            self.result.sets = {s: v for s, v in self.result.sets.items() if v >= t}
+
+    def _evaluate(self, sets: IntArray) -> None:
+        """Evaluate the exact epsilon of the m-sets (rows, ascending indices) and keep them."""
+        self.result.evaluations += len(sets)
+        for start in range(0, len(sets), _LEAF_BATCH):
+            chunk = sets[start:start + _LEAF_BATCH]
+            values = hull_quality_many(self.W[chunk])
+            for b in np.flatnonzero(values > self.threshold).tolist():
+                v = float(values[b])
+                if v < self.threshold:      # raised by an earlier set of this chunk
+                    continue
+                self.result.sets[tuple(int(x) for x in chunk[b])] = v
+                if len(self.best) < self.keep:
+                    heapq.heappush(self.best, v)
+                elif v > self.best[0]:
+                    heapq.heapreplace(self.best, v)
+                self._raise_threshold()
+
+    def _last_two(self, S: tuple[int, ...], allowed: BoolArray, CU: BoolArray,
+                  kids: IntArray) -> None:
+        """
+        Evaluate every completion ``S + {c, d}``, c in ``kids``, covering the grid (r = 2).
+
+        Child i may not use kids 0..i (each pair once).  A pair covers every uncovered
+        direction iff no direction is missed by both: the missed directions are packed into
+        64-bit words and tested with one AND per word, a block of kids at a time.
+        """
+        self.result.evaluations += len(kids)
+        cols = np.flatnonzero(allowed)
+        if not len(cols):
+            return
+        rank = np.full(self.k, len(kids), dtype=np.int64)
+        rank[kids] = np.arange(len(kids))
+        missed = _pack(~CU)                                # (k, words)
+        head = np.array(S, dtype=np.int64)
+        mc = missed[cols]
+        block = max(1, _PAIR_BLOCK // (len(cols) * max(1, missed.shape[1])))
+        for start in range(0, len(kids), block):
+            kb = kids[start:start + block]
+            ok = ~np.any(missed[kb][:, None, :] & mc[None, :, :], axis=2)
+            ok &= rank[cols][None, :] > np.arange(start, start + len(kb))[:, None]
+            ii, dd = np.nonzero(ok)
+            if len(ii):
+                sets = np.column_stack((np.tile(head, (len(ii), 1)), kb[ii], cols[dd]))
+                self._evaluate(np.sort(sets, axis=1))
+
+    def _children(self, S: tuple[int, ...], allowed: BoolArray) -> IntArray | None:
+        """Expand a node: evaluate its last level, or return the children to branch on."""
+        self.result.nodes += 1
+        self.result.evaluations += 1
+        r = self.m - len(S)
+        cover = self.cover
+        covered = cover[:, list(S)].any(axis=1) if S else np.zeros(len(cover), dtype=bool)
+        CU = cover[~covered]
+        if r == 1:
+            last = np.flatnonzero(allowed & CU.all(axis=0))
+            head = np.tile(np.array(S, dtype=np.int64), (len(last), 1))
+            self._evaluate(np.sort(np.column_stack((head, last)), axis=1))
+            return None
+        if not len(CU):
+            kids = np.flatnonzero(allowed)
+            if r == 2:
+                self._last_two(S, allowed, CU, kids)
+                return None
+            return kids
+        CA = CU[:, allowed]
+        counts = CA.sum(axis=1)
+        if counts.min() == 0:
+            return None
+        per = np.sort(CA.sum(axis=0))[::-1]
+        if per[:r].sum() < len(CU):
+            return None
+        row = int(np.argmin(counts))
+        kids = np.flatnonzero(allowed & CU[row])
+        z = self.M[np.flatnonzero(~covered)[row]]
+        out: IntArray = kids[np.argsort(-z[kids], kind='stable')]
+        if r == 2:
+            self._last_two(S, allowed, CU, out)
+            return None
+        return out
+
+    def bound(self, S: tuple[int, ...], allowed: BoolArray) -> float:
+        """Upper bound of eps(S + T) over T within ``allowed``: min over the grid of h."""
+        cols = list(S) + np.flatnonzero(allowed).tolist()
+        if len(cols) < self.m:
+            return -math.inf
+        return float(self.M[:, cols].max(axis=1).min())
+
+    def run(self) -> SearchResult:
+        root = self._children((), np.ones(self.k, dtype=bool))
+        if root is None:
+            return self.result
+        # frames: (chosen set, allowed for the remaining children, children, next child)
+        stack: list[tuple[tuple[int, ...], BoolArray, IntArray, list[int]]] = [
+            ((), np.ones(self.k, dtype=bool), root, [0])]
+        while stack:
+            if self.result.evaluations > self.limit:
+                self.result.certified = False
+                self.result.bound = max(self.bound(S, a) for S, a, _, _ in stack)
+                break
+            S, allowed, kids, pos = stack[-1]
+            if pos[0] >= len(kids):
+                stack.pop()
+                continue
+            c = int(kids[pos[0]])
+            pos[0] += 1
+            allowed[c] = False
+            child = S + (c,)
+            grand = self._children(child, allowed)
+            if grand is not None:
+                stack.append((child, allowed.copy(), grand, [0]))
+        return self.result
+
+
+def search_sets(W: FloatArray, m: int, keep: int, max_evaluations: int) -> SearchResult:
+    """
+    Find every m-subset of the wrenches ``W`` within the tie band of the ``keep`` best.
+
+    Parameters
+    ----------
+    W : (k, 3) float array
+        Unit normal wrenches of the k candidates (:mod:`grasp3_core.geometry.wrenches`).
+    m : int
+        Set size, 4..6 (any m >= 2 works; m <= k).
+    keep : int
+        How many best sets to certify (>= 1).
+    max_evaluations : int
+        Work bound (nodes expanded plus sets evaluated).
+
+    Returns
+    -------
+    SearchResult
+        Sets with ``eps > FINGER_CLOSURE_MIN`` only: none when no m-set holds the part.
+
+    """
+    if len(W) < m:
+        return SearchResult()
+    return _Search(np.asarray(W, dtype=float), m, keep, max_evaluations).run()

@@ -67,6 +67,7 @@ from grasp3_core.result import GraspResult
 
 from .batch import add_batch_parser, run_batch
 from .files import file_errors
+from .fingers import add_fingers_parser
 from .formats import add_input_arguments, handles, read_part
 
 __all__ = ['main', 'EXIT_OK', 'EXIT_ERROR']
@@ -141,6 +142,7 @@ def _build_parser() -> argparse.ArgumentParser:
                    help='with --mu: torques are divided by L (default 1, polygon units)')
     add_input_arguments(plan)
     add_batch_parser(sub, _batch_options)
+    add_fingers_parser(sub)
     return parser
 
 
@@ -215,6 +217,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise _UsageError('a command is required: plan or batch (see grasp3 --help)')
         if args.command == 'batch':
             return run_batch(args)
+        if getattr(args, 'run', None) is not None:     # subcommands of their own modules
+            return int(args.run(args))
         return _plan(args)
     except _UsageError as exc:
         return _fail(str(exc))

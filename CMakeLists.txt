@@ -44,6 +44,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Grasp.msg"
   "srv/PlanGrasp.srv"
+  "srv/PlanFingers.srv"
   "action/PlanGrasp.action"
   DEPENDENCIES action_msgs geometry_msgs std_msgs
 )

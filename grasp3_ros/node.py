@@ -67,13 +67,14 @@ import warnings
 from geometry_msgs.msg import PolygonStamped
 from grasp3.action import PlanGrasp as PlanGraspAction
 from grasp3.msg import Grasp
-from grasp3.srv import PlanGrasp
+from grasp3.srv import PlanFingers, PlanGrasp
 from grasp3_core import Grasp3Error, Plan, plan, PlanOptions
 from grasp3_core.runner import Outcome, Runner, Task
 from grasp3_core.runner.tasks import plan_points
 from grasp3_ros.cloud import read_xyz
 from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, plan_options_from_request,
                                     planar_polygon_from_msg, polygon_msg_from_points)
+from grasp3_ros.fingers_service import serve_fingers
 from grasp3_ros.markers import grasp_markers
 from grasp3_ros.params import declare_parameters, ParameterError, settings_of
 import rclpy
@@ -235,6 +236,9 @@ class Grasp3Node(Node):
         self._service_group = BoundedCallbackGroup(settings.workers)
         self.create_service(
             PlanGrasp, 'plan_grasp', self._on_plan_grasp, qos_profile=SERVICE_QOS,
+            callback_group=self._service_group)
+        self.create_service(
+            PlanFingers, 'plan_fingers', self._on_plan_fingers, qos_profile=SERVICE_QOS,
             callback_group=self._service_group)
         self.max_goals = GOALS_PER_WORKER * settings.workers
         self._action = ActionServer(
@@ -479,6 +483,11 @@ class Grasp3Node(Node):
         response.success, response.message, response.grasp, response.grasps = \
             self._serve(request)
         return response
+
+    def _on_plan_fingers(self, request: PlanFingers.Request,
+                         response: PlanFingers.Response) -> PlanFingers.Response:
+        return serve_fingers(request, response, runner=self._runner, settings=settings_of(self),
+                             closing=self._closing, logger=self.get_logger())
 
     def _on_goal(self, goal: Any) -> GoalResponse:
         with self._inflight_lock:

@@ -1,0 +1,213 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+The ``plan_fingers`` service (``grasp3/srv/PlanFingers``): conversions and one bounded plan.
+
+The request's polygon, candidates and keep-out polygons are mapped into the polygon's plane
+(:mod:`grasp3_ros.conversions`), :func:`grasp3_core.plan_fingers` runs in a worker of the
+node's :class:`~grasp3_core.runner.Runner` under ``plan_timeout`` and ``worker_memory_mb``,
+and the plan is mapped back: contact poses with x along the push direction and z along the
+plane normal, in the input frame.  The node keeps only the service and a delegating handler.
+"""
+
+from __future__ import annotations
+
+import threading
+from typing import Any
+
+from grasp3_core import FingerOptions, FingerPlan, Grasp3Error, plan_fingers
+from grasp3_core.polygon import PlanarPolygon
+from grasp3_core.runner import Outcome, Runner
+from grasp3_ros.conversions import (keep_out_in_plane, planar_polygon_from_msg,
+                                    points_in_plane, pose_from_contact)
+import numpy as np
+
+__all__ = ['fill_response', 'fingers_options_from_request', 'serve_fingers', 'snap_to_edges']
+
+#: What a request answers while the node shuts down (the node's own wording).
+SHUTDOWN_MESSAGE = 'node shutting down'
+
+
+def snap_to_edges(xy: np.ndarray, edges: list[int], polygon_xy: np.ndarray,
+                  tolerance: float) -> np.ndarray:
+    """
+    Project in-plane candidate points within ``tolerance`` [m] of their edge's line onto it.
+
+    ``Point32`` polygons are float32: a candidate computed on the caller's float64 part is
+    off the rounded edge by about 1e-7 of the coordinates.  Points farther than ``tolerance``,
+    or naming an edge that does not exist, are left for the core to refuse.
+    """
+    out = np.array(xy, dtype=np.float64, copy=True)
+    n = len(polygon_xy)
+    for i, e in enumerate(edges):
+        if not 0 <= e < n:
+            continue
+        a, b = polygon_xy[e], polygon_xy[(e + 1) % n]
+        d = b - a
+        length2 = float(d @ d)
+        if length2 <= 0:
+            continue
+        t = float((out[i] - a) @ d) / length2
+        foot = a + t * d
+        if float(np.hypot(*(out[i] - foot))) <= tolerance:
+            out[i] = foot
+    return out
+
+
+def fingers_options_from_request(request: Any, plane: PlanarPolygon, *, tolerance: float,
+                                 max_vertices: int, max_grasps: int) -> FingerOptions:
+    """
+    Return the core's :class:`~grasp3_core.FingerOptions` of a ``PlanFingers`` request.
+
+    Values are passed on unchecked (the core refuses them with a specific error), except that
+    the candidate points and edges must be lists of one length.  ``spacing`` 0 with no
+    candidates asks for neither (refused by the core).
+
+    Raises
+    ------
+    InvalidCandidateError, InvalidKeepOutError, NonPlanarError
+        Mismatched candidate lists, or points not finite or off the polygon's plane.
+
+    """
+    from grasp3_core.errors import InvalidCandidateError
+    keep_out = keep_out_in_plane(request.keep_out, plane, tolerance)
+    candidates = None
+    spacing = None if float(request.spacing) == 0.0 else float(request.spacing)
+    if spacing is None and (request.candidate_points or request.candidate_edges):
+        pts, edges = list(request.candidate_points), [int(e) for e in request.candidate_edges]
+        if len(pts) != len(edges):
+            raise InvalidCandidateError(
+                f'{len(pts)} candidate_points but {len(edges)} candidate_edges')
+        P = np.array([(p.x, p.y, p.z) for p in pts], dtype=np.float64).reshape(-1, 3)
+        xy = snap_to_edges(points_in_plane(P, plane, tolerance, what='candidate points'),
+                           edges, plane.xy, tolerance)
+        candidates = [(e, (float(x), float(y))) for e, (x, y) in zip(edges, xy)]
+    return FingerOptions(
+        m=int(request.m) or 4, spacing=spacing, candidates=candidates, finger_radius=float(request.finger_radius),
+        keep_out=tuple(keep_out), top=int(request.top_k), max_grasps=max_grasps,
+        max_vertices=max_vertices)
+
+
+def fill_response(response: Any, plan: FingerPlan, plane: PlanarPolygon) -> Any:
+    """Fill a ``PlanFingers`` response with a plan solved on ``plane.xy`` (success true)."""
+    response.success = True
+    response.form_closure = plan.feasible
+    response.certified = bool(plan.certified)
+    response.gap = float(plan.gap)
+    response.truncated = bool(plan.truncated)
+    response.n_candidates = int(plan.n_candidates)
+    listed = plan.grasps
+    response.listed_epsilon = [float(g.epsilon) for g in listed]
+    response.listed_candidates = [int(c) for g in listed for c in g.candidates]
+    g = plan.best
+    if g is None:
+        response.epsilon = float('nan')
+        response.message = (f'no {plan.options.m} of the {plan.n_candidates} candidates hold '
+                            'the part in form closure')
+        return response
+    normals = plane.direction_to_space(g.normals)
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    response.contacts = [pose_from_contact(p, n, plane.normal)
+                         for p, n in zip(plane.to_space(g.contacts), normals)]
+    response.edges = [int(e) for e in g.edges]
+    response.candidates = [int(c) for c in g.candidates]
+    response.epsilon = float(g.epsilon)
+    response.forces = [float(f) for f in g.forces]
+    response.disturbance = [float(d) for d in g.disturbance]
+    response.message = (f'form closure with {plan.options.m} fingers on edges {list(g.edges)}, '
+                        f'epsilon {g.epsilon:.6f}'
+                        + ('' if plan.certified else f' (not certified, gap {plan.gap:.3g})'))
+    if plan.options.top:
+        response.message += f'; {len(listed)} sets listed'
+        if plan.truncated:
+            response.message += f' (truncated at max_grasps {plan.options.max_grasps})'
+    return response
+
+
+def _failure(outcome: Outcome[FingerPlan], timeout: float, memory_mb: int) -> str:
+    if outcome.status == 'error':
+        if isinstance(outcome.error, Grasp3Error):
+            return outcome.message
+        return f'internal error: {outcome.message}'
+    if outcome.status == 'timeout':
+        return f'plan timed out after {timeout:g} s (plan_timeout) and was stopped'
+    if outcome.status == 'memory':
+        return f'{outcome.message}; worker_memory_mb is {memory_mb}'
+    if outcome.status == 'shutdown':
+        return SHUTDOWN_MESSAGE
+    return outcome.message
+
+
+def serve_fingers(request: Any, response: Any, *, runner: Runner, settings: Any,
+                  closing: threading.Event, logger: Any) -> Any:
+    """
+    Answer one ``PlanFingers`` request: convert, plan in a worker, convert back.
+
+    Never raises: a bad request, a plan past ``plan_timeout`` or out of memory, and the
+    node's shutdown answer ``success: false`` with a one-line message.
+    """
+    response.success = False
+    response.epsilon = float('nan')
+    if closing.is_set():
+        response.message = SHUTDOWN_MESSAGE
+        return response
+    polygon = request.polygon
+    try:
+        if not polygon.header.frame_id:
+            raise ValueError('polygon header.frame_id is empty: say which frame its points '
+                             'are in')
+        plane = planar_polygon_from_msg(polygon, settings.planarity_tolerance)
+        options = fingers_options_from_request(
+            request, plane, tolerance=settings.planarity_tolerance,
+            max_vertices=settings.max_vertices, max_grasps=settings.max_grasps)
+    except (Grasp3Error, ValueError) as exc:
+        response.message = str(exc)
+        return response
+    except Exception as exc:   # noqa: BLE001 -- answered and logged, never fatal
+        logger.error(f'plan_fingers internal error: {type(exc).__name__}: {exc}')
+        response.message = f'internal error: {type(exc).__name__}: {exc}'
+        return response
+    task = runner.submit(plan_fingers, plane.xy, options, timeout=settings.plan_timeout,
+                         memory_mb=settings.worker_memory_mb)
+    task.wait()
+    outcome = task.outcome
+    if outcome is None or not outcome.ok or outcome.value is None or closing.is_set():
+        response.message = SHUTDOWN_MESSAGE if (outcome is None or closing.is_set()) else \
+            _failure(outcome, settings.plan_timeout, settings.worker_memory_mb)
+        if outcome is not None and outcome.status == 'error' \
+                and not isinstance(outcome.error, Grasp3Error):
+            logger.error('plan_fingers internal error:\n' + (outcome.traceback or ''))
+        return response
+    try:
+        return fill_response(response, outcome.value, plane)
+    except Exception as exc:   # noqa: BLE001
+        logger.error(f'plan_fingers internal error: {type(exc).__name__}: {exc}')
+        response.success = False
+        response.message = f'internal error: {type(exc).__name__}: {exc}'
+        return response

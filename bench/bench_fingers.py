@@ -61,7 +61,7 @@ def _perimeter(V):
 
 
 def _spacing_for(V, k):
-    """A spacing giving about k candidates (floor per site: a few fewer)."""
+    """Return a spacing giving about k candidates (floor per site: a few fewer)."""
     return _perimeter(V) / k
 
 

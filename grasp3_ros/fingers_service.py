@@ -109,7 +109,8 @@ def fingers_options_from_request(request: Any, plane: PlanarPolygon, *, toleranc
                            edges, plane.xy, tolerance)
         candidates = [(e, (float(x), float(y))) for e, (x, y) in zip(edges, xy)]
     return FingerOptions(
-        m=int(request.m) or 4, spacing=spacing, candidates=candidates, finger_radius=float(request.finger_radius),
+        m=int(request.m) or 4, spacing=spacing, candidates=candidates,
+        finger_radius=float(request.finger_radius),
         keep_out=tuple(keep_out), top=int(request.top_k), max_grasps=max_grasps,
         max_vertices=max_vertices)
 

@@ -47,6 +47,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "srv/PlanGrasp.srv"
   "srv/PlanFixture.srv"
   "srv/PlanGripperGrasp.srv"
+  "srv/PlanFingers.srv"
   "action/PlanGrasp.action"
   DEPENDENCIES action_msgs geometry_msgs std_msgs
 )

@@ -75,6 +75,7 @@ from grasp3_core.result import GraspResult
 
 from .batch import add_batch_parser, run_batch
 from .files import file_errors
+from .fingers import add_fingers_parser
 from .fixture import add_fixture_parser
 from .formats import add_input_arguments, handles, read_part
 from .plot_gripper import HAND_NAMES
@@ -155,6 +156,7 @@ def _build_parser() -> argparse.ArgumentParser:
     _add_gripper_arguments(plan)
     add_input_arguments(plan)
     add_batch_parser(sub, _batch_options)
+    add_fingers_parser(sub)
     add_fixture_parser(sub)
     return parser
 
@@ -271,7 +273,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         except SystemExit as exc:  # --help and --version: main returns, never exits
             return EXIT_OK if exc.code is None else int(exc.code)
         if args.command is None:
-            raise _UsageError('a command is required: plan or batch (see grasp3 --help)')
+            raise _UsageError('a command is required: plan, batch, fingers or fixture (see grasp3 --help)')
         if getattr(args, 'handler', None) is not None:   # subcommands of their own modules
             return args.handler(args)
         if args.command == 'batch':

@@ -47,6 +47,7 @@ from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidG
                      UnknownHandError, ZeroAreaError)
 from .errors import InvalidFixtureError
 from .fixtures import Fixture, FixtureOptions, FixturePlan, plan_fixture
+from .fingers import FingerGrasp, FingerOptions, FingerPlan, plan_fingers
 from .grippers import GripperGrasp, GripperOptions, GripperPlan, HANDS, plan_gripper
 from .outline import extract_outline, Outline
 from .plan import DEFAULT_MAX_GRASPS, Plan, plan, PlanOptions
@@ -68,4 +69,5 @@ __all__ = [
     'extract_outline', 'plan', 'plan_gripper', 'solve',
     'validate_polygon',
     'Fixture', 'FixtureOptions', 'FixturePlan', 'InvalidFixtureError', 'plan_fixture',
+    'FingerGrasp', 'FingerOptions', 'FingerPlan', 'plan_fingers',
 ]

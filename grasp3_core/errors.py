@@ -55,6 +55,9 @@ __all__ = [
     'InvalidGripperError',
     'UnknownHandError',
     'InvalidFixtureError',
+    'InvalidFingersError',
+    'InvalidCandidateError',
+    'TooManyCandidatesError',
 ]
 
 
@@ -136,3 +139,13 @@ class UnknownHandError(InvalidParameterError):
 
 class InvalidFixtureError(InvalidParameterError):
     """A fixture parameter grasp3 cannot use (pitch, pin radius, plate, clamp travel, ...)."""
+class InvalidFingersError(InvalidParameterError):
+    """An m-finger parameter grasp3 cannot use (``m`` outside 4..6, a spacing, a limit, ...)."""
+
+
+class InvalidCandidateError(InvalidFingersError):
+    """An explicit candidate contact: malformed, off its edge's open interior, or forbidden."""
+
+
+class TooManyCandidatesError(InvalidFingersError):
+    """More candidate contacts than the configured limit (``max_candidates``)."""

@@ -42,10 +42,12 @@ Interface (names relative to the node's namespace; docs/ros.md has all of it):
   latched), the grasp to ``grasp`` and ``grasp_markers``, in the cloud's frame;
 - serves ``plan_grasp`` (``grasp3/srv/PlanGrasp``) and the action ``plan_grasp``
   (``grasp3/action/PlanGrasp``: the same request as a goal, with feedback and cancel);
+- serves ``plan_gripper_grasp`` (``grasp3/srv/PlanGripperGrasp``): a parallel-jaw or
+  three-jaw gripper (:func:`grasp3_core.plan_gripper`), in the same workers and bounds;
+- serves ``plan_fingers`` (``grasp3/srv/PlanFingers``: m = 4..6 frictionless fingers on
+  candidate points, :mod:`grasp3_ros.fingers_service`);
 - serves ``plan_fixture`` (``grasp3/srv/PlanFixture``: modular fixtures on a lattice plate,
   :mod:`grasp3_ros.fixture_service`).
-- serves ``plan_gripper_grasp`` (``grasp3/srv/PlanGripperGrasp``): a parallel-jaw or
-  three-jaw gripper (:func:`grasp3_core.plan_gripper`), in the same workers and bounds.
 
 Every plan runs in a worker process of :class:`grasp3_core.runner.Runner` (``workers`` of
 them), under ``plan_timeout`` and ``worker_memory_mb``, listings cut at ``max_grasps``; the
@@ -71,13 +73,14 @@ import warnings
 from geometry_msgs.msg import PolygonStamped
 from grasp3.action import PlanGrasp as PlanGraspAction
 from grasp3.msg import Grasp
-from grasp3.srv import PlanFixture, PlanGrasp, PlanGripperGrasp
+from grasp3.srv import PlanFingers, PlanFixture, PlanGrasp, PlanGripperGrasp
 from grasp3_core import Grasp3Error, Plan, plan, plan_gripper, PlanOptions
 from grasp3_core.runner import Outcome, Runner, Task
 from grasp3_core.runner.tasks import plan_points
 from grasp3_ros.cloud import read_xyz
 from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, plan_options_from_request,
                                     planar_polygon_from_msg, polygon_msg_from_points)
+from grasp3_ros.fingers_service import serve_fingers
 from grasp3_ros.fixture_service import serve_fixture
 from grasp3_ros.gripper_conversions import (failed_gripper_grasp, gripper_messages,
                                             gripper_options_from_request, gripper_summary)
@@ -248,6 +251,8 @@ class Grasp3Node(Node):
             callback_group=self._service_group)
             PlanGripperGrasp, 'plan_gripper_grasp', self._on_plan_gripper_grasp,
             qos_profile=SERVICE_QOS, callback_group=self._service_group)
+            PlanFingers, 'plan_fingers', self._on_plan_fingers, qos_profile=SERVICE_QOS,
+            callback_group=self._service_group)
         self.max_goals = GOALS_PER_WORKER * settings.workers
         self._action = ActionServer(
             self, PlanGraspAction, 'plan_grasp', execute_callback=self._execute_goal,
@@ -543,6 +548,10 @@ class Grasp3Node(Node):
             with self._inflight_lock:
                 self._inflight -= 1
         return response
+    def _on_plan_fingers(self, request: PlanFingers.Request,
+                         response: PlanFingers.Response) -> PlanFingers.Response:
+        return serve_fingers(request, response, runner=self._runner, settings=settings_of(self),
+                             closing=self._closing, logger=self.get_logger())
 
     def _on_goal(self, goal: Any) -> GoalResponse:
         with self._inflight_lock:

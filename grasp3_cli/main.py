@@ -273,7 +273,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         except SystemExit as exc:  # --help and --version: main returns, never exits
             return EXIT_OK if exc.code is None else int(exc.code)
         if args.command is None:
-            raise _UsageError('a command is required: plan, batch, fingers or fixture (see grasp3 --help)')
+            raise _UsageError('a command is required: plan, batch, fingers or fixture '
+                              '(see grasp3 --help)')
         if getattr(args, 'handler', None) is not None:   # subcommands of their own modules
             return args.handler(args)
         if args.command == 'batch':

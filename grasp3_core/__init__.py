@@ -45,9 +45,10 @@ from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidG
                      OutlineError, RepeatedVertexError, SelfIntersectionError,
                      TooFewVerticesError, TooManyVerticesError, UnknownAlgorithmError,
                      UnknownHandError, ZeroAreaError)
-from .errors import InvalidFixtureError
-from .fixtures import Fixture, FixtureOptions, FixturePlan, plan_fixture
+from .errors import (InvalidCandidateError, InvalidFingersError, InvalidFixtureError,
+                     TooManyCandidatesError)
 from .fingers import FingerGrasp, FingerOptions, FingerPlan, plan_fingers
+from .fixtures import Fixture, FixtureOptions, FixturePlan, plan_fixture
 from .grippers import GripperGrasp, GripperOptions, GripperPlan, HANDS, plan_gripper
 from .outline import extract_outline, Outline
 from .plan import DEFAULT_MAX_GRASPS, Plan, plan, PlanOptions
@@ -69,5 +70,6 @@ __all__ = [
     'extract_outline', 'plan', 'plan_gripper', 'solve',
     'validate_polygon',
     'Fixture', 'FixtureOptions', 'FixturePlan', 'InvalidFixtureError', 'plan_fixture',
+    'InvalidCandidateError', 'InvalidFingersError', 'TooManyCandidatesError',
     'FingerGrasp', 'FingerOptions', 'FingerPlan', 'plan_fingers',
 ]

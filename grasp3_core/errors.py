@@ -139,6 +139,8 @@ class UnknownHandError(InvalidParameterError):
 
 class InvalidFixtureError(InvalidParameterError):
     """A fixture parameter grasp3 cannot use (pitch, pin radius, plate, clamp travel, ...)."""
+
+
 class InvalidFingersError(InvalidParameterError):
     """An m-finger parameter grasp3 cannot use (``m`` outside 4..6, a spacing, a limit, ...)."""
 

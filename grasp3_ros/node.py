@@ -249,8 +249,10 @@ class Grasp3Node(Node):
         self.create_service(
             PlanFixture, 'plan_fixture', self._on_plan_fixture, qos_profile=SERVICE_QOS,
             callback_group=self._service_group)
+        self.create_service(
             PlanGripperGrasp, 'plan_gripper_grasp', self._on_plan_gripper_grasp,
             qos_profile=SERVICE_QOS, callback_group=self._service_group)
+        self.create_service(
             PlanFingers, 'plan_fingers', self._on_plan_fingers, qos_profile=SERVICE_QOS,
             callback_group=self._service_group)
         self.max_goals = GOALS_PER_WORKER * settings.workers
@@ -500,6 +502,7 @@ class Grasp3Node(Node):
     def _on_plan_fixture(self, request: PlanFixture.Request,
                          response: PlanFixture.Response) -> PlanFixture.Response:
         return serve_fixture(self, request, response)
+
     def _on_plan_gripper_grasp(self, request: PlanGripperGrasp.Request,
                                response: PlanGripperGrasp.Response) -> PlanGripperGrasp.Response:
         """Plan a gripper in a worker, as ``plan_grasp`` (conversions: gripper_conversions)."""
@@ -548,6 +551,7 @@ class Grasp3Node(Node):
             with self._inflight_lock:
                 self._inflight -= 1
         return response
+
     def _on_plan_fingers(self, request: PlanFingers.Request,
                          response: PlanFingers.Response) -> PlanFingers.Response:
         return serve_fingers(request, response, runner=self._runner, settings=settings_of(self),

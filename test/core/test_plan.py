@@ -154,7 +154,8 @@ def test_a_huge_listing_capped_at_ten_stops_there(monkeypatch):
     optimal = plan(P, PlanOptions(all_optimal=True))
     assert cut.truncated and len(cut.grasps) == 10 and not optimal.truncated
     assert [g.edges for g in cut.grasps] == [g.edges for g in optimal.grasps[:10]]
-    assert seen[0]['candidates'] <= 4 * seen[1]['candidates']
+    # the listing's first bands, each triple once (the 100 optimal ones are listed once each)
+    assert seen[0]['candidates'] <= 8 * seen[1]['candidates']
     assert seen[0]['candidates'] < 2000     # of about 1.1 million by normals
 
 

@@ -24,3 +24,12 @@
     gripper_max_opening: 0.085  # [m] parallel jaw: largest; the jaws start this far apart
     gripper_min_radius: 0.0     # [m] three-jaw: smallest common radius of the tips
     gripper_max_radius: 0.1     # [m] three-jaw: largest; the tips start there
+    # Defaults of the plan_fingers service (a request field left at 0 takes them).
+    fingers_m: 4                # fingers, 4..6
+    fingers_spacing: 0.0        # [m] candidate spacing; 0: a request names spacing or candidates
+    # Defaults of the plan_fixture service (a request field left at 0 takes them).
+    fixture_pitch: 0.025        # [m] hole spacing of the plate
+    fixture_pin_radius: 0.005   # [m] locator pin / plunger tip radius, below pitch / 2
+    fixture_plate: [20, 20]     # plate size in holes [W, H], each in 2..1000
+    fixture_clamp_travel: 0.05  # [m] plunger travel
+    fixture_clamp_radius: 0.01  # [m] clamp body radius, in [pin radius, pitch - pin radius]

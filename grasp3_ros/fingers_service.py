@@ -30,28 +30,26 @@
 The ``plan_fingers`` service (``grasp3/srv/PlanFingers``): conversions and one bounded plan.
 
 The request's polygon, candidates and keep-out polygons are mapped into the polygon's plane
-(:mod:`grasp3_ros.conversions`), :func:`grasp3_core.plan_fingers` runs in a worker of the
-node's :class:`~grasp3_core.runner.Runner` under ``plan_timeout`` and ``worker_memory_mb``,
-and the plan is mapped back: contact poses with x along the push direction and z along the
-plane normal, in the input frame.  The node keeps only the service and a delegating handler.
+(:mod:`grasp3_ros.conversions`; :func:`prepare`), :func:`grasp3_core.plan_fingers` runs in a
+worker through the node's one service path (``Grasp3Node._serve_task``: in flight, bounded by
+``plan_timeout`` and ``worker_memory_mb``, failures answered), and :func:`finish` maps the plan
+back: contact poses with x along the push direction and z along the plane normal, in the
+input frame.  docs/ros.md, "Services".
 """
 
 from __future__ import annotations
 
-import threading
 from typing import Any
 
-from grasp3_core import FingerOptions, FingerPlan, Grasp3Error, plan_fingers
+from grasp3_core import FingerOptions, FingerPlan, plan_fingers
+from grasp3_core.errors import InvalidCandidateError
 from grasp3_core.polygon import PlanarPolygon
-from grasp3_core.runner import Outcome, Runner
-from grasp3_ros.conversions import (keep_out_in_plane, planar_polygon_from_msg,
-                                    points_in_plane, pose_from_contact)
+from grasp3_ros.conversions import keep_out_in_plane, points_in_plane, pose_from_contact
+from grasp3_ros.markers import finger_markers
 import numpy as np
 
-__all__ = ['fill_response', 'fingers_options_from_request', 'serve_fingers', 'snap_to_edges']
-
-#: What a request answers while the node shuts down (the node's own wording).
-SHUTDOWN_MESSAGE = 'node shutting down'
+__all__ = ['failed', 'fill_response', 'fingers_options_from_request', 'finish', 'markers',
+           'prepare', 'snap_to_edges']
 
 
 def snap_to_edges(xy: np.ndarray, edges: list[int], polygon_xy: np.ndarray,
@@ -81,13 +79,15 @@ def snap_to_edges(xy: np.ndarray, edges: list[int], polygon_xy: np.ndarray,
 
 
 def fingers_options_from_request(request: Any, plane: PlanarPolygon, *, tolerance: float,
-                                 max_vertices: int, max_grasps: int) -> FingerOptions:
+                                 max_vertices: int, max_grasps: int, m: int = 4,
+                                 default_spacing: float = 0.0) -> FingerOptions:
     """
     Return the core's :class:`~grasp3_core.FingerOptions` of a ``PlanFingers`` request.
 
     Values are passed on unchecked (the core refuses them with a specific error), except that
-    the candidate points and edges must be lists of one length.  ``spacing`` 0 with no
-    candidates asks for neither (refused by the core).
+    the candidate points and edges must be lists of one length.  ``request.m`` 0 takes ``m``;
+    ``request.spacing`` 0 with no candidates takes ``default_spacing`` (0 there too: neither
+    is asked for, which the core refuses).
 
     Raises
     ------
@@ -95,11 +95,14 @@ def fingers_options_from_request(request: Any, plane: PlanarPolygon, *, toleranc
         Mismatched candidate lists, or points not finite or off the polygon's plane.
 
     """
-    from grasp3_core.errors import InvalidCandidateError
     keep_out = keep_out_in_plane(request.keep_out, plane, tolerance)
     candidates = None
-    spacing = None if float(request.spacing) == 0.0 else float(request.spacing)
-    if spacing is None and (request.candidate_points or request.candidate_edges):
+    explicit = bool(request.candidate_points or request.candidate_edges)
+    asked = float(request.spacing)
+    if asked == 0.0 and not explicit:
+        asked = float(default_spacing)
+    spacing = None if asked == 0.0 else asked
+    if spacing is None and explicit:
         pts, edges = list(request.candidate_points), [int(e) for e in request.candidate_edges]
         if len(pts) != len(edges):
             raise InvalidCandidateError(
@@ -109,7 +112,7 @@ def fingers_options_from_request(request: Any, plane: PlanarPolygon, *, toleranc
                            edges, plane.xy, tolerance)
         candidates = [(e, (float(x), float(y))) for e, (x, y) in zip(edges, xy)]
     return FingerOptions(
-        m=int(request.m) or 4, spacing=spacing, candidates=candidates,
+        m=int(request.m) or int(m), spacing=spacing, candidates=candidates,
         finger_radius=float(request.finger_radius),
         keep_out=tuple(keep_out), top=int(request.top_k), max_grasps=max_grasps,
         max_vertices=max_vertices)
@@ -151,64 +154,30 @@ def fill_response(response: Any, plan: FingerPlan, plane: PlanarPolygon) -> Any:
     return response
 
 
-def _failure(outcome: Outcome[FingerPlan], timeout: float, memory_mb: int) -> str:
-    if outcome.status == 'error':
-        if isinstance(outcome.error, Grasp3Error):
-            return outcome.message
-        return f'internal error: {outcome.message}'
-    if outcome.status == 'timeout':
-        return f'plan timed out after {timeout:g} s (plan_timeout) and was stopped'
-    if outcome.status == 'memory':
-        return f'{outcome.message}; worker_memory_mb is {memory_mb}'
-    if outcome.status == 'shutdown':
-        return SHUTDOWN_MESSAGE
-    return outcome.message
-
-
-def serve_fingers(request: Any, response: Any, *, runner: Runner, settings: Any,
-                  closing: threading.Event, logger: Any) -> Any:
+def prepare(request: Any, plane: PlanarPolygon, settings: Any):
     """
-    Answer one ``PlanFingers`` request: convert, plan in a worker, convert back.
+    Give the worker's task of a request: ``(plan_fingers, (plane.xy, options), plane)``.
 
-    Never raises: a bad request, a plan past ``plan_timeout`` or out of memory, and the
-    node's shutdown answer ``success: false`` with a one-line message.
+    ``m`` 0 takes the node's ``fingers_m``; ``spacing`` 0 with no explicit candidates takes
+    ``fingers_spacing`` (whose default 0 leaves the request refused: it names neither).
     """
-    response.success = False
+    options = fingers_options_from_request(
+        request, plane, tolerance=settings.planarity_tolerance,
+        max_vertices=settings.max_vertices, max_grasps=settings.max_grasps,
+        m=settings.fingers_m, default_spacing=settings.fingers_spacing)
+    return plan_fingers, (plane.xy, options), plane
+
+
+def finish(plan: FingerPlan, plane: PlanarPolygon, response: Any, header: Any) -> str:
+    """Fill the response of a finished plan; give its one-line message."""
+    return fill_response(response, plan, plane).message
+
+
+def failed(response: Any, header: Any) -> None:
+    """Make ``response`` the answer of a failure: nothing computed (``epsilon`` NaN)."""
     response.epsilon = float('nan')
-    if closing.is_set():
-        response.message = SHUTDOWN_MESSAGE
-        return response
-    polygon = request.polygon
-    try:
-        if not polygon.header.frame_id:
-            raise ValueError('polygon header.frame_id is empty: say which frame its points '
-                             'are in')
-        plane = planar_polygon_from_msg(polygon, settings.planarity_tolerance)
-        options = fingers_options_from_request(
-            request, plane, tolerance=settings.planarity_tolerance,
-            max_vertices=settings.max_vertices, max_grasps=settings.max_grasps)
-    except (Grasp3Error, ValueError) as exc:
-        response.message = str(exc)
-        return response
-    except Exception as exc:   # noqa: BLE001 -- answered and logged, never fatal
-        logger.error(f'plan_fingers internal error: {type(exc).__name__}: {exc}')
-        response.message = f'internal error: {type(exc).__name__}: {exc}'
-        return response
-    task = runner.submit(plan_fingers, plane.xy, options, timeout=settings.plan_timeout,
-                         memory_mb=settings.worker_memory_mb)
-    task.wait()
-    outcome = task.outcome
-    if outcome is None or not outcome.ok or outcome.value is None or closing.is_set():
-        response.message = SHUTDOWN_MESSAGE if (outcome is None or closing.is_set()) else \
-            _failure(outcome, settings.plan_timeout, settings.worker_memory_mb)
-        if outcome is not None and outcome.status == 'error' \
-                and not isinstance(outcome.error, Grasp3Error):
-            logger.error('plan_fingers internal error:\n' + (outcome.traceback or ''))
-        return response
-    try:
-        return fill_response(response, outcome.value, plane)
-    except Exception as exc:   # noqa: BLE001
-        logger.error(f'plan_fingers internal error: {type(exc).__name__}: {exc}')
-        response.success = False
-        response.message = f'internal error: {type(exc).__name__}: {exc}'
-        return response
+
+
+def markers(plan: FingerPlan, plane: PlanarPolygon, header: Any, scale: float) -> Any:
+    """Give the plan's ``grasp_markers`` array (:func:`grasp3_ros.markers.finger_markers`)."""
+    return finger_markers(plan, plane, header, scale=scale)

@@ -30,11 +30,11 @@
 The node's ``plan_fixture`` service (``grasp3/srv/PlanFixture``): modular fixtures, bounded.
 
 The request becomes :class:`grasp3_core.FixtureOptions` (zero fields take the defaults, the
-listing is cut at the node's ``max_grasps``); the search runs in a worker process of the
-node's :class:`~grasp3_core.runner.Runner` under ``plan_timeout`` and ``worker_memory_mb``
-like every plan, and the answer is flattened into the response's parallel arrays (layout in
-the ``.srv``).  Bad requests are answered ``success: false`` with the core's message; the
-node's threads only convert and wait.  ``docs/fixtures.md``, "ROS".
+listing is cut at the node's ``max_grasps``; :func:`prepare`); the search runs in a worker
+through the node's one service path (``Grasp3Node._serve_task``: in flight, bounded by
+``plan_timeout`` and ``worker_memory_mb``, failures answered ``success: false`` with one
+line), and :func:`finish` flattens the answer into the response's parallel arrays (layout in
+the ``.srv``).  docs/ros.md, "Services"; docs/fixtures.md, "ROS".
 """
 
 from __future__ import annotations
@@ -43,35 +43,35 @@ from typing import Any
 
 from geometry_msgs.msg import Point, Pose2D, Vector3
 from grasp3.srv import PlanFixture
-from grasp3_core import FixtureOptions, FixturePlan, Grasp3Error, plan_fixture
-from grasp3_core.fixtures import (check_fixture_options, DEFAULT_CLAMP_RADIUS,
-                                  DEFAULT_CLAMP_TRAVEL, DEFAULT_PIN_RADIUS, DEFAULT_PITCH,
-                                  DEFAULT_PLATE)
-from grasp3_ros.conversions import planar_polygon_from_msg
-from grasp3_ros.params import settings_of
+from grasp3_core import FixtureOptions, FixturePlan, plan_fixture
+from grasp3_core.fixtures import check_fixture_options
+from grasp3_ros.markers import fixture_markers
 import numpy as np
 
-__all__ = ['fill_response', 'fixture_options_from_request', 'in_plane_points',
-           'serve_fixture']
+__all__ = ['failed', 'fill_response', 'finish', 'fixture_options_from_request',
+           'in_plane_points', 'markers', 'prepare']
 
 
-def fixture_options_from_request(request: PlanFixture.Request, max_vertices: int,
-                                 max_grasps: int) -> FixtureOptions:
+def fixture_options_from_request(request: PlanFixture.Request, settings: Any) -> FixtureOptions:
     """
-    Return the request's checked options: a zero field is its default (the ``.srv``).
+    Return the request's checked options: a zero field takes the node's ``fixture_*``.
+
+    ``settings`` (:class:`grasp3_ros.params.Settings`) also gives ``max_vertices`` and
+    ``max_grasps``; the parameters' defaults are the core's (the ``.srv`` states them).
 
     Raises :class:`~grasp3_core.errors.InvalidFixtureError` for a bad value.
     """
     def pick(value: float, default: float) -> float:
         return float(value) if value != 0 else default
     options = FixtureOptions(
-        pitch=pick(request.pitch, DEFAULT_PITCH),
-        pin_radius=pick(request.pin_radius, DEFAULT_PIN_RADIUS),
-        plate=(int(request.plate_width) or DEFAULT_PLATE[0],
-               int(request.plate_height) or DEFAULT_PLATE[1]),
-        clamp_travel=pick(request.clamp_travel, DEFAULT_CLAMP_TRAVEL),
-        clamp_radius=pick(request.clamp_radius, DEFAULT_CLAMP_RADIUS),
-        top=max(1, int(request.top_k)), max_grasps=max_grasps, max_vertices=max_vertices)
+        pitch=pick(request.pitch, settings.fixture_pitch),
+        pin_radius=pick(request.pin_radius, settings.fixture_pin_radius),
+        plate=(int(request.plate_width) or int(settings.fixture_plate[0]),
+               int(request.plate_height) or int(settings.fixture_plate[1])),
+        clamp_travel=pick(request.clamp_travel, settings.fixture_clamp_travel),
+        clamp_radius=pick(request.clamp_radius, settings.fixture_clamp_radius),
+        top=max(1, int(request.top_k)), max_grasps=settings.max_grasps,
+        max_vertices=settings.max_vertices)
     check_fixture_options(options)
     return options
 
@@ -123,56 +123,22 @@ def _summary(plan: FixturePlan) -> str:
     return message
 
 
-def serve_fixture(node: Any, request: PlanFixture.Request,
-                  response: PlanFixture.Response) -> PlanFixture.Response:
-    """
-    Answer one request through ``node``'s runner (a :class:`grasp3_ros.node.Grasp3Node`).
-
-    Counts as in flight for the node's shutdown (answered ``node shutting down`` then).
-    """
-    with node._inflight_lock:
-        node._inflight += 1
-    try:
-        response.success, response.message = _serve(node, request, response)
-    except Exception as exc:   # noqa: BLE001 -- answered and logged, never fatal
-        node.get_logger().error(f'plan_fixture internal error: {type(exc).__name__}: {exc}')
-        response.success, response.message = False, f'internal error: {type(exc).__name__}'
-    finally:
-        with node._inflight_lock:
-            node._inflight -= 1
-    return response
+def prepare(request: PlanFixture.Request, plane: Any, settings: Any):
+    """Give the worker's task: ``(plan_fixture, (in-plane points, options), None)``."""
+    options = fixture_options_from_request(request, settings)
+    return plan_fixture, (in_plane_points(plane), options), None
 
 
-class _Job:
-    """What the node's failure messages read: the settings of the request."""
+def finish(plan: FixturePlan, context: Any, response: PlanFixture.Response, header: Any) -> str:
+    """Fill the response of a finished search; give its one-line message."""
+    fill_response(response, plan)
+    return _summary(plan)
 
-    def __init__(self, settings: Any) -> None:
-        self.settings = settings
+
+def failed(response: PlanFixture.Response, header: Any) -> None:
+    """Make ``response`` the answer of a failure (its defaults: nothing listed)."""
 
 
-def _serve(node: Any, request: PlanFixture.Request,
-           response: PlanFixture.Response) -> tuple[bool, str]:
-    from grasp3_ros.node import SHUTDOWN_MESSAGE
-    if node._closing.is_set():
-        return False, SHUTDOWN_MESSAGE
-    polygon = request.polygon
-    if not polygon.header.frame_id:
-        return False, 'polygon header.frame_id is empty: say which frame its points are in'
-    settings = settings_of(node)
-    try:
-        plane = planar_polygon_from_msg(polygon, settings.planarity_tolerance)
-        options = fixture_options_from_request(request, settings.max_vertices,
-                                               settings.max_grasps)
-    except Grasp3Error as exc:
-        return False, str(exc)
-    task = node._runner.submit(plan_fixture, in_plane_points(plane), options,
-                               timeout=settings.plan_timeout,
-                               memory_mb=settings.worker_memory_mb)
-    task.wait(None)
-    outcome = task.outcome
-    assert outcome is not None
-    if not outcome.ok or node._closing.is_set():
-        return False, node._failure_message(outcome, _Job(settings))
-    assert outcome.value is not None
-    fill_response(response, outcome.value)
-    return True, _summary(outcome.value)
+def markers(plan: FixturePlan, context: Any, header: Any, scale: float) -> Any:
+    """Give the search's ``grasp_markers`` array (:func:`grasp3_ros.markers.fixture_markers`)."""
+    return fixture_markers(plan, header, scale=scale)

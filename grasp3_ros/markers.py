@@ -53,6 +53,23 @@ centre for a parallel jaw, ``max_radius`` for a three-jaw gripper), ``gripper_ap
 (a ``LINE_LIST``: each disk centre's path from open to closed), ``gripper_axes`` (three
 ``ARROW`` markers, ids 0, 1, 2: the pose's x, y, z axes in red, green, blue) and ``text``
 (``parallel: epsilon = 0.2481``). Without a feasible grasp: ``polygon`` and ``text`` only.
+
+A finger plan (``plan_fingers`` with ``publish``, :func:`finger_markers`): the ``DELETEALL``,
+``polygon``, ``finger_candidates`` (one ``SPHERE_LIST``: every candidate point), then for the
+best set ``finger_contacts`` (m ``ARROW`` markers, ids 0..m-1, ending at the contacts along
+the push direction, as ``contacts`` above) and ``text`` (``4 fingers: epsilon = 0.1234``, or
+``no form closure``).
+
+A fixture (``plan_fixture`` with ``publish``, :func:`fixture_markers`) is drawn in the plate
+frame, which is the header frame's xy-plane (z = 0; the ``.srv``'s pose convention): the
+``DELETEALL``, ``fixture_holes`` (one ``POINTS`` marker: the plate's holes, at most
+:data:`MAX_HOLE_MARKERS` per side around the part, so a 1000 x 1000 plate stays a small
+message), then for the best fixture ``fixture_pins`` (three ``CYLINDER`` markers, ids 0..2,
+the locator pins in their holes), ``fixture_clamp`` (id 0: the clamp body at its hole, id 1:
+the plunger tip at ``hole + travel direction``), ``fixture_part`` (the part's outline in its
+fixtured pose, a closed ``LINE_STRIP``), ``fixture_normals`` (four ``ARROW`` markers ending
+at the contacts along their inner normals, locators then clamp) and ``text``
+(``12 fixtures: epsilon = 0.1234``, or ``no fixture``).
 """
 
 from __future__ import annotations
@@ -65,8 +82,9 @@ import numpy as np
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-__all__ = ['GRIPPER_NAMESPACES', 'KEEP_OUT_NAMESPACE', 'MARKER_NAMESPACES', 'grasp_markers',
-           'gripper_markers', 'keep_out_markers']
+__all__ = ['FINGER_NAMESPACES', 'FIXTURE_NAMESPACES', 'GRIPPER_NAMESPACES',
+           'KEEP_OUT_NAMESPACE', 'MARKER_NAMESPACES', 'MAX_HOLE_MARKERS', 'finger_markers',
+           'fixture_markers', 'grasp_markers', 'gripper_markers', 'keep_out_markers']
 
 #: Namespaces of the markers, in publishing order (after the DELETEALL).
 MARKER_NAMESPACES = ('polygon', 'contacts', 'normals', 'center', 'text')
@@ -75,7 +93,12 @@ GRIPPER_NAMESPACES = ('polygon', 'gripper_tips', 'gripper_open', 'gripper_approa
                       'gripper_axes', 'text')
 #: Namespace of the keep-out outlines (present only when the plan had keep-out polygons; they
 #: come right after ``polygon``).
+FINGER_NAMESPACES = ('polygon', 'finger_candidates', 'finger_contacts', 'text')
+FIXTURE_NAMESPACES = ('fixture_holes', 'fixture_pins', 'fixture_clamp', 'fixture_part',
+                      'fixture_normals', 'text')
 KEEP_OUT_NAMESPACE = 'keep_out'
+#: Most holes drawn along each side of the plate (a window around the part beyond it).
+MAX_HOLE_MARKERS = 100
 
 _OUTLINE = ColorRGBA(r=0.85, g=0.85, b=0.85, a=1.0)
 _ARROW = ColorRGBA(r=0.9, g=0.2, b=0.1, a=1.0)
@@ -85,6 +108,10 @@ _TEXT = ColorRGBA(r=1.0, g=1.0, b=1.0, a=1.0)
 _KEEP_OUT = ColorRGBA(r=1.0, g=0.0, b=0.0, a=1.0)
 _TIP = ColorRGBA(r=0.3, g=0.3, b=0.35, a=1.0)
 _TIP_OPEN = ColorRGBA(r=0.65, g=0.65, b=0.7, a=1.0)
+_CANDIDATE = ColorRGBA(r=0.3, g=0.8, b=0.3, a=1.0)
+_HOLE = ColorRGBA(r=0.5, g=0.5, b=0.5, a=1.0)
+_PIN = ColorRGBA(r=0.2, g=0.4, b=0.9, a=1.0)
+_CLAMP = ColorRGBA(r=0.9, g=0.5, b=0.1, a=1.0)
 _AXES = (ColorRGBA(r=1.0, g=0.0, b=0.0, a=1.0), ColorRGBA(r=0.0, g=1.0, b=0.0, a=1.0),
          ColorRGBA(r=0.0, g=0.0, b=1.0, a=1.0))
 
@@ -123,6 +150,17 @@ def _text(header, anchor, label: str, s: float) -> Marker:
     text.pose.position = _point(anchor)
     text.text = label
     return text
+
+
+def _arrows(header, ns: str, contacts, normals, s: float) -> list[Marker]:
+    """Make ``ARROW`` markers (ids 0, 1, ...) ``10 s`` long, ending at each contact along ``n``."""
+    out = []
+    for i, (c, n) in enumerate(zip(contacts, normals)):
+        arrow = _marker(header, ns, Marker.ARROW, (s, 2.0 * s, 3.0 * s), _ARROW)
+        arrow.id = i
+        arrow.points = [_point(c - 10.0 * s * n), _point(c)]
+        out.append(arrow)
+    return out
 
 
 def keep_out_markers(keep_out, header, *, scale: float = 0.005) -> list[Marker]:
@@ -177,12 +215,7 @@ def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005,
     r = grasp.result
     lift = grasp.plane.normal * 2.0 * s      # keeps the text off the part's face
     if r.feasible:
-        length = 10.0 * s
-        for i, (c, n) in enumerate(zip(grasp.contacts, grasp.normals)):
-            arrow = _marker(header, 'contacts', Marker.ARROW, (s, 2.0 * s, 3.0 * s), _ARROW)
-            arrow.id = i
-            arrow.points = [_point(c - length * n), _point(c)]
-            markers.append(arrow)
+        markers.extend(_arrows(header, 'contacts', grasp.contacts, grasp.normals, s))
         normals = _marker(header, 'normals', Marker.LINE_LIST, (0.25 * s, 0.0, 0.0), _NORMAL)
         normals.points = [q for c in grasp.contacts for q in (_point(c), _point(grasp.center))]
         markers.append(normals)
@@ -253,4 +286,121 @@ def gripper_markers(grasp: Any, plane: Any, options: Any, header, *,
         markers.append(arrow)
     label = f'{options.hand}: epsilon = {grasp.result.epsilon:.4f}'
     markers.append(_text(header, grasp.position + lift, label, s))
+    return MarkerArray(markers=markers)
+
+
+def finger_markers(plan: Any, plane: Any, header, *, scale: float = 0.005) -> MarkerArray:
+    """
+    Make the marker array of an m-finger plan (the module docstring has its layout).
+
+    Parameters
+    ----------
+    plan : grasp3_core.FingerPlan
+        The plan, solved on ``plane.xy`` (candidates and contacts in plane coordinates).
+    plane : PlanarPolygon
+        The polygon's plane: the outline is drawn, and plane coordinates mapped into the frame.
+    header : std_msgs.msg.Header
+        Frame and stamp of the input polygon, copied to every marker.
+    scale : float
+        Arrow shaft diameter [m]; the candidate spheres are ``1.5 scale`` across.
+
+    """
+    s = float(scale)
+    markers = _start(plane, header, s)
+    candidates = _marker(header, 'finger_candidates', Marker.SPHERE_LIST, (1.5 * s,) * 3,
+                         _CANDIDATE)
+    if plan.candidate_points is not None and len(plan.candidate_points):
+        candidates.points = [_point(p) for p in plane.to_space(plan.candidate_points)]
+    markers.append(candidates)
+    lift = plane.normal * 2.0 * s
+    best = plan.best
+    if best is None:
+        anchor = (plane.points.mean(axis=0) if len(plane.points) else np.zeros(3)) + lift
+        markers.append(_text(header, anchor, 'no form closure', s))
+        return MarkerArray(markers=markers)
+    normals = plane.direction_to_space(best.normals)
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    contacts = plane.to_space(best.contacts)
+    markers.extend(_arrows(header, 'finger_contacts', contacts, normals, s))
+    label = f'{len(contacts)} fingers: epsilon = {best.epsilon:.4f}'
+    markers.append(_text(header, contacts.mean(axis=0) + lift, label, s))
+    return MarkerArray(markers=markers)
+
+
+def _flat(xy) -> np.ndarray:
+    """Give plate points ``(k, 2)`` as frame points ``(k, 3)`` at z = 0."""
+    xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+    return np.column_stack((xy, np.zeros(len(xy))))
+
+
+def _hole_window(plate, pitch: float, vertices) -> tuple[range, range]:
+    """Give the hole columns and rows drawn: all, or a window around the part's vertices."""
+    spans = []
+    for axis, count in enumerate(plate):
+        lo, hi = 0, int(count)
+        if hi > MAX_HOLE_MARKERS:
+            mid = (float(np.mean(vertices[:, axis])) / pitch if len(vertices)
+                   else hi / 2.0)
+            lo = min(max(0, int(round(mid)) - MAX_HOLE_MARKERS // 2), hi - MAX_HOLE_MARKERS)
+            hi = lo + MAX_HOLE_MARKERS
+        spans.append(range(lo, hi))
+    return spans[0], spans[1]
+
+
+def _cylinder(header, ns: str, k: int, centre, radius: float, height: float,
+              color: ColorRGBA) -> Marker:
+    m = _marker(header, ns, Marker.CYLINDER, (2.0 * radius, 2.0 * radius, height), color)
+    m.id = k
+    m.pose.position = _point(centre)
+    return m
+
+
+def fixture_markers(plan: Any, header, *, scale: float = 0.005) -> MarkerArray:
+    """
+    Make the marker array of a fixture search (the module docstring has its layout).
+
+    Parameters
+    ----------
+    plan : grasp3_core.FixturePlan
+        The search's result: its options give the plate (pitch, size, pin and clamp radii);
+        its best fixture, if any, is drawn. Plate coordinates: hole ``(i, j)`` at
+        ``(i pitch, j pitch)``.
+    header : std_msgs.msg.Header
+        Frame and stamp: the plate frame (its xy-plane, z = 0), copied to every marker.
+    scale : float
+        Arrow shaft diameter [m]; the cylinders are ``4 scale`` high, holes ``pin_radius``
+        across (at least ``scale``).
+
+    """
+    s = float(scale)
+    o = plan.options
+    pitch = float(o.pitch)
+    best = plan.fixtures[0] if plan.fixtures else None
+    vertices = np.asarray(best.vertices if best is not None else np.zeros((0, 2)), float)
+    clear = Marker()
+    clear.header, clear.ns, clear.action = header, '', Marker.DELETEALL
+    size = max(s, float(o.pin_radius))
+    holes = _marker(header, 'fixture_holes', Marker.POINTS, (size, size, 0.0), _HOLE)
+    columns, rows = _hole_window(o.plate, pitch, vertices)
+    holes.points = [Point(x=i * pitch, y=j * pitch, z=0.0) for i in columns for j in rows]
+    markers = [clear, holes]
+    if best is None:
+        markers.append(_text(header, (0.0, 0.0, 2.0 * s), 'no fixture', s))
+        return MarkerArray(markers=markers)
+    h = 4.0 * s
+    for k, hole in enumerate(_flat(np.asarray(best.locator_holes) * pitch)):
+        markers.append(_cylinder(header, 'fixture_pins', k, hole, float(o.pin_radius), h, _PIN))
+    hole = np.asarray(best.clamp_hole, dtype=np.float64) * pitch
+    tip = hole + float(best.travel) * np.asarray(best.clamp_direction, dtype=np.float64)
+    markers.append(_cylinder(header, 'fixture_clamp', 0, _flat(hole)[0],
+                             float(o.clamp_radius), h, _CLAMP))
+    markers.append(_cylinder(header, 'fixture_clamp', 1, _flat(tip)[0], float(o.pin_radius),
+                             h, _CLAMP))
+    part = _marker(header, 'fixture_part', Marker.LINE_STRIP, (0.4 * s, 0.0, 0.0), _OUTLINE)
+    part.points = [_point(p) for p in _flat(vertices)] + [_point(_flat(vertices[:1])[0])]
+    markers.append(part)
+    markers.extend(_arrows(header, 'fixture_normals', _flat(best.contacts),
+                           _flat(best.normals), s))
+    label = f'{plan.count} fixtures: epsilon = {best.epsilon:.4f}'
+    markers.append(_text(header, [*vertices.mean(axis=0), 2.0 * s], label, s))
     return MarkerArray(markers=markers)

@@ -74,17 +74,14 @@ from geometry_msgs.msg import PolygonStamped
 from grasp3.action import PlanGrasp as PlanGraspAction
 from grasp3.msg import Grasp
 from grasp3.srv import PlanFingers, PlanFixture, PlanGrasp, PlanGripperGrasp
-from grasp3_core import Grasp3Error, Plan, plan, plan_gripper, PlanOptions
+from grasp3_core import Grasp3Error, Plan, plan, PlanOptions
 from grasp3_core.runner import Outcome, Runner, Task
 from grasp3_core.runner.tasks import plan_points
+from grasp3_ros import fingers_service, fixture_service, gripper_service
 from grasp3_ros.cloud import read_xyz
 from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, plan_options_from_request,
                                     planar_polygon_from_msg, polygon_msg_from_points)
-from grasp3_ros.fingers_service import serve_fingers
-from grasp3_ros.fixture_service import serve_fixture
-from grasp3_ros.gripper_conversions import (failed_gripper_grasp, gripper_messages,
-                                            gripper_options_from_request, gripper_summary)
-from grasp3_ros.markers import grasp_markers, gripper_markers
+from grasp3_ros.markers import grasp_markers
 from grasp3_ros.params import declare_parameters, ParameterError, settings_of
 import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
@@ -195,6 +192,14 @@ class _CloudJob:
         self.task: Task[Any] | None = None
 
 
+def _check_frame(what: str, frame_id: str) -> None:
+    """Refuse an empty or white-space ``frame_id``: tf and RViz could not place a result."""
+    if not frame_id.strip():
+        blank = ' (only white space)' if frame_id else ''
+        raise _Refused(f'{what} header.frame_id is empty{blank}: say which frame its points are '
+                       'in (tf and RViz cannot place a result without one)')
+
+
 def failed_grasp(header: Any = None) -> Grasp:
     """Return the ``grasp`` of a failed answer: nothing computed, so every float is NaN."""
     g = Grasp()
@@ -273,22 +278,38 @@ class Grasp3Node(Node):
         return self.workers + self.max_goals + 3
 
     # -- planning, shared by the topic, the service and the action
-    def _prepare(self, polygon: PolygonStamped, request: Any) -> _Job:
-        if not polygon.header.frame_id:
-            raise _Refused('polygon header.frame_id is empty: say which frame its points are '
-                           'in (tf and RViz cannot place a result without one)')
+    def _polygon_of(self, request: Any) -> PolygonStamped:
+        """Give a request's polygon; none (no points): the latest on ``polygon``. Or refuse."""
+        if self._closing.is_set():
+            raise _Refused(SHUTDOWN_MESSAGE)
+        if request.polygon.polygon.points:
+            return request.polygon
+        with self._latest_lock:
+            latest = self._latest
+        if latest is None:
+            raise _Refused('empty request polygon and no polygon received yet on '
+                           + self.resolve_topic_name('polygon'))
+        return latest
+
+    def _fit(self, polygon: PolygonStamped) -> _Job:
+        """Check the frame, read the settings once and fit the polygon's plane (no options)."""
+        _check_frame('polygon', polygon.header.frame_id)
         settings = settings_of(self)
         plane = planar_polygon_from_msg(polygon, settings.planarity_tolerance)
-        options, keep_out = plan_options_from_request(
-            request, plane, algorithm=settings.algorithm, max_vertices=settings.max_vertices,
-            tolerance=settings.planarity_tolerance, max_grasps=settings.max_grasps)
-        return _Job(polygon, plane, options, keep_out, settings)
+        return _Job(polygon, plane, None, [], settings)
+
+    def _prepare(self, polygon: PolygonStamped, request: Any) -> _Job:
+        """Fit a three-finger request's polygon (:meth:`_fit`) and read its options."""
+        job = self._fit(polygon)
+        job.options, job.keep_out = plan_options_from_request(
+            request, job.plane, algorithm=job.settings.algorithm,
+            max_vertices=job.settings.max_vertices, tolerance=job.settings.planarity_tolerance,
+            max_grasps=job.settings.max_grasps)
+        return job
 
     def _prepare_cloud(self, cloud: PointCloud2) -> _CloudJob:
         """Read a cloud's points (the extraction and the plan run in the worker)."""
-        if not cloud.header.frame_id:
-            raise _Refused('cloud header.frame_id is empty: say which frame its points are '
-                           'in (tf and RViz cannot place a result without one)')
+        _check_frame('cloud', cloud.header.frame_id)
         settings = settings_of(self)
         points = read_xyz(cloud, settings.cloud_point_limit)
         if len(points) < 3:
@@ -343,14 +364,15 @@ class Grasp3Node(Node):
         for note in outcome.warnings:
             self.get_logger().debug(f'plan warning: {note}')
 
-    def _publish(self, grasp: Grasp, markers: MarkerArray | None,
+    def _publish(self, grasp: Grasp | None, markers: MarkerArray | None,
                  outline: PolygonStamped | None = None) -> None:
         with self._publish_lock:
             if self._published_closed:
                 return
             if outline is not None and self._outline_pub is not None:
                 self._outline_pub.publish(outline)
-            self._grasp_pub.publish(grasp)
+            if grasp is not None:
+                self._grasp_pub.publish(grasp)
             if markers is not None:
                 self._marker_pub.publish(markers)
 
@@ -437,15 +459,10 @@ class Grasp3Node(Node):
                 self._inflight -= 1
 
     def _serve_inner(self, request, feedback, accepted):
-        if self._closing.is_set():
-            return False, SHUTDOWN_MESSAGE, failed_grasp(request.polygon.header), []
-        polygon = request.polygon
-        if not polygon.polygon.points:
-            with self._latest_lock:
-                polygon = self._latest
-            if polygon is None:
-                return (False, 'empty request polygon and no polygon received yet on '
-                        + self.resolve_topic_name('polygon'), failed_grasp(), [])
+        try:
+            polygon = self._polygon_of(request)
+        except _Refused as exc:
+            return False, str(exc), failed_grasp(request.polygon.header), []
         try:
             job = self._prepare(polygon, request)
         except (Grasp3Error, _Refused) as exc:
@@ -501,61 +518,61 @@ class Grasp3Node(Node):
 
     def _on_plan_fixture(self, request: PlanFixture.Request,
                          response: PlanFixture.Response) -> PlanFixture.Response:
-        return serve_fixture(self, request, response)
+        return self._serve_task('plan_fixture', fixture_service, request, response)
 
     def _on_plan_gripper_grasp(self, request: PlanGripperGrasp.Request,
                                response: PlanGripperGrasp.Response) -> PlanGripperGrasp.Response:
-        """Plan a gripper in a worker, as ``plan_grasp`` (conversions: gripper_conversions)."""
+        return self._serve_task('plan_gripper_grasp', gripper_service, request, response)
+
+    def _on_plan_fingers(self, request: PlanFingers.Request,
+                         response: PlanFingers.Response) -> PlanFingers.Response:
+        return self._serve_task('plan_fingers', fingers_service, request, response)
+
+    def _serve_task(self, name: str, service: Any, request: Any, response: Any) -> Any:
+        """
+        Answer one request of a core-task service (``plan_gripper_grasp``, ``plan_fingers``,...).
+
+        The one path of these services: counted in flight, refused during shutdown, the
+        polygon resolved and fitted as everywhere (:meth:`_polygon_of`, :meth:`_fit`), then
+        ``service.prepare(request, plane, settings) -> (fn, args, context)``, ``fn(*args)``
+        in a worker under ``plan_timeout`` / ``worker_memory_mb``, and
+        ``service.finish(value, context, response, header) -> message``; with ``publish``,
+        ``service.markers(value, context, header, scale)`` goes to ``grasp_markers``. Every
+        failure is ``success: false`` and one line; ``service.failed(response, header)``
+        fills what a failed answer holds. Never raises.
+        """
         with self._inflight_lock:
             self._inflight += 1
-        polygon, response.success = request.polygon, False
-        response.grasp = failed_gripper_grasp(polygon.header)
+        response.success = False
+        service.failed(response, request.polygon.header)
         try:
-            if not polygon.polygon.points:
-                with self._latest_lock:
-                    polygon = self._latest or polygon
-            if self._closing.is_set():
-                raise _Refused(SHUTDOWN_MESSAGE)
-            if not polygon.polygon.points:
-                raise _Refused('empty request polygon and no polygon received yet on '
-                               + self.resolve_topic_name('polygon'))
-            job = self._prepare(polygon, None)       # frame, plane, settings
-            job.options = gripper_options_from_request(request, job.settings)
-            response.grasp = failed_gripper_grasp(job.header)
-            task = self._runner.submit(plan_gripper, job.plane.xy, job.options,
-                                       timeout=job.settings.plan_timeout,
-                                       memory_mb=job.settings.worker_memory_mb)
-            outcome: Outcome[Any] = task.result()   # Any: the helpers below take any plan
+            polygon = self._polygon_of(request)
+            service.failed(response, polygon.header)
+            job = self._fit(polygon)
+            fn, args, context = service.prepare(request, job.plane, job.settings)
+            outcome: Outcome[Any] = self._runner.submit(
+                fn, *args, timeout=job.settings.plan_timeout,
+                memory_mb=job.settings.worker_memory_mb).result()
             self._log_warnings(outcome)
             if not outcome.ok or self._closing.is_set():
                 raise _Refused(self._failure_message(outcome, job))
-            result = outcome.value
-            assert result is not None
-            grasp, grasps, best = gripper_messages(result, job.plane, job.header)
-            message = gripper_summary(result, len(grasps))
-            if request.publish and job.settings.publish_markers:
-                markers = gripper_markers(best, job.plane, job.options, job.header,
-                                          scale=job.settings.marker_scale)
-                with self._publish_lock:
-                    if not self._published_closed:
-                        self._marker_pub.publish(markers)
-            response.grasp, response.grasps, response.truncated = grasp, grasps, result.truncated
-            response.success, response.message = True, message
+            markers = (service.markers(outcome.value, context, job.header,
+                                       job.settings.marker_scale)
+                       if request.publish and job.settings.publish_markers else None)
+            response.message = service.finish(outcome.value, context, response, job.header)
+            response.success = True
+            if markers is not None:
+                self._publish(None, markers)
         except (Grasp3Error, _Refused) as exc:
             response.message = str(exc)
         except Exception as exc:   # noqa: BLE001 -- answered and logged, never fatal
-            self.get_logger().error('plan_gripper_grasp internal error:\n'
-                                    + traceback.format_exc())
+            self.get_logger().error(f'{name} internal error:\n' + traceback.format_exc())
+            response.success = False
             response.message = f'internal error: {type(exc).__name__}: {exc}'
         finally:
             with self._inflight_lock:
                 self._inflight -= 1
         return response
-
-    def _on_plan_fingers(self, request: PlanFingers.Request,
-                         response: PlanFingers.Response) -> PlanFingers.Response:
-        return serve_fingers(request, response, runner=self._runner, settings=settings_of(self),
-                             closing=self._closing, logger=self.get_logger())
 
     def _on_goal(self, goal: Any) -> GoalResponse:
         with self._inflight_lock:

@@ -39,6 +39,9 @@ double, got integer 1``, and exit status 2: types are strict, as ``ros2 param se
 The ``gripper_*`` parameters are the defaults of the ``plan_gripper_grasp`` service (a request
 field left at 0 or empty takes them); they equal :class:`grasp3_core.GripperOptions`'s, and
 each minimum must not exceed its maximum (checked against the other's current value).
+``fingers_*`` and ``fixture_*`` are the defaults of ``plan_fingers`` and ``plan_fixture`` (a
+request field left at 0); the ``fixture_*`` values must also agree with each other as the
+core's :func:`~grasp3_core.fixtures.check_fixture_options` says.
 """
 
 from __future__ import annotations
@@ -47,15 +50,18 @@ from dataclasses import dataclass
 import math
 from typing import Any
 
-from grasp3_core import ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS, GripperOptions, HANDS
+from grasp3_core import (ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS, FixtureOptions,
+                         Grasp3Error, GripperOptions, HANDS)
+from grasp3_core.fixtures import check_fixture_options
 from grasp3_core.outline import DEFAULT_MAX_POINTS, MAX_INPUT_POINTS
+from grasp3_core.tolerances import FIXTURE_PLATE_MAX
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
 from rclpy.parameter import Parameter
 
-__all__ = ['CLOUD_HULLS', 'DEFAULTS', 'GRIPPER_RANGES', 'LIMITS', 'MIN_WORKER_MEMORY_MB',
-           'ParameterError', 'READ_ONLY', 'Settings', 'check_parameters', 'declare_parameters',
-           'problem_of', 'range_problem', 'settings_of']
+__all__ = ['CLOUD_HULLS', 'DEFAULTS', 'FIXTURE_PARAMETERS', 'GRIPPER_RANGES', 'LIMITS',
+           'MIN_WORKER_MEMORY_MB', 'ParameterError', 'READ_ONLY', 'Settings', 'check_parameters',
+           'declare_parameters', 'problem_of', 'range_problem', 'settings_of']
 
 #: Smallest ``worker_memory_mb``: an idle worker with its imports takes about 53 MiB of
 #: ``VmData`` (what RLIMIT_DATA counts), 86 MiB after a plan with keep-outs and friction
@@ -64,6 +70,7 @@ MIN_WORKER_MEMORY_MB = 256
 
 #: The gripper defaults are the core's (one home: grasp3_core.GripperOptions).
 _GRIPPER = GripperOptions()
+_FIXTURE = FixtureOptions()
 
 #: Default value of each parameter (as in config/grasp3.yaml).
 DEFAULTS: dict[str, Any] = {
@@ -91,7 +98,19 @@ DEFAULTS: dict[str, Any] = {
     'gripper_max_opening': _GRIPPER.max_opening,
     'gripper_min_radius': _GRIPPER.min_radius,
     'gripper_max_radius': _GRIPPER.max_radius,
+    # The plan_fingers service's defaults (docs/ros.md, "Services").
+    'fingers_m': 4,
+    'fingers_spacing': 0.0,                  # 0: a request names spacing or candidates
+    # The plan_fixture service's defaults: the core's FixtureOptions.
+    'fixture_pitch': _FIXTURE.pitch,
+    'fixture_pin_radius': _FIXTURE.pin_radius,
+    'fixture_plate': [int(v) for v in _FIXTURE.plate],
+    'fixture_clamp_travel': _FIXTURE.clamp_travel,
+    'fixture_clamp_radius': _FIXTURE.clamp_radius,
 }
+
+FIXTURE_PARAMETERS = ('fixture_pitch', 'fixture_pin_radius', 'fixture_plate',
+                      'fixture_clamp_travel', 'fixture_clamp_radius')
 
 #: Pairs of gripper parameters (minimum, maximum): the minimum may not exceed the maximum.
 GRIPPER_RANGES = (('gripper_min_opening', 'gripper_max_opening'),
@@ -119,6 +138,13 @@ LIMITS: dict[str, tuple[Any, Any]] = {
     'gripper_max_opening': (1e-4, 10.0),
     'gripper_min_radius': (0.0, 10.0),
     'gripper_max_radius': (1e-4, 10.0),
+    'fingers_m': (4, 6),
+    'fingers_spacing': (0.0, 1.0),
+    # Lengths [m]; pin, clamp and pitch must also agree (check_fixture_options).
+    'fixture_pitch': (1e-4, 10.0),
+    'fixture_pin_radius': (1e-5, 1.0),
+    'fixture_clamp_travel': (0.0, 10.0),
+    'fixture_clamp_radius': (1e-5, 1.0),
 }
 
 #: Parameters fixed at start-up (read only).
@@ -157,6 +183,17 @@ _DESCRIPTIONS = {
     'gripper_min_radius': "plan_gripper_grasp's default smallest three-jaw radius [m]",
     'gripper_max_radius': "plan_gripper_grasp's default largest three-jaw radius [m]; the tips "
                           'start there',
+    'fingers_m': "plan_fingers' default number of fingers (4, 5 or 6), for m 0",
+    'fingers_spacing': "plan_fingers' default candidate spacing [m], for spacing 0 without "
+                       'candidates; 0: such a request is refused',
+    'fixture_pitch': "plan_fixture's default hole spacing of the plate [m]",
+    'fixture_pin_radius': "plan_fixture's default locator pin and plunger tip radius [m]; "
+                          'below half the pitch',
+    'fixture_plate': "plan_fixture's default plate size in holes [W, H] (columns along x, "
+                     'rows along y)',
+    'fixture_clamp_travel': "plan_fixture's default plunger travel [m]",
+    'fixture_clamp_radius': "plan_fixture's default clamp body radius [m]; between the pin "
+                            'radius and pitch - pin radius',
 }
 
 _TYPE_NAMES = {
@@ -198,6 +235,13 @@ class Settings:
     gripper_max_opening: float
     gripper_min_radius: float
     gripper_max_radius: float
+    fingers_m: int
+    fingers_spacing: float
+    fixture_pitch: float
+    fixture_pin_radius: float
+    fixture_plate: tuple[int, ...]
+    fixture_clamp_travel: float
+    fixture_clamp_radius: float
 
 
 def _descriptor(name: str) -> ParameterDescriptor:
@@ -211,6 +255,8 @@ def _descriptor(name: str) -> ParameterDescriptor:
     elif name == 'cloud_plane':
         d.additional_constraints = ('4 finite numbers, [0, 0, 0, 0] or with (a, b, c) not all '
                                     'zero')
+    elif name == 'fixture_plate':
+        d.additional_constraints = f'2 whole numbers [W, H], each in [2, {FIXTURE_PLATE_MAX}]'
     elif name in LIMITS:
         lo, hi = LIMITS[name]
         if isinstance(DEFAULTS[name], int):
@@ -260,6 +306,10 @@ def problem_of(name: str, value: Any) -> str | None:
                 or (any(plane) and not any(plane[:3]))):
             return ('parameter cloud_plane must be 4 finite numbers [a, b, c, d] with (a, b, c) '
                     f'not all zero, or all zero (fit the table), got {_plain(value)}')
+    if name == 'fixture_plate' and (len(value) != 2 or not all(
+            2 <= v <= FIXTURE_PLATE_MAX for v in value)):
+        return (f'parameter fixture_plate must be 2 whole numbers [W, H], each in '
+                f'[2, {FIXTURE_PLATE_MAX}], got {_plain(value)}')
     if name in LIMITS:
         lo, hi = LIMITS[name]
         if not lo <= value <= hi:
@@ -268,11 +318,27 @@ def problem_of(name: str, value: Any) -> str | None:
 
 
 def range_problem(values: dict[str, Any]) -> str | None:
-    """Say which gripper minimum exceeds its maximum in ``values`` (name -> value), or None."""
+    """
+    Say which values (name -> value) disagree, or None.
+
+    A gripper minimum above its maximum, or ``fixture_*`` values the core refuses together
+    (:func:`grasp3_core.fixtures.check_fixture_options`: the pin radius below half the pitch,
+    the clamp radius between the pin radius and pitch - pin radius).
+    """
     for lo, hi in GRIPPER_RANGES:
         if lo in values and hi in values and values[lo] > values[hi]:
             return (f'parameter {lo} ({_plain(values[lo])}) must not exceed {hi} '
                     f'({_plain(values[hi])})')
+    if all(name in values for name in FIXTURE_PARAMETERS):
+        plate = [int(v) for v in values['fixture_plate']] + [0, 0]
+        try:
+            check_fixture_options(FixtureOptions(
+                pitch=values['fixture_pitch'], pin_radius=values['fixture_pin_radius'],
+                plate=(plate[0], plate[1]),
+                clamp_travel=values['fixture_clamp_travel'],
+                clamp_radius=values['fixture_clamp_radius']))
+        except Grasp3Error as exc:
+            return f'parameters fixture_*: {exc}'
     return None
 
 
@@ -334,4 +400,5 @@ def settings_of(node: Any) -> Settings:
     """Return the node's current parameter values."""
     values = {p.name: p.value for p in node.get_parameters(list(DEFAULTS))}
     values['cloud_plane'] = tuple(float(v) for v in values['cloud_plane'])
+    values['fixture_plate'] = tuple(int(v) for v in values['fixture_plate'])
     return Settings(**values)

@@ -259,12 +259,14 @@ def set_parameter(node, grasp3, name, value, type_=None):
     if type_ is None:
         type_ = {bool: ParameterType.PARAMETER_BOOL, int: ParameterType.PARAMETER_INTEGER,
                  float: ParameterType.PARAMETER_DOUBLE,
-                 str: ParameterType.PARAMETER_STRING}[type(value)]
+                 str: ParameterType.PARAMETER_STRING,
+                 list: ParameterType.PARAMETER_INTEGER_ARRAY}[type(value)]
     client = node.create_client(SetParameters, grasp3.name('grasp3/set_parameters'))
     field = {ParameterType.PARAMETER_STRING: 'string_value',
              ParameterType.PARAMETER_INTEGER: 'integer_value',
              ParameterType.PARAMETER_DOUBLE: 'double_value',
-             ParameterType.PARAMETER_BOOL: 'bool_value'}[type_]
+             ParameterType.PARAMETER_BOOL: 'bool_value',
+             ParameterType.PARAMETER_INTEGER_ARRAY: 'integer_array_value'}[type_]
     value_msg = ParameterValue(type=type_, **{field: value})
     response = call(node, client, SetParameters.Request(
         parameters=[Parameter(name=name, value=value_msg)]))

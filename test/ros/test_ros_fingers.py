@@ -36,9 +36,11 @@ plane, and bad requests, long plans and infeasible candidates are answered, neve
 
 from geometry_msgs.msg import Point, Point32, Polygon
 from grasp3_core import FingerOptions, plan_fingers
+from grasp3_ros.node import LATCHED_QOS
 import numpy as np
 import pytest
-from ros_support import call, matrix_of_quaternion, set_parameter
+from ros_support import call, matrix_of_quaternion, set_parameter, spin_until
+from visualization_msgs.msg import MarkerArray
 
 L_SHAPE = np.array([[0, 0], [0.2, 0], [0.2, 0.1], [0.1, 0.1], [0.1, 0.2], [0, 0.2]])
 
@@ -132,9 +134,44 @@ def test_bad_requests_are_answered_not_fatal(client_node, client, fields, messag
     assert '\n' not in r.message and 'np.' not in r.message
 
 
-def test_empty_frame_is_refused(client_node, client):
-    r = call(client_node, client, _request(L_SHAPE, frame_id='', spacing=0.05))
-    assert not r.success and 'frame_id is empty' in r.message
+@pytest.mark.parametrize('frame_id', ['', ' \t'])
+def test_empty_or_blank_frame_is_refused(client_node, client, frame_id):
+    r = call(client_node, client, _request(L_SHAPE, frame_id=frame_id, spacing=0.05))
+    assert not r.success and 'polygon header.frame_id is empty' in r.message
+
+
+def test_zero_fields_take_the_fingers_parameters(client_node, client, grasp3_node):
+    assert set_parameter(client_node, grasp3_node, 'fingers_m', 5).successful
+    assert set_parameter(client_node, grasp3_node, 'fingers_spacing', 0.025).successful
+    try:
+        r = call(client_node, client, _request(L_SHAPE))
+    finally:
+        assert set_parameter(client_node, grasp3_node, 'fingers_m', 4).successful
+        assert set_parameter(client_node, grasp3_node, 'fingers_spacing', 0.0).successful
+    core = plan_fingers(_f32(L_SHAPE), FingerOptions(m=5, spacing=0.025))
+    assert r.success and len(r.contacts) == 5, r.message
+    assert r.epsilon == pytest.approx(core.best.epsilon, abs=1e-9)
+
+
+def test_publish_sends_the_finger_markers(client_node, client, grasp3_node):
+    got = []
+    sub = client_node.create_subscription(MarkerArray, grasp3_node.name('grasp_markers'),
+                                          got.append, LATCHED_QOS)
+    try:
+        r = call(client_node, client, _request(L_SHAPE, m=4, spacing=0.05, publish=True))
+        assert r.success, r.message
+        assert spin_until(client_node, lambda: any(
+            m.ns == 'finger_contacts' for a in got for m in a.markers), timeout=15)
+    finally:
+        client_node.destroy_subscription(sub)
+    markers = list(got[-1].markers)
+    assert [m.ns for m in markers] == ['', 'polygon', 'finger_candidates'] + [
+        'finger_contacts'] * 4 + ['text']
+    assert all(m.header.frame_id == 'part' for m in markers)
+    assert len(markers[2].points) == r.n_candidates
+    for arrow, pose in zip(markers[3:7], r.contacts):
+        tip = arrow.points[1]
+        assert (tip.x, tip.y) == pytest.approx((pose.position.x, pose.position.y), abs=1e-12)
 
 
 def test_a_long_plan_times_out_and_the_node_goes_on(client_node, client, grasp3_node):

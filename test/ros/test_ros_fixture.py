@@ -29,9 +29,11 @@
 """The plan_fixture service, against the node running as its own process: equals the core."""
 
 from grasp3_core import FixtureOptions, plan_fixture
+from grasp3_ros.node import LATCHED_QOS
 import numpy as np
 import pytest
-from ros_support import call
+from ros_support import call, set_parameter, spin_until
+from visualization_msgs.msg import MarkerArray
 
 RECT = [[0.2, 0.1], [0.3, 0.1], [0.3, 0.15], [0.2, 0.15]]
 TINY = [[0, 0], [0.006, 0], [0.002, 0.005]]
@@ -77,7 +79,40 @@ def test_fixture_service_no_fixture_and_bad_requests(client_node, client):
     assert response.message.startswith('no fixture') and not response.poses
     response = call(client_node, client, _request(RECT, pin_radius=0.02))
     assert not response.success and 'half the pitch' in response.message
-    response = call(client_node, client, _request(RECT, frame_id=''))
-    assert not response.success and 'frame_id' in response.message
+    for blank in ('', '  '):
+        response = call(client_node, client, _request(RECT, frame_id=blank))
+        assert not response.success, blank
+        assert response.message.startswith('polygon header.frame_id is empty')
     response = call(client_node, client, _request([[0, 0], [1, 0]]))
     assert not response.success and response.message
+
+
+def test_zero_fields_take_the_fixture_parameters(client_node, client, grasp3_node):
+    assert set_parameter(client_node, grasp3_node, 'fixture_plate', [6, 3]).successful
+    try:
+        response = call(client_node, client, _request(RECT))
+    finally:
+        assert set_parameter(client_node, grasp3_node, 'fixture_plate', [20, 20]).successful
+    core = plan_fixture(np.asarray(RECT, np.float32).astype(float),
+                        FixtureOptions(plate=(6, 3)))
+    assert response.success and response.count == core.count, response.message
+
+
+def test_publish_sends_the_fixture_markers(client_node, client, grasp3_node):
+    got = []
+    sub = client_node.create_subscription(MarkerArray, grasp3_node.name('grasp_markers'),
+                                          got.append, LATCHED_QOS)
+    try:
+        response = call(client_node, client, _request(RECT, plate_width=6, plate_height=3,
+                                                      publish=True))
+        assert response.success, response.message
+        assert spin_until(client_node, lambda: any(
+            m.ns == 'fixture_pins' for a in got for m in a.markers), timeout=15)
+    finally:
+        client_node.destroy_subscription(sub)
+    markers = list(got[-1].markers)
+    assert [m.ns for m in markers] == ['', 'fixture_holes'] + ['fixture_pins'] * 3 + [
+        'fixture_clamp'] * 2 + ['fixture_part'] + ['fixture_normals'] * 4 + ['text']
+    assert all(m.header.frame_id == 'plate' for m in markers) and len(markers[1].points) == 18
+    for arrow, c in zip(markers[-5:-1], response.contacts):
+        assert (arrow.points[1].x, arrow.points[1].y) == pytest.approx((c.x, c.y), abs=1e-9)

@@ -229,6 +229,7 @@ def test_a_bad_request_is_answered_false_with_its_reason(client_node, client, fi
 
 BAD_POLYGONS = {
     'empty frame_id': (PENT, '', 'polygon header.frame_id is empty'),
+    'blank frame_id': (PENT, ' ', 'polygon header.frame_id is empty (only white space)'),
     'two points': (PENT[:2], 'part', 'a polygon needs at least 3 vertices, got 2'),
     'crossing edges': ([[0, 0], [0.04, 0.04], [0.04, 0], [0, 0.04]], 'part', 'edges '),
     'not planar': ([[0, 0, 0], [0.05, 0, 0], [0.05, 0.05, 0.01], [0, 0.05, 0]], 'part',

@@ -71,6 +71,33 @@ def test_bad_value_is_refused_and_changes_nothing(client_node, client, grasp3_no
     assert response.success and response.grasp.force_closure
 
 
+#: One bad value per fingers_* / fixture_* parameter, and the reason's words (rclpy words the
+#: out-of-range ones from the descriptor; the node the rest, start-up values as well).
+BAD_SERVICE_DEFAULTS = {
+    'fingers_m 3': ('fingers_m', 3, 'fingers_m out of range'),
+    'fingers_spacing negative': ('fingers_spacing', -0.01, 'fingers_spacing out of range'),
+    'fixture_pitch zero': ('fixture_pitch', 0.0, 'fixture_pitch out of range'),
+    'fixture_pin_radius above half the pitch': ('fixture_pin_radius', 0.02,
+                                                'pin_radius must be below half the pitch'),
+    'fixture_plate of one hole': ('fixture_plate', [1, 20], 'fixture_plate must be 2 whole'),
+    'fixture_plate of three numbers': ('fixture_plate', [5, 5, 5],
+                                       'fixture_plate must be 2 whole'),
+    'fixture_clamp_travel negative': ('fixture_clamp_travel', -0.1,
+                                      'fixture_clamp_travel out of range'),
+    'fixture_clamp_radius above pitch - pin_radius': ('fixture_clamp_radius', 0.03,
+                                                      'clamp_radius must lie between'),
+}
+
+
+@pytest.mark.parametrize('name, value, reason', BAD_SERVICE_DEFAULTS.values(),
+                         ids=BAD_SERVICE_DEFAULTS.keys())
+def test_a_bad_service_default_is_refused_with_its_reason(client_node, grasp3_node, name, value,
+                                                          reason):
+    result = set_parameter(client_node, grasp3_node, name, value)
+    assert not result.successful and reason in result.reason, result.reason
+    assert '\n' not in result.reason
+
+
 def test_unknown_algorithm_reason_names_the_choices(client_node, grasp3_node):
     result = set_parameter(client_node, grasp3_node, 'algorithm', 'quick')
     assert 'sweep' in result.reason and 'brute' in result.reason
@@ -169,6 +196,7 @@ def test_installed_params_file_matches_the_defaults(client_node):
 @pytest.mark.parametrize('override, message', [
     ('max_vertices:=1', 'max_vertices'),
     ('algorithm:=quick', 'algorithm must be one of'),
+    ('fixture_pin_radius:=0.02', 'parameters fixture_*: pin_radius must be below half'),
 ])
 def test_bad_start_value_ends_the_node_with_one_line(override, message):
     node = NodeProcess('-p', override)

@@ -111,6 +111,15 @@ BAD_REQUESTS = {
 }
 
 
+@pytest.mark.parametrize('frame_id, message', [
+    ('', 'polygon header.frame_id is empty: '),
+    (' \t', 'polygon header.frame_id is empty (only white space): '),
+])
+def test_an_empty_or_blank_frame_id_is_refused(client_node, client, frame_id, message):
+    response = plan(client_node, client, DEFAULT_PART, frame_id=frame_id)
+    assert not response.success and response.message.startswith(message), response.message
+
+
 @pytest.mark.parametrize('points, message', BAD_REQUESTS.values(), ids=BAD_REQUESTS.keys())
 def test_bad_request_is_answered_and_the_node_goes_on(
         client_node, client, grasp3_node, points, message):

@@ -79,8 +79,9 @@ from grasp3_core.runner import Outcome, Runner, Task
 from grasp3_core.runner.tasks import plan_points
 from grasp3_ros import fingers_service, fixture_service, gripper_service
 from grasp3_ros.cloud import read_xyz
-from grasp3_ros.conversions import (grasp_in_space, grasp_to_msg, plan_options_from_request,
-                                    planar_polygon_from_msg, polygon_msg_from_points)
+from grasp3_ros.conversions import (failed_grasp, grasp_in_space, grasp_summary, grasp_to_msg,
+                                    plan_options_from_request, planar_polygon_from_msg,
+                                    polygon_msg_from_points)
 from grasp3_ros.markers import grasp_markers
 from grasp3_ros.params import declare_parameters, ParameterError, settings_of
 import rclpy
@@ -198,19 +199,6 @@ def _check_frame(what: str, frame_id: str) -> None:
         blank = ' (only white space)' if frame_id else ''
         raise _Refused(f'{what} header.frame_id is empty{blank}: say which frame its points are '
                        'in (tf and RViz cannot place a result without one)')
-
-
-def failed_grasp(header: Any = None) -> Grasp:
-    """Return the ``grasp`` of a failed answer: nothing computed, so every float is NaN."""
-    g = Grasp()
-    if header is not None:
-        g.header = header
-    nan = math.nan
-    g.alpha_max = g.rho_con = g.rho_max = g.tolerance = nan
-    g.mu = g.friction_quality = g.friction_lower_bound = g.friction_paper_bound = nan
-    g.torque_length = nan
-    g.center.x = g.center.y = g.center.z = nan
-    return g
 
 
 class Grasp3Node(Node):
@@ -493,22 +481,7 @@ class Grasp3Node(Node):
                     failed_grasp(job.header), [])
         if request.publish:
             self._publish(grasp, markers)
-        return True, self._summary(request, grasp, grasps, outcome.value), grasp, grasps
-
-    def _summary(self, request: Any, grasp: Grasp, grasps: list, result: Plan) -> str:
-        if grasp.force_closure:
-            message = (f'force-closure grasp on edges {list(grasp.edges)}, '
-                       f'rho_con {grasp.rho_con:.6f}')
-        elif request.keep_out or request.finger_radius or request.use_center:
-            message = ('no force-closure three-finger grasp exists for this polygon '
-                       'with these keep-out polygons, finger radius or centre')
-        else:
-            message = 'no force-closure three-finger grasp exists for this polygon'
-        if request.all_optimal or request.top_k:
-            message += f'; {len(grasps)} grasps listed'
-            if result.truncated:
-                message += f' (truncated at max_grasps {result.options.max_grasps})'
-        return message
+        return True, grasp_summary(request, grasp, grasps, outcome.value), grasp, grasps
 
     def _on_plan_grasp(self, request: PlanGrasp.Request,
                        response: PlanGrasp.Response) -> PlanGrasp.Response:
@@ -530,16 +503,13 @@ class Grasp3Node(Node):
 
     def _serve_task(self, name: str, service: Any, request: Any, response: Any) -> Any:
         """
-        Answer one request of a core-task service (``plan_gripper_grasp``, ``plan_fingers``,...).
+        Answer a request of a core-task service module (gripper_service, fingers_, fixture_).
 
-        The one path of these services: counted in flight, refused during shutdown, the
-        polygon resolved and fitted as everywhere (:meth:`_polygon_of`, :meth:`_fit`), then
-        ``service.prepare(request, plane, settings) -> (fn, args, context)``, ``fn(*args)``
-        in a worker under ``plan_timeout`` / ``worker_memory_mb``, and
-        ``service.finish(value, context, response, header) -> message``; with ``publish``,
-        ``service.markers(value, context, header, scale)`` goes to ``grasp_markers``. Every
-        failure is ``success: false`` and one line; ``service.failed(response, header)``
-        fills what a failed answer holds. Never raises.
+        Counted in flight; the polygon as everywhere (:meth:`_polygon_of`, :meth:`_fit`);
+        ``service.prepare(request, plane, settings) -> (fn, args, context)``; ``fn(*args)`` in a
+        worker; ``service.finish(value, context, response, header) -> message``; with
+        ``publish``, ``service.markers(value, context, header, scale)``. Failures: ``success``
+        false, one line, ``service.failed(response, header)``. Never raises.
         """
         with self._inflight_lock:
             self._inflight += 1

@@ -137,7 +137,7 @@ def oracle(request):
     ``success`` is compared.
     """
     polygon = request.polygon
-    if not polygon.header.frame_id:
+    if not polygon.header.frame_id.strip():   # empty or blank: refused
         return False, None, None
     try:
         plane = planar_polygon_from_msg(polygon, TOLERANCE)
@@ -212,8 +212,8 @@ def assert_still_serving(client_node, wire, grasp3_node):
     best = solve(DEFAULT_PART)
     assert list(response.grasp.edges) == list(best.edges)
     assert response.grasp.rho_con == pytest.approx(best.rho_con, rel=1e-6)   # float32 points
-    for g in wire[2]:                        # empty frames are refused: every result has one
-        assert g.header.frame_id != ''
+    for g in wire[2]:                 # empty or blank frames are refused: every result has one
+        assert g.header.frame_id.strip()
 
 
 @settings(max_examples=400, deadline=timedelta(seconds=HANG),

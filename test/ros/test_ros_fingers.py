@@ -39,7 +39,7 @@ from grasp3_core import FingerOptions, plan_fingers
 from grasp3_ros.node import LATCHED_QOS
 import numpy as np
 import pytest
-from ros_support import call, matrix_of_quaternion, set_parameter, spin_until
+from ros_support import call, matrix_of_quaternion, NodeProcess, set_parameter, spin_until
 from visualization_msgs.msg import MarkerArray
 
 L_SHAPE = np.array([[0, 0], [0.2, 0], [0.2, 0.1], [0.1, 0.1], [0.1, 0.2], [0, 0.2]])
@@ -192,3 +192,22 @@ def test_listing_is_cut_at_max_grasps(client_node, client, grasp3_node):
     finally:
         assert set_parameter(client_node, grasp3_node, 'max_grasps', 1000).successful
     assert r.success and r.truncated and len(r.listed_epsilon) == 2 and 'truncated' in r.message
+
+
+@pytest.mark.slow       # a node of its own: plan_fingers now counts in flight as plan_grasp does
+def test_a_signal_mid_plan_answers_node_shutting_down(client_node):
+    from grasp3.srv import PlanFingers
+    import signal
+    node = NodeProcess()
+    try:
+        client = client_node.create_client(PlanFingers, node.name('plan_fingers'))
+        assert client.wait_for_service(timeout_sec=60)
+        future = client.call_async(_request(L_SHAPE, m=6, spacing=0.002))
+        assert node.wait_busy(0.1)
+        node.process.send_signal(signal.SIGINT)
+        assert spin_until(client_node, future.done, timeout=60)
+    finally:
+        status = node.stop()
+    r = future.result()
+    assert not r.success and r.message == 'node shutting down'
+    assert status == 0 and 'Traceback' not in node.stderr, node.stderr

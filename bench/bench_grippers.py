@@ -33,8 +33,11 @@ Grippers against three fingers on one number, and the gripper planners' timings.
 For each benchmark family (test/polygons.py generators, fixed seeds) prints epsilon (same
 mu) of the three-finger rho-optimal grasp (``FrictionQuality.epsilon``), the parallel-jaw
 optimum and the three-jaw optimum, with ratios, and draws docs/grippers_comparison.png.
-``--timings`` adds the planners' times at n = 100 and 1000 (random convex and star parts).
-Usage: bench/bench_grippers.py [--mu MU] [--png PATH] [--timings] [--sizes 100,1000]
+``--timings`` adds the planners' times at n = 100, 300 and 1000 on three families (random
+star, regular = round convex, notched circle = non-convex with narrow notches), with
+``certified``, candidates and evaluations; ``--only-timings`` skips the table.
+Usage: bench/bench_grippers.py [--mu MU] [--png PATH] [--timings] [--only-timings]
+       [--sizes 100,300,1000] [--hands parallel,three-jaw] [--families star,convex,notched]
 """
 
 from __future__ import annotations
@@ -47,11 +50,13 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..'))
 sys.path.insert(0, os.path.join(HERE, '..', 'test'))
+sys.path.insert(0, os.path.join(HERE, '..', 'test', 'core'))
 
 from grasp3_core import GripperOptions, plan, plan_gripper, PlanOptions  # noqa: E402
 from grasp3_core.geometry.wrenches import part_frame  # noqa: E402
 import numpy as np  # noqa: E402
 import polygons as pg  # noqa: E402  (the test suite's generators)
+from test_grippers_perf import notched_circle  # noqa: E402
 
 
 def families():
@@ -116,21 +121,29 @@ def table(mu, png):
         print(f'wrote {png}')
 
 
-def timings(mu, sizes):
-    rng = np.random.default_rng(7)
+def timing_parts(n):
+    """The timing families at size n (fixed seeds)."""
+    return (('star', pg.random_star(np.random.default_rng(7 + n), n)),
+            ('convex', pg.regular(n)),
+            ('notched', notched_circle(n)))
+
+
+def timings(mu, sizes, hands_, fams):
     print('| n | part | hand | time [s] | epsilon | candidates | evaluations | certified |')
     print('| --- | --- | --- | --- | --- | --- | --- | --- |')
     for n in sizes:
-        for fam, V in (('random convex', pg.random_convex(rng, n)),
-                       ('random star', pg.random_star(rng, n))):
-            for hand in ('parallel', 'three-jaw'):
+        for fam, V in timing_parts(n):
+            if fam not in fams:
+                continue
+            for hand in hands_:
                 o = GripperOptions(hand=hand, mu=mu, max_opening=5.0, max_radius=5.0)
                 t = time.perf_counter()
                 p = plan_gripper(V, o)
                 dt = time.perf_counter() - t
-                eps = '-' if p.best is None else f'{p.best.epsilon:.6f}'
-                print(f"| {n} | {fam} | {hand} | {dt:.2f} | {eps} | {p.stats['candidates']} "
-                      f"| {p.stats['evaluations']} | {p.certified} |", flush=True)
+                eps = '-' if p.best is None else f'{p.best.epsilon:.9f}'
+                print(f"| {len(V)} | {fam} | {hand} | {dt:.2f} | {eps} | "
+                      f"{p.stats['candidates']} | {p.stats['evaluations']} | {p.certified} |",
+                      flush=True)
 
 
 def main():
@@ -138,11 +151,16 @@ def main():
     ap.add_argument('--mu', type=float, default=0.5)
     ap.add_argument('--png', default=os.path.join(HERE, '..', 'docs', 'grippers_comparison.png'))
     ap.add_argument('--timings', action='store_true')
-    ap.add_argument('--sizes', default='100,1000')
+    ap.add_argument('--only-timings', action='store_true')
+    ap.add_argument('--sizes', default='100,300,1000')
+    ap.add_argument('--hands', default='parallel,three-jaw')
+    ap.add_argument('--families', default='star,convex,notched')
     args = ap.parse_args()
-    table(args.mu, args.png)
-    if args.timings:
-        timings(args.mu, [int(s) for s in args.sizes.split(',')])
+    if not args.only_timings:
+        table(args.mu, args.png)
+    if args.timings or args.only_timings:
+        timings(args.mu, [int(s) for s in args.sizes.split(',')], args.hands.split(','),
+                args.families.split(','))
 
 
 if __name__ == '__main__':

@@ -45,6 +45,7 @@ __all__ = [
     'BOX_MARGIN',
     'CENTER_GROW',
     'CENTER_SLACK',
+    'CLEARANCE_CAP_CELLS',
     'CLOSURE_NOISE_FACTOR',
     'CONCURRENCY_TOL',
     'CONTACT_INSET',
@@ -52,15 +53,21 @@ __all__ = [
     'COORDINATE_MAX',
     'COS_CAP',
     'DIR_EPS',
+    'DIRECTION_PAD',
     'EPSILON_CERTIFY',
     'EPSILON_TIE',
     'FORCE_CLOSURE_EPS',
     'GAP_EPS',
+    'GRID_CELLS_PER_EDGE',
     'GRIPPER_MAX_EVALUATIONS',
     'GRIPPER_MAX_LIVE_CELLS',
     'HULL_TOL',
+    'INDEX_PAD',
+    'INDEX_QUERY_CHUNK',
     'INTERVAL_BISECTIONS',
+    'INTERVAL_MAX_CELLS',
     'INTERVAL_STEPS',
+    'INTERVAL_TOL',
     'KEY_EPS',
     'LP_EPS',
     'LP_TOL',
@@ -71,12 +78,14 @@ __all__ = [
     'REFERENCE_SHRINK',
     'REPEAT_TOL',
     'RHO_TIE',
+    'SEARCH_BATCH',
     'SLAB_TOL',
     'THRESHOLD_SLACK',
     'TINY',
     'TOP_MAX',
     'TORQUE_LENGTH_MAX_RELATIVE',
     'TORQUE_LENGTH_MIN_RELATIVE',
+    'TRIPLE_PAD',
     'T_EPS',
 ]
 
@@ -233,6 +242,44 @@ INTERVAL_BISECTIONS = 60
 #: fingertip disk by this before asking shapely whether it overlaps the part (its polygonal
 #: buffer and the contact's rounding), and allows this times R^2 of overlap area.
 REFERENCE_SHRINK = 1e-6
+
+#: Count per edge.  The gripper planners' edge grid (grasp3_core.grippers._index) has about
+#: this many square cells per edge of the part.
+GRID_CELLS_PER_EDGE = 1
+
+#: Relative (times the grid cell).  Edges are registered, and queries grown, by this much
+#: more than their exact reach, so that rounding never drops an edge from a query.
+INDEX_PAD = 1e-6
+
+#: Count.  Segments per vectorised edge-grid query (memory bound of one query).
+INDEX_QUERY_CHUNK = 4096
+
+#: Count (grid cells).  The clearance of a box is looked up at most this many cells beyond
+#: the finger radius: enough to certify a box clear when its Lipschitz bound is below it.
+CLEARANCE_CAP_CELLS = 4
+
+#: Count.  Boxes the best-first branch and bound refines per step (the most promising
+#: first; one vectorised batch).
+SEARCH_BATCH = 8192
+
+#: Local units.  The three-jaw triple listing keeps a triple when its third edge comes this
+#: close to the parallelogram of equilateral apexes of the other two (rounding slack; the
+#: closed-form range decides exactly afterwards).
+TRIPLE_PAD = 1e-9
+
+#: Local units (parallel: edge position; three-jaw: tau).  Robustness intervals are certified
+#: to this: every point of the reported interval passes every rule, and the true interval of
+#: the connected feasible set ends less than this beyond each reported end.
+INTERVAL_TOL = 1e-12
+
+#: Count.  Most cells one robustness-interval search may examine per grasp and side (time
+#: bound; past it the interval ends at the last certified cell, never too long).
+INTERVAL_MAX_CELLS = 20000
+
+#: Radians.  The planners drop an edge pair (triple) when no chord between the allowed parts
+#: of two of its edges points within the friction cones; arcs this close still count as
+#: meeting (rounding slack: the pruning only ever keeps too much).
+DIRECTION_PAD = 1e-9
 
 # --- the range the solver is exact for (input units; see docs/core.md, "Exact range") ---------
 

@@ -42,13 +42,13 @@ import math
 import numpy as np
 
 from .options import GripperOptions
-from .._arrays import FloatArray, IntArray
+from .._arrays import BoolArray, FloatArray, IntArray
 from ..geometry.segments import is_convex_polygon, separation_from_edges
 from ..geometry.wrenches import part_frame
 from ..polygon import Polygon
-from ..tolerances import CONTACT_INSET, CONVEX_TOL
+from ..tolerances import CONTACT_INSET, CONVEX_TOL, DIRECTION_PAD
 
-__all__ = ['Part', 'part_of', 'wrenches_many']
+__all__ = ['Part', 'allowed_parts', 'chord_directions_meet', 'part_of', 'wrenches_many']
 
 
 @dataclass(frozen=True)
@@ -120,4 +120,47 @@ cone_wrenches` for one grasp).
     tau = (r[..., 0] * F[..., 1] - r[..., 1] * F[..., 0]) / part.L
     W = np.concatenate((F, tau[..., None]), axis=-1)
     out: FloatArray = W.reshape(len(p), -1, 3)
+    return out
+
+
+def allowed_parts(part: Part) -> tuple[FloatArray, FloatArray]:
+    """Return the ends ``(S0, S1)`` of each edge's allowed part (``inset`` from its ends)."""
+    S0 = part.A + part.inset * part.T
+    S1 = part.A + (part.ell - part.inset)[:, None] * part.T
+    return S0, S1
+
+
+def chord_directions_meet(part: Part, ea: IntArray, eb: IntArray, centre: FloatArray,
+                          half: FloatArray) -> BoolArray:
+    """
+    Tell whether some chord from edge ``ea``'s allowed part to edge ``eb``'s points in an arc.
+
+    The chords ``q - p`` (``p`` on ``ea``, ``q`` on ``eb``) fill the parallelogram
+    ``D = [eb] - [ea]``; their directions are an arc narrower than pi unless D holds the
+    origin (then every direction, True).  The test is whether that arc meets the open arc of
+    directions ``centre +- half`` (``half < pi / 2``), with ``DIRECTION_PAD`` slack: a
+    necessary condition of the friction-cone rules, so pruning by it loses nothing.
+    """
+    S0, S1 = allowed_parts(part)
+    C = 0.5 * (S0[eb] + S1[eb]) - 0.5 * (S0[ea] + S1[ea])
+    hA, hB = 0.5 * (S1[eb] - S0[eb]), -0.5 * (S1[ea] - S0[ea])
+    corners = [C + sa * hA + sb * hB for sa in (-1.0, 1.0) for sb in (-1.0, 1.0)]
+    # the origin in D (or on its boundary): C = -alpha hA - beta hB with |alpha|, |beta| <= 1
+    det = hA[:, 0] * hB[:, 1] - hA[:, 1] * hB[:, 0]
+    safe = np.where(det != 0, det, 1.0)
+    alpha = -(C[:, 0] * hB[:, 1] - C[:, 1] * hB[:, 0]) / safe
+    beta = -(hA[:, 0] * C[:, 1] - hA[:, 1] * C[:, 0]) / safe
+    slack = 1.0 + DIRECTION_PAD
+    holds = (det == 0) | (np.abs(alpha) <= slack) & (np.abs(beta) <= slack)
+    ref = np.arctan2(C[:, 1], C[:, 0])
+    rel = np.stack([_wrap_angle(np.arctan2(c[:, 1], c[:, 0]) - ref) for c in corners])
+    lo, hi = rel.min(axis=0), rel.max(axis=0)
+    mid, width = ref + 0.5 * (lo + hi), 0.5 * (hi - lo)
+    gap = np.abs(_wrap_angle(centre - mid))
+    out: BoolArray = holds | (gap < half + width + DIRECTION_PAD)
+    return out
+
+
+def _wrap_angle(x: FloatArray) -> FloatArray:
+    out: FloatArray = (x + math.pi) % (2 * math.pi) - math.pi
     return out

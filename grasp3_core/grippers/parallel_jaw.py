@@ -45,7 +45,7 @@ import math
 
 import numpy as np
 
-from ._part import Part, wrenches_many
+from ._part import chord_directions_meet, Part, wrenches_many
 from ._search import branch_and_bound, CellValues, feasible_range, SearchResult
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..geometry.wrenches import hull_quality_many
@@ -56,13 +56,15 @@ __all__ = ['candidate_pairs', 'contact_intervals', 'parallel_rules', 'search_par
 _HALF_PI = 0.5 * math.pi
 
 
-def candidate_pairs(part: Part) -> tuple[IntArray, IntArray]:
+def candidate_pairs(part: Part, plain: bool = False) -> tuple[IntArray, IntArray]:
     """
     Edge pairs (i < j) that can hold a closing line inside both friction cones.
 
     Necessary and sufficient for the directions alone: the angle between ``n_i`` and
     ``-n_j`` is below ``2 atan(mu)``; both edges must also be longer than two finger radii.
-    O(n log n + K) for K pairs: a window over the edges sorted by normal angle.
+    O(n log n + K) for K pairs: a window over the edges sorted by normal angle.  Unless
+    ``plain``, pairs are also dropped when no chord between their edges' allowed parts points
+    into both cones (:func:`~._part.chord_directions_meet`; necessary for rule 2).
     """
     n = len(part.N)
     ang = np.arctan2(part.N[:, 1], part.N[:, 0])
@@ -86,7 +88,14 @@ def candidate_pairs(part: Part) -> tuple[IntArray, IntArray]:
     # strict angle test and usable edges
     c = np.einsum('ij,ij->i', part.N[pi], -part.N[pj])
     ok = (np.arccos(np.clip(c, -1.0, 1.0)) < w) & usable[pi] & usable[pj]
-    return pi[ok].astype(np.intp), pj[ok].astype(np.intp)
+    pi, pj = pi[ok].astype(np.intp), pj[ok].astype(np.intp)
+    if plain:
+        return pi, pj
+    # some chord p1 -> p2 must point into both cones: the arc of d within a of n_i and -n_j
+    ci = ang[pi]
+    delta = np.arctan2(np.sin(opp[pj] - ci), np.cos(opp[pj] - ci))
+    ok = chord_directions_meet(part, pi, pj, ci + 0.5 * delta, part.a - 0.5 * np.abs(delta))
+    return pi[ok], pj[ok]
 
 
 def parallel_rules(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, H: FloatArray,

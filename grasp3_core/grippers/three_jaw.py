@@ -44,20 +44,24 @@ import math
 
 import numpy as np
 
-from ._part import Part, wrenches_many
+from ._index import EdgeGrid, ragged
+from ._part import allowed_parts, chord_directions_meet, Part, wrenches_many
 from ._search import branch_and_bound, CellValues, feasible_range, SearchResult
 from .results import GripperGrasp
-from .._arrays import BoolArray, FloatArray, IntArray
+from .._arrays import AnyArray, BoolArray, FloatArray, IntArray
 from ..geometry.metrics import alpha_max_of_angles, rho_con_of_alpha
 from ..geometry.slabs import normal_angles
 from ..geometry.wrenches import hull_quality, hull_quality_many
-from ..tolerances import (CONCURRENCY_TOL, INTERVAL_BISECTIONS, INTERVAL_STEPS, TINY)
+from ..tolerances import (CONCURRENCY_TOL, INTERVAL_BISECTIONS, INTERVAL_STEPS, TINY,
+                          TRIPLE_PAD)
 
 __all__ = ['Triples', 'assemble_three_jaw', 'candidate_triples', 'search_three_jaw',
            'three_jaw_rules']
 
 _TWO_PI = 2.0 * math.pi
 _GAMMA = np.array([0.0, _TWO_PI / 3, 2 * _TWO_PI / 3])
+#: Directions of the chords p0 -> p1, p0 -> p2 and p1 -> p2 relative to the yaw theta.
+_CHORD = np.radians([150.0, 210.0, 270.0])
 
 
 def _wrap(x: FloatArray) -> FloatArray:
@@ -105,20 +109,36 @@ def _solve(part: Part, E: IntArray, theta: FloatArray) -> tuple[FloatArray, Floa
     return c[:, None, :] + r[:, None, None] * U, r
 
 
-def candidate_triples(part: Part) -> Triples:
-    """
-    Every ordered triple (tip 0 on the lowest edge index) with a non-empty closed tau range.
+def _cone_frame(part: Part) -> tuple[FloatArray, IntArray, FloatArray, IntArray, BoolArray]:
+    """Return ``phi`` (the direction each tip's u must point), the sorted windows, usable."""
+    phi = np.arctan2(-part.N[:, 1], -part.N[:, 0])
+    order = np.argsort(phi)
+    ext = np.concatenate((phi[order] - _TWO_PI, phi[order], phi[order] + _TWO_PI))
+    eidx = np.concatenate((order, order, order)).astype(np.intp)
+    return phi, order, ext, eidx, part.ell >= 2 * part.R
 
-    Directions first (tip k's closing direction ``-u_k`` within ``atan(mu)`` of ``n_k``: a
-    window over the normals sorted by angle), then the closed-form range of each triple.
+
+def _window(phi: FloatArray, ext: FloatArray, eidx: IntArray, base: IntArray, g: float,
+            w: float) -> tuple[IntArray, IntArray]:
+    """Return ``(row, edge)``: for each ``base`` edge, the edges with phi in ``phi + g +- w``."""
+    a0 = np.searchsorted(ext, phi[base] + g - w)
+    a1 = np.searchsorted(ext, phi[base] + g + w)
+    row, pos = ragged(a0, a1 - a0)
+    key = np.unique(row * len(phi) + eidx[pos])
+    return (key // len(phi)).astype(np.intp), (key % len(phi)).astype(np.intp)
+
+
+def cone_triples_plain(part: Part) -> tuple[IntArray, FloatArray, FloatArray]:
+    """
+    List every ordered triple whose three friction-cone arcs meet (the unpruned listing).
+
+    Tip 0 on the lowest edge index; returns ``(E, lo, hi)``: the yaw arcs relative to tip 0's
+    ``phi``.  O(n (a n / pi)^2) on round parts; the planner uses :func:`cone_triples`, which
+    lists the same triples minus those the equilateral rule rules out (tested).
     """
     n = len(part.N)
     a = part.a
-    phi = np.arctan2(-part.N[:, 1], -part.N[:, 0])              # direction u_k must point
-    order = np.argsort(phi)
-    ext = np.concatenate((phi[order] - _TWO_PI, phi[order], phi[order] + _TWO_PI))
-    eidx = np.concatenate((order, order, order))
-    usable = part.ell >= 2 * part.R
+    phi, _, ext, eidx, usable = _cone_frame(part)
     rows: list[IntArray] = []
     los: list[FloatArray] = []
     his: list[FloatArray] = []
@@ -132,7 +152,6 @@ def candidate_triples(part: Part) -> Triples:
             win.append(w[(w > i) & usable[w]])
         if not len(win[0]) or not len(win[1]):
             continue
-        # the cones: theta in phi_k - gamma_k +/- a for every tip k (arcs narrower than pi)
         d1 = _wrap(phi[win[0]] - _GAMMA[1] - phi[i])
         d2 = _wrap(phi[win[1]] - _GAMMA[2] - phi[i])
         lo1, hi1 = np.maximum(-a, d1 - a), np.minimum(a, d1 + a)
@@ -140,11 +159,10 @@ def candidate_triples(part: Part) -> Triples:
         d2s = d2[o2]
         k0 = np.searchsorted(d2s, lo1 - a, side='right')
         k1 = np.searchsorted(d2s, hi1 + a, side='left')
-        cnt = np.maximum(k1 - k0, 0)
-        if not cnt.sum():
+        jj, kpos = ragged(k0, k1 - k0)
+        if not len(jj):
             continue
-        jj = np.repeat(np.arange(len(win[0])), cnt)
-        kk = o2[np.concatenate([np.arange(x, y) for x, y in zip(k0, k1) if y > x])]
+        kk = o2[kpos]
         keep = win[0][jj] != win[1][kk]
         jj, kk = jj[keep], kk[keep]
         rows.append(np.column_stack((np.full(len(jj), i), win[0][jj], win[1][kk])))
@@ -153,6 +171,101 @@ def candidate_triples(part: Part) -> Triples:
     E: IntArray = (np.concatenate(rows) if rows else np.zeros((0, 3))).astype(np.intp)
     lo = np.concatenate(los) if los else np.zeros(0)
     hi = np.concatenate(his) if his else np.zeros(0)
+    return E, lo, hi
+
+
+def cone_triples(part: Part, grid: EdgeGrid) -> tuple[IntArray, FloatArray, FloatArray]:
+    """
+    List the cone-compatible triples whose tips can form the chuck's equilateral triangle.
+
+    Tips ``p0, p1, p2`` counter-clockwise at 120 degrees around the centre form an
+    equilateral triangle, so ``p2 = Rot(-60) p0 + Rot(60) p1``: with ``p0``, ``p1`` on the
+    allowed parts of their edges, ``p2`` lies in the parallelogram ``Rot(-60) e0 + Rot(60)
+    e1``, which the third edge's allowed part must meet (a necessary condition: nothing
+    feasible is lost).  Pairs ``(e0, e1)`` come from a window over the sorted normals, third
+    edges from the edge grid near each parallelogram, then the cone arcs and a separating
+    axis test: O(n log n + P + T) for P cone-compatible pairs and T listed triples.
+    """
+    a = part.a
+    phi, _, ext, eidx, usable = _cone_frame(part)
+    base = np.flatnonzero(usable)
+    r, e1 = _window(phi, ext, eidx, base, float(_GAMMA[1]), 2 * a)
+    e0 = base[r]
+    ok = (e1 > e0) & usable[e1]
+    e0, e1 = e0[ok], e1[ok]
+    d1 = _wrap(phi[e1] - _GAMMA[1] - phi[e0])
+    lo1, hi1 = np.maximum(-a, d1 - a), np.minimum(a, d1 + a)
+    ok = lo1 < hi1
+    e0, e1, lo1, hi1 = e0[ok], e1[ok], lo1[ok], hi1[ok]
+    # the chord p0 -> p1 points at theta + 150 degrees
+    ok = chord_directions_meet(part, e0, e1, phi[e0] + 0.5 * (lo1 + hi1) + _CHORD[0],
+                               0.5 * (hi1 - lo1))
+    e0, e1, lo1, hi1 = e0[ok], e1[ok], lo1[ok], hi1[ok]
+    # allowed parts of the edges and the parallelogram of third tips
+    S0, S1 = allowed_parts(part)
+    c60, s60 = 0.5, 0.5 * math.sqrt(3.0)
+    rm = np.array([[c60, s60], [-s60, c60]])                     # Rot(-60)
+    rp = rm.T                                                    # Rot(+60)
+    mid0, half0 = 0.5 * (S0 + S1) @ rm.T, 0.5 * (S1 - S0) @ rm.T
+    mid1, half1 = 0.5 * (S0 + S1) @ rp.T, 0.5 * (S1 - S0) @ rp.T
+    C = mid0[e0] + mid1[e1]
+    hA, hB = half0[e0], half1[e1]
+    la, lb = np.hypot(hA[:, 0], hA[:, 1]), np.hypot(hB[:, 0], hB[:, 1])
+    along = np.where((la >= lb)[:, None], hA, hB)
+    reach = np.minimum(la, lb) * math.sqrt(2.0) + TRIPLE_PAD
+    pr, k = grid.near(C - along, C + along, reach, unique=False)
+    i0, i1 = e0[pr], e1[pr]
+    ok = (k > i0) & (k != i1) & usable[k]
+    pr, k, i0 = pr[ok], k[ok], i0[ok]
+    d2 = _wrap(phi[k] - _GAMMA[2] - phi[i0])
+    lo = np.maximum(lo1[pr], d2 - a)
+    hi = np.minimum(hi1[pr], d2 + a)
+    ok = lo < hi
+    pr, k, i0, lo, hi = pr[ok], k[ok], i0[ok], lo[ok], hi[ok]
+    # the grid lists an edge once per cell it shares with the query
+    pr, k, i0, lo, hi = _dedupe(pr * len(phi) + k, pr, k, i0, lo, hi)
+    mid, half = phi[i0] + 0.5 * (lo + hi), 0.5 * (hi - lo)
+    ok = (chord_directions_meet(part, i0, k, mid + _CHORD[1], half)
+          & chord_directions_meet(part, e1[pr], k, mid + _CHORD[2], half)
+          & _meets(S0[k], S1[k], C[pr], hA[pr], hB[pr]))
+    E = np.column_stack((i0[ok], e1[pr[ok]], k[ok])).astype(np.intp)
+    return E, lo[ok], hi[ok]
+
+
+def _dedupe(key: IntArray, *cols: AnyArray) -> list[AnyArray]:
+    """Keep the first row of each distinct ``key`` (in ``key`` order)."""
+    _, first = np.unique(key, return_index=True)
+    return [c[first] for c in cols]
+
+
+def _meets(Q0: FloatArray, Q1: FloatArray, C: FloatArray, hA: FloatArray,
+           hB: FloatArray) -> BoolArray:
+    """Tell whether segments ``Q0Q1`` come within ``TRIPLE_PAD`` of ``C + [-1,1] hA + [-1,1] hB``."""
+    out = np.ones(len(C), dtype=bool)
+    for w in (np.column_stack((-hA[:, 1], hA[:, 0])), np.column_stack((-hB[:, 1], hB[:, 0])),
+              np.column_stack((Q0[:, 1] - Q1[:, 1], Q1[:, 0] - Q0[:, 0]))):
+        wl = np.hypot(w[:, 0], w[:, 1])
+        c = np.einsum('ij,ij->i', w, C)
+        ext_ = np.abs(np.einsum('ij,ij->i', w, hA)) + np.abs(np.einsum('ij,ij->i', w, hB))
+        q0, q1 = np.einsum('ij,ij->i', w, Q0), np.einsum('ij,ij->i', w, Q1)
+        pad = TRIPLE_PAD * wl
+        apart = (np.minimum(q0, q1) > c + ext_ + pad) | (np.maximum(q0, q1) < c - ext_ - pad)
+        out &= ~(apart & (wl > 0))
+    return out
+
+
+def candidate_triples(part: Part, grid: EdgeGrid | None = None, plain: bool = False) -> Triples:
+    """
+    Every ordered triple (tip 0 on the lowest edge index) with a non-empty closed tau range.
+
+    Directions and the equilateral rule first (:func:`cone_triples`; ``plain``: the unpruned
+    :func:`cone_triples_plain`), then the closed-form range of each triple.
+    """
+    if plain:
+        E, lo, hi = cone_triples_plain(part)
+    else:
+        E, lo, hi = cone_triples(part, grid if grid is not None else EdgeGrid(part.P))
+    phi = np.arctan2(-part.N[:, 1], -part.N[:, 0])
     ref = phi[E[:, 0]]
     ok = lo < hi
     E, ref, lo, hi = E[ok], ref[ok], lo[ok], hi[ok]

@@ -1,0 +1,182 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+A uniform grid of a part's edges: the clearance tests look only at the edges near a segment.
+
+Built once per part (O(n + cells), each edge registered in every cell its segment passes
+through); a query lists, for many segments at once, a superset of the edges within a given
+distance of each (the cells the segment's square-expanded band crosses), vectorised with
+numpy.  :func:`near_clearance` is the smallest signed separation from those edges, capped:
+``docs/grippers.md``, "Edge index", says why a capped clearance decides every rule exactly.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .._arrays import FloatArray, IntArray
+from ..geometry.segments import segment_separation
+from ..tolerances import GRID_CELLS_PER_EDGE, INDEX_PAD, INDEX_QUERY_CHUNK
+
+__all__ = ['EdgeGrid', 'near_clearance', 'ragged']
+
+
+def ragged(start: IntArray, count: IntArray) -> tuple[IntArray, IntArray]:
+    """Return ``(row, value)`` for rows ``r`` with values ``start[r] .. start[r] + count[r] - 1``."""
+    count = np.maximum(count, 0)
+    row = np.repeat(np.arange(len(count)), count)
+    first = np.cumsum(count) - count
+    value = np.arange(int(count.sum())) - np.repeat(first, count) + np.repeat(start, count)
+    return row.astype(np.intp), value.astype(np.intp)
+
+
+class EdgeGrid:
+    """
+    Edges of a closed polygon ``P`` (edge e joins ``P[e]`` to ``P[(e + 1) % n]``) in a grid.
+
+    Square cells of side ``cell`` cover the bounding box (about ``GRID_CELLS_PER_EDGE * n``
+    cells); cell ``(ix, iy)`` lists every edge passing through it (CSR: ``start``, ``edges``).
+    """
+
+    def __init__(self, P: FloatArray) -> None:
+        self.P = P
+        self.Q = np.roll(P, -1, axis=0)
+        n = len(P)
+        lo, hi = P.min(axis=0), P.max(axis=0)
+        span = float(max(hi[0] - lo[0], hi[1] - lo[1]))
+        side = max(1, int(math.ceil(math.sqrt(GRID_CELLS_PER_EDGE * n))))
+        self.cell = span / side if span > 0 else 1.0
+        self.origin = lo - INDEX_PAD * self.cell
+        self.nx = int(math.floor((hi[0] - self.origin[0]) / self.cell)) + 2
+        self.ny = int(math.floor((hi[1] - self.origin[1]) / self.cell)) + 2
+        q, c = self._cells(self.P, self.Q, np.full(n, INDEX_PAD * self.cell))
+        order = np.argsort(c, kind='stable')
+        self.edges: IntArray = q[order]
+        counts = np.bincount(c, minlength=self.nx * self.ny)
+        self.start: IntArray = np.concatenate(([0], np.cumsum(counts))).astype(np.intp)
+
+    def _cells(self, S0: FloatArray, S1: FloatArray, r: FloatArray) -> tuple[IntArray, IntArray]:
+        """
+        Return ``(segment, cell)`` pairs: every cell meeting segment ``S0S1`` grown by ``r``.
+
+        The segment grown by the square ``[-r, r]^2`` (which contains its r-disk band) is
+        walked along its major axis: for each column (row) of cells, the rows (columns) its
+        band covers there.  Cells outside the grid are dropped (no edge is there).
+        """
+        out_q: list[IntArray] = []
+        out_c: list[IntArray] = []
+        D = S1 - S0
+        xmajor = np.abs(D[:, 0]) >= np.abs(D[:, 1])
+        for axis in (0, 1):
+            sel = np.flatnonzero(xmajor if axis == 0 else ~xmajor)
+            if not len(sel):
+                continue
+            u, v = axis, 1 - axis
+            a0, a1 = S0[sel, u] - self.origin[u], S1[sel, u] - self.origin[u]
+            b0, b1 = S0[sel, v] - self.origin[v], S1[sel, v] - self.origin[v]
+            rr = r[sel]
+            nu = self.nx if u == 0 else self.ny
+            nv = self.ny if u == 0 else self.nx
+            lo_u = np.floor((np.minimum(a0, a1) - rr) / self.cell).astype(np.intp)
+            hi_u = np.floor((np.maximum(a0, a1) + rr) / self.cell).astype(np.intp)
+            lo_u, hi_u = np.clip(lo_u, 0, nu - 1), np.clip(hi_u, 0, nu - 1)
+            row, col = ragged(lo_u, hi_u - lo_u + 1)
+            # segment points whose u lies within r of this column: their v range
+            du = a1[row] - a0[row]
+            safe = np.where(du != 0, du, 1.0)
+            ta = (col * self.cell - rr[row] - a0[row]) / safe
+            tb = ((col + 1) * self.cell + rr[row] - a0[row]) / safe
+            t0 = np.clip(np.minimum(ta, tb), 0.0, 1.0)
+            t1 = np.clip(np.maximum(ta, tb), 0.0, 1.0)
+            t0 = np.where(du != 0, t0, 0.0)
+            t1 = np.where(du != 0, t1, 1.0)
+            va = b0[row] + t0 * (b1[row] - b0[row])
+            vb = b0[row] + t1 * (b1[row] - b0[row])
+            lo_v = np.floor((np.minimum(va, vb) - rr[row]) / self.cell).astype(np.intp)
+            hi_v = np.floor((np.maximum(va, vb) + rr[row]) / self.cell).astype(np.intp)
+            lo_v, hi_v = np.clip(lo_v, 0, nv - 1), np.clip(hi_v, 0, nv - 1)
+            k, w = ragged(lo_v, hi_v - lo_v + 1)
+            cu, cv = col[k], w
+            ix, iy = (cu, cv) if u == 0 else (cv, cu)
+            out_q.append(sel[row[k]])
+            out_c.append(ix * self.ny + iy)
+        if not out_q:
+            return np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp)
+        return np.concatenate(out_q), np.concatenate(out_c)
+
+    def near(self, S0: FloatArray, S1: FloatArray, r: FloatArray,
+             unique: bool = True) -> tuple[IntArray, IntArray]:
+        """
+        Return ``(segment, edge)`` pairs (unique and sorted, or with repeats): edges near.
+
+        Every edge at distance ``<= r`` from segment ``S0S1`` (and every edge crossing it) is
+        listed for that segment; others may be.
+        """
+        q, c = self._cells(S0, S1, r + INDEX_PAD * self.cell)
+        k, pos = ragged(self.start[c], self.start[c + 1] - self.start[c])
+        if not unique:
+            return q[k], self.edges[pos]
+        key = np.unique(q[k] * len(self.P) + self.edges[pos])
+        return (key // len(self.P)).astype(np.intp), (key % len(self.P)).astype(np.intp)
+
+
+def near_clearance(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, cap: FloatArray,
+                   skip: list[IntArray]) -> tuple[FloatArray, IntArray, int]:
+    """
+    Smallest signed separation of segments ``S0S1`` from the edges not in ``skip``, capped.
+
+    Returns ``(min(separation, cap), witness, work)``: ``witness`` the edge attaining it
+    (-1 where the cap is returned), ``work`` the number of segment-edge tests.  Exact
+    wherever the true value is below ``cap`` (every edge within ``cap`` is tested).
+    """
+    B = len(S0)
+    out = np.array(cap, dtype=float, copy=True)
+    wit = np.full(B, -1, dtype=np.intp)
+    work = 0
+    for a in range(0, B, INDEX_QUERY_CHUNK):
+        b = min(a + INDEX_QUERY_CHUNK, B)
+        q, e = grid.near(S0[a:b], S1[a:b], np.maximum(cap[a:b], 0.0))
+        keep = np.ones(len(q), dtype=bool)
+        for sk in skip:
+            keep &= e != sk[a:b][q]
+        q, e = q[keep], e[keep]
+        work += len(q)
+        if not len(q):
+            continue
+        sep = segment_separation(S0[a:b][q], S1[a:b][q], grid.P[e], grid.Q[e])
+        order = np.lexsort((sep, q))
+        first = np.r_[True, q[order][1:] != q[order][:-1]]
+        sel = order[first]
+        rows = q[sel] + a
+        better = sep[sel] < out[rows]
+        out[rows[better]] = sep[sel][better]
+        wit[rows[better]] = e[sel][better]
+    return out, wit, work

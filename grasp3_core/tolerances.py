@@ -256,7 +256,7 @@ INDEX_QUERY_CHUNK = 4096
 
 #: Count (grid cells).  The clearance of a box is looked up at most this many cells beyond
 #: the finger radius: enough to certify a box clear when its Lipschitz bound is below it.
-CLEARANCE_CAP_CELLS = 4
+CLEARANCE_CAP_CELLS = 1
 
 #: Count.  Boxes the best-first branch and bound refines per step (the most promising
 #: first; one vectorised batch).

@@ -42,11 +42,11 @@ import math
 
 import numpy as np
 
-from .._arrays import FloatArray, IntArray
+from .._arrays import BoolArray, FloatArray, IntArray
 from ..geometry.segments import segment_separation
 from ..tolerances import GRID_CELLS_PER_EDGE, INDEX_PAD, INDEX_QUERY_CHUNK
 
-__all__ = ['EdgeGrid', 'near_clearance', 'ragged']
+__all__ = ['EdgeGrid', 'near_clearance', 'ragged', 'region_clear']
 
 
 def ragged(start: IntArray, count: IntArray) -> tuple[IntArray, IntArray]:
@@ -144,7 +144,8 @@ class EdgeGrid:
         k, pos = ragged(self.start[c], self.start[c + 1] - self.start[c])
         if not unique:
             return q[k], self.edges[pos]
-        key = np.unique(q[k] * len(self.P) + self.edges[pos])
+        key = np.sort(q[k] * len(self.P) + self.edges[pos])
+        key = key[np.r_[True, key[1:] != key[:-1]]] if len(key) else key
         return (key // len(self.P)).astype(np.intp), (key % len(self.P)).astype(np.intp)
 
 
@@ -172,11 +173,53 @@ def near_clearance(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, cap: FloatArr
         if not len(q):
             continue
         sep = segment_separation(S0[a:b][q], S1[a:b][q], grid.P[e], grid.Q[e])
-        order = np.lexsort((sep, q))
-        first = np.r_[True, q[order][1:] != q[order][:-1]]
-        sel = order[first]
-        rows = q[sel] + a
-        better = sep[sel] < out[rows]
-        out[rows[better]] = sep[sel][better]
-        wit[rows[better]] = e[sel][better]
+        local = out[a:b]                       # a view: repeats of an edge change nothing
+        np.minimum.at(local, q, sep)
+        hit = sep <= local[q]
+        wit[a + q[hit]] = e[hit]
     return out, wit, work
+
+
+def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
+                 strict: bool) -> BoolArray:
+    """
+    Tell whether every edge not in ``skip`` keeps off the convex polygons ``V`` (B, m, 2).
+
+    Off means: no point of the edge inside the polygon and a separation from its sides
+    ``> R`` (``strict``) or ``>= R``.  Candidate edges come from the grid near the polygon's
+    bounding box.
+    """
+    B = len(V)
+    lo, hi = V.min(axis=1), V.max(axis=1)
+    mid = 0.5 * (lo + hi)
+    wide = (hi[:, 0] - lo[:, 0]) >= (hi[:, 1] - lo[:, 1])
+    S0 = np.where(wide[:, None], np.column_stack((lo[:, 0], mid[:, 1])),
+                  np.column_stack((mid[:, 0], lo[:, 1])))
+    S1 = np.where(wide[:, None], np.column_stack((hi[:, 0], mid[:, 1])),
+                  np.column_stack((mid[:, 0], hi[:, 1])))
+    reach = 0.5 * np.where(wide, hi[:, 1] - lo[:, 1], hi[:, 0] - lo[:, 0]) + R
+    q, e = grid.near(S0, S1, reach)
+    keep = np.ones(len(q), dtype=bool)
+    for sk in skip:
+        keep &= e != sk[q]
+    q, e = q[keep], e[keep]
+    ok = np.ones(B, dtype=bool)
+    if not len(q):
+        return ok
+    m = V.shape[1]
+    E0, E1 = grid.P[e], grid.Q[e]
+    sep = np.full(len(q), np.inf)
+    orient = np.sign(_cross2(V[:, 1] - V[:, 0], V[:, 2] - V[:, 0]))[q]
+    inside = np.ones(len(q), dtype=bool)
+    for k in range(m):
+        A, C = V[q, k], V[q, (k + 1) % m]
+        sep = np.minimum(sep, segment_separation(A, C, E0, E1))
+        inside &= orient * _cross2(C - A, E0 - A) > 0
+    bad = inside | ((sep <= R) if strict else (sep < R))
+    ok[q[bad]] = False
+    return ok
+
+
+def _cross2(a: FloatArray, b: FloatArray) -> FloatArray:
+    out: FloatArray = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out

@@ -43,7 +43,8 @@ import numpy as np
 
 from .options import GripperOptions
 from .._arrays import BoolArray, FloatArray, IntArray
-from ..geometry.segments import is_convex_polygon, separation_from_edges
+from ._index import EdgeGrid, near_clearance
+from ..geometry.segments import is_convex_polygon
 from ..geometry.wrenches import part_frame
 from ..polygon import Polygon
 from ..tolerances import CONTACT_INSET, CONVEX_TOL, DIRECTION_PAD
@@ -75,6 +76,7 @@ class Part:
     open_hi: float
     rad_lo: float
     rad_hi: float
+    grid: EdgeGrid | None = None
 
     @property
     def inset(self) -> float:
@@ -86,9 +88,17 @@ class Part:
         """Return the edges' start vertices (local frame)."""
         return self.P
 
-    def clearance(self, S0: FloatArray, S1: FloatArray, *skip: IntArray) -> FloatArray:
-        """Smallest signed separation of segments ``S0S1`` from the edges not in ``skip``."""
-        return separation_from_edges(S0, S1, self.P, list(skip))
+    def clearance(self, S0: FloatArray, S1: FloatArray, cap: FloatArray,
+                  *skip: IntArray) -> tuple[FloatArray, int]:
+        """
+        Smallest signed separation of segments ``S0S1`` from the edges not in ``skip``.
+
+        Capped at ``cap`` (finite, > 0; exact below it) and the number of segment-edge tests,
+        from the edge grid (:func:`._index.near_clearance`).
+        """
+        grid = self.grid if self.grid is not None else EdgeGrid(self.P)
+        sep, _, work = near_clearance(grid, S0, S1, cap, list(skip))
+        return sep, work
 
 
 def part_of(polygon: Polygon, o: GripperOptions) -> Part:
@@ -100,10 +110,12 @@ def part_of(polygon: Polygon, o: GripperOptions) -> Part:
     N = polygon.orientation * np.column_stack((-T[:, 1], T[:, 0]))
     frame = part_frame(P)
     s = polygon.scale
+    convex = is_convex_polygon(P, CONVEX_TOL)
     return Part(polygon=polygon, P=P, T=T, N=N, ell=ell, g=np.array(frame.centroid),
-                L=frame.radius, convex=is_convex_polygon(P, CONVEX_TOL), a=math.atan(o.mu),
+                L=frame.radius, convex=convex, a=math.atan(o.mu),
                 R=o.finger_radius / s, open_lo=o.min_opening / s, open_hi=o.max_opening / s,
-                rad_lo=o.min_radius / s, rad_hi=o.max_radius / s)
+                rad_lo=o.min_radius / s, rad_hi=o.max_radius / s,
+                grid=None if convex else EdgeGrid(P))
 
 
 def wrenches_many(part: Part, p: FloatArray, n: FloatArray) -> FloatArray:

@@ -46,9 +46,10 @@ from typing import Callable
 import numpy as np
 
 from .._arrays import BoolArray, FloatArray, IntArray
-from ..tolerances import EPSILON_CERTIFY, GRIPPER_MAX_EVALUATIONS, GRIPPER_MAX_LIVE_CELLS
+from ..tolerances import (EPSILON_CERTIFY, GRIPPER_MAX_EVALUATIONS, GRIPPER_MAX_LIVE_CELLS,
+                          INTERVAL_MAX_CELLS, INTERVAL_TOL, SEARCH_BATCH)
 
-__all__ = ['CellValues', 'SearchResult', 'branch_and_bound']
+__all__ = ['CellValues', 'SearchResult', 'branch_and_bound', 'certified_range', 'feasible_range']
 
 
 @dataclass
@@ -58,9 +59,10 @@ class CellValues:
 
     ``eps``: epsilon at the centre where ``feasible``, else any upper bound of it;
     ``lip``: a bound on how much epsilon rises from the centre anywhere in the box;
-    ``feasible``: the centre passes every rule; ``excluded``: no point of the box can;
-    ``clear``: the costly rules (clearance on non-convex parts) hold on the whole box, so
-    its halves need not test them again (they inherit it).
+    ``feasible``: the centre passes every rule evaluated; ``excluded``: no point of the box
+    can; ``clear``: the costly rules (clearance on non-convex parts) hold on the whole box, so
+    its halves need not test them again (they inherit it); ``sure``: every rule evaluated
+    holds on the whole box; ``work``: segment-edge tests spent.
     """
 
     eps: FloatArray
@@ -68,9 +70,12 @@ class CellValues:
     feasible: BoolArray
     excluded: BoolArray
     clear: BoolArray
+    sure: BoolArray | None = None
+    work: int = 0
 
 
-Evaluate = Callable[[IntArray, FloatArray, FloatArray, BoolArray], CellValues]
+Cheap = Callable[[IntArray, FloatArray, FloatArray], CellValues]
+Costly = Callable[[IntArray, FloatArray, FloatArray], CellValues]
 
 
 @dataclass
@@ -83,6 +88,7 @@ class SearchResult:
     gap: float
     evaluations: int
     levels: int
+    work: int = 0
 
 
 def _kth_largest(values: FloatArray, k: int) -> float:
@@ -91,11 +97,46 @@ def _kth_largest(values: FloatArray, k: int) -> float:
     return float(np.partition(values, len(values) - k)[len(values) - k])
 
 
+class _Pool:
+    """Live boxes: candidate, centre, half-widths, cheap verdict, inherited clearance."""
+
+    def __init__(self, c: IntArray, x: FloatArray, h: FloatArray, eps: FloatArray,
+                 bound: FloatArray, feasible: BoolArray, clear: BoolArray) -> None:
+        self.c, self.x, self.h, self.eps, self.bound, self.feasible, self.clear = (
+            c, x, h, eps, bound, feasible, clear)
+
+    def take(self, keep: IntArray | BoolArray) -> '_Pool':
+        return _Pool(self.c[keep], self.x[keep], self.h[keep], self.eps[keep],
+                     self.bound[keep], self.feasible[keep], self.clear[keep])
+
+    @staticmethod
+    def join(a: '_Pool', b: '_Pool') -> '_Pool':
+        return _Pool(*(np.concatenate((getattr(a, f), getattr(b, f)))
+                       for f in ('c', 'x', 'h', 'eps', 'bound', 'feasible', 'clear')))
+
+
+def _rate(cheap: Cheap, c: IntArray, x: FloatArray, h: FloatArray, clear: BoolArray,
+          chunk: int) -> tuple[_Pool, int]:
+    """Rate boxes by the cheap rules and drop those they exclude."""
+    parts = [cheap(c[a:a + chunk], x[a:a + chunk], h[a:a + chunk])
+             for a in range(0, len(c), chunk)]
+    if not parts:
+        z = np.zeros(0)
+        return _Pool(c, x, h, z, z, np.zeros(0, dtype=bool), clear), 0
+    eps = np.concatenate([p.eps for p in parts])
+    lip = np.concatenate([p.lip for p in parts])
+    feas = np.concatenate([p.feasible for p in parts])
+    excl = np.concatenate([p.excluded for p in parts])
+    pool = _Pool(c, x, h, eps, eps + lip, feas, clear)
+    return pool.take(~excl), len(c)
+
+
 def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int,
-                     evaluate: Evaluate, *, keep: int = 1, chunk: int = 65536, cost: int = 1,
+                     cheap: Cheap, costly: Costly | None, *, keep: int = 1,
+                     chunk: int = 65536, batch: int = SEARCH_BATCH,
                      max_evaluations: int = GRIPPER_MAX_EVALUATIONS) -> SearchResult:
     """
-    Maximise epsilon over the union of the candidates' boxes, certified.
+    Maximise epsilon over the union of the candidates' boxes, certified, best first.
 
     Parameters
     ----------
@@ -105,17 +146,22 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
         The boxes (closed; ``lo <= hi``; zero widths allowed).
     n_cand : int
         Number of candidates.
-    evaluate : callable
-        ``evaluate(cand, centre, half_width, clear) -> CellValues``; ``clear`` marks boxes
-        whose parent was certified clear (see :class:`CellValues`).
+    cheap : callable
+        ``cheap(cand, centre, half_width) -> CellValues``: epsilon, its Lipschitz bound and
+        the O(1) rules (everything but clearance), for every box rated.
+    costly : callable or None
+        ``costly(cand, centre, half_width) -> CellValues``: the clearance rules (``feasible``,
+        ``excluded``, ``clear``, ``work``), only for the boxes the search refines and only
+        until a box is certified clear; None on convex parts (no clearance can fail).
     keep : int
         Certify the best ``keep`` candidates' values (the top-K listing), not just the best.
     chunk : int
-        Boxes per call of ``evaluate`` (memory bound).
-    cost : int
-        Work units per evaluated box (the number of edges when clearance is tested).
+        Boxes per call of ``cheap`` (memory bound).
+    batch : int
+        Boxes refined per step: the ``batch`` live boxes of largest upper bound.
     max_evaluations : int
-        Work bound (boxes times ``cost``): past it the search stops, ``certified = False``.
+        Work bound (boxes rated plus segment-edge tests): past it the search stops with
+        ``certified = False``.
 
     Returns
     -------
@@ -124,50 +170,66 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
     """
     best = np.full(n_cand, -np.inf)
     params = np.zeros((n_cand, lo.shape[1]))
-    evaluations = levels = 0
-    certified, gap = True, 0.0
-    clear = np.zeros(len(cand), dtype=bool)
-    while len(cand):
-        if ((evaluations + len(cand)) * cost > max_evaluations
-                or len(cand) > GRIPPER_MAX_LIVE_CELLS):
+    levels = 0
+    certified = True
+    x0, h0 = 0.5 * (lo + hi), 0.5 * (hi - lo)
+    pool, evaluations = _rate(cheap, cand, x0, h0, np.zeros(len(cand), dtype=bool), chunk)
+    work = evaluations
+    threshold = -np.inf
+    while True:
+        threshold = _kth_largest(best, keep)
+        pool = pool.take(pool.bound > np.maximum(best[pool.c] + EPSILON_CERTIFY, threshold))
+        if not len(pool.c):
+            break
+        if work > max_evaluations or len(pool.c) > GRIPPER_MAX_LIVE_CELLS:
             certified = False
             break
-        x, h = 0.5 * (lo + hi), 0.5 * (hi - lo)
-        parts = [evaluate(cand[a:a + chunk], x[a:a + chunk], h[a:a + chunk],
-                          clear[a:a + chunk]) for a in range(0, len(cand), chunk)]
-        cv = CellValues(*(np.concatenate([getattr(p, f) for p in parts])
-                          for f in ('eps', 'lip', 'feasible', 'excluded', 'clear')))
-        evaluations += len(cand)
         levels += 1
-        idx = np.flatnonzero(cv.feasible)
+        if len(pool.c) > batch:
+            top = np.zeros(len(pool.c), dtype=bool)
+            top[np.argpartition(-pool.bound, batch)[:batch]] = True
+            b, pool = pool.take(top), pool.take(~top)
+        else:
+            b, pool = pool, pool.take(np.zeros(len(pool.c), dtype=bool))
+        feasible, excluded, clear = b.feasible.copy(), np.zeros(len(b.c), bool), b.clear.copy()
+        todo = np.flatnonzero(~clear) if costly is not None else np.zeros(0, dtype=np.intp)
+        if costly is not None and len(todo):
+            cv = costly(b.c[todo], b.x[todo], b.h[todo])
+            feasible[todo] &= cv.feasible
+            excluded[todo] = cv.excluded
+            clear[todo] = cv.clear
+            work += cv.work
+        idx = np.flatnonzero(feasible)
         if len(idx):
-            order = idx[np.lexsort((-cv.eps[idx], cand[idx]))]
-            first = np.r_[True, cand[order][1:] != cand[order][:-1]]
+            order = idx[np.lexsort((-b.eps[idx], b.c[idx]))]
+            first = np.r_[True, b.c[order][1:] != b.c[order][:-1]]
             sel = order[first]
-            c = cand[sel]
-            better = cv.eps[sel] > best[c]
-            best[c[better]] = cv.eps[sel][better]
-            params[c[better]] = x[sel][better]
+            c = b.c[sel]
+            better = b.eps[sel] > best[c]
+            best[c[better]] = b.eps[sel][better]
+            params[c[better]] = b.x[sel][better]
         threshold = _kth_largest(best, keep)
-        bound = cv.eps + cv.lip
-        alive = (~cv.excluded & (bound > np.maximum(best[cand] + EPSILON_CERTIFY, threshold))
-                 & (h.max(axis=1) > 0))
-        cand, x, h, bound = cand[alive], x[alive], h[alive], bound[alive]
-        clear = np.concatenate((cv.clear[alive], cv.clear[alive]))
-        gap = float(bound.max() - max(threshold, 0.0)) if len(cand) else 0.0
+        alive = (~excluded & (b.bound > np.maximum(best[b.c] + EPSILON_CERTIFY, threshold))
+                 & (b.h.max(axis=1) > 0))
+        b, clear = b.take(alive), clear[alive]
         # halve each box along its widest side
-        axis = np.argmax(h, axis=1)
-        rows = np.arange(len(cand))
-        lo1, hi1 = x - h, x + h
-        lo2, hi2 = lo1.copy(), hi1.copy()
-        hi1[rows, axis] = x[rows, axis]
-        lo2[rows, axis] = x[rows, axis]
-        cand = np.concatenate((cand, cand))
-        lo = np.concatenate((lo1, lo2))
-        hi = np.concatenate((hi1, hi2))
-    return SearchResult(value=best, params=params, certified=certified,
-                        gap=max(gap, 0.0) if not certified else 0.0,
-                        evaluations=evaluations, levels=levels)
+        axis = np.argmax(b.h, axis=1)
+        rows = np.arange(len(b.c))
+        h = b.h.copy()
+        h[rows, axis] *= 0.5
+        xa, xb = b.x.copy(), b.x.copy()
+        xa[rows, axis] -= h[rows, axis]
+        xb[rows, axis] += h[rows, axis]
+        kids, n_rated = _rate(cheap, np.concatenate((b.c, b.c)), np.concatenate((xa, xb)),
+                              np.concatenate((h, h)), np.concatenate((clear, clear)), chunk)
+        evaluations += n_rated
+        work += n_rated
+        pool = _Pool.join(pool, kids)
+    gap = 0.0
+    if not certified and len(pool.c):
+        gap = max(float(pool.bound.max()) - max(threshold, 0.0), 0.0)
+    return SearchResult(value=best, params=params, certified=certified, gap=gap,
+                        evaluations=evaluations, levels=levels, work=work)
 
 
 def feasible_range(feasible: Callable[[IntArray, FloatArray], BoolArray], x0: FloatArray,
@@ -202,4 +264,47 @@ def feasible_range(feasible: Callable[[IntArray, FloatArray], BoolArray], x0: Fl
             g = np.where(todo & okm, m, g)
             f = np.where(todo & ~okm, m, f)
         out[:, side] = np.where(todo, g, end)
+    return out
+
+
+Rate = Callable[[IntArray, FloatArray, FloatArray], CellValues]
+
+
+def certified_range(rate: Rate, x0: FloatArray, lo: FloatArray, hi: FloatArray,
+                    tol: float = INTERVAL_TOL,
+                    max_cells: int = INTERVAL_MAX_CELLS) -> FloatArray:
+    """
+    Find, around each feasible ``x0[b]`` in ``[lo[b], hi[b]]``, the interval where rules hold.
+
+    ``rate(ids, centre, half_width)`` rates cells of grasps ``ids`` (:class:`CellValues`;
+    ``sure``: every rule holds on the whole cell).  Each side is walked outwards in cells
+    that are certified ``sure`` (so no gap, however narrow, can hide inside the reported
+    interval): a certified cell is accepted and the next one tried twice as long, any other
+    is halved, until the cell is shorter than ``tol`` or the end is reached.  The reported
+    end is then within ``tol`` of the point where some rule's margin first comes within its
+    Lipschitz bound of failing, which is the rule's boundary except at a tangency (the
+    interval is then too short, never too long).  At most ``max_cells`` cells per side.
+    Returns (B, 2).
+    """
+    B = len(x0)
+    out = np.column_stack((x0, x0)).astype(float)
+    for side, end in ((0, lo), (1, hi)):
+        sgn = -1.0 if side == 0 else 1.0
+        e = x0.astype(float).copy()
+        w = np.abs(end - e)
+        steps = np.zeros(B, dtype=np.intp)
+        active = w > 0
+        while active.any():
+            ids = np.flatnonzero(active)
+            cv = rate(ids, e[ids] + sgn * 0.5 * w[ids], 0.5 * w[ids])
+            assert cv.sure is not None
+            ok = cv.sure
+            step = ids[ok]
+            e[step] = np.where(np.abs(end[step] - e[step]) <= w[step], end[step],
+                               e[step] + sgn * w[step])
+            w[step] = np.minimum(2 * w[step], np.abs(end[step] - e[step]))
+            w[ids[~ok]] *= 0.5
+            steps[ids] += 1
+            active = (w >= tol) & (w > 0) & (steps < max_cells)
+        out[:, side] = e
     return out

@@ -45,13 +45,15 @@ import math
 
 import numpy as np
 
+from ._index import EdgeGrid, near_clearance, region_clear
 from ._part import chord_directions_meet, Part, wrenches_many
-from ._search import branch_and_bound, CellValues, feasible_range, SearchResult
+from ._search import branch_and_bound, CellValues, certified_range, SearchResult
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..geometry.wrenches import hull_quality_many
-from ..tolerances import INTERVAL_BISECTIONS, INTERVAL_STEPS
+from ..tolerances import CLEARANCE_CAP_CELLS, INDEX_PAD, TINY
 
-__all__ = ['candidate_pairs', 'contact_intervals', 'parallel_rules', 'search_parallel']
+__all__ = ['candidate_pairs', 'contact_intervals', 'parallel_cheap', 'parallel_clearance',
+           'parallel_rules', 'search_parallel']
 
 _HALF_PI = 0.5 * math.pi
 
@@ -98,65 +100,191 @@ def candidate_pairs(part: Part, plain: bool = False) -> tuple[IntArray, IntArray
     return pi[ok], pj[ok]
 
 
-def parallel_rules(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, H: FloatArray,
-                   clear: BoolArray | None = None) -> tuple[dict[str, FloatArray], CellValues]:
+class _Geometry:
+    """Contacts, closing direction, opening and the boxes' Lipschitz factors of a batch."""
+
+    def __init__(self, part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
+                 H: FloatArray) -> None:
+        self.p1 = part.A[E1] + S[:, :1] * part.T[E1]
+        self.p2 = part.A[E2] + S[:, 1:] * part.T[E2]
+        self.n1, self.n2 = part.N[E1], part.N[E2]
+        v = self.p2 - self.p1
+        self.op = np.hypot(v[:, 0], v[:, 1])
+        self.d = v / np.where(self.op > 0, self.op, 1.0)[:, None]
+        self.dv = H[:, 0] + H[:, 1]
+        self.hmax = H.max(axis=1)
+        opmin = self.op - self.dv
+        self.lip_ang = np.where(opmin > 0, _HALF_PI * self.dv / np.where(opmin > 0, opmin, 1.0),
+                                np.inf)
+
+
+def parallel_cheap(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
+                   H: FloatArray) -> tuple[dict[str, FloatArray], CellValues]:
     """
-    Rate parallel grasps: margins of every rule and the branch-and-bound verdict.
+    Rate parallel grasps by every rule but clearance: cones, opening, and epsilon.
 
     ``S`` (B, 2) are edge positions (local units from each edge's start vertex), ``H`` (B, 2)
-    the half-widths of the boxes around them (0 for single grasps).  Margins are > 0 (cones,
-    chord) or >= 0 (the rest) when a rule holds; each comes with a Lipschitz bound over the
-    box (``docs/grippers.md``, "Bounds").  ``clear`` marks boxes already certified clear
-    (chord and sweeps hold on all of them): those rules are not evaluated again there.
+    the half-widths of the boxes around them (0 for single grasps).  Margins are > 0 (cones)
+    or >= 0 (opening) when a rule holds; each comes with a Lipschitz bound over the box
+    (``docs/grippers.md``, "Bounds").
     """
-    p1 = part.A[E1] + S[:, :1] * part.T[E1]
-    p2 = part.A[E2] + S[:, 1:] * part.T[E2]
-    n1, n2 = part.N[E1], part.N[E2]
-    v = p2 - p1
-    op = np.hypot(v[:, 0], v[:, 1])
-    d = v / np.where(op > 0, op, 1.0)[:, None]
+    g = _Geometry(part, E1, E2, S, H)
+    d, n1, n2, op = g.d, g.n1, g.n2, g.op
     cross1 = np.abs(n1[:, 0] * d[:, 1] - n1[:, 1] * d[:, 0])
     cross2 = np.abs(n2[:, 0] * d[:, 1] - n2[:, 1] * d[:, 0])
     m1 = part.a - np.arctan2(cross1, np.einsum('ij,ij->i', n1, d))
     m2 = part.a - np.arctan2(cross2, -np.einsum('ij,ij->i', n2, d))
     m1 = np.where(op > 0, m1, -np.pi)
     m2 = np.where(op > 0, m2, -np.pi)
-    dv = H[:, 0] + H[:, 1]
-    hmax = H.max(axis=1)
-    opmin = op - dv
-    lip_ang = np.where(opmin > 0, _HALF_PI * dv / np.where(opmin > 0, opmin, 1.0), np.inf)
+    dv, lip_ang = g.dv, g.lip_ang
     margins = {'cone1': m1, 'cone2': m2, 'open_hi': part.open_hi - op,
                'open_lo': op - part.open_lo}
     feasible = (m1 > 0) & (m2 > 0) & (margins['open_hi'] >= 0) & (margins['open_lo'] >= 0)
     excluded = ((m1 + lip_ang <= 0) | (m2 + lip_ang <= 0) | (margins['open_hi'] + dv < 0)
                 | (margins['open_lo'] + dv < 0))
-    done = np.ones(len(E1), dtype=bool) if part.convex else (
-        np.zeros(len(E1), dtype=bool) if clear is None else clear.copy())
-    todo = np.flatnonzero(~done)
-    if len(todo):
-        t = todo
-        chord = part.clearance(p1[t], p2[t], E1[t], E2[t])
-        travel = 0.5 * np.maximum(part.open_hi - op[t], 0.0)[:, None]
-        c1 = p1[t] - part.R * n1[t]
-        c2 = p2[t] - part.R * n2[t]
-        sw1 = part.clearance(c1, c1 - travel * d[t], E1[t]) - part.R
-        sw2 = part.clearance(c2, c2 + travel * d[t], E2[t]) - part.R
-        for key, val in (('chord', chord), ('sweep1', sw1), ('sweep2', sw2)):
-            full = np.full(len(E1), np.inf)
-            full[t] = val
-            margins[key] = full
-        lip1 = H[t, 0] + 0.5 * dv[t] + 0.5 * part.open_hi * lip_ang[t]
-        lip2 = H[t, 1] + 0.5 * dv[t] + 0.5 * part.open_hi * lip_ang[t]
-        strict = part.R == 0
-        ok = (chord > 0) & _holds(sw1, strict) & _holds(sw2, strict)
-        feasible[t] &= ok
-        excluded[t] |= (chord + hmax[t] <= 0) | ~_holds(sw1 + lip1, strict) & (sw1 + lip1 <= 0)
-        excluded[t] |= ~_holds(sw2 + lip2, strict) & (sw2 + lip2 <= 0)
-        done[t] = (chord - hmax[t] > 0) & _holds(sw1 - lip1, strict) & _holds(sw2 - lip2, strict)
-    W = wrenches_many(part, np.stack((p1, p2), axis=1), np.stack((n1, n2), axis=1))
+    sure = ((m1 - lip_ang > 0) & (m2 - lip_ang > 0) & (margins['open_hi'] - dv >= 0)
+            & (margins['open_lo'] - dv >= 0))
+    W = wrenches_many(part, np.stack((g.p1, g.p2), axis=1), np.stack((n1, n2), axis=1))
     eps = hull_quality_many(W)
-    return margins, CellValues(eps=eps, lip=math.cos(part.a) * hmax / part.L, feasible=feasible,
-                               excluded=excluded, clear=done)
+    return margins, CellValues(eps=eps, lip=math.cos(part.a) * g.hmax / part.L,
+                               feasible=feasible, excluded=excluded,
+                               clear=np.ones(len(E1), dtype=bool), sure=sure)
+
+
+def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
+                       H: FloatArray) -> tuple[dict[str, FloatArray], CellValues]:
+    """
+    Rate the clearance rules of parallel grasps on a non-convex part (chord and sweeps).
+
+    Margins from the edge grid, capped (``docs/grippers.md``, "Edge index"); a box is
+    excluded by a Lipschitz bound or by a *witness edge* that every chord (sweep) of the box
+    crosses (sign tests at the box's corners, "Witnesses"); clear when every margin minus
+    its Lipschitz bound holds.  ``eps`` and ``lip`` are not computed here (zeros).
+    """
+    B = len(E1)
+    g = _Geometry(part, E1, E2, S, H)
+    grid = part.grid if part.grid is not None else EdgeGrid(part.P)
+    reach = CLEARANCE_CAP_CELLS * grid.cell
+    travel = 0.5 * np.maximum(part.open_hi - g.op, 0.0)
+    c1 = g.p1 - part.R * g.n1
+    c2 = g.p2 - part.R * g.n2
+    f1 = c1 - travel[:, None] * g.d
+    f2 = c2 + travel[:, None] * g.d
+    lip_chord = g.hmax
+    lip1 = H[:, 0] + 0.5 * g.dv + 0.5 * part.open_hi * g.lip_ang
+    lip2 = H[:, 1] + 0.5 * g.dv + 0.5 * part.open_hi * g.lip_ang
+
+    def cap(lip: FloatArray) -> FloatArray:
+        out: FloatArray = np.clip(lip, INDEX_PAD * grid.cell, reach)
+        return out
+
+    chord, w0, k0 = near_clearance(grid, g.p1, g.p2, cap(lip_chord), [E1, E2])
+    sep1, w1, k1 = near_clearance(grid, c1, f1, part.R + cap(lip1), [E1])
+    sep2, w2, k2 = near_clearance(grid, c2, f2, part.R + cap(lip2), [E2])
+    sw1, sw2 = sep1 - part.R, sep2 - part.R
+    strict = part.R == 0
+    feasible = (chord > 0) & _holds(sw1, strict) & _holds(sw2, strict)
+    excluded = ((chord + lip_chord <= 0) | ~_holds(sw1 + lip1, strict) & (sw1 + lip1 <= 0)
+                | ~_holds(sw2 + lip2, strict) & (sw2 + lip2 <= 0))
+    clear = ((chord - lip_chord > 0) & _holds(sw1 - lip1, strict)
+             & _holds(sw2 - lip2, strict))
+    corners = _Corners(part, E1, E2, S, H)
+    for sep, wit, kind in ((chord, w0, 0), (sep1, w1, 1), (sep2, w2, 2)):
+        t = np.flatnonzero(~excluded & (sep < 0) & (wit >= 0))
+        if len(t):
+            excluded[t] |= corners.blocked(t, wit[t], kind)
+    margins = {'chord': chord, 'sweep1': sw1, 'sweep2': sw2}
+    z = np.zeros(B)
+    return margins, CellValues(eps=z, lip=z, feasible=feasible, excluded=excluded,
+                               clear=clear, sure=clear, work=k0 + k1 + k2)
+
+
+class _Corners:
+    """
+    The four corner grasps of each box, for the witness-edge certificates.
+
+    Every side test used is bilinear in the box's positions ``(s1, s2)`` (or affine in one
+    of them), so it has one strict sign over the whole box iff it has it at the corners
+    (``docs/grippers.md``, "Witnesses").
+    """
+
+    def __init__(self, part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
+                 H: FloatArray) -> None:
+        self.part = part
+        s1 = np.stack((S[:, 0] - H[:, 0], S[:, 0] + H[:, 0]), axis=1)       # (B, 2)
+        s2 = np.stack((S[:, 1] - H[:, 1], S[:, 1] + H[:, 1]), axis=1)
+        self.q1 = part.A[E1][:, None] + s1[..., None] * part.T[E1][:, None]   # (B, 2, 2)
+        self.q2 = part.A[E2][:, None] + s2[..., None] * part.T[E2][:, None]
+        self.n1, self.n2 = part.N[E1], part.N[E2]
+        # corner 2a + b is (q1[a], q2[b])
+        self.v = (self.q2[:, None, :, :] - self.q1[:, :, None, :]).reshape(-1, 4, 2)
+        self.opmax = np.hypot(self.v[..., 0], self.v[..., 1]).max(axis=1)
+
+    def blocked(self, t: IntArray, e: IntArray, kind: int) -> BoolArray:
+        """Tell whether every chord (kind 0) or sweep (1, 2) of boxes ``t`` crosses edge ``e``."""
+        part = self.part
+        E0, E1 = part.P[e], np.roll(part.P, -1, axis=0)[e]
+        te = E1 - E0
+        v = self.v[t]                                                        # (m, 4, 2)
+        R = part.R
+        if kind == 2:
+            base = self.q2[t] - R * self.n2[t][:, None]                       # (m, 2, 2)
+            anchor = np.repeat(base[:, None, :, :], 2, axis=1).reshape(-1, 4, 2)
+        else:
+            base = self.q1[t] - (R * self.n1[t][:, None] if kind == 1 else 0.0)
+            anchor = np.repeat(base[:, :, None, :], 2, axis=2).reshape(-1, 4, 2)
+        # E0 and E1 strictly on opposite sides of every corner grasp's line
+        f0 = _cross(v, E0[:, None] - anchor)
+        f1 = _cross(v, E1[:, None] - anchor)
+        apart = (((f0 > 0).all(axis=1) & (f1 < 0).all(axis=1))
+                 | ((f0 < 0).all(axis=1) & (f1 > 0).all(axis=1)))
+        gc = _cross(te[:, None], base - E0[:, None])                           # (m, 2)
+        sigma = np.where((gc > 0).all(axis=1), 1.0, np.where((gc < 0).all(axis=1), -1.0, 0.0))
+        if kind == 0:
+            g2 = _cross(te[:, None], self.q2[t] - E0[:, None])
+            other = (sigma[:, None] * g2 < 0).all(axis=1)
+            out: BoolArray = apart & (sigma != 0) & other
+            return out
+        # the far end base + turn * travel * d lies strictly beyond the edge's line
+        G = (sigma[:, None] * gc).max(axis=1)
+        turn = -1.0 if kind == 1 else 1.0
+        cmin = (-turn * sigma[:, None] * _cross(te[:, None], v)).min(axis=1)
+        tmin = 0.5 * np.maximum(part.open_hi - self.opmax[t], 0.0)
+        far = (sigma != 0) & (cmin > 0) & (tmin * cmin > G * self.opmax[t])
+        out = apart & far
+        return out
+
+
+def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
+    out: FloatArray = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
+
+
+def parallel_rules(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, H: FloatArray,
+                   clear: BoolArray | None = None) -> tuple[dict[str, FloatArray], CellValues]:
+    """
+    Rate parallel grasps by every rule: :func:`parallel_cheap`, then the clearance.
+
+    ``clear`` marks boxes already certified clear: the clearance is not evaluated there.
+    Clearance margins are ``+inf`` where not evaluated (convex parts, clear boxes).
+    """
+    margins, cv = parallel_cheap(part, E1, E2, S, H)
+    B = len(E1)
+    for key in ('chord', 'sweep1', 'sweep2'):
+        margins[key] = np.full(B, np.inf)
+    todo = np.zeros(0, dtype=np.intp) if part.convex else np.flatnonzero(
+        np.ones(B, dtype=bool) if clear is None else ~clear)
+    if len(todo):
+        m2, cc = parallel_clearance(part, E1[todo], E2[todo], S[todo], H[todo])
+        for key, val in m2.items():
+            margins[key][todo] = val
+        cv.feasible[todo] &= cc.feasible
+        cv.excluded[todo] |= cc.excluded
+        cv.clear[todo] = cc.clear
+        assert cv.sure is not None
+        cv.sure[todo] &= cc.clear
+        cv.work = cc.work
+    return margins, cv
 
 
 def _holds(margin: FloatArray, strict: bool) -> BoolArray:
@@ -172,12 +300,72 @@ def search_parallel(part: Part, keep: int) -> tuple[IntArray, IntArray, SearchRe
     lo = np.full((K, 2), part.inset)
     hi = np.column_stack((part.ell[pi] - part.inset, part.ell[pj] - part.inset))
 
-    def evaluate(c: IntArray, x: FloatArray, h: FloatArray, clear: BoolArray) -> CellValues:
-        return parallel_rules(part, pi[c], pj[c], x, h, clear)[1]
+    def cheap(c: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
+        return parallel_cheap(part, pi[c], pj[c], x, h)[1]
 
-    res = branch_and_bound(np.arange(K), lo, hi, K, evaluate, keep=keep,
-                           cost=1 if part.convex else len(part.P))
+    def costly(c: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
+        return parallel_clearance(part, pi[c], pj[c], x, h)[1]
+
+    res = branch_and_bound(np.arange(K), lo, hi, K, cheap, None if part.convex else costly,
+                           keep=keep)
     return pi, pj, res
+
+
+def _unit2(v: FloatArray) -> FloatArray:
+    n = np.hypot(v[:, 0], v[:, 1])
+    out: FloatArray = v / np.where(n > 0, n, 1.0)[:, None]
+    return out
+
+
+def fans_clear(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, k: int,
+               h: FloatArray) -> BoolArray:
+    """
+    Tell whether chord and sweeps are clear for every grasp of a 1-D cell (jaw k moves).
+
+    Jaw ``k`` runs over ``S[:, k] +- h`` with the other contact fixed.  All lines of the cell
+    pass through one point (the fixed contact, shifted by ``-R n`` of the moving one for its
+    sweep), so each segment family lies in a convex polygon: the chords in a triangle, the
+    moving jaw's sweeps in the quadrilateral between its edge and the tangent to their far
+    ends' arc, the fixed jaw's sweeps in a triangle (``docs/grippers.md``, "Intervals").
+    The cell is clear when no edge comes into those polygons (:func:`._index.region_clear`).
+    """
+    B = len(E1)
+    if part.convex:
+        return np.ones(B, dtype=bool)
+    grid = part.grid if part.grid is not None else EdgeGrid(part.P)
+    Em, Ef = (E1, E2) if k == 0 else (E2, E1)
+    sm, sf = S[:, k], S[:, 1 - k]
+    pa = part.A[Em] + (sm - h)[:, None] * part.T[Em]
+    pb = part.A[Em] + (sm + h)[:, None] * part.T[Em]
+    q = part.A[Ef] + sf[:, None] * part.T[Ef]
+    nm, nf = part.N[Em], part.N[Ef]
+    strict = part.R == 0
+    op_a, op_b = np.hypot(*(pa - q).T), np.hypot(*(pb - q).T)
+    op_max = np.maximum(op_a, op_b)
+    # least distance from q to the segment pa pb
+    D = pb - pa
+    t = np.clip(np.einsum('ij,ij->i', q - pa, D) / np.maximum(np.einsum('ij,ij->i', D, D),
+                                                              TINY), 0.0, 1.0)
+    op_min = np.hypot(*(pa + t[:, None] * D - q).T)
+    chord = region_clear(grid, np.stack((pa, pb, q), axis=1), [Em, Ef], 0.0, True)
+    # the moving jaw's sweeps: rays from X through its disk centres, out to rho
+    X = q - part.R * nm
+    ca, cb = pa - part.R * nm, pb - part.R * nm
+    ua, ub = _unit2(ca - X), _unit2(cb - X)
+    cos_half = np.sqrt(np.clip(0.5 * (1 + np.einsum('ij,ij->i', ua, ub)), 0.0, 1.0))
+    rho = np.maximum(0.5 * (part.open_hi + op_max), op_max)
+    far = (rho / np.maximum(cos_half, TINY))[:, None]
+    moving = region_clear(grid, np.stack((ca, cb, X + far * ub, X + far * ua), axis=1),
+                          [Em], part.R, strict)
+    # the fixed jaw's sweeps: from its disk centre along the closing directions, out to T
+    c = q - part.R * nf
+    da, db = _unit2(q - pa), _unit2(q - pb)
+    cos_half = np.sqrt(np.clip(0.5 * (1 + np.einsum('ij,ij->i', da, db)), 0.0, 1.0))
+    reach = (0.5 * np.maximum(part.open_hi - op_min, 0.0) / np.maximum(cos_half, TINY))
+    fixed = region_clear(grid, np.stack((c, c + reach[:, None] * da, c + reach[:, None] * db),
+                                        axis=1), [Ef], part.R, strict)
+    ok: BoolArray = chord & moving & fixed & (cos_half > 0)
+    return ok
 
 
 def contact_intervals(part: Part, E1: IntArray, E2: IntArray, S: FloatArray) -> FloatArray:
@@ -185,15 +373,25 @@ def contact_intervals(part: Part, E1: IntArray, E2: IntArray, S: FloatArray) -> 
     Find each contact's robustness interval: edge positions where every rule still holds.
 
     With the other contact fixed; (B, 2, 2) ``[[lo1, hi1], [lo2, hi2]]``, local units.
+    Certified (:func:`~._search.certified_range`): every position in an interval passes
+    every rule (cones and opening by their Lipschitz bounds, clearance by
+    :func:`fans_clear`), and each end is within ``INTERVAL_TOL`` of a rule's boundary.
     """
     out = np.zeros((len(E1), 2, 2))
     for k in (0, 1):
-        def ok(ids: IntArray, x: FloatArray, k: int = k) -> BoolArray:
+        def rate(ids: IntArray, x: FloatArray, h: FloatArray, k: int = k) -> CellValues:
             X = S[ids].copy()
             X[:, k] = x
-            return parallel_rules(part, E1[ids], E2[ids], X, np.zeros_like(X))[1].feasible
+            H = np.zeros_like(X)
+            H[:, k] = h
+            _, cv = parallel_cheap(part, E1[ids], E2[ids], X, H)
+            assert cv.sure is not None
+            t = np.flatnonzero(cv.sure)
+            if len(t):
+                cv.sure[t] = fans_clear(part, E1[ids][t], E2[ids][t], X[t], k, h[t])
+            return cv
 
         E = E1 if k == 0 else E2
-        out[:, k] = feasible_range(ok, S[:, k], np.full(len(E1), part.inset),
-                                   part.ell[E] - part.inset, INTERVAL_STEPS, INTERVAL_BISECTIONS)
+        out[:, k] = certified_range(rate, S[:, k], np.full(len(E1), part.inset),
+                                    part.ell[E] - part.inset)
     return out

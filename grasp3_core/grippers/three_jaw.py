@@ -46,13 +46,13 @@ import numpy as np
 
 from ._index import EdgeGrid, ragged
 from ._part import allowed_parts, chord_directions_meet, Part, wrenches_many
-from ._search import branch_and_bound, CellValues, feasible_range, SearchResult
+from ._search import branch_and_bound, CellValues, certified_range, SearchResult
 from .results import GripperGrasp
 from .._arrays import AnyArray, BoolArray, FloatArray, IntArray
 from ..geometry.metrics import alpha_max_of_angles, rho_con_of_alpha
 from ..geometry.slabs import normal_angles
 from ..geometry.wrenches import hull_quality, hull_quality_many
-from ..tolerances import (CONCURRENCY_TOL, INTERVAL_BISECTIONS, INTERVAL_STEPS, TINY,
+from ..tolerances import (CLEARANCE_CAP_CELLS, CONCURRENCY_TOL, INDEX_PAD, TINY,
                           TRIPLE_PAD)
 
 __all__ = ['Triples', 'assemble_three_jaw', 'candidate_triples', 'search_three_jaw',
@@ -316,13 +316,16 @@ def candidate_triples(part: Part, grid: EdgeGrid | None = None, plain: bool = Fa
 
 
 def three_jaw_rules(part: Part, T: Triples, tau: FloatArray, h: FloatArray,
-                    clear: BoolArray | None = None) -> tuple[dict[str, FloatArray], CellValues]:
+                    clear: BoolArray | None = None,
+                    costly: bool = True) -> tuple[dict[str, FloatArray], CellValues]:
     """
     Rate centric grasps of triples ``T`` at ``tau`` (cells of half-width ``h``; 0: points).
 
     Margins: the tips' edge positions, the cones, ``min_radius`` (``max_radius`` and the
-    cones' ranges are in ``T.lo..T.hi`` already but checked again) and, on non-convex parts,
-    each tip's radial approach.  Lipschitz bounds in tau: ``docs/grippers.md``, "Bounds".
+    cones' ranges are in ``T.lo..T.hi`` already but checked again) and, on non-convex parts
+    and unless ``costly`` is False, each tip's radial approach (from the edge grid, capped:
+    ``docs/grippers.md``, "Edge index"), skipped where ``clear``.  Lipschitz bounds in tau:
+    ``docs/grippers.md``, "Bounds".
     """
     p = T.Q + tau[:, None, None] * T.V
     r = T.r0 * np.sqrt(1 + tau * tau)
@@ -342,45 +345,57 @@ def three_jaw_rules(part: Part, T: Triples, tau: FloatArray, h: FloatArray,
                 & (margins['rad_hi'] >= 0) & (r > 0))
     excluded = ((edge + lip_p < 0).any(axis=1) | (cone + h[:, None] <= 0).any(axis=1)
                 | (margins['rad_lo'] + lip_r < 0) | (margins['rad_hi'] + lip_r < 0))
-    done = np.ones(len(tau), dtype=bool) if part.convex else (
+    sure = ((edge - lip_p >= 0).all(axis=1) & (cone - h[:, None] > 0).all(axis=1)
+            & (margins['rad_lo'] - lip_r >= 0) & (margins['rad_hi'] - lip_r >= 0)
+            & (T.r0 > 0))
+    done = np.ones(len(tau), dtype=bool) if part.convex or not costly else (
         np.zeros(len(tau), dtype=bool) if clear is None else clear.copy())
     todo = np.flatnonzero(~done)
+    work = 0
+    margins['sweep'] = np.full((len(tau), 3), np.inf)
     if len(todo):
         t = todo
         strict = part.R == 0
         ok = np.ones(len(t), dtype=bool)
-        sure = np.ones(len(t), dtype=bool)
-        out = np.full((len(tau), 3), np.inf)
+        safe = np.ones(len(t), dtype=bool)
+        grid = part.grid if part.grid is not None else EdgeGrid(part.P)
+        reach = CLEARANCE_CAP_CELLS * grid.cell
         for k in range(3):
             q = p[t, k] - part.R * N[t, k]
             travel = np.maximum(part.rad_hi - r[t], 0.0)[:, None]
-            sw = part.clearance(q, q + travel * U[t, k], T.E[t, k]) - part.R
-            out[t, k] = sw
             lip = lip_p[t, k] + lip_r[t] + (np.abs(part.rad_hi - r[t]) + lip_r[t]) * h[t]
+            cap = part.R + np.clip(lip, INDEX_PAD * grid.cell, reach)
+            sep, w = part.clearance(q, q + travel * U[t, k], cap, T.E[t, k])
+            sw = sep - part.R
+            work += w
+            margins['sweep'][t, k] = sw
             hold = (sw > 0) if strict else (sw >= 0)
             ok &= hold
             excluded[t] |= (sw + lip <= 0) if strict else (sw + lip < 0)
-            sure &= (sw - lip > 0) if strict else (sw - lip >= 0)
-        margins['sweep'] = out
+            safe &= (sw - lip > 0) if strict else (sw - lip >= 0)
         feasible[t] &= ok
-        done[t] = sure
+        done[t] = safe
+        sure[t] &= safe
     W = wrenches_many(part, p, N)
     eps = hull_quality_many(W)
     lip = math.cos(part.a) * lip_p.max(axis=1) / part.L
     return margins, CellValues(eps=eps, lip=lip, feasible=feasible, excluded=excluded,
-                               clear=done)
+                               clear=done, sure=sure & done, work=work)
 
 
 def search_three_jaw(part: Part, keep: int) -> tuple[Triples, SearchResult]:
     """Run the certified search over every candidate triple; see :mod:`._search`."""
-    T = candidate_triples(part)
+    T = candidate_triples(part, part.grid)
     K = len(T.E)
 
-    def evaluate(c: IntArray, x: FloatArray, h: FloatArray, clear: BoolArray) -> CellValues:
-        return three_jaw_rules(part, T.subset(c), x[:, 0], h[:, 0], clear)[1]
+    def cheap(c: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
+        return three_jaw_rules(part, T.subset(c), x[:, 0], h[:, 0], costly=False)[1]
 
-    res = branch_and_bound(np.arange(K), T.lo[:, None], T.hi[:, None], K, evaluate, keep=keep,
-                           cost=1 if part.convex else len(part.P))
+    def costly(c: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
+        return three_jaw_rules(part, T.subset(c), x[:, 0], h[:, 0])[1]
+
+    res = branch_and_bound(np.arange(K), T.lo[:, None], T.hi[:, None], K, cheap,
+                           None if part.convex else costly, keep=keep)
     return T, res
 
 
@@ -389,10 +404,10 @@ def assemble_three_jaw(part: Part, T: Triples, params: FloatArray) -> list[Gripp
     tau = params[:, 0]
     margins, _ = three_jaw_rules(part, T, tau, np.zeros_like(tau))
 
-    def ok(ids: IntArray, x: FloatArray) -> BoolArray:
-        return three_jaw_rules(part, T.subset(ids), x, np.zeros_like(x))[1].feasible
+    def rate(ids: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
+        return three_jaw_rules(part, T.subset(ids), x, h)[1]
 
-    arc = feasible_range(ok, tau, T.lo, T.hi, INTERVAL_STEPS, INTERVAL_BISECTIONS)
+    arc = certified_range(rate, tau, T.lo, T.hi)
     poly = part.polygon
     out = []
     for b in range(len(tau)):

@@ -122,7 +122,7 @@ def table(mu, png):
 
 
 def timing_parts(n):
-    """The timing families at size n (fixed seeds)."""
+    """Return the timing families at size n (fixed seeds)."""
     return (('star', pg.random_star(np.random.default_rng(7 + n), n)),
             ('convex', pg.regular(n)),
             ('notched', notched_circle(n)))
@@ -141,8 +141,8 @@ def timings(mu, sizes, hands_, fams):
                 p = plan_gripper(V, o)
                 dt = time.perf_counter() - t
                 eps = '-' if p.best is None else f'{p.best.epsilon:.9f}'
-                print(f"| {len(V)} | {fam} | {hand} | {dt:.2f} | {eps} | "
-                      f"{p.stats['candidates']} | {p.stats['evaluations']} | {p.certified} |",
+                c, e, ok = p.stats['candidates'], p.stats['evaluations'], p.certified
+                print(f'| {len(V)} | {fam} | {hand} | {dt:.2f} | {eps} | {c} | {e} | {ok} |',
                       flush=True)
 
 

@@ -274,7 +274,7 @@ INTERVAL_TOL = 1e-12
 
 #: Count.  Most cells one robustness-interval search may examine per grasp and side (time
 #: bound; past it the interval ends at the last certified cell, never too long).
-INTERVAL_MAX_CELLS = 20000
+INTERVAL_MAX_CELLS = 1000
 
 #: Radians.  The planners drop an edge pair (triple) when no chord between the allowed parts
 #: of two of its edges points within the friction cones; arcs this close still count as

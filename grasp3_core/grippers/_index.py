@@ -46,11 +46,11 @@ from .._arrays import BoolArray, FloatArray, IntArray
 from ..geometry.segments import segment_separation
 from ..tolerances import GRID_CELLS_PER_EDGE, INDEX_PAD, INDEX_QUERY_CHUNK
 
-__all__ = ['EdgeGrid', 'near_clearance', 'ragged', 'region_clear']
+__all__ = ['EdgeGrid', 'near_clearance', 'ragged', 'region_clear', 'zonotope']
 
 
 def ragged(start: IntArray, count: IntArray) -> tuple[IntArray, IntArray]:
-    """Return ``(row, value)`` for rows ``r`` with values ``start[r] .. start[r] + count[r] - 1``."""
+    """Return ``(row, value)``: row ``r`` repeated with values ``start[r] + 0 .. count[r] - 1``."""
     count = np.maximum(count, 0)
     row = np.repeat(np.arange(len(count)), count)
     first = np.cumsum(count) - count
@@ -209,7 +209,8 @@ def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
     m = V.shape[1]
     E0, E1 = grid.P[e], grid.Q[e]
     sep = np.full(len(q), np.inf)
-    orient = np.sign(_cross2(V[:, 1] - V[:, 0], V[:, 2] - V[:, 0]))[q]
+    area = sum(_cross2(V[:, k], V[:, (k + 1) % V.shape[1]]) for k in range(V.shape[1]))
+    orient = np.sign(area)[q]
     inside = np.ones(len(q), dtype=bool)
     for k in range(m):
         A, C = V[q, k], V[q, (k + 1) % m]
@@ -222,4 +223,28 @@ def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
 
 def _cross2(a: FloatArray, b: FloatArray) -> FloatArray:
     out: FloatArray = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
+
+
+def zonotope(base: FloatArray, g1: FloatArray, g2: FloatArray, g3: FloatArray) -> FloatArray:
+    """
+    Return the hexagon ``base + [0,1] g1 + [0,1] g2 + [0,1] g3`` (B, 6, 2), counter-clockwise.
+
+    The generators are turned into the upper half-plane and sorted by angle; the vertices
+    are the running sums from the lowest corner (a convex polygon, possibly degenerate).
+    """
+    G = np.stack((g1, g2, g3), axis=1)                                  # (B, 3, 2)
+    c = base + 0.5 * G.sum(axis=1)
+    h = 0.5 * G
+    flip = (h[..., 1] < 0) | ((h[..., 1] == 0) & (h[..., 0] < 0))
+    h = np.where(flip[..., None], -h, h)
+    order = np.argsort(np.arctan2(h[..., 1], h[..., 0]), axis=1)
+    h = np.take_along_axis(h, order[..., None], axis=1)
+    v0 = c - h.sum(axis=1)
+    V = [v0]
+    for k in range(3):
+        V.append(V[-1] + 2 * h[:, k])
+    for k in range(2):
+        V.append(V[-1] - 2 * h[:, k])
+    out: FloatArray = np.stack(V, axis=1)
     return out

@@ -41,9 +41,9 @@ import math
 
 import numpy as np
 
+from ._index import EdgeGrid, near_clearance
 from .options import GripperOptions
 from .._arrays import BoolArray, FloatArray, IntArray
-from ._index import EdgeGrid, near_clearance
 from ..geometry.segments import is_convex_polygon
 from ..geometry.wrenches import part_frame
 from ..polygon import Polygon

@@ -178,25 +178,44 @@ def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
         out: FloatArray = np.clip(lip, INDEX_PAD * grid.cell, reach)
         return out
 
-    chord, w0, k0 = near_clearance(grid, g.p1, g.p2, cap(lip_chord), [E1, E2])
-    sep1, w1, k1 = near_clearance(grid, c1, f1, part.R + cap(lip1), [E1])
-    sep2, w2, k2 = near_clearance(grid, c2, f2, part.R + cap(lip2), [E2])
-    sw1, sw2 = sep1 - part.R, sep2 - part.R
     strict = part.R == 0
+    corners = _Corners(part, E1, E2, S, H)
+    excluded = np.zeros(B, dtype=bool)
+    work = 0
+    rules = ((g.p1, g.p2, lip_chord, 0.0, [E1, E2], True),
+             (c1, f1, lip1, part.R, [E1], strict), (c2, f2, lip2, part.R, [E2], strict))
+    found = []
+    for kind, (A0, A1, lip, R, skip, st) in enumerate(rules):
+        # the chord first, then each sweep, only where no rule has excluded the box yet
+        t = np.flatnonzero(~excluded)
+        m = np.full(B, -np.inf)
+        if len(t):
+            sep, wit, w = near_clearance(grid, A0[t], A1[t], R + cap(lip[t]),
+                                         [sk[t] for sk in skip])
+            work += w
+            m[t] = sep - R
+            out = ~_holds(m[t] + lip[t], st) & (m[t] + lip[t] <= 0) if st else (
+                m[t] + lip[t] < 0)
+            cross = np.flatnonzero(~out & (sep < 0) & (wit >= 0))
+            if len(cross):
+                out[cross] |= corners.blocked(t[cross], wit[cross], kind)
+            if part.R == 0:
+                cross = np.flatnonzero(~out & (sep <= 0) & (wit >= 0))
+                for first in (-1, 0):
+                    if len(cross):
+                        out[cross] |= corners.chain_blocks(t[cross], wit[cross] + first,
+                                                           E1[t[cross]], E2[t[cross]])
+                        cross = cross[~out[cross]]
+            excluded[t] = out
+        found.append(m)
+    chord, sw1, sw2 = found
     feasible = (chord > 0) & _holds(sw1, strict) & _holds(sw2, strict)
-    excluded = ((chord + lip_chord <= 0) | ~_holds(sw1 + lip1, strict) & (sw1 + lip1 <= 0)
-                | ~_holds(sw2 + lip2, strict) & (sw2 + lip2 <= 0))
     clear = ((chord - lip_chord > 0) & _holds(sw1 - lip1, strict)
              & _holds(sw2 - lip2, strict))
-    corners = _Corners(part, E1, E2, S, H)
-    for sep, wit, kind in ((chord, w0, 0), (sep1, w1, 1), (sep2, w2, 2)):
-        t = np.flatnonzero(~excluded & (sep < 0) & (wit >= 0))
-        if len(t):
-            excluded[t] |= corners.blocked(t, wit[t], kind)
     margins = {'chord': chord, 'sweep1': sw1, 'sweep2': sw2}
     z = np.zeros(B)
     return margins, CellValues(eps=z, lip=z, feasible=feasible, excluded=excluded,
-                               clear=clear, sure=clear, work=k0 + k1 + k2)
+                               clear=clear, sure=clear, work=work)
 
 
 class _Corners:
@@ -219,6 +238,11 @@ class _Corners:
         # corner 2a + b is (q1[a], q2[b])
         self.v = (self.q2[:, None, :, :] - self.q1[:, :, None, :]).reshape(-1, 4, 2)
         self.opmax = np.hypot(self.v[..., 0], self.v[..., 1]).max(axis=1)
+
+    def chain_blocks(self, t: IntArray, first: IntArray, E1: IntArray,
+                     E2: IntArray) -> BoolArray:
+        """Tell whether the chain of edges ``first``, ``first + 1`` blocks (see _chain_blocks)."""
+        return _chain_blocks(self, t, first, E1, E2)
 
     def blocked(self, t: IntArray, e: IntArray, kind: int) -> BoolArray:
         """Tell whether every chord (kind 0) or sweep (1, 2) of boxes ``t`` crosses edge ``e``."""
@@ -253,6 +277,35 @@ class _Corners:
         far = (sigma != 0) & (cmin > 0) & (tmin * cmin > G * self.opmax[t])
         out = apart & far
         return out
+
+
+def _chain_blocks(self: '_Corners', t: IntArray, first: IntArray, E1: IntArray,
+                  E2: IntArray) -> BoolArray:
+    """
+    Tell whether every jaw line of boxes ``t`` meets the two-edge chain from edge ``first``.
+
+    Point tips only (``R = 0``: chord and sweeps lie on one line, the jaws' span of length
+    ``max_opening`` around the grasp centre).  The chain's ends strictly on opposite sides of
+    every corner grasp's line (bilinear: then of every line of the box) make each line cross
+    the chain, and a chain within ``max_opening / 2`` of every possible centre puts the
+    crossing inside the jaws' span: some edge other than the contacted two is met.
+    """
+    part = self.part
+    n = len(part.P)
+    first = first % n
+    ok = (first != E1) & (first != E2) & ((first + 1) % n != E1) & ((first + 1) % n != E2)
+    V = np.stack([part.P[(first + k) % n] for k in range(3)], axis=1)          # (m, 3, 2)
+    v = self.v[t]
+    anchor = np.repeat(self.q1[t][:, :, None, :], 2, axis=2).reshape(-1, 4, 2)
+    f0 = _cross(v, V[:, None, 0] - anchor)
+    f2 = _cross(v, V[:, None, 2] - anchor)
+    apart = (((f0 > 0).all(axis=1) & (f2 < 0).all(axis=1))
+             | ((f0 < 0).all(axis=1) & (f2 > 0).all(axis=1)))
+    mid = 0.5 * (anchor + anchor + v)                                           # (m, 4, 2)
+    far = np.hypot(*(V[:, :, None, :] - mid[:, None, :, :]).transpose(3, 0, 1, 2)).max(
+        axis=(1, 2))
+    out: BoolArray = ok & apart & (far <= 0.5 * part.open_hi)
+    return out
 
 
 def _cross(a: FloatArray, b: FloatArray) -> FloatArray:

@@ -44,7 +44,7 @@ import math
 
 import numpy as np
 
-from ._index import EdgeGrid, ragged
+from ._index import EdgeGrid, ragged, region_clear, zonotope
 from ._part import allowed_parts, chord_directions_meet, Part, wrenches_many
 from ._search import branch_and_bound, CellValues, certified_range, SearchResult
 from .results import GripperGrasp
@@ -240,7 +240,7 @@ def _dedupe(key: IntArray, *cols: AnyArray) -> list[AnyArray]:
 
 def _meets(Q0: FloatArray, Q1: FloatArray, C: FloatArray, hA: FloatArray,
            hB: FloatArray) -> BoolArray:
-    """Tell whether segments ``Q0Q1`` come within ``TRIPLE_PAD`` of ``C + [-1,1] hA + [-1,1] hB``."""
+    """Tell whether segments ``Q0Q1`` come within ``TRIPLE_PAD`` of ``C + [-1,1] (hA, hB)``."""
     out = np.ones(len(C), dtype=bool)
     for w in (np.column_stack((-hA[:, 1], hA[:, 0])), np.column_stack((-hB[:, 1], hB[:, 0])),
               np.column_stack((Q0[:, 1] - Q1[:, 1], Q1[:, 0] - Q0[:, 0]))):
@@ -399,13 +399,49 @@ def search_three_jaw(part: Part, keep: int) -> tuple[Triples, SearchResult]:
     return T, res
 
 
+def sweeps_clear(part: Part, T: Triples, t0: FloatArray, t1: FloatArray) -> BoolArray:
+    """
+    Tell whether every tip's radial approach is clear for every yaw of a cell ``[t0, t1]``.
+
+    Tip k's disk centre moves affinely from ``qa`` to ``qb`` and its direction ``u_k`` turns
+    over an arc of width ``delta < pi``; its sweeps, at most ``T = max_radius - r_min`` long,
+    lie in ``[qa, qb] + sector``, and the sector in the triangle ``{0, A, B}``
+    (``A, B = T u / cos(delta / 2)`` at the arc's ends), which lies in the parallelogram
+    ``[0,1] A + [0,1] (B - A)``: so in a hexagon, which no edge but the tip's may come into.
+    """
+    B = len(t0)
+    ok = np.ones(B, dtype=bool)
+    grid = part.grid if part.grid is not None else EdgeGrid(part.P)
+    th0, th1 = T.theta0 + np.arctan(t0), T.theta0 + np.arctan(t1)
+    delta = th1 - th0
+    tmin = np.where((t0 <= 0) & (t1 >= 0), 0.0, np.minimum(np.abs(t0), np.abs(t1)))
+    reach = np.maximum(part.rad_hi - T.r0 * np.sqrt(1 + tmin * tmin), 0.0)
+    scale = reach / np.maximum(np.cos(0.5 * delta), TINY)
+    N = part.N[T.E]
+    strict = part.R == 0
+    for k in range(3):
+        qa = T.Q[:, k] + t0[:, None] * T.V[:, k] - part.R * N[:, k]
+        qb = T.Q[:, k] + t1[:, None] * T.V[:, k] - part.R * N[:, k]
+        A = scale[:, None] * _unit(th0 + _GAMMA[k])
+        Bv = scale[:, None] * _unit(th1 + _GAMMA[k])
+        hexagon = zonotope(qa, qb - qa, A, Bv - A)
+        ok &= region_clear(grid, hexagon, [T.E[:, k]], part.R, strict)
+    out: BoolArray = ok & (delta < 0.5 * math.pi)
+    return out
+
+
 def assemble_three_jaw(part: Part, T: Triples, params: FloatArray) -> list[GripperGrasp]:
     """Build the gripper grasps of triples ``T`` at ``tau = params[:, 0]``."""
     tau = params[:, 0]
     margins, _ = three_jaw_rules(part, T, tau, np.zeros_like(tau))
 
     def rate(ids: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
-        return three_jaw_rules(part, T.subset(ids), x, h)[1]
+        cv = three_jaw_rules(part, T.subset(ids), x, h, costly=False)[1]
+        assert cv.sure is not None
+        t = np.flatnonzero(cv.sure)
+        if len(t) and not part.convex:
+            cv.sure[t] = sweeps_clear(part, T.subset(ids[t]), x[t] - h[t], x[t] + h[t])
+        return cv
 
     arc = certified_range(rate, tau, T.lo, T.hi)
     poly = part.polygon

@@ -185,9 +185,12 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
             certified = False
             break
         levels += 1
-        if len(pool.c) > batch:
+        # best first where clearance is costly (a growing share of the pool per step, so
+        # that pool upkeep stays a small part of the work); all at once on convex parts
+        size = len(pool.c) if costly is None else max(batch, len(pool.c) // 8)
+        if len(pool.c) > size:
             top = np.zeros(len(pool.c), dtype=bool)
-            top[np.argpartition(-pool.bound, batch)[:batch]] = True
+            top[np.argpartition(-pool.bound, size)[:size]] = True
             b, pool = pool.take(top), pool.take(~top)
         else:
             b, pool = pool, pool.take(np.zeros(len(pool.c), dtype=bool))

@@ -43,7 +43,7 @@ import math
 import numpy as np
 
 from .._arrays import BoolArray, FloatArray, IntArray
-from ..geometry.segments import segment_separation
+from ..geometry.segments import point_segment_distance, segment_separation
 from ..tolerances import GRID_CELLS_PER_EDGE, INDEX_PAD, INDEX_QUERY_CHUNK
 
 __all__ = ['EdgeGrid', 'near_clearance', 'ragged', 'region_clear', 'zonotope']
@@ -186,18 +186,17 @@ def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
     Tell whether every edge not in ``skip`` keeps off the convex polygons ``V`` (B, m, 2).
 
     Off means: no point of the edge inside the polygon and a separation from its sides
-    ``> R`` (``strict``) or ``>= R``.  Candidate edges come from the grid near the polygon's
-    bounding box.
+    ``> R`` (``strict``) or ``>= R``.  Candidate edges come from the grid near the segment
+    joining the polygon's two farthest vertices, grown by the other vertices' distance from
+    it (which covers the polygon: it is their convex hull).
     """
     B = len(V)
-    lo, hi = V.min(axis=1), V.max(axis=1)
-    mid = 0.5 * (lo + hi)
-    wide = (hi[:, 0] - lo[:, 0]) >= (hi[:, 1] - lo[:, 1])
-    S0 = np.where(wide[:, None], np.column_stack((lo[:, 0], mid[:, 1])),
-                  np.column_stack((mid[:, 0], lo[:, 1])))
-    S1 = np.where(wide[:, None], np.column_stack((hi[:, 0], mid[:, 1])),
-                  np.column_stack((mid[:, 0], hi[:, 1])))
-    reach = 0.5 * np.where(wide, hi[:, 1] - lo[:, 1], hi[:, 0] - lo[:, 0]) + R
+    # cover: the segment between the two farthest vertices, grown by the others' distance
+    D = np.linalg.norm(V[:, :, None, :] - V[:, None, :, :], axis=-1).reshape(B, -1)
+    far = np.argmax(D, axis=1)
+    rows = np.arange(B)
+    S0, S1 = V[rows, far // V.shape[1]], V[rows, far % V.shape[1]]
+    reach = point_segment_distance(V, S0[:, None], S1[:, None]).max(axis=1) + R
     q, e = grid.near(S0, S1, reach)
     keep = np.ones(len(q), dtype=bool)
     for sk in skip:

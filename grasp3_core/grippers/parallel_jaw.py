@@ -407,6 +407,8 @@ def fans_clear(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, k: int,
     ua, ub = _unit2(ca - X), _unit2(cb - X)
     cos_half = np.sqrt(np.clip(0.5 * (1 + np.einsum('ij,ij->i', ua, ub)), 0.0, 1.0))
     rho = np.maximum(0.5 * (part.open_hi + op_max), op_max)
+    # past |X| + 2 + R from X a sweep is far out of the part's disk (radius 1): no edge
+    rho = np.minimum(rho, np.hypot(*X.T) + 2 + part.R)
     far = (rho / np.maximum(cos_half, TINY))[:, None]
     moving = region_clear(grid, np.stack((ca, cb, X + far * ub, X + far * ua), axis=1),
                           [Em], part.R, strict)
@@ -414,7 +416,8 @@ def fans_clear(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, k: int,
     c = q - part.R * nf
     da, db = _unit2(q - pa), _unit2(q - pb)
     cos_half = np.sqrt(np.clip(0.5 * (1 + np.einsum('ij,ij->i', da, db)), 0.0, 1.0))
-    reach = (0.5 * np.maximum(part.open_hi - op_min, 0.0) / np.maximum(cos_half, TINY))
+    travel = np.minimum(0.5 * np.maximum(part.open_hi - op_min, 0.0), np.hypot(*c.T) + 2 + part.R)
+    reach = travel / np.maximum(cos_half, TINY)
     fixed = region_clear(grid, np.stack((c, c + reach[:, None] * da, c + reach[:, None] * db),
                                         axis=1), [Ef], part.R, strict)
     ok: BoolArray = chord & moving & fixed & (cos_half > 0)

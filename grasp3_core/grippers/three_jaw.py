@@ -423,8 +423,8 @@ def sweeps_clear(part: Part, T: Triples, t0: FloatArray, t1: FloatArray) -> Bool
         qa = T.Q[:, k] + t0[:, None] * T.V[:, k] - part.R * N[:, k]
         qb = T.Q[:, k] + t1[:, None] * T.V[:, k] - part.R * N[:, k]
         # past |q| + 2 + R from q a sweep is far out of the part's disk (radius 1): no edge
-        out = np.maximum(np.hypot(*qa.T), np.hypot(*qb.T)) + 2 + part.R
-        sk = np.minimum(scale, out / np.maximum(np.cos(0.5 * delta), TINY))
+        edge_reach = np.maximum(np.hypot(*qa.T), np.hypot(*qb.T)) + 2 + part.R
+        sk = np.minimum(scale, edge_reach / np.maximum(np.cos(0.5 * delta), TINY))
         A = sk[:, None] * _unit(th0 + _GAMMA[k])
         Bv = sk[:, None] * _unit(th1 + _GAMMA[k])
         hexagon = zonotope(qa, qb - qa, A, Bv - A)

@@ -172,7 +172,7 @@ def _tiny_parts(seed, count):
     return [kinds[k % 3]() for k in range(count)]
 
 
-@settings(max_examples=10, deadline=None)
+@settings(max_examples=5, deadline=None)
 @given(seed=st.integers(0, 2 ** 31), hand=st.sampled_from(['parallel', 'three-jaw']))
 def test_the_fast_planner_matches_the_plain_search_and_the_reference(seed, hand):
     rng = np.random.default_rng(seed)

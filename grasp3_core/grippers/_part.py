@@ -41,14 +41,15 @@ import math
 
 import numpy as np
 
+from ._index import EdgeGrid, near_clearance
 from .options import GripperOptions
-from .._arrays import FloatArray, IntArray
-from ..geometry.segments import is_convex_polygon, separation_from_edges
+from .._arrays import BoolArray, FloatArray, IntArray
+from ..geometry.segments import is_convex_polygon
 from ..geometry.wrenches import part_frame
 from ..polygon import Polygon
-from ..tolerances import CONTACT_INSET, CONVEX_TOL
+from ..tolerances import CONTACT_INSET, CONVEX_TOL, DIRECTION_PAD
 
-__all__ = ['Part', 'part_of', 'wrenches_many']
+__all__ = ['Part', 'allowed_parts', 'chord_directions_meet', 'part_of', 'wrenches_many']
 
 
 @dataclass(frozen=True)
@@ -75,6 +76,7 @@ class Part:
     open_hi: float
     rad_lo: float
     rad_hi: float
+    grid: EdgeGrid | None = None
 
     @property
     def inset(self) -> float:
@@ -86,9 +88,17 @@ class Part:
         """Return the edges' start vertices (local frame)."""
         return self.P
 
-    def clearance(self, S0: FloatArray, S1: FloatArray, *skip: IntArray) -> FloatArray:
-        """Smallest signed separation of segments ``S0S1`` from the edges not in ``skip``."""
-        return separation_from_edges(S0, S1, self.P, list(skip))
+    def clearance(self, S0: FloatArray, S1: FloatArray, cap: FloatArray,
+                  *skip: IntArray) -> tuple[FloatArray, int]:
+        """
+        Smallest signed separation of segments ``S0S1`` from the edges not in ``skip``.
+
+        Capped at ``cap`` (finite, > 0; exact below it) and the number of segment-edge tests,
+        from the edge grid (:func:`._index.near_clearance`).
+        """
+        grid = self.grid if self.grid is not None else EdgeGrid(self.P)
+        sep, _, work = near_clearance(grid, S0, S1, cap, list(skip))
+        return sep, work
 
 
 def part_of(polygon: Polygon, o: GripperOptions) -> Part:
@@ -100,10 +110,12 @@ def part_of(polygon: Polygon, o: GripperOptions) -> Part:
     N = polygon.orientation * np.column_stack((-T[:, 1], T[:, 0]))
     frame = part_frame(P)
     s = polygon.scale
+    convex = is_convex_polygon(P, CONVEX_TOL)
     return Part(polygon=polygon, P=P, T=T, N=N, ell=ell, g=np.array(frame.centroid),
-                L=frame.radius, convex=is_convex_polygon(P, CONVEX_TOL), a=math.atan(o.mu),
+                L=frame.radius, convex=convex, a=math.atan(o.mu),
                 R=o.finger_radius / s, open_lo=o.min_opening / s, open_hi=o.max_opening / s,
-                rad_lo=o.min_radius / s, rad_hi=o.max_radius / s)
+                rad_lo=o.min_radius / s, rad_hi=o.max_radius / s,
+                grid=None if convex else EdgeGrid(P))
 
 
 def wrenches_many(part: Part, p: FloatArray, n: FloatArray) -> FloatArray:
@@ -120,4 +132,47 @@ cone_wrenches` for one grasp).
     tau = (r[..., 0] * F[..., 1] - r[..., 1] * F[..., 0]) / part.L
     W = np.concatenate((F, tau[..., None]), axis=-1)
     out: FloatArray = W.reshape(len(p), -1, 3)
+    return out
+
+
+def allowed_parts(part: Part) -> tuple[FloatArray, FloatArray]:
+    """Return the ends ``(S0, S1)`` of each edge's allowed part (``inset`` from its ends)."""
+    S0 = part.A + part.inset * part.T
+    S1 = part.A + (part.ell - part.inset)[:, None] * part.T
+    return S0, S1
+
+
+def chord_directions_meet(part: Part, ea: IntArray, eb: IntArray, centre: FloatArray,
+                          half: FloatArray) -> BoolArray:
+    """
+    Tell whether some chord from edge ``ea``'s allowed part to edge ``eb``'s points in an arc.
+
+    The chords ``q - p`` (``p`` on ``ea``, ``q`` on ``eb``) fill the parallelogram
+    ``D = [eb] - [ea]``; their directions are an arc narrower than pi unless D holds the
+    origin (then every direction, True).  The test is whether that arc meets the open arc of
+    directions ``centre +- half`` (``half < pi / 2``), with ``DIRECTION_PAD`` slack: a
+    necessary condition of the friction-cone rules, so pruning by it loses nothing.
+    """
+    S0, S1 = allowed_parts(part)
+    C = 0.5 * (S0[eb] + S1[eb]) - 0.5 * (S0[ea] + S1[ea])
+    hA, hB = 0.5 * (S1[eb] - S0[eb]), -0.5 * (S1[ea] - S0[ea])
+    corners = [C + sa * hA + sb * hB for sa in (-1.0, 1.0) for sb in (-1.0, 1.0)]
+    # the origin in D (or on its boundary): C = -alpha hA - beta hB with |alpha|, |beta| <= 1
+    det = hA[:, 0] * hB[:, 1] - hA[:, 1] * hB[:, 0]
+    safe = np.where(det != 0, det, 1.0)
+    alpha = -(C[:, 0] * hB[:, 1] - C[:, 1] * hB[:, 0]) / safe
+    beta = -(hA[:, 0] * C[:, 1] - hA[:, 1] * C[:, 0]) / safe
+    slack = 1.0 + DIRECTION_PAD
+    holds = (det == 0) | (np.abs(alpha) <= slack) & (np.abs(beta) <= slack)
+    ref = np.arctan2(C[:, 1], C[:, 0])
+    rel = np.stack([_wrap_angle(np.arctan2(c[:, 1], c[:, 0]) - ref) for c in corners])
+    lo, hi = rel.min(axis=0), rel.max(axis=0)
+    mid, width = ref + 0.5 * (lo + hi), 0.5 * (hi - lo)
+    gap = np.abs(_wrap_angle(centre - mid))
+    out: BoolArray = holds | (gap < half + width + DIRECTION_PAD)
+    return out
+
+
+def _wrap_angle(x: FloatArray) -> FloatArray:
+    out: FloatArray = (x + math.pi) % (2 * math.pi) - math.pi
     return out

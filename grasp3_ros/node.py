@@ -256,9 +256,12 @@ class Grasp3Node(Node):
         clouds = (' and clouds from ' + self.resolve_topic_name('cloud')
                   if settings.cloud_enabled else '')
         self.get_logger().info(
-            'ready: planning polygons from %s%s, service and action %s, %d workers' % (
-                self.resolve_topic_name('polygon'), clouds,
-                self.resolve_service_name('plan_grasp'), settings.workers))
+            'ready: planning polygons from %s%s, service and action %s, services %s, %d '
+            'workers' % (self.resolve_topic_name('polygon'), clouds,
+                         self.resolve_service_name('plan_grasp'),
+                         ', '.join(self.resolve_service_name(name) for name in (
+                             'plan_gripper_grasp', 'plan_fingers', 'plan_fixture')),
+                         settings.workers))
 
     @property
     def executor_threads(self) -> int:

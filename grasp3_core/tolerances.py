@@ -352,3 +352,13 @@ FINGER_MAX_EVALUATIONS = 20_000_000
 #: Dimensionless (a wrench norm).  The contact forces resisting the worst disturbance must
 #: reproduce its unit wrench to within this (else the force solve is refused as a bug).
 FORCE_RESIDUAL_TOL = 1e-9
+
+# --- fixture search pruning (grasp3_core.fixtures; docs/fixtures.md, "Speed") ----------------
+
+#: Relative (times ``1 +`` the magnitude of the terms, over the push component for travels).
+#: The clamp generator's row and hole ranges are widened by this against rounding: far above
+#: the float64 error of the check it feeds (about 1e-15), so it stays a superset of what
+#: ``check_clamps`` accepts.
+FIXTURE_GEN_SLACK = 1e-9
+
+__all__ += ['FIXTURE_GEN_SLACK']

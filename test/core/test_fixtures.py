@@ -41,13 +41,17 @@ from grasp3_core import (FixtureOptions, Grasp3Error, InvalidFixtureError,
                          InvalidParameterError, plan_fixture)
 from grasp3_core.errors import TooFewVerticesError
 from grasp3_core.fixtures._part import part_of
+from grasp3_core.fixtures.clamp import check_clamps, clamp_candidates
+from grasp3_core.fixtures.closure import clamp_edges
 from grasp3_core.fixtures.planner import plate_of
 from grasp3_core.fixtures.poses import solve_poses
 from grasp3_core.fixtures.reference import brute_fixtures
 from grasp3_core.fixtures.search import search_fixtures
 from grasp3_core.geometry.wrenches import grasp_epsilon
 from grasp3_core.polygon import validate_polygon
+from grasp3_core.tolerances import FIXTURE_EPSILON_MIN
 import numpy as np
+import polygons as pg
 from polygons import transform
 import pytest
 import shapely
@@ -265,3 +269,111 @@ def test_results_are_read_only_values_with_json():
     assert set(f) == {'pose', 'locators', 'clamp', 'contacts', 'normals', 'epsilon'}
     assert f['clamp']['direction'] in ('+x', '+y', '-x', '-y')
     assert all(isinstance(v, int) for loc in f['locators'] for v in loc['hole'])
+
+
+# --- the pruned search stays exact (docs/fixtures.md, "Speed") --------------------------------
+
+U_SHAPE = [[0, 0], [2.6, 0], [2.6, 2.2], [1.9, 2.2], [1.9, 0.8], [0.7, 0.8], [0.7, 2.2],
+           [0, 2.2]]
+
+
+def _star(seed, n, size):
+    return pg.random_star(np.random.default_rng(seed), n) * size
+
+
+@pytest.mark.parametrize('vertices', [_star(11, 5, 1.4), U_SHAPE], ids=['star5', 'U'])
+def test_pruned_search_equals_brute_reference_small(vertices):
+    found, brute = _both(vertices, (4, 4))
+    assert found.complete and brute.count > 0
+    assert _classes(found.catalogue) == _classes(brute)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize('seed', range(4))
+def test_pruned_search_equals_brute_reference_random_stars(seed):
+    found, brute = _both(_star(seed, 6, 1.5), (5, 5))
+    assert found.complete
+    assert _classes(found.catalogue) == _classes(brute)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize('vertices', [U_SHAPE, RECT, [[0, 0], [3, 0], [3, 0.8], [1.9, 0.8],
+                                                     [1.9, 2.4], [1.1, 2.4], [1.1, 0.8],
+                                                     [0, 0.8]]], ids=['U', 'rect', 'T'])
+def test_rectilinear_parts_equal_brute_reference_5x5(vertices):
+    found, brute = _both(vertices, (5, 5))
+    assert found.complete and brute.count > 0
+    assert _classes(found.catalogue) == _classes(brute)
+
+
+def _placements(part, cos, sin, t, pins, pose, hole, k, e):
+    chk = check_clamps(part, cos[pose], sin[pose], t[pose], pins[pose], hole, k, e)
+    idx = np.flatnonzero(chk.ok)
+    return [(int(pose[i]), int(hole[i, 0]), int(hole[i, 1]), int(k[i]), int(e[i]))
+            for i in idx], chk.travel[idx]
+
+
+@pytest.mark.parametrize('vertices', [_star(5, 9, 1.8), U_SHAPE], ids=['star', 'U'])
+def test_clamp_generator_lists_every_placement_the_check_accepts(vertices):
+    """The tight generator against every hole x direction x edge of the plate, in order."""
+    rng = np.random.default_rng(3)
+    W = 9
+    o = FixtureOptions(plate=(W, W), **SMALL)
+    part = part_of(validate_polygon(vertices), o)
+    M = 60
+    theta = rng.uniform(0, 2 * np.pi, M)
+    theta[:8] = [0.0, 1e-12, -1e-12, np.pi / 2, np.pi / 2 + 1e-10, np.pi, 1e-8, 3 * np.pi / 2]
+    cos, sin = np.cos(theta), np.sin(theta)
+    t = rng.uniform(2.0, 6.0, (M, 2))
+    pins = rng.integers(0, W, (M, 3, 2))
+    lo = np.zeros((M, 2), dtype=np.intp)
+    hi = np.full((M, 2), W - 1, dtype=np.intp)
+    holes = plate_of(part, o).holes()
+    pose, hole, k, e = (a.ravel() for a in np.meshgrid(
+        np.arange(M), np.arange(len(holes)), np.arange(4), np.arange(part.n), indexing='ij'))
+    brute, brute_travel = _placements(part, cos, sin, t, pins, pose, holes[hole], k, e)
+    gen = clamp_candidates(part, cos, sin, t, lo, hi)
+    tight, tight_travel = _placements(part, cos, sin, t, pins, *gen)
+    assert len(brute) > 50
+    assert sorted(tight) == sorted(brute)
+    order = sorted(range(len(tight)), key=lambda i: (tight[i][0], tight[i][4], tight[i][3]))
+    assert order == list(range(len(tight)))              # by pose, edge, direction
+    assert len(gen[2]) < len(pose) / 50                   # and far fewer than the plate's
+    assert np.allclose(sorted(tight_travel), sorted(brute_travel))
+
+
+def test_pin_clearance_near_edges_equals_the_full_test():
+    rng = np.random.default_rng(8)
+    o = FixtureOptions(plate=(6, 6), **SMALL)
+    part = part_of(validate_polygon(_star(2, 14, 1.6)), o)
+    e = rng.integers(0, part.n, 4000)
+    lo, hi = part.offset_ends
+    s = rng.uniform(0.001, 0.999, len(e))
+    x = lo[e] + s[:, None] * (hi[e] - lo[e])
+    x[:400] += rng.normal(0, part.rho, (400, 2))         # off the line: the fallback
+    got = part.pin_clear(x, e)
+    want = part.disk_clear(x, part.rho)
+    assert np.array_equal(got, want)
+    assert 0 < got.sum() < len(got)
+
+
+def test_closure_pruning_only_drops_clamp_edges_without_form_closure():
+    rng = np.random.default_rng(4)
+    o = FixtureOptions(plate=(6, 6), **SMALL)
+    part = part_of(validate_polygon(_star(9, 12, 1.6)), o)
+    n = part.n
+    E = rng.integers(0, n, (400, 3))
+    E[:20] = [0, 0, 0]
+    mask = clamp_edges(part, E)
+    assert mask.any() and not mask.all()
+    mid = (part.P + part.Q) / 2
+    rows, cols = np.nonzero(~mask)
+    contacts = np.concatenate((mid[E[rows]], mid[cols][:, None]), axis=1)
+    normals = np.concatenate((part.N[E[rows]], part.N[cols][:, None]), axis=1)
+    assert np.all(part.epsilon(contacts, normals) <= FIXTURE_EPSILON_MIN)
+    # a triple of normals that already spans the plane keeps every clamp edge
+    a = np.sort(np.mod(np.arctan2(part.N[E, 1], part.N[E, 0]), 2 * np.pi), axis=1)
+    gaps = np.column_stack((a[:, 1] - a[:, 0], a[:, 2] - a[:, 1], a[:, 0] + 2 * np.pi - a[:, 2]))
+    spans = gaps.max(axis=1) < np.pi - 1e-6
+    assert spans.any() and mask[spans].all()
+    assert not mask[:20].any()                 # one normal and a clamp: never a closure

@@ -275,6 +275,7 @@ def test_results_are_read_only_values_with_json():
 
 U_SHAPE = [[0, 0], [2.6, 0], [2.6, 2.2], [1.9, 2.2], [1.9, 0.8], [0.7, 0.8], [0.7, 2.2],
            [0, 2.2]]
+T_SHAPE = [[0, 0], [3, 0], [3, 0.8], [1.9, 0.8], [1.9, 2.4], [1.1, 2.4], [1.1, 0.8], [0, 0.8]]
 
 
 def _star(seed, n, size):
@@ -297,9 +298,7 @@ def test_pruned_search_equals_brute_reference_random_stars(seed):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize('vertices', [U_SHAPE, RECT, [[0, 0], [3, 0], [3, 0.8], [1.9, 0.8],
-                                                     [1.9, 2.4], [1.1, 2.4], [1.1, 0.8],
-                                                     [0, 0.8]]], ids=['U', 'rect', 'T'])
+@pytest.mark.parametrize('vertices', [U_SHAPE, RECT, T_SHAPE], ids=['U', 'rect', 'T'])
 def test_rectilinear_parts_equal_brute_reference_5x5(vertices):
     found, brute = _both(vertices, (5, 5))
     assert found.complete and brute.count > 0

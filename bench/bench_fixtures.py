@@ -30,10 +30,14 @@
 Timings and fixture counts of the complete fixture search on a 20 x 20 plate.
 
 A 12-vertex part (target: under 10 s) and a 100-vertex part (random star polygons of the test
-suite's generator, fixed seed, scaled to the given radius) on the default plate: 25 mm pitch,
-5 mm pins, 10 mm clamp body, 50 mm plunger travel.  Prints the time, the classes found, the
-work and whether the search finished.  Usage:
-bench/bench_fixtures.py [--radius R] [--sizes 12,100] [--max-work N]
+suite's generator, fixed seed, scaled to the given radius), and with ``--rectilinear`` the
+rectilinear parts of docs/fixtures.md (an L and a comb of 12 and 100 vertices), on the default
+plate: 25 mm pitch, 5 mm pins, 10 mm clamp body, 50 mm plunger travel.  Prints the time, the
+classes found, the work, the hole pairs solved and whether the search finished.  ``--core
+DIR`` imports grasp3_core from DIR instead (an older checkout: before/after ratios within one
+run; ``git archive <commit> grasp3_core | tar -x -C DIR``).  Usage:
+bench/bench_fixtures.py [--radius R] [--sizes 12,100] [--max-work N] [--rectilinear]
+[--core DIR]
 """
 
 from __future__ import annotations
@@ -47,10 +51,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..'))
 sys.path.insert(0, os.path.join(HERE, '..', 'test'))
 
-from grasp3_core import FixtureOptions, plan_fixture  # noqa: E402
-from grasp3_core.tolerances import FIXTURE_MAX_WORK  # noqa: E402
 import numpy as np  # noqa: E402
 import polygons as pg  # noqa: E402  (the test suite's generators)
+
+#: The default work limit (grasp3_core.tolerances.FIXTURE_MAX_WORK), spelled out so that
+#: ``--core`` can pick the package before anything imports it.
+MAX_WORK = 200_000_000
 
 
 def part(n: int, radius: float, seed: int = 2026) -> np.ndarray:
@@ -60,23 +66,46 @@ def part(n: int, radius: float, seed: int = 2026) -> np.ndarray:
     return V * (radius / np.max(np.hypot(V[:, 0], V[:, 1])))
 
 
+def comb(teeth: int, size: float) -> np.ndarray:
+    """Return a rectilinear comb of ``4 teeth`` vertices filling a ``size`` square (CCW)."""
+    w, h = size / (2 * teeth - 1), size / 3
+    V = [[0.0, 0.0], [size, 0.0]]
+    for q in range(teeth - 1, -1, -1):        # the teeth from the right, their gaps to h
+        V += [[(2 * q + 1) * w, size], [2 * q * w, size]]
+        if q:
+            V += [[2 * q * w, h], [(2 * q - 1) * w, h]]
+    return np.array(V, dtype=float)
+
+
+def rectilinear(n: int, size: float) -> np.ndarray:
+    """Return an L (``n <= 6``) or a comb of about ``n`` vertices, all edges axis-parallel."""
+    if n <= 6:
+        return np.array([[0, 0], [1, 0], [1, 0.4], [0.4, 0.4], [0.4, 1], [0, 1]]) * size
+    return comb(max(2, n // 4), size)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--radius', type=float, default=0.06, help='part radius [m] (0.06)')
     ap.add_argument('--sizes', default='12,100', help='vertex counts (12,100)')
-    ap.add_argument('--max-work', type=int, default=FIXTURE_MAX_WORK)
+    ap.add_argument('--max-work', type=int, default=MAX_WORK)
+    ap.add_argument('--rectilinear', action='store_true', help='rectilinear parts instead')
+    ap.add_argument('--core', default=None, help='import grasp3_core from this directory')
     args = ap.parse_args()
+    if args.core:
+        sys.path.insert(0, os.path.abspath(args.core))
+    from grasp3_core import FixtureOptions, plan_fixture
     print(f'{"n":>4} {"time_s":>8} {"count":>7} {"best_eps":>9} {"work":>11} '
           f'{"pairs":>9} {"poses":>7} {"complete":>8}')
     for n in (int(s) for s in args.sizes.split(',')):
-        V = part(n, args.radius)
+        V = rectilinear(n, args.radius * 1.4) if args.rectilinear else part(n, args.radius)
         o = FixtureOptions(plate=(20, 20), max_work=args.max_work)
         t0 = time.perf_counter()
         p = plan_fixture(V, o)
         dt = time.perf_counter() - t0
         eps = p.best.epsilon if p.best else 0.0
-        print(f'{n:>4} {dt:>8.2f} {p.count:>7} {eps:>9.4f} {p.stats["work"]:>11} '
-              f'{p.stats["pairs"]:>9} {p.stats["poses"]:>7} {str(p.complete):>8}')
+        print(f'{len(V):>4} {dt:>8.2f} {p.count:>7} {eps:>9.4f} {p.stats["work"]:>11} '
+              f'{p.stats["pairs"]:>9} {p.stats["poses"]:>7} {str(p.complete):>8}', flush=True)
     return 0
 
 

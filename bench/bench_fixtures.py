@@ -37,12 +37,13 @@ classes found, the work, the hole pairs solved and whether the search finished. 
 DIR`` imports grasp3_core from DIR instead (an older checkout: before/after ratios within one
 run; ``git archive <commit> grasp3_core | tar -x -C DIR``).  Usage:
 bench/bench_fixtures.py [--radius R] [--sizes 12,100] [--max-work N] [--rectilinear]
-[--core DIR]
+[--core DIR] [--repeat R]
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 import time
@@ -91,6 +92,7 @@ def main() -> int:
     ap.add_argument('--max-work', type=int, default=MAX_WORK)
     ap.add_argument('--rectilinear', action='store_true', help='rectilinear parts instead')
     ap.add_argument('--core', default=None, help='import grasp3_core from this directory')
+    ap.add_argument('--repeat', type=int, default=1, help='runs per part; the least time')
     args = ap.parse_args()
     if args.core:
         sys.path.insert(0, os.path.abspath(args.core))
@@ -100,9 +102,11 @@ def main() -> int:
     for n in (int(s) for s in args.sizes.split(',')):
         V = rectilinear(n, args.radius * 1.4) if args.rectilinear else part(n, args.radius)
         o = FixtureOptions(plate=(20, 20), max_work=args.max_work)
-        t0 = time.perf_counter()
-        p = plan_fixture(V, o)
-        dt = time.perf_counter() - t0
+        dt = math.inf
+        for _ in range(max(1, args.repeat)):      # the least time: the least disturbed run
+            t0 = time.perf_counter()
+            p = plan_fixture(V, o)
+            dt = min(dt, time.perf_counter() - t0)
         eps = p.best.epsilon if p.best else 0.0
         print(f'{len(V):>4} {dt:>8.2f} {p.count:>7} {eps:>9.4f} {p.stats["work"]:>11} '
               f'{p.stats["pairs"]:>9} {p.stats["poses"]:>7} {str(p.complete):>8}', flush=True)

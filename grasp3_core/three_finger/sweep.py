@@ -96,6 +96,9 @@ _COMPILED_MIN_BAND = 1_000_000
 _RHO_MARGIN = RHO_TIE / 8
 _R_MARGIN = SLAB_TOL / 4
 _TRIPLES_PER_CROSSING = {'compiled': 0.1, 'python': 2.0}
+#: Triples the shortcut may test for the price of loading the compiled walk in a fresh process
+#: (numba's import and the cached kernel: about 0.45 s; a triple costs about 0.5 us in numpy).
+_LOAD_TRIPLES = 900_000
 
 
 def _budget(n: int) -> int:
@@ -382,6 +385,8 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
         lines = _Lines(slabs)
         impl = _predict_kernel(kernel, lines.crossings())
         budget = max(16 * n, int(lines.crossings() * _TRIPLES_PER_CROSSING[impl]))
+        if impl == 'compiled' and sys.modules.get(_KERNEL_MODULE) is None:
+            budget += _LOAD_TRIPLES   # the walk would first import numba and its kernel
         # the ties at the least possible alpha_max (2 pi / 3): when the optimum is there the
         # walk lists them too, for the tie-break (lattice-direction parts: about n^3 / 108)
         budget += index.count_within(_MIN_ALPHA + _BAND_SLACK)

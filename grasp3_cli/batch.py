@@ -320,9 +320,9 @@ def _at_least(minimum: float, kind: type):
     return convert
 
 
-def add_batch_parser(sub: Any, common: Any) -> None:
+def add_batch_parser(sub: Any, common: Any, summary: str) -> None:
     """Add the ``batch`` subcommand to ``sub`` (``common(parser)`` adds the plan options)."""
-    b = sub.add_parser('batch', help='plan many parts (files or directories), bounded',
+    b = sub.add_parser('batch', help=summary,
                        description='Plan a catalogue of parts in bounded worker processes.')
     b.add_argument('paths', nargs='*', metavar='PATH',
                    help='part files (any format grasp3 plan reads) or directories of them')

@@ -91,10 +91,10 @@ def _count(minimum: int):
     return convert
 
 
-def add_fingers_parser(sub: Any) -> argparse.ArgumentParser:
-    """Add the ``fingers`` subcommand to the subparsers ``sub`` (it sets ``args.run``)."""
+def add_fingers_parser(sub: Any, summary: str) -> argparse.ArgumentParser:
+    """Add the ``fingers`` subcommand (one-line help ``summary``) to the subparsers ``sub``."""
     p = sub.add_parser(
-        'fingers', help='plan the optimal m-finger form-closure grasp on preselected points',
+        'fingers', help=summary,
         description='Choose m of the candidate contacts maximising the frictionless epsilon '
                     '(form closure iff epsilon > 0), exactly; docs/fingers.md.',
         epilog='Exit status: 0 when a plan was made (also feasible: false), 2 for bad input.')

@@ -85,10 +85,10 @@ def _plate(text: str) -> tuple[int, int]:
     return _whole(parts[0]), _whole(parts[1])
 
 
-def add_fixture_parser(sub: Any) -> argparse.ArgumentParser:
-    """Add ``grasp3 fixture`` to the subcommands ``sub``; it runs :func:`run_fixture`."""
+def add_fixture_parser(sub: Any, summary: str) -> argparse.ArgumentParser:
+    """Add ``grasp3 fixture`` (help ``summary``) to the subcommands ``sub``; it runs it."""
     p = sub.add_parser(
-        'fixture', help='plan modular fixtures (pins and a clamp) on a lattice plate',
+        'fixture', help=summary,
         description='Enumerate every fixture of a part on a plate with holes on a square '
                     'lattice: three locator pins and a clamp in form closure; list the best '
                     'by epsilon.',

@@ -73,12 +73,8 @@ from grasp3_core.polygon.default_part import DEFAULT_PART
 from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
 from grasp3_core.result import GraspResult
 
-from .batch import add_batch_parser, run_batch
 from .files import file_errors
-from .fingers import add_fingers_parser
-from .fixture import add_fixture_parser
 from .formats import add_input_arguments, handles, read_part
-from .plot_gripper import HAND_NAMES
 
 __all__ = ['main', 'EXIT_OK', 'EXIT_ERROR']
 
@@ -103,7 +99,13 @@ class _Parser(argparse.ArgumentParser):
         raise _UsageError(message)
 
 
-def _build_parser() -> argparse.ArgumentParser:
+def _build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """
+    Build the ``grasp3`` parser; of the other modules' subcommands only ``command`` in full.
+
+    The other subcommands are registered by name and summary only, so that their modules
+    (and the planners they import) load only when they run.
+    """
     parser = _Parser(
         prog=PROG,
         description='Exact optimal three-finger frictionless grasps of simple polygons.')
@@ -155,10 +157,39 @@ def _build_parser() -> argparse.ArgumentParser:
                    help='with --mu: torques are divided by L (default 1, polygon units)')
     _add_gripper_arguments(plan)
     add_input_arguments(plan)
-    add_batch_parser(sub, _batch_options)
-    add_fingers_parser(sub)
-    add_fixture_parser(sub)
+    for name, summary in _SUBCOMMANDS.items():
+        if name != command:      # listed in --help and accepted as a choice, never parsed
+            sub.add_parser(name, help=summary)
+        elif name == 'batch':
+            from .batch import add_batch_parser
+            add_batch_parser(sub, _batch_options, summary)
+        elif name == 'fingers':
+            from .fingers import add_fingers_parser
+            add_fingers_parser(sub, summary)
+        else:
+            from .fixture import add_fixture_parser
+            add_fixture_parser(sub, summary)
     return parser
+
+
+#: The subcommands of their own modules and their one-line summaries (``grasp3 --help``).
+#: Only the module of the command being run is imported (:func:`_build_parser`): each pulls
+#: in its own planner, which ``grasp3 plan`` does not need.
+_SUBCOMMANDS = {
+    'batch': 'plan many parts (files or directories), bounded',
+    'fingers': 'plan the optimal m-finger form-closure grasp on preselected points',
+    'fixture': 'plan modular fixtures (pins and a clamp) on a lattice plate',
+}
+
+
+def _command_of(argv: Sequence[str]) -> str | None:
+    """
+    Return the subcommand named in ``argv``: its first word not starting with ``-``.
+
+    The top-level options (``--help``, ``--version``) take no value, so that word is the
+    command argparse will select; None when there is none.
+    """
+    return next((word for word in argv if not word.startswith('-')), None)
 
 
 def _batch_options(parser: argparse.ArgumentParser) -> None:
@@ -269,7 +300,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if argv and argv[0] == 'demo':
             raise _UsageError(_DEMO_MOVED)
         try:
-            args = _build_parser().parse_args(argv)
+            args = _build_parser(_command_of(argv)).parse_args(argv)
         except SystemExit as exc:  # --help and --version: main returns, never exits
             return EXIT_OK if exc.code is None else int(exc.code)
         if args.command is None:
@@ -278,6 +309,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if getattr(args, 'handler', None) is not None:   # subcommands of their own modules
             return args.handler(args)
         if args.command == 'batch':
+            from .batch import run_batch
             return run_batch(args, _batch_gripper(args))
         return _plan(args)
     except _UsageError as exc:
@@ -480,6 +512,7 @@ def _plan_gripper(args: argparse.Namespace) -> int:
 
 def format_gripper_summary(p: GripperPlan, label: str, elapsed: float) -> str:
     """Format the human-readable report of ``grasp3 plan --gripper`` (without --json)."""
+    from .plot_gripper import HAND_NAMES    # lazy: plot_gripper imports the plotting helpers
     o = p.options
     name = HAND_NAMES[o.hand]
     lines = [f'{label}: {p.n_vertices} vertices, {name} gripper, mu {_g(o.mu)}, '

@@ -39,6 +39,8 @@ maximising the residual radius ``rho_con = cos(alpha_max / 2)``.
 False
 """
 
+from typing import Any, TYPE_CHECKING
+
 from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidGripperError,
                      InvalidKeepOutError, InvalidParameterError, InvalidPolygonError,
                      MalformedVerticesError, NonFiniteCoordinateError, NonPlanarError,
@@ -47,15 +49,47 @@ from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidG
                      UnknownHandError, ZeroAreaError)
 from .errors import (InvalidCandidateError, InvalidFingersError, InvalidFixtureError,
                      TooManyCandidatesError)
-from .fingers import FingerGrasp, FingerOptions, FingerPlan, plan_fingers
-from .fixtures import Fixture, FixtureOptions, FixturePlan, plan_fixture
-from .grippers import GripperGrasp, GripperOptions, GripperPlan, HANDS, plan_gripper
-from .outline import extract_outline, Outline
 from .plan import DEFAULT_MAX_GRASPS, Plan, plan, PlanOptions
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
 from .polygon.default_part import DEFAULT_PART
 from .result import GraspResult
 from .solve import ALGORITHMS, DEFAULT_ALGORITHM, solve
+
+if TYPE_CHECKING:  # the optional planners below load on first use (PEP 562 __getattr__)
+    from .fingers import FingerGrasp, FingerOptions, FingerPlan, plan_fingers
+    from .fixtures import Fixture, FixtureOptions, FixturePlan, plan_fixture
+    from .grippers import GripperGrasp, GripperOptions, GripperPlan, HANDS, plan_gripper
+    from .outline import extract_outline, Outline
+
+#: Public names of the optional planners and the subpackage that defines each. Importing
+#: them eagerly would make every ``import grasp3_core`` (and every ``grasp3 plan``) pay for
+#: four planners it does not use; they are imported on first access instead.
+_LAZY = {
+    'FingerGrasp': 'fingers', 'FingerOptions': 'fingers', 'FingerPlan': 'fingers',
+    'plan_fingers': 'fingers',
+    'Fixture': 'fixtures', 'FixtureOptions': 'fixtures', 'FixturePlan': 'fixtures',
+    'plan_fixture': 'fixtures',
+    'GripperGrasp': 'grippers', 'GripperOptions': 'grippers', 'GripperPlan': 'grippers',
+    'HANDS': 'grippers', 'plan_gripper': 'grippers',
+    'Outline': 'outline', 'extract_outline': 'outline',
+}
+
+
+def __getattr__(name: str) -> Any:
+    """Import an optional planner's public name on first use (PEP 562)."""
+    package = _LAZY.get(name)
+    if package is None:
+        raise AttributeError(f'module {__name__!r} has no attribute {name!r}')
+    import importlib
+    value = getattr(importlib.import_module(f'.{package}', __name__), name)
+    globals()[name] = value     # later lookups skip this function
+    return value
+
+
+def __dir__() -> list[str]:
+    """List the module's names, the not yet imported optional ones included."""
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = [
     'ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_GRASPS', 'DEFAULT_MAX_VERTICES',

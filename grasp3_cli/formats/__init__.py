@@ -41,16 +41,18 @@ from __future__ import annotations
 import argparse
 from dataclasses import dataclass, field
 import math
-from typing import Any
+from typing import Any, TYPE_CHECKING
 
 from grasp3_core.errors import Grasp3Error, InputFormatError
-from grasp3_core.outline import extract_outline, Outline
 import numpy as np
 import numpy.typing as npt
 
 from .dxf import DEFAULT_CHORD, DXF_EXTENSIONS, read_dxf, UNITS
 from .mask import MASK_EXTENSIONS, read_mask
 from .points import POINT_EXTENSIONS, read_points
+
+if TYPE_CHECKING:  # grasp3_core.outline is imported only to read a point file
+    from grasp3_core.outline import Outline
 
 __all__ = ['EXTENSIONS', 'Part', 'add_input_arguments', 'handles', 'read_part']
 
@@ -163,6 +165,7 @@ def read_part(path: str, args: argparse.Namespace | None = None, *,
                                   'hull': opts.get('hull') or 'concave'}
         if max_vertices is not None:
             kwargs['max_vertices'] = max_vertices
+        from grasp3_core.outline import extract_outline   # lazy: only point files need it
         try:
             outline = extract_outline(points, **kwargs)
         except Grasp3Error as exc:

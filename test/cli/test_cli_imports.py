@@ -55,12 +55,12 @@ NOT_BY_PLAN = ('matplotlib', 'numba', 'grasp3_core.fingers', 'grasp3_core.fixtur
                'grasp3_cli.fingers', 'grasp3_cli.fixture', 'grasp3_cli.plot',
                'grasp3_cli.plot_gripper')
 
-_CHILD = '''
+_CHILD = """
 import contextlib, io, json, sys
 {body}
 print(json.dumps({{'loaded': sorted(m for m in {names!r} if m in sys.modules),
                   'result': result}}))
-'''
+"""
 
 
 def _child(body, names):

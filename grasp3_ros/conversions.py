@@ -291,8 +291,11 @@ def pose_from_contact(position, inward_normal, plane_normal) -> Pose:
     z = np.asarray(plane_normal, dtype=np.float64)
     x = x - np.dot(x, z) * z          # exactly in the plane, against rounding
     x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    q = quaternion_from_matrix(np.column_stack([x, y, z]))
+    (x0, x1, x2), (z0, z1, z2) = x.tolist(), z.tolist()
+    # y = z x x, written out: the same products and differences as np.cross (bit for bit),
+    # without its per-call axis handling, which cost more than the rest of this function
+    y0, y1, y2 = z1 * x2 - z2 * x1, z2 * x0 - z0 * x2, z0 * x1 - z1 * x0
+    q = quaternion_from_matrix(np.array([[x0, y0, z0], [x1, y1, z1], [x2, y2, z2]]))
     p = np.asarray(position, dtype=np.float64)
     return Pose(position=Point(x=float(p[0]), y=float(p[1]), z=float(p[2])),
                 orientation=Quaternion(x=float(q[0]), y=float(q[1]), z=float(q[2]),

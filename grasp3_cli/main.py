@@ -61,12 +61,12 @@ import math
 import os
 import sys
 import time
-from typing import NoReturn, Sequence
+from typing import NoReturn, Sequence, TYPE_CHECKING
 
 from grasp3_core._version import __version__
 from grasp3_core.errors import Grasp3Error, InputFormatError
 from grasp3_core.grippers import (check_gripper_options, DEFAULT_GRIPPER_MU, GripperOptions,
-                                  GripperPlan, HANDS, plan_gripper)
+                                  HANDS)
 from grasp3_core.plan import ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS, plan, PlanOptions
 from grasp3_core.polygon import DEFAULT_MAX_VERTICES, validate_polygon
 from grasp3_core.polygon.default_part import DEFAULT_PART
@@ -75,6 +75,9 @@ from grasp3_core.result import GraspResult
 
 from .files import file_errors
 from .formats import add_input_arguments, handles, read_part
+
+if TYPE_CHECKING:
+    from grasp3_core.grippers import GripperPlan
 
 __all__ = ['main', 'EXIT_OK', 'EXIT_ERROR']
 
@@ -491,6 +494,7 @@ def _plan_gripper(args: argparse.Namespace) -> int:
         check_plot_path(args.plot)
     part, label, polygon = _read_polygon(args)
     start = time.perf_counter()
+    from grasp3_core.grippers import plan_gripper   # the planner: only for --gripper
     result = plan_gripper(polygon, options)
     elapsed = time.perf_counter() - start
     if args.plot is not None:

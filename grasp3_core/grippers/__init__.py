@@ -34,9 +34,36 @@ Grippers (paper VI.E): the optimal parallel-jaw and centric three-jaw grasps und
 the JSON and the comparison with three fingers: ``docs/grippers.md``.
 """
 
+from __future__ import annotations
+
+from typing import Any, TYPE_CHECKING
+
 from .options import check_gripper_options, DEFAULT_GRIPPER_MU, GripperOptions, HANDS
-from .planner import plan_gripper
-from .results import GripperGrasp, GripperPlan
+
+if TYPE_CHECKING:  # the planner and its results load on first use (PEP 562 __getattr__)
+    from .planner import plan_gripper
+    from .results import GripperGrasp, GripperPlan
+
+#: Names imported on first access, and their module: the options alone (what the CLI's
+#: argument parser needs) do not pull in the planner.
+_LAZY = {'plan_gripper': 'planner', 'GripperGrasp': 'results', 'GripperPlan': 'results'}
+
+
+def __getattr__(name: str) -> Any:
+    """Import the planner's public names on first use (PEP 562)."""
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f'module {__name__!r} has no attribute {name!r}')
+    import importlib
+    value = getattr(importlib.import_module(f'.{module}', __name__), name)
+    globals()[name] = value     # later lookups skip this function
+    return value
+
+
+def __dir__() -> list[str]:
+    """List the module's names, the not yet imported ones included."""
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = ['DEFAULT_GRIPPER_MU', 'GripperGrasp', 'GripperOptions', 'GripperPlan', 'HANDS',
            'check_gripper_options', 'plan_gripper']

@@ -48,9 +48,10 @@ import pytest
 #: Never loaded by ``import grasp3_core``.
 NOT_BY_IMPORT = ('matplotlib', 'numba', 'grasp3_core.fingers', 'grasp3_core.fixtures',
                  'grasp3_core.grippers', 'grasp3_core.outline', 'grasp3_core.runner')
-#: Never loaded by ``grasp3 plan`` on the default part (grasp3_core.grippers is: the plan
-#: parser's --gripper options take their choices and defaults from it).
+#: Never loaded by ``grasp3 plan`` on the default part (grasp3_core.grippers.options is: the
+#: plan parser's --gripper options take their choices and defaults from it; not its planner).
 NOT_BY_PLAN = ('matplotlib', 'numba', 'grasp3_core.fingers', 'grasp3_core.fixtures',
+               'grasp3_core.grippers.planner', 'grasp3_core.grippers.results',
                'grasp3_core.outline', 'grasp3_core.runner', 'grasp3_cli.batch',
                'grasp3_cli.fingers', 'grasp3_cli.fixture', 'grasp3_cli.plot',
                'grasp3_cli.plot_gripper')

@@ -49,6 +49,9 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "srv/PlanGripperGrasp.srv"
   "srv/PlanFingers.srv"
   "action/PlanGrasp.action"
+  "action/PlanFingers.action"
+  "action/PlanFixture.action"
+  "action/PlanGripperGrasp.action"
   DEPENDENCIES action_msgs geometry_msgs std_msgs
 )
 

@@ -47,7 +47,10 @@ Interface (names relative to the node's namespace; docs/ros.md has all of it):
 - serves ``plan_fingers`` (``grasp3/srv/PlanFingers``: m = 4..6 frictionless fingers on
   candidate points, :mod:`grasp3_ros.fingers_service`);
 - serves ``plan_fixture`` (``grasp3/srv/PlanFixture``: modular fixtures on a lattice plate,
-  :mod:`grasp3_ros.fixture_service`).
+  :mod:`grasp3_ros.fixture_service`);
+- and the actions ``plan_gripper_grasp``, ``plan_fingers``, ``plan_fixture``
+  (``grasp3/action/...``: each its service's request as a goal, with feedback and cancel),
+  all three through one path (:meth:`Grasp3Node._execute_task_goal`).
 
 Every plan runs in a worker process of :class:`grasp3_core.runner.Runner` (``workers`` of
 them), under ``plan_timeout`` and ``worker_memory_mb``, listings cut at ``max_grasps``; the
@@ -59,6 +62,7 @@ request and goal in flight (``node shutting down``), kill the workers and exit 0
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 import select
@@ -71,7 +75,9 @@ from typing import Any, Callable
 import warnings
 
 from geometry_msgs.msg import PolygonStamped
-from grasp3.action import PlanGrasp as PlanGraspAction
+from grasp3.action import (PlanFingers as PlanFingersAction, PlanFixture as PlanFixtureAction,
+                           PlanGrasp as PlanGraspAction,
+                           PlanGripperGrasp as PlanGripperGraspAction)
 from grasp3.msg import Grasp
 from grasp3.srv import PlanFingers, PlanFixture, PlanGrasp, PlanGripperGrasp
 from grasp3_core import Grasp3Error, Plan, plan, PlanOptions
@@ -119,6 +125,11 @@ SERVICE_QOS = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
 SHUTDOWN_MESSAGE = 'node shutting down'
 #: Goals accepted at once, per worker (more are rejected: each waits in a thread).
 GOALS_PER_WORKER = 2
+#: The core-task actions: name (also their service's), action type and service module
+#: (``prepare``/``finish``/``failed``/``markers``, :meth:`Grasp3Node._serve_task`).
+TASK_ACTIONS = (('plan_gripper_grasp', PlanGripperGraspAction, gripper_service),
+                ('plan_fingers', PlanFingersAction, fingers_service),
+                ('plan_fixture', PlanFixtureAction, fixture_service))
 #: Seconds between two warnings about bad polygons on the topic (a 100 Hz stream of them
 #: would flood the log): at most one a second is logged.
 TOPIC_WARNING_PERIOD = 1.0
@@ -249,19 +260,24 @@ class Grasp3Node(Node):
             PlanFingers, 'plan_fingers', self._on_plan_fingers, qos_profile=SERVICE_QOS,
             callback_group=self._service_group)
         self.max_goals = GOALS_PER_WORKER * settings.workers
-        self._action = ActionServer(
+        goal_group = ReentrantCallbackGroup()
+        self._actions = [ActionServer(
             self, PlanGraspAction, 'plan_grasp', execute_callback=self._execute_goal,
             goal_callback=self._on_goal, cancel_callback=self._on_cancel,
-            callback_group=ReentrantCallbackGroup())
+            callback_group=goal_group)]
+        for name, action, service in TASK_ACTIONS:
+            self._actions.append(ActionServer(
+                self, action, name, goal_callback=self._on_goal,
+                execute_callback=functools.partial(self._execute_task_goal, name, service,
+                                                   action),
+                cancel_callback=self._on_cancel, callback_group=goal_group))
         clouds = (' and clouds from ' + self.resolve_topic_name('cloud')
                   if settings.cloud_enabled else '')
+        names = ', '.join(self.resolve_service_name(name) for name in (
+            'plan_grasp', 'plan_gripper_grasp', 'plan_fingers', 'plan_fixture'))
         self.get_logger().info(
-            'ready: planning polygons from %s%s, service and action %s, services %s, %d '
-            'workers' % (self.resolve_topic_name('polygon'), clouds,
-                         self.resolve_service_name('plan_grasp'),
-                         ', '.join(self.resolve_service_name(name) for name in (
-                             'plan_gripper_grasp', 'plan_fingers', 'plan_fixture')),
-                         settings.workers))
+            'ready: planning polygons from %s%s, services and actions %s, %d workers'
+            % (self.resolve_topic_name('polygon'), clouds, names, settings.workers))
 
     @property
     def executor_threads(self) -> int:
@@ -504,15 +520,20 @@ class Grasp3Node(Node):
                          response: PlanFingers.Response) -> PlanFingers.Response:
         return self._serve_task('plan_fingers', fingers_service, request, response)
 
-    def _serve_task(self, name: str, service: Any, request: Any, response: Any) -> Any:
+    def _serve_task(self, name: str, service: Any, request: Any, response: Any, *,
+                    feedback: Callable[[Task[Any]], None] | None = None,
+                    accepted: Callable[[Task[Any]], None] | None = None) -> Any:
         """
-        Answer a request of a core-task service module (gripper_service, fingers_, fixture_).
+        Answer a request or goal of a core-task service module (gripper_, fingers_, fixture_).
 
         Counted in flight; the polygon as everywhere (:meth:`_polygon_of`, :meth:`_fit`);
         ``service.prepare(request, plane, settings) -> (fn, args, context)``; ``fn(*args)`` in a
         worker; ``service.finish(value, context, response, header) -> message``; with
         ``publish``, ``service.markers(value, context, header, scale)``. Failures: ``success``
-        false, one line, ``service.failed(response, header)``. Never raises.
+        false, one line, ``service.failed(response, header)``. Never raises. A goal (its
+        ``response`` is the action's result, the same fields) passes ``accepted(task)``, called
+        once the worker task exists (cancel goes through it), and ``feedback(task)``, called
+        at once and then every ``FEEDBACK_PERIOD`` s until the task ends.
         """
         with self._inflight_lock:
             self._inflight += 1
@@ -523,9 +544,16 @@ class Grasp3Node(Node):
             service.failed(response, polygon.header)
             job = self._fit(polygon)
             fn, args, context = service.prepare(request, job.plane, job.settings)
-            outcome: Outcome[Any] = self._runner.submit(
+            task: Task[Any] = self._runner.submit(
                 fn, *args, timeout=job.settings.plan_timeout,
-                memory_mb=job.settings.worker_memory_mb).result()
+                memory_mb=job.settings.worker_memory_mb)
+            if accepted is not None:
+                accepted(task)
+            if feedback is not None:
+                feedback(task)
+                while not task.wait(FEEDBACK_PERIOD):
+                    feedback(task)
+            outcome: Outcome[Any] = task.result()
             self._log_warnings(outcome)
             if not outcome.ok or self._closing.is_set():
                 raise _Refused(self._failure_message(outcome, job))
@@ -561,34 +589,59 @@ class Grasp3Node(Node):
         return CancelResponse.ACCEPT
 
     def _execute_goal(self, goal_handle: Any) -> PlanGraspAction.Result:
+        """Run a ``plan_grasp`` goal: :meth:`_serve`, through :meth:`_run_goal`."""
+        def serve(feedback: Callable[[Task[Any]], None],
+                  accepted: Callable[[Task[Any]], None]) -> tuple[bool, Any]:
+            success, message, grasp, grasps = self._serve(
+                goal_handle.request, feedback=feedback, accepted=accepted)
+            return success, PlanGraspAction.Result(success=success, message=message,
+                                                   grasp=grasp, grasps=grasps)
+        return self._run_goal(goal_handle, serve, _plan_grasp_feedback)
+
+    def _execute_task_goal(self, name: str, service: Any, action: Any, goal_handle: Any) -> Any:
+        """
+        Run a goal of a core-task action (:data:`TASK_ACTIONS`): :meth:`_serve_task`.
+
+        The goal is the service's request and the result its response, field for field, so
+        the service module fills the result as it fills a response; feedback: ``queued`` or
+        ``running``, ``elapsed``, ``time_left`` (:func:`_task_feedback`).
+        """
+        def serve(feedback: Callable[[Task[Any]], None],
+                  accepted: Callable[[Task[Any]], None]) -> tuple[bool, Any]:
+            result = self._serve_task(name, service, goal_handle.request, action.Result(),
+                                      feedback=feedback, accepted=accepted)
+            return bool(result.success), result
+        return self._run_goal(goal_handle, serve, functools.partial(_task_feedback, action))
+
+    def _run_goal(self, goal_handle: Any, serve: Callable[..., tuple[bool, Any]],
+                  feedback_of: Callable[[Task[Any], float, float], Any]) -> Any:
+        """
+        Run one accepted goal of any action; return its result.
+
+        ``serve(feedback, accepted) -> (success, result)`` plans it; ``accepted(task)``
+        records the worker task, so that :meth:`_on_cancel` cancels it (its worker is killed),
+        and ``feedback(task)`` publishes ``feedback_of(task, start, plan_timeout)``. The goal
+        ends CANCELED when its task was cancelled on the client's request, SUCCEEDED on
+        success, ABORTED otherwise (a bad goal, a time-out, ``node shutting down``). It was
+        counted in :meth:`_on_goal`; it is uncounted here, whatever happens.
+        """
         key = bytes(goal_handle.goal_id.uuid)
         start = time.monotonic()
         timeout = settings_of(self).plan_timeout
 
-        def accepted(task: Task[Plan]) -> None:
+        def accepted(task: Task[Any]) -> None:
             self._goal_tasks[key] = task
             if goal_handle.is_cancel_requested:
                 task.cancel()
 
-        def feedback(task: Task[Plan]) -> None:
-            fb = PlanGraspAction.Feedback(elapsed=time.monotonic() - start)
-            phase = task.phase
-            if phase == 'queued':
-                fb.phase, fb.progress, fb.time_left = 'queued', 0.0, math.nan
-            elif phase == 'running':
-                ran = time.monotonic() - (task.started or start)
-                left = max(0.0, timeout - ran)
-                fb.phase, fb.progress, fb.time_left = 'planning', math.nan, left
-            else:
-                fb.phase, fb.progress, fb.time_left = 'converting', 1.0, math.nan
+        def feedback(task: Task[Any]) -> None:
             try:
-                goal_handle.publish_feedback(fb)
+                goal_handle.publish_feedback(feedback_of(task, start, timeout))
             except Exception:   # noqa: BLE001 -- the goal may be gone (shutdown): no feedback
                 pass
 
         try:
-            success, message, grasp, grasps = self._serve(
-                goal_handle.request, feedback=feedback, accepted=accepted)
+            success, result = serve(feedback, accepted)
             task = self._goal_tasks.get(key)
             cancelled = (task is not None and task.outcome is not None
                          and task.outcome.status == 'cancelled')
@@ -601,8 +654,7 @@ class Grasp3Node(Node):
                 goal_handle.succeed()
             else:
                 goal_handle.abort()
-            return PlanGraspAction.Result(success=success, message=message, grasp=grasp,
-                                          grasps=grasps)
+            return result
         finally:
             self._goal_tasks.pop(key, None)
             with self._inflight_lock:
@@ -626,8 +678,39 @@ class Grasp3Node(Node):
         self.stop_planning()
         with self._publish_lock:
             self._published_closed = True
-        self._action.destroy()
+        for action in self._actions:
+            action.destroy()
         super().destroy_node()
+
+
+def _plan_grasp_feedback(task: Task[Any], start: float, timeout: float) -> Any:
+    """Give a ``plan_grasp`` goal's feedback: ``queued``, ``planning`` or ``converting``."""
+    fb = PlanGraspAction.Feedback(elapsed=time.monotonic() - start)
+    phase = task.phase
+    if phase == 'queued':
+        fb.phase, fb.progress, fb.time_left = 'queued', 0.0, math.nan
+    elif phase == 'running':
+        ran = time.monotonic() - (task.started or start)
+        fb.phase, fb.progress, fb.time_left = 'planning', math.nan, max(0.0, timeout - ran)
+    else:
+        fb.phase, fb.progress, fb.time_left = 'converting', 1.0, math.nan
+    return fb
+
+
+def _task_feedback(action: Any, task: Task[Any], start: float, timeout: float) -> Any:
+    """
+    Give a core-task goal's feedback: phase ``queued`` or ``running``, seconds elapsed.
+
+    ``elapsed`` counts from the goal's start; ``time_left`` is what ``plan_timeout`` leaves
+    the running plan (NaN while queued). A task that just ended still reads ``running``.
+    """
+    fb = action.Feedback(elapsed=time.monotonic() - start)
+    if task.phase == 'queued':
+        fb.phase, fb.time_left = 'queued', math.nan
+    else:
+        ran = time.monotonic() - (task.started or start)
+        fb.phase, fb.time_left = 'running', max(0.0, timeout - ran)
+    return fb
 
 
 def _warnings_to_log(logger: Any) -> None:

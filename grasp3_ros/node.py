@@ -55,7 +55,7 @@ Interface (names relative to the node's namespace; docs/ros.md has all of it):
 Every plan runs in a worker process of :class:`grasp3_core.runner.Runner` (``workers`` of
 them), under ``plan_timeout`` and ``worker_memory_mb``, listings cut at ``max_grasps``; the
 node's own threads only convert messages and wait. ``workers`` service requests run at once,
-more wait in DDS's queue; parameter services, the topic and the action have their own
+more wait in DDS's queue; parameter services, the topic and the actions have their own
 callback groups and threads, so they are answered meanwhile. SIGINT/SIGTERM answer every
 request and goal in flight (``node shutting down``), kill the workers and exit 0.
 """

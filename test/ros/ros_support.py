@@ -252,6 +252,30 @@ def plan(node, client, points, frame_id: str = 'part', timeout: float = 20.0):
     return call(node, client, request, timeout)
 
 
+def serving(node, client, tries: int = 3, wait: float = 10.0) -> bool:
+    """
+    Plan the default part until the node answers (up to ``tries`` requests): it is serving.
+
+    A new client's first request can lose its answer to DDS discovery on a loaded machine:
+    the service is seen before the server's response writer has matched this client's reader,
+    and the server drops the response. A quick request sent again arrives; a node that really
+    hangs fails every try.
+    """
+    import rclpy
+    from grasp3.srv import PlanGrasp
+    from grasp3_core import DEFAULT_PART
+    from grasp3_ros.conversions import polygon_msg_from_points
+    assert client.wait_for_service(timeout_sec=wait), f'no service {client.srv_name}'
+    request = PlanGrasp.Request(polygon=polygon_msg_from_points(DEFAULT_PART, 'part'))
+    for _ in range(tries):
+        future = client.call_async(request)
+        rclpy.spin_until_future_complete(node, future, timeout_sec=wait)
+        if future.done():
+            return bool(future.result().success)
+        client.remove_pending_request(future)
+    return False
+
+
 def set_parameter(node, grasp3, name, value, type_=None):
     """Set one parameter of the node under test; return its SetParametersResult."""
     from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue

@@ -39,7 +39,7 @@ from grasp3_core import DEFAULT_PART
 from grasp3_ros.conversions import polygon_msg_from_points
 import numpy as np
 import pytest
-from ros_support import NodeProcess, plan, plan_client
+from ros_support import NodeProcess, plan, plan_client, serving
 
 
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
@@ -54,7 +54,7 @@ def test_signal_stops_the_node_cleanly(client_node, sig):
 def test_sigint_during_a_long_plan_exits_cleanly(client_node):
     node = NodeProcess('-p', 'algorithm:=brute')
     client = plan_client(client_node, node)
-    assert plan(client_node, client, DEFAULT_PART).success        # up and serving
+    assert serving(client_node, client)                           # up and serving
     t = np.linspace(0, 2 * np.pi, 300, endpoint=False)
     r = 1 + 0.3 * np.cos(7 * t)
     slow = polygon_msg_from_points(np.c_[r * np.cos(t), r * np.sin(t)], 'slow')

@@ -38,12 +38,12 @@ import os
 import signal
 import time
 
-from grasp3_core import ALGORITHMS, DEFAULT_PART
+from grasp3_core import ALGORITHMS
 from plans_support import request_of, star
 from processes import gone
 import pytest
 import ros_support
-from ros_support import NodeProcess, plan, plan_client, spin_until
+from ros_support import NodeProcess, plan_client, serving, spin_until
 
 ros_support.require_ros()
 
@@ -64,7 +64,7 @@ def _worker_pids(node) -> list[int]:
 def test_a_signal_mid_plan_answers_every_request_and_goal(client_node, sig):  # noqa: F811
     node = NodeProcess('-p', 'algorithm:=brute', '-p', 'workers:=1')
     client = plan_client(client_node, node)
-    assert plan(client_node, client, DEFAULT_PART).success        # up and serving
+    assert serving(client_node, client)                           # up and serving
     workers = _worker_pids(node)
     assert len(workers) == 1
     running = client.call_async(request_of(star(600)))

@@ -517,8 +517,11 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
             else:
                 for _ in range(40):
                     mid = 0.5 * (lo + hi)
-                    if index.count_within(mid) <= want:
+                    count = index.count_within(mid)
+                    if count <= want:
                         lo = mid
+                        if 2 * count >= want:
+                            break       # within a factor 2 of the aim: a round's size
                     else:
                         hi = mid
                 G = lo

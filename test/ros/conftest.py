@@ -62,6 +62,14 @@ def pytest_pycollect_makemodule(module_path, parent):
     return None
 
 
+@pytest.fixture(autouse=True)
+def no_node_outlives_its_test():
+    """Kill the node processes a test started and left running (a failure before its stop)."""
+    started = len(ros_support.STARTED)
+    yield
+    ros_support.reap(started)
+
+
 @pytest.fixture(scope='module')
 def rclpy_context():
     """Initialise rclpy for the test process (one context per test module)."""

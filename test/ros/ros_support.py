@@ -43,6 +43,7 @@ Without rclpy or the generated ``grasp3`` interfaces the ROS tests skip, except 
 
 from __future__ import annotations
 
+import atexit
 import os
 from pathlib import Path
 import random
@@ -125,6 +126,30 @@ def ros2_environment() -> dict[str, str]:
     return env
 
 
+#: Every node process the tests started, in order (see :func:`reap`).
+STARTED: list['NodeProcess'] = []
+
+
+def reap(since: int = 0) -> int:
+    """
+    Kill the node processes started after the first ``since`` that are still running.
+
+    A test that fails before its own ``stop()`` must not leave a node behind (its workers die
+    with it: ``PR_SET_PDEATHSIG``). Returns how many were killed.
+    """
+    killed = 0
+    for node in STARTED[since:]:
+        if node.alive():
+            node.process.kill()
+            node.process.wait(timeout=10)
+            killed += 1
+    del STARTED[since:]
+    return killed
+
+
+atexit.register(reap)
+
+
 class NodeProcess:
     """
     The grasp3 node in a process of its own, in a fresh namespace.
@@ -140,6 +165,7 @@ class NodeProcess:
                                         stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                         text=True)
         self.stdout = self.stderr = ''
+        STARTED.append(self)
 
     def name(self, relative: str) -> str:
         return f'{self.namespace}/{relative}'

@@ -32,6 +32,7 @@ The node process: starts from its installed executable, stops cleanly on a signa
 SIGINT and SIGTERM stop it with exit status 0 and no traceback, also in the middle of a plan.
 """
 
+import os
 import signal
 
 from grasp3.srv import PlanGrasp
@@ -39,7 +40,8 @@ from grasp3_core import DEFAULT_PART
 from grasp3_ros.conversions import polygon_msg_from_points
 import numpy as np
 import pytest
-from ros_support import NodeProcess, plan, plan_client, serving
+import ros_support
+from ros_support import NodeProcess, plan, plan_client, serving, wait_for
 
 
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
@@ -70,3 +72,29 @@ def test_node_logs_where_it_listens(client_node):
     assert plan(client_node, plan_client(client_node, node), DEFAULT_PART).success
     assert node.stop() == 0
     assert f'planning polygons from {node.name("polygon")}' in node.stderr + node.stdout
+
+
+def test_a_node_left_running_by_a_test_is_killed_with_its_workers():
+    started = len(ros_support.STARTED)
+    node = NodeProcess()
+    assert wait_for(lambda: len(_children(node.process.pid)) >= 1, timeout=30)
+    workers = _children(node.process.pid)
+    assert ros_support.reap(started) == 1
+    assert not node.alive()
+    assert wait_for(lambda: not any(os.path.exists(f'/proc/{pid}') and
+                                    'Z' not in _state(pid) for pid in workers), timeout=10)
+
+
+def _children(pid):
+    try:
+        return [int(p) for task in os.listdir(f'/proc/{pid}/task')
+                for p in open(f'/proc/{pid}/task/{task}/children').read().split()]
+    except OSError:
+        return []
+
+
+def _state(pid):
+    try:
+        return open(f'/proc/{pid}/stat').read().rsplit(')', 1)[1].split()[0]
+    except OSError:
+        return 'gone'

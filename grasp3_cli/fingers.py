@@ -47,7 +47,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import sys
 from typing import Any
 
@@ -58,6 +57,7 @@ from grasp3_core.polygon import DEFAULT_MAX_VERTICES, validate_polygon
 from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
 from grasp3_core.tolerances import FINGER_MAX_CANDIDATES, FINGER_MAX_EVALUATIONS
 
+from .argtypes import int_at_least
 from .files import file_errors
 
 __all__ = ['add_fingers_parser', 'plot_fingers', 'read_candidates', 'run_fingers']
@@ -74,19 +74,6 @@ def _number(minimum: float, exclusive: bool):
             sign = '>' if exclusive else '>='
             raise argparse.ArgumentTypeError(f'must be a finite number {sign} {minimum:g}, '
                                              f'got {text}')
-        return value
-    return convert
-
-
-def _count(minimum: int):
-    """Make an argparse type: a whole number >= ``minimum``."""
-    def convert(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f'not an integer: {text!r}') from None
-        if value < minimum:
-            raise argparse.ArgumentTypeError(f'must be at least {minimum}, got {value}')
         return value
     return convert
 
@@ -112,16 +99,17 @@ def add_fingers_parser(sub: Any, summary: str) -> argparse.ArgumentParser:
                    help='keep every contact at least R from both ends of its edge')
     p.add_argument('--keep-out', metavar='FILE',
                    help='keep-out polygons (as for grasp3 plan): no contact inside or on them')
-    p.add_argument('--top', type=_count(1), default=0, metavar='K',
+    p.add_argument('--top', type=int_at_least(1), default=0, metavar='K',
                    help='also list the K best distinct candidate sets in "grasps"')
-    p.add_argument('--max-grasps', type=_count(1), default=DEFAULT_MAX_GRASPS, metavar='N',
+    p.add_argument('--max-grasps', type=int_at_least(1), default=DEFAULT_MAX_GRASPS, metavar='N',
                    help=f'list at most N sets with --top (default {DEFAULT_MAX_GRASPS})')
-    p.add_argument('--max-candidates', type=_count(1), default=FINGER_MAX_CANDIDATES,
+    p.add_argument('--max-candidates', type=int_at_least(1), default=FINGER_MAX_CANDIDATES,
                    metavar='N', help=f'refuse more candidates (default {FINGER_MAX_CANDIDATES})')
-    p.add_argument('--max-evaluations', type=_count(1), default=FINGER_MAX_EVALUATIONS,
+    p.add_argument('--max-evaluations', type=int_at_least(1), default=FINGER_MAX_EVALUATIONS,
                    metavar='N', help='work bound of the exact search; past it the answer is '
                                      f'uncertified (default {FINGER_MAX_EVALUATIONS})')
-    p.add_argument('--max-vertices', type=_count(3), default=DEFAULT_MAX_VERTICES, metavar='N',
+    p.add_argument('--max-vertices', type=int_at_least(3), default=DEFAULT_MAX_VERTICES,
+                   metavar='N',
                    help=f'reject polygons with more vertices (default {DEFAULT_MAX_VERTICES})')
     p.add_argument('--json', action='store_true', help='print the plan as one JSON object')
     p.add_argument('--plot', metavar='OUT',
@@ -229,7 +217,7 @@ def plot_fingers(plan: FingerPlan, vertices: Any, path: str) -> None:
         Unknown extension, missing directory, or the file cannot be written.
 
     """
-    from .plot import check_plot_path, PlotError
+    from .plot import check_plot_path, save_figure
     fmt = check_plot_path(path)
     from matplotlib.figure import Figure  # lazy: only --plot pays for matplotlib
     import numpy as np
@@ -258,8 +246,4 @@ def plot_fingers(plan: FingerPlan, vertices: Any, path: str) -> None:
     ax.set_title(title + ('' if plan.certified else ' (not certified)'))
     ax.set_aspect('equal')
     ax.legend(loc='best', fontsize=8)
-    try:
-        fig.savefig(os.fspath(path), format=fmt, dpi=130, bbox_inches='tight')
-    except OSError as exc:
-        raise PlotError(f'cannot write plot {os.fspath(path)!r}: {exc.strerror or exc}') \
-            from None
+    save_figure(fig, path, fmt)

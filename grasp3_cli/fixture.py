@@ -45,8 +45,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
-import os
 import time
 from typing import Any
 
@@ -58,17 +56,9 @@ from grasp3_core.polygon import DEFAULT_MAX_VERTICES
 from grasp3_core.tolerances import FIXTURE_MAX_WORK
 import numpy as np
 
+from .argtypes import number
+
 __all__ = ['add_fixture_parser', 'format_fixtures', 'plot_fixture', 'run_fixture']
-
-
-def _number(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'not a number: {text!r}') from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f'not a finite number: {text!r}')
-    return value
 
 
 def _whole(text: str) -> int:
@@ -96,15 +86,15 @@ def add_fixture_parser(sub: Any, summary: str) -> argparse.ArgumentParser:
     p.add_argument('file', nargs='?', metavar='FILE',
                    help='the part, in any format grasp3 plan reads; "-" reads standard '
                         'input; default: the embedded default part')
-    p.add_argument('--pitch', type=_number, default=DEFAULT_PITCH, metavar='D',
+    p.add_argument('--pitch', type=number, default=DEFAULT_PITCH, metavar='D',
                    help=f'hole spacing (default {DEFAULT_PITCH:g})')
-    p.add_argument('--pin-radius', type=_number, default=DEFAULT_PIN_RADIUS, metavar='R',
+    p.add_argument('--pin-radius', type=number, default=DEFAULT_PIN_RADIUS, metavar='R',
                    help=f'locator pin and plunger tip radius (default {DEFAULT_PIN_RADIUS:g})')
     p.add_argument('--plate', type=_plate, default=DEFAULT_PLATE, metavar='W,H',
                    help='plate size in holes (default %d,%d)' % DEFAULT_PLATE)
-    p.add_argument('--clamp-travel', type=_number, default=DEFAULT_CLAMP_TRAVEL, metavar='T',
+    p.add_argument('--clamp-travel', type=number, default=DEFAULT_CLAMP_TRAVEL, metavar='T',
                    help=f'plunger travel (default {DEFAULT_CLAMP_TRAVEL:g})')
-    p.add_argument('--clamp-radius', type=_number, default=DEFAULT_CLAMP_RADIUS, metavar='C',
+    p.add_argument('--clamp-radius', type=number, default=DEFAULT_CLAMP_RADIUS, metavar='C',
                    help=f'clamp body radius (default {DEFAULT_CLAMP_RADIUS:g})')
     p.add_argument('--top', type=_whole, default=1, metavar='K',
                    help='list the K best fixtures (default 1)')
@@ -185,7 +175,7 @@ def plot_fixture(plan: FixturePlan, path: Any) -> None:
     """
     from matplotlib.figure import Figure  # lazy: only --plot pays for matplotlib
     from matplotlib.patches import Circle, Polygon as PolygonPatch, Rectangle
-    from .plot import check_plot_path, PlotError
+    from .plot import check_plot_path, save_figure
     fmt = check_plot_path(path)
     o = plan.options
     d, r, (W, H) = o.pitch, o.pin_radius, o.plate
@@ -216,8 +206,4 @@ def plot_fixture(plan: FixturePlan, path: Any) -> None:
     ax.set_aspect('equal')
     ax.set_xlim(-d, W * d)
     ax.set_ylim(-d, H * d)
-    try:
-        fig.savefig(os.fspath(path), format=fmt, dpi=110)
-    except OSError as exc:
-        raise PlotError(f'cannot write plot {os.fspath(path)!r}: '
-                        f'{exc.strerror or exc}') from None
+    save_figure(fig, path, fmt, dpi=110, tight=False)

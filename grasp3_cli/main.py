@@ -73,6 +73,7 @@ from grasp3_core.polygon.default_part import DEFAULT_PART
 from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
 from grasp3_core.result import GraspResult
 
+from .argtypes import int_at_least, nonnegative, number, point, positive
 from .files import file_errors
 from .formats import add_input_arguments, handles, read_part
 
@@ -138,25 +139,25 @@ def _build_parser(command: str | None = None) -> argparse.ArgumentParser:
                    help='keep-out polygons (JSON {"keep_out": [[[x, y], ...], ...]}, a JSON '
                         'list of polygons, GeoJSON, or one polygon): boundary inside or on '
                         'them is not touched')
-    v.add_argument('--finger-radius', type=_nonnegative, default=0.0, metavar='R',
+    v.add_argument('--finger-radius', type=nonnegative, default=0.0, metavar='R',
                    help='keep every contact at least R from both ends of its edge')
-    v.add_argument('--center', type=_point, metavar='X,Y',
+    v.add_argument('--center', type=point, metavar='X,Y',
                    help='fixed concurrency point: the best grasp whose normals meet there '
                         '(write --center=X,Y when X is negative)')
     v.add_argument('--all', action='store_true',
                    help='also list every optimal grasp in "grasps"')
-    v.add_argument('--eps', type=_nonnegative, default=0.0, metavar='E',
+    v.add_argument('--eps', type=nonnegative, default=0.0, metavar='E',
                    help='with --all: list every grasp with rho_con >= rho* - E')
     v.add_argument('--max-grasps', type=_positive_int, default=DEFAULT_MAX_GRASPS, metavar='N',
                    help='list at most N grasps with --all/--top; a longer listing is cut '
                         f'("truncated": true) (default {DEFAULT_MAX_GRASPS})')
     v.add_argument('--top', type=_positive_int, default=0, metavar='K',
                    help='also list the K best distinct edge triples in "grasps"')
-    v.add_argument('--mu', type=_number, metavar='MU',
+    v.add_argument('--mu', type=number, metavar='MU',
                    help='friction coefficient (> 0): report the closure quality with '
                         "friction; with --gripper: the fingertips' friction "
                         f'(default {DEFAULT_GRIPPER_MU:g})')
-    v.add_argument('--torque-length', type=_positive, default=1.0, metavar='L',
+    v.add_argument('--torque-length', type=positive, default=1.0, metavar='L',
                    help='with --mu: torques are divided by L (default 1, polygon units)')
     _add_gripper_arguments(plan)
     add_input_arguments(plan)
@@ -202,10 +203,10 @@ def _batch_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--max-vertices', type=_vertex_limit, default=DEFAULT_MAX_VERTICES,
                         metavar='N', help='reject polygons with more than N vertices')
     _add_gripper_arguments(parser)
-    parser.add_argument('--mu', type=_number, metavar='MU',
+    parser.add_argument('--mu', type=number, metavar='MU',
                         help=f"with --gripper: the fingertips' friction (default "
                              f'{DEFAULT_GRIPPER_MU:g})')
-    parser.add_argument('--finger-radius', type=_number, metavar='R',
+    parser.add_argument('--finger-radius', type=number, metavar='R',
                         help='with --gripper: the fingertip radius (default 0)')
     add_input_arguments(parser)
 
@@ -235,65 +236,21 @@ def _add_gripper_arguments(parser: argparse.ArgumentParser) -> None:
                    help='plan this gripper instead of three point fingers: a parallel-jaw or '
                         'a centric three-jaw gripper (uses --mu, --finger-radius, --top, '
                         '--max-grasps)')
-    g.add_argument('--min-opening', type=_number, metavar='W',
+    g.add_argument('--min-opening', type=number, metavar='W',
                    help=f'parallel: the contacts are at least W apart (default {d.min_opening:g})')
-    g.add_argument('--max-opening', type=_number, metavar='W',
+    g.add_argument('--max-opening', type=number, metavar='W',
                    help='parallel: the jaws open W wide and the contacts are at most W apart '
                         f'(default {d.max_opening:g})')
-    g.add_argument('--min-radius', type=_number, metavar='R',
+    g.add_argument('--min-radius', type=number, metavar='R',
                    help='three-jaw: the tips close to radius at least R '
                         f'(default {d.min_radius:g})')
-    g.add_argument('--max-radius', type=_number, metavar='R',
+    g.add_argument('--max-radius', type=number, metavar='R',
                    help='three-jaw: the tips open to radius R and close at most there '
                         f'(default {d.max_radius:g})')
 
 
-def _number(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'not a number: {text!r}') from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f'not a finite number: {text!r}')
-    return value
-
-
-def _nonnegative(text: str) -> float:
-    value = _number(text)
-    if value < 0:
-        raise argparse.ArgumentTypeError(f'must be >= 0, got {text}')
-    return value
-
-
-def _positive(text: str) -> float:
-    value = _number(text)
-    if value <= 0:
-        raise argparse.ArgumentTypeError(f'must be > 0, got {text}')
-    return value
-
-
-def _point(text: str) -> tuple[float, float]:
-    parts = text.split(',')
-    if len(parts) != 2:
-        raise argparse.ArgumentTypeError(f'expected X,Y, got {text!r}')
-    return _number(parts[0]), _number(parts[1])
-
-
-def _int_at_least(minimum: int):
-    """Make an argparse type: a whole number >= minimum."""
-    def convert(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f'not an integer: {text!r}') from None
-        if value < minimum:
-            raise argparse.ArgumentTypeError(f'must be at least {minimum}, got {value}')
-        return value
-    return convert
-
-
-_vertex_limit = _int_at_least(3)
-_positive_int = _int_at_least(1)
+_vertex_limit = int_at_least(3)
+_positive_int = int_at_least(1)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -132,10 +132,11 @@ def plot_grasp(result: GraspResult, path) -> None:
     save_figure(fig, path, fmt)
 
 
-def save_figure(fig, path, fmt: str) -> None:
+def save_figure(fig, path, fmt: str, *, dpi: int = 130, tight: bool = True) -> None:
     """Write ``fig`` to ``path`` in format ``fmt``; an I/O failure is a :class:`PlotError`."""
+    crop = {'bbox_inches': 'tight', 'pad_inches': 0.15} if tight else {}
     try:
-        fig.savefig(os.fspath(path), format=fmt, dpi=130, bbox_inches='tight', pad_inches=0.15)
+        fig.savefig(os.fspath(path), format=fmt, dpi=dpi, **crop)
     except OSError as exc:
         raise PlotError(f'cannot write plot {os.fspath(path)!r}: '
                         f'{exc.strerror or exc}') from None

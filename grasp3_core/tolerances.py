@@ -161,6 +161,12 @@ LP_TOL = 1e-13
 #: Dimensionless.  A projected constraint coefficient below this is parallel to the subspace.
 LP_EPS = 1e-14
 
+#: Dimensionless (|sin| of the angle between two edge directions).  The LP's quick rejection
+#: (:func:`grasp3_core.geometry.lp.common_slab_point`) only uses triples whose edges are
+#: pairwise at least this far from parallel (about 6 degrees), so their closed form is
+#: well conditioned.
+QUICK_CROSS_MIN = 0.1
+
 #: Dimensionless.  ``|cos|`` of the two least parallel slab directions is capped at
 #: ``1 - COS_CAP`` when bounding the slab intersection (never divide by zero).
 COS_CAP = 1e-16

@@ -43,14 +43,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from .slabs import Slabs
+from .slabs import slab_triple_fit, Slabs
 from .._arrays import FloatArray
-from ..tolerances import BOX_MARGIN, COS_CAP, LP_EPS, LP_TOL, SLAB_TOL
+from ..tolerances import BOX_MARGIN, COS_CAP, LP_EPS, LP_TOL, QUICK_CROSS_MIN, SLAB_TOL
 
 __all__ = ['common_slab_point', 'largest_disk']
 
 #: Fixed: the LP's constraint order, hence its result, is deterministic.
 _LP_SEED = 0x67726173
+#: Spread triples of slabs (i, i + m/3, i + 2m/3) tried before the LP (a quick rejection).
+_QUICK_TRIPLES = 64
 
 
 def _box_corner(objs: list[FloatArray], d: int, B: float) -> FloatArray:
@@ -211,7 +213,41 @@ def common_slab_point(slabs: Slabs) -> FloatArray | None:
     True
 
     """
+    if _spread_triple_disjoint(slabs):
+        return None
     disk = largest_disk(slabs)
     if disk is None or not disk[1] > SLAB_TOL:
         return None
     return disk[0]
+
+
+def _spread_triple_disjoint(slabs: Slabs) -> bool:
+    """
+    Whether three slabs spread out already hold no disk of radius SLAB_TOL / 2.
+
+    The disk inside all slabs lies inside any three, so then
+    :func:`common_slab_point` is None without the LP.  Triples ``(i, i + m/3,
+    i + 2m/3)`` along the boundary and along the sorted normal angles, the
+    pairwise well-conditioned ones only (:func:`slab_triple_fit`'s closed form;
+    half of SLAB_TOL is far above its rounding).  False when unsure.
+    """
+    m = len(slabs.lo)
+    if m < 3 or not np.all(slabs.hi > slabs.lo):
+        return False        # a point site: the LP says None anyway, let it
+    p = np.arange(0, m, max(1, m // _QUICK_TRIPLES))
+    q, r = (p + m // 3) % m, (p + 2 * m // 3) % m
+    by_angle = np.argsort(slabs.angles, kind='stable')     # and spread around the circle
+    i = np.concatenate((p, by_angle[p]))
+    j = np.concatenate((q, by_angle[q]))
+    k = np.concatenate((r, by_angle[r]))
+    u = slabs.u
+
+    def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        out: np.ndarray = np.abs(u[a, 0] * u[b, 1] - u[a, 1] * u[b, 0])
+        return out
+    good = ((cross(i, j) > QUICK_CROSS_MIN) & (cross(j, k) > QUICK_CROSS_MIN)
+            & (cross(k, i) > QUICK_CROSS_MIN))
+    if not good.any():
+        return False
+    fit = slab_triple_fit(slabs, i[good], j[good], k[good])
+    return bool(np.any(fit.radius <= 0.5 * SLAB_TOL))

@@ -68,7 +68,7 @@ from .triples import AngleIndex, feasible_best_first
 from .._arrays import FloatArray, IntArray
 from ..geometry.slabs import Slabs
 from ..result import no_triples
-from ..tolerances import BAND_RHO_SLACK, BAND_SLACK
+from ..tolerances import BAND_RHO_SLACK, BAND_SLACK, RHO_TIE
 
 __all__ = ['optimal_band', 'top_triples']
 
@@ -96,6 +96,27 @@ def _first(chunks: Iterator[_Listing], limit: int | None) -> _Listing:
     if limit is not None:
         T, rho, R = T[:limit], rho[:limit], R[:limit]
     return T, rho, R
+
+
+def _from_best(chunks: Iterator[_Listing], eps: float) -> Iterator[_Listing]:
+    """
+    Keep, of best-first chunks, the triples within ``eps`` (plus slack) of the best one.
+
+    The first chunk holds the top ``rho_con`` level whole (the order's tie
+    classes), so its largest ``rho_con`` is the best; a chunk's levels all lie
+    below the previous chunk's, so once one is cut the rest are below.
+    """
+    floor = None
+    for T, rho, R in chunks:
+        if floor is None and len(rho):
+            floor = float(rho.max()) - eps - BAND_RHO_SLACK
+        if floor is None:
+            continue
+        keep = rho >= floor
+        if keep.any():
+            yield T[keep], rho[keep], R[keep]
+        if not keep.all():
+            return
 
 
 def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0, limit: int | None = None,
@@ -130,10 +151,13 @@ def optimal_band(slabs: Slabs, rho_star: float, eps: float = 0.0, limit: int | N
     a_star = _alpha(rho_star)
     top = pi - slabs.closure_eps
     a_hi = min(top, _alpha(rho_star - eps) + BAND_SLACK) if eps > 0 else a_star + BAND_SLACK
-    rho_min = rho_star - max(eps, 0.0) - BAND_RHO_SLACK
+    # the sweep's rho_star may sit below the true optimum by less than RHO_TIE (skipped ties,
+    # triples.BestTriples): the band's own best, listed first, sets the threshold
+    rho_min = rho_star - RHO_TIE - max(eps, 0.0) - BAND_RHO_SLACK
     chunks = feasible_best_first(slabs, AngleIndex(slabs.angles), a_star - BAND_SLACK, a_hi,
                                  rho_min=rho_min, want=2 * (limit or 0), stats=stats)
-    return _first(chunks, limit)
+    T, rho, R = _first(_from_best(chunks, max(eps, 0.0)), limit)
+    return T, rho, R
 
 
 def top_triples(slabs: Slabs, rho_star: float, k: int,

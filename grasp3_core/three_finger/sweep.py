@@ -49,7 +49,7 @@ from bisect import bisect_left, bisect_right
 import importlib
 import importlib.util
 import logging
-from math import acos, cos, pi
+from math import acos, cos, inf, pi, ulp
 import sys
 from typing import Any, Iterator
 
@@ -99,6 +99,14 @@ _TRIPLES_PER_CROSSING = {'compiled': 0.1, 'python': 2.0}
 #: Triples the shortcut may test for the price of loading the compiled walk in a fresh process
 #: (numba's import and the cached kernel: about 0.45 s; a triple costs about 0.5 us in numpy).
 _LOAD_TRIPLES = 900_000
+#: Rounds of the shortcut with at least this many triples are listed in levels of sites
+#: (:func:`_add_round`); a search step: results do not depend on it.
+_LEVEL_MIN = 1 << 16
+#: Bisection steps for a round's ``rho_con`` ceiling (the bound within about 2**-50 rad).
+_CEILING_STEPS = 50
+#: Bisection steps for a round's bound (within about 1e-6 rad: a level of many tied
+#: triples makes the count jump, and a round then ends just below it).  A search step.
+_ROUND_STEPS = 20
 
 
 def _budget(n: int) -> int:
@@ -195,6 +203,51 @@ class _Zones:
         self.seq, self.nlive, self.sptr, self.sidx, self.cells = seq, nlive, sptr, sidx, cells
 
 
+def _line_entries(slabs: Slabs) -> tuple[np.ndarray, ...]:
+    """
+    List the arrangement's line entries: both boundary lines of a segment site, one of a point.
+
+    Returns ``(sgn, W, edge_class, edges2, offs2, up2, on2)``: per edge the
+    sign turning u into its class normal ``W = sgn u`` (``W·g > 0``) and its
+    direction class; per entry its edge, its offset along W, whether the
+    edge's slab lies above that line, and whether it is a point site.
+    """
+    u, lo, hi = slabs.u, slabs.lo, slabs.hi
+    g = _generic_direction(u)
+    sgn = np.where(u @ g > 0, 1.0, -1.0)
+    W = u * sgn[:, None]
+    psi = np.arctan2(g[0] * W[:, 1] - g[1] * W[:, 0], W @ g)
+    edge_class, _ = _clusters(psi, _DIR_EPS)
+    point = hi <= lo
+    seg = np.flatnonzero(~point)
+    pts = np.flatnonzero(point)
+    edges2 = np.concatenate((seg, seg, pts))
+    offs2 = np.concatenate((sgn[seg] * lo[seg], sgn[seg] * hi[seg], sgn[pts] * lo[pts]))
+    up2 = np.concatenate((sgn[seg] > 0, sgn[seg] < 0, np.zeros(len(pts), dtype=bool)))
+    on2 = np.concatenate((np.zeros(2 * len(seg), dtype=bool), np.ones(len(pts), dtype=bool)))
+    return sgn, W, edge_class, edges2, offs2, up2, on2
+
+
+def count_crossings(slabs: Slabs) -> int:
+    """
+    :meth:`_Lines.crossings` without building the lines: vectorised, O(n log n).
+
+    The lines of a class are its entries' offsets grouped as :func:`_clusters`
+    groups them (sorted neighbours within SLAB_TOL).
+    """
+    _, _, edge_class, edges2, offs2, _, on2 = _line_entries(slabs)
+    cls2 = edge_class[edges2]
+    o = np.lexsort((offs2, cls2))
+    c, v, on = cls2[o], offs2[o], on2[o]
+    new = np.ones(len(o), dtype=bool)
+    new[1:] = (c[1:] != c[:-1]) | (np.diff(v) > SLAB_TOL)
+    line = np.cumsum(new) - 1
+    has_on = np.bincount(line, weights=on) > 0
+    size = np.bincount(edge_class)
+    per_line = 2 * (len(edge_class) - size[c[new]])
+    return int(per_line.sum() + per_line[has_on].sum())
+
+
 class _Lines:
     """
     The distinct normal lines of the arrangement, grouped by direction class.
@@ -207,23 +260,11 @@ class _Lines:
     """
 
     def __init__(self, slabs: Slabs):
-        u, lo, hi = slabs.u, slabs.lo, slabs.hi
-        g = _generic_direction(u)
-        sgn = np.where(u @ g > 0, 1.0, -1.0)
-        W = u * sgn[:, None]
-        psi = np.arctan2(g[0] * W[:, 1] - g[1] * W[:, 0], W @ g)
-        self.edge_class, _ = _clusters(psi, _DIR_EPS)
+        lo, hi = slabs.lo, slabs.hi
+        sgn, W, self.edge_class, edges2, offs2, up2, on2 = _line_entries(slabs)
         # each edge's slab along its class normal w: (span_lo, span_hi)
         self.span_lo = np.minimum(sgn * lo, sgn * hi)
         self.span_hi = np.maximum(sgn * lo, sgn * hi)
-        # line entries: both boundary lines of a segment site, the one line of a point site
-        point = hi <= lo
-        seg = np.flatnonzero(~point)
-        pts = np.flatnonzero(point)
-        edges2 = np.concatenate((seg, seg, pts))
-        offs2 = np.concatenate((sgn[seg] * lo[seg], sgn[seg] * hi[seg], sgn[pts] * lo[pts]))
-        up2 = np.concatenate((sgn[seg] > 0, sgn[seg] < 0, np.zeros(len(pts), dtype=bool)))
-        on2 = np.concatenate((np.zeros(2 * len(seg), dtype=bool), np.ones(len(pts), dtype=bool)))
         w: list[np.ndarray] = []
         c: list[float] = []
         cls: list[int] = []
@@ -375,16 +416,15 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
         st['path'] = 'none'
         return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
     index = AngleIndex(slabs.angles)
-    lines = None
     if shortcut:
         # the LP costs a few ms whatever n; below _CIRCULAR_MIN_N the listing is cheaper
         found = _circular(slabs, index, st) if n >= _CIRCULAR_MIN_N else None
         if found is not None:
             st['path'] = 'circular'
             return found
-        lines = _Lines(slabs)
-        impl = _predict_kernel(kernel, lines.crossings())
-        budget = max(16 * n, int(lines.crossings() * _TRIPLES_PER_CROSSING[impl]))
+        crossings = count_crossings(slabs)
+        impl = _predict_kernel(kernel, crossings)
+        budget = max(16 * n, int(crossings * _TRIPLES_PER_CROSSING[impl]))
         if impl == 'compiled' and sys.modules.get(_KERNEL_MODULE) is None:
             budget += _LOAD_TRIPLES   # the walk would first import numba and its kernel
         # the ties at the least possible alpha_max (2 pi / 3): when the optimum is there the
@@ -395,8 +435,7 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
             st['path'] = 'shortcut'
             return found
     st['path'] = 'walk'
-    if lines is None:
-        lines = _Lines(slabs)
+    lines = _Lines(slabs)
     impl = _choose_kernel(kernel, lines.crossings())
     st['kernel'] = impl
     walk = _walk_compiled if impl == 'compiled' else _walk_python
@@ -488,7 +527,7 @@ def _circular(slabs: Slabs, index: AngleIndex, st: dict[str, Any]) -> _Found | N
 
 
 def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
-              budget: int) -> _Found | None:
+              budget: int, prune: bool = True) -> _Found | None:
     """
     Best-first listing of triples by their normals; None if it cannot decide.
 
@@ -497,47 +536,139 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
     that would pass ``budget`` triples is not started; no triple is tested
     twice).  It ends when a feasible triple is found whose ``rho_con`` beats
     every untested triple by more than the tie tolerance, or when all
-    force-closure triples were tested (no grasp).
+    force-closure triples were tested (no grasp).  With ``prune``, the
+    tie-break is a branch and bound on the radius (:class:`~.triples.BestTriples`,
+    :func:`_add_round`); if that cannot prove its choice, the rounds are
+    listed again without it.
     """
     n = len(slabs.lo)
     top = pi - slabs.closure_eps
-    best = BestTriples()
+    best = BestTriples(prune)
     done = 0                  # triples within G_prev
     G_prev: float | None = None
     batch = 16 * n
     while True:
-        want = min(done + batch, budget)
+        left = budget - best.examined
+        want = done + min(batch, left)
         total = index.count_within(top)
         if total <= want:
-            G = top
+            G: float | None = top
         else:
             lo, hi = (G_prev if G_prev is not None else _MIN_ALPHA), top
             if index.count_within(lo) > want:
-                G = None
+                # only in the first round: the ties at 2 pi / 3 alone pass the aim; they are a
+                # round (listed in levels when large, within the budget)
+                G = lo if G_prev is None else None
             else:
-                for _ in range(40):
+                for _ in range(_ROUND_STEPS):
                     mid = 0.5 * (lo + hi)
                     count = index.count_within(mid)
                     if count <= want:
                         lo = mid
-                        if 2 * count >= want:
+                        if 2 * (count - done) >= want - done:
                             break       # within a factor 2 of the aim: a round's size
                     else:
                         hi = mid
                 G = lo
         if G is not None and (G_prev is None or G > G_prev):
-            for T in index.triples_within(G, exclude=G_prev):
-                best.add(slabs, T)
+            if not _add_round(slabs, index, best, G, G_prev, done, budget):
+                return None     # the round would pass the budget: walk instead
             st['shortcut_triples'] = best.examined
+            st['shortcut_tested'] = best.tested
             done = index.count_within(G)
             G_prev = G
-            if G >= top:
+            if G >= top or (len(best.T) and best.best_rho - RHO_TIE > cos(G / 2) + 4 * RHO_TIE):
+                if not best.exact:
+                    return _shortcut(slabs, index, st, budget, prune=False)
                 return best.result()
-            if len(best.T) and best.best_rho - RHO_TIE > cos(G / 2) + 4 * RHO_TIE:
-                return best.result()
-        if want >= budget:
-            return None     # the next round would pass the budget: walk instead
+        elif batch >= left:
+            return None     # no round fits in what is left of the budget: walk instead
         batch *= 8
+
+
+def _add_round(slabs: Slabs, index: AngleIndex, best: BestTriples, G: float,
+               G_prev: float | None, c_prev: int, budget: int) -> bool:
+    """
+    Hand one round's triples (``alpha_max`` in (G_prev, G]) to ``best``, widest sites first.
+
+    A large round is listed in levels of sites by decreasing half-width
+    (the n/8 widest, n/4, n/2, all; each level lists only triples it adds).
+    A triple's radius is at most its smallest half-width, so once a kept
+    triple of radius r is surely tied with every triple of the round (its
+    ``rho_con`` within RHO_TIE of the round's ceiling, :func:`_round_ceiling`),
+    the triples with a site narrower than r cannot be the choice and are
+    not listed (recorded with :meth:`~.triples.BestTriples.skip_all`).
+    Returns False, listing nothing more, when the next listing would take
+    ``best.examined`` past ``budget``.
+    """
+    listed = 0      # triples of the round listed so far (those within the seen sites)
+
+    def listing(sites: np.ndarray, seen: np.ndarray | None) -> bool:
+        nonlocal listed
+        sub = index if len(sites) == n else AngleIndex(slabs.angles[sites])
+        c0 = sub.count_within(G_prev) if G_prev is not None else 0
+        count = sub.count_within(G) - c0
+        if best.examined + count - listed > budget:
+            return False
+        for T in sub.triples_within(G, exclude=G_prev):
+            T = sites[T]
+            if seen is not None:
+                T = T[~seen[T].all(axis=1)]
+            if len(T):
+                best.add(slabs, T)
+        listed = count
+        return True
+
+    n = index.n
+    if not best.prune or index.count_within(G) - c_prev < _LEVEL_MIN:
+        return listing(np.arange(n), None)
+    ceiling = _round_ceiling(index, G_prev, c_prev, G)
+    h = slabs.half_width
+    key = np.where(h > 0, h, np.inf)
+    ranked = np.sort(key)[::-1]
+    seen = np.zeros(n, dtype=bool)
+    size = max(3, n // 8)
+    while True:
+        tau = float(ranked[size - 1]) if size < n else -inf
+        sites = np.flatnonzero(key >= tau)
+        if not listing(sites, seen if seen.any() else None):
+            return False
+        seen[sites] = True
+        if tau == -inf:
+            return True
+        r = best.sure_radius(ceiling)
+        if r > 0:
+            if r < tau and not listing(np.flatnonzero(key >= r), seen):
+                return False
+            best.skip_all(ceiling, r)
+            return True
+        size *= 2
+
+
+def _round_ceiling(index: AngleIndex, G_prev: float | None, c_prev: int, G: float) -> float:
+    """
+    Upper bound on the ``rho_con`` of the triples new in a round (``alpha_max`` in (G_prev, G]).
+
+    Bisects for the largest bound g whose count is still ``c_prev``: every
+    new triple then has a gap above ``g + ANGLE_EPS`` in the listing's
+    arithmetic, so its computed ``alpha_max`` exceeds g (the two differ by a
+    few ulps).  The first round starts below 2 pi / 3, under which no triple
+    lies.
+    """
+    a = G_prev if G_prev is not None else _LOW_ALPHA
+    if index.count_within(a) != c_prev:
+        return 1.0
+    b = G
+    for _ in range(_CEILING_STEPS):
+        m = 0.5 * (a + b)
+        if m <= a or m >= b:
+            break
+        if index.count_within(m) == c_prev:
+            a = m
+        else:
+            b = m
+    c = cos(a / 2)
+    return c + 8 * ulp(c)
 
 
 def _join(active: ActiveSet, members: list[set[int] | None], key: int, e: int) -> None:
@@ -668,7 +799,7 @@ def _band_compiled(slabs: Slabs, index: AngleIndex, g_lo: float, g_hi: float,
     # every optimum's rho_con is at most that of the band's smallest alpha_max
     sure = cos(float(state[kern.B_ALPHA_ALL]) / 2) - RHO_TIE + _RHO_MARGIN
     alpha_sure = 2 * acos(min(1.0, sure)) - _RHO_MARGIN
-    best = BestTriples()
+    best = BestTriples(prune=False)   # the survivors are few: test them all
     p = 0
     while p < index.n:
         p2, cnt = kern.band_values(*args, alpha_sure, True, p, state, out)

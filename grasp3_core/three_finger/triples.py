@@ -51,10 +51,13 @@ from ..tolerances import ANGLE_EPS
 
 __all__ = ['AngleIndex', 'BestTriples', 'best_feasible', 'best_feasible_within',
            'best_in_band', 'feasible_best_first', 'feasible_in_band', 'feasible_triples',
-           'select_optimal']
+           'radius_caps', 'select_optimal']
 
 _ANGLE_EPS = ANGLE_EPS   # grasp3_core/tolerances.py
 _CHUNK = 1 << 18      # triples per chunk: about 30 MB of temporaries
+#: Candidates of a chunk slab-tested first (largest radius bounds), then 8 times more each
+#: step, the rest pruned in between: a search step, results do not depend on it.
+_PROBE = 1024
 
 
 class AngleIndex:
@@ -226,18 +229,134 @@ class BestTriples:
     lexicographic) order by another is dropped, since whenever it ties with
     the best, so does the other.  Memory: the chunk plus that front (one
     triple per distinct ``rho_con`` level within RHO_TIE of the best).
+
+    With ``prune`` (branch and bound on the radius), a candidate is not
+    slab-tested when it cannot change the choice: its ``rho_con`` is below
+    the best seen by more than RHO_TIE, or a kept triple whose ``rho_con``
+    is at least the candidate's minus RHO_TIE has a radius above the
+    candidate's radius bound (its smallest half-width, :func:`radius_caps`).
+    Within a chunk the candidates of largest bound are tested first.  A
+    candidate skipped for a dominator of smaller ``rho_con`` (a tie within
+    RHO_TIE) is recorded; :attr:`exact` tells whether the choice is provably
+    the reference's (``docs/sweep.md``, "Radius bound"); when it is False the
+    caller lists again with ``prune=False``.
     """
 
-    def __init__(self) -> None:
+    def __init__(self, prune: bool = True) -> None:
         self.T = np.zeros((0, 3), dtype=np.int64)
         self.rho = np.zeros(0)
         self.R = np.zeros(0)
         self.examined = 0
+        self.tested = 0
+        self.prune = prune
+        # triples skipped for a dominator of smaller rho_con: (their rho_con, the dominator's),
+        # reduced to what :attr:`exact` needs (see _record_ties)
+        self._tie_rho = np.zeros(0)
+        self._tie_dom = np.zeros(0)
 
     def add(self, slabs: Slabs, T: np.ndarray) -> None:
         """Test the triples T (ascending indices) and keep the candidates among them."""
         self.examined += len(T)
-        T, rho, R = feasible_triples(slabs, T)
+        alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
+                                    slabs.angles[T[:, 2]])
+        ok = alpha < np.pi - slabs.closure_eps
+        T, rho = T[ok], np.cos(alpha[ok] / 2)
+        if not self.prune:
+            self._test(slabs, T, rho)
+            return
+        cap = radius_caps(slabs, T)
+        k = _PROBE
+        while len(T):
+            keep = self._undominated(T, rho, cap)
+            T, rho, cap = T[keep], rho[keep], cap[keep]
+            if len(T) <= 2 * k:
+                self._test(slabs, T, rho)
+                return
+            first = np.zeros(len(T), dtype=bool)
+            first[np.argpartition(cap, len(T) - k)[len(T) - k:]] = True
+            self._test(slabs, T[first], rho[first])
+            T, rho, cap = T[~first], rho[~first], cap[~first]
+            k *= 8
+
+    def skip_all(self, rho_max: float, radius: float) -> None:
+        """
+        Record that triples were skipped unseen: ``rho_con <= rho_max``, radius bound < radius.
+
+        The caller found a kept triple of that radius or more; the
+        dominator's ``rho_con`` is the largest among the kept triples of
+        radius >= ``radius`` (see :attr:`exact`).
+        """
+        dom = float(self.rho[self.R >= radius].max())
+        if rho_max > dom:
+            self._record_ties(np.array([rho_max]), np.array([dom]))
+
+    def sure_radius(self, rho_max: float) -> float:
+        """
+        Largest radius of a kept triple surely tied with anything up to ``rho_max``.
+
+        That is, with ``rho_con >= rho_max - RHO_TIE``; 0.0 if none.
+        """
+        sure = self.rho >= rho_max - RHO_TIE
+        return float(self.R[sure].max()) if sure.any() else 0.0
+
+    def _undominated(self, T: np.ndarray, rho: np.ndarray, cap: np.ndarray) -> np.ndarray:
+        """Mask of the candidates that may still change the choice (see the class)."""
+        if not len(self.rho):
+            return np.ones(len(rho), dtype=bool)
+        keep = rho >= self.rho.max() - RHO_TIE
+        o = np.argsort(-self.R, kind='stable')
+        lead = np.maximum.accumulate(self.rho[o])
+        beat = np.searchsorted(-self.R[o], -cap, 'left')     # kept triples of radius > cap
+        dom = np.where(beat > 0, lead[np.maximum(beat - 1, 0)], -np.inf)
+        # a kept triple of radius equal to the bound beats the candidates after it
+        # lexicographically (the candidate's radius is at most its bound)
+        Rs = self.R[o]
+        at = np.minimum(np.searchsorted(-Rs, -cap, 'left'), len(Rs) - 1)
+        hit = np.bincount(at[Rs[at] == cap], minlength=len(Rs)) > 0   # (no np.isin: it
+        for s in o[hit]:                                              # imports numpy.ma)
+            e = np.flatnonzero(cap == self.R[s])
+            a0, a1, a2 = self.T[s]
+            t0, t1, t2 = T[e, 0], T[e, 1], T[e, 2]
+            after = (t0 > a0) | ((t0 == a0) & ((t1 > a1) | ((t1 == a1) & (t2 > a2))))
+            e = e[after]
+            dom[e] = np.maximum(dom[e], self.rho[s])
+        skip = keep & (dom >= rho - RHO_TIE)
+        tie = skip & (rho > dom)
+        if tie.any():
+            self._record_ties(rho[tie], dom[tie])
+        out: np.ndarray = keep & ~skip
+        return out
+
+    def _record_ties(self, rho: np.ndarray, dom: np.ndarray) -> None:
+        """
+        Remember skipped ties ``(rho_con, dominator's rho_con)``, reduced.
+
+        :attr:`exact` needs, over the ties whose ``rho_con`` is within RHO_TIE
+        of the final best, their largest ``rho_con`` and their dominators'
+        smallest: so ties already below the best by more than RHO_TIE are
+        dropped (the best only grows), and of the rest, sorted by decreasing
+        ``rho_con``, only the first and those lowering the running minimum
+        of the dominators are kept.
+        """
+        rho = np.concatenate((self._tie_rho, rho))
+        dom = np.concatenate((self._tie_dom, dom))
+        near = rho >= self.best_rho - RHO_TIE
+        rho, dom = rho[near], dom[near]
+        o = np.argsort(-rho, kind='stable')
+        rho, dom = rho[o], dom[o]
+        low = np.minimum.accumulate(dom)
+        keep = np.ones(len(rho), dtype=bool)
+        keep[1:] = dom[1:] < low[:-1]
+        self._tie_rho, self._tie_dom = rho[keep], dom[keep]
+
+    def _test(self, slabs: Slabs, T: np.ndarray, rho: np.ndarray) -> None:
+        """Slab-test force-closure triples T of the given ``rho_con``; merge the feasible."""
+        if not len(T):
+            return
+        self.tested += len(T)
+        R = slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
+        ok = R > SLAB_TOL
+        T, rho, R = T[ok], rho[ok], R[ok]
         if len(T) == 0:
             return
         if len(self.rho) and rho.max() < self.rho.max() - RHO_TIE:
@@ -257,6 +376,23 @@ class BestTriples:
         self.T, self.R, self.rho = T[keep], R[keep], rho[keep]
 
     @property
+    def exact(self) -> bool:
+        """
+        Whether the choice is the reference's despite the ties skipped.
+
+        A feasible skipped tie could raise the best ``rho_con`` up to the
+        largest recorded; the choice and every recorded dominator must stay
+        within RHO_TIE of that.  Ties below the best by more than RHO_TIE
+        can neither be chosen nor raise it.
+        """
+        near = self._tie_rho >= self.best_rho - RHO_TIE
+        if not near.any():
+            return True     # every skipped tie is below the best by more than RHO_TIE
+        limit = max(self.best_rho, float(self._tie_rho[near].max())) - RHO_TIE
+        chosen = float(self.rho[select_optimal(self.T, self.rho, self.R)[0]])
+        return bool(self._tie_dom[near].min() >= limit) and chosen >= limit
+
+    @property
     def best_rho(self) -> float:
         """Largest ``rho_con`` of a feasible triple seen, 0.0 if none."""
         return float(self.rho.max()) if len(self.rho) else 0.0
@@ -267,6 +403,21 @@ class BestTriples:
             return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
         idx = select_optimal(self.T, self.rho, self.R)
         return self.best_rho, self.T[idx], self.R[idx]
+
+
+def radius_caps(slabs: Slabs, T: np.ndarray) -> np.ndarray:
+    """
+    Upper bound on each triple's inscribed radius: its smallest positive half-width.
+
+    The intersection of the slabs lies in each one, so its largest disk has
+    a radius of at most each half-width; point sites (half-width 0) do not
+    bound it (inf when all three are points).  Exactly :func:`slab_triple_fit`'s
+    cap, so the computed radius never exceeds it.
+    """
+    h = slabs.half_width
+    h = np.where(h > 0, h, np.inf)
+    out: np.ndarray = np.minimum(np.minimum(h[T[:, 0]], h[T[:, 1]]), h[T[:, 2]])
+    return out
 
 
 def best_feasible(slabs: Slabs,
@@ -403,6 +554,10 @@ def best_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
     best = BestTriples()
     for T in _band_chunks(index, G_lo, G_hi):
         best.add(slabs, T)
+    if not best.exact:
+        best = BestTriples(prune=False)
+        for T in _band_chunks(index, G_lo, G_hi):
+            best.add(slabs, T)
     return best.result()
 
 

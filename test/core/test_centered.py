@@ -568,3 +568,28 @@ def test_circular_and_fixed_centre_are_fast_at_5000_vertices():
     t2 = time.perf_counter()
     assert r.feasible and f.feasible and f.rho_con == pytest.approx(r.rho_con, abs=1e-12)
     assert t1 - t0 < 3.0 and t2 - t1 < 3.0
+
+
+def test_the_quick_rejection_before_the_lp_never_contradicts_it():
+    """Three spread slabs with no disk of radius SLAB_TOL / 2: the LP finds none in all of them."""
+    import polygons as pg
+    from grasp3_core.geometry import lp
+    rejected = 0
+    for seed in range(150):
+        rng = np.random.default_rng(seed)
+        kind = seed % 4
+        n = int(rng.integers(5, 120))
+        if kind == 0:
+            V = random_convex(rng, n)
+        elif kind == 1:
+            V = pg.random_star(rng, n)
+        elif kind == 2:
+            V = pg.regular(n)
+        else:
+            V = pg.ADVERSARIAL[sorted(pg.ADVERSARIAL)[seed % len(pg.ADVERSARIAL)]](n, rng)
+        S = validate_polygon(V).slabs()
+        if lp._spread_triple_disjoint(S):
+            rejected += 1
+            disk = lp.largest_disk(S)
+            assert disk is None or not disk[1] > SLAB_TOL
+    assert 30 < rejected < 150      # it decides many parts, not all (convex ones have a point)

@@ -200,3 +200,26 @@ def test_a_huge_band_capped_at_ten_costs_about_listing_ten():
     top: dict[str, int] = {}
     assert len(top_triples(S, 0.5, 11, stats=top)[0]) == 11
     assert top['candidates'] <= 4 * optimal['candidates']
+
+
+def _near_tie(n, rng):
+    """Make a regular 9-gon, a vertex pushed out by 2e-12: feasible triples 1.1..1.9e-12 below."""
+    V = pg.regular(9)
+    V[0] *= 1 + 2e-12
+    return V
+
+
+@pytest.mark.parametrize('family', ['lattice', 'koch', 'gear', 'near_tie'])
+def test_the_band_is_the_same_from_an_optimum_low_by_less_than_the_tie(family):
+    """The sweep may report rho_star up to RHO_TIE low (skipped ties): the band is unchanged."""
+    make = _near_tie if family == 'near_tie' else pg.ADVERSARIAL[family]
+    S = validate_polygon(make(40, None)).slabs()
+    rho, _, _ = brute_optimal_triples(S)
+    T, r = _all_feasible(S)
+    for eps in (0.0, 1e-3):
+        want = optimal_band(S, rho, eps)[0]
+        assert {tuple(t) for t in want.tolist()} == {
+            tuple(t) for t, x in zip(T.tolist(), r) if x >= rho - eps - 1e-12}
+        for low in (1e-13, 6e-13, 9.9e-13):
+            assert np.array_equal(optimal_band(S, rho - low, eps)[0], want)
+            assert np.array_equal(optimal_band(S, rho - low, eps, limit=3)[0], want[:3])

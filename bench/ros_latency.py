@@ -59,6 +59,7 @@ from grasp3.srv import PlanGrasp  # noqa: E402
 from grasp3_core import ALGORITHMS, DEFAULT_PART, solve  # noqa: E402
 from grasp3_ros.conversions import polygon_msg_from_points  # noqa: E402
 import rclpy  # noqa: E402
+from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.signals import SignalHandlerOptions  # noqa: E402
 
 
@@ -99,6 +100,9 @@ def main(argv=None) -> int:
     parser.add_argument('--calls', type=int, default=100)
     parser.add_argument('--warmup', type=int, default=5)
     parser.add_argument('--algorithm', choices=ALGORITHMS, default='sweep')
+    parser.add_argument('--no-executor', dest='executor', action='store_false',
+                        help="spin with rclpy.spin_until_future_complete(node, ...) per call "
+                             'instead of one SingleThreadedExecutor')
     parser.add_argument('--flood', type=float, default=0.0,
                         help='also publish 200-vertex polygons on polygon at this rate [Hz]')
     args = parser.parse_args(argv)
@@ -122,10 +126,18 @@ def main(argv=None) -> int:
             flooder = threading.Thread(target=flood, args=(args.flood, stop, sent))
             flooder.start()
             time.sleep(2.0)     # discovery, and the flood under way
+        # one executor for all calls, as a client node that spins would have (rclpy's
+        # module-level spin_until_future_complete adds and removes the node on each call)
+        executor = SingleThreadedExecutor() if args.executor else None
+        if executor is not None:
+            executor.add_node(node)
         for i in range(args.warmup + args.calls):
             start = time.perf_counter()
             future = client.call_async(request)
-            rclpy.spin_until_future_complete(node, future, timeout_sec=30)
+            if executor is not None:
+                executor.spin_until_future_complete(future, timeout_sec=30)
+            else:
+                rclpy.spin_until_future_complete(node, future, timeout_sec=30)
             elapsed = time.perf_counter() - start
             if not future.done() or not future.result().success:
                 print('ros_latency: error: a call failed', file=sys.stderr)
@@ -144,11 +156,14 @@ def main(argv=None) -> int:
         print(f'plan_grasp round trip, default part ({len(DEFAULT_PART)} vertices), '
               f'algorithm {args.algorithm}, {args.calls} calls after {args.warmup} warm-up'
               + (f', flood {args.flood:g} Hz of 200-vertex polygons ({sent[0]} sent)'
-                 if args.flood else ', no flood') + ':')
+                 if args.flood else ', no flood')
+              + ('' if args.executor else ', client spins per call') + ':')
         print('  service [ms]: ' + '  '.join(f'{k} {v:.3f}' for k, v in ros_q.items()))
         print('  core solve alone [ms]: ' + '  '.join(f'{k} {v:.3f}' for k, v in core_q.items()))
         print(f'  ROS overhead (median difference): {ros_q["median"] - core_q["median"]:.3f} ms; '
               f'ratio service/core {ros_q["median"] / core_q["median"]:.2f}')
+        if executor is not None:
+            executor.shutdown()
         node.destroy_node()
         return 0
     finally:

@@ -422,15 +422,20 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
         if found is not None:
             st['path'] = 'circular'
             return found
-        crossings = count_crossings(slabs)
-        impl = _predict_kernel(kernel, crossings)
-        budget = max(16 * n, int(crossings * _TRIPLES_PER_CROSSING[impl]))
-        if impl == 'compiled' and sys.modules.get(_KERNEL_MODULE) is None:
-            budget += _LOAD_TRIPLES   # the walk would first import numba and its kernel
-        # the ties at the least possible alpha_max (2 pi / 3): when the optimum is there the
-        # walk lists them too, for the tie-break (lattice-direction parts: about n^3 / 108)
-        budget += index.count_within(_MIN_ALPHA + _BAND_SLACK)
-        found = _shortcut(slabs, index, st, min(budget, _budget(n)))
+        total = index.count_within(pi - slabs.closure_eps)
+        if total <= 16 * n:
+            budget = total      # the first round lists them all: no need to price the walk
+        else:
+            crossings = count_crossings(slabs)
+            impl = _predict_kernel(kernel, crossings)
+            budget = max(16 * n, int(crossings * _TRIPLES_PER_CROSSING[impl]))
+            if impl == 'compiled' and sys.modules.get(_KERNEL_MODULE) is None:
+                budget += _LOAD_TRIPLES   # the walk would first import numba and its kernel
+            # the ties at the least possible alpha_max (2 pi / 3): when the optimum is there
+            # the walk lists them too, for the tie-break (lattice-direction parts: n^3 / 108)
+            budget += index.count_within(_MIN_ALPHA + _BAND_SLACK)
+            budget = min(budget, _budget(n))
+        found = _shortcut(slabs, index, st, budget, total=total)
         if found is not None:
             st['path'] = 'shortcut'
             return found
@@ -527,7 +532,7 @@ def _circular(slabs: Slabs, index: AngleIndex, st: dict[str, Any]) -> _Found | N
 
 
 def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
-              budget: int, prune: bool = True) -> _Found | None:
+              budget: int, prune: bool = True, total: int | None = None) -> _Found | None:
     """
     Best-first listing of triples by their normals; None if it cannot decide.
 
@@ -539,7 +544,8 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
     force-closure triples were tested (no grasp).  With ``prune``, the
     tie-break is a branch and bound on the radius (:class:`~.triples.BestTriples`,
     :func:`_add_round`); if that cannot prove its choice, the rounds are
-    listed again without it.
+    listed again without it.  ``total``: ``index.count_within(pi -
+    closure_eps)``, if the caller has it.
     """
     n = len(slabs.lo)
     top = pi - slabs.closure_eps
@@ -547,39 +553,42 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
     done = 0                  # triples within G_prev
     G_prev: float | None = None
     batch = 16 * n
+    if total is None:
+        total = index.count_within(top)
     while True:
         left = budget - best.examined
         want = done + min(batch, left)
-        total = index.count_within(top)
+        count = total
         if total <= want:
             G: float | None = top
         else:
             lo, hi = (G_prev if G_prev is not None else _MIN_ALPHA), top
-            if index.count_within(lo) > want:
+            count = index.count_within(lo) if G_prev is None else done
+            if count > want:
                 # only in the first round: the ties at 2 pi / 3 alone pass the aim; they are a
                 # round (listed in levels when large, within the budget)
                 G = lo if G_prev is None else None
             else:
                 for _ in range(_ROUND_STEPS):
                     mid = 0.5 * (lo + hi)
-                    count = index.count_within(mid)
-                    if count <= want:
-                        lo = mid
-                        if 2 * (count - done) >= want - done:
+                    c = index.count_within(mid)
+                    if c <= want:
+                        lo, count = mid, c
+                        if 2 * (c - done) >= want - done:
                             break       # within a factor 2 of the aim: a round's size
                     else:
                         hi = mid
                 G = lo
         if G is not None and (G_prev is None or G > G_prev):
-            if not _add_round(slabs, index, best, G, G_prev, done, budget):
+            if not _add_round(slabs, index, best, G, G_prev, done, count, budget):
                 return None     # the round would pass the budget: walk instead
             st['shortcut_triples'] = best.examined
             st['shortcut_tested'] = best.tested
-            done = index.count_within(G)
+            done = count
             G_prev = G
             if G >= top or (len(best.T) and best.best_rho - RHO_TIE > cos(G / 2) + 4 * RHO_TIE):
                 if not best.exact:
-                    return _shortcut(slabs, index, st, budget, prune=False)
+                    return _shortcut(slabs, index, st, budget, prune=False, total=total)
                 return best.result()
         elif batch >= left:
             return None     # no round fits in what is left of the budget: walk instead
@@ -587,7 +596,7 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
 
 
 def _add_round(slabs: Slabs, index: AngleIndex, best: BestTriples, G: float,
-               G_prev: float | None, c_prev: int, budget: int) -> bool:
+               G_prev: float | None, c_prev: int, c_G: int, budget: int) -> bool:
     """
     Hand one round's triples (``alpha_max`` in (G_prev, G]) to ``best``, widest sites first.
 
@@ -598,16 +607,20 @@ def _add_round(slabs: Slabs, index: AngleIndex, best: BestTriples, G: float,
     ``rho_con`` within RHO_TIE of the round's ceiling, :func:`_round_ceiling`),
     the triples with a site narrower than r cannot be the choice and are
     not listed (recorded with :meth:`~.triples.BestTriples.skip_all`).
-    Returns False, listing nothing more, when the next listing would take
-    ``best.examined`` past ``budget``.
+    ``c_prev`` and ``c_G`` are the counts within G_prev and G.  Returns False,
+    listing nothing more, when the next listing would take ``best.examined``
+    past ``budget``.
     """
     listed = 0      # triples of the round listed so far (those within the seen sites)
 
     def listing(sites: np.ndarray, seen: np.ndarray | None) -> bool:
         nonlocal listed
-        sub = index if len(sites) == n else AngleIndex(slabs.angles[sites])
-        c0 = sub.count_within(G_prev) if G_prev is not None else 0
-        count = sub.count_within(G) - c0
+        if len(sites) == n:
+            sub, count = index, c_G - c_prev
+        else:
+            sub = AngleIndex(slabs.angles[sites])
+            c0 = sub.count_within(G_prev) if G_prev is not None else 0
+            count = sub.count_within(G) - c0
         if best.examined + count - listed > budget:
             return False
         for T in sub.triples_within(G, exclude=G_prev):
@@ -620,7 +633,7 @@ def _add_round(slabs: Slabs, index: AngleIndex, best: BestTriples, G: float,
         return True
 
     n = index.n
-    if not best.prune or index.count_within(G) - c_prev < _LEVEL_MIN:
+    if not best.prune or c_G - c_prev < _LEVEL_MIN:
         return listing(np.arange(n), None)
     ceiling = _round_ceiling(index, G_prev, c_prev, G)
     h = slabs.half_width

@@ -32,7 +32,12 @@ Round-trip latency of the grasp3 node's plan_grasp service on the default part.
 Starts the installed node (``<venv>/lib/grasp3/grasp3_node``) as its own process, on a private
 DDS domain kept on this machine, calls ``plan_grasp`` with the embedded default part ``--calls``
 times (after ``--warmup`` calls), and prints the median (p50), p99, quartiles and extremes of
-the round-trip time, next to the time the core alone takes to solve the same polygon. With
+the round-trip time, next to the time the core alone takes to solve the same polygon and (without
+``--flood``) the round trip of an empty rclpy service with the same interface and client (the
+floor of the client, rclpy and DDS). ``--client`` picks how the client waits for a response:
+``once`` (``executor.spin_once`` until the future is done, the default), ``until``
+(``executor.spin_until_future_complete``, which adds 0-5 ms per call with rclpy 7.1.6 here) or
+``module`` (``rclpy.spin_until_future_complete(node, ...)``). With
 ``--flood HZ`` a thread publishes random 200-vertex polygons on the node's ``polygon`` topic at
 HZ meanwhile (the node plans the latest of them in one of its workers).
 
@@ -95,14 +100,58 @@ def flood(hz: float, stop: threading.Event, counter: list) -> None:
     node.destroy_node()
 
 
+#: An rclpy node answering PlanGrasp on ``grasp3_latency_echo`` at once, with an empty
+#: response (success true): the floor of the client, rclpy and DDS on this machine.
+ECHO_SERVER = """
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from grasp3.srv import PlanGrasp
+def answer(request, response):
+    response.success = True
+    return response
+rclpy.init()
+node = rclpy.create_node('grasp3_latency_echo')
+node.create_service(PlanGrasp, 'grasp3_latency_echo', answer)
+try:
+    rclpy.spin(node)
+except (KeyboardInterrupt, ExternalShutdownException):
+    pass
+"""
+
+
+def timed_calls(node, executor, client, request, args):
+    """Call ``client`` warmup + calls times, the client waiting as ``args.client`` says; ms."""
+    samples = []
+    for i in range(args.warmup + args.calls):
+        start = time.perf_counter()
+        future = client.call_async(request)
+        if args.client == 'once':
+            while not future.done() and time.perf_counter() - start < 30:
+                executor.spin_once(timeout_sec=1.0)
+        elif args.client == 'until':
+            executor.spin_until_future_complete(future, timeout_sec=30)
+        else:
+            executor.remove_node(node)
+            rclpy.spin_until_future_complete(node, future, timeout_sec=30)
+            executor.add_node(node)
+        elapsed = time.perf_counter() - start
+        if not future.done() or not future.result().success:
+            print('ros_latency: error: a call failed', file=sys.stderr)
+            return None
+        if i >= args.warmup:
+            samples.append(elapsed * 1e3)
+    return samples
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('--calls', type=int, default=100)
     parser.add_argument('--warmup', type=int, default=5)
     parser.add_argument('--algorithm', choices=ALGORITHMS, default='sweep')
-    parser.add_argument('--no-executor', dest='executor', action='store_false',
-                        help="spin with rclpy.spin_until_future_complete(node, ...) per call "
-                             'instead of one SingleThreadedExecutor')
+    parser.add_argument('--client', choices=('once', 'until', 'module'), default='once',
+                        help='how the client waits for each response: spin_once until the '
+                             'future is done (default), executor.spin_until_future_complete, '
+                             'or rclpy.spin_until_future_complete(node, ...) (see docs/ros.md)')
     parser.add_argument('--flood', type=float, default=0.0,
                         help='also publish 200-vertex polygons on polygon at this rate [Hz]')
     args = parser.parse_args(argv)
@@ -119,31 +168,29 @@ def main(argv=None) -> int:
             print('ros_latency: error: no plan_grasp service within 30 s', file=sys.stderr)
             return 1
         request = PlanGrasp.Request(polygon=polygon_msg_from_points(DEFAULT_PART, 'part'))
-        samples = []
         stop, sent = threading.Event(), [0]
         flooder = None
         if args.flood > 0:
             flooder = threading.Thread(target=flood, args=(args.flood, stop, sent))
             flooder.start()
             time.sleep(2.0)     # discovery, and the flood under way
-        # one executor for all calls, as a client node that spins would have (rclpy's
-        # module-level spin_until_future_complete adds and removes the node on each call)
-        executor = SingleThreadedExecutor() if args.executor else None
-        if executor is not None:
-            executor.add_node(node)
-        for i in range(args.warmup + args.calls):
-            start = time.perf_counter()
-            future = client.call_async(request)
-            if executor is not None:
-                executor.spin_until_future_complete(future, timeout_sec=30)
+        # one executor for all calls, as a client node that spins would have
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        samples = timed_calls(node, executor, client, request, args)
+        if samples is None:
+            return 1
+        echo_client = node.create_client(PlanGrasp, 'grasp3_latency_echo')
+        echo = None
+        if not args.flood:
+            echo = subprocess.Popen([sys.executable, '-c', ECHO_SERVER],
+                                    stdin=subprocess.DEVNULL)
+            if echo_client.wait_for_service(timeout_sec=30):
+                echo_samples = timed_calls(node, executor, echo_client, request, args)
             else:
-                rclpy.spin_until_future_complete(node, future, timeout_sec=30)
-            elapsed = time.perf_counter() - start
-            if not future.done() or not future.result().success:
-                print('ros_latency: error: a call failed', file=sys.stderr)
-                return 1
-            if i >= args.warmup:
-                samples.append(elapsed * 1e3)
+                echo_samples = None
+            echo.send_signal(signal.SIGINT)
+            echo.wait(15)
         stop.set()
         if flooder is not None:
             flooder.join()
@@ -157,13 +204,18 @@ def main(argv=None) -> int:
               f'algorithm {args.algorithm}, {args.calls} calls after {args.warmup} warm-up'
               + (f', flood {args.flood:g} Hz of 200-vertex polygons ({sent[0]} sent)'
                  if args.flood else ', no flood')
-              + ('' if args.executor else ', client spins per call') + ':')
+              + f', client waits with {args.client}:')
         print('  service [ms]: ' + '  '.join(f'{k} {v:.3f}' for k, v in ros_q.items()))
         print('  core solve alone [ms]: ' + '  '.join(f'{k} {v:.3f}' for k, v in core_q.items()))
         print(f'  ROS overhead (median difference): {ros_q["median"] - core_q["median"]:.3f} ms; '
               f'ratio service/core {ros_q["median"] / core_q["median"]:.2f}')
-        if executor is not None:
-            executor.shutdown()
+        if echo is not None and echo_samples:
+            echo_q = quantiles(echo_samples)
+            print('  empty echo service, same client [ms]: '
+                  + '  '.join(f'{k} {v:.3f}' for k, v in echo_q.items()))
+            print(f'  grasp3 node beyond the empty service (median difference): '
+                  f'{ros_q["median"] - echo_q["median"]:.3f} ms')
+        executor.shutdown()
         node.destroy_node()
         return 0
     finally:

@@ -102,8 +102,10 @@ _LOAD_TRIPLES = 900_000
 #: Rounds of the shortcut with at least this many triples are listed in levels of sites
 #: (:func:`_add_round`); a search step: results do not depend on it.
 _LEVEL_MIN = 1 << 16
-#: Bisection steps for a round's ``rho_con`` ceiling (the bound within about 2**-50 rad).
+#: Bisection for a round's ``rho_con`` ceiling: at most this many steps, and it stops once the
+#: bracket is this narrow (radians; the ceiling then overshoots by at most RHO_TIE / 16).
 _CEILING_STEPS = 50
+_CEILING_WIDTH = RHO_TIE / 8
 #: Bisection steps for a round's bound (within about 1e-6 rad: a level of many tied
 #: triples makes the count jump, and a round then ends just below it).  A search step.
 _ROUND_STEPS = 20
@@ -674,7 +676,7 @@ def _round_ceiling(index: AngleIndex, G_prev: float | None, c_prev: int, G: floa
     b = G
     for _ in range(_CEILING_STEPS):
         m = 0.5 * (a + b)
-        if m <= a or m >= b:
+        if m <= a or m >= b or b - a <= _CEILING_WIDTH:
             break
         if index.count_within(m) == c_prev:
             a = m

@@ -152,29 +152,32 @@ class AngleIndex:
         if exclude is not None:
             e_lo, e_hi, e_s, e_t = self._windows(exclude)
         for p, q, r0, r1 in self._pair_blocks(G):
-            if exclude is not None:
+            if exclude is None:
+                start, cnt = r0, r1 - r0
+            else:
+                # the thirds also listed for exclude are [x0, x1) (empty when q is outside
+                # its window); the fresh ones, [r0, x0) and [x1, r1), as two segments per pair
                 inside = (q >= e_lo[p]) & (q < e_hi[p])
                 x0 = np.maximum(q + 1, e_s[p])
                 x1 = np.where(inside, np.maximum(e_t[q], x0), x0)
-            cnt = r1 - r0
+                end1 = np.minimum(r1, x0)
+                start2 = np.maximum(np.maximum(r0, x1), end1)
+                p, q = np.repeat(p, 2), np.repeat(q, 2)
+                start = np.column_stack((r0, start2)).ravel()
+                cnt = np.column_stack((end1 - r0, r1 - start2)).ravel()
             keep = cnt > 0
-            p, q, r0, cnt = p[keep], q[keep], r0[keep], cnt[keep]
-            if exclude is not None:
-                x0, x1 = x0[keep], x1[keep]
+            p, q, start, cnt = p[keep], q[keep], start[keep], cnt[keep]
             bounds = np.cumsum(cnt)
-            start = 0
-            while start < len(p):
-                stop = int(np.searchsorted(bounds, bounds[start] - cnt[start] + _CHUNK, 'right'))
-                stop = max(stop, start + 1)
-                c = cnt[start:stop]
-                rep = np.repeat(np.arange(start, stop), c)
-                rr = r0[rep] + (np.arange(rep.size) - np.repeat(np.cumsum(c) - c, c))
-                if exclude is not None:
-                    fresh = (rr < x0[rep]) | (rr >= x1[rep])
-                    rep, rr = rep[fresh], rr[fresh]
+            first = 0
+            while first < len(p):
+                stop = int(np.searchsorted(bounds, bounds[first] - cnt[first] + _CHUNK, 'right'))
+                stop = max(stop, first + 1)
+                c = cnt[first:stop]
+                rep = np.repeat(np.arange(first, stop), c)
+                rr = start[rep] + (np.arange(rep.size) - np.repeat(np.cumsum(c) - c, c))
                 if rep.size:
                     yield np.sort(self.order[np.column_stack((p[rep], q[rep], rr))], axis=1)
-                start = stop
+                first = stop
 
 
 def feasible_triples(slabs: Slabs,

@@ -238,3 +238,22 @@ def test_the_vectorised_crossing_count_equals_the_lines(family):
         assert sweep.count_crossings(S) == sweep._Lines(S).crossings()
     sites = replace(S, hi=S.lo.copy())          # point sites only: one line each
     assert sweep.count_crossings(sites) == sweep._Lines(sites).crossings()
+
+
+def test_a_round_lists_exactly_the_triples_within_its_bound_not_within_the_last():
+    """triples_within(G, exclude=E) is the listing within G minus the listing within E."""
+    rng = np.random.default_rng(11)
+    for it in range(300):
+        n = int(rng.integers(3, 50))
+        step = int(rng.choice([1, 15, 20, 60]))
+        A = (rng.choice(np.arange(0, 360, step), n) * math.pi / 180 if it % 2
+             else rng.uniform(0, 2 * math.pi, n))
+        index = AngleIndex(A)
+        E, G = sorted(rng.uniform(2 * math.pi / 3 - 0.05, math.pi, 2))
+        if it % 5 == 0:
+            E = 2 * math.pi / 3
+        listed = {t for T in index.triples_within(G) for t in map(tuple, T.tolist())}
+        before = {t for T in index.triples_within(E) for t in map(tuple, T.tolist())}
+        fresh = [t for T in index.triples_within(G, exclude=E) for t in map(tuple, T.tolist())]
+        assert len(fresh) == len(set(fresh)) and set(fresh) == listed - before
+        assert len(fresh) == index.count_within(G) - index.count_within(E)

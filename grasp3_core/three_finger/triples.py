@@ -308,13 +308,13 @@ class BestTriples:
             return np.ones(len(rho), dtype=bool)
         keep = rho >= self.rho.max() - RHO_TIE
         o = np.argsort(-self.R, kind='stable')
+        Rs = self.R[o]
         lead = np.maximum.accumulate(self.rho[o])
-        beat = np.searchsorted(-self.R[o], -cap, 'left')     # kept triples of radius > cap
+        beat = np.searchsorted(-Rs, -cap, 'left')     # kept triples of radius > cap
         dom = np.where(beat > 0, lead[np.maximum(beat - 1, 0)], -np.inf)
         # a kept triple of radius equal to the bound beats the candidates after it
         # lexicographically (the candidate's radius is at most its bound)
-        Rs = self.R[o]
-        at = np.minimum(np.searchsorted(-Rs, -cap, 'left'), len(Rs) - 1)
+        at = np.minimum(beat, len(Rs) - 1)
         hit = np.bincount(at[Rs[at] == cap], minlength=len(Rs)) > 0   # (no np.isin: it
         for s in o[hit]:                                              # imports numpy.ma)
             e = np.flatnonzero(cap == self.R[s])

@@ -625,12 +625,14 @@ def _add_round(slabs: Slabs, index: AngleIndex, best: BestTriples, G: float,
             count = sub.count_within(G) - c0
         if best.examined + count - listed > budget:
             return False
-        for T in sub.triples_within(G, exclude=G_prev):
+        for T, alpha in sub.triples_and_alpha_within(G, exclude=G_prev):
+            assert alpha is not None
             T = sites[T]
             if seen is not None:
-                T = T[~seen[T].all(axis=1)]
+                new = ~seen[T].all(axis=1)
+                T, alpha = T[new], alpha[new]
             if len(T):
-                best.add(slabs, T)
+                best.add(slabs, T, alpha)
         listed = count
         return True
 

@@ -73,6 +73,10 @@ class AngleIndex:
         self.order = np.argsort(angles, kind='stable')
         self.sorted = angles[self.order]
         self.n = len(angles)
+        # angles in [0, 2 pi) (as Slabs has them): a listed triple's alpha_max can be read
+        # off its sorted positions, the reference's arithmetic on the same values
+        self._in_range = bool(self.n == 0 or (self.sorted[0] >= 0
+                                              and self.sorted[-1] < TWO_PI))
 
     def _windows(self, G: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """
@@ -149,6 +153,20 @@ class AngleIndex:
         left out (the same index arithmetic decides both lists, so successive
         bounds never repeat a triple).
         """
+        for T, _ in self.triples_and_alpha_within(G, exclude, alpha=False):
+            yield T
+
+    def triples_and_alpha_within(
+            self, G: float, exclude: float | None = None,
+            alpha: bool = True) -> Iterator[tuple[np.ndarray, np.ndarray | None]]:
+        """
+        :meth:`triples_within`, each chunk with its triples' ``alpha_max``.
+
+        Bit for bit :func:`~grasp3_core.geometry.metrics.alpha_max_of_angles`
+        of the triple's angles: the three sorted positions hold the sorted
+        values, so the gaps are the same differences (read off directly when
+        the angles lie in [0, 2 pi), else through that function).
+        """
         if exclude is not None:
             e_lo, e_hi, e_s, e_t = self._windows(exclude)
         for p, q, r0, r1 in self._pair_blocks(G):
@@ -175,9 +193,20 @@ class AngleIndex:
                 c = cnt[first:stop]
                 rep = np.repeat(np.arange(first, stop), c)
                 rr = start[rep] + (np.arange(rep.size) - np.repeat(np.cumsum(c) - c, c))
-                if rep.size:
-                    yield np.sort(self.order[np.column_stack((p[rep], q[rep], rr))], axis=1)
                 first = stop
+                if not rep.size:
+                    continue
+                pp, qq = p[rep], q[rep]
+                T = np.sort(self.order[np.column_stack((pp, qq, rr))], axis=1)
+                gaps = None
+                if alpha:
+                    A = self.sorted
+                    if self._in_range:
+                        lo, mid, hi = A[pp], A[qq], A[rr]
+                        gaps = np.maximum(np.maximum(mid - lo, hi - mid), TWO_PI - (hi - lo))
+                    else:
+                        gaps = alpha_max_of_angles(A[pp], A[qq], A[rr])
+                yield T, gaps
 
 
 def feasible_triples(slabs: Slabs,
@@ -257,13 +286,21 @@ class BestTriples:
         self._tie_rho = np.zeros(0)
         self._tie_dom = np.zeros(0)
 
-    def add(self, slabs: Slabs, T: np.ndarray) -> None:
-        """Test the triples T (ascending indices) and keep the candidates among them."""
+    def add(self, slabs: Slabs, T: np.ndarray, alpha: np.ndarray | None = None) -> None:
+        """
+        Test the triples T (ascending indices) and keep the candidates among them.
+
+        ``alpha``: their ``alpha_max`` if the caller has it (bit for bit
+        :func:`~grasp3_core.geometry.metrics.alpha_max_of_angles`).
+        """
         self.examined += len(T)
-        alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
-                                    slabs.angles[T[:, 2]])
+        if alpha is None:
+            alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
+                                        slabs.angles[T[:, 2]])
         ok = alpha < np.pi - slabs.closure_eps
-        T, rho = T[ok], np.cos(alpha[ok] / 2)
+        if not ok.all():
+            T, alpha = T[ok], alpha[ok]
+        rho = np.cos(alpha / 2)
         if not self.prune:
             self._test(slabs, T, rho)
             return
@@ -271,7 +308,8 @@ class BestTriples:
         k = _PROBE
         while len(T):
             keep = self._undominated(T, rho, cap)
-            T, rho, cap = T[keep], rho[keep], cap[keep]
+            if not keep.all():
+                T, rho, cap = T[keep], rho[keep], cap[keep]
             if len(T) <= 2 * k:
                 self._test(slabs, T, rho)
                 return

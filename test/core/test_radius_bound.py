@@ -257,3 +257,18 @@ def test_a_round_lists_exactly_the_triples_within_its_bound_not_within_the_last(
         fresh = [t for T in index.triples_within(G, exclude=E) for t in map(tuple, T.tolist())]
         assert len(fresh) == len(set(fresh)) and set(fresh) == listed - before
         assert len(fresh) == index.count_within(G) - index.count_within(E)
+
+
+def test_the_listing_gives_each_triple_the_reference_alpha_max_bit_for_bit():
+    rng = np.random.default_rng(12)
+    for it in range(200):
+        n = int(rng.integers(3, 40))
+        A = (rng.choice(np.arange(0, 360, 20), n) * math.pi / 180 if it % 2
+             else rng.uniform(0, 2 * math.pi, n))
+        index = AngleIndex(A)
+        if it % 7 == 0:
+            index._in_range = False         # the path for angles outside [0, 2 pi)
+        G = float(rng.uniform(2 * math.pi / 3, math.pi))
+        for T, alpha in index.triples_and_alpha_within(G):
+            want = alpha_max_of_angles(A[T[:, 0]], A[T[:, 1]], A[T[:, 2]])
+            assert np.array_equal(alpha, want)

@@ -539,7 +539,8 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
     Best-first listing of triples by their normals; None if it cannot decide.
 
     Rounds of growing bounds G_1 < G_2 < ...: round k tests the triples with
-    ``alpha_max`` in (G_{k-1}, G_k] (counted first, in O(n log n), so a round
+    ``alpha_max`` in (G_{k-1}, G_k] (aimed at 16 n triples first, twice as many
+    each round after; counted first, in O(n log n), so a round
     that would pass ``budget`` triples is not started; no triple is tested
     twice).  It ends when a feasible triple is found whose ``rho_con`` beats
     every untested triple by more than the tie tolerance, or when all
@@ -594,7 +595,7 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
                 return best.result()
         elif batch >= left:
             return None     # no round fits in what is left of the budget: walk instead
-        batch *= 8
+        batch *= 2
 
 
 def _add_round(slabs: Slabs, index: AngleIndex, best: BestTriples, G: float,

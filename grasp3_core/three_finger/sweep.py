@@ -103,7 +103,8 @@ _LOAD_TRIPLES = 900_000
 #: (:func:`_add_round`); a search step: results do not depend on it.
 _LEVEL_MIN = 1 << 16
 #: Bisection for a round's ``rho_con`` ceiling: at most this many steps, and it stops once the
-#: bracket is this narrow (radians; the ceiling then overshoots by at most RHO_TIE / 16).
+#: bracket is this narrow (radians; the bisection then adds at most RHO_TIE / 16 to the
+#: ceiling's slack, besides the listing's ANGLE_EPS).  A search step: results do not depend on it.
 _CEILING_STEPS = 50
 _CEILING_WIDTH = RHO_TIE / 8
 #: Bisection steps for a round's bound (within about 1e-6 rad: a level of many tied

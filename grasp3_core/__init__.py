@@ -39,8 +39,9 @@ maximising the residual radius ``rho_con = cos(alpha_max / 2)``.
 False
 """
 
-from typing import Any, TYPE_CHECKING
+from typing import TYPE_CHECKING
 
+from ._lazy import lazy_names
 from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidGripperError,
                      InvalidKeepOutError, InvalidParameterError, InvalidPolygonError,
                      MalformedVerticesError, NonFiniteCoordinateError, NonPlanarError,
@@ -75,20 +76,8 @@ _LAZY = {
 }
 
 
-def __getattr__(name: str) -> Any:
-    """Import an optional planner's public name on first use (PEP 562)."""
-    package = _LAZY.get(name)
-    if package is None:
-        raise AttributeError(f'module {__name__!r} has no attribute {name!r}')
-    import importlib
-    value = getattr(importlib.import_module(f'.{package}', __name__), name)
-    globals()[name] = value     # later lookups skip this function
-    return value
-
-
-def __dir__() -> list[str]:
-    """List the module's names, the not yet imported optional ones included."""
-    return sorted(set(globals()) | set(_LAZY))
+# Import an optional planner's public name on first use (PEP 562).
+__getattr__, __dir__ = lazy_names(__name__, _LAZY, globals())
 
 
 __all__ = [

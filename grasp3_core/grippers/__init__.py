@@ -36,9 +36,10 @@ the JSON and the comparison with three fingers: ``docs/grippers.md``.
 
 from __future__ import annotations
 
-from typing import Any, TYPE_CHECKING
+from typing import TYPE_CHECKING
 
 from .options import check_gripper_options, DEFAULT_GRIPPER_MU, GripperOptions, HANDS
+from .._lazy import lazy_names
 
 if TYPE_CHECKING:  # the planner and its results load on first use (PEP 562 __getattr__)
     from .planner import plan_gripper
@@ -49,20 +50,8 @@ if TYPE_CHECKING:  # the planner and its results load on first use (PEP 562 __ge
 _LAZY = {'plan_gripper': 'planner', 'GripperGrasp': 'results', 'GripperPlan': 'results'}
 
 
-def __getattr__(name: str) -> Any:
-    """Import the planner's public names on first use (PEP 562)."""
-    module = _LAZY.get(name)
-    if module is None:
-        raise AttributeError(f'module {__name__!r} has no attribute {name!r}')
-    import importlib
-    value = getattr(importlib.import_module(f'.{module}', __name__), name)
-    globals()[name] = value     # later lookups skip this function
-    return value
-
-
-def __dir__() -> list[str]:
-    """List the module's names, the not yet imported ones included."""
-    return sorted(set(globals()) | set(_LAZY))
+# Import the planner's public names on first use (PEP 562).
+__getattr__, __dir__ = lazy_names(__name__, _LAZY, globals())
 
 
 __all__ = ['DEFAULT_GRIPPER_MU', 'GripperGrasp', 'GripperOptions', 'GripperPlan', 'HANDS',

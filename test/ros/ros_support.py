@@ -265,6 +265,27 @@ def call(node, client, request, timeout: float = 20.0, executor=None):
     return future.result()
 
 
+def published_markers(node, topic: str, send, ns: str, timeout: float = 15.0):
+    """
+    Subscribe to the latched marker topic, ``send()`` a request, wait for a marker of ``ns``.
+
+    Returns ``(response, markers)``: ``send()``'s result and the markers of the last
+    MarkerArray received (empty if none with ``ns`` came within ``timeout``).
+    """
+    from grasp3_ros.node import LATCHED_QOS
+    from visualization_msgs.msg import MarkerArray
+    got: list = []
+    sub = node.create_subscription(MarkerArray, topic, got.append, LATCHED_QOS)
+    try:
+        response = send()
+        if response.success:
+            spin_until(node, lambda: any(m.ns == ns for a in got for m in a.markers),
+                       timeout=timeout)
+    finally:
+        node.destroy_subscription(sub)
+    return response, (list(got[-1].markers) if got else [])
+
+
 def plan_client(node, grasp3):
     from grasp3.srv import PlanGrasp
     return node.create_client(PlanGrasp, grasp3.name('plan_grasp'))

@@ -36,11 +36,10 @@ plane, and bad requests, long plans and infeasible candidates are answered, neve
 
 from geometry_msgs.msg import Point, Point32, Polygon
 from grasp3_core import FingerOptions, plan_fingers
-from grasp3_ros.node import LATCHED_QOS
 import numpy as np
 import pytest
-from ros_support import call, matrix_of_quaternion, NodeProcess, set_parameter, spin_until
-from visualization_msgs.msg import MarkerArray
+from ros_support import (call, matrix_of_quaternion, NodeProcess, published_markers,
+                         set_parameter, spin_until)
 
 L_SHAPE = np.array([[0, 0], [0.2, 0], [0.2, 0.1], [0.1, 0.1], [0.1, 0.2], [0, 0.2]])
 
@@ -154,17 +153,11 @@ def test_zero_fields_take_the_fingers_parameters(client_node, client, grasp3_nod
 
 
 def test_publish_sends_the_finger_markers(client_node, client, grasp3_node):
-    got = []
-    sub = client_node.create_subscription(MarkerArray, grasp3_node.name('grasp_markers'),
-                                          got.append, LATCHED_QOS)
-    try:
-        r = call(client_node, client, _request(L_SHAPE, m=4, spacing=0.05, publish=True))
-        assert r.success, r.message
-        assert spin_until(client_node, lambda: any(
-            m.ns == 'finger_contacts' for a in got for m in a.markers), timeout=15)
-    finally:
-        client_node.destroy_subscription(sub)
-    markers = list(got[-1].markers)
+    r, markers = published_markers(
+        client_node, grasp3_node.name('grasp_markers'),
+        lambda: call(client_node, client, _request(L_SHAPE, m=4, spacing=0.05, publish=True)),
+        'finger_contacts')
+    assert r.success, r.message
     assert [m.ns for m in markers] == ['', 'polygon', 'finger_candidates'] + [
         'finger_contacts'] * 4 + ['text']
     assert all(m.header.frame_id == 'part' for m in markers)

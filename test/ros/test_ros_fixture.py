@@ -29,11 +29,9 @@
 """The plan_fixture service, against the node running as its own process: equals the core."""
 
 from grasp3_core import FixtureOptions, plan_fixture
-from grasp3_ros.node import LATCHED_QOS
 import numpy as np
 import pytest
-from ros_support import call, set_parameter, spin_until
-from visualization_msgs.msg import MarkerArray
+from ros_support import call, published_markers, set_parameter
 
 RECT = [[0.2, 0.1], [0.3, 0.1], [0.3, 0.15], [0.2, 0.15]]
 TINY = [[0, 0], [0.006, 0], [0.002, 0.005]]
@@ -99,18 +97,12 @@ def test_zero_fields_take_the_fixture_parameters(client_node, client, grasp3_nod
 
 
 def test_publish_sends_the_fixture_markers(client_node, client, grasp3_node):
-    got = []
-    sub = client_node.create_subscription(MarkerArray, grasp3_node.name('grasp_markers'),
-                                          got.append, LATCHED_QOS)
-    try:
-        response = call(client_node, client, _request(RECT, plate_width=6, plate_height=3,
-                                                      publish=True))
-        assert response.success, response.message
-        assert spin_until(client_node, lambda: any(
-            m.ns == 'fixture_pins' for a in got for m in a.markers), timeout=15)
-    finally:
-        client_node.destroy_subscription(sub)
-    markers = list(got[-1].markers)
+    response, markers = published_markers(
+        client_node, grasp3_node.name('grasp_markers'),
+        lambda: call(client_node, client, _request(RECT, plate_width=6, plate_height=3,
+                                                   publish=True)),
+        'fixture_pins')
+    assert response.success, response.message
     assert [m.ns for m in markers] == ['', 'fixture_holes'] + ['fixture_pins'] * 3 + [
         'fixture_clamp'] * 2 + ['fixture_part'] + ['fixture_normals'] * 4 + ['text']
     assert all(m.header.frame_id == 'plate' for m in markers) and len(markers[1].points) == 18

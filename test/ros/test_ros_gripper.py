@@ -44,12 +44,11 @@ from grasp3_core import GripperOptions, plan_gripper
 from grasp3_ros.conversions import planar_polygon_from_msg, polygon_msg_from_points
 from grasp3_ros.gripper_conversions import gripper_in_space
 from grasp3_ros.markers import gripper_markers, GRIPPER_NAMESPACES
-from grasp3_ros.node import LATCHED_QOS
 import numpy as np
 import pytest
-from ros_support import (call, matrix_of_quaternion, NodeProcess, require_ros2_tools,
-                         ros2_environment, set_parameter, spin_until)
-from visualization_msgs.msg import Marker, MarkerArray
+from ros_support import (call, matrix_of_quaternion, NodeProcess, published_markers,
+                         require_ros2_tools, ros2_environment, set_parameter, spin_until)
+from visualization_msgs.msg import Marker
 
 #: A pentagon (metres): its optima are unique, found in ~0.2 s (parallel) and ~0.1 s.
 PENT = [[0.0, 0.0], [0.05, 0.004], [0.06, 0.04], [0.025, 0.06], [-0.01, 0.035]]
@@ -323,17 +322,10 @@ def test_gripper_parameters_are_the_defaults_and_are_checked(client_node, client
 
 
 def test_publish_sends_the_gripper_markers(client_node, client, grasp3_node):
-    got = []
-    sub = client_node.create_subscription(MarkerArray, grasp3_node.name('grasp_markers'),
-                                          got.append, LATCHED_QOS)
-    try:
-        response = ask(client_node, client, PENT, hand='three-jaw', publish=True)
-        assert response.success
-        assert spin_until(client_node, lambda: any(
-            m.ns == 'gripper_tips' for a in got for m in a.markers), timeout=15)
-    finally:
-        client_node.destroy_subscription(sub)
-    markers = list(got[-1].markers)
+    response, markers = published_markers(
+        client_node, grasp3_node.name('grasp_markers'),
+        lambda: ask(client_node, client, PENT, hand='three-jaw', publish=True), 'gripper_tips')
+    assert response.success
     assert markers[0].action == Marker.DELETEALL
     assert [m.ns for m in markers[1:]] == ['polygon'] + ['gripper_tips'] * 3 + [
         'gripper_open'] * 3 + ['gripper_approach'] + ['gripper_axes'] * 3 + ['text']

@@ -272,3 +272,19 @@ def test_the_listing_gives_each_triple_the_reference_alpha_max_bit_for_bit():
         for T, alpha in index.triples_and_alpha_within(G):
             want = alpha_max_of_angles(A[T[:, 0]], A[T[:, 1]], A[T[:, 2]])
             assert np.array_equal(alpha, want)
+
+
+@pytest.mark.parametrize('budget', [2_000, 20_000, 200_000])
+def test_the_levels_never_list_past_the_shortcut_budget(budget):
+    """The 120-degree ties as a first round, in levels: at most ``budget`` triples, then walk."""
+    S = validate_polygon(pg.lattice_strip(300), max_vertices=5000).slabs()
+    st: dict = {}
+    found = sweep._shortcut(S, AngleIndex(S.angles), st, budget)
+    assert st.get('shortcut_triples', 0) <= budget
+    rho_b, T_b, _ = brute_optimal_triples(S)
+    if found is None:
+        rho, T, _ = sweep.sweep_optimal_triples(S, shortcut=False)
+        assert abs(rho - rho_b) <= 1e-9
+    else:
+        assert tuple(found[1][0]) == tuple(T_b[0])
+    assert (found is None) == (budget < 3_877)      # the levels list 3,877 of 208,088 ties

@@ -59,7 +59,7 @@ import numpy.typing as npt
 from .._arrays import BoolArray, FloatArray, IntArray
 from .._values import FrozenArrays
 from ..tolerances import (CENTER_GROW, CENTER_SLACK, CLOSURE_NOISE_FACTOR, FORCE_CLOSURE_EPS,
-                          SLAB_TOL)
+                          QUICK_CROSS_MIN, SLAB_TOL)
 
 __all__ = [
     'TWO_PI',
@@ -72,6 +72,9 @@ __all__ = [
     'inner_normals',
     'normal_angles',
     'slab_chebyshev_radius',
+    'PairCorners',
+    'pair_corners',
+    'misses_corners',
     'slab_chebyshev_center',
     'slab_triple_fit',
     'feet_on_edges',
@@ -284,6 +287,77 @@ def slab_triple_fit(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike,
     radius: FloatArray = np.minimum(r, cap)
     feasible: BoolArray = np.where(points_only, concurrent, radius > SLAB_TOL)
     return SlabFit(radius=radius, feasible=feasible)
+
+
+class PairCorners(NamedTuple):
+    """
+    Two opposite corners of ``slab(i) ∩ slab(j)`` (see :func:`pair_corners`).
+
+    Attributes
+    ----------
+    lo, hi : (m, 2) float arrays
+        The points with ``u_i·x = lo_i, u_j·x = lo_j`` and ``u_i·x = hi_i, u_j·x = hi_j``.
+    sharp : bool array
+        The corners may be used to drop triples: the edge directions are at
+        least QUICK_CROSS_MIN from parallel (so both corners are well
+        conditioned), and not both sites are points.
+
+    """
+
+    lo: FloatArray
+    hi: FloatArray
+    sharp: BoolArray
+
+    def repeat(self, counts: IntArray, rows: slice = slice(None)) -> PairCorners:
+        """Take the given rows, row t repeated ``counts[t]`` times (one row per third site)."""
+        return PairCorners(lo=np.repeat(self.lo[rows], counts, axis=0),
+                           hi=np.repeat(self.hi[rows], counts, axis=0),
+                           sharp=np.repeat(self.sharp[rows], counts))
+
+
+def pair_corners(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike) -> PairCorners:
+    """
+    Return the corners of ``slab(i) ∩ slab(j)`` that a third slab must straddle.
+
+    Vectorised over index arrays.  If the normals of i, j and a third site k
+    are in counter-clockwise order with every gap in (0, pi) (a force-closure
+    triple listed by its sorted normals), then ``u_k = a u_i + b u_j`` with
+    ``a, b < 0``, so over the parallelogram ``u_k·x`` is smallest at the
+    ``hi`` corner and largest at the ``lo`` corner: slab k meets it iff
+    ``u_k·hi < hi_k`` and ``u_k·lo > lo_k`` (see :func:`misses_corners`).
+    """
+    ia, ja = np.asarray(i), np.asarray(j)
+    ux, uy = slabs.u[:, 0], slabs.u[:, 1]
+    xi, yi, xj, yj = ux[ia], uy[ia], ux[ja], uy[ja]
+    det = xi * yj - yi * xj
+    wide = (slabs.hi[ia] > slabs.lo[ia]) | (slabs.hi[ja] > slabs.lo[ja])
+    sharp = (np.abs(det) >= QUICK_CROSS_MIN) & wide
+    d = np.where(sharp, det, 1.0)
+
+    def corner(bi: FloatArray, bj: FloatArray) -> FloatArray:
+        return np.column_stack(((bi * yj - bj * yi) / d, (bj * xi - bi * xj) / d))
+
+    lo, hi = slabs.lo, slabs.hi
+    return PairCorners(lo=corner(lo[ia], lo[ja]), hi=corner(hi[ia], hi[ja]), sharp=sharp)
+
+
+def misses_corners(slabs: Slabs, corners: PairCorners, k: npt.ArrayLike) -> BoolArray:
+    """
+    Whether slab k surely misses its pair's parallelogram (elementwise).
+
+    ``corners`` from :func:`pair_corners` of the pairs (i, j), one row per
+    k; the normals of i, j, k counter-clockwise, every gap in (0, pi).  True
+    only for a sharp pair when k misses by more than SLAB_TOL: then
+    :func:`slab_triple_fit` finds the triple infeasible (its radius and
+    this test both err by less than 1e-12 local units on well-conditioned
+    pairs; ``docs/sweep.md``, "Corner test").
+    """
+    ka = np.asarray(k)
+    ux, uy = slabs.u[ka, 0], slabs.u[ka, 1]
+    above = ux * corners.hi[:, 0] + uy * corners.hi[:, 1] - slabs.hi[ka] > SLAB_TOL
+    below = slabs.lo[ka] - (ux * corners.lo[:, 0] + uy * corners.lo[:, 1]) > SLAB_TOL
+    out: BoolArray = corners.sharp & (above | below)
+    return out
 
 
 def slab_chebyshev_radius(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike,

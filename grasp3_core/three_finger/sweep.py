@@ -620,21 +620,24 @@ def _add_round(slabs: Slabs, index: AngleIndex, best: BestTriples, G: float,
     def listing(sites: np.ndarray, seen: np.ndarray | None) -> bool:
         nonlocal listed
         if len(sites) == n:
-            sub, count = index, c_G - c_prev
+            sub, count, local = index, c_G - c_prev, slabs
         else:
             sub = AngleIndex(slabs.angles[sites])
+            local = slabs.subset(sites)
             c0 = sub.count_within(G_prev) if G_prev is not None else 0
             count = sub.count_within(G) - c0
         if best.examined + count - listed > budget:
             return False
-        for T, alpha in sub.triples_and_alpha_within(G, exclude=G_prev):
+        for T, alpha in sub.triples_and_alpha_within(G, exclude=G_prev, slabs=local):
             assert alpha is not None
             T = sites[T]
             if seen is not None:
                 new = ~seen[T].all(axis=1)
                 T, alpha = T[new], alpha[new]
             if len(T):
-                best.add(slabs, T, alpha)
+                best.add(slabs, T, alpha, listed=0)
+        # the budget counts the round's fresh triples as listed, before the corner test
+        best.examined += count - listed
         listed = count
         return True
 

@@ -46,7 +46,8 @@ from typing import Iterable, Iterator
 import numpy as np
 
 from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
-from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
+from ..geometry.slabs import (misses_corners, pair_corners, slab_chebyshev_radius, SLAB_TOL,
+                              Slabs, TWO_PI)
 from ..tolerances import ANGLE_EPS
 
 __all__ = ['AngleIndex', 'BestTriples', 'best_feasible', 'best_feasible_within',
@@ -157,8 +158,8 @@ class AngleIndex:
             yield T
 
     def triples_and_alpha_within(
-            self, G: float, exclude: float | None = None,
-            alpha: bool = True) -> Iterator[tuple[np.ndarray, np.ndarray | None]]:
+            self, G: float, exclude: float | None = None, alpha: bool = True,
+            slabs: Slabs | None = None) -> Iterator[tuple[np.ndarray, np.ndarray | None]]:
         """
         :meth:`triples_within`, each chunk with its triples' ``alpha_max``.
 
@@ -166,9 +167,16 @@ class AngleIndex:
         of the triple's angles: the three sorted positions hold the sorted
         values, so the gaps are the same differences (read off directly when
         the angles lie in [0, 2 pi), else through that function).
+
+        With ``slabs`` (the sites of this index's angles), the triples whose
+        slabs surely do not meet (:func:`~grasp3_core.geometry.slabs.misses_corners`)
+        are left out.
         """
+        # the corner test needs the counter-clockwise order of the sorted positions
+        sites = slabs.subset(self.order) if slabs is not None and self._in_range else None
         if exclude is not None:
             e_lo, e_hi, e_s, e_t = self._windows(exclude)
+        A = self.sorted
         for p, q, r0, r1 in self._pair_blocks(G):
             if exclude is None:
                 start, cnt = r0, r1 - r0
@@ -185,6 +193,7 @@ class AngleIndex:
                 cnt = np.column_stack((end1 - r0, r1 - start2)).ravel()
             keep = cnt > 0
             p, q, start, cnt = p[keep], q[keep], start[keep], cnt[keep]
+            corners = pair_corners(sites, p, q) if sites is not None else None
             bounds = np.cumsum(cnt)
             first = 0
             while first < len(p):
@@ -193,20 +202,28 @@ class AngleIndex:
                 c = cnt[first:stop]
                 rep = np.repeat(np.arange(first, stop), c)
                 rr = start[rep] + (np.arange(rep.size) - np.repeat(np.cumsum(c) - c, c))
+                part = slice(first, stop)
                 first = stop
                 if not rep.size:
                     continue
                 pp, qq = p[rep], q[rep]
-                T = np.sort(self.order[np.column_stack((pp, qq, rr))], axis=1)
                 gaps = None
-                if alpha:
-                    A = self.sorted
+                if alpha or corners is not None:
                     if self._in_range:
                         lo, mid, hi = A[pp], A[qq], A[rr]
                         gaps = np.maximum(np.maximum(mid - lo, hi - mid), TWO_PI - (hi - lo))
                     else:
                         gaps = alpha_max_of_angles(A[pp], A[qq], A[rr])
-                yield T, gaps
+                if corners is not None and sites is not None and gaps is not None:
+                    C = corners.repeat(c, part)
+                    # (every gap below pi: the corner test's premise)
+                    near = ~(misses_corners(sites, C, rr) & (gaps < np.pi))
+                    if not near.all():
+                        pp, qq, rr, gaps = pp[near], qq[near], rr[near], gaps[near]
+                        if not rr.size:
+                            continue
+                T = np.sort(self.order[np.column_stack((pp, qq, rr))], axis=1)
+                yield T, gaps if alpha else None
 
 
 def feasible_triples(slabs: Slabs,
@@ -286,14 +303,17 @@ class BestTriples:
         self._tie_rho = np.zeros(0)
         self._tie_dom = np.zeros(0)
 
-    def add(self, slabs: Slabs, T: np.ndarray, alpha: np.ndarray | None = None) -> None:
+    def add(self, slabs: Slabs, T: np.ndarray, alpha: np.ndarray | None = None,
+            listed: int | None = None) -> None:
         """
         Test the triples T (ascending indices) and keep the candidates among them.
 
         ``alpha``: their ``alpha_max`` if the caller has it (bit for bit
         :func:`~grasp3_core.geometry.metrics.alpha_max_of_angles`).
+        ``listed``: how many triples to count in :attr:`examined` (default
+        ``len(T)``; a caller that dropped triples surely infeasible counts them).
         """
-        self.examined += len(T)
+        self.examined += len(T) if listed is None else listed
         if alpha is None:
             alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
                                         slabs.angles[T[:, 2]])
@@ -510,9 +530,14 @@ def best_feasible_within(slabs: Slabs, index: AngleIndex,
     return best_feasible(slabs, index.triples_within(G))
 
 
-def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float) -> Iterator[np.ndarray]:
+def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float,
+                 slabs: Slabs | None = None) -> Iterator[np.ndarray]:
     """
     Yield chunks of the edge triples whose largest normal gap lies in [G_lo, G_hi].
+
+    With ``slabs`` (the sites of the index's angles, in [0, 2 pi)), the
+    triples whose slabs surely do not meet
+    (:func:`~grasp3_core.geometry.slabs.misses_corners`) are left out.
 
     The largest gap of a triple is the arc between two of its members with
     the third beyond it: enumerate those *limiting pairs* (p, q), arc
@@ -526,6 +551,7 @@ def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float) -> Iterator[np.nda
     n = index.n
     A2 = np.concatenate((A, A + TWO_PI))
     p_all = np.arange(n)
+    sites = slabs.subset(index.order) if slabs is not None and index._in_range else None
     q_lo = np.maximum(np.searchsorted(A2, A + G_lo - _ANGLE_EPS, 'left'), p_all + 1)
     q_hi = np.minimum(np.searchsorted(A2, A + G_hi + _ANGLE_EPS, 'right'), p_all + n)
     cnt_all = np.clip(q_hi - q_lo, 0, None)
@@ -562,6 +588,12 @@ def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float) -> Iterator[np.nda
             pq, pr = q3 % n, r3 % n
             once = ~((pq < p3) & _listed(A, A2, G_lo, G_hi, pq, r3 - n, p3))
             once &= ~((pr < p3) & _listed(A, A2, G_lo, G_hi, pr, p3, q3))
+            if sites is not None:
+                # the limiting pair's arc is the largest gap: below pi, the corner test holds
+                part = slice(s0, s1)
+                C = pair_corners(sites, pp[part], qq[part] % n).repeat(cc)
+                arc = np.repeat(A2[qq[part]] - A[pp[part]], cc)
+                once &= ~(misses_corners(sites, C, pr) & (arc < np.pi))
             p3, pq, pr = p3[once], pq[once], pr[once]
             if p3.size:
                 yield np.sort(index.order[np.column_stack((p3, pq, pr))], axis=1)
@@ -593,11 +625,11 @@ def best_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
     vectorised in bounded chunks; returns ``(rho_star, triples, radii)``.
     """
     best = BestTriples()
-    for T in _band_chunks(index, G_lo, G_hi):
+    for T in _band_chunks(index, G_lo, G_hi, slabs):
         best.add(slabs, T)
     if not best.exact:
         best = BestTriples(prune=False)
-        for T in _band_chunks(index, G_lo, G_hi):
+        for T in _band_chunks(index, G_lo, G_hi, slabs):
             best.add(slabs, T)
     return best.result()
 
@@ -657,7 +689,8 @@ def feasible_best_first(slabs: Slabs, index: AngleIndex, G_lo: float, G_hi: floa
     yielded.  A consumer that stops after m triples has paid for the
     candidates of the sub-bands up to the m-th triple's level only.
 
-    ``stats`` (a dict) counts ``candidates`` (triples listed by normals) and
+    ``stats`` (a dict) counts ``candidates`` (triples listed by normals, less those whose
+    slabs surely miss, :func:`_band_chunks`) and
     ``bands``.
     """
     st = stats if stats is not None else {}
@@ -676,7 +709,7 @@ def feasible_best_first(slabs: Slabs, index: AngleIndex, G_lo: float, G_hi: floa
         st['bands'] += 1
         parts_T, parts_rho, parts_R = [pend_T], [pend_rho], [pend_R]
         fresh = []
-        for T in _band_chunks(index, lo, hi):
+        for T in _band_chunks(index, lo, hi, slabs):
             st['candidates'] += len(T)
             alpha = alpha_max_of_angles(slabs.angles[T[:, 0]], slabs.angles[T[:, 1]],
                                         slabs.angles[T[:, 2]])
@@ -731,7 +764,7 @@ def feasible_in_band(slabs: Slabs, index: AngleIndex, G_lo: float,
     lexicographically); each triple once.
     """
     keep_t, keep_r, keep_rho = [], [], []
-    for T in _band_chunks(index, G_lo, G_hi):
+    for T in _band_chunks(index, G_lo, G_hi, slabs):
         T, rho, R = feasible_triples(slabs, T)
         keep_t.append(T)
         keep_r.append(R)

@@ -121,9 +121,9 @@ def test_shortcut_never_tests_a_triple_twice(family, monkeypatch):
     seen: list[tuple[int, int, int]] = []
     original = sweep.BestTriples.add
 
-    def spy(self, slabs, T, *alpha):
+    def spy(self, slabs, T, *alpha, **kw):
         seen.extend(map(tuple, T.tolist()))
-        return original(self, slabs, T, *alpha)
+        return original(self, slabs, T, *alpha, **kw)
     monkeypatch.setattr(sweep.BestTriples, 'add', spy)
     st: dict = {}
     sweep._shortcut(P.slabs(), AngleIndex(P.slabs().angles), st, 10 ** 9)

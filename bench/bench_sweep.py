@@ -29,10 +29,12 @@
 """
 Benchmark: the default sweep, the walk alone and the O(n^3) reference, family x n.
 
-Every solve runs in a fresh child process (``--child``), which reports its
-wall time and its peak RSS (``resource.getrusage``, interpreter and numba
-included).  Families: the typical ones (``star``, ``simple`` = 2-opt,
-``regular``) and the adversarial ones of ``test/polygons.py`` (ADVERSARIAL).
+Every solve runs in a fresh child process (``--child``) on vertices the
+parent generated and saved (the test generators' own memory, 600 MB for a
+2-opt polygon of n = 3200, stays out), which reports its wall time and its
+peak RSS (VmHWM, interpreter and numba included).  Families: the typical
+ones (``star``, ``simple`` = 2-opt, ``regular``) and the adversarial ones of
+``test/polygons.py`` (ADVERSARIAL).
 Columns: ``default`` (the default sweep: circular test, shortcut with
 bail-out, compiled walk) in a fresh process (numba's import and cached-code
 load included when the walk runs) and repeated in the same process
@@ -56,6 +58,7 @@ import math
 import os
 import subprocess
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -79,13 +82,14 @@ def make(family: str, n: int) -> np.ndarray:
     return FAMILIES[family](n, np.random.default_rng(1000 + n))
 
 
-def child(family: str, n: int, what: str) -> None:
-    """One solve in this process; print JSON with time, peak RSS and the result."""
+def child(path: str, what: str) -> None:
+    """One solve of the vertices saved at ``path``; print JSON with time, peak RSS, result."""
     import resource
     from grasp3_core import validate_polygon
     from grasp3_core.three_finger.brute import solve_brute
     from grasp3_core.three_finger.sweep import solve_sweep
-    P = validate_polygon(make(family, n), max_vertices=max(5000, n))
+    V = np.load(path)
+    P = validate_polygon(V, max_vertices=max(5000, len(V)))
 
     def once() -> tuple[float, object]:
         t = time.perf_counter()
@@ -95,15 +99,33 @@ def child(family: str, n: int, what: str) -> None:
             r = solve_sweep(P, shortcut=(what == 'default'))
         return time.perf_counter() - t, r
     dt, r = once()
-    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    rss = _peak_rss_mb(resource)
     dt2 = once()[0] if what != 'brute' else dt     # in-process repeat (numba loaded)
     print(json.dumps({'t': dt, 't2': dt2, 'rss': rss, 'rho': r.rho_con, 'tol': r.tolerance,
                       'n': P.n, 'path': r.stats.get('path', ''),
                       'events': r.stats.get('events', 0)}))
 
 
-def run(family: str, n: int, what: str, cap: float) -> dict | None:
-    cmd = [sys.executable, os.path.abspath(__file__), '--child', family, str(n), what]
+def _peak_rss_mb(resource: object) -> float:
+    """
+    Peak RSS of this process in MB: VmHWM (Linux), else getrusage.
+
+    (``ru_maxrss`` survives execve on Linux: a child forked from a big parent
+    would report the parent's size.)
+    """
+    try:
+        with open('/proc/self/status') as f:
+            for line in f:
+                if line.startswith('VmHWM:'):
+                    return float(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # type: ignore
+
+
+def run(path: str, what: str, cap: float) -> dict | None:
+    """Solve the part saved at ``path`` in a fresh process (the generator's memory stays out)."""
+    cmd = [sys.executable, os.path.abspath(__file__), '--child', path, what]
     try:
         out = subprocess.run(cmd, capture_output=True, text=True, timeout=cap * 3 + 60)
     except subprocess.TimeoutExpired:
@@ -124,20 +146,26 @@ def slope(ns: list[int], ts: list[float | None]) -> float:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('--child', nargs=3, help=argparse.SUPPRESS)
+    ap.add_argument('--child', nargs=2, help=argparse.SUPPRESS)
     ap.add_argument('--sizes', default=','.join(map(str, SIZES)))
     ap.add_argument('--families', default=','.join(FAMILIES))
     ap.add_argument('--cap', type=float, default=60.0, help='skip runs predicted above this (s)')
     ap.add_argument('--brute-max', type=int, default=300, help='largest n for brute')
     args = ap.parse_args()
     if args.child:
-        child(args.child[0], int(args.child[1]), args.child[2])
+        child(args.child[0], args.child[1])
         return 0
+    tmp = tempfile.TemporaryDirectory(prefix='grasp3-bench-')
+
+    def saved(family: str, n: int) -> str:
+        path = os.path.join(tmp.name, f'{family}-{n}.npy')
+        np.save(path, make(family, n))
+        return path
     sizes = [int(s) for s in args.sizes.split(',')]
     print(f'# grasp3 sweep benchmark  (python {sys.version.split()[0]}, numpy {np.__version__}, '
           f'{os.cpu_count()} cpus; one fresh process per solve)')
     # warm the numba cache so that compile time is not in the table (measured separately)
-    run('lattice', 60, 'walk', args.cap)
+    run(saved('lattice', 60), 'walk', args.cap)
     print(f'{"family":9} {"n":>5} {"default s":>10} {"rep s":>8} {"path":>9} {"walk s":>8} '
           f'{"brute s":>8} {"b/def":>7} {"b/rep":>7} {"RSS MB":>6} {"walkRSS":>7} '
           f'{"crossings":>10} {"ns/cross":>8}')
@@ -150,12 +178,13 @@ def main() -> int:
             if family == 'simple' and n > 800:
                 continue
             res = {}
+            path = saved(family, n)
             for what in ('default', 'walk', 'brute'):
                 if what == 'brute' and n > args.brute_max:
                     continue
                 if pred[what] > args.cap:
                     continue
-                r = run(family, n, what, args.cap)
+                r = run(path, what, args.cap)
                 if r is None:
                     pred[what] = math.inf
                     continue

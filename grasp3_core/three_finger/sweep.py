@@ -95,10 +95,14 @@ _COMPILED_MIN_BAND = 1_000_000
 #: reference's values (the same arithmetic; a few ulps): margins of its filters.
 _RHO_MARGIN = RHO_TIE / 8
 _R_MARGIN = SLAB_TOL / 4
-_TRIPLES_PER_CROSSING = {'compiled': 0.1, 'python': 2.0}
-#: Triples the shortcut may test for the price of loading the compiled walk in a fresh process
-#: (numba's import and the cached kernel: about 0.45 s; a triple costs about 0.5 us in numpy).
-_LOAD_TRIPLES = 900_000
+#: The shortcut's budget: triples it may list per crossing the walk would cross.  A listed
+#: triple costs about 0.2 us in numpy (most are dropped by the corner test, few slab-tested),
+#: a crossing of the walk about 0.25 us compiled and 2 us in Python: a failed shortcut adds
+#: at most about 20 % (compiled) or 50 % (Python) to the walk.
+_TRIPLES_PER_CROSSING = {'compiled': 0.25, 'python': 5.0}
+#: Triples the shortcut may list for the price of loading the compiled walk in a fresh process
+#: (numba's import and the cached kernel: about 0.45 s).
+_LOAD_TRIPLES = 2_000_000
 #: Rounds of the shortcut with at least this many triples are listed in levels of sites
 #: (:func:`_add_round`); a search step: results do not depend on it.
 _LEVEL_MIN = 1 << 16
@@ -583,8 +587,14 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
                     else:
                         hi = mid
                 G = lo
+                if count == done:
+                    # the next level of alpha_max alone passes the aim: it is the round
+                    # (a round of no new triples would only repeat the search)
+                    G, count = hi, index.count_within(hi)
         if G is not None and (G_prev is None or G > G_prev):
-            if not _add_round(slabs, index, best, G, G_prev, done, count, budget):
+            fits = count == done or _add_round(slabs, index, best, G, G_prev, done, count,
+                                               budget)
+            if not fits:
                 return None     # the round would pass the budget: walk instead
             st['shortcut_triples'] = best.examined
             st['shortcut_tested'] = best.tested

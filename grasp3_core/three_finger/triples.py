@@ -59,6 +59,8 @@ _CHUNK = 1 << 18      # triples per chunk: about 30 MB of temporaries
 #: Candidates of a chunk slab-tested first (largest radius bounds), then 8 times more each
 #: step, the rest pruned in between: a search step, results do not depend on it.
 _PROBE = 1024
+#: Radius bounds sampled to pick a probe's threshold (:func:`_widest`); a search step.
+_SAMPLE = 4096
 
 
 class AngleIndex:
@@ -333,8 +335,7 @@ class BestTriples:
             if len(T) <= 2 * k:
                 self._test(slabs, T, rho)
                 return
-            first = np.zeros(len(T), dtype=bool)
-            first[np.argpartition(cap, len(T) - k)[len(T) - k:]] = True
+            first = _widest(cap, k)
             self._test(slabs, T[first], rho[first])
             T, rho, cap = T[~first], rho[~first], cap[~first]
             k *= 8
@@ -464,6 +465,25 @@ class BestTriples:
             return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
         idx = select_optimal(self.T, self.rho, self.R)
         return self.best_rho, self.T[idx], self.R[idx]
+
+
+def _widest(cap: np.ndarray, k: int) -> np.ndarray:
+    """
+    Mask of about k candidates of largest radius bound (a probe: any choice is exact).
+
+    The threshold is the k-th largest of a strided sample of at most
+    :data:`_SAMPLE` bounds, ties at it taken in listing order up to k in all.
+    (``argpartition`` slows down about tenfold on bounds of a few distinct
+    values, which parts with few edge lengths have.)
+    """
+    m = len(cap)
+    sample = np.sort(cap[::max(1, m // _SAMPLE)])
+    tau = sample[max(0, len(sample) - 1 - (k * len(sample)) // m)]
+    first: np.ndarray = cap > tau
+    room = k - int(first.sum())
+    if room > 0:
+        first[np.flatnonzero(cap == tau)[:room]] = True
+    return first
 
 
 def radius_caps(slabs: Slabs, T: np.ndarray) -> np.ndarray:

@@ -288,3 +288,41 @@ def test_the_levels_never_list_past_the_shortcut_budget(budget):
     else:
         assert tuple(found[1][0]) == tuple(T_b[0])
     assert (found is None) == (budget < 3_877)      # the levels list 3,877 of 208,088 ties
+
+
+def test_the_probe_takes_the_widest_candidates():
+    """Every probed bound is at least every other; about k of them, exactly k on few values."""
+    rng = np.random.default_rng(8)
+    for t in range(60):
+        m = int(rng.integers(1, 40000))
+        k = int(rng.integers(1, 3000))
+        if t % 3 == 0:
+            cap = rng.random(m)
+        elif t % 3 == 1:    # few distinct bounds (parts with few edge lengths)
+            cap = rng.choice(rng.random(int(rng.integers(1, 12))), m)
+        else:
+            cap = np.where(rng.random(m) < 0.1, np.inf, rng.choice([0.1, 0.2], m))
+        first = triples._widest(cap, k)
+        if first.all() or not first.any():
+            assert first.sum() == min(m, k) or t % 3 == 0
+            continue
+        assert cap[first].min() >= cap[~first].max()
+        assert first.sum() <= 4 * k
+        if t % 3 and m > k:
+            assert first.sum() == k
+
+
+@pytest.mark.parametrize('family', ['sawtooth', 'zigzag', 'band', 'lattice', 'koch', 'gear'])
+def test_no_round_of_the_shortcut_is_empty(family, monkeypatch):
+    """A level of ties larger than the aim is a round of its own, not rounds of nothing."""
+    S = validate_polygon(pg.ADVERSARIAL[family](300, np.random.default_rng(1300))).slabs()
+    rounds = []
+    original = sweep._add_round
+
+    def spy(slabs, index, best, G, G_prev, c_prev, c_G, budget):
+        rounds.append(c_G - c_prev)
+        return original(slabs, index, best, G, G_prev, c_prev, c_G, budget)
+    monkeypatch.setattr(sweep, '_add_round', spy)
+    found = sweep._shortcut(S, AngleIndex(S.angles), {}, 10 ** 9)
+    assert found is not None and rounds and min(rounds) > 0
+    assert tuple(found[1][0]) == tuple(brute_optimal_triples(S)[1][0])

@@ -106,6 +106,9 @@ _LOAD_TRIPLES = 2_000_000
 #: Rounds of the shortcut with at least this many triples are listed in levels of sites
 #: (:func:`_add_round`); a search step: results do not depend on it.
 _LEVEL_MIN = 1 << 16
+#: The same for a round that is one level of ``alpha_max`` (ties by the thousand: the widest
+#: sites usually hold a triple that beats the rest).
+_TIE_LEVEL_MIN = 1 << 12
 #: Bisection for a round's ``rho_con`` ceiling: at most this many steps, and it stops once the
 #: bracket is this narrow (radians; the bisection then adds at most RHO_TIE / 16 to the
 #: ceiling's slack, besides the listing's ANGLE_EPS).  A search step: results do not depend on it.
@@ -567,6 +570,7 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
         left = budget - best.examined
         want = done + min(batch, left)
         count = total
+        level, floor = False, G_prev
         if total <= want:
             G: float | None = top
         else:
@@ -575,7 +579,7 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
             if count > want:
                 # only in the first round: the ties at 2 pi / 3 alone pass the aim; they are a
                 # round (listed in levels when large, within the budget)
-                G = lo if G_prev is None else None
+                G, level = (lo, True) if G_prev is None else (None, False)
             else:
                 for _ in range(_ROUND_STEPS):
                     mid = 0.5 * (lo + hi)
@@ -590,10 +594,10 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
                 if count == done:
                     # the next level of alpha_max alone passes the aim: it is the round
                     # (a round of no new triples would only repeat the search)
-                    G, count = hi, index.count_within(hi)
+                    G, count, level, floor = hi, index.count_within(hi), True, lo
         if G is not None and (G_prev is None or G > G_prev):
             fits = count == done or _add_round(slabs, index, best, G, G_prev, done, count,
-                                               budget)
+                                               budget, level, floor)
             if not fits:
                 return None     # the round would pass the budget: walk instead
             st['shortcut_triples'] = best.examined
@@ -610,7 +614,8 @@ def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
 
 
 def _add_round(slabs: Slabs, index: AngleIndex, best: BestTriples, G: float,
-               G_prev: float | None, c_prev: int, c_G: int, budget: int) -> bool:
+               G_prev: float | None, c_prev: int, c_G: int, budget: int,
+               level: bool = False, floor: float | None = None) -> bool:
     """
     Hand one round's triples (``alpha_max`` in (G_prev, G]) to ``best``, widest sites first.
 
@@ -621,7 +626,11 @@ def _add_round(slabs: Slabs, index: AngleIndex, best: BestTriples, G: float,
     ``rho_con`` within RHO_TIE of the round's ceiling, :func:`_round_ceiling`),
     the triples with a site narrower than r cannot be the choice and are
     not listed (recorded with :meth:`~.triples.BestTriples.skip_all`).
-    ``c_prev`` and ``c_G`` are the counts within G_prev and G.  Returns False,
+    ``c_prev`` and ``c_G`` are the counts within G_prev and G; ``level``: the round
+    is one level of ``alpha_max`` (levels of sites from :data:`_TIE_LEVEL_MIN`
+    triples instead of :data:`_LEVEL_MIN`); ``floor``: a bound of at least
+    G_prev whose count is still ``c_prev``, where the ceiling's bisection may
+    start.  Returns False,
     listing nothing more, when the next listing would take ``best.examined``
     past ``budget``.
     """
@@ -652,9 +661,9 @@ def _add_round(slabs: Slabs, index: AngleIndex, best: BestTriples, G: float,
         return True
 
     n = index.n
-    if not best.prune or c_G - c_prev < _LEVEL_MIN:
+    if not best.prune or c_G - c_prev < (_TIE_LEVEL_MIN if level else _LEVEL_MIN):
         return listing(np.arange(n), None)
-    ceiling = _round_ceiling(index, G_prev, c_prev, G)
+    ceiling = _round_ceiling(index, floor if floor is not None else G_prev, c_prev, G)
     h = slabs.half_width
     key = np.where(h > 0, h, np.inf)
     ranked = np.sort(key)[::-1]

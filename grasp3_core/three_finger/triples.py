@@ -76,6 +76,7 @@ class AngleIndex:
         self.order = np.argsort(angles, kind='stable')
         self.sorted = angles[self.order]
         self.n = len(angles)
+        self._next = np.arange(1, self.n + 1)      # q + 1 for each position q
         # angles in [0, 2 pi) (as Slabs has them): a listed triple's alpha_max can be read
         # off its sorted positions, the reference's arithmetic on the same values
         self._in_range = bool(self.n == 0 or (self.sorted[0] >= 0
@@ -90,12 +91,11 @@ class AngleIndex:
         the valid r of a pair are ``[max(q + 1, s[p]), max(t[q], that))``.
         """
         A = self.sorted
-        n = self.n
         G = G + _ANGLE_EPS
-        qlo = np.maximum(np.searchsorted(A, A + (TWO_PI - 2 * G), 'left'), np.arange(n) + 1)
-        qhi = np.maximum(np.searchsorted(A, A + G, 'right'), qlo)
-        s = np.searchsorted(A, A + (TWO_PI - G), 'left')
+        qlo = np.maximum(np.searchsorted(A, A + (TWO_PI - 2 * G), 'left'), self._next)
         t = np.searchsorted(A, A + G, 'right')
+        qhi = np.maximum(t, qlo)
+        s = np.searchsorted(A, A + (TWO_PI - G), 'left')
         return qlo, qhi, s, t
 
     def count_within(self, G: float) -> int:
@@ -110,20 +110,21 @@ class AngleIndex:
         if n < 3:
             return 0
         qlo, qhi, s, t = self._windows(G)
-        q_idx = np.arange(n)
-        c1 = np.concatenate(([0], np.cumsum(t - q_idx - 1)))      # sum of t[q] - q - 1
-        c2 = np.concatenate(([0], np.cumsum(t)))                  # sum of t[q]
-        # q >= s - 1: term t[q] - q - 1
-        a = np.clip(np.maximum(qlo, s - 1), 0, n)
+        c1 = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(t - self._next, out=c1[1:])       # sum of t[q] - q - 1
+        c2 = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(t, out=c2[1:])                    # sum of t[q]
+        # q >= s - 1: term t[q] - q - 1 (a, b, a2, b2 are in [0, n]: clipped by hand, as
+        # np.clip costs more than the rest)
+        a = np.minimum(np.maximum(qlo, s - 1), n)
         b = np.maximum(qhi, a)
-        total = np.sum(c1[b] - c1[a])
+        total = int((c1[b] - c1[a]).sum())
         # q < s - 1 and t[q] >= s: term t[q] - s
         q0 = np.searchsorted(t, s, 'left')
-        a2 = np.clip(np.maximum(qlo, q0), 0, n)
-        b2 = np.clip(np.minimum(qhi, s - 1), 0, n)
-        b2 = np.maximum(b2, a2)
-        total += np.sum(c2[b2] - c2[a2] - s * (b2 - a2))
-        return int(total)
+        a2 = np.minimum(np.maximum(qlo, q0), n)
+        b2 = np.maximum(np.minimum(qhi, s - 1), a2)
+        total += int((c2[b2] - c2[a2] - s * (b2 - a2)).sum())
+        return total
 
     def _pair_blocks(
             self, G: float) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:

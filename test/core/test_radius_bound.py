@@ -319,10 +319,21 @@ def test_no_round_of_the_shortcut_is_empty(family, monkeypatch):
     rounds = []
     original = sweep._add_round
 
-    def spy(slabs, index, best, G, G_prev, c_prev, c_G, budget):
+    def spy(slabs, index, best, G, G_prev, c_prev, c_G, *rest):
         rounds.append(c_G - c_prev)
-        return original(slabs, index, best, G, G_prev, c_prev, c_G, budget)
+        return original(slabs, index, best, G, G_prev, c_prev, c_G, *rest)
     monkeypatch.setattr(sweep, '_add_round', spy)
     found = sweep._shortcut(S, AngleIndex(S.angles), {}, 10 ** 9)
     assert found is not None and rounds and min(rounds) > 0
     assert tuple(found[1][0]) == tuple(brute_optimal_triples(S)[1][0])
+
+
+def test_a_round_of_one_tie_level_is_listed_widest_sites_first():
+    """Sawtooth n = 300: 22,052 triples tie in one round; the widest sites decide it."""
+    S = validate_polygon(pg.ADVERSARIAL['sawtooth'](300, np.random.default_rng(1300))).slabs()
+    st: dict = {}
+    found = sweep._shortcut(S, AngleIndex(S.angles), st, 10 ** 9)
+    rho_b, T_b, R_b = brute_optimal_triples(S)
+    assert found is not None and tuple(found[1][0]) == tuple(T_b[0]) and found[2][0] == R_b[0]
+    assert st['shortcut_triples'] * 10 < AngleIndex(S.angles).count_within(math.acos(rho_b) * 2
+                                                                           + 1e-9)

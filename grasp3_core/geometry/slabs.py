@@ -51,7 +51,7 @@ direction is the point ``q(e)`` of the unit circle (paper, section IV).
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 import numpy.typing as npt
@@ -289,14 +289,19 @@ def slab_triple_fit(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike,
     return SlabFit(radius=radius, feasible=feasible)
 
 
+_LONG_RUNS = 16     # thirds per pair from which PairCorners.expand repeats rather than gathers
+
+
 class PairCorners(NamedTuple):
     """
     Two opposite corners of ``slab(i) ∩ slab(j)`` (see :func:`pair_corners`).
 
     Attributes
     ----------
-    lo, hi : (m, 2) float arrays
-        The points with ``u_i·x = lo_i, u_j·x = lo_j`` and ``u_i·x = hi_i, u_j·x = hi_j``.
+    lo_x, lo_y : float arrays
+        The point with ``u_i·x = lo_i`` and ``u_j·x = lo_j``.
+    hi_x, hi_y : float arrays
+        The point with ``u_i·x = hi_i`` and ``u_j·x = hi_j``.
     sharp : bool array
         The corners may be used to drop triples: the edge directions are at
         least QUICK_CROSS_MIN from parallel (so both corners are well
@@ -304,15 +309,41 @@ class PairCorners(NamedTuple):
 
     """
 
-    lo: FloatArray
-    hi: FloatArray
+    lo_x: FloatArray
+    lo_y: FloatArray
+    hi_x: FloatArray
+    hi_y: FloatArray
     sharp: BoolArray
 
-    def repeat(self, counts: IntArray, rows: slice = slice(None)) -> PairCorners:
-        """Take the given rows, row t repeated ``counts[t]`` times (one row per third site)."""
-        return PairCorners(lo=np.repeat(self.lo[rows], counts, axis=0),
-                           hi=np.repeat(self.hi[rows], counts, axis=0),
-                           sharp=np.repeat(self.sharp[rows], counts))
+    @property
+    def lo(self) -> FloatArray:
+        """Stack the ``lo`` corners as an (m, 2) array."""
+        out: FloatArray = np.column_stack((self.lo_x, self.lo_y))
+        return out
+
+    @property
+    def hi(self) -> FloatArray:
+        """Stack the ``hi`` corners as an (m, 2) array."""
+        out: FloatArray = np.column_stack((self.hi_x, self.hi_y))
+        return out
+
+    def expand(self, first: int, counts: IntArray, rows: IntArray) -> PairCorners:
+        """
+        Rows ``first, first + 1, ...`` repeated ``counts`` times (one row per third site).
+
+        ``rows`` is that expansion as indices (``np.repeat(np.arange(first, ...), counts)``).
+        Long runs are repeated, short ones gathered (the faster of the two in numpy).
+        """
+        if len(rows) >= _LONG_RUNS * len(counts):
+            part = slice(first, first + len(counts))
+
+            def pick(a: Any) -> Any:
+                return np.repeat(a[part], counts)
+        else:
+            def pick(a: Any) -> Any:
+                return a[rows]
+        return PairCorners(lo_x=pick(self.lo_x), lo_y=pick(self.lo_y), hi_x=pick(self.hi_x),
+                           hi_y=pick(self.hi_y), sharp=pick(self.sharp))
 
 
 def pair_corners(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike) -> PairCorners:
@@ -330,15 +361,13 @@ def pair_corners(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike) -> PairCorner
     ux, uy = slabs.u[:, 0], slabs.u[:, 1]
     xi, yi, xj, yj = ux[ia], uy[ia], ux[ja], uy[ja]
     det = xi * yj - yi * xj
-    wide = (slabs.hi[ia] > slabs.lo[ia]) | (slabs.hi[ja] > slabs.lo[ja])
-    sharp = (np.abs(det) >= QUICK_CROSS_MIN) & wide
-    d = np.where(sharp, det, 1.0)
-
-    def corner(bi: FloatArray, bj: FloatArray) -> FloatArray:
-        return np.column_stack(((bi * yj - bj * yi) / d, (bj * xi - bi * xj) / d))
-
     lo, hi = slabs.lo, slabs.hi
-    return PairCorners(lo=corner(lo[ia], lo[ja]), hi=corner(hi[ia], hi[ja]), sharp=sharp)
+    li, lj, hi_i, hj = lo[ia], lo[ja], hi[ia], hi[ja]
+    sharp = (np.abs(det) >= QUICK_CROSS_MIN) & ((hi_i > li) | (hj > lj))
+    d = np.where(sharp, det, 1.0)
+    return PairCorners(lo_x=(li * yj - lj * yi) / d, lo_y=(lj * xi - li * xj) / d,
+                       hi_x=(hi_i * yj - hj * yi) / d, hi_y=(hj * xi - hi_i * xj) / d,
+                       sharp=sharp)
 
 
 def misses_corners(slabs: Slabs, corners: PairCorners, k: npt.ArrayLike) -> BoolArray:
@@ -353,10 +382,16 @@ def misses_corners(slabs: Slabs, corners: PairCorners, k: npt.ArrayLike) -> Bool
     pairs; ``docs/sweep.md``, "Corner test").
     """
     ka = np.asarray(k)
-    ux, uy = slabs.u[ka, 0], slabs.u[ka, 1]
-    above = ux * corners.hi[:, 0] + uy * corners.hi[:, 1] - slabs.hi[ka] > SLAB_TOL
-    below = slabs.lo[ka] - (ux * corners.lo[:, 0] + uy * corners.lo[:, 1]) > SLAB_TOL
-    out: BoolArray = corners.sharp & (above | below)
+    # contiguous columns: a gather from them is several times faster than from u[:, 0]
+    ux = np.ascontiguousarray(slabs.u[:, 0])[ka]
+    uy = np.ascontiguousarray(slabs.u[:, 1])[ka]
+    top = ux * corners.hi_x
+    top += uy * corners.hi_y
+    out: BoolArray = top > slabs.hi[ka] + SLAB_TOL
+    low = ux * corners.lo_x
+    low += uy * corners.lo_y
+    out |= low < slabs.lo[ka] - SLAB_TOL
+    out &= corners.sharp
     return out
 
 

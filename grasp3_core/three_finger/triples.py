@@ -55,7 +55,8 @@ __all__ = ['AngleIndex', 'BestTriples', 'best_feasible', 'best_feasible_within',
            'radius_caps', 'select_optimal']
 
 _ANGLE_EPS = ANGLE_EPS   # grasp3_core/tolerances.py
-_CHUNK = 1 << 18      # triples per chunk: about 30 MB of temporaries
+_CHUNK = 1 << 16      # triples per chunk: their temporaries stay in the cache
+_PAIRS = 1 << 15      # pairs per block of the listings
 #: Candidates of a chunk slab-tested first (largest radius bounds), then 8 times more each
 #: step, the rest pruned in between: a search step, results do not depend on it.
 _PROBE = 1024
@@ -132,7 +133,7 @@ class AngleIndex:
         qlo, qhi, s, t = self._windows(G)
         cnt = qhi - qlo
         bounds = np.cumsum(cnt)
-        step = _CHUNK // 8
+        step = _PAIRS
         start = 0
         n = self.n
         while start < n:
@@ -177,6 +178,7 @@ class AngleIndex:
         """
         # the corner test needs the counter-clockwise order of the sorted positions
         sites = slabs.subset(self.order) if slabs is not None and self._in_range else None
+        premise = G + 2 * _ANGLE_EPS < np.pi    # every listed gap is below pi
         if exclude is not None:
             e_lo, e_hi, e_s, e_t = self._windows(exclude)
         A = self.sorted
@@ -209,24 +211,28 @@ class AngleIndex:
                 first = stop
                 if not rep.size:
                     continue
+                if corners is not None and sites is not None:
+                    miss = misses_corners(sites, corners.expand(part.start, c, rep), rr)
+                    if not premise:
+                        # (every gap below pi: the corner test's premise)
+                        P, Q, R = A[p[rep]], A[q[rep]], A[rr]
+                        miss &= (np.maximum(np.maximum(Q - P, R - Q), TWO_PI - (R - P))
+                                 < np.pi - _ANGLE_EPS)
+                    if miss.any():
+                        near = ~miss
+                        rep, rr = rep[near], rr[near]
+                        if not rr.size:
+                            continue
                 pp, qq = p[rep], q[rep]
                 gaps = None
-                if alpha or corners is not None:
+                if alpha:
                     if self._in_range:
                         lo, mid, hi = A[pp], A[qq], A[rr]
                         gaps = np.maximum(np.maximum(mid - lo, hi - mid), TWO_PI - (hi - lo))
                     else:
                         gaps = alpha_max_of_angles(A[pp], A[qq], A[rr])
-                if corners is not None and sites is not None and gaps is not None:
-                    C = corners.repeat(c, part)
-                    # (every gap below pi: the corner test's premise)
-                    near = ~(misses_corners(sites, C, rr) & (gaps < np.pi))
-                    if not near.all():
-                        pp, qq, rr, gaps = pp[near], qq[near], rr[near], gaps[near]
-                        if not rr.size:
-                            continue
                 T = np.sort(self.order[np.column_stack((pp, qq, rr))], axis=1)
-                yield T, gaps if alpha else None
+                yield T, gaps
 
 
 def feasible_triples(slabs: Slabs,
@@ -577,7 +583,7 @@ def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float,
     q_hi = np.minimum(np.searchsorted(A2, A + G_hi + _ANGLE_EPS, 'right'), p_all + n)
     cnt_all = np.clip(q_hi - q_lo, 0, None)
     bounds = np.cumsum(cnt_all)
-    step = _CHUNK // 8
+    step = _PAIRS
     b0 = 0
     while b0 < n:
         b1 = int(np.searchsorted(bounds, int(bounds[b0] - cnt_all[b0]) + step, 'right'))
@@ -612,9 +618,10 @@ def _band_chunks(index: AngleIndex, G_lo: float, G_hi: float,
             if sites is not None:
                 # the limiting pair's arc is the largest gap: below pi, the corner test holds
                 part = slice(s0, s1)
-                C = pair_corners(sites, pp[part], qq[part] % n).repeat(cc)
+                C = pair_corners(sites, pp[part], qq[part] % n)
+                C = C.expand(0, cc, np.repeat(np.arange(len(cc)), cc))
                 arc = np.repeat(A2[qq[part]] - A[pp[part]], cc)
-                once &= ~(misses_corners(sites, C, pr) & (arc < np.pi))
+                once &= ~(misses_corners(sites, C, pr) & (arc < np.pi - _ANGLE_EPS))
             p3, pq, pr = p3[once], pq[once], pr[once]
             if p3.size:
                 yield np.sort(index.order[np.column_stack((p3, pq, pr))], axis=1)

@@ -2,7 +2,7 @@
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <package format="3">
   <name>grasp3</name>
-  <version>0.3.1</version>
+  <version>0.3.2</version>
   <description>
     Exact optimal three-finger frictionless grasps of planar polygons: a pure Python solver
     (grasp3_core), a CLI, and a ROS 2 node with its own interfaces (grasp3/msg/Grasp,

@@ -38,6 +38,7 @@ value here is a change of what the solvers call equal, touching, parallel or fea
 __all__ = [
     'ALPHA_SLACK',
     'ANGLE_EPS',
+    'ANGLE_GRID',
     'AREA_TOL',
     'AXIS_TOL',
     'BAND_RHO_SLACK',
@@ -77,7 +78,6 @@ __all__ = [
     'INTERVAL_MAX_CELLS',
     'INTERVAL_STEPS',
     'INTERVAL_TOL',
-    'KEY_EPS',
     'LP_EPS',
     'LP_TOL',
     'ORIENT_TOL',
@@ -90,6 +90,7 @@ __all__ = [
     'SEARCH_BATCH',
     'SLAB_TOL',
     'THRESHOLD_SLACK',
+    'TIE_BAND',
     'TINY',
     'TOP_MAX',
     'TORQUE_LENGTH_MAX_RELATIVE',
@@ -127,6 +128,13 @@ POINT_SITE_TOL = 1e-12
 AXIS_TOL = 1e-6
 
 # --- slabs and force closure (grasp3_core.geometry) ------------------------
+
+#: Radians (2^-44, about 5.7e-14).  Every normal angle is rounded to a multiple of this
+#: (:func:`grasp3_core.geometry.normal_angles`): normals that agree to about this are one point
+#: of the circle, and all triples of three such direction classes have the same ``alpha_max``
+#: bit for bit, so ties are exact and a tie class is a union of products of classes
+#: (docs/sweep.md, "Direction classes").  Far below every angle tolerance below.
+ANGLE_GRID = 2.0 ** -44
 
 #: Radians.  Force closure needs ``alpha_max < pi - closure_eps`` with ``closure_eps`` at least
 #: this (more for parts whose float64 input cannot pin the normals down, see next).
@@ -197,16 +205,20 @@ BAND_RHO_SLACK = 1e-12
 #: (:mod:`grasp3_core.three_finger.triples`, there ``_ANGLE_EPS``).
 ANGLE_EPS = 1e-12
 
-# --- the arrangement sweep (grasp3_core.three_finger.sweep; there _KEY_EPS etc.) ----
-
-#: Radians.  Normal directions closer than this are one point of the circle.
-KEY_EPS = 1e-12
+# --- the arrangement sweep (grasp3_core.three_finger.sweep; there _DIR_EPS etc.) ----
 
 #: Radians.  Arrangement lines with directions closer than this are parallel.
 DIR_EPS = 1e-12
 
-#: Radians.  Slack of the sweep's threshold test on angles.
-GAP_EPS = 1e-12
+#: Radians.  Slack of the sweep's threshold test on angles: a quarter of ANGLE_GRID, so that
+#: on the grid's exact gaps the test passes a radius iff an active triple reaches it (the
+#: walk's alpha* is exact), whatever the rounding of the arc arithmetic (about 1e-15).
+GAP_EPS = ANGLE_GRID / 4
+
+#: Radians.  The tie-break looks at the class triples whose ``alpha_max`` lies within this of
+#: the walk's alpha* (below) and of alpha* plus the width of RHO_TIE in ``alpha_max`` (above:
+#: ``2 RHO_TIE / sin(alpha / 2) <= 2.31 RHO_TIE`` for ``alpha >= 2 pi / 3``).
+TIE_BAND = 4 * RHO_TIE
 
 #: Relative (times ``max(1, |t|)``, local units along a line).  Crossings along an arrangement
 #: line closer than this coincide.

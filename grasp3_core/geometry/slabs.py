@@ -58,8 +58,8 @@ import numpy.typing as npt
 
 from .._arrays import BoolArray, FloatArray, IntArray
 from .._values import FrozenArrays
-from ..tolerances import (CENTER_GROW, CENTER_SLACK, CLOSURE_NOISE_FACTOR, FORCE_CLOSURE_EPS,
-                          QUICK_CROSS_MIN, SLAB_TOL)
+from ..tolerances import (ANGLE_GRID, CENTER_GROW, CENTER_SLACK, CLOSURE_NOISE_FACTOR,
+                          FORCE_CLOSURE_EPS, QUICK_CROSS_MIN, SLAB_TOL)
 
 __all__ = [
     'TWO_PI',
@@ -166,10 +166,22 @@ def inner_normals(P: npt.ArrayLike, orientation: int) -> FloatArray:
 
 
 def normal_angles(normals: npt.ArrayLike) -> FloatArray:
-    """Angles in [0, 2*pi) of unit vectors (the q_i of the paper)."""
+    """
+    Angles in [0, 2*pi) of unit vectors (the q_i of the paper), on the grid of ANGLE_GRID.
+
+    Each angle is rounded to the nearest multiple of
+    :data:`~grasp3_core.tolerances.ANGLE_GRID` (about 5.7e-14 rad; an angle within half of it
+    of 2*pi is 0), so that parallel edges whose directions differ by rounding share one angle.
+
+    >>> a = normal_angles(np.array([[1.0, 0.0], [1.0, -1e-15], [0.0, 1.0]]))
+    >>> a[:2].tolist(), bool(abs(a[2] - np.pi / 2) <= 2 ** -45)
+    ([0.0, 0.0], True)
+    """
     N = np.asarray(normals, dtype=float)
     a = np.arctan2(N[:, 1], N[:, 0])
-    out: FloatArray = np.where(a < 0, a + TWO_PI, a) % TWO_PI
+    a = np.where(a < 0, a + TWO_PI, a)
+    out: FloatArray = np.round(a / ANGLE_GRID) * ANGLE_GRID
+    out[out > TWO_PI - 0.5 * ANGLE_GRID] = 0.0    # the grid's last point before 2 pi is 0
     return out
 
 

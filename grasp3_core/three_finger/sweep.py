@@ -56,12 +56,13 @@ from typing import Any, Iterator
 import numpy as np
 
 from .active_set import ActiveSet
-from .triples import AngleIndex, best_in_band, BestTriples
+from .ties import most_robust_in_band
+from .triples import AngleIndex, BestTriples
 from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
 from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
 from ..polygon import Polygon
 from ..result import grasp_from_triple, GraspResult, no_grasp
-from ..tolerances import BAND_SLACK, DIR_EPS, GAP_EPS, KEY_EPS, T_EPS, THRESHOLD_SLACK
+from ..tolerances import BAND_SLACK, DIR_EPS, GAP_EPS, T_EPS, THRESHOLD_SLACK, TIE_BAND
 
 __all__ = ['KERNELS', 'solve_sweep', 'sweep_optimal_triples']
 
@@ -74,7 +75,6 @@ _Walked = tuple[float, 'tuple[int, int, int] | None']
 KERNELS = ('auto', 'compiled', 'python')
 
 # Tolerances (named once, with units, in grasp3_core/tolerances.py).
-_KEY_EPS = KEY_EPS
 _DIR_EPS = DIR_EPS
 _GAP_EPS = GAP_EPS
 _T_EPS = T_EPS
@@ -143,20 +143,13 @@ def _clusters(values: np.ndarray, eps: float) -> tuple[np.ndarray, np.ndarray]:
 
 def _direction_keys(angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """
-    One key per distinct normal direction, keys in increasing angle.
+    One key per distinct normal angle (on the ANGLE_GRID), keys in increasing angle.
 
-    Returns ``(key of each edge, angle of each key)``.  Directions within
-    _KEY_EPS are merged, also across the 0 / 2*pi seam.
+    Returns ``(key of each edge, angle of each key)``: the direction classes of
+    :class:`~.ties.DirectionClasses`.
     """
-    labels, order = _clusters(angles, _KEY_EPS)
-    K = int(labels.max()) + 1
-    first = np.full(K, np.inf)
-    np.minimum.at(first, labels, angles)
-    if K > 1 and angles[order[0]] + TWO_PI - angles[order[-1]] <= _KEY_EPS:
-        labels = np.where(labels == K - 1, 0, labels)
-        K -= 1
-        first = first[:K]
-    return labels, first
+    A, labels = np.unique(angles, return_inverse=True)
+    return labels.astype(np.int64), A
 
 
 def _pair_thresholds(key_angles: np.ndarray, closure_eps: float) -> np.ndarray:
@@ -457,22 +450,22 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
     alpha, triple = walk(slabs, lines, st)
     if triple is None:
         return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
-    # the reference's choice among the ties: list the band of alpha* (output-sensitive)
-    best = BestTriples()
-    best.add(slabs, np.array([sorted(triple)], dtype=np.int64))
-    band = index.count_within(alpha + _BAND_SLACK) - index.count_within(alpha - _BAND_SLACK)
-    st['band_triples'] = band
-    loaded = sys.modules.get(_KERNEL_MODULE) is not None
-    if impl == 'compiled' or (kernel == 'auto' and (loaded or band >= _COMPILED_MIN_BAND)
-                              and _choose_kernel('compiled_if_possible', 0) == 'compiled'):
-        rho, T, R = _band_compiled(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK, st)
-    else:
-        rho, T, R = best_in_band(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK)
-    st['tie_triples'] = len(T)
-    if len(T) and rho >= best.best_rho - RHO_TIE:
+    # the reference's choice among the ties, by direction classes (cost independent of the
+    # number of ties); the walk's own triple if the band holds nothing feasible by the
+    # reference's test (a touching triple the walk's tolerances admitted)
+    rho, T, R = _most_robust(slabs, alpha, st)
+    mine = np.array([sorted(triple)], dtype=np.int64)
+    R_mine = slab_chebyshev_radius(slabs, mine[:, 0], mine[:, 1], mine[:, 2])
+    if len(T) or not R_mine[0] > SLAB_TOL:
         return rho, T, R
-    T = np.array([sorted(triple)])
-    return cos(alpha / 2), T, slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
+    return cos(alpha / 2), mine, R_mine
+
+
+def _most_robust(slabs: Slabs, alpha: float, st: dict[str, Any]) -> _Found:
+    """The tie-break around an exact optimal ``alpha_max`` (:func:`~.ties.most_robust_in_band`)."""
+    found = most_robust_in_band(slabs, alpha - TIE_BAND, alpha + 2.5 * RHO_TIE + TIE_BAND)
+    st['tie_triples'] = len(found[1])
+    return found
 
 
 _KERNEL_MODULE = __name__.rsplit('.', 1)[0] + '._walk_kernel'
@@ -536,9 +529,7 @@ def _circular(slabs: Slabs, index: AngleIndex, st: dict[str, Any]) -> _Found | N
     if best is None:
         return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
     alpha = float(alpha_max_of_angles(*slabs.angles[list(best[1])]))
-    rho, T, R = best_in_band(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK)
-    st['tie_triples'] = len(T)
-    return rho, T, R
+    return _most_robust(slabs, alpha, st)
 
 
 def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],

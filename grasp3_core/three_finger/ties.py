@@ -1,0 +1,382 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+The most robust optimal triple, found by direction classes (docs/sweep.md, "Tie-break").
+
+Sites with equal (grid) normal angles form a class; all triples of three classes share one
+``alpha_max``, so the triples tied with the optimum are a union of class products.  Each
+product's largest inscribed radius is found without listing the product: a bisection on the
+radius whose test costs one pass over the pairs of its two smallest classes.
+"""
+
+from __future__ import annotations
+
+from math import inf
+from typing import Iterator
+
+import numpy as np
+
+from .triples import _band_chunks, _next_bound, AngleIndex, select_optimal
+from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
+from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs
+
+__all__ = ['DirectionClasses', 'most_robust_in_band']
+
+#: A product of at most this many site triples is listed and every triple slab-tested (the
+#: reference's own arithmetic); a larger one is searched (:func:`_search_product`).  Also the
+#: size at which a search lists what is left of its product.  A search step: results agree.
+LIST_MAX = 1 << 14
+#: Site triples of small products slab-tested together (one vectorised batch).
+LIST_CHUNK = 1 << 16
+#: Class triples listed per sub-band of ``alpha_max`` (about; a sub-band holds at least the
+#: next level).  A search step.
+BAND_TARGET = 1 << 16
+#: Triples handed back by a search that ends on many equal radii (symmetric parts): a few of
+#: the pairs still alive, each with the thirds that reach them.
+WITNESS_PAIRS = 64
+#: Relative width at which the radius bisection stops (a few ulps above float64 rounding).
+RADIUS_RTOL = 1e-15
+
+
+class DirectionClasses:
+    """
+    The sites of a part grouped by normal angle (equal on the ANGLE_GRID), in increasing angle.
+
+    Attributes
+    ----------
+    angles : (K,) float array
+        The class angles, increasing (radians, in [0, 2 pi)).
+    of_site : (n,) int array
+        The class of each site.
+    members : (n,) int array
+        The sites, class by class (``members[ptr[c]:ptr[c + 1]]`` are class c's).
+    ptr : (K + 1,) int array
+        Class boundaries in ``members``.
+    index : AngleIndex
+        The classes as points of the circle, for listing class triples by ``alpha_max``.
+
+    """
+
+    def __init__(self, angles: np.ndarray):
+        self.angles, inverse = np.unique(angles, return_inverse=True)
+        self.of_site = inverse.astype(np.int64)
+        self.members = np.argsort(self.of_site, kind='stable')
+        size = np.bincount(self.of_site, minlength=len(self.angles))
+        self.ptr = np.concatenate(([0], np.cumsum(size)))
+        self.index = AngleIndex(self.angles)
+
+    def sites(self, c: int) -> np.ndarray:
+        """Sites of class c (ascending)."""
+        out: np.ndarray = self.members[self.ptr[c]:self.ptr[c + 1]]
+        return out
+
+    def size(self, C: np.ndarray) -> np.ndarray:
+        """Number of sites of each class in C (any shape)."""
+        out: np.ndarray = self.ptr[C + 1] - self.ptr[C]
+        return out
+
+
+def most_robust_in_band(slabs: Slabs, g_lo: float,
+                        g_hi: float) -> tuple[float, np.ndarray, np.ndarray]:
+    """
+    The reference's choice among the feasible triples whose ``alpha_max`` lies in [g_lo, g_hi].
+
+    As :func:`~grasp3_core.three_finger.triples.best_in_band`, at a cost that does not grow
+    with the number of tied triples: class triples are taken by increasing ``alpha_max``
+    (sub-bands of about :data:`BAND_TARGET`); the first feasible one sets ``rho_star``, and
+    every class triple within RHO_TIE of it offers its most robust triple (listed when its
+    product is small, searched otherwise) if that beats the most robust found so far.
+
+    Parameters
+    ----------
+    slabs : Slabs
+        The contact sites (local frame).
+    g_lo, g_hi : float
+        The band of ``alpha_max`` (radians).
+
+    Returns
+    -------
+    rho_star : float
+        The largest ``rho_con`` of a feasible force-closure triple of the band, 0.0 if none.
+    triples : (m, 3) int array
+        The choice (largest radius among the ties, as the reference chooses), one row.
+    radii : (m,) float array
+        Its inscribed radius (local units, the reference's value).
+
+    """
+    classes = DirectionClasses(slabs.angles)
+    top = np.pi - slabs.closure_eps
+    choice = _Choice()
+    for C, alpha in _class_triples_by_alpha(classes, g_lo, min(g_hi, top), top):
+        rho = np.cos(alpha / 2)             # decreasing
+        size = classes.size(C).prod(axis=1)
+        big = np.flatnonzero(size > LIST_MAX)
+        t = 0
+        while t < len(C):
+            end = len(C)
+            if choice.found:    # the ties end below rho_star - RHO_TIE
+                end = int(np.searchsorted(-rho, -(choice.rho - RHO_TIE), 'right'))
+                if end <= t:
+                    return choice.result()
+            if size[t] > LIST_MAX:
+                a, b, c = (int(x) for x in C[t])
+                T = _Product(slabs, classes, (a, b, c)).best_above(choice.floor())
+                choice.add(slabs, T, np.full(len(T), rho[t]))
+                t += 1
+                continue
+            # a run of small products up to the next large one, listed in batches
+            stop = min(end, int(big[np.searchsorted(big, t)]) if len(big) and big[-1] > t
+                       else end)
+            listed = np.cumsum(size[t:stop])
+            stop = t + max(1, int(np.searchsorted(listed, LIST_CHUNK, 'right')))
+            T, trho = _products(classes, C[t:stop], rho[t:stop])
+            choice.add(slabs, T, trho)
+            t = stop
+    return choice.result()
+
+
+def _class_triples_by_alpha(classes: DirectionClasses, g_lo: float, g_hi: float,
+                            top: float) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+    """Yield ``(class triples, their alpha_max)`` in sub-bands of increasing ``alpha_max``."""
+    index = classes.index
+    lo = g_lo
+    c_lo = index.count_within(lo)
+    first = True
+    while True:
+        hi, final = _next_bound(index, lo, c_lo, g_hi, BAND_TARGET)
+        parts = list(_band_chunks(index, lo, hi))
+        if parts:
+            C = np.concatenate(parts)
+            A = classes.angles
+            alpha = alpha_max_of_angles(A[C[:, 0]], A[C[:, 1]], A[C[:, 2]])
+            # each class triple in the sub-band of its computed alpha_max: none twice
+            ok = alpha < top
+            if not first:
+                ok &= alpha >= lo
+            if not final:
+                ok &= alpha < hi
+            C, alpha = C[ok], alpha[ok]
+            o = np.lexsort((C[:, 2], C[:, 1], C[:, 0], alpha))
+            yield C[o], alpha[o]
+        if final:
+            return
+        lo, c_lo, first = hi, index.count_within(hi), False
+
+
+def _products(classes: DirectionClasses, C: np.ndarray,
+              rho: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Every site triple of the products of the class triples C (rows ascending), with rho."""
+    n = classes.size(C)
+    size = n.prod(axis=1)
+    rep = np.repeat(np.arange(len(C)), size)
+    r = np.arange(int(size.sum())) - np.repeat(np.cumsum(size) - size, size)
+    n1, n2 = n[rep, 1], n[rep, 2]
+    idx = (r // (n1 * n2), (r // n2) % n1, r % n2)
+    cols = [classes.members[classes.ptr[C[rep, x]] + idx[x]] for x in range(3)]
+    T: np.ndarray = np.sort(np.column_stack(cols), axis=1)
+    return T, rho[rep]
+
+
+class _Choice:
+    """The most robust feasible triple seen within RHO_TIE of the best ``rho_con`` seen."""
+
+    def __init__(self) -> None:
+        self.rho = -inf
+        self.T = np.zeros((0, 3), dtype=np.int64)
+        self.R = np.zeros(0)
+        self.trho = np.zeros(0)
+
+    @property
+    def found(self) -> bool:
+        """Whether a feasible triple was seen."""
+        return bool(len(self.T))
+
+    def floor(self) -> float:
+        """Radius a new candidate must exceed to matter (SLAB_TOL before the first)."""
+        return float(self.R.max()) if len(self.R) else SLAB_TOL
+
+    def add(self, slabs: Slabs, T: np.ndarray, rho: np.ndarray) -> None:
+        """
+        Slab-test the force-closure triples T (``rho_con`` rho, not above the best seen).
+
+        Candidates come in order of decreasing ``rho_con``, so every feasible one within
+        RHO_TIE of the best is in the tie class, where the choice is the reference's.
+        """
+        if not len(T):
+            return
+        R = slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
+        ok = R > SLAB_TOL
+        if not ok.any():
+            return
+        self.rho = max(self.rho, float(rho[ok].max()))
+        T = np.concatenate((self.T, T[ok]))
+        R = np.concatenate((self.R, R[ok]))
+        trho = np.concatenate((self.trho, rho[ok]))
+        idx = select_optimal(T, trho, R)[:1]
+        self.T, self.R, self.trho = T[idx], R[idx], trho[idx]
+
+    def result(self) -> tuple[float, np.ndarray, np.ndarray]:
+        """Return ``(rho_star, triples, radii)``; no triples if none was feasible."""
+        if not self.found:
+            return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
+        return self.rho, self.T, self.R
+
+
+class _Product:
+    """
+    One class product, set up for the radius test (docs/sweep.md, "Tie-break").
+
+    With the best-conditioned pair of class directions as basis, ``u_g = a u_e + b u_f``;
+    a site t of the class in role e, f or g gets the centre ``v = s m`` and the half-width
+    ``w(r) = |s| (h - r)`` (``s`` = a, b, -1; points: ``h - r`` is 0), and a triple has a
+    radius of at least r iff its three intervals ``[v - w(r), v + w(r)]`` sum to one that
+    holds 0, and no segment is narrower than r.  Pairs come from the two smallest classes,
+    the third class is one merged union of intervals.
+    """
+
+    def __init__(self, slabs: Slabs, classes: DirectionClasses,
+                 trio: tuple[int, int, int]) -> None:
+        sites = [classes.sites(c) for c in trio]
+        U = np.array([slabs.u[s[0]] for s in sites])
+        cross = [abs(U[x, 0] * U[y, 1] - U[x, 1] * U[y, 0]) for x, y in ((0, 1), (1, 2), (2, 0))]
+        e, f = ((0, 1), (1, 2), (2, 0))[int(np.argmax(cross))]
+        g = 3 - e - f
+        det = U[e, 0] * U[f, 1] - U[e, 1] * U[f, 0]
+        sign = np.empty(3)
+        sign[e] = (U[g, 0] * U[f, 1] - U[g, 1] * U[f, 0]) / det
+        sign[f] = (U[e, 0] * U[g, 1] - U[e, 1] * U[g, 0]) / det
+        sign[g] = -1.0
+        p, q, w = np.argsort([len(s) for s in sites], kind='stable')
+        self.sites = [sites[p], sites[q], sites[w]]
+        mid, half = slabs.mid, slabs.half_width
+
+        def role(x: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+            s = sites[x]
+            h = half[s]
+            seg = h > 0
+            return sign[x] * mid[s], abs(sign[x]) * h, abs(sign[x]) * seg, abs(sign[x])
+
+        vp, wp, kp, _ = role(p)
+        vq, wq, kq, _ = role(q)
+        vw, ww, kw, _ = role(w)
+        hp, hq, hw = half[sites[p]], half[sites[q]], half[sites[w]]
+        big = np.inf
+        capp = np.where(hp > 0, hp, big)
+        capq = np.where(hq > 0, hq, big)
+        self.cap_w = np.where(hw > 0, hw, big)
+        # the pairs (i of p, j of q) as flat arrays
+        self.pi = np.repeat(np.arange(len(vp)), len(vq))
+        self.pj = np.tile(np.arange(len(vq)), len(vp))
+        self.V = vp[self.pi] + vq[self.pj]
+        self.W0 = wp[self.pi] + wq[self.pj]
+        self.K = kp[self.pi] + kq[self.pj]
+        self.cap = np.minimum(capp[self.pi], capq[self.pj])
+        self.points = self.K == 0           # two point sites: the third must be a segment
+        self.lo_w, self.hi_w, self.k_w = -vw - ww, -vw + ww, kw
+        caps = [float(np.max(np.where(half[s] > 0, half[s], -big))) for s in sites]
+        self.r_max = min(c if c > -big else big for c in caps)
+        # three point sites (no radius: concurrent within SLAB_TOL or not) are listed
+        pts = [s[half[s] <= 0] for s in sites]
+        i, j, k = np.meshgrid(*pts, indexing='ij')
+        self.point_triples = np.sort(np.column_stack((i.ravel(), j.ravel(), k.ravel())),
+                                     axis=1).astype(np.int64)
+
+    def _third(self, r: float, segments_only: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """The union of the third class's intervals at radius r, as sorted disjoint ends."""
+        ok = self.cap_w >= r
+        if segments_only:
+            ok &= self.k_w > 0
+        lo = self.lo_w[ok] + self.k_w[ok] * r
+        hi = self.hi_w[ok] - self.k_w[ok] * r
+        o = np.argsort(lo, kind='stable')
+        lo, hi = lo[o], np.maximum.accumulate(hi[o])
+        start = np.ones(len(lo), dtype=bool)
+        start[1:] = lo[1:] > hi[:-1]
+        ends = np.flatnonzero(np.append(start[1:], True))
+        return lo[start], hi[ends]
+
+    def test(self, r: float, pairs: np.ndarray) -> np.ndarray:
+        """Mask over ``pairs`` (indices of pairs): which reach a triple of radius >= r."""
+        out = np.zeros(len(pairs), dtype=bool)
+        for segments_only in (False, True):
+            sel = pairs[(self.points[pairs] == segments_only) & (self.cap[pairs] >= r)]
+            if not len(sel):
+                continue
+            starts, ends = self._third(r, segments_only)
+            if not len(starts):
+                continue
+            half = self.W0[sel] - self.K[sel] * r
+            lo, hi = self.V[sel] - half, self.V[sel] + half
+            at = np.searchsorted(ends, lo, 'left')
+            hit = at < len(ends)
+            hit[hit] = starts[at[hit]] <= hi[hit]
+            out[np.searchsorted(pairs, sel[hit])] = True
+        return out
+
+    def _thirds_of(self, r: float, pairs: np.ndarray) -> np.ndarray:
+        """The site triples (rows ascending) of ``pairs`` with every third that reaches r."""
+        P, Q, Wc = self.sites
+        ok = self.cap_w >= r
+        k = np.flatnonzero(ok)
+        lo_k = self.lo_w[k] + self.k_w[k] * r
+        hi_k = self.hi_w[k] - self.k_w[k] * r
+        half = self.W0[pairs] - self.K[pairs] * r
+        lo, hi = self.V[pairs] - half, self.V[pairs] + half
+        meet = (lo_k[None, :] <= hi[:, None]) & (hi_k[None, :] >= lo[:, None])
+        meet &= ~(self.points[pairs][:, None] & (self.k_w[k] == 0)[None, :])
+        a, b = np.nonzero(meet)
+        pp = pairs[a]
+        T = np.column_stack((P[self.pi[pp]], Q[self.pj[pp]], Wc[k[b]]))
+        out: np.ndarray = np.sort(T, axis=1)
+        return out
+
+    def best_above(self, floor: float) -> np.ndarray:
+        """
+        Site triples holding the product's largest radius, if it exceeds ``floor``.
+
+        The triples of three point sites are always among them (their feasibility is
+        concurrency, not a radius).
+        """
+        lo = float(np.nextafter(floor, inf))
+        pairs = np.flatnonzero(self.cap >= lo)
+        pairs = pairs[self.test(lo, pairs)]
+        if not len(pairs) or not np.isfinite(self.r_max):
+            return self.point_triples
+        hi = self.r_max
+        n_w = len(self.cap_w)
+        while len(pairs) * n_w > LIST_MAX and hi - lo > RADIUS_RTOL * hi:
+            mid = 0.5 * (lo + hi)
+            ok = self.test(mid, pairs)
+            if ok.any():
+                lo, pairs = mid, pairs[ok]
+            else:
+                hi = mid
+        if len(pairs) * n_w > LIST_MAX:
+            pairs = pairs[:WITNESS_PAIRS]
+        return np.concatenate((self._thirds_of(lo, pairs), self.point_triples))

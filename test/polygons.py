@@ -619,5 +619,71 @@ ADVERSARIAL = {
     'twoopt': lambda n, rng: random_simple(rng, n),
 }
 
+def split_polygon(P, pieces: int) -> np.ndarray:
+    """Cut every edge of P into ``pieces`` equal collinear parts (collinear vertices are valid)."""
+    V = np.asarray(P, dtype=float)
+    t = np.arange(pieces)[:, None] / pieces
+    out = [V[i] + (V[(i + 1) % len(V)] - V[i]) * t for i in range(len(V))]
+    return np.vstack(out)
+
+
+def split_triangle(n: int) -> np.ndarray:
+    """
+    Make an equilateral triangle whose sides are cut into m equal pieces (m even, about n / 3).
+
+    Three edge directions, every edge of one length, and (m even) no three mid-normals meet:
+    m^3 triples tie at exactly 120 degrees and about m^2 of them are feasible, the most
+    robust by a margin that no radius bound can see (all half-widths are equal).
+    """
+    m = max(2, n // 3)
+    m += m % 2
+    return split_polygon(regular(3), m)
+
+
+def split_hexagon(n: int) -> np.ndarray:
+    """Make a regular hexagon whose sides are cut into m equal pieces (m even, about n / 6)."""
+    m = max(2, n // 6)
+    m += m % 2
+    return split_polygon(regular(6), m)
+
+
+def jittered(P, rel: float, seed: int = 0) -> np.ndarray:
+    """Move every vertex by a normal deviate of ``rel`` times the shortest edge (near-ties)."""
+    V = np.asarray(P, dtype=float)
+    L = float(np.hypot(*(np.roll(V, -1, axis=0) - V).T).min())
+    return V + np.random.default_rng(seed).normal(size=V.shape) * rel * L
+
+
+def kinked_regular(n: int, depth: float = 1e-3) -> np.ndarray:
+    """Make a regular 3k-gon (about n / 2 sides) whose sides are bent inwards at their middle."""
+    k = max(3, n // 2)
+    k -= k % 3
+    R = regular(k)
+    mid = 0.5 * (R + np.roll(R, -1, axis=0)) * (1.0 - depth)
+    return np.column_stack((R, mid)).reshape(-1, 2)
+
+
+def split_regular(n: int, pieces: int = 4) -> np.ndarray:
+    """Make a regular 3k-gon (about n / pieces sides) with every side cut into equal pieces."""
+    k = max(3, n // (3 * pieces)) * 3
+    return split_polygon(regular(k), pieces)
+
+
+#: Families built against the tie-break (issue 19): few directions with equal widths, their
+#: near-ties, fractals whose edges are all equal, regular 3k-gons with kinks or split sides.
+TIES = {
+    'triangle': lambda n, rng: split_triangle(n),
+    'hexagon': lambda n, rng: split_hexagon(n),
+    'triangle_1e-7': lambda n, rng: jittered(split_triangle(n), 1e-7),
+    'triangle_1e-4': lambda n, rng: jittered(split_triangle(n), 1e-4),
+    'hexagon_1e-7': lambda n, rng: jittered(split_hexagon(n), 1e-7),
+    'lattice_1e-7': lambda n, rng: jittered(lattice_strip(n), 1e-7),
+    'koch_equal': lambda n, rng: koch_snowflake(3 * 4 ** max(1, round(math.log(max(n, 12) / 3, 4)))),
+    'kinked': lambda n, rng: kinked_regular(n),
+    'split_regular': lambda n, rng: split_regular(n),
+}
+
 __all__ += ['thin_band', 'lattice_strip', 'koch_snowflake', 'tilted_comb', 'sawtooth',
-            'zigzag_band', 'gear', 'fine_ellipse', 'glyph_c', 'ADVERSARIAL']
+            'zigzag_band', 'gear', 'fine_ellipse', 'glyph_c', 'ADVERSARIAL',
+            'split_polygon', 'split_triangle', 'split_hexagon', 'jittered', 'kinked_regular',
+            'split_regular', 'TIES']

@@ -102,8 +102,9 @@ class DirectionClasses:
         return out
 
 
-def most_robust_in_band(slabs: Slabs, g_lo: float,
-                        g_hi: float) -> tuple[float, np.ndarray, np.ndarray]:
+def most_robust_in_band(slabs: Slabs, g_lo: float, g_hi: float,
+                        stats: dict[str, int] | None = None,
+                        ) -> tuple[float, np.ndarray, np.ndarray]:
     """
     The reference's choice among the feasible triples whose ``alpha_max`` lies in [g_lo, g_hi].
 
@@ -119,6 +120,10 @@ def most_robust_in_band(slabs: Slabs, g_lo: float,
         The contact sites (local frame).
     g_lo, g_hi : float
         The band of ``alpha_max`` (radians).
+    stats : dict, optional
+        Receives counts: ``tie_classes`` (class triples examined), ``tie_tested`` (site
+        triples slab-tested), ``tie_searches`` (products searched), ``tie_tests`` (radius
+        tests of those searches).
 
     Returns
     -------
@@ -133,6 +138,9 @@ def most_robust_in_band(slabs: Slabs, g_lo: float,
     classes = DirectionClasses(slabs.angles)
     top = np.pi - slabs.closure_eps
     choice = _Choice()
+    st = stats if stats is not None else {}
+    for key in ('tie_classes', 'tie_tested', 'tie_searches', 'tie_tests'):
+        st[key] = 0
     for C, alpha in _class_triples_by_alpha(classes, g_lo, min(g_hi, top), top):
         rho = np.cos(alpha / 2)             # decreasing
         size = classes.size(C).prod(axis=1)
@@ -146,7 +154,12 @@ def most_robust_in_band(slabs: Slabs, g_lo: float,
                     return choice.result()
             if size[t] > LIST_MAX:
                 a, b, c = (int(x) for x in C[t])
-                T = _Product(slabs, classes, (a, b, c)).best_above(choice.floor())
+                product = _Product(slabs, classes, (a, b, c))
+                T = product.best_above(choice.floor())
+                st['tie_searches'] += 1
+                st['tie_tests'] += product.tests
+                st['tie_tested'] += len(T)
+                st['tie_classes'] += 1
                 choice.add(slabs, T, np.full(len(T), rho[t]))
                 t += 1
                 continue
@@ -156,6 +169,8 @@ def most_robust_in_band(slabs: Slabs, g_lo: float,
             listed = np.cumsum(size[t:stop])
             stop = t + max(1, int(np.searchsorted(listed, LIST_CHUNK, 'right')))
             T, trho = _products(classes, C[t:stop], rho[t:stop])
+            st['tie_classes'] += stop - t
+            st['tie_tested'] += len(T)
             choice.add(slabs, T, trho)
             t = stop
     return choice.result()
@@ -299,6 +314,7 @@ class _Product:
         self.cap = np.minimum(capp[self.pi], capq[self.pj])
         self.points = self.K == 0           # two point sites: the third must be a segment
         self.lo_w, self.hi_w, self.k_w = -vw - ww, -vw + ww, kw
+        self.tests = 0      # radius tests made
         caps = [float(np.max(np.where(half[s] > 0, half[s], -big))) for s in sites]
         self.r_max = min(c if c > -big else big for c in caps)
         # three point sites (no radius: concurrent within SLAB_TOL or not) are listed
@@ -314,6 +330,8 @@ class _Product:
             ok &= self.k_w > 0
         lo = self.lo_w[ok] + self.k_w[ok] * r
         hi = self.hi_w[ok] - self.k_w[ok] * r
+        if not len(lo):
+            return lo, hi
         o = np.argsort(lo, kind='stable')
         lo, hi = lo[o], np.maximum.accumulate(hi[o])
         start = np.ones(len(lo), dtype=bool)
@@ -323,6 +341,7 @@ class _Product:
 
     def test(self, r: float, pairs: np.ndarray) -> np.ndarray:
         """Mask over ``pairs`` (indices of pairs): which reach a triple of radius >= r."""
+        self.tests += 1
         out = np.zeros(len(pairs), dtype=bool)
         for segments_only in (False, True):
             sel = pairs[(self.points[pairs] == segments_only) & (self.cap[pairs] >= r)]

@@ -29,22 +29,17 @@
 """
 Benchmark: the default sweep, the walk alone and the O(n^3) reference, family x n.
 
-Every solve runs in a fresh child process (``--child``) on vertices the
-parent generated and saved (the test generators' own memory, 600 MB for a
-2-opt polygon of n = 3200, stays out), which reports its wall time and its
-peak RSS (VmHWM, interpreter and numba included).  Families: the typical
-ones (``star``, ``simple`` = 2-opt, ``regular``) and the adversarial ones of
-``test/polygons.py`` (ADVERSARIAL).
-Columns: ``default`` (the default sweep: circular test, shortcut with
-bail-out, compiled walk) in a fresh process (numba's import and cached-code
-load included when the walk runs) and repeated in the same process
-(``rep``), its ``path``, ``walk`` (the compiled walk alone, ``shortcut=False``,
-repeat), ``brute``, ``brute/default`` for both, peak RSS of the default and
-of the walk solve (first call), the walk's crossings and ns per crossing
-(repeat: kernel, crossing generation and tie-break).  Slopes are fitted over
-n = 200..1600 (log-log).  All results are checked against each other
-(rho_con to 1e-9, tolerance to 1e-9 relative).  Numbers are noisy on a
-shared machine: compare ratios within one run.
+Every solve runs in a fresh child process (``--child``) on vertices the parent generated
+and saved (the generators' own memory stays out); it reports CPU and wall time and its peak
+RSS (VmHWM, interpreter included).  Families: typical (``star``, ``simple`` = 2-opt,
+``regular``), ADVERSARIAL and TIES of ``test/polygons.py`` (the latter built against the
+tie-break: few directions with equal widths, near-ties, equal-edge fractals, kinked 3k-gons).
+Columns: ``cpu``/``wall`` of the default sweep in a fresh process, ``rep`` its CPU time
+repeated in-process, its ``path``, ``walk`` (the walk alone, ``shortcut=False``, repeat CPU),
+``brute`` (CPU) and brute/default, peak RSS of the default and of the walk, the walk's
+crossings and ns (CPU) per crossing.  Slopes of the default's CPU time are fitted over
+n = 300..3200 (log-log).  Results are checked against each other (rho_con to 1e-9,
+tolerance to 1e-9 relative).  The machine is shared: read CPU time and ratios.
 
 Usage: bench/bench_sweep.py [--sizes 100,200,...] [--families a,b] [--cap SECONDS]
        [--brute-max N]
@@ -69,13 +64,13 @@ sys.path.insert(0, os.path.join(HERE, '..', 'test'))
 
 import polygons as pg  # noqa: E402  (the test suite's generators)
 
-SIZES = [100, 200, 300, 400, 800, 1000, 1600]
+SIZES = [300, 600, 1000, 1600, 3200]
 TYPICAL = {
     'star': lambda n, rng: pg.random_star(rng, n),
     'simple': lambda n, rng: pg.random_simple(rng, n),
     'regular': lambda n, rng: pg.regular(n),
 }
-FAMILIES = {**TYPICAL, **pg.ADVERSARIAL}
+FAMILIES = {**TYPICAL, **pg.ADVERSARIAL, **pg.TIES}
 
 
 def make(family: str, n: int) -> np.ndarray:
@@ -91,18 +86,18 @@ def child(path: str, what: str) -> None:
     V = np.load(path)
     P = validate_polygon(V, max_vertices=max(5000, len(V)))
 
-    def once() -> tuple[float, object]:
-        t = time.perf_counter()
+    def once() -> tuple[float, float, object]:
+        t, c = time.perf_counter(), time.process_time()
         if what == 'brute':
             r = solve_brute(P)
         else:
             r = solve_sweep(P, shortcut=(what == 'default'))
-        return time.perf_counter() - t, r
-    dt, r = once()
+        return time.perf_counter() - t, time.process_time() - c, r
+    dt, dc, r = once()
     rss = _peak_rss_mb(resource)
-    dt2 = once()[0] if what != 'brute' else dt     # in-process repeat (numba loaded)
-    print(json.dumps({'t': dt, 't2': dt2, 'rss': rss, 'rho': r.rho_con, 'tol': r.tolerance,
-                      'n': P.n, 'path': r.stats.get('path', ''),
+    dt2, dc2, _ = once() if what != 'brute' else (dt, dc, r)     # in-process repeat
+    print(json.dumps({'t': dt, 'c': dc, 't2': dt2, 'c2': dc2, 'rss': rss, 'rho': r.rho_con,
+                      'tol': r.tolerance, 'n': P.n, 'path': r.stats.get('path', ''),
                       'events': r.stats.get('events', 0)}))
 
 
@@ -137,7 +132,7 @@ def run(path: str, what: str, cap: float) -> dict | None:
 
 
 def slope(ns: list[int], ts: list[float | None]) -> float:
-    pts = [(math.log(n), math.log(t)) for n, t in zip(ns, ts) if t and 200 <= n <= 1600]
+    pts = [(math.log(n), math.log(t)) for n, t in zip(ns, ts) if t and 300 <= n <= 3200]
     if len(pts) < 2:
         return float('nan')
     x, y = np.array(pts).T
@@ -164,10 +159,8 @@ def main() -> int:
     sizes = [int(s) for s in args.sizes.split(',')]
     print(f'# grasp3 sweep benchmark  (python {sys.version.split()[0]}, numpy {np.__version__}, '
           f'{os.cpu_count()} cpus; one fresh process per solve)')
-    # warm the numba cache so that compile time is not in the table (measured separately)
-    run(saved('lattice', 60), 'walk', args.cap)
-    print(f'{"family":9} {"n":>5} {"default s":>10} {"rep s":>8} {"path":>9} {"walk s":>8} '
-          f'{"brute s":>8} {"b/def":>7} {"b/rep":>7} {"RSS MB":>6} {"walkRSS":>7} '
+    print(f'{"family":13} {"n":>5} {"cpu s":>8} {"wall s":>8} {"rep s":>8} {"path":>11} '
+          f'{"walk s":>8} {"brute s":>8} {"b/def":>7} {"RSS MB":>6} {"walkRSS":>7} '
           f'{"crossings":>10} {"ns/cross":>8}')
     bad = 0
     summary = []
@@ -189,7 +182,7 @@ def main() -> int:
                     pred[what] = math.inf
                     continue
                 res[what] = r
-                pred[what] = r['t'] * (8.5 if what == 'brute' else 3.0)
+                pred[what] = r['c'] * (8.5 if what == 'brute' else 3.0)
             d = res.get('default')
             if d is None:
                 continue
@@ -202,19 +195,18 @@ def main() -> int:
                     bad += 1
             w, b = res.get('walk'), res.get('brute')
 
-            def f(x: dict | None, key: str = 't') -> str:
+            def f(x: dict | None, key: str = 'c') -> str:
                 return f'{x[key]:8.4f}' if x else f'{"-":>8}'
-            r1 = f'{b["t"] / d["t"]:6.1f}x' if b else f'{"-":>7}'
-            r2 = f'{b["t"] / d["t2"]:6.1f}x' if b else f'{"-":>7}'
-            nsx = (f'{1e9 * w["t2"] / w["events"]:8.0f}' if w and w['events'] else f'{"-":>8}')
-            print(f'{family:9} {d["n"]:5d} {d["t"]:10.4f} {d["t2"]:8.4f} {d["path"]:>9} '
-                  f'{f(w, "t2")} {f(b)} {r1} {r2} {d["rss"]:6.0f} '
+            r1 = f'{b["c"] / d["c"]:6.1f}x' if b else f'{"-":>7}'
+            nsx = (f'{1e9 * w["c2"] / w["events"]:8.0f}' if w and w['events'] else f'{"-":>8}')
+            print(f'{family:13} {d["n"]:5d} {d["c"]:8.4f} {d["t"]:8.4f} {d["c2"]:8.4f} '
+                  f'{d["path"]:>11} {f(w, "c2")} {f(b)} {r1} {d["rss"]:6.0f} '
                   f'{(w["rss"] if w else float("nan")):7.0f} '
                   f'{(w["events"] if w else 0):10d} {nsx}', flush=True)
             ns.append(d['n'])
-            td.append(d['t'])
-            tw.append(w['t2'] if w else None)
-        summary.append(f'{family:9} slope (n=200..1600): default {slope(ns, td):.2f}, '
+            td.append(d['c'])
+            tw.append(w['c2'] if w else None)
+        summary.append(f'{family:13} slope (n=300..3200): default {slope(ns, td):.2f}, '
                        f'walk {slope(ns, tw):.2f}')
     print()
     print('\n'.join(summary))

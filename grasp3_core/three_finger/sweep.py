@@ -49,20 +49,21 @@ from bisect import bisect_left, bisect_right
 import importlib
 import importlib.util
 import logging
-from math import acos, cos, inf, pi, ulp
+from math import cos, pi
 import sys
 from typing import Any, Iterator
 
 import numpy as np
 
 from .active_set import ActiveSet
-from .ties import most_robust_in_band
-from .triples import AngleIndex, BestTriples
-from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
+from .cost_model import CIRCULAR_MIN_N, FIRST_ROUND_PER_SITE, shortcut_budget
+from .shortcut import circular_optimum, equilateral_optimum, listed_optimum
+from .ties import most_robust_near
+from .triples import AngleIndex
 from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
 from ..polygon import Polygon
 from ..result import grasp_from_triple, GraspResult, no_grasp
-from ..tolerances import BAND_SLACK, DIR_EPS, GAP_EPS, T_EPS, THRESHOLD_SLACK, TIE_BAND
+from ..tolerances import DIR_EPS, GAP_EPS, T_EPS, THRESHOLD_SLACK
 
 __all__ = ['KERNELS', 'solve_sweep', 'sweep_optimal_triples']
 
@@ -78,50 +79,13 @@ KERNELS = ('auto', 'compiled', 'python')
 _DIR_EPS = DIR_EPS
 _GAP_EPS = GAP_EPS
 _T_EPS = T_EPS
-_BAND_SLACK = BAND_SLACK      # radians around the walk's alpha*: the tie-break's band
 _MIN_ALPHA = 2 * pi / 3
 _LOW_ALPHA = _MIN_ALPHA - THRESHOLD_SLACK   # smallest candidate alpha_max
-_CIRCULAR_MIN_N = 64  # smallest n for which the circular test runs first
 _CHUNK = 1 << 18      # crossings generated per chunk of lines
 #: Below this many crossings 'auto' walks in Python when numba is not loaded yet: importing
 #: numba and loading the cached kernel cost about 0.45 s in a fresh process; the Python walk
 #: about 2 us per crossing, the compiled one about 0.3 us (break-even near 260,000).
 _COMPILED_MIN_EVENTS = 250_000
-#: From this many triples in the tie-break's band 'auto' values it compiled (about 15-40 ns per
-#: triple instead of about 0.5 us per triple in numpy), loading numba if needed (about 0.45 s:
-#: break-even near 900,000 triples).
-_COMPILED_MIN_BAND = 1_000_000
-#: Bounds on how far the compiled band's ``rho_con`` and radius may differ from the
-#: reference's values (the same arithmetic; a few ulps): margins of its filters.
-_RHO_MARGIN = RHO_TIE / 8
-_R_MARGIN = SLAB_TOL / 4
-#: The shortcut's budget: triples it may list per crossing the walk would cross.  A listed
-#: triple costs about 0.2 us in numpy (most are dropped by the corner test, few slab-tested),
-#: a crossing of the walk about 0.25 us compiled and 2 us in Python: a failed shortcut adds
-#: at most about 20 % (compiled) or 50 % (Python) to the walk.
-_TRIPLES_PER_CROSSING = {'compiled': 0.25, 'python': 5.0}
-#: Triples the shortcut may list for the price of loading the compiled walk in a fresh process
-#: (numba's import and the cached kernel: about 0.45 s).
-_LOAD_TRIPLES = 2_000_000
-#: Rounds of the shortcut with at least this many triples are listed in levels of sites
-#: (:func:`_add_round`); a search step: results do not depend on it.
-_LEVEL_MIN = 1 << 16
-#: The same for a round that is one level of ``alpha_max`` (ties by the thousand: the widest
-#: sites usually hold a triple that beats the rest).
-_TIE_LEVEL_MIN = 1 << 12
-#: Bisection for a round's ``rho_con`` ceiling: at most this many steps, and it stops once the
-#: bracket is this narrow (radians; the bisection then adds at most RHO_TIE / 16 to the
-#: ceiling's slack, besides the listing's ANGLE_EPS).  A search step: results do not depend on it.
-_CEILING_STEPS = 50
-_CEILING_WIDTH = RHO_TIE / 8
-#: Bisection steps for a round's bound (within about 1e-6 rad: a level of many tied
-#: triples makes the count jump, and a round then ends just below it).  A search step.
-_ROUND_STEPS = 20
-
-
-def _budget(n: int) -> int:
-    """Most triples the shortcut may test: O(n^2), whatever the walk would cost."""
-    return max(4096, 3 * n * n)
 
 
 def _clusters(values: np.ndarray, eps: float) -> tuple[np.ndarray, np.ndarray]:
@@ -420,27 +384,8 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
         return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
     index = AngleIndex(slabs.angles)
     if shortcut:
-        # the LP costs a few ms whatever n; below _CIRCULAR_MIN_N the listing is cheaper
-        found = _circular(slabs, index, st) if n >= _CIRCULAR_MIN_N else None
+        found = _shortcuts(slabs, index, kernel, st)
         if found is not None:
-            st['path'] = 'circular'
-            return found
-        total = index.count_within(pi - slabs.closure_eps)
-        if total <= 16 * n:
-            budget = total      # the first round lists them all: no need to price the walk
-        else:
-            crossings = count_crossings(slabs)
-            impl = _predict_kernel(kernel, crossings)
-            budget = max(16 * n, int(crossings * _TRIPLES_PER_CROSSING[impl]))
-            if impl == 'compiled' and sys.modules.get(_KERNEL_MODULE) is None:
-                budget += _LOAD_TRIPLES   # the walk would first import numba and its kernel
-            # the ties at the least possible alpha_max (2 pi / 3): when the optimum is there
-            # the walk lists them too, for the tie-break (lattice-direction parts: n^3 / 108)
-            budget += index.count_within(_MIN_ALPHA + _BAND_SLACK)
-            budget = min(budget, _budget(n))
-        found = _shortcut(slabs, index, st, budget, total=total)
-        if found is not None:
-            st['path'] = 'shortcut'
             return found
     st['path'] = 'walk'
     lines = _Lines(slabs)
@@ -453,7 +398,7 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
     # the reference's choice among the ties, by direction classes (cost independent of the
     # number of ties); the walk's own triple if the band holds nothing feasible by the
     # reference's test (a touching triple the walk's tolerances admitted)
-    rho, T, R = _most_robust(slabs, alpha, st)
+    rho, T, R = most_robust_near(slabs, alpha, st)
     mine = np.array([sorted(triple)], dtype=np.int64)
     R_mine = slab_chebyshev_radius(slabs, mine[:, 0], mine[:, 1], mine[:, 2])
     if len(T) or not R_mine[0] > SLAB_TOL:
@@ -461,10 +406,32 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
     return cos(alpha / 2), mine, R_mine
 
 
-def _most_robust(slabs: Slabs, alpha: float, st: dict[str, Any]) -> _Found:
-    """The tie-break around an exact optimal ``alpha_max`` (:func:`~.ties.most_robust_in_band`)."""
-    found = most_robust_in_band(slabs, alpha - TIE_BAND, alpha + 2.5 * RHO_TIE + TIE_BAND)
-    st['tie_triples'] = len(found[1])
+def _shortcuts(slabs: Slabs, index: AngleIndex, kernel: str, st: dict[str, Any]) -> _Found | None:
+    """
+    The exact paths in front of the walk (:mod:`.shortcut`), in order; None: walk.
+
+    Circular parts (from CIRCULAR_MIN_N sites), the equilateral level, then the best-first
+    listing within :func:`~.cost_model.shortcut_budget`.
+    """
+    n = len(slabs.lo)
+    paths = [('circular', lambda: circular_optimum(slabs, st))] if n >= CIRCULAR_MIN_N else []
+    paths.append(('equilateral', lambda: equilateral_optimum(slabs, index, st)))
+    for name, path in paths:
+        found = path()
+        if found is not None:
+            st['path'] = name
+            return found
+    total = index.count_within(pi - slabs.closure_eps)
+    if total <= FIRST_ROUND_PER_SITE * n:
+        budget = total      # the first round lists them all: no need to price the walk
+    else:
+        crossings = count_crossings(slabs)
+        impl = _predict_kernel(kernel, crossings)
+        loads = impl == 'compiled' and sys.modules.get(_KERNEL_MODULE) is None
+        budget = shortcut_budget(n, total, crossings, impl, loads)
+    found = listed_optimum(slabs, index, st, budget, total=total)
+    if found is not None:
+        st['path'] = 'shortcut'
     return found
 
 
@@ -510,197 +477,6 @@ def _choose_kernel(kernel: str, crossings: int) -> str:
             raise RuntimeError('the compiled sweep walk is unavailable (numba missing or old)')
         return 'python'
     return 'compiled'
-
-
-def _circular(slabs: Slabs, index: AngleIndex, st: dict[str, Any]) -> _Found | None:
-    """
-    Paper VI.B: if all open slabs share a point, every edge is active there.
-
-    Then rho* is the best triple of all normals (O(n) after the sort,
-    :func:`~grasp3_core.three_finger.circular.best_triple_on_circle`); the ties are listed
-    by their normals to report the reference's choice.  None when the slabs
-    share no point.
-    """
-    from .centered import common_slab_point
-    from .circular import best_triple_on_circle
-    if common_slab_point(slabs) is None:
-        return None
-    best = best_triple_on_circle(slabs.angles, closure_eps=slabs.closure_eps)
-    if best is None:
-        return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
-    alpha = float(alpha_max_of_angles(*slabs.angles[list(best[1])]))
-    return _most_robust(slabs, alpha, st)
-
-
-def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
-              budget: int, prune: bool = True, total: int | None = None) -> _Found | None:
-    """
-    Best-first listing of triples by their normals; None if it cannot decide.
-
-    Rounds of growing bounds G_1 < G_2 < ...: round k tests the triples with
-    ``alpha_max`` in (G_{k-1}, G_k] (aimed at 16 n triples first, twice as many
-    each round after; counted first, in O(n log n), so a round
-    that would pass ``budget`` triples is not started; no triple is tested
-    twice).  It ends when a feasible triple is found whose ``rho_con`` beats
-    every untested triple by more than the tie tolerance, or when all
-    force-closure triples were tested (no grasp).  With ``prune``, the
-    tie-break is a branch and bound on the radius (:class:`~.triples.BestTriples`,
-    :func:`_add_round`); if that cannot prove its choice, the rounds are
-    listed again without it.  ``total``: ``index.count_within(pi -
-    closure_eps)``, if the caller has it.
-    """
-    n = len(slabs.lo)
-    top = pi - slabs.closure_eps
-    best = BestTriples(prune)
-    done = 0                  # triples within G_prev
-    G_prev: float | None = None
-    batch = 16 * n
-    if total is None:
-        total = index.count_within(top)
-    while True:
-        left = budget - best.examined
-        want = done + min(batch, left)
-        count = total
-        level, floor = False, G_prev
-        if total <= want:
-            G: float | None = top
-        else:
-            lo, hi = (G_prev if G_prev is not None else _MIN_ALPHA), top
-            count = index.count_within(lo) if G_prev is None else done
-            if count > want:
-                # only in the first round: the ties at 2 pi / 3 alone pass the aim; they are a
-                # round (listed in levels when large, within the budget)
-                G, level = (lo, True) if G_prev is None else (None, False)
-            else:
-                for _ in range(_ROUND_STEPS):
-                    mid = 0.5 * (lo + hi)
-                    c = index.count_within(mid)
-                    if c <= want:
-                        lo, count = mid, c
-                        if 2 * (c - done) >= want - done:
-                            break       # within a factor 2 of the aim: a round's size
-                    else:
-                        hi = mid
-                G = lo
-                if count == done:
-                    # the next level of alpha_max alone passes the aim: it is the round
-                    # (a round of no new triples would only repeat the search)
-                    G, count, level, floor = hi, index.count_within(hi), True, lo
-        if G is not None and (G_prev is None or G > G_prev):
-            fits = count == done or _add_round(slabs, index, best, G, G_prev, done, count,
-                                               budget, level, floor)
-            if not fits:
-                return None     # the round would pass the budget: walk instead
-            st['shortcut_triples'] = best.examined
-            st['shortcut_tested'] = best.tested
-            done = count
-            G_prev = G
-            if G >= top or (len(best.T) and best.best_rho - RHO_TIE > cos(G / 2) + 4 * RHO_TIE):
-                if not best.exact:
-                    return _shortcut(slabs, index, st, budget, prune=False, total=total)
-                return best.result()
-        elif batch >= left:
-            return None     # no round fits in what is left of the budget: walk instead
-        batch *= 2
-
-
-def _add_round(slabs: Slabs, index: AngleIndex, best: BestTriples, G: float,
-               G_prev: float | None, c_prev: int, c_G: int, budget: int,
-               level: bool = False, floor: float | None = None) -> bool:
-    """
-    Hand one round's triples (``alpha_max`` in (G_prev, G]) to ``best``, widest sites first.
-
-    A large round is listed in levels of sites by decreasing half-width
-    (the n/8 widest, n/4, n/2, all; each level lists only triples it adds).
-    A triple's radius is at most its smallest half-width, so once a kept
-    triple of radius r is surely tied with every triple of the round (its
-    ``rho_con`` within RHO_TIE of the round's ceiling, :func:`_round_ceiling`),
-    the triples with a site narrower than r cannot be the choice and are
-    not listed (recorded with :meth:`~.triples.BestTriples.skip_all`).
-    ``c_prev`` and ``c_G`` are the counts within G_prev and G; ``level``: the round
-    is one level of ``alpha_max`` (levels of sites from :data:`_TIE_LEVEL_MIN`
-    triples instead of :data:`_LEVEL_MIN`); ``floor``: a bound of at least
-    G_prev whose count is still ``c_prev``, where the ceiling's bisection may
-    start.  Returns False,
-    listing nothing more, when the next listing would take ``best.examined``
-    past ``budget``.
-    """
-    listed = 0      # triples of the round listed so far (those within the seen sites)
-
-    def listing(sites: np.ndarray, seen: np.ndarray | None) -> bool:
-        nonlocal listed
-        if len(sites) == n:
-            sub, count, local = index, c_G - c_prev, slabs
-        else:
-            sub = AngleIndex(slabs.angles[sites])
-            local = slabs.subset(sites)
-            c0 = sub.count_within(G_prev) if G_prev is not None else 0
-            count = sub.count_within(G) - c0
-        if best.examined + count - listed > budget:
-            return False
-        for T, alpha in sub.triples_and_alpha_within(G, exclude=G_prev, slabs=local):
-            assert alpha is not None
-            T = sites[T]
-            if seen is not None:
-                new = ~seen[T].all(axis=1)
-                T, alpha = T[new], alpha[new]
-            if len(T):
-                best.add(slabs, T, alpha, listed=0)
-        # the budget counts the round's fresh triples as listed, before the corner test
-        best.examined += count - listed
-        listed = count
-        return True
-
-    n = index.n
-    if not best.prune or c_G - c_prev < (_TIE_LEVEL_MIN if level else _LEVEL_MIN):
-        return listing(np.arange(n), None)
-    ceiling = _round_ceiling(index, floor if floor is not None else G_prev, c_prev, G)
-    h = slabs.half_width
-    key = np.where(h > 0, h, np.inf)
-    ranked = np.sort(key)[::-1]
-    seen = np.zeros(n, dtype=bool)
-    size = max(3, n // 8)
-    while True:
-        tau = float(ranked[size - 1]) if size < n else -inf
-        sites = np.flatnonzero(key >= tau)
-        if not listing(sites, seen if seen.any() else None):
-            return False
-        seen[sites] = True
-        if tau == -inf:
-            return True
-        r = best.sure_radius(ceiling)
-        if r > 0:
-            if r < tau and not listing(np.flatnonzero(key >= r), seen):
-                return False
-            best.skip_all(ceiling, r)
-            return True
-        size *= 2
-
-
-def _round_ceiling(index: AngleIndex, G_prev: float | None, c_prev: int, G: float) -> float:
-    """
-    Upper bound on the ``rho_con`` of the triples new in a round (``alpha_max`` in (G_prev, G]).
-
-    Bisects for the largest bound g whose count is still ``c_prev``: every
-    new triple then has a gap above ``g + ANGLE_EPS`` in the listing's
-    arithmetic, so its computed ``alpha_max`` exceeds g (the two differ by a
-    few ulps).  The first round starts below 2 pi / 3, under which no triple
-    lies.
-    """
-    a = G_prev if G_prev is not None else _LOW_ALPHA
-    if index.count_within(a) != c_prev:
-        return 1.0
-    b = G
-    for _ in range(_CEILING_STEPS):
-        m = 0.5 * (a + b)
-        if m <= a or m >= b or b - a <= _CEILING_WIDTH:
-            break
-        if index.count_within(m) == c_prev:
-            a = m
-        else:
-            b = m
-    c = cos(a / 2)
-    return c + 8 * ulp(c)
 
 
 def _join(active: ActiveSet, members: list[set[int] | None], key: int, e: int) -> None:
@@ -795,54 +571,6 @@ def _walk_compiled(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
         return pi, None
     return float(s['state_f'][kern.F_ALPHA]), (int(si[kern.S_E]), int(si[kern.S_F]),
                                                int(si[kern.S_G]))
-
-
-def _band_compiled(slabs: Slabs, index: AngleIndex, g_lo: float, g_hi: float,
-                   st: dict[str, Any]) -> tuple[float, np.ndarray, np.ndarray]:
-    """
-    :func:`~.triples.best_in_band` with the compiled kernel valuing the band.
-
-    Two compiled passes over the band (:func:`._walk_kernel.band_values`, each
-    triple once): the first finds the smallest ``alpha_max`` (no slab test),
-    the second values the triples and passes on only those that can still be
-    the reference's choice (near the best surely feasible one, and not of
-    smaller radius than one surely optimal); their exact values and the
-    choice among them are then computed as everywhere else
-    (:class:`~.triples.BestTriples`).  The returned ``rho_star`` is the
-    largest among those survivors (within RHO_TIE of the band's best).
-    """
-    from .triples import _ANGLE_EPS
-    kern = _load_kernel()
-    assert kern is not None
-    A = index.sorted
-    A2 = np.concatenate((A, A + TWO_PI))
-    mid = np.ascontiguousarray(slabs.mid, dtype=float)
-    h = np.ascontiguousarray(slabs.half_width, dtype=float)
-    u = np.ascontiguousarray(slabs.u, dtype=float)
-    order = index.order.astype(np.int64)
-    top = pi - slabs.closure_eps
-    state = np.array([np.inf, np.inf, top, -np.inf])
-    out = np.empty((1 << 12, 3), dtype=np.int64)
-    args = (A, A2, order, u, mid, h, g_lo, g_hi, _ANGLE_EPS, top, SLAB_TOL, RHO_TIE,
-            _RHO_MARGIN, _R_MARGIN)
-    kern.band_values(*args, 0.0, False, 0, state, out)
-    if not state[kern.B_ALPHA_ALL] < top:
-        return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
-    # every optimum's rho_con is at most that of the band's smallest alpha_max
-    sure = cos(float(state[kern.B_ALPHA_ALL]) / 2) - RHO_TIE + _RHO_MARGIN
-    alpha_sure = 2 * acos(min(1.0, sure)) - _RHO_MARGIN
-    best = BestTriples(prune=False)   # the survivors are few: test them all
-    p = 0
-    while p < index.n:
-        p2, cnt = kern.band_values(*args, alpha_sure, True, p, state, out)
-        p2, cnt = int(p2), int(cnt)
-        if cnt:
-            best.add(slabs, out[:cnt].copy())
-        elif p2 == p:
-            out = np.empty((2 * len(out), 3), dtype=np.int64)   # one p fills the buffer
-        p = p2
-    st['tie_feasible'] = best.examined
-    return best.result()
 
 
 def solve_sweep(polygon: Polygon, *, shortcut: bool = True, kernel: str = 'auto') -> GraspResult:

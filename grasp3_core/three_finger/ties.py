@@ -37,20 +37,25 @@ radius whose test costs one pass over the pairs of its two smallest classes.
 
 from __future__ import annotations
 
-from math import inf
+from math import cos, inf
 from typing import Iterator
 
 import numpy as np
 
-from .triples import _band_chunks, _next_bound, AngleIndex, select_optimal
+from .triples import _band_chunks, _next_bound, AngleIndex, BestTriples
 from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
-from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs
+from ..geometry.slabs import misses_corners, pair_corners, SLAB_TOL, Slabs
+from ..tolerances import TIE_BAND
 
-__all__ = ['DirectionClasses', 'most_robust_in_band']
+__all__ = ['DirectionClasses', 'most_robust_in_band', 'most_robust_near']
 
-#: A product of at most this many site triples is listed and every triple slab-tested (the
-#: reference's own arithmetic); a larger one is searched (:func:`_search_product`).  Also the
-#: size at which a search lists what is left of its product.  A search step: results agree.
+#: A product is listed and every triple slab-tested (the reference's own arithmetic) when it
+#: holds at most this many times the pairs and thirds one radius test of a search visits
+#: (``n_p n_q + n_w``, its classes by size); a larger one is searched (:class:`_Product`).
+#: A search step: results agree either way.
+LIST_FACTOR = 16
+#: A search lists what is left of its product once the pairs still alive times the third
+#: class's sites are at most this many.  A search step.
 LIST_MAX = 1 << 14
 #: Site triples of small products slab-tested together (one vectorised batch).
 LIST_CHUNK = 1 << 16
@@ -109,10 +114,11 @@ def most_robust_in_band(slabs: Slabs, g_lo: float, g_hi: float,
     The reference's choice among the feasible triples whose ``alpha_max`` lies in [g_lo, g_hi].
 
     As :func:`~grasp3_core.three_finger.triples.best_in_band`, at a cost that does not grow
-    with the number of tied triples: class triples are taken by increasing ``alpha_max``
-    (sub-bands of about :data:`BAND_TARGET`); the first feasible one sets ``rho_star``, and
-    every class triple within RHO_TIE of it offers its most robust triple (listed when its
-    product is small, searched otherwise) if that beats the most robust found so far.
+    with the number of tied triples: class triples come in sub-bands of increasing
+    ``alpha_max`` (about :data:`BAND_TARGET` each), until one lies below every tie of the
+    best found.  A small product (at most LIST_MAX triples) is listed and slab-tested; a
+    large one is searched (:class:`_Product`) for a triple more robust than every kept triple
+    of at least its ``rho_con``, the only way it can change the choice.
 
     Parameters
     ----------
@@ -130,137 +136,121 @@ def most_robust_in_band(slabs: Slabs, g_lo: float, g_hi: float,
     rho_star : float
         The largest ``rho_con`` of a feasible force-closure triple of the band, 0.0 if none.
     triples : (m, 3) int array
-        The choice (largest radius among the ties, as the reference chooses), one row.
+        The choice first (largest radius among the ties, as the reference chooses), then
+        other optimal triples kept.
     radii : (m,) float array
-        Its inscribed radius (local units, the reference's value).
+        Their inscribed radii (local units, the reference's values).
 
     """
     classes = DirectionClasses(slabs.angles)
     top = np.pi - slabs.closure_eps
-    choice = _Choice()
     st = stats if stats is not None else {}
     for key in ('tie_classes', 'tie_tested', 'tie_searches', 'tie_tests'):
         st[key] = 0
-    for C, alpha in _class_triples_by_alpha(classes, g_lo, min(g_hi, top), top):
-        rho = np.cos(alpha / 2)             # decreasing
-        size = classes.size(C).prod(axis=1)
-        big = np.flatnonzero(size > LIST_MAX)
-        t = 0
-        while t < len(C):
-            end = len(C)
-            if choice.found:    # the ties end below rho_star - RHO_TIE
-                end = int(np.searchsorted(-rho, -(choice.rho - RHO_TIE), 'right'))
-                if end <= t:
-                    return choice.result()
-            if size[t] > LIST_MAX:
-                a, b, c = (int(x) for x in C[t])
-                product = _Product(slabs, classes, (a, b, c))
-                T = product.best_above(choice.floor())
-                st['tie_searches'] += 1
-                st['tie_tests'] += product.tests
+    best = BestTriples(prune=False)     # order-free: keeps what can still be the choice
+    for lo, chunks in _sub_bands(classes, g_lo, min(g_hi, top), top):
+        if len(best.T) and cos(lo / 2) < best.best_rho - RHO_TIE:
+            break                       # every later class triple is below the ties
+        large: list[tuple[np.ndarray, np.ndarray]] = []
+        for C, alpha in chunks:
+            st['tie_classes'] += len(C)
+            n = np.sort(classes.size(C), axis=1)
+            small = n.prod(axis=1) <= LIST_FACTOR * (n[:, 0] * n[:, 1] + n[:, 2])
+            large.append((C[~small], alpha[~small]))
+            for T, t_alpha in _products(classes, C[small], alpha[small]):
+                # rows in counter-clockwise order, gaps below pi: the corner test applies
+                near = ~misses_corners(slabs, pair_corners(slabs, T[:, 0], T[:, 1]), T[:, 2])
+                T, t_alpha = T[near], t_alpha[near]
                 st['tie_tested'] += len(T)
-                st['tie_classes'] += 1
-                choice.add(slabs, T, np.full(len(T), rho[t]))
-                t += 1
-                continue
-            # a run of small products up to the next large one, listed in batches
-            stop = min(end, int(big[np.searchsorted(big, t)]) if len(big) and big[-1] > t
-                       else end)
-            listed = np.cumsum(size[t:stop])
-            stop = t + max(1, int(np.searchsorted(listed, LIST_CHUNK, 'right')))
-            T, trho = _products(classes, C[t:stop], rho[t:stop])
-            st['tie_classes'] += stop - t
+                best.add(slabs, np.sort(T, axis=1), t_alpha)
+        C = np.concatenate([c for c, _ in large])
+        alpha = np.concatenate([a for _, a in large])
+        for t in np.argsort(alpha, kind='stable'):
+            rho = float(np.cos(alpha[t] / 2))      # the reference's arithmetic
+            if len(best.T) and rho < best.best_rho - RHO_TIE:
+                break
+            # a kept triple of rho_con at least this one's and a larger radius beats all of
+            # the product whenever they tie with the best: search above its radius only
+            beaten = best.R[best.rho >= rho]
+            floor = max(SLAB_TOL, float(beaten.max())) if len(beaten) else SLAB_TOL
+            a, b, c = (int(x) for x in C[t])
+            product = _Product(slabs, classes, (a, b, c))
+            T = product.best_above(floor)
+            st['tie_searches'] += 1
+            st['tie_tests'] += product.tests
             st['tie_tested'] += len(T)
-            choice.add(slabs, T, trho)
-            t = stop
-    return choice.result()
+            best.add(slabs, T, np.full(len(T), alpha[t]))
+    return best.result()
 
 
-def _class_triples_by_alpha(classes: DirectionClasses, g_lo: float, g_hi: float,
-                            top: float) -> Iterator[tuple[np.ndarray, np.ndarray]]:
-    """Yield ``(class triples, their alpha_max)`` in sub-bands of increasing ``alpha_max``."""
+def most_robust_near(slabs: Slabs, alpha: float,
+                     stats: dict[str, int] | None = None) -> tuple[float, np.ndarray, np.ndarray]:
+    """
+    :func:`most_robust_in_band` around an optimal ``alpha_max`` known to the grid's precision.
+
+    The band reaches TIE_BAND below ``alpha`` and TIE_BAND above the width of RHO_TIE in
+    ``alpha_max`` (at most ``2.31 RHO_TIE`` for ``alpha >= 2 pi / 3``): every triple tied with
+    an optimum at ``alpha`` lies in it.
+    """
+    return most_robust_in_band(slabs, alpha - TIE_BAND, alpha + 2.5 * RHO_TIE + TIE_BAND, stats)
+
+
+def _sub_bands(classes: DirectionClasses, g_lo: float, g_hi: float, top: float,
+               ) -> Iterator[tuple[float, Iterator[tuple[np.ndarray, np.ndarray]]]]:
+    """
+    Yield sub-bands of increasing ``alpha_max``: ``(lower end, its class triples in chunks)``.
+
+    Each chunk is ``(class triples, their alpha_max)``, force closure only; a class triple
+    belongs to the sub-band of its computed ``alpha_max``, so none comes twice.  A sub-band
+    holds about BAND_TARGET class triples, at least the next level, in bounded chunks.
+    """
     index = classes.index
+    A = classes.angles
     lo = g_lo
     c_lo = index.count_within(lo)
     first = True
     while True:
         hi, final = _next_bound(index, lo, c_lo, g_hi, BAND_TARGET)
-        parts = list(_band_chunks(index, lo, hi))
-        if parts:
-            C = np.concatenate(parts)
-            A = classes.angles
-            alpha = alpha_max_of_angles(A[C[:, 0]], A[C[:, 1]], A[C[:, 2]])
-            # each class triple in the sub-band of its computed alpha_max: none twice
-            ok = alpha < top
-            if not first:
-                ok &= alpha >= lo
-            if not final:
-                ok &= alpha < hi
-            C, alpha = C[ok], alpha[ok]
-            o = np.lexsort((C[:, 2], C[:, 1], C[:, 0], alpha))
-            yield C[o], alpha[o]
+
+        def chunks(lo: float = lo, hi: float = hi, first: bool = first,
+                   final: bool = final) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+            for C in _band_chunks(index, lo, hi):
+                alpha = alpha_max_of_angles(A[C[:, 0]], A[C[:, 1]], A[C[:, 2]])
+                ok = alpha < top
+                if not first:
+                    ok &= alpha >= lo
+                if not final:
+                    ok &= alpha < hi
+                yield C[ok], alpha[ok]
+        yield lo, chunks()
         if final:
             return
         lo, c_lo, first = hi, index.count_within(hi), False
 
 
 def _products(classes: DirectionClasses, C: np.ndarray,
-              rho: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Every site triple of the products of the class triples C (rows ascending), with rho."""
+              alpha: np.ndarray) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+    """
+    Yield every site triple of the products of the class triples C, with its ``alpha_max``.
+
+    In batches of about LIST_CHUNK triples; each row's sites in the order of its classes.
+    """
     n = classes.size(C)
     size = n.prod(axis=1)
-    rep = np.repeat(np.arange(len(C)), size)
-    r = np.arange(int(size.sum())) - np.repeat(np.cumsum(size) - size, size)
-    n1, n2 = n[rep, 1], n[rep, 2]
-    idx = (r // (n1 * n2), (r // n2) % n1, r % n2)
-    cols = [classes.members[classes.ptr[C[rep, x]] + idx[x]] for x in range(3)]
-    T: np.ndarray = np.sort(np.column_stack(cols), axis=1)
-    return T, rho[rep]
-
-
-class _Choice:
-    """The most robust feasible triple seen within RHO_TIE of the best ``rho_con`` seen."""
-
-    def __init__(self) -> None:
-        self.rho = -inf
-        self.T = np.zeros((0, 3), dtype=np.int64)
-        self.R = np.zeros(0)
-        self.trho = np.zeros(0)
-
-    @property
-    def found(self) -> bool:
-        """Whether a feasible triple was seen."""
-        return bool(len(self.T))
-
-    def floor(self) -> float:
-        """Radius a new candidate must exceed to matter (SLAB_TOL before the first)."""
-        return float(self.R.max()) if len(self.R) else SLAB_TOL
-
-    def add(self, slabs: Slabs, T: np.ndarray, rho: np.ndarray) -> None:
-        """
-        Slab-test the force-closure triples T (``rho_con`` rho, not above the best seen).
-
-        Candidates come in order of decreasing ``rho_con``, so every feasible one within
-        RHO_TIE of the best is in the tie class, where the choice is the reference's.
-        """
-        if not len(T):
-            return
-        R = slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
-        ok = R > SLAB_TOL
-        if not ok.any():
-            return
-        self.rho = max(self.rho, float(rho[ok].max()))
-        T = np.concatenate((self.T, T[ok]))
-        R = np.concatenate((self.R, R[ok]))
-        trho = np.concatenate((self.trho, rho[ok]))
-        idx = select_optimal(T, trho, R)[:1]
-        self.T, self.R, self.trho = T[idx], R[idx], trho[idx]
-
-    def result(self) -> tuple[float, np.ndarray, np.ndarray]:
-        """Return ``(rho_star, triples, radii)``; no triples if none was feasible."""
-        if not self.found:
-            return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
-        return self.rho, self.T, self.R
+    ends = np.cumsum(size)
+    first = 0
+    while first < len(C):
+        stop = max(first + 1, int(np.searchsorted(ends, ends[first] - size[first] + LIST_CHUNK,
+                                                  'right')))
+        part = slice(first, stop)
+        rep = np.repeat(np.arange(first, stop), size[part])
+        r = np.arange(len(rep)) - np.repeat(ends[part] - size[part] - (ends[first] - size[first]),
+                                            size[part])
+        n1, n2 = n[rep, 1], n[rep, 2]
+        idx = (r // (n1 * n2), (r // n2) % n1, r % n2)
+        cols = [classes.members[classes.ptr[C[rep, x]] + idx[x]] for x in range(3)]
+        yield np.column_stack(cols), alpha[rep]
+        first = stop
 
 
 class _Product:

@@ -47,7 +47,7 @@ import math
 from grasp3_core import validate_polygon
 from grasp3_core.geometry.metrics import alpha_max_of_angles
 from grasp3_core.geometry.slabs import slab_triple_fit
-from grasp3_core.three_finger import sweep, triples
+from grasp3_core.three_finger import shortcut, sweep, triples
 from grasp3_core.three_finger.brute import all_triples, brute_optimal_triples
 from grasp3_core.three_finger.triples import (AngleIndex, BestTriples, radius_caps,
                                               select_optimal)
@@ -190,7 +190,7 @@ def test_the_shortcut_in_levels_equals_brute(family, monkeypatch):
     The reported optimum may sit below brute's by less than RHO_TIE, when a skipped tie
     lies above it; the triple and its radius are brute's.
     """
-    monkeypatch.setattr(sweep, '_LEVEL_MIN', 1)
+    monkeypatch.setattr(shortcut, 'LEVEL_MIN', 1)
     monkeypatch.setattr(triples, '_PROBE', 4)
     make = {**pg.ADVERSARIAL, **FEW_DIRECTIONS}[family]
     for n, seed in ((12, 0), (30, 1), (61, 2), (90, 3)):
@@ -198,7 +198,7 @@ def test_the_shortcut_in_levels_equals_brute(family, monkeypatch):
         S = P.slabs()
         rho_b, T_b, R_b = brute_optimal_triples(S)
         st: dict = {}
-        found = sweep._shortcut(S, AngleIndex(S.angles), st, 10 ** 9)
+        found = shortcut.listed_optimum(S, AngleIndex(S.angles), st, 10 ** 9)
         assert found is not None
         rho, T, R = found
         assert rho_b - TIE <= rho <= rho_b, (family, n)
@@ -212,7 +212,7 @@ def test_an_inexact_prune_lists_again_without_it(monkeypatch):
     monkeypatch.setattr(BestTriples, 'exact',
                         property(lambda self: calls.append(self.prune) or not self.prune))
     S = validate_polygon(pg.lattice_strip(60)).slabs()
-    found = sweep._shortcut(S, AngleIndex(S.angles), {}, 10 ** 9)
+    found = shortcut.listed_optimum(S, AngleIndex(S.angles), {}, 10 ** 9)
     assert calls == [True, False]
     rho_b, T_b, _ = brute_optimal_triples(S)
     assert found[0] == rho_b and tuple(found[1][0]) == tuple(T_b[0])    # nothing skipped
@@ -220,15 +220,25 @@ def test_an_inexact_prune_lists_again_without_it(monkeypatch):
 
 @pytest.mark.parametrize('family', ['lattice', 'koch'])
 def test_most_120_degree_ties_are_never_slab_tested(family):
-    """Hundreds of thousands of triples tie at 120 degrees; the bound settles most of them."""
+    """
+    Hundreds of thousands of triples tie at 120 degrees; the bound settles most of them.
+
+    The sweep decides these parts at the equilateral level by direction classes; the
+    shortcut's listing alone (its radius bound) slab-tests a small part of the ties too.
+    """
     S = validate_polygon(pg.ADVERSARIAL[family](300, None), max_vertices=5000).slabs()
     index = AngleIndex(S.angles)
     ties = index.count_within(2 * math.pi / 3 + 1e-9)
     assert ties > 200_000
     st: dict = {}
     rho, T, _ = sweep.sweep_optimal_triples(S, stats=st)
-    assert st['path'] == 'shortcut' and st['shortcut_tested'] < ties / 20
+    assert st['path'] == 'equilateral' and st['tie_tested'] < ties / 20
     assert rho == pytest.approx(0.5, abs=1e-12)
+    st = {}
+    found = shortcut.listed_optimum(S, index, st, 10 ** 9)
+    assert found is not None and found[0] == pytest.approx(rho, abs=1e-12)
+    assert st['shortcut_tested'] < ties / 20
+    assert found[2][0] == pytest.approx(brute_optimal_triples(S)[2][0], rel=1e-12)
 
 
 @pytest.mark.parametrize('family', sorted(pg.ADVERSARIAL))
@@ -279,7 +289,7 @@ def test_the_levels_never_list_past_the_shortcut_budget(budget):
     """The 120-degree ties as a first round, in levels: at most ``budget`` triples, then walk."""
     S = validate_polygon(pg.lattice_strip(300), max_vertices=5000).slabs()
     st: dict = {}
-    found = sweep._shortcut(S, AngleIndex(S.angles), st, budget)
+    found = shortcut.listed_optimum(S, AngleIndex(S.angles), st, budget)
     assert st.get('shortcut_triples', 0) <= budget
     rho_b, T_b, _ = brute_optimal_triples(S)
     if found is None:
@@ -317,13 +327,13 @@ def test_no_round_of_the_shortcut_is_empty(family, monkeypatch):
     """A level of ties larger than the aim is a round of its own, not rounds of nothing."""
     S = validate_polygon(pg.ADVERSARIAL[family](300, np.random.default_rng(1300))).slabs()
     rounds = []
-    original = sweep._add_round
+    original = shortcut._add_round
 
     def spy(slabs, index, best, G, G_prev, c_prev, c_G, *rest):
         rounds.append(c_G - c_prev)
         return original(slabs, index, best, G, G_prev, c_prev, c_G, *rest)
-    monkeypatch.setattr(sweep, '_add_round', spy)
-    found = sweep._shortcut(S, AngleIndex(S.angles), {}, 10 ** 9)
+    monkeypatch.setattr(shortcut, '_add_round', spy)
+    found = shortcut.listed_optimum(S, AngleIndex(S.angles), {}, 10 ** 9)
     assert found is not None and rounds and min(rounds) > 0
     assert tuple(found[1][0]) == tuple(brute_optimal_triples(S)[1][0])
 
@@ -332,7 +342,7 @@ def test_a_round_of_one_tie_level_is_listed_widest_sites_first():
     """Sawtooth n = 300: 22,052 triples tie in one round; the widest sites decide it."""
     S = validate_polygon(pg.ADVERSARIAL['sawtooth'](300, np.random.default_rng(1300))).slabs()
     st: dict = {}
-    found = sweep._shortcut(S, AngleIndex(S.angles), st, 10 ** 9)
+    found = shortcut.listed_optimum(S, AngleIndex(S.angles), st, 10 ** 9)
     rho_b, T_b, R_b = brute_optimal_triples(S)
     assert found is not None and tuple(found[1][0]) == tuple(T_b[0]) and found[2][0] == R_b[0]
     assert st['shortcut_triples'] * 10 < AngleIndex(S.angles).count_within(math.acos(rho_b) * 2

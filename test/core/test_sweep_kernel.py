@@ -49,7 +49,7 @@ import sys
 
 from grasp3_core import plan, PlanOptions, solve, validate_polygon
 from grasp3_core.polygon.sites import feasible_sites
-from grasp3_core.three_finger import sweep
+from grasp3_core.three_finger import shortcut, sweep
 from grasp3_core.three_finger.brute import brute_optimal_triples
 from grasp3_core.three_finger.sweep import solve_sweep, sweep_optimal_triples
 from grasp3_core.three_finger.triples import AngleIndex
@@ -119,14 +119,14 @@ def test_shortcut_never_tests_a_triple_twice(family, monkeypatch):
     """Every triple the shortcut hands to the slab test is new (rounds exclude the last bound)."""
     P = validate_polygon(pg.ADVERSARIAL[family](60, np.random.default_rng(1)))
     seen: list[tuple[int, int, int]] = []
-    original = sweep.BestTriples.add
+    original = shortcut.BestTriples.add
 
     def spy(self, slabs, T, *alpha, **kw):
         seen.extend(map(tuple, T.tolist()))
         return original(self, slabs, T, *alpha, **kw)
-    monkeypatch.setattr(sweep.BestTriples, 'add', spy)
+    monkeypatch.setattr(shortcut.BestTriples, 'add', spy)
     st: dict = {}
-    sweep._shortcut(P.slabs(), AngleIndex(P.slabs().angles), st, 10 ** 9)
+    shortcut.listed_optimum(P.slabs(), AngleIndex(P.slabs().angles), st, 10 ** 9)
     assert len(seen) == len(set(seen)) > 0
 
 
@@ -136,7 +136,7 @@ def test_shortcut_bails_out_within_its_budget():
     S = P.slabs()
     st: dict = {}
     budget = 5000
-    found = sweep._shortcut(S, AngleIndex(S.angles), st, budget)
+    found = shortcut.listed_optimum(S, AngleIndex(S.angles), st, budget)
     assert st['shortcut_triples'] <= budget
     if found is None:
         rho, T, _ = sweep_optimal_triples(S, shortcut=False)
@@ -271,24 +271,3 @@ def test_compiled_band_lists_each_triple_of_the_numpy_band_once():
             assert {tuple(t) for t in got.tolist()} == {tuple(t) for t in want.tolist()}
             checked += len(got)
     assert checked > 10_000
-
-
-def test_compiled_band_makes_the_reference_choice():
-    """Valued compiled with survivors only: the same triple and tolerance as numpy's band."""
-    from grasp3_core.three_finger.triples import best_in_band
-    checked = 0
-    for S in _band_cases():
-        if len(S.lo) < 3:
-            continue
-        rho, T, R = brute_optimal_triples(S)
-        if rho == 0:
-            continue
-        index = AngleIndex(S.angles)
-        a = 2 * np.arccos(rho)
-        want = best_in_band(S, index, a - 1e-9, a + 1e-9)
-        got = sweep._band_compiled(S, index, a - 1e-9, a + 1e-9, {})
-        assert np.array_equal(got[1][0], want[1][0]) and np.array_equal(got[1][0], T[0])
-        assert got[2][0] == want[2][0]
-        assert abs(got[0] - rho) <= 1e-12
-        checked += 1
-    assert checked > 40

@@ -92,7 +92,8 @@ def test_the_class_tie_break_is_the_references_choice(family, n):
 
 @pytest.mark.parametrize('family', FAMILIES)
 def test_searching_every_product_makes_the_same_choice(family, monkeypatch):
-    """With LIST_MAX = 0 every class product is searched by bisection, none listed."""
+    """With LIST_FACTOR = 0 every class product is searched by bisection, none listed."""
+    monkeypatch.setattr(ties, 'LIST_FACTOR', 0)
     monkeypatch.setattr(ties, 'LIST_MAX', 0)
     for n in (30, 72):
         stats: dict = {}
@@ -102,6 +103,7 @@ def test_searching_every_product_makes_the_same_choice(family, monkeypatch):
 
 def test_a_search_that_ends_on_many_equal_radii_hands_back_a_most_robust_triple(monkeypatch):
     """Few witness pairs: the split triangle's radius is reached by many pairs at once."""
+    monkeypatch.setattr(ties, 'LIST_FACTOR', 0)
     monkeypatch.setattr(ties, 'LIST_MAX', 0)
     monkeypatch.setattr(ties, 'WITNESS_PAIRS', 1)
     _agrees(_slabs('triangle', 90))
@@ -139,12 +141,12 @@ def test_random_class_geometries_agree_with_brute(seed, k, exact, points, noise,
     members = rng.integers(1, 9, size=k)
     slabs = _class_slabs(angles, members, rng, points, noise)
     if search:
-        old = ties.LIST_MAX
-        ties.LIST_MAX = 0
+        old = ties.LIST_FACTOR, ties.LIST_MAX
+        ties.LIST_FACTOR, ties.LIST_MAX = 0, 0
         try:
             _agrees(slabs)
         finally:
-            ties.LIST_MAX = old
+            ties.LIST_FACTOR, ties.LIST_MAX = old
     else:
         _agrees(slabs)
 
@@ -163,8 +165,9 @@ def test_the_cost_does_not_grow_with_the_number_of_ties(family):
     """
     Site triples slab-tested stay bounded by the class triples while the ties grow as n^3.
 
-    A class product is either listed (at most LIST_MAX triples) or searched (at most about
-    60 radius tests, a few witnesses slab-tested).  The split triangle of n = 600 ties
+    A class product is either listed (at most LIST_FACTOR times the pairs and thirds one
+    radius test visits) or searched (at most about 60 radius tests, then at most LIST_MAX
+    triples or the thirds of a few witness pairs slab-tested).  The split triangle of n = 600 ties
     8 * 10^6 triples at 120 degrees, all of which brute tests.
     """
     for n in (150, 300, 600, 1200):
@@ -178,7 +181,7 @@ def test_the_cost_does_not_grow_with_the_number_of_ties(family):
         ties_by_normals = AngleIndex(S.angles).count_within(alpha + TIE_BAND)
         assert ties_by_normals >= len(S.angles) ** 3 // 216 and top > alpha
         assert stats['tie_classes'] <= 16
-        assert stats['tie_tested'] <= stats['tie_classes'] * (ties.LIST_MAX + 4096)
+        assert stats['tie_tested'] <= stats['tie_classes'] * (ties.LIST_MAX + 64 * n)
         if n >= 600:
             assert stats['tie_tested'] < ties_by_normals / 20
         assert stats['tie_tests'] <= 60 * stats['tie_searches']

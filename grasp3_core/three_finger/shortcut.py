@@ -47,7 +47,7 @@ from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
 from ..geometry.slabs import Slabs
 from ..tolerances import THRESHOLD_SLACK, TIE_BAND
 
-__all__ = ['circular_optimum', 'equilateral_optimum', 'listed_optimum']
+__all__ = ['EQUILATERAL_DONE', 'circular_optimum', 'equilateral_optimum', 'listed_optimum']
 
 Found = tuple[float, np.ndarray, np.ndarray]
 
@@ -91,22 +91,29 @@ def circular_optimum(slabs: Slabs, st: dict[str, Any]) -> Found | None:
     return most_robust_near(slabs, alpha, st)
 
 
+#: Within this ``alpha_max`` no triple is feasible when :func:`equilateral_optimum` finds
+#: none (its band reaches higher): the listing need not list those triples again.
+EQUILATERAL_DONE = MIN_ALPHA + TIE_BAND
+
+
 def equilateral_optimum(slabs: Slabs, index: AngleIndex, st: dict[str, Any]) -> Found | None:
     """
     The optimum, if a feasible triple has its normals 120 degrees apart (no better exists).
 
     Parts whose edges take few directions tie there by the million (a split triangle of
     n = 3000: 10^9 triples), which the class search of :func:`~.ties.most_robust_near` decides
-    at the cost of its class triples.  None when no feasible triple lies at that level.
+    at the cost of its class triples.  None when no feasible triple lies at that level
+    (then none lies within EQUILATERAL_DONE).
     """
-    if index.count_within(MIN_ALPHA + TIE_BAND) == 0:
+    if index.count_within(EQUILATERAL_DONE) == 0:
         return None
     found = most_robust_near(slabs, MIN_ALPHA, st)
     return found if len(found[1]) else None
 
 
 def listed_optimum(slabs: Slabs, index: AngleIndex, st: dict[str, Any], budget: int,
-                   prune: bool = True, total: int | None = None) -> Found | None:
+                   prune: bool = True, total: int | None = None,
+                   after: float | None = None) -> Found | None:
     """
     Best-first listing of triples by their normals; None if it cannot decide within budget.
 
@@ -118,14 +125,15 @@ def listed_optimum(slabs: Slabs, index: AngleIndex, st: dict[str, Any], budget: 
     when all force-closure triples were tested (no grasp).  With ``prune``, the tie-break
     is a branch and bound on the radius (:class:`~.triples.BestTriples`, :func:`_add_round`);
     if that cannot prove its choice, the rounds are listed again without it.  ``total``:
-    ``index.count_within(pi - closure_eps)``, if the caller has it.
+    ``index.count_within(pi - closure_eps)``, if the caller has it.  ``after``: a bound
+    within which no triple is feasible (known to the caller), not listed again.
     """
     from .cost_model import FIRST_ROUND_PER_SITE
     n = len(slabs.lo)
     top = pi - slabs.closure_eps
     best = BestTriples(prune)
-    done = 0                    # triples within the previous bound
-    prev: float | None = None   # the previous round's bound
+    prev: float | None = after  # the previous round's bound
+    done = index.count_within(after) if after is not None else 0    # triples within it
     batch = FIRST_ROUND_PER_SITE * n
     if total is None:
         total = index.count_within(top)
@@ -171,7 +179,8 @@ def listed_optimum(slabs: Slabs, index: AngleIndex, st: dict[str, Any], budget: 
             if bound >= top or (len(best.T)
                                 and best.best_rho - RHO_TIE > cos(bound / 2) + 4 * RHO_TIE):
                 if not best.exact:
-                    return listed_optimum(slabs, index, st, budget, prune=False, total=total)
+                    return listed_optimum(slabs, index, st, budget, prune=False, total=total,
+                                          after=after)
                 return best.result()
         elif batch >= left:
             return None     # no round fits in what is left of the budget: walk instead

@@ -57,7 +57,7 @@ import numpy as np
 
 from .active_set import ActiveSet
 from .cost_model import CIRCULAR_MIN_N, FIRST_ROUND_PER_SITE, shortcut_budget
-from .shortcut import circular_optimum, equilateral_optimum, listed_optimum
+from .shortcut import circular_optimum, EQUILATERAL_DONE, equilateral_optimum, listed_optimum
 from .ties import most_robust_near
 from .triples import AngleIndex
 from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
@@ -429,7 +429,7 @@ def _shortcuts(slabs: Slabs, index: AngleIndex, kernel: str, st: dict[str, Any])
         impl = _predict_kernel(kernel, crossings)
         loads = impl == 'compiled' and sys.modules.get(_KERNEL_MODULE) is None
         budget = shortcut_budget(n, total, crossings, impl, loads)
-    found = listed_optimum(slabs, index, st, budget, total=total)
+    found = listed_optimum(slabs, index, st, budget, total=total, after=EQUILATERAL_DONE)
     if found is not None:
         st['path'] = 'shortcut'
     return found

@@ -84,6 +84,7 @@ __all__ = [
     'POINT_SITE_TOL',
     'RADIUS_MIN',
     'RADIUS_MIN_RELATIVE',
+    'RADIUS_RTOL',
     'REFERENCE_SHRINK',
     'REPEAT_TOL',
     'RHO_TIE',
@@ -214,6 +215,11 @@ DIR_EPS = 1e-12
 #: on the grid's exact gaps the test passes a radius iff an active triple reaches it (the
 #: walk's alpha* is exact), whatever the rounding of the arc arithmetic (about 1e-15).
 GAP_EPS = ANGLE_GRID / 4
+
+#: Relative (times the radius).  The tie-break's bisection on a class product's inscribed
+#: radius stops once its bracket is this narrow (a few ulps above float64 rounding;
+#: :mod:`grasp3_core.three_finger.ties`).
+RADIUS_RTOL = 1e-15
 
 #: Radians.  The tie-break looks at the class triples whose ``alpha_max`` lies within this of
 #: the walk's alpha* (below) and of alpha* plus the width of RHO_TIE in ``alpha_max`` (above:

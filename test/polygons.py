@@ -619,6 +619,12 @@ ADVERSARIAL = {
     'twoopt': lambda n, rng: random_simple(rng, n),
 }
 
+
+def _koch_equal(n: int) -> np.ndarray:
+    """Koch snowflake of exactly 3 * 4^k vertices (every edge equal) nearest to n."""
+    return koch_snowflake(3 * 4 ** max(1, round(math.log(max(n, 12) / 3, 4))))
+
+
 def split_polygon(P, pieces: int) -> np.ndarray:
     """Cut every edge of P into ``pieces`` equal collinear parts (collinear vertices are valid)."""
     V = np.asarray(P, dtype=float)
@@ -678,7 +684,7 @@ TIES = {
     'triangle_1e-4': lambda n, rng: jittered(split_triangle(n), 1e-4),
     'hexagon_1e-7': lambda n, rng: jittered(split_hexagon(n), 1e-7),
     'lattice_1e-7': lambda n, rng: jittered(lattice_strip(n), 1e-7),
-    'koch_equal': lambda n, rng: koch_snowflake(3 * 4 ** max(1, round(math.log(max(n, 12) / 3, 4)))),
+    'koch_equal': lambda n, rng: _koch_equal(n),
     'kinked': lambda n, rng: kinked_regular(n),
     'split_regular': lambda n, rng: split_regular(n),
 }

@@ -98,7 +98,7 @@ EQUILATERAL_DONE = MIN_ALPHA + TIE_BAND
 
 def equilateral_optimum(slabs: Slabs, index: AngleIndex, st: dict[str, Any]) -> Found | None:
     """
-    The optimum, if a feasible triple has its normals 120 degrees apart (no better exists).
+    Find the optimum if a feasible triple has its normals 120 degrees apart (none is better).
 
     Parts whose edges take few directions tie there by the million (a split triangle of
     n = 3000: 10^9 triples), which the class search of :func:`~.ties.most_robust_near` decides

@@ -408,19 +408,20 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
 
 def _shortcuts(slabs: Slabs, index: AngleIndex, kernel: str, st: dict[str, Any]) -> _Found | None:
     """
-    The exact paths in front of the walk (:mod:`.shortcut`), in order; None: walk.
+    Try the exact paths in front of the walk (:mod:`.shortcut`) in order; None: walk.
 
     Circular parts (from CIRCULAR_MIN_N sites), the equilateral level, then the best-first
     listing within :func:`~.cost_model.shortcut_budget`.
     """
     n = len(slabs.lo)
-    paths = [('circular', lambda: circular_optimum(slabs, st))] if n >= CIRCULAR_MIN_N else []
-    paths.append(('equilateral', lambda: equilateral_optimum(slabs, index, st)))
-    for name, path in paths:
-        found = path()
-        if found is not None:
-            st['path'] = name
-            return found
+    found = circular_optimum(slabs, st) if n >= CIRCULAR_MIN_N else None
+    if found is not None:
+        st['path'] = 'circular'
+        return found
+    found = equilateral_optimum(slabs, index, st)
+    if found is not None:
+        st['path'] = 'equilateral'
+        return found
     total = index.count_within(pi - slabs.closure_eps)
     if total <= FIRST_ROUND_PER_SITE * n:
         budget = total      # the first round lists them all: no need to price the walk

@@ -45,7 +45,7 @@ import numpy as np
 from .triples import _band_chunks, _next_bound, AngleIndex, BestTriples
 from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
 from ..geometry.slabs import misses_corners, pair_corners, SLAB_TOL, Slabs
-from ..tolerances import TIE_BAND
+from ..tolerances import RADIUS_RTOL, TIE_BAND
 
 __all__ = ['DirectionClasses', 'most_robust_in_band', 'most_robust_near']
 
@@ -65,8 +65,6 @@ BAND_TARGET = 1 << 16
 #: Triples handed back by a search that ends on many equal radii (symmetric parts): a few of
 #: the pairs still alive, each with the thirds that reach them.
 WITNESS_PAIRS = 64
-#: Relative width at which the radius bisection stops (a few ulps above float64 rounding).
-RADIUS_RTOL = 1e-15
 
 
 class DirectionClasses:
@@ -102,7 +100,7 @@ class DirectionClasses:
         return out
 
     def size(self, C: np.ndarray) -> np.ndarray:
-        """Number of sites of each class in C (any shape)."""
+        """Count the sites of each class in C (any shape)."""
         out: np.ndarray = self.ptr[C + 1] - self.ptr[C]
         return out
 
@@ -111,7 +109,7 @@ def most_robust_in_band(slabs: Slabs, g_lo: float, g_hi: float,
                         stats: dict[str, int] | None = None,
                         ) -> tuple[float, np.ndarray, np.ndarray]:
     """
-    The reference's choice among the feasible triples whose ``alpha_max`` lies in [g_lo, g_hi].
+    Make the reference's choice among the feasible triples with ``alpha_max`` in [g_lo, g_hi].
 
     As :func:`~grasp3_core.three_finger.triples.best_in_band`, at a cost that does not grow
     with the number of tied triples: class triples come in sub-bands of increasing
@@ -314,7 +312,7 @@ class _Product:
                                      axis=1).astype(np.int64)
 
     def _third(self, r: float, segments_only: bool = False) -> tuple[np.ndarray, np.ndarray]:
-        """The union of the third class's intervals at radius r, as sorted disjoint ends."""
+        """Merge the third class's intervals at radius r into sorted disjoint ends."""
         ok = self.cap_w >= r
         if segments_only:
             ok &= self.k_w > 0
@@ -349,7 +347,7 @@ class _Product:
         return out
 
     def _thirds_of(self, r: float, pairs: np.ndarray) -> np.ndarray:
-        """The site triples (rows ascending) of ``pairs`` with every third that reaches r."""
+        """List the site triples (rows ascending) of ``pairs`` with every third reaching r."""
         P, Q, Wc = self.sites
         ok = self.cap_w >= r
         k = np.flatnonzero(ok)

@@ -37,9 +37,9 @@ order, each in O(log n).  In front of it, exact output-sensitive shortcuts:
 circular parts (VI.B) and a best-first listing of triples by their normals,
 which gives up early when it would cost more than the walk.  Whichever path
 decides, the reported triple is the reference's choice among the optimal ones
-(largest ``tolerance``).  The walk runs compiled (numba, :mod:`._walk_kernel`)
-when available, else in pure Python; both are the same algorithm.  Memory is
-O(n) plus bounded chunks.  Derivation, the gaps the paper leaves and why each
+(largest ``tolerance``).  The walk runs compiled (the C++ extension
+:mod:`grasp3_core._kernels`, built at install) when it is there, else in pure
+Python; both are the same algorithm.  Memory is O(n) plus bounded chunks.  Derivation, the gaps the paper leaves and why each
 step is correct: docs/sweep.md.
 """
 
@@ -47,10 +47,8 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
 import importlib
-import importlib.util
 import logging
 from math import acos, cos, inf, pi, ulp
-import sys
 from typing import Any, Iterator
 
 import numpy as np
@@ -69,8 +67,8 @@ _log = logging.getLogger('grasp3_core')
 _Found = tuple[float, np.ndarray, np.ndarray]
 _Walked = tuple[float, 'tuple[int, int, int] | None']
 
-#: Walk implementations: ``'auto'`` (compiled when numba works and the walk is
-#: big enough to repay its import, else Python), ``'compiled'``, ``'python'``.
+#: Walk implementations: ``'auto'`` (compiled whenever the extension imports, else Python),
+#: ``'compiled'``, ``'python'``.
 KERNELS = ('auto', 'compiled', 'python')
 
 # Tolerances (named once, with units, in grasp3_core/tolerances.py).
@@ -83,14 +81,6 @@ _MIN_ALPHA = 2 * pi / 3
 _LOW_ALPHA = _MIN_ALPHA - THRESHOLD_SLACK   # smallest candidate alpha_max
 _CIRCULAR_MIN_N = 64  # smallest n for which the circular test runs first
 _CHUNK = 1 << 18      # crossings generated per chunk of lines
-#: Below this many crossings 'auto' walks in Python when numba is not loaded yet: importing
-#: numba and loading the cached kernel cost about 0.45 s in a fresh process; the Python walk
-#: about 2 us per crossing, the compiled one about 0.3 us (break-even near 260,000).
-_COMPILED_MIN_EVENTS = 250_000
-#: From this many triples in the tie-break's band 'auto' values it compiled (about 15-40 ns per
-#: triple instead of about 0.5 us per triple in numpy), loading numba if needed (about 0.45 s:
-#: break-even near 900,000 triples).
-_COMPILED_MIN_BAND = 1_000_000
 #: Bounds on how far the compiled band's ``rho_con`` and radius may differ from the
 #: reference's values (the same arithmetic; a few ulps): margins of its filters.
 _RHO_MARGIN = RHO_TIE / 8
@@ -100,9 +90,6 @@ _R_MARGIN = SLAB_TOL / 4
 #: a crossing of the walk about 0.25 us compiled and 2 us in Python: a failed shortcut adds
 #: at most about 20 % (compiled) or 50 % (Python) to the walk.
 _TRIPLES_PER_CROSSING = {'compiled': 0.25, 'python': 5.0}
-#: Triples the shortcut may list for the price of loading the compiled walk in a fresh process
-#: (numba's import and the cached kernel: about 0.45 s).
-_LOAD_TRIPLES = 2_000_000
 #: Rounds of the shortcut with at least this many triples are listed in levels of sites
 #: (:func:`_add_round`); a search step: results do not depend on it.
 _LEVEL_MIN = 1 << 16
@@ -164,7 +151,7 @@ def _pair_thresholds(key_angles: np.ndarray, closure_eps: float) -> np.ndarray:
     List the candidate values of alpha_max: pair gaps in [2pi/3, pi), decreasing.
 
     O(K^2) memory: the Python walk's reference list (the compiled walk draws
-    the same values from a heap, :func:`._walk_kernel.init_thresholds`).
+    the same values from a heap, the extension's ``ThresholdHeap``).
     """
     A = np.asarray(key_angles)
     a, b = np.triu_indices(len(A), 1)
@@ -327,7 +314,7 @@ class _Lines:
         """
         u, lo, hi = slabs.u, slabs.lo, slabs.hi
         n = len(lo)
-        rows = max(1, chunk // (2 * n))
+        rows = _chunk_rows(n, chunk)
         point = hi <= lo
         DEL, PASS_ADD, PASS_DEL, ADD = 0, 1, 2, 3
         kinds = np.concatenate((np.where(point, PASS_ADD, ADD), np.where(point, PASS_DEL, DEL)))
@@ -337,8 +324,9 @@ class _Lines:
             m = len(c)
             same = self.edge_class[None, :] == k[:, None]
             d = np.column_stack((w[:, 1], -w[:, 0]))
-            a = d @ u.T                       # u_f · d: speed of u_f·x along the line
-            b = c[:, None] * (w @ u.T)        # u_f · x at the line's foot c*w
+            # elementwise, not a matrix product (BLAS may fuse): the C++ kernel's arithmetic
+            a = d[:, :1] * u[:, 0] + d[:, 1:] * u[:, 1]   # u_f · d: speed of u_f·x along the line
+            b = c[:, None] * (w[:, :1] * u[:, 0] + w[:, 1:] * u[:, 1])   # u_f · x at c*w
             with np.errstate(divide='ignore', invalid='ignore'):
                 t1 = (lo[None, :] - b) / a
                 t2 = (hi[None, :] - b) / a
@@ -439,8 +427,6 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
             crossings = count_crossings(slabs)
             impl = _predict_kernel(kernel, crossings)
             budget = max(16 * n, int(crossings * _TRIPLES_PER_CROSSING[impl]))
-            if impl == 'compiled' and sys.modules.get(_KERNEL_MODULE) is None:
-                budget += _LOAD_TRIPLES   # the walk would first import numba and its kernel
             # the ties at the least possible alpha_max (2 pi / 3): when the optimum is there
             # the walk lists them too, for the tie-break (lattice-direction parts: n^3 / 108)
             budget += index.count_within(_MIN_ALPHA + _BAND_SLACK)
@@ -462,9 +448,7 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
     best.add(slabs, np.array([sorted(triple)], dtype=np.int64))
     band = index.count_within(alpha + _BAND_SLACK) - index.count_within(alpha - _BAND_SLACK)
     st['band_triples'] = band
-    loaded = sys.modules.get(_KERNEL_MODULE) is not None
-    if impl == 'compiled' or (kernel == 'auto' and (loaded or band >= _COMPILED_MIN_BAND)
-                              and _choose_kernel('compiled_if_possible', 0) == 'compiled'):
+    if impl == 'compiled':
         rho, T, R = _band_compiled(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK, st)
     else:
         rho, T, R = best_in_band(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK)
@@ -475,48 +459,42 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
     return cos(alpha / 2), T, slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
 
 
-_KERNEL_MODULE = __name__.rsplit('.', 1)[0] + '._walk_kernel'
+_KERNEL_MODULE = __name__.rsplit('.', 2)[0] + '._kernels'
 _kernel_module: Any = None
 _kernel_failed = False
 
 
 def _load_kernel() -> Any:
-    """Import the compiled kernel module; None if numba is missing, too old, or failing."""
+    """Import the C++ extension (:mod:`grasp3_core._kernels`); None, logged once, if it fails."""
     global _kernel_module, _kernel_failed
     if _kernel_module is None and not _kernel_failed:
         try:
             _kernel_module = importlib.import_module(_KERNEL_MODULE)
-        except Exception as exc:  # noqa: B902  (any numba failure: walk in Python)
+        except ImportError as exc:
             _kernel_failed = True
-            _log.warning('grasp3: compiled sweep walk unavailable (%s); using the Python walk',
-                         exc)
+            _log.warning('grasp3: compiled sweep kernels unavailable (%s); using the Python '
+                         'walk', exc)
     return _kernel_module
 
 
 def _predict_kernel(kernel: str, crossings: int) -> str:
-    """Predict the walk :func:`_choose_kernel` would pick, without importing numba."""
-    if kernel == 'python' or _kernel_failed:
+    """The walk :func:`_choose_kernel` will pick (importing the extension: about 1 ms)."""
+    if kernel == 'python' or _load_kernel() is None:
         return 'python'
-    if kernel == 'auto' and crossings < _COMPILED_MIN_EVENTS and (
-            sys.modules.get(_KERNEL_MODULE) is None):
-        return 'python'
-    return 'compiled' if importlib.util.find_spec('numba') is not None else 'python'
+    return 'compiled'
 
 
 def _choose_kernel(kernel: str, crossings: int) -> str:
-    if kernel == 'compiled_if_possible':
-        return 'compiled' if _load_kernel() is not None else 'python'
-    if kernel == 'python':
-        return 'python'
-    if kernel == 'auto':
-        loaded = sys.modules.get(_KERNEL_MODULE) is not None
-        if not loaded and (crossings < _COMPILED_MIN_EVENTS or _kernel_failed):
-            return 'python'
-    if _load_kernel() is None:
-        if kernel == 'compiled':
-            raise RuntimeError('the compiled sweep walk is unavailable (numba missing or old)')
-        return 'python'
-    return 'compiled'
+    """
+    The walk to run: compiled whenever the extension imports, unless ``kernel='python'``.
+
+    ``kernel='compiled'`` without the extension raises RuntimeError.
+    """
+    impl = _predict_kernel(kernel, crossings)
+    if impl == 'python' and kernel == 'compiled':
+        raise RuntimeError('the compiled sweep kernels are unavailable (grasp3_core._kernels '
+                           'was not built)')
+    return impl
 
 
 def _circular(slabs: Slabs, index: AngleIndex, st: dict[str, Any]) -> _Found | None:
@@ -781,29 +759,36 @@ def _walk_python(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
     return TH[ip], best
 
 
+def _chunk_rows(n: int, chunk: int = _CHUNK) -> int:
+    """Lines per chunk of zone walks: about ``chunk`` crossings (two per site and line)."""
+    return max(1, chunk // (2 * n))
+
+
+def _arrangement(kern: Any, slabs: Slabs, lines: _Lines) -> Any:
+    """The lines and slabs as the extension's ``Arrangement`` (flat copies, O(n + lines))."""
+    return kern.Arrangement(
+        slabs.u, slabs.lo, slabs.hi, lines.edge_class, lines.span_lo, lines.span_hi, lines.w,
+        lines.c, lines.cls, lines.up_ptr, lines.up_idx, lines.on_ptr, lines.on_idx,
+        lines.own_ptr, lines.own_idx, _T_EPS)
+
+
 def _walk_compiled(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
-    """Walk the zones by the compiled kernel (:mod:`._walk_kernel`), chunk by chunk."""
+    """
+    Walk the zones in C++ (:mod:`grasp3_core._kernels`): each line's crossings, order, walk.
+
+    The same arithmetic, events and order as :meth:`_Lines.zones` and
+    :func:`_walk_python`, one line at a time (O(n) memory); docs/kernels.md.
+    """
     kern = _load_kernel()
-    n = len(slabs.lo)
     key_arr, A = _direction_keys(slabs.angles)
-    K = len(A)
-    top = pi - slabs.closure_eps
-    s = kern.new_state(K, n, A, top, _LOW_ALPHA)
-    keys = key_arr.astype(np.int64)
-    cells = events = 0
-    for z in lines.zones(slabs):
-        cells += z.cells
-        events += int(z.nlive.sum())
-        kern.walk_rows(z.seq, z.nlive, z.sptr, z.sidx, keys, A, n, _GAP_EPS, _LOW_ALPHA,
-                       s['hg'], s['ha'], s['hb'], s['hd'], s['state_i'], s['state_f'],
-                       s['tree'], s['count'], s['head'], s['nxt'], s['prv'])
-    si = s['state_i']
+    walk = kern.Walk(key_arr, A, pi - slabs.closure_eps, _LOW_ALPHA, _GAP_EPS)
+    cells, events = walk.lines(_arrangement(kern, slabs, lines), _chunk_rows(len(slabs.lo)))
     st.update(lines=len(lines), cells=cells, events=events,
-              tests_passed=int(si[kern.S_PASSED]), tests_failed=int(si[kern.S_FAILED]))
-    if not si[kern.S_HAVE]:
+              tests_passed=walk.passed, tests_failed=walk.failed)
+    if walk.best is None:
         return pi, None
-    return float(s['state_f'][kern.F_ALPHA]), (int(si[kern.S_E]), int(si[kern.S_F]),
-                                               int(si[kern.S_G]))
+    alpha, triple = walk.best
+    return float(alpha), triple
 
 
 def _band_compiled(slabs: Slabs, index: AngleIndex, g_lo: float, g_hi: float,
@@ -811,7 +796,7 @@ def _band_compiled(slabs: Slabs, index: AngleIndex, g_lo: float, g_hi: float,
     """
     :func:`~.triples.best_in_band` with the compiled kernel valuing the band.
 
-    Two compiled passes over the band (:func:`._walk_kernel.band_values`, each
+    Two compiled passes over the band (``band_values`` of :mod:`grasp3_core._kernels`, each
     triple once): the first finds the smallest ``alpha_max`` (no slab test),
     the second values the triples and passes on only those that can still be
     the reference's choice (near the best surely feasible one, and not of

@@ -33,6 +33,14 @@ project(grasp3)
 # scripts/bootstrap.sh passes OFF because its venv uses an editable pip install instead.
 option(GRASP3_INSTALL_PYTHON "Install the grasp3_core, grasp3_cli and grasp3_ros Python packages" ON)
 
+# OFF (the default: colcon, every ROS user): every generator and type support installed runs
+# (C, C++, Python; Fast DDS and introspection for both).  ON (scripts/bootstrap.sh): only what a
+# Python node loads at run time: the C messages, their C type supports (Fast DDS,
+# introspection, the dispatching rosidl_typesupport_c) and the Python bindings, about half the
+# compile jobs (docs/kernels.md, "The interface build").
+option(GRASP3_PYTHON_INTERFACES_ONLY
+  "Generate only the C and Python interfaces and their C type supports" OFF)
+
 find_package(ament_cmake REQUIRED)
 find_package(ament_cmake_python REQUIRED)
 find_package(rosidl_default_generators REQUIRED)
@@ -41,6 +49,12 @@ find_package(geometry_msgs REQUIRED)
 find_package(std_msgs REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
+if(GRASP3_PYTHON_INTERFACES_ONLY)
+  # the C++ generators registered themselves when found (by rosidl_default_generators and by
+  # the message packages' dependencies): drop them from the extension point
+  list(FILTER AMENT_EXTENSIONS_rosidl_generate_idl_interfaces EXCLUDE REGEX
+    "^rosidl_(generator|typesupport|typesupport_fastrtps|typesupport_introspection)_cpp:")
+endif()
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Grasp.msg"
   "msg/GripperGrasp.msg"
@@ -58,6 +72,16 @@ rosidl_generate_interfaces(${PROJECT_NAME}
 # The PyPI wheels' stale include directories (a no-op on a real ROS install): cmake/.
 include(cmake/drop_missing_include_dirs.cmake)
 grasp3_drop_missing_include_dirs()
+
+# The compiled kernels, grasp3_core._kernels (src/kernels/, pybind11): installed next to
+# grasp3_core in the install space, or where GRASP3_KERNELS_DESTINATION says (the bootstrap's
+# editable install: the source tree's grasp3_core/).  pybind11 from ROS's pybind11_vendor when
+# there, else from the pybind11 Python package.
+find_package(pybind11_vendor QUIET)
+add_subdirectory(src/kernels)
+if(GRASP3_INSTALL_PYTHON AND NOT GRASP3_KERNELS_DESTINATION)
+  install(TARGETS grasp3_kernels LIBRARY DESTINATION "${PYTHON_INSTALL_DIR}/grasp3_core")
+endif()
 
 if(GRASP3_INSTALL_PYTHON)
   ament_python_install_package(grasp3_core)

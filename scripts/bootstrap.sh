@@ -27,19 +27,24 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-# Set up everything grasp3 needs, from nothing, idempotently:
+# Set up everything the node and the CLI need, from nothing, idempotently:
 #   1. .venv (Python 3.11) if absent;
-#   2. the pinned wheels of requirements.txt (ROS 2 Jazzy from PyPI), only when the file changed;
+#   2. requirements/node.txt and requirements/build.txt (pinned; ROS 2 Jazzy from PyPI) with
+#      requirements/constraints.txt, only when one of them changed (scripts/test.sh adds
+#      requirements/dev.txt: the test and lint tools and every extra the tests use);
 #   3. an editable pip install of grasp3_core, grasp3_cli, grasp3_ros and the `grasp3` CLI
-#      (setup.py, distribution grasp3-planner);
-#   4. the CMake build of the package (its interfaces, the grasp3_node executable, launch/,
-#      config/) installed into the venv: configured once, rebuilt only when something changed.
-# Re-running it when nothing changed takes a few seconds.
+#      (setup.py, distribution grasp3-planner), when setup.py changed;
+#   4. the package's CMake build (its interfaces, only the C and Python ones a Python node
+#      loads; the compiled kernels grasp3_core._kernels, next to the sources for the editable
+#      install; the executables, launch/, config/) installed into the venv: configured once,
+#      rebuilt only what changed (Ninja and ccache when the machine has them).
+# Re-running it when nothing changed takes a few seconds.  docs/kernels.md.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 venv="$root/.venv"
 build="$root/build/cmake"
+req="$root/requirements"
 python="${GRASP3_PYTHON:-python3.11}"
 
 say() { echo "bootstrap: $*" >&2; }
@@ -70,21 +75,21 @@ vpy="$venv/bin/python"
 "$vpy" -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))' \
   || die "$venv is not Python 3.11 (the ROS wheels are cp311); remove it and re-run"
 
-# --- 2. pinned wheels, when requirements.txt changed
+# --- 2. pinned wheels of the node's run time and of the build, when their files changed
 stamp="$venv/.grasp3-requirements.sha256"
-want="$(hash_of "$root/requirements.txt")"
+want="$(hash_of "$req/node.txt" "$req/build.txt" "$req/constraints.txt")"
 if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
-  say "installing requirements.txt"
-  quiet_pip install -r "$root/requirements.txt"
+  say "installing requirements/node.txt and requirements/build.txt"
+  quiet_pip install -c "$req/constraints.txt" -r "$req/node.txt" -r "$req/build.txt"
   echo "$want" > "$stamp"
-  rm -f "$venv/.grasp3-cmake.configured"   # new wheels: configure the CMake build afresh
+  rm -f "$venv/.grasp3-cmake.sha256"   # new wheels: configure the CMake build afresh
 fi
 
 # --- 3. editable install of the Python packages, when setup.py changed or it points elsewhere
 stamp="$venv/.grasp3-editable.sha256"
 want="$(hash_of "$root/setup.py" "$root/pyproject.toml" "$root/setup.cfg")-$root"
 if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
-  [ -f "$root/setup.py" ] || [ -f "$root/pyproject.toml" ] || die "no setup.py in $root"
+  [ -f "$root/setup.py" ] || die "no setup.py in $root"
   say "pip install -e ."
   # Before 0.2.0 the distribution was named `grasp3`, like the egg-info rosidl installs for the
   # generated interfaces: drop that old editable install (a dist-info; rosidl's is an egg-info).
@@ -92,37 +97,55 @@ if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
       >/dev/null 2>&1; then
     quiet_pip uninstall -y grasp3
   fi
-  quiet_pip install --no-deps --no-build-isolation --use-pep517 -e "$root"
+  # the kernels are built by the CMake build below (step 4), not by pip
+  GRASP3_SKIP_KERNELS=1 quiet_pip install --no-deps --no-build-isolation --use-pep517 -e "$root"
   echo "$want" > "$stamp"
 fi
 
 # --- 4. CMake build and install into the venv
 # CMake reconfigures by itself when CMakeLists.txt or a file it read changes; configure here only
-# when there is no build yet, or the venv's wheels changed.
-if [ ! -f "$build/CMakeCache.txt" ] || [ ! -f "$venv/.grasp3-cmake.configured" ]; then
+# when there is no build yet, the venv's wheels changed, or these options did.
+generator=()
+command -v ninja >/dev/null && generator=(-G Ninja)
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache
+                                          -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+options=("${generator[@]}" -Wno-dev
+  -DCMAKE_BUILD_TYPE=Release
+  -DCMAKE_INSTALL_PREFIX="$venv"
+  -DPython3_EXECUTABLE="$vpy"
+  -DPython3_FIND_VIRTUALENV=ONLY
+  -Dpybind11_DIR="$("$vpy" -m pybind11 --cmakedir)"
+  -DGRASP3_INSTALL_PYTHON=OFF
+  -DGRASP3_PYTHON_INTERFACES_ONLY=ON
+  -DGRASP3_KERNELS_DESTINATION="$root/grasp3_core"
+  -DBUILD_TESTING=OFF
+  "${launcher[@]}")
+stamp="$venv/.grasp3-cmake.sha256"
+want="$(printf '%s\n' "$build" "${options[@]}" | sha256sum | cut -d' ' -f1)"
+if [ ! -f "$build/CMakeCache.txt" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   say "configuring the CMake build in $build"
   rm -rf "$build"
   mkdir -p "$build"
   env CMAKE_PREFIX_PATH="$venv" AMENT_PREFIX_PATH="$venv" \
-    cmake -S "$root" -B "$build" -Wno-dev \
-      -DCMAKE_BUILD_TYPE=Release \
-      -DCMAKE_INSTALL_PREFIX="$venv" \
-      -DPython3_EXECUTABLE="$vpy" \
-      -DPython3_FIND_VIRTUALENV=ONLY \
-      -DGRASP3_INSTALL_PYTHON=OFF \
-      -DBUILD_TESTING=OFF \
-      > "$build/configure.log" 2>&1 \
+    cmake -S "$root" -B "$build" "${options[@]}" > "$build/configure.log" 2>&1 \
     || { tail -40 "$build/configure.log" >&2; die "CMake configure failed (log: $build/configure.log)"; }
-  touch "$venv/.grasp3-cmake.configured"
+  echo "$want" > "$stamp"
+  rm -f "$build/.installed"
 fi
 env CMAKE_PREFIX_PATH="$venv" AMENT_PREFIX_PATH="$venv" \
   cmake --build "$build" -j "$(nproc)" > "$build/build.log" 2>&1 \
   || { tail -40 "$build/build.log" >&2; die "CMake build failed (log: $build/build.log)"; }
-cmake --install "$build" > "$build/install.log" 2>&1 \
-  || { tail -40 "$build/install.log" >&2; die "CMake install failed (log: $build/install.log)"; }
+# install unless the build did nothing since the last install (Ninja says so)
+if [ ! -f "$build/.installed" ] || ! grep -q '^ninja: no work to do' "$build/build.log" \
+    || [ ! -f "$venv/lib/grasp3/grasp3_node" ]; then
+  cmake --install "$build" > "$build/install.log" 2>&1 \
+    || { tail -40 "$build/install.log" >&2; die "CMake install failed (log: $build/install.log)"; }
+  touch "$build/.installed"
+fi
 
-# --- check: the generated interfaces, rclpy with an RMW, and the node executable are there
-"$vpy" -c 'import rclpy, grasp3.msg, grasp3.srv, grasp3_core, grasp3_cli, grasp3_ros' \
-  || die "the venv cannot import rclpy, grasp3 (interfaces), grasp3_core, grasp3_cli and grasp3_ros"
+# --- check: the generated interfaces, rclpy with an RMW, the kernels and the node executable
+"$vpy" -c 'import rclpy, grasp3.msg, grasp3.srv, grasp3_core._kernels, grasp3_cli, grasp3_ros' \
+  || die "the venv cannot import rclpy, grasp3 (interfaces), grasp3_core._kernels, grasp3_cli and grasp3_ros"
 [ -x "$venv/lib/grasp3/grasp3_node" ] || die "$venv/lib/grasp3/grasp3_node was not installed"
 say "ready ($venv)"

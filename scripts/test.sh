@@ -27,7 +27,8 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-# The whole test suite: set up (scripts/bootstrap.sh), then pytest over test/.
+# The whole test suite: set up (scripts/bootstrap.sh), add the test and lint tools and every
+# extra the tests use (requirements/dev.txt, when it changed), then pytest over test/.
 # DDS traffic is kept on this machine and on a domain of its own, so that parallel runs and
 # other ROS programs do not see each other. Extra arguments go to pytest.
 # When ../shared/ros2-tools/ sits beside the repository (CI), its real `ros2` CLI, launch and
@@ -38,6 +39,17 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/bootstrap.sh"
 cd "$root"
+venv="$root/.venv"
+stamp="$venv/.grasp3-dev.sha256"
+want="$({ cat requirements/dev.txt requirements/plot.txt requirements/inputs.txt \
+  requirements/dask.txt requirements/constraints.txt; } | sha256sum | cut -d' ' -f1)"
+if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+  echo "test: installing requirements/dev.txt (pytest, lint, mypy; the plot, inputs, dask extras)"
+  "$venv/bin/python" -m pip --disable-pip-version-check --no-input -q install \
+    -c requirements/constraints.txt -r requirements/dev.txt \
+    2> >(grep -v '^WARNING: Location .* is ignored: it is neither a file nor a directory' >&2)
+  echo "$want" > "$stamp"
+fi
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-$(( RANDOM % 100 + 1 ))}"
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 export GRASP3_REQUIRE_ROS=1   # the ROS tests must run here, not skip

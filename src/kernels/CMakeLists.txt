@@ -58,6 +58,11 @@ if(NOT pybind11_FOUND)
   endif()
 endif()
 
+# No link-time optimisation (pybind11's default in Release): it doubles the build for no
+# measurable gain here, the hot loops being within single files.
+if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+endif()
 pybind11_add_module(grasp3_kernels MODULE
   bindings.cpp
   band.cpp

@@ -31,7 +31,7 @@ The arrangement sweep equals the exact reference (paper, section V, Theorem 2).
 
 Every family below is solved four ways: ``brute`` (the O(n^3) reference),
 the sweep's walk alone (the paper's algorithm: ``shortcut=False``) in pure
-Python and compiled (numba), and the default sweep (walk behind the exact
+Python and compiled (C++, grasp3_core._kernels), and the default sweep (walk behind the exact
 shortcuts).  Each must give the same ``rho_con`` to 1e-9, a triple among the
 optimal triples of the reference and the reference's ``tolerance`` (the most
 robust optimum); the two walks must also make the same operation counts, and

@@ -27,26 +27,26 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-The compiled walk, the shortcut's bail-out and the tie-break on adversarial parts.
+The compiled kernels (C++, grasp3_core._kernels), the shortcut's bail-out and the tie-break.
 
 Claims: on every adversarial family of :data:`polygons.ADVERSARIAL` at small
 n, the Python walk, the compiled walk and the default sweep give brute's
 ``rho_con`` (1e-9), a triple among brute's optimal ones and brute's
 ``tolerance`` (the most robust optimum, whatever path decides); the compiled
-walk draws the same candidate radii as the Python walk; the shortcut tests
-no triple twice; numba is imported only when a walk needs it and falls back
-to the Python walk with a log line; the cache goes elsewhere when the package
-folder is read-only.
+zones are the numpy zones, row for row, and the compiled walk makes the same
+operation counts on them; the threshold heap draws the same candidate radii
+as the sorted list; the shortcut tests no triple twice; without the extension
+the Python walk runs, with one log line.
 """
 
 from __future__ import annotations
 
 import json
-import logging
 import os
 import subprocess
 import sys
 
+from grasp3_core import _kernels as kern
 from grasp3_core import plan, PlanOptions, solve, validate_polygon
 from grasp3_core.polygon.sites import feasible_sites
 from grasp3_core.three_finger import sweep
@@ -57,9 +57,8 @@ import numpy as np
 import polygons as pg
 import pytest
 
-kern = pytest.importorskip('grasp3_core.three_finger._walk_kernel')
-
 SIZES = [6, 9, 13, 20, 31, 45]
+COUNTS = ('cells', 'events', 'tests_passed', 'tests_failed')
 
 
 @pytest.mark.parametrize('family', sorted(pg.ADVERSARIAL))
@@ -81,7 +80,8 @@ def test_adversarial_families_equal_brute_on_every_path(family, n):
             assert tuple(res.edges) in optimal_set, where
             assert res.tolerance == pytest.approx(ref.tolerance, rel=1e-9, abs=1e-12), where
             pg.verify_grasp(V, res)
-    for key in ('cells', 'events', 'tests_passed', 'tests_failed'):
+    assert results[1].stats['kernel'] == 'compiled'
+    for key in COUNTS:
         assert results[0].stats[key] == results[1].stats[key], key
 
 
@@ -90,11 +90,102 @@ def test_walk_path_reports_the_most_robust_optimum_at_moderate_n(family):
     """Huge tie sets (few edge directions): the walk's triple is replaced by brute's choice."""
     P = validate_polygon(pg.ADVERSARIAL[family](120, np.random.default_rng(0)))
     ref = solve(P, algorithm='brute')
-    for kernel in ('python', 'compiled'):
-        res = solve_sweep(P, shortcut=False, kernel=kernel)
+    walks = [solve_sweep(P, shortcut=False, kernel=kernel) for kernel in ('python', 'compiled')]
+    for res in walks:
         assert res.rho_con == pytest.approx(ref.rho_con, abs=1e-9)
         assert res.edges == ref.edges
         assert res.tolerance == pytest.approx(ref.tolerance, rel=1e-9)
+    for key in COUNTS:
+        assert walks[0].stats[key] == walks[1].stats[key], key
+
+
+def _zone_cases():
+    """Slabs of adversarial, random and regular parts, some with point sites (finger radius)."""
+    rng = np.random.default_rng(7)
+    families = sorted(pg.ADVERSARIAL)
+    for k in range(40):
+        n = int(rng.integers(5, 40))
+        if k % 4 == 0:
+            V = pg.random_star(rng, n)
+        elif k % 4 == 1:
+            V = pg.regular(n)
+        else:
+            V = pg.ADVERSARIAL[families[k % len(families)]](n + 6, rng)
+        P = validate_polygon(V)
+        if k % 3 == 0:   # point sites and shortened slabs
+            edge = float(np.min(np.linalg.norm(np.diff(P.local, axis=0), axis=1)))
+            yield feasible_sites(P, [], 0.5 * edge if k % 6 == 0 else 0.3 * edge)
+        else:
+            yield P.slabs()
+
+
+def _numpy_rows(S, lines, chunk):
+    """The rows of :meth:`sweep._Lines.zones` as (events, start sites), and its cell count."""
+    rows, cells = [], 0
+    for z in lines.zones(S, chunk=chunk):
+        cells += z.cells
+        for r in range(len(z.nlive)):
+            rows.append((z.seq[r, :z.nlive[r]], z.sidx[z.sptr[r]:z.sptr[r + 1]]))
+    return rows, cells
+
+
+def _compiled_rows(S, lines, chunk):
+    """The same rows from the extension, in the order its walk takes them."""
+    arr = sweep._arrangement(kern, S, lines)
+    step = sweep._chunk_rows(len(S.lo), chunk)
+    rows, cells = [], 0
+    for s in range(0, len(lines), step):
+        for walk_on in (False, True):
+            for line in range(s, min(len(lines), s + step)):
+                if walk_on and not lines.has_on[line]:
+                    continue
+                seq, start, groups = arr.zone(line, walk_on)
+                rows.append((seq, start))
+                cells += 1 + (2 * groups if walk_on else groups)
+    return rows, cells
+
+
+def test_compiled_zones_are_the_numpy_zones_row_for_row():
+    """Crossings, their grouping within T_EPS, the event order and the start sets, exactly."""
+    checked = 0
+    for S in _zone_cases():
+        if len(S.lo) < 3:
+            continue
+        lines = sweep._Lines(S)
+        for chunk in (1, 1 << 18):     # one line per chunk, and the default chunks
+            want, want_cells = _numpy_rows(S, lines, chunk)
+            got, got_cells = _compiled_rows(S, lines, chunk)
+            assert got_cells == want_cells
+            assert len(got) == len(want)
+            for (seq, start), (seq_ref, start_ref) in zip(got, want):
+                assert np.array_equal(seq, seq_ref)
+                assert np.array_equal(start, start_ref)
+                checked += len(seq)
+    assert checked > 50_000
+
+
+def test_compiled_walk_of_numpy_zones_equals_its_own_zones_and_the_python_walk():
+    """The walk alone (``Walk.rows`` on numpy's zones) and the whole kernel agree with Python."""
+    for S in _zone_cases():
+        if len(S.lo) < 3:
+            continue
+        lines = sweep._Lines(S)
+        keys, A = sweep._direction_keys(S.angles)
+        args = (keys, A, np.pi - S.closure_eps, sweep._LOW_ALPHA, sweep._GAP_EPS)
+        on_numpy = kern.Walk(*args)
+        for z in lines.zones(S):
+            on_numpy.rows(z.seq, z.nlive, z.sptr, z.sidx, len(S.lo))
+        whole = kern.Walk(*args)
+        whole.lines(sweep._arrangement(kern, S, lines), sweep._chunk_rows(len(S.lo)))
+        st: dict = {}
+        alpha, triple = sweep._walk_python(S, lines, st)
+        assert (on_numpy.passed, on_numpy.failed) == (whole.passed, whole.failed)
+        assert (whole.passed, whole.failed) == (st['tests_passed'], st['tests_failed'])
+        assert on_numpy.best == whole.best
+        if triple is None:
+            assert whole.best is None
+        else:
+            assert whole.best[0] == alpha
 
 
 @pytest.mark.parametrize('seed', range(12))
@@ -103,15 +194,29 @@ def test_compiled_threshold_heap_yields_the_sorted_pair_radii(seed):
     K = int(rng.integers(1, 60))
     A = np.sort(rng.choice(np.arange(0, 360, 5), size=K, replace=False) * np.pi / 180
                 if seed % 2 else rng.uniform(0, 2 * np.pi, K))
-    top, low = np.pi - 1e-12, sweep._LOW_ALPHA
     ref = sweep._pair_thresholds(A, 1e-12)
-    s = kern.new_state(K, 3, A, top, low)
-    got = []
-    size = int(s['state_i'][kern.S_HSIZE])
-    while size > 0:
-        got.append(s['hg'][0])
-        size = kern._advance(A, low, s['hg'], s['ha'], s['hb'], s['hd'], size)
-    assert np.array_equal(np.array(got), ref)
+    got = kern.pair_thresholds(A, np.pi - 1e-12, sweep._LOW_ALPHA)
+    assert np.array_equal(got, ref)
+
+
+def test_the_extension_refuses_arrays_that_do_not_fit():
+    """Shapes and indices are checked before any loop runs (ValueError, no crash)."""
+    A = np.array([0.0, 2.0, 4.0])
+    with pytest.raises(ValueError, match='increasing'):
+        kern.Walk(np.array([0, 1, 2]), A[::-1].copy(), 3.0, 2.0, 1e-12)
+    with pytest.raises(ValueError, match='out of range'):
+        kern.Walk(np.array([0, 1, 5]), A, 3.0, 2.0, 1e-12)
+    walk = kern.Walk(np.array([0, 1, 2]), A, 3.0, 2.0, 1e-12)
+    with pytest.raises(ValueError, match='out of range'):
+        walk.rows(np.array([[0, 9]]), np.array([2]), np.array([0, 0]), np.array([], int), 3)
+    S = validate_polygon(pg.regular(6)).slabs()
+    lines = sweep._Lines(S)
+    with pytest.raises(ValueError, match='shape'):
+        kern.Arrangement(S.u[:3], S.lo, S.hi, lines.edge_class, lines.span_lo, lines.span_hi,
+                         lines.w, lines.c, lines.cls, lines.up_ptr, lines.up_idx, lines.on_ptr,
+                         lines.on_idx, lines.own_ptr, lines.own_idx, 1e-9)
+    with pytest.raises(IndexError):
+        sweep._arrangement(kern, S, lines).zone(len(lines), False)
 
 
 @pytest.mark.parametrize('family', ['band', 'koch', 'twoopt', 'gear'])
@@ -161,66 +266,49 @@ def test_walk_algorithm_is_the_python_walk():
     assert p.best.rho_con == pytest.approx(solve(P, algorithm='brute').rho_con, abs=1e-9)
 
 
-def test_missing_numba_falls_back_to_the_python_walk_with_a_log_line(monkeypatch, caplog):
-    monkeypatch.setattr(sweep, '_kernel_module', None)
-    monkeypatch.setattr(sweep, '_kernel_failed', False)
-    monkeypatch.setitem(sys.modules, 'grasp3_core.three_finger._walk_kernel', None)
-    monkeypatch.setattr(sweep, '_COMPILED_MIN_EVENTS', 0)   # 'auto' would compile
+def test_the_default_walks_compiled():
     P = validate_polygon(pg.lattice_strip(40))
-    with caplog.at_level(logging.INFO, logger='grasp3_core'):
-        res = solve_sweep(P, shortcut=False, kernel='auto')
-    assert res.stats['kernel'] == 'python'
-    assert res.rho_con == pytest.approx(solve(P, algorithm='brute').rho_con, abs=1e-9)
-    assert any('Python walk' in r.getMessage() for r in caplog.records)
-    with pytest.raises(RuntimeError, match='unavailable'):
-        sweep_optimal_triples(P.slabs(), shortcut=False, kernel='compiled')
+    assert solve_sweep(P, shortcut=False).stats['kernel'] == 'compiled'
+
+
+_CHILD = r"""
+import json, logging, sys
+sys.modules['grasp3_core._kernels'] = None      # the extension absent: its import fails
+logging.basicConfig(level=logging.INFO, format='%(name)s %(levelname)s %(message)s')
+sys.path.insert(0, sys.argv[1])
+import polygons as pg
+from grasp3_core import solve, validate_polygon
+from grasp3_core.three_finger.sweep import solve_sweep
+P = validate_polygon(pg.lattice_strip(40))
+walks = [solve_sweep(P, shortcut=False) for _ in range(2)]
+try:
+    solve_sweep(P, shortcut=False, kernel='compiled')
+    refused = ''
+except RuntimeError as exc:
+    refused = str(exc)
+print(json.dumps({'kernels': [w.stats['kernel'] for w in walks],
+                  'rho': [w.rho_con for w in walks], 'brute': solve(P, algorithm='brute').rho_con,
+                  'refused': refused}))
+"""
+
+
+def test_without_the_extension_the_python_walk_runs_with_one_log_line():
+    test_dir = os.path.join(os.path.dirname(__file__), '..')
+    out = subprocess.run([sys.executable, '-c', _CHILD, test_dir], check=True,
+                         capture_output=True, text=True, timeout=120)
+    got = json.loads(out.stdout.strip().splitlines()[-1])
+    assert got['kernels'] == ['python', 'python']
+    assert got['rho'][0] == got['rho'][1] == pytest.approx(got['brute'], abs=1e-9)
+    assert 'unavailable' in got['refused']
+    logged = [line for line in out.stderr.splitlines() if line.startswith('grasp3_core ')]
+    assert len(logged) == 1, out.stderr
+    assert 'compiled sweep kernels unavailable' in logged[0]
+    assert 'Python walk' in logged[0]
 
 
 def test_unknown_kernel_is_refused():
     with pytest.raises(ValueError, match='kernel'):
         sweep_optimal_triples(validate_polygon(pg.regular(5)).slabs(), kernel='fast')
-
-
-def test_cache_dir_choice(tmp_path):
-    """Read-only package folder: the user cache, else the temp folder, else no cache."""
-    pkg, xdg = str(tmp_path / 'pkg'), str(tmp_path / 'xdg')
-    os.makedirs(pkg)
-    os.makedirs(xdg)
-    env = {'XDG_CACHE_HOME': xdg}
-    assert kern.cache_dir_choice(pkg, {'NUMBA_CACHE_DIR': '/c'}, lambda p: False) is None
-    assert kern.cache_dir_choice(pkg, env, lambda p: True) is None
-    assert kern.cache_dir_choice(pkg, env, lambda p: p == xdg) == os.path.join(
-        xdg, 'grasp3', 'numba')
-    tmp = kern.cache_dir_choice(pkg, env, lambda p: p not in (pkg, xdg))
-    assert tmp is not None and 'grasp3-numba-' in tmp
-    assert kern.cache_dir_choice(pkg, env, lambda p: False) is None
-
-
-_CHILD = r"""
-import json, sys
-import numpy as np
-sys.path.insert(0, sys.argv[1])
-import polygons as pg
-from grasp3_core import solve, validate_polygon
-from grasp3_core.polygon.default_part import DEFAULT_PART
-r = solve(DEFAULT_PART)
-before = 'numba' in sys.modules
-from grasp3_core.three_finger.sweep import solve_sweep
-w = solve_sweep(validate_polygon(pg.lattice_strip(30)), shortcut=False, kernel='compiled')
-print(json.dumps({'numba_before': before, 'numba_after': 'numba' in sys.modules,
-                  'kernel': w.stats['kernel']}))
-"""
-
-
-def test_numba_is_imported_only_by_a_compiled_walk_and_caches_where_told(tmp_path):
-    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path))
-    test_dir = os.path.join(os.path.dirname(__file__), '..')
-    out = subprocess.run([sys.executable, '-c', _CHILD, test_dir], env=env, check=True,
-                         capture_output=True, text=True, timeout=300)
-    got = json.loads(out.stdout.strip().splitlines()[-1])
-    assert got == {'numba_before': False, 'numba_after': True, 'kernel': 'compiled'}
-    cached = [f for _, _, files in os.walk(tmp_path) for f in files]
-    assert any(f.endswith('.nbi') for f in cached), cached
 
 
 def _band_cases():

@@ -173,10 +173,10 @@ def plot_fixture(plan: FixturePlan, path: Any) -> None:
     A plan without a fixture draws the empty plate under the title "no fixture".  Raises
     :class:`grasp3_cli.plot.PlotError` when the file cannot be written.
     """
-    from matplotlib.figure import Figure  # lazy: only --plot pays for matplotlib
-    from matplotlib.patches import Circle, Polygon as PolygonPatch, Rectangle
     from .plot import check_plot_path, save_figure
     fmt = check_plot_path(path)
+    from matplotlib.figure import Figure  # lazy: only --plot pays for matplotlib
+    from matplotlib.patches import Circle, Polygon as PolygonPatch, Rectangle
     o = plan.options
     d, r, (W, H) = o.pitch, o.pin_radius, o.plate
     fig = Figure(figsize=(7.0, 7.0 * H / W + 0.6), layout='constrained')

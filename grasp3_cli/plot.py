@@ -44,6 +44,7 @@ selected and the caller's matplotlib state is left alone.
 
 from __future__ import annotations
 
+import importlib.util
 import os
 
 from grasp3_core.errors import Grasp3Error
@@ -63,7 +64,11 @@ _EDGE_LABEL_LIMIT = 60  # label every edge up to this many; beyond, only the con
 
 
 class PlotError(Grasp3Error, ValueError):
-    """The plot cannot be written (unknown file extension, missing directory, I/O)."""
+    """The plot cannot be written (bad extension, missing directory, I/O, no matplotlib)."""
+
+
+#: The one line when matplotlib is not installed (it is the ``plot`` extra, setup.py).
+PLOT_EXTRA = "--plot needs the 'plot' extra: pip install grasp3-planner[plot]"
 
 
 def check_plot_path(path) -> str:
@@ -73,8 +78,8 @@ def check_plot_path(path) -> str:
     Raises
     ------
     PlotError
-        The extension is not one of :data:`PLOT_FORMATS`, or the directory
-        does not exist.
+        The extension is not one of :data:`PLOT_FORMATS`, the directory
+        does not exist, or matplotlib is not installed (:data:`PLOT_EXTRA`).
 
     Examples
     --------
@@ -90,6 +95,8 @@ def check_plot_path(path) -> str:
     folder = os.path.dirname(path) or '.'
     if not os.path.isdir(folder):
         raise PlotError(f'cannot write plot {path!r}: directory {folder!r} does not exist')
+    if importlib.util.find_spec('matplotlib') is None:
+        raise PlotError(PLOT_EXTRA)
     return ext
 
 

@@ -112,7 +112,19 @@ install(DIRECTORY launch config rviz DESTINATION share/${PROJECT_NAME})
 if(BUILD_TESTING)
   find_package(ament_cmake_pytest QUIET)
   if(ament_cmake_pytest_FOUND)
-    ament_add_pytest_test(grasp3_pytest test TIMEOUT 600)
+    # One ctest per test directory (core, cli, ros) and per top-level test file (lint, mypy,
+    # the install test), each timeout about three times its serial run on a 2-core machine
+    # under load; pytest.ini leaves the slow marks out (docs/ros.md, "colcon test").
+    ament_add_pytest_test(grasp3_core_tests test/core TIMEOUT 2400)
+    ament_add_pytest_test(grasp3_cli_tests test/cli TIMEOUT 1200)
+    ament_add_pytest_test(grasp3_ros_tests test/ros TIMEOUT 1800
+      ENV ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST)
+    file(GLOB _grasp3_top_tests RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/test/test_*.py")
+    foreach(_test ${_grasp3_top_tests})
+      get_filename_component(_name "${_test}" NAME_WE)
+      ament_add_pytest_test(grasp3_${_name} "${_test}" TIMEOUT 900)
+    endforeach()
   endif()
 endif()
 

@@ -31,7 +31,8 @@ Every source file carries the BSD-3-Clause header of LICENSE; package.xml says t
 
 ament_copyright is not on PyPI, so this is the package's own check (in a ROS workspace
 ament_copyright runs as well). The header is LICENSE's text as ``#`` comments, after an
-optional shebang line, at the top of every Python file, script, CMakeLists.txt and CMake module.
+optional shebang line, at the top of every Python file, script, CMakeLists.txt and CMake module;
+as ``//`` comments at the top of every C++ source (src/kernels/).
 """
 
 from pathlib import Path
@@ -42,9 +43,9 @@ import pytest
 from sources import REPO, tracked_files
 
 
-def expected_header(license_text: str) -> list[str]:
-    """Turn the lines of LICENSE into ``#`` comment lines (an empty line: a bare ``#``)."""
-    return [f'# {line}'.rstrip() for line in license_text.strip('\n').splitlines()]
+def expected_header(license_text: str, mark: str = '#') -> list[str]:
+    """Turn the lines of LICENSE into comment lines (an empty line: a bare ``#`` or ``//``)."""
+    return [f'{mark} {line}'.rstrip() for line in license_text.strip('\n').splitlines()]
 
 
 def has_header(path: Path, header: list[str]) -> bool:
@@ -57,12 +58,13 @@ def has_header(path: Path, header: list[str]) -> bool:
 
 def needs_header(path: str) -> bool:
     """Source files: Python, the scripts, CMake."""
-    return (path.endswith(('.py', '.cmake')) or path == 'CMakeLists.txt'
+    return (path.endswith(('.py', '.cmake', '.cpp', '.hpp')) or path.endswith('CMakeLists.txt')
             or path.startswith('scripts/'))
 
 
 LICENSE = (REPO / 'LICENSE').read_text(encoding='utf-8')
 HEADER = expected_header(LICENSE)
+CXX_HEADER = expected_header(LICENSE, '//')
 SOURCES = [f for f in tracked_files() if needs_header(f)]
 
 
@@ -77,14 +79,16 @@ def test_license_is_bsd_3_clause_and_matches_package_xml():
 def test_the_source_list_covers_every_kind():
     assert {'setup.py', 'CMakeLists.txt', 'scripts/test.sh', 'scripts/grasp3_node',
             'cmake/drop_missing_include_dirs.cmake', 'grasp3_core/__init__.py',
-            'test/conftest.py'} <= set(SOURCES)
+            'test/conftest.py', 'src/kernels/CMakeLists.txt', 'src/kernels/walk.cpp',
+            'src/kernels/walk.hpp'} <= set(SOURCES)
 
 
 @pytest.mark.linter
 @pytest.mark.copyright
 @pytest.mark.parametrize('path', SOURCES)
 def test_source_file_has_the_license_header(path):
-    assert has_header(REPO / path, HEADER), f'{path}: no BSD-3-Clause header (copy LICENSE)'
+    header = CXX_HEADER if path.endswith(('.cpp', '.hpp')) else HEADER
+    assert has_header(REPO / path, header), f'{path}: no BSD-3-Clause header (copy LICENSE)'
 
 
 @pytest.mark.linter

@@ -4,8 +4,8 @@
   <name>grasp3</name>
   <version>0.3.2</version>
   <description>
-    Exact optimal three-finger frictionless grasps of planar polygons: a pure Python solver
-    (grasp3_core), a CLI, and a ROS 2 node with its own interfaces (grasp3/msg/Grasp,
+    Exact optimal three-finger frictionless grasps of planar polygons: a Python solver with
+    compiled C++ kernels (grasp3_core), a CLI, and a ROS 2 node with its own interfaces (grasp3/msg/Grasp,
     grasp3/srv/PlanGrasp, grasp3/action/PlanGrasp), and gripper grasps
     (grasp3/msg/GripperGrasp, grasp3/srv/PlanGripperGrasp).
   </description>
@@ -15,6 +15,10 @@
   <buildtool_depend>ament_cmake</buildtool_depend>
   <buildtool_depend>ament_cmake_python</buildtool_depend>
   <buildtool_depend>rosidl_default_generators</buildtool_depend>
+
+  <!-- the compiled kernels, grasp3_core._kernels (src/kernels/) -->
+  <build_depend>pybind11_vendor</build_depend>
+  <build_depend>python3-dev</build_depend>
 
   <depend>action_msgs</depend>
   <depend>geometry_msgs</depend>

@@ -32,16 +32,16 @@ Benchmark: the default sweep, the walk alone and the O(n^3) reference, family x 
 Every solve runs in a fresh child process (``--child``) on vertices the
 parent generated and saved (the test generators' own memory, 600 MB for a
 2-opt polygon of n = 3200, stays out), which reports its wall time and its
-peak RSS (VmHWM, interpreter and numba included).  Families: the typical
+peak RSS (VmHWM, interpreter and the extension included) and CPU time.  Families: the typical
 ones (``star``, ``simple`` = 2-opt, ``regular``) and the adversarial ones of
 ``test/polygons.py`` (ADVERSARIAL).
 Columns: ``default`` (the default sweep: circular test, shortcut with
-bail-out, compiled walk) in a fresh process (numba's import and cached-code
-load included when the walk runs) and repeated in the same process
-(``rep``), its ``path``, ``walk`` (the compiled walk alone, ``shortcut=False``,
+bail-out, compiled walk) in a fresh process (the extension's import
+included when the walk runs; ``cpu``: its CPU time) and repeated in the same
+process (``rep``), its ``path``, ``walk`` (the compiled walk alone, ``shortcut=False``,
 repeat), ``brute``, ``brute/default`` for both, peak RSS of the default and
-of the walk solve (first call), the walk's crossings and ns per crossing
-(repeat: kernel, crossing generation and tie-break).  Slopes are fitted over
+of the walk solve (first call), the walk's crossings and CPU ns per
+crossing (repeat: kernel, crossing generation and tie-break).  Slopes are fitted over
 n = 200..1600 (log-log).  All results are checked against each other
 (rho_con to 1e-9, tolerance to 1e-9 relative).  Numbers are noisy on a
 shared machine: compare ratios within one run.
@@ -91,17 +91,18 @@ def child(path: str, what: str) -> None:
     V = np.load(path)
     P = validate_polygon(V, max_vertices=max(5000, len(V)))
 
-    def once() -> tuple[float, object]:
-        t = time.perf_counter()
+    def once() -> tuple[float, float, object]:
+        t, c = time.perf_counter(), time.process_time()
         if what == 'brute':
             r = solve_brute(P)
         else:
             r = solve_sweep(P, shortcut=(what == 'default'))
-        return time.perf_counter() - t, r
-    dt, r = once()
+        return time.perf_counter() - t, time.process_time() - c, r
+    dt, cpu, r = once()
     rss = _peak_rss_mb(resource)
-    dt2 = once()[0] if what != 'brute' else dt     # in-process repeat (numba loaded)
-    print(json.dumps({'t': dt, 't2': dt2, 'rss': rss, 'rho': r.rho_con, 'tol': r.tolerance,
+    dt2, cpu2, _ = once() if what != 'brute' else (dt, cpu, r)    # in-process repeat
+    print(json.dumps({'t': dt, 't2': dt2, 'cpu': cpu, 'cpu2': cpu2, 'rss': rss,
+                      'rho': r.rho_con, 'tol': r.tolerance,
                       'n': P.n, 'path': r.stats.get('path', ''),
                       'events': r.stats.get('events', 0)}))
 
@@ -164,9 +165,8 @@ def main() -> int:
     sizes = [int(s) for s in args.sizes.split(',')]
     print(f'# grasp3 sweep benchmark  (python {sys.version.split()[0]}, numpy {np.__version__}, '
           f'{os.cpu_count()} cpus; one fresh process per solve)')
-    # warm the numba cache so that compile time is not in the table (measured separately)
-    run(saved('lattice', 60), 'walk', args.cap)
-    print(f'{"family":9} {"n":>5} {"default s":>10} {"rep s":>8} {"path":>9} {"walk s":>8} '
+    print(f'{"family":9} {"n":>5} {"default s":>10} {"cpu s":>8} {"rep s":>8} {"path":>9} '
+          f'{"walk s":>8} '
           f'{"brute s":>8} {"b/def":>7} {"b/rep":>7} {"RSS MB":>6} {"walkRSS":>7} '
           f'{"crossings":>10} {"ns/cross":>8}')
     bad = 0
@@ -206,8 +206,9 @@ def main() -> int:
                 return f'{x[key]:8.4f}' if x else f'{"-":>8}'
             r1 = f'{b["t"] / d["t"]:6.1f}x' if b else f'{"-":>7}'
             r2 = f'{b["t"] / d["t2"]:6.1f}x' if b else f'{"-":>7}'
-            nsx = (f'{1e9 * w["t2"] / w["events"]:8.0f}' if w and w['events'] else f'{"-":>8}')
-            print(f'{family:9} {d["n"]:5d} {d["t"]:10.4f} {d["t2"]:8.4f} {d["path"]:>9} '
+            nsx = (f'{1e9 * w["cpu2"] / w["events"]:8.0f}' if w and w['events'] else f'{"-":>8}')
+            print(f'{family:9} {d["n"]:5d} {d["t"]:10.4f} {d["cpu"]:8.4f} {d["t2"]:8.4f} '
+                  f'{d["path"]:>9} '
                   f'{f(w, "t2")} {f(b)} {r1} {r2} {d["rss"]:6.0f} '
                   f'{(w["rss"] if w else float("nan")):7.0f} '
                   f'{(w["events"] if w else 0):10d} {nsx}', flush=True)

@@ -35,8 +35,7 @@ measures and how it was measured (bench/bench_sweep.py, CPU time, one core).
 
 from __future__ import annotations
 
-__all__ = ['CIRCULAR_MIN_N', 'FIRST_ROUND_PER_SITE', 'LOAD_TRIPLES', 'TRIPLES_PER_CROSSING',
-           'shortcut_budget']
+__all__ = ['CIRCULAR_MIN_N', 'FIRST_ROUND_PER_SITE', 'TRIPLES_PER_CROSSING', 'shortcut_budget']
 
 #: Sites from which the circular test (paper VI.B: all slabs share a point) runs first.  Its
 #: small LP costs a few milliseconds whatever n; below this the shortcut's first round, which
@@ -55,12 +54,7 @@ FIRST_ROUND_PER_SITE = 16
 #: fails adds at most about 20 % (compiled) or 50 % (Python) to the walk.
 TRIPLES_PER_CROSSING = {'compiled': 0.25, 'python': 5.0}
 
-#: Triples the shortcut may list for the price of loading the compiled walk into a fresh
-#: process (numba's import and its cached kernel: about 0.45 s), when the walk would load it.
-LOAD_TRIPLES = 2_000_000
-
-
-def shortcut_budget(n: int, total: int, crossings: int, kernel: str, loads: bool) -> int:
+def shortcut_budget(n: int, total: int, crossings: int, kernel: str) -> int:
     """
     Most triples the shortcut may list before it gives the part to the walk.
 
@@ -74,8 +68,6 @@ def shortcut_budget(n: int, total: int, crossings: int, kernel: str, loads: bool
         Crossings the walk would make (``count_crossings``).
     kernel : str
         The walk that would run: ``'compiled'`` or ``'python'``.
-    loads : bool
-        Whether that walk would first load its compiled kernel.
 
     Returns
     -------
@@ -83,5 +75,5 @@ def shortcut_budget(n: int, total: int, crossings: int, kernel: str, loads: bool
         A share of the walk's own cost (TRIPLES_PER_CROSSING), at least the first round.
 
     """
-    budget = int(crossings * TRIPLES_PER_CROSSING[kernel]) + (LOAD_TRIPLES if loads else 0)
+    budget = int(crossings * TRIPLES_PER_CROSSING[kernel])
     return max(FIRST_ROUND_PER_SITE * n, min(budget, total))

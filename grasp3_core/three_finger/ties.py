@@ -38,7 +38,7 @@ radius whose test costs one pass over the pairs of its two smallest classes.
 from __future__ import annotations
 
 from math import cos, inf
-from typing import Iterator
+from typing import Any, Iterator
 
 import numpy as np
 
@@ -260,7 +260,8 @@ class _Product:
     ``w(r) = |s| (h - r)`` (``s`` = a, b, -1; points: ``h - r`` is 0), and a triple has a
     radius of at least r iff its three intervals ``[v - w(r), v + w(r)]`` sum to one that
     holds 0, and no segment is narrower than r.  Pairs come from the two smallest classes,
-    the third class is one merged union of intervals.
+    the third class is one merged union of intervals.  The search runs in C++
+    (``grasp3_core._kernels.search_product``) when the extension imports, else here.
     """
 
     def __init__(self, slabs: Slabs, classes: DirectionClasses,
@@ -275,49 +276,60 @@ class _Product:
         sign[e] = (U[g, 0] * U[f, 1] - U[g, 1] * U[f, 0]) / det
         sign[f] = (U[e, 0] * U[g, 1] - U[e, 1] * U[g, 0]) / det
         sign[g] = -1.0
-        p, q, w = np.argsort([len(s) for s in sites], kind='stable')
-        self.sites = [sites[p], sites[q], sites[w]]
         mid, half = slabs.mid, slabs.half_width
-
-        def role(x: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
-            s = sites[x]
-            h = half[s]
+        self.sites = [sites[x] for x in np.argsort([len(s) for s in sites], kind='stable')]
+        order = np.argsort([len(s) for s in sites], kind='stable')
+        #: per role (p, q, w: the classes by size) the arrays (v, w(0), rate, cap)
+        self.roles = []
+        for x in order:
+            h = half[sites[x]]
             seg = h > 0
-            return sign[x] * mid[s], abs(sign[x]) * h, abs(sign[x]) * seg, abs(sign[x])
-
-        vp, wp, kp, _ = role(p)
-        vq, wq, kq, _ = role(q)
-        vw, ww, kw, _ = role(w)
-        hp, hq, hw = half[sites[p]], half[sites[q]], half[sites[w]]
-        big = np.inf
-        capp = np.where(hp > 0, hp, big)
-        capq = np.where(hq > 0, hq, big)
-        self.cap_w = np.where(hw > 0, hw, big)
-        # the pairs (i of p, j of q) as flat arrays
-        self.pi = np.repeat(np.arange(len(vp)), len(vq))
-        self.pj = np.tile(np.arange(len(vq)), len(vp))
-        self.V = vp[self.pi] + vq[self.pj]
-        self.W0 = wp[self.pi] + wq[self.pj]
-        self.K = kp[self.pi] + kq[self.pj]
-        self.cap = np.minimum(capp[self.pi], capq[self.pj])
-        self.points = self.K == 0           # two point sites: the third must be a segment
-        self.lo_w, self.hi_w, self.k_w = -vw - ww, -vw + ww, kw
+            self.roles.append((sign[x] * mid[sites[x]], abs(sign[x]) * h, abs(sign[x]) * seg,
+                               np.where(seg, h, inf)))
         self.tests = 0      # radius tests made
-        caps = [float(np.max(np.where(half[s] > 0, half[s], -big))) for s in sites]
-        self.r_max = min(c if c > -big else big for c in caps)
+        caps = [float(np.max(np.where(half[s] > 0, half[s], -inf))) for s in sites]
+        self.r_max = min(c if c > -inf else inf for c in caps)
         # three point sites (no radius: concurrent within SLAB_TOL or not) are listed
         pts = [s[half[s] <= 0] for s in sites]
         i, j, k = np.meshgrid(*pts, indexing='ij')
         self.point_triples = np.sort(np.column_stack((i.ravel(), j.ravel(), k.ravel())),
                                      axis=1).astype(np.int64)
 
+    def best_above(self, floor: float) -> np.ndarray:
+        """
+        Site triples holding the product's largest radius, if it exceeds ``floor``.
+
+        The triples of three point sites are always among them (their feasibility is
+        concurrency, not a radius).
+        """
+        kern = _kernels()
+        if kern is not None:
+            (vp, wp, kp, cp), (vq, wq, kq, cq), (vw, ww, kw, cw) = self.roles
+            lo, pi, pj, tests = kern.search_product(vp, wp, kp, cp, vq, wq, kq, cq, vw, ww,
+                                                     kw, cw, floor, self.r_max, LIST_MAX,
+                                                     RADIUS_RTOL)
+            self.tests += int(tests)
+        else:
+            lo, pi, pj = self._search(floor)
+        if not len(pi) or not np.isfinite(self.r_max):
+            return self.point_triples
+        if len(pi) * len(self.sites[2]) > LIST_MAX:
+            pi, pj = pi[:WITNESS_PAIRS], pj[:WITNESS_PAIRS]
+        return np.concatenate((self._thirds_of(lo, pi, pj), self.point_triples))
+
+    def _pairs(self, pi: np.ndarray, pj: np.ndarray) -> tuple[np.ndarray, ...]:
+        """The pairs' interval centres, half-widths at 0, rates and caps."""
+        (vp, wp, kp, cp), (vq, wq, kq, cq) = self.roles[:2]
+        return vp[pi] + vq[pj], wp[pi] + wq[pj], kp[pi] + kq[pj], np.minimum(cp[pi], cq[pj])
+
     def _third(self, r: float, segments_only: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """Merge the third class's intervals at radius r into sorted disjoint ends."""
-        ok = self.cap_w >= r
+        v, w, k, cap = self.roles[2]
+        ok = cap >= r
         if segments_only:
-            ok &= self.k_w > 0
-        lo = self.lo_w[ok] + self.k_w[ok] * r
-        hi = self.hi_w[ok] - self.k_w[ok] * r
+            ok &= k > 0
+        lo = (-v[ok] - w[ok]) + k[ok] * r
+        hi = (-v[ok] + w[ok]) - k[ok] * r
         if not len(lo):
             return lo, hi
         o = np.argsort(lo, kind='stable')
@@ -327,63 +339,66 @@ class _Product:
         ends = np.flatnonzero(np.append(start[1:], True))
         return lo[start], hi[ends]
 
-    def test(self, r: float, pairs: np.ndarray) -> np.ndarray:
-        """Mask over ``pairs`` (indices of pairs): which reach a triple of radius >= r."""
+    def test(self, r: float, pi: np.ndarray, pj: np.ndarray) -> np.ndarray:
+        """Mask over the pairs (pi, pj): which reach a triple of radius >= r."""
         self.tests += 1
-        out = np.zeros(len(pairs), dtype=bool)
-        for segments_only in (False, True):
-            sel = pairs[(self.points[pairs] == segments_only) & (self.cap[pairs] >= r)]
+        V, W0, K, cap = self._pairs(pi, pj)
+        out = np.zeros(len(pi), dtype=bool)
+        for segments_only in (False, True):    # two point sites meet segments only
+            sel = np.flatnonzero(((K == 0) == segments_only) & (cap >= r))
             if not len(sel):
                 continue
             starts, ends = self._third(r, segments_only)
             if not len(starts):
                 continue
-            half = self.W0[sel] - self.K[sel] * r
-            lo, hi = self.V[sel] - half, self.V[sel] + half
+            half = W0[sel] - K[sel] * r
+            lo, hi = V[sel] - half, V[sel] + half
             at = np.searchsorted(ends, lo, 'left')
             hit = at < len(ends)
             hit[hit] = starts[at[hit]] <= hi[hit]
-            out[np.searchsorted(pairs, sel[hit])] = True
+            out[sel[hit]] = True
         return out
 
-    def _thirds_of(self, r: float, pairs: np.ndarray) -> np.ndarray:
-        """List the site triples (rows ascending) of ``pairs`` with every third reaching r."""
+    def _search(self, floor: float) -> tuple[float, np.ndarray, np.ndarray]:
+        """The Python search (the C++ kernel's reference): ``(lo, pairs alive at lo)``."""
+        n_p, n_q, n_w = (len(s) for s in self.sites)
+        pi = np.repeat(np.arange(n_p), n_q)
+        pj = np.tile(np.arange(n_q), n_p)
+        lo = float(np.nextafter(floor, inf))
+        ok = self.test(lo, pi, pj)
+        pi, pj = pi[ok], pj[ok]
+        if not len(pi) or not np.isfinite(self.r_max):
+            return floor, pi[:0], pj[:0]
+        hi = self.r_max
+        while len(pi) * n_w > LIST_MAX and hi - lo > RADIUS_RTOL * hi:
+            mid = 0.5 * (lo + hi)
+            ok = self.test(mid, pi, pj)
+            if ok.any():
+                lo, pi, pj = mid, pi[ok], pj[ok]
+            else:
+                hi = mid
+        return lo, pi, pj
+
+    def _thirds_of(self, r: float, pi: np.ndarray, pj: np.ndarray) -> np.ndarray:
+        """List the site triples (rows ascending) of the pairs with every third reaching r."""
         P, Q, Wc = self.sites
-        ok = self.cap_w >= r
-        k = np.flatnonzero(ok)
-        lo_k = self.lo_w[k] + self.k_w[k] * r
-        hi_k = self.hi_w[k] - self.k_w[k] * r
-        half = self.W0[pairs] - self.K[pairs] * r
-        lo, hi = self.V[pairs] - half, self.V[pairs] + half
+        v, w, k_w, cap = self.roles[2]
+        k = np.flatnonzero(cap >= r)
+        lo_k = (-v[k] - w[k]) + k_w[k] * r
+        hi_k = (-v[k] + w[k]) - k_w[k] * r
+        V, W0, K, _ = self._pairs(pi, pj)
+        half = W0 - K * r
+        lo, hi = V - half, V + half
         meet = (lo_k[None, :] <= hi[:, None]) & (hi_k[None, :] >= lo[:, None])
-        meet &= ~(self.points[pairs][:, None] & (self.k_w[k] == 0)[None, :])
+        meet &= ~((K == 0)[:, None] & (k_w[k] == 0)[None, :])
         a, b = np.nonzero(meet)
-        pp = pairs[a]
-        T = np.column_stack((P[self.pi[pp]], Q[self.pj[pp]], Wc[k[b]]))
+        T = np.column_stack((P[pi[a]], Q[pj[a]], Wc[k[b]]))
         out: np.ndarray = np.sort(T, axis=1)
         return out
 
-    def best_above(self, floor: float) -> np.ndarray:
-        """
-        Site triples holding the product's largest radius, if it exceeds ``floor``.
 
-        The triples of three point sites are always among them (their feasibility is
-        concurrency, not a radius).
-        """
-        lo = float(np.nextafter(floor, inf))
-        pairs = np.flatnonzero(self.cap >= lo)
-        pairs = pairs[self.test(lo, pairs)]
-        if not len(pairs) or not np.isfinite(self.r_max):
-            return self.point_triples
-        hi = self.r_max
-        n_w = len(self.cap_w)
-        while len(pairs) * n_w > LIST_MAX and hi - lo > RADIUS_RTOL * hi:
-            mid = 0.5 * (lo + hi)
-            ok = self.test(mid, pairs)
-            if ok.any():
-                lo, pairs = mid, pairs[ok]
-            else:
-                hi = mid
-        if len(pairs) * n_w > LIST_MAX:
-            pairs = pairs[:WITNESS_PAIRS]
-        return np.concatenate((self._thirds_of(lo, pairs), self.point_triples))
+
+def _kernels() -> Any:
+    """The C++ extension if it imports (the sweep's loader, which logs its absence once)."""
+    from .sweep import _load_kernel
+    return _load_kernel()

@@ -65,8 +65,8 @@ if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
 endif()
 pybind11_add_module(grasp3_kernels MODULE
   bindings.cpp
-  band.cpp
   threshold_heap.cpp
+  ties.cpp
   walk.cpp
   zones.cpp
 )

@@ -37,8 +37,8 @@
 #include <utility>
 #include <vector>
 
-#include "band.hpp"
 #include "threshold_heap.hpp"
+#include "ties.hpp"
 #include "walk.hpp"
 #include "zones.hpp"
 
@@ -187,43 +187,40 @@ py::array_t<double> pair_thresholds(const Doubles & A, double top, double low)
   return out;
 }
 
-py::tuple band_values(
-  const Doubles & A, const Doubles & A2, const Ints & order, const Doubles & u,
-  const Doubles & mid, const Doubles & h, double g_lo, double g_hi, double eps, double top,
-  double slab_tol, double rho_tie, double margin, double r_margin, double alpha_sure,
-  bool emit, int64_t p_start, py::array_t<double, py::array::c_style> state,
-  py::array_t<int64_t, py::array::c_style> out)
+grasp3::ProductClass product_class(const Doubles & v, const Doubles & w, const Doubles & k,
+  const Doubles & cap, const char * name)
 {
-  const py::ssize_t n = A.size(), m = h.size();
-  check_rows(A2, 2 * n, 0, "A2");
-  check_rows(order, n, 0, "order");
-  check_sites(order, m, "order");
-  check_rows(u, m, 2, "u");
-  check_rows(mid, m, 0, "mid");
-  check_rows(state, 4, 0, "state");
-  if (out.ndim() != 2 || out.shape(1) != 3) {
-    throw std::invalid_argument("out must have 3 columns");
-  }
-  if (p_start < 0 || p_start > n) {
-    throw std::invalid_argument("p_start is out of range");
-  }
-  grasp3::BandInput in{A.data(), A2.data(), order.data(), u.data(), mid.data(), h.data(), n,
-    g_lo, g_hi, eps, top, slab_tol, rho_tie, margin, r_margin};
-  double * s = state.mutable_data();
-  int64_t * o = out.mutable_data();
-  const int64_t cap = out.shape(0);
-  int64_t count = 0, next = 0;
+  const py::ssize_t n = v.size();
+  check_rows(w, n, 0, name);
+  check_rows(k, n, 0, name);
+  check_rows(cap, n, 0, name);
+  return grasp3::ProductClass{v.data(), w.data(), k.data(), cap.data(), n};
+}
+
+py::tuple search_product(
+  const Doubles & vp, const Doubles & wp, const Doubles & kp, const Doubles & capp,
+  const Doubles & vq, const Doubles & wq, const Doubles & kq, const Doubles & capq,
+  const Doubles & vw, const Doubles & ww, const Doubles & kw, const Doubles & capw,
+  double floor, double r_max, int64_t list_max, double rtol)
+{
+  const grasp3::ProductClass p = product_class(vp, wp, kp, capp, "the class p");
+  const grasp3::ProductClass q = product_class(vq, wq, kq, capq, "the class q");
+  const grasp3::ProductClass w = product_class(vw, ww, kw, capw, "the class w");
+  grasp3::ProductSearch found;
   {
     py::gil_scoped_release release;
-    next = grasp3::band_values(in, alpha_sure, emit, p_start, s, o, cap, &count);
+    found = grasp3::search_product(p, q, w, floor, r_max, list_max, rtol);
   }
-  return py::make_tuple(next, count);
+  py::array_t<int64_t> pi(found.pair_i.size()), pj(found.pair_j.size());
+  std::copy(found.pair_i.begin(), found.pair_i.end(), pi.mutable_data());
+  std::copy(found.pair_j.begin(), found.pair_j.end(), pj.mutable_data());
+  return py::make_tuple(found.lo, pi, pj, found.tests);
 }
 }  // namespace
 
 PYBIND11_MODULE(_kernels, m)
 {
-  m.doc() = "The sweep's compiled kernels: the walk, its zones and the tie-break's band.";
+  m.doc() = "The sweep's compiled kernels: the walk, its zones and the tie-break's product search.";
 
   py::class_<grasp3::Arrangement>(m, "Arrangement",
     "The arrangement's lines and the slabs, for the zone walks (sweep._Lines).")
@@ -267,14 +264,10 @@ PYBIND11_MODULE(_kernels, m)
 
   m.def("pair_thresholds", &pair_thresholds, py::arg("A"), py::arg("top"), py::arg("low"),
     "The threshold heap's values in the order it yields them.");
-  m.def("band_values", &band_values, py::arg("A"), py::arg("A2"), py::arg("order"),
-    py::arg("u"), py::arg("mid"), py::arg("h"), py::arg("g_lo"), py::arg("g_hi"),
-    py::arg("eps"), py::arg("top"), py::arg("slab_tol"), py::arg("rho_tie"),
-    py::arg("margin"), py::arg("r_margin"), py::arg("alpha_sure"), py::arg("emit"),
-    py::arg("p_start"), py::arg("state").noconvert(), py::arg("out").noconvert(),
-    "Value the band's triples; returns (next p, number written).");
-  m.attr("B_ALPHA_ALL") = grasp3::kBandAlphaAll;
-  m.attr("B_ALPHA_SURE") = grasp3::kBandAlphaSure;
-  m.attr("B_NEAR") = grasp3::kBandNear;
-  m.attr("B_R_STAR") = grasp3::kBandRStar;
+  m.def("search_product", &search_product, py::arg("vp"), py::arg("wp"), py::arg("kp"),
+    py::arg("capp"), py::arg("vq"), py::arg("wq"), py::arg("kq"), py::arg("capq"),
+    py::arg("vw"), py::arg("ww"), py::arg("kw"), py::arg("capw"), py::arg("floor"),
+    py::arg("r_max"), py::arg("list_max"), py::arg("rtol"),
+    "Search one class product for its most robust pairs (ties._Product); returns (lo, pairs "
+    "of p, pairs of q, radius tests).");
 }

@@ -201,3 +201,36 @@ def test_the_default_sweep_on_the_tie_families_equals_brute(family):
                 assert tuple(res.edges) in {tuple(t) for t in optimal.tolist()}
                 assert res.tolerance == pytest.approx(ref.tolerance, rel=1e-9, abs=1e-15)
                 pg.verify_grasp(V, res)
+
+
+@settings(max_examples=150, deadline=None)
+@given(seed=st.integers(0, 2 ** 32 - 1), points=st.sampled_from([0.0, 0.0, 0.3]),
+       floor=st.sampled_from([None, 0.0, 0.05]), list_max=st.sampled_from([0, 8, 1 << 14]))
+def test_the_compiled_search_equals_the_python_search(seed, points, floor, list_max):
+    """Same radius, same pairs alive (in the same order), same number of radius tests."""
+    kern = pytest.importorskip('grasp3_core._kernels')
+    rng = np.random.default_rng(seed)
+    base = rng.uniform(0, 2 * math.pi)
+    angles = [(base + i * 2 * math.pi / 3 + rng.choice([0.0, 0.1])) % (2 * math.pi)
+              for i in range(3)]
+    slabs = _class_slabs(angles, rng.integers(1, 40, size=3), rng, points)
+    product = ties._Product(slabs, DirectionClasses(slabs.angles), (0, 1, 2))
+    floor = float(ties.SLAB_TOL if floor is None else floor)
+    old, ties.LIST_MAX = ties.LIST_MAX, list_max
+    try:
+        lo, pi, pj = product._search(floor)
+    finally:
+        ties.LIST_MAX = old
+    (vp, wp, kp, cp), (vq, wq, kq, cq), (vw, ww, kw, cw) = product.roles
+    lo2, pi2, pj2, tests = kern.search_product(vp, wp, kp, cp, vq, wq, kq, cq, vw, ww, kw, cw,
+                                               floor, product.r_max, list_max,
+                                               ties.RADIUS_RTOL)
+    assert lo2 == lo and pi2.tolist() == pi.tolist() and pj2.tolist() == pj.tolist()
+    assert tests == product.tests
+
+
+def test_the_search_runs_without_the_extension(monkeypatch):
+    """The Python search is the fallback: with no kernels the choice is the same."""
+    monkeypatch.setattr(ties, '_kernels', lambda: None)
+    monkeypatch.setattr(ties, 'LIST_FACTOR', 0)
+    _agrees(_slabs('hexagon', 72))

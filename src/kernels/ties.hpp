@@ -26,40 +26,43 @@
 // ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 // POSSIBILITY OF SUCH DAMAGE.
 
-// The tie-break's band valued compiled: the triples of the band of alpha_max listed by their
-// limiting pairs (each once), their alpha_max and slab radius computed, and only the possible
-// winners passed on, as band_values did in numba (docs/kernels.md, "The band").
+// The tie-break's search of one class product (docs/sweep.md, "Tie-break by direction
+// classes"): a bisection on the inscribed radius r whose test asks, for the pairs of the two
+// smaller classes, whether J_i(r) + J_j(r) meets the union of the third class's -J_k(r).
+// The same arithmetic as grasp3_core.three_finger.ties._Product (the Python reference).
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 namespace grasp3
 {
 
-// state slots (they carry over between calls)
-constexpr int kBandAlphaAll = 0, kBandAlphaSure = 1, kBandNear = 2, kBandRStar = 3;
-
-struct BandInput
+// One class in its role: per site, the interval centre v, the half-width w at r = 0, the
+// rate k at which the half-width shrinks with r (0 for a point site) and the cap (the site's
+// half-width; +inf for a point site: no radius above it).
+struct ProductClass
 {
-  const double * A;        // n: sorted normal angles
-  const double * A2;       // 2n: A, then A + 2 pi
-  const int64_t * order;   // n: the edge of each sorted position
-  const double * u;        // edges x 2: unit directions
-  const double * mid;      // edges: slab mid-offsets along u
-  const double * h;        // edges: slab half-widths
-  int64_t n;
-  double g_lo, g_hi;       // the band of alpha_max
-  double eps;              // the listing's angle slack (ANGLE_EPS)
-  double top;              // force closure: alpha_max < top
-  double slab_tol, rho_tie, margin, r_margin;
+  const double * v;
+  const double * w;
+  const double * k;
+  const double * cap;
+  int64_t size;
 };
 
-// Pass 1 (emit false): state[kBandAlphaAll] becomes the smallest alpha_max below top in the
-// band.  Pass 2 (emit true): writes into out (cap x 3, sorted triples) those that can still be
-// the reference's choice, from limiting position p_start on; stops before a position whose
-// triples might not fit.  Returns the next position; *count: the triples written.
-int64_t band_values(
-  const BandInput & in, double alpha_sure, bool emit, int64_t p_start, double * state,
-  int64_t * out, int64_t cap, int64_t * count);
+struct ProductSearch
+{
+  std::vector<int64_t> pair_i, pair_j;   // the pairs alive at radius lo (indices in p, q)
+  double lo = 0.0;                       // a radius some triple reaches (>= the floor)
+  int64_t tests = 0;                     // radius tests made
+};
+
+// The pairs (i of p, j of q) that reach a triple of radius >= lo with some k of the third
+// class w, lo as large as the bisection finds: from just above `floor` up to `r_max`, while
+// the alive pairs times w.size exceed `list_max` and the bracket is wider than `rtol` of r.
+// Pairs of two point sites meet only the third class's segments.  No pair alive: lo = floor.
+ProductSearch search_product(
+  const ProductClass & p, const ProductClass & q, const ProductClass & w, double floor,
+  double r_max, int64_t list_max, double rtol);
 
 }  // namespace grasp3

@@ -46,7 +46,6 @@ step is correct: docs/sweep.md.
 from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
-import importlib
 import logging
 from math import cos, pi
 from typing import Any, Iterator
@@ -54,6 +53,7 @@ from typing import Any, Iterator
 import numpy as np
 
 from .active_set import ActiveSet
+from .compiled import kernels
 from .cost_model import CIRCULAR_MIN_N, FIRST_ROUND_PER_SITE, shortcut_budget
 from .shortcut import circular_optimum, EQUILATERAL_DONE, equilateral_optimum, listed_optimum
 from .ties import most_robust_near
@@ -429,27 +429,9 @@ def _shortcuts(slabs: Slabs, index: AngleIndex, kernel: str, st: dict[str, Any])
     return found
 
 
-_KERNEL_MODULE = __name__.rsplit('.', 2)[0] + '._kernels'
-_kernel_module: Any = None
-_kernel_failed = False
-
-
-def _load_kernel() -> Any:
-    """Import the C++ extension (:mod:`grasp3_core._kernels`); None, logged once, if it fails."""
-    global _kernel_module, _kernel_failed
-    if _kernel_module is None and not _kernel_failed:
-        try:
-            _kernel_module = importlib.import_module(_KERNEL_MODULE)
-        except ImportError as exc:
-            _kernel_failed = True
-            _log.warning('grasp3: compiled sweep kernels unavailable (%s); using the Python '
-                         'walk', exc)
-    return _kernel_module
-
-
 def _predict_kernel(kernel: str, crossings: int) -> str:
     """The walk :func:`_choose_kernel` will pick (importing the extension: about 1 ms)."""
-    if kernel == 'python' or _load_kernel() is None:
+    if kernel == 'python' or kernels() is None:
         return 'python'
     return 'compiled'
 
@@ -556,7 +538,7 @@ def _walk_compiled(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
     The same arithmetic, events and order as :meth:`_Lines.zones` and
     :func:`_walk_python`, one line at a time (O(n) memory); docs/kernels.md.
     """
-    kern = _load_kernel()
+    kern = kernels()
     key_arr, A = _direction_keys(slabs.angles)
     walk = kern.Walk(key_arr, A, pi - slabs.closure_eps, _LOW_ALPHA, _GAP_EPS)
     cells, events = walk.lines(_arrangement(kern, slabs, lines), _chunk_rows(len(slabs.lo)))

@@ -38,10 +38,11 @@ radius whose test costs one pass over the pairs of its two smallest classes.
 from __future__ import annotations
 
 from math import cos, inf
-from typing import Any, Iterator
+from typing import Iterator
 
 import numpy as np
 
+from .compiled import kernels
 from .triples import _band_chunks, _next_bound, AngleIndex, BestTriples
 from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
 from ..geometry.slabs import misses_corners, pair_corners, SLAB_TOL, Slabs
@@ -302,7 +303,7 @@ class _Product:
         The triples of three point sites are always among them (their feasibility is
         concurrency, not a radius).
         """
-        kern = _kernels()
+        kern = kernels()
         if kern is not None:
             (vp, wp, kp, cp), (vq, wq, kq, cq), (vw, ww, kw, cw) = self.roles
             lo, pi, pj, tests = kern.search_product(vp, wp, kp, cp, vq, wq, kq, cq, vw, ww,
@@ -397,8 +398,3 @@ class _Product:
         return out
 
 
-
-def _kernels() -> Any:
-    """The C++ extension if it imports (the sweep's loader, which logs its absence once)."""
-    from .sweep import _load_kernel
-    return _load_kernel()

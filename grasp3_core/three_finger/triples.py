@@ -41,14 +41,15 @@ broken by the largest positional tolerance, then lexicographically).
 from __future__ import annotations
 
 import math
-from typing import Iterable, Iterator
+from typing import Any, Iterable, Iterator
 
 import numpy as np
 
+from .compiled import kernels
 from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
 from ..geometry.slabs import (misses_corners, pair_corners, slab_chebyshev_radius, SLAB_TOL,
                               Slabs, TWO_PI)
-from ..tolerances import ANGLE_EPS
+from ..tolerances import ANGLE_EPS, QUICK_CROSS_MIN
 
 __all__ = ['AngleIndex', 'BestTriples', 'best_feasible', 'best_feasible_within',
            'best_in_band', 'feasible_best_first', 'feasible_in_band', 'feasible_triples',
@@ -57,6 +58,7 @@ __all__ = ['AngleIndex', 'BestTriples', 'best_feasible', 'best_feasible_within',
 _ANGLE_EPS = ANGLE_EPS   # grasp3_core/tolerances.py
 _CHUNK = 1 << 16      # triples per chunk: their temporaries stay in the cache
 _PAIRS = 1 << 15      # pairs per block of the listings
+_KERNEL_CHUNK = 1 << 20     # triples one call of the C++ listing may list (memory bound)
 #: Candidates of a chunk slab-tested first (largest radius bounds), then 8 times more each
 #: step, the rest pruned in between: a search step, results do not depend on it.
 _PROBE = 1024
@@ -161,9 +163,63 @@ class AngleIndex:
         for T, _ in self.triples_and_alpha_within(G, exclude, alpha=False):
             yield T
 
+    def _pair_runs(self, G: float, exclude: float | None
+                   ) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
+        """
+        Yield blocks ``(p, q, start, count)``: each pair's run of fresh thirds (non-empty).
+
+        With ``exclude``, the thirds also listed for that bound are [x0, x1) (empty when q is
+        outside its window); the fresh ones, [r0, x0) and [x1, r1), are two runs per pair.
+        """
+        if exclude is not None:
+            e_lo, e_hi, e_s, e_t = self._windows(exclude)
+        for p, q, r0, r1 in self._pair_blocks(G):
+            if exclude is None:
+                start, cnt = r0, r1 - r0
+            else:
+                inside = (q >= e_lo[p]) & (q < e_hi[p])
+                x0 = np.maximum(q + 1, e_s[p])
+                x1 = np.where(inside, np.maximum(e_t[q], x0), x0)
+                end1 = np.minimum(r1, x0)
+                start2 = np.maximum(np.maximum(r0, x1), end1)
+                p, q = np.repeat(p, 2), np.repeat(q, 2)
+                start = np.column_stack((r0, start2)).ravel()
+                cnt = np.column_stack((end1 - r0, r1 - start2)).ravel()
+            keep = cnt > 0
+            yield p[keep], q[keep], start[keep], cnt[keep]
+
+    def _listed_compiled(self, kern: Any, sites: Slabs | None, G: float,
+                         exclude: float | None,
+                         alpha: bool) -> Iterator[tuple[np.ndarray, np.ndarray | None]]:
+        """:meth:`triples_and_alpha_within` by the C++ listing (``_kernels.list_thirds``)."""
+        A = self.sorted
+        corner = sites is not None
+        if sites is not None:
+            ux = np.ascontiguousarray(sites.u[:, 0])
+            uy = np.ascontiguousarray(sites.u[:, 1])
+            lo, hi = sites.lo, sites.hi
+        else:
+            ux = uy = lo = hi = np.zeros(self.n)
+        premise = G + 2 * _ANGLE_EPS < np.pi
+        for p, q, start, cnt in self._pair_runs(G, exclude):
+            ends = np.cumsum(cnt)
+            first = 0
+            while first < len(p):
+                stop = int(np.searchsorted(ends, ends[first] - cnt[first] + _KERNEL_CHUNK,
+                                           'right'))
+                part = slice(first, max(stop, first + 1))
+                first = part.stop
+                P, Q, R, gaps = kern.list_thirds(A, ux, uy, lo, hi, p[part], q[part],
+                                                 start[part], cnt[part], corner, premise,
+                                                 _ANGLE_EPS, SLAB_TOL, QUICK_CROSS_MIN)
+                if len(P):
+                    T = np.sort(self.order[np.column_stack((P, Q, R))], axis=1)
+                    yield T, (gaps if alpha else None)
+
     def triples_and_alpha_within(
             self, G: float, exclude: float | None = None, alpha: bool = True,
-            slabs: Slabs | None = None) -> Iterator[tuple[np.ndarray, np.ndarray | None]]:
+            slabs: Slabs | None = None,
+            compiled: bool = True) -> Iterator[tuple[np.ndarray, np.ndarray | None]]:
         """
         :meth:`triples_within`, each chunk with its triples' ``alpha_max``.
 
@@ -174,30 +230,19 @@ class AngleIndex:
 
         With ``slabs`` (the sites of this index's angles), the triples whose
         slabs surely do not meet (:func:`~grasp3_core.geometry.slabs.misses_corners`)
-        are left out.
+        are left out.  The expansion runs in C++ when the extension imports (``compiled``),
+        in the same order and arithmetic, in chunks of up to 2^20 listed triples; the numpy
+        expansion below is its reference.
         """
         # the corner test needs the counter-clockwise order of the sorted positions
         sites = slabs.subset(self.order) if slabs is not None and self._in_range else None
         premise = G + 2 * _ANGLE_EPS < np.pi    # every listed gap is below pi
-        if exclude is not None:
-            e_lo, e_hi, e_s, e_t = self._windows(exclude)
+        kern = kernels() if compiled and self._in_range else None
+        if kern is not None:
+            yield from self._listed_compiled(kern, sites, G, exclude, alpha)
+            return
         A = self.sorted
-        for p, q, r0, r1 in self._pair_blocks(G):
-            if exclude is None:
-                start, cnt = r0, r1 - r0
-            else:
-                # the thirds also listed for exclude are [x0, x1) (empty when q is outside
-                # its window); the fresh ones, [r0, x0) and [x1, r1), as two segments per pair
-                inside = (q >= e_lo[p]) & (q < e_hi[p])
-                x0 = np.maximum(q + 1, e_s[p])
-                x1 = np.where(inside, np.maximum(e_t[q], x0), x0)
-                end1 = np.minimum(r1, x0)
-                start2 = np.maximum(np.maximum(r0, x1), end1)
-                p, q = np.repeat(p, 2), np.repeat(q, 2)
-                start = np.column_stack((r0, start2)).ravel()
-                cnt = np.column_stack((end1 - r0, r1 - start2)).ravel()
-            keep = cnt > 0
-            p, q, start, cnt = p[keep], q[keep], start[keep], cnt[keep]
+        for p, q, start, cnt in self._pair_runs(G, exclude):
             corners = pair_corners(sites, p, q) if sites is not None else None
             bounds = np.cumsum(cnt)
             first = 0

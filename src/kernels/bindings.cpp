@@ -37,6 +37,7 @@
 #include <utility>
 #include <vector>
 
+#include "listing.hpp"
 #include "threshold_heap.hpp"
 #include "ties.hpp"
 #include "walk.hpp"
@@ -216,6 +217,47 @@ py::tuple search_product(
   std::copy(found.pair_j.begin(), found.pair_j.end(), pj.mutable_data());
   return py::make_tuple(found.lo, pi, pj, found.tests);
 }
+
+template<typename T>
+py::array_t<T> to_array(const std::vector<T> & v)
+{
+  py::array_t<T> out(v.size());
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
+py::tuple list_thirds(
+  const Doubles & A, const Doubles & ux, const Doubles & uy, const Doubles & lo,
+  const Doubles & hi, const Ints & p, const Ints & q, const Ints & start, const Ints & count,
+  bool corner, bool premise, double angle_eps, double slab_tol, double quick_cross_min)
+{
+  const py::ssize_t n = A.size(), m = p.size();
+  check_rows(ux, n, 0, "ux");
+  check_rows(uy, n, 0, "uy");
+  check_rows(lo, n, 0, "lo");
+  check_rows(hi, n, 0, "hi");
+  check_rows(q, m, 0, "q");
+  check_rows(start, m, 0, "start");
+  check_rows(count, m, 0, "count");
+  check_sites(p, n, "p");
+  check_sites(q, n, "q");
+  for (py::ssize_t x = 0; x < m; ++x) {
+    const int64_t a = start.data()[x], c = count.data()[x];
+    if (c < 0 || a < 0 || a + c > n) {
+      throw std::invalid_argument("a run of thirds is out of range");
+    }
+  }
+  const grasp3::SortedSites s{A.data(), ux.data(), uy.data(), lo.data(), hi.data(), n};
+  const grasp3::PairRuns runs{p.data(), q.data(), start.data(), count.data(), m};
+  const grasp3::ListingRule rule{corner, premise, angle_eps, slab_tol, quick_cross_min};
+  std::vector<int64_t> P, Q, R;
+  std::vector<double> alpha;
+  {
+    py::gil_scoped_release release;
+    grasp3::list_thirds(s, runs, rule, P, Q, R, alpha);
+  }
+  return py::make_tuple(to_array(P), to_array(Q), to_array(R), to_array(alpha));
+}
 }  // namespace
 
 PYBIND11_MODULE(_kernels, m)
@@ -264,6 +306,11 @@ PYBIND11_MODULE(_kernels, m)
 
   m.def("pair_thresholds", &pair_thresholds, py::arg("A"), py::arg("top"), py::arg("low"),
     "The threshold heap's values in the order it yields them.");
+  m.def("list_thirds", &list_thirds, py::arg("A"), py::arg("ux"), py::arg("uy"),
+    py::arg("lo"), py::arg("hi"), py::arg("p"), py::arg("q"), py::arg("start"),
+    py::arg("count"), py::arg("corner"), py::arg("premise"), py::arg("angle_eps"),
+    py::arg("slab_tol"), py::arg("quick_cross_min"),
+    "Expand runs of thirds, drop what the corner test drops; returns (p, q, r, alpha_max).");
   m.def("search_product", &search_product, py::arg("vp"), py::arg("wp"), py::arg("kp"),
     py::arg("capp"), py::arg("vq"), py::arg("wq"), py::arg("kq"), py::arg("capq"),
     py::arg("vw"), py::arg("ww"), py::arg("kw"), py::arg("capw"), py::arg("floor"),

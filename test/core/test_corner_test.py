@@ -235,3 +235,20 @@ def test_on_the_thin_band_the_shortcut_slab_tests_few_of_the_triples_it_lists(n)
     rho, T, _ = sweep.sweep_optimal_triples(S, stats=st_)
     assert st_['path'] == 'shortcut' and len(T)
     assert st_['shortcut_tested'] * 10 < st_['shortcut_triples']
+
+
+@pytest.mark.parametrize('family', sorted(pg.ADVERSARIAL) + ['triangle_1e-7', 'kinked'])
+def test_the_compiled_listing_equals_numpys(family):
+    """_kernels.list_thirds lists the same triples, in the same order, with the same alpha."""
+    pytest.importorskip('grasp3_core._kernels')
+    rng = np.random.default_rng(7)
+    make = {**pg.ADVERSARIAL, **pg.TIES}[family]
+    S = validate_polygon(make(150, rng)).slabs()
+    index = AngleIndex(S.angles)
+    for G, exclude, with_slabs in [(2.2, None, True), (2.6, 2.3, True), (3.0, 2.9, True),
+                                   (np.pi, None, True), (2.8, 2.5, False)]:
+        got = [list(index.triples_and_alpha_within(G, exclude, slabs=S if with_slabs else None,
+                                                   compiled=c)) for c in (True, False)]
+        T = [np.concatenate([t for t, _ in g]) if g else np.zeros((0, 3), int) for g in got]
+        A = [np.concatenate([a for _, a in g]) if g else np.zeros(0) for g in got]
+        assert np.array_equal(T[0], T[1]) and np.array_equal(A[0], A[1])

@@ -231,6 +231,6 @@ def test_the_compiled_search_equals_the_python_search(seed, points, floor, list_
 
 def test_the_search_runs_without_the_extension(monkeypatch):
     """The Python search is the fallback: with no kernels the choice is the same."""
-    monkeypatch.setattr(ties, '_kernels', lambda: None)
+    monkeypatch.setattr(ties, 'kernels', lambda: None)
     monkeypatch.setattr(ties, 'LIST_FACTOR', 0)
     _agrees(_slabs('hexagon', 72))

@@ -132,7 +132,7 @@ def run(path: str, what: str, cap: float) -> dict | None:
 
 
 def slope(ns: list[int], ts: list[float | None]) -> float:
-    pts = [(math.log(n), math.log(t)) for n, t in zip(ns, ts) if t and 300 <= n <= 3200]
+    pts = [(math.log(n), math.log(t)) for n, t in zip(ns, ts) if t and 280 <= n <= 3400]
     if len(pts) < 2:
         return float('nan')
     x, y = np.array(pts).T

@@ -66,9 +66,11 @@ TIE_LEVEL_MIN = 1 << 12
 #: ceiling's slack, besides the listing's ANGLE_EPS).  A search step.
 CEILING_STEPS = 50
 CEILING_WIDTH = RHO_TIE / 8
-#: Bisection steps for a round's bound (within about 1e-6 rad: a level of many tied triples
-#: makes the count jump, and a round then ends just below it).  A search step.
-ROUND_STEPS = 20
+#: Bisection steps for a round's bound, at most (it stops within a factor 2 of the round's
+#: aim, or when the bracket cannot be split): enough to resolve near-ties down to the angle
+#: grid (a part perturbed by 1e-7 of an edge crowds 10^6 triples into 3e-7 rad; 20 steps
+#: resolved only 1e-6 rad, and the whole crowd became one round).  A search step.
+ROUND_STEPS = 64
 
 
 def circular_optimum(slabs: Slabs, st: dict[str, Any]) -> Found | None:
@@ -155,6 +157,8 @@ def listed_optimum(slabs: Slabs, index: AngleIndex, st: dict[str, Any], budget: 
             else:
                 for _ in range(ROUND_STEPS):
                     mid = 0.5 * (lo + hi)
+                    if mid <= lo or mid >= hi:
+                        break
                     within = index.count_within(mid)
                     if within <= want:
                         lo, count = mid, within

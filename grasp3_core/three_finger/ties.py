@@ -38,15 +38,15 @@ radius whose test costs one pass over the pairs of its two smallest classes.
 from __future__ import annotations
 
 from math import cos, inf
-from typing import Iterator
+from typing import Iterator, NamedTuple
 
 import numpy as np
 
 from .compiled import kernels
 from .triples import _band_chunks, _next_bound, AngleIndex, BestTriples
 from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
-from ..geometry.slabs import misses_corners, pair_corners, SLAB_TOL, Slabs
-from ..tolerances import RADIUS_RTOL, TIE_BAND
+from ..geometry.slabs import misses_corners, pair_corners, SLAB_TOL, Slabs, TWO_PI
+from ..tolerances import ANGLE_EPS, QUICK_CROSS_MIN, RADIUS_RTOL, TIE_BAND
 
 __all__ = ['DirectionClasses', 'most_robust_in_band', 'most_robust_near']
 
@@ -147,21 +147,17 @@ def most_robust_in_band(slabs: Slabs, g_lo: float, g_hi: float,
     for key in ('tie_classes', 'tie_tested', 'tie_searches', 'tie_tests'):
         st[key] = 0
     best = BestTriples(prune=False)     # order-free: keeps what can still be the choice
-    for lo, chunks in _sub_bands(classes, g_lo, min(g_hi, top), top):
-        if len(best.T) and cos(lo / 2) < best.best_rho - RHO_TIE:
+    kern = kernels()
+    for band in _sub_bands(classes, g_lo, min(g_hi, top), top):
+        if len(best.T) and cos(band.lo / 2) < best.best_rho - RHO_TIE:
             break                       # every later class triple is below the ties
+        listing = _compiled_band if kern is not None else _numpy_band
         large: list[tuple[np.ndarray, np.ndarray]] = []
-        for C, alpha in chunks:
-            st['tie_classes'] += len(C)
-            n = np.sort(classes.size(C), axis=1)
-            small = n.prod(axis=1) <= LIST_FACTOR * (n[:, 0] * n[:, 1] + n[:, 2])
-            large.append((C[~small], alpha[~small]))
-            for T, t_alpha in _products(classes, C[small], alpha[small]):
-                # rows in counter-clockwise order, gaps below pi: the corner test applies
-                near = ~misses_corners(slabs, pair_corners(slabs, T[:, 0], T[:, 1]), T[:, 2])
-                T, t_alpha = T[near], t_alpha[near]
-                st['tie_tested'] += len(T)
-                best.add(slabs, np.sort(T, axis=1), t_alpha)
+        for T, t_alpha, big, big_alpha in listing(slabs, classes, band, st):
+            best.add(slabs, T, t_alpha)
+            large.append((big, big_alpha))
+        if not large:
+            continue
         C = np.concatenate([c for c, _ in large])
         alpha = np.concatenate([a for _, a in large])
         for t in np.argsort(alpha, kind='stable'):
@@ -194,37 +190,87 @@ def most_robust_near(slabs: Slabs, alpha: float,
     return most_robust_in_band(slabs, alpha - TIE_BAND, alpha + 2.5 * RHO_TIE + TIE_BAND, stats)
 
 
-def _sub_bands(classes: DirectionClasses, g_lo: float, g_hi: float, top: float,
-               ) -> Iterator[tuple[float, Iterator[tuple[np.ndarray, np.ndarray]]]]:
-    """
-    Yield sub-bands of increasing ``alpha_max``: ``(lower end, its class triples in chunks)``.
+class _SubBand(NamedTuple):
+    """A sub-band of ``alpha_max``: [lo, hi) (from ``g_lo`` if first, to ``hi`` if final)."""
 
-    Each chunk is ``(class triples, their alpha_max)``, force closure only; a class triple
-    belongs to the sub-band of its computed ``alpha_max``, so none comes twice.  A sub-band
-    holds about BAND_TARGET class triples, at least the next level, in bounded chunks.
+    lo: float
+    hi: float
+    first: bool
+    final: bool
+    top: float
+
+
+def _sub_bands(classes: DirectionClasses, g_lo: float, g_hi: float,
+               top: float) -> Iterator[_SubBand]:
+    """
+    Yield sub-bands of increasing ``alpha_max``, about BAND_TARGET class triples each.
+
+    A sub-band holds at least the next level of ``alpha_max``; a class triple belongs to the
+    sub-band of its computed ``alpha_max``, so none comes twice.
     """
     index = classes.index
-    A = classes.angles
     lo = g_lo
     c_lo = index.count_within(lo)
     first = True
     while True:
         hi, final = _next_bound(index, lo, c_lo, g_hi, BAND_TARGET)
-
-        def chunks(lo: float = lo, hi: float = hi, first: bool = first,
-                   final: bool = final) -> Iterator[tuple[np.ndarray, np.ndarray]]:
-            for C in _band_chunks(index, lo, hi):
-                alpha = alpha_max_of_angles(A[C[:, 0]], A[C[:, 1]], A[C[:, 2]])
-                ok = alpha < top
-                if not first:
-                    ok &= alpha >= lo
-                if not final:
-                    ok &= alpha < hi
-                yield C[ok], alpha[ok]
-        yield lo, chunks()
+        yield _SubBand(lo, hi, first, final, top)
         if final:
             return
         lo, c_lo, first = hi, index.count_within(hi), False
+
+
+_Listed = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+
+
+def _numpy_band(slabs: Slabs, classes: DirectionClasses, band: _SubBand,
+                st: dict[str, int]) -> Iterator[_Listed]:
+    """
+    Yield a sub-band's class triples in bounded chunks (the compiled listing's reference).
+
+    Each item: the small products' site triples the corner test keeps (rows ascending) with
+    their ``alpha_max``, and the large products' class triples with theirs.
+    """
+    A = classes.angles
+    for C in _band_chunks(classes.index, band.lo, band.hi):
+        alpha = alpha_max_of_angles(A[C[:, 0]], A[C[:, 1]], A[C[:, 2]])
+        ok = alpha < band.top
+        if not band.first:
+            ok &= alpha >= band.lo
+        if not band.final:
+            ok &= alpha < band.hi
+        C, alpha = C[ok], alpha[ok]
+        st['tie_classes'] += len(C)
+        n = np.sort(classes.size(C), axis=1)
+        small = n.prod(axis=1) <= LIST_FACTOR * (n[:, 0] * n[:, 1] + n[:, 2])
+        none = np.zeros((0, 3), dtype=np.int64), np.zeros(0)
+        for T, t_alpha in _products(classes, C[small], alpha[small]):
+            # rows in counter-clockwise order, gaps below pi: the corner test applies
+            near = ~misses_corners(slabs, pair_corners(slabs, T[:, 0], T[:, 1]), T[:, 2])
+            st['tie_tested'] += int(near.sum())
+            yield (np.sort(T[near], axis=1), t_alpha[near]) + none
+        yield none + (C[~small], alpha[~small])
+
+
+def _compiled_band(slabs: Slabs, classes: DirectionClasses, band: _SubBand,
+                   st: dict[str, int]) -> Iterator[_Listed]:
+    """:func:`_numpy_band` by the C++ listing (``_kernels.band_classes``), the same triples."""
+    kern = kernels()
+    A = classes.angles
+    A2 = np.concatenate((A, A + TWO_PI))
+    ux = np.ascontiguousarray(slabs.u[:, 0])
+    uy = np.ascontiguousarray(slabs.u[:, 1])
+    p = 0
+    while p < len(A):
+        (p, i, j, k, alpha, a, b, c, big_alpha, count,
+         _) = kern.band_classes(A, A2, band.lo, band.hi, ANGLE_EPS, band.top, band.first,
+                                band.final, classes.ptr, classes.members, ux, uy, slabs.lo,
+                                slabs.hi, LIST_FACTOR, SLAB_TOL, QUICK_CROSS_MIN, p,
+                                LIST_CHUNK)
+        st['tie_classes'] += int(count)
+        st['tie_tested'] += len(i)
+        yield (np.sort(np.column_stack((i, j, k)), axis=1), alpha,
+               np.column_stack((a, b, c)), big_alpha)
 
 
 def _products(classes: DirectionClasses, C: np.ndarray,

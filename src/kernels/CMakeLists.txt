@@ -64,6 +64,7 @@ if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 endif()
 pybind11_add_module(grasp3_kernels MODULE
+  band_classes.cpp
   bindings.cpp
   listing.cpp
   threshold_heap.cpp

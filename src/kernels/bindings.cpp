@@ -37,6 +37,7 @@
 #include <utility>
 #include <vector>
 
+#include "band_classes.hpp"
 #include "listing.hpp"
 #include "threshold_heap.hpp"
 #include "ties.hpp"
@@ -258,6 +259,36 @@ py::tuple list_thirds(
   }
   return py::make_tuple(to_array(P), to_array(Q), to_array(R), to_array(alpha));
 }
+
+py::tuple band_classes(
+  const Doubles & A, const Doubles & A2, double g_lo, double g_hi, double eps, double top,
+  bool first, bool final, const Ints & ptr, const Ints & members, const Doubles & ux,
+  const Doubles & uy, const Doubles & slo, const Doubles & shi, double list_factor,
+  double slab_tol, double quick_cross_min, int64_t p_start, int64_t max_rows)
+{
+  const py::ssize_t K = A.size(), n = members.size();
+  check_rows(A2, 2 * K, 0, "A2");
+  check_csr(ptr, members, K, n, "the classes");
+  check_rows(ux, n, 0, "ux");
+  check_rows(uy, n, 0, "uy");
+  check_rows(slo, n, 0, "slo");
+  check_rows(shi, n, 0, "shi");
+  if (p_start < 0 || p_start > K) {
+    throw std::invalid_argument("p_start is out of range");
+  }
+  const grasp3::ClassBand in{A.data(), A2.data(), K, g_lo, g_hi, eps, top, g_lo, g_hi, first,
+    final, ptr.data(), members.data(), ux.data(), uy.data(), slo.data(), shi.data(),
+    list_factor, slab_tol, quick_cross_min};
+  grasp3::ClassBandOut out;
+  int64_t next = 0;
+  {
+    py::gil_scoped_release release;
+    next = grasp3::band_classes(in, p_start, max_rows, out);
+  }
+  return py::make_tuple(next, to_array(out.i), to_array(out.j), to_array(out.k),
+    to_array(out.alpha), to_array(out.a), to_array(out.b), to_array(out.c),
+    to_array(out.big_alpha), out.classes, out.expanded);
+}
 }  // namespace
 
 PYBIND11_MODULE(_kernels, m)
@@ -311,6 +342,13 @@ PYBIND11_MODULE(_kernels, m)
     py::arg("count"), py::arg("corner"), py::arg("premise"), py::arg("angle_eps"),
     py::arg("slab_tol"), py::arg("quick_cross_min"),
     "Expand runs of thirds, drop what the corner test drops; returns (p, q, r, alpha_max).");
+  m.def("band_classes", &band_classes, py::arg("A"), py::arg("A2"), py::arg("g_lo"),
+    py::arg("g_hi"), py::arg("eps"), py::arg("top"), py::arg("first"), py::arg("final"),
+    py::arg("ptr"), py::arg("members"), py::arg("ux"), py::arg("uy"), py::arg("slo"),
+    py::arg("shi"), py::arg("list_factor"), py::arg("slab_tol"), py::arg("quick_cross_min"),
+    py::arg("p_start"), py::arg("max_rows"),
+    "List a sub-band's class triples: small products expanded and corner-tested, large ones "
+    "returned; (next p, i, j, k, alpha, a, b, c, alpha of a b c, class triples, expanded).");
   m.def("search_product", &search_product, py::arg("vp"), py::arg("wp"), py::arg("kp"),
     py::arg("capp"), py::arg("vq"), py::arg("wq"), py::arg("kq"), py::arg("capq"),
     py::arg("vw"), py::arg("ww"), py::arg("kw"), py::arg("capw"), py::arg("floor"),

@@ -234,3 +234,31 @@ def test_the_search_runs_without_the_extension(monkeypatch):
     monkeypatch.setattr(ties, 'kernels', lambda: None)
     monkeypatch.setattr(ties, 'LIST_FACTOR', 0)
     _agrees(_slabs('hexagon', 72))
+
+
+@pytest.mark.parametrize('family', FAMILIES)
+def test_the_compiled_class_listing_equals_numpys(family):
+    """_kernels.band_classes: the same site triples kept, class triples and alpha_max."""
+    pytest.importorskip('grasp3_core._kernels')
+    S = _slabs(family, 90)
+    classes = DirectionClasses(S.angles)
+    top = math.pi - S.closure_eps
+    rho_ref, optimal, _ = brute_optimal_triples(S)
+    alpha = (float(alpha_max_of_angles(*S.angles[list(optimal[0])])) if len(optimal)
+             else 2 * math.pi / 3)
+    for lo, hi in [(alpha - TIE_BAND, alpha + 1e-11), (2.0, 2.6), (2.5, top)]:
+        for band in ties._sub_bands(classes, lo, min(hi, top), top):
+            got = []
+            for listing in (ties._compiled_band, ties._numpy_band):
+                st = {'tie_classes': 0, 'tie_tested': 0}
+                parts = list(listing(S, classes, band, st))
+                T = np.concatenate([p[0] for p in parts]) if parts else np.zeros((0, 3))
+                a = np.concatenate([p[1] for p in parts]) if parts else np.zeros(0)
+                C = np.concatenate([p[2] for p in parts]) if parts else np.zeros((0, 3))
+                b = np.concatenate([p[3] for p in parts]) if parts else np.zeros(0)
+                o = np.lexsort(T.T[::-1]) if len(T) else np.zeros(0, dtype=int)
+                q = np.lexsort(C.T[::-1]) if len(C) else np.zeros(0, dtype=int)
+                got.append((T[o], a[o], C[q], b[q], st))
+            (T1, a1, C1, b1, s1), (T2, a2, C2, b2, s2) = got
+            assert np.array_equal(T1, T2) and np.array_equal(a1, a2)
+            assert np.array_equal(C1, C2) and np.array_equal(b1, b2) and s1 == s2

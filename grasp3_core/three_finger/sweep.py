@@ -27,20 +27,14 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-The O(n^2 log n) arrangement sweep (paper, section V), exact.
+The O(n^2 log n) arrangement sweep (paper, section V), exact, and its entry point.
 
-The paper's walk: the cells of the arrangement of the slab boundary lines are
-visited by zone walks along every line, the active set kept in angular order
-(:class:`~grasp3_core.three_finger.active_set.ActiveSet`), and after each
-addition the candidate radii above the best so far are tested in increasing
-order, each in O(log n).  In front of it, exact output-sensitive shortcuts:
-circular parts (VI.B) and a best-first listing of triples by their normals,
-which gives up early when it would cost more than the walk.  Whichever path
-decides, the reported triple is the reference's choice among the optimal ones
-(largest ``tolerance``).  The walk runs compiled (the C++ extension
-:mod:`grasp3_core._kernels`, built at install) when it is there, else in pure
-Python; both are the same algorithm.  Memory is O(n) plus bounded chunks.  Derivation, the gaps the paper leaves and why each
-step is correct: docs/sweep.md.
+The walk visits the cells of the slab boundaries' arrangement (:mod:`.arrangement`) along
+every line, keeps the active set in angular order and, after each addition, tests the
+candidate radii above the best so far (the amortised LP/RP test).  It runs in C++ when the
+extension is built, else here in Python (the reference).  In front of it, the exact paths of
+:mod:`.shortcut` (chosen by :mod:`.cost_model`); behind it, the tie-break of :mod:`.ties`.
+Derivation, the gaps the paper leaves and the bounds: docs/sweep.md.
 """
 
 from __future__ import annotations
@@ -48,11 +42,12 @@ from __future__ import annotations
 from bisect import bisect_left, bisect_right
 import logging
 from math import cos, pi
-from typing import Any, Iterator
+from typing import Any
 
 import numpy as np
 
 from .active_set import ActiveSet
+from .arrangement import chunk_rows, count_crossings, Lines
 from .compiled import kernels
 from .cost_model import CIRCULAR_MIN_N, FIRST_ROUND_PER_SITE, shortcut_budget
 from .shortcut import circular_optimum, EQUILATERAL_DONE, equilateral_optimum, listed_optimum
@@ -61,7 +56,7 @@ from .triples import AngleIndex
 from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
 from ..polygon import Polygon
 from ..result import grasp_from_triple, GraspResult, no_grasp
-from ..tolerances import DIR_EPS, GAP_EPS, T_EPS, THRESHOLD_SLACK
+from ..tolerances import GAP_EPS, T_EPS, THRESHOLD_SLACK
 
 __all__ = ['KERNELS', 'solve_sweep', 'sweep_optimal_triples']
 
@@ -74,29 +69,9 @@ _Walked = tuple[float, 'tuple[int, int, int] | None']
 KERNELS = ('auto', 'compiled', 'python')
 
 # Tolerances (named once, with units, in grasp3_core/tolerances.py).
-_DIR_EPS = DIR_EPS
 _GAP_EPS = GAP_EPS
-_T_EPS = T_EPS
 _MIN_ALPHA = 2 * pi / 3
 _LOW_ALPHA = _MIN_ALPHA - THRESHOLD_SLACK   # smallest candidate alpha_max
-_CHUNK = 1 << 18      # crossings generated per chunk of lines
-
-
-def _clusters(values: np.ndarray, eps: float) -> tuple[np.ndarray, np.ndarray]:
-    """
-    Group sorted-order neighbours closer than eps.
-
-    Returns ``(label per value, order)``: labels 0.. in increasing value order.
-    """
-    order = np.argsort(values, kind='stable')
-    v = values[order]
-    new = np.empty(len(v), dtype=bool)
-    new[0] = True
-    new[1:] = np.diff(v) > eps
-    lab_sorted = np.cumsum(new) - 1
-    labels = np.empty(len(v), dtype=np.int64)
-    labels[order] = lab_sorted
-    return labels, order
 
 
 def _direction_keys(angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -124,233 +99,6 @@ def _pair_thresholds(key_angles: np.ndarray, closure_eps: float) -> np.ndarray:
     gap = gap[(gap >= _LOW_ALPHA) & (gap < pi - closure_eps)]
     gap = np.unique(gap)
     return gap[::-1]
-
-
-def _generic_direction(u: np.ndarray) -> np.ndarray:
-    """
-    Pick a unit vector g no arrangement line is parallel or perpendicular to.
-
-    The normal lines of edge e have direction perpendicular to u[e]; g is
-    put in the middle of the widest angular gap (mod pi) between all line
-    directions and their perpendiculars.
-    """
-    phi = np.arctan2(u[:, 1], u[:, 0]) % pi
-    forb = np.sort(np.concatenate((phi, (phi + pi / 2) % pi)))
-    gaps = np.diff(np.concatenate((forb, [forb[0] + pi])))
-    m = int(np.argmax(gaps))
-    ang = forb[m] + gaps[m] / 2
-    return np.array([np.cos(ang), np.sin(ang)])
-
-
-def _csr(lists: list[list[int]]) -> tuple[np.ndarray, np.ndarray]:
-    ptr = np.zeros(len(lists) + 1, dtype=np.int64)
-    ptr[1:] = np.cumsum([len(x) for x in lists])
-    idx = np.fromiter((e for x in lists for e in x), dtype=np.int64, count=int(ptr[-1]))
-    return ptr, idx
-
-
-class _Zones:
-    """
-    One chunk of zone walks, as arrays.
-
-    Row r starts with the sites ``sidx[sptr[r]:sptr[r+1]]`` active, then
-    crosses ``seq[r, :nlive[r]]`` in order (site e added, ``e + m`` removed).
-    """
-
-    __slots__ = ('seq', 'nlive', 'sptr', 'sidx', 'cells')
-
-    def __init__(self, seq: np.ndarray, nlive: np.ndarray, sptr: np.ndarray, sidx: np.ndarray,
-                 cells: int):
-        self.seq, self.nlive, self.sptr, self.sidx, self.cells = seq, nlive, sptr, sidx, cells
-
-
-def _line_entries(slabs: Slabs) -> tuple[np.ndarray, ...]:
-    """
-    List the arrangement's line entries: both boundary lines of a segment site, one of a point.
-
-    Returns ``(sgn, W, edge_class, edges2, offs2, up2, on2)``: per edge the
-    sign turning u into its class normal ``W = sgn u`` (``W·g > 0``) and its
-    direction class; per entry its edge, its offset along W, whether the
-    edge's slab lies above that line, and whether it is a point site.
-    """
-    u, lo, hi = slabs.u, slabs.lo, slabs.hi
-    g = _generic_direction(u)
-    sgn = np.where(u @ g > 0, 1.0, -1.0)
-    W = u * sgn[:, None]
-    psi = np.arctan2(g[0] * W[:, 1] - g[1] * W[:, 0], W @ g)
-    edge_class, _ = _clusters(psi, _DIR_EPS)
-    point = hi <= lo
-    seg = np.flatnonzero(~point)
-    pts = np.flatnonzero(point)
-    edges2 = np.concatenate((seg, seg, pts))
-    offs2 = np.concatenate((sgn[seg] * lo[seg], sgn[seg] * hi[seg], sgn[pts] * lo[pts]))
-    up2 = np.concatenate((sgn[seg] > 0, sgn[seg] < 0, np.zeros(len(pts), dtype=bool)))
-    on2 = np.concatenate((np.zeros(2 * len(seg), dtype=bool), np.ones(len(pts), dtype=bool)))
-    return sgn, W, edge_class, edges2, offs2, up2, on2
-
-
-def count_crossings(slabs: Slabs) -> int:
-    """
-    :meth:`_Lines.crossings` without building the lines: vectorised, O(n log n).
-
-    The lines of a class are its entries' offsets grouped as :func:`_clusters`
-    groups them (sorted neighbours within SLAB_TOL).
-    """
-    _, _, edge_class, edges2, offs2, _, on2 = _line_entries(slabs)
-    cls2 = edge_class[edges2]
-    o = np.lexsort((offs2, cls2))
-    c, v, on = cls2[o], offs2[o], on2[o]
-    new = np.ones(len(o), dtype=bool)
-    new[1:] = (c[1:] != c[:-1]) | (np.diff(v) > SLAB_TOL)
-    line = np.cumsum(new) - 1
-    has_on = np.bincount(line, weights=on) > 0
-    size = np.bincount(edge_class)
-    per_line = 2 * (len(edge_class) - size[c[new]])
-    return int(per_line.sum() + per_line[has_on].sum())
-
-
-class _Lines:
-    """
-    The distinct normal lines of the arrangement, grouped by direction class.
-
-    Line l is ``{x : w[l]·x = c[l]}`` with unit normal ``w[l]``, ``w·g > 0``;
-    its upper side is ``w·x > c``.  ``up[l]``: the edges whose slab is bounded
-    by line l and lies above it; ``on[l]``: the point sites on it; ``own``:
-    all edges with a boundary on it (CSR); ``cls[l]``: its direction class
-    (edges in one class are parallel).
-    """
-
-    def __init__(self, slabs: Slabs):
-        lo, hi = slabs.lo, slabs.hi
-        sgn, W, self.edge_class, edges2, offs2, up2, on2 = _line_entries(slabs)
-        # each edge's slab along its class normal w: (span_lo, span_hi)
-        self.span_lo = np.minimum(sgn * lo, sgn * hi)
-        self.span_hi = np.maximum(sgn * lo, sgn * hi)
-        w: list[np.ndarray] = []
-        c: list[float] = []
-        cls: list[int] = []
-        up: list[list[int]] = []
-        on: list[list[int]] = []
-        own: list[list[int]] = []
-        for k in range(int(self.edge_class.max()) + 1):
-            members = np.flatnonzero(self.edge_class[edges2] == k)
-            lab, _ = _clusters(offs2[members], SLAB_TOL)
-            for m in range(int(lab.max()) + 1):
-                sel = members[lab == m]
-                w.append(W[edges2[sel[0]]])
-                c.append(float(offs2[sel].mean()))
-                cls.append(k)
-                up.append(edges2[sel][up2[sel]].tolist())
-                on.append(edges2[sel][on2[sel]].tolist())
-                own.append(sorted(set(edges2[sel].tolist())))
-        self.w = np.array(w)
-        self.c = np.array(c)
-        self.cls = np.array(cls)
-        self.up_ptr, self.up_idx = _csr(up)
-        self.on_ptr, self.on_idx = _csr(on)
-        self.own_ptr, self.own_idx = _csr(own)
-        self.has_on = np.diff(self.on_ptr) > 0
-        self.class_size = np.bincount(self.edge_class)
-
-    def __len__(self) -> int:
-        return len(self.c)
-
-    def crossings(self) -> int:
-        """Count the crossings the walks meet, at most (two per non-parallel slab and line)."""
-        m = len(self.edge_class)
-        per_line = 2 * (m - self.class_size[self.cls])
-        return int(per_line.sum() + per_line[self.has_on].sum())
-
-    def zones(self, slabs: Slabs, chunk: int = _CHUNK) -> Iterator[_Zones]:
-        """
-        Yield the walks along the lines, a chunk of lines at a time (bounded arrays).
-
-        The upper side of each line, and, for lines carrying point sites, the
-        line itself.  At a shared crossing the order is: deletions, then
-        (walks on a line) the point sites crossing there, added and then
-        removed again, then additions.
-
-        Upper side: the walk starts with the parallel slabs containing the
-        line and the slabs above it bounded by it; point sites never hold a
-        2-D cell.  On the line: the parallel slabs containing it and its point
-        sites; the faces are the open pieces of the line and the crossing
-        points, where other point sites are active.
-        """
-        u, lo, hi = slabs.u, slabs.lo, slabs.hi
-        n = len(lo)
-        rows = _chunk_rows(n, chunk)
-        point = hi <= lo
-        DEL, PASS_ADD, PASS_DEL, ADD = 0, 1, 2, 3
-        kinds = np.concatenate((np.where(point, PASS_ADD, ADD), np.where(point, PASS_DEL, DEL)))
-        big = np.iinfo(np.int64).max
-        for s in range(0, len(self), rows):
-            w, c, k = self.w[s:s + rows], self.c[s:s + rows], self.cls[s:s + rows]
-            m = len(c)
-            same = self.edge_class[None, :] == k[:, None]
-            d = np.column_stack((w[:, 1], -w[:, 0]))
-            # elementwise, not a matrix product (BLAS may fuse): the C++ kernel's arithmetic
-            a = d[:, :1] * u[:, 0] + d[:, 1:] * u[:, 1]   # u_f · d: speed of u_f·x along the line
-            b = c[:, None] * (w[:, :1] * u[:, 0] + w[:, 1:] * u[:, 1])   # u_f · x at c*w
-            with np.errstate(divide='ignore', invalid='ignore'):
-                t1 = (lo[None, :] - b) / a
-                t2 = (hi[None, :] - b) / a
-            ts = np.concatenate((np.where(same, np.inf, np.minimum(t1, t2)),
-                                 np.where(same, np.inf, np.maximum(t1, t2))), axis=1)
-            finite_in = np.isfinite(ts[:, :n])
-            del t1, t2, a, b
-            order = np.argsort(ts, axis=1, kind='stable')
-            tsorted = np.take_along_axis(ts, order, axis=1)
-            brk = np.ones(ts.shape, dtype=np.int64)
-            with np.errstate(invalid='ignore'):
-                brk[:, 1:] = np.diff(tsorted, axis=1) > _T_EPS * np.maximum(
-                    1.0, np.abs(tsorted[:, 1:]))
-            del tsorted, ts
-            gid = np.empty_like(brk)
-            np.put_along_axis(gid, order, np.cumsum(brk, axis=1), axis=1)
-            del brk, order
-            gin, gout = gid[:, :n], gid[:, n:]
-            # segments crossing in more than a point; point sites crossing at all
-            seg_live = (gin < gout) & ~same & ~point[None, :]
-            pt_live = ~same & point[None, :] & finite_in
-            inside = (same & (self.span_lo[None, :] < c[:, None])
-                      & (c[:, None] < self.span_hi[None, :]))
-            # own boundary lines are not "inside" their own slab
-            lr = np.arange(s, s + m)
-            cnt_own = np.diff(self.own_ptr)[lr]
-            own_rows = np.repeat(np.arange(m), cnt_own)
-            own_cols = self.own_idx[np.concatenate(
-                [np.arange(self.own_ptr[x], self.own_ptr[x + 1]) for x in lr])] if m else []
-            inside[own_rows, own_cols] = False
-            for walk_on in (False, True):
-                sel = np.flatnonzero(self.has_on[lr]) if walk_on else np.arange(m)
-                if not len(sel):
-                    continue
-                live = (seg_live | pt_live)[sel] if walk_on else seg_live
-                live2 = np.concatenate((live, live), axis=1)
-                key = np.where(live2, 4 * gid[sel] + kinds[None, :], big)
-                seq = np.argsort(key, axis=1, kind='stable')
-                nlive = 2 * live.sum(axis=1)
-                keys_sorted = np.take_along_axis(key, seq, axis=1)
-                valid = np.arange(2 * n)[None, :] < nlive[:, None]
-                groups = np.count_nonzero(
-                    (np.diff(keys_sorted // 4, axis=1) != 0) & valid[:, 1:], axis=1)
-                groups = np.where(nlive > 0, groups + 1, 0)
-                cells = int(np.sum(1 + (2 * groups if walk_on else groups)))
-                # start sets: parallel slabs containing the line, then up (or on) lists
-                ri, ei = np.nonzero(inside[sel])
-                lines = lr[sel]
-                ptr, idx = (self.on_ptr, self.on_idx) if walk_on else (self.up_ptr, self.up_idx)
-                extra_cnt = ptr[lines + 1] - ptr[lines]
-                extra_rows = np.repeat(np.arange(len(sel)), extra_cnt)
-                extra = idx[np.concatenate(
-                    [np.arange(ptr[x], ptr[x + 1]) for x in lines])] if len(lines) else idx[:0]
-                rows_all = np.concatenate((ri, extra_rows))
-                sidx = np.concatenate((ei, extra)).astype(np.int64)
-                o = np.argsort(rows_all, kind='stable')
-                sidx = sidx[o]
-                sptr = np.zeros(len(sel) + 1, dtype=np.int64)
-                sptr[1:] = np.cumsum(np.bincount(rows_all, minlength=len(sel)))
-                yield _Zones(seq, nlive, sptr, sidx, cells)
 
 
 def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 'auto',
@@ -383,7 +131,7 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
         if found is not None:
             return found
     st['path'] = 'walk'
-    lines = _Lines(slabs)
+    lines = Lines(slabs)
     impl = _choose_kernel(kernel, lines.crossings())
     st['kernel'] = impl
     walk = _walk_compiled if impl == 'compiled' else _walk_python
@@ -449,99 +197,106 @@ def _choose_kernel(kernel: str, crossings: int) -> str:
     return impl
 
 
-def _join(active: ActiveSet, members: list[set[int] | None], key: int, e: int) -> None:
-    """Add site e to the active set under its direction key (the walk's insertion)."""
-    active.add(key)
-    mk = members[key]
-    if mk is None:
-        mk = members[key] = set()
-    mk.add(e)
+class _PythonWalk:
+    """
+    The walk's state in plain Python (the reference of the C++ ``Walk``).
+
+    ``thresholds``: the candidate ``alpha_max`` values, decreasing (pair gaps of the keys);
+    ``passed``: how many of them a visited cell's triple reached so far, so that
+    ``thresholds[passed - 1]`` is the ``alpha_max`` of the best triple ``best``.
+    """
+
+    def __init__(self, slabs: Slabs):
+        self.n = len(slabs.lo)
+        keys, angles = _direction_keys(slabs.angles)
+        self.keys = keys.tolist()
+        self.angles = angles.tolist()
+        self.thresholds = _pair_thresholds(angles, slabs.closure_eps).tolist()
+        self.passed = 0
+        self.failed = 0
+        self.best: tuple[int, int, int] | None = None
+        self.active = ActiveSet(len(self.angles))
+        self.members: list[set[int]] = [set() for _ in self.angles]
+
+    def zone(self, start: list[int], events: list[int]) -> None:
+        """Walk one zone: the start set, then each event (site e added, ``e + n`` removed)."""
+        self.active = ActiveSet(len(self.angles))
+        self.members = [set() for _ in self.angles]
+        for site in start:
+            self._join(site)
+        for event in events:
+            if event >= self.n:                 # deletion: rho~ cannot improve
+                site = event - self.n
+                self.active.remove(self.keys[site])
+                self.members[self.keys[site]].discard(site)
+            else:
+                self._join(event)
+                self._tests(event)
+
+    def _join(self, site: int) -> None:
+        self.active.add(self.keys[site])
+        self.members[self.keys[site]].add(site)
+
+    def _tests(self, site: int) -> None:
+        """The threshold tests after adding ``site``, in increasing radius (paper, V)."""
+        A, key = self.angles, self.keys[site]
+        theta = A[key]
+        while self.passed < len(self.thresholds):
+            gap = self.thresholds[self.passed] + _GAP_EPS
+            # the leftmost and rightmost partners within the gap, and whether they see
+            # each other across the rest of the circle
+            lp = self.active.next_from(bisect_left(A, (theta - gap) % TWO_PI))
+            if lp != key:
+                rp = self.active.prev_from(bisect_right(A, (theta + gap) % TWO_PI) - 1)
+                if rp != key and (A[lp] - A[rp]) % TWO_PI <= gap:
+                    self.passed += 1
+                    self.best = (site, min(self.members[lp]), min(self.members[rp]))
+                    continue
+            self.failed += 1
+            break
 
 
-def _walk_python(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
+def _walk_python(slabs: Slabs, lines: Lines, st: dict[str, Any]) -> _Walked:
     """
     Walk the zones with the amortised threshold test, in plain Python (the reference).
 
     Returns ``(alpha_star, (e1, e2, e3))`` or ``(pi, None)``.
     """
-    n = len(slabs.lo)
-    key_arr, A_arr = _direction_keys(slabs.angles)
-    A = A_arr.tolist()
-    K = len(A)
-    keys = key_arr.tolist()
-    TH = _pair_thresholds(A_arr, slabs.closure_eps).tolist()
-    nth = len(TH)
-    ip = -1                 # TH[ip] is the alpha_max of rho~; -1: nothing yet
-    best = None
-    passed = failed = cells = events = 0
-
+    walk = _PythonWalk(slabs)
+    cells = events = 0
     for z in lines.zones(slabs):
         cells += z.cells
         sptr, sidx = z.sptr.tolist(), z.sidx.tolist()
         for r in range(len(z.nlive)):
             seq = z.seq[r, :z.nlive[r]].tolist()
             events += len(seq)
-            active = ActiveSet(K)
-            members: list[set[int] | None] = [None] * K
-            for e in sidx[sptr[r]:sptr[r + 1]]:
-                _join(active, members, keys[e], e)
-            for e in seq:
-                if e >= n:                       # deletion: rho~ cannot improve
-                    e -= n
-                    ke = keys[e]
-                    active.remove(ke)
-                    mk = members[ke]
-                    assert mk is not None
-                    mk.discard(e)
-                    continue
-                ke = keys[e]
-                _join(active, members, ke, e)
-                theta = A[ke]
-                while ip + 1 < nth:              # threshold tests, increasing radius
-                    G = TH[ip + 1] + _GAP_EPS
-                    lp = active.next_from(bisect_left(A, (theta - G) % TWO_PI))
-                    if lp != ke:
-                        rp = active.prev_from(bisect_right(A, (theta + G) % TWO_PI) - 1)
-                        if rp != ke and (A[lp] - A[rp]) % TWO_PI <= G:
-                            ip += 1
-                            passed += 1
-                            ml, mr = members[lp], members[rp]
-                            assert ml is not None and mr is not None
-                            best = (e, min(ml), min(mr))
-                            continue
-                    failed += 1
-                    break
+            walk.zone(sidx[sptr[r]:sptr[r + 1]], seq)
     st.update(lines=len(lines), cells=cells, events=events,
-              tests_passed=passed, tests_failed=failed)
-    if best is None:
+              tests_passed=walk.passed, tests_failed=walk.failed)
+    if walk.best is None:
         return pi, None
-    return TH[ip], best
+    return walk.thresholds[walk.passed - 1], walk.best
 
 
-def _chunk_rows(n: int, chunk: int = _CHUNK) -> int:
-    """Lines per chunk of zone walks: about ``chunk`` crossings (two per site and line)."""
-    return max(1, chunk // (2 * n))
-
-
-def _arrangement(kern: Any, slabs: Slabs, lines: _Lines) -> Any:
+def _arrangement(kern: Any, slabs: Slabs, lines: Lines) -> Any:
     """The lines and slabs as the extension's ``Arrangement`` (flat copies, O(n + lines))."""
     return kern.Arrangement(
         slabs.u, slabs.lo, slabs.hi, lines.edge_class, lines.span_lo, lines.span_hi, lines.w,
         lines.c, lines.cls, lines.up_ptr, lines.up_idx, lines.on_ptr, lines.on_idx,
-        lines.own_ptr, lines.own_idx, _T_EPS)
+        lines.own_ptr, lines.own_idx, T_EPS)
 
 
-def _walk_compiled(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
+def _walk_compiled(slabs: Slabs, lines: Lines, st: dict[str, Any]) -> _Walked:
     """
     Walk the zones in C++ (:mod:`grasp3_core._kernels`): each line's crossings, order, walk.
 
-    The same arithmetic, events and order as :meth:`_Lines.zones` and
+    The same arithmetic, events and order as :meth:`Lines.zones` and
     :func:`_walk_python`, one line at a time (O(n) memory); docs/kernels.md.
     """
     kern = kernels()
     key_arr, A = _direction_keys(slabs.angles)
     walk = kern.Walk(key_arr, A, pi - slabs.closure_eps, _LOW_ALPHA, _GAP_EPS)
-    cells, events = walk.lines(_arrangement(kern, slabs, lines), _chunk_rows(len(slabs.lo)))
+    cells, events = walk.lines(_arrangement(kern, slabs, lines), chunk_rows(len(slabs.lo)))
     st.update(lines=len(lines), cells=cells, events=events,
               tests_passed=walk.passed, tests_failed=walk.failed)
     if walk.best is None:

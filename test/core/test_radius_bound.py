@@ -47,7 +47,7 @@ import math
 from grasp3_core import validate_polygon
 from grasp3_core.geometry.metrics import alpha_max_of_angles
 from grasp3_core.geometry.slabs import slab_triple_fit
-from grasp3_core.three_finger import shortcut, sweep, triples
+from grasp3_core.three_finger import arrangement, shortcut, sweep, triples
 from grasp3_core.three_finger.brute import all_triples, brute_optimal_triples
 from grasp3_core.three_finger.triples import (AngleIndex, BestTriples, radius_caps,
                                               select_optimal)
@@ -245,9 +245,9 @@ def test_most_120_degree_ties_are_never_slab_tested(family):
 def test_the_vectorised_crossing_count_equals_the_lines(family):
     for n in (8, 40, 150):
         S = validate_polygon(pg.ADVERSARIAL[family](n, np.random.default_rng(n))).slabs()
-        assert sweep.count_crossings(S) == sweep._Lines(S).crossings()
+        assert arrangement.count_crossings(S) == arrangement.Lines(S).crossings()
     sites = replace(S, hi=S.lo.copy())          # point sites only: one line each
-    assert sweep.count_crossings(sites) == sweep._Lines(sites).crossings()
+    assert arrangement.count_crossings(sites) == arrangement.Lines(sites).crossings()
 
 
 def test_a_round_lists_exactly_the_triples_within_its_bound_not_within_the_last():

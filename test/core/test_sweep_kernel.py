@@ -49,7 +49,7 @@ import sys
 from grasp3_core import _kernels as kern
 from grasp3_core import plan, PlanOptions, solve, validate_polygon
 from grasp3_core.polygon.sites import feasible_sites
-from grasp3_core.three_finger import shortcut, sweep
+from grasp3_core.three_finger import arrangement, shortcut, sweep
 from grasp3_core.three_finger.brute import brute_optimal_triples
 from grasp3_core.three_finger.sweep import solve_sweep, sweep_optimal_triples
 from grasp3_core.three_finger.triples import AngleIndex
@@ -120,7 +120,7 @@ def _zone_cases():
 
 
 def _numpy_rows(S, lines, chunk):
-    """The rows of :meth:`sweep._Lines.zones` as (events, start sites), and its cell count."""
+    """The rows of :meth:`arrangement.Lines.zones` as (events, start sites), and its cell count."""
     rows, cells = [], 0
     for z in lines.zones(S, chunk=chunk):
         cells += z.cells
@@ -132,7 +132,7 @@ def _numpy_rows(S, lines, chunk):
 def _compiled_rows(S, lines, chunk):
     """The same rows from the extension, in the order its walk takes them."""
     arr = sweep._arrangement(kern, S, lines)
-    step = sweep._chunk_rows(len(S.lo), chunk)
+    step = arrangement.chunk_rows(len(S.lo), chunk)
     rows, cells = [], 0
     for s in range(0, len(lines), step):
         for walk_on in (False, True):
@@ -151,7 +151,7 @@ def test_compiled_zones_are_the_numpy_zones_row_for_row():
     for S in _zone_cases():
         if len(S.lo) < 3:
             continue
-        lines = sweep._Lines(S)
+        lines = arrangement.Lines(S)
         for chunk in (1, 1 << 18):     # one line per chunk, and the default chunks
             want, want_cells = _numpy_rows(S, lines, chunk)
             got, got_cells = _compiled_rows(S, lines, chunk)
@@ -169,14 +169,14 @@ def test_compiled_walk_of_numpy_zones_equals_its_own_zones_and_the_python_walk()
     for S in _zone_cases():
         if len(S.lo) < 3:
             continue
-        lines = sweep._Lines(S)
+        lines = arrangement.Lines(S)
         keys, A = sweep._direction_keys(S.angles)
         args = (keys, A, np.pi - S.closure_eps, sweep._LOW_ALPHA, sweep._GAP_EPS)
         on_numpy = kern.Walk(*args)
         for z in lines.zones(S):
             on_numpy.rows(z.seq, z.nlive, z.sptr, z.sidx, len(S.lo))
         whole = kern.Walk(*args)
-        whole.lines(sweep._arrangement(kern, S, lines), sweep._chunk_rows(len(S.lo)))
+        whole.lines(sweep._arrangement(kern, S, lines), arrangement.chunk_rows(len(S.lo)))
         st: dict = {}
         alpha, triple = sweep._walk_python(S, lines, st)
         assert (on_numpy.passed, on_numpy.failed) == (whole.passed, whole.failed)
@@ -210,7 +210,7 @@ def test_the_extension_refuses_arrays_that_do_not_fit():
     with pytest.raises(ValueError, match='out of range'):
         walk.rows(np.array([[0, 9]]), np.array([2]), np.array([0, 0]), np.array([], int), 3)
     S = validate_polygon(pg.regular(6)).slabs()
-    lines = sweep._Lines(S)
+    lines = arrangement.Lines(S)
     with pytest.raises(ValueError, match='shape'):
         kern.Arrangement(S.u[:3], S.lo, S.hi, lines.edge_class, lines.span_lo, lines.span_hi,
                          lines.w, lines.c, lines.cls, lines.up_ptr, lines.up_idx, lines.on_ptr,

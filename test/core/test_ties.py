@@ -44,6 +44,7 @@ from grasp3_core.geometry.metrics import alpha_max_of_angles
 from grasp3_core.geometry.slabs import normal_angles, Slabs
 from grasp3_core.three_finger import ties
 from grasp3_core.three_finger.brute import brute_optimal_triples
+from grasp3_core.three_finger.sweep import solve_sweep
 from grasp3_core.three_finger.ties import DirectionClasses, most_robust_in_band
 from grasp3_core.three_finger.triples import AngleIndex
 from grasp3_core.tolerances import RHO_TIE, TIE_BAND
@@ -188,13 +189,15 @@ def test_the_cost_does_not_grow_with_the_number_of_ties(family):
 
 
 @pytest.mark.parametrize('family', sorted(pg.TIES))
-def test_the_default_sweep_on_the_tie_families_equals_brute(family):
+def test_the_sweep_on_the_tie_families_equals_brute(family):
+    """The default path, the Python walk and the compiled walk (when built), each as brute."""
     for n in (60, 150):
         V = pg.TIES[family](n, np.random.default_rng(n))
         P = validate_polygon(V)
         rho_ref, optimal, _ = brute_optimal_triples(P.slabs())
         ref = solve(P, algorithm='brute')
-        for res in (solve(P), solve(P, algorithm='walk')):
+        walks = [solve_sweep(P, shortcut=False, kernel=k) for k in ('python', 'auto')]
+        for res in [solve(P)] + walks:
             assert res.feasible == (rho_ref > 0)
             assert abs(res.rho_con - rho_ref) <= 1e-12
             if res.feasible:

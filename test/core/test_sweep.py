@@ -30,9 +30,10 @@
 The arrangement sweep equals the exact reference (paper, section V, Theorem 2).
 
 Every family below is solved four ways: ``brute`` (the O(n^3) reference),
-the sweep's walk alone (the paper's algorithm: ``shortcut=False``) in pure
-Python and compiled (C++, grasp3_core._kernels), and the default sweep (walk behind the exact
-shortcuts).  Each must give the same ``rho_con`` to 1e-9, a triple among the
+the sweep's walk alone (the paper's algorithm: ``shortcut=False``) compiled (C++,
+grasp3_core._kernels; the Python walk when the extension is not built) and in pure Python
+(every tenth polygon; all of them under ``-m slow``), and the default sweep (walk behind the
+exact shortcuts).  Each must give the same ``rho_con`` to 1e-9, a triple among the
 optimal triples of the reference and the reference's ``tolerance`` (the most
 robust optimum); the two walks must also make the same operation counts, and
 the default grasp must verify independently.
@@ -46,6 +47,7 @@ import math
 import zlib
 
 from grasp3_core import solve, validate_polygon
+from grasp3_core.result import best_grasp
 from grasp3_core.three_finger.brute import brute_optimal_triples
 from grasp3_core.three_finger.sweep import solve_sweep
 import numpy as np
@@ -104,19 +106,30 @@ FAMILIES = {          # family: number of blocks of BLOCK polygons
 CASES = [(f, b) for f, blocks in FAMILIES.items() for b in range(blocks)]
 
 
-def _check_block(family: str, block: int, size: int) -> int:
+#: The Python walk (the slow reference of the compiled one) runs on every PYTHON_EVERY-th
+#: polygon of the normal suite, on all of them under ``-m slow``.
+PYTHON_EVERY = 10
+
+
+def _check_block(family: str, block: int, size: int, python_every: int = PYTHON_EVERY) -> int:
     rng = np.random.default_rng([zlib.crc32(family.encode()), block])
     checked = 0
     for k in range(size):
         V = _family(family, rng, block * size + k)
         P = validate_polygon(V)
-        rho_ref, optimal, _ = brute_optimal_triples(P.slabs())
-        ref = solve(P, algorithm='brute')
+        slabs = P.slabs()
+        rho_ref, optimal, _ = brute_optimal_triples(slabs)
+        ref = best_grasp(P, slabs, optimal, 'brute')        # brute's result, not solved twice
         optimal = {tuple(t) for t in optimal.tolist()}
-        walk = solve_sweep(P, shortcut=False, kernel='python')
-        compiled = solve_sweep(P, shortcut=False, kernel='compiled')
+        compiled = solve_sweep(P, shortcut=False, kernel='auto')
         default = solve(P, algorithm='sweep')
-        for res in (walk, compiled, default):
+        walks = [compiled]
+        if k % python_every == 0:
+            walk = solve_sweep(P, shortcut=False, kernel='python')
+            walks.append(walk)
+            for key in ('cells', 'events', 'tests_passed', 'tests_failed'):
+                assert walk.stats[key] == compiled.stats[key], (key, V.tolist())
+        for res in walks + [default]:
             path = res.stats.get('path')
             where = f'{family} polygon {k} of block {block} ({path}): {V.tolist()}'
             assert res.feasible == (rho_ref > 0), where
@@ -124,8 +137,6 @@ def _check_block(family: str, block: int, size: int) -> int:
             if res.feasible:
                 assert tuple(res.edges) in optimal, where
                 assert res.tolerance == pytest.approx(ref.tolerance, rel=1e-9, abs=1e-12), where
-        for key in ('cells', 'events', 'tests_passed', 'tests_failed'):
-            assert walk.stats[key] == compiled.stats[key], (key, V.tolist())
         if default.feasible:
             pg.verify_grasp(V, default)
         checked += 1
@@ -140,7 +151,7 @@ def test_sweep_equals_brute(family, block):
 @pytest.mark.slow
 @pytest.mark.parametrize('family,block', [(f, b) for f in FAMILIES for b in range(100, 200)])
 def test_sweep_equals_brute_long(family, block):
-    assert _check_block(family, block, BLOCK) == BLOCK
+    assert _check_block(family, block, BLOCK, python_every=1) == BLOCK
 
 
 def test_normal_suite_checks_ten_thousand_polygons():

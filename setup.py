@@ -55,7 +55,7 @@ _VERSION = re.search(r"^__version__ = '([^']+)'",
 
 def _extra(name):
     """
-    The packages of requirements/<name>.txt, at least the pinned versions.
+    List the packages of requirements/<name>.txt, at least at their pinned versions.
 
     (``pip install -c requirements/constraints.txt ".[name]"`` takes exactly the venv's.)
     """

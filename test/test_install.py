@@ -52,7 +52,7 @@ _PIP = ('-m', 'pip', '--disable-pip-version-check', '--no-input', '-q')
 
 
 def _sources_hash() -> str:
-    """A hash of everything the wheel is built from."""
+    """Hash everything the wheel is built from."""
     h = hashlib.sha256()
     for f in tracked_files():
         if f.startswith(('grasp3_core/', 'grasp3_cli/', 'grasp3_ros/', 'src/kernels/',
@@ -70,7 +70,7 @@ def _run(cmd: list[str], **kw) -> subprocess.CompletedProcess:
 
 @pytest.fixture(scope='module')
 def core_venv(tmp_path_factory) -> Path:
-    """A new venv with the package's wheel and nothing else but numpy and shapely."""
+    """Make a new venv with the package's wheel and nothing else but numpy and shapely."""
     cache = REPO / 'build' / 'test-wheel' / _sources_hash()
     wheels = sorted(cache.glob('grasp3_planner-*.whl'))
     if not wheels:

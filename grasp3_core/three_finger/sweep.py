@@ -39,8 +39,9 @@ which gives up early when it would cost more than the walk.  Whichever path
 decides, the reported triple is the reference's choice among the optimal ones
 (largest ``tolerance``).  The walk runs compiled (the C++ extension
 :mod:`grasp3_core._kernels`, built at install) when it is there, else in pure
-Python; both are the same algorithm.  Memory is O(n) plus bounded chunks.  Derivation, the gaps the paper leaves and why each
-step is correct: docs/sweep.md.
+Python; both are the same algorithm.  Memory is O(n) plus bounded chunks.
+Derivation, the gaps the paper leaves and why each step is correct:
+docs/sweep.md; the kernels: docs/kernels.md.
 """
 
 from __future__ import annotations
@@ -478,7 +479,7 @@ def _load_kernel() -> Any:
 
 
 def _predict_kernel(kernel: str, crossings: int) -> str:
-    """The walk :func:`_choose_kernel` will pick (importing the extension: about 1 ms)."""
+    """Predict the walk :func:`_choose_kernel` picks (importing the extension: about 1 ms)."""
     if kernel == 'python' or _load_kernel() is None:
         return 'python'
     return 'compiled'
@@ -486,7 +487,7 @@ def _predict_kernel(kernel: str, crossings: int) -> str:
 
 def _choose_kernel(kernel: str, crossings: int) -> str:
     """
-    The walk to run: compiled whenever the extension imports, unless ``kernel='python'``.
+    Choose the walk: compiled whenever the extension imports, unless ``kernel='python'``.
 
     ``kernel='compiled'`` without the extension raises RuntimeError.
     """
@@ -765,7 +766,7 @@ def _chunk_rows(n: int, chunk: int = _CHUNK) -> int:
 
 
 def _arrangement(kern: Any, slabs: Slabs, lines: _Lines) -> Any:
-    """The lines and slabs as the extension's ``Arrangement`` (flat copies, O(n + lines))."""
+    """Copy the lines and slabs into the extension's ``Arrangement`` (O(n + lines))."""
     return kern.Arrangement(
         slabs.u, slabs.lo, slabs.hi, lines.edge_class, lines.span_lo, lines.span_hi, lines.w,
         lines.c, lines.cls, lines.up_ptr, lines.up_idx, lines.on_ptr, lines.on_idx,

@@ -32,9 +32,9 @@ What ``import grasp3_core`` and ``grasp3 plan`` load: nothing the default plan d
 The optional planners (fingers, fixtures, grippers, outline) load on first use of their names
 (PEP 562 ``__getattr__`` in grasp3_core/__init__.py), the subcommand modules of the CLI only
 for their own subcommand, plotting only with ``--plot``; scipy, numba and ROS never (the
-compiled kernels are a C++ extension). The walk imports that extension, never the plan of
-the default part. Each check runs in a fresh child process (``sys.modules`` of this one is shared by
-every test). Every public name must still resolve exactly as before.
+compiled kernels are a C++ extension, which a walk imports). Each check runs in a fresh
+child process (``sys.modules`` of this one is shared by every test). Every public name must
+still resolve exactly as before.
 """
 
 import json
@@ -53,7 +53,8 @@ NOT_BY_IMPORT = ('matplotlib', 'scipy', 'numba', 'rclpy', 'grasp3_core._kernels'
 #: Never loaded by ``grasp3 plan`` on the default part (grasp3_core.grippers.options is: the
 #: plan parser's --gripper options take their choices and defaults from it; not its planner).
 NOT_BY_PLAN = ('matplotlib', 'scipy', 'numba', 'rclpy', 'grasp3_core.fingers',
-               'grasp3_core.fixtures', 'grasp3_core.grippers.planner', 'grasp3_core.grippers.results',
+               'grasp3_core.fixtures', 'grasp3_core.grippers.planner',
+               'grasp3_core.grippers.results',
                'grasp3_core.outline', 'grasp3_core.runner', 'grasp3_cli.batch',
                'grasp3_cli.fingers', 'grasp3_cli.fixture', 'grasp3_cli.plot',
                'grasp3_cli.plot_gripper')

@@ -120,7 +120,7 @@ def _zone_cases():
 
 
 def _numpy_rows(S, lines, chunk):
-    """The rows of :meth:`sweep._Lines.zones` as (events, start sites), and its cell count."""
+    """List the rows of :meth:`sweep._Lines.zones` (events, start sites) and count its cells."""
     rows, cells = [], 0
     for z in lines.zones(S, chunk=chunk):
         cells += z.cells
@@ -130,7 +130,7 @@ def _numpy_rows(S, lines, chunk):
 
 
 def _compiled_rows(S, lines, chunk):
-    """The same rows from the extension, in the order its walk takes them."""
+    """List the same rows from the extension, in the order its walk takes them."""
     arr = sweep._arrangement(kern, S, lines)
     step = sweep._chunk_rows(len(S.lo), chunk)
     rows, cells = [], 0

@@ -102,6 +102,12 @@ if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   echo "$want" > "$stamp"
 fi
 
+# the bytecode of the editable packages, written once here: the first `grasp3 plan` of a fresh
+# clone then costs what a warm one does, also where PYTHONDONTWRITEBYTECODE is set (compileall
+# rewrites only what changed)
+"$vpy" -m compileall -q -j 0 "$root/grasp3_core" "$root/grasp3_cli" "$root/grasp3_ros" >/dev/null \
+  || die "compiling the Python packages failed"
+
 # --- 4. CMake build and install into the venv
 # CMake reconfigures by itself when CMakeLists.txt or a file it read changes; configure here only
 # when there is no build yet, the venv's wheels changed, or these options did.

@@ -100,6 +100,14 @@ ThresholdHeap::ThresholdHeap(const double * A, int64_t K, double top, double low
   }
 }
 
+void ThresholdHeap::move(int64_t src, int64_t dst)
+{
+  gap_[dst] = gap_[src];
+  a_[dst] = a_[src];
+  b_[dst] = b_[src];
+  step_[dst] = step_[src];
+}
+
 void ThresholdHeap::push(double g, int64_t a, int64_t b, int64_t step)
 {
   int64_t i = size_;
@@ -108,10 +116,7 @@ void ThresholdHeap::push(double g, int64_t a, int64_t b, int64_t step)
     if (gap_[p] >= g) {
       break;
     }
-    gap_[i] = gap_[p];
-    a_[i] = a_[p];
-    b_[i] = b_[p];
-    step_[i] = step_[p];
+    move(p, i);
     i = p;
   }
   gap_[i] = g;
@@ -138,10 +143,7 @@ void ThresholdHeap::pop()
     if (gap_[c] <= g) {
       break;
     }
-    gap_[i] = gap_[c];
-    a_[i] = a_[c];
-    b_[i] = b_[c];
-    step_[i] = step_[c];
+    move(c, i);
     i = c;
   }
   if (size_ > 0) {

@@ -56,6 +56,8 @@ public:
   int64_t size() const {return size_;}
 
 private:
+  // Copy entry src (gap, keys and step of its run) to slot dst.
+  void move(int64_t src, int64_t dst);
   void push(double g, int64_t a, int64_t b, int64_t step);
   void pop();
 

@@ -99,24 +99,33 @@ def test_walk_path_reports_the_most_robust_optimum_at_moderate_n(family):
         assert walks[0].stats[key] == walks[1].stats[key], key
 
 
-def _zone_cases():
-    """Slabs of adversarial, random and regular parts, some with point sites (finger radius)."""
-    rng = np.random.default_rng(7)
+def _mixed_slabs(seed: int, count: int, sizes: tuple[int, int], grow: int, point_every: int):
+    """
+    Yield slabs of random stars, regular and adversarial parts (cycling), some with point sites.
+
+    Every ``point_every``-th part is planned for a finger radius of 0.3 or 0.5 times its
+    shortest edge (shortened slabs and point sites).
+    """
+    rng = np.random.default_rng(seed)
     families = sorted(pg.ADVERSARIAL)
-    for k in range(40):
-        n = int(rng.integers(5, 40))
-        if k % 4 == 0:
+    for k in range(count):
+        n = int(rng.integers(*sizes))
+        if k % 3 == 0:
             V = pg.random_star(rng, n)
-        elif k % 4 == 1:
+        elif k % 3 == 1:
             V = pg.regular(n)
         else:
-            V = pg.ADVERSARIAL[families[k % len(families)]](n + 6, rng)
+            V = pg.ADVERSARIAL[families[k % len(families)]](n + grow, rng)
         P = validate_polygon(V)
-        if k % 3 == 0:   # point sites and shortened slabs
+        if k % point_every == 0:
             edge = float(np.min(np.linalg.norm(np.diff(P.local, axis=0), axis=1)))
-            yield feasible_sites(P, [], 0.5 * edge if k % 6 == 0 else 0.3 * edge)
+            yield feasible_sites(P, [], (0.5 if k % (2 * point_every) == 0 else 0.3) * edge)
         else:
             yield P.slabs()
+
+
+def _zone_cases():
+    return _mixed_slabs(7, 40, (5, 40), 6, 3)
 
 
 def _numpy_rows(S, lines, chunk):
@@ -312,22 +321,7 @@ def test_unknown_kernel_is_refused():
 
 
 def _band_cases():
-    rng = np.random.default_rng(31)
-    families = sorted(pg.ADVERSARIAL)
-    for k in range(90):
-        n = int(rng.integers(6, 36))
-        if k % 3 == 0:
-            V = pg.random_star(rng, n)
-        elif k % 3 == 1:
-            V = pg.regular(n)
-        else:
-            V = pg.ADVERSARIAL[families[k % len(families)]](n + 8, rng)
-        P = validate_polygon(V)
-        if k % 4 == 0:   # point sites and shortened slabs
-            edge = float(np.min(np.linalg.norm(np.diff(P.local, axis=0), axis=1)))
-            yield feasible_sites(P, [], 0.5 * edge if k % 8 == 0 else 0.3 * edge)
-        else:
-            yield P.slabs()
+    return _mixed_slabs(31, 90, (6, 36), 8, 4)
 
 
 def test_compiled_band_lists_each_triple_of_the_numpy_band_once():

@@ -34,7 +34,8 @@ every line, keeps the active set in angular order and, after each addition, test
 candidate radii above the best so far (the amortised LP/RP test).  It runs in C++ when the
 extension is built, else here in Python (the reference).  In front of it, the exact paths of
 :mod:`.shortcut` (chosen by :mod:`.cost_model`); behind it, the tie-break of :mod:`.ties`.
-Derivation, the gaps the paper leaves and the bounds: docs/sweep.md.
+Derivation, the gaps the paper leaves and the bounds: docs/sweep.md; the kernels:
+docs/kernels.md.
 """
 
 from __future__ import annotations
@@ -178,7 +179,7 @@ def _shortcuts(slabs: Slabs, index: AngleIndex, kernel: str, st: dict[str, Any])
 
 
 def _predict_kernel(kernel: str, crossings: int) -> str:
-    """The walk :func:`_choose_kernel` will pick (importing the extension: about 1 ms)."""
+    """Predict the walk :func:`_choose_kernel` picks (importing the extension: about 1 ms)."""
     if kernel == 'python' or kernels() is None:
         return 'python'
     return 'compiled'
@@ -186,7 +187,7 @@ def _predict_kernel(kernel: str, crossings: int) -> str:
 
 def _choose_kernel(kernel: str, crossings: int) -> str:
     """
-    The walk to run: compiled whenever the extension imports, unless ``kernel='python'``.
+    Choose the walk: compiled whenever the extension imports, unless ``kernel='python'``.
 
     ``kernel='compiled'`` without the extension raises RuntimeError.
     """
@@ -279,7 +280,7 @@ def _walk_python(slabs: Slabs, lines: Lines, st: dict[str, Any]) -> _Walked:
 
 
 def _arrangement(kern: Any, slabs: Slabs, lines: Lines) -> Any:
-    """The lines and slabs as the extension's ``Arrangement`` (flat copies, O(n + lines))."""
+    """Copy the lines and slabs into the extension's ``Arrangement`` (O(n + lines))."""
     return kern.Arrangement(
         slabs.u, slabs.lo, slabs.hi, lines.edge_class, lines.span_lo, lines.span_hi, lines.w,
         lines.c, lines.cls, lines.up_ptr, lines.up_idx, lines.on_ptr, lines.on_idx,

@@ -99,28 +99,37 @@ def test_walk_path_reports_the_most_robust_optimum_at_moderate_n(family):
         assert walks[0].stats[key] == walks[1].stats[key], key
 
 
-def _zone_cases():
-    """Slabs of adversarial, random and regular parts, some with point sites (finger radius)."""
-    rng = np.random.default_rng(7)
+def _mixed_slabs(seed: int, count: int, sizes: tuple[int, int], grow: int, point_every: int):
+    """
+    Yield slabs of random stars, regular and adversarial parts (cycling), some with point sites.
+
+    Every ``point_every``-th part is planned for a finger radius of 0.3 or 0.5 times its
+    shortest edge (shortened slabs and point sites).
+    """
+    rng = np.random.default_rng(seed)
     families = sorted(pg.ADVERSARIAL)
-    for k in range(40):
-        n = int(rng.integers(5, 40))
-        if k % 4 == 0:
+    for k in range(count):
+        n = int(rng.integers(*sizes))
+        if k % 3 == 0:
             V = pg.random_star(rng, n)
-        elif k % 4 == 1:
+        elif k % 3 == 1:
             V = pg.regular(n)
         else:
-            V = pg.ADVERSARIAL[families[k % len(families)]](n + 6, rng)
+            V = pg.ADVERSARIAL[families[k % len(families)]](n + grow, rng)
         P = validate_polygon(V)
-        if k % 3 == 0:   # point sites and shortened slabs
+        if k % point_every == 0:
             edge = float(np.min(np.linalg.norm(np.diff(P.local, axis=0), axis=1)))
-            yield feasible_sites(P, [], 0.5 * edge if k % 6 == 0 else 0.3 * edge)
+            yield feasible_sites(P, [], (0.5 if k % (2 * point_every) == 0 else 0.3) * edge)
         else:
             yield P.slabs()
 
 
+def _zone_cases():
+    return _mixed_slabs(7, 40, (5, 40), 6, 3)
+
+
 def _numpy_rows(S, lines, chunk):
-    """The rows of :meth:`arrangement.Lines.zones` as (events, start sites), and its cell count."""
+    """List the rows of :meth:`arrangement.Lines.zones` (events, start sites), count its cells."""
     rows, cells = [], 0
     for z in lines.zones(S, chunk=chunk):
         cells += z.cells
@@ -130,7 +139,7 @@ def _numpy_rows(S, lines, chunk):
 
 
 def _compiled_rows(S, lines, chunk):
-    """The same rows from the extension, in the order its walk takes them."""
+    """List the same rows from the extension, in the order its walk takes them."""
     arr = sweep._arrangement(kern, S, lines)
     step = arrangement.chunk_rows(len(S.lo), chunk)
     rows, cells = [], 0

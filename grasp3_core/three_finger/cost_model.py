@@ -47,12 +47,13 @@ CIRCULAR_MIN_N = 64
 #: walked: its walk is not even priced.
 FIRST_ROUND_PER_SITE = 16
 
-#: Triples the shortcut may list per crossing the walk would make.  A listed triple costs
-#: about 0.2 us (numpy: the corner test drops most infeasible ones for two dot products, the
-#: rest are slab-tested); a crossing of the compiled walk about 0.25 us all in (crossings,
-#: active-set updates, threshold tests), of the Python walk about 2 us.  So a shortcut that
-#: fails adds at most about 20 % (compiled) or 50 % (Python) to the walk.
-TRIPLES_PER_CROSSING = {'compiled': 0.25, 'python': 5.0}
+#: Triples the shortcut may list per crossing the walk would make.  Measured (CPU, the kinked
+#: 3k-gon of n = 1000, whose listing fails): a listed triple costs about 0.11 us with the C++
+#: listing (the corner test drops most infeasible ones, the rest are slab-tested in numpy),
+#: about 0.27 us without it; a crossing of the compiled walk about 0.08-0.1 us all in
+#: (crossings, active-set updates, threshold tests), of the Python walk about 2 us.  So a
+#: shortcut that fails adds at most about 25 % to either walk.
+TRIPLES_PER_CROSSING = {'compiled': 0.2, 'python': 2.0}
 
 def shortcut_budget(n: int, total: int, crossings: int, kernel: str) -> int:
     """

@@ -59,7 +59,7 @@ import queue
 import sys
 import threading
 import time
-from typing import Any, Iterable, Iterator
+from typing import Any, Callable, Iterable, Iterator
 
 from grasp3_core.errors import Grasp3Error, InputFormatError
 from grasp3_core.grippers import GripperOptions, plan_gripper
@@ -71,12 +71,37 @@ from .formats import EXTENSIONS, handles, read_part
 from .formats._extra import EXTRA
 
 __all__ = ['BATCH_EXTENSIONS', 'add_batch_parser', 'done_records', 'expand', 'plan_part',
-           'run_batch', 'summarize']
+           'progress_bar', 'read_vertices', 'run_batch', 'run_tasks', 'summarize']
 
 #: Files a directory contributes: the point, mask and DXF formats and the polygon text files.
 BATCH_EXTENSIONS = EXTENSIONS + ('.json', '.geojson', '.wkt', '.txt')
 #: Input options forwarded to the readers (the names of :func:`add_input_arguments`).
 _INPUT_OPTIONS = ('plane', 'noise', 'hull', 'pixel_size', 'units', 'chord')
+#: A task of the runner: ``fn(part, options) -> record``.
+Task = Callable[[str, dict[str, Any]], dict[str, Any]]
+
+
+def read_vertices(path: str, options: dict[str, Any]) -> tuple[Any, list[str]]:
+    """
+    Read one part file of any format ``grasp3 plan`` reads: ``(vertices, notes)``.
+
+    ``options`` holds ``max_vertices`` and the input options (:data:`_INPUT_OPTIONS`).
+    Raises the reader's :class:`~grasp3_core.errors.Grasp3Error`, naming the file.
+    """
+    if handles(path):
+        part = read_part(path, argparse.Namespace(**{k: options.get(k)
+                                                     for k in _INPUT_OPTIONS}),
+                         max_vertices=options['max_vertices'])
+        return part.vertices, part.notes
+    try:
+        with open(path, encoding='utf-8') as fh:
+            text = fh.read()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputFormatError(f'{path}: cannot read ({exc})') from None
+    try:
+        return parse_polygon_text(text), []
+    except InputFormatError as exc:
+        raise InputFormatError(f'{path}: {exc}') from None
 
 
 def plan_part(path: str, options: dict[str, Any]) -> dict[str, Any]:
@@ -88,22 +113,7 @@ def plan_part(path: str, options: dict[str, Any]) -> dict[str, Any]:
     planner's :class:`~grasp3_core.errors.Grasp3Error` for a bad part.
     """
     start = time.perf_counter()
-    notes: list[str] = []
-    if handles(path):
-        part = read_part(path, argparse.Namespace(**{k: options.get(k)
-                                                     for k in _INPUT_OPTIONS}),
-                         max_vertices=options['max_vertices'])
-        vertices, notes = part.vertices, part.notes
-    else:
-        try:
-            with open(path, encoding='utf-8') as fh:
-                text = fh.read()
-        except (OSError, UnicodeDecodeError) as exc:
-            raise InputFormatError(f'{path}: cannot read ({exc})') from None
-        try:
-            vertices = parse_polygon_text(text)
-        except InputFormatError as exc:
-            raise InputFormatError(f'{path}: {exc}') from None
+    vertices, notes = read_vertices(path, options)
     read = time.perf_counter()
     gripper: GripperOptions | None = options.get('gripper')
     try:
@@ -158,12 +168,12 @@ def done_records(output: str | None) -> dict[str, dict[str, Any]]:
 
 
 def _local(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
-           memory_mb: float) -> Iterator[dict[str, Any]]:
+           memory_mb: float, fn: Task = plan_part) -> Iterator[dict[str, Any]]:
     """Yield the records as the runner finishes them."""
     done: queue.Queue[dict[str, Any]] = queue.Queue()
     with Runner(jobs) as runner:
         for p in parts:
-            task = runner.submit(plan_part, p, options, timeout=timeout, memory_mb=memory_mb)
+            task = runner.submit(fn, p, options, timeout=timeout, memory_mb=memory_mb)
 
             def finished(t: Any, p: str = p) -> None:
                 done.put(_record(p, t.outcome))
@@ -177,18 +187,17 @@ _WORKER_LOCK = threading.Lock()
 
 
 def _on_dask_worker(path: str, options: dict[str, Any], timeout: float,
-                    memory_mb: float) -> dict[str, Any]:
-    """Plan one part in a Dask worker, through that worker's own one-slot runner."""
+                    memory_mb: float, fn: Task = plan_part) -> dict[str, Any]:
+    """Run one part's task in a Dask worker, through that worker's own one-slot runner."""
     with _WORKER_LOCK:
         if not _WORKER_RUNNER:
             _WORKER_RUNNER.append(Runner(1))
         runner = _WORKER_RUNNER[0]
-    return _record(path, runner.run(plan_part, path, options, timeout=timeout,
-                                    memory_mb=memory_mb))
+    return _record(path, runner.run(fn, path, options, timeout=timeout, memory_mb=memory_mb))
 
 
 def _dask(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
-          memory_mb: float, address: str) -> Iterator[dict[str, Any]]:
+          memory_mb: float, address: str, fn: Task = plan_part) -> Iterator[dict[str, Any]]:
     try:
         from dask.distributed import as_completed, Client, LocalCluster
     except ImportError:
@@ -199,12 +208,29 @@ def _dask(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
     try:
         with Client(cluster if cluster is not None else address) as client:
             futures = client.map(_on_dask_worker, parts, options=options, timeout=timeout,
-                                 memory_mb=memory_mb, pure=False)
+                                 memory_mb=memory_mb, fn=fn, pure=False)
             for future in as_completed(futures):
                 yield future.result()
     finally:
         if cluster is not None:
             cluster.close()
+
+
+def run_tasks(fn: Task, parts: list[str], options: dict[str, Any], *, jobs: int,
+              timeout: float, memory_mb: float,
+              dask: str | None = None) -> Iterator[dict[str, Any]]:
+    """
+    Run ``fn(part, options)`` for every part, bounded; yield each record as it finishes.
+
+    On ``jobs`` local worker processes (:class:`~grasp3_core.runner.Runner`), or on Dask
+    (``dask``: ``'local'`` or a scheduler address), each task under ``timeout`` seconds and
+    ``memory_mb`` MiB.  A record is ``fn``'s dict, or ``{"part", "status", "error"}`` for a
+    part that failed, timed out or ran out of memory; each gains ``elapsed_s``.  ``fn`` must
+    be importable by name (a module-level function).
+    """
+    if dask:
+        return _dask(parts, options, jobs, timeout, memory_mb, dask, fn)
+    return _local(parts, options, jobs, timeout, memory_mb, fn)
 
 
 def summarize(records: list[dict[str, Any]], wall: float) -> str:
@@ -239,7 +265,8 @@ def _quantiles(v: list[float]) -> str:
     return f'{v[0]:.4f} / {q(0.5)} / {q(0.9)} / {v[-1]:.4f}'
 
 
-def _progress(total: int, enabled: bool):
+def progress_bar(total: int, enabled: bool):
+    """Return a tqdm bar on standard error (None when disabled or without tqdm: one note)."""
     if not enabled:
         return None
     try:
@@ -274,7 +301,7 @@ def run_batch(args: argparse.Namespace, gripper: GripperOptions | None = None) -
                                'gripper': gripper}
     options.update({k: getattr(args, k) for k in _INPUT_OPTIONS})
     start = time.monotonic()
-    bar = _progress(len(todo), not args.no_progress)
+    bar = progress_bar(len(todo), not args.no_progress)
     out = open(args.output, 'a', encoding='utf-8') if args.output else sys.stdout
     if args.output and out.tell() > 0:
         with open(args.output, 'rb') as fh:
@@ -283,9 +310,8 @@ def run_batch(args: argparse.Namespace, gripper: GripperOptions | None = None) -
                 out.write('\n')     # end a line cut by an interruption (it is ignored)
     records = []
     try:
-        stream = (_dask(todo, options, args.jobs, args.timeout, args.memory_mb, args.dask)
-                  if args.dask else
-                  _local(todo, options, args.jobs, args.timeout, args.memory_mb))
+        stream = run_tasks(plan_part, todo, options, jobs=args.jobs, timeout=args.timeout,
+                           memory_mb=args.memory_mb, dask=args.dask)
         for rec in stream:
             records.append(rec)
             out.write(json.dumps(rec) + '\n')

@@ -170,6 +170,9 @@ def _build_parser(command: str | None = None) -> argparse.ArgumentParser:
         elif name == 'fingers':
             from .fingers import add_fingers_parser
             add_fingers_parser(sub, summary)
+        elif name in ('catalogue', 'locate'):
+            from . import catalogue
+            getattr(catalogue, f'add_{name}_parser')(sub, summary)
         else:
             from .fixture import add_fixture_parser
             add_fixture_parser(sub, summary)
@@ -183,6 +186,8 @@ _SUBCOMMANDS = {
     'batch': 'plan many parts (files or directories), bounded',
     'fingers': 'plan the optimal m-finger form-closure grasp on preselected points',
     'fixture': 'plan modular fixtures (pins and a clamp) on a lattice plate',
+    'catalogue': 'build a catalogue of known parts: every model planned once, for every hand',
+    'locate': 'recognise a known part and its pose; its stored grasps, moved and checked',
 }
 
 
@@ -264,8 +269,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         except SystemExit as exc:  # --help and --version: main returns, never exits
             return EXIT_OK if exc.code is None else int(exc.code)
         if args.command is None:
-            raise _UsageError('a command is required: plan, batch, fingers or fixture '
-                              '(see grasp3 --help)')
+            raise _UsageError('a command is required: plan, batch, fingers, fixture, '
+                              'catalogue or locate (see grasp3 --help)')
         if getattr(args, 'handler', None) is not None:   # subcommands of their own modules
             return args.handler(args)
         if args.command == 'batch':

@@ -58,6 +58,7 @@ __all__ = [
     'InvalidFingersError',
     'InvalidCandidateError',
     'TooManyCandidatesError',
+    'CatalogueError',
 ]
 
 
@@ -151,3 +152,7 @@ class InvalidCandidateError(InvalidFingersError):
 
 class TooManyCandidatesError(InvalidFingersError):
     """More candidate contacts than the configured limit (``max_candidates``)."""
+
+
+class CatalogueError(Grasp3Error, ValueError):
+    """A catalogue grasp3 cannot use: not its format, a newer version, a malformed model."""

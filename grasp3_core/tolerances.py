@@ -415,3 +415,22 @@ FORCE_RESIDUAL_TOL = 1e-9
 FIXTURE_GEN_SLACK = 1e-9
 
 __all__ += ['FIXTURE_GEN_SLACK']
+
+# --- known parts (grasp3_core.catalogue; docs/catalogue.md) -----------------------------------
+
+#: Relative (times the model's radius about its centroid).  Default tolerance of a model's
+#: symmetry group: a rotation or reflection is a symmetry when it moves every vertex to within
+#: this of its image (1e-6: a tenth of a micrometre on a 0.1 m part, far above the rounding of
+#: exactly symmetric drawings and far below any feature a camera sees).
+SYMMETRY_TOL_RELATIVE = 1e-6
+
+#: Relative (times the model's radius).  The noise of a fit is at least this, so that a
+#: noise-free observation still has a positive tolerance (its residuals are rounding, ~1e-16).
+FIT_NOISE_FLOOR = 1e-9
+
+#: Relative (times the model's radius).  The refinement stops when a Gauss-Newton step moves
+#: the part by less than this (the exact pose of a noise-free observation is reached to
+#: rounding).
+FIT_STEP_TOL = 1e-13
+
+__all__ += ['FIT_NOISE_FLOOR', 'FIT_STEP_TOL', 'SYMMETRY_TOL_RELATIVE']

@@ -1,0 +1,108 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+The heuristic constants of recognition: how much work a ``locate`` does, and its thresholds.
+
+Each constant says what it measures and how it was chosen; the measurements are in
+docs/catalogue.md ("Benchmark").  Exact tolerances (symmetry, noise floor) are in
+:mod:`grasp3_core.tolerances`.
+"""
+
+__all__ = ['BATCH_PAIRS', 'COARSE_ITERATIONS', 'COARSE_SAMPLES', 'COARSE_SEGMENTS',
+           'DESCRIPTOR_HARMONICS', 'FINALISTS', 'FINALIST_RATIO', 'FINE_ITERATIONS',
+           'FINE_SAMPLES', 'HYPOTHESES', 'INLIER_K', 'MAX_NOISE_RELATIVE', 'MIN_COVERAGE',
+           'MIN_INLIERS', 'PEAKS_PER_MODEL', 'SCORE_SAMPLES', 'SHORTLIST', 'SIGNATURE_BINS',
+           'STEP_OF_NOISE', 'TUKEY_C']
+
+#: Count.  Wedges of the angular signature (a power of two for the FFT): 1.4 degrees each, far
+#: below the basin of the refinement; its Fourier magnitudes up to DESCRIPTOR_HARMONICS are
+#: exact to rounding.
+SIGNATURE_BINS = 256
+
+#: Count.  Fourier harmonics 1..H of the area and moment channels in the index descriptor
+#: (with log area and log polar moment: 2 H + 2 numbers per model).
+DESCRIPTOR_HARMONICS = 8
+
+#: Count.  Models the index hands to the rotation search: the nearest descriptors.
+SHORTLIST = 16
+
+#: Count.  Candidate rotations per model and mirror side kept from the signature correlation
+#: (its deepest local minima, one per symmetry class).
+PEAKS_PER_MODEL = 4
+
+#: Count.  (model, rotation) hypotheses refined coarsely, best signature distance first.
+HYPOTHESES = 10
+
+#: Count.  Hypotheses of distinct poses refined finely and scored in full.
+FINALISTS = 4
+
+#: Dimensionless.  A coarse hypothesis goes on to the fine stage only if its cost is within
+#: this factor of the best one's: a right fit costs about 0.1 (noise inside the tolerance), a
+#: wrong model or pose several times more, a near-duplicate or mirror twin a few tenths more.
+FINALIST_RATIO = 3.0
+
+#: Count.  Observation samples (by arc length) of the coarse and the fine refinement, and of
+#: the score (both outlines).
+COARSE_SAMPLES = 64
+FINE_SAMPLES = 256
+SCORE_SAMPLES = 512
+
+#: Count.  Edges of the simplified outlines of the coarse stage (models and observation).
+COARSE_SEGMENTS = 64
+
+#: Count.  Largest number of (point, edge) pairs one batched refinement step holds in memory
+#: at once (about 40 bytes each); a bigger batch runs one hypothesis at a time.
+BATCH_PAIRS = 1 << 19
+
+#: Dimensionless (times the fit's robust scale).  The refinement stops when a step moves the
+#: part by less than this much of the noise: far below any error that matters.
+STEP_OF_NOISE = 1e-3
+
+#: Count.  Iterations of the coarse and the fine refinement (Gauss-Newton steps; the fine one
+#: stops earlier when a step moves the part by less than the rounding of its coordinates).
+COARSE_ITERATIONS = 6
+FINE_ITERATIONS = 40
+
+#: Dimensionless (times the robust scale 1.4826 median |r|).  Tukey's biweight cut of the
+#: refinement: residuals beyond it (outliers, a missing patch) get no weight.
+TUKEY_C = 4.685
+
+#: Dimensionless (times the noise).  A point of either outline within INLIER_K noise of the
+#: other is an inlier (the score's tolerance).
+INLIER_K = 3.0
+
+#: Fractions.  A model fits when at least MIN_INLIERS of the observed outline (by length) lies
+#: within the tolerance of it and at least MIN_COVERAGE of its outline within the tolerance of
+#: the observation.
+MIN_INLIERS = 0.8
+MIN_COVERAGE = 0.8
+
+#: Dimensionless (times the model's diameter).  The noise estimated from a fit is capped here:
+#: a poor fit cannot widen its own tolerance until everything is an inlier.
+MAX_NOISE_RELATIVE = 0.025

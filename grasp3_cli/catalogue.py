@@ -52,6 +52,7 @@ import time
 from typing import Any, Mapping
 
 from grasp3_core.catalogue import build_model, Catalogue, HAND_NAMES, Location, Model
+from grasp3_core.catalogue.budget import MAX_NOISE_RELATIVE, MIN_COVERAGE, MIN_INLIERS
 from grasp3_core.errors import CatalogueError, Grasp3Error, InputFormatError
 from grasp3_core.fingers import FingerOptions
 from grasp3_core.fixtures import FixtureOptions
@@ -380,11 +381,14 @@ def add_locate_parser(sub: Any, summary: str) -> argparse.ArgumentParser:
     p.add_argument('--outline-noise', type=positive, metavar='S',
                    help="the observed outline's noise (default: estimated from the fit)")
     p.add_argument('--max-noise', type=positive, metavar='S',
-                   help='cap of the estimated noise (default: 2.5 %% of the model diameter)')
-    p.add_argument('--min-inliers', type=_fraction, default=None, metavar='F',
-                   help='fraction of the observation within tolerance of the model (0.8)')
-    p.add_argument('--min-coverage', type=_fraction, default=None, metavar='F',
-                   help='fraction of the model within tolerance of the observation (0.8)')
+                   help='cap of the estimated noise (default: '
+                        f'{MAX_NOISE_RELATIVE * 100:g} %% of the model diameter)')
+    p.add_argument('--min-inliers', type=_fraction, default=MIN_INLIERS, metavar='F',
+                   help='fraction of the observation within the tolerance of the model '
+                        f'(default {MIN_INLIERS:g})')
+    p.add_argument('--min-coverage', type=_fraction, default=MIN_COVERAGE, metavar='F',
+                   help='fraction of the model within the tolerance of the observation '
+                        f'(default {MIN_COVERAGE:g})')
     p.add_argument('--candidates', type=int_at_least(0), default=5, metavar='K',
                    help='report up to K other models (default 5)')
     p.add_argument('--max-vertices', type=int_at_least(3), default=DEFAULT_MAX_VERTICES,
@@ -405,12 +409,11 @@ def run_locate(args: argparse.Namespace) -> int:
     loaded = time.perf_counter()
     part, label, polygon = _read_polygon(argparse.Namespace(**vars(args),
                                                             file=args.observation))
-    kwargs = {k: v for k, v in (('min_inliers', args.min_inliers),
-                                ('min_coverage', args.min_coverage)) if v is not None}
     t0 = time.perf_counter()
     loc = catalogue.locate(polygon, noise=args.outline_noise, max_noise=args.max_noise,
+                           min_inliers=args.min_inliers, min_coverage=args.min_coverage,
                            max_candidates=args.candidates, plan_unknown=args.plan,
-                           max_vertices=args.max_vertices, **kwargs)
+                           max_vertices=args.max_vertices)
     elapsed = time.perf_counter() - t0
     if args.plot is not None:
         from .plot_catalogue import plot_location

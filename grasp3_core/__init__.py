@@ -48,8 +48,8 @@ from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidG
                      OutlineError, RepeatedVertexError, SelfIntersectionError,
                      TooFewVerticesError, TooManyVerticesError, UnknownAlgorithmError,
                      UnknownHandError, ZeroAreaError)
-from .errors import (InvalidCandidateError, InvalidFingersError, InvalidFixtureError,
-                     TooManyCandidatesError)
+from .errors import (CatalogueError, InvalidCandidateError, InvalidFingersError,
+                     InvalidFixtureError, TooManyCandidatesError)
 from .plan import DEFAULT_MAX_GRASPS, Plan, plan, PlanOptions
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
 from .polygon.default_part import DEFAULT_PART
@@ -57,6 +57,7 @@ from .result import GraspResult
 from .solve import ALGORITHMS, DEFAULT_ALGORITHM, solve
 
 if TYPE_CHECKING:  # the optional planners below load on first use (PEP 562 __getattr__)
+    from .catalogue import Catalogue, Location
     from .fingers import FingerGrasp, FingerOptions, FingerPlan, plan_fingers
     from .fixtures import Fixture, FixtureOptions, FixturePlan, plan_fixture
     from .grippers import GripperGrasp, GripperOptions, GripperPlan, HANDS, plan_gripper
@@ -73,6 +74,7 @@ _LAZY = {
     'GripperGrasp': 'grippers', 'GripperOptions': 'grippers', 'GripperPlan': 'grippers',
     'HANDS': 'grippers', 'plan_gripper': 'grippers',
     'Outline': 'outline', 'extract_outline': 'outline',
+    'Catalogue': 'catalogue', 'Location': 'catalogue',
 }
 
 
@@ -95,4 +97,5 @@ __all__ = [
     'Fixture', 'FixtureOptions', 'FixturePlan', 'InvalidFixtureError', 'plan_fixture',
     'InvalidCandidateError', 'InvalidFingersError', 'TooManyCandidatesError',
     'FingerGrasp', 'FingerOptions', 'FingerPlan', 'plan_fingers',
+    'Catalogue', 'CatalogueError', 'Location',
 ]

@@ -99,10 +99,14 @@ INLIER_K = 3.0
 
 #: Fractions.  A model fits when at least MIN_INLIERS of the observed outline (by length) lies
 #: within the tolerance of it and at least MIN_COVERAGE of its outline within the tolerance of
-#: the observation.
-MIN_INLIERS = 0.8
-MIN_COVERAGE = 0.8
+#: the observation.  Measured on 20-part catalogues (docs/catalogue.md, "Acceptance"): at
+#: 1 mm noise, a 15 mm missing patch and 3 spikes, 0.85 keeps every right part and takes
+#: 2.5 % of unknown plates (those agreeing with a model over 85 % of both outlines); 0.8
+#: takes 5.5 %, 0.9 drops right parts at 2 mm noise.
+MIN_INLIERS = 0.85
+MIN_COVERAGE = 0.85
 
-#: Dimensionless (times the model's diameter).  The noise estimated from a fit is capped here:
-#: a poor fit cannot widen its own tolerance until everything is an inlier.
-MAX_NOISE_RELATIVE = 0.025
+#: Dimensionless (times the model's diameter).  The noise estimated from a fit is capped here,
+#: so that a wrong model cannot widen its own tolerance until everything is an inlier: 1 mm on
+#: a 0.1 m part.  Noisier observations need their noise given (``noise``, --outline-noise).
+MAX_NOISE_RELATIVE = 0.01

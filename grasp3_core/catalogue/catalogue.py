@@ -65,8 +65,9 @@ FORMAT = 'grasp3-catalogue'
 FORMAT_VERSION = 1
 
 #: Dimensionless (descriptor units).  Models whose descriptors differ by at most this in
-#: every component are checked for being twins (congruent outlines differ by rounding).
-_TWIN_DESCRIPTOR = 1e-6
+#: every component are checked for being twins: congruent outlines in different poses differ
+#: by the wedges' aliasing, about 1e-4 (tests/core/test_catalogue_geometry.py).
+_TWIN_DESCRIPTOR = 1e-3
 
 #: Count.  Model shapes kept in memory between locates (about 30 KB each; the index needs
 #: none of them).

@@ -153,7 +153,8 @@ def _fine(cat: Catalogue, obs: Shape,
     """
     Refine the best FINALISTS distinct coarse hypotheses finely.
 
-    Those with a coarse cost within FINALIST_RATIO of the best; FINE_SAMPLES points, full
+    Those with a coarse cost within FINALIST_RATIO of the best, and the best one of another
+    model (the runner-up of the margin and the candidates); FINE_SAMPLES points, full
     outlines.
     """
     picked: list[tuple[int, Pose]] = []
@@ -164,6 +165,10 @@ def _fine(cat: Catalogue, obs: Shape,
             picked.append((i, pose))
     if not picked:
         return []
+    if all(i == picked[0][0] for i, _ in picked):
+        other = next(((i, p) for _, i, p in coarse if i != picked[0][0]), None)
+        if other is not None:
+            picked = picked[:FINALISTS - 1] + [other]
     points, _ = resample(obs.vertices, FINE_SAMPLES)
     refined = refine(points, [cat.shape(i) for i, _ in picked], [p for _, p in picked],
                      iterations=FINE_ITERATIONS)

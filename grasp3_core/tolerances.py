@@ -420,9 +420,10 @@ __all__ += ['FIXTURE_GEN_SLACK']
 
 #: Relative (times the model's radius about its centroid).  Default tolerance of a model's
 #: symmetry group: a rotation or reflection is a symmetry when it moves every vertex to within
-#: this of its image (1e-6: a tenth of a micrometre on a 0.1 m part, far above the rounding of
-#: exactly symmetric drawings and far below any feature a camera sees).
-SYMMETRY_TOL_RELATIVE = 1e-6
+#: this of its image.  1e-3 is 50 micrometres on a 0.1 m part: above the DXF reader's snapping
+#: (a tenth of its 0.1 mm chord, up to 7 micrometres per vertex) and far below any feature a
+#: camera sees (its noise is 0.5 mm or more).
+SYMMETRY_TOL_RELATIVE = 1e-3
 
 #: Relative (times the model's radius).  The noise of a fit is at least this, so that a
 #: noise-free observation still has a positive tolerance (its residuals are rounding, ~1e-16).

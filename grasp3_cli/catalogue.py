@@ -380,6 +380,9 @@ def add_locate_parser(sub: Any, summary: str) -> argparse.ArgumentParser:
                    help='when no model fits, plan every stored hand on the observed outline')
     p.add_argument('--outline-noise', type=positive, metavar='S',
                    help="the observed outline's noise (default: estimated from the fit)")
+    p.add_argument('--min-noise', type=nonnegative, metavar='S',
+                   help='floor of the estimated noise (default: the point noise of a cloud\'s '
+                        'outline, half a pixel of a mask, else 0)')
     p.add_argument('--max-noise', type=positive, metavar='S',
                    help='cap of the estimated noise (default: '
                         f'{MAX_NOISE_RELATIVE * 100:g} %% of the model diameter)')
@@ -410,7 +413,8 @@ def run_locate(args: argparse.Namespace) -> int:
     part, label, polygon = _read_polygon(argparse.Namespace(**vars(args),
                                                             file=args.observation))
     t0 = time.perf_counter()
-    loc = catalogue.locate(polygon, noise=args.outline_noise, max_noise=args.max_noise,
+    loc = catalogue.locate(polygon, noise=args.outline_noise, min_noise=_min_noise(args, part),
+                           max_noise=args.max_noise,
                            min_inliers=args.min_inliers, min_coverage=args.min_coverage,
                            max_candidates=args.candidates, plan_unknown=args.plan,
                            max_vertices=args.max_vertices)
@@ -430,6 +434,17 @@ def run_locate(args: argparse.Namespace) -> int:
             print(f'plot written to {args.plot}')
     sys.stdout.flush()
     return 0
+
+
+def _min_noise(args: argparse.Namespace, part: Any) -> float:
+    """Return ``--min-noise``, or what the observation's source cannot resolve."""
+    if args.min_noise is not None:
+        return float(args.min_noise)
+    if part is not None and part.outline is not None:
+        return float(part.outline.noise)          # a cloud's outline: its points' noise
+    if part is not None and args.pixel_size is not None:
+        return 0.5 * float(args.pixel_size)       # a mask's contour: half a pixel
+    return 0.0
 
 
 def _g(x: float) -> str:

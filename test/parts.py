@@ -213,7 +213,7 @@ def family(rng: np.random.Generator, count: int, size: float = 0.1,
 
 def noisy_outline(V: np.ndarray, rng: np.random.Generator, *, noise: float = 0.0,
                   spacing: float = 0.001, outliers: int = 0, outlier_size: float = 0.006,
-                  patch: float = 0.0) -> np.ndarray:
+                  patch: float = 0.0, hidden: list | None = None) -> np.ndarray:
     """
     An observed outline of the polygon ``V`` (in ``V``'s frame; :func:`move` it after).
 
@@ -221,7 +221,8 @@ def noisy_outline(V: np.ndarray, rng: np.random.Generator, *, noise: float = 0.0
     boundary's normal by Gaussian noise ``noise``; ``outliers`` samples moved by
     ``outlier_size`` (spikes, either side); a run of ``patch`` (length) of the boundary
     replaced by its chord (a missing patch).  Repaired to a simple polygon (its largest
-    piece) when the noise folds it.  Counter-clockwise.
+    piece) when the noise folds it.  Counter-clockwise.  ``hidden``, a list, receives the
+    samples of the true boundary the patch removed.
     """
     V = np.asarray(V, dtype=float)
     pts, normals = [], []
@@ -241,6 +242,8 @@ def noisy_outline(V: np.ndarray, rng: np.random.Generator, *, noise: float = 0.0
         run = int(np.searchsorted(np.cumsum(np.roll(seg, -start)), patch))
         keep = np.ones(len(P), dtype=bool)
         keep[(start + 1 + np.arange(max(0, run - 1))) % len(P)] = False
+        if hidden is not None:
+            hidden.extend(P[~keep])
         P, N = P[keep], N[keep]
     P = P + N * rng.normal(0.0, noise, len(P))[:, None] if noise else P.copy()
     if outliers:

@@ -35,10 +35,11 @@ docs/catalogue.md ("Benchmark").  Exact tolerances (symmetry, noise floor) are i
 """
 
 __all__ = ['BATCH_PAIRS', 'COARSE_ITERATIONS', 'COARSE_SAMPLES', 'COARSE_SEGMENTS',
-           'DESCRIPTOR_HARMONICS', 'FINALISTS', 'FINALIST_RATIO', 'FINE_ITERATIONS',
-           'FINE_SAMPLES', 'HYPOTHESES', 'INLIER_K', 'MAX_NOISE_RELATIVE', 'MIN_COVERAGE',
-           'MIN_INLIERS', 'PEAKS_PER_MODEL', 'SCORE_SAMPLES', 'SHORTLIST', 'SIGNATURE_BINS',
-           'STEP_OF_NOISE', 'TUKEY_C']
+           'CONTACT_WINDOW', 'DESCRIPTOR_HARMONICS', 'FINALISTS', 'FINALIST_RATIO',
+           'FINE_ITERATIONS', 'FINE_SAMPLES', 'HALF_NORMAL_QUANTILE', 'HYPOTHESES', 'INLIER_K',
+           'MAX_NOISE_RELATIVE', 'MIN_COVERAGE', 'MIN_INLIERS', 'NOISE_QUANTILE',
+           'PEAKS_PER_MODEL', 'SCORE_SAMPLES', 'SHORTLIST', 'SIGNATURE_BINS', 'STEP_OF_NOISE',
+           'TUKEY_C']
 
 #: Count.  Wedges of the angular signature (a power of two for the FFT): 1.4 degrees each, far
 #: below the basin of the refinement; its Fourier magnitudes up to DESCRIPTOR_HARMONICS are
@@ -93,9 +94,20 @@ FINE_ITERATIONS = 40
 #: refinement: residuals beyond it (outliers, a missing patch) get no weight.
 TUKEY_C = 4.685
 
+#: Fraction, and the half-normal's quantile there.  The noise of a fit is its distances'
+#: NOISE_QUANTILE divided by HALF_NORMAL_QUANTILE (the 75th percentile of |N(0, 1)|):
+#: robust to a quarter of bad points, and not fooled by an outline exact but for a corner.
+NOISE_QUANTILE = 0.75
+HALF_NORMAL_QUANTILE = 1.1503
+
 #: Dimensionless (times the noise).  A point of either outline within INLIER_K noise of the
 #: other is an inlier (the score's tolerance).
 INLIER_K = 3.0
+
+#: Dimensionless (times the fit's tolerance).  The observed points on a contact's model edge
+#: within this distance of it give the observed normal there (12 mm at 1 mm of noise: about
+#: 25 points, a normal to about a degree).
+CONTACT_WINDOW = 4.0
 
 #: Fractions.  A model fits when at least MIN_INLIERS of the observed outline (by length) lies
 #: within the tolerance of it and at least MIN_COVERAGE of its outline within the tolerance of

@@ -45,13 +45,14 @@ import numpy as np
 
 from .budget import MIN_COVERAGE, MIN_INLIERS, SIGNATURE_BINS
 from .fit import descriptors, Shape, shape_of
-from .hands import (check_grasps, check_options, HAND_NAMES, HandOptions, move_plan,
-                    options_from_dict, options_to_dict, plan_hand)
+from .hands import (check_options, HAND_NAMES, HandOptions, move_plan, options_from_dict,
+                    options_to_dict, plan_hand)
 from .index import DescriptorIndex
 from .location import Candidate, Location
 from .model import build_model, json_field, Model
 from .pose import Pose
 from .search import canonical_pose, Fitted, same_pose, search
+from .verify import check_grasps, seen_by
 from .._version import __version__
 from ..checks import check_count, check_real
 from ..errors import CatalogueError, Grasp3Error
@@ -234,7 +235,7 @@ class Catalogue:
 
     # --- recognition ----------------------------------------------------------------------
 
-    def locate(self, vertices: object, *, noise: float | None = None,
+    def locate(self, vertices: object, *, noise: float | None = None, min_noise: float = 0.0,
                max_noise: float | None = None, min_inliers: float = MIN_INLIERS,
                min_coverage: float = MIN_COVERAGE, max_candidates: int = 5,
                plan_unknown: bool = False,
@@ -249,7 +250,11 @@ class Catalogue:
             catalogue's units (e.g. an extracted outline, a mask's contour, a polygon).
         noise : float, optional
             The outline's noise (standard deviation of its points' distance to the true
-            boundary).  Default: estimated from the best fit (1.4826 median distance).
+            boundary).  Default: estimated from the best fit (the 75th percentile of its
+            distances, over the half-normal's).
+        min_noise : float
+            Floor of the estimated noise: what the source of the outline cannot resolve (an
+            extracted outline's point noise, half a mask's pixel).
         max_noise : float, optional
             Cap of the estimated noise (default: MAX_NOISE_RELATIVE of the model's diameter).
         min_inliers, min_coverage : float
@@ -275,6 +280,7 @@ class Catalogue:
 
         """
         check_real(noise if noise is not None else 1.0, 'noise', minimum=0.0, exclusive=True)
+        check_real(min_noise, 'min_noise', minimum=0.0)
         check_real(max_noise if max_noise is not None else 1.0, 'max_noise', minimum=0.0,
                    exclusive=True)
         check_real(min_inliers, 'min_inliers', minimum=0.0, maximum=1.0)
@@ -284,7 +290,8 @@ class Catalogue:
         polygon = validate_polygon(vertices, max_vertices=max_vertices)
         obs = shape_of(polygon.vertices, SIGNATURE_BINS)
         stats: dict[str, Any] = {}
-        fitted = search(self, obs, noise=noise, max_noise=max_noise, stats=stats)
+        fitted = search(self, obs, noise=noise, min_noise=float(min_noise),
+                        max_noise=max_noise, stats=stats)
 
         def fits(f: Fitted) -> bool:
             return f.score.inliers >= min_inliers and f.score.coverage >= min_coverage
@@ -328,12 +335,13 @@ class Catalogue:
 
     def _moved(self, model: Model, pose: Pose, observed: Polygon,
                tolerance: float) -> dict[str, dict[str, Any]]:
-        """Every stored plan of ``model`` moved by ``pose`` and checked on ``observed``."""
+        """Return every stored plan of ``model`` moved by ``pose``, checked on ``observed``."""
         out = {}
+        seen = seen_by(observed.vertices, self.shape(self._ids[model.name]), pose, tolerance)
         for hand, stored in model.plans.items():
             try:
                 moved = move_plan(hand, stored, pose)
-                check_grasps(hand, moved, observed, tolerance, self._hands[hand])
+                check_grasps(hand, moved, seen)
             except (KeyError, TypeError, ValueError, IndexError) as exc:
                 if isinstance(exc, Grasp3Error):
                     raise

@@ -44,8 +44,8 @@ import numpy as np
 import numpy.typing as npt
 import shapely
 
-from .budget import (COARSE_SEGMENTS, DESCRIPTOR_HARMONICS, PEAKS_PER_MODEL, SCORE_SAMPLES,
-                     SIGNATURE_BINS)
+from .budget import (COARSE_SEGMENTS, DESCRIPTOR_HARMONICS, HALF_NORMAL_QUANTILE,
+                     NOISE_QUANTILE, PEAKS_PER_MODEL, SCORE_SAMPLES, SIGNATURE_BINS)
 from .pose import Pose
 from .shape import nearest, resample, Segments, segments_of, signature, signatures
 from .._arrays import FloatArray
@@ -291,6 +291,14 @@ def _longest_run(mask: npt.NDArray[np.bool_]) -> int:
     return int((np.flatnonzero(edges == -1) - np.flatnonzero(edges == 1)).max())
 
 
-def observed_noise(dist: FloatArray, radius: float, cap: float) -> float:
-    """Return the noise estimate of a fit: 1.4826 median distance, floored and capped."""
-    return float(min(max(1.4826 * float(np.median(dist)), FIT_NOISE_FLOOR * radius), cap))
+def observed_noise(dist: FloatArray, radius: float, floor: float, cap: float) -> float:
+    """
+    Return the noise estimate of a fit: its distances' NOISE_QUANTILE over the half-normal's.
+
+    For Gaussian noise of deviation s along the normal the distances are half-normal and
+    this is s; it ignores the worst quarter (outliers, a missing patch), and unlike the
+    median it is not fooled by an outline that is exact but for a cut corner (a simplified
+    cloud outline).  At least ``floor`` (and FIT_NOISE_FLOOR of the radius), at most ``cap``.
+    """
+    s = float(np.quantile(dist, NOISE_QUANTILE)) / HALF_NORMAL_QUANTILE
+    return float(min(max(s, floor, FIT_NOISE_FLOOR * radius), cap))

@@ -27,7 +27,7 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-The hands a catalogue stores: their options as JSON, a plan per model, the plan moved and checked.
+The hands a catalogue stores: their options as JSON, a plan per model, the plan moved.
 
 Each hand's plan is kept as the CLI's JSON for that hand, in the model's frame; moving it into
 an observation maps its points, directions and angles by the located :class:`Pose` (and
@@ -43,7 +43,6 @@ from typing import Any, Callable, Mapping, Union
 import numpy as np
 
 from .pose import Pose
-from .shape import nearest, segments_of
 from ..errors import InvalidParameterError, UnknownHandError
 from ..fingers.options import check_finger_options, FingerOptions
 from ..fixtures.options import check_fixture_options, FixtureOptions
@@ -51,8 +50,8 @@ from ..grippers.options import check_gripper_options, GripperOptions
 from ..plan import _check_options as check_plan_options, plan, PlanOptions
 from ..polygon import Polygon
 
-__all__ = ['HAND_NAMES', 'HandOptions', 'check_grasps', 'check_options', 'default_options',
-           'move_plan', 'options_from_dict', 'options_to_dict', 'plan_hand']
+__all__ = ['HAND_NAMES', 'HandOptions', 'check_options', 'default_options', 'move_plan',
+           'options_from_dict', 'options_to_dict', 'plan_hand']
 
 #: The hands a catalogue can store, by the names of ``grasp3 catalogue build --hands``.
 HAND_NAMES = ('three-finger', 'parallel', 'three-jaw', 'fingers', 'fixture')
@@ -267,35 +266,3 @@ def _move_fixtures(plan_json: Mapping[str, Any], pose: Pose) -> dict[str, Any]:
         f['transfer'] = (on_plate @ pose.inverse()).to_dict()
         f['contacts_observed'] = _mapped(f['contacts'], (pose @ on_plate.inverse()).apply)
     return out
-
-
-def check_grasps(hand: str, moved: dict[str, Any], observed: Polygon, tolerance: float,
-                 options: HandOptions) -> None:
-    """
-    Add ``check`` to every grasp of a moved plan: does it hold on the observed outline.
-
-    ``check`` holds ``max_distance`` (the farthest contact from the observed outline) and
-    ``within_tolerance`` (it is at most ``tolerance``, the fit's); for three fingers also
-    ``force_closure`` and ``rho_con``: the best three-finger grasp of the observed outline
-    whose normals meet at the moved centre (:func:`grasp3_core.plan` with ``center``).
-    A grasp without contacts (no plan) gets ``check: null``.
-    """
-    segs = segments_of(observed.vertices)
-    entries: list[tuple[dict[str, Any], Any]] = []
-    if hand == 'fixture':
-        entries = [(f, f.get('contacts_observed')) for f in moved.get('fixtures', [])]
-    else:
-        entries = [(e, e.get('contacts')) for e in [moved, *moved.get('grasps', [])]]
-    for entry, contacts in entries:
-        if not contacts:
-            entry['check'] = None
-            continue
-        d, _, _ = nearest(np.asarray(contacts, dtype=float), segs)
-        check: dict[str, Any] = {'max_distance': float(d.max()),
-                                 'within_tolerance': bool(d.max() <= tolerance)}
-        if hand == 'three-finger' and entry.get('center') is not None:
-            assert isinstance(options, PlanOptions)
-            at = plan(observed, PlanOptions(center=entry['center'],
-                                            finger_radius=options.finger_radius)).best
-            check.update(force_closure=bool(at.feasible), rho_con=float(at.rho_con))
-        entry['check'] = check

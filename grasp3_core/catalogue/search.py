@@ -46,13 +46,12 @@ import numpy as np
 
 from .budget import (COARSE_ITERATIONS, COARSE_SAMPLES, FINALIST_RATIO, FINALISTS,
                      FINE_ITERATIONS, FINE_SAMPLES, HYPOTHESES, INLIER_K, MAX_NOISE_RELATIVE,
-                     SCORE_SAMPLES, SHORTLIST)
+                     NOISE_QUANTILE, SCORE_SAMPLES, SHORTLIST)
 from .fit import fit_score, FitScore, observed_noise, rotation_candidates, Shape
 from .pose import Pose
 from .refine import refine
 from .shape import nearest, resample
 from .._arrays import FloatArray
-from ..tolerances import FIT_NOISE_FLOOR
 
 if TYPE_CHECKING:
     from .catalogue import Catalogue
@@ -78,24 +77,24 @@ class Fitted:
     score: FitScore
 
 
-def search(cat: Catalogue, obs: Shape, *, noise: float | None, max_noise: float | None,
-           stats: dict[str, Any]) -> list[Fitted]:
+def search(cat: Catalogue, obs: Shape, *, noise: float | None, min_noise: float,
+           max_noise: float | None, stats: dict[str, Any]) -> list[Fitted]:
     """
     Return the finalists of ``obs`` in ``cat``, best (lowest cost) first.
 
-    ``noise`` fixes the observation's noise (else: estimated from the best fine fit, at most
-    ``max_noise``, default MAX_NOISE_RELATIVE of that model's diameter).
+    ``noise`` fixes the observation's noise (else: estimated from the best fine fit, at least
+    ``min_noise``, at most ``max_noise``, default MAX_NOISE_RELATIVE of that model's diameter).
     """
     t0 = time.perf_counter()
     hyps = _hypotheses(cat, obs)
     t1 = time.perf_counter()
-    coarse = _coarse(cat, obs, hyps[:HYPOTHESES])
+    coarse = _coarse(cat, obs, hyps[:HYPOTHESES], noise if noise is not None else min_noise)
     t2 = time.perf_counter()
     fine = _fine(cat, obs, coarse)
     t3 = time.perf_counter()
     if not fine:
         return []
-    sigma = noise if noise is not None else _common_noise(cat, fine, max_noise)
+    sigma = noise if noise is not None else _common_noise(cat, fine, min_noise, max_noise)
     out = [Fitted(i, pose, fit_score(obs, cat.shape(i), pose, d, sigma, INLIER_K))
            for i, pose, d in fine]
     out.sort(key=lambda f: f.score.cost)
@@ -119,14 +118,14 @@ def _hypotheses(cat: Catalogue, obs: Shape) -> list[tuple[float, int, Pose]]:
     return hyps
 
 
-def _coarse(cat: Catalogue, obs: Shape,
-            hyps: list[tuple[float, int, Pose]]) -> list[tuple[float, int, Pose]]:
+def _coarse(cat: Catalogue, obs: Shape, hyps: list[tuple[float, int, Pose]],
+            min_noise: float) -> list[tuple[float, int, Pose]]:
     """
     Refine the hypotheses coarsely; return them ranked by cost.
 
     Simplified outlines and COARSE_SAMPLES points; the cost is the score's at a provisional
-    tolerance, INLIER_K times the robust scale of the best-fitting hypothesis (so that a
-    small feature counts, as in the final score).
+    tolerance, INLIER_K times the noise of the best-fitting hypothesis (so that a small
+    feature counts, as in the final score).
     """
     if not hyps:
         return []
@@ -139,8 +138,8 @@ def _coarse(cat: Catalogue, obs: Shape,
     d_mod, _, _ = nearest(np.concatenate(moved), obs.coarse)
     d_mod = d_mod.reshape(len(hyps), -1)
     d_obs = np.stack([d for _, d in refined])
-    floor = FIT_NOISE_FLOOR * min(s.radius for s in shapes)
-    tol = INLIER_K * max(1.4826 * float(np.median(d_obs, axis=1).min()), floor)
+    best = int(np.argmin(np.quantile(d_obs, NOISE_QUANTILE, axis=1)))
+    tol = INLIER_K * observed_noise(d_obs[best], shapes[best].radius, min_noise, math.inf)
     cost = 0.5 * (np.mean(np.minimum(d_obs, tol) ** 2, axis=1)
                   + np.mean(np.minimum(d_mod, tol) ** 2, axis=1)) / tol ** 2
     out = [(float(c), i, pose) for c, (_, i, _), (pose, _) in zip(cost, hyps, refined)]
@@ -179,13 +178,13 @@ def _fine(cat: Catalogue, obs: Shape,
     return out
 
 
-def _common_noise(cat: Catalogue, fine: list[tuple[int, Pose, FloatArray]],
+def _common_noise(cat: Catalogue, fine: list[tuple[int, Pose, FloatArray]], min_noise: float,
                   max_noise: float | None) -> float:
-    """Return the noise of the fine fit of the smallest median distance (floored, capped)."""
-    i, _, d = min(fine, key=lambda f: float(np.median(f[2])))
+    """Return the noise of the best-fitting fine fit (floored, capped): one for all."""
+    i, _, d = min(fine, key=lambda f: float(np.quantile(f[2], NOISE_QUANTILE)))
     radius = cat.shape(i).radius
     cap = max_noise if max_noise is not None else MAX_NOISE_RELATIVE * 2 * radius
-    return observed_noise(d, radius, cap)
+    return observed_noise(d, radius, min_noise, cap)
 
 
 def _same(cat: Catalogue, i: int, a: Pose, b: Pose) -> bool:

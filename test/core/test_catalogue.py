@@ -244,3 +244,39 @@ def test_bad_catalogues_are_refused():
         build_model('', [[0, 0], [1, 0], [0, 1]], {})
     with pytest.raises(CatalogueError, match='does not allow flips'):
         Catalogue([build_model('sq', SYMMETRIC['D4'], {}, allow_flip=True)])
+
+
+def test_the_noise_floor_of_the_source_keeps_a_cut_corner_within_tolerance(twenty):
+    # an outline exact but for one corner cut by 2 mm (a simplified cloud outline): its
+    # distances are mostly 0, so only the source's noise floor makes the corner an inlier
+    models, cat = twenty
+    V = models['plate2']
+    a, b = V[-1] - V[0], V[1] - V[0]
+    c = 0.004                                                   # 4 mm along both edges
+    cut = np.vstack([V[0] + c * a / np.hypot(*a), V[0] + c * b / np.hypot(*b), V[1:]])
+    loc = cat.locate(cut, min_noise=0.001)
+    assert loc.part == 'plate2' and loc.score.noise >= 0.001
+    assert cat.locate(cut).score.noise < loc.score.noise
+
+
+def test_the_force_closure_check_uses_the_normals_seen_at_the_contacts():
+    rng = np.random.default_rng(12)
+    V = np.array([[0.0, 0.0], [0.1, 0.0], [0.04, 0.08]])
+    cat = Catalogue.build({'tri': V}, {'three-finger': PlanOptions()})
+    held = 0
+    for k in range(10):
+        seen = parts.move(parts.noisy_outline(V, rng, noise=0.001), 0.0, 0.0, 0.3 * k)
+        check = cat.locate(seen).grasps['three-finger']['check']
+        assert check['within_tolerance']
+        held += check['force_closure']
+    assert held >= 9           # on the raw 1 mm jags a fixed-centre plan fails most of them
+    # a contact whose neighbourhood was seen elsewhere (a 4 mm dent there) is not observed
+    stored = cat['tri'].plans['three-finger']
+    hidden, inward = np.asarray(stored['contacts'])[0], np.asarray(stored['normals'])[0]
+    import shapely
+    seen = np.asarray(shapely.Polygon(V).segmentize(0.0005).exterior.coords)[:-1]
+    near = np.hypot(*(seen - hidden).T) < 0.012
+    seen[near] += 0.004 * inward
+    check = cat.locate(seen).grasps['three-finger']['check']
+    assert not check['observed'] and not check['force_closure']
+    assert check['normal_error'] is None and not check['within_tolerance']

@@ -73,7 +73,7 @@ def test_three_finger_grasps_move_with_the_part_and_equal_a_plan_on_it(catalogue
     assert np.allclose(g['center'], pose.apply(stored['center']), atol=1e-12)
     assert g['forces'] == stored['forces'] and g['edges'] == stored['edges']
     assert g['check']['within_tolerance'] and g['check']['force_closure']
-    assert g['check']['rho_con'] == pytest.approx(g['rho_con'], abs=1e-9)
+    assert g['check']['observed'] and g['check']['normal_error'] < 1e-9
     assert all(e['check']['force_closure'] for e in g['grasps'])
     # planning once on the model is planning on the part where it lies
     assert plan(seen).best.rho_con == pytest.approx(g['rho_con'], abs=1e-12)

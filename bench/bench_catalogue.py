@@ -64,7 +64,7 @@ OBS = {'outliers': 3, 'patch': 0.015}
 
 
 def _pose_error(cat, name, pose, truth):
-    """The smallest (centroid shift, angle) of the located pose over the part's symmetry."""
+    """Return the smallest (centroid shift, angle) of the located pose over the symmetry."""
     c = cat[name].vertices.mean(axis=0)
     errs = [(float(np.hypot(*(pose.apply(c) - (truth @ g).apply(c)))),
              abs(math.remainder(pose.theta - (truth @ g).theta, 2 * math.pi)))
@@ -116,8 +116,8 @@ def recognition(trials: int, seed: int = 1) -> None:
                 name = names[k % len(names)]
                 truth = Pose(r.uniform(-0.5, 0.5), r.uniform(-0.5, 0.5), r.uniform(-3, 3))
                 hidden: list = []
-                O = parts.noisy_outline(models[name], r, noise=noise, hidden=hidden, **OBS)
-                seen = parts.move(O, truth.x, truth.y, truth.theta)
+                outline = parts.noisy_outline(models[name], r, noise=noise, hidden=hidden, **OBS)
+                seen = parts.move(outline, truth.x, truth.y, truth.theta)
                 c0, w0 = time.process_time(), time.perf_counter()
                 loc = cat.locate(seen, noise=noise if given else None)
                 cpu.append(time.process_time() - c0)
@@ -137,7 +137,8 @@ def recognition(trials: int, seed: int = 1) -> None:
                     res['wrong'] += 1
             unhidden = trials - res['hidden']
             q = (lambda v, f: np.percentile(v, [50, 95, 100]) * f)
-            print(f'{noise * 1e3:4.1f}  {"yes" if given else "no ":5s} {res["right"] / trials:6.3f} '
+            print(f'{noise * 1e3:4.1f}  {"yes" if given else "no ":5s} '
+                  f'{res["right"] / trials:6.3f} '
                   f'{res["wrong"]:5d} {res["null"]:5d} {res["hidden"]:6d} '
                   f'{res["right_unhidden"] / unhidden:10.3f}       '
                   + ' / '.join(f'{v:.2f}' for v in q(dt, 1e3)) + '        '
@@ -216,7 +217,7 @@ def grasps(trials: int, seed: int = 3) -> None:
 def from_clouds(seed: int = 4) -> None:
     """Clouds of the test parts (table, 50 outliers, a missing patch) via extract_outline."""
     rng = np.random.default_rng(seed)
-    models = dict(parts.catalogue_parts(rng, 20), **{k: v for k, v in cl.PARTS.items()})
+    models = dict(parts.catalogue_parts(rng, 20), **cl.PARTS)
     cat = Catalogue.build(models)
     print('\n## clouds: 10,000 points of the top face and the table, 50 outliers, a missing '
           'patch, through extract_outline')
@@ -241,9 +242,10 @@ def from_clouds(seed: int = 4) -> None:
                     e = _pose_error(cat, name, loc.pose, Pose(0.1, -0.05, th))
                     dts.append(e[0])
                     dths.append(e[1])
-            print(f'{name:15s} {noise * 1e3:4.1f}  {right}/4   {max(dts, default=math.nan) * 1e3:9.2f}  '
-                  f'{math.degrees(max(dths, default=math.nan)):14.2f}  {np.median(te) * 1e3:9.0f}'
-                  f'  {np.median(tl) * 1e3:8.1f}')
+            dt = max(dts, default=math.nan) * 1e3
+            dth = math.degrees(max(dths, default=math.nan))
+            print(f'{name:15s} {noise * 1e3:4.1f}  {right}/4   {dt:9.2f}  {dth:14.2f}  '
+                  f'{np.median(te) * 1e3:9.0f}  {np.median(tl) * 1e3:8.1f}')
 
 
 def scale(sizes: list[int], trials: int, seed: int = 5) -> None:

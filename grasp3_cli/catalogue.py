@@ -381,8 +381,8 @@ def add_locate_parser(sub: Any, summary: str) -> argparse.ArgumentParser:
     p.add_argument('--outline-noise', type=positive, metavar='S',
                    help="the observed outline's noise (default: estimated from the fit)")
     p.add_argument('--min-noise', type=nonnegative, metavar='S',
-                   help='floor of the estimated noise (default: the point noise of a cloud\'s '
-                        'outline, half a pixel of a mask, else 0)')
+                   help='floor of the estimated noise (default: the point noise of the outline '
+                        'of a cloud, half a pixel of a mask, else 0)')
     p.add_argument('--max-noise', type=positive, metavar='S',
                    help='cap of the estimated noise (default: '
                         f'{MAX_NOISE_RELATIVE * 100:g} %% of the model diameter)')

@@ -87,7 +87,7 @@ def seen_by(observed: FloatArray, model: Shape, pose: Pose, tolerance: float) ->
 
 def _observed_normal(seen: Seen, contact: FloatArray, edge: int,
                      normal: FloatArray) -> FloatArray | None:
-    """The observed unit normal (model frame) at a contact of ``edge``, oriented as ``normal``."""
+    """Return the observed unit normal at a contact of ``edge`` (model frame), or None."""
     sel = (seen.edge == edge) & (np.hypot(*(seen.points - contact).T) <= seen.window)
     if int(sel.sum()) < _MIN_POINTS:
         return None
@@ -142,10 +142,10 @@ def check_grasps(hand: str, moved: dict[str, Any], seen: Seen) -> None:
                                  'within_tolerance': bool(d.max() <= seen.tolerance),
                                  'observed': observed, 'normal_error': None}
         if observed:
-            O = np.array(local)
-            cross = O[:, 0] * N[:, 1] - O[:, 1] * N[:, 0]
+            seen_n = np.array(local)
+            cross = seen_n[:, 0] * N[:, 1] - seen_n[:, 1] * N[:, 0]
             check['normal_error'] = float(np.arctan2(np.abs(cross),
-                                                     np.einsum('ij,ij->i', O, N)).max())
+                                                     np.einsum('ij,ij->i', seen_n, N)).max())
         if hand == 'three-finger':
             check['force_closure'] = observed and _holds(entry, inv, np.array(local)
                                                          if observed else None)
@@ -153,7 +153,7 @@ def check_grasps(hand: str, moved: dict[str, Any], seen: Seen) -> None:
 
 
 def _holds(entry: dict[str, Any], inv: Pose, normals: FloatArray | None) -> bool:
-    """The three-finger test of :func:`check_grasps` on the observed normals (model frame)."""
+    """Return the three-finger test of :func:`check_grasps` on the observed normals."""
     if normals is None or entry.get('center') is None:
         return False
     angles = np.arctan2(normals[:, 1], normals[:, 0])

@@ -219,9 +219,10 @@ def noisy_outline(V: np.ndarray, rng: np.random.Generator, *, noise: float = 0.0
 
     The boundary sampled every ``spacing`` (corners kept), each sample moved along the
     boundary's normal by Gaussian noise ``noise``; ``outliers`` samples moved by
-    ``outlier_size`` (spikes, either side); a run of ``patch`` (length) of the boundary
-    replaced by its chord (a missing patch).  Repaired to a simple polygon (its largest
-    piece) when the noise folds it.  Counter-clockwise.  ``hidden``, a list, receives the
+    ``outlier_size`` (spikes, either side, each where it keeps the outline simple); a run
+    of ``patch`` (length) of the boundary replaced by its chord (a missing patch).
+    Repaired to a simple polygon (its largest piece) when the noise folds it.
+    Counter-clockwise.  ``hidden``, a list, receives the
     samples of the true boundary the patch removed.
     """
     V = np.asarray(V, dtype=float)
@@ -246,11 +247,16 @@ def noisy_outline(V: np.ndarray, rng: np.random.Generator, *, noise: float = 0.0
             hidden.extend(P[~keep])
         P, N = P[keep], N[keep]
     P = P + N * rng.normal(0.0, noise, len(P))[:, None] if noise else P.copy()
-    if outliers:
-        idx = rng.choice(len(P), outliers, replace=False)
-        P[idx] += N[idx] * outlier_size * rng.choice([-1.0, 1.0], outliers)[:, None]
+    placed = 0
+    for i in rng.permutation(len(P)):          # spikes that keep the outline simple
+        if placed == outliers:
+            break
+        Q = P.copy()
+        Q[i] += N[i] * outlier_size * rng.choice([-1.0, 1.0])
+        if shapely.Polygon(Q).is_valid:
+            P, placed = Q, placed + 1
     poly = shapely.Polygon(P)
-    if not poly.is_valid:
+    if not poly.is_valid:                      # the noise folded it: repair
         poly = _largest(shapely.make_valid(poly))
         poly = _largest(poly.buffer(0))
     return _ring(poly)

@@ -70,8 +70,9 @@ from grasp3_core.runner import Outcome, Runner
 from .formats import EXTENSIONS, handles, read_part
 from .formats._extra import EXTRA
 
-__all__ = ['BATCH_EXTENSIONS', 'add_batch_parser', 'done_records', 'expand', 'plan_part',
-           'progress_bar', 'read_vertices', 'run_batch', 'run_tasks', 'summarize']
+__all__ = ['BATCH_EXTENSIONS', 'add_batch_parser', 'add_runner_arguments', 'done_records',
+           'expand', 'plan_part', 'progress_bar', 'read_vertices', 'run_batch', 'run_tasks',
+           'summarize']
 
 #: Files a directory contributes: the point, mask and DXF formats and the polygon text files.
 BATCH_EXTENSIONS = EXTENSIONS + ('.json', '.geojson', '.wkt', '.txt')
@@ -356,14 +357,24 @@ def add_batch_parser(sub: Any, common: Any, summary: str) -> None:
     b.add_argument('--output', metavar='OUT.jsonl',
                    help='append one JSON line per part here (parts already in it are '
                         'skipped: resume); default: standard output')
-    b.add_argument('--jobs', type=_at_least(1, int), default=os.cpu_count() or 1, metavar='N',
+    add_runner_arguments(b, 60.0, 'part', 'read and plan')
+    common(b)
+
+
+def add_runner_arguments(p: Any, timeout: float, item: str, work: str) -> None:
+    """
+    Add ``--jobs``, ``--timeout``, ``--memory-mb``, ``--dask`` and ``--no-progress``.
+
+    ``timeout`` is the default of ``--timeout`` [s]; ``item`` and ``work`` name what one task
+    is and does, for the help (``'part'``, ``'read and plan'``).
+    """
+    p.add_argument('--jobs', type=_at_least(1, int), default=os.cpu_count() or 1, metavar='N',
                    help='worker processes (default: the number of cores)')
-    b.add_argument('--timeout', type=_at_least(0.01, float), default=60.0, metavar='S',
-                   help='seconds one part may take (read and plan; default 60)')
-    b.add_argument('--memory-mb', type=_at_least(256, float), default=2048.0, metavar='M',
+    p.add_argument('--timeout', type=_at_least(0.01, float), default=timeout, metavar='S',
+                   help=f'seconds one {item} may take ({work}; default {timeout:g})')
+    p.add_argument('--memory-mb', type=_at_least(256, float), default=2048.0, metavar='M',
                    help='memory limit of a worker [MiB] (default 2048)')
-    b.add_argument('--dask', metavar='local|ADDRESS',
+    p.add_argument('--dask', metavar='local|ADDRESS',
                    help="run on Dask: 'local' (a LocalCluster of --jobs workers) or a "
                         'scheduler address (needs grasp3-planner[dask])')
-    b.add_argument('--no-progress', action='store_true', help='no progress bar')
-    common(b)
+    p.add_argument('--no-progress', action='store_true', help='no progress bar')

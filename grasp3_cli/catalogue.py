@@ -62,7 +62,7 @@ from grasp3_core.polygon import DEFAULT_MAX_VERTICES
 from grasp3_core.tolerances import SYMMETRY_TOL_RELATIVE
 
 from .argtypes import int_at_least, nonnegative, number, positive
-from .batch import expand, progress_bar, read_vertices, run_tasks
+from .batch import add_runner_arguments, expand, progress_bar, read_vertices, run_tasks
 from .files import file_errors
 from .formats import add_input_arguments
 
@@ -128,17 +128,8 @@ def add_catalogue_parser(sub: Any, summary: str) -> argparse.ArgumentParser:
                    help='write the catalogue without the models that failed (each a note)')
     b.add_argument('--max-vertices', type=int_at_least(3), default=DEFAULT_MAX_VERTICES,
                    metavar='N', help=f'largest model (default {DEFAULT_MAX_VERTICES})')
-    r = b.add_argument_group('bounded workers (as grasp3 batch)')
-    r.add_argument('--jobs', type=int_at_least(1), default=os.cpu_count() or 1, metavar='N',
-                   help='worker processes (default: the number of cores)')
-    r.add_argument('--timeout', type=positive, default=300.0, metavar='S',
-                   help='seconds one model may take, read and every plan (default 300)')
-    r.add_argument('--memory-mb', type=positive, default=2048.0, metavar='M',
-                   help='memory limit of a worker [MiB] (default 2048)')
-    r.add_argument('--dask', metavar='local|ADDRESS',
-                   help="run on Dask: 'local' (a LocalCluster of --jobs workers) or a "
-                        'scheduler address (needs grasp3-planner[dask])')
-    r.add_argument('--no-progress', action='store_true', help='no progress bar')
+    add_runner_arguments(b.add_argument_group('bounded workers (as grasp3 batch)'), 300.0,
+                         'model', 'read, check and every plan')
     _add_hand_arguments(b)
     add_input_arguments(b)
     b.set_defaults(handler=run_build)
@@ -238,12 +229,7 @@ def _model_ids(parts: list[str], names: str | None) -> dict[str, str]:
     """Return path -> id: ``--names`` entries, else the file's stem; refuse a repeated id."""
     given: dict[str, str] = {}
     if names is not None:
-        with file_errors(names, 'names file'), open(names, encoding='utf-8') as fh:
-            text = fh.read()
-        try:
-            given = json.loads(text)
-        except ValueError as exc:
-            raise InputFormatError(f'{names}: not JSON ({exc})') from None
+        given = _read_json(names, 'names file')
         if not (isinstance(given, dict) and all(isinstance(k, str) and isinstance(v, str)
                                                 and v.strip() for k, v in given.items())):
             raise InputFormatError(f'{names}: expected a JSON object {{"model path": "id"}}')
@@ -350,14 +336,19 @@ def _feasible(plan: Any) -> bool:
     return bool(plan.get('feasible'))
 
 
-def load_catalogue(path: str) -> Catalogue:
-    """Read a catalogue file (JSON); every failure a Grasp3Error naming the file."""
-    with file_errors(path, 'catalogue file'), open(path, encoding='utf-8') as fh:
+def _read_json(path: str, kind: str) -> Any:
+    """Return the JSON value of the file ``path`` (a ``kind``); failures name the file."""
+    with file_errors(path, kind), open(path, encoding='utf-8') as fh:
         text = fh.read()
     try:
-        data = json.loads(text)
+        return json.loads(text)
     except ValueError as exc:
         raise InputFormatError(f'{path}: not JSON ({exc})') from None
+
+
+def load_catalogue(path: str) -> Catalogue:
+    """Read a catalogue file (JSON); every failure a Grasp3Error naming the file."""
+    data = _read_json(path, 'catalogue file')
     try:
         return Catalogue.from_dict(data)
     except Grasp3Error as exc:

@@ -43,14 +43,13 @@ import math
 
 import numpy as np
 import shapely
-from shapely import affinity
 
 __all__ = ['SYMMETRIC', 'add_notch', 'catalogue_parts', 'family', 'mirror', 'move',
            'noisy_outline', 'plate']
 
 
 def _ring(poly) -> np.ndarray:
-    """The exterior of a shapely polygon: counter-clockwise, no closing vertex, no holes."""
+    """Return a shapely polygon's exterior: counter-clockwise, no closing vertex, no holes."""
     poly = shapely.geometry.polygon.orient(shapely.Polygon(poly.exterior), 1.0)
     poly = poly.simplify(1e-9)
     return np.asarray(poly.exterior.coords, dtype=float)[:-1]
@@ -63,7 +62,7 @@ def _largest(geom):
 
 
 def plate(rng: np.random.Generator, size: float = 0.1, features: int | None = None) -> np.ndarray:
-    """A random machined plate about ``size`` across: a box with 2-5 cuts and tabs."""
+    """Return a random machined plate about ``size`` across: a box with 2-5 cuts and tabs."""
     w, h = rng.uniform(0.55, 1.0) * size, rng.uniform(0.35, 0.8) * size
     poly = shapely.box(0.0, 0.0, w, h)
     for _ in range(rng.integers(2, 6) if features is None else features):
@@ -79,8 +78,8 @@ def plate(rng: np.random.Generator, size: float = 0.1, features: int | None = No
             t = rng.uniform(0.2, 0.8)
             width = rng.uniform(0.08, 0.25) * size
             depth = rng.uniform(0.06, 0.2) * size * (1 if kind != 'tab' else 0.6)
-            px, py = (x0 + t * (x1 - x0), y0) if side == 0 else (x1, y0 + t * (y1 - y0)) \
-                if side == 1 else (x0 + t * (x1 - x0), y1) if side == 2 else (x0, y0 + t * (y1 - y0))
+            px, py = [(x0 + t * (x1 - x0), y0), (x1, y0 + t * (y1 - y0)),
+                      (x0 + t * (x1 - x0), y1), (x0, y0 + t * (y1 - y0))][side]
             nx, ny = [(0, 1), (-1, 0), (0, -1), (1, 0)][side]      # inward
             tx, ty = -ny, nx
             a = (px - tx * width / 2, py - ty * width / 2)
@@ -115,7 +114,7 @@ def add_notch(V: np.ndarray, rng: np.random.Generator, width: float = 0.004,
 
 
 def mirror(V: np.ndarray) -> np.ndarray:
-    """The mirror image across the y axis, counter-clockwise."""
+    """Return the mirror image across the y axis, counter-clockwise."""
     W = np.asarray(V, dtype=float) * [-1.0, 1.0]
     return W[::-1].copy()
 
@@ -133,7 +132,7 @@ def _regular(k: int, r: float, phase: float = 0.0) -> np.ndarray:
 
 
 def _pinwheel(k: int, r: float) -> np.ndarray:
-    """A chiral part with k-fold rotational symmetry and no mirror axis (C_k)."""
+    """Return a chiral part with k-fold rotational symmetry and no mirror axis (C_k)."""
     pts = []
     for m in range(k):
         a = 2 * math.pi * m / k
@@ -143,7 +142,7 @@ def _pinwheel(k: int, r: float) -> np.ndarray:
 
 
 def _gear(k: int, r: float) -> np.ndarray:
-    """k teeth, D_k."""
+    """Return a gear of k teeth (D_k)."""
     pts = []
     for m in range(k):
         a = 2 * math.pi * m / k
@@ -174,9 +173,11 @@ def catalogue_parts(rng: np.random.Generator, count: int = 20, *, duplicates: in
                     mirrors: int = 3, symmetric: int = 4,
                     feature: float = 0.004) -> dict[str, np.ndarray]:
     """
-    A catalogue of ``count`` parts: ``duplicates`` near-duplicate pairs (one small notch
-    ``feature`` wide and deep more), ``mirrors`` mirror pairs, ``symmetric`` parts of
-    :data:`SYMMETRIC` (scaled up to about 0.1 m), the rest random plates.
+    Return a catalogue of ``count`` parts.
+
+    ``duplicates`` near-duplicate pairs (one small notch ``feature`` wide and deep more),
+    ``mirrors`` mirror pairs, ``symmetric`` parts of :data:`SYMMETRIC` (scaled up to about
+    0.1 m), the rest random plates.
     """
     out: dict[str, np.ndarray] = {}
     for k in range(duplicates):
@@ -198,8 +199,12 @@ def catalogue_parts(rng: np.random.Generator, count: int = 20, *, duplicates: in
 
 def family(rng: np.random.Generator, count: int, size: float = 0.1,
            feature: tuple[float, float] = (0.003, 0.008)) -> list[np.ndarray]:
-    """``count`` variants of one random plate: each with one or two extra notches of a size in
-    ``feature`` (the hard case for an index: a family of parts that look alike)."""
+    """
+    Return ``count`` variants of one random plate.
+
+    Each has one or two extra notches of a size in ``feature``: the hard case for an index,
+    a family of parts that look alike.
+    """
     base = plate(rng, size)
     out = []
     for _ in range(count):
@@ -215,7 +220,7 @@ def noisy_outline(V: np.ndarray, rng: np.random.Generator, *, noise: float = 0.0
                   spacing: float = 0.001, outliers: int = 0, outlier_size: float = 0.006,
                   patch: float = 0.0, hidden: list | None = None) -> np.ndarray:
     """
-    An observed outline of the polygon ``V`` (in ``V``'s frame; :func:`move` it after).
+    Return an observed outline of the polygon ``V`` (in ``V``'s frame; :func:`move` it after).
 
     The boundary sampled every ``spacing`` (corners kept), each sample moved along the
     boundary's normal by Gaussian noise ``noise``; ``outliers`` samples moved by

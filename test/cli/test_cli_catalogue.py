@@ -26,7 +26,7 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""``grasp3 catalogue build`` and ``grasp3 locate``: files in, the contract out, one-line errors."""
+"""``grasp3 catalogue build`` and ``grasp3 locate``: files in, the contract out, errors."""
 
 import json
 import math
@@ -42,7 +42,7 @@ import pytest
 
 @pytest.fixture(scope='module')
 def folder(tmp_path_factory):
-    """A folder of models: a mirror pair, a near-duplicate pair, a square, one plate (JSON)."""
+    """Write a folder of models: a mirror pair, a near-duplicate pair, a square (JSON)."""
     tmp = tmp_path_factory.mktemp('models')
     rng = np.random.default_rng(21)
     plate = parts.plate(rng)
@@ -56,7 +56,7 @@ def folder(tmp_path_factory):
 
 @pytest.fixture(scope='module')
 def built(folder):
-    """The catalogue of ``folder`` built by the command (two jobs), and its path."""
+    """Build the catalogue of ``folder`` with the command (two jobs); return its path."""
     from grasp3_cli.main import main
     tmp, models = folder
     out = tmp / 'catalogue.json'
@@ -113,8 +113,8 @@ def test_locate_text_and_plot(cli_in, built, tmp_path):
     assert (tmp_path / 'loc.png').stat().st_size > 1000
 
 
-def test_a_turned_over_part_is_its_mirror_twin_and_an_unknown_part_is_null(cli_in, built,
-                                                                            tmp_path):
+def test_a_turned_over_part_is_its_mirror_twin_and_an_unknown_part_is_null(
+        cli_in, built, tmp_path):
     path, models = built
     obs = _observation(tmp_path, models['bracket'], Pose(0.1, 0.1, 0.4, True))
     d = json.loads(cli_in(['locate', str(path), obs, '--json'])[1])
@@ -124,8 +124,8 @@ def test_a_turned_over_part_is_its_mirror_twin_and_an_unknown_part_is_null(cli_i
     d = json.loads(out)
     assert status == 0 and d['part'] is None and d['pose'] is None and d['candidates']
     d = json.loads(cli_in(['locate', str(path), gear, '--json', '--plan'])[1])
-    assert d['planned_on'] == 'observation' and set(d['grasps']) == {'three-finger',
-                                                                      'parallel'}
+    assert d['planned_on'] == 'observation'
+    assert set(d['grasps']) == {'three-finger', 'parallel'}
     assert 'no model fits well enough' in cli_in(['locate', str(path), gear])[1]
 
 

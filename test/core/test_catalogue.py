@@ -58,13 +58,13 @@ def flipping():
 
 @pytest.fixture(scope='module')
 def twenty():
-    """A 20-part catalogue: near-duplicates, mirror pairs, symmetric parts, plates."""
+    """Build a 20-part catalogue: near-duplicates, mirror pairs, symmetric parts, plates."""
     models = parts.catalogue_parts(np.random.default_rng(11), 20)
     return models, Catalogue.build(models)
 
 
 def _pose_error(cat, name, loc, truth):
-    """The smallest (translation, angle) error of the located pose over the symmetry group."""
+    """Return the smallest (translation, angle) error of the pose over the symmetry group."""
     V = cat[name].vertices
     c = V.mean(axis=0)
     best = (math.inf, math.inf)
@@ -79,8 +79,8 @@ def _pose_error(cat, name, loc, truth):
 
 
 def _observe(V, pose, rng=None, **noise):
-    O = parts.noisy_outline(V, rng, **noise) if noise else np.asarray(V, dtype=float)
-    seen = parts.move(O, pose.x, pose.y, pose.theta, pose.flipped)
+    outline = parts.noisy_outline(V, rng, **noise) if noise else np.asarray(V, dtype=float)
+    seen = parts.move(outline, pose.x, pose.y, pose.theta, pose.flipped)
     return seen[::-1] if pose.flipped else seen
 
 

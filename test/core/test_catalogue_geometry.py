@@ -45,7 +45,7 @@ import shapely
 
 
 def _wedge_areas(V, center, bins):
-    """The area of the polygon in each wedge around ``center``, by shapely (the reference)."""
+    """Return the polygon's area in each wedge around ``center`` by shapely (the reference)."""
     poly = shapely.Polygon(V)
     R = 10 * float(np.abs(np.asarray(V) - center).max())
     out = []
@@ -84,8 +84,8 @@ def test_batched_signatures_equal_one_at_a_time():
     for k, V in enumerate(rings):
         s = signature(V, 64)
         assert np.allclose(centers[k], s.center, atol=1e-14)
-        assert np.allclose(area[k], s.area, atol=1e-15) and np.allclose(moment[k], s.moment,
-                                                                          atol=1e-15)
+        assert np.allclose(area[k], s.area, atol=1e-15)
+        assert np.allclose(moment[k], s.moment, atol=1e-15)
     assert np.allclose(descriptors(rings), [shape_of(V).descriptor for V in rings],
                        rtol=1e-12, atol=1e-12)
 
@@ -166,8 +166,8 @@ def test_the_symmetry_group_of_every_class(name, flips):
     for a in group:
         for b in group:
             c = a @ b
-            assert any(c.flipped == g.flipped and abs(math.remainder(c.theta - g.theta,
-                                                                      2 * math.pi)) < 1e-9
+            assert any(c.flipped == g.flipped
+                       and abs(math.remainder(c.theta - g.theta, 2 * math.pi)) < 1e-9
                        and math.hypot(c.x - g.x, c.y - g.y) < 1e-9 for g in group)
 
 

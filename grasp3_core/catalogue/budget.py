@@ -58,10 +58,15 @@ SHORTLIST = 16
 PEAKS_PER_MODEL = 4
 
 #: Count.  (model, rotation) hypotheses refined coarsely, best signature distance first.
-HYPOTHESES = 10
+#: Measured (bench/bench_catalogue.py, 400 observations at 1 mm and 2 mm, 300 in families of
+#: look-alikes): 8 and 10 hypotheses, 3 and 4 finalists, 4 and 6 coarse steps, 256 and 512
+#: score samples give the same right-part rates within two observations; the smaller budget
+#: costs 30 % less.
+HYPOTHESES = 8
 
-#: Count.  Hypotheses of distinct poses refined finely and scored in full.
-FINALISTS = 4
+#: Count.  Hypotheses of distinct poses refined finely and scored in full (and the best
+#: hypothesis of another model, the runner-up).
+FINALISTS = 3
 
 #: Dimensionless.  A coarse hypothesis goes on to the fine stage only if its cost is within
 #: this factor of the best one's: a right fit costs about 0.1 (noise inside the tolerance), a
@@ -72,7 +77,7 @@ FINALIST_RATIO = 3.0
 #: the score (both outlines).
 COARSE_SAMPLES = 64
 FINE_SAMPLES = 256
-SCORE_SAMPLES = 512
+SCORE_SAMPLES = 256
 
 #: Count.  Edges of the simplified outlines of the coarse stage (models and observation).
 COARSE_SEGMENTS = 64
@@ -87,7 +92,7 @@ STEP_OF_NOISE = 1e-3
 
 #: Count.  Iterations of the coarse and the fine refinement (Gauss-Newton steps; the fine one
 #: stops earlier when a step moves the part by less than the rounding of its coordinates).
-COARSE_ITERATIONS = 6
+COARSE_ITERATIONS = 4
 FINE_ITERATIONS = 40
 
 #: Dimensionless (times the robust scale 1.4826 median |r|).  Tukey's biweight cut of the

@@ -117,7 +117,8 @@ class Model(FrozenArrays):
         model_id = json_field(data, 'id', str, where)
         where = f'catalogue: model {model_id}'
         try:
-            polygon = validate_polygon(data.get('vertices'), max_vertices=max_vertices)
+            polygon = validate_polygon(_json_vertices(data.get('vertices')),
+                                       max_vertices=max_vertices)
         except Grasp3Error as exc:
             raise type(exc)(f'{where}: {exc}') from None
         symmetry = tuple(_pose_from_dict(g, where)
@@ -167,6 +168,27 @@ def _pose_from_dict(g: object, where: str) -> Pose:
         raise CatalogueError(f'{where}: a symmetry must have finite numbers x, y, theta and '
                              'flipped true or false')
     return Pose(numbers[0], numbers[1], numbers[2], flipped)
+
+
+def _json_vertices(value: Any) -> Any:
+    """
+    Return JSON vertices ``[[x, y], ...]`` of plain numbers as a float array (else as given).
+
+    The array path of :func:`~grasp3_core.polygon.validate_polygon` is fast; its list path
+    checks every number's type the slow way.  ``type`` is exact here (``bool`` is no number),
+    so anything else, bools and strings included, goes the list path and its messages.
+    """
+    if isinstance(value, list) and all(type(r) is list and len(r) == 2 and type(r[0]) in _NUMBER
+                                       and type(r[1]) in _NUMBER for r in value):
+        try:
+            return np.array(value, dtype=float)
+        except OverflowError:           # an integer beyond float: the list path says so
+            pass
+    return value
+
+
+#: The JSON number types (``json.loads`` gives int or float; bool is not one of them).
+_NUMBER = (int, float)
 
 
 def model_radius(vertices: FloatArray) -> float:

@@ -215,3 +215,11 @@ def test_a_bad_outline_in_the_file_names_the_model(catalogue):
                                                                         [0, 1]]))
     with pytest.raises(InvalidPolygonError, match='catalogue: model part: edges'):
         Catalogue.from_dict(data)
+
+
+def test_vertices_of_plain_json_numbers_load_fast_and_anything_else_as_checked():
+    from grasp3_core.catalogue.model import _json_vertices
+    assert isinstance(_json_vertices([[0, 1.5], [2, 3]]), np.ndarray)
+    for other in ([[0, True], [1, 0], [0, 1]], [[0, '1'], [1, 0], [0, 1]], [[0, 10 ** 400]],
+                  [[0, 1, 2]], 'text'):
+        assert _json_vertices(other) is other      # validate_polygon's own messages

@@ -210,19 +210,30 @@ class Catalogue:
 
         Candidates have equal descriptors (within _TWIN_DESCRIPTOR); each is confirmed by
         locating one outline among the other alone, at the symmetry tolerance as its noise:
-        a twin fits with every point of both outlines within the tolerance.
+        a twin fits with every point of both outlines within the tolerance.  Twins form
+        groups (congruence is an equivalence): each group is reported as its first model
+        paired with each other one, and a pair already in one group is not fitted again, so
+        k copies of an outline cost k - 1 fits.
         """
         D = self._index.descriptors
         order = np.argsort(D[:, 0], kind='stable') if len(D) else np.zeros(0, dtype=int)
-        out: list[tuple[str, str]] = []
-        for a, i in enumerate(order):
-            for j in order[a + 1:]:
+        group = list(range(len(D)))
+
+        def root(k: int) -> int:
+            while group[k] != k:
+                group[k] = group[group[k]]
+                k = group[k]
+            return k
+
+        for at, i in enumerate(order):
+            for j in order[at + 1:]:
                 if D[j, 0] - D[i, 0] > _TWIN_DESCRIPTOR:
                     break
-                if np.max(np.abs(D[j] - D[i])) <= _TWIN_DESCRIPTOR and self._congruent(i, j):
-                    a, b = sorted((self._models[i].name, self._models[j].name))
-                    out.append((a, b))
-        return sorted(out)
+                if (root(i) != root(j) and np.max(np.abs(D[j] - D[i])) <= _TWIN_DESCRIPTOR
+                        and self._congruent(i, j)):
+                    group[max(root(i), root(j))] = min(root(i), root(j))
+        names = [m.name for m in self._models]
+        return sorted((names[root(k)], names[k]) for k in range(len(D)) if root(k) != k)
 
     def _congruent(self, i: int, j: int) -> bool:
         a, b = self._models[i], self._models[j]

@@ -132,6 +132,8 @@ def test_mirror_images_are_different_parts_unless_flips_are_allowed(rigid):
     assert alone.locate(_observe(V, Pose(0.3, 0.1, 0.5, True))).part is None
     both = Catalogue.build({'plate': V, 'plate_mirror': parts.mirror(V)}, allow_flip=True)
     assert both.twins() == [('plate', 'plate_mirror')]
+    copies = Catalogue.build({f'copy{k}': parts.move(V, k, 0.0, k) for k in range(5)})
+    assert copies.twins() == [('copy0', f'copy{k}') for k in range(1, 5)]
     assert Catalogue.build({'plate': V, 'plate_mirror': parts.mirror(V)}).twins() == []
 
 

@@ -220,3 +220,23 @@ def test_build_on_a_local_dask_cluster_equals_local_workers(cli_in, folder, buil
     for name in ('bracket', 'square'):
         assert mine[name]['plans'] == theirs[name]['plans']
         assert mine[name]['symmetry'] == theirs[name]['symmetry']
+
+
+def test_parts_that_differ_only_by_a_hole_are_named_twins(cli_in, tmp_path):
+    ezdxf = pytest.importorskip('ezdxf')
+    plate = [(0, 0), (80, 0), (80, 50), (30, 50), (30, 35), (0, 35)]       # mm
+    for name, hole in (('solid', False), ('drilled', True)):
+        doc = ezdxf.new(units=4)
+        doc.modelspace().add_lwpolyline(plate, close=True)
+        if hole:
+            doc.modelspace().add_circle((55, 20), 6)
+        doc.saveas(tmp_path / f'{name}.dxf')
+    out = str(tmp_path / 'c.json')
+    status, _, err = cli_in(['catalogue', 'build', str(tmp_path / 'solid.dxf'),
+                             str(tmp_path / 'drilled.dxf'), '--output', out, '--jobs', '1',
+                             '--no-progress'])
+    assert status == 0, err
+    assert 'models solid and drilled have the same outline' in err
+    seen = write(tmp_path, 'seen.json', {'vertices': (np.array(plate) / 1000).tolist()})
+    d = json.loads(cli_in(['locate', out, seen, '--json'])[1])
+    assert d['part'] in ('solid', 'drilled') and d['score']['margin'] < 1e-6

@@ -42,14 +42,14 @@ False
 from typing import TYPE_CHECKING
 
 from ._lazy import lazy_names
-from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidGripperError,
-                     InvalidKeepOutError, InvalidParameterError, InvalidPolygonError,
-                     MalformedVerticesError, NonFiniteCoordinateError, NonPlanarError,
-                     OutlineError, RepeatedVertexError, SelfIntersectionError,
+from .errors import (CatalogueError, Grasp3Error, InputFormatError, InvalidCenterError,
+                     InvalidGripperError, InvalidKeepOutError, InvalidParameterError,
+                     InvalidPolygonError, MalformedVerticesError, NonFiniteCoordinateError,
+                     NonPlanarError, OutlineError, RepeatedVertexError, SelfIntersectionError,
                      TooFewVerticesError, TooManyVerticesError, UnknownAlgorithmError,
                      UnknownHandError, ZeroAreaError)
-from .errors import (CatalogueError, InvalidCandidateError, InvalidFingersError,
-                     InvalidFixtureError, TooManyCandidatesError)
+from .errors import (InvalidCandidateError, InvalidFingersError, InvalidFixtureError,
+                     TooManyCandidatesError)
 from .plan import DEFAULT_MAX_GRASPS, Plan, plan, PlanOptions
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
 from .polygon.default_part import DEFAULT_PART

@@ -434,4 +434,31 @@ FIT_NOISE_FLOOR = 1e-9
 #: rounding).
 FIT_STEP_TOL = 1e-13
 
-__all__ += ['FIT_NOISE_FLOOR', 'FIT_STEP_TOL', 'SYMMETRY_TOL_RELATIVE']
+#: Dimensionless (times the fit's robust scale).  The refinement also stops when a step moves
+#: the part by less than this much of its noise: far below any error that matters.
+FIT_STEP_OF_NOISE = 1e-3
+
+#: Relative (times the normal equations' trace).  Damping of a refinement step: keeps the 3x3
+#: system solvable when the weighted points cannot fix a rotation (a disk).
+FIT_DAMPING = 1e-12
+
+#: Relative (times the outline's radius).  First tolerance of the simplification that gives
+#: the coarse stage its simplified outlines (doubled until they have few enough edges).
+COARSE_SIMPLIFY_START = 0.002
+
+#: Dimensionless (a score's cost).  Coarse costs below this are as good as exact: every such
+#: hypothesis goes on to the fine stage (a noise-free observation of near-duplicates).
+EXACT_COST = 1e-3
+
+#: Dimensionless (descriptor units).  Models whose descriptors differ by at most this in every
+#: component are checked for being twins: congruent outlines in different poses differ by the
+#: wedges' aliasing, about 1e-4 (test/core/test_catalogue_geometry.py).
+TWIN_DESCRIPTOR_TOL = 1e-3
+
+#: Relative (times 1 + the largest |coordinate|), and radians.  A pose is the identity when
+#: its shift and turn are within this (the first symmetry of a model in a file must be).
+POSE_IDENTITY_TOL = 1e-9
+
+__all__ += ['COARSE_SIMPLIFY_START', 'EXACT_COST', 'FIT_DAMPING', 'FIT_NOISE_FLOOR',
+            'FIT_STEP_OF_NOISE', 'FIT_STEP_TOL', 'POSE_IDENTITY_TOL', 'SYMMETRY_TOL_RELATIVE',
+            'TWIN_DESCRIPTOR_TOL']

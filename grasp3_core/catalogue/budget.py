@@ -38,8 +38,7 @@ __all__ = ['BATCH_PAIRS', 'COARSE_ITERATIONS', 'COARSE_SAMPLES', 'COARSE_SEGMENT
            'CONTACT_WINDOW', 'DESCRIPTOR_HARMONICS', 'FINALISTS', 'FINALIST_RATIO',
            'FINE_ITERATIONS', 'FINE_SAMPLES', 'HALF_NORMAL_QUANTILE', 'HYPOTHESES', 'INLIER_K',
            'MAX_NOISE_RELATIVE', 'MIN_COVERAGE', 'MIN_INLIERS', 'NOISE_QUANTILE',
-           'PEAKS_PER_MODEL', 'SCORE_SAMPLES', 'SHORTLIST', 'SIGNATURE_BINS', 'STEP_OF_NOISE',
-           'TUKEY_C']
+           'PEAKS_PER_MODEL', 'SCORE_SAMPLES', 'SHORTLIST', 'SIGNATURE_BINS', 'TUKEY_C']
 
 #: Count.  Wedges of the angular signature (a power of two for the FFT): 1.4 degrees each, far
 #: below the basin of the refinement; its Fourier magnitudes up to DESCRIPTOR_HARMONICS are
@@ -85,10 +84,6 @@ COARSE_SEGMENTS = 64
 #: Count.  Largest number of (point, edge) pairs one batched refinement step holds in memory
 #: at once (about 40 bytes each); a bigger batch runs one hypothesis at a time.
 BATCH_PAIRS = 1 << 19
-
-#: Dimensionless (times the fit's robust scale).  The refinement stops when a step moves the
-#: part by less than this much of the noise: far below any error that matters.
-STEP_OF_NOISE = 1e-3
 
 #: Count.  Iterations of the coarse and the fine refinement (Gauss-Newton steps; the fine one
 #: stops earlier when a step moves the part by less than the rounding of its coordinates).

@@ -57,18 +57,13 @@ from .._version import __version__
 from ..checks import check_count, check_real
 from ..errors import CatalogueError, Grasp3Error
 from ..polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
-from ..tolerances import FIT_NOISE_FLOOR, SYMMETRY_TOL_RELATIVE
+from ..tolerances import FIT_NOISE_FLOOR, SYMMETRY_TOL_RELATIVE, TWIN_DESCRIPTOR_TOL
 
 __all__ = ['FORMAT', 'FORMAT_VERSION', 'Catalogue']
 
 #: The ``format`` field of a catalogue file, and the version this grasp3 writes and reads.
 FORMAT = 'grasp3-catalogue'
 FORMAT_VERSION = 1
-
-#: Dimensionless (descriptor units).  Models whose descriptors differ by at most this in
-#: every component are checked for being twins: congruent outlines in different poses differ
-#: by the wedges' aliasing, about 1e-4 (tests/core/test_catalogue_geometry.py).
-_TWIN_DESCRIPTOR = 1e-3
 
 #: Count.  Model shapes kept in memory between locates (about 30 KB each; the index needs
 #: none of them).
@@ -208,7 +203,7 @@ class Catalogue:
 
         Their outlines are the same up to a motion (and a reflection when flips are allowed).
 
-        Candidates have equal descriptors (within _TWIN_DESCRIPTOR); each is confirmed by
+        Candidates have equal descriptors (within TWIN_DESCRIPTOR_TOL); each is confirmed by
         locating one outline among the other alone, at the symmetry tolerance as its noise:
         a twin fits with every point of both outlines within the tolerance.  Twins form
         groups (congruence is an equivalence): each group is reported as its first model
@@ -227,9 +222,9 @@ class Catalogue:
 
         for at, i in enumerate(order):
             for j in order[at + 1:]:
-                if D[j, 0] - D[i, 0] > _TWIN_DESCRIPTOR:
+                if D[j, 0] - D[i, 0] > TWIN_DESCRIPTOR_TOL:
                     break
-                if (root(i) != root(j) and np.max(np.abs(D[j] - D[i])) <= _TWIN_DESCRIPTOR
+                if (root(i) != root(j) and np.max(np.abs(D[j] - D[i])) <= TWIN_DESCRIPTOR_TOL
                         and self._congruent(i, j)):
                     group[max(root(i), root(j))] = min(root(i), root(j))
         names = [m.name for m in self._models]

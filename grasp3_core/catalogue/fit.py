@@ -50,14 +50,10 @@ from .pose import Pose
 from .shape import nearest, resample, Segments, segments_of, signature, signatures
 from .._arrays import FloatArray
 from .._values import FrozenArrays
-from ..tolerances import FIT_NOISE_FLOOR, TINY
+from ..tolerances import COARSE_SIMPLIFY_START, FIT_NOISE_FLOOR, TINY
 
 __all__ = ['FitScore', 'Shape', 'descriptors', 'fit_score', 'observed_noise',
            'rotation_candidates', 'shape_of']
-
-#: Relative (times the outline's radius).  First tolerance of the simplification that gives
-#: the coarse stage at most COARSE_SEGMENTS edges (doubled until it does).
-_COARSE_START = 0.002
 
 
 @dataclass(frozen=True, eq=False)
@@ -151,7 +147,7 @@ def _simplified(P: FloatArray, radius: float) -> FloatArray:
     """Return the ring simplified (Douglas-Peucker) to at most COARSE_SEGMENTS vertices."""
     if len(P) <= COARSE_SEGMENTS:
         return P
-    tol = _COARSE_START * radius
+    tol = COARSE_SIMPLIFY_START * radius
     ring = shapely.LinearRing(P)
     while True:
         Q: FloatArray = np.asarray(shapely.simplify(ring, tol, preserve_topology=False).coords,

@@ -52,7 +52,7 @@ from .._values import FrozenArrays
 from ..checks import check_real
 from ..errors import CatalogueError, Grasp3Error
 from ..polygon import DEFAULT_MAX_VERTICES, validate_polygon
-from ..tolerances import SYMMETRY_TOL_RELATIVE
+from ..tolerances import POSE_IDENTITY_TOL, SYMMETRY_TOL_RELATIVE
 
 __all__ = ['Model', 'build_model', 'json_field', 'model_radius']
 
@@ -124,7 +124,7 @@ class Model(FrozenArrays):
         symmetry = tuple(_pose_from_dict(g, where)
                          for g in json_field(data, 'symmetry', list, where))
         scale = 1.0 + float(np.abs(polygon.vertices).max())
-        if not symmetry or not symmetry[0].is_identity(1e-9 * scale):
+        if not symmetry or not symmetry[0].is_identity(POSE_IDENTITY_TOL * scale):
             raise CatalogueError(f'{where}: the symmetry group must start with the identity')
         plans = json_field(data, 'plans', Mapping, where)
         for hand, p in plans.items():

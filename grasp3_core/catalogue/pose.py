@@ -44,6 +44,7 @@ import numpy as np
 import numpy.typing as npt
 
 from .._arrays import FloatArray
+from ..tolerances import POSE_IDENTITY_TOL
 
 __all__ = ['IDENTITY', 'Pose', 'wrap_angle']
 
@@ -136,7 +137,7 @@ class Pose:
         R = self.matrix @ other.matrix
         return Pose.from_matrix(R, self.matrix @ other.translation + self.translation)
 
-    def is_identity(self, tol: float = 1e-12) -> bool:
+    def is_identity(self, tol: float = POSE_IDENTITY_TOL) -> bool:
         """Tell whether this is the identity within ``tol`` (lengths and radians)."""
         return (not self.flipped and abs(self.theta) <= tol and abs(self.x) <= tol
                 and abs(self.y) <= tol)

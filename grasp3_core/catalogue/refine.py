@@ -41,18 +41,14 @@ from typing import Sequence
 
 import numpy as np
 
-from .budget import BATCH_PAIRS, STEP_OF_NOISE, TUKEY_C
+from .budget import BATCH_PAIRS, TUKEY_C
 from .fit import Shape
 from .pose import Pose
 from .shape import nearest, Segments
 from .._arrays import FloatArray, IntArray
-from ..tolerances import FIT_NOISE_FLOOR, FIT_STEP_TOL, TINY
+from ..tolerances import FIT_DAMPING, FIT_NOISE_FLOOR, FIT_STEP_OF_NOISE, FIT_STEP_TOL, TINY
 
 __all__ = ['refine']
-
-#: Relative (times the trace).  Damping of the normal equations: keeps the 3x3 system
-#: solvable when the weighted points cannot fix a rotation (a disk) or nothing has weight.
-_DAMPING = 1e-12
 
 
 def refine(points: FloatArray, shapes: Sequence[Shape], poses: Sequence[Pose], *,
@@ -67,7 +63,7 @@ def refine(points: FloatArray, shapes: Sequence[Shape], poses: Sequence[Pose], *
     biweight at TUKEY_C robust scales (1.4826 median distance, at least FIT_NOISE_FLOOR of
     the radius): outliers and a missing patch get no weight.  At most ``iterations`` steps;
     a hypothesis stops when a step moves its part by less than FIT_STEP_TOL of its radius
-    or STEP_OF_NOISE of its scale.  ``coarse`` uses the simplified outlines.  The distances
+    or FIT_STEP_OF_NOISE of its scale.  ``coarse`` uses the simplified outlines.  The distances
     are those of the last step's start (the final pose moved less than its stopping bound).
     """
     H, k = len(shapes), len(points)
@@ -94,7 +90,7 @@ def refine(points: FloatArray, shapes: Sequence[Shape], poses: Sequence[Pose], *
         A[active] = R @ A[active]
         b[active] = np.einsum('hij,hj->hi', R, b[active] - ctr) + ctr + v
         moved = np.abs(omega) * radii[active] + np.hypot(v[:, 0], v[:, 1])
-        done = moved < np.maximum(FIT_STEP_TOL * radii[active], STEP_OF_NOISE * scale)
+        done = moved < np.maximum(FIT_STEP_TOL * radii[active], FIT_STEP_OF_NOISE * scale)
         active = active[~done]
     out = []
     for h in range(H):
@@ -168,6 +164,6 @@ def _steps(Q: FloatArray, dist: FloatArray, foot: FloatArray, direction: FloatAr
                   u[..., 0], u[..., 1]], -1)
     Jw = J * w[..., None]
     M = np.einsum('hki,hkj->hij', Jw, J)
-    M += (_DAMPING * np.trace(M, axis1=1, axis2=2) + TINY)[:, None, None] * np.eye(3)
+    M += (FIT_DAMPING * np.trace(M, axis1=1, axis2=2) + TINY)[:, None, None] * np.eye(3)
     x = np.linalg.solve(M, -np.einsum('hki,hk->hi', Jw, r)[..., None])[..., 0]
     return x[:, 0] / radii, x[:, 1:], scale

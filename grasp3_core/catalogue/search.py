@@ -52,6 +52,7 @@ from .pose import Pose
 from .refine import refine
 from .shape import nearest, resample
 from .._arrays import FloatArray
+from ..tolerances import EXACT_COST
 
 if TYPE_CHECKING:
     from .catalogue import Catalogue
@@ -62,10 +63,6 @@ __all__ = ['Fitted', 'canonical_pose', 'search']
 #: modulo its symmetry, are the same hypothesis (far below any pose two real minima differ
 #: by, far above the noise of converged refinements).
 _SAME_POSE = 0.02
-
-#: Dimensionless (a cost).  Coarse costs below this are all as good as exact: every such
-#: hypothesis may go on to the fine stage (a noise-free observation of near-duplicates).
-_TINY_COST = 1e-3
 
 
 @dataclass(frozen=True)
@@ -158,7 +155,7 @@ def _fine(cat: Catalogue, obs: Shape,
     """
     picked: list[tuple[int, Pose]] = []
     for cost, i, pose in coarse:
-        if len(picked) == FINALISTS or cost > FINALIST_RATIO * coarse[0][0] + _TINY_COST:
+        if len(picked) == FINALISTS or cost > FINALIST_RATIO * coarse[0][0] + EXACT_COST:
             break
         if not any(j == i and _same(cat, i, pose, p) for j, p in picked):
             picked.append((i, pose))

@@ -45,6 +45,7 @@ import numpy.typing as npt
 from .pose import Pose
 from .shape import area_centroid
 from .._arrays import FloatArray, IntArray
+from ..tolerances import TINY
 
 __all__ = ['drop_straight_vertices', 'symmetry_group']
 
@@ -113,7 +114,7 @@ def symmetry_group(V: npt.ArrayLike, tol: float, *, flips: bool) -> tuple[Pose, 
     r = np.hypot(Q[:, 0], Q[:, 1])
     ref = int(np.argmax(r))
     radius = float(r[ref])
-    angle_tol = tol / max(radius, 1e-300)
+    angle_tol = tol / max(radius, TINY)
     k = _cyclic_order(Q, r, ref, tol, angle_tol)
     group = [_rotation(2 * math.pi * m / k, c) for m in range(k)]
     if flips:

@@ -433,3 +433,50 @@ FORCE_RESIDUAL_TOL = 1e-9
 FIXTURE_GEN_SLACK = 1e-9
 
 __all__ += ['FIXTURE_GEN_SLACK']
+
+# --- known parts (grasp3_core.catalogue; docs/catalogue.md) -----------------------------------
+
+#: Relative (times the model's radius about its centroid).  Default tolerance of a model's
+#: symmetry group: a rotation or reflection is a symmetry when it moves every vertex to within
+#: this of its image.  1e-3 is 50 micrometres on a 0.1 m part: above the DXF reader's snapping
+#: (a tenth of its 0.1 mm chord, up to 7 micrometres per vertex) and far below any feature a
+#: camera sees (its noise is 0.5 mm or more).
+SYMMETRY_TOL_RELATIVE = 1e-3
+
+#: Relative (times the model's radius).  The noise of a fit is at least this, so that a
+#: noise-free observation still has a positive tolerance (its residuals are rounding, ~1e-16).
+FIT_NOISE_FLOOR = 1e-9
+
+#: Relative (times the model's radius).  The refinement stops when a Gauss-Newton step moves
+#: the part by less than this (the exact pose of a noise-free observation is reached to
+#: rounding).
+FIT_STEP_TOL = 1e-13
+
+#: Dimensionless (times the fit's robust scale).  The refinement also stops when a step moves
+#: the part by less than this much of its noise: far below any error that matters.
+FIT_STEP_OF_NOISE = 1e-3
+
+#: Relative (times the normal equations' trace).  Damping of a refinement step: keeps the 3x3
+#: system solvable when the weighted points cannot fix a rotation (a disk).
+FIT_DAMPING = 1e-12
+
+#: Relative (times the outline's radius).  First tolerance of the simplification that gives
+#: the coarse stage its simplified outlines (doubled until they have few enough edges).
+COARSE_SIMPLIFY_START = 0.002
+
+#: Dimensionless (a score's cost).  Coarse costs below this are as good as exact: every such
+#: hypothesis goes on to the fine stage (a noise-free observation of near-duplicates).
+EXACT_COST = 1e-3
+
+#: Dimensionless (descriptor units).  Models whose descriptors differ by at most this in every
+#: component are checked for being twins: congruent outlines in different poses differ by the
+#: wedges' aliasing, about 1e-4 (test/core/test_catalogue_geometry.py).
+TWIN_DESCRIPTOR_TOL = 1e-3
+
+#: Relative (times 1 + the largest |coordinate|), and radians.  A pose is the identity when
+#: its shift and turn are within this (the first symmetry of a model in a file must be).
+POSE_IDENTITY_TOL = 1e-9
+
+__all__ += ['COARSE_SIMPLIFY_START', 'EXACT_COST', 'FIT_DAMPING', 'FIT_NOISE_FLOOR',
+            'FIT_STEP_OF_NOISE', 'FIT_STEP_TOL', 'POSE_IDENTITY_TOL', 'SYMMETRY_TOL_RELATIVE',
+            'TWIN_DESCRIPTOR_TOL']

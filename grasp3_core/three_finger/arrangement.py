@@ -299,7 +299,7 @@ class Lines:
 
     def _walks(self, lines: np.ndarray, gid: np.ndarray, live: np.ndarray,
                inside: np.ndarray, kinds: np.ndarray, walk_on: bool) -> Zones:
-        """The zone walks of some lines: events in order, start sets, cells visited."""
+        """Build the zone walks of some lines: events in order, start sets, cells visited."""
         n = live.shape[1]
         live2 = np.concatenate((live, live), axis=1)
         key = np.where(live2, 4 * gid + kinds[None, :], np.iinfo(np.int64).max)

@@ -55,6 +55,7 @@ FIRST_ROUND_PER_SITE = 16
 #: shortcut that fails adds at most about 25 % to either walk.
 TRIPLES_PER_CROSSING = {'compiled': 0.2, 'python': 2.0}
 
+
 def shortcut_budget(n: int, total: int, crossings: int, kernel: str) -> int:
     """
     Most triples the shortcut may list before it gives the part to the walk.

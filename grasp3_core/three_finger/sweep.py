@@ -239,7 +239,7 @@ class _PythonWalk:
         self.members[self.keys[site]].add(site)
 
     def _tests(self, site: int) -> None:
-        """The threshold tests after adding ``site``, in increasing radius (paper, V)."""
+        """Run the threshold tests after adding ``site``, in increasing radius (paper, V)."""
         A, key = self.angles, self.keys[site]
         theta = A[key]
         while self.passed < len(self.thresholds):

@@ -353,8 +353,8 @@ class _Product:
         if kern is not None:
             (vp, wp, kp, cp), (vq, wq, kq, cq), (vw, ww, kw, cw) = self.roles
             lo, pi, pj, tests = kern.search_product(vp, wp, kp, cp, vq, wq, kq, cq, vw, ww,
-                                                     kw, cw, floor, self.r_max, LIST_MAX,
-                                                     RADIUS_RTOL)
+                                                    kw, cw, floor, self.r_max, LIST_MAX,
+                                                    RADIUS_RTOL)
             self.tests += int(tests)
         else:
             lo, pi, pj = self._search(floor)
@@ -365,7 +365,7 @@ class _Product:
         return np.concatenate((self._thirds_of(lo, pi, pj), self.point_triples))
 
     def _pairs(self, pi: np.ndarray, pj: np.ndarray) -> tuple[np.ndarray, ...]:
-        """The pairs' interval centres, half-widths at 0, rates and caps."""
+        """Compute the pairs' interval centres, half-widths at 0, rates and caps."""
         (vp, wp, kp, cp), (vq, wq, kq, cq) = self.roles[:2]
         return vp[pi] + vq[pj], wp[pi] + wq[pj], kp[pi] + kq[pj], np.minimum(cp[pi], cq[pj])
 
@@ -407,7 +407,7 @@ class _Product:
         return out
 
     def _search(self, floor: float) -> tuple[float, np.ndarray, np.ndarray]:
-        """The Python search (the C++ kernel's reference): ``(lo, pairs alive at lo)``."""
+        """Search in Python (the C++ kernel's reference): ``(lo, pairs alive at lo)``."""
         n_p, n_q, n_w = (len(s) for s in self.sites)
         pi = np.repeat(np.arange(n_p), n_q)
         pj = np.tile(np.arange(n_q), n_p)
@@ -442,5 +442,3 @@ class _Product:
         T = np.column_stack((P[pi[a]], Q[pj[a]], Wc[k[b]]))
         out: np.ndarray = np.sort(T, axis=1)
         return out
-
-

@@ -318,4 +318,3 @@ def test_without_the_extension_the_python_walk_runs_with_one_log_line():
 def test_unknown_kernel_is_refused():
     with pytest.raises(ValueError, match='kernel'):
         sweep_optimal_triples(validate_polygon(pg.regular(5)).slabs(), kernel='fast')
-

@@ -33,10 +33,68 @@ from __future__ import annotations
 
 from contextlib import contextmanager
 from typing import Iterator
+import warnings
 
 from grasp3_core.errors import InputFormatError
 
-__all__ = ['file_errors']
+__all__ = ['MESSAGE_LIMIT', 'bad_file', 'file_errors', 'quiet']
+
+#: Characters.  A reader's message (file name included) is cut to about this length: a
+#: library's own message (a validation dump, a repr) is quoted only as far as it fits.
+MESSAGE_LIMIT = 200
+#: Characters.  A quoted detail keeps at least this much, however long the file name.
+_DETAIL_MIN = 40
+
+
+def bad_file(path: str, what: str, detail: object = None) -> InputFormatError:
+    """
+    Return the InputFormatError ``'{path}: {what} ({detail})'``, one line, cut to fit.
+
+    Parameters
+    ----------
+    path : str
+        The file, as the message names it.
+    what : str
+        What is wrong, in grasp3's words.
+    detail : object, optional
+        A library's message or an exception (quoted as ``Type: message``), cut so that the
+        whole message stays within :data:`MESSAGE_LIMIT` characters.
+
+    Returns
+    -------
+    InputFormatError
+        To be raised by the caller (``raise bad_file(...) from None``).
+
+    """
+    head = f'{path}: {what}'
+    if detail is None:
+        return InputFormatError(head)
+    if isinstance(detail, BaseException):
+        text = str(detail)
+        detail = f'{type(detail).__name__}: {text}' if text else type(detail).__name__
+    text = ' '.join(str(detail).split())
+    room = max(_DETAIL_MIN, MESSAGE_LIMIT - len(head) - 3)
+    if len(text) > room:
+        text = text[:room - 3].rstrip() + '...'
+    return InputFormatError(f'{head} ({text})')
+
+
+@contextmanager
+def quiet(path: str) -> Iterator[None]:
+    """
+    Read ``path`` with no warning reaching standard error.
+
+    Library warnings (deprecations, plugin notices) are dropped; a numerical ``RuntimeWarning``
+    (an overflow, an invalid value) means the numbers cannot be trusted and becomes an
+    InputFormatError naming the file.
+    """
+    with warnings.catch_warnings():
+        warnings.simplefilter('ignore')
+        warnings.simplefilter('error', RuntimeWarning)
+        try:
+            yield
+        except RuntimeWarning as exc:
+            raise bad_file(path, 'numbers out of range while reading the file', exc) from None
 
 
 @contextmanager
@@ -58,5 +116,7 @@ def file_errors(path: str, kind: str) -> Iterator[None]:
         raise InputFormatError(f'{path}: permission denied') from None
     except UnicodeDecodeError as exc:
         raise InputFormatError(f'{path}: not UTF-8 text (byte {exc.start})') from None
+    except MemoryError:
+        raise InputFormatError(f'{path}: too large to read into memory') from None
     except OSError as exc:
-        raise InputFormatError(f'{path}: cannot read ({exc.strerror or exc})') from None
+        raise bad_file(path, 'cannot read', exc.strerror or exc) from None

@@ -43,7 +43,8 @@ import math
 import numpy as np
 import shapely
 
-__all__ = ['L_SHAPE', 'PARTS', 'hausdorff', 'pose', 'top_face_cloud', 'sample_polygon']
+__all__ = ['CONCAVE', 'L_SHAPE', 'PARTS', 'hausdorff', 'pose', 'top_face_cloud',
+           'sample_polygon']
 
 #: An L-shaped (non-convex) part, 0.1 m across: its silhouette is itself.
 L_SHAPE = np.array([[0.0, 0.0], [0.1, 0.0], [0.1, 0.04], [0.04, 0.04], [0.04, 0.1],
@@ -57,6 +58,26 @@ PARTS = {
     'l_shape': L_SHAPE,
     'hexagon_notch': np.array([[0.0, 0.0], [0.08, -0.01], [0.11, 0.05], [0.07, 0.1],
                                [0.04, 0.06], [0.0, 0.09], [-0.03, 0.04]]),
+}
+
+
+def _c_shape(outer: float = 0.05, inner: float = 0.03, opening: float = math.pi / 3,
+             k: int = 24) -> np.ndarray:
+    """Return an annulus sector (a C) opening to +x: ``k`` chords on each arc [m]."""
+    t = np.linspace(opening / 2, 2 * math.pi - opening / 2, k + 1)
+    arc = np.column_stack([np.cos(t), np.sin(t)])
+    return np.concatenate([outer * arc, inner * arc[::-1]])
+
+
+#: Concave parts about 0.1 m across [m]: a narrow notch, a U, a V notch and a C.
+CONCAVE = {
+    'notch': np.array([[0.0, 0.0], [0.1, 0.0], [0.1, 0.06], [0.056, 0.06], [0.056, 0.035],
+                       [0.044, 0.035], [0.044, 0.06], [0.0, 0.06]]),
+    'u_shape': np.array([[0.0, 0.0], [0.1, 0.0], [0.1, 0.08], [0.07, 0.08], [0.07, 0.03],
+                         [0.03, 0.03], [0.03, 0.08], [0.0, 0.08]]),
+    'v_notch': np.array([[0.0, 0.0], [0.1, 0.0], [0.1, 0.1], [0.075, 0.1], [0.05, 0.05],
+                         [0.025, 0.1], [0.0, 0.1]]),
+    'c_shape': _c_shape(),
 }
 
 
@@ -112,7 +133,8 @@ def top_face_cloud(V, *, n: int = 10_000, height: float = 0.03, noise: float = 0
         parts.append(np.column_stack([T, np.zeros(len(T))]))
     P = np.concatenate(parts)
     inner = shapely.Polygon(V).buffer(-2 * hole_radius)
-    for _ in range(holes):
+    inner = max(shapely.get_parts(inner), key=lambda g: g.area) if not inner.is_empty else None
+    for _ in range(holes if inner is not None else 0):
         # Missing patches inside the top face: one at the boundary would change the silhouette
         # itself, which no extraction can restore.
         c = sample_polygon(rng, np.asarray(inner.exterior.coords)[:-1], 1)[0]

@@ -246,5 +246,61 @@ def test_the_optimum_can_jump_with_noise(name, V):
     assert shapely.distance(shapely.points(g.contacts), ring).max() <= _bound(o, 0.001)
 
 
+# --- concave parts, strays, scale ------------------------------------------------
+
+
+@pytest.mark.parametrize('name', sorted(cl.CONCAVE))
+@pytest.mark.parametrize('noise', NOISES)
+def test_concave_parts_are_within_the_stated_bound(name, noise):
+    # a notch 12 mm wide, a U, a V notch (53 degrees) and a C: the alpha shape follows them
+    V = cl.CONCAVE[name]
+    for seed in (0, 1):
+        P = cl.top_face_cloud(V, noise=noise, table=True, outliers=50, holes=1, seed=seed)
+        o = extract_outline(P)
+        assert o.hull == 'concave'
+        assert cl.hausdorff(V, o.plane.points[:, :2]) <= _bound(o, noise)
+        # the area within a band of 1 mm per mm of noise (plus 5 %) around the boundary
+        assert abs(shapely.Polygon(o.vertices).area / shapely.Polygon(V).area - 1) \
+            < 0.05 + 40 * noise
+
+
+@pytest.mark.parametrize('where', [(10.0, 3.0, 5.0), (0.05, 0.04, 10.0), (-1e6, 0.0, 0.0),
+                                   (0.05, 0.04, -3.0)])
+@pytest.mark.parametrize('table', [False, True])
+def test_a_few_far_strays_decide_nothing(where, table):
+    V = cl.PARTS['pentagon']
+    P = cl.top_face_cloud(V, noise=0.001, table=table, outliers=20, seed=2)
+    clean = extract_outline(P) if table else extract_outline(P, plane=[0, 0, 1, 0])
+    strays = np.array([where, np.add(where, 0.001), np.multiply(where, 1.5)])
+    Q = np.concatenate([P, strays])
+    o = extract_outline(Q) if table else extract_outline(Q, plane=[0, 0, 1, 0])
+    assert o.counts['strays'] == 3
+    assert cl.hausdorff(V, o.plane.points[:, :2]) <= _bound(o, 0.001)
+    assert cl.hausdorff(clean.plane.points[:, :2], o.plane.points[:, :2]) <= 2 * _bound(o, 0)
+
+
+@pytest.mark.parametrize('scale', [1e-140, 1e-60, 1e-6, 1e6, 1e60, 1e140])
+def test_the_outline_is_the_same_at_every_scale_and_warns_nothing(scale, recwarn):
+    V = cl.PARTS['triangle']
+    P = cl.top_face_cloud(V, noise=0.0005, table=True, outliers=20, seed=1)
+    ref = extract_outline(P)
+    o = extract_outline(P * scale)
+    assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]
+    assert len(o.vertices) == len(ref.vertices)
+    assert np.allclose(o.vertices / scale, ref.vertices, rtol=1e-9, atol=1e-12)
+    assert np.isclose(o.noise / scale, ref.noise) and np.isclose(o.spacing / scale, ref.spacing)
+    assert np.allclose(o.support[:3], ref.support[:3])
+
+
+@pytest.mark.parametrize('points, match', [
+    (np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1e200, 0, 0]]), 'beyond the exact range'),
+    (np.array([[1e9, 0, 0], [1e9 + 1e-5, 0, 0], [1e9, 1e-5, 0], [1e9, 0, 1e-5]] * 4),
+     'too small'),
+])
+def test_coordinates_out_of_range_are_refused(points, match):
+    with pytest.raises(OutlineError, match=match):
+        extract_outline(points)
+
+
 def test_outline_errors_are_grasp3_errors():
     assert issubclass(OutlineError, Grasp3Error)

@@ -29,15 +29,11 @@
 """
 Binary mask images (``.png``): the outline of the largest blob, in metres (scikit-image).
 
-Conventions (docs/inputs.md, "Masks"): the image's lower-left corner is the origin, x to the
-right, y *up* (image rows go down), one pixel is ``pixel_size`` metres; pixel ``(row, col)``
-of an image ``H`` rows high covers the square whose centre is
-``((col + 0.5) * pixel_size, (H - row - 0.5) * pixel_size)``. The foreground is the non-zero
-pixels of a binary image; any other image (grey levels, colour) is converted to grey in [0, 1]
-and thresholded at half, and a note says so. With several blobs (8-connected) the largest by
-pixel count is taken, and a note says so. Holes are ignored. The outline is the contour at
-level 0.5 between foreground and background pixel centres (``skimage.measure.find_contours``),
-simplified at half a pixel.
+The image's lower-left corner is the origin, x to the right, y up, one pixel ``pixel_size``
+metres. Blobs are 8-connected (pixels touching at a corner are one blob), and so is the
+contour (``find_contours(..., fully_connected='high')``): the outline holds exactly the pixel
+centres of the blob it reports. Empty and full masks, blobs touching the border and blobs
+under 3 pixels across are refused. Conventions and claims: docs/inputs.md, "Masks".
 """
 
 from __future__ import annotations
@@ -48,14 +44,25 @@ import numpy.typing as npt
 import shapely
 
 from ._extra import require
+from ..files import bad_file, file_errors, quiet
 
-__all__ = ['MASK_EXTENSIONS', 'read_mask']
+__all__ = ['MASK_EXTENSIONS', 'MAX_MASK_PIXELS', 'MIN_BLOB_PIXELS', 'SIMPLIFY_PIXELS',
+           'read_mask']
 
 #: File name endings read as mask images.
 MASK_EXTENSIONS = ('.png',)
+#: Pixels.  Largest image read (checked from the header, before decoding): 64 Mpx.
+MAX_MASK_PIXELS = 64_000_000
+#: Pixels.  A blob must be at least this many pixels wide and high: the outline is exact to
+#: half a pixel, so a thinner blob has no width the outline can speak of.
+MIN_BLOB_PIXELS = 3
+#: Pixels.  Simplification tolerance of the contour: below the 0.35 pixel that separates a
+#: diagonal contour from the pixel centres beside it, so no centre changes side.
+SIMPLIFY_PIXELS = 0.25
 
 
 def _foreground(label: str, image: npt.NDArray, notes: list[str]) -> npt.NDArray[np.bool_]:
+    """Return the foreground of a binary, grey or colour image (thresholded at half)."""
     color = require('skimage.color', label, 'mask images')
     img = np.asarray(image)
     if img.ndim == 3 and img.shape[2] == 4:
@@ -73,6 +80,77 @@ def _foreground(label: str, image: npt.NDArray, notes: list[str]) -> npt.NDArray
     notes.append(f'{label}: not a binary image ({len(values)} levels): thresholded at half '
                  'of the full scale')
     return grey >= 0.5
+
+
+def _image(path: str) -> npt.NDArray:
+    """Decode the image, refusing one of more than :data:`MAX_MASK_PIXELS` first."""
+    io = require('skimage.io', path, 'mask images')
+    try:
+        from PIL import Image       # imageio's PNG reader: the size without decoding
+        with Image.open(path) as im:
+            width, height = im.size
+        if width * height > MAX_MASK_PIXELS:
+            raise InputFormatError(f'{path}: {width} x {height} pixels, more than the limit of '
+                                   f'{MAX_MASK_PIXELS} (downscale the mask)')
+    except (ImportError, OSError, ValueError):
+        pass        # no PIL or not an image PIL knows: imread below says what is wrong
+    try:
+        return io.imread(path)
+    except FileNotFoundError:
+        raise
+    except Exception as exc:    # noqa: BLE001 -- imageio raises many kinds on a bad file
+        raise bad_file(path, 'not a readable image', type(exc).__name__) from None
+
+
+def _blob(path: str, mask: npt.NDArray[np.bool_],
+          notes: list[str]) -> npt.NDArray[np.bool_]:
+    """Return the largest 8-connected blob, checked: not empty, full, on the border, thin."""
+    measure = require('skimage.measure', path, 'mask images')
+    if mask.all():
+        raise InputFormatError(f'{path}: the mask covers the whole image (no background): '
+                               'nothing to outline')
+    labels, count = measure.label(mask, connectivity=2, return_num=True)
+    if count == 0:
+        raise InputFormatError(f'{path}: empty mask (no foreground pixel)')
+    sizes = np.bincount(labels.ravel())[1:]
+    biggest = int(np.argmax(sizes)) + 1
+    if count > 1:
+        notes.append(f'{path}: {count} blobs: took the largest ({int(sizes[biggest - 1])} '
+                     f'pixels; the next has {int(np.sort(sizes)[-2])})')
+    blob = labels == biggest
+    rows, cols = np.nonzero(blob)
+    if rows.min() == 0 or cols.min() == 0 or rows.max() == mask.shape[0] - 1 \
+            or cols.max() == mask.shape[1] - 1:
+        raise InputFormatError(f'{path}: the blob touches the image border: the part may go on '
+                               'beyond the image (crop with a margin of background)')
+    high, wide = int(rows.max() - rows.min()) + 1, int(cols.max() - cols.min()) + 1
+    if min(high, wide) < MIN_BLOB_PIXELS:
+        raise InputFormatError(f'{path}: the blob is {wide} x {high} pixels: too small to '
+                               f'outline (at least {MIN_BLOB_PIXELS} pixels wide and high)')
+    return blob
+
+
+def blob_outline(blob: npt.NDArray[np.bool_]) -> shapely.Polygon:
+    """
+    Return the 8-connected contour at level 0.5 of a blob, in pixel (column, row) units.
+
+    Parameters
+    ----------
+    blob : (H, W) bool array
+        One 8-connected blob, not touching the border.
+
+    Returns
+    -------
+    shapely.Polygon
+        The outer contour through the midpoints between the blob's pixel centres and the
+        background's (holes ignored), ``x = column``, ``y = row``: every pixel centre of the
+        blob lies inside it, every other centre outside.
+
+    """
+    from skimage import measure
+    contours = measure.find_contours(blob.astype(np.float64), 0.5, fully_connected='high')
+    rings = [shapely.Polygon(c[:, ::-1]) for c in contours if len(c) >= 4]
+    return shapely.Polygon(max(rings, key=lambda g: g.area).exterior)
 
 
 def read_mask(path: str, pixel_size: float | None) -> tuple[npt.NDArray[np.float64], list[str]]:
@@ -96,43 +174,19 @@ def read_mask(path: str, pixel_size: float | None) -> tuple[npt.NDArray[np.float
     Raises
     ------
     InputFormatError
-        No ``pixel_size``, an unreadable image, an empty mask, a blob too small for a polygon.
+        One line naming the file: no ``pixel_size``, an unreadable or too large image, an
+        empty or full mask, a blob on the border or under 3 pixels across.
 
     """
     if pixel_size is None:
         raise InputFormatError(f'{path}: a mask image needs --pixel-size (metres per pixel)')
-    io = require('skimage.io', path, 'mask images')
-    measure = require('skimage.measure', path, 'mask images')
-    try:
-        image = io.imread(path)
-    except FileNotFoundError:
-        raise InputFormatError(f'{path}: no such file') from None
-    except Exception as exc:    # noqa: BLE001 -- imageio raises many kinds on a bad file
-        raise InputFormatError(f'{path}: not a readable image ({type(exc).__name__})') \
-            from None
     notes: list[str] = []
-    mask = _foreground(path, image, notes)
-    labels, count = measure.label(mask, connectivity=2, return_num=True)
-    if count == 0:
-        raise InputFormatError(f'{path}: empty mask (no foreground pixel)')
-    sizes = np.bincount(labels.ravel())[1:]
-    biggest = int(np.argmax(sizes)) + 1
-    if count > 1:
-        notes.append(f'{path}: {count} blobs: took the largest ({int(sizes[biggest - 1])} '
-                     f'pixels; the next has {int(np.sort(sizes)[-2])})')
-    blob = np.pad(labels == biggest, 1)
-    contours = measure.find_contours(blob.astype(np.float64), 0.5)
-    if not contours:
-        raise InputFormatError(f'{path}: the blob has no outline')
-
-    def area(c: npt.NDArray) -> float:
-        return 0.5 * abs(float(np.dot(c[:-1, 0], c[1:, 1]) - np.dot(c[1:, 0], c[:-1, 1])))
-    outer = max(contours, key=area)
-    if area(outer) == 0.0:
-        raise InputFormatError(f'{path}: the blob is too thin for a polygon (one pixel wide)')
+    with file_errors(path, 'mask image'), quiet(path):
+        mask = _foreground(path, _image(path), notes)
+        blob = _blob(path, mask, notes)
+        ring = shapely.simplify(blob_outline(blob), SIMPLIFY_PIXELS, preserve_topology=True)
+    cr = np.asarray(ring.exterior.coords)[:-1]
     height = mask.shape[0]
-    rows, cols = outer[:, 0] - 1.0, outer[:, 1] - 1.0     # undo the padding
-    xy = np.column_stack([(cols + 0.5) * pixel_size, (height - rows - 0.5) * pixel_size])
-    poly = shapely.simplify(shapely.Polygon(xy), 0.5 * pixel_size, preserve_topology=True)
-    poly = shapely.geometry.polygon.orient(poly)
+    xy = np.column_stack([(cr[:, 0] + 0.5) * pixel_size, (height - cr[:, 1] - 0.5) * pixel_size])
+    poly = shapely.geometry.polygon.orient(shapely.Polygon(xy))
     return np.asarray(poly.exterior.coords)[:-1], notes

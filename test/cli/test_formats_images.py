@@ -80,14 +80,80 @@ def test_mask_outline_is_within_a_pixel_in_metres_with_y_up(tmp_path):
 
 
 def test_mask_origin_is_the_lower_left_corner(tmp_path):
-    # a 10 x 6 pixel block in the bottom-left corner of the image
+    # a 10 x 6 pixel block one pixel in from the bottom-left corner of the image
     img = np.zeros((50, 50), dtype=np.uint8)
-    img[-6:, :10] = 255
+    img[-7:-1, 1:11] = 255
     skimage_io.imsave(str(tmp_path / 'c.png'), img, check_contrast=False)
     V = read_part(str(tmp_path / 'c.png'), _args(pixel_size=1.0)).vertices
-    lo, hi = V.min(axis=0), V.max(axis=0)
-    # the contour runs through the outer pixels' centres shifted by half a pixel at most
-    assert np.allclose(lo, [0.5, 0.5], atol=0.5) and np.allclose(hi, [9.5, 5.5], atol=0.5)
+    # the contour runs halfway between the outer pixels' centres and the background's
+    assert np.allclose(V.min(axis=0), [1.0, 1.0]) and np.allclose(V.max(axis=0), [11.0, 7.0])
+
+
+def _centres_inside(V, shape, pixel=1.0):
+    """The pixel centres (row, col) inside polygon V [m], as a bool image."""
+    H, W = shape
+    rows, cols = np.mgrid[0:H, 0:W]
+    x, y = (cols + 0.5) * pixel, (H - rows - 0.5) * pixel
+    return shapely.contains_xy(shapely.Polygon(V), x, y)
+
+
+def _largest_blob(mask):
+    """The largest 8-connected blob with its holes (4-connected background) filled."""
+    from scipy import ndimage
+    from skimage import measure
+    labels = measure.label(mask, connectivity=2)
+    return ndimage.binary_fill_holes(labels == np.argmax(np.bincount(labels.ravel())[1:]) + 1)
+
+
+@pytest.mark.parametrize('seed', range(12))
+def test_the_outline_holds_exactly_the_pixels_of_its_blob(tmp_path, seed):
+    # random masks full of diagonal contacts: one connectivity for the blob and its contour
+    # (the outline holds the blob and its holes: fingers reach the outer boundary only)
+    rng = np.random.default_rng(seed)
+    mask = np.zeros((40, 50), dtype=bool)
+    mask[2:-2, 2:-2] = rng.random((36, 46)) < 0.55 + 0.03 * (seed % 4)
+    skimage_io.imsave(str(tmp_path / 'r.png'), mask.astype(np.uint8) * 255,
+                      check_contrast=False)
+    V = read_part(str(tmp_path / 'r.png'), _args(pixel_size=1.0)).vertices
+    assert np.array_equal(_centres_inside(V, mask.shape), _largest_blob(mask))
+
+
+def test_a_text_image_blob_is_outlined_whole(tmp_path):
+    # skimage's bundled text image: dark letters, thresholded at half, then inverted
+    from skimage import data
+    letters = data.text() < 128
+    letters[:2], letters[-2:], letters[:, :2], letters[:, -2:] = False, False, False, False
+    skimage_io.imsave(str(tmp_path / 't.png'), letters.astype(np.uint8) * 255,
+                      check_contrast=False)
+    part = read_part(str(tmp_path / 't.png'), _args(pixel_size=1.0))
+    blob = _largest_blob(letters)
+    inside = _centres_inside(part.vertices, letters.shape)
+    assert np.array_equal(inside, blob) and blob.sum() > 100
+
+
+def test_the_horse_silhouette_within_half_a_pixel(tmp_path):
+    from skimage import data
+    horse = ~data.horse()      # the bundled horse is black on white
+    skimage_io.imsave(str(tmp_path / 'h.png'), horse.astype(np.uint8) * 255,
+                      check_contrast=False)
+    V = read_part(str(tmp_path / 'h.png'), _args(pixel_size=PIXEL)).vertices
+    inside = _centres_inside(V, horse.shape, PIXEL)
+    assert np.array_equal(inside, _largest_blob(horse))
+
+
+@pytest.mark.parametrize('name, paint, fragment', [
+    ('white.png', lambda m: m.fill(255), 'covers the whole image'),
+    ('border.png', lambda m: m.__setitem__((slice(0, 10), slice(5, 15)), 255), 'touches the'),
+    ('pixel.png', lambda m: m.__setitem__((10, 10), 255), '1 x 1 pixels: too small'),
+    ('row.png', lambda m: m.__setitem__((10, slice(3, 17)), 255), '14 x 1 pixels'),
+    ('column.png', lambda m: m.__setitem__((slice(3, 17), slice(9, 11)), 255), '2 x 14'),
+])
+def test_degenerate_masks_are_one_error_line(tmp_path, cli_in, name, paint, fragment):
+    img = np.zeros((20, 20), dtype=np.uint8)
+    paint(img)
+    skimage_io.imsave(str(tmp_path / name), img, check_contrast=False)
+    assert_one_error_line(*cli_in(['plan', str(tmp_path / name), '--pixel-size', '0.001']),
+                          name, fragment)
 
 
 def test_several_blobs_take_the_largest_and_say_so(tmp_path, cli_in):

@@ -90,7 +90,7 @@ def test_mask_origin_is_the_lower_left_corner(tmp_path):
 
 
 def _centres_inside(V, shape, pixel=1.0):
-    """The pixel centres (row, col) inside polygon V [m], as a bool image."""
+    """Return which pixel centres (row, col) lie inside polygon V [m], as a bool image."""
     H, W = shape
     rows, cols = np.mgrid[0:H, 0:W]
     x, y = (cols + 0.5) * pixel, (H - rows - 0.5) * pixel
@@ -98,7 +98,7 @@ def _centres_inside(V, shape, pixel=1.0):
 
 
 def _largest_blob(mask):
-    """The largest 8-connected blob with its holes (4-connected background) filled."""
+    """Return the largest 8-connected blob, its holes (4-connected background) filled."""
     from scipy import ndimage
     from skimage import measure
     labels = measure.label(mask, connectivity=2)

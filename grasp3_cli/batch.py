@@ -29,25 +29,12 @@
 """
 ``grasp3 batch``: plan a catalogue of parts, bounded, resumable, on local cores or on Dask.
 
-::
-
-    grasp3 batch PATH... [--list FILE] [--output OUT.jsonl] [--jobs N] [--timeout S]
-                 [--memory-mb M] [--dask local|ADDRESS] [--no-progress] [plan and input options]
-                 [--gripper parallel|three-jaw [--mu MU] [--finger-radius R] [gripper ranges]]
-
-Each part (a file of any format ``grasp3 plan`` reads; a directory stands for its files, walked
-in sorted order) is read *and* planned in a worker process of :class:`grasp3_core.runner.Runner`
-(``--jobs`` of them) under ``--timeout`` seconds and ``--memory-mb`` MiB: a part that fails,
-times out or runs out of memory is recorded with its status and message, and the batch goes
-on. One JSON line per part (``part``, ``status``, ``feasible``, ``rho_con``, ...) is appended
-to ``--output`` (or printed) as soon as it is done; parts already in the output are skipped,
-so an interrupted batch resumes where it stopped. A summary table goes to standard error.
-With ``--gripper`` every part is planned for that gripper instead (:func:`plan_gripper`; the
-record is ``GripperPlan.to_dict()`` with the same ``part``, ``status``, ... fields, the table
-summarises ``epsilon``; docs/grippers.md, "CLI and JSON").
-With ``--dask`` the parts go to a Dask cluster (``local``: a ``LocalCluster`` of ``--jobs``
-single-threaded worker processes; else a scheduler address), each Dask worker running them
-through a one-slot runner of its own, with the same bounds. docs/inputs.md has an example.
+Each part (any file ``grasp3 plan`` reads; directories walked in sorted order) is read and
+planned in a worker process of :class:`grasp3_core.runner.Runner` under ``--timeout`` and
+``--memory-mb``; a failure is a record, and the batch goes on. Each record is one JSON line,
+written whole; a re-run skips the parts already recorded, after dropping a line an
+interruption cut. With ``--dask`` chunks of parts go to Dask tasks, each through its worker's
+reused runner. Options, records and measurements: docs/inputs.md, "grasp3 batch".
 """
 
 from __future__ import annotations
@@ -71,12 +58,16 @@ from .formats import EXTENSIONS, handles, read_part
 from .formats._extra import EXTRA
 
 __all__ = ['BATCH_EXTENSIONS', 'add_batch_parser', 'done_records', 'expand', 'plan_part',
-           'run_batch', 'summarize']
+           'repair_output', 'run_batch', 'summarize']
 
 #: Files a directory contributes: the point, mask and DXF formats and the polygon text files.
 BATCH_EXTENSIONS = EXTENSIONS + ('.json', '.geojson', '.wkt', '.txt')
 #: Input options forwarded to the readers (the names of :func:`add_input_arguments`).
-_INPUT_OPTIONS = ('plane', 'noise', 'hull', 'pixel_size', 'units', 'chord')
+_INPUT_OPTIONS = ('plane', 'noise', 'hull', 'pixel_size', 'units', 'chord', 'layer', 'loop')
+#: Most parts in one Dask task (fewer when that leaves under 8 tasks per Dask thread).
+_MAX_CHUNK = 16
+#: Dask tasks per Dask thread the chunking aims at (load balance against task overhead).
+_CHUNKS_PER_THREAD = 8
 
 
 def plan_part(path: str, options: dict[str, Any]) -> dict[str, Any]:
@@ -142,19 +133,77 @@ def expand(paths: Iterable[str]) -> list[str]:
     return parts
 
 
+def repair_output(output: str | None) -> str | None:
+    """
+    Drop a last line that an interruption cut (no newline, or not JSON) from ``output``.
+
+    Parameters
+    ----------
+    output : str or None
+        The JSONL file of a batch (None or missing: nothing to do).
+
+    Returns
+    -------
+    str or None
+        A note saying what was dropped, or None when the file was whole.
+
+    """
+    if output is None or not os.path.exists(output):
+        return None
+    with open(output, 'rb+') as fh:
+        size = fh.seek(0, os.SEEK_END)
+        fh.seek(max(0, size - 2**20))
+        tail = fh.read()
+        cut = tail.rstrip(b'\n').rfind(b'\n') + 1      # start of the last line in the tail
+        last = tail[cut:]
+        try:
+            whole = last.endswith(b'\n') and isinstance(json.loads(last), dict)
+        except ValueError:
+            whole = False
+        if whole or not last:
+            return None
+        fh.truncate(size - len(last))
+    return (f'{output}: dropped a partial last line ({len(last)} bytes, cut by an '
+            'interruption): its part is planned again')
+
+
 def done_records(output: str | None) -> dict[str, dict[str, Any]]:
     """Return the records of ``output`` by ``part`` (complete JSON lines only)."""
     if output is None or not os.path.exists(output):
         return {}
     seen = {}
-    with open(output, encoding='utf-8') as fh:
+    with open(output, encoding='utf-8', errors='replace') as fh:
         for line in fh:
             try:
                 rec = json.loads(line)
                 seen[rec['part']] = rec
             except (ValueError, KeyError, TypeError):
-                continue        # a line cut by an interruption: that part runs again
+                continue        # not a record: its part (if any) runs again
     return seen
+
+
+class _Lines:
+    """Append whole JSON lines: one ``write`` per record on an ``O_APPEND`` descriptor."""
+
+    def __init__(self, output: str | None) -> None:
+        self.fd = (os.open(output, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+                   if output else None)
+
+    def write(self, rec: dict[str, Any]) -> None:
+        """Write ``rec`` as one line (the rest of a short write follows at once)."""
+        line = json.dumps(rec) + '\n'
+        if self.fd is None:
+            sys.stdout.write(line)
+            sys.stdout.flush()
+            return
+        data = line.encode('utf-8')
+        while data:
+            data = data[os.write(self.fd, data):]
+
+    def close(self) -> None:
+        """Close the file (standard output stays open)."""
+        if self.fd is not None:
+            os.close(self.fd)
 
 
 def _local(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
@@ -172,37 +221,70 @@ def _local(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
             yield done.get()
 
 
-_WORKER_RUNNER: list[Runner] = []
-_WORKER_LOCK = threading.Lock()
+#: This process's runner for Dask tasks: the batch's own for a local cluster (threads in this
+#: process), else one per Dask worker process, made by its first task and kept.
+_DASK_RUNNER: list[Runner] = []
+_DASK_LOCK = threading.Lock()
 
 
-def _on_dask_worker(path: str, options: dict[str, Any], timeout: float,
-                    memory_mb: float) -> dict[str, Any]:
-    """Plan one part in a Dask worker, through that worker's own one-slot runner."""
-    with _WORKER_LOCK:
-        if not _WORKER_RUNNER:
-            _WORKER_RUNNER.append(Runner(1))
-        runner = _WORKER_RUNNER[0]
-    return _record(path, runner.run(plan_part, path, options, timeout=timeout,
-                                    memory_mb=memory_mb))
+def _dask_runner() -> Runner:
+    """Return this process's runner for Dask tasks (one slot per thread of its Dask worker)."""
+    with _DASK_LOCK:
+        if not _DASK_RUNNER:
+            from dask.distributed import get_worker
+            _DASK_RUNNER.append(Runner(max(1, int(get_worker().state.nthreads))))
+        return _DASK_RUNNER[0]
+
+
+def _on_dask_worker(paths: list[str], options: dict[str, Any], timeout: float,
+                    memory_mb: float) -> list[dict[str, Any]]:
+    """Plan a chunk of parts in a Dask worker, through that process's reused runner."""
+    runner = _dask_runner()
+    tasks = [runner.submit(plan_part, p, options, timeout=timeout, memory_mb=memory_mb)
+             for p in paths]
+    return [_record(p, t.result()) for p, t in zip(paths, tasks)]
+
+
+def _chunks(parts: list[str], threads: int) -> list[list[str]]:
+    """Split ``parts`` into chunks of at most :data:`_MAX_CHUNK`, about 8 per Dask thread."""
+    size = max(1, min(_MAX_CHUNK, -(-len(parts) // (_CHUNKS_PER_THREAD * max(1, threads)))))
+    return [parts[k:k + size] for k in range(0, len(parts), size)]
 
 
 def _dask(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
           memory_mb: float, address: str) -> Iterator[dict[str, Any]]:
+    """
+    Yield the records of ``parts`` planned on Dask, chunk by chunk as chunks finish.
+
+    ``local``: a LocalCluster of ``jobs`` threads in this process, sharing this process's
+    runner of ``jobs`` worker processes (the bounds and the parallelism are the runner's; Dask
+    processes would only add a hop). Else the scheduler at ``address``, where each Dask worker
+    process keeps a runner with a slot per thread.
+    """
+    local = address == 'local'
+    if local:       # its workers start while Dask is imported and the cluster starts
+        _DASK_RUNNER[:] = [Runner(jobs)]
+    cluster = None
     try:
-        from dask.distributed import as_completed, Client, LocalCluster
-    except ImportError:
-        raise InputFormatError('--dask needs dask[distributed], which is not installed '
-                               '(pip install grasp3-planner[dask])') from None
-    cluster = (LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
-                            dashboard_address=None) if address == 'local' else None)
-    try:
+        try:
+            from dask.distributed import as_completed, Client, LocalCluster
+        except ImportError:
+            raise InputFormatError('--dask needs dask[distributed], which is not installed '
+                                   '(pip install grasp3-planner[dask])') from None
+        if local:
+            cluster = LocalCluster(n_workers=jobs, threads_per_worker=1, processes=False,
+                                   dashboard_address=None)
         with Client(cluster if cluster is not None else address) as client:
-            futures = client.map(_on_dask_worker, parts, options=options, timeout=timeout,
-                                 memory_mb=memory_mb, pure=False)
+            threads = sum(client.nthreads().values()) or jobs
+            futures = client.map(_on_dask_worker, _chunks(parts, threads), options=options,
+                                 timeout=timeout, memory_mb=memory_mb, pure=False)
             for future in as_completed(futures):
-                yield future.result()
+                yield from future.result()
     finally:
+        if local:
+            for runner in _DASK_RUNNER:
+                runner.shutdown()
+            _DASK_RUNNER.clear()
         if cluster is not None:
             cluster.close()
 
@@ -267,20 +349,18 @@ def run_batch(args: argparse.Namespace, gripper: GripperOptions | None = None) -
     if not paths:
         raise InputFormatError('no parts: give files, directories or --list FILE')
     parts = expand(paths)
+    repaired = repair_output(args.output)
+    if repaired:
+        print(f'grasp3: note: {repaired}', file=sys.stderr)
     seen = done_records(args.output)
     unique = list(dict.fromkeys(parts))
     todo = [p for p in unique if p not in seen]
     options: dict[str, Any] = {'algorithm': args.algorithm, 'max_vertices': args.max_vertices,
                                'gripper': gripper}
-    options.update({k: getattr(args, k) for k in _INPUT_OPTIONS})
+    options.update({k: getattr(args, k, None) for k in _INPUT_OPTIONS})
     start = time.monotonic()
     bar = _progress(len(todo), not args.no_progress)
-    out = open(args.output, 'a', encoding='utf-8') if args.output else sys.stdout
-    if args.output and out.tell() > 0:
-        with open(args.output, 'rb') as fh:
-            fh.seek(-1, os.SEEK_END)
-            if fh.read(1) != b'\n':
-                out.write('\n')     # end a line cut by an interruption (it is ignored)
+    out = _Lines(args.output)
     records = []
     try:
         stream = (_dask(todo, options, args.jobs, args.timeout, args.memory_mb, args.dask)
@@ -288,15 +368,13 @@ def run_batch(args: argparse.Namespace, gripper: GripperOptions | None = None) -
                   _local(todo, options, args.jobs, args.timeout, args.memory_mb))
         for rec in stream:
             records.append(rec)
-            out.write(json.dumps(rec) + '\n')
-            out.flush()
+            out.write(rec)
             if bar is not None:
                 bar.update(1)
     finally:
         if bar is not None:
             bar.close()
-        if out is not sys.stdout:
-            out.close()
+        out.close()
     skipped = len(unique) - len(todo)
     table = summarize([seen[p] for p in unique if p in seen] + records,
                       time.monotonic() - start)

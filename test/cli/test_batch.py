@@ -36,9 +36,16 @@ Parts are generated here: random star polygons (JSON), a cloud (``.npy``), a bad
 from __future__ import annotations
 
 import json
+import os
+import signal
+import subprocess
+import sys
+import time
 
-from cli_support import assert_one_error_line
+from cli_support import assert_one_error_line, ROOT, run_subprocess
 import clouds as cl
+from grasp3_cli import batch as batch_module
+from grasp3_cli.batch import done_records
 from grasp3_core import plan
 import numpy as np
 import polygons as pg
@@ -86,28 +93,65 @@ def test_batch_records_every_part_and_summarizes(tmp_path, cli_in, catalogue):
     assert '14 parts planned' in err and 'failed: error' in err and 'rho_con' in err
 
 
-def test_batch_resumes_where_it_stopped(tmp_path, cli_in, catalogue):
+#: Record fields that are timings (they differ between runs).
+TIMINGS = ('read_s', 'plan_s', 'elapsed_s', 'time_s')
+
+
+def _stable(recs):
+    """Return the records by part, without their timings."""
+    return {r['part']: {k: v for k, v in r.items() if k not in TIMINGS} for r in recs}
+
+
+@pytest.mark.parametrize('cut', [20, -1, 0])
+def test_a_resumed_batch_drops_a_cut_last_line_and_says_so(tmp_path, cli_in, catalogue, cut):
     folder, _ = catalogue
     out = tmp_path / 'out.jsonl'
     cli_in(['batch', str(folder), '--jobs', '2', '--output', str(out), '--no-progress'])
+    clean = _lines(out)
     lines = out.read_text().splitlines()
-    # an interrupted run: the first five lines and half a sixth
-    out.write_text('\n'.join(lines[:5]) + '\n' + lines[5][:20])
+    # an interrupted run: five lines and a sixth cut (20 bytes, all but its newline, nothing)
+    out.write_text('\n'.join(lines[:5]) + '\n' + (lines[5][:cut] if cut else ''))
     status, _, err = cli_in(['batch', str(folder), '--output', str(out), '--no-progress'])
     assert status == 0
     assert '9 parts planned, 5 skipped' in err
-    recs = _lines_ok(out)
-    assert sorted(r['part'] for r in recs) == sorted({json.loads(x)['part'] for x in lines})
+    assert ('dropped a partial last line' in err) == bool(cut)
+    recs = _lines(out)          # every line is a whole record
+    assert len(recs) == 14 and _stable(recs) == _stable(clean)
 
 
-def _lines_ok(path):
-    out = []
-    for line in path.read_text().splitlines():
-        try:
-            out.append(json.loads(line))
-        except ValueError:
-            continue
-    return out
+@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGKILL])
+def test_a_batch_killed_mid_run_resumes_to_the_same_records(tmp_path, catalogue, sig):
+    folder, _ = catalogue
+    clean = tmp_path / 'clean.jsonl'
+    assert run_subprocess(['batch', str(folder), '--jobs', '1', '--output', str(clean),
+                           '--no-progress'])[0] == 0
+    out = tmp_path / 'out.jsonl'
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    proc = subprocess.Popen([sys.executable, '-m', 'grasp3_cli', 'batch', str(folder), '--jobs',
+                             '1', '--output', str(out), '--no-progress'], env=env,
+                            stderr=subprocess.PIPE, stdout=subprocess.DEVNULL)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and (not out.exists() or out.stat().st_size < 2000):
+        time.sleep(0.01)        # wait for a few records, then interrupt
+    proc.send_signal(sig)
+    proc.wait(timeout=30)
+    proc.stderr.close()
+    assert proc.returncode == (130 if sig == signal.SIGINT else -signal.SIGKILL)
+    done = len(done_records(str(out)))
+    assert 0 < done < 14
+    status, _, err = run_subprocess(['batch', str(folder), '--jobs', '2', '--output', str(out),
+                                     '--no-progress'])
+    assert status == 0 and f'{14 - done} parts planned, {done} skipped' in err
+    assert _stable(_lines(out)) == _stable(_lines(clean))
+
+
+def test_dask_chunks_cover_every_part_once():
+    parts = [f'p{k}' for k in range(101)]
+    for threads in (1, 2, 7, 64):
+        chunks = batch_module._chunks(parts, threads)
+        assert [p for c in chunks for p in c] == parts
+        assert max(map(len, chunks)) <= batch_module._MAX_CHUNK
+        assert len(chunks) >= min(len(parts), 8 * threads) // batch_module._MAX_CHUNK
 
 
 def test_a_part_past_its_timeout_is_recorded_and_the_batch_goes_on(tmp_path, cli_in):

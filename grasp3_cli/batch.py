@@ -80,11 +80,12 @@ def plan_part(path: str, options: dict[str, Any]) -> dict[str, Any]:
     """
     start = time.perf_counter()
     notes: list[str] = []
+    part = None
     if handles(path):
         part = read_part(path, argparse.Namespace(**{k: options.get(k)
                                                      for k in _INPUT_OPTIONS}),
                          max_vertices=options['max_vertices'])
-        vertices, notes = part.vertices, part.notes
+        vertices, notes = part.vertices, list(part.notes)
     else:
         try:
             with open(path, encoding='utf-8') as fh:
@@ -101,8 +102,14 @@ def plan_part(path: str, options: dict[str, Any]) -> dict[str, Any]:
         if gripper is not None:
             out = plan_gripper(vertices, gripper).to_dict()
         else:
-            out = plan(vertices, PlanOptions(algorithm=options['algorithm'],
-                                             max_vertices=options['max_vertices'])).best.to_dict()
+            result = plan(vertices, PlanOptions(algorithm=options['algorithm'],
+                                                max_vertices=options['max_vertices']))
+            if part is not None:    # a drawing's curves: the grasp placed on the true curves
+                result, held = part.hold(result)
+                notes += held
+            out = result.best.to_dict()
+            if part is not None and part.curves_report is not None:
+                out['curves'] = part.curves_report
     except Grasp3Error as exc:
         raise type(exc)(f'{path}: {exc}') from None
     out.update(part=path, status='ok', notes=notes, read_s=read - start,

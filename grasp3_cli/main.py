@@ -375,6 +375,10 @@ def _plan(args: argparse.Namespace) -> int:
         torque_length=args.torque_length)
     start = time.perf_counter()
     result_plan = plan(polygon, options)
+    if part is not None:        # a drawing's curves: the grasp placed on the true curves
+        result_plan, notes = part.hold(result_plan)
+        for note in notes:
+            print(f'{PROG}: note: {note}', file=sys.stderr)
     elapsed = time.perf_counter() - start
     result = result_plan.best
     if args.plot is not None:

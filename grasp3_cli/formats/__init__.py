@@ -47,12 +47,13 @@ from grasp3_core.errors import Grasp3Error, InputFormatError
 import numpy as np
 import numpy.typing as npt
 
-from .dxf import DEFAULT_CHORD, DXF_EXTENSIONS, read_dxf, UNITS
+from .dxf import DEFAULT_CHORD, DXF_EXTENSIONS, DxfOutline, read_dxf, UNITS
 from .mask import MASK_EXTENSIONS, read_mask
 from .points import POINT_EXTENSIONS, read_points
 
 if TYPE_CHECKING:  # grasp3_core.outline is imported only to read a point file
     from grasp3_core.outline import Outline
+    from grasp3_core.plan import Plan
 
 __all__ = ['EXTENSIONS', 'Part', 'add_input_arguments', 'handles', 'read_part']
 
@@ -66,16 +67,32 @@ class Part:
     A part read from a file: its label, the polygon to plan on, and how it was found.
 
     ``outline`` is the extraction's result for point files (the polygon is then in the
-    support plane's in-plane coordinates), None otherwise; ``notes`` say what was chosen.
+    support plane's in-plane coordinates), ``drawing`` the DXF reader's (which edges are chords
+    of which curve), None otherwise; ``notes`` say what was chosen.
     """
 
     label: str
     vertices: npt.NDArray[np.float64]
     outline: Outline | None = None
     notes: list[str] = field(default_factory=list)
+    drawing: DxfOutline | None = None
+    curves_report: dict[str, Any] | None = None
+
+    def hold(self, result: Plan) -> tuple[Plan, list[str]]:
+        """
+        Return the plan with its grasp placed on a drawing's true curves, and notes.
+
+        Parts without curves return ``result`` unchanged
+        (:func:`.curved.hold_on_curves` for drawings).
+        """
+        if self.drawing is None or not self.drawing.curves:
+            return result, []
+        from .curved import hold_on_curves
+        held, self.curves_report, notes = hold_on_curves(result, self.drawing)
+        return held, [f'{self.label}: {n}' for n in notes]
 
     def info(self) -> dict[str, Any]:
-        """Return the JSON of the source: ``format``, ``notes`` and the outline's summary."""
+        """Return the JSON of the source: ``file``, ``notes``, the outline's or curves' summary."""
         out: dict[str, Any] = {'file': self.label, 'notes': list(self.notes)}
         if self.outline is not None:
             o = self.outline
@@ -83,7 +100,26 @@ class Part:
             out['outline']['origin'] = o.plane.origin.tolist()
             out['outline']['axes'] = o.plane.axes.tolist()
             out['outline']['points_3d'] = o.plane.points.tolist()
+        if self.drawing is not None:
+            out['curves'] = _curves_json(self.drawing)
+            if self.curves_report is not None:
+                out['curves']['grasp'] = self.curves_report
         return out
+
+
+def _curves_json(d: DxfOutline) -> dict[str, Any]:
+    """Which edges are chords of which curve: ``[{kind, handle, layer, edges: [[a, b]]}]``."""
+    runs: list[list[list[int]]] = [[] for _ in d.curves]
+    for e, c in enumerate(d.edge_curves):
+        if c < 0:
+            continue
+        if runs[c] and runs[c][-1][1] == e - 1:
+            runs[c][-1][1] = e
+        else:
+            runs[c].append([e, e])
+    return {'chord': d.chord,
+            'curves': [{'kind': c.kind, 'handle': c.handle, 'layer': c.layer, 'edges': r}
+                       for c, r in zip(d.curves, runs)]}
 
 
 def handles(path: str | None) -> bool:
@@ -112,6 +148,16 @@ def _length(text: str) -> float:
     return value
 
 
+def _count(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'not a whole number: {text!r}') from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f'must be at least 1, got {text}')
+    return value
+
+
 def _noise(text: str) -> float:
     value = _length(text) if text.strip() not in ('0', '0.0') else 0.0
     return value
@@ -135,6 +181,11 @@ def add_input_arguments(parser: argparse.ArgumentParser) -> None:
                    help="a DXF drawing's unit (overrides $INSUNITS; required when unitless)")
     g.add_argument('--chord', type=_length, default=DEFAULT_CHORD, metavar='M',
                    help=f'chord tolerance of DXF curves in metres (default {DEFAULT_CHORD:g})')
+    g.add_argument('--layer', action='append', metavar='NAME',
+                   help='read only this DXF layer (repeatable; visible or not)')
+    g.add_argument('--loop', type=_count, metavar='N',
+                   help='the DXF loop to take when several could be the part (1: the largest; '
+                        'the error lists them)')
 
 
 def read_part(path: str, args: argparse.Namespace | None = None, *,
@@ -156,9 +207,9 @@ def read_part(path: str, args: argparse.Namespace | None = None, *,
         vertices, notes = read_mask(path, opts.get('pixel_size'))
         return Part(path, vertices, None, notes)
     if lower.endswith(DXF_EXTENSIONS):
-        vertices, notes = read_dxf(path, units=opts.get('units'),
-                                   chord=opts.get('chord') or DEFAULT_CHORD)
-        return Part(path, vertices, None, notes)
+        drawing = read_dxf(path, units=opts.get('units'), chord=opts.get('chord') or DEFAULT_CHORD,
+                           layers=opts.get('layer'), loop=opts.get('loop'))
+        return Part(path, drawing.vertices, None, drawing.notes, drawing)
     if lower.endswith(POINT_EXTENSIONS):
         points = read_points(path)
         kwargs: dict[str, Any] = {'plane': opts.get('plane'), 'noise': opts.get('noise'),

@@ -103,7 +103,7 @@ def _surrounded(table: SupportPlane, P: FloatArray, off: BoolArray) -> float:
     return float(np.mean(np.all((xy >= lo) & (xy <= hi), axis=1)))
 
 
-def _table(P: FloatArray, threshold: float, band: float | None, ransac: dict) -> SupportPlane:
+def _table(P: FloatArray, threshold: float, band: float | None, ransac: dict[str, int]) -> SupportPlane:
     """Fit the table: the dominant plane, or the next one when that one surrounds more."""
     table = fit_support_plane(P, threshold=threshold, **ransac)
     band = max(threshold, HEIGHT_SIGMAS * table.noise) if band is None else band
@@ -122,7 +122,7 @@ def _table(P: FloatArray, threshold: float, band: float | None, ransac: dict) ->
 
 
 def object_above_table(P: FloatArray, noise: float | None, min_height: float | None,
-                       ransac: dict) -> tuple[SupportPlane, BoolArray, float]:
+                       ransac: dict[str, int]) -> tuple[SupportPlane, BoolArray, float]:
     """
     Fit the table (RANSAC), orient its normal to the object, and pick the object's points.
 
@@ -163,7 +163,7 @@ def object_above_table(P: FloatArray, noise: float | None, min_height: float | N
 
 def object_on_plane(P: FloatArray, plane: npt.ArrayLike, noise: float | None,
                     min_height: float | None,
-                    ransac: dict) -> tuple[SupportPlane, BoolArray, float]:
+                    ransac: dict[str, int]) -> tuple[SupportPlane, BoolArray, float]:
     """
     Take every point (or those above ``min_height``) of a cloud of the object alone.
 

@@ -288,8 +288,9 @@ def _restored(V: FloatArray, depth: float, scale: float, max_vertices: int) -> F
     return W
 
 
-def _options(noise, hull, ratio, min_height, max_points, max_vertices, iterations,
-             seed) -> dict[str, Any]:
+def _options(noise: object, hull: object, ratio: object, min_height: object,
+             max_points: object, max_vertices: object, iterations: object,
+             seed: object) -> dict[str, Any]:
     """Check the keyword arguments of :func:`extract_outline`; return them, clean."""
     if hull not in ('concave', 'convex'):
         raise OutlineError(f"hull must be 'concave' or 'convex', got {plain(hull)}")

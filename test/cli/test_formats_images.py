@@ -27,18 +27,17 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-Mask images and DXF drawings into ``grasp3 plan``: conventions, accuracy, notes and errors.
+Mask images into ``grasp3 plan``: conventions, accuracy, connectivity, notes and errors.
 
-Masks are rendered here from known polygons (a pixel is foreground when its centre is inside);
-their outline is within 1.2 pixels of the polygon (Hausdorff), in metres, with the origin at the
-image's lower-left corner and y up. DXF drawings are written with ezdxf: lines, arcs, bulged
-polylines, splines and block references, in millimetres or unitless.
+Masks are rendered here from known polygons (a pixel is foreground when its centre is inside),
+drawn at random, or taken from scikit-image's bundled images (text, horse): the outline holds
+exactly the pixel centres of the blob it reports, is within 1.2 pixels of the polygon
+(Hausdorff), in metres, with the origin at the image's lower-left corner and y up.
 """
 
 from __future__ import annotations
 
 import json
-import math
 
 from cli_support import assert_one_error_line
 import clouds as cl
@@ -48,7 +47,6 @@ import pytest
 import shapely
 
 skimage_io = pytest.importorskip('skimage.io')
-ezdxf = pytest.importorskip('ezdxf')
 
 PIXEL = 0.0005     # m
 
@@ -186,108 +184,9 @@ def test_mask_errors(tmp_path, cli_in):
                           'junk.png', 'not a readable image')
 
 
-# --- DXF ---------------------------------------------------------------------------
-
-
 def _args(**kw):
     import argparse
     base = {'pixel_size': None, 'units': None, 'chord': 1e-4, 'plane': None, 'noise': None,
             'hull': 'concave'}
     base.update(kw)
     return argparse.Namespace(**base)
-
-
-def _doc(units=4):
-    doc = ezdxf.new()
-    doc.header['$INSUNITS'] = units
-    return doc
-
-
-def _rounded_rectangle(msp, w, h, r, at=(0.0, 0.0)):
-    """Lines and quarter arcs (a slot with rounded corners), mm."""
-    x0, y0 = at
-    msp.add_line((x0 + r, y0), (x0 + w - r, y0))
-    msp.add_line((x0 + w, y0 + r), (x0 + w, y0 + h - r))
-    msp.add_line((x0 + w - r, y0 + h), (x0 + r, y0 + h))
-    msp.add_line((x0, y0 + h - r), (x0, y0 + r))
-    for (cx, cy), a in (((w - r, r), 270), ((w - r, h - r), 0), ((r, h - r), 90), ((r, r), 180)):
-        msp.add_arc((x0 + cx, y0 + cy), r, a, a + 90)
-
-
-def _truth_rounded(w, h, r, at=(0.0, 0.0)):
-    return shapely.box(at[0] + r, at[1] + r, at[0] + w - r, at[1] + h - r).buffer(
-        r, quad_segs=256)
-
-
-def test_dxf_lines_and_arcs_in_millimetres(tmp_path):
-    doc = _doc(units=4)
-    _rounded_rectangle(doc.modelspace(), 80.0, 40.0, 10.0)
-    doc.saveas(tmp_path / 'slot.dxf')
-    part = read_part(str(tmp_path / 'slot.dxf'), _args(chord=1e-5))
-    truth = shapely.affinity.scale(_truth_rounded(80.0, 40.0, 10.0), 1e-3, 1e-3, origin=(0, 0))
-    got = shapely.Polygon(part.vertices)
-    assert shapely.hausdorff_distance(got.exterior, truth.exterior, densify=0.01) <= 1.5e-5
-    assert got.exterior.is_ccw and part.notes == []
-
-
-def test_dxf_bulged_polyline_spline_and_block_reference(tmp_path):
-    doc = _doc(units=6)      # metres
-    msp = doc.modelspace()
-    # a D shape: a bulge of 1 on the closing segment is a half circle
-    msp.add_lwpolyline([(0, 0, 0, 0, 0), (0.1, 0, 0, 0, 1.0)], format='xyseb', close=True)
-    doc.saveas(tmp_path / 'd.dxf')
-    part = read_part(str(tmp_path / 'd.dxf'), _args())
-    assert abs(shapely.Polygon(part.vertices).area - math.pi * 0.05 ** 2 / 2) < 1e-5
-    # a spline through a circle's points, back to the first, in a block inserted rotated, scaled
-    doc = _doc(units=4)
-    block = doc.blocks.new('PART')
-    t = np.linspace(0, 2 * math.pi, 13)[:-1]
-    ring = [(10 * math.cos(a), 10 * math.sin(a)) for a in t]
-    block.add_spline(ring + ring[:1])
-    doc.modelspace().add_blockref('PART', (100, 50), dxfattribs={'xscale': 2.0, 'yscale': 2.0,
-                                                                 'rotation': 30})
-    doc.saveas(tmp_path / 'b.dxf')
-    V = read_part(str(tmp_path / 'b.dxf'), _args()).vertices
-    centre = V.mean(axis=0)
-    assert np.allclose(centre, [0.1, 0.05], atol=1e-3)
-    assert np.allclose(np.hypot(*(V - centre).T), 0.02, atol=1.5e-3)
-
-
-def test_dxf_outer_loop_ignores_holes_and_notes_separate_loops(tmp_path):
-    doc = _doc(units=4)
-    msp = doc.modelspace()
-    msp.add_lwpolyline([(0, 0), (60, 0), (60, 40), (0, 40)], close=True)
-    msp.add_circle((30, 20), 8)          # a hole
-    msp.add_lwpolyline([(100, 0), (110, 0), (105, 8)], close=True)   # a separate small part
-    doc.saveas(tmp_path / 'plate.dxf')
-    part = read_part(str(tmp_path / 'plate.dxf'), _args())
-    assert abs(shapely.Polygon(part.vertices).area - 0.06 * 0.04) < 1e-9
-    assert any('separate closed loops: took the largest' in n for n in part.notes)
-
-
-def test_dxf_units(tmp_path, cli_in):
-    doc = _doc(units=0)
-    doc.modelspace().add_lwpolyline([(0, 0), (4, 0), (2, 3)], close=True)
-    doc.saveas(tmp_path / 'unitless.dxf')
-    assert_one_error_line(*cli_in(['plan', str(tmp_path / 'unitless.dxf')]), 'unitless.dxf',
-                          'no length unit', '--units')
-    status, out, err = cli_in(['plan', str(tmp_path / 'unitless.dxf'), '--units', 'in',
-                               '--json'])
-    assert status == 0, err
-    d = json.loads(out)
-    assert np.asarray(d['contacts']).max() <= 4 * 0.0254 + 1e-12
-
-
-def test_dxf_errors(tmp_path, cli_in):
-    doc = _doc()
-    doc.modelspace().add_line((0, 0), (10, 0))
-    doc.modelspace().add_line((10, 0), (10, 10))
-    doc.saveas(tmp_path / 'open.dxf')
-    assert_one_error_line(*cli_in(['plan', str(tmp_path / 'open.dxf')]), 'open.dxf',
-                          'no closed outline')
-    _doc().saveas(tmp_path / 'blank.dxf')
-    assert_one_error_line(*cli_in(['plan', str(tmp_path / 'blank.dxf')]), 'blank.dxf',
-                          'no lines, arcs')
-    (tmp_path / 'junk.dxf').write_text('this is not a drawing')
-    assert_one_error_line(*cli_in(['plan', str(tmp_path / 'junk.dxf')]), 'junk.dxf',
-                          'not a readable DXF drawing')

@@ -74,9 +74,25 @@ def plan_part(path: str, options: dict[str, Any]) -> dict[str, Any]:
     """
     Read and plan one part; return its JSON record (runs in a worker process).
 
-    ``options`` holds ``algorithm``, ``max_vertices``, the input options and ``gripper`` (a
-    checked :class:`GripperOptions`, or None for three fingers). Raises the reader's or the
-    planner's :class:`~grasp3_core.errors.Grasp3Error` for a bad part.
+    Parameters
+    ----------
+    path : str
+        The part file.
+    options : dict
+        ``algorithm``, ``max_vertices``, the input options and ``gripper`` (a checked
+        :class:`GripperOptions`, or None for three fingers).
+
+    Returns
+    -------
+    dict
+        The plan's JSON fields with ``part``, ``status: 'ok'``, ``notes``, ``read_s``,
+        ``plan_s`` (and ``curves`` for a drawing whose grasp was placed on its curves).
+
+    Raises
+    ------
+    Grasp3Error
+        The reader's or the planner's, naming the file.
+
     """
     start = time.perf_counter()
     notes: list[str] = []
@@ -127,7 +143,20 @@ def _record(path: str, outcome: Outcome[dict[str, Any]]) -> dict[str, Any]:
 
 
 def expand(paths: Iterable[str]) -> list[str]:
-    """Return the parts of ``paths``: files as given, directories' files (sorted, recursive)."""
+    """
+    Return the parts of ``paths``: files as given, directories' files (sorted, recursive).
+
+    Parameters
+    ----------
+    paths : iterable of str
+        Files and directories.
+
+    Returns
+    -------
+    list of str
+        The part files (a directory contributes its files of :data:`BATCH_EXTENSIONS`).
+
+    """
     parts: list[str] = []
     for p in paths:
         if os.path.isdir(p):
@@ -175,7 +204,20 @@ def repair_output(output: str | None) -> str | None:
 
 
 def done_records(output: str | None) -> dict[str, dict[str, Any]]:
-    """Return the records of ``output`` by ``part`` (complete JSON lines only)."""
+    """
+    Return the records already in a batch's output.
+
+    Parameters
+    ----------
+    output : str or None
+        The JSONL file (None or missing: none).
+
+    Returns
+    -------
+    dict
+        The records by ``part`` (complete JSON lines only).
+
+    """
     if output is None or not os.path.exists(output):
         return {}
     seen = {}
@@ -297,7 +339,22 @@ def _dask(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
 
 
 def summarize(records: list[dict[str, Any]], wall: float) -> str:
-    """Return the summary table of a batch's records (this run's and the skipped ones')."""
+    """
+    Return the summary table of a batch's records (this run's and the skipped ones').
+
+    Parameters
+    ----------
+    records : list of dict
+        The records.
+    wall : float
+        This run's wall time [s].
+
+    Returns
+    -------
+    str
+        Rows of counts, failures by kind, quantiles of rho_con (or epsilon), times.
+
+    """
     ok = [r for r in records if r.get('status') == 'ok']
     feasible = [r for r in ok if r.get('feasible')]
     failed: dict[str, int] = {}
@@ -343,7 +400,18 @@ def run_batch(args: argparse.Namespace, gripper: GripperOptions | None = None) -
     """
     Run ``grasp3 batch``; return the exit status (0: every part recorded).
 
-    ``gripper``: plan every part for this (checked) gripper instead of three fingers.
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options of :func:`add_batch_parser`.
+    gripper : GripperOptions or None
+        Plan every part for this (checked) gripper instead of three fingers.
+
+    Returns
+    -------
+    int
+        0 (bad parts are records; bad options raise InputFormatError).
+
     """
     paths = list(args.paths)
     if args.list is not None:
@@ -406,7 +474,19 @@ def _at_least(minimum: float, kind: type):
 
 
 def add_batch_parser(sub: Any, common: Any, summary: str) -> None:
-    """Add the ``batch`` subcommand to ``sub`` (``common(parser)`` adds the plan options)."""
+    """
+    Add the ``batch`` subcommand.
+
+    Parameters
+    ----------
+    sub : argparse subparsers
+        Where to add it.
+    common : callable
+        ``common(parser)`` adds the options shared with ``grasp3 plan``.
+    summary : str
+        The one-line help.
+
+    """
     b = sub.add_parser('batch', help=summary,
                        description='Plan a catalogue of parts in bounded worker processes.')
     b.add_argument('paths', nargs='*', metavar='PATH',

@@ -32,6 +32,7 @@
 from __future__ import annotations
 
 from contextlib import contextmanager
+import logging
 from typing import Iterator
 import warnings
 
@@ -82,12 +83,22 @@ def bad_file(path: str, what: str, detail: object = None) -> InputFormatError:
 @contextmanager
 def quiet(path: str) -> Iterator[None]:
     """
-    Read ``path`` with no warning reaching standard error.
+    Read ``path`` with no warning or library log line reaching standard error.
 
-    Library warnings (deprecations, plugin notices) are dropped; a numerical ``RuntimeWarning``
-    (an overflow, an invalid value) means the numbers cannot be trusted and becomes an
-    InputFormatError naming the file.
+    Parameters
+    ----------
+    path : str
+        The file, as a message names it.
+
+    Raises
+    ------
+    InputFormatError
+        For a numerical ``RuntimeWarning`` (an overflow, an invalid value): the numbers cannot
+        be trusted. Other warnings (deprecations, plugin notices) and log records (ezdxf's)
+        are dropped.
+
     """
+    logging.disable(logging.CRITICAL)
     with warnings.catch_warnings():
         warnings.simplefilter('ignore')
         warnings.simplefilter('error', RuntimeWarning)
@@ -95,6 +106,8 @@ def quiet(path: str) -> Iterator[None]:
             yield
         except RuntimeWarning as exc:
             raise bad_file(path, 'numbers out of range while reading the file', exc) from None
+        finally:
+            logging.disable(logging.NOTSET)
 
 
 @contextmanager
@@ -102,8 +115,18 @@ def file_errors(path: str, kind: str) -> Iterator[None]:
     """
     Turn the OS's and the decoder's errors while reading ``path`` into one-line messages.
 
-    ``kind`` names what the file should be (``'polygon file'``, ``'point file'``), as the
-    message for a directory says it.
+    Parameters
+    ----------
+    path : str
+        The file, as the message names it.
+    kind : str
+        What the file should be (``'polygon file'``, ``'point file'``), for a directory's
+        message.
+
+    Raises
+    ------
+    InputFormatError
+        No such file, a directory, permission denied, not UTF-8, too large, other OS errors.
 
     """
     try:

@@ -82,8 +82,19 @@ class Part:
         """
         Return the plan with its grasp placed on a drawing's true curves, and notes.
 
-        Parts without curves return ``result`` unchanged
-        (:func:`.curved.hold_on_curves` for drawings).
+        Parameters
+        ----------
+        result : Plan
+            The plan of :attr:`vertices`.
+
+        Returns
+        -------
+        plan : Plan
+            ``result`` itself for parts without curves; else :func:`.curved.hold_on_curves`'s
+            (its report kept for :meth:`info`).
+        notes : list of str
+            What changed, naming the file.
+
         """
         if self.drawing is None or not self.drawing.curves:
             return result, []
@@ -92,7 +103,17 @@ class Part:
         return held, [f'{self.label}: {n}' for n in notes]
 
     def info(self) -> dict[str, Any]:
-        """Return the JSON of the source: ``file``, ``notes``, the outline's or curves' summary."""
+        """
+        Return the JSON of the source.
+
+        Returns
+        -------
+        dict
+            ``file``, ``notes``, and ``outline`` (point files: the extraction's summary, 3-D
+            points, origin, axes) or ``curves`` (drawings: which edges are chords of which
+            curve, and the grasp's placement on them).
+
+        """
         out: dict[str, Any] = {'file': self.label, 'notes': list(self.notes)}
         if self.outline is not None:
             o = self.outline
@@ -123,7 +144,20 @@ def _curves_json(d: DxfOutline) -> dict[str, Any]:
 
 
 def handles(path: str | None) -> bool:
-    """Tell whether ``path`` is a file this package reads (by its name's ending)."""
+    """
+    Tell whether ``path`` is a file this package reads (by its name's ending).
+
+    Parameters
+    ----------
+    path : str or None
+        A file name.
+
+    Returns
+    -------
+    bool
+        True for the endings of :data:`EXTENSIONS` (any case).
+
+    """
     return path is not None and path.lower().endswith(EXTENSIONS)
 
 
@@ -164,7 +198,15 @@ def _noise(text: str) -> float:
 
 
 def add_input_arguments(parser: argparse.ArgumentParser) -> None:
-    """Add the options of point, mask and DXF files to a subcommand's parser."""
+    """
+    Add the options of point, mask and DXF files to a subcommand's parser.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        ``grasp3 plan`` or ``grasp3 batch``.
+
+    """
     g = parser.add_argument_group(
         'point clouds, masks and drawings (FILE ending in ' + ', '.join(EXTENSIONS) + ')')
     g.add_argument('--plane', type=_plane, metavar='A,B,C,D',
@@ -193,12 +235,24 @@ def read_part(path: str, args: argparse.Namespace | None = None, *,
     """
     Read a point, mask or DXF file into the :class:`Part` to plan.
 
-    ``args`` carries the options of :func:`add_input_arguments` (None: their defaults).
+    Parameters
+    ----------
+    path : str
+        The file; its ending chooses the reader.
+    args : argparse.Namespace or None
+        The options of :func:`add_input_arguments` (None: their defaults).
+    max_vertices : int or None
+        Most outline vertices of a point file's outline.
+
+    Returns
+    -------
+    Part
+        The polygon [m, or the cloud's units], the notes, and the reader's details.
 
     Raises
     ------
     InputFormatError, OutlineError
-        What is wrong, naming the file.
+        One line naming the file.
 
     """
     opts: dict[str, Any] = vars(args) if args is not None else {}

@@ -60,6 +60,16 @@ def require(module: str, label: str, what: str) -> ModuleType:
     what : str
         What needs it (``'.ply files'``), as the message says it.
 
+    Returns
+    -------
+    module
+        The imported module.
+
+    Raises
+    ------
+    InputFormatError
+        The module is not installed.
+
     """
     try:
         return importlib.import_module(module)

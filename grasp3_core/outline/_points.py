@@ -88,7 +88,20 @@ def grid_downsample(points: FloatArray, cell: float, max_points: int) -> tuple[F
 
 
 def spacing(points: FloatArray) -> float:
-    """Return the median distance of a point to its nearest other point (0 for < 2 points)."""
+    """
+    Return the median distance of a point to its nearest other point.
+
+    Parameters
+    ----------
+    points : (m, 2) float64 array
+        In-plane points.
+
+    Returns
+    -------
+    float
+        The median nearest-neighbour distance (0 for fewer than 2 points).
+
+    """
     if len(points) < 2:
         return 0.0
     geoms = shapely.points(points)
@@ -101,8 +114,19 @@ def neighbour_pairs(points: FloatArray, radius: float) -> tuple[IntArray, IntArr
     """
     Return the ordered pairs ``(i, j)``, ``i != j``, of points at most ``radius`` apart.
 
-    Both ``(i, j)`` and ``(j, i)`` are listed. The caller bounds their number (see the module
-    docstring).
+    Parameters
+    ----------
+    points : (m, 2) float64 array
+        In-plane points.
+    radius : float
+        The neighbour distance [same unit].
+
+    Returns
+    -------
+    i, j : (p,) int64 arrays
+        Both ``(i, j)`` and ``(j, i)`` are listed; the caller bounds their number (one point
+        per grid cell of at least ``radius / NEIGHBOUR_CELLS``).
+
     """
     geoms = shapely.points(points)
     tree = shapely.STRtree(geoms)
@@ -115,13 +139,27 @@ def components(m: int, i: IntArray, j: IntArray) -> IntArray:
     """
     Label the connected components of the graph on ``m`` nodes with the edges ``(i, j)``.
 
-    Returns the smallest node index of each node's component. Hooking of parents and nodes to
-    the smallest grandparent label of a neighbour, then full shortcutting, until nothing changes
-    (the labels only decrease, so it ends; on paths and grids of 20,000 nodes it takes about ten
-    rounds).
+    Hooking of parents and nodes to the smallest grandparent label of a neighbour, then full
+    shortcutting, until nothing changes (the labels only decrease, so it ends; on paths and
+    grids of 20,000 nodes it takes about ten rounds).
 
+    Parameters
+    ----------
+    m : int
+        Number of nodes.
+    i, j : (p,) int arrays
+        The edges (both directions listed).
+
+    Returns
+    -------
+    (m,) int array
+        The smallest node index of each node's component.
+
+    Examples
+    --------
     >>> components(4, np.array([0, 1]), np.array([1, 0])).tolist()
     [0, 0, 2, 3]
+
     """
     f = np.arange(m)
     while True:

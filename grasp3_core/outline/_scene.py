@@ -103,7 +103,8 @@ def _surrounded(table: SupportPlane, P: FloatArray, off: BoolArray) -> float:
     return float(np.mean(np.all((xy >= lo) & (xy <= hi), axis=1)))
 
 
-def _table(P: FloatArray, threshold: float, band: float | None, ransac: dict[str, int]) -> SupportPlane:
+def _table(P: FloatArray, threshold: float, band: float | None,
+           ransac: dict[str, int]) -> SupportPlane:
     """Fit the table: the dominant plane, or the next one when that one surrounds more."""
     table = fit_support_plane(P, threshold=threshold, **ransac)
     band = max(threshold, HEIGHT_SIGMAS * table.noise) if band is None else band
@@ -167,9 +168,26 @@ def object_on_plane(P: FloatArray, plane: npt.ArrayLike, noise: float | None,
     """
     Take every point (or those above ``min_height``) of a cloud of the object alone.
 
-    Parameters and returns as :func:`object_above_table`; ``plane`` is ``[a, b, c, d]`` in
-    local units, its normal turned towards the points' median. Without ``noise``, the noise is
-    that of the object's own dominant plane (its top face).
+    Parameters
+    ----------
+    P : (n, 3) float64 array
+        The cloud in local units.
+    plane : (4,) array-like of float
+        ``[a, b, c, d]`` in local units; its normal is turned towards the points' median.
+    noise, min_height : float or None
+        As :func:`grasp3_core.extract_outline`'s, in local units.
+    ransac : dict
+        ``iterations``, ``max_points`` and ``seed`` of :func:`fit_support_plane`.
+
+    Returns
+    -------
+    support : SupportPlane
+        The given plane, normal towards the object.
+    obj : (n,) bool array
+        The object's points.
+    noise : float
+        The given noise, or that of the object's own dominant plane (its top face).
+
     """
     support = support_plane_from_coefficients(plane)
     h = support.distance(P)

@@ -154,7 +154,15 @@ class Outline(FrozenArrays):
     _array_fields = ('vertices', 'support')
 
     def to_dict(self) -> dict[str, Any]:
-        """Return a JSON-ready summary (vertices as lists, numbers as Python floats)."""
+        """
+        Return a JSON-ready summary.
+
+        Returns
+        -------
+        dict
+            The attributes but ``plane``: vertices and support as lists, numbers as floats.
+
+        """
         return {'vertices': self.vertices.tolist(), 'support': self.support.tolist(),
                 'noise': self.noise, 'tolerance': self.tolerance, 'spacing': self.spacing,
                 'height': self.height, 'hull': self.hull, 'counts': dict(self.counts),
@@ -332,27 +340,21 @@ def extract_outline(points: object, *, plane: npt.ArrayLike | None = None,
     Parameters
     ----------
     points : (n, 3) or (n, 2) array-like of float
-        The cloud, in its frame [any length unit: the outputs are in it]. Rows with a NaN or
-        infinite coordinate are skipped. (n, 2) points are in-plane already (``plane`` must
-        then be None; the support is z = 0).
+        The cloud [any length unit: the outputs are in it]; NaN/inf rows are skipped; (n, 2)
+        points are in-plane already (support z = 0, ``plane`` None).
     plane : [a, b, c, d] or None
-        None: the cloud holds the table, fitted by RANSAC. Four numbers: the support plane
-        ``a x + b y + c z + d = 0`` of a cloud of the object alone.
+        The support plane ``a x + b y + c z + d = 0`` of a cloud of the object alone; None:
+        the cloud holds the table (RANSAC).
     noise : float or None
-        The points' noise standard deviation [cloud units], isotropic; None: estimated.
+        The points' noise standard deviation [cloud units]; None: estimated.
     hull : 'concave' or 'convex'
         The alpha shape (the silhouette) or the convex hull.
     ratio : float or None
-        Use shapely's ``concave_hull`` with this ratio in [0, 1] instead of the alpha shape.
+        Use shapely's ``concave_hull`` with this ratio instead of the alpha shape.
     min_height : float or None
-        Points at most this high above the support are not the object's [cloud units]; None:
-        the table's inlier band or ``HEIGHT_SIGMAS`` table deviations (no limit on a plane).
-    max_points : int
-        Most points reaching outlier removal and the hull (grid downsampling above it).
-    max_vertices : int
-        Most outline vertices (the simplification coarsens until it holds).
-    iterations : int
-        Most RANSAC candidates.
+        Points at most this high above the support are not the object's [cloud units].
+    max_points, max_vertices, iterations : int
+        Most points reaching the hull, outline vertices, RANSAC candidates.
     seed : int
         RANSAC's seed: the result is deterministic.
 
@@ -364,8 +366,8 @@ def extract_outline(points: object, *, plane: npt.ArrayLike | None = None,
     Raises
     ------
     OutlineError
-        Too few points, no object above the table, a bad ``plane`` or parameter, coordinates
-        out of the exact range.
+        Too few points, no object above the table, a bad parameter, coordinates out of the
+        exact range (defaults and claims: docs/inputs.md).
 
     Examples
     --------

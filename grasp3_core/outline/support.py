@@ -98,7 +98,20 @@ class SupportPlane(FrozenArrays):
         return out
 
     def distance(self, points: npt.ArrayLike) -> FloatArray:
-        """Signed distances (k,) of points (k, 3) from the plane, positive along ``normal``."""
+        """
+        Return the signed distances of points from the plane.
+
+        Parameters
+        ----------
+        points : (k, 3) array-like of float
+            Points in the cloud's frame.
+
+        Returns
+        -------
+        (k,) float64 array
+            Distances [cloud units], positive on the side ``normal`` points to.
+
+        """
         P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
         out: FloatArray = P @ self.normal + self.offset
         return out
@@ -107,6 +120,16 @@ class SupportPlane(FrozenArrays):
 def support_plane_from_coefficients(plane: npt.ArrayLike) -> SupportPlane:
     """
     Check ``[a, b, c, d]`` (a plane ``a x + b y + c z + d = 0``) and normalise it.
+
+    Parameters
+    ----------
+    plane : (4,) array-like of float
+        The coefficients, in the cloud's frame and units.
+
+    Returns
+    -------
+    SupportPlane
+        Unit normal ``(a, b, c) / |(a, b, c)|``, offset scaled alike, no inliers, noise nan.
 
     Raises
     ------
@@ -152,6 +175,31 @@ def _refit(P: FloatArray) -> tuple[FloatArray, float]:
     return n, -float(n @ c)
 
 
+def _ransac(sample: FloatArray, threshold: float, iterations: int,
+            rng: np.random.Generator) -> tuple[FloatArray, float]:
+    """Return the plane through three sample points with the most inliers (adaptive stop)."""
+    m = len(sample)
+    best: tuple[FloatArray, float] | None = None
+    best_count = 0
+    needed = iterations
+    k = 0
+    while k < min(iterations, needed):
+        k += 1
+        plane = _plane_through(sample[rng.choice(m, 3, replace=False)])
+        if plane is None:
+            continue
+        count = int(np.count_nonzero(np.abs(sample @ plane[0] + plane[1]) <= threshold))
+        if count > best_count:
+            best, best_count = plane, count
+            # Adaptive rule: enough draws for one all-inlier triple with the confidence asked.
+            miss = 1.0 - (count / m) ** 3
+            needed = 0 if miss <= 0.0 else math.ceil(
+                math.log(1.0 - RANSAC_CONFIDENCE) / math.log(miss))
+    if best is None or best_count < 3:
+        raise OutlineError('no support plane: the points lie on one line')
+    return best
+
+
 def fit_support_plane(points: FloatArray, *, threshold: float,
                       iterations: int = DEFAULT_ITERATIONS, max_points: int = 20_000,
                       seed: int = 0) -> SupportPlane:
@@ -193,27 +241,7 @@ def fit_support_plane(points: FloatArray, *, threshold: float,
         raise OutlineError(f'a support plane needs at least 3 points, got {n}')
     rng = np.random.default_rng(seed)
     sample = points if n <= max_points else points[rng.choice(n, max_points, replace=False)]
-    m = len(sample)
-    best: tuple[FloatArray, float] | None = None
-    best_count = 0
-    needed = iterations
-    k = 0
-    while k < min(iterations, needed):
-        k += 1
-        plane = _plane_through(sample[rng.choice(m, 3, replace=False)])
-        if plane is None:
-            continue
-        count = int(np.count_nonzero(np.abs(sample @ plane[0] + plane[1]) <= threshold))
-        if count > best_count:
-            best, best_count = plane, count
-            w = count / m
-            # Adaptive rule: enough draws for one all-inlier triple with the confidence asked.
-            miss = 1.0 - w ** 3
-            needed = 0 if miss <= 0.0 else math.ceil(
-                math.log(1.0 - RANSAC_CONFIDENCE) / math.log(miss))
-    if best is None or best_count < 3:
-        raise OutlineError('no support plane: the points lie on one line')
-    normal, offset = best
+    normal, offset = _ransac(sample, threshold, iterations, rng)
     inliers = np.abs(points @ normal + offset) <= threshold
     for _ in range(_REFITS):
         if np.count_nonzero(inliers) < 3:

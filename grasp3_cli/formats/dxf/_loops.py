@@ -84,10 +84,23 @@ class Loop:
 
 def snap_ends(pieces: list[Piece], gap: float) -> int:
     """
-    Move piece ends closer than ``gap`` onto one point (the first piece's); return how many.
+    Move piece ends closer than ``gap`` onto one point (the first piece's).
 
     Only the ends of pieces move (interior chord vertices never do), so straight pieces keep
     their exact direction up to ``gap`` at their ends.
+
+    Parameters
+    ----------
+    pieces : list of Piece
+        Changed in place.
+    gap : float
+        The snapping distance [m].
+
+    Returns
+    -------
+    int
+        How many ends moved.
+
     """
     ends = np.array([p.points[k] for p in pieces for k in (0, -1)])
     if len(ends) < 2 or gap <= 0:
@@ -166,7 +179,25 @@ class _Touch(Exception):
 
 
 def loops_of(pieces: list[Piece]) -> list[Loop]:
-    """Return the top-level loops of the pieces (each with the shells inside it)."""
+    """
+    Return the top-level loops of the pieces.
+
+    Parameters
+    ----------
+    pieces : list of Piece
+        The snapped pieces [m].
+
+    Returns
+    -------
+    list of Loop
+        The regions not inside another face, each with its faces and the shells inside it.
+
+    Raises
+    ------
+    _Touch
+        Two loops meet at a point.
+
+    """
     return _top([shapely.Polygon(f.exterior) for f in _faces(pieces)])[0]
 
 
@@ -290,10 +321,22 @@ def _ambiguous(path: str, candidates: list[Loop]) -> str:
 
 def edge_sources(vertices: FloatArray, pieces: list[Piece], tol: float) -> list[int]:
     """
-    Return, for each edge ``i`` of the polygon, the index of the piece it lies on (-1: none).
+    Return, for each edge of the polygon, the index of the piece it lies on.
 
-    Edge i joins vertex i to vertex i + 1; it is matched by its midpoint to the nearest chord
-    of a piece, within ``tol``.
+    Parameters
+    ----------
+    vertices : (n, 2) float64 array
+        The part's loop; edge i joins vertex i to vertex i + 1.
+    pieces : list of Piece
+        The pieces it was made of.
+    tol : float
+        An edge's midpoint within this of a piece's chord lies on that piece [m].
+
+    Returns
+    -------
+    list of int
+        A piece index per edge (-1: none within ``tol``).
+
     """
     segments: list[FloatArray] = []
     owner: list[int] = []

@@ -98,7 +98,22 @@ class Walk:
     vertices: int = 0
 
     def budget(self, count: int, what: str) -> None:
-        """Count ``count`` vertices of entity ``what``; refuse past the limits."""
+        """
+        Count the vertices of one entity, before they are made.
+
+        Parameters
+        ----------
+        count : int
+            Its chords (or vertices).
+        what : str
+            The entity, as the message names it.
+
+        Raises
+        ------
+        InputFormatError
+            Past :data:`MAX_ENTITY_VERTICES` or, with the others, :data:`MAX_DRAWING_VERTICES`.
+
+        """
         if count > MAX_ENTITY_VERTICES:
             raise InputFormatError(
                 f'{self.path}: {what} needs {_plain(count)} chords at --chord {self.chord:g} m, '
@@ -313,6 +328,18 @@ _READERS = {'LINE': None, 'ARC': _circular, 'CIRCLE': _circular, 'ELLIPSE': _ell
 def pieces_of(doc: Any, w: Walk) -> Walk:
     """
     Walk the model space of ``doc`` into ``w.pieces`` (metres), bounded, visible entities only.
+
+    Parameters
+    ----------
+    doc : ezdxf Drawing
+        The drawing.
+    w : Walk
+        The walk's settings (scale, chord, layers); filled in place.
+
+    Returns
+    -------
+    Walk
+        ``w``, with its pieces, notes, hidden-layer counts and layers seen.
 
     Raises
     ------

@@ -82,23 +82,62 @@ class Curve:
     t1: float
 
     def chords(self, tolerance: float) -> int:
-        """Return how many equal parameter steps keep every chord within ``tolerance``."""
+        """
+        Return how many chords keep every chord within ``tolerance`` of the curve.
+
+        Parameters
+        ----------
+        tolerance : float
+            Largest distance between a chord and its piece of curve [m].
+
+        Returns
+        -------
+        int
+            The count, known before any point is made (the caller bounds it).
+
+        """
         raise NotImplementedError
 
     def points(self, t: FloatArray) -> FloatArray:
-        """Return ``P(t)``, shape (k, 2) for parameters (k,)."""
+        """
+        Return the curve's points.
+
+        Parameters
+        ----------
+        t : (k,) float64 array
+            Parameters in ``[t0, t1]``.
+
+        Returns
+        -------
+        (k, 2) float64 array
+            ``P(t)`` [m].
+
+        """
         raise NotImplementedError
 
     def tangents(self, t: FloatArray) -> FloatArray:
-        """Return ``P'(t)``, shape (k, 2)."""
+        """Return ``P'(t)``, (k, 2) [m per parameter unit], for parameters (k,)."""
         raise NotImplementedError
 
     def params(self, tolerance: float) -> FloatArray:
-        """Return the chord ends' parameters: ``chords(tolerance) + 1`` values, t0 to t1."""
+        """
+        Return the parameters of the chord ends.
+
+        Parameters
+        ----------
+        tolerance : float
+            The chord tolerance [m].
+
+        Returns
+        -------
+        (chords(tolerance) + 1,) float64 array
+            Increasing, from t0 to t1.
+
+        """
         return np.linspace(self.t0, self.t1, self.chords(tolerance) + 1)
 
     def second(self, t: FloatArray) -> FloatArray:
-        """Return ``P''(t)``, shape (k, 2)."""
+        """Return ``P''(t)``, (k, 2), for parameters (k,)."""
         raise NotImplementedError
 
     def foot(self, x: FloatArray, grid: FloatArray, near: int) -> float | None:

@@ -191,8 +191,13 @@ def _ply_layout(path: str) -> tuple[str, list[tuple[str, int, int | None]], int]
     return fmt[0], elements, offset
 
 
-def _ply_rows_match(path: str, fmt: str, elements, offset: int, data) -> None:
-    """Refuse a PLY file whose data holds more or fewer rows than its header counts."""
+def _ply_rows_match(path: str, fmt: str, elements, offset: int, data=None) -> None:
+    """
+    Refuse a PLY file whose data holds more or fewer rows than its header counts.
+
+    ASCII rows are counted, binary sizes computed from the header (``data=None``: before
+    decoding; elements with list properties are sized once ``data`` is decoded).
+    """
     total = sum(count for _, count, _ in elements)
     if fmt == 'ascii':
         with open(path, 'rb') as fh:
@@ -202,6 +207,8 @@ def _ply_rows_match(path: str, fmt: str, elements, offset: int, data) -> None:
             raise InputFormatError(f'{path}: the PLY header counts {total} rows, the data has '
                                    f'{rows} lines (the counts must match the data)')
         return
+    if data is None and any(row is None for _, _, row in elements):
+        return      # list properties: sized once decoded
     size = 0
     for name, count, row in elements:
         size += count * row if row is not None else _ply_list_bytes(data[name])
@@ -234,12 +241,14 @@ def _read_ply(path: str) -> npt.NDArray[np.float64]:
         raise InputFormatError(f'{path}: the PLY file has no vertex element')
     if counts['vertex'] > _max_rows():
         raise _too_many(path, counts['vertex'])
+    _ply_rows_match(path, fmt, elements, offset)
     try:
         data = plyfile.PlyData.read(path)
     except (plyfile.PlyParseError, plyfile.PlyHeaderParseError, ValueError, EOFError,
             UnicodeDecodeError, IndexError) as exc:
         raise bad_file(path, 'not a PLY file', exc) from None
-    _ply_rows_match(path, fmt, elements, offset, data)
+    if fmt != 'ascii':
+        _ply_rows_match(path, fmt, elements, offset, data)
     return _check_shape(path, _xyz_of_fields(path, data['vertex'].data, 'the vertex element'))
 
 

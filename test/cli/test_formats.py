@@ -137,6 +137,13 @@ def test_plan_of_a_point_file_matches_the_plan_of_its_outline(tmp_path, cli, clo
     assert cl.hausdorff(TRIANGLE, P3[:, :2]) < 0.005 and np.allclose(P3[:, 2], 0.015, atol=2e-3)
 
 
+def test_a_binary_mesh_ply_reads_its_vertices(tmp_path):
+    from bad_files import _mesh
+    _mesh()(str(tmp_path / 'mesh.ply'))      # the faces' lists are sized, then ignored
+    P = read_points(str(tmp_path / 'mesh.ply'))
+    assert np.array_equal(P, [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]])
+
+
 def test_two_column_points_are_in_plane_already(tmp_path, cli):
     Q = cl.sample_polygon(np.random.default_rng(0), TRIANGLE, 4000)
     np.savetxt(tmp_path / 'flat.csv', Q, delimiter=',')

@@ -63,7 +63,7 @@ def _npy(array):
 
 
 def _npy_huge(path):
-    """A valid .npy header for 30 million rows, the data a sparse hole (no disk used)."""
+    """Write a valid .npy header for 30 million rows, the data a sparse hole (no disk used)."""
     a = np.lib.format
     with open(path, 'wb') as fh:
         a.write_array_header_1_0(fh, {'descr': '<f8', 'fortran_order': False,
@@ -89,7 +89,7 @@ def _ply(count: int, rows: list[str], fmt: str = 'ascii', props: str = 'xyz',
 
 
 def _mesh(extra: bytes = b''):
-    """A binary PLY with a face list (a mesh), and ``extra`` bytes after its data."""
+    """Make a binary PLY with a face list (a mesh), and ``extra`` bytes after its data."""
     def write(path):
         import plyfile
         v = np.zeros(4, dtype=[('x', 'f4'), ('y', 'f4'), ('z', 'f4')])

@@ -43,8 +43,13 @@ from .._arrays import FloatArray
 from ..errors import OutlineError
 from ..polygon.validation import validate_polygon
 
-__all__ = ['alpha_shape', 'hull_polygon', 'restore_corners', 'simple_outline']
+__all__ = ['CORNER_REACH', 'MAX_COARSENINGS', 'alpha_shape', 'hull_polygon', 'restore_corners',
+           'simple_outline']
 
+#: Restored depths.  A restored corner lies at most this far from the chamfer it replaces: a
+#: notch tip of half-angle 27 degrees bridged by the alpha shape is 1.3 alpha deep, and the
+#: walls' lines, fitted through noisy chords, meet up to a further depth beyond it.
+CORNER_REACH = 3.0
 #: Simplification retries, each at twice the tolerance, to meet ``max_vertices``.
 MAX_COARSENINGS = 64
 
@@ -203,7 +208,8 @@ def _corner(W: list[FloatArray], k: int, m: int, depth: float) -> FloatArray | N
     chain = [W[(k + j) % n] for j in range(1, m + 1)]
     if max(min(_line_distance(p, a0, a1), _line_distance(p, b0, b1)) for p in chain) > depth:
         return None
-    if shapely.distance(shapely.Point(x), shapely.LineString([a1, *chain, b0])) > 2 * depth:
+    if shapely.distance(shapely.Point(x), shapely.LineString([a1, *chain, b0])) \
+            > CORNER_REACH * depth:
         return None     # the corner would reach farther than any cut it restores
     return x
 

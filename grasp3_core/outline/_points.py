@@ -30,10 +30,9 @@
 Point-set helpers of outline extraction: grid downsampling, spacing, neighbours, components.
 
 Each has a stated cost bound (docs/inputs.md, "Bounds"): downsampling keeps at most
-``max_points`` points, one per occupied grid cell; the neighbour pairs within a radius ``r`` of
-points at most one per cell of side ``>= r / NEIGHBOUR_CELLS`` number at most
-``(2 * NEIGHBOUR_CELLS + 2)**2`` per point; the connected components take a few linear passes
-over those pairs (FastSV-style hooking and shortcutting).
+``max_points`` points; the neighbour pairs within ``r`` of points at most ``PER_CELL`` per cell
+of side ``r / NEIGHBOUR_CELLS`` number at most ``PER_CELL * (2 NEIGHBOUR_CELLS + 2)^2`` per
+point; the connected components take a few linear passes over them (FastSV-style).
 """
 
 from __future__ import annotations
@@ -43,31 +42,38 @@ import shapely
 
 from .._arrays import FloatArray, IntArray
 
-__all__ = ['NEIGHBOUR_CELLS', 'components', 'grid_downsample', 'neighbour_pairs', 'spacing']
+__all__ = ['NEIGHBOUR_CELLS', 'PER_CELL', 'components', 'grid_downsample', 'neighbour_pairs',
+           'spacing']
 
 #: Count.  The neighbour radius is at most this many grid cells (so that each point has at
-#: most ``(2 * NEIGHBOUR_CELLS + 2)**2`` neighbours: the pair count stays linear).
+#: most ``PER_CELL * (2 * NEIGHBOUR_CELLS + 2)**2`` neighbours: the pair count stays linear).
 NEIGHBOUR_CELLS = 6
+#: Count.  Points kept per cell of that grid: a uniform sample (a cell of 2/3 spacing holds
+#: one or two) loses none of its boundary points; a dense clump is thinned to this.
+PER_CELL = 4
 
 
-def grid_downsample(points: FloatArray, cell: float, max_points: int) -> tuple[FloatArray, float]:
+def grid_downsample(points: FloatArray, cell: float, max_points: int,
+                    per_cell: int = 1) -> tuple[FloatArray, float]:
     """
-    Keep one point per occupied square grid cell; coarsen the grid until at most ``max_points``.
+    Keep at most ``per_cell`` points per square grid cell, coarsening until ``max_points``.
 
     Parameters
     ----------
     points : (m, 2) float64 array
         In-plane points.
     cell : float
-        First cell side (> 0); doubled until at most ``max_points`` cells are occupied.
+        First cell side (> 0); doubled until at most ``max_points`` points are kept.
     max_points : int
         Largest number of points returned (>= 1).
+    per_cell : int
+        Points kept per occupied cell (the first ones, in input order).
 
     Returns
     -------
     kept : (k, 2) float64 array
-        The first point (input order) of each occupied cell, ``k <= max_points``: an input
-        point, never an average, so the kept set's hull lies inside the input's.
+        Input points (never averages: the kept set's hull lies inside the input's), in input
+        order, ``k <= max_points``; all of them when no cell holds more than ``per_cell``.
     cell : float
         The cell side used.
 
@@ -80,9 +86,13 @@ def grid_downsample(points: FloatArray, cell: float, max_points: int) -> tuple[F
         # One integer key per cell; the span is bounded because the cell grows with the extent.
         span = int(keys[:, 1].max()) + 1
         flat = keys[:, 0] * span + keys[:, 1]
-        _, first = np.unique(flat, return_index=True)
-        if len(first) <= max_points:
-            kept: FloatArray = points[np.sort(first)]
+        order = np.argsort(flat, kind='stable')
+        sorted_keys = flat[order]
+        starts = np.flatnonzero(np.r_[True, sorted_keys[1:] != sorted_keys[:-1]])
+        rank = np.arange(len(flat)) - np.repeat(starts, np.diff(np.r_[starts, len(flat)]))
+        keep = np.sort(order[rank < per_cell])
+        if len(keep) <= max_points:
+            kept: FloatArray = points[keep]
             return kept, cell
         cell *= 2.0
 

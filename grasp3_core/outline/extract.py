@@ -47,7 +47,8 @@ import numpy as np
 import numpy.typing as npt
 
 from ._hull import hull_polygon, restore_corners, simple_outline
-from ._points import components, grid_downsample, NEIGHBOUR_CELLS, neighbour_pairs, spacing
+from ._points import (components, grid_downsample, NEIGHBOUR_CELLS, neighbour_pairs, PER_CELL,
+                      spacing)
 from ._scene import (HEIGHT_SIGMAS, object_above_table, object_on_plane,
                      PLANE_THRESHOLD_RELATIVE, PLANE_THRESHOLD_SIGMAS, robust_extent)
 from .support import DEFAULT_ITERATIONS, SupportPlane
@@ -233,7 +234,7 @@ def _not_strays(L: FloatArray) -> BoolArray:
 
 def _cluster(xy: FloatArray, max_points: int) -> tuple[FloatArray, FloatArray, float, int]:
     """
-    Downsample, drop isolated points, keep the largest cluster.
+    Downsample, drop isolated points, keep the largest cluster and the groups beside it.
 
     Returns ``(cluster, downsampled, spacing, used)`` (local units): the cluster's points, all
     downsampled points, their median spacing, the count after the first downsampling.
@@ -241,23 +242,33 @@ def _cluster(xy: FloatArray, max_points: int) -> tuple[FloatArray, FloatArray, f
     extent = robust_extent(xy)
     if extent == 0.0:
         raise OutlineError('the object points project onto one point of the support plane')
-    Q, cell = grid_downsample(xy, extent / (_GRID_START * math.sqrt(max_points)), max_points)
+    # Exact duplicates go (Delaunay needs distinct points); a cloud of more than max_points
+    # points is thinned on a grid, one point per cell.
+    Q = np.unique(xy, axis=0) if len(xy) <= max_points else grid_downsample(
+        xy, extent / (_GRID_START * math.sqrt(max_points)), max_points)[0]
     used = len(Q)
     s = spacing(Q)
-    radius = OUTLIER_RADIUS_SPACINGS * s
-    if cell < radius / NEIGHBOUR_CELLS:
-        Q, cell = grid_downsample(Q, radius / NEIGHBOUR_CELLS, max_points)
-    i, j = neighbour_pairs(Q, radius)
-    keep = np.flatnonzero(np.bincount(i, minlength=len(Q)) >= MIN_NEIGHBOURS)
+    reach = max(OUTLIER_RADIUS_SPACINGS, ALPHA_SPACINGS) * s
+    # At most PER_CELL points per cell of reach / NEIGHBOUR_CELLS: the pairs stay linear.
+    Q = grid_downsample(Q, reach / NEIGHBOUR_CELLS, max_points, PER_CELL)[0]
+    i, j = neighbour_pairs(Q, reach)
+    near = np.hypot(*(Q[i] - Q[j]).T) <= OUTLIER_RADIUS_SPACINGS * s
+    keep = np.flatnonzero(np.bincount(i[near], minlength=len(Q)) >= MIN_NEIGHBOURS)
     if len(keep) < 3:
         raise OutlineError(f'no cluster of points: every one of the {len(Q)} points has fewer '
                            f'than {MIN_NEIGHBOURS} neighbours within {OUTLIER_RADIUS_SPACINGS:g} '
                            'spacings')
+    label = np.full(len(Q), -1)
     index = np.full(len(Q), -1)
     index[keep] = np.arange(len(keep))
-    inside = (index[i] >= 0) & (index[j] >= 0)
-    labels = components(len(keep), index[i[inside]], index[j[inside]])
-    return Q[keep[labels == np.bincount(labels).argmax()]], Q, s, used
+    inside = near & (index[i] >= 0) & (index[j] >= 0)
+    label[keep] = components(len(keep), index[i[inside]], index[j[inside]])
+    main = np.bincount(label[keep]).argmax()
+    # A group of the sampling's thin spot at the boundary, cut off from the cluster by a gap
+    # the alpha shape bridges, is the part's too: groups within the alpha reach join.
+    beside = (label[i] == main) & (label[j] >= 0)
+    member = np.isin(label, np.unique(label[j[beside]])) | (label == main)
+    return Q[member], Q, s, used
 
 
 def _outline(C: FloatArray, scale: float, hull: Hull, ratio: float | None, s: float,

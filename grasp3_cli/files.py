@@ -73,7 +73,7 @@ def bad_file(path: str, what: str, detail: object = None) -> InputFormatError:
     if isinstance(detail, BaseException):
         text = str(detail)
         detail = f'{type(detail).__name__}: {text}' if text else type(detail).__name__
-    text = ' '.join(str(detail).split())
+    text = ' '.join(str(detail).replace(f"'{path}'", 'it').replace(path, 'it').split())
     room = max(_DETAIL_MIN, MESSAGE_LIMIT - len(head) - 3)
     if len(text) > room:
         text = text[:room - 3].rstrip() + '...'

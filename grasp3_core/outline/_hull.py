@@ -48,9 +48,9 @@ from ..polygon.validation import validate_polygon
 __all__ = ['CORNER_REACH', 'MAX_COARSENINGS', 'alpha_shape', 'hull_polygon', 'restore_corners',
            'simple_outline']
 
-#: Restored depths.  A restored corner lies at most this far from the chamfer it replaces,
-#: plus ``1 / sin(t) - 1`` depths for a corner of half-opening ``t`` (how deep a disc of the
-#: restored depth's radius stays out of such a tip: an alpha shape's bridged notch tip).
+#: Restored depths.  A restored corner lies at most this far from the chamfer it replaces;
+#: a notch tip of half-opening ``t`` up to ``1 / sin(t) - 1`` depths more (how far a disc of
+#: the restored depth's radius stays out of it: the alpha shape's bridge).
 CORNER_REACH = 2.0
 #: Simplification retries, each at twice the tolerance, to meet ``max_vertices``.
 MAX_COARSENINGS = 64
@@ -211,9 +211,11 @@ def _corner(W: list[FloatArray], k: int, m: int, depth: float) -> FloatArray | N
     if max(min(_line_distance(p, a0, a1), _line_distance(p, b0, b1)) for p in chain) > depth:
         return None
     u, v = a0 - a1, b1 - b0
-    cos = float(u @ v) / float(np.hypot(*u) * np.hypot(*v))
-    half = 0.5 * math.acos(max(-1.0, min(1.0, cos)))      # half the corner's opening
-    reach = depth * (CORNER_REACH + max(0.0, 1.0 / max(math.sin(half), 1e-3) - 1.0))
+    reach = CORNER_REACH * depth
+    if float((a1 - a0)[0] * v[1] - (a1 - a0)[1] * v[0]) < 0:    # a notch tip (reflex)
+        cos = float(u @ v) / float(np.hypot(*u) * np.hypot(*v))
+        half = 0.5 * math.acos(max(-1.0, min(1.0, cos)))      # half the notch's opening
+        reach += depth * max(0.0, 1.0 / max(math.sin(half), 1e-3) - 1.0)
     if shapely.distance(shapely.Point(x), shapely.LineString([a1, *chain, b0])) > reach:
         return None     # the corner would reach farther than any cut it restores
     return x

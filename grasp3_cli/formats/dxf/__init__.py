@@ -129,7 +129,9 @@ def _read(path: str):
         raise
     except (OSError, ezdxf.DXFStructureError, ezdxf.DXFError, UnicodeDecodeError, ValueError,
             EOFError, IndexError, KeyError, TypeError) as exc:
-        raise bad_file(path, 'not a readable DXF drawing', exc) from None
+        # ezdxf's OSError names the file again: say what it found instead
+        detail = 'no DXF structure' if type(exc) is OSError else exc
+        raise bad_file(path, 'not a readable DXF drawing', detail) from None
 
 
 def _hidden_note(path: str, w: Walk) -> list[str]:
@@ -220,6 +222,7 @@ def _refuse_self_crossing(path: str, w: Walk) -> None:
         if not line.is_simple:
             reason = shapely.is_valid_reason(shapely.Polygon(np.concatenate(chains))) \
                 if len(chains) else ''
-            where = reason[reason.find('['):] if '[' in reason else ''
-            raise InputFormatError(f'{path}: {kind} {handle} on layer {layer} crosses itself '
-                                   f'{where}'.rstrip() + ' (a self-crossing outline)')
+            xy = reason[reason.find('[') + 1:reason.find(']')].split() if '[' in reason else []
+            where = f' at ({float(xy[0]):.6g}, {float(xy[1]):.6g}) m' if len(xy) >= 2 else ''
+            raise InputFormatError(f'{path}: {kind} {handle} on layer {layer} crosses itself'
+                                   f'{where} (a self-crossing outline)')

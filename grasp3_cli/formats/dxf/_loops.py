@@ -78,7 +78,9 @@ class Loop:
         """Say where the loop is, in metres: ``#2 0.06 x 0.04 m at (0.03, 0.02)``."""
         x0, y0, x1, y1 = self.shell.bounds
         c = self.shell.centroid
-        return (f'#{number} {x1 - x0:.4g} x {y1 - y0:.4g} m at ({c.x:.4g}, {c.y:.4g})'
+        size = max(x1 - x0, y1 - y0)
+        cx, cy = (round(v / (1e-6 * size)) * 1e-6 * size + 0.0 for v in (c.x, c.y))
+        return (f'#{number} {x1 - x0:.4g} x {y1 - y0:.4g} m at ({cx:.4g}, {cy:.4g})'
                 + (f' [{self.frame}]' if self.frame else ''))
 
 

@@ -219,8 +219,9 @@ def add_input_arguments(parser: argparse.ArgumentParser) -> None:
                    help='outline of the points: concave (the silhouette, default) or convex')
     g.add_argument('--pixel-size', type=_length, metavar='M',
                    help='metres per pixel of a mask image (required for .png)')
-    g.add_argument('--units', choices=tuple(UNITS),
-                   help="a DXF drawing's unit (overrides $INSUNITS; required when unitless)")
+    g.add_argument('--units', choices=tuple(UNITS), metavar='UNIT',
+                   help="a DXF drawing's unit: mm, cm, m, km, in, ft, yd, mi, um, ... (every "
+                        '$INSUNITS unit; overrides $INSUNITS; required when unitless)')
     g.add_argument('--chord', type=_length, default=DEFAULT_CHORD, metavar='M',
                    help=f'chord tolerance of DXF curves in metres (default {DEFAULT_CHORD:g})')
     g.add_argument('--layer', action='append', metavar='NAME',

@@ -32,6 +32,7 @@
 from __future__ import annotations
 
 from contextlib import contextmanager
+import gc
 import logging
 from typing import Iterator
 import warnings
@@ -107,6 +108,7 @@ def quiet(path: str) -> Iterator[None]:
         except RuntimeWarning as exc:
             raise bad_file(path, 'numbers out of range while reading the file', exc) from None
         finally:
+            gc.collect()    # a reader's file left open on an error closes here, silently
             logging.disable(logging.NOTSET)
 
 

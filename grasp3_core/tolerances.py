@@ -50,6 +50,8 @@ __all__ = [
     'CONCURRENCY_TOL',
     'CONTACT_INSET',
     'CONVEX_TOL',
+    'CORNER_PARALLEL_TOL',
+    'CORNER_SIN_MIN',
     'COORDINATE_MAX',
     'COS_CAP',
     'DIR_EPS',
@@ -302,6 +304,16 @@ INTERVAL_MAX_CELLS = 1000
 #: of two of its edges points within the friction cones; arcs this close still count as
 #: meeting (rounding slack: the pruning only ever keeps too much).
 DIRECTION_PAD = 1e-9
+
+# --- outlines from points (grasp3_core.outline; docs/inputs.md) ------------------------------
+
+#: Dimensionless (|sin| of the angle between two edge lines).  Two outline edges this close to
+#: parallel do not meet at a corner that a cut corner could be restored to.
+CORNER_PARALLEL_TOL = 1e-9
+
+#: Dimensionless (a sine).  The sine of a notch tip's half-opening is taken as at least this
+#: when the reach of its restoration is computed (a slit is not a corner to restore).
+CORNER_SIN_MIN = 1e-3
 
 # --- the range the solver is exact for (input units; see docs/core.md, "Exact range") ---------
 

@@ -44,6 +44,7 @@ import shapely
 from .._arrays import FloatArray
 from ..errors import OutlineError
 from ..polygon.validation import validate_polygon
+from ..tolerances import CORNER_PARALLEL_TOL, CORNER_SIN_MIN
 
 __all__ = ['CORNER_REACH', 'MAX_COARSENINGS', 'alpha_shape', 'hull_polygon', 'restore_corners',
            'simple_outline']
@@ -185,7 +186,7 @@ def simple_outline(poly: shapely.Polygon, tolerance: float, max_vertices: int,
 def _line_meet(p: FloatArray, d: FloatArray, q: FloatArray, e: FloatArray) -> FloatArray | None:
     """Return the meeting point of the lines ``p + t d`` and ``q + u e`` (None if parallel)."""
     cross = float(d[0] * e[1] - d[1] * e[0])
-    if abs(cross) <= 1e-9 * float(np.hypot(*d) * np.hypot(*e)):
+    if abs(cross) <= CORNER_PARALLEL_TOL * float(np.hypot(*d) * np.hypot(*e)):
         return None
     t = float((q - p)[0] * e[1] - (q - p)[1] * e[0]) / cross
     out: FloatArray = p + t * d
@@ -215,7 +216,7 @@ def _corner(W: list[FloatArray], k: int, m: int, depth: float) -> FloatArray | N
     if float((a1 - a0)[0] * v[1] - (a1 - a0)[1] * v[0]) < 0:    # a notch tip (reflex)
         cos = float(u @ v) / float(np.hypot(*u) * np.hypot(*v))
         half = 0.5 * math.acos(max(-1.0, min(1.0, cos)))      # half the notch's opening
-        reach += depth * max(0.0, 1.0 / max(math.sin(half), 1e-3) - 1.0)
+        reach += depth * max(0.0, 1.0 / max(math.sin(half), CORNER_SIN_MIN) - 1.0)
     if shapely.distance(shapely.Point(x), shapely.LineString([a1, *chain, b0])) > reach:
         return None     # the corner would reach farther than any cut it restores
     return x

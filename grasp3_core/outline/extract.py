@@ -50,7 +50,8 @@ from ._hull import hull_polygon, restore_corners, simple_outline
 from ._points import (components, grid_downsample, NEIGHBOUR_CELLS, neighbour_pairs, PER_CELL,
                       spacing)
 from ._scene import (HEIGHT_SIGMAS, object_above_table, object_on_plane,
-                     PLANE_THRESHOLD_RELATIVE, PLANE_THRESHOLD_SIGMAS, robust_extent)
+                     PLANE_THRESHOLD_RELATIVE, PLANE_THRESHOLD_SIGMAS, robust_extent,
+                     ROBUST_QUANTILE)
 from .support import DEFAULT_ITERATIONS, SupportPlane
 from .._arrays import BoolArray, FloatArray
 from .._values import FrozenArrays, plain
@@ -226,8 +227,8 @@ def _finite_points(points: object) -> tuple[FloatArray, int]:
 
 def _not_strays(L: FloatArray) -> BoolArray:
     """Mask of the local points within ``STRAY_EXTENTS`` robust sizes of the quantile box."""
-    lo, hi = np.quantile(L, [0.01, 0.99], axis=0)
-    reach = STRAY_EXTENTS * max(robust_extent(L), 1e-300)
+    lo, hi = np.quantile(L, [ROBUST_QUANTILE, 1.0 - ROBUST_QUANTILE], axis=0)
+    reach = STRAY_EXTENTS       # the robust size is 1 in local units
     out: BoolArray = np.all((L >= lo - reach) & (L <= hi + reach), axis=1)
     return out
 

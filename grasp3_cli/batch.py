@@ -34,7 +34,8 @@ planned in a worker process of :class:`grasp3_core.runner.Runner` under ``--time
 ``--memory-mb``; a failure is a record, and the batch goes on. Each record is one JSON line,
 written whole; a re-run skips the parts already recorded, after dropping a line an
 interruption cut. With ``--dask`` chunks of parts go to Dask tasks, each through its worker's
-reused runner. Options, records and measurements: docs/inputs.md, "grasp3 batch".
+reused runner; :func:`run_tasks` runs any such task (the catalogue builds with it).
+Options, records and measurements: docs/inputs.md, "grasp3 batch".
 """
 
 from __future__ import annotations
@@ -46,7 +47,7 @@ import queue
 import sys
 import threading
 import time
-from typing import Any, Iterable, Iterator
+from typing import Any, Callable, Iterable, Iterator
 
 from grasp3_core.errors import Grasp3Error, InputFormatError
 from grasp3_core.grippers import GripperOptions, plan_gripper
@@ -54,11 +55,12 @@ from grasp3_core.plan import plan, PlanOptions
 from grasp3_core.polygon.parsing import parse_polygon_text
 from grasp3_core.runner import Outcome, Runner
 
-from .formats import EXTENSIONS, handles, read_part
+from .formats import EXTENSIONS, handles, Part, read_part
 from .formats._extra import EXTRA
 
-__all__ = ['BATCH_EXTENSIONS', 'add_batch_parser', 'done_records', 'expand', 'plan_part',
-           'repair_output', 'run_batch', 'summarize']
+__all__ = ['BATCH_EXTENSIONS', 'add_batch_parser', 'add_runner_arguments', 'done_records',
+           'expand', 'plan_part', 'progress_bar', 'read_vertices', 'repair_output', 'run_batch',
+           'run_tasks', 'summarize']
 
 #: Files a directory contributes: the point, mask and DXF formats and the polygon text files.
 BATCH_EXTENSIONS = EXTENSIONS + ('.json', '.geojson', '.wkt', '.txt')
@@ -68,6 +70,54 @@ _INPUT_OPTIONS = ('plane', 'noise', 'hull', 'pixel_size', 'units', 'chord', 'lay
 _MAX_CHUNK = 16
 #: Dask tasks per Dask thread the chunking aims at (load balance against task overhead).
 _CHUNKS_PER_THREAD = 8
+#: A task of the runner: ``fn(part, options) -> record``.
+Task = Callable[[str, dict[str, Any]], dict[str, Any]]
+
+
+def _read(path: str, options: dict[str, Any]) -> tuple[Any, list[str], Part | None]:
+    """Read one part file: ``(vertices, notes, part)`` (part: None for polygon text)."""
+    if handles(path):
+        part = read_part(path, argparse.Namespace(**{k: options.get(k)
+                                                     for k in _INPUT_OPTIONS}),
+                         max_vertices=options['max_vertices'])
+        return part.vertices, list(part.notes), part
+    try:
+        with open(path, encoding='utf-8') as fh:
+            text = fh.read()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputFormatError(f'{path}: cannot read ({exc})') from None
+    try:
+        return parse_polygon_text(text), [], None
+    except InputFormatError as exc:
+        raise InputFormatError(f'{path}: {exc}') from None
+
+
+def read_vertices(path: str, options: dict[str, Any]) -> tuple[Any, list[str]]:
+    """
+    Read one part file of any format ``grasp3 plan`` reads.
+
+    Parameters
+    ----------
+    path : str
+        The part file.
+    options : dict
+        ``max_vertices`` and the input options (:data:`_INPUT_OPTIONS`).
+
+    Returns
+    -------
+    vertices : (n, 2) array-like
+        The polygon (not yet validated).
+    notes : list of str
+        The reader's notes.
+
+    Raises
+    ------
+    Grasp3Error
+        The reader's, naming the file.
+
+    """
+    vertices, notes, _ = _read(path, options)
+    return vertices, notes
 
 
 def plan_part(path: str, options: dict[str, Any]) -> dict[str, Any]:
@@ -95,23 +145,7 @@ def plan_part(path: str, options: dict[str, Any]) -> dict[str, Any]:
 
     """
     start = time.perf_counter()
-    notes: list[str] = []
-    part = None
-    if handles(path):
-        part = read_part(path, argparse.Namespace(**{k: options.get(k)
-                                                     for k in _INPUT_OPTIONS}),
-                         max_vertices=options['max_vertices'])
-        vertices, notes = part.vertices, list(part.notes)
-    else:
-        try:
-            with open(path, encoding='utf-8') as fh:
-                text = fh.read()
-        except (OSError, UnicodeDecodeError) as exc:
-            raise InputFormatError(f'{path}: cannot read ({exc})') from None
-        try:
-            vertices = parse_polygon_text(text)
-        except InputFormatError as exc:
-            raise InputFormatError(f'{path}: {exc}') from None
+    vertices, notes, part = _read(path, options)
     read = time.perf_counter()
     gripper: GripperOptions | None = options.get('gripper')
     try:
@@ -256,12 +290,12 @@ class _Lines:
 
 
 def _local(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
-           memory_mb: float) -> Iterator[dict[str, Any]]:
+           memory_mb: float, fn: Task = plan_part) -> Iterator[dict[str, Any]]:
     """Yield the records as the runner finishes them."""
     done: queue.Queue[dict[str, Any]] = queue.Queue()
     with Runner(jobs) as runner:
         for p in parts:
-            task = runner.submit(plan_part, p, options, timeout=timeout, memory_mb=memory_mb)
+            task = runner.submit(fn, p, options, timeout=timeout, memory_mb=memory_mb)
 
             def finished(t: Any, p: str = p) -> None:
                 done.put(_record(p, t.outcome))
@@ -286,10 +320,10 @@ def _dask_runner() -> Runner:
 
 
 def _on_dask_worker(paths: list[str], options: dict[str, Any], timeout: float,
-                    memory_mb: float) -> list[dict[str, Any]]:
-    """Plan a chunk of parts in a Dask worker, through that process's reused runner."""
+                    memory_mb: float, fn: Task = plan_part) -> list[dict[str, Any]]:
+    """Run a chunk of parts' tasks in a Dask worker, through that process's reused runner."""
     runner = _dask_runner()
-    tasks = [runner.submit(plan_part, p, options, timeout=timeout, memory_mb=memory_mb)
+    tasks = [runner.submit(fn, p, options, timeout=timeout, memory_mb=memory_mb)
              for p in paths]
     return [_record(p, t.result()) for p, t in zip(paths, tasks)]
 
@@ -301,7 +335,7 @@ def _chunks(parts: list[str], threads: int) -> list[list[str]]:
 
 
 def _dask(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
-          memory_mb: float, address: str) -> Iterator[dict[str, Any]]:
+          memory_mb: float, address: str, fn: Task = plan_part) -> Iterator[dict[str, Any]]:
     """
     Yield the records of ``parts`` planned on Dask, chunk by chunk as chunks finish.
 
@@ -326,7 +360,7 @@ def _dask(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
         with Client(cluster if cluster is not None else address) as client:
             threads = sum(client.nthreads().values()) or jobs
             futures = client.map(_on_dask_worker, _chunks(parts, threads), options=options,
-                                 timeout=timeout, memory_mb=memory_mb, pure=False)
+                                 timeout=timeout, memory_mb=memory_mb, fn=fn, pure=False)
             for future in as_completed(futures):
                 yield from future.result()
     finally:
@@ -336,6 +370,23 @@ def _dask(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
             _DASK_RUNNER.clear()
         if cluster is not None:
             cluster.close()
+
+
+def run_tasks(fn: Task, parts: list[str], options: dict[str, Any], *, jobs: int,
+              timeout: float, memory_mb: float,
+              dask: str | None = None) -> Iterator[dict[str, Any]]:
+    """
+    Run ``fn(part, options)`` for every part, bounded; yield each record as it finishes.
+
+    On ``jobs`` local worker processes (:class:`~grasp3_core.runner.Runner`), or on Dask
+    (``dask``: ``'local'`` or a scheduler address), each task under ``timeout`` seconds and
+    ``memory_mb`` MiB.  A record is ``fn``'s dict, or ``{"part", "status", "error"}`` for a
+    part that failed, timed out or ran out of memory; each gains ``elapsed_s``.  ``fn`` must
+    be importable by name (a module-level function).
+    """
+    if dask:
+        return _dask(parts, options, jobs, timeout, memory_mb, dask, fn)
+    return _local(parts, options, jobs, timeout, memory_mb, fn)
 
 
 def summarize(records: list[dict[str, Any]], wall: float) -> str:
@@ -385,7 +436,8 @@ def _quantiles(v: list[float]) -> str:
     return f'{v[0]:.4f} / {q(0.5)} / {q(0.9)} / {v[-1]:.4f}'
 
 
-def _progress(total: int, enabled: bool):
+def progress_bar(total: int, enabled: bool):
+    """Return a tqdm bar on standard error (None when disabled or without tqdm: one note)."""
     if not enabled:
         return None
     try:
@@ -434,13 +486,12 @@ def run_batch(args: argparse.Namespace, gripper: GripperOptions | None = None) -
                                'gripper': gripper}
     options.update({k: getattr(args, k, None) for k in _INPUT_OPTIONS})
     start = time.monotonic()
-    bar = _progress(len(todo), not args.no_progress)
+    bar = progress_bar(len(todo), not args.no_progress)
     out = _Lines(args.output)
     records = []
     try:
-        stream = (_dask(todo, options, args.jobs, args.timeout, args.memory_mb, args.dask)
-                  if args.dask else
-                  _local(todo, options, args.jobs, args.timeout, args.memory_mb))
+        stream = run_tasks(plan_part, todo, options, jobs=args.jobs, timeout=args.timeout,
+                           memory_mb=args.memory_mb, dask=args.dask)
         for rec in stream:
             records.append(rec)
             out.write(rec)
@@ -495,14 +546,24 @@ def add_batch_parser(sub: Any, common: Any, summary: str) -> None:
     b.add_argument('--output', metavar='OUT.jsonl',
                    help='append one JSON line per part here (parts already in it are '
                         'skipped: resume); default: standard output')
-    b.add_argument('--jobs', type=_at_least(1, int), default=os.cpu_count() or 1, metavar='N',
+    add_runner_arguments(b, 60.0, 'part', 'read and plan')
+    common(b)
+
+
+def add_runner_arguments(p: Any, timeout: float, item: str, work: str) -> None:
+    """
+    Add ``--jobs``, ``--timeout``, ``--memory-mb``, ``--dask`` and ``--no-progress``.
+
+    ``timeout`` is the default of ``--timeout`` [s]; ``item`` and ``work`` name what one task
+    is and does, for the help (``'part'``, ``'read and plan'``).
+    """
+    p.add_argument('--jobs', type=_at_least(1, int), default=os.cpu_count() or 1, metavar='N',
                    help='worker processes (default: the number of cores)')
-    b.add_argument('--timeout', type=_at_least(0.01, float), default=60.0, metavar='S',
-                   help='seconds one part may take (read and plan; default 60)')
-    b.add_argument('--memory-mb', type=_at_least(256, float), default=2048.0, metavar='M',
+    p.add_argument('--timeout', type=_at_least(0.01, float), default=timeout, metavar='S',
+                   help=f'seconds one {item} may take ({work}; default {timeout:g})')
+    p.add_argument('--memory-mb', type=_at_least(256, float), default=2048.0, metavar='M',
                    help='memory limit of a worker [MiB] (default 2048)')
-    b.add_argument('--dask', metavar='local|ADDRESS',
+    p.add_argument('--dask', metavar='local|ADDRESS',
                    help="run on Dask: 'local' (a LocalCluster of --jobs workers) or a "
                         'scheduler address (needs grasp3-planner[dask])')
-    b.add_argument('--no-progress', action='store_true', help='no progress bar')
-    common(b)
+    p.add_argument('--no-progress', action='store_true', help='no progress bar')

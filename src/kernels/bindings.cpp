@@ -1,0 +1,358 @@
+// Copyright 2026 grasp3 maintainers
+//
+// Redistribution and use in source and binary forms, with or without
+// modification, are permitted provided that the following conditions are met:
+//
+//    * Redistributions of source code must retain the above copyright
+//      notice, this list of conditions and the following disclaimer.
+//
+//    * Redistributions in binary form must reproduce the above copyright
+//      notice, this list of conditions and the following disclaimer in the
+//      documentation and/or other materials provided with the distribution.
+//
+//    * Neither the name of the grasp3 maintainers nor the names of its
+//      contributors may be used to endorse or promote products derived from
+//      this software without specific prior written permission.
+//
+// THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+// AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+// IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+// ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+// LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+// CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+// SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+// INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+// CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+// ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+// POSSIBILITY OF SUCH DAMAGE.
+
+// grasp3_core._kernels: the sweep's compiled kernels (docs/kernels.md).  numpy arrays in and
+// out; the loops run without the GIL and touch no Python object.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "band_classes.hpp"
+#include "listing.hpp"
+#include "threshold_heap.hpp"
+#include "ties.hpp"
+#include "walk.hpp"
+#include "zones.hpp"
+
+namespace py = pybind11;
+
+namespace
+{
+using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using Ints = py::array_t<int64_t, py::array::c_style | py::array::forcecast>;
+
+template<typename T>
+std::vector<T> to_vector(const py::array_t<T, py::array::c_style | py::array::forcecast> & a)
+{
+  return std::vector<T>(a.data(), a.data() + a.size());
+}
+
+void check_rows(const py::array & a, py::ssize_t rows, py::ssize_t cols, const char * name)
+{
+  if (a.ndim() != (cols ? 2 : 1) || a.shape(0) != rows || (cols && a.shape(1) != cols)) {
+    throw std::invalid_argument(std::string(name) + " has the wrong shape");
+  }
+}
+
+void check_csr(const Ints & ptr, const Ints & idx, py::ssize_t rows, int64_t n,
+  const char * name)
+{
+  check_rows(ptr, rows + 1, 0, name);
+  const int64_t * p = ptr.data();
+  if (p[0] != 0 || p[rows] != idx.size()) {
+    throw std::invalid_argument(std::string(name) + " is not a CSR list");
+  }
+  for (py::ssize_t r = 0; r < rows; ++r) {
+    if (p[r + 1] < p[r]) {
+      throw std::invalid_argument(std::string(name) + " is not a CSR list");
+    }
+  }
+  for (py::ssize_t x = 0; x < idx.size(); ++x) {
+    if (idx.data()[x] < 0 || idx.data()[x] >= n) {
+      throw std::invalid_argument(std::string(name) + " names a site out of range");
+    }
+  }
+}
+
+void check_sites(const Ints & a, int64_t limit, const char * name)
+{
+  for (py::ssize_t x = 0; x < a.size(); ++x) {
+    if (a.data()[x] < 0 || a.data()[x] >= limit) {
+      throw std::invalid_argument(std::string(name) + " names a site out of range");
+    }
+  }
+}
+
+grasp3::Arrangement make_arrangement(
+  const Doubles & u, const Doubles & lo, const Doubles & hi, const Ints & edge_class,
+  const Doubles & span_lo, const Doubles & span_hi, const Doubles & w, const Doubles & c,
+  const Ints & cls, const Ints & up_ptr, const Ints & up_idx, const Ints & on_ptr,
+  const Ints & on_idx, const Ints & own_ptr, const Ints & own_idx, double t_eps)
+{
+  const py::ssize_t n = lo.size(), L = c.size();
+  check_rows(u, n, 2, "u");
+  check_rows(hi, n, 0, "hi");
+  check_rows(edge_class, n, 0, "edge_class");
+  check_rows(span_lo, n, 0, "span_lo");
+  check_rows(span_hi, n, 0, "span_hi");
+  check_rows(w, L, 2, "w");
+  check_rows(cls, L, 0, "cls");
+  check_csr(up_ptr, up_idx, L, n, "up");
+  check_csr(on_ptr, on_idx, L, n, "on");
+  check_csr(own_ptr, own_idx, L, n, "own");
+  grasp3::ArrangementData d;
+  d.n = n;
+  d.u = to_vector(u);
+  d.lo = to_vector(lo);
+  d.hi = to_vector(hi);
+  d.edge_class = to_vector(edge_class);
+  d.span_lo = to_vector(span_lo);
+  d.span_hi = to_vector(span_hi);
+  d.w = to_vector(w);
+  d.c = to_vector(c);
+  d.cls = to_vector(cls);
+  d.up_ptr = to_vector(up_ptr);
+  d.up_idx = to_vector(up_idx);
+  d.on_ptr = to_vector(on_ptr);
+  d.on_idx = to_vector(on_idx);
+  d.own_ptr = to_vector(own_ptr);
+  d.own_idx = to_vector(own_idx);
+  d.t_eps = t_eps;
+  return grasp3::Arrangement(std::move(d));
+}
+
+grasp3::Walk make_walk(const Ints & keys, const Doubles & A, double top, double low,
+  double gap_eps)
+{
+  check_rows(A, A.size(), 0, "A");
+  check_sites(keys, A.size(), "keys");
+  for (py::ssize_t k = 1; k < A.size(); ++k) {
+    if (!(A.data()[k - 1] < A.data()[k])) {
+      throw std::invalid_argument("A is not increasing");
+    }
+  }
+  return grasp3::Walk(to_vector(keys), to_vector(A), top, low, gap_eps);
+}
+
+py::tuple walk_zone_rows(grasp3::Walk & walk, const Ints & seq, const Ints & nlive,
+  const Ints & sptr, const Ints & sidx, int64_t n)
+{
+  const py::ssize_t rows = nlive.size();
+  if (seq.ndim() != 2 || seq.shape(0) != rows) {
+    throw std::invalid_argument("seq has the wrong shape");
+  }
+  check_csr(sptr, sidx, rows, n, "start sets");
+  check_sites(seq, 2 * n, "seq");
+  const int64_t width = seq.shape(1);
+  for (py::ssize_t r = 0; r < rows; ++r) {
+    if (nlive.data()[r] < 0 || nlive.data()[r] > width) {
+      throw std::invalid_argument("nlive is out of range");
+    }
+  }
+  py::gil_scoped_release release;
+  for (py::ssize_t r = 0; r < rows; ++r) {
+    const int64_t * p = sptr.data();
+    walk.row(sidx.data() + p[r], p[r + 1] - p[r], seq.data() + r * width, nlive.data()[r]);
+  }
+  return py::make_tuple();
+}
+
+py::object best_of(const grasp3::Walk & walk)
+{
+  if (!walk.found()) {
+    return py::none();
+  }
+  const int64_t * t = walk.triple();
+  return py::make_tuple(walk.alpha(), py::make_tuple(t[0], t[1], t[2]));
+}
+
+py::array_t<double> pair_thresholds(const Doubles & A, double top, double low)
+{
+  grasp3::ThresholdHeap heap(A.data(), A.size(), top, low);
+  std::vector<double> got;
+  while (!heap.empty()) {
+    got.push_back(heap.largest());
+    heap.advance();
+  }
+  py::array_t<double> out(got.size());
+  std::copy(got.begin(), got.end(), out.mutable_data());
+  return out;
+}
+
+grasp3::ProductClass product_class(const Doubles & v, const Doubles & w, const Doubles & k,
+  const Doubles & cap, const char * name)
+{
+  const py::ssize_t n = v.size();
+  check_rows(w, n, 0, name);
+  check_rows(k, n, 0, name);
+  check_rows(cap, n, 0, name);
+  return grasp3::ProductClass{v.data(), w.data(), k.data(), cap.data(), n};
+}
+
+py::tuple search_product(
+  const Doubles & vp, const Doubles & wp, const Doubles & kp, const Doubles & capp,
+  const Doubles & vq, const Doubles & wq, const Doubles & kq, const Doubles & capq,
+  const Doubles & vw, const Doubles & ww, const Doubles & kw, const Doubles & capw,
+  double floor, double r_max, int64_t list_max, double rtol)
+{
+  const grasp3::ProductClass p = product_class(vp, wp, kp, capp, "the class p");
+  const grasp3::ProductClass q = product_class(vq, wq, kq, capq, "the class q");
+  const grasp3::ProductClass w = product_class(vw, ww, kw, capw, "the class w");
+  grasp3::ProductSearch found;
+  {
+    py::gil_scoped_release release;
+    found = grasp3::search_product(p, q, w, floor, r_max, list_max, rtol);
+  }
+  py::array_t<int64_t> pi(found.pair_i.size()), pj(found.pair_j.size());
+  std::copy(found.pair_i.begin(), found.pair_i.end(), pi.mutable_data());
+  std::copy(found.pair_j.begin(), found.pair_j.end(), pj.mutable_data());
+  return py::make_tuple(found.lo, pi, pj, found.tests);
+}
+
+template<typename T>
+py::array_t<T> to_array(const std::vector<T> & v)
+{
+  py::array_t<T> out(v.size());
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
+py::tuple list_thirds(
+  const Doubles & A, const Doubles & ux, const Doubles & uy, const Doubles & lo,
+  const Doubles & hi, const Ints & p, const Ints & q, const Ints & start, const Ints & count,
+  bool corner, bool premise, double angle_eps, double slab_tol, double quick_cross_min)
+{
+  const py::ssize_t n = A.size(), m = p.size();
+  check_rows(ux, n, 0, "ux");
+  check_rows(uy, n, 0, "uy");
+  check_rows(lo, n, 0, "lo");
+  check_rows(hi, n, 0, "hi");
+  check_rows(q, m, 0, "q");
+  check_rows(start, m, 0, "start");
+  check_rows(count, m, 0, "count");
+  check_sites(p, n, "p");
+  check_sites(q, n, "q");
+  for (py::ssize_t x = 0; x < m; ++x) {
+    const int64_t a = start.data()[x], c = count.data()[x];
+    if (c < 0 || a < 0 || a + c > n) {
+      throw std::invalid_argument("a run of thirds is out of range");
+    }
+  }
+  const grasp3::SortedSites s{A.data(), ux.data(), uy.data(), lo.data(), hi.data(), n};
+  const grasp3::PairRuns runs{p.data(), q.data(), start.data(), count.data(), m};
+  const grasp3::ListingRule rule{corner, premise, angle_eps, slab_tol, quick_cross_min};
+  std::vector<int64_t> P, Q, R;
+  std::vector<double> alpha;
+  {
+    py::gil_scoped_release release;
+    grasp3::list_thirds(s, runs, rule, P, Q, R, alpha);
+  }
+  return py::make_tuple(to_array(P), to_array(Q), to_array(R), to_array(alpha));
+}
+
+py::tuple band_classes(
+  const Doubles & A, const Doubles & A2, double g_lo, double g_hi, double eps, double top,
+  bool first, bool final, const Ints & ptr, const Ints & members, const Doubles & ux,
+  const Doubles & uy, const Doubles & slo, const Doubles & shi, double list_factor,
+  double slab_tol, double quick_cross_min, int64_t p_start, int64_t max_rows)
+{
+  const py::ssize_t K = A.size(), n = members.size();
+  check_rows(A2, 2 * K, 0, "A2");
+  check_csr(ptr, members, K, n, "the classes");
+  check_rows(ux, n, 0, "ux");
+  check_rows(uy, n, 0, "uy");
+  check_rows(slo, n, 0, "slo");
+  check_rows(shi, n, 0, "shi");
+  if (p_start < 0 || p_start > K) {
+    throw std::invalid_argument("p_start is out of range");
+  }
+  const grasp3::ClassBand in{A.data(), A2.data(), K, g_lo, g_hi, eps, top, g_lo, g_hi, first,
+    final, ptr.data(), members.data(), ux.data(), uy.data(), slo.data(), shi.data(),
+    list_factor, slab_tol, quick_cross_min};
+  grasp3::ClassBandOut out;
+  int64_t next = 0;
+  {
+    py::gil_scoped_release release;
+    next = grasp3::band_classes(in, p_start, max_rows, out);
+  }
+  return py::make_tuple(next, to_array(out.i), to_array(out.j), to_array(out.k),
+    to_array(out.alpha), to_array(out.a), to_array(out.b), to_array(out.c),
+    to_array(out.big_alpha), out.classes, out.expanded);
+}
+}  // namespace
+
+PYBIND11_MODULE(_kernels, m)
+{
+  m.doc() = "The sweep's compiled kernels: the walk, its zones and the tie-break's product search.";
+
+  py::class_<grasp3::Arrangement>(m, "Arrangement",
+    "The arrangement's lines and the slabs, for the zone walks (sweep._Lines).")
+  .def(py::init(&make_arrangement), py::arg("u"), py::arg("lo"), py::arg("hi"),
+    py::arg("edge_class"), py::arg("span_lo"), py::arg("span_hi"), py::arg("w"),
+    py::arg("c"), py::arg("cls"), py::arg("up_ptr"), py::arg("up_idx"), py::arg("on_ptr"),
+    py::arg("on_idx"), py::arg("own_ptr"), py::arg("own_idx"), py::arg("t_eps"))
+  .def("__len__", &grasp3::Arrangement::lines)
+  .def("zone", [](grasp3::Arrangement & arr, int64_t l, bool walk_on) {
+      if (l < 0 || l >= arr.lines()) {
+        throw std::out_of_range("no such line");
+      }
+      grasp3::Zone z;
+      arr.zone(l, walk_on, z);
+      py::array_t<int64_t> seq(z.seq.size()), start(z.start.size());
+      std::copy(z.seq.begin(), z.seq.end(), seq.mutable_data());
+      std::copy(z.start.begin(), z.start.end(), start.mutable_data());
+      return py::make_tuple(seq, start, z.groups);
+    }, py::arg("line"), py::arg("walk_on"),
+    "One zone walk: (events, start sites, crossing groups).");
+
+  py::class_<grasp3::Walk>(m, "Walk", "The sweep's walk with the amortised threshold test.")
+  .def(py::init(&make_walk), py::arg("keys"), py::arg("A"), py::arg("top"), py::arg("low"),
+    py::arg("gap_eps"))
+  .def("rows", [](grasp3::Walk & w, const Ints & seq, const Ints & nlive, const Ints & sptr,
+    const Ints & sidx, int64_t n) {walk_zone_rows(w, seq, nlive, sptr, sidx, n);},
+    py::arg("seq"), py::arg("nlive"), py::arg("sptr"), py::arg("sidx"), py::arg("n"),
+    "Walk rows of zones made elsewhere (sweep._Zones).")
+  .def("lines", [](grasp3::Walk & w, grasp3::Arrangement & arr, int64_t rows) {
+      int64_t cells = 0, events = 0;
+      {
+        py::gil_scoped_release release;
+        w.lines(arr, rows, cells, events);
+      }
+      return py::make_tuple(cells, events);
+    }, py::arg("arrangement"), py::arg("rows"),
+    "Walk every zone of the arrangement; returns (cells, events).")
+  .def_property_readonly("passed", &grasp3::Walk::passed)
+  .def_property_readonly("failed", &grasp3::Walk::failed)
+  .def_property_readonly("best", &best_of, "(alpha_star, (e1, e2, e3)) or None.");
+
+  m.def("pair_thresholds", &pair_thresholds, py::arg("A"), py::arg("top"), py::arg("low"),
+    "The threshold heap's values in the order it yields them.");
+  m.def("list_thirds", &list_thirds, py::arg("A"), py::arg("ux"), py::arg("uy"),
+    py::arg("lo"), py::arg("hi"), py::arg("p"), py::arg("q"), py::arg("start"),
+    py::arg("count"), py::arg("corner"), py::arg("premise"), py::arg("angle_eps"),
+    py::arg("slab_tol"), py::arg("quick_cross_min"),
+    "Expand runs of thirds, drop what the corner test drops; returns (p, q, r, alpha_max).");
+  m.def("band_classes", &band_classes, py::arg("A"), py::arg("A2"), py::arg("g_lo"),
+    py::arg("g_hi"), py::arg("eps"), py::arg("top"), py::arg("first"), py::arg("final"),
+    py::arg("ptr"), py::arg("members"), py::arg("ux"), py::arg("uy"), py::arg("slo"),
+    py::arg("shi"), py::arg("list_factor"), py::arg("slab_tol"), py::arg("quick_cross_min"),
+    py::arg("p_start"), py::arg("max_rows"),
+    "List a sub-band's class triples: small products expanded and corner-tested, large ones "
+    "returned; (next p, i, j, k, alpha, a, b, c, alpha of a b c, class triples, expanded).");
+  m.def("search_product", &search_product, py::arg("vp"), py::arg("wp"), py::arg("kp"),
+    py::arg("capp"), py::arg("vq"), py::arg("wq"), py::arg("kq"), py::arg("capq"),
+    py::arg("vw"), py::arg("ww"), py::arg("kw"), py::arg("capw"), py::arg("floor"),
+    py::arg("r_max"), py::arg("list_max"), py::arg("rtol"),
+    "Search one class product for its most robust pairs (ties._Product); returns (lo, pairs "
+    "of p, pairs of q, radius tests).");
+}

@@ -27,13 +27,13 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 
-"""Processes in tests: whether a process is gone, and waiting for it (no fixed sleeps)."""
+"""Processes and waits in tests: whether a process is gone, waiting on conditions (no sleeps)."""
 
 import os
 import time
 
-#: Ceiling for waits that must not hang (never a performance claim).
-HANG = 30.0
+#: Ceiling for waits that must not hang (never a performance claim): every test's.
+HANG = 60.0
 
 
 def gone(pid: int) -> bool:
@@ -53,3 +53,27 @@ def wait_gone(pid: int, timeout: float = HANG) -> bool:
             return True
         time.sleep(0.02)
     return False
+
+
+def state(pid: int) -> str:
+    """Give the state letter of process ``pid`` (``Z``: a zombie), or ``gone``."""
+    try:
+        with open(f'/proc/{pid}/stat') as f:
+            return f.read().rsplit(')', 1)[1].split()[0]
+    except OSError:
+        return 'gone'
+
+
+def wait_for(predicate, timeout: float = HANG, interval: float = 0.02):
+    """
+    Poll ``predicate()`` until it is true or ``timeout`` seconds pass; return its last value.
+
+    The condition-based wait of the tests (no fixed sleeps): it returns as soon as the
+    condition holds, and ``timeout`` only bounds a hang.
+    """
+    deadline = time.monotonic() + timeout
+    while True:
+        value = predicate()
+        if value or time.monotonic() > deadline:
+            return value
+        time.sleep(interval)

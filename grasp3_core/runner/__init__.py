@@ -40,7 +40,7 @@ Used by the ROS node (one pool shared by its service, action and topic) and mean
 ``grasp3 batch``. See docs/ros.md for the bounds and how they were measured.
 """
 
-from ._runner import Outcome, Runner, Status, Task
+from ._runner import Outcome, Runner, RunnerState, Status, Task
 from ._worker import worker_info, WorkerInfo
 
-__all__ = ['Outcome', 'Runner', 'Status', 'Task', 'WorkerInfo', 'worker_info']
+__all__ = ['Outcome', 'Runner', 'RunnerState', 'Status', 'Task', 'WorkerInfo', 'worker_info']

@@ -27,27 +27,21 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-A bounded pool of worker processes: per-task deadline, memory limit, cancel, shutdown.
+A bounded pool of worker processes: per-task deadline, memory limit, cancel, lanes, shutdown.
 
-Each of the ``workers`` slots owns one thread here and one worker process
-(:mod:`grasp3_core.runner._worker`, a fresh ``python -P`` that imports ``grasp3_core`` only,
-in a process group of its own and ignoring SIGINT). Tasks wait in one FIFO queue; a slot takes
-the next, sends it to its worker and waits for the reply, at most ``timeout`` seconds of
-running time. A task past its deadline, a cancelled running task and every task at
-:meth:`Runner.shutdown` get their worker killed (SIGKILL) at once; the slot starts a fresh
-worker for the next task. A worker that exceeds the task's memory limit answers ``memory``
-and is replaced too. Outcomes are values (:class:`Outcome`), never exceptions, so that a
-caller (the ROS node, ``grasp3 batch``) answers every request. Bounds: docs/ros.md.
-
-Why processes and not threads: Python threads cannot be stopped, and the interpreter's memory
-cannot be limited per request; a process can be killed at any moment, and the kernel enforces
-its ``RLIMIT_DATA``.
+Each slot owns one thread here and one worker process (:mod:`grasp3_core.runner._worker`, a
+fresh ``python -P`` that imports ``grasp3_core`` only). Waiting tasks are in
+:class:`~grasp3_core.runner._queues.Lanes`: a quick lane served first by ``quick_workers``
+slots of its own, and a fair lane shared round robin by kinds. A task past its deadline, a
+cancelled running one and every task at :meth:`Runner.shutdown` get their worker killed
+(SIGKILL); the slot starts a fresh one. Outcomes are values, never exceptions. Processes, not
+threads: a process can be killed at any moment and its ``RLIMIT_DATA`` is the kernel's to
+enforce. Bounds and measurements: docs/ros.md.
 """
 
 from __future__ import annotations
 
-from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 import logging
 from multiprocessing.connection import Connection
 import os
@@ -60,20 +54,21 @@ import threading
 import time
 from typing import Any, Callable, Generic, Literal, TypeVar
 
+from ._queues import Lanes
 from ._worker import EXIT_OUT_OF_MEMORY
 
-__all__ = ['Outcome', 'Runner', 'Status', 'Task']
+__all__ = ['Outcome', 'Runner', 'RunnerState', 'Status', 'Task']
 
 T = TypeVar('T')
 
-#: How a task ended.
 Status = Literal['ok', 'error', 'timeout', 'memory', 'cancelled', 'crashed', 'shutdown']
-#: Largest reply accepted from a worker when the task has no memory limit [bytes].
 _MAX_REPLY_BYTES = 2**30
-#: Environment defaults of the workers: one thread each (the pool is the parallelism).
 _WORKER_ENV = {'OPENBLAS_NUM_THREADS': '1', 'OMP_NUM_THREADS': '1', 'MKL_NUM_THREADS': '1'}
 _WORKER_CODE = ('import signal; signal.signal(signal.SIGINT, signal.SIG_IGN); '
                 'from grasp3_core.runner._worker import main; main()')
+#: Seconds an idle slot waits before it looks at its worker again: a worker killed from
+#: outside while idle is reaped (no ``<defunct>`` entry) and replaced within this.
+WORKER_CHECK_PERIOD = 0.5
 _log = logging.getLogger(__name__)
 
 
@@ -102,7 +97,10 @@ class Outcome(Generic[T]):
     warnings : tuple of str
         Distinct warnings the task raised in the worker (``'RuntimeWarning: ...'``), at most 20.
     waited, elapsed : float
-        Seconds in the queue, and seconds running in a worker (0 if it never ran).
+        Seconds waiting for a worker, and seconds running in one (0 if it never ran); a quick
+        task moved to the fair lane counts both of its runs in ``elapsed``.
+    report : object
+        The last value the task reported while it ran (``submit(report=...)``), or None.
 
     """
 
@@ -114,6 +112,7 @@ class Outcome(Generic[T]):
     warnings: tuple[str, ...] = ()
     waited: float = 0.0
     elapsed: float = 0.0
+    report: Any = None
 
     @property
     def ok(self) -> bool:
@@ -121,29 +120,67 @@ class Outcome(Generic[T]):
         return self.status == 'ok'
 
 
+@dataclass(frozen=True)
+class RunnerState:
+    """
+    A snapshot of a runner (:meth:`Runner.state`).
+
+    Attributes
+    ----------
+    workers, quick_workers : int
+        Slots of the fair lane, and slots reserved for the quick lane.
+    alive : int
+        Worker processes running now (a killed one is replaced within a second).
+    queued, running : dict of str to int
+        Tasks waiting for a worker and tasks running, by kind (kinds with none left out).
+
+    """
+
+    workers: int
+    quick_workers: int
+    alive: int
+    queued: dict[str, int] = field(default_factory=dict)
+    running: dict[str, int] = field(default_factory=dict)
+
+
 class Task(Generic[T]):
     """
-    One submitted call: its phase, its :class:`Outcome` once done, and cancel.
+    One submitted call: its phase, place in line, last report, :class:`Outcome`, and cancel.
 
     Made by :meth:`Runner.submit`. Thread-safe.
     """
 
     def __init__(self, runner: Runner, fn: Callable[..., T], args: tuple[Any, ...],
-                 kwargs: dict[str, Any], timeout: float | None,
-                 memory_mb: float | None) -> None:
+                 kwargs: dict[str, Any], *, timeout: float | None, memory_mb: float | None,
+                 kind: str = '', quick: float | None = None,
+                 report: str | None = None) -> None:
         self._runner = runner
         self.fn, self.args, self.kwargs = fn, args, kwargs
         #: Deadline on running time [s], None: none.
         self.timeout = timeout
         #: Memory limit of the worker for this task [MiB], None: none.
         self.memory_mb = memory_mb
+        #: The kind of task (a name); the fair lane takes the kinds in turn.
+        self.kind = kind
+        #: Seconds it may run in a quick slot before it moves to the fair lane; None: fair lane.
+        self.quick = quick
+        #: Keyword under which the function receives its ``report(value)`` callable, or None.
+        self.report_keyword = report
         self.submitted = time.monotonic()
         self.started: float | None = None
+        self.moved = False
+        self._ran = 0.0
+        self._report: Any = None
         self._slot: _Slot | None = None
         self._cancel_requested = False
         self._outcome: Outcome[T] | None = None
         self._done = threading.Event()
         self._callbacks: list[Callable[[Task[T]], None]] = []
+
+    @property
+    def lane(self) -> Literal['quick', 'fair']:
+        """``quick`` until a quick task outruns its quick slot's time; ``fair`` otherwise."""
+        return 'quick' if self.quick is not None and not self.moved else 'fair'
 
     @property
     def phase(self) -> Literal['queued', 'running', 'done']:
@@ -157,9 +194,23 @@ class Task(Generic[T]):
         """Return the outcome, or None while not done."""
         return self._outcome
 
+    @property
+    def report(self) -> Any:
+        """Return the last value the running task reported (None: none yet)."""
+        return self._report
+
+    def position(self) -> int | None:
+        """Count the tasks of its lane that run before it; None once it runs or is done."""
+        return self._runner._position(self)
+
     def elapsed(self) -> float:
         """Seconds since submission."""
         return time.monotonic() - self.submitted
+
+    def running_time(self) -> float:
+        """Seconds it has run in workers so far (0 while it waits for its first)."""
+        started = self.started
+        return self._ran + (0.0 if started is None else time.monotonic() - started)
 
     def done(self) -> bool:
         """Tell whether the task has an outcome."""
@@ -215,24 +266,26 @@ class Task(Generic[T]):
         with self._runner._cond:
             if self._done.is_set():
                 return False
-            now = time.monotonic()
-            start = self.started if self.started is not None else now
-            self._outcome = Outcome(status=status, waited=start - self.submitted,
-                                    elapsed=now - start, **fields)
+            elapsed = self.running_time()
+            self._outcome = Outcome(status=status, waited=self.elapsed() - elapsed,
+                                    elapsed=elapsed, report=self._report, **fields)
             self._done.set()
             callbacks, self._callbacks = self._callbacks, []
             self._slot = None
+            if self in self._runner._running:
+                self._runner._running.remove(self)
         for fn in callbacks:
             self._call(fn)
         return True
 
 
 class _Slot:
-    """One worker process and the thread here that feeds it."""
+    """One worker process and the thread here that feeds it (a quick slot: quick tasks only)."""
 
-    def __init__(self, runner: Runner, index: int) -> None:
+    def __init__(self, runner: Runner, index: int, *, quick: bool = False) -> None:
         self.runner = runner
         self.index = index
+        self.quick = quick
         self.proc: subprocess.Popen[bytes] | None = None
         self.conn: Connection | None = None
         self.thread = threading.Thread(target=self._loop, name=f'grasp3-runner-{index}',
@@ -260,6 +313,7 @@ class _Slot:
         self.conn = Connection(ours.detach())
 
     def alive(self) -> bool:
+        """Tell whether the worker runs (a dead one is reaped by the poll: no zombie)."""
         return self.proc is not None and self.proc.poll() is None
 
     def kill_worker(self) -> None:
@@ -302,8 +356,10 @@ class _Slot:
                 except OSError as exc:
                     _log.error('grasp3_core.runner: cannot start a worker: %s', exc)
             task = runner._take(self)
-            if task is None:
+            if task is _CLOSED:
                 break
+            if task is None:
+                continue        # idle: look at the worker again
             try:
                 self._run(task)
             except Exception as exc:   # noqa: BLE001 -- the task is answered whatever happens
@@ -321,7 +377,7 @@ class _Slot:
         assert self.conn is not None
         limit = None if task.memory_mb is None else int(task.memory_mb * 2**20)
         try:
-            payload = pickle.dumps((task.fn, task.args, task.kwargs, limit),
+            payload = pickle.dumps((task.fn, task.args, task.kwargs, limit, task.report_keyword),
                                    protocol=pickle.HIGHEST_PROTOCOL)
         except Exception as exc:   # noqa: BLE001 -- e.g. a lambda: the caller's error
             task._finish('error', error=None, message=f'cannot send the task to a worker: {exc}')
@@ -332,27 +388,51 @@ class _Slot:
             self._died(task)
             return
         del payload
-        deadline = None if task.timeout is None else task.started + task.timeout  # type: ignore
+        reply = self._wait_reply(task, limit)
+        if reply is not None:
+            self._answer(task, reply)
+
+    def _wait_reply(self, task: Task[Any], limit: int | None) -> tuple | None:
+        """
+        Wait for the task's reply, taking its reports; None when it ended otherwise.
+
+        The deadline is what ``timeout`` leaves after earlier runs; in a quick slot, the
+        task's ``quick`` seconds come first: past them the worker is killed and the task moves
+        to the head of its kind's line in the fair lane (:meth:`Runner._move`).
+        """
+        assert self.conn is not None and task.started is not None
+        left = None if task.timeout is None else task.timeout - task._ran
+        leash = task.quick if self.quick and task.quick is not None else None
+        lasts = [t for t in (left, leash) if t is not None]
+        deadline = task.started + min(lasts) if lasts else None
         max_reply = _MAX_REPLY_BYTES if limit is None else max(limit, 2**26)
         while True:
             remaining = None if deadline is None else deadline - time.monotonic()
             if remaining is not None and remaining <= 0:
                 self.stop_worker()
-                task._finish('timeout', message=f'timed out after {task.timeout:g} s '
-                                                '(the plan was stopped)')
-                return
-            if self.conn.poll(remaining):
-                break
-        try:
-            reply = pickle.loads(self.conn.recv_bytes(max_reply))
-        except (EOFError, ConnectionError):
-            self._died(task)
-            return
-        except OSError:      # longer than max_reply
-            self.stop_worker()
-            text = f'ran out of memory: the result is larger than {max_reply / 2**20:g} MB'
-            task._finish('memory', message=text)
-            return
+                if leash is not None and (left is None or leash < left):
+                    self.runner._move(task)
+                else:
+                    task._finish('timeout', message=f'timed out after {task.timeout:g} s '
+                                                    '(the plan was stopped)')
+                return None
+            if not self.conn.poll(remaining):
+                continue
+            try:
+                reply = pickle.loads(self.conn.recv_bytes(max_reply))
+            except (EOFError, ConnectionError):
+                self._died(task)
+                return None
+            except OSError:      # longer than max_reply
+                self.stop_worker()
+                text = f'ran out of memory: the result is larger than {max_reply / 2**20:g} MB'
+                task._finish('memory', message=text)
+                return None
+            if reply[0] != 'report':
+                return reply
+            task._report = reply[1]
+
+    def _answer(self, task: Task[Any], reply: tuple) -> None:
         kind = reply[0]
         if kind == 'ok':
             task._finish('ok', value=reply[1], warnings=reply[2])
@@ -381,14 +461,21 @@ class _Slot:
             task._finish('crashed', message=f'the worker process died ({how})')
 
 
+#: What :meth:`Runner._take` gives a slot whose runner shuts down.
+_CLOSED: Any = object()
+
+
 class Runner:
     """
-    A pool of ``workers`` worker processes that run picklable calls with bounds.
+    A pool of worker processes that run picklable calls with bounds, in two lanes.
 
     Parameters
     ----------
     workers : int
-        Number of worker processes, hence of tasks running at once (>= 1).
+        Worker processes of the fair lane (>= 1); they also take quick tasks when it is empty.
+    quick_workers : int
+        Worker processes reserved for quick tasks (>= 0), so that a quick task does not wait
+        behind long ones.
     python : str
         Interpreter of the workers (default: this one). It must import ``grasp3_core``.
 
@@ -407,33 +494,55 @@ class Runner:
 
     """
 
-    def __init__(self, workers: int = 2, *, python: str = sys.executable) -> None:
-        if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-            raise ValueError(f'workers must be a whole number >= 1, got {workers!r}')
+    def __init__(self, workers: int = 2, *, quick_workers: int = 0,
+                 python: str = sys.executable) -> None:
+        for name, value, least in (('workers', workers, 1), ('quick_workers', quick_workers, 0)):
+            if isinstance(value, bool) or not isinstance(value, int) or value < least:
+                raise ValueError(f'{name} must be a whole number >= {least}, got {value!r}')
         self.python = python
         self._cond = threading.Condition()
-        self._queue: deque[Task[Any]] = deque()
+        self._lanes = Lanes()
+        self._running: list[Task[Any]] = []
         self._closing = False
-        self._slots = [_Slot(self, i) for i in range(workers)]
+        self._slots = ([_Slot(self, i) for i in range(workers)]
+                       + [_Slot(self, workers + i, quick=True) for i in range(quick_workers)])
         for slot in self._slots:
             slot.thread.start()
 
     @property
     def workers(self) -> int:
-        """Return the number of worker slots."""
-        return len(self._slots)
+        """Return the number of slots of the fair lane."""
+        return sum(1 for s in self._slots if not s.quick)
+
+    @property
+    def quick_workers(self) -> int:
+        """Return the number of slots reserved for quick tasks."""
+        return sum(1 for s in self._slots if s.quick)
 
     def pids(self) -> list[int]:
         """Return the process ids of the live workers."""
         return [s.proc.pid for s in self._slots if s.proc is not None and s.alive()]
 
-    def queued(self) -> int:
-        """Return the number of tasks waiting for a free worker."""
+    def queued(self, kind: str | None = None) -> int:
+        """Return the number of tasks (of ``kind``, or all) waiting for a free worker."""
         with self._cond:
-            return len(self._queue)
+            if kind is None:
+                return len(self._lanes)
+            return self._lanes.counts().get(kind, 0)
+
+    def state(self) -> RunnerState:
+        """Return a snapshot: slots, live workers, tasks waiting and running by kind."""
+        with self._cond:
+            queued = self._lanes.counts()
+            running: dict[str, int] = {}
+            for task in self._running:
+                running[task.kind] = running.get(task.kind, 0) + 1
+        return RunnerState(workers=self.workers, quick_workers=self.quick_workers,
+                           alive=len(self.pids()), queued=queued, running=running)
 
     def submit(self, fn: Callable[..., T], /, *args: Any, timeout: float | None = None,
-               memory_mb: float | None = None, **kwargs: Any) -> Task[T]:
+               memory_mb: float | None = None, kind: str = '', quick: float | None = None,
+               report: str | None = None, **kwargs: Any) -> Task[T]:
         """
         Queue ``fn(*args, **kwargs)``; return its :class:`Task` at once.
 
@@ -445,15 +554,28 @@ class Runner:
             Deadline on running time [s] (time in the queue does not count); None: none.
         memory_mb : float or None
             The worker's ``RLIMIT_DATA`` for this task [MiB]; None: unlimited.
+        kind : str
+            The task's kind: the fair lane takes the kinds in turn (first come, first served
+            within one).
+        quick : float or None
+            A task expected to be quick: it waits in the quick lane and may run ``quick``
+            seconds in a quick slot; past them it is stopped and moved to the head of its
+            kind's line in the fair lane, where it runs again (``timeout`` counts both runs).
+            None: the fair lane.
+        report : str or None
+            Give ``fn`` a callable ``report(value)`` under this keyword: each call sends the
+            picklable ``value`` here at once, where :attr:`Task.report` holds the latest (an
+            anytime planner's best so far). Call it when the value changes, not per step.
 
         After :meth:`shutdown` the task is done at once with status ``shutdown``.
 
         """
-        task: Task[T] = Task(self, fn, args, kwargs, timeout, memory_mb)
+        task: Task[T] = Task(self, fn, args, kwargs, timeout=timeout, memory_mb=memory_mb,
+                             kind=kind, quick=quick, report=report)
         with self._cond:
             if not self._closing:
-                self._queue.append(task)
-                self._cond.notify()
+                self._lanes.push(task)
+                self._cond.notify_all()
                 return task
         task._finish('shutdown', message='the runner is shutting down')
         return task
@@ -465,15 +587,44 @@ class Runner:
                            **kwargs).result()
 
     def _take(self, slot: _Slot) -> Task[Any] | None:
+        """Give ``slot`` its next task; None after ``WORKER_CHECK_PERIOD`` idle; ``_CLOSED``."""
         with self._cond:
-            while not self._queue and not self._closing:
-                self._cond.wait()
             if self._closing:
-                return None
-            task = self._queue.popleft()
+                return _CLOSED
+            task = self._lanes.take(quick_slot=slot.quick)
+            if task is None:
+                self._cond.wait(WORKER_CHECK_PERIOD)
+                if self._closing:
+                    return _CLOSED
+                task = self._lanes.take(quick_slot=slot.quick)
+                if task is None:
+                    return None
             task.started = time.monotonic()
             task._slot = slot
+            self._running.append(task)
             return task
+
+    def _move(self, task: Task[Any]) -> None:
+        """Move a quick task past its quick time to the head of its kind's fair line."""
+        with self._cond:
+            if task.done():
+                return
+            if task in self._running:
+                self._running.remove(task)
+            task._ran += time.monotonic() - (task.started or time.monotonic())
+            task.started, task._slot, task.moved = None, None, True
+            if not (task._cancel_requested or self._closing):
+                self._lanes.push(task, front=True)
+                self._cond.notify_all()
+                return
+        if task._cancel_requested:
+            task._finish('cancelled', message='cancelled')
+        else:
+            task._finish('shutdown', message='the runner is shutting down')
+
+    def _position(self, task: Task[Any]) -> int | None:
+        with self._cond:
+            return self._lanes.position(task)
 
     def _cancel(self, task: Task[Any]) -> bool:
         with self._cond:
@@ -482,7 +633,7 @@ class Runner:
             task._cancel_requested = True
             slot = task._slot
             if slot is None:
-                self._queue.remove(task)
+                self._lanes.remove(task)
         if slot is None:
             return task._finish('cancelled', message='cancelled')
         slot.kill_worker()
@@ -497,8 +648,7 @@ class Runner:
         with self._cond:
             already = self._closing
             self._closing = True
-            queued = list(self._queue)
-            self._queue.clear()
+            queued = self._lanes.clear()
             self._cond.notify_all()
         for task in queued:
             task._finish('shutdown', message='the runner is shutting down')

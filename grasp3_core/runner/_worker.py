@@ -38,10 +38,10 @@ which counts heap and anonymous mappings: what numpy arrays take; see docs/ros.m
 
 Wire format, both ways: one pickled tuple per ``Connection.send_bytes`` message.
 
-- parent → worker: ``(fn, args, kwargs, data_limit_bytes or None)``;
-- worker → parent: ``('ok', value, warnings)``,
-  ``('error', exception or None, type name, message, traceback text, warnings)`` or
-  ``('memory', message)``.
+- parent → worker: ``(fn, args, kwargs, data_limit_bytes or None, report keyword or None)``;
+- worker → parent: any number of ``('report', value)`` while the task runs, then one of
+  ``('ok', value, warnings)``, ``('error', exception or None, type name, message, traceback
+  text, warnings)`` or ``('memory', message)``.
 """
 
 from __future__ import annotations
@@ -182,13 +182,22 @@ def _run_one(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, An
                         protocol=pickle.HIGHEST_PROTOCOL)
 
 
+def _reporter(conn: Connection) -> Callable[[Any], None]:
+    """Give a task's ``report(value)``: it sends ``('report', value)`` to the parent now."""
+    def report(value: Any) -> None:
+        conn.send_bytes(pickle.dumps(('report', value), protocol=pickle.HIGHEST_PROTOCOL))
+    return report
+
+
 def serve(conn: Connection) -> None:
     """Answer tasks on ``conn`` until it closes (the parent went or shut the worker down)."""
     while True:
         try:
-            fn, args, kwargs, limit = pickle.loads(conn.recv_bytes())
+            fn, args, kwargs, limit, keyword = pickle.loads(conn.recv_bytes())
         except (EOFError, OSError):
             return
+        if keyword is not None:
+            kwargs = {**kwargs, keyword: _reporter(conn)}
         try:
             _set_data_limit(limit)
             reply = _run_one(fn, args, kwargs)

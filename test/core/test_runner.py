@@ -44,8 +44,10 @@ import warnings
 
 from grasp3_core import DEFAULT_PART, plan, PlanOptions, SelfIntersectionError
 from grasp3_core.runner import Runner, worker_info
+from grasp3_core.runner._queues import Lanes
+from hypothesis import given, strategies as st
 import numpy as np
-from processes import HANG, wait_gone
+from processes import HANG, state, wait_for, wait_gone
 import pytest
 
 
@@ -148,44 +150,44 @@ def test_a_crashed_worker_is_answered_and_replaced(runner):
 
 
 def test_cancel_of_a_running_task_kills_its_worker_at_once(runner):
-    task = runner.submit(time.sleep, 60)
-    while task.phase != 'running':
-        time.sleep(0.01)
-    time.sleep(0.2)
+    task = runner.submit(time.sleep, HANG)
+    assert wait_for(lambda: task.phase == 'running')
     pids = set(runner.pids())
     assert task.cancel()
-    outcome = task.result(HANG)     # at once: the 60 s sleep is not waited for
+    outcome = task.result(HANG)     # at once: the sleep is not waited for
     assert outcome.status == 'cancelled' and outcome.message == 'cancelled'
-    assert outcome.elapsed < 60
+    assert outcome.elapsed < HANG
     killed = pids - set(runner.pids())
-    assert all(wait_gone(p) for p in killed)
+    assert killed and all(wait_gone(p) for p in killed)
     assert not task.cancel()        # done: the outcome stands
     assert runner.run(pow, 2, 2, timeout=HANG).value == 4
 
 
 def test_cancel_of_a_queued_task_leaves_the_queue():
     with Runner(1) as r:
-        running = r.submit(time.sleep, 0.5)
-        while running.phase != 'running':
-            time.sleep(0.01)
+        running = r.submit(time.sleep, HANG)        # holds the one worker until cancelled
+        assert wait_for(lambda: running.phase == 'running')
         queued = r.submit(pow, 2, 6)
-        assert queued.phase == 'queued' and r.queued() == 1
+        assert queued.phase == 'queued' and r.queued() == 1 and queued.position() == 0
         assert queued.cancel()
         assert queued.result(0).status == 'cancelled' and queued.result().elapsed == 0
-        assert r.queued() == 0
-        assert running.result(HANG).status == 'ok'
+        assert r.queued() == 0 and queued.position() is None
+        assert running.cancel() and running.result(HANG).status == 'cancelled'
 
 
 def test_workers_run_at_once_and_the_rest_wait_their_turn():
     with Runner(2) as r:
-        a, b, c = (r.submit(time.sleep, 0.6) for _ in range(3))
-        while not (a.phase == b.phase == 'running'):
-            assert not a.done() and not b.done()
-            time.sleep(0.01)
-        assert c.phase == 'queued'          # two workers: the third waits
-        assert c.result(HANG).status == 'ok'
-        assert c.outcome.waited > 0.3
-        assert a.done() and b.done()
+        a, b, c = (r.submit(time.sleep, HANG) for _ in range(3))
+        assert wait_for(lambda: a.phase == b.phase == 'running')
+        assert c.phase == 'queued' and c.position() == 0     # two workers: the third waits
+        assert r.state().running == {'': 2} and r.state().queued == {'': 1}
+        a.cancel()
+        assert wait_for(lambda: c.phase == 'running')        # a's worker is c's now
+        assert b.phase == 'running' and not b.done()
+        for task in (b, c):
+            task.cancel()
+            assert task.result(HANG).status == 'cancelled'
+        assert c.outcome.waited > 0
 
 
 def test_done_callbacks_run_once_with_the_task(runner):
@@ -194,9 +196,7 @@ def test_done_callbacks_run_once_with_the_task(runner):
     task.add_done_callback(lambda t: seen.append(t.outcome.value))
     task.wait(HANG)
     task.add_done_callback(lambda t: seen.append(-t.outcome.value))   # done: at once
-    end = time.monotonic() + HANG
-    while len(seen) < 2 and time.monotonic() < end:
-        time.sleep(0.01)
+    assert wait_for(lambda: len(seen) == 2)
     assert sorted(seen) == [-128, 128]
 
 
@@ -245,8 +245,7 @@ def test_workers_import_grasp3_core_only_and_ignore_sigint(runner):
 
 def test_sigint_to_a_worker_does_not_stop_its_task(runner):
     task = runner.submit(time.sleep, 0.6, timeout=HANG)
-    while task.phase != 'running':
-        time.sleep(0.01)
+    assert wait_for(lambda: task.phase == 'running')
     for pid in runner.pids():
         os.kill(pid, signal.SIGINT)
     assert task.result(HANG).status == 'ok'
@@ -256,8 +255,7 @@ def test_shutdown_answers_every_task_and_kills_every_worker():
     r = Runner(2)
     running = [r.submit(time.sleep, 60) for _ in range(2)]
     queued = r.submit(pow, 2, 2)
-    while not all(t.phase == 'running' for t in running):
-        time.sleep(0.01)
+    assert wait_for(lambda: all(t.phase == 'running' for t in running))
     pids = r.pids()
     assert len(pids) == 2
     r.shutdown()
@@ -293,3 +291,125 @@ def test_workers_die_with_their_parent(tmp_path):
 def test_workers_must_be_a_positive_whole_number(bad):
     with pytest.raises(ValueError, match='workers must be a whole number >= 1'):
         Runner(bad)
+
+
+def test_a_quick_task_runs_in_its_own_slot_while_long_ones_hold_the_others():
+    with Runner(1, quick_workers=1) as r:
+        long = r.submit(time.sleep, HANG, kind='long')
+        assert wait_for(lambda: long.phase == 'running')
+        queued_long = r.submit(time.sleep, HANG, kind='long')
+        quick = r.submit(pow, 3, 4, kind='small', quick=HANG)
+        assert quick.result(HANG).value == 81     # while both long ones still hold the lane
+        assert long.phase == 'running' and queued_long.phase == 'queued'
+        assert quick.lane == 'quick' and not quick.moved
+        for task in (long, queued_long):
+            task.cancel()
+
+
+def test_the_fair_slots_take_quick_tasks_when_their_lane_is_empty():
+    with Runner(2) as r:            # no quick slot at all
+        assert r.run(pow, 2, 9, quick=HANG, timeout=HANG).value == 512
+
+
+def _moved(r, fn, *args, **kwargs):
+    """Run a quick task in the quick slot while a blocker holds the fair one; wait its move."""
+    blocker = r.submit(time.sleep, HANG, kind='block')
+    assert wait_for(lambda: blocker.phase == 'running' and len(r.pids()) == 2)
+    pids = set(r.pids())
+    task = r.submit(fn, *args, **kwargs)
+    assert wait_for(lambda: task.moved)
+    assert task.lane == 'fair' and task.phase == 'queued' and task.position() == 0
+    blocker.cancel()                # now the fair slot runs it again
+    return task, pids
+
+
+def test_a_quick_task_past_its_quick_time_moves_to_the_fair_lane_and_finishes_there():
+    with Runner(1, quick_workers=1) as r:
+        task, pids = _moved(r, time.sleep, 0.3, quick=0.05, timeout=HANG)
+        outcome = task.result(HANG)
+        assert outcome.status == 'ok'
+        assert outcome.elapsed >= 0.3 + 0.05       # both runs count
+        stopped = pids - set(r.pids())
+        assert len(stopped) == 2 and all(wait_gone(p) for p in stopped)  # the quick slot's
+        assert wait_for(lambda: len(r.pids()) == 2)                     # and the blocker's
+        assert r.run(pow, 2, 3, quick=HANG, timeout=HANG).value == 8
+
+
+def test_a_moved_task_keeps_one_timeout_over_both_runs():
+    with Runner(1, quick_workers=1) as r:
+        task, _ = _moved(r, time.sleep, HANG, quick=0.1, timeout=0.4)
+        outcome = task.result(HANG)
+        assert outcome.status == 'timeout'
+        assert outcome.message == 'timed out after 0.4 s (the plan was stopped)'
+        assert 0.4 <= outcome.elapsed < HANG
+
+
+def test_the_fair_lane_takes_the_kinds_in_turn():
+    with Runner(1) as r:
+        blocker = r.submit(time.sleep, HANG, kind='block')
+        assert wait_for(lambda: blocker.phase == 'running')
+        order: list[str] = []
+        tasks = {}
+        for name in ('a0', 'a1', 'a2', 'b0', 'c0', 'b1'):
+            tasks[name] = r.submit(pow, 2, 2, kind=name[0])
+            tasks[name].add_done_callback(lambda t, name=name: order.append(name))
+        # b's first plan waits for one of a's, not for all three
+        positions = {name: t.position() for name, t in tasks.items()}
+        assert positions == {'a0': 0, 'b0': 1, 'c0': 2, 'a1': 3, 'b1': 4, 'a2': 5}
+        blocker.cancel()
+        assert wait_for(lambda: len(order) == 6)
+        assert order == sorted(positions, key=positions.get)
+
+
+def test_a_report_of_the_running_task_comes_back_with_its_outcome():
+    with Runner(1) as r:
+        # sorted(iterable, key=report) calls report(7) in the worker, then returns [7].
+        outcome = r.run(sorted, [7], report='key', timeout=HANG)
+        assert outcome.status == 'ok' and outcome.value == [7] and outcome.report == 7
+
+
+def test_a_worker_killed_while_idle_is_reaped_and_replaced():
+    with Runner(1) as r:
+        assert wait_for(lambda: r.pids())
+        pid = r.pids()[0]
+        os.kill(pid, signal.SIGKILL)
+        # no <defunct> entry stays behind, and a fresh worker is ready before any task asks
+        assert wait_for(lambda: state(pid) == 'gone')
+        assert wait_for(lambda: r.pids() and r.pids()[0] != pid)
+        assert r.state().alive == 1
+
+
+@pytest.mark.parametrize('bad, name', [(-1, 'quick_workers'), (1.0, 'quick_workers')])
+def test_quick_workers_must_be_a_whole_number(bad, name):
+    with pytest.raises(ValueError, match=f'{name} must be a whole number >= 0'):
+        Runner(1, quick_workers=bad)
+
+
+class _Waiting:
+    def __init__(self, kind, lane):
+        self.kind, self.lane = kind, lane
+
+
+@given(st.lists(st.tuples(st.sampled_from(['push', 'push', 'front', 'take', 'take quick']),
+                          st.sampled_from('abc'), st.booleans()), max_size=60))
+def test_a_waiting_tasks_position_is_the_number_of_its_lane_taken_before_it(ops):
+    lanes, waiting = Lanes(), []
+    for op, kind, quick in ops:
+        if op.startswith('take'):
+            taken = lanes.take(quick_slot=op == 'take quick')
+            if taken is not None:
+                waiting.remove(taken)
+        else:
+            task = _Waiting(kind, 'quick' if quick else 'fair')
+            lanes.push(task, front=op == 'front')
+            waiting.append(task)
+    assert len(lanes) == len(waiting)
+    counts = {k: sum(1 for t in waiting if t.kind == k) for k in 'abc'}
+    assert lanes.counts() == {k: n for k, n in counts.items() if n}
+    positions = {id(t): lanes.position(t) for t in waiting}
+    for lane, quick_slot in (('fair', False), ('quick', True)):
+        n = sum(1 for t in waiting if t.lane == lane)
+        order = [lanes.take(quick_slot=quick_slot) for _ in range(n)]
+        assert [positions[id(t)] for t in order] == list(range(n))
+        assert all(t.lane == lane for t in order)
+    assert len(lanes) == 0 and lanes.take(quick_slot=False) is None

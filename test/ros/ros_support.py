@@ -54,6 +54,7 @@ import sys
 import time
 import uuid
 
+from processes import HANG, wait_for  # noqa: F401 -- the ROS tests' waits, shared
 import pytest
 
 os.environ.setdefault('ROS_DOMAIN_ID', str(random.randint(1, 101)))
@@ -217,21 +218,6 @@ class NodeProcess:
         """Wait for the process to end by itself; return its status."""
         self.stdout, self.stderr = self.process.communicate(timeout=timeout)
         return self.process.returncode
-
-
-def wait_for(predicate, timeout: float = 10.0, interval: float = 0.02) -> bool:
-    """
-    Poll ``predicate()`` until it is true or ``timeout`` seconds pass; return its last value.
-
-    The condition-based wait of the ROS tests (no fixed sleeps): it returns as soon as the
-    condition holds, and ``timeout`` only bounds a hang.
-    """
-    deadline = time.monotonic() + timeout
-    while True:
-        value = predicate()
-        if value or time.monotonic() > deadline:
-            return value
-        time.sleep(interval)
 
 
 def spin_until(node, predicate, timeout: float = 10.0, executor=None) -> bool:

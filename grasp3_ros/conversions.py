@@ -66,6 +66,7 @@ import numpy as np
 __all__ = [
     'PlanarPolygon',
     'SpatialGrasp',
+    'counted',
     'failed_grasp',
     'plan_options_from_request',
     'grasp_in_space',
@@ -352,18 +353,24 @@ def failed_grasp(header: Any = None) -> Any:
     return g
 
 
-def grasp_summary(request: Any, grasp: Any, grasps: list, result: Any) -> str:
+def counted(n: int, noun: str) -> str:
+    """Write a count with its noun, singular for one: ``1 grasp``, ``3 grasps``, ``0 sets``."""
+    return f'{n} {noun}' if n == 1 else f'{n} {noun}s'
+
+
+def grasp_summary(grasp: Any, grasps: list, result: Any) -> str:
     """Give the one-line message of a ``plan_grasp`` answer: its messages and the core's Plan."""
+    options = result.options
     if grasp.force_closure:
         message = (f'force-closure grasp on edges {list(grasp.edges)}, '
                    f'rho_con {grasp.rho_con:.6f}')
-    elif request.keep_out or request.finger_radius or request.use_center:
+    elif options.keep_out or options.finger_radius or options.center is not None:
         message = ('no force-closure three-finger grasp exists for this polygon '
                    'with these keep-out polygons, finger radius or centre')
     else:
         message = 'no force-closure three-finger grasp exists for this polygon'
-    if request.all_optimal or request.top_k:
-        message += f'; {len(grasps)} grasps listed'
+    if options.all_optimal or options.top:
+        message += f"; {counted(len(grasps), 'grasp')} listed"
         if result.truncated:
-            message += f' (truncated at max_grasps {result.options.max_grasps})'
+            message += f' (truncated at max_grasps {options.max_grasps})'
     return message

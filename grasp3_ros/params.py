@@ -27,21 +27,13 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-The grasp3 node's parameters: declarations with descriptors and ranges, checks.
+The grasp3 node's parameters: declarations with descriptors and ranges, and their checks.
 
-All but ``workers`` may change at run time; a change takes effect on the next plan. Values out
-of their range, of the wrong type, or an unknown algorithm are refused (``ros2 param set`` then
-prints the reason) and the old value stays. At start-up (a params file, ``-p``) such a value
-ends the node with one line, ``grasp3_node: error: parameter planarity_tolerance must be a
-double, got integer 1``, and exit status 2: types are strict, as ``ros2 param set`` is (write
-``1.0`` for a double). The defaults equal ``config/grasp3.yaml``; docs/ros.md has the table.
-``cloud_enabled`` (it switches the cloud path on) is start-up only too, like ``workers``.
-The ``gripper_*`` parameters are the defaults of the ``plan_gripper_grasp`` service (a request
-field left at 0 or empty takes them); they equal :class:`grasp3_core.GripperOptions`'s, and
-each minimum must not exceed its maximum (checked against the other's current value).
-``fingers_*`` and ``fixture_*`` are the defaults of ``plan_fingers`` and ``plan_fixture`` (a
-request field left at 0); the ``fixture_*`` values must also agree with each other as the
-core's :func:`~grasp3_core.fixtures.check_fixture_options` says.
+Every value is checked when it is set: at run time ``ros2 param set`` prints the reason and
+the old value stays; at start-up the node prints one line (``grasp3_node: error: ...``) and
+exits with status 2. Types are strict. ``workers``, ``quick_workers`` and ``cloud_enabled``
+are start-up only; any other change applies from the next plan. The defaults equal
+``config/grasp3.yaml``; docs/ros.md, "Parameters", has the table and the rules that tie values.
 """
 
 from __future__ import annotations
@@ -83,6 +75,9 @@ DEFAULTS: dict[str, Any] = {
     'plan_timeout': 10.0,
     'worker_memory_mb': 2048,
     'max_grasps': DEFAULT_MAX_GRASPS,
+    # The queues (docs/ros.md, "Queues").
+    'queue_limit': 8,
+    'quick_workers': 1,
     # The cloud path (docs/ros.md, "Point clouds").
     'cloud_enabled': False,
     'cloud_plane': [0.0, 0.0, 0.0, 0.0],     # all zero: fit the table in the cloud
@@ -128,6 +123,8 @@ LIMITS: dict[str, tuple[Any, Any]] = {
     'plan_timeout': (0.01, 3600.0),
     'worker_memory_mb': (MIN_WORKER_MEMORY_MB, 1_048_576),
     'max_grasps': (1, 100_000),
+    'queue_limit': (1, 32),
+    'quick_workers': (0, 4),
     'cloud_noise': (0.0, 1.0),
     'cloud_max_points': (100, 1_000_000),
     'cloud_point_limit': (3, MAX_INPUT_POINTS),
@@ -148,11 +145,12 @@ LIMITS: dict[str, tuple[Any, Any]] = {
 }
 
 #: Parameters fixed at start-up (read only).
-READ_ONLY = frozenset({'workers', 'cloud_enabled'})
+READ_ONLY = frozenset({'workers', 'quick_workers', 'cloud_enabled'})
 
 _DESCRIPTIONS = {
-    'algorithm': "solver: 'sweep' (the paper's O(n^2 log n) arrangement sweep) or 'brute' "
-                 '(the O(n^3) reference); both exact',
+    'algorithm': "solver: 'sweep' (the paper's O(n^2 log n) arrangement sweep), 'brute' (the "
+                 "O(n^3) reference) or 'walk' (the sweep's walk in pure Python, the compiled "
+                 "walk's reference); all exact",
     'max_vertices': 'polygons with more points are refused',
     'planarity_tolerance': 'largest distance [m] of a polygon point from the fitted plane',
     'marker_scale': 'arrow shaft diameter [m] of grasp_markers; other sizes follow it',
@@ -164,6 +162,10 @@ _DESCRIPTIONS = {
                          'is answered "ran out of memory"'),
     'max_grasps': 'most grasps one top_k / all_optimal listing returns; a longer one is cut '
                   'and the message says "truncated"',
+    'queue_limit': 'plans of one kind (a service and its action, or a topic) that may wait '
+                   'for a worker; one more is answered "busy: N plans queued" at once',
+    'quick_workers': 'worker processes reserved for quick plans (small three-finger plans), '
+                     'beside workers; 0: none (start-up only)',
     'cloud_enabled': 'subscribe to cloud (sensor_msgs/PointCloud2) and publish outline '
                      '(start-up only)',
     'cloud_plane': 'support plane [a, b, c, d] (a x + b y + c z + d = 0, cloud frame) of clouds '
@@ -222,6 +224,8 @@ class Settings:
     plan_timeout: float
     worker_memory_mb: int
     max_grasps: int
+    queue_limit: int
+    quick_workers: int
     cloud_enabled: bool
     cloud_plane: tuple[float, ...]
     cloud_noise: float

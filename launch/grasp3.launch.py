@@ -39,6 +39,11 @@ The launch arguments:
   rviz           also start rviz2 with share/grasp3/rviz/grasp3.rviz, in the node's namespace,
                  when rviz2 is installed; otherwise say so and go on (default: false)
   rviz_frame     RViz's fixed frame: the polygons' frame (default: part)
+  lifecycle      start the managed node (grasp3_node --lifecycle), unconfigured until a
+                 lifecycle manager or `ros2 lifecycle set` moves it (default: false)
+
+If the node exits with a non-zero status while the launch runs (a bad parameter at start-up:
+its own error line is just above), the launch logs which status and stops with status 1.
 
 Output goes to the screen; it is coloured only when this terminal is a tty (a redirected
 launch log has no ANSI escapes).
@@ -53,8 +58,10 @@ import sys
 
 from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument, LogInfo, OpaqueFunction
+from launch.actions import (DeclareLaunchArgument, LogInfo, OpaqueFunction,
+                            RegisterEventHandler)
 from launch.conditions import IfCondition
+from launch.event_handlers import OnProcessExit
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
 
@@ -74,6 +81,38 @@ def rviz_actions(context, *args, **kwargs):
         arguments=['-d', config, '-f', LaunchConfiguration('rviz_frame')],
         parameters=[{'use_sim_time': LaunchConfiguration('use_sim_time')}],
         output='screen')]
+
+
+def node_exited(event, context):
+    """A node that exits non-zero while the launch runs: one line, and the launch fails."""
+    if event.returncode == 0 or context.is_shutdown:
+        return None
+
+    def fail(context):
+        raise RuntimeError(f'{event.action.name} exited with status {event.returncode} '
+                           '(its error line is above): stopping the launch')
+    return [OpaqueFunction(function=fail)]
+
+
+def node_actions(context, *args, **kwargs):
+    """The grasp3 node (plain, or managed with lifecycle:=true) and its exit watch."""
+    lifecycle = LaunchConfiguration('lifecycle').perform(context).lower() in ('true', '1')
+    node = Node(
+        package='grasp3',
+        executable='grasp3_node',
+        name='grasp3',
+        namespace=LaunchConfiguration('namespace'),
+        parameters=[LaunchConfiguration('params_file'),
+                    {'use_sim_time': LaunchConfiguration('use_sim_time')}],
+        remappings=[('polygon', LaunchConfiguration('polygon_topic')),
+                    ('cloud', LaunchConfiguration('cloud_topic'))],
+        arguments=[*(['--lifecycle'] if lifecycle else []),
+                   '--ros-args', '--log-level', LaunchConfiguration('log_level')],
+        output='screen',
+        # A pty only for a terminal: piped into a file, the log has no colour escapes.
+        emulate_tty=sys.stdout.isatty(),
+    )
+    return [node, RegisterEventHandler(OnProcessExit(target_action=node, on_exit=node_exited))]
 
 
 def generate_launch_description() -> LaunchDescription:
@@ -99,24 +138,15 @@ def generate_launch_description() -> LaunchDescription:
             'use_sim_time', default_value='false',
             description='Use the /clock topic as the time source'),
         DeclareLaunchArgument(
+            'lifecycle', default_value='false',
+            description='Start the managed (lifecycle) node: unconfigured until a lifecycle '
+                        'manager or `ros2 lifecycle set` configures and activates it'),
+        DeclareLaunchArgument(
             'rviz', default_value='false',
             description='Also start rviz2 on the grasp markers (when rviz2 is installed)'),
         DeclareLaunchArgument(
             'rviz_frame', default_value='part',
             description="RViz's fixed frame: the frame of the polygons"),
-        Node(
-            package='grasp3',
-            executable='grasp3_node',
-            name='grasp3',
-            namespace=LaunchConfiguration('namespace'),
-            parameters=[LaunchConfiguration('params_file'),
-                        {'use_sim_time': LaunchConfiguration('use_sim_time')}],
-            remappings=[('polygon', LaunchConfiguration('polygon_topic')),
-                        ('cloud', LaunchConfiguration('cloud_topic'))],
-            arguments=['--ros-args', '--log-level', LaunchConfiguration('log_level')],
-            output='screen',
-            # A pty only for a terminal: piped into a file, the log has no colour escapes.
-            emulate_tty=sys.stdout.isatty(),
-        ),
+        OpaqueFunction(function=node_actions),
         OpaqueFunction(function=rviz_actions, condition=IfCondition(LaunchConfiguration('rviz'))),
     ])

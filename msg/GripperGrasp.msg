@@ -59,12 +59,13 @@ bool certified
 # See certified (dimensionless, like epsilon).
 float64 gap
 
-# Three-jaw only (NaN for a parallel grasp):
+# Three-jaw only (NaN for a parallel grasp; theta_arc always has 2 values, a bounded sequence
+# rather than float64[2] so that it prints as a plain list):
 # Turning the gripper about its pose's z axis by any angle in [theta_arc[0], theta_arc[1]]
 # [rad] (relative to gripper_pose, so theta_arc[0] <= 0 <= theta_arc[1] up to 1e-9, the
 # arc's bisection) keeps a feasible grasp on the same edges (the chuck centre and radius
 # follow).
-float64[2] theta_arc
+float64[<=2] theta_arc
 # Largest offset of the part from the chuck centre, in any in-plane direction, that still
 # lands every tip on its edge within the rules [m].
 float64 center_shift

@@ -27,14 +27,12 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-The node's ``plan_fixture`` service (``grasp3/srv/PlanFixture``): modular fixtures, bounded.
+The ``plan_fixture`` task: modular fixtures (three locator pins and a clamp) on a lattice plate.
 
-The request becomes :class:`grasp3_core.FixtureOptions` (zero fields take the defaults, the
-listing is cut at the node's ``max_grasps``; :func:`prepare`); the search runs in a worker
-through the node's one service path (``Grasp3Node._serve_task``: in flight, bounded by
-``plan_timeout`` and ``worker_memory_mb``, failures answered ``success: false`` with one
-line), and :func:`finish` flattens the answer into the response's parallel arrays (layout in
-the ``.srv``).  docs/ros.md, "Services"; docs/fixtures.md, "ROS".
+The request becomes checked :class:`grasp3_core.FixtureOptions` (zero fields take the node's
+``fixture_*``; :func:`fixture_options_from_request`), :func:`grasp3_core.plan_fixture`
+searches, and :func:`fill_response` flattens the answer into the response's parallel arrays
+(layout in the ``.srv``). docs/ros.md, "Services"; docs/fixtures.md, "ROS".
 """
 
 from __future__ import annotations
@@ -42,14 +40,16 @@ from __future__ import annotations
 from typing import Any
 
 from geometry_msgs.msg import Point, Pose2D, Vector3
+from grasp3.action import PlanFixture as PlanFixtureAction
 from grasp3.srv import PlanFixture
 from grasp3_core import FixtureOptions, FixturePlan, plan_fixture
 from grasp3_core.fixtures import check_fixture_options
+from grasp3_ros.conversions import counted
 from grasp3_ros.markers import fixture_markers
+from grasp3_ros.tasks.protocol import Answer, Inputs, Job, plane_of_request, PlanTask
 import numpy as np
 
-__all__ = ['failed', 'fill_response', 'finish', 'fixture_options_from_request',
-           'in_plane_points', 'markers', 'prepare']
+__all__ = ['FixtureTask', 'fill_response', 'fixture_options_from_request', 'in_plane_points']
 
 
 def fixture_options_from_request(request: PlanFixture.Request, settings: Any) -> FixtureOptions:
@@ -116,29 +116,32 @@ def _summary(plan: FixturePlan) -> str:
     state = '' if plan.complete else ' (search incomplete: work limit or degenerate poses)'
     if not plan.feasible:
         return 'no fixture: no three locators and clamp hold this part on this plate' + state
-    message = (f'{plan.count} fixtures, best epsilon {plan.fixtures[0].epsilon:.6f}; '
-               f'{len(plan.fixtures)} listed' + state)
+    message = (f"{counted(plan.count, 'fixture')}, best epsilon "
+               f'{plan.fixtures[0].epsilon:.6f}; {len(plan.fixtures)} listed' + state)
     if plan.truncated:
         message += f' (truncated at max_grasps {plan.options.max_grasps})'
     return message
 
 
-def prepare(request: PlanFixture.Request, plane: Any, settings: Any):
-    """Give the worker's task: ``(plan_fixture, (in-plane points, options), None)``."""
-    options = fixture_options_from_request(request, settings)
-    return plan_fixture, (in_plane_points(plane), options), None
+class FixtureTask(PlanTask):
+    """:func:`grasp3_core.plan_fixture` of the request's polygon on the request's plate."""
 
+    name = 'plan_fixture'
+    service = PlanFixture
+    action = PlanFixtureAction
 
-def finish(plan: FixturePlan, context: Any, response: PlanFixture.Response, header: Any) -> str:
-    """Fill the response of a finished search; give its one-line message."""
-    fill_response(response, plan)
-    return _summary(plan)
+    def prepare(self, request: Any, inputs: Inputs) -> Job:
+        polygon, plane = plane_of_request(request, inputs)
+        options = fixture_options_from_request(request, inputs.settings)
+        return Job(polygon.header, plan_fixture, (in_plane_points(plane), options),
+                   inputs.settings)
 
+    def finish(self, value: FixturePlan, job: Job, response: Any) -> Answer:
+        fill_response(response, value)
+        return Answer(_summary(value), certified=bool(value.complete))
 
-def failed(response: PlanFixture.Response, header: Any) -> None:
-    """Make ``response`` the answer of a failure (its defaults: nothing listed)."""
-
-
-def markers(plan: FixturePlan, context: Any, header: Any, scale: float) -> Any:
-    """Give the search's ``grasp_markers`` array (:func:`grasp3_ros.markers.fixture_markers`)."""
-    return fixture_markers(plan, header, scale=scale)
+    def messages(self, value: FixturePlan, job: Job, *, markers: bool) -> dict[str, Any]:
+        if not markers:
+            return {}
+        return {'grasp_markers': fixture_markers(value, job.header,
+                                                 scale=job.settings.marker_scale)}

@@ -27,29 +27,30 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-The ``plan_fingers`` service (``grasp3/srv/PlanFingers``): conversions and one bounded plan.
+The ``plan_fingers`` task: m = 4..6 frictionless fingers on candidate points (paper VI.D).
 
 The request's polygon, candidates and keep-out polygons are mapped into the polygon's plane
-(:mod:`grasp3_ros.conversions`; :func:`prepare`), :func:`grasp3_core.plan_fingers` runs in a
-worker through the node's one service path (``Grasp3Node._serve_task``: in flight, bounded by
-``plan_timeout`` and ``worker_memory_mb``, failures answered), and :func:`finish` maps the plan
-back: contact poses with x along the push direction and z along the plane normal, in the
-input frame.  docs/ros.md, "Services".
+(:func:`fingers_options_from_request`), :func:`grasp3_core.plan_fingers` runs on it, and
+:func:`fill_response` maps the plan back: contact poses with x along the push direction and z
+along the plane normal, in the input frame. docs/ros.md, "Services"; docs/fingers.md.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
+from grasp3.action import PlanFingers as PlanFingersAction
+from grasp3.srv import PlanFingers
 from grasp3_core import FingerOptions, FingerPlan, plan_fingers
 from grasp3_core.errors import InvalidCandidateError
 from grasp3_core.polygon import PlanarPolygon
-from grasp3_ros.conversions import keep_out_in_plane, points_in_plane, pose_from_contact
+from grasp3_ros.conversions import (counted, keep_out_in_plane, points_in_plane,
+                                    pose_from_contact)
 from grasp3_ros.markers import finger_markers
+from grasp3_ros.tasks.protocol import Answer, Inputs, Job, plane_of_request, PlanTask
 import numpy as np
 
-__all__ = ['failed', 'fill_response', 'fingers_options_from_request', 'finish', 'markers',
-           'prepare', 'snap_to_edges']
+__all__ = ['FingersTask', 'fill_response', 'fingers_options_from_request', 'snap_to_edges']
 
 
 def snap_to_edges(xy: np.ndarray, edges: list[int], polygon_xy: np.ndarray,
@@ -148,36 +149,42 @@ def fill_response(response: Any, plan: FingerPlan, plane: PlanarPolygon) -> Any:
                         f'epsilon {g.epsilon:.6f}'
                         + ('' if plan.certified else f' (not certified, gap {plan.gap:.3g})'))
     if plan.options.top:
-        response.message += f'; {len(listed)} sets listed'
+        response.message += f"; {counted(len(listed), 'set')} listed"
         if plan.truncated:
             response.message += f' (truncated at max_grasps {plan.options.max_grasps})'
     return response
 
 
-def prepare(request: Any, plane: PlanarPolygon, settings: Any):
-    """
-    Give the worker's task of a request: ``(plan_fingers, (plane.xy, options), plane)``.
+class FingersTask(PlanTask):
+    """:func:`grasp3_core.plan_fingers` of the request's polygon and candidates."""
 
-    ``m`` 0 takes the node's ``fingers_m``; ``spacing`` 0 with no explicit candidates takes
-    ``fingers_spacing`` (whose default 0 leaves the request refused: it names neither).
-    """
-    options = fingers_options_from_request(
-        request, plane, tolerance=settings.planarity_tolerance,
-        max_vertices=settings.max_vertices, max_grasps=settings.max_grasps,
-        m=settings.fingers_m, default_spacing=settings.fingers_spacing)
-    return plan_fingers, (plane.xy, options), plane
+    name = 'plan_fingers'
+    service = PlanFingers
+    action = PlanFingersAction
 
+    def prepare(self, request: Any, inputs: Inputs) -> Job:
+        """
+        Make the job; a request's zeros take the node's ``fingers_*``.
 
-def finish(plan: FingerPlan, plane: PlanarPolygon, response: Any, header: Any) -> str:
-    """Fill the response of a finished plan; give its one-line message."""
-    return fill_response(response, plan, plane).message
+        ``m`` 0 is ``fingers_m``; ``spacing`` 0 without candidates is ``fingers_spacing``, whose
+        default 0 leaves such a request refused: it names neither.
+        """
+        polygon, plane = plane_of_request(request, inputs)
+        s = inputs.settings
+        options = fingers_options_from_request(
+            request, plane, tolerance=s.planarity_tolerance, max_vertices=s.max_vertices,
+            max_grasps=s.max_grasps, m=s.fingers_m, default_spacing=s.fingers_spacing)
+        return Job(polygon.header, plan_fingers, (plane.xy, options), s, context=plane)
 
+    def finish(self, value: FingerPlan, job: Job, response: Any) -> Answer:
+        fill_response(response, value, job.context)
+        return Answer(response.message, certified=bool(value.certified), gap=float(value.gap))
 
-def failed(response: Any, header: Any) -> None:
-    """Make ``response`` the answer of a failure: nothing computed (``epsilon`` NaN)."""
-    response.epsilon = float('nan')
+    def failed(self, response: Any, header: Any) -> None:
+        response.epsilon = float('nan')
 
-
-def markers(plan: FingerPlan, plane: PlanarPolygon, header: Any, scale: float) -> Any:
-    """Give the plan's ``grasp_markers`` array (:func:`grasp3_ros.markers.finger_markers`)."""
-    return finger_markers(plan, plane, header, scale=scale)
+    def messages(self, value: FingerPlan, job: Job, *, markers: bool) -> dict[str, Any]:
+        if not markers:
+            return {}
+        return {'grasp_markers': finger_markers(value, job.context, job.header,
+                                                scale=job.settings.marker_scale)}

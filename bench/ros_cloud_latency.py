@@ -65,7 +65,7 @@ from grasp3.msg import Grasp  # noqa: E402
 from grasp3_core import PlanOptions  # noqa: E402
 from grasp3_core.runner.tasks import plan_points  # noqa: E402
 from grasp3_ros.cloud import read_xyz  # noqa: E402
-from grasp3_ros.node import LATCHED_QOS  # noqa: E402
+from grasp3_ros.qos import LATCHED_QOS  # noqa: E402
 import rclpy  # noqa: E402
 from rclpy.signals import SignalHandlerOptions  # noqa: E402
 from sensor_msgs.msg import PointCloud2  # noqa: E402

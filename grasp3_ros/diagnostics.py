@@ -111,14 +111,13 @@ def _workers(prefix: str, state: RunnerState) -> DiagnosticStatus:
                     'quick_workers': state.quick_workers})
 
 
-def _queues(prefix: str, state: RunnerState, queue_limit: int,
-            held: dict[str, int]) -> DiagnosticStatus:
-    full = sorted(k for k, n in held.items() if n >= queue_limit)
+def _queues(prefix: str, state: RunnerState, queue_limit: int) -> DiagnosticStatus:
+    full = sorted(k for k, n in state.queued.items() if n >= queue_limit)
     values: dict[str, object] = {'queue_limit': queue_limit}
-    for kind in sorted(set(held) | set(state.queued) | set(state.running)):
-        values[f'{kind} queued'] = held.get(kind, 0)
+    for kind in sorted(set(state.queued) | set(state.running)):
+        values[f'{kind} queued'] = state.queued.get(kind, 0)
         values[f'{kind} running'] = state.running.get(kind, 0)
-    waiting, running = sum(held.values()), sum(state.running.values())
+    waiting, running = sum(state.queued.values()), sum(state.running.values())
     message = f'{waiting} queued, {running} running'
     if full:
         message += '; full (the next is answered busy): ' + ', '.join(full)
@@ -146,7 +145,7 @@ def _plans(prefix: str, stats: PlanStats) -> DiagnosticStatus:
 
 
 def diagnostics_of(prefix: str, state: RunnerState, stats: PlanStats, *, queue_limit: int,
-                   held: dict[str, int], stamp) -> DiagnosticArray:
+                   stamp) -> DiagnosticArray:
     """
     Make the node's ``DiagnosticArray``: its ``workers``, ``queues`` and ``plans`` statuses.
 
@@ -155,20 +154,17 @@ def diagnostics_of(prefix: str, state: RunnerState, stats: PlanStats, *, queue_l
     prefix : str
         The statuses' name prefix: the node's fully qualified name (``/grasp3: workers``).
     state : RunnerState
-        The runner's slots, live workers and running tasks.
+        The runner's slots, live workers, and its tasks waiting and running by kind.
     stats : PlanStats
         The last minute's results.
     queue_limit : int
         The parameter: a kind with that many plans waiting is full.
-    held : dict of str to int
-        Plans waiting by kind, as the node counts them against ``queue_limit`` (being
-        prepared or waiting for a worker).
     stamp : builtin_interfaces.msg.Time
         The header stamp.
 
     """
     array = DiagnosticArray()
     array.header.stamp = stamp
-    array.status = [_workers(prefix, state), _queues(prefix, state, queue_limit, held),
+    array.status = [_workers(prefix, state), _queues(prefix, state, queue_limit),
                     _plans(prefix, stats)]
     return array

@@ -186,6 +186,8 @@ class Grasp3Wiring:
     # -- stopping
     def stop_planning(self: Any) -> None:
         """Answer everything in flight with ``node shutting down``; kill the workers."""
+        if getattr(self, '_diagnostics_timer', None) is not None:
+            self._diagnostics_timer.cancel()
         if self.server is not None:
             self.server.close(SHUTDOWN_MESSAGE, stop_workers=True)
         if self._topics is not None:
@@ -219,8 +221,7 @@ class Grasp3Wiring:
             return
         array = diagnostics_of(
             self.get_fully_qualified_name(), server.runner.state(), server.stats,
-            queue_limit=settings_of(self).queue_limit, held=server.waiting(),
-            stamp=self.get_clock().now().to_msg())
+            queue_limit=settings_of(self).queue_limit, stamp=self.get_clock().now().to_msg())
         self._publish({'/diagnostics': array})
 
     def _log_ready(self: Any) -> None:

@@ -96,9 +96,6 @@ class _Ticket:
         self.kind = kind
         self.run: Task[Any] | None = None
 
-    def waiting(self) -> bool:
-        return self.run is None or self.run.phase == 'queued'
-
 
 class _Inputs:
     """What a task's ``prepare`` asks of the node: settings, and the latest polygon."""
@@ -141,7 +138,7 @@ class Server:
     # -- the node's state
     @property
     def closing(self) -> str | None:
-        """The message every request is answered with now (shutting down, deactivating)."""
+        """Give the message every request is answered with now (shutting down, deactivating)."""
         return self._closing
 
     def note_polygon(self, polygon: PolygonStamped) -> None:
@@ -162,16 +159,6 @@ class Server:
         """Count the requests and goals held now (being prepared, waiting or running)."""
         with self._lock:
             return len(self._held)
-
-    def waiting(self) -> dict[str, int]:
-        """Count the held requests not yet running, by kind."""
-        with self._lock:
-            tickets = list(self._held)
-        counts: dict[str, int] = {}
-        for t in tickets:
-            if t.waiting():
-                counts[t.kind] = counts.get(t.kind, 0) + 1
-        return counts
 
     def close(self, message: str, *, stop_workers: bool) -> None:
         """
@@ -209,9 +196,8 @@ class Server:
         ticket = None
         try:
             task.failed(response, task.header_of(request))
-            settings = settings_of(self._node)
-            ticket = self._admit(kind, settings)
-            job = task.prepare(request, _Inputs(self, settings, topic))
+            ticket = self._admit(kind)
+            job = task.prepare(request, _Inputs(self, settings_of(self._node), topic))
             task.failed(response, job.header)
             answer = self._run(task, kind, job, request, response, ticket, goal)
             response.message, response.success = answer.message, True
@@ -232,32 +218,36 @@ class Server:
                     self._held.remove(ticket)
         return response
 
-    def _admit(self, kind: str, settings: Settings) -> _Ticket:
-        """Hold a request of ``kind``; or refuse it: closing, its queue full, the node full."""
+    def _admit(self, kind: str) -> _Ticket:
+        """Hold a request of ``kind``; or refuse it: the node closes, or holds all it can."""
         with self._lock:
             if self._closing is not None:
                 raise Refused(self._closing)
-            waiting = [t for t in self._held if t.waiting()]
-            mine = sum(1 for t in waiting if t.kind == kind)
-            if mine >= settings.queue_limit:
-                raise Busy(f'busy: {mine} plans queued for {kind} (queue_limit '
-                           f'{settings.queue_limit}); try again later')
             if len(self._held) >= MAX_HELD:
-                raise Busy(f'busy: {len(waiting)} plans queued (the node holds at most '
-                           f'{MAX_HELD} plans at once); try again later')
+                raise Busy(f'busy: {self.runner.queued()} plans queued (the node holds at most '
+                           f'{MAX_HELD} requests at once); try again later')
             ticket = _Ticket(kind)
             self._held.append(ticket)
             return ticket
+
+    def _submit(self, kind: str, job: Job) -> Task[Any]:
+        """Queue ``job`` in the runner; or refuse it: its kind's queue is full."""
+        s = job.settings
+        with self._lock:
+            queued = self.runner.waiting(kind)
+            if queued >= s.queue_limit:
+                raise Busy(f'busy: {queued} plans queued for {kind} (queue_limit '
+                           f'{s.queue_limit}); try again later')
+            return self.runner.submit(job.fn, *job.args, timeout=s.plan_timeout,
+                                      memory_mb=s.worker_memory_mb, kind=kind,
+                                      quick=QUICK_TIME if job.quick else None,
+                                      report='report' if job.report else None)
 
     def _run(self, task: PlanTask, kind: str, job: Job, request: Any, response: Any,
              ticket: _Ticket, goal: GoalHooks | None) -> Answer:
         """Run ``job`` in a worker and answer from its outcome (raise :class:`_Failed`)."""
         s = job.settings
-        run = self.runner.submit(job.fn, *job.args, timeout=s.plan_timeout,
-                                 memory_mb=s.worker_memory_mb, kind=kind,
-                                 quick=QUICK_TIME if job.quick else None,
-                                 report='report' if job.report else None)
-        ticket.run = run
+        run = ticket.run = self._submit(kind, job)
         if goal is not None:
             goal.accepted(run)
             goal.feedback(self._feedback(task, kind, job, run, goal.accepted_at))

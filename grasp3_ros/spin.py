@@ -121,9 +121,14 @@ def _shutdown_executor(executor: MultiThreadedExecutor) -> None:
 
     Up to rclpy 7.1.6 (Jazzy), ``MultiThreadedExecutor.shutdown`` leaves its thread pool
     running (ros2/rclpy#893, fixed by #1309/#1670), and the interpreter's exit may then wait
-    for an idle thread forever. Closing the pool lets idle threads go.
+    for an idle thread forever. Closing the pool lets idle threads go; the callbacks it then
+    never runs (a timer's last tick) are cancelled, so that their coroutines are closed, not
+    left for the interpreter to warn about ("coroutine ... was never awaited").
     """
     executor.shutdown(timeout_sec=0)
     pool = getattr(executor, '_executor', None)
     if pool is not None:
         pool.shutdown(wait=False, cancel_futures=True)
+    for task, _, _ in list(getattr(executor, '_tasks', [])):
+        if not task.done() and not task.executing():
+            task.cancel()

@@ -84,7 +84,7 @@ def rviz_actions(context, *args, **kwargs):
 
 
 def node_exited(event, context):
-    """A node that exits non-zero while the launch runs: one line, and the launch fails."""
+    """Fail the launch, with one line, when the node exits non-zero while the launch runs."""
     if event.returncode == 0 or context.is_shutdown:
         return None
 
@@ -95,7 +95,7 @@ def node_exited(event, context):
 
 
 def node_actions(context, *args, **kwargs):
-    """The grasp3 node (plain, or managed with lifecycle:=true) and its exit watch."""
+    """Give the grasp3 node (plain, or managed with lifecycle:=true) and its exit watch."""
     lifecycle = LaunchConfiguration('lifecycle').perform(context).lower() in ('true', '1')
     node = Node(
         package='grasp3',

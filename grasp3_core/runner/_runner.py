@@ -530,6 +530,17 @@ class Runner:
                 return len(self._lanes)
             return self._lanes.counts().get(kind, 0)
 
+    def waiting(self, kind: str) -> int:
+        """
+        Count the tasks of ``kind`` that wait for a worker beyond the idle fair slots.
+
+        A task just queued while a fair slot is idle runs at once: it does not wait. With
+        several kinds queued this is a lower bound of what will wait.
+        """
+        with self._cond:
+            busy = sum(1 for t in self._running if t._slot is not None and not t._slot.quick)
+            return max(0, self._lanes.counts().get(kind, 0) - (self.workers - busy))
+
     def state(self) -> RunnerState:
         """Return a snapshot: slots, live workers, tasks waiting and running by kind."""
         with self._cond:

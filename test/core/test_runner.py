@@ -386,6 +386,7 @@ def test_quick_workers_must_be_a_whole_number(bad, name):
 
 
 class _Waiting:
+
     def __init__(self, kind, lane):
         self.kind, self.lane = kind, lane
 
@@ -413,3 +414,17 @@ def test_a_waiting_tasks_position_is_the_number_of_its_lane_taken_before_it(ops)
         assert [positions[id(t)] for t in order] == list(range(n))
         assert all(t.lane == lane for t in order)
     assert len(lanes) == 0 and lanes.take(quick_slot=False) is None
+
+
+def test_tasks_queued_while_a_fair_slot_is_idle_are_not_counted_as_waiting():
+    with Runner(2) as r:
+        first = r.submit(time.sleep, HANG, kind='a')
+        assert wait_for(lambda: first.phase == 'running')
+        assert r.waiting('a') == 0
+        second, third = (r.submit(time.sleep, HANG, kind='a') for _ in range(2))
+        # one slot is idle or has just taken one of them: one at most waits for a worker
+        assert r.waiting('a') <= 1
+        assert wait_for(lambda: (second.phase, third.phase).count('running') == 1)
+        assert r.waiting('a') == 1 and r.waiting('b') == 0
+        for task in (first, second, third):
+            task.cancel()

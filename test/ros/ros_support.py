@@ -128,6 +128,11 @@ def ros2_environment() -> dict[str, str]:
 
 
 #: Every node process the tests started, in order (see :func:`reap`).
+#: The feedback of every grasp3 action: one shape (docs/ros.md, "Feedback").
+FEEDBACK_FIELDS = {'phase': 'string', 'elapsed': 'double', 'waited': 'double',
+                   'time_left': 'double', 'queue_position': 'uint32', 'queue_length': 'uint32',
+                   'progress': 'double', 'best': 'double', 'gap': 'double'}
+
 STARTED: list['NodeProcess'] = []
 
 
@@ -258,7 +263,7 @@ def published_markers(node, topic: str, send, ns: str, timeout: float = 15.0):
     Returns ``(response, markers)``: ``send()``'s result and the markers of the last
     MarkerArray received (empty if none with ``ns`` came within ``timeout``).
     """
-    from grasp3_ros.node import LATCHED_QOS
+    from grasp3_ros.qos import LATCHED_QOS
     from visualization_msgs.msg import MarkerArray
     got: list = []
     sub = node.create_subscription(MarkerArray, topic, got.append, LATCHED_QOS)

@@ -41,7 +41,7 @@ from grasp3_core import DEFAULT_PART
 from plans_support import request_of, star
 import pytest
 import ros_support
-from ros_support import call, plan_client, set_parameter, spin_until
+from ros_support import call, FEEDBACK_FIELDS, HANG, plan_client, set_parameter, spin_until
 
 ros_support.require_ros()
 
@@ -50,14 +50,12 @@ from grasp3.action import PlanGrasp as PlanGraspAction  # noqa: E402
 from grasp3.srv import PlanGrasp  # noqa: E402
 from rclpy.action import ActionClient  # noqa: E402
 
-HANG = 60.0
-
-
 def test_goal_and_result_are_the_service_request_and_response():
     assert (PlanGraspAction.Goal.get_fields_and_field_types()
             == PlanGrasp.Request.get_fields_and_field_types())
     assert (PlanGraspAction.Result.get_fields_and_field_types()
             == PlanGrasp.Response.get_fields_and_field_types())
+    assert PlanGraspAction.Feedback.get_fields_and_field_types() == FEEDBACK_FIELDS
 
 
 @pytest.fixture(scope='module')
@@ -102,11 +100,13 @@ def test_feedback_while_planning_and_cancel_stops_the_plan(  # noqa: F811
         handle = send(client_node, actions,
                       PlanGraspAction.Goal(polygon=request_of(star(600)).polygon),
                       feedback=lambda m: feedback.append(m.feedback))
-        assert spin_until(client_node, lambda: any(f.phase == 'planning' for f in feedback),
+        assert spin_until(client_node, lambda: any(f.phase == 'running' for f in feedback),
                           timeout=HANG)
-        planning = [f for f in feedback if f.phase == 'planning'][-1]
-        assert math.isnan(planning.progress)
-        assert planning.elapsed > 0 and 0 < planning.time_left <= 10.0
+        running = [f for f in feedback if f.phase == 'running'][-1]
+        assert math.isnan(running.progress)            # brute reports no progress
+        assert math.isnan(running.best) and math.isnan(running.gap)
+        assert running.elapsed > 0 and 0 < running.time_left <= 10.0
+        assert running.queue_position == 0 and running.waited <= running.elapsed
         elapsed = [f.elapsed for f in feedback]
         assert elapsed == sorted(elapsed)
         worker = [int(line.split()[0]) for line in os.popen(

@@ -40,14 +40,12 @@ from grasp3_core import DEFAULT_PART
 from plans_support import request_of, star
 import pytest
 import ros_support
-from ros_support import call, NodeProcess, plan, plan_client, set_parameter, spin_until
+from ros_support import call, HANG, NodeProcess, plan, plan_client, set_parameter, spin_until
 
 ros_support.require_ros()
 
 from grasp3_ros.params import LIMITS, MIN_WORKER_MEMORY_MB  # noqa: E402, I100
 
-#: Ceiling for an answer that must come (a hang, not a speed claim).
-HANG = 60.0
 
 
 def friction_fields(g):
@@ -171,7 +169,7 @@ def test_the_node_and_its_workers_are_separate_processes(node):
     out = subprocess.run(['ps', '-ww', '-o', 'pid=,pgid=,args=', '--ppid', str(node.process.pid)],
                          capture_output=True, text=True, check=True).stdout
     workers = [line for line in out.splitlines() if 'grasp3_core.runner._worker' in line]
-    assert len(workers) == 2, out
+    assert len(workers) == 3, out          # 2 workers and 1 quick worker
     for line in workers:
         pid, pgid = line.split()[:2]
         assert pid == pgid      # a process group of its own: a terminal's Ctrl-C misses it

@@ -43,7 +43,7 @@ from grasp3.msg import Grasp
 from grasp3_core import extract_outline, plan, PlanOptions
 from grasp3_ros.cloud import read_xyz
 from grasp3_ros.conversions import points_from_msg
-from grasp3_ros.node import LATCHED_QOS
+from grasp3_ros.qos import LATCHED_QOS
 import numpy as np
 import pytest
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy

@@ -40,17 +40,15 @@ import re
 from grasp3_core import DEFAULT_PART
 import pytest
 import ros_support
-from ros_support import NodeProcess, REPO, spin_until
+from ros_support import HANG, NodeProcess, REPO, spin_until
 
 ros_support.require_ros()
 
 from geometry_msgs.msg import PolygonStamped  # noqa: E402, I100
 from grasp3.msg import Grasp  # noqa: E402
 from grasp3_ros.conversions import polygon_msg_from_points  # noqa: E402
-from grasp3_ros.node import LATCHED_QOS  # noqa: E402
-from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
-
-HANG = 30.0
+from grasp3_ros.qos import LATCHED_QOS  # noqa: E402
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
 
 
 def published_reaches_the_node(node, grasp3, reliability, frame_id) -> bool:  # noqa: F811
@@ -118,8 +116,44 @@ def test_polygon_qos_is_overridable_by_parameters(client_node):  # noqa: F811
         assert node.stop() == 0, node.stderr
 
 
-@pytest.mark.parametrize('path', ['msg/Grasp.msg', 'srv/PlanGrasp.srv',
-                                  'action/PlanGrasp.action'])
+def publisher_qos(node, topic, namespace):  # noqa: F811
+    """Give the QoS of the publisher on ``topic`` of the node in ``namespace``."""
+    def mine():
+        return [i for i in node.get_publishers_info_by_topic(topic)
+                if i.node_namespace == namespace]
+    assert spin_until(node, mine, timeout=HANG), topic
+    return mine()[0].qos_profile
+
+
+def test_every_publisher_takes_qos_overrides(client_node):  # noqa: F811
+    from rcl_interfaces.srv import GetParameters
+    node = NodeProcess()
+    node.stop(timeout=15)
+    ns = node.namespace
+    topics = [f'{ns}/grasp', f'{ns}/grasp_markers', f'{ns}/outline', '/diagnostics']
+    args = ['-p', 'cloud_enabled:=true']
+    for topic in topics:
+        args += ['-p', f'qos_overrides.{topic}.publisher.reliability:=best_effort',
+                 '-p', f'qos_overrides.{topic}.publisher.depth:=3']
+    node = NodeProcess(*args, namespace=ns)
+    try:
+        for topic in topics:        # what discovery shows: the reliability (not the depth)
+            assert publisher_qos(client_node, topic, ns).reliability == \
+                ReliabilityPolicy.BEST_EFFORT, topic
+        assert publisher_qos(client_node, f'{ns}/grasp', ns).durability == \
+            DurabilityPolicy.TRANSIENT_LOCAL                              # the default kept
+        names = [f'qos_overrides.{t}.publisher.depth' for t in topics]
+        client = client_node.create_client(GetParameters, node.name('grasp3/get_parameters'))
+        values = ros_support.call(client_node, client, GetParameters.Request(names=names))
+        client_node.destroy_client(client)
+        assert [v.integer_value for v in values.values] == [3] * len(topics)
+    finally:
+        assert node.stop() == 0, node.stderr
+    assert 'unknown parameters' not in node.stderr, node.stderr
+
+
+@pytest.mark.parametrize('path', sorted(str(p.relative_to(REPO)) for folder in (
+    'msg', 'srv', 'action') for p in (REPO / folder).iterdir()))
 def test_interface_comments_stand_above_their_fields(path):
     # `ros2 interface show` attaches a trailing comment's continuation lines to the next
     # field: comments go on lines of their own.

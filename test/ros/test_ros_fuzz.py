@@ -53,17 +53,15 @@ from grasp3.srv import PlanGrasp
 from grasp3_core import DEFAULT_PART, Grasp3Error, plan, solve
 from grasp3_ros.conversions import (plan_options_from_request, planar_polygon_from_msg,
                                     polygon_msg_from_points)
-from grasp3_ros.node import LATCHED_QOS
+from grasp3_ros.qos import LATCHED_QOS
 from hypothesis import given, HealthCheck, settings
 from hypothesis import strategies as st
 import numpy as np
 import pytest
-from ros_support import plan as call_plan, plan_client, spin_until
+from ros_support import HANG, plan as call_plan, plan_client, spin_until
 
 #: The node's defaults (config-free NodeProcess): the oracle plans with the same.
 MAX_VERTICES, TOLERANCE, MAX_GRASPS = 1000, 0.001, 1000
-#: Ceiling on one batch's answers: catches a hang, never a performance claim.
-HANG = 60.0
 BATCH = 5
 F32_MAX = float(np.finfo(np.float32).max)
 SPECIAL = [math.nan, math.inf, -math.inf, F32_MAX, -F32_MAX, 1.4e-45, -1e-40,

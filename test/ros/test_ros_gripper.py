@@ -46,7 +46,7 @@ from grasp3_ros.gripper_conversions import gripper_in_space
 from grasp3_ros.markers import gripper_markers, GRIPPER_NAMESPACES
 import numpy as np
 import pytest
-from ros_support import (call, matrix_of_quaternion, NodeProcess, published_markers,
+from ros_support import (call, HANG, matrix_of_quaternion, NodeProcess, published_markers,
                          require_ros2_tools, ros2_environment, set_parameter, spin_until)
 from visualization_msgs.msg import Marker
 
@@ -55,8 +55,6 @@ PENT = [[0.0, 0.0], [0.05, 0.004], [0.06, 0.04], [0.025, 0.06], [-0.01, 0.035]]
 #: A quadrilateral whose parallel-jaw search takes seconds (1.7e6 evaluations, docs/ros.md):
 #: what the timeout and the signal tests stop.
 SLOW = [[0.0, 0.0], [0.04, 0.0], [0.04, 0.03], [0.01, 0.05]]
-#: Ceiling for an answer that must come (a hang, not a speed claim).
-HANG = 60.0
 #: What the request fields mean when left at zero: the node's defaults (config/grasp3.yaml).
 DEFAULT_OPTIONS = GripperOptions()
 
@@ -154,6 +152,8 @@ def test_a_request_equals_plan_gripper_run_directly(client_node, client, fields,
     assert response.grasp.gripper_pose.position.z == 0.25
     assert response.message.startswith(f'{options.hand} grasp on edges {list(direct.best.edges)}')
     assert response.grasps == [] and not response.truncated
+    # what `ros2 service call` prints (the message's repr): plain lists, no numpy reprs
+    assert 'array(' not in repr(response) and 'theta_arc=[' in repr(response)
 
 
 def tilt():
@@ -288,7 +288,7 @@ def test_top_k_lists_the_core_grasps_and_max_grasps_truncates(client_node, clien
     finally:
         assert set_parameter(client_node, grasp3_node, 'max_grasps', 1000).successful
     assert cut.success and cut.truncated and len(cut.grasps) == 1
-    assert cut.message.endswith('; 1 grasps listed (truncated at max_grasps 1)')
+    assert cut.message.endswith('; 1 grasp listed (truncated at max_grasps 1)')   # singular
     assert list(cut.grasps[0].edges) == list(direct.grasps[0].edges)
 
 
@@ -461,7 +461,7 @@ def test_the_new_interfaces_have_the_documented_fields():
         'contacts': 'sequence<geometry_msgs/Pose>', 'edges': 'sequence<uint32>',
         'epsilon': 'double', 'mu': 'double', 'margins': 'sequence<double>',
         'intervals': 'sequence<geometry_msgs/Point>', 'robustness': 'double',
-        'certified': 'boolean', 'gap': 'double', 'theta_arc': 'double[2]',
+        'certified': 'boolean', 'gap': 'double', 'theta_arc': 'sequence<double, 2>',
         'center_shift': 'double', 'rho_con': 'double'}
     assert PlanGripperGrasp.Request.get_fields_and_field_types() == {
         'polygon': 'geometry_msgs/PolygonStamped', 'hand': 'string', 'mu': 'double',
@@ -483,4 +483,4 @@ def test_ros2_interface_show_prints_the_gripper_service():
     assert 'geometry_msgs/PolygonStamped polygon' in req and 'string hand' in req
     assert 'float64 max_opening' in req and 'uint32 top_k' in req
     assert 'bool truncated' in res and 'GripperGrasp[] grasps' in res
-    assert 'uint8 HAND_THREE_JAW=1' in res and 'float64[2] theta_arc' in res
+    assert 'uint8 HAND_THREE_JAW=1' in res and 'float64[<=2] theta_arc' in res

@@ -137,4 +137,4 @@ def test_launch_description_builds(ament_index):
     description = module.generate_launch_description()
     declared = {a.name for a in description.get_launch_arguments()}
     assert declared == {'namespace', 'params_file', 'polygon_topic', 'cloud_topic', 'log_level',
-                        'use_sim_time', 'rviz', 'rviz_frame'}
+                        'use_sim_time', 'lifecycle', 'rviz', 'rviz_frame'}

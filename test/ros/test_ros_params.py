@@ -36,7 +36,7 @@ next plan; the params file (config/grasp3.yaml) is what the node starts with.
 from geometry_msgs.msg import PolygonStamped
 from grasp3_core import DEFAULT_PART
 from grasp3_ros.conversions import polygon_msg_from_points
-from grasp3_ros.node import LATCHED_QOS
+from grasp3_ros.qos import LATCHED_QOS
 import numpy as np
 import pytest
 from ros_support import node_executable, NodeProcess, plan, plan_client, set_parameter, spin_until

@@ -43,7 +43,7 @@ from plans_support import request_of, star
 from processes import gone
 import pytest
 import ros_support
-from ros_support import NodeProcess, plan_client, serving, spin_until
+from ros_support import HANG, NodeProcess, plan_client, serving, spin_until
 
 ros_support.require_ros()
 
@@ -66,29 +66,33 @@ def test_a_signal_mid_plan_answers_every_request_and_goal(client_node, sig):  # 
     client = plan_client(client_node, node)
     assert serving(client_node, client)                           # up and serving
     workers = _worker_pids(node)
-    assert len(workers) == 1
-    running = client.call_async(request_of(star(600)))
-    queued = client.call_async(request_of(star(600, 2)))
+    assert len(workers) == 2                                      # 1 worker and 1 quick one
     actions = ActionClient(client_node, PlanGraspAction, node.name('plan_grasp'))
-    assert actions.wait_for_server(timeout_sec=20)
+    assert actions.wait_for_server(timeout_sec=HANG)
+    feedback: list = []
     goal = actions.send_goal_async(PlanGraspAction.Goal(
-        polygon=request_of(star(600, 3)).polygon))
-    assert spin_until(client_node, goal.done, timeout=20) and goal.result().accepted
+        polygon=request_of(star(600, 3)).polygon), feedback_callback=feedback.append)
+    assert spin_until(client_node, goal.done, timeout=HANG) and goal.result().accepted
     result = goal.result().get_result_async()
-    spin_until(client_node, lambda: False, timeout=0.5)           # the plans are under way
-    assert not running.done() and not queued.done() and not result.done()
+    assert spin_until(client_node, lambda: any(f.feedback.phase == 'running'
+                                               for f in feedback), timeout=HANG)
+    queued = [client.call_async(request_of(star(600, seed))) for seed in (1, 2)]
+    # both wait behind the goal's plan (the fair lane's one worker): their feedback-free wait
+    assert node.wait_busy(0.2)
+    assert not result.done() and not any(f.done() for f in queued)
     node.process.send_signal(sig)
     signalled = time.monotonic()
-    assert spin_until(client_node, lambda: running.done() and queued.done() and result.done(),
+    assert spin_until(client_node, lambda: result.done() and all(f.done() for f in queued),
                       timeout=EXIT_CEILING)
     status = node.wait_exit(timeout=EXIT_CEILING)
     took = time.monotonic() - signalled
     assert status == 0, node.stderr
     assert took < EXIT_CEILING
-    for response in (running.result(), queued.result(), result.result().result):
+    for response in (*(f.result() for f in queued), result.result().result):
         assert not response.success
         assert response.message == 'node shutting down'
     assert 'Traceback' not in node.stderr and 'never retrieved' not in node.stderr, node.stderr
+    assert 'never awaited' not in node.stderr, node.stderr
     assert all(gone(pid) for pid in workers)
     actions.destroy()
 

@@ -45,7 +45,7 @@ import time
 from plans_support import star
 import pytest
 import ros_support
-from ros_support import call, NodeProcess, set_parameter, spin_until
+from ros_support import call, FEEDBACK_FIELDS, HANG, NodeProcess, set_parameter, spin_until
 
 ros_support.require_ros()
 
@@ -57,8 +57,6 @@ from grasp3.srv import PlanFingers, PlanFixture, PlanGripperGrasp  # noqa: E402
 from grasp3_ros.conversions import polygon_msg_from_points  # noqa: E402
 from rclpy.action import ActionClient  # noqa: E402
 
-#: Ceiling for an answer that must come (a hang, not a speed claim).
-HANG = 60.0
 #: The actions: name -> (action type, service type).
 ACTIONS = {'plan_fingers': (PlanFingersAction, PlanFingers),
            'plan_fixture': (PlanFixtureAction, PlanFixture),
@@ -108,8 +106,7 @@ def test_goal_and_result_are_the_service_request_and_response(name):
             == service.Request.get_fields_and_field_types())
     assert (action.Result.get_fields_and_field_types()
             == service.Response.get_fields_and_field_types())
-    assert action.Feedback.get_fields_and_field_types() == {
-        'phase': 'string', 'elapsed': 'double', 'time_left': 'double'}
+    assert action.Feedback.get_fields_and_field_types() == FEEDBACK_FIELDS
 
 
 @pytest.fixture(scope='module')
@@ -155,7 +152,7 @@ def test_a_goal_plans_as_the_service_does(client_node, clients, name, points, fi
     assert _plain(got) == _plain(want)
     # feedback goes out at once when the goal starts: at least one, even for a short plan
     assert spin_until(client_node, lambda: feedback, timeout=HANG)
-    assert {f.phase for f in feedback} <= {'queued', 'running'}
+    assert {f.phase for f in feedback} <= {'queued', 'running', 'converting'}
     elapsed = [f.elapsed for f in feedback]
     assert elapsed == sorted(elapsed) and elapsed[0] >= 0
 
@@ -229,31 +226,4 @@ def test_a_signal_aborts_a_goal_in_flight_with_node_shutting_down(client_node):
         code = node.stop()
     assert status == GoalStatus.STATUS_ABORTED
     assert not result.success and result.message == 'node shutting down'
-    assert code == 0 and 'Traceback' not in node.stderr, node.stderr
-
-
-@pytest.mark.slow       # a node of its own (one worker), long goals until the limit
-def test_goals_of_every_action_count_against_one_limit(client_node):
-    from grasp3_ros.node import GOALS_PER_WORKER
-    node = NodeProcess('-p', f'plan_timeout:={LONG_TIMEOUT}', '-p', 'workers:=1')
-    try:
-        made = {name: ActionClient(client_node, ACTIONS[name][0], node.name(name))
-                for name in LONG}
-        assert all(a.wait_for_server(timeout_sec=HANG) for a in made.values())
-        names = sorted(LONG) * GOALS_PER_WORKER
-        handles = [send(client_node, made[n], _goal(n, LONG[n][0], **LONG[n][1]))
-                   for n in names[:GOALS_PER_WORKER]]
-        future = made['plan_fingers'].send_goal_async(
-            _goal('plan_fingers', L_SHAPE, m=4, spacing=0.05))
-        assert spin_until(client_node, future.done, timeout=HANG)
-        assert not future.result().accepted     # the limit counts both actions' goals
-        for h in handles:
-            h.cancel_goal_async()
-        statuses = [result_of(client_node, h)[0] for h in handles]
-        assert statuses == [GoalStatus.STATUS_CANCELED] * len(handles)
-        again = send(client_node, made['plan_fingers'],
-                     _goal('plan_fingers', L_SHAPE, m=4, spacing=0.05))
-        assert result_of(client_node, again)[1].success
-    finally:
-        code = node.stop()
     assert code == 0 and 'Traceback' not in node.stderr, node.stderr

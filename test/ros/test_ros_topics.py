@@ -42,7 +42,7 @@ from grasp3.msg import Grasp
 from grasp3.srv import PlanGrasp
 from grasp3_core import DEFAULT_PART, solve
 from grasp3_ros.conversions import polygon_msg_from_points
-from grasp3_ros.node import LATCHED_QOS
+from grasp3_ros.qos import LATCHED_QOS
 import numpy as np
 import pytest
 from rcl_interfaces.msg import ParameterType

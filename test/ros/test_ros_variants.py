@@ -42,7 +42,7 @@ from grasp3.srv import PlanGrasp
 from grasp3_core import DEFAULT_PART, plan, PlanOptions
 from grasp3_ros.conversions import polygon_msg_from_points
 from grasp3_ros.markers import KEEP_OUT_NAMESPACE
-from grasp3_ros.node import LATCHED_QOS
+from grasp3_ros.qos import LATCHED_QOS
 import numpy as np
 import pytest
 from ros_support import call, plan_client, spin_until

@@ -53,6 +53,8 @@ class Grasp3LifecycleNode(Grasp3Wiring, LifecycleNode):
         LifecycleNode.__init__(self, node_name, **kwargs)
         self._wiring_init()
         self._active = False
+        #: True once shut down (finalized): ``main`` then ends the process.
+        self.finished = False
 
     def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
         """Start the workers; make the publishers (a failure: one error line, unconfigured)."""
@@ -84,6 +86,7 @@ class Grasp3LifecycleNode(Grasp3Wiring, LifecycleNode):
     def on_shutdown(self, state: LifecycleState) -> TransitionCallbackReturn:
         """Whatever the state: answer ``node shutting down``, withdraw everything."""
         self._stop_all()
+        self.finished = True
         return super().on_shutdown(state)
 
     def on_error(self, state: LifecycleState) -> TransitionCallbackReturn:

@@ -73,7 +73,7 @@ def spin_until_stopped(node: Any, signals: StopSignals) -> None:
     spinner = threading.Thread(target=_spin, args=(executor, spinning), daemon=True)
     spinner.start()
     try:
-        while not signals.wait(0.5) and rclpy.ok():
+        while not signals.wait(0.2) and rclpy.ok() and not getattr(node, 'finished', False):
             pass
         node.stop_planning()
         drain(node)

@@ -163,9 +163,10 @@ class NodeProcess:
     ``name(x)`` gives the fully qualified name of the node's topic/service ``x``.
     """
 
-    def __init__(self, *ros_args: str, namespace: str | None = None) -> None:
+    def __init__(self, *ros_args: str, namespace: str | None = None,
+                 options: tuple[str, ...] = ()) -> None:
         self.namespace = namespace or f'/t{uuid.uuid4().hex[:10]}'
-        self.args = [sys.executable, str(node_executable()), '--ros-args',
+        self.args = [sys.executable, str(node_executable()), *options, '--ros-args',
                      '-r', f'__ns:={self.namespace}', *ros_args]
         self.process = subprocess.Popen(self.args, stdin=subprocess.DEVNULL,
                                         stdout=subprocess.PIPE, stderr=subprocess.PIPE,

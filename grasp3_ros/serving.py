@@ -48,7 +48,7 @@ from grasp3_core import Grasp3Error
 from grasp3_core.runner import Outcome, Runner, Task
 from grasp3_ros.diagnostics import PlanStats
 from grasp3_ros.params import Settings, settings_of
-from grasp3_ros.tasks import Answer, Job, PlanTask, Progress, Refused
+from grasp3_ros.tasks import Answer, Job, PlanTask, Progress, Refused, WORKER_MODULES
 from grasp3_ros.tasks.quick import QUICK_TIME
 
 __all__ = ['DEACTIVATING_MESSAGE', 'FEEDBACK_PERIOD', 'GoalHooks', 'MAX_HELD',
@@ -128,7 +128,8 @@ class Server:
     def __init__(self, node: Any, settings: Settings, publish: Any) -> None:
         self._node = node
         self._publish = publish
-        self.runner = Runner(settings.workers, quick_workers=settings.quick_workers)
+        self.runner = Runner(settings.workers, quick_workers=settings.quick_workers,
+                             preload=WORKER_MODULES)
         self.stats = PlanStats()
         self._lock = threading.Lock()
         self._held: list[_Ticket] = []

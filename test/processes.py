@@ -77,3 +77,19 @@ def wait_for(predicate, timeout: float = HANG, interval: float = 0.02):
         if value or time.monotonic() > deadline:
             return value
         time.sleep(interval)
+
+
+def children(pid: int) -> list[int]:
+    """Give the pids of the children of process ``pid``, started by any of its threads."""
+    try:
+        tasks = os.listdir(f'/proc/{pid}/task')
+    except OSError:
+        return []
+    found = []
+    for task in tasks:
+        try:
+            with open(f'/proc/{pid}/task/{task}/children') as f:
+                found += [int(p) for p in f.read().split()]
+        except OSError:
+            continue
+    return found

@@ -69,6 +69,9 @@ _WORKER_CODE = ('import signal; signal.signal(signal.SIGINT, signal.SIG_IGN); '
 #: Seconds an idle slot waits before it looks at its worker again: a worker killed from
 #: outside while idle is reaped (no ``<defunct>`` entry) and replaced within this.
 WORKER_CHECK_PERIOD = 0.5
+#: Seconds a new worker may take to import its modules and say it is ready (a loaded machine
+#: takes 0.3-2 s); past them it is killed and the slot tries again.
+WORKER_START_TIMEOUT = 60.0
 _log = logging.getLogger(__name__)
 
 
@@ -290,6 +293,8 @@ class _Slot:
         self.conn: Connection | None = None
         self.thread = threading.Thread(target=self._loop, name=f'grasp3-runner-{index}',
                                        daemon=True)
+        self._retry_at = 0.0            # when an idle slot may try to start a worker again
+        self._backoff = 1.0
 
     # -- the worker process
     def start_worker(self) -> None:
@@ -302,7 +307,7 @@ class _Slot:
                 env.setdefault(key, value)
             self.proc = subprocess.Popen(
                 [self.runner.python, '-P', '-c', _WORKER_CODE, str(theirs.fileno()),
-                 str(os.getpid())],
+                 str(os.getpid()), ','.join(self.runner.preload)],
                 pass_fds=(theirs.fileno(),), stdin=subprocess.DEVNULL,
                 stdout=subprocess.DEVNULL, env=env, process_group=0, close_fds=True)
         except BaseException:
@@ -311,6 +316,23 @@ class _Slot:
         finally:
             theirs.close()
         self.conn = Connection(ours.detach())
+        self._wait_ready()
+
+    def _wait_ready(self) -> None:
+        """Wait for the new worker's ``ready`` (its imports done); raise OSError if none."""
+        assert self.conn is not None
+        try:
+            if not self.conn.poll(WORKER_START_TIMEOUT):
+                problem = f'no word from it within {WORKER_START_TIMEOUT:g} s'
+            else:
+                hello = pickle.loads(self.conn.recv_bytes())
+                if hello[0] == 'ready':
+                    return
+                problem = str(hello[1])
+        except (EOFError, OSError):
+            problem = 'it exited at start-up'
+        self.stop_worker()
+        raise OSError(f'a worker did not start: {problem}')
 
     def alive(self) -> bool:
         """Tell whether the worker runs (a dead one is reaped by the poll: no zombie)."""
@@ -350,11 +372,9 @@ class _Slot:
             signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
         runner = self.runner
         while True:
-            if not self.alive() and not runner._closing:
-                try:
-                    self.start_worker()
-                except OSError as exc:
-                    _log.error('grasp3_core.runner: cannot start a worker: %s', exc)
+            if (not self.alive() and not runner._closing
+                    and time.monotonic() >= self._retry_at):
+                self._start_idle()
             task = runner._take(self)
             if task is _CLOSED:
                 break
@@ -366,6 +386,18 @@ class _Slot:
                 self.stop_worker()
                 task._finish('crashed', message=f'internal error of the runner: {exc!r}')
         self.stop_worker()
+
+    def _start_idle(self) -> None:
+        """Start a worker before any task asks; after a failure, wait longer each time."""
+        try:
+            self.start_worker()
+            self._backoff = 1.0
+        except OSError as exc:
+            if not self.runner._closing:
+                _log.error('grasp3_core.runner: cannot start a worker (next try in %g s): %s',
+                           self._backoff, exc)
+            self._retry_at = time.monotonic() + self._backoff
+            self._backoff = min(2 * self._backoff, 30.0)
 
     def _run(self, task: Task[Any]) -> None:
         if not self.alive():
@@ -478,6 +510,9 @@ class Runner:
         behind long ones.
     python : str
         Interpreter of the workers (default: this one). It must import ``grasp3_core``.
+    preload : sequence of str
+        Modules each worker imports before it takes a task (the tasks' modules), so that a
+        task's deadline never counts a fresh worker's imports.
 
     Notes
     -----
@@ -495,11 +530,12 @@ class Runner:
     """
 
     def __init__(self, workers: int = 2, *, quick_workers: int = 0,
-                 python: str = sys.executable) -> None:
+                 python: str = sys.executable, preload: tuple[str, ...] = ()) -> None:
         for name, value, least in (('workers', workers, 1), ('quick_workers', quick_workers, 0)):
             if isinstance(value, bool) or not isinstance(value, int) or value < least:
                 raise ValueError(f'{name} must be a whole number >= {least}, got {value!r}')
         self.python = python
+        self.preload = tuple(preload)
         self._cond = threading.Condition()
         self._lanes = Lanes()
         self._running: list[Task[Any]] = []

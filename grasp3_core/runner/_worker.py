@@ -30,8 +30,10 @@
 The worker process of :mod:`grasp3_core.runner`: runs one task at a time, sends the outcome.
 
 Started by the runner as ``python -P -c 'from grasp3_core.runner._worker import main; main()'
-FD PARENT_PID`` (a fresh interpreter: nothing of the parent's modules, threads or locks, and
-only ``grasp3_core`` and the standard library are imported). It ignores SIGINT (Ctrl-C is the
+FD PARENT_PID PRELOAD`` (a fresh interpreter: nothing of the parent's modules, threads or
+locks; only ``grasp3_core``, its dependencies and the standard library are imported). It
+imports the comma-separated ``PRELOAD`` modules, then says it is ready, so that no task's
+deadline pays for the imports. It ignores SIGINT (Ctrl-C is the
 parent's to handle), dies with its parent (``PR_SET_PDEATHSIG`` on Linux, and the end of its
 connection everywhere), and runs each task under the task's memory limit (``RLIMIT_DATA``,
 which counts heap and anonymous mappings: what numpy arrays take; see docs/ros.md).
@@ -39,7 +41,9 @@ which counts heap and anonymous mappings: what numpy arrays take; see docs/ros.m
 Wire format, both ways: one pickled tuple per ``Connection.send_bytes`` message.
 
 - parent → worker: ``(fn, args, kwargs, data_limit_bytes or None, report keyword or None)``;
-- worker → parent: any number of ``('report', value)`` while the task runs, then one of
+- worker → parent: ``('ready',)`` once, at start (or ``('failed', message)``, and it exits);
+  then per task any number of
+  ``('report', value)`` while it runs, then one of
   ``('ok', value, warnings)``, ``('error', exception or None, type name, message, traceback
   text, warnings)`` or ``('memory', message)``.
 """
@@ -48,6 +52,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from multiprocessing.connection import Connection
+import importlib
 import os
 import pickle
 import signal
@@ -62,6 +67,8 @@ __all__ = ['EXIT_OUT_OF_MEMORY', 'WorkerInfo', 'main', 'worker_info']
 EXIT_OUT_OF_MEMORY = 75
 #: Warnings kept per task (distinct messages, first seen first).
 _MAX_WARNINGS = 20
+#: The modules this worker imported before it said it was ready.
+_PRELOADED: tuple[str, ...] = ()
 
 try:
     import resource
@@ -78,6 +85,8 @@ class WorkerInfo:
     ----------
     pid : int
         The worker's process id.
+    preloaded : tuple of str
+        The modules it imported before it was ready (the runner's ``preload``).
     modules : tuple of str
         Top-level names of the imported modules, sorted.
     sigint_ignored : bool
@@ -91,6 +100,7 @@ class WorkerInfo:
     """
 
     pid: int
+    preloaded: tuple[str, ...]
     modules: tuple[str, ...]
     sigint_ignored: bool
     data_limit_mb: float | None
@@ -125,7 +135,7 @@ def worker_info() -> WorkerInfo:
         soft = resource.getrlimit(resource.RLIMIT_DATA)[0]
         limit = None if soft == resource.RLIM_INFINITY else soft / 2**20
     return WorkerInfo(
-        pid=os.getpid(),
+        pid=os.getpid(), preloaded=_PRELOADED,
         modules=tuple(sorted({name.partition('.')[0] for name in list(sys.modules)})),
         sigint_ignored=signal.getsignal(signal.SIGINT) == signal.SIG_IGN,
         data_limit_mb=limit, vm_data_mb=_status_mb('VmData'), rss_mb=_status_mb('VmRSS'))
@@ -216,11 +226,26 @@ def serve(conn: Connection) -> None:
 
 
 def main() -> None:
-    """Entry point of a worker process: ``sys.argv[1:]`` are the connection fd and parent pid."""
+    """Run a worker process: ``sys.argv[1:]`` are the connection fd, parent pid, preload."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     # Warnings outside a task (unpickling, say) are dropped: the worker's stderr is the
     # node's. A task's own warnings are recorded and sent back (_run_one).
     warnings.simplefilter('ignore')
+    global _PRELOADED
     fd, parent = int(sys.argv[1]), int(sys.argv[2])
     _die_with_parent(parent)
-    serve(Connection(fd))
+    conn = Connection(fd)
+    names = tuple(n for n in (sys.argv[3] if len(sys.argv) > 3 else '').split(',') if n)
+    try:
+        for name in names:
+            importlib.import_module(name)
+        hello: tuple = ('ready',)
+    except Exception as exc:   # noqa: BLE001 -- said to the runner, which logs it
+        hello = ('failed', f'cannot import {name}: {type(exc).__name__}: {exc}')
+    _PRELOADED = names
+    try:
+        conn.send_bytes(pickle.dumps(hello))
+    except OSError:
+        return
+    if hello[0] == 'ready':
+        serve(conn)

@@ -42,7 +42,7 @@ from grasp3_ros.tasks.plan_grasp import PlanGraspTask
 from grasp3_ros.tasks.protocol import Answer, Inputs, Job, PlanTask, Progress, Refused
 
 __all__ = ['Answer', 'CLOUD', 'CloudRequest', 'Inputs', 'Job', 'POLYGON', 'PlanTask',
-           'Progress', 'Refused', 'SERVED', 'TopicAnswer']
+           'Progress', 'Refused', 'SERVED', 'TopicAnswer', 'WORKER_MODULES']
 
 #: The tasks served as services and actions, by name.
 SERVED: tuple[PlanTask, ...] = (PlanGraspTask(), GripperTask(), FingersTask(), FixtureTask())
@@ -50,3 +50,6 @@ SERVED: tuple[PlanTask, ...] = (PlanGraspTask(), GripperTask(), FingersTask(), F
 POLYGON: PlanTask = SERVED[0]
 #: The task of each cloud on the ``cloud`` topic.
 CLOUD: PlanTask = CloudTask()
+#: What every worker imports before its first task (the tasks' modules).
+WORKER_MODULES: tuple[str, ...] = tuple(sorted({m for t in (*SERVED, CLOUD)
+                                                for m in t.worker_modules}))

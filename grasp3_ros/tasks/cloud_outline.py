@@ -70,6 +70,7 @@ class CloudTask(PlanTask):
     """:func:`~grasp3_core.runner.tasks.plan_points` of a cloud's points."""
 
     name = 'cloud'
+    worker_modules = (plan_points.__module__,)
 
     def header_of(self, request: CloudRequest) -> Any:
         return request.cloud.header

@@ -161,6 +161,7 @@ class FingersTask(PlanTask):
     name = 'plan_fingers'
     service = PlanFingers
     action = PlanFingersAction
+    worker_modules = (plan_fingers.__module__,)
 
     def prepare(self, request: Any, inputs: Inputs) -> Job:
         """

@@ -129,6 +129,7 @@ class FixtureTask(PlanTask):
     name = 'plan_fixture'
     service = PlanFixture
     action = PlanFixtureAction
+    worker_modules = (plan_fixture.__module__,)
 
     def prepare(self, request: Any, inputs: Inputs) -> Job:
         polygon, plane = plane_of_request(request, inputs)

@@ -56,6 +56,7 @@ class GripperTask(PlanTask):
     name = 'plan_gripper_grasp'
     service = PlanGripperGrasp
     action = PlanGripperGraspAction
+    worker_modules = (plan_gripper.__module__,)
 
     def prepare(self, request: Any, inputs: Inputs) -> Job:
         polygon, plane = plane_of_request(request, inputs)

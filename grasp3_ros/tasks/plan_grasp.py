@@ -55,6 +55,7 @@ class PlanGraspTask(PlanTask):
     name = 'plan_grasp'
     service = PlanGrasp
     action = PlanGraspAction
+    worker_modules = (plan.__module__,)
 
     def prepare(self, request: Any, inputs: Inputs) -> Job:
         polygon, plane = plane_of_request(request, inputs)

@@ -147,6 +147,8 @@ class PlanTask(ABC):
     service: ClassVar[Any] = None
     #: The action type (``grasp3.action.*``): goal = request, result = response.
     action: ClassVar[Any] = None
+    #: The modules of the worker's calls: every worker imports them before its first task.
+    worker_modules: ClassVar[tuple[str, ...]] = ()
 
     @abstractmethod
     def prepare(self, request: Any, inputs: Inputs) -> Job:

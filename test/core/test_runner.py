@@ -428,3 +428,21 @@ def test_tasks_queued_while_a_fair_slot_is_idle_are_not_counted_as_waiting():
         assert r.waiting('a') == 1 and r.waiting('b') == 0
         for task in (first, second, third):
             task.cancel()
+
+
+def test_workers_import_the_preload_before_they_take_a_task():
+    with Runner(1, preload=('grasp3_core.plan', 'grasp3_core.runner.tasks')) as r:
+        info = r.run(worker_info, timeout=HANG).value
+        assert info.preloaded == ('grasp3_core.plan', 'grasp3_core.runner.tasks')
+    with Runner(1) as r:
+        assert r.run(worker_info, timeout=HANG).value.preloaded == ()
+
+
+def test_a_worker_that_cannot_start_answers_its_task_crashed(caplog):
+    with Runner(1, preload=('grasp3_no_such_module',)) as r:
+        outcome = r.run(pow, 2, 2, timeout=HANG)
+    assert outcome.status == 'crashed'
+    assert outcome.message == ('cannot start a worker process: a worker did not start: cannot '
+                               "import grasp3_no_such_module: ModuleNotFoundError: No module "
+                               "named 'grasp3_no_such_module'")
+    assert 'cannot start a worker (next try in 1 s)' in caplog.text

@@ -53,6 +53,7 @@ import subprocess
 import sys
 import time
 import uuid
+import warnings
 
 from processes import HANG, wait_for  # noqa: F401 -- the ROS tests' waits, shared
 import pytest
@@ -240,21 +241,33 @@ def spin_until(node, predicate, timeout: float = 10.0, executor=None) -> bool:
     return True
 
 
-def call(node, client, request, timeout: float = 20.0, executor=None):
+def call(node, client, request, timeout: float = 20.0, executor=None, tries: int = 1):
     """
     Call a service and return its response (fail the test on a time-out).
 
     ``executor``: spin that one instead of rclpy's global executor (needed in a second thread).
+    ``tries`` > 1: a quick request sent again after ``timeout / tries`` s without an answer. A
+    new client's first request can lose its answer to DDS discovery on a loaded machine: the
+    service is seen before the server's response writer has matched this client's reader,
+    and the server drops the response (Fast DDS waits 100 ms for it, docs/ros.md); sent again,
+    it arrives. A node that really hangs fails every try.
     """
     import rclpy
     assert client.wait_for_service(timeout_sec=timeout), f'no service {client.srv_name}'
-    future = client.call_async(request)
-    if executor is not None:
-        executor.spin_until_future_complete(future, timeout_sec=timeout)
-    else:
-        rclpy.spin_until_future_complete(node, future, timeout_sec=timeout)
-    assert future.done(), f'{client.srv_name} did not answer within {timeout} s'
-    return future.result()
+    wait = timeout / tries
+    for _ in range(tries):
+        future = client.call_async(request)
+        if executor is not None:
+            executor.spin_until_future_complete(future, timeout_sec=wait)
+        else:
+            rclpy.spin_until_future_complete(node, future, timeout_sec=wait)
+        if future.done():
+            return future.result()
+        client.remove_pending_request(future)
+        warnings.warn(f'{client.srv_name}: no answer within {wait:g} s, sent again '
+                      '(a lost first answer: see ros_support.call)', stacklevel=2)
+    raise AssertionError(f'{client.srv_name} did not answer within {timeout} s '
+                         f'({tries} tries)')
 
 
 def published_markers(node, topic: str, send, ns: str, timeout: float = 15.0):
@@ -283,36 +296,18 @@ def plan_client(node, grasp3):
     return node.create_client(PlanGrasp, grasp3.name('plan_grasp'))
 
 
-def plan(node, client, points, frame_id: str = 'part', timeout: float = 20.0):
+def plan(node, client, points, frame_id: str = 'part', timeout: float = 20.0, tries: int = 1):
     """Call plan_grasp with ``points`` ((n, 2) or (n, 3); [] for the empty polygon)."""
     from grasp3.srv import PlanGrasp
     from grasp3_ros.conversions import polygon_msg_from_points
     request = PlanGrasp.Request(polygon=polygon_msg_from_points(points, frame_id))
-    return call(node, client, request, timeout)
+    return call(node, client, request, timeout, tries=tries)
 
 
 def serving(node, client, tries: int = 3, wait: float = 10.0) -> bool:
-    """
-    Plan the default part until the node answers (up to ``tries`` requests): it is serving.
-
-    A new client's first request can lose its answer to DDS discovery on a loaded machine:
-    the service is seen before the server's response writer has matched this client's reader,
-    and the server drops the response. A quick request sent again arrives; a node that really
-    hangs fails every try.
-    """
-    import rclpy
-    from grasp3.srv import PlanGrasp
+    """Plan the default part, sent again on a lost answer (:func:`call`): the node serves."""
     from grasp3_core import DEFAULT_PART
-    from grasp3_ros.conversions import polygon_msg_from_points
-    assert client.wait_for_service(timeout_sec=wait), f'no service {client.srv_name}'
-    request = PlanGrasp.Request(polygon=polygon_msg_from_points(DEFAULT_PART, 'part'))
-    for _ in range(tries):
-        future = client.call_async(request)
-        rclpy.spin_until_future_complete(node, future, timeout_sec=wait)
-        if future.done():
-            return bool(future.result().success)
-        client.remove_pending_request(future)
-    return False
+    return bool(plan(node, client, DEFAULT_PART, timeout=tries * wait, tries=tries).success)
 
 
 def set_parameter(node, grasp3, name, value, type_=None):

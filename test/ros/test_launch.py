@@ -40,7 +40,7 @@ import asyncio
 import uuid
 
 from grasp3_core import DEFAULT_PART, solve
-from ros_support import node_executable, plan, plan_client, require_ros2_tools, wait_for
+from ros_support import HANG, node_executable, plan, plan_client, require_ros2_tools, wait_for
 
 require_ros2_tools()
 
@@ -97,7 +97,8 @@ def test_launch_brings_up_the_node_that_plans_and_stops_on_shutdown(client_node,
     node = Launched(namespace)
 
     def work():
-        return plan(client_node, plan_client(client_node, node), DEFAULT_PART, timeout=30)
+        return plan(client_node, plan_client(client_node, node), DEFAULT_PART, timeout=30,
+                    tries=3)
 
     response, status, exits = run_launch({'namespace': namespace}, work)
     assert response.success, response.message
@@ -113,9 +114,56 @@ def test_launch_arguments_remap_the_polygon_topic(client_node, ament_index):
 
     def work():
         assert plan(client_node, plan_client(client_node, Launched(namespace)),
-                    DEFAULT_PART, timeout=30).success
+                    DEFAULT_PART, timeout=30, tries=3).success
         return wait_for(lambda: client_node.count_subscribers(topic) == 1, timeout=10)
 
     remapped, status, exits = run_launch({'namespace': namespace, 'polygon_topic': topic}, work)
     assert remapped, f'no subscriber on {topic}'
     assert status == 0 and exits == [0]
+
+
+def _ros2_launch(*arguments):
+    """Start ``ros2 launch grasp3 grasp3.launch.py ARGUMENTS`` in a session of its own."""
+    import subprocess
+    from ros_support import ros2_environment
+    ros2 = require_ros2_tools()
+    return subprocess.Popen([str(ros2), 'launch', 'grasp3', 'grasp3.launch.py', *arguments],
+                            env=ros2_environment(), stdin=subprocess.DEVNULL,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            start_new_session=True)
+
+
+def test_a_node_that_fails_at_start_up_fails_the_launch_with_a_clear_line(tmp_path):
+    params = tmp_path / 'bad.yaml'
+    params.write_text('/**:\n  ros__parameters:\n    workers: 0\n')
+    launch = _ros2_launch(f'namespace:=/lf{uuid.uuid4().hex[:8]}', f'params_file:={params}')
+    out, _ = launch.communicate(timeout=HANG)
+    assert launch.returncode == 1, out
+    assert 'grasp3_node: error: parameter workers must be in [1, 16], got 0' in out
+    assert 'exited with status 2 (its error line is above): stopping the launch' in out
+    assert 'Traceback' not in out
+
+
+def test_sigterm_to_ros2_launch_leaves_no_node_and_no_worker(client_node):
+    import os
+    import signal
+    from processes import children, state
+    from ros_support import serving
+    namespace = f'/ls{uuid.uuid4().hex[:8]}'
+    launch = _ros2_launch(f'namespace:={namespace}')
+    try:
+        assert serving(client_node, plan_client(client_node, Launched(namespace)))
+
+        def tree():
+            nodes = children(launch.pid)
+            return nodes + [p for n in nodes for p in children(n)]
+        assert wait_for(lambda: len(tree()) == 4, timeout=HANG)     # the node, 3 workers
+        pids = tree()
+        launch.send_signal(signal.SIGTERM)     # launch itself leaves its nodes running
+        launch.communicate(timeout=HANG)
+        assert wait_for(lambda: all(state(p) in ('gone', 'Z') for p in pids), timeout=HANG), \
+            [(p, state(p)) for p in pids]
+    finally:
+        if launch.poll() is None:
+            os.killpg(launch.pid, signal.SIGKILL)
+            launch.wait()

@@ -113,7 +113,7 @@ def test_ros2_launch_serves_plan_grasp_and_stops_on_sigint(client_node):
     launch = Launch(f'namespace:={namespace}')
     try:
         response = plan(client_node, plan_client(client_node, Names(namespace)), DEFAULT_PART,
-                        timeout=60)
+                        timeout=60, tries=3)
         assert response.success and response.grasp.force_closure, response.message
         # a fresh CLI node discovers the graph first: give it time, and retry (bounded)
         assert wait_for(lambda: f'{namespace}/plan_grasp' in ros2(

@@ -68,8 +68,6 @@ SPECIAL = [math.nan, math.inf, -math.inf, F32_MAX, -F32_MAX, 1.4e-45, -1e-40,
            float(np.finfo(np.float32).tiny), 0.0, -0.0]
 FRAMES = ['part', '', ' ', 'x' * 300, 'cell/ü', '/leading', 'a b', '\t', 'part']
 NUMPY_REPRS = ('np.', 'array(', 'dtype')
-#: Answers seen, by kind: the follow-up test checks that the fuzzing reached both outcomes.
-SEEN = {'planned': 0, 'refused': 0, 'compared exactly': 0}
 
 
 @st.composite
@@ -153,8 +151,8 @@ def flat(request) -> bool:
     return len(zs) <= 1
 
 
-def check_answer(request, response):
-    """Assert the node's answer is one plain line and the core's own answer."""
+def check_answer(request, response, seen):
+    """Assert the node's answer is one plain line and the core's own answer; count it."""
     message = response.message
     assert message and '\n' not in message, repr(message)
     assert not any(r in message for r in NUMPY_REPRS), message
@@ -162,8 +160,8 @@ def check_answer(request, response):
         return
     success, expected, rho_con = oracle(request)
     assert response.success == success, (message, expected)
-    SEEN['planned' if success else 'refused'] += 1
-    SEEN['compared exactly'] += flat(request)
+    seen['planned' if success else 'refused'] += 1
+    seen['compared exactly'] += flat(request)
     if not success:
         assert math.isnan(response.grasp.rho_con) and math.isnan(response.grasp.tolerance)
         if expected is not None and flat(request):
@@ -190,7 +188,7 @@ def wire(client_node, grasp3_node):
     client_node.destroy_client(client)
 
 
-def fuzz_batch(client_node, wire, batch):
+def fuzz_batch(client_node, wire, batch, seen):
     """Publish every polygon of ``batch``, call the service with all at once, check answers."""
     client, pub, _ = wire
     for request in batch:
@@ -199,7 +197,7 @@ def fuzz_batch(client_node, wire, batch):
     assert spin_until(client_node, lambda: all(f.done() for f in futures), timeout=HANG), \
         'the node did not answer every call'
     for request, future in zip(batch, futures):
-        check_answer(request, future.result())
+        check_answer(request, future.result(), seen)
 
 
 def assert_still_serving(client_node, wire, grasp3_node):
@@ -214,27 +212,42 @@ def assert_still_serving(client_node, wire, grasp3_node):
         assert g.header.frame_id.strip()
 
 
-@settings(max_examples=400, deadline=timedelta(seconds=HANG),
-          suppress_health_check=list(HealthCheck))
-@given(batch=st.lists(requests(), min_size=BATCH, max_size=BATCH))
-def test_fuzzed_polygons_on_the_topic_and_the_service(client_node, wire, batch):
-    fuzz_batch(client_node, wire, batch)
+def fuzz(client_node, wire, examples):
+    """Run ``examples`` hypothesis batches against the node; give the answers seen, by kind."""
+    seen = {'planned': 0, 'refused': 0, 'compared exactly': 0}
+
+    @settings(max_examples=examples, deadline=timedelta(seconds=HANG), database=None,
+              suppress_health_check=list(HealthCheck))
+    @given(batch=st.lists(requests(), min_size=BATCH, max_size=BATCH))
+    def run(batch):
+        fuzz_batch(client_node, wire, batch, seen)
+    run()
+    return seen
 
 
-def test_the_node_survived_the_fuzzing_and_serves_exactly(client_node, wire, grasp3_node):
+@pytest.fixture(scope='module')
+def fuzzed(client_node, wire):
+    """Fuzz the module's node once (400 batches of 5), for whichever test asks first."""
+    return fuzz(client_node, wire, 400)
+
+
+def test_fuzzed_polygons_on_the_topic_and_the_service(fuzzed):
+    # every answer was checked as it came; and the fuzzing was not vacuous: plenty of plans,
+    # refusals and bit-exact comparisons
+    assert fuzzed['planned'] >= 100 and fuzzed['refused'] >= 500, fuzzed
+    assert fuzzed['compared exactly'] >= 500, fuzzed
+
+
+def test_the_node_survived_the_fuzzing_and_serves_exactly(client_node, wire, grasp3_node,
+                                                          fuzzed):
     assert_still_serving(client_node, wire, grasp3_node)
-    # the fuzzing was not vacuous: plenty of plans, refusals and bit-exact comparisons
-    assert SEEN['planned'] >= 100 and SEEN['refused'] >= 500, SEEN
-    assert SEEN['compared exactly'] >= 500, SEEN
     assert wire[2], 'no topic polygon was planned'
 
 
 @pytest.mark.slow
-@settings(max_examples=2000, deadline=timedelta(seconds=HANG),
-          suppress_health_check=list(HealthCheck))
-@given(batch=st.lists(requests(), min_size=BATCH, max_size=BATCH))
-def test_ten_thousand_fuzzed_polygons(client_node, wire, batch):
-    fuzz_batch(client_node, wire, batch)
+def test_ten_thousand_fuzzed_polygons(client_node, wire):
+    seen = fuzz(client_node, wire, 2000)
+    assert seen['planned'] + seen['refused'] >= 9000, seen
 
 
 @pytest.mark.slow

@@ -30,6 +30,9 @@
 The node process: starts from its installed executable, stops cleanly on a signal.
 
 SIGINT and SIGTERM stop it with exit status 0 and no traceback, also in the middle of a plan.
+A fresh node's first request is sent again when its answer is lost (``tries``): Fast DDS drops
+a response whose client it has not matched within 100 ms, as happened once here under load
+("plan_grasp did not answer within 20 s"; docs/ros.md).
 """
 
 import os
@@ -39,6 +42,7 @@ from grasp3.srv import PlanGrasp
 from grasp3_core import DEFAULT_PART
 from grasp3_ros.conversions import polygon_msg_from_points
 import numpy as np
+from processes import children, state
 import pytest
 import ros_support
 from ros_support import NodeProcess, plan, plan_client, serving, wait_for
@@ -47,7 +51,7 @@ from ros_support import NodeProcess, plan, plan_client, serving, wait_for
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
 def test_signal_stops_the_node_cleanly(client_node, sig):
     node = NodeProcess()
-    assert plan(client_node, plan_client(client_node, node), DEFAULT_PART).success
+    assert plan(client_node, plan_client(client_node, node), DEFAULT_PART, tries=3).success
     status = node.stop(sig)
     assert status == 0, node.stderr
     assert 'Traceback' not in node.stderr, node.stderr
@@ -69,7 +73,7 @@ def test_sigint_during_a_long_plan_exits_cleanly(client_node):
 
 def test_node_logs_where_it_listens(client_node):
     node = NodeProcess()
-    assert plan(client_node, plan_client(client_node, node), DEFAULT_PART).success
+    assert plan(client_node, plan_client(client_node, node), DEFAULT_PART, tries=3).success
     assert node.stop() == 0
     assert f'planning polygons from {node.name("polygon")}' in node.stderr + node.stdout
 
@@ -77,24 +81,9 @@ def test_node_logs_where_it_listens(client_node):
 def test_a_node_left_running_by_a_test_is_killed_with_its_workers():
     started = len(ros_support.STARTED)
     node = NodeProcess()
-    assert wait_for(lambda: len(_children(node.process.pid)) >= 1, timeout=30)
-    workers = _children(node.process.pid)
+    assert wait_for(lambda: len(children(node.process.pid)) >= 1, timeout=30)
+    workers = children(node.process.pid)
     assert ros_support.reap(started) == 1
     assert not node.alive()
     assert wait_for(lambda: not any(os.path.exists(f'/proc/{pid}') and
-                                    'Z' not in _state(pid) for pid in workers), timeout=10)
-
-
-def _children(pid):
-    try:
-        return [int(p) for task in os.listdir(f'/proc/{pid}/task')
-                for p in open(f'/proc/{pid}/task/{task}/children').read().split()]
-    except OSError:
-        return []
-
-
-def _state(pid):
-    try:
-        return open(f'/proc/{pid}/stat').read().rsplit(')', 1)[1].split()[0]
-    except OSError:
-        return 'gone'
+                                    'Z' not in state(pid) for pid in workers), timeout=10)

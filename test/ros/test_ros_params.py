@@ -174,7 +174,7 @@ def test_params_file_sets_the_start_values(client_node, tmp_path):
     params.write_text('/**:\n  ros__parameters:\n    max_vertices: 8\n    algorithm: brute\n')
     node = NodeProcess('--params-file', str(params))
     try:
-        response = plan(client_node, plan_client(client_node, node), DEFAULT_PART)
+        response = plan(client_node, plan_client(client_node, node), DEFAULT_PART, tries=3)
         assert not response.success
         assert 'more than the limit of 8' in response.message
     finally:
@@ -186,7 +186,7 @@ def test_installed_params_file_matches_the_defaults(client_node):
     installed = prefix / 'share' / 'grasp3' / 'config' / 'grasp3.yaml'
     node = NodeProcess('--params-file', str(installed))
     try:
-        response = plan(client_node, plan_client(client_node, node), DEFAULT_PART)
+        response = plan(client_node, plan_client(client_node, node), DEFAULT_PART, tries=3)
         assert response.success and response.grasp.force_closure
         assert response.grasp.rho_con == pytest.approx(np.cos(np.radians(67.5)), abs=1e-9)
     finally:

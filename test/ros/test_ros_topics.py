@@ -139,7 +139,7 @@ def test_late_subscriber_gets_the_last_markers(client_node, publisher,
 def test_empty_request_plans_the_latest_polygon(client_node, publisher,
                                                 grasp3_node):
     publish_and_wait(client_node, publisher, grasp3_node, DEFAULT_PART, 'latest')
-    response = plan(client_node, plan_client(client_node, grasp3_node), [])
+    response = plan(client_node, plan_client(client_node, grasp3_node), [], tries=3)
     assert response.success, response.message
     assert response.grasp.header.frame_id == 'latest'
     assert response.grasp.rho_con == pytest.approx(solve(DEFAULT_PART).rho_con, abs=1e-9)

@@ -29,8 +29,8 @@
 Fairness of the node's queues, measured: a quick request behind long goals, a flood of them.
 
 Starts the installed node (``workers`` 2 unless given) and, for each count K of ``--long``
-(default 0 2 4), sends K long ``plan_fixture`` goals (a 100-vertex star on the default plate:
-9-20 s here, so each runs until ``plan_timeout``), waits until they run, then times one
+(default 0 2 4), sends K long ``plan_fixture`` goals (a 200-vertex star, 4 cm, on the default
+plate: 13 s of CPU alone, so each runs until ``plan_timeout``), waits until they run, times one
 quick ``plan_grasp`` request (a 60-vertex star, a few ms in the core) and cancels the goals.
 Then ``--flood`` concurrent long ``plan_fixture`` requests: how many were answered at once
 (``busy``) and how long the last one took. Prints wall time and the CPU time (user + system)
@@ -99,7 +99,7 @@ def spin_until(node, predicate, timeout: float) -> bool:
 
 def quick_behind(node, proc, client, action, k: int) -> tuple[float, float, str]:
     """Run k long goals, then time a quick request; return (wall s, node CPU s, message)."""
-    long = PlanFixtureAction.Goal(polygon=polygon_msg_from_points(star(100) * 0.04, 'plate'))
+    long = PlanFixtureAction.Goal(polygon=polygon_msg_from_points(star(200) * 0.04, 'plate'))
     sent = [action.send_goal_async(long) for _ in range(k)]
     assert spin_until(node, lambda: all(f.done() for f in sent), 30), 'goals not answered'
     handles = [f.result() for f in sent]
@@ -121,7 +121,7 @@ def quick_behind(node, proc, client, action, k: int) -> tuple[float, float, str]
 
 def flood(node, proc, fixture, count: int) -> tuple[int, int, float, float]:
     """Send count long plan_fixture requests at once; return (busy, other, last s, CPU s)."""
-    request = PlanFixture.Request(polygon=polygon_msg_from_points(star(100) * 0.04, 'plate'))
+    request = PlanFixture.Request(polygon=polygon_msg_from_points(star(200) * 0.04, 'plate'))
     cpu, start = tree_cpu(proc.pid), time.perf_counter()
     futures = [fixture.call_async(request) for _ in range(count)]
     done_at: dict[int, float] = {}

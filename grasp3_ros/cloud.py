@@ -29,24 +29,12 @@
 """
 The x, y, z of a ``sensor_msgs/PointCloud2``, as an (n, 3) float64 array: the cloud path's input.
 
-Any field layout is read: organized (``height > 1``) and unorganized clouds, x/y/z of any of
-the eight ``PointField`` datatypes (integers are taken as they are: the cloud's unit is the
-frame's, metres by REP 103), either byte order (``is_bigendian``), other fields and padding
-inside a point (``point_step``) and at the end of each row (``row_step``). Points with a NaN or
-infinite coordinate (a depth camera's missing returns) are skipped.
-
-The layout is checked first, the same for every reader, without touching the data: the cloud
-is refused (:class:`CloudError`, one line) when it has no points, more than ``max_points``,
-no or duplicate ``x``/``y``/``z`` fields, a field that does not fit in ``point_step``, rows
-longer than ``row_step``, or ``data`` whose length is not ``row_step * height``.
-
-Then ``sensor_msgs_py.point_cloud2.read_points_numpy`` reads it where that package is installed
-(a real ROS install; it is not on PyPI) and the cloud is one it reads correctly; otherwise the
-numpy reader here (:func:`read_xyz_numpy`: one strided view per field, no copy of the data).
-sensor_msgs_py is not used for rows with padding (it ignores ``row_step``), for a byte order
-other than the machine's (it swaps the message's own buffer in place), or, in versions without
-``dtype_from_fields``, for points with trailing padding (those assume ``point_step`` is the
-end of the last field). docs/inputs.md and docs/ros.md describe the cloud path.
+Any layout is read (organized or not, the eight ``PointField`` datatypes, either byte order,
+padding in ``point_step`` and ``row_step``); points with a NaN or infinite coordinate are
+skipped. The layout is checked first, without touching the data, and a bad one refused with
+one line (:class:`CloudError`). ``sensor_msgs_py`` reads the clouds it reads correctly where
+it is installed, a numpy reader the rest (:func:`read_xyz_numpy`). Which and why:
+docs/inputs.md, "In the node: PointCloud2".
 """
 
 from __future__ import annotations

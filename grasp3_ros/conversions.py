@@ -29,24 +29,12 @@
 """
 Conversions between ROS messages and grasp3_core arrays, and the polygon's plane.
 
-Data flows one way: ``PolygonStamped`` → :func:`planar_polygon_from_msg` (float64 points, the
-plane they lie in, 2-D coordinates in it) and :func:`plan_options_from_request` (the request's
-variants in that plane) → :func:`grasp3_core.plan` → :func:`grasp_in_space` (each result mapped
-back into the message frame) → :func:`grasp_to_msg` (``grasp3/msg/Grasp``, friction fields).
-
-Precision: ``geometry_msgs/Point32`` holds float32, so a point is already rounded in the message
-(about 6e-8 relative: a part 1e5 m from the frame origin is blurred by millimetres, one 2e7 m
-away by metres). Nothing here can undo that; what it avoids is losing more: points become
-float64 at once and all geometry runs relative to a local origin (the points' centroid).
-
-The plane: :func:`grasp3_core.polygon.plane_of_points` fits it (all z equal: the frame's own x
-and y, z kept; otherwise an SVD plane) and refuses points farther from it than the planarity
-tolerance with :class:`grasp3_core.NonPlanarError`; results are mapped back into the frame.
-
-Request extras (``PlanGrasp`` keep-out polygons and fixed centre) are given in the same frame
-and mapped into the *polygon's* plane coordinates (:func:`points_in_plane`,
-:func:`keep_out_in_plane`, :func:`point_in_plane`), so that the core sees one consistent 2-D
-frame. Keep-out points must lie on that plane within the tolerance; the centre is projected.
+``PolygonStamped`` → :func:`planar_polygon_from_msg` (float64 points, their plane, 2-D
+coordinates in it) and :func:`plan_options_from_request` (the request's keep-outs and centre
+in that plane) → :func:`grasp3_core.plan` → :func:`grasp_in_space` (back into the frame) →
+:func:`grasp_to_msg`. Points become float64 at once and the geometry runs about their centroid:
+nothing more than ``Point32``'s float32 rounding is lost. docs/ros.md, "3-D polygons" and
+"Precision far from the frame origin".
 """
 
 from __future__ import annotations

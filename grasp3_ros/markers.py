@@ -27,49 +27,14 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-RViz markers of a grasp: what ``grasp_markers`` publishes.
+RViz markers of each plan: the ``MarkerArray`` that ``grasp_markers`` publishes.
 
-One ``MarkerArray`` per plan, in the input polygon's frame:
-
-0. ``DELETEALL`` with an empty namespace: clears the previous plan's markers (of any ns).
-1. ``polygon``: the outline, a closed ``LINE_STRIP``.
-1b. ``keep_out`` (only for a plan with keep-out polygons): one closed red ``LINE_STRIP`` per
-   keep-out polygon (ids 0, 1, ...), as projected into the polygon's plane
-   (:func:`keep_out_markers`).
-2. ``contacts``: three ``ARROW`` markers ending at the contacts, along the inward normals
-   (the direction each finger pushes).
-3. ``normals``: a ``LINE_LIST`` from each contact to the concurrency centre.
-4. ``center``: a ``SPHERE`` at the concurrency centre.
-5. ``text``: a ``TEXT_VIEW_FACING`` with rho_con (or "no force-closure grasp").
-
-Sizes scale with ``scale`` [m], the arrow shaft diameter (parameter ``marker_scale``). Colours
-are opaque (alpha 1). Items 2–4 are absent when the polygon has no force-closure grasp.
-
-A gripper plan (``plan_gripper_grasp`` with ``publish``, :func:`gripper_markers`) is one array
-on the same topic: the ``DELETEALL``, ``polygon``, then ``gripper_tips`` (one ``CYLINDER``
-per jaw: its fingertip disk touching the part at the contact, axis the plane normal),
-``gripper_open`` (the same disks where the jaws start: ``max_opening / 2`` from the grasp
-centre for a parallel jaw, ``max_radius`` for a three-jaw gripper), ``gripper_approach``
-(a ``LINE_LIST``: each disk centre's path from open to closed), ``gripper_axes`` (three
-``ARROW`` markers, ids 0, 1, 2: the pose's x, y, z axes in red, green, blue) and ``text``
-(``parallel: epsilon = 0.2481``). Without a feasible grasp: ``polygon`` and ``text`` only.
-
-A finger plan (``plan_fingers`` with ``publish``, :func:`finger_markers`): the ``DELETEALL``,
-``polygon``, ``finger_candidates`` (one ``SPHERE_LIST``: every candidate point), then for the
-best set ``finger_contacts`` (m ``ARROW`` markers, ids 0..m-1, ending at the contacts along
-the push direction, as ``contacts`` above) and ``text`` (``4 fingers: epsilon = 0.1234``, or
-``no form closure``).
-
-A fixture (``plan_fixture`` with ``publish``, :func:`fixture_markers`) is drawn in the plate
-frame, which is the header frame's xy-plane (z = 0; the ``.srv``'s pose convention): the
-``DELETEALL``, ``fixture_holes`` (one ``POINTS`` marker: the plate's holes, at most
-:data:`MAX_HOLE_MARKERS` per side around the part, so a 1000 x 1000 plate stays a small
-message), then for the best fixture ``fixture_pins`` (three ``CYLINDER`` markers, ids 0..2,
-the locator pins in their holes), ``fixture_clamp`` (id 0: the clamp body at its hole, id 1:
-the plunger tip at ``hole + travel direction``), ``fixture_part`` (the part's outline in its
-fixtured pose, a closed ``LINE_STRIP``), ``fixture_normals`` (four ``ARROW`` markers ending
-at the contacts along their inner normals, locators then clamp) and ``text``
-(``12 fixtures: epsilon = 0.1234``, or ``no fixture``).
+One array per plan, in the input's frame (a fixture's: the plate's), first a ``DELETEALL``
+with an empty namespace, then one namespace per part of the drawing; sizes follow
+``marker_scale``, colours are opaque. :func:`grasp_markers` draws three fingers,
+:func:`gripper_markers` a gripper, :func:`finger_markers` m fingers on their candidates,
+:func:`fixture_markers` a fixture on its plate. The layouts, namespace by namespace:
+docs/ros.md ("Node interface", "Grippers: Markers", "Markers of plan_fingers and plan_fixture").
 """
 
 from __future__ import annotations

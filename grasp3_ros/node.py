@@ -186,8 +186,6 @@ class Grasp3Wiring:
     # -- stopping
     def stop_planning(self: Any) -> None:
         """Answer everything in flight with ``node shutting down``; kill the workers."""
-        if getattr(self, '_diagnostics_timer', None) is not None:
-            self._diagnostics_timer.cancel()
         if self.server is not None:
             self.server.close(SHUTDOWN_MESSAGE, stop_workers=True)
         if self._topics is not None:

@@ -26,4 +26,44 @@
 # ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
 # POSSIBILITY OF SUCH DAMAGE.
 
-"""Shared test set-up: this folder (with the polygon generators) is on ``sys.path``."""
+"""
+Shared test set-up: this folder (with the polygon generators) is on ``sys.path``.
+
+``--shuffle SEED`` runs the tests in a seeded random order: the modules in a shuffled order
+and the tests of each module shuffled among themselves (a module's node is still started
+once), the same order in every pytest-xdist worker. Any seed must pass: no test may rely on
+another having run before it.
+"""
+
+import random
+
+
+def pytest_addoption(parser):
+    """Add ``--shuffle SEED``."""
+    parser.addoption('--shuffle', type=int, default=None, metavar='SEED',
+                     help='run the tests in a random order drawn from SEED (modules shuffled, '
+                          'and the tests within each)')
+
+
+def pytest_report_header(config):
+    """Say the seed, so that a failing order can be run again."""
+    seed = config.getoption('--shuffle')
+    return None if seed is None else f'test order shuffled: --shuffle {seed}'
+
+
+def pytest_collection_modifyitems(config, items):
+    """Shuffle the modules, and the tests of each module, with the ``--shuffle`` seed."""
+    seed = config.getoption('--shuffle')
+    if seed is None:
+        return
+    rng = random.Random(seed)
+    modules: dict = {}
+    for item in items:
+        modules.setdefault(item.nodeid.split('::')[0], []).append(item)
+    order = sorted(modules)
+    rng.shuffle(order)
+    items[:] = []
+    for name in order:
+        tests = modules[name]
+        rng.shuffle(tests)
+        items.extend(tests)

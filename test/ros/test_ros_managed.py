@@ -134,7 +134,8 @@ def current_state(client_node, node):
 
 @pytest.fixture
 def managed():
-    node = NodeProcess('-p', 'algorithm:=brute', options=('--lifecycle',))
+    node = NodeProcess('-p', 'algorithm:=brute', '-p', 'plan_timeout:=600.0',
+                       options=('--lifecycle',))
     yield node
     assert node.stop() == 0, node.stderr
     assert 'Traceback' not in node.stderr, node.stderr

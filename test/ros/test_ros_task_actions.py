@@ -66,9 +66,9 @@ RECT = [[0.2, 0.1], [0.3, 0.1], [0.3, 0.15], [0.2, 0.15]]
 #: A pentagon whose gripper plans take about 0.1-0.2 s (test_ros_gripper.py's).
 PENT = [[0.0, 0.0], [0.05, 0.004], [0.06, 0.04], [0.025, 0.06], [-0.01, 0.035]]
 #: Long plans (far past the default plan_timeout of 10 s here): m = 6 on 400 candidates, and
-#: the complete fixture search of a 100-vertex part (about 4 cm) on the default 20 x 20 plate.
+#: the complete fixture search of a 200-vertex part (about 4 cm) on the default 20 x 20 plate.
 LONG = {'plan_fingers': (L_SHAPE, {'m': 6, 'spacing': 0.002}),
-        'plan_fixture': (star(100) * 0.04, {})}
+        'plan_fixture': (star(200) * 0.04, {})}
 #: A plan_timeout long enough that only the cancel can stop them.
 LONG_TIMEOUT = 600.0
 

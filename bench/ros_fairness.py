@@ -36,7 +36,8 @@ Then ``--flood`` concurrent long ``plan_fixture`` requests: how many were answer
 (``busy``) and how long the last one took. Prints wall time and the CPU time (user + system)
 of the node and its workers over each measurement.
 
-Run: ``.venv/bin/python bench/ros_fairness.py [--long 0 2 4] [--flood 20] [--ros-args ...]``
+Run: ``.venv/bin/python bench/ros_fairness.py [--long 0 2 4] [--calls 1] [--flood 20]
+[--ros-args ...]``
 """
 
 from __future__ import annotations
@@ -45,6 +46,7 @@ import argparse
 import os
 from pathlib import Path
 import random
+import statistics
 import subprocess
 import sys
 import time
@@ -97,8 +99,8 @@ def spin_until(node, predicate, timeout: float) -> bool:
     return predicate()
 
 
-def quick_behind(node, proc, client, action, k: int) -> tuple[float, float, str]:
-    """Run k long goals, then time a quick request; return (wall s, node CPU s, message)."""
+def quick_behind(node, proc, client, action, k: int, calls: int) -> tuple[list, float, str]:
+    """Run k long goals, then time quick requests; return (wall s of each, node CPU s, message)."""
     long = PlanFixtureAction.Goal(polygon=polygon_msg_from_points(star(200) * 0.04, 'plate'))
     sent = [action.send_goal_async(long) for _ in range(k)]
     assert spin_until(node, lambda: all(f.done() for f in sent), 30), 'goals not answered'
@@ -107,16 +109,20 @@ def quick_behind(node, proc, client, action, k: int) -> tuple[float, float, str]
     cpu = tree_cpu(proc.pid)
     spin_until(node, lambda: tree_cpu(proc.pid) - cpu > 0.5 * min(k, 2), 30)   # they run
     quick = PlanGrasp.Request(polygon=polygon_msg_from_points(star(60), 'part'))
-    cpu, start = tree_cpu(proc.pid), time.perf_counter()
-    future = client.call_async(quick)
-    spin_until(node, future.done, 120)
-    wall, used = time.perf_counter() - start, tree_cpu(proc.pid) - cpu
-    message = future.result().message if future.done() else 'no answer'
+    walls, message = [], 'no answer'
+    cpu = tree_cpu(proc.pid)
+    for _ in range(calls):
+        start = time.perf_counter()
+        future = client.call_async(quick)
+        spin_until(node, future.done, 120)
+        walls.append(time.perf_counter() - start)
+        message = future.result().message if future.done() else 'no answer'
+    used = tree_cpu(proc.pid) - cpu
     results = [h.get_result_async() for h in handles]
     for h in handles:
         h.cancel_goal_async()
     spin_until(node, lambda: all(r.done() for r in results), 60)
-    return wall, used, message
+    return walls, used, message
 
 
 def flood(node, proc, fixture, count: int) -> tuple[int, int, float, float]:
@@ -144,6 +150,7 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[1])
     parser.add_argument('--long', type=int, nargs='*', default=[0, 2, 4])
     parser.add_argument('--flood', type=int, default=20)
+    parser.add_argument('--calls', type=int, default=1, help='quick requests behind each K')
     args, ros_args = parser.parse_known_args(argv)
     ros_args = [a for a in ros_args if a != '--ros-args']
     exe = Path(sys.prefix) / 'lib' / 'grasp3' / 'grasp3_node'
@@ -161,9 +168,10 @@ def main(argv=None) -> int:
         assert spin_until(node, warm.done, 30)
         print(f'grasp3 node fairness ({" ".join(cmd[2:])}):')
         for k in args.long:
-            wall, used, message = quick_behind(node, proc, client, action, k)
-            print(f'  quick plan_grasp behind {k} long goals: {wall:.3f} s wall, node CPU '
-                  f'{used:.2f} s ({message})')
+            walls, used, message = quick_behind(node, proc, client, action, k, args.calls)
+            print(f'  quick plan_grasp behind {k} long goals ({len(walls)} calls): median '
+                  f'{statistics.median(walls):.3f} s, largest {max(walls):.3f} s wall, node and '
+                  f'workers CPU {used:.2f} s meanwhile ({message})')
         if args.flood:
             busy, other, last, used = flood(node, proc, fixture, args.flood)
             print(f'  {args.flood} concurrent long plan_fixture requests: {busy} answered busy, '

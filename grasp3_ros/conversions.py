@@ -55,6 +55,7 @@ __all__ = [
     'PlanarPolygon',
     'SpatialGrasp',
     'counted',
+    'listed',
     'failed_grasp',
     'plan_options_from_request',
     'grasp_in_space',
@@ -346,6 +347,12 @@ def counted(n: int, noun: str) -> str:
     return f'{n} {noun}' if n == 1 else f'{n} {noun}s'
 
 
+def listed(n: int, noun: str, truncated: bool, max_grasps: int) -> str:
+    """Write a listing's tail: ``; 3 grasps listed``, `` (truncated at max_grasps 3)`` if cut."""
+    cut = f' (truncated at max_grasps {max_grasps})' if truncated else ''
+    return f'; {counted(n, noun)} listed{cut}'
+
+
 def grasp_summary(grasp: Any, grasps: list, result: Any) -> str:
     """Give the one-line message of a ``plan_grasp`` answer: its messages and the core's Plan."""
     options = result.options
@@ -358,7 +365,5 @@ def grasp_summary(grasp: Any, grasps: list, result: Any) -> str:
     else:
         message = 'no force-closure three-finger grasp exists for this polygon'
     if options.all_optimal or options.top:
-        message += f"; {counted(len(grasps), 'grasp')} listed"
-        if result.truncated:
-            message += f' (truncated at max_grasps {options.max_grasps})'
+        message += listed(len(grasps), 'grasp', result.truncated, options.max_grasps)
     return message

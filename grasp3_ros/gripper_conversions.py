@@ -50,7 +50,7 @@ from grasp3_core import GripperGrasp, GripperOptions, GripperPlan
 from grasp3_core._values import FrozenArrays
 from grasp3_core.grippers import check_gripper_options
 from grasp3_core.polygon import PlanarPolygon
-from grasp3_ros.conversions import counted, pose_from_contact
+from grasp3_ros.conversions import listed as listed_tail, pose_from_contact
 import numpy as np
 
 __all__ = ['HAND_CODES', 'SpatialGripperGrasp', 'failed_gripper_grasp', 'gripper_grasp_to_msg',
@@ -250,9 +250,7 @@ def gripper_summary(plan: GripperPlan, listed: int) -> str:
     if not plan.certified:
         message += f'; not certified (gap {plan.gap:.3g})'
     if o.top:
-        message += f"; {counted(listed, 'grasp')} listed"
-        if plan.truncated:
-            message += f' (truncated at max_grasps {o.max_grasps})'
+        message += listed_tail(listed, 'grasp', plan.truncated, o.max_grasps)
     return message
 
 

@@ -424,7 +424,7 @@ class _Slot:
         if reply is not None:
             self._answer(task, reply)
 
-    def _wait_reply(self, task: Task[Any], limit: int | None) -> tuple | None:
+    def _wait_reply(self, task: Task[Any], limit: int | None) -> tuple[Any, ...] | None:
         """
         Wait for the task's reply, taking its reports; None when it ended otherwise.
 
@@ -461,10 +461,10 @@ class _Slot:
                 task._finish('memory', message=text)
                 return None
             if reply[0] != 'report':
-                return reply
+                return tuple(reply)
             task._report = reply[1]
 
-    def _answer(self, task: Task[Any], reply: tuple) -> None:
+    def _answer(self, task: Task[Any], reply: tuple[Any, ...]) -> None:
         kind = reply[0]
         if kind == 'ok':
             task._finish('ok', value=reply[1], warnings=reply[2])
@@ -637,8 +637,8 @@ class Runner:
         """Give ``slot`` its next task; None after ``WORKER_CHECK_PERIOD`` idle; ``_CLOSED``."""
         with self._cond:
             if self._closing:
-                return _CLOSED
-            task = self._lanes.take(quick_slot=slot.quick)
+                return _CLOSED      # type: ignore[no-any-return]
+            task: Task[Any] | None = self._lanes.take(quick_slot=slot.quick)
             if task is None:
                 self._cond.wait(WORKER_CHECK_PERIOD)
                 if self._closing:

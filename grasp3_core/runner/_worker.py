@@ -51,8 +51,8 @@ Wire format, both ways: one pickled tuple per ``Connection.send_bytes`` message.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from multiprocessing.connection import Connection
 import importlib
+from multiprocessing.connection import Connection
 import os
 import pickle
 import signal
@@ -239,7 +239,7 @@ def main() -> None:
     try:
         for name in names:
             importlib.import_module(name)
-        hello: tuple = ('ready',)
+        hello: tuple[str, ...] = ('ready',)
     except Exception as exc:   # noqa: BLE001 -- said to the runner, which logs it
         hello = ('failed', f'cannot import {name}: {type(exc).__name__}: {exc}')
     _PRELOADED = names

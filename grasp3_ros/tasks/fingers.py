@@ -44,7 +44,7 @@ from grasp3.srv import PlanFingers
 from grasp3_core import FingerOptions, FingerPlan, plan_fingers
 from grasp3_core.errors import InvalidCandidateError
 from grasp3_core.polygon import PlanarPolygon
-from grasp3_ros.conversions import (counted, keep_out_in_plane, points_in_plane,
+from grasp3_ros.conversions import (keep_out_in_plane, listed as listed_tail, points_in_plane,
                                     pose_from_contact)
 from grasp3_ros.markers import finger_markers
 from grasp3_ros.tasks.protocol import Answer, Inputs, Job, plane_of_request, PlanTask
@@ -149,9 +149,8 @@ def fill_response(response: Any, plan: FingerPlan, plane: PlanarPolygon) -> Any:
                         f'epsilon {g.epsilon:.6f}'
                         + ('' if plan.certified else f' (not certified, gap {plan.gap:.3g})'))
     if plan.options.top:
-        response.message += f"; {counted(len(listed), 'set')} listed"
-        if plan.truncated:
-            response.message += f' (truncated at max_grasps {plan.options.max_grasps})'
+        response.message += listed_tail(len(listed), 'set', plan.truncated,
+                                        plan.options.max_grasps)
     return response
 
 
@@ -184,8 +183,5 @@ class FingersTask(PlanTask):
     def failed(self, response: Any, header: Any) -> None:
         response.epsilon = float('nan')
 
-    def messages(self, value: FingerPlan, job: Job, *, markers: bool) -> dict[str, Any]:
-        if not markers:
-            return {}
-        return {'grasp_markers': finger_markers(value, job.context, job.header,
-                                                scale=job.settings.marker_scale)}
+    def markers(self, value: FingerPlan, job: Job) -> Any:
+        return finger_markers(value, job.context, job.header, scale=job.settings.marker_scale)

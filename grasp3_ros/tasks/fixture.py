@@ -44,7 +44,7 @@ from grasp3.action import PlanFixture as PlanFixtureAction
 from grasp3.srv import PlanFixture
 from grasp3_core import FixtureOptions, FixturePlan, plan_fixture
 from grasp3_core.fixtures import check_fixture_options
-from grasp3_ros.conversions import counted
+from grasp3_ros.conversions import counted, listed
 from grasp3_ros.markers import fixture_markers
 from grasp3_ros.tasks.protocol import Answer, Inputs, Job, plane_of_request, PlanTask
 import numpy as np
@@ -116,11 +116,9 @@ def _summary(plan: FixturePlan) -> str:
     state = '' if plan.complete else ' (search incomplete: work limit or degenerate poses)'
     if not plan.feasible:
         return 'no fixture: no three locators and clamp hold this part on this plate' + state
-    message = (f"{counted(plan.count, 'fixture')}, best epsilon "
-               f'{plan.fixtures[0].epsilon:.6f}; {len(plan.fixtures)} listed' + state)
-    if plan.truncated:
-        message += f' (truncated at max_grasps {plan.options.max_grasps})'
-    return message
+    return (f"{counted(plan.count, 'fixture')}, best epsilon {plan.fixtures[0].epsilon:.6f}"
+            + listed(len(plan.fixtures), 'fixture', plan.truncated, plan.options.max_grasps)
+            + state)
 
 
 class FixtureTask(PlanTask):
@@ -141,8 +139,5 @@ class FixtureTask(PlanTask):
         fill_response(response, value)
         return Answer(_summary(value), certified=bool(value.complete))
 
-    def messages(self, value: FixturePlan, job: Job, *, markers: bool) -> dict[str, Any]:
-        if not markers:
-            return {}
-        return {'grasp_markers': fixture_markers(value, job.header,
-                                                 scale=job.settings.marker_scale)}
+    def markers(self, value: FixturePlan, job: Job) -> Any:
+        return fixture_markers(value, job.header, scale=job.settings.marker_scale)

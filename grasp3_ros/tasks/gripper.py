@@ -73,9 +73,7 @@ class GripperTask(PlanTask):
     def failed(self, response: Any, header: Any) -> None:
         response.grasp = failed_gripper_grasp(header)
 
-    def messages(self, value: GripperPlan, job: Job, *, markers: bool) -> dict[str, Any]:
-        if not markers:
-            return {}
+    def markers(self, value: GripperPlan, job: Job) -> Any:
         best = None if value.best is None else gripper_in_space(value.best, job.context)
-        return {'grasp_markers': gripper_markers(best, job.context, value.options, job.header,
-                                                 scale=job.settings.marker_scale)}
+        return gripper_markers(best, job.context, value.options, job.header,
+                               scale=job.settings.marker_scale)

@@ -74,15 +74,16 @@ class PlanGraspTask(PlanTask):
         response.grasp, response.grasps = failed_grasp(header), []
 
     def messages(self, value: Plan, job: Job, *, markers: bool) -> dict[str, Any]:
-        plane, keep_out = job.context
-        best = grasp_in_space(value.best, plane)
+        plane, _ = job.context
         friction = value.friction[0] if value.friction else None
-        out: dict[str, Any] = {'grasp': grasp_to_msg(best, job.header, friction)}
-        if markers:
-            out['grasp_markers'] = grasp_markers(
-                best, job.header, scale=job.settings.marker_scale,
-                keep_out=[plane.to_space(k) for k in keep_out])
-        return out
+        grasp = grasp_to_msg(grasp_in_space(value.best, plane), job.header, friction)
+        return {'grasp': grasp, **super().messages(value, job, markers=markers)}
+
+    def markers(self, value: Plan, job: Job) -> Any:
+        plane, keep_out = job.context
+        return grasp_markers(grasp_in_space(value.best, plane), job.header,
+                             scale=job.settings.marker_scale,
+                             keep_out=[plane.to_space(k) for k in keep_out])
 
     def _grasps(self, value: Plan, job: Job) -> tuple[Any, list]:
         """Give the best grasp's message and the listing's, in the input's frame."""

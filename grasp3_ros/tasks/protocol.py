@@ -167,7 +167,11 @@ class PlanTask(ABC):
 
     def messages(self, value: Any, job: Job, *, markers: bool) -> dict[str, Any]:
         """Give what a ``publish`` request publishes, topic -> message (``markers``: drawn)."""
-        return {}
+        return {'grasp_markers': self.markers(value, job)} if markers else {}
+
+    def markers(self, value: Any, job: Job) -> Any:
+        """Draw a plan: its ``grasp_markers`` array (:mod:`grasp3_ros.markers`)."""
+        raise NotImplementedError(f'{self.name} draws no markers')
 
     def progress(self, report: Any, job: Job) -> Progress:
         """Read a running plan's last report (an anytime planner's best so far)."""

@@ -443,6 +443,6 @@ def test_a_worker_that_cannot_start_answers_its_task_crashed(caplog):
         outcome = r.run(pow, 2, 2, timeout=HANG)
     assert outcome.status == 'crashed'
     assert outcome.message == ('cannot start a worker process: a worker did not start: cannot '
-                               "import grasp3_no_such_module: ModuleNotFoundError: No module "
+                               'import grasp3_no_such_module: ModuleNotFoundError: No module '
                                "named 'grasp3_no_such_module'")
     assert 'cannot start a worker (next try in 1 s)' in caplog.text

@@ -50,6 +50,7 @@ from grasp3.action import PlanGrasp as PlanGraspAction  # noqa: E402
 from grasp3.srv import PlanGrasp  # noqa: E402
 from rclpy.action import ActionClient  # noqa: E402
 
+
 def test_goal_and_result_are_the_service_request_and_response():
     assert (PlanGraspAction.Goal.get_fields_and_field_types()
             == PlanGrasp.Request.get_fields_and_field_types())

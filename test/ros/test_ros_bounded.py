@@ -47,7 +47,6 @@ ros_support.require_ros()
 from grasp3_ros.params import LIMITS, MIN_WORKER_MEMORY_MB  # noqa: E402, I100
 
 
-
 def friction_fields(g):
     return [g.mu, g.friction_quality, g.friction_lower_bound, g.friction_paper_bound,
             g.torque_length]

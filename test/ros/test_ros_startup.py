@@ -53,7 +53,7 @@ ros_support.require_ros()
 @pytest.mark.parametrize('content, line', [
     (None, 'cannot read the parameters file {path}: No such file or directory'),
     ('/**:\n  ros__parameters:\n    workers: 2\n   bad: : :\n',
-     "the parameters file {path} is not valid YAML: expected <block end>, but found "
+     'the parameters file {path} is not valid YAML: expected <block end>, but found '
      "'<block mapping start>' (line 4, column 4)"),
     ('grasp3:\n  workers: 2\n',
      'the parameters file {path} has no "<node>: ros__parameters:" mapping '

@@ -29,11 +29,10 @@
 """
 grasp3_ros: the ROS 2 face of grasp3.
 
-A thin rclpy node (:mod:`grasp3_ros.node`) that converts ``geometry_msgs`` polygons to arrays
-(:mod:`grasp3_ros.conversions`), calls :func:`grasp3_core.plan`, and converts the result back
-to ``grasp3/msg/Grasp`` and a ``visualization_msgs/MarkerArray`` (:mod:`grasp3_ros.markers`);
-for grippers it calls :func:`grasp3_core.plan_gripper` and converts to
-``grasp3/msg/GripperGrasp`` (:mod:`grasp3_ros.gripper_conversions`).
-Parameters are declared in :mod:`grasp3_ros.params`; :mod:`grasp3_ros.demo` runs the node on the
-embedded default part.
+A thin rclpy node (:mod:`grasp3_ros.node`, managed: :mod:`grasp3_ros.lifecycle`) whose every
+plan goes through one serving path (:mod:`grasp3_ros.serving`) and one task protocol, a module
+per task (:mod:`grasp3_ros.tasks`), in bounded worker processes (:mod:`grasp3_core.runner`).
+Messages convert in :mod:`grasp3_ros.conversions` and :mod:`grasp3_ros.gripper_conversions`,
+markers in :mod:`grasp3_ros.markers`, parameters in :mod:`grasp3_ros.params`;
+:mod:`grasp3_ros.demo` runs the node on the embedded default part. docs/ros.md.
 """

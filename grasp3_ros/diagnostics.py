@@ -68,7 +68,8 @@ class PlanStats:
 
     def record(self, kind: str, result: str, seconds: float | None = None) -> None:
         """Count one plan of ``kind`` that ended as ``result``, after ``seconds`` in a worker."""
-        assert result in RESULTS, result
+        if result not in RESULTS:
+            raise ValueError(f'unknown plan result {result!r} (one of {", ".join(RESULTS)})')
         now = self._clock()
         with self._lock:
             self._events.append((now, kind, result))

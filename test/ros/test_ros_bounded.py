@@ -172,3 +172,16 @@ def test_the_node_and_its_workers_are_separate_processes(node):
     for line in workers:
         pid, pgid = line.split()[:2]
         assert pid == pgid      # a process group of its own: a terminal's Ctrl-C misses it
+
+
+def test_a_worker_killed_while_idle_is_reaped_and_replaced(client_node, client, node):  # noqa
+    import os
+    import signal
+    from processes import children, state, wait_for
+    assert wait_for(lambda: len(children(node.process.pid)) == 3)
+    workers = children(node.process.pid)
+    os.kill(workers[0], signal.SIGKILL)
+    # no <defunct> worker stays behind, and a fresh one takes its place
+    assert wait_for(lambda: state(workers[0]) == 'gone')
+    assert wait_for(lambda: len(children(node.process.pid)) == 3)
+    assert plan(client_node, client, DEFAULT_PART).success

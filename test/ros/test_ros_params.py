@@ -204,3 +204,15 @@ def test_bad_start_value_ends_the_node_with_one_line(override, message):
     assert status == 2
     assert message in node.stderr
     assert 'Traceback' not in node.stderr
+
+
+def test_the_yaml_and_the_descriptor_name_every_algorithm():
+    from grasp3_core import ALGORITHMS
+    from grasp3_ros.params import _descriptor
+    from ros_support import REPO
+    text = (REPO / 'config' / 'grasp3.yaml').read_text()
+    line = text[text.index('algorithm:'):text.index('max_vertices:')]     # with its comment
+    descriptor = _descriptor('algorithm')
+    for name in ALGORITHMS:
+        assert f"'{name}'" in line, (name, line)
+        assert f"'{name}'" in descriptor.description and name in descriptor.additional_constraints

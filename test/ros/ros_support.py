@@ -53,7 +53,9 @@ import subprocess
 import sys
 import time
 import uuid
+import warnings
 
+from processes import HANG, wait_for  # noqa: F401 -- the ROS tests' waits, shared
 import pytest
 
 os.environ.setdefault('ROS_DOMAIN_ID', str(random.randint(1, 101)))
@@ -127,6 +129,11 @@ def ros2_environment() -> dict[str, str]:
 
 
 #: Every node process the tests started, in order (see :func:`reap`).
+#: The feedback of every grasp3 action: one shape (docs/ros.md, "Feedback").
+FEEDBACK_FIELDS = {'phase': 'string', 'elapsed': 'double', 'waited': 'double',
+                   'time_left': 'double', 'queue_position': 'uint32', 'queue_length': 'uint32',
+                   'progress': 'double', 'best': 'double', 'gap': 'double'}
+
 STARTED: list['NodeProcess'] = []
 
 
@@ -157,9 +164,10 @@ class NodeProcess:
     ``name(x)`` gives the fully qualified name of the node's topic/service ``x``.
     """
 
-    def __init__(self, *ros_args: str, namespace: str | None = None) -> None:
+    def __init__(self, *ros_args: str, namespace: str | None = None,
+                 options: tuple[str, ...] = ()) -> None:
         self.namespace = namespace or f'/t{uuid.uuid4().hex[:10]}'
-        self.args = [sys.executable, str(node_executable()), '--ros-args',
+        self.args = [sys.executable, str(node_executable()), *options, '--ros-args',
                      '-r', f'__ns:={self.namespace}', *ros_args]
         self.process = subprocess.Popen(self.args, stdin=subprocess.DEVNULL,
                                         stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -219,21 +227,6 @@ class NodeProcess:
         return self.process.returncode
 
 
-def wait_for(predicate, timeout: float = 10.0, interval: float = 0.02) -> bool:
-    """
-    Poll ``predicate()`` until it is true or ``timeout`` seconds pass; return its last value.
-
-    The condition-based wait of the ROS tests (no fixed sleeps): it returns as soon as the
-    condition holds, and ``timeout`` only bounds a hang.
-    """
-    deadline = time.monotonic() + timeout
-    while True:
-        value = predicate()
-        if value or time.monotonic() > deadline:
-            return value
-        time.sleep(interval)
-
-
 def spin_until(node, predicate, timeout: float = 10.0, executor=None) -> bool:
     """Spin ``node`` until ``predicate()`` is true or ``timeout`` passes; return the predicate."""
     import rclpy
@@ -248,21 +241,33 @@ def spin_until(node, predicate, timeout: float = 10.0, executor=None) -> bool:
     return True
 
 
-def call(node, client, request, timeout: float = 20.0, executor=None):
+def call(node, client, request, timeout: float = 20.0, executor=None, tries: int = 1):
     """
     Call a service and return its response (fail the test on a time-out).
 
     ``executor``: spin that one instead of rclpy's global executor (needed in a second thread).
+    ``tries`` > 1: a quick request sent again after ``timeout / tries`` s without an answer. A
+    new client's first request can lose its answer to DDS discovery on a loaded machine: the
+    service is seen before the server's response writer has matched this client's reader,
+    and the server drops the response (Fast DDS waits 100 ms for it, docs/ros.md); sent again,
+    it arrives. A node that really hangs fails every try.
     """
     import rclpy
     assert client.wait_for_service(timeout_sec=timeout), f'no service {client.srv_name}'
-    future = client.call_async(request)
-    if executor is not None:
-        executor.spin_until_future_complete(future, timeout_sec=timeout)
-    else:
-        rclpy.spin_until_future_complete(node, future, timeout_sec=timeout)
-    assert future.done(), f'{client.srv_name} did not answer within {timeout} s'
-    return future.result()
+    wait = timeout / tries
+    for _ in range(tries):
+        future = client.call_async(request)
+        if executor is not None:
+            executor.spin_until_future_complete(future, timeout_sec=wait)
+        else:
+            rclpy.spin_until_future_complete(node, future, timeout_sec=wait)
+        if future.done():
+            return future.result()
+        client.remove_pending_request(future)
+        warnings.warn(f'{client.srv_name}: no answer within {wait:g} s, sent again '
+                      '(a lost first answer: see ros_support.call)', stacklevel=2)
+    raise AssertionError(f'{client.srv_name} did not answer within {timeout} s '
+                         f'({tries} tries)')
 
 
 def published_markers(node, topic: str, send, ns: str, timeout: float = 15.0):
@@ -272,7 +277,7 @@ def published_markers(node, topic: str, send, ns: str, timeout: float = 15.0):
     Returns ``(response, markers)``: ``send()``'s result and the markers of the last
     MarkerArray received (empty if none with ``ns`` came within ``timeout``).
     """
-    from grasp3_ros.node import LATCHED_QOS
+    from grasp3_ros.qos import LATCHED_QOS
     from visualization_msgs.msg import MarkerArray
     got: list = []
     sub = node.create_subscription(MarkerArray, topic, got.append, LATCHED_QOS)
@@ -291,36 +296,18 @@ def plan_client(node, grasp3):
     return node.create_client(PlanGrasp, grasp3.name('plan_grasp'))
 
 
-def plan(node, client, points, frame_id: str = 'part', timeout: float = 20.0):
+def plan(node, client, points, frame_id: str = 'part', timeout: float = 20.0, tries: int = 1):
     """Call plan_grasp with ``points`` ((n, 2) or (n, 3); [] for the empty polygon)."""
     from grasp3.srv import PlanGrasp
     from grasp3_ros.conversions import polygon_msg_from_points
     request = PlanGrasp.Request(polygon=polygon_msg_from_points(points, frame_id))
-    return call(node, client, request, timeout)
+    return call(node, client, request, timeout, tries=tries)
 
 
 def serving(node, client, tries: int = 3, wait: float = 10.0) -> bool:
-    """
-    Plan the default part until the node answers (up to ``tries`` requests): it is serving.
-
-    A new client's first request can lose its answer to DDS discovery on a loaded machine:
-    the service is seen before the server's response writer has matched this client's reader,
-    and the server drops the response. A quick request sent again arrives; a node that really
-    hangs fails every try.
-    """
-    import rclpy
-    from grasp3.srv import PlanGrasp
+    """Plan the default part, sent again on a lost answer (:func:`call`): the node serves."""
     from grasp3_core import DEFAULT_PART
-    from grasp3_ros.conversions import polygon_msg_from_points
-    assert client.wait_for_service(timeout_sec=wait), f'no service {client.srv_name}'
-    request = PlanGrasp.Request(polygon=polygon_msg_from_points(DEFAULT_PART, 'part'))
-    for _ in range(tries):
-        future = client.call_async(request)
-        rclpy.spin_until_future_complete(node, future, timeout_sec=wait)
-        if future.done():
-            return bool(future.result().success)
-        client.remove_pending_request(future)
-    return False
+    return bool(plan(node, client, DEFAULT_PART, timeout=tries * wait, tries=tries).success)
 
 
 def set_parameter(node, grasp3, name, value, type_=None):

@@ -36,7 +36,7 @@ next plan; the params file (config/grasp3.yaml) is what the node starts with.
 from geometry_msgs.msg import PolygonStamped
 from grasp3_core import DEFAULT_PART
 from grasp3_ros.conversions import polygon_msg_from_points
-from grasp3_ros.node import LATCHED_QOS
+from grasp3_ros.qos import LATCHED_QOS
 import numpy as np
 import pytest
 from ros_support import node_executable, NodeProcess, plan, plan_client, set_parameter, spin_until
@@ -174,7 +174,7 @@ def test_params_file_sets_the_start_values(client_node, tmp_path):
     params.write_text('/**:\n  ros__parameters:\n    max_vertices: 8\n    algorithm: brute\n')
     node = NodeProcess('--params-file', str(params))
     try:
-        response = plan(client_node, plan_client(client_node, node), DEFAULT_PART)
+        response = plan(client_node, plan_client(client_node, node), DEFAULT_PART, tries=3)
         assert not response.success
         assert 'more than the limit of 8' in response.message
     finally:
@@ -186,7 +186,7 @@ def test_installed_params_file_matches_the_defaults(client_node):
     installed = prefix / 'share' / 'grasp3' / 'config' / 'grasp3.yaml'
     node = NodeProcess('--params-file', str(installed))
     try:
-        response = plan(client_node, plan_client(client_node, node), DEFAULT_PART)
+        response = plan(client_node, plan_client(client_node, node), DEFAULT_PART, tries=3)
         assert response.success and response.grasp.force_closure
         assert response.grasp.rho_con == pytest.approx(np.cos(np.radians(67.5)), abs=1e-9)
     finally:
@@ -204,3 +204,15 @@ def test_bad_start_value_ends_the_node_with_one_line(override, message):
     assert status == 2
     assert message in node.stderr
     assert 'Traceback' not in node.stderr
+
+
+def test_the_yaml_and_the_descriptor_name_every_algorithm():
+    from grasp3_core import ALGORITHMS
+    from grasp3_ros.params import _descriptor
+    from ros_support import REPO
+    text = (REPO / 'config' / 'grasp3.yaml').read_text()
+    line = text[text.index('algorithm:'):text.index('max_vertices:')]     # with its comment
+    descriptor = _descriptor('algorithm')
+    for name in ALGORITHMS:
+        assert f"'{name}'" in line, (name, line)
+        assert f"'{name}'" in descriptor.description and name in descriptor.additional_constraints

@@ -42,7 +42,7 @@ from grasp3.msg import Grasp
 from grasp3.srv import PlanGrasp
 from grasp3_core import DEFAULT_PART, solve
 from grasp3_ros.conversions import polygon_msg_from_points
-from grasp3_ros.node import LATCHED_QOS
+from grasp3_ros.qos import LATCHED_QOS
 import numpy as np
 import pytest
 from rcl_interfaces.msg import ParameterType
@@ -139,7 +139,7 @@ def test_late_subscriber_gets_the_last_markers(client_node, publisher,
 def test_empty_request_plans_the_latest_polygon(client_node, publisher,
                                                 grasp3_node):
     publish_and_wait(client_node, publisher, grasp3_node, DEFAULT_PART, 'latest')
-    response = plan(client_node, plan_client(client_node, grasp3_node), [])
+    response = plan(client_node, plan_client(client_node, grasp3_node), [], tries=3)
     assert response.success, response.message
     assert response.grasp.header.frame_id == 'latest'
     assert response.grasp.rho_con == pytest.approx(solve(DEFAULT_PART).rho_con, abs=1e-9)

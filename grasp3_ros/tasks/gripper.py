@@ -27,49 +27,53 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-The ``plan_gripper_grasp`` service's two steps around the node's one service path.
+The ``plan_gripper_grasp`` task: the best grasp of a parallel-jaw or three-jaw gripper.
 
-:func:`prepare` turns a request into the worker's task (:func:`grasp3_core.plan_gripper` on
-the polygon's plane, options from :func:`~grasp3_ros.gripper_conversions.
-gripper_options_from_request`), :func:`finish` fills the response from the plan, and
-:func:`markers` draws it; the node (``Grasp3Node._serve_task``) counts the request in flight,
-runs it under ``plan_timeout`` and ``worker_memory_mb`` and answers every failure.
-docs/ros.md, "Services" and "Grippers".
+The request becomes :class:`grasp3_core.GripperOptions` (a field left at 0 or empty takes the
+node's ``gripper_*``; :mod:`grasp3_ros.gripper_conversions`), :func:`grasp3_core.plan_gripper`
+runs on the polygon's plane. docs/ros.md, "Grippers".
 """
 
 from __future__ import annotations
 
 from typing import Any
 
+from grasp3.action import PlanGripperGrasp as PlanGripperGraspAction
+from grasp3.srv import PlanGripperGrasp
 from grasp3_core import GripperPlan, plan_gripper
-from grasp3_core.polygon import PlanarPolygon
 from grasp3_ros.gripper_conversions import (failed_gripper_grasp, gripper_in_space,
                                             gripper_messages, gripper_options_from_request,
                                             gripper_summary)
 from grasp3_ros.markers import gripper_markers
+from grasp3_ros.tasks.protocol import Answer, Inputs, Job, plane_of_request, PlanTask
 
-__all__ = ['failed', 'finish', 'markers', 'prepare']
-
-
-def prepare(request: Any, plane: PlanarPolygon, settings: Any):
-    """Give the worker's task: ``(plan_gripper, (plane.xy, options), plane)``."""
-    options = gripper_options_from_request(request, settings)
-    return plan_gripper, (plane.xy, options), plane
+__all__ = ['GripperTask']
 
 
-def finish(plan: GripperPlan, plane: PlanarPolygon, response: Any, header: Any) -> str:
-    """Fill the response of a finished plan (grasps in ``header``'s frame); give its message."""
-    response.grasp, response.grasps, _ = gripper_messages(plan, plane, header)
-    response.truncated = bool(plan.truncated)
-    return gripper_summary(plan, len(response.grasps))
+class GripperTask(PlanTask):
+    """:func:`grasp3_core.plan_gripper` of the request's polygon with the request's gripper."""
 
+    name = 'plan_gripper_grasp'
+    service = PlanGripperGrasp
+    action = PlanGripperGraspAction
+    worker_modules = (plan_gripper.__module__,)
 
-def failed(response: Any, header: Any) -> None:
-    """Make ``response`` the answer of a failure: the grasp's floats NaN, in ``header``."""
-    response.grasp = failed_gripper_grasp(header)
+    def prepare(self, request: Any, inputs: Inputs) -> Job:
+        polygon, plane = plane_of_request(request, inputs)
+        options = gripper_options_from_request(request, inputs.settings)
+        return Job(polygon.header, plan_gripper, (plane.xy, options), inputs.settings,
+                   context=plane)
 
+    def finish(self, value: GripperPlan, job: Job, response: Any) -> Answer:
+        response.grasp, response.grasps, _ = gripper_messages(value, job.context, job.header)
+        response.truncated = bool(value.truncated)
+        return Answer(gripper_summary(value, len(response.grasps)),
+                      certified=bool(value.certified), gap=float(value.gap))
 
-def markers(plan: GripperPlan, plane: PlanarPolygon, header: Any, scale: float) -> Any:
-    """Give the plan's ``grasp_markers`` array (:func:`grasp3_ros.markers.gripper_markers`)."""
-    best = None if plan.best is None else gripper_in_space(plan.best, plane)
-    return gripper_markers(best, plane, plan.options, header, scale=scale)
+    def failed(self, response: Any, header: Any) -> None:
+        response.grasp = failed_gripper_grasp(header)
+
+    def markers(self, value: GripperPlan, job: Job) -> Any:
+        best = None if value.best is None else gripper_in_space(value.best, job.context)
+        return gripper_markers(best, job.context, value.options, job.header,
+                               scale=job.settings.marker_scale)

@@ -166,14 +166,18 @@ def clients(client_node, node):
         client_node.destroy_client(client)
 
 
-def fuzz(client_node, clients, name, examples):
-    """Send ``examples`` batches to ``name``; give the answers by kind and the internal errors."""
+def fuzz(client_node, clients, name, examples, derandomize=True):
+    """Send ``examples`` batches to ``name``; give the answers by kind and the internal errors.
+
+    The default run draws the same batches every time (``derandomize``), so its counts of
+    planned and refused answers cannot flake; the slow run explores afresh.
+    """
     seen = {'planned': 0, 'refused': 0, 'timed out': 0}
     internal: list[str] = []
     strategy = SERVICES[name][1]
 
     @settings(max_examples=examples, deadline=timedelta(seconds=HANG), database=None,
-              suppress_health_check=list(HealthCheck))
+              derandomize=derandomize, suppress_health_check=list(HealthCheck))
     @given(batch=st.lists(strategy(), min_size=BATCH, max_size=BATCH))
     def run(batch):
         futures = [clients[name].call_async(r) for r in batch]
@@ -214,5 +218,5 @@ def test_fuzzed_float32_requests_are_answered_without_internal_errors(client_nod
 @pytest.mark.slow
 @pytest.mark.parametrize('name', sorted(SERVICES))
 def test_ten_times_more_fuzzed_float32_requests(client_node, clients, name):
-    seen, internal = fuzz(client_node, clients, name, 10 * EXAMPLES[name])
+    seen, internal = fuzz(client_node, clients, name, 10 * EXAMPLES[name], derandomize=False)
     check(name, seen, internal, least=100)

@@ -167,7 +167,8 @@ def clients(client_node, node):
 
 
 def fuzz(client_node, clients, name, examples, derandomize=True):
-    """Send ``examples`` batches to ``name``; give the answers by kind and the internal errors.
+    """
+    Send ``examples`` batches to ``name``; give the answers by kind and the internal errors.
 
     The default run draws the same batches every time (``derandomize``), so its counts of
     planned and refused answers cannot flake; the slow run explores afresh.

@@ -119,9 +119,19 @@ def test_a_resumed_batch_drops_a_cut_last_line_and_says_so(tmp_path, cli_in, cat
     assert len(recs) == 14 and _stable(recs) == _stable(clean)
 
 
+#: Parts of the interrupted batch: enough that the signal, sent once a few records are
+#: written, lands mid-run even when the test process is descheduled for a while.
+KILLED_PARTS = 80
+
+
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGKILL])
-def test_a_batch_killed_mid_run_resumes_to_the_same_records(tmp_path, catalogue, sig):
-    folder, _ = catalogue
+def test_a_batch_killed_mid_run_resumes_to_the_same_records(tmp_path, sig):
+    rng = np.random.default_rng(1)
+    folder = tmp_path / 'parts'
+    folder.mkdir()
+    for k in range(KILLED_PARTS):
+        (folder / f'p{k:03d}.json').write_text(
+            json.dumps({'vertices': pg.random_star(rng, 7).tolist()}))
     clean = tmp_path / 'clean.jsonl'
     assert run_subprocess(['batch', str(folder), '--jobs', '1', '--output', str(clean),
                            '--no-progress'])[0] == 0
@@ -138,10 +148,10 @@ def test_a_batch_killed_mid_run_resumes_to_the_same_records(tmp_path, catalogue,
     proc.stderr.close()
     assert proc.returncode == (130 if sig == signal.SIGINT else -signal.SIGKILL)
     done = len(done_records(str(out)))
-    assert 0 < done < 14
+    assert 0 < done < KILLED_PARTS
     status, _, err = run_subprocess(['batch', str(folder), '--jobs', '2', '--output', str(out),
                                      '--no-progress'])
-    assert status == 0 and f'{14 - done} parts planned, {done} skipped' in err
+    assert status == 0 and f'{KILLED_PARTS - done} parts planned, {done} skipped' in err
     assert _stable(_lines(out)) == _stable(_lines(clean))
 
 

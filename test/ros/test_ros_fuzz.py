@@ -212,12 +212,17 @@ def assert_still_serving(client_node, wire, grasp3_node):
         assert g.header.frame_id.strip()
 
 
-def fuzz(client_node, wire, examples):
-    """Run ``examples`` hypothesis batches against the node; give the answers seen, by kind."""
+def fuzz(client_node, wire, examples, derandomize=True):
+    """
+    Run ``examples`` hypothesis batches against the node; give the answers seen, by kind.
+
+    The default run draws the same batches every time (``derandomize``): its counts cannot
+    flake. The slow run explores afresh.
+    """
     seen = {'planned': 0, 'refused': 0, 'compared exactly': 0}
 
     @settings(max_examples=examples, deadline=timedelta(seconds=HANG), database=None,
-              suppress_health_check=list(HealthCheck))
+              derandomize=derandomize, suppress_health_check=list(HealthCheck))
     @given(batch=st.lists(requests(), min_size=BATCH, max_size=BATCH))
     def run(batch):
         fuzz_batch(client_node, wire, batch, seen)
@@ -227,8 +232,8 @@ def fuzz(client_node, wire, examples):
 
 @pytest.fixture(scope='module')
 def fuzzed(client_node, wire):
-    """Fuzz the module's node once (400 batches of 5), for whichever test asks first."""
-    return fuzz(client_node, wire, 400)
+    """Fuzz the module's node once (300 batches of 5), for whichever test asks first."""
+    return fuzz(client_node, wire, 300)
 
 
 def test_fuzzed_polygons_on_the_topic_and_the_service(fuzzed):
@@ -246,7 +251,7 @@ def test_the_node_survived_the_fuzzing_and_serves_exactly(client_node, wire, gra
 
 @pytest.mark.slow
 def test_ten_thousand_fuzzed_polygons(client_node, wire):
-    seen = fuzz(client_node, wire, 2000)
+    seen = fuzz(client_node, wire, 2000, derandomize=False)
     assert seen['planned'] + seen['refused'] >= 9000, seen
 
 

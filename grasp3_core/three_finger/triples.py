@@ -101,17 +101,22 @@ class AngleIndex:
         s = np.searchsorted(A, A + (TWO_PI - G), 'left')
         return qlo, qhi, s, t
 
-    def count_within(self, G: float) -> int:
+    def count_within(self, G: float, compiled: bool = True) -> int:
         """
         Count the edge triples whose largest normal gap is at most G, in O(n log n).
 
         Per pair the count is ``max(0, t[q] - max(q + 1, s[p]))``; ``t`` is
         non-decreasing and ``t[q] >= q + 1``, so the sum over q of each p
-        splits into two ranges read off prefix sums.
+        splits into two ranges read off prefix sums.  In C++ when the extension
+        imports (``compiled``: the shortcut's bisections call this some 100 times
+        per part), in the same arithmetic; the numpy code below is its reference.
         """
         n = self.n
         if n < 3:
             return 0
+        kern = kernels() if compiled else None
+        if kern is not None:
+            return int(kern.count_within(self.sorted, G, _ANGLE_EPS))
         qlo, qhi, s, t = self._windows(G)
         c1 = np.zeros(n + 1, dtype=np.int64)
         np.cumsum(t - self._next, out=c1[1:])       # sum of t[q] - q - 1

@@ -260,6 +260,13 @@ py::tuple list_thirds(
   return py::make_tuple(to_array(P), to_array(Q), to_array(R), to_array(alpha));
 }
 
+int64_t count_within(const Doubles & A, double G, double angle_eps)
+{
+  const int64_t n = A.size();
+  py::gil_scoped_release release;
+  return grasp3::count_within(A.data(), n, G, angle_eps);
+}
+
 py::tuple band_classes(
   const Doubles & A, const Doubles & A2, double g_lo, double g_hi, double eps, double top,
   bool first, bool final, const Ints & ptr, const Ints & members, const Doubles & ux,
@@ -342,6 +349,8 @@ PYBIND11_MODULE(_kernels, m)
     py::arg("count"), py::arg("corner"), py::arg("premise"), py::arg("angle_eps"),
     py::arg("slab_tol"), py::arg("quick_cross_min"),
     "Expand runs of thirds, drop what the corner test drops; returns (p, q, r, alpha_max).");
+  m.def("count_within", &count_within, py::arg("A"), py::arg("G"), py::arg("angle_eps"),
+    "Count the triples of sorted angles A whose normal gaps are all at most G + angle_eps.");
   m.def("band_classes", &band_classes, py::arg("A"), py::arg("A2"), py::arg("g_lo"),
     py::arg("g_hi"), py::arg("eps"), py::arg("top"), py::arg("first"), py::arg("final"),
     py::arg("ptr"), py::arg("members"), py::arg("ux"), py::arg("uy"), py::arg("slo"),

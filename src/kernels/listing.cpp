@@ -35,6 +35,42 @@
 namespace grasp3
 {
 
+int64_t count_within(const double * A, int64_t n, double G, double angle_eps)
+{
+  if (n < 3) {
+    return 0;
+  }
+  const double two_pi = 2.0 * M_PI;
+  const double g = G + angle_eps;
+  const double d_lo = two_pi - 2.0 * g, d_s = two_pi - g;
+  const double * end = A + n;
+  std::vector<int64_t> qlo(n), qhi(n), s(n), t(n);
+  for (int64_t i = 0; i < n; ++i) {
+    qlo[i] = std::max<int64_t>(std::lower_bound(A, end, A[i] + d_lo) - A, i + 1);
+    t[i] = std::upper_bound(A, end, A[i] + g) - A;
+    qhi[i] = std::max(t[i], qlo[i]);
+    s[i] = std::lower_bound(A, end, A[i] + d_s) - A;
+  }
+  std::vector<int64_t> c1(n + 1, 0), c2(n + 1, 0);
+  for (int64_t q = 0; q < n; ++q) {
+    c1[q + 1] = c1[q] + t[q] - (q + 1);
+    c2[q + 1] = c2[q] + t[q];
+  }
+  int64_t total = 0;
+  for (int64_t i = 0; i < n; ++i) {
+    // q >= s - 1: term t[q] - q - 1
+    const int64_t a = std::min(std::max(qlo[i], s[i] - 1), n);
+    const int64_t b = std::max(qhi[i], a);
+    total += c1[b] - c1[a];
+    // q < s - 1 and t[q] >= s: term t[q] - s
+    const int64_t q0 = std::lower_bound(t.begin(), t.end(), s[i]) - t.begin();
+    const int64_t a2 = std::min(std::max(qlo[i], q0), n);
+    const int64_t b2 = std::max(std::min(qhi[i], s[i] - 1), a2);
+    total += c2[b2] - c2[a2] - s[i] * (b2 - a2);
+  }
+  return total;
+}
+
 void list_thirds(
   const SortedSites & s, const PairRuns & runs, const ListingRule & rule,
   std::vector<int64_t> & P, std::vector<int64_t> & Q, std::vector<int64_t> & R,

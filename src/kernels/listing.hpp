@@ -68,6 +68,11 @@ struct ListingRule
   double quick_cross_min;  // QUICK_CROSS_MIN: a pair is sharp from this |sin| on
 };
 
+// Number of triples p < q < r of sorted positions whose three normal gaps are at most
+// G + angle_eps: AngleIndex.count_within's window arithmetic (searches on A[p] + constants,
+// two prefix sums), in the same floating-point operations.
+int64_t count_within(const double * A, int64_t n, double G, double angle_eps);
+
 // Appends the triples kept (sorted positions p, q, r) and their alpha_max.
 void list_thirds(
   const SortedSites & s, const PairRuns & runs, const ListingRule & rule,

@@ -267,6 +267,26 @@ def test_count_within_equals_the_listing():
             assert index.count_within(G) == listed
 
 
+def test_the_compiled_count_is_the_numpy_count_on_ties_near_ties_and_random_angles():
+    """The C++ count_within is the numpy reference, bit for bit, at every bound tried."""
+    rng = np.random.default_rng(11)
+    angle_sets = [rng.uniform(0, 2 * np.pi, int(rng.integers(0, 300))) for _ in range(40)]
+    angle_sets += [rng.choice(np.arange(0, 360, 20), int(rng.integers(3, 200))) * np.pi / 180
+                   for _ in range(20)]          # ties: a few directions, many edges each
+    for part in (pg.split_triangle(300), pg.jittered(pg.split_hexagon(300), 1e-7),
+                 pg.kinked_regular(300), pg.random_star(rng, 500)):
+        angle_sets.append(validate_polygon(part).slabs().angles)
+    for angles in angle_sets:
+        index = AngleIndex(np.asarray(angles, dtype=float))
+        A = index.sorted
+        # bounds at the differences themselves (where the count steps), and around them
+        diffs = (A[None, :] - A[:, None]).ravel() if index.n else np.zeros(1)
+        near = rng.choice(diffs, 8) + rng.choice([0.0, 1e-15, -1e-15, 3e-13], 8)
+        for G in [2 * np.pi / 3, 2.0, 2.3, np.pi - 1e-12, np.pi, *near,
+                  *(2 * np.pi - near)]:
+            assert index.count_within(G) == index.count_within(G, compiled=False), (index.n, G)
+
+
 def test_walk_algorithm_is_the_python_walk():
     P = validate_polygon(pg.koch_snowflake(48))
     p = plan(P, PlanOptions(algorithm='walk'))

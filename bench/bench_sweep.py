@@ -71,6 +71,8 @@ TYPICAL = {
     'regular': lambda n, rng: pg.regular(n),
 }
 FAMILIES = {**TYPICAL, **pg.ADVERSARIAL, **pg.TIES}
+#: Families whose generator (2-opt untangling, in Python) takes minutes past this size.
+SLOW_GENERATORS = {'simple': 800, 'twoopt': 1600}
 
 
 def make(family: str, n: int) -> np.ndarray:
@@ -168,7 +170,7 @@ def main() -> int:
         ns, td, tw = [], [], []
         pred = {'walk': 0.0, 'brute': 0.0, 'default': 0.0}
         for n in sizes:
-            if family == 'simple' and n > 800:
+            if n > SLOW_GENERATORS.get(family, n):
                 continue
             res = {}
             path = saved(family, n)

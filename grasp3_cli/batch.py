@@ -55,7 +55,7 @@ from grasp3_core.plan import plan, PlanOptions
 from grasp3_core.polygon.parsing import parse_polygon_text
 from grasp3_core.runner import Outcome, Runner
 
-from .formats import EXTENSIONS, handles, Part, read_part
+from .formats import EXTENSIONS, handles, INPUT_OPTIONS, input_options, Part, read_part
 from .formats._extra import EXTRA
 
 __all__ = ['BATCH_EXTENSIONS', 'add_batch_parser', 'add_runner_arguments', 'done_records',
@@ -64,8 +64,6 @@ __all__ = ['BATCH_EXTENSIONS', 'add_batch_parser', 'add_runner_arguments', 'done
 
 #: Files a directory contributes: the point, mask and DXF formats and the polygon text files.
 BATCH_EXTENSIONS = EXTENSIONS + ('.json', '.geojson', '.wkt', '.txt')
-#: Input options forwarded to the readers (the names of :func:`add_input_arguments`).
-_INPUT_OPTIONS = ('plane', 'noise', 'hull', 'pixel_size', 'units', 'chord', 'layer', 'loop')
 #: Most parts in one Dask task (fewer when that leaves under 8 tasks per Dask thread).
 _MAX_CHUNK = 16
 #: Dask tasks per Dask thread the chunking aims at (load balance against task overhead).
@@ -78,7 +76,7 @@ def _read(path: str, options: dict[str, Any]) -> tuple[Any, list[str], Part | No
     """Read one part file: ``(vertices, notes, part)`` (part: None for polygon text)."""
     if handles(path):
         part = read_part(path, argparse.Namespace(**{k: options.get(k)
-                                                     for k in _INPUT_OPTIONS}),
+                                                     for k in INPUT_OPTIONS}),
                          max_vertices=options['max_vertices'])
         return part.vertices, list(part.notes), part
     try:
@@ -101,7 +99,7 @@ def read_vertices(path: str, options: dict[str, Any]) -> tuple[Any, list[str]]:
     path : str
         The part file.
     options : dict
-        ``max_vertices`` and the input options (:data:`_INPUT_OPTIONS`).
+        ``max_vertices`` and the input options (:data:`grasp3_cli.formats.INPUT_OPTIONS`).
 
     Returns
     -------
@@ -484,7 +482,7 @@ def run_batch(args: argparse.Namespace, gripper: GripperOptions | None = None) -
     todo = [p for p in unique if p not in seen]
     options: dict[str, Any] = {'algorithm': args.algorithm, 'max_vertices': args.max_vertices,
                                'gripper': gripper}
-    options.update({k: getattr(args, k, None) for k in _INPUT_OPTIONS})
+    options.update(input_options(args))
     start = time.monotonic()
     bar = progress_bar(len(todo), not args.no_progress)
     out = _Lines(args.output)

@@ -64,13 +64,10 @@ from grasp3_core.tolerances import SYMMETRY_TOL_RELATIVE
 from .argtypes import int_at_least, nonnegative, number, positive
 from .batch import add_runner_arguments, expand, progress_bar, read_vertices, run_tasks
 from .files import file_errors
-from .formats import add_input_arguments
+from .formats import add_input_arguments, input_options
 
 __all__ = ['add_catalogue_parser', 'add_locate_parser', 'build_part', 'load_catalogue',
            'run_build', 'run_locate']
-
-#: Input options forwarded to the readers (as ``grasp3 batch`` forwards them).
-_INPUT_OPTIONS = ('plane', 'noise', 'hull', 'pixel_size', 'units', 'chord')
 
 
 def _fraction(text: str) -> float:
@@ -259,7 +256,7 @@ def run_build(args: argparse.Namespace) -> int:
     options: dict[str, Any] = {'hands': hands, 'allow_flip': args.allow_flip,
                                'symmetry_tolerance': args.symmetry_tolerance,
                                'max_vertices': args.max_vertices}
-    options.update({k: getattr(args, k) for k in _INPUT_OPTIONS})
+    options.update(input_options(args))
     start = time.monotonic()
     bar = progress_bar(len(parts), not args.no_progress)
     built: dict[str, Model] = {}

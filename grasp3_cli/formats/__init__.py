@@ -55,7 +55,8 @@ if TYPE_CHECKING:  # grasp3_core.outline is imported only to read a point file
     from grasp3_core.outline import Outline
     from grasp3_core.plan import Plan
 
-__all__ = ['EXTENSIONS', 'Part', 'add_input_arguments', 'handles', 'read_part']
+__all__ = ['EXTENSIONS', 'INPUT_OPTIONS', 'Part', 'add_input_arguments', 'handles',
+           'input_options', 'read_part']
 
 #: Every file ending read here (lower case).
 EXTENSIONS = POINT_EXTENSIONS + MASK_EXTENSIONS + DXF_EXTENSIONS
@@ -229,6 +230,23 @@ def add_input_arguments(parser: argparse.ArgumentParser) -> None:
     g.add_argument('--loop', type=_count, metavar='N',
                    help='the DXF loop to take when several could be the part (1: the largest; '
                         'the error lists them)')
+
+
+def _input_dests() -> tuple[str, ...]:
+    parser = argparse.ArgumentParser(add_help=False)
+    add_input_arguments(parser)
+    return tuple(action.dest for action in parser._actions)
+
+
+#: The names of the options :func:`add_input_arguments` adds (their ``dest``), which the readers
+#: take: what a subcommand forwards to :func:`read_part` in another process (``grasp3 batch``,
+#: ``grasp3 catalogue build``). Derived from the parser, so a new reader option is forwarded.
+INPUT_OPTIONS: tuple[str, ...] = _input_dests()
+
+
+def input_options(args: argparse.Namespace) -> dict[str, Any]:
+    """Give the input options of parsed ``args`` (:data:`INPUT_OPTIONS`; None when absent)."""
+    return {k: getattr(args, k, None) for k in INPUT_OPTIONS}
 
 
 def read_part(path: str, args: argparse.Namespace | None = None, *,

@@ -159,6 +159,44 @@ def test_models_and_observations_in_other_formats(cli_in, tmp_path):
     assert min(abs(math.remainder(t - 0.5, 2 * math.pi)) for t in thetas) < 0.02
 
 
+def test_build_and_locate_honour_the_dxf_layer_and_loop_options(cli_in, tmp_path):
+    """--layer and --loop reach the DXF reader of both commands (their one home: formats)."""
+    ezdxf = pytest.importorskip('ezdxf')
+    tri, pin = [[0, 0], [80, 0], [20, 50]], parts.SYMMETRIC['C3'][0] * 1000
+    doc = ezdxf.new(units=4)                      # millimetres
+    doc.layers.add('PART')
+    msp = doc.modelspace()
+    msp.add_lwpolyline([tuple(p) for p in tri], close=True, dxfattribs={'layer': 'PART'})
+    msp.add_lwpolyline([tuple(p + 300) for p in pin], close=True)
+    doc.saveas(tmp_path / 'sheet.dxf')
+    out = str(tmp_path / 'cat.json')
+    build = ['catalogue', 'build', str(tmp_path / 'sheet.dxf'), '--output', out, '--jobs', '1',
+             '--no-progress']
+    status, _, err = cli_in(build)                # two loops: which one is the part?
+    assert status == 2 and '--loop N' in err
+    status, _, err = cli_in(build + ['--layer', 'PART'])
+    assert status == 0, err
+    model = load_catalogue(out)['sheet']
+    assert np.allclose(sorted(model.vertices.tolist()), sorted((np.array(tri) / 1000).tolist()))
+    # the observation: the same sheet; --loop picks the triangle (#2, the smaller loop)
+    status, stdout, err = cli_in(['locate', out, str(tmp_path / 'sheet.dxf'), '--json',
+                                  '--loop', '2'])
+    assert status == 0 and json.loads(stdout)['part'] == 'sheet', err
+    status, stdout, err = cli_in(['locate', out, str(tmp_path / 'sheet.dxf'), '--json',
+                                  '--loop', '1'])
+    assert status == 0 and json.loads(stdout)['part'] is None, err
+
+
+def test_input_options_are_every_reader_option():
+    import argparse
+    from grasp3_cli.formats import add_input_arguments, INPUT_OPTIONS, input_options
+    parser = argparse.ArgumentParser()
+    add_input_arguments(parser)
+    args = parser.parse_args(['--layer', 'A', '--loop', '2', '--units', 'mm'])
+    assert set(INPUT_OPTIONS) == set(vars(args)) >= {'layer', 'loop', 'units', 'chord'}
+    assert input_options(args)['layer'] == ['A'] and input_options(args)['loop'] == 2
+
+
 def test_names_keep_going_and_atomic_writes(cli_in, tmp_path):
     write(tmp_path, 'a.json', {'vertices': [[0, 0], [1, 0], [0, 1]]})
     write(tmp_path, 'bowtie.json', {'vertices': [[0, 0], [1, 1], [1, 0], [0, 1]]})

@@ -58,14 +58,19 @@ endif()
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Grasp.msg"
   "msg/GripperGrasp.msg"
+  "msg/GraspCheck.msg"
+  "msg/PartScore.msg"
+  "msg/PartLocation.msg"
   "srv/PlanGrasp.srv"
   "srv/PlanFixture.srv"
   "srv/PlanGripperGrasp.srv"
   "srv/PlanFingers.srv"
+  "srv/LocatePart.srv"
   "action/PlanGrasp.action"
   "action/PlanFingers.action"
   "action/PlanFixture.action"
   "action/PlanGripperGrasp.action"
+  "action/LocatePart.action"
   DEPENDENCIES action_msgs geometry_msgs std_msgs
 )
 

@@ -36,3 +36,11 @@
     fixture_plate: [20, 20]     # plate size in holes [W, H], each in 2..1000
     fixture_clamp_travel: 0.05  # [m] plunger travel
     fixture_clamp_radius: 0.01  # [m] clamp body radius, in [pin radius, pitch - pin radius]
+    # Known parts: the locate_part service (docs/ros.md, "Known parts").
+    catalogue: ''               # catalogue file (grasp3 catalogue build --output FILE); '': none
+    catalogue_noise: 0.0        # [m] outline noise when a request's is 0; 0: estimated from the fit
+    catalogue_min_noise: 0.0    # [m] floor of the estimated noise (a cloud outline: its point noise)
+    catalogue_max_noise: 0.0    # [m] cap of the estimated noise; 0: 1 % of the model's diameter
+    catalogue_min_inliers: 0.85   # a model fits when this much of the observation is near it...
+    catalogue_min_coverage: 0.85  # ...and this much of it is near the observation
+    catalogue_plan_unknown: false # no model fits: plan every stored hand on the observed outline

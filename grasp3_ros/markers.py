@@ -47,9 +47,10 @@ import numpy as np
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-__all__ = ['FINGER_NAMESPACES', 'FIXTURE_NAMESPACES', 'GRIPPER_NAMESPACES',
-           'KEEP_OUT_NAMESPACE', 'MARKER_NAMESPACES', 'MAX_HOLE_MARKERS', 'finger_markers',
-           'fixture_markers', 'grasp_markers', 'gripper_markers', 'keep_out_markers']
+__all__ = ['CATALOGUE_NAMESPACE', 'FINGER_NAMESPACES', 'FIXTURE_NAMESPACES',
+           'GRIPPER_NAMESPACES', 'KEEP_OUT_NAMESPACE', 'MARKER_NAMESPACES', 'MAX_HOLE_MARKERS',
+           'finger_markers', 'fixture_markers', 'grasp_markers', 'gripper_markers',
+           'gripper_parts', 'keep_out_markers', 'location_markers', 'three_finger_parts']
 
 #: Namespaces of the markers, in publishing order (after the DELETEALL).
 MARKER_NAMESPACES = ('polygon', 'contacts', 'normals', 'center', 'text')
@@ -62,6 +63,9 @@ FINGER_NAMESPACES = ('polygon', 'finger_candidates', 'finger_contacts', 'text')
 FIXTURE_NAMESPACES = ('fixture_holes', 'fixture_pins', 'fixture_clamp', 'fixture_part',
                       'fixture_normals', 'text')
 KEEP_OUT_NAMESPACE = 'keep_out'
+#: Namespace of the located model's markers (``locate_part``): its outline (id 0), its x axis
+#: (id 1) and a text (id 2); each hand's grasp follows in ``<hand>/<namespace>``.
+CATALOGUE_NAMESPACE = 'catalogue'
 #: Most holes drawn along each side of the plate (a window around the part beyond it).
 MAX_HOLE_MARKERS = 100
 
@@ -77,6 +81,8 @@ _CANDIDATE = ColorRGBA(r=0.3, g=0.8, b=0.3, a=1.0)
 _HOLE = ColorRGBA(r=0.5, g=0.5, b=0.5, a=1.0)
 _PIN = ColorRGBA(r=0.2, g=0.4, b=0.9, a=1.0)
 _CLAMP = ColorRGBA(r=0.9, g=0.5, b=0.1, a=1.0)
+_LOCATED = ColorRGBA(r=0.1, g=0.85, b=0.3, a=1.0)
+_UNFIT = ColorRGBA(r=0.5, g=0.5, b=0.5, a=1.0)
 _AXES = (ColorRGBA(r=1.0, g=0.0, b=0.0, a=1.0), ColorRGBA(r=0.0, g=1.0, b=0.0, a=1.0),
          ColorRGBA(r=0.0, g=0.0, b=1.0, a=1.0))
 
@@ -174,11 +180,17 @@ def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005,
     """
     s = float(scale)
     markers = _start(grasp.plane, header, s)
-    pts = grasp.plane.points
     markers.extend(keep_out_markers(keep_out, header, scale=s))
+    markers.extend(three_finger_parts(grasp, header, s))
+    return MarkerArray(markers=markers)
 
+
+def three_finger_parts(grasp: SpatialGrasp, header, s: float) -> list[Marker]:
+    """Make a three-finger grasp's own markers: ``contacts``, ``normals``, ``center``, ``text``."""
     r = grasp.result
+    pts = grasp.plane.points
     lift = grasp.plane.normal * 2.0 * s      # keeps the text off the part's face
+    markers = []
     if r.feasible:
         markers.extend(_arrows(header, 'contacts', grasp.contacts, grasp.normals, s))
         normals = _marker(header, 'normals', Marker.LINE_LIST, (0.25 * s, 0.0, 0.0), _NORMAL)
@@ -194,7 +206,7 @@ def grasp_markers(grasp: SpatialGrasp, header, *, scale: float = 0.005,
         anchor = (pts.mean(axis=0) if len(pts) else np.zeros(3)) + lift
         label = 'no force-closure grasp'
     markers.append(_text(header, anchor, label, s))
-    return MarkerArray(markers=markers)
+    return markers
 
 
 def gripper_markers(grasp: Any, plane: Any, options: Any, header, *,
@@ -218,12 +230,17 @@ def gripper_markers(grasp: Any, plane: Any, options: Any, header, *,
 
     """
     s = float(scale)
-    markers = _start(plane, header, s)
+    return MarkerArray(markers=_start(plane, header, s)
+                       + gripper_parts(grasp, plane, options, header, s))
+
+
+def gripper_parts(grasp: Any, plane: Any, options: Any, header, s: float) -> list[Marker]:
+    """Make a gripper grasp's own markers (:func:`gripper_markers` without the outline)."""
     lift = plane.normal * 2.0 * s
+    markers: list[Marker] = []
     if grasp is None:
         anchor = (plane.points.mean(axis=0) if len(plane.points) else np.zeros(3)) + lift
-        markers.append(_text(header, anchor, f'no feasible {options.hand} grasp', s))
-        return MarkerArray(markers=markers)
+        return [_text(header, anchor, f'no feasible {options.hand} grasp', s)]
     radius = float(options.finger_radius)
     start = (0.5 * float(options.max_opening) if options.hand == 'parallel'
              else float(options.max_radius))
@@ -251,7 +268,7 @@ def gripper_markers(grasp: Any, plane: Any, options: Any, header, *,
         markers.append(arrow)
     label = f'{options.hand}: epsilon = {grasp.result.epsilon:.4f}'
     markers.append(_text(header, grasp.position + lift, label, s))
-    return MarkerArray(markers=markers)
+    return markers
 
 
 def finger_markers(plan: Any, plane: Any, header, *, scale: float = 0.005) -> MarkerArray:
@@ -368,4 +385,67 @@ def fixture_markers(plan: Any, header, *, scale: float = 0.005) -> MarkerArray:
                            _flat(best.normals), s))
     label = f'{plan.count} fixtures: epsilon = {best.epsilon:.4f}'
     markers.append(_text(header, [*vertices.mean(axis=0), 2.0 * s], label, s))
+    return MarkerArray(markers=markers)
+
+
+def location_markers(view: Any, header, *, scale: float = 0.005) -> MarkerArray:
+    """
+    Make the marker array of a ``locate_part`` answer: the model over the observation.
+
+    After the ``DELETEALL`` and the observed outline (``polygon``), namespace ``catalogue``:
+    the located model's outline (id 0, green; with no part the best candidate's, grey), its
+    x axis (id 1, an ``ARROW`` from the model origin, when located) and a text (id 2:
+    ``bracket: cost 0.0123``, ``no part fits (best: bracket, cost 0.61)``); then each hand
+    with a typed grasp, the markers of :func:`three_finger_parts` and :func:`gripper_parts`
+    in namespaces ``<hand>/<namespace>`` (``three-finger/contacts``, ``parallel/gripper_tips``).
+
+    Parameters
+    ----------
+    view : grasp3_ros.location_conversions.LocationView
+        The answer, in the observation's frame.
+    header : std_msgs.msg.Header
+        Frame and stamp of the observation, copied to every marker.
+    scale : float
+        Arrow shaft diameter [m]; the other sizes follow it.
+
+    """
+    s = float(scale)
+    chart = view.chart
+    markers = _start(chart, header, s)
+    lift = chart.normal * 2.0 * s
+    d = view.located.location
+    anchor = chart.points.mean(axis=0) if len(chart.points) else np.zeros(3)
+    if view.outline is not None:
+        color = _LOCATED if view.part else _UNFIT
+        model = _marker(header, CATALOGUE_NAMESPACE, Marker.LINE_STRIP, (0.4 * s, 0.0, 0.0),
+                        color)
+        model.points = [_point(p) for p in view.outline] + [_point(view.outline[0])]
+        markers.append(model)
+        anchor = view.outline.mean(axis=0)
+    if view.origin is not None:
+        axis = _marker(header, CATALOGUE_NAMESPACE, Marker.ARROW, (s, 2.0 * s, 3.0 * s),
+                       _AXES[0])
+        axis.id = 1
+        axis.points = [_point(view.origin), _point(view.origin + 10.0 * s * view.x_axis)]
+        markers.append(axis)
+    score = d['score']
+    cost = '' if score is None else f", cost {score['cost']:.4g}"
+    if view.part:
+        label = f'{view.part}{cost.replace(",", ":", 1)}'
+    elif d['candidates']:
+        label = f"no part fits (best: {d['candidates'][0]['part']}{cost})"
+    else:
+        label = 'no part fits'
+    text = _text(header, anchor + lift, label, s)
+    text.ns, text.id = CATALOGUE_NAMESPACE, 2
+    markers.append(text)
+    hands: list[tuple[str, list[Marker]]] = []
+    if view.three is not None:
+        hands.append(('three-finger', three_finger_parts(view.three, header, s)))
+    for hand, best, plan in view.grippers:
+        hands.append((hand, gripper_parts(best, chart, plan.options, header, s)))
+    for hand, parts in hands:
+        for m in parts:
+            m.ns = f'{hand}/{m.ns}'
+        markers.extend(parts)
     return MarkerArray(markers=markers)

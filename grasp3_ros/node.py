@@ -46,9 +46,11 @@ from typing import Any
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PolygonStamped
 from grasp3.msg import Grasp
+from grasp3_core import Grasp3Error
 from grasp3_ros.diagnostics import diagnostics_of, DIAGNOSTICS_PERIOD
 from grasp3_ros.goals import Goals
-from grasp3_ros.params import declare_parameters, settings_of
+from grasp3_ros.known_parts import catalogue_info, keep_catalogue
+from grasp3_ros.params import catalogue_path, declare_parameters, settings_of
 from grasp3_ros.qos import DIAGNOSTICS_QOS, LATCHED_QOS, POLYGON_QOS, SERVICE_QOS
 from grasp3_ros.serving import DEACTIVATING_MESSAGE, Server, SHUTDOWN_MESSAGE
 from grasp3_ros.signals import die_with_parent, StopSignals
@@ -101,6 +103,7 @@ class Grasp3Wiring:
 
     def _wiring_init(self: Any) -> None:
         declare_parameters(self)
+        self.add_post_set_parameters_callback(self._on_parameters_set)
         self.server: Server | None = None
         self._outputs: dict[str, Any] = {}
         self._publish_lock = threading.Lock()
@@ -126,6 +129,7 @@ class Grasp3Wiring:
         self._diagnostics_timer = self.create_timer(
             DIAGNOSTICS_PERIOD, self._publish_diagnostics,
             callback_group=MutuallyExclusiveCallbackGroup())
+        self._warm_catalogue(settings.catalogue)
 
     def activate(self: Any) -> None:
         """Subscribe to the topics, offer the services and actions; warn of unknown names."""
@@ -201,6 +205,16 @@ class Grasp3Wiring:
         make = getattr(self, 'create_lifecycle_publisher', self.create_publisher)
         return make(msg_type, topic, qos, qos_overriding_options=_OVERRIDABLE())
 
+    def _warm_catalogue(self: Any, value: str) -> None:
+        """Have the workers read the catalogue now, not at the first locate (checked before)."""
+        if value and self.server is not None:
+            self.server.warm(keep_catalogue, catalogue_path(value))
+
+    def _on_parameters_set(self: Any, parameters: list[Any]) -> None:
+        for p in parameters:
+            if p.name == 'catalogue':
+                self._warm_catalogue(p.value)
+
     def _on_polygon(self: Any, polygon: PolygonStamped) -> None:
         assert self.server is not None and self._topics is not None
         self.server.note_polygon(polygon)
@@ -227,10 +241,17 @@ class Grasp3Wiring:
         clouds = (' and clouds from ' + self.resolve_topic_name('cloud')
                   if settings.cloud_enabled else '')
         names = ', '.join(self.resolve_service_name(task.name) for task in SERVED)
+        catalogue = 'no catalogue'
+        if settings.catalogue:
+            try:
+                info = catalogue_info(catalogue_path(settings.catalogue))
+                catalogue = 'catalogue ' + info.summary()
+            except Grasp3Error as exc:          # changed since it was checked: locates say so
+                catalogue = f'catalogue {settings.catalogue} ({exc})'
         self.get_logger().info(
             f"ready: planning polygons from {self.resolve_topic_name('polygon')}{clouds}, "
             f'services and actions {names}, {settings.workers} workers and '
-            f'{settings.quick_workers} quick')
+            f'{settings.quick_workers} quick, {catalogue}')
         if not self._checked_parameters:
             self._checked_parameters = True
             problem = unknown_parameters(self)

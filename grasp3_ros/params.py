@@ -40,20 +40,24 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 import math
+import os
 from typing import Any
 
 from grasp3_core import (ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS, FixtureOptions,
                          Grasp3Error, GripperOptions, HANDS)
+from grasp3_core.catalogue.budget import MIN_COVERAGE, MIN_INLIERS
 from grasp3_core.fixtures import check_fixture_options
 from grasp3_core.outline import DEFAULT_MAX_POINTS, MAX_INPUT_POINTS
 from grasp3_core.tolerances import FIXTURE_PLATE_MAX
+from grasp3_ros.known_parts import catalogue_info
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
 from rclpy.parameter import Parameter
 
 __all__ = ['CLOUD_HULLS', 'DEFAULTS', 'FIXTURE_PARAMETERS', 'GRIPPER_RANGES', 'LIMITS',
-           'MIN_WORKER_MEMORY_MB', 'ParameterError', 'READ_ONLY', 'Settings', 'check_parameters',
-           'declare_parameters', 'problem_of', 'range_problem', 'settings_of']
+           'MIN_WORKER_MEMORY_MB', 'NOISE_RANGE', 'ParameterError', 'READ_ONLY', 'Settings',
+           'catalogue_path', 'catalogue_problem', 'check_parameters', 'declare_parameters',
+           'problem_of', 'range_problem', 'settings_of']
 
 #: Smallest ``worker_memory_mb``: an idle worker with its imports takes about 53 MiB of
 #: ``VmData`` (what RLIMIT_DATA counts), 86 MiB after a plan with keep-outs and friction
@@ -102,6 +106,14 @@ DEFAULTS: dict[str, Any] = {
     'fixture_plate': [int(v) for v in _FIXTURE.plate],
     'fixture_clamp_travel': _FIXTURE.clamp_travel,
     'fixture_clamp_radius': _FIXTURE.clamp_radius,
+    # Known parts: the locate_part service (docs/ros.md, "Known parts").
+    'catalogue': '',                         # '': none (locate_part says how to set it)
+    'catalogue_noise': 0.0,                  # 0: estimated from the fit
+    'catalogue_min_noise': 0.0,
+    'catalogue_max_noise': 0.0,              # 0: 1 % of the model's diameter
+    'catalogue_min_inliers': MIN_INLIERS,
+    'catalogue_min_coverage': MIN_COVERAGE,
+    'catalogue_plan_unknown': False,
 }
 
 FIXTURE_PARAMETERS = ('fixture_pitch', 'fixture_pin_radius', 'fixture_plate',
@@ -110,6 +122,8 @@ FIXTURE_PARAMETERS = ('fixture_pitch', 'fixture_pin_radius', 'fixture_plate',
 #: Pairs of gripper parameters (minimum, maximum): the minimum may not exceed the maximum.
 GRIPPER_RANGES = (('gripper_min_opening', 'gripper_max_opening'),
                   ('gripper_min_radius', 'gripper_max_radius'))
+#: The floor and the cap of a locate's estimated noise (a cap of 0: the core's default).
+NOISE_RANGE = ('catalogue_min_noise', 'catalogue_max_noise')
 
 #: Hull types of ``cloud_hull`` (:func:`grasp3_core.extract_outline`'s ``hull``).
 CLOUD_HULLS = ('concave', 'convex')
@@ -142,6 +156,12 @@ LIMITS: dict[str, tuple[Any, Any]] = {
     'fixture_pin_radius': (1e-5, 1.0),
     'fixture_clamp_travel': (0.0, 10.0),
     'fixture_clamp_radius': (1e-5, 1.0),
+    # Lengths [m] (0: estimated, no floor, the default cap) and fractions.
+    'catalogue_noise': (0.0, 1.0),
+    'catalogue_min_noise': (0.0, 1.0),
+    'catalogue_max_noise': (0.0, 1.0),
+    'catalogue_min_inliers': (0.0, 1.0),
+    'catalogue_min_coverage': (0.0, 1.0),
 }
 
 #: Parameters fixed at start-up (read only).
@@ -196,6 +216,20 @@ _DESCRIPTIONS = {
     'fixture_clamp_travel': "plan_fixture's default plunger travel [m]",
     'fixture_clamp_radius': "plan_fixture's default clamp body radius [m]; between the pin "
                             'radius and pitch - pin radius',
+    'catalogue': 'the catalogue file of locate_part (grasp3 catalogue build --output FILE), '
+                 "read and checked when set; '': none",
+    'catalogue_noise': "locate_part's outline noise [m] when the request's is 0; 0: estimated "
+                       'from the fit',
+    'catalogue_min_noise': 'floor of the estimated outline noise [m] (a cloud outline: at least '
+                           'its point noise)',
+    'catalogue_max_noise': 'cap of the estimated outline noise [m]; 0: 1 % of the model '
+                           'diameter',
+    'catalogue_min_inliers': 'a model fits when at least this fraction of the observed outline '
+                             'lies within the tolerance of it (and catalogue_min_coverage)',
+    'catalogue_min_coverage': 'a model fits when at least this fraction of its outline lies '
+                              'within the tolerance of the observation',
+    'catalogue_plan_unknown': 'when no model fits, plan every stored hand on the observed '
+                              'outline (also when a request asks)',
 }
 
 _TYPE_NAMES = {
@@ -246,6 +280,13 @@ class Settings:
     fixture_plate: tuple[int, ...]
     fixture_clamp_travel: float
     fixture_clamp_radius: float
+    catalogue: str
+    catalogue_noise: float
+    catalogue_min_noise: float
+    catalogue_max_noise: float
+    catalogue_min_inliers: float
+    catalogue_min_coverage: float
+    catalogue_plan_unknown: bool
 
 
 def _descriptor(name: str) -> ParameterDescriptor:
@@ -333,6 +374,10 @@ def range_problem(values: dict[str, Any]) -> str | None:
         if lo in values and hi in values and values[lo] > values[hi]:
             return (f'parameter {lo} ({_plain(values[lo])}) must not exceed {hi} '
                     f'({_plain(values[hi])})')
+    lo, hi = NOISE_RANGE
+    if lo in values and values.get(hi, 0.0) > 0.0 and values[lo] > values[hi]:
+        return (f'parameter {lo} ({_plain(values[lo])}) must not exceed {hi} '
+                f'({_plain(values[hi])}) unless that is 0 (the default cap)')
     if all(name in values for name in FIXTURE_PARAMETERS):
         plate = [int(v) for v in values['fixture_plate']] + [0, 0]
         try:
@@ -361,9 +406,26 @@ def check_parameters(parameters: list[Parameter],
         if problem is not None:
             return SetParametersResult(successful=False, reason=problem)
     problem = range_problem({**(current or {}), **{p.name: p.value for p in parameters}})
+    if problem is None:
+        problem = next((catalogue_problem(p.value) for p in parameters
+                        if p.name == 'catalogue' and p.value), None)
     if problem is not None:
         return SetParametersResult(successful=False, reason=problem)
     return SetParametersResult(successful=True)
+
+
+def catalogue_path(value: str) -> str:
+    """Give the file a ``catalogue`` value names: ``~`` expanded, absolute ('' stays '')."""
+    return os.path.abspath(os.path.expanduser(value)) if value else ''
+
+
+def catalogue_problem(value: str) -> str | None:
+    """Read and check the catalogue file ``value`` names; say what is wrong, or None."""
+    try:
+        catalogue_info(catalogue_path(value))
+    except Grasp3Error as exc:
+        return f'parameter catalogue: {exc}'
+    return None
 
 
 def declare_parameters(node: Any) -> Settings:

@@ -48,7 +48,8 @@ from grasp3_core import Grasp3Error
 from grasp3_core.runner import Outcome, Runner, Task
 from grasp3_ros.diagnostics import PlanStats
 from grasp3_ros.params import Settings, settings_of
-from grasp3_ros.tasks import Answer, Job, PlanTask, Progress, Refused, WORKER_MODULES
+from grasp3_ros.tasks import (Answer, CloudOutline, Job, PlanTask, Progress, Refused,
+                              WORKER_MODULES)
 from grasp3_ros.tasks.quick import QUICK_TIME
 
 __all__ = ['DEACTIVATING_MESSAGE', 'FEEDBACK_PERIOD', 'GoalHooks', 'MAX_HELD',
@@ -109,6 +110,9 @@ class _Inputs:
             return requested
         return self._server.latest_polygon()
 
+    def outline(self) -> CloudOutline:
+        return self._server.latest_outline()
+
 
 class Server:
     """
@@ -135,6 +139,7 @@ class Server:
         self._held: list[_Ticket] = []
         self._closing: str | None = None
         self._latest: PolygonStamped | None = None
+        self._noted: dict[str, Any] = {}
 
     # -- the node's state
     @property
@@ -155,6 +160,28 @@ class Server:
             raise Refused('empty request polygon and no polygon received yet on '
                           + self._node.resolve_topic_name('polygon'))
         return latest
+
+    def latest_outline(self) -> CloudOutline:
+        """Give the latest outline extracted from a cloud, or refuse: there is none."""
+        with self._lock:
+            latest = self._noted.get('outline')
+        if latest is None:
+            raise Refused('empty request polygon and no cloud outline yet from '
+                          + self._node.resolve_topic_name('cloud')
+                          + ' (with cloud_enabled an empty polygon is the latest cloud)')
+        return latest
+
+    def warm(self, fn: Any, *args: Any) -> None:
+        """
+        Have each worker of the fair lane run ``fn(*args)`` once, now (what it keeps: a file).
+
+        Best effort, for a cache a worker keeps (the catalogue): the tasks run under
+        ``plan_timeout`` and ``worker_memory_mb``, and nobody waits for their outcome.
+        """
+        s = settings_of(self._node)
+        for _ in range(self.runner.workers):
+            self.runner.submit(fn, *args, timeout=s.plan_timeout, memory_mb=s.worker_memory_mb,
+                               kind='warm-up')
 
     def held(self) -> int:
         """Count the requests and goals held now (being prepared, waiting or running)."""
@@ -269,6 +296,10 @@ class Server:
         if goal is not None:
             goal.feedback(self._feedback(task, kind, job, run, goal.accepted_at, 'converting'))
         answer = task.finish(outcome.value, job, response)
+        noted = task.noted(outcome.value, job)
+        if noted:
+            with self._lock:
+                self._noted.update(noted)
         if request.publish:
             self._publish(task.messages(outcome.value, job, markers=s.publish_markers))
         return answer

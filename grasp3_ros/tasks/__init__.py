@@ -38,14 +38,17 @@ from grasp3_ros.tasks.cloud_outline import CloudRequest, CloudTask, TopicAnswer
 from grasp3_ros.tasks.fingers import FingersTask
 from grasp3_ros.tasks.fixture import FixtureTask
 from grasp3_ros.tasks.gripper import GripperTask
+from grasp3_ros.tasks.locate_part import LocatePartTask
 from grasp3_ros.tasks.plan_grasp import PlanGraspTask
-from grasp3_ros.tasks.protocol import Answer, Inputs, Job, PlanTask, Progress, Refused
+from grasp3_ros.tasks.protocol import (Answer, CloudOutline, Inputs, Job, PlanTask, Progress,
+                                      Refused)
 
-__all__ = ['Answer', 'CLOUD', 'CloudRequest', 'Inputs', 'Job', 'POLYGON', 'PlanTask',
-           'Progress', 'Refused', 'SERVED', 'TopicAnswer', 'WORKER_MODULES']
+__all__ = ['Answer', 'CLOUD', 'CloudOutline', 'CloudRequest', 'Inputs', 'Job', 'POLYGON',
+           'PlanTask', 'Progress', 'Refused', 'SERVED', 'TopicAnswer', 'WORKER_MODULES']
 
 #: The tasks served as services and actions, by name.
-SERVED: tuple[PlanTask, ...] = (PlanGraspTask(), GripperTask(), FingersTask(), FixtureTask())
+SERVED: tuple[PlanTask, ...] = (PlanGraspTask(), GripperTask(), FingersTask(), FixtureTask(),
+                                LocatePartTask())
 #: The task of each polygon on the ``polygon`` topic (``plan_grasp`` of a plain request).
 POLYGON: PlanTask = SERVED[0]
 #: The task of each cloud on the ``cloud`` topic.

@@ -45,7 +45,8 @@ from grasp3_core.runner.tasks import plan_points
 from grasp3_ros.cloud import read_xyz
 from grasp3_ros.conversions import polygon_msg_from_points
 from grasp3_ros.tasks.plan_grasp import PlanGraspTask
-from grasp3_ros.tasks.protocol import Answer, check_frame, Inputs, Job, PlanTask, Refused
+from grasp3_ros.tasks.protocol import (Answer, check_frame, CloudOutline, Inputs, Job, PlanTask,
+                                      Refused)
 
 __all__ = ['CloudRequest', 'CloudTask', 'TopicAnswer']
 
@@ -92,6 +93,10 @@ class CloudTask(PlanTask):
     def finish(self, value: Any, job: Job, response: Any) -> Answer:
         outline, result = value
         return Answer(f'outline of {len(outline.vertices)} vertices planned')
+
+    def noted(self, value: Any, job: Job) -> dict[str, Any]:
+        """Keep the outline: ``locate_part`` of an empty polygon locates it (cloud_enabled)."""
+        return {'outline': CloudOutline(job.header, value[0])}
 
     def messages(self, value: Any, job: Job, *, markers: bool) -> dict[str, Any]:
         outline, result = value

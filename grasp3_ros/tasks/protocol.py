@@ -47,8 +47,8 @@ from grasp3_core.polygon import PlanarPolygon
 from grasp3_ros.conversions import planar_polygon_from_msg
 from grasp3_ros.params import Settings
 
-__all__ = ['Answer', 'Inputs', 'Job', 'PlanTask', 'Progress', 'Refused', 'check_frame',
-           'plane_of_request']
+__all__ = ['Answer', 'CloudOutline', 'Inputs', 'Job', 'PlanTask', 'Progress', 'Refused',
+           'check_frame', 'plane_of_request']
 
 
 class Refused(Exception):
@@ -109,6 +109,14 @@ class Progress:
     gap: float = math.nan
 
 
+@dataclass(frozen=True)
+class CloudOutline:
+    """The outline extracted from a cloud of the ``cloud`` topic, and the cloud's header."""
+
+    header: Any
+    outline: Any            # grasp3_core.outline.Outline
+
+
 class Inputs(Protocol):
     """What a task's ``prepare`` may ask of the node."""
 
@@ -116,6 +124,9 @@ class Inputs(Protocol):
 
     def polygon(self, requested: PolygonStamped) -> PolygonStamped:
         """Give ``requested``, or with no points the latest polygon on the topic (or refuse)."""
+
+    def outline(self) -> CloudOutline:
+        """Give the latest cloud's outline (or refuse: none yet)."""
 
 
 def check_frame(what: str, frame_id: str) -> None:
@@ -172,6 +183,10 @@ class PlanTask(ABC):
     def markers(self, value: Any, job: Job) -> Any:
         """Draw a plan: its ``grasp_markers`` array (:mod:`grasp3_ros.markers`)."""
         raise NotImplementedError(f'{self.name} draws no markers')
+
+    def noted(self, value: Any, job: Job) -> dict[str, Any]:
+        """Give what a finished plan leaves for later requests, by name (``outline``)."""
+        return {}
 
     def progress(self, report: Any, job: Job) -> Progress:
         """Read a running plan's last report (an anytime planner's best so far)."""

@@ -97,8 +97,8 @@ def located_chart(plane: PlanarPolygon, up: Any = None) -> PlanarPolygon:
             cosine = float(u @ axes[2]) / length
             if abs(cosine) < UP_MIN_COSINE:
                 raise InvalidParameterError(
-                    f'up ({u[0]:g}, {u[1]:g}, {u[2]:g}) lies in the polygon\'s plane: it must '
-                    'point to the side the part\'s top face looks to')
+                    f"up ({u[0]:g}, {u[1]:g}, {u[2]:g}) lies in the polygon's plane: it must "
+                    "point to the side the part's top face looks to")
             if cosine < 0.0:
                 axes = axes * np.array([[1.0], [-1.0], [-1.0]])
     xy = (plane.points - origin) @ axes[:2].T
@@ -239,7 +239,7 @@ def _check(hand: str, plan: dict[str, Any] | None) -> Any:
 
 
 def _polygon(points: np.ndarray | None) -> Polygon:
-    pts = [] if points is None else points
+    pts: Any = [] if points is None else points
     return Polygon(points=[Point32(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in pts])
 
 

@@ -41,7 +41,7 @@ from grasp3_ros.tasks.gripper import GripperTask
 from grasp3_ros.tasks.locate_part import LocatePartTask
 from grasp3_ros.tasks.plan_grasp import PlanGraspTask
 from grasp3_ros.tasks.protocol import (Answer, CloudOutline, Inputs, Job, PlanTask, Progress,
-                                      Refused)
+                                       Refused)
 
 __all__ = ['Answer', 'CLOUD', 'CloudOutline', 'CloudRequest', 'Inputs', 'Job', 'POLYGON',
            'PlanTask', 'Progress', 'Refused', 'SERVED', 'TopicAnswer', 'WORKER_MODULES']

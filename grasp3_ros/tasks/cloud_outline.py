@@ -46,7 +46,7 @@ from grasp3_ros.cloud import read_xyz
 from grasp3_ros.conversions import polygon_msg_from_points
 from grasp3_ros.tasks.plan_grasp import PlanGraspTask
 from grasp3_ros.tasks.protocol import (Answer, check_frame, CloudOutline, Inputs, Job, PlanTask,
-                                      Refused)
+                                       Refused)
 
 __all__ = ['CloudRequest', 'CloudTask', 'TopicAnswer']
 

@@ -42,7 +42,7 @@ from typing import Any
 from grasp3.action import LocatePart as LocatePartAction
 from grasp3.srv import LocatePart
 from grasp3_core.checks import check_real
-from grasp3_ros.known_parts import file_key, Located, locate_part
+from grasp3_ros.known_parts import file_key, locate_part, Located
 from grasp3_ros.location_conversions import (failed_location, located_chart, location_summary,
                                              location_to_msg, location_view)
 from grasp3_ros.markers import location_markers
@@ -78,14 +78,15 @@ class LocatePartTask(PlanTask):
         else:
             polygon, plane = plane_of_request(request, inputs)
             header, chart, floor = polygon.header, located_chart(plane, request.up), 0.0
+        plan_unknown = bool(request.plan_unknown) or s.catalogue_plan_unknown
         options = {'noise': noise or None, 'min_noise': max(s.catalogue_min_noise, floor),
                    'max_noise': s.catalogue_max_noise or None,
                    'min_inliers': s.catalogue_min_inliers,
                    'min_coverage': s.catalogue_min_coverage,
-                   'plan_unknown': bool(request.plan_unknown) or s.catalogue_plan_unknown,
+                   'plan_unknown': plan_unknown,
                    'max_vertices': s.max_vertices}
         return Job(header, locate_part, (path, chart.xy, options), s, context=chart,
-                   quick=quick_locate(size, options['plan_unknown']))
+                   quick=quick_locate(size, plan_unknown))
 
     def finish(self, value: Located, job: Job, response: Any) -> Answer:
         view = location_view(value, job.context)

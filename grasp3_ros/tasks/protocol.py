@@ -126,7 +126,7 @@ class Inputs(Protocol):
         """Give ``requested``, or with no points the latest polygon on the topic (or refuse)."""
 
     def outline(self) -> CloudOutline:
-        """Give the latest cloud's outline (or refuse: none yet)."""
+        """Give the outline of the latest cloud; refuse when there is none yet."""
 
 
 def check_frame(what: str, frame_id: str) -> None:

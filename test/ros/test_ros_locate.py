@@ -153,8 +153,8 @@ def test_a_moved_noisy_outline_is_its_part_where_it_lies(client_node, client, na
     assert [c.hand for c in loc.checks] == list(locate_support.HANDS)
     assert all(c.checked and c.within_tolerance for c in loc.checks if c.hand == 'parallel')
     model = locate_support.models()[name]
-    np.testing.assert_allclose(placed(loc.pose, model), [[p.x, p.y, p.z] for p in
-                                                          loc.model_outline.points], atol=1e-6)
+    outline = [[p.x, p.y, p.z] for p in loc.model_outline.points]
+    np.testing.assert_allclose(placed(loc.pose, model), outline, atol=1e-6)
 
 
 def test_the_answer_is_grasp3_locate_json_on_the_same_points(client_node, client,

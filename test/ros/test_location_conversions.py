@@ -250,3 +250,18 @@ def test_markers_of_no_part_draw_the_best_candidate_grey(catalogue_file):
     assert ours[0].color.r == ours[0].color.g == 0.5
     assert ours[1].text.startswith('no part fits (best: ')
     assert not any('/' in m.ns for m in markers)
+
+
+def test_seen_from_below_a_part_is_its_mirror_twin_unless_up_says_so(catalogue_file):
+    # a camera above the table, its optical z into the scene: (x, y, z) -> (x, -y, h - z)
+    model = locate_support.models()['bracket']
+    on_table = Pose(0.1, -0.05, 0.7).apply(model)
+    in_camera = np.c_[on_table[:, 0], -on_table[:, 1], np.full(len(model), 0.6)]
+    assert _located(catalogue_file, in_camera).part == 'bracket_mirror'
+    view = _located(catalogue_file, in_camera, Vector3(z=-1.0))
+    msg = location_to_msg(view, Header(frame_id='camera_optical'))
+    assert msg.part == 'bracket' and not msg.flipped
+    np.testing.assert_allclose(placed(msg.pose, model), in_camera, atol=1e-9)
+    # the part's normal (its top, the table's up) points at the camera: -z of the camera
+    np.testing.assert_allclose(matrix_of_quaternion(msg.pose.orientation)[:, 2], [0, 0, -1],
+                               atol=1e-12)

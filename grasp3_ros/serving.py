@@ -53,7 +53,7 @@ from grasp3_ros.tasks import (Answer, CloudOutline, Job, PlanTask, Progress, Ref
 from grasp3_ros.tasks.quick import QUICK_TIME
 
 __all__ = ['DEACTIVATING_MESSAGE', 'FEEDBACK_PERIOD', 'GoalHooks', 'MAX_HELD',
-           'SHUTDOWN_MESSAGE', 'Server']
+           'SHUTDOWN_MESSAGE', 'Server', 'WARM_UP']
 
 #: The message of every request and goal answered because the node stops.
 SHUTDOWN_MESSAGE = 'node shutting down'
@@ -64,6 +64,8 @@ DEACTIVATING_MESSAGE = 'node deactivating'
 MAX_HELD = 48
 #: Seconds between two feedback messages of a goal.
 FEEDBACK_PERIOD = 0.25
+#: The runner's kind of the tasks of :meth:`Server.warm` (shown so in ``/diagnostics``).
+WARM_UP = 'warm-up'
 #: The outcome statuses of the runner as :data:`grasp3_ros.diagnostics.RESULTS`.
 _RESULT = {'ok': 'done', 'timeout': 'timed out', 'memory': 'out of memory',
            'crashed': 'failed', 'cancelled': 'cancelled'}
@@ -175,13 +177,14 @@ class Server:
         """
         Have each worker of the fair lane run ``fn(*args)`` once, now (what it keeps: a file).
 
-        Best effort, for a cache a worker keeps (the catalogue): the tasks run under
-        ``plan_timeout`` and ``worker_memory_mb``, and nobody waits for their outcome.
+        Best effort, for a cache a worker keeps (the catalogue): the tasks (kind ``warm-up``)
+        run under ``plan_timeout`` and ``worker_memory_mb``, nobody waits for their outcome,
+        and at most one per worker waits at a time (a burst of calls queues no more).
         """
         s = settings_of(self._node)
-        for _ in range(self.runner.workers):
+        for _ in range(self.runner.workers - self.runner.queued(WARM_UP)):
             self.runner.submit(fn, *args, timeout=s.plan_timeout, memory_mb=s.worker_memory_mb,
-                               kind='warm-up')
+                               kind=WARM_UP)
 
     def held(self) -> int:
         """Count the requests and goals held now (being prepared, waiting or running)."""

@@ -238,6 +238,31 @@ def test_another_catalogue_is_read_when_set(client_node, client, node, catalogue
     assert back.location.part == 'tab', back.message
 
 
+def test_warm_ups_queue_at_most_one_per_worker(monkeypatch):
+    # (no node) however often the catalogue is set, the workers get at most one read each
+    from types import SimpleNamespace
+
+    from grasp3_ros import serving
+
+    class Runner:
+        workers = 2
+        kinds: list = []
+
+        def queued(self, kind):
+            return self.kinds.count(kind)         # none of them runs here
+
+        def submit(self, fn, *args, kind, **limits):
+            assert limits == {'timeout': 7.0, 'memory_mb': 300}
+            self.kinds.append(kind)
+
+    monkeypatch.setattr(serving, 'settings_of',
+                        lambda node: SimpleNamespace(plan_timeout=7.0, worker_memory_mb=300))
+    server = SimpleNamespace(_node=None, runner=Runner())
+    for _ in range(10):
+        serving.Server.warm(server, print, 'parts.json')
+    assert server.runner.kinds == [serving.WARM_UP] * 2
+
+
 def test_a_locate_is_bounded_by_plan_timeout(client_node, client, node):
     # planning an unknown 300-vertex part for the parallel jaw takes seconds
     assert set_parameter(client_node, node, 'plan_timeout', 0.3).successful

@@ -176,6 +176,10 @@ def test_the_square_has_its_symmetry_as_equivalent_poses(catalogue_file):
     msg = location_to_msg(_located(catalogue_file, seen), Header(frame_id='f'))
     assert msg.part == 'square' and len(msg.equivalent_poses) == 3
     assert msg.equivalent_flipped == [False] * 3
+    # a square has no frictionless three-finger grasp: nothing to move or check
+    assert [(c.hand, c.checked) for c in msg.checks] == [('three-finger', False),
+                                                         ('parallel', True)]
+    assert not msg.three_finger.force_closure and msg.grippers[0].feasible
     for pose in [msg.pose, *msg.equivalent_poses]:
         # each maps the square onto itself as seen (up to its vertex order)
         got = placed(pose, model)

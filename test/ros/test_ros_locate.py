@@ -210,6 +210,14 @@ def test_no_catalogue_or_a_bad_one(client_node, client, node, catalogue_file, tm
     assert not result.successful and result.reason.startswith('parameter catalogue: ')
     assert 'newer than this grasp3 reads' in result.reason
     assert not set_parameter(client_node, node, 'catalogue', str(tmp_path / 'none')).successful
+    gone = tmp_path / 'gone.json'
+    gone.write_bytes(catalogue_file.read_bytes())
+    assert set_parameter(client_node, node, 'catalogue', str(gone)).successful
+    gone.unlink()
+    response = call(client_node, client, request(locate_support.models()['tab']), tries=2)
+    assert not response.success
+    assert response.message == (f'cannot read the catalogue file {gone}: No such file or '
+                                'directory')
     assert set_parameter(client_node, node, 'catalogue', '').successful
     try:
         response = call(client_node, client, request(locate_support.models()['tab']), tries=2)

@@ -114,6 +114,7 @@ def main(argv=None) -> int:
     folder = tempfile.mkdtemp(prefix='grasp3_locate_')
     path = Path(folder) / 'catalogue.json'
     path.write_text(json.dumps(catalogue.to_dict()))
+    print(f'catalogue file: {path.stat().st_size / 1e6:.3f} MB')
     seen = observations(models, args.warmup + args.calls, args.noise)
 
     exe = Path(sys.prefix) / 'lib' / 'grasp3' / 'grasp3_node'
@@ -126,8 +127,12 @@ def main(argv=None) -> int:
         if not client.wait_for_service(timeout_sec=30):
             print('ros_locate: error: no locate_part service within 30 s', file=sys.stderr)
             return 1
+        loads = []
         for _, points in seen[:args.warmup]:
-            call(node, client, points)
+            loads.append(json.loads(call(node, client, points)[1].location.location_json)[
+                'load_s'])
+        print(f'  warm-up calls: catalogue read in the locate (load_s) {max(loads):.3f} s at '
+              f'most (0: the workers had it from the warm-up at start-up)')
         trips, worker, missed = [], [], []
         used = tree_cpu(proc.pid)
         for name, points in seen[args.warmup:]:

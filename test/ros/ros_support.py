@@ -157,6 +157,11 @@ def reap(since: int = 0) -> int:
 atexit.register(reap)
 
 
+def fresh_namespace() -> str:
+    """Give a namespace no other node of the run uses (a test's node starts in one)."""
+    return f'/t{uuid.uuid4().hex[:10]}'
+
+
 class NodeProcess:
     """
     The grasp3 node in a process of its own, in a fresh namespace.
@@ -166,7 +171,7 @@ class NodeProcess:
 
     def __init__(self, *ros_args: str, namespace: str | None = None,
                  options: tuple[str, ...] = ()) -> None:
-        self.namespace = namespace or f'/t{uuid.uuid4().hex[:10]}'
+        self.namespace = namespace or fresh_namespace()
         self.args = [sys.executable, str(node_executable()), *options, '--ros-args',
                      '-r', f'__ns:={self.namespace}', *ros_args]
         self.process = subprocess.Popen(self.args, stdin=subprocess.DEVNULL,

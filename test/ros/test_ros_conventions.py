@@ -40,7 +40,7 @@ import re
 from grasp3_core import DEFAULT_PART
 import pytest
 import ros_support
-from ros_support import HANG, NodeProcess, REPO, spin_until
+from ros_support import fresh_namespace, HANG, NodeProcess, REPO, spin_until
 
 ros_support.require_ros()
 
@@ -102,12 +102,11 @@ def test_polygon_subscription_is_keep_last_1_best_effort(client_node, grasp3_nod
 
 
 def test_polygon_qos_is_overridable_by_parameters(client_node):  # noqa: F811
-    node = NodeProcess()
-    node.stop(timeout=15)
-    topic = node.name('polygon')
+    namespace = fresh_namespace()      # the names are known before the node starts
+    topic = f'{namespace}/polygon'
     node = NodeProcess('-p', f'qos_overrides.{topic}.subscription.reliability:=reliable',
                        '-p', f'qos_overrides.{topic}.subscription.depth:=5',
-                       namespace=node.namespace)
+                       namespace=namespace)
     try:
         qos = subscription_qos(client_node, topic)
         assert qos.reliability == ReliabilityPolicy.RELIABLE
@@ -127,9 +126,7 @@ def publisher_qos(node, topic, namespace):  # noqa: F811
 
 def test_every_publisher_takes_qos_overrides(client_node):  # noqa: F811
     from rcl_interfaces.srv import GetParameters
-    node = NodeProcess()
-    node.stop(timeout=15)
-    ns = node.namespace
+    ns = fresh_namespace()
     topics = [f'{ns}/grasp', f'{ns}/grasp_markers', f'{ns}/outline', '/diagnostics']
     args = ['-p', 'cloud_enabled:=true']
     for topic in topics:

@@ -57,6 +57,7 @@ from grasp3_core.runner import Outcome, Runner
 
 from .formats import EXTENSIONS, handles, Part, read_part
 from .formats._extra import EXTRA
+from .report import seconds
 
 __all__ = ['BATCH_EXTENSIONS', 'add_batch_parser', 'add_runner_arguments', 'done_records',
            'expand', 'plan_part', 'progress_bar', 'read_vertices', 'repair_output', 'run_batch',
@@ -162,8 +163,8 @@ def plan_part(path: str, options: dict[str, Any]) -> dict[str, Any]:
                 out['curves'] = part.curves_report
     except Grasp3Error as exc:
         raise type(exc)(f'{path}: {exc}') from None
-    out.update(part=path, status='ok', notes=notes, read_s=read - start,
-               plan_s=time.perf_counter() - read)
+    out.update(part=path, status='ok', notes=notes, read_s=seconds(read - start),
+               plan_s=seconds(time.perf_counter() - read))
     return out
 
 
@@ -172,7 +173,7 @@ def _record(path: str, outcome: Outcome[dict[str, Any]]) -> dict[str, Any]:
         rec = dict(outcome.value)
     else:
         rec = {'part': path, 'status': outcome.status, 'error': outcome.message}
-    rec['elapsed_s'] = outcome.elapsed
+    rec['elapsed_s'] = seconds(outcome.elapsed)
     return rec
 
 

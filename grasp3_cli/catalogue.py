@@ -65,6 +65,7 @@ from .argtypes import int_at_least, nonnegative, number, positive
 from .batch import add_runner_arguments, expand, progress_bar, read_vertices, run_tasks
 from .files import file_errors
 from .formats import add_input_arguments
+from .report import duration, number as _g, seconds
 
 __all__ = ['add_catalogue_parser', 'add_locate_parser', 'build_part', 'load_catalogue',
            'run_build', 'run_locate']
@@ -415,7 +416,7 @@ def run_locate(args: argparse.Namespace) -> int:
         plot_location(loc, polygon.vertices, args.plot)
     if args.json:
         out = loc.to_dict()
-        out.update(time_s=elapsed, load_s=loaded - start)
+        out.update(time_s=seconds(elapsed), load_s=seconds(loaded - start))
         if part is not None:
             out['source'] = part.info()
         print(json.dumps(out))
@@ -438,17 +439,13 @@ def _min_noise(args: argparse.Namespace, part: Any) -> float:
     return 0.0
 
 
-def _g(x: float) -> str:
-    return f'{float(x) + 0.0:.6g}'
-
-
 def format_location(loc: Location, label: str, elapsed: float) -> str:
     """Return the human-readable answer of ``grasp3 locate``."""
     s = loc.score
     fit = '' if s is None else (f'cost {_g(s.cost)}, inliers {s.inliers:.3f}, coverage '
                                 f'{s.coverage:.3f}, rms {_g(s.rms)}, tolerance '
                                 f'{_g(s.tolerance)}')
-    head = f'{label}: {loc.n_models} models searched in {elapsed * 1e3:.3g} ms'
+    head = f'{label}: {loc.n_models} models searched in {duration(elapsed)}'
     if loc.part is None or loc.pose is None:
         lines = [head, 'no model fits well enough' + (f' (best: {fit})' if fit else '')]
     else:

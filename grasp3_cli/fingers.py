@@ -29,17 +29,11 @@
 """
 ``grasp3 fingers``: the optimal m-finger frictionless grasp on preselected points (paper VI.D).
 
-::
-
-    grasp3 fingers FILE [--m 4|5|6] (--spacing S | --candidates FILE) [--finger-radius R]
-                   [--keep-out FILE] [--top K] [--max-grasps N] [--max-evaluations N]
-                   [--max-candidates N] [--max-vertices N] [--json] [--plot OUT.png|OUT.svg]
-
 ``FILE`` holds the part (JSON, GeoJSON or WKT, as ``grasp3 plan`` reads it).  The candidates
 file is JSON ``{"candidates": [{"edge": i, "point": [x, y]}, ...]}`` (or the bare list), each
 point on the open interior of edge i (edge i joins vertex i to vertex i + 1).  Exit status 0
-when a plan was made (also ``feasible: false``), 2 and one line for bad input; JSON and the
-algorithm: docs/fingers.md.
+when a plan was made (also ``feasible: false``), 2 and one line for bad input; the synopsis,
+the JSON and the algorithm: docs/fingers.md.
 """
 
 from __future__ import annotations
@@ -59,6 +53,7 @@ from grasp3_core.tolerances import FINGER_MAX_CANDIDATES, FINGER_MAX_EVALUATIONS
 
 from .argtypes import int_at_least
 from .files import file_errors
+from .report import seconds
 
 __all__ = ['add_fingers_parser', 'plot_fingers', 'read_candidates', 'run_fingers']
 
@@ -177,7 +172,7 @@ def run_fingers(args: argparse.Namespace) -> int:
         plot_fingers(plan, polygon.vertices, args.plot)
     if args.json:
         out = plan.to_dict()
-        out['time_s'] = plan.stats.get('time_s', 0.0)
+        out['time_s'] = seconds(plan.stats.get('time_s', 0.0))
         print(json.dumps(out))
     else:
         print(format_fingers(plan, args.file))

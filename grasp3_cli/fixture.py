@@ -29,16 +29,11 @@
 """
 ``grasp3 fixture``: the best modular fixtures of a part on a lattice plate (paper VI.F).
 
-::
-
-    grasp3 fixture FILE [--pitch D] [--pin-radius R] [--plate W,H] [--clamp-travel T]
-                   [--clamp-radius C] [--top K] [--max-grasps N] [--max-work N] [--json]
-                   [--plot OUT.png|OUT.svg]
-
 Reads the part as ``grasp3 plan`` does, enumerates every fixture (three locator pins and a
 clamp) completely (:func:`grasp3_core.plan_fixture`), and prints the best ``K`` by epsilon,
 the number of distinct fixtures and whether the search finished.  "no fixture" (exit 0) when
-the part has none on the plate.  Exit 2 and one line for bad input.  ``docs/fixtures.md``.
+the part has none on the plate.  Exit 2 and one line for bad input.  The synopsis and
+options: docs/fixtures.md, "CLI".
 """
 
 from __future__ import annotations
@@ -57,6 +52,7 @@ from grasp3_core.tolerances import FIXTURE_MAX_WORK
 import numpy as np
 
 from .argtypes import number
+from .report import duration, number as _g, seconds
 
 __all__ = ['add_fixture_parser', 'format_fixtures', 'plot_fixture', 'run_fixture']
 
@@ -129,7 +125,7 @@ def run_fixture(args: argparse.Namespace) -> int:
         plot_fixture(plan, args.plot)
     if args.json:
         out = plan.to_dict()
-        out['time_s'] = elapsed
+        out['time_s'] = seconds(elapsed)
         print(json.dumps(out))
     else:
         print(format_fixtures(plan, label, elapsed))
@@ -138,15 +134,11 @@ def run_fixture(args: argparse.Namespace) -> int:
     return 0
 
 
-def _g(x: float) -> str:
-    return f'{float(x) + 0.0:.6g}'
-
-
 def format_fixtures(plan: FixturePlan, label: str, elapsed: float) -> str:
     """Format the human-readable report of ``grasp3 fixture``."""
     o = plan.options
     lines = [f'{label}: {plan.n_vertices} vertices, plate {o.plate[0]} x {o.plate[1]} holes '
-             f'at pitch {_g(o.pitch)}, searched in {elapsed:.3g} s']
+             f'at pitch {_g(o.pitch)}, searched in {duration(elapsed)}']
     state = 'complete' if plan.complete else 'INCOMPLETE (work limit or degenerate poses)'
     if not plan.feasible:
         lines.append(f'no fixture: no three locators and clamp hold this part in form '

@@ -29,28 +29,12 @@
 """
 The ``grasp3`` command line: reads files, prints JSON and text, draws plots.
 
-::
-
-    grasp3 plan [FILE] [--algorithm sweep|brute|walk] [--json] [--plot OUT.png|OUT.svg]
-                [--max-vertices N] [--keep-out FILE] [--finger-radius R]
-                [--center=X,Y] [--all] [--eps E] [--top K] [--max-grasps N]
-                [--mu MU] [--torque-length L]
-    grasp3 plan [FILE] --gripper parallel|three-jaw [--mu MU] [--finger-radius R]
-                [--min-opening W] [--max-opening W] [--min-radius R] [--max-radius R]
-                [--top K] [--max-grasps N] [--json] [--plot OUT.png|OUT.svg]
-    grasp3 --version
-
-``FILE`` holds a polygon as JSON, GeoJSON or WKT (see :mod:`grasp3_core.polygon.parsing`);
-``-`` reads standard input; no ``FILE`` plans the embedded default part.
-``--gripper`` plans a parallel-jaw or centric three-jaw gripper instead of three point
-fingers (:func:`grasp3_core.plan_gripper`; the CLI and its JSON: docs/grippers.md,
-"CLI and JSON").
-
-Exit status: 0 when a plan was made (also when the polygon has no force-closure
-grasp: ``feasible`` is then false), 2 for bad input or usage, with exactly one
-line ``grasp3: error: <what and where>`` on standard error and no traceback;
-2 also for a bug of ours (one line ``grasp3: error: internal error: ...``), 130
-on Ctrl-C. Never 1 (docs/core.md, "Exit status").
+``grasp3 plan`` is here; ``batch``, ``fingers``, ``fixture``, ``catalogue build`` and
+``locate`` are modules of their own, imported only when they run. The synopses are in the
+README and on each subcommand's page (docs/core.md for ``plan``), where a test holds them to
+``--help``. Exit status: 0 when a plan was made (also ``feasible: false``), 2 for bad input,
+usage or a bug of ours, with exactly one line ``grasp3: error: ...`` on standard error and no
+traceback, 130 on Ctrl-C; never 1 (docs/core.md, "Errors and exit status").
 """
 
 from __future__ import annotations
@@ -76,6 +60,7 @@ from grasp3_core.result import GraspResult
 from .argtypes import int_at_least, nonnegative, number, point, positive
 from .files import file_errors
 from .formats import add_input_arguments, handles, read_part
+from .report import duration, number as _g, seconds
 
 if TYPE_CHECKING:
     from grasp3_core.grippers import GripperPlan
@@ -391,7 +376,7 @@ def _plan(args: argparse.Namespace) -> int:
         plot_grasp(result, args.plot)
     if args.json:
         out = result_plan.to_dict()
-        out['time_s'] = elapsed
+        out['time_s'] = seconds(elapsed)
         if part is not None:
             out['source'] = part.info()
         print(json.dumps(out))
@@ -468,7 +453,7 @@ def _plan_gripper(args: argparse.Namespace) -> int:
         plot_gripper(result, polygon.vertices, args.plot)
     if args.json:
         out = result.to_dict()
-        out['time_s'] = elapsed
+        out['time_s'] = seconds(elapsed)
         if part is not None:
             out['source'] = part.info()
         print(json.dumps(out))
@@ -486,7 +471,7 @@ def format_gripper_summary(p: GripperPlan, label: str, elapsed: float) -> str:
     o = p.options
     name = HAND_NAMES[o.hand]
     lines = [f'{label}: {p.n_vertices} vertices, {name} gripper, mu {_g(o.mu)}, '
-             f'planned in {elapsed * 1e3:.3g} ms']
+             f'planned in {duration(elapsed)}']
     certified = ('certified true (epsilon within 1e-9 of the optimum)' if p.certified else
                  f'certified false (work bound hit: a better grasp may exist, by at most '
                  f'{_g(p.gap)} in epsilon)')
@@ -545,14 +530,10 @@ def _format_extras(p) -> str:
     return '\n'.join(lines)
 
 
-def _g(x: float) -> str:
-    return f'{float(x) + 0.0:.6g}'  # + 0.0 turns -0 into 0
-
-
 def format_summary(result: GraspResult, label: str, elapsed: float) -> str:
     """Format the human-readable report of ``grasp3 plan`` (without --json)."""
     lines = [f'{label}: {result.n_vertices} vertices, algorithm {result.algorithm}, '
-             f'solved in {elapsed * 1e3:.3g} ms']
+             f'solved in {duration(elapsed)}']
     if not result.feasible:
         lines.append('no force-closure three-finger grasp: no three edges with '
                      'positively spanning inner normals have intersecting open slabs')

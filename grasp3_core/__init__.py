@@ -42,14 +42,14 @@ False
 from typing import TYPE_CHECKING
 
 from ._lazy import lazy_names
-from .errors import (CatalogueError, Grasp3Error, InputFormatError, InvalidCenterError,
-                     InvalidGripperError, InvalidKeepOutError, InvalidParameterError,
-                     InvalidPolygonError, MalformedVerticesError, NonFiniteCoordinateError,
-                     NonPlanarError, OutlineError, RepeatedVertexError, SelfIntersectionError,
-                     TooFewVerticesError, TooManyVerticesError, UnknownAlgorithmError,
+from .errors import (CatalogueError, CoordinateRangeError, Grasp3Error, InputFormatError,
+                     InvalidCandidateError, InvalidCenterError, InvalidFingersError,
+                     InvalidFixtureError, InvalidGripperError, InvalidKeepOutError,
+                     InvalidParameterError, InvalidPolygonError, MalformedVerticesError,
+                     NonFiniteCoordinateError, NonPlanarError, OutlineError,
+                     RepeatedVertexError, SelfIntersectionError, TooFewVerticesError,
+                     TooManyCandidatesError, TooManyVerticesError, UnknownAlgorithmError,
                      UnknownHandError, ZeroAreaError)
-from .errors import (InvalidCandidateError, InvalidFingersError, InvalidFixtureError,
-                     TooManyCandidatesError)
 from .plan import DEFAULT_MAX_GRASPS, Plan, plan, PlanOptions
 from .polygon import DEFAULT_MAX_VERTICES, Polygon, validate_polygon
 from .polygon.default_part import DEFAULT_PART
@@ -85,7 +85,8 @@ __getattr__, __dir__ = lazy_names(__name__, _LAZY, globals())
 __all__ = [
     'ALGORITHMS', 'DEFAULT_ALGORITHM', 'DEFAULT_MAX_GRASPS', 'DEFAULT_MAX_VERTICES',
     'DEFAULT_PART',
-    'Grasp3Error', 'GraspResult', 'GripperGrasp', 'GripperOptions', 'GripperPlan', 'HANDS',
+    'CoordinateRangeError', 'Grasp3Error', 'GraspResult', 'GripperGrasp', 'GripperOptions',
+    'GripperPlan', 'HANDS',
     'InputFormatError', 'InvalidCenterError', 'InvalidGripperError',
     'InvalidKeepOutError', 'InvalidParameterError', 'InvalidPolygonError', 'Plan', 'PlanOptions',
     'MalformedVerticesError', 'NonFiniteCoordinateError', 'NonPlanarError', 'Outline',

@@ -2,7 +2,7 @@
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <package format="3">
   <name>grasp3</name>
-  <version>0.3.2</version>
+  <version>0.4.0</version>
   <description>
     Exact optimal three-finger frictionless grasps of planar polygons: a Python solver with
     compiled C++ kernels (grasp3_core), a CLI, and a ROS 2 node with its own interfaces (grasp3/msg/Grasp,

@@ -28,4 +28,4 @@
 
 """The package version (kept equal to package.xml's <version>)."""
 
-__version__ = '0.3.2'
+__version__ = '0.4.0'

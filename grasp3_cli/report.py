@@ -55,6 +55,7 @@ def number(x: float) -> str:
     --------
     >>> number(0.10250000000000001), number(-0.0), number(2.356194490192345)
     ('0.1025', '0', '2.35619')
+
     """
     return f'{float(x) + 0.0:.6g}'  # + 0.0 turns -0 into 0
 
@@ -77,6 +78,7 @@ def duration(elapsed: float) -> str:
     --------
     >>> duration(0.0095), duration(0.9996), duration(24.31), duration(1234.5)
     ('9.5 ms', '1 s', '24.3 s', '1234 s')
+
     """
     if elapsed * 1e3 < 999.5:           # what rounds to 1000 ms is written 1 s
         return f'{elapsed * 1e3:.3g} ms'
@@ -101,5 +103,6 @@ def seconds(elapsed: float) -> float:
     --------
     >>> seconds(0.009512345678), seconds(24.3100004)
     (0.009512, 24.31)
+
     """
     return round(elapsed, TIME_DECIMALS)

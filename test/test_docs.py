@@ -30,11 +30,12 @@
 """
 The README's Layout lists the tree, the pages' links lead somewhere, the README stays short.
 
-The Layout block is a table of two columns: paths (``grasp3_core/``, an indented ``tasks/`` under
-its parent) and what they hold, where every ``name.py``, ``name.md`` or ``name/`` is a file or
-folder of the path(s) on its line (a bare word that is a file there, a script, names it too). Every package, every public module of the packages' top
-level and of grasp3_ros/tasks/, every doc page, bench script and script must be named, and
-everything named must exist: a new module is one more name on its folder's line.
+The Layout block has two columns: paths (``grasp3_core/``, an indented ``tasks/`` under its
+parent) and what they hold, where each ``name.py``, ``name.md`` or ``name/`` is in the path(s)
+on its line (a bare word that is a file there, a script, names it too). Every package, every
+public module of the packages' top level and of grasp3_ros/tasks/, every doc page, bench
+script and script must be named, and everything named must exist: a new module is one more
+name on its folder's line.
 """
 
 from __future__ import annotations
@@ -53,7 +54,8 @@ README_MAX_LINES = 230
 #: packages are described in words (their pages say more).
 MODULE_FOLDERS = ('grasp3_core', 'grasp3_cli', 'grasp3_ros', 'grasp3_ros/tasks')
 PACKAGES = ('grasp3_core', 'grasp3_cli', 'grasp3_ros')
-_NAME = re.compile(r'(?<![\w./-])([\w.-]+\.(?:py|md|sh|txt|toml|xml|yaml|rviz)|[\w-]+/)(?![\w/])')
+_NAME = re.compile(r'(?<![\w./-])([\w.-]+\.(?:py|md|sh|txt|toml|xml|yaml|rviz)|[\w-]+/)'
+                   r'(?![\w/])')
 
 
 def _layout() -> list[tuple[int, tuple[Path, ...], str]]:
@@ -119,7 +121,7 @@ def test_the_layout_names_only_what_exists():
 def test_the_layout_names_every_package_module_page_and_script():
     named, _ = _named()
     missing = [name(p) for p in _tree() if p not in named]
-    assert not missing, ('README.md, Layout, does not name (add each to its folder\'s line): '
+    assert not missing, ("README.md, Layout, does not name (add each to its folder's line): "
                          + ', '.join(missing))
 
 

@@ -29,15 +29,10 @@
 """
 ``grasp3 catalogue build`` and ``grasp3 locate``: known parts, planned once, located by shape.
 
-::
-
-    grasp3 catalogue build MODEL... --output CATALOGUE [--names FILE] [--hands LIST]
-                   [--allow-flip] [--jobs N | --dask local|ADDRESS] [hand and input options]
-    grasp3 locate CATALOGUE OBSERVATION [--json] [--plot OUT] [--plan] [--outline-noise S]
-
 Models and observations are files of any format ``grasp3 plan`` reads.  Each model is read,
 checked and planned for every hand in a bounded worker (the machinery of ``grasp3 batch``).
-The catalogue is one JSON file (docs/catalogue.md, "File format"), written atomically.
+The catalogue is one JSON file (docs/catalogue.md, "File format"), written atomically. The
+synopses and options: docs/catalogue.md, "Commands".
 """
 
 from __future__ import annotations

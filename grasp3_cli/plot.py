@@ -29,17 +29,11 @@
 """
 Drawing of a grasp result with matplotlib (PNG or SVG file, no display).
 
-Two panels:
-
-* the part: the polygon with its edge indices (input order), the three
-  contacts, the inward normals (finger push directions) and their lines
-  meeting at the concurrency centre, and the tolerance disk around it;
-* the unit circle (paper, section II, Fig. 1): every edge's point q_i (the
-  direction of its inner normal), the three chosen q's, their triangle and
-  the residual disk of radius ``rho_con`` it contains.
-
-Only ``matplotlib.figure.Figure`` is used, never pyplot: no GUI backend is
-selected and the caller's matplotlib state is left alone.
+Two panels: the part (the polygon with its edge indices in input order, the three contacts,
+the inward normals and their lines meeting at the concurrency centre, the tolerance disk) and
+the unit circle (paper, II, Fig. 1: every edge's normal direction q_i, the chosen three, their
+triangle and the residual disk of radius ``rho_con``). Only ``matplotlib.figure.Figure`` is
+used, never pyplot: no GUI backend is selected and the caller's matplotlib state is left alone.
 """
 
 from __future__ import annotations

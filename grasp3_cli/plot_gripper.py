@@ -29,16 +29,13 @@
 """
 Drawing of a gripper plan with matplotlib (PNG or SVG file, no display).
 
-One panel: the part with its edge indices; for the best grasp each jaw (parallel) or tip
-(three-jaw) drawn open (parallel: the jaws ``max_opening`` apart; three-jaw: the tips at
-``max_radius``) and closed at its contact, the dashed approach path between the two (the
-path the clearance rule checks), the inner normals with their friction cones, and the
-gripper pose's x (jaw 1's closing direction) and y axes at the grasp centre.  With ``top``
-the other listed grasps are drawn thin and grey, numbered by rank.  The SVG keeps ids on
-the jaws' artists (``jaw1-open``, ``jaw1-closed``, ``jaw1-approach``, ``cone1``, ...,
-``gripper-pose``, ``grasp2``, ...).  Models: docs/grippers.md.
-
-Only ``matplotlib.figure.Figure`` is used, never pyplot (as in :mod:`.plot`).
+One panel: the part with its edge indices; for the best grasp each jaw or tip drawn open
+(``max_opening`` apart, or at ``max_radius``) and closed at its contact, the dashed approach
+path between (what the clearance rule checks), the inner normals with their friction cones,
+and the gripper pose's axes at the grasp centre; with ``top`` the other grasps thin and grey,
+by rank. The SVG keeps ids on the artists (``jaw1-open``, ``jaw1-closed``, ``jaw1-approach``,
+``cone1``, ..., ``gripper-pose``, ``grasp2``, ...). Models: docs/grippers.md. Only
+``matplotlib.figure.Figure`` is used, never pyplot (as in :mod:`.plot`).
 """
 
 from __future__ import annotations

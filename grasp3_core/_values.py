@@ -29,16 +29,11 @@
 """
 Values, not objects: read-only arrays and equality by value for the result dataclasses.
 
-The result types (:class:`~grasp3_core.GraspResult`, :class:`~grasp3_core.Polygon`,
-:class:`~grasp3_core.geometry.Slabs`, ...) are frozen dataclasses holding numpy arrays.  A
-dataclass's generated ``==`` compares fields with ``==``, which for arrays is elementwise and
-then ambiguous in ``bool``; and a frozen dataclass still lets anyone write into its arrays.
-:class:`FrozenArrays` fixes both: at construction the listed array fields are *copied* (a
-caller's array is never frozen in place) and made read-only, and ``==`` compares every
-compared field by value (arrays by shape and elements, NaN equal to NaN).  Instances are not
-hashable (``__hash__ = None``), like numpy arrays: NaN-equal values could not hash alike.
-
-Also :func:`plain`, which formats a number for an error message without numpy reprs
+The result types (``GraspResult``, ``Polygon``, ``Slabs``, ...) are frozen dataclasses of numpy
+arrays, whose generated ``==`` is elementwise (ambiguous in ``bool``) and whose arrays anyone
+could still write. :class:`FrozenArrays` copies the listed array fields at construction and
+makes them read-only, and ``==`` compares by value (shape and elements, NaN equal to NaN); not
+hashable, like numpy arrays. Also :func:`plain`: a number for an error message, no numpy repr
 (``nan``, not ``np.float64(nan)``).
 """
 

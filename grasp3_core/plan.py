@@ -177,8 +177,26 @@ def plan(vertices: object, options: PlanOptions | None = None) -> Plan:
     """
     Plan the optimal three-finger grasp(s) of a simple polygon under ``options``.
 
-    Raises the specific :class:`~grasp3_core.errors.Grasp3Error` subclass for
-    a bad polygon, keep-out polygon, centre or parameter.
+    Parameters
+    ----------
+    vertices : (n, 2) array_like or Polygon
+        Vertices in boundary order, either orientation (edge i joins vertex i to vertex
+        (i + 1) % n), in any length unit; or a validated :class:`~grasp3_core.Polygon`.
+    options : PlanOptions, optional
+        The algorithm, the variants (keep-out, finger radius, a fixed centre, every optimum,
+        an epsilon band, the top k, friction) and the limits; the defaults when None.
+
+    Returns
+    -------
+    Plan
+        ``best`` (a :class:`~grasp3_core.GraspResult`, ``feasible = False`` when no
+        force-closure grasp exists), the listed ``grasps`` best first, ``truncated``, and
+        the ``friction`` quality of each when ``options.mu`` is set. In input coordinates.
+
+    Raises
+    ------
+    Grasp3Error
+        The specific subclass for a bad polygon, keep-out polygon, centre or parameter.
 
     Examples
     --------

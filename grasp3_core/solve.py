@@ -59,10 +59,12 @@ def solve(vertices: object, *, algorithm: str = DEFAULT_ALGORITHM,
         All are exact.
     max_vertices : int
         Largest accepted number of vertices.
-    keep_out, finger_radius :
-        Forbidden regions (section VI.A): keep-out polygons (their inside and
-        boundary may not be touched) and the distance every contact keeps
-        from both ends of its edge.
+    keep_out : sequence of (m_i, 2) array_like
+        Forbidden regions (section VI.A): keep-out polygons in input coordinates,
+        whose inside and boundary no contact may touch.
+    finger_radius : float
+        The distance every contact keeps from both ends of its edge (input units),
+        so that a fingertip fits.
     center : [x, y] or None
         Fixed concurrency point (section VI.B, last paragraph).
 

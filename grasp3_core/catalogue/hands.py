@@ -86,8 +86,22 @@ def default_options(hand: str) -> HandOptions:
     """
     Return the default options of ``hand`` (``fingers`` has none: it needs a spacing).
 
+    Parameters
+    ----------
+    hand : str
+        One of :data:`HAND_NAMES` (``'three-finger'``, ``'parallel'``, ``'three-jaw'``,
+        ``'fingers'``, ``'fixture'``).
+
+    Returns
+    -------
+    PlanOptions, GripperOptions, FingerOptions or FixtureOptions
+        The hand's options with their defaults (a gripper's ``hand`` set).
+
+    Examples
+    --------
     >>> default_options('parallel').hand
     'parallel'
+
     """
     cls = _option_class(hand)
     if cls is GripperOptions:
@@ -99,6 +113,19 @@ def default_options(hand: str) -> HandOptions:
 def check_options(hand: str, options: object) -> HandOptions:
     """
     Return ``options`` checked for ``hand`` (a Grasp3Error subclass names what is wrong).
+
+    Parameters
+    ----------
+    hand : str
+        One of :data:`HAND_NAMES` (``'three-finger'``, ``'parallel'``, ``'three-jaw'``,
+        ``'fingers'``, ``'fixture'``).
+    options : object
+        The options a caller gave for it.
+
+    Returns
+    -------
+    PlanOptions, GripperOptions, FingerOptions or FixtureOptions
+        ``options``, checked by the hand's own rules.
 
     Raises
     ------
@@ -134,7 +161,28 @@ def check_options(hand: str, options: object) -> HandOptions:
 
 
 def options_to_dict(hand: str, options: HandOptions) -> dict[str, Any]:
-    """Return the options of ``hand`` as JSON (per-part options left out)."""
+    """
+    Return the options of ``hand`` as JSON (per-part options left out).
+
+    Parameters
+    ----------
+    hand : str
+        One of :data:`HAND_NAMES` (``'three-finger'``, ``'parallel'``, ``'three-jaw'``,
+        ``'fingers'``, ``'fixture'``).
+    options : PlanOptions, GripperOptions, FingerOptions or FixtureOptions
+        Checked options of that hand (:func:`check_options`).
+
+    Returns
+    -------
+    dict
+        Field name -> value (tuples as lists), what :func:`options_from_dict` reads back.
+
+    Examples
+    --------
+    >>> options_to_dict('fixture', default_options('fixture'))['plate']
+    [20, 20]
+
+    """
     skip = _PER_PART.get(hand, ())
     out = {}
     for f in dataclasses.fields(options):
@@ -148,8 +196,29 @@ def options_from_dict(hand: str, data: object) -> HandOptions:
     """
     Return the checked options of ``hand`` from their JSON (missing fields: defaults).
 
+    Parameters
+    ----------
+    hand : str
+        One of :data:`HAND_NAMES` (``'three-finger'``, ``'parallel'``, ``'three-jaw'``,
+        ``'fingers'``, ``'fixture'``).
+    data : object
+        The options' JSON object (:func:`options_to_dict`), as read from a catalogue file.
+
+    Returns
+    -------
+    PlanOptions, GripperOptions, FingerOptions or FixtureOptions
+        The checked options.
+
+    Raises
+    ------
+    InvalidParameterError
+        Not a JSON object, an unknown field, or a value the hand refuses.
+
+    Examples
+    --------
     >>> options_from_dict('fixture', {'plate': [8, 6]}).plate
     (8, 6)
+
     """
     cls = _option_class(hand)
     if not isinstance(data, Mapping):

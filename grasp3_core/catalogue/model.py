@@ -216,8 +216,17 @@ def build_model(model_id: str, vertices: object, hands: Mapping[str, HandOptions
         Also find the reflections mapping the outline onto itself.
     symmetry_tolerance : float
         Relative to the model's radius: how close a symmetry must map every vertex.
-    max_vertices, source, notes
-        The polygon limit; where the outline came from and the reader's notes (stored).
+    max_vertices : int
+        The most vertices the outline may have.
+    source : str
+        Where the outline came from (a file name; stored).
+    notes : tuple of str
+        The reader's notes on it (stored).
+
+    Returns
+    -------
+    Model
+        The validated outline, its symmetry group and every hand's plan, as JSON.
 
     Raises
     ------

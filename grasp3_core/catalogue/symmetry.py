@@ -100,6 +100,20 @@ def symmetry_group(V: npt.ArrayLike, tol: float, *, flips: bool) -> tuple[Pose, 
     (rotations) or reversing it (reflections).  The group found is snapped to exact angles:
     rotations by ``2 pi m / k`` about the area centroid, mirror axes ``pi / k`` apart.
 
+    Parameters
+    ----------
+    V : (n, 2) array_like
+        A simple polygon's vertices, in order.
+    tol : float
+        How close a symmetry must map every vertex (``V``'s units).
+    flips : bool
+        Also find the reflections.
+
+    Returns
+    -------
+    tuple of Pose
+        The k rotations (identity first), then with ``flips`` the k reflections, if any.
+
     Examples
     --------
     >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]

@@ -160,11 +160,23 @@ def largest_disk(slabs: Slabs, extra_a: FloatArray | None = None,
     """
     Centre and radius of the largest disk in all closed slabs and half-planes.
 
-    The half-planes are ``extra_a[m]·x + r <= extra_b[m]`` (the disk inside
-    ``extra_a[m]·x <= extra_b[m]``); ``extra_a`` rows must be unit vectors.
-    Returns None when the closed region is empty (no disk of radius >= 0);
-    the radius is recomputed at the returned centre from the constraints
-    themselves.  Local frame.
+    Parameters
+    ----------
+    slabs : Slabs
+        The slabs, in the local frame.
+    extra_a : (m, 2) float array, optional
+        Unit normals of extra half-planes: the disk must lie in ``extra_a[m]·x <= extra_b[m]``
+        (``extra_a[m]·x + r <= extra_b[m]``).
+    extra_b : (m,) float array, optional
+        Their offsets (local units); both or neither are given.
+
+    Returns
+    -------
+    (center, radius) or None
+        The centre, a (2,) float array in the local frame, and the radius (local units,
+        recomputed at the centre from the constraints themselves); None when the closed
+        region is empty (no disk of radius >= 0). Ties: smallest x, then y.
+
     """
     u = slabs.u
     A = np.vstack((-u, u))                              # u·x - r >= lo,  u·x + r <= hi
@@ -195,11 +207,18 @@ def common_slab_point(slabs: Slabs) -> FloatArray | None:
     """
     Find a point in every open slab with margin > SLAB_TOL, or None (paper, VI.B).
 
-    Returns the centre of the largest disk inside the intersection of all
-    slabs (local frame), if that disk's radius exceeds SLAB_TOL: the point
-    from which every edge's normal foot lies inside the edge, at least the
-    radius from both ends.  If several centres are optimal, the one with the
-    smallest x, then y, is returned.
+    Parameters
+    ----------
+    slabs : Slabs
+        The slabs, in the local frame.
+
+    Returns
+    -------
+    (2,) float array or None
+        The centre of the largest disk inside the intersection of all slabs (local frame),
+        if that disk's radius exceeds SLAB_TOL: the point from which every edge's normal
+        foot lies inside the edge, at least the radius from both ends. If several centres
+        are optimal, the one with the smallest x, then y. None when there is none.
 
     Examples
     --------

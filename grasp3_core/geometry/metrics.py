@@ -29,16 +29,12 @@
 """
 Grasp quality of three contact normals (paper, section II).
 
-For three unit inner normals with angular gaps ``alpha_1..3`` around the
-circle (summing to 2*pi), ``alpha_max`` is the largest gap.  The normals
-positively span the plane (force closure) iff ``alpha_max < pi``, and then
-
-    rho_con = cos(alpha_max / 2)    (sum of finger forces <= 1)
-    rho_max = sin(alpha_max)        (each finger force <= 1)
-
-Both decrease in ``alpha_max`` on [2*pi/3, pi], so maximising rho_con is
-minimising alpha_max.  The optimum over all normal triples is rho_con = 1/2
-(an equilateral triangle of normals).
+Three unit inner normals leave gaps ``alpha_1..3`` around the circle (summing to 2*pi);
+``alpha_max`` is the largest. They positively span the plane (force closure) iff
+``alpha_max < pi``, and then ``rho_con = cos(alpha_max / 2)`` (sum of finger forces <= 1) and
+``rho_max = sin(alpha_max)`` (each finger force <= 1). Both decrease in ``alpha_max`` on
+[2*pi/3, pi], so maximising rho_con is minimising alpha_max; the best of all triples is
+rho_con = 1/2, an equilateral triangle of normals.
 """
 
 from __future__ import annotations
@@ -65,8 +61,22 @@ def gaps_of_angles(a: npt.ArrayLike, b: npt.ArrayLike, c: npt.ArrayLike) -> Floa
     """
     Counter-clockwise gaps between three angles, vectorised.
 
-    Returns an array of shape (..., 3): the gaps between consecutive angles
-    in counter-clockwise order; they sum to 2*pi.
+    Parameters
+    ----------
+    a, b, c : array_like of float
+        Angles [rad], any real values, broadcast together to one shape ``(...)``.
+
+    Returns
+    -------
+    (..., 3) float array
+        The gaps [rad] between consecutive angles in counter-clockwise order, from the
+        smallest angle (reduced to [0, 2*pi)); they sum to 2*pi.
+
+    Examples
+    --------
+    >>> np.round(gaps_of_angles(0.0, np.pi / 2, np.pi), 4).tolist()
+    [1.5708, 1.5708, 3.1416]
+
     """
     lo, mid, hi = _sorted3(a, b, c)
     out: FloatArray = np.stack((mid - lo, hi - mid, TWO_PI - (hi - lo)), axis=-1)
@@ -74,7 +84,20 @@ def gaps_of_angles(a: npt.ArrayLike, b: npt.ArrayLike, c: npt.ArrayLike) -> Floa
 
 
 def alpha_max_of_angles(a: npt.ArrayLike, b: npt.ArrayLike, c: npt.ArrayLike) -> FloatArray:
-    """Largest angular gap between three directions (radians, in [2*pi/3, 2*pi])."""
+    """
+    Largest angular gap between three directions, vectorised.
+
+    Parameters
+    ----------
+    a, b, c : array_like of float
+        Angles [rad], any real values, broadcast together to one shape ``(...)``.
+
+    Returns
+    -------
+    (...) float array
+        The largest of the three counter-clockwise gaps [rad], in [2*pi/3, 2*pi].
+
+    """
     lo, mid, hi = _sorted3(a, b, c)
     out: FloatArray = np.maximum(np.maximum(mid - lo, hi - mid), TWO_PI - (hi - lo))
     return out
@@ -95,7 +118,22 @@ def rho_con_of_alpha(alpha_max: npt.ArrayLike) -> FloatArray:
     """
     Residual radius under the sum-of-forces constraint: ``cos(alpha_max/2)``.
 
-    Returned as 0 where the triple is not force closure (``alpha_max >= pi``).
+    Parameters
+    ----------
+    alpha_max : array_like of float
+        Largest gaps [rad] (:func:`alpha_max_of_angles`).
+
+    Returns
+    -------
+    float array, the shape of ``alpha_max``
+        ``rho_con`` in (0, 1/2]; 0 where the triple is not force closure
+        (``alpha_max >= pi - FORCE_CLOSURE_EPS``).
+
+    Examples
+    --------
+    >>> rho_con_of_alpha([2 * np.pi / 3, np.pi]).round(6).tolist()
+    [0.5, 0.0]
+
     """
     a = np.asarray(alpha_max, dtype=float)
     out: FloatArray = np.where(a < np.pi - FORCE_CLOSURE_EPS, np.cos(a / 2), 0.0)
@@ -103,7 +141,21 @@ def rho_con_of_alpha(alpha_max: npt.ArrayLike) -> FloatArray:
 
 
 def rho_max_of_alpha(alpha_max: npt.ArrayLike) -> FloatArray:
-    """Residual radius under the max-force constraint: ``sin(alpha_max)`` (0 without closure)."""
+    """
+    Residual radius under the max-force constraint: ``sin(alpha_max)``.
+
+    Parameters
+    ----------
+    alpha_max : array_like of float
+        Largest gaps [rad] (:func:`alpha_max_of_angles`).
+
+    Returns
+    -------
+    float array, the shape of ``alpha_max``
+        ``rho_max``; 0 where the triple is not force closure
+        (``alpha_max >= pi - FORCE_CLOSURE_EPS``).
+
+    """
     a = np.asarray(alpha_max, dtype=float)
     out: FloatArray = np.where(a < np.pi - FORCE_CLOSURE_EPS, np.sin(a), 0.0)
     return out
@@ -117,10 +169,23 @@ def equilibrium_forces(normals: npt.ArrayLike) -> FloatArray:
     between the other two normals (taken counter-clockwise), which is
     positive for every force-closure triple.
 
+    Parameters
+    ----------
+    normals : (3, 2) array_like
+        Three unit contact normals, positively spanning the plane.
+
+    Returns
+    -------
+    (3,) float array
+        The forces, each in [0, 1], summing to 1.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> n = np.array([[1, 0], [-0.5, 3 ** 0.5 / 2], [-0.5, -3 ** 0.5 / 2]])
     >>> np.round(equilibrium_forces(n), 6).tolist()
     [0.333333, 0.333333, 0.333333]
+
     """
     n = np.asarray(normals, dtype=float)
 

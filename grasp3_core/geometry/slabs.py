@@ -27,25 +27,15 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-Edge geometry of a polygon: inner normals, open slabs, unit-circle points.
+Edge geometry of a polygon: inner normals, open slabs, unit-circle points (paper, IV).
 
-All functions take vertices in the local frame (see :mod:`grasp3_core.polygon`)
-and the polygon's orientation (+1 counter-clockwise, -1 clockwise).
-
-Paper, section IV.  For edge ``e = ab`` (``a`` = vertex i, ``b`` = vertex
-i+1) with unit direction ``u = (b - a)/|b - a|``, the *open slab*
-
-    slab(e) = HP(a, ab) ∩ HP(b, ab) = { x : u·a < u·x < u·b }
-
-is the open strip swept by the normal line of ``e`` as its foot runs over the
-open edge.  It is bounded by the two normal lines at ``a`` and ``b`` only; the
-edge's own line crosses it.  A point ``c`` is a valid concurrency centre for
-an edge triple iff it lies in all three open slabs; the contact on each edge
-is then the foot of the perpendicular from ``c``, strictly inside the edge.
-
-The *inner* normal ``n(e)`` points into the polygon: the left normal of ``u``
-for a counter-clockwise boundary, the right normal for a clockwise one.  Its
-direction is the point ``q(e)`` of the unit circle (paper, section IV).
+Vertices are in the local frame (:mod:`grasp3_core.polygon`); ``orientation`` is +1 for a
+counter-clockwise boundary, -1 for a clockwise one. Edge ``e = ab`` (vertex i to i + 1, unit
+direction ``u``) has the open slab ``{x : u·a < u·x < u·b}``, the strip its normal line sweeps
+as the foot runs over the open edge. A centre ``c`` serves an edge triple iff it lies in their
+three open slabs; each contact is then the foot from ``c``, strictly inside its edge. The inner
+normal points into the polygon (the left normal of ``u`` when counter-clockwise); its direction
+is the point q(e) of the unit circle.
 """
 
 from __future__ import annotations
@@ -157,6 +147,24 @@ def inner_normals(P: npt.ArrayLike, orientation: int) -> FloatArray:
     Edge i runs from ``P[i]`` to ``P[(i+1) % n]``; its inner normal is the
     edge direction turned by +90 degrees if ``orientation`` is +1 (interior on
     the left) and by -90 degrees if it is -1.
+
+    Parameters
+    ----------
+    P : (n, 2) array_like
+        The vertices, in order; no two consecutive ones equal.
+    orientation : int
+        +1 if the boundary runs counter-clockwise, -1 if clockwise.
+
+    Returns
+    -------
+    (n, 2) float array
+        Unit inner normal of each edge.
+
+    Examples
+    --------
+    >>> (inner_normals([[0, 0], [2, 0], [0, 2]], 1).round(4) + 0.0).tolist()   # + 0.0: no -0
+    [[0.0, 1.0], [-0.7071, -0.7071], [1.0, 0.0]]
+
     """
     V = np.asarray(P, dtype=float)
     D = np.roll(V, -1, axis=0) - V
@@ -173,9 +181,22 @@ def normal_angles(normals: npt.ArrayLike) -> FloatArray:
     :data:`~grasp3_core.tolerances.ANGLE_GRID` (about 5.7e-14 rad; an angle within half of it
     of 2*pi is 0), so that parallel edges whose directions differ by rounding share one angle.
 
+    Parameters
+    ----------
+    normals : (m, 2) array_like
+        Unit vectors.
+
+    Returns
+    -------
+    (m,) float array
+        Their angles [rad] from the x axis, counter-clockwise, in [0, 2*pi).
+
+    Examples
+    --------
     >>> a = normal_angles(np.array([[1.0, 0.0], [1.0, -1e-15], [0.0, 1.0]]))
     >>> a[:2].tolist(), bool(abs(a[2] - np.pi / 2) <= 2 ** -45)
     ([0.0, 0.0], True)
+
     """
     N = np.asarray(normals, dtype=float)
     a = np.arctan2(N[:, 1], N[:, 0])
@@ -197,6 +218,21 @@ def edge_slabs(P: FloatArray, orientation: int, *, extent: float = 1.0) -> Slabs
     then come out a hair less than pi apart.  ``closure_eps`` is set well
     above that noise (:data:`~grasp3_core.tolerances.CLOSURE_NOISE_FACTOR`
     times it) so that such triples are not taken for force closure.
+
+    Parameters
+    ----------
+    P : (n, 2) float array
+        The vertices in the local frame, in order.
+    orientation : int
+        +1 if the boundary runs counter-clockwise, -1 if clockwise.
+    extent : float, optional
+        The largest input coordinate magnitude in local units (at least 1).
+
+    Returns
+    -------
+    Slabs
+        One site per edge (``edge[i] == i``), its slab the whole open edge.
+
     """
     B = np.roll(P, -1, axis=0)
     D = B - P
@@ -215,8 +251,21 @@ def site_slabs(edges: Slabs, edge: npt.ArrayLike, lo: npt.ArrayLike,
     """
     Slabs of sub-segments ``lo <= u·x <= hi`` of the given edges.
 
-    ``edges`` comes from :func:`edge_slabs`; ``edge[i]`` names the edge of
-    site i, ``lo[i]``, ``hi[i]`` its bounds along that edge's direction.
+    Parameters
+    ----------
+    edges : Slabs
+        The polygon's edge slabs (:func:`edge_slabs`).
+    edge : (m,) array_like of int
+        The edge of each site.
+    lo, hi : (m,) array_like of float
+        Each site's bounds along its edge's direction ``u`` (local units), within the
+        edge's ``[lo, hi]``; ``lo == hi`` makes a point site.
+
+    Returns
+    -------
+    Slabs
+        The m sites, with the normals, angles and ``closure_eps`` of their edges.
+
     """
     e = np.asarray(edge, dtype=np.int64)
     return replace(edges.subset(e), lo=np.asarray(lo, dtype=float),
@@ -263,6 +312,19 @@ def slab_triple_fit(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike,
     ``|alpha|(h_i - r) + |beta|(h_j - r)``, which must meet strip k shrunk
     by r.  This is linear in r, giving a closed form.  The pair (i, j) is
     chosen as the best-conditioned of the three.
+
+    Parameters
+    ----------
+    slabs : Slabs
+        The sites.
+    i, j, k : (t,) array_like of int
+        The three sites of each triple, pairwise non-parallel.
+
+    Returns
+    -------
+    SlabFit
+        The radius (local units) and feasibility of each of the t triples.
+
     """
     ia, ja, ka = np.asarray(i), np.asarray(j), np.asarray(k)
     ux, uy = slabs.u[:, 0], slabs.u[:, 1]
@@ -417,6 +479,19 @@ def slab_chebyshev_radius(slabs: Slabs, i: npt.ArrayLike, j: npt.ArrayLike,
     0) is reported as ``2 * SLAB_TOL`` so that it passes that test.  That
     value is a stand-in, not a radius: use :func:`slab_triple_fit` (its
     ``feasible`` flag) to tell such triples apart.
+
+    Parameters
+    ----------
+    slabs : Slabs
+        The sites.
+    i, j, k : (t,) array_like of int
+        The three sites of each triple, pairwise non-parallel.
+
+    Returns
+    -------
+    (t,) float array
+        Each triple's radius (local units); ``<= SLAB_TOL`` when the open slabs do not meet.
+
     """
     fit = slab_triple_fit(slabs, i, j, k)
     out: FloatArray = np.where(fit.feasible & ~(fit.radius > SLAB_TOL), 2 * SLAB_TOL,
@@ -447,10 +522,23 @@ def slab_chebyshev_center(slabs: Slabs, triple: npt.ArrayLike) -> tuple[FloatArr
 
     When the largest disk can slide (its centres form a segment), the
     midpoint of that segment is returned, so the choice is invariant under
-    rigid motions, scaling and relabelling.  Returns ``(center, radius)`` in
-    the local frame (radius as :func:`slab_triple_fit`'s: 0 for three
-    concurrent point sites); the centre is NaN when the slabs do not
-    intersect (radius <= 0, not three concurrent points).
+    rigid motions, scaling and relabelling.
+
+    Parameters
+    ----------
+    slabs : Slabs
+        The sites.
+    triple : (3,) array_like of int
+        The three sites, pairwise non-parallel.
+
+    Returns
+    -------
+    center : (2,) float array
+        The disk's centre in the local frame; NaN when the slabs do not intersect (radius
+        <= 0, not three concurrent point sites).
+    radius : float
+        As :func:`slab_triple_fit`'s (local units; 0 for three concurrent point sites).
+
     """
     i, j, k = (int(t) for t in np.asarray(triple).ravel())
     fit = slab_triple_fit(slabs, np.array([i]), np.array([j]), np.array([k]))
@@ -490,8 +578,25 @@ def feet_on_edges(slabs: Slabs, P: FloatArray, sites: npt.ArrayLike,
     """
     Feet of the perpendiculars from ``center`` onto the edge lines of ``sites``.
 
-    ``P`` are the polygon's local vertices.  For a centre inside
-    ``slab(site)`` the foot lies inside the site (strictly, for a segment).
+    For a centre inside ``slab(site)`` the foot lies inside the site (strictly, for a
+    segment).
+
+    Parameters
+    ----------
+    slabs : Slabs
+        The sites.
+    P : (n, 2) float array
+        The polygon's vertices in the local frame.
+    sites : (t,) array_like of int
+        The sites to project onto.
+    center : (2,) float array
+        The point to project, in the local frame.
+
+    Returns
+    -------
+    (t, 2) float array
+        The feet, one per site, in the local frame.
+
     """
     idx = np.asarray(sites, dtype=int)
     u = slabs.u[idx]

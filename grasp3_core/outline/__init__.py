@@ -36,8 +36,7 @@ Outline extraction: from 3-D points of one object and its support plane to a sim
 >>> len(outline.vertices)
 4
 
-numpy and shapely only (no file formats, no ROS): readers live in grasp3_cli, PointCloud2 in
-grasp3_ros. Modes, defaults, claims and bounds: docs/inputs.md.
+numpy and shapely only (readers: grasp3_cli, PointCloud2: grasp3_ros); docs/inputs.md.
 """
 
 from .extract import (DEFAULT_MAX_POINTS, extract_outline, MAX_INPUT_POINTS, Outline)

@@ -29,27 +29,13 @@
 """
 Polygon text formats: JSON, GeoJSON and WKT, parsed into a vertex array.
 
-Pure text to numbers: no file I/O and no geometric validation.  The vertex
-array returned is what the text says, in its order; a closing vertex equal to
-the first (as GeoJSON and WKT rings write it) is left for
-:func:`~grasp3_core.polygon.validate_polygon` to drop, and so are every
-geometric check (too few vertices, NaN, self-intersection, ...).
-
-Accepted formats (detected from the text):
-
-* JSON ``{"vertices": [[x, y], ...]}`` or a bare JSON list ``[[x, y], ...]``;
-* GeoJSON: a ``Polygon`` geometry, a ``Feature`` with a ``Polygon``
-  geometry, or a ``FeatureCollection`` with exactly one ``Polygon`` feature;
-* WKT ``POLYGON ((x y, x y, ...))``.
-
-Polygons with holes (more than one ring) are rejected: the grasp planner
-works on a full-bodied part (paper, section II, assumption 1).
-
-Numbers: a literal beyond the float range (``1e400``, or an integer of thousands
-of digits, which Python's int-string limit would otherwise turn into a
-``ValueError``) is refused with :class:`~grasp3_core.errors.CoordinateRangeError`
-naming the vertex and the exact range; JSON's ``NaN``/``Infinity`` are parsed
-and left to validation (non-finite coordinate).
+Pure text to numbers, the format detected from the text: JSON ``{"vertices": [[x, y], ...]}``
+or a bare list, GeoJSON (a ``Polygon``, a ``Feature`` of one, a ``FeatureCollection`` of exactly
+one) and WKT ``POLYGON ((x y, ...))``. No file I/O and no geometric check: the vertices are what
+the text says, in its order (a closing vertex, NaN, a crossing are left to
+:func:`~grasp3_core.polygon.validate_polygon`). Holes are refused (a full-bodied part, paper II),
+and so is a literal beyond the float range (``1e400``, an integer of thousands of digits), with
+:class:`~grasp3_core.errors.CoordinateRangeError`. The formats: docs/core.md, "Input formats".
 """
 
 from __future__ import annotations
@@ -165,9 +151,22 @@ def parse_polygons_text(text: str) -> list[FloatArray]:
     FeatureCollection (every Polygon feature) or MultiPolygon, and anything
     :func:`parse_polygon_text` accepts (one polygon).
 
+    Parameters
+    ----------
+    text : str
+        The text of a keep-out file.
+
+    Returns
+    -------
+    list of (n_i, 2) float arrays
+        The polygons' vertices as written (not validated), in the file's order.
+
+    Examples
+    --------
     >>> two = '[[[0, 0], [1, 0], [0, 1]], [[5, 5], [6, 5], [5, 6]]]'
     >>> [p.shape for p in parse_polygons_text(two)]
     [(3, 2), (3, 2)]
+
     """
     if not isinstance(text, str):
         raise InputFormatError(f'polygon text must be a string, got {type(text).__name__}')

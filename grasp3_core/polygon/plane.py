@@ -207,6 +207,12 @@ def points_in_plane(points: npt.ArrayLike, plane: PlanarPolygon, tolerance: floa
     what : str
         How the error messages name the point set (e.g. ``'keep-out polygon 0'``).
 
+    Returns
+    -------
+    (k, 2) float array
+        The points' in-plane coordinates ``((p - origin)·u, (p - origin)·v)`` [m], those of
+        ``plane.xy``.
+
     Raises
     ------
     NonFiniteCoordinateError

@@ -29,19 +29,12 @@
 """
 Forbidden regions (paper, section VI.A): the parts of the boundary a finger may touch.
 
-Users state them the way a robot knows them:
-
-* **keep-out polygons** (input coordinates): every boundary point inside or
-  on a keep-out polygon is forbidden (a clamp, a label, a fragile area);
-* a **finger radius** R: a fingertip must fit on its edge, so every contact
-  stays at least R away from both ends of its edge.
-
-What is left of each edge is a set of *sites*: open sub-segments of the
-edge, or single points where the feasible part degenerates to one point
-(for example an edge of length exactly 2R).  The k sites replace the n edges
-in every solver: a site's slab is the strip of centres whose foot lies in
-it (a line for a point site), and the arrangement has the site's two normal
-lines, so the sweep runs in O(k^2 log k).
+Users state them as a robot knows them: keep-out polygons (input coordinates; every boundary
+point inside or on one is forbidden: a clamp, a label) and a finger radius R (every contact at
+least R from both ends of its edge, so that the fingertip fits). What is left of each edge is a
+set of *sites*: open sub-segments, or single points where it degenerates (an edge of length
+exactly 2R). The k sites replace the n edges in every solver (a site's slab holds the centres
+whose foot lies in it, a line for a point site), so the sweep runs in O(k^2 log k).
 """
 
 from __future__ import annotations

@@ -29,19 +29,13 @@
 """
 The input polygon: validation of a vertex array and its local frame.
 
-A polygon is given by its vertices in boundary order, in either orientation.
-Edge ``i`` joins vertex ``i`` to vertex ``(i + 1) % n`` of the *input* order;
-every index grasp3 reports refers to that order.  A last vertex equal to the
-first (rings as GeoJSON and WKT write them) is dropped.
-
-Validation accepts exactly the simple polygons: closed, non-self-intersecting
-and non-self-touching boundaries enclosing positive area.  Consecutive
-collinear vertices are valid (a degenerate but simple polygon).
-
-Internally the solvers work in *local* coordinates: the vertices shifted to
-their centroid and divided by the largest vertex distance from it, so that
-every tolerance is relative to the part's size (a 0.1 mm part and a 10 km
-part are planned alike).
+Vertices come in boundary order, either orientation; edge ``i`` joins vertex ``i`` to vertex
+``(i + 1) % n`` of the *input* order, to which every reported index refers. A last vertex equal
+to the first (a GeoJSON or WKT ring) is dropped. Validation accepts exactly the simple polygons:
+closed boundaries, not crossing or touching themselves, of positive area (consecutive collinear
+vertices are fine). The solvers work in *local* coordinates, the vertices shifted to their
+centroid and divided by the largest distance from it, so every tolerance is relative to the
+part's size (a 0.1 mm part and a 10 km part are planned alike).
 """
 
 from __future__ import annotations
@@ -339,9 +333,16 @@ def find_self_intersection(P: FloatArray) -> tuple[int, int, str] | None:
     share their common vertex: they meet improperly when they fold back onto
     each other (a zero-width spike).  Non-adjacent edges must be disjoint.
 
+    Parameters
+    ----------
+    P : (n, 2) float array
+        The vertices, in order, no two consecutive ones equal.
+
     Returns
     -------
-    (i, j, description) with i < j, or None when the boundary is simple.
+    (i, j, description) or None
+        Two edges ``i < j`` that meet improperly and how (``'cross'``, ``'touch'`` or a
+        fold-back at a vertex), or None when the boundary is simple.
 
     """
     n = len(P)

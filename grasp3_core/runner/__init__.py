@@ -36,8 +36,7 @@ Bounded worker processes for grasp3 plans (no ROS): deadline, memory limit, canc
 >>> outcome.status, outcome.value.best.feasible
 ('ok', True)
 
-Used by the ROS node (one pool shared by its service, action and topic) and meant for
-``grasp3 batch``. See docs/ros.md for the bounds and how they were measured.
+Used by the ROS node, ``grasp3 batch`` and the catalogue build; bounds: docs/ros.md.
 """
 
 from ._runner import Outcome, Runner, RunnerState, Status, Task

@@ -29,23 +29,12 @@
 """
 The worker process of :mod:`grasp3_core.runner`: runs one task at a time, sends the outcome.
 
-Started by the runner as ``python -P -c 'from grasp3_core.runner._worker import main; main()'
-FD PARENT_PID PRELOAD`` (a fresh interpreter: nothing of the parent's modules, threads or
-locks; only ``grasp3_core``, its dependencies and the standard library are imported). It
-imports the comma-separated ``PRELOAD`` modules, then says it is ready, so that no task's
-deadline pays for the imports. It ignores SIGINT (Ctrl-C is the
-parent's to handle), dies with its parent (``PR_SET_PDEATHSIG`` on Linux, and the end of its
-connection everywhere), and runs each task under the task's memory limit (``RLIMIT_DATA``,
-which counts heap and anonymous mappings: what numpy arrays take; see docs/ros.md).
-
-Wire format, both ways: one pickled tuple per ``Connection.send_bytes`` message.
-
-- parent → worker: ``(fn, args, kwargs, data_limit_bytes or None, report keyword or None)``;
-- worker → parent: ``('ready',)`` once, at start (or ``('failed', message)``, and it exits);
-  then per task any number of
-  ``('report', value)`` while it runs, then one of
-  ``('ok', value, warnings)``, ``('error', exception or None, type name, message, traceback
-  text, warnings)`` or ``('memory', message)``.
+A fresh interpreter (nothing of the parent's modules, threads or locks) that imports its
+preload modules before it says it is ready, so that no task's deadline pays for them. It
+ignores SIGINT (Ctrl-C is the parent's), dies with its parent (``PR_SET_PDEATHSIG`` on Linux,
+and the end of its connection everywhere), and runs each task under the task's memory limit
+(``RLIMIT_DATA``: heap and anonymous mappings, what numpy arrays take; docs/ros.md). The
+command line and the wire format: :func:`main`.
 """
 
 from __future__ import annotations
@@ -122,6 +111,12 @@ def _status_mb(field: str) -> float | None:
 def worker_info() -> WorkerInfo:
     """
     Describe the calling process; meant to be run in a worker (``runner.run(worker_info)``).
+
+    Returns
+    -------
+    WorkerInfo
+        Its process id, preloaded and imported modules, SIGINT disposition and memory
+        limit [MiB] (None: unlimited).
 
     Examples
     --------
@@ -226,7 +221,20 @@ def serve(conn: Connection) -> None:
 
 
 def main() -> None:
-    """Run a worker process: ``sys.argv[1:]`` are the connection fd, parent pid, preload."""
+    """
+    Run a worker process: ``sys.argv[1:]`` are the connection fd, parent pid, preload.
+
+    The runner starts it as ``python -P -c 'from grasp3_core.runner._worker import main;
+    main()' FD PARENT_PID PRELOAD`` (``PRELOAD``: comma-separated module names). Wire format,
+    both ways: one pickled tuple per ``Connection.send_bytes`` message.
+
+    - parent → worker: ``(fn, args, kwargs, data_limit_bytes or None, report keyword or
+      None)``;
+    - worker → parent: ``('ready',)`` once, at start (or ``('failed', message)``, and it
+      exits); then per task any number of ``('report', value)`` while it runs, then one of
+      ``('ok', value, warnings)``, ``('error', exception or None, type name, message,
+      traceback text, warnings)`` or ``('memory', message)``.
+    """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     # Warnings outside a task (unpickling, say) are dropped: the worker's stderr is the
     # node's. A task's own warnings are recorded and sent back (_run_one).

@@ -27,13 +27,11 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-The paper's hand: three frictionless point fingers, optimal under ``rho_con``.
-
-One module per idea of *Three Finger Optimal Planar Grasp*:
+The paper's hand, three frictionless point fingers optimal under ``rho_con``: a module an idea.
 
 - :mod:`.brute`: the O(n^3) reference of section IV;
-- :mod:`.sweep`: the O(n^2 log n) arrangement walk of section V, with :mod:`.active_set`
-  (the sorted active set) and :mod:`.triples` (best-first triple listing, its exact shortcut);
+- :mod:`.sweep`: the O(n^2 log n) arrangement walk of section V (with :mod:`.arrangement`,
+  :mod:`.active_set`, :mod:`.shortcut`, :mod:`.ties`, :mod:`.triples`: docs/sweep.md);
 - :mod:`.circular`: the best triple of unit-circle points (VI.B, circular parts);
 - :mod:`.centered`: the grasp through a fixed centre (VI.B);
 - :mod:`.optima`: all optimal grasps, an epsilon band, the top k (VI.C);

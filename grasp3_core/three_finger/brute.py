@@ -29,15 +29,11 @@
 """
 The exact O(n^3) reference solver (paper, section IV).
 
-Every edge triple (i < j < k) is examined: its normals' ``rho_con`` from the
-unit-circle points, and whether its three open slabs intersect (the largest
-inscribed disk of the intersection has positive radius).  The optimum is the
-largest ``rho_con`` over feasible force-closure triples.  Work is vectorised
-per first index; the run time depends only on n.
-
-Among optimal triples (equal ``rho_con`` within
-:data:`~grasp3_core.geometry.metrics.RHO_TIE`), the one with the largest positional
-tolerance is returned, then the lexicographically smallest.
+Every edge triple (i < j < k) is examined: its normals' ``rho_con`` and whether its three open
+slabs intersect (the largest inscribed disk has positive radius). The optimum is the largest
+``rho_con`` over feasible force-closure triples; among optimal ones (equal within
+:data:`~grasp3_core.tolerances.RHO_TIE`) the one of largest positional tolerance, then the
+lexicographically smallest. Vectorised per first index; the run time depends only on n.
 """
 
 from __future__ import annotations
@@ -66,15 +62,41 @@ def brute_optimal_triples(slabs: Slabs) -> tuple[float, IntArray, FloatArray]:
     """
     All feasible force-closure edge triples of maximal ``rho_con``, by exhaustion.
 
-    Returns ``(rho_star, triples, radii)``: see
-    :func:`grasp3_core.three_finger.triples.best_feasible`; ``rho_star = 0`` and no triples
-    when the polygon has no force-closure grasp.
+    Parameters
+    ----------
+    slabs : Slabs
+        The sites (edges, or sub-segments of them), local frame.
+
+    Returns
+    -------
+    rho_star : float
+        Largest ``rho_con`` of a feasible force-closure triple, 0.0 if none.
+    triples : (m, 3) int array
+        Optimal site triples (within RHO_TIE), ``triples[0]`` the reference's choice (the
+        largest tolerance, then lexicographically first); none when there is no grasp.
+    radii : (m,) float array
+        Their inscribed-disk radii, local units.
+
     """
     return best_feasible(slabs, all_triples(len(slabs.lo)))
 
 
 def solve_brute(polygon: Polygon) -> GraspResult:
-    """Optimal grasp of a validated polygon by exhaustive search over edge triples."""
+    """
+    Optimal grasp of a validated polygon by exhaustive search over edge triples.
+
+    Parameters
+    ----------
+    polygon : Polygon
+        A validated polygon (:func:`~grasp3_core.validate_polygon`).
+
+    Returns
+    -------
+    GraspResult
+        The optimal grasp in input coordinates (``feasible = False`` if none), ``algorithm
+        'brute'``, with the counts ``triples`` and ``optimal_triples`` in ``stats``.
+
+    """
     slabs = polygon.slabs()
     rho, triples, _ = brute_optimal_triples(slabs)
     n = polygon.n

@@ -29,23 +29,13 @@
 """
 Grasps concurrent at a known point: fixed centre and circular convex parts (paper, VI.B).
 
-If the concurrency point c of the three normal lines is known, the feasible
-edges are exactly those whose open slab contains c (paper, section IV: the
-foot of the normal from c is then strictly inside the edge), and the best
-grasp through c is the best triple of their unit-circle points q(e):
-:func:`~grasp3_core.three_finger.circular.best_triple_on_circle`, O(n) after a sort.
-
-* :func:`solve_fixed_center`: the optimal grasp whose normals pass through a
-  given centre (the last paragraph of VI.B).
-* *Circular* polygons (VI.B): all open slabs share a point
-  (:func:`~grasp3_core.geometry.lp.common_slab_point`, a small exact LP).  Then
-  every edge triple is feasible, so the global optimum is the best triple of
-  *all* normals: :func:`solve_circular`.  The paper's *circular convex*
-  polygons (convex, with such a point in the interior of P) are recognised by
-  :func:`is_circular_convex`.
-
-All work is in the polygon's local frame (centroid at 0, radius 1, see
-:mod:`grasp3_core.polygon`); results are in input coordinates.
+Through a known point c the feasible edges are those whose open slab holds c, and the best
+grasp is the best triple of their normals (:func:`~.circular.best_triple_on_circle`, O(n)
+after a sort): :func:`solve_fixed_center`. When all open slabs share a point (a *circular*
+polygon, :func:`~grasp3_core.geometry.lp.common_slab_point`) every triple is feasible and the
+optimum is the best triple of all normals: :func:`solve_circular`; :func:`is_circular_convex`
+recognises the paper's circular convex polygons. Local frame inside, input coordinates out;
+why: docs/circular.md, "Grasps through a known point".
 """
 
 from __future__ import annotations
@@ -126,8 +116,26 @@ def check_center(center: object) -> FloatArray:
     """
     Check a fixed centre: a (2,) float64 array, InvalidCenterError if not one finite point.
 
+    Parameters
+    ----------
+    center : object
+        The caller's centre ``[x, y]``, input coordinates.
+
+    Returns
+    -------
+    (2,) float array
+        The centre.
+
+    Raises
+    ------
+    InvalidCenterError
+        Not one point of two finite coordinates.
+
+    Examples
+    --------
     >>> check_center((1, 2)).tolist()
     [1.0, 2.0]
+
     """
     rows = center.reshape(1, -1) if isinstance(center, np.ndarray) else [center]
     try:

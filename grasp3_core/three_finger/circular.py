@@ -29,15 +29,11 @@
 """
 The best triple of unit-circle points: the rotating algorithm (paper, section VI.B).
 
-Given m directions (points of the unit circle, any order, duplicates
-allowed), find three whose largest counter-clockwise gap ``alpha_max`` is
-smallest, i.e. whose ``rho_con = cos(alpha_max / 2)`` is largest.  When every
-edge of a polygon can be touched with its normal through one point (a
-circular polygon, or a fixed centre), this is the whole optimal-grasp
-problem: :mod:`grasp3_core.three_finger.centered` feeds it the active normals.
-Three pointers rotate forwards only, so the work after the sort is O(m).
-The algorithm, its invariant and its tie tolerance (``rho_con`` within
-``0.75 * RHO_TIE`` of the optimum): ``docs/circular.md``.
+Given m directions (points of the unit circle, any order, duplicates allowed), find three
+whose largest counter-clockwise gap ``alpha_max`` is smallest (``rho_con`` largest). For a
+circular polygon or a fixed centre this is the whole problem (:mod:`.centered` feeds it the
+active normals). Three pointers rotate forwards only: O(m) after the sort. The algorithm, its
+invariant and its tie tolerance (within ``0.75 * RHO_TIE``): ``docs/circular.md``.
 """
 
 from __future__ import annotations

@@ -29,15 +29,12 @@
 """
 Friction: the closure quality of an optimal grasp with Coulomb friction (paper, section III).
 
-An optimal frictionless grasp becomes a force/torque *closure* grasp as soon as
-its contacts have any friction coefficient ``mu > 0``.  This module measures
-how good that grasp is: the exact quality ``Q`` (the largest origin-centred
-ball inside the hull of the six cone-edge wrenches ``[F_x, F_y, tau]``, torque
-about the centre divided by ``torque_length``), the paper's claimed bound (as
-printed, and corrected: it lost a square), and a closed-form lower bound
-``max(B1, B2, B3)`` valid for every ``mu``.  Wrench conventions, the
-derivation of the bounds, where the paper's claim holds and how tight the
-bounds are: ``docs/friction.md``.
+An optimal frictionless grasp is a closure grasp for any friction ``mu > 0``. This module
+measures how good: the exact quality ``Q`` (the largest origin-centred ball inside the hull of
+the six cone-edge wrenches ``[F_x, F_y, tau]``, torque about the centre over
+``torque_length``), the paper's bound (as printed, and corrected: it lost a square), and a
+closed-form lower bound ``max(B1, B2, B3)`` for every ``mu``. Conventions, derivations, where
+the paper's claim holds and how tight the bounds are: ``docs/friction.md``.
 """
 
 from __future__ import annotations

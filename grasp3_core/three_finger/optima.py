@@ -29,32 +29,14 @@
 """
 All optimal grasps, the epsilon band, and the k best (paper, section VI.C).
 
-The sweep gives the optimum ``rho*`` and one optimal triple.  Every optimal
-triple has ``alpha_max = alpha* = 2 arccos(rho*)``, attained as the arc
-between two of its unit-circle points (the *limiting pair*: their chord is
-tangent to the circle of radius ``rho*``), with the third point mutually
-visible to both.  Enumerating the limiting pairs of that arc and, for each,
-the visible thirds, then testing the three slabs, lists all optimal triples:
-this is the paper's enumeration step of VI.C.  The paper finds ``rho*`` by a
-binary search over the sorted pair radii, each step enumerating the triples
-of one radius; as printed, that predicate ("some feasible triple has exactly
-radius rho_i") is not monotone in i, so here the sweep supplies ``rho*``
-(O(n^2 log n), like the search) and the enumeration runs once.
-
-Cost: O(n^2 log n) for the sweep plus O(m) for the m candidate triples of
-the band (limiting pairs times their visible thirds).  For a convex polygon
-the paper counts O(n) limiting pairs per radius, so O(n^2) candidates and
-O(n^2 log n) in all; for a general polygon O(n^2) pairs, O(n^3) at worst.
-
-The epsilon band lists every feasible triple with ``rho_con >= rho* - eps``
-(band of arcs [alpha*, 2 arccos(rho* - eps)]); top-k lists the band up to
-force closure.  Both stream best first
-(:func:`~grasp3_core.three_finger.triples.feasible_best_first`: sub-bands of
-increasing ``alpha_max``, each tie level yielded once it is complete), so a
-capped listing (``limit``, ``k``) costs the candidates of the levels up to its
-last triple, not the whole band.  Exact: triples with ``alpha_max < alpha*``
-are all infeasible (``rho*`` is optimal), and every triple of a later
-sub-band is worse than every triple yielded before it.
+The sweep supplies the optimum ``rho*``; every optimal triple attains ``alpha* = 2 arccos(rho*)``
+at a *limiting pair* of unit-circle points, with a third point visible to both, so listing the
+limiting pairs, their visible thirds and testing the slabs lists every optimum (the paper's
+enumeration step; its binary search over the pair radii is not monotone as printed). The
+epsilon band is every feasible triple with ``rho_con >= rho* - eps``; top-k is the band down to
+force closure. Both stream best first (:func:`~.triples.feasible_best_first`), so a capped
+listing costs the levels up to its last triple. O(n^2 log n) + O(m) for m candidates. Why it
+is exact and what it costs: docs/sweep.md, "All optimal grasps, the epsilon band, the k best".
 """
 
 from __future__ import annotations

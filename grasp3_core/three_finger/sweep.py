@@ -108,14 +108,30 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
     """
     Optimal value and triple(s) of the arrangement sweep.
 
-    Returns ``(rho_star, triples, radii)`` like
-    :func:`grasp3_core.three_finger.brute.brute_optimal_triples`: ``triples[0]``
-    is the reference's choice (the optimal triple of largest tolerance, then
-    lexicographically first), possibly followed by other optimal triples.
-    ``kernel`` is one of :data:`KERNELS`.  ``stats`` (a dict) receives
-    operation counts: ``lines``, ``cells``, ``events``, ``tests_passed``,
-    ``tests_failed``, ``shortcut_triples``, ``tie_triples``, ``path``,
-    ``kernel``.
+    Parameters
+    ----------
+    slabs : Slabs
+        The sites (edges, or sub-segments of them), local frame.
+    shortcut : bool, optional
+        Try the exact shortcuts (circular, equilateral level, listing) before the walk;
+        False runs the paper's walk alone (tests and benchmarks).
+    kernel : str, optional
+        The walk's implementation, one of :data:`KERNELS`.
+    stats : dict, optional
+        Receives operation counts: ``lines``, ``cells``, ``events``, ``tests_passed``,
+        ``tests_failed``, ``shortcut_triples``, ``tie_triples``, ``path``, ``kernel``.
+
+    Returns
+    -------
+    rho_star : float
+        Largest ``rho_con`` of a feasible force-closure triple, 0.0 if none.
+    triples : (m, 3) int array
+        Optimal site triples (within RHO_TIE), ``triples[0]`` the reference's choice (the
+        largest tolerance, then lexicographically first, as brute's); none when there is no
+        grasp.
+    radii : (m,) float array
+        Their inscribed-disk radii, local units.
+
     """
     if kernel not in KERNELS:
         raise ValueError(f'kernel must be one of {KERNELS}, got {kernel!r}')
@@ -310,8 +326,21 @@ def solve_sweep(polygon: Polygon, *, shortcut: bool = True, kernel: str = 'auto'
     """
     Optimal grasp of a validated polygon by the arrangement sweep.
 
-    ``shortcut=False`` runs the paper's walk alone (for tests and benchmarks);
-    ``kernel`` picks the walk's implementation (:data:`KERNELS`).
+    Parameters
+    ----------
+    polygon : Polygon
+        A validated polygon (:func:`~grasp3_core.validate_polygon`).
+    shortcut : bool, optional
+        False runs the paper's walk alone (for tests and benchmarks).
+    kernel : str, optional
+        The walk's implementation, one of :data:`KERNELS`.
+
+    Returns
+    -------
+    GraspResult
+        The optimal grasp in input coordinates (``feasible = False`` if none), ``algorithm
+        'sweep'``, the operation counts in ``stats`` (:func:`sweep_optimal_triples`).
+
     """
     slabs = polygon.slabs()
     stats: dict[str, Any] = {}

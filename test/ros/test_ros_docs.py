@@ -27,10 +27,12 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-docs/ros.md's parameter table equals grasp3_ros/params.py: names, types, defaults, ranges.
+The ROS pages as the node answers them: docs/ros.md's parameters, the README's example.
 
 Every declared parameter has a row and every row (but the QoS overrides) is declared; the type,
-the default, the closed range or the choices, and "read only" are those the node declares.
+the default, the closed range or the choices, and "read only" are those the node declares. The
+README's ``ros2 service call`` and ``ros2 action send_goal`` requests, read as those commands
+read them (YAML into the message), get the answer the README shows.
 """
 
 from __future__ import annotations
@@ -38,11 +40,12 @@ from __future__ import annotations
 import json
 import re
 
-from doc_pages import ROOT, section
+from doc_pages import blocks, prose, ROOT, section
 from grasp3_core import ALGORITHMS, HANDS
 from grasp3_core.tolerances import FIXTURE_PLATE_MAX
 from grasp3_ros.params import CLOUD_HULLS, DEFAULTS, LIMITS, READ_ONLY
 import pytest
+from ros_support import call, HANG, plan_client, spin_until
 
 _TYPES = {'string': str, 'int': int, 'double': float, 'bool': bool,
           'double array': float, 'int array': int}
@@ -106,3 +109,64 @@ def test_the_row_says_the_type_default_range_and_read_only(parameter):
     assert ('read only' in meaning) == (parameter in READ_ONLY), (
         f'{parameter}: "read only" documented {"read only" in meaning}, declared '
         f'{parameter in READ_ONLY}')
+
+
+def _readme_requests() -> dict[str, dict]:
+    """Return the YAML of the README's ``ros2 service call`` and ``ros2 action send_goal``."""
+    import yaml
+    node = section(ROOT / 'README.md', 'The node')
+    lines = [b for b in blocks(ROOT / 'README.md') if '\n'.join(b.lines) in node][0].lines
+    out, current = {}, None
+    for line in lines:
+        m = re.match(r'ros2 (service call|action send_goal) ', line)
+        if m is not None:
+            current = m.group(1)
+            out[current] = line
+        elif line.startswith('ros2 '):
+            current = None
+        elif current is not None:
+            out[current] += ' ' + line.strip()
+    return {verb: yaml.safe_load(text[text.index('"') + 1:text.rindex('"')])
+            for verb, text in out.items()}
+
+
+def _set_fields(message, values: dict) -> None:
+    """Fill ``message`` from YAML values as ``ros2 service call`` does."""
+    from rosidl_runtime_py.set_message import set_message_fields
+    set_message_fields(message, values)
+
+
+def _readme_answer() -> tuple[bool, str]:
+    m = re.search(r"answers `success=(True|False), message='([^']*)'", ' '.join(
+        prose(ROOT / 'README.md').split()))
+    assert m is not None, 'the README does not say what the service answers'
+    return m.group(1) == 'True', m.group(2)
+
+
+def test_the_readme_service_call_gets_the_answer_it_shows(client_node, grasp3_node):
+    from grasp3.srv import PlanGrasp
+    request = PlanGrasp.Request()
+    _set_fields(request, _readme_requests()['service call'])
+    got = call(client_node, plan_client(client_node, grasp3_node), request, tries=3)
+    assert (got.success, got.message) == _readme_answer()
+    assert got.grasp.header.frame_id == request.polygon.header.frame_id == 'part'
+
+
+def test_the_readme_action_goal_succeeds_with_the_same_answer(client_node, grasp3_node):
+    from action_msgs.msg import GoalStatus
+    from grasp3.action import PlanGrasp
+    from rclpy.action import ActionClient
+    goal = PlanGrasp.Goal()
+    _set_fields(goal, _readme_requests()['action send_goal'])
+    actions = ActionClient(client_node, PlanGrasp, grasp3_node.name('plan_grasp'))
+    try:
+        assert actions.wait_for_server(timeout_sec=20)
+        sent = actions.send_goal_async(goal)
+        assert spin_until(client_node, sent.done, timeout=HANG) and sent.result().accepted
+        result = sent.result().get_result_async()
+        assert spin_until(client_node, result.done, timeout=HANG)
+    finally:
+        actions.destroy()
+    assert result.result().status == GoalStatus.STATUS_SUCCEEDED
+    got = result.result().result
+    assert (got.success, got.message) == _readme_answer()

@@ -72,7 +72,8 @@ def duration(elapsed: float) -> str:
     Returns
     -------
     str
-        Three significant digits and the unit.
+        Three significant digits (whole seconds from 1000 s; ``0 ms`` below 0.1 us) and
+        the unit, never an exponent.
 
     Examples
     --------
@@ -80,6 +81,8 @@ def duration(elapsed: float) -> str:
     ('9.5 ms', '1 s', '24.3 s', '1234 s')
 
     """
+    if elapsed < 1e-7:                  # below %.3g's fixed notation in ms: noise anyway
+        return '0 ms'
     if elapsed * 1e3 < 999.5:           # what rounds to 1000 ms is written 1 s
         return f'{elapsed * 1e3:.3g} ms'
     return f'{elapsed:.3g} s' if elapsed < 999.5 else f'{elapsed:.0f} s'

@@ -45,7 +45,7 @@ import math
 import os
 import sys
 import time
-from typing import NoReturn, Sequence, TYPE_CHECKING
+from typing import Any, NoReturn, Sequence, TYPE_CHECKING
 
 from grasp3_core._version import __version__
 from grasp3_core.errors import Grasp3Error, InputFormatError
@@ -100,6 +100,13 @@ def _build_parser(command: str | None = None) -> argparse.ArgumentParser:
         description='Exact optimal three-finger frictionless grasps of simple polygons.')
     parser.add_argument('--version', action='version', version=f'{PROG} {__version__}')
     sub = parser.add_subparsers(dest='command', metavar='COMMAND', parser_class=_Parser)
+    _add_plan_parser(sub)
+    _add_other_parsers(sub, command)
+    return parser
+
+
+def _add_plan_parser(sub: Any) -> None:
+    """Add ``grasp3 plan``: the file, the solver, the outputs, the variants, the inputs."""
     plan = sub.add_parser(
         'plan', help='plan the optimal grasp of a polygon',
         description='Plan the optimal three-finger grasp of a simple polygon (with --gripper: '
@@ -119,6 +126,13 @@ def _build_parser(command: str | None = None) -> argparse.ArgumentParser:
                       metavar='N',
                       help=f'reject polygons with more than N vertices '
                            f'(default: {DEFAULT_MAX_VERTICES})')
+    _add_variant_arguments(plan)
+    _add_gripper_arguments(plan)
+    add_input_arguments(plan)
+
+
+def _add_variant_arguments(plan: argparse.ArgumentParser) -> None:
+    """Add the three-finger variants of ``grasp3 plan`` (paper, sections III and VI)."""
     v = plan.add_argument_group('variants (paper, sections III and VI)')
     v.add_argument('--keep-out', metavar='FILE',
                    help='keep-out polygons (JSON {"keep_out": [[[x, y], ...], ...]}, a JSON '
@@ -144,8 +158,10 @@ def _build_parser(command: str | None = None) -> argparse.ArgumentParser:
                         f'(default {DEFAULT_GRIPPER_MU:g})')
     v.add_argument('--torque-length', type=positive, default=1.0, metavar='L',
                    help='with --mu: torques are divided by L (default 1, polygon units)')
-    _add_gripper_arguments(plan)
-    add_input_arguments(plan)
+
+
+def _add_other_parsers(sub: Any, command: str | None) -> None:
+    """Add the other modules' subcommands: ``command`` in full, the rest by name only."""
     for name, summary in _SUBCOMMANDS.items():
         if name != command:      # listed in --help and accepted as a choice, never parsed
             sub.add_parser(name, help=summary)
@@ -161,7 +177,6 @@ def _build_parser(command: str | None = None) -> argparse.ArgumentParser:
         else:
             from .fixture import add_fixture_parser
             add_fixture_parser(sub, summary)
-    return parser
 
 
 #: The subcommands of their own modules and their one-line summaries (``grasp3 --help``).

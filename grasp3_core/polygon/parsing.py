@@ -325,65 +325,15 @@ def _wkt_tokens(s: str) -> Iterator[tuple[str, str, int]]:
 
 
 def _from_wkt(s: str) -> FloatArray:
-    tokens = list(_wkt_tokens(s))
-    tokens.append(('end', '', len(s) + 1))
-    at = 0
-
-    def peek() -> tuple[str, str, int]:
-        return tokens[at]
-
-    def take(expected: str) -> None:
-        nonlocal at
-        kind, text, off = tokens[at]
-        if text != expected:
-            found = 'the end of the text' if kind == 'end' else repr(text)
-            raise InputFormatError(f'invalid WKT at character {off}: expected '
-                                   f'{expected!r}, found {found}')
-        at += 1
-
-    kind, word, off = peek()
-    if kind != 'word':
-        raise InputFormatError(f'invalid WKT at character {off}: expected POLYGON')
-    word = word.upper()
-    if word != 'POLYGON':
-        raise InputFormatError(f'WKT {word} is not supported; expected POLYGON')
-    at += 1
-    kind, word, off = peek()
-    if kind == 'word':
-        if word.upper() == 'EMPTY':
-            raise InputFormatError('WKT POLYGON EMPTY has no vertices')
-        raise InputFormatError(f'WKT POLYGON {word.upper()}: only 2-D [x y] coordinates '
-                               'are supported')
-    take('(')
-    rings: list[list[tuple[float, float]]] = []
-    while True:
-        take('(')
-        ring: list[tuple[float, float]] = []
-        while True:
-            coords = []
-            while peek()[0] == 'num':
-                coords.append(peek())
-                at += 1
-            if len(coords) != 2:
-                where = coords[0][2] if coords else peek()[2]
-                raise InputFormatError(
-                    f'invalid WKT at character {where}: vertex {len(ring)} of ring '
-                    f'{len(rings)} is not a pair of numbers (got {len(coords)})')
-            vertex = f'vertex {len(ring)} of ring {len(rings)}'
-            ring.append((_coordinate(_parse_float(coords[0][1]), vertex),
-                         _coordinate(_parse_float(coords[1][1]), vertex)))
-            if peek()[1] == ',':
-                at += 1
-                continue
-            take(')')
-            break
-        rings.append(ring)
-        if peek()[1] == ',':
-            at += 1
-            continue
-        take(')')
-        break
-    kind, text, off = peek()
+    reader = _WktReader(s)
+    reader.header()
+    reader.take('(')
+    rings = [reader.ring(0)]
+    while reader.peek()[1] == ',':
+        reader.at += 1
+        rings.append(reader.ring(len(rings)))
+    reader.take(')')
+    kind, text, off = reader.peek()
     if kind != 'end':
         raise InputFormatError(f'invalid WKT at character {off}: unexpected {text!r} after '
                                'the polygon')
@@ -391,3 +341,61 @@ def _from_wkt(s: str) -> FloatArray:
         raise InputFormatError(f'{_HOLES} (WKT POLYGON has {len(rings) - 1} '
                                f'hole{"s" if len(rings) > 2 else ""})')
     return np.array(rings[0], dtype=float).reshape(-1, 2)
+
+
+class _WktReader:
+    """The tokens of a WKT text and the reader's place in them, with one-line errors."""
+
+    def __init__(self, s: str) -> None:
+        self.tokens = list(_wkt_tokens(s))
+        self.tokens.append(('end', '', len(s) + 1))
+        self.at = 0
+
+    def peek(self) -> tuple[str, str, int]:
+        return self.tokens[self.at]
+
+    def take(self, expected: str) -> None:
+        kind, text, off = self.tokens[self.at]
+        if text != expected:
+            found = 'the end of the text' if kind == 'end' else repr(text)
+            raise InputFormatError(f'invalid WKT at character {off}: expected '
+                                   f'{expected!r}, found {found}')
+        self.at += 1
+
+    def header(self) -> None:
+        """Read ``POLYGON``: refuse other geometries, ``EMPTY`` and Z or M coordinates."""
+        kind, word, off = self.peek()
+        if kind != 'word':
+            raise InputFormatError(f'invalid WKT at character {off}: expected POLYGON')
+        word = word.upper()
+        if word != 'POLYGON':
+            raise InputFormatError(f'WKT {word} is not supported; expected POLYGON')
+        self.at += 1
+        kind, word, off = self.peek()
+        if kind == 'word':
+            if word.upper() == 'EMPTY':
+                raise InputFormatError('WKT POLYGON EMPTY has no vertices')
+            raise InputFormatError(f'WKT POLYGON {word.upper()}: only 2-D [x y] coordinates '
+                                   'are supported')
+
+    def ring(self, k: int) -> list[tuple[float, float]]:
+        """Read ring ``k``, ``(x y, x y, ...)``: its vertices as pairs of floats."""
+        self.take('(')
+        ring: list[tuple[float, float]] = []
+        while True:
+            coords = []
+            while self.peek()[0] == 'num':
+                coords.append(self.peek())
+                self.at += 1
+            if len(coords) != 2:
+                where = coords[0][2] if coords else self.peek()[2]
+                raise InputFormatError(
+                    f'invalid WKT at character {where}: vertex {len(ring)} of ring '
+                    f'{k} is not a pair of numbers (got {len(coords)})')
+            vertex = f'vertex {len(ring)} of ring {k}'
+            ring.append((_coordinate(_parse_float(coords[0][1]), vertex),
+                         _coordinate(_parse_float(coords[1][1]), vertex)))
+            if self.peek()[1] != ',':
+                self.take(')')
+                return ring
+            self.at += 1

@@ -38,8 +38,9 @@ import pytest
 _WRITTEN = re.compile(r'^(\d+(?:\.\d+)?) (ms|s)$')
 
 
-@pytest.mark.parametrize('elapsed', [0.0, 1e-12, 9.9e-8, 1e-7, 0.0004, 0.0095, 0.12, 0.9994, 0.9995, 0.99999,
-                                     1.0, 1.04, 9.9999, 59.9, 999.4, 999.5, 24310.0, 1e6])
+@pytest.mark.parametrize('elapsed', [0.0, 1e-12, 9.9e-8, 1e-7, 0.0004, 0.0095, 0.12, 0.9994,
+                                     0.9995, 0.99999, 1.0, 1.04, 9.9999, 59.9, 999.4, 999.5,
+                                     24310.0, 1e6])
 def test_a_duration_is_plain_digits_and_a_unit_within_half_a_last_digit(elapsed):
     text = duration(elapsed)
     m = _WRITTEN.match(text)

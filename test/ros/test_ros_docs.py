@@ -72,7 +72,9 @@ def _value(text: str, kind: type):
         return {'true': True, 'false': False}[text]
     if text.startswith('['):
         return [kind(v) for v in json.loads(text)]
-    return kind(text) if kind is not str else text
+    if kind is str:
+        return '' if text == "''" else text      # the empty string as YAML writes it
+    return kind(text)
 
 
 def _number(text: str, like):

@@ -43,13 +43,20 @@ int64_t count_within(const double * A, int64_t n, double G, double angle_eps)
   const double two_pi = 2.0 * M_PI;
   const double g = G + angle_eps;
   const double d_lo = two_pi - 2.0 * g, d_s = two_pi - g;
-  const double * end = A + n;
+  // numpy's searchsorted of A + c, left (first A[j] >= v) or right (first A[j] > v): the
+  // values A[i] + c are rounded monotonically, so each search's answer never decreases with
+  // i and one pointer per search walks A once (the same answers, in O(n))
   std::vector<int64_t> qlo(n), qhi(n), s(n), t(n);
+  int64_t j_lo = 0, j_t = 0, j_s = 0;
   for (int64_t i = 0; i < n; ++i) {
-    qlo[i] = std::max<int64_t>(std::lower_bound(A, end, A[i] + d_lo) - A, i + 1);
-    t[i] = std::upper_bound(A, end, A[i] + g) - A;
+    const double v_lo = A[i] + d_lo, v_t = A[i] + g, v_s = A[i] + d_s;
+    while (j_lo < n && A[j_lo] < v_lo) {++j_lo;}
+    while (j_t < n && A[j_t] <= v_t) {++j_t;}
+    while (j_s < n && A[j_s] < v_s) {++j_s;}
+    qlo[i] = std::max<int64_t>(j_lo, i + 1);
+    t[i] = j_t;
     qhi[i] = std::max(t[i], qlo[i]);
-    s[i] = std::lower_bound(A, end, A[i] + d_s) - A;
+    s[i] = j_s;
   }
   std::vector<int64_t> c1(n + 1, 0), c2(n + 1, 0);
   for (int64_t q = 0; q < n; ++q) {
@@ -57,13 +64,14 @@ int64_t count_within(const double * A, int64_t n, double G, double angle_eps)
     c2[q + 1] = c2[q] + t[q];
   }
   int64_t total = 0;
+  int64_t q0 = 0;   // first q with t[q] >= s[i]: s and t never decrease
   for (int64_t i = 0; i < n; ++i) {
     // q >= s - 1: term t[q] - q - 1
     const int64_t a = std::min(std::max(qlo[i], s[i] - 1), n);
     const int64_t b = std::max(qhi[i], a);
     total += c1[b] - c1[a];
     // q < s - 1 and t[q] >= s: term t[q] - s
-    const int64_t q0 = std::lower_bound(t.begin(), t.end(), s[i]) - t.begin();
+    while (q0 < n && t[q0] < s[i]) {++q0;}
     const int64_t a2 = std::min(std::max(qlo[i], q0), n);
     const int64_t b2 = std::max(std::min(qhi[i], s[i] - 1), a2);
     total += c2[b2] - c2[a2] - s[i] * (b2 - a2);

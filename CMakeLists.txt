@@ -98,6 +98,9 @@ endif()
 # venv as well as with the system Python.
 function(grasp3_install_script name destination)
   file(READ "${CMAKE_CURRENT_SOURCE_DIR}/scripts/${name}" _script)
+  # read at configure time: an edited script configures again at the next build
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+    "${CMAKE_CURRENT_SOURCE_DIR}/scripts/${name}")
   string(REGEX REPLACE "^#![^\n]*" "#!${Python3_EXECUTABLE}" _script "${_script}")
   file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/scripts/${name}" CONTENT "${_script}")
   install(PROGRAMS "${CMAKE_CURRENT_BINARY_DIR}/scripts/${name}" DESTINATION ${destination})

@@ -57,6 +57,18 @@ def test_signal_stops_the_node_cleanly(client_node, sig):
     assert 'Traceback' not in node.stderr, node.stderr
 
 
+@pytest.mark.parametrize('after', [0.05, 0.2, 0.4])
+@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
+def test_a_stop_while_the_node_starts_is_quiet(sig, after):
+    """A signal while rclpy and the node import (before their handlers): no traceback."""
+    node = NodeProcess()
+    wait_for(lambda: not node.alive(), after)         # the interpreter is importing
+    status = node.stop(sig)
+    assert 'Traceback' not in node.stderr, node.stderr
+    # stopped while importing (128 + signal), killed before Python took the signal, or up
+    assert status in (0, 128 + sig, -sig), (status, node.stderr)
+
+
 def test_sigint_during_a_long_plan_exits_cleanly(client_node):
     node = NodeProcess('-p', 'algorithm:=brute')
     client = plan_client(client_node, node)

@@ -118,6 +118,11 @@ AREA_TOL = 1e-12
 #: this (times the edge lengths, for the spike test) means collinear: touching, not crossing.
 ORIENT_TOL = 1e-13
 
+#: Local units.  A rotation or reflection about the centroid that maps every vertex to within
+#: this of a vertex is a symmetry of the part (:mod:`grasp3_core.polygon.symmetry`): the
+#: planners search one representative per orbit of its images, as for ``REPEAT_TOL``.
+SYMMETRY_TOL = 1e-12
+
 #: Local units.  A feasible piece of an edge shorter than this is a single point site
 #: (forbidden regions, paper VI.A).
 POINT_SITE_TOL = 1e-12
@@ -240,6 +245,11 @@ EPSILON_CERTIFY = 1e-9
 #: goes to the larger smallest robustness interval.
 EPSILON_TIE = 1e-9
 
+#: Local units.  Gripper grasps tied in epsilon whose robustness (interval length or centre
+#: shift) differs by less than this are tied again: the lexicographically smallest edges win,
+#: so that a part's symmetric images choose alike whatever the rounding.
+ROBUSTNESS_TIE = 1e-9
+
 #: Local units.  Gripper contacts stay at least this far inside their edge even with a zero
 #: finger radius (the edges are open; at a vertex float64 cannot tell touching from crossing).
 #: It lowers the certified optimum by at most ``cos(atan mu) * CONTACT_INSET / L``, far below
@@ -267,7 +277,7 @@ REFERENCE_SHRINK = 1e-6
 
 #: Count per edge.  The gripper planners' edge grid (grasp3_core.grippers._index) has about
 #: this many square cells per edge of the part.
-GRID_CELLS_PER_EDGE = 1
+GRID_CELLS_PER_EDGE = 4
 
 #: Relative (times the grid cell).  Edges are registered, and queries grown, by this much
 #: more than their exact reach, so that rounding never drops an edge from a query.
@@ -280,9 +290,25 @@ INDEX_QUERY_CHUNK = 4096
 #: the finger radius: enough to certify a box clear when its Lipschitz bound is below it.
 CLEARANCE_CAP_CELLS = 1
 
+#: Pieces (fractions from the first end) of a parallel jaw's chord and of its approach paths
+#: (from the contact outward), tested in turn: a box blocked near its contacts (most, on
+#: spiky parts) is excluded before the rest is looked at (random stars of 1000 vertices:
+#: about 3x fewer segment-edge tests).
+CLEARANCE_STAGES = (((0.0, 0.15), (0.85, 1.0), (0.15, 0.85)),
+                    ((0.0, 0.1), (0.1, 0.35), (0.35, 1.0)))
+
 #: Count.  Boxes the best-first branch and bound refines per step (the most promising
 #: first; one vectorised batch).
 SEARCH_BATCH = 8192
+
+#: Count.  When a step refines at most this many boxes, each is split into ``SPLIT_WAYS``
+#: parts along every side at least half as wide as its widest (else halved along the widest):
+#: few boxes mean the number of steps, each a few ms of numpy calls, is the cost, and a
+#: four-way split per side takes half as many steps to the certificate's box size.
+WIDE_SPLIT_BOXES = 256
+
+#: Count.  Parts per side of that split.
+SPLIT_WAYS = 4
 
 #: Local units.  The three-jaw triple listing keeps a triple when its third edge comes this
 #: close to the parallelogram of equilateral apexes of the other two (rounding slack; the
@@ -297,6 +323,24 @@ INTERVAL_TOL = 1e-12
 #: Count.  Most cells one robustness-interval search may examine per grasp and side (time
 #: bound; past it the interval ends at the last certified cell, never too long).
 INTERVAL_MAX_CELLS = 1000
+
+#: Count.  Points per round of the robustness interval's search for its first failing point
+#: (rounds: about ``log(range / INTERVAL_TOL) / log(INTERVAL_SAMPLES)``, 7 for 64).
+INTERVAL_SAMPLES = 64
+
+#: Dimensionless.  The first chain of certified cells towards that point makes each cell this
+#: fraction of its distance to it (about 40 cells from 1 down to ``INTERVAL_TOL``) ...
+INTERVAL_CHAIN_RATIO = 0.5
+
+#: Dimensionless.  ... and each later chain (after a cell failed to certify) divides the
+#: fraction by this (cells near a rule whose Lipschitz bound is steep must be shorter).
+INTERVAL_CHAIN_SHRINK = 4.0
+
+#: Dimensionless and count.  With each chain, shorter first cells ``w / INTERVAL_LADDER^j``,
+#: j = 1 .. INTERVAL_LADDER_STEPS, are certified in the same call: a grasp whose margins are
+#: tiny near it finds its first certified cell in one round instead of one halving per round.
+INTERVAL_LADDER = 4.0
+INTERVAL_LADDER_STEPS = 12
 
 #: Radians.  The planners drop an edge pair (triple) when no chord between the allowed parts
 #: of two of its edges points within the friction cones; arcs this close still count as
@@ -414,4 +458,11 @@ FORCE_RESIDUAL_TOL = 1e-9
 #: ``check_clamps`` accepts.
 FIXTURE_GEN_SLACK = 1e-9
 
-__all__ += ['FIXTURE_GEN_SLACK']
+__all__ += ['CLEARANCE_STAGES', 'ROBUSTNESS_TIE', 'SYMMETRY_TOL', 'FIXTURE_GEN_SLACK', 'PROGRESS_INTERVAL', 'SPLIT_WAYS', 'WIDE_SPLIT_BOXES', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
+            'INTERVAL_LADDER', 'INTERVAL_LADDER_STEPS', 'INTERVAL_SAMPLES']
+
+# --- anytime planning (grasp3_core.anytime; docs/anytime.md) ---------------------------------
+
+#: Seconds.  Least time between two progress reports of a running plan (the ROS action's
+#: feedback rate is at most 1 / this).
+PROGRESS_INTERVAL = 0.1

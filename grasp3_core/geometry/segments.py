@@ -83,24 +83,35 @@ def segment_separation(A0: npt.ArrayLike, A1: npt.ArrayLike, B0: npt.ArrayLike,
     >>> float(segment_separation([0, 0], [2, 0], [1, -1], [1, 3]))
     -1.0
     """
-    A0, A1, B0, B1 = (np.asarray(v, dtype=float) for v in (A0, A1, B0, B1))
-    dist = np.minimum(np.minimum(point_segment_distance(A0, B0, B1),
-                                 point_segment_distance(A1, B0, B1)),
-                      np.minimum(point_segment_distance(B0, A0, A1),
-                                 point_segment_distance(B1, A0, A1)))
-    # origin = o + alpha u + beta v  with  o = A0 - B0, u = A1 - A0, v = B0 - B1
-    o, u, v = A0 - B0, A1 - A0, B0 - B1
-    det = _cross(u, v)
+    A0, A1, B0, B1 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (A0, A1, B0, B1)))
+    ax, ay, bx, by = A0[..., 0], A0[..., 1], A1[..., 0], A1[..., 1]
+    cx, cy, dx, dy = B0[..., 0], B0[..., 1], B1[..., 0], B1[..., 1]
+    ux, uy, vx, vy = bx - ax, by - ay, dx - cx, dy - cy          # the two directions
+    uu, vv = np.maximum(ux * ux + uy * uy, TINY), np.maximum(vx * vx + vy * vy, TINY)
+    d2 = np.minimum(np.minimum(_foot2(ax - cx, ay - cy, vx, vy, vv),
+                               _foot2(bx - cx, by - cy, vx, vy, vv)),
+                    np.minimum(_foot2(cx - ax, cy - ay, ux, uy, uu),
+                               _foot2(dx - ax, dy - ay, ux, uy, uu)))
+    # origin = o + alpha u + beta w  with  o = A0 - B0, w = B0 - B1 = -v
+    ox, oy = ax - cx, ay - cy
+    det = -(ux * vy - uy * vx)
     ok = np.abs(det) > TINY
     safe = np.where(ok, det, 1.0)
-    alpha = _cross(v, o) / safe          # solves alpha u + beta v = -o
-    beta = _cross(o, u) / safe
+    alpha = (-vx * oy + vy * ox) / safe
+    beta = (ox * uy - oy * ux) / safe
     inside = ok & (alpha > 0) & (alpha < 1) & (beta > 0) & (beta < 1)
-    lu = np.maximum(np.linalg.norm(u, axis=-1), TINY)
-    lv = np.maximum(np.linalg.norm(v, axis=-1), TINY)
-    depth = np.minimum(np.minimum(alpha, 1 - alpha) * np.abs(det) / lv,
-                       np.minimum(beta, 1 - beta) * np.abs(det) / lu)
-    out: FloatArray = np.where(inside, -depth, dist)
+    depth = np.minimum(np.minimum(alpha, 1 - alpha) * np.abs(det) / np.sqrt(vv),
+                       np.minimum(beta, 1 - beta) * np.abs(det) / np.sqrt(uu))
+    out: FloatArray = np.where(inside, -depth, np.sqrt(d2))
+    return out
+
+
+def _foot2(px: FloatArray, py: FloatArray, ux: FloatArray, uy: FloatArray,
+           uu: FloatArray) -> FloatArray:
+    """Squared distance from points ``(px, py)`` (relative to a segment's start) to it."""
+    t = np.clip((px * ux + py * uy) / uu, 0.0, 1.0)
+    ex, ey = px - t * ux, py - t * uy
+    out: FloatArray = ex * ex + ey * ey
     return out
 
 

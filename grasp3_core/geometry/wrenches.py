@@ -50,7 +50,7 @@ import math
 import numpy as np
 import numpy.typing as npt
 
-from .._arrays import FloatArray
+from .._arrays import BoolArray, FloatArray
 from ..checks import check_real
 from ..errors import InvalidParameterError
 from ..tolerances import HULL_TOL, TINY
@@ -63,6 +63,7 @@ __all__ = [
     'cone_half_angle',
     'cone_wrenches',
     'grasp_epsilon',
+    'hull_facets_many',
     'hull_quality',
     'hull_quality_many',
     'normal_wrenches',
@@ -266,17 +267,67 @@ def hull_quality(wrenches: npt.ArrayLike) -> float:
     return -_dist_to_triangles(A, B, C)
 
 
+def hull_facets_many(wrenches: npt.ArrayLike) -> tuple[FloatArray, FloatArray, BoolArray]:
+    """
+    Facet planes of many small hulls: every plane through three points with all on one side.
+
+    Parameters
+    ----------
+    wrenches : (B, m, 3) array, m >= 3
+        B point sets of wrench space.
+
+    Returns
+    -------
+    normals : (B, P, 3) float array
+        For each of the ``P = C(m, 3)`` triples (lexicographic order), the unit normal of its
+        plane pointing away from the points (outward), where ``facet``.
+    offsets : (B, P) float array
+        The support value ``normal . w`` of the plane (its signed distance from the origin,
+        positive when the origin is on the points' side), where ``facet``; a plane with every
+        point on it (a flat hull) is oriented to make it ``<= 0``.
+    facet : (B, P) bool array
+        The triple spans a plane (not collinear) with every point on one side of it, within
+        ``HULL_TOL`` of the spread.
+
+    """
+    W = np.asarray(wrenches, dtype=float)
+    if W.ndim != 3 or W.shape[2] != 3 or W.shape[1] < 3:
+        raise InvalidParameterError(f'wrenches must have shape (B, m >= 3, 3), got {W.shape}')
+    T = _triples(W.shape[1])
+    A, B, C = W[:, T[:, 0]], W[:, T[:, 1]], W[:, T[:, 2]]          # (B, planes, 3)
+    N = np.cross(B - A, C - A)
+    length = np.linalg.norm(N, axis=2)
+    spread = np.max(np.linalg.norm(W - W.mean(axis=1, keepdims=True), axis=2), axis=1)
+    ok = length > HULL_TOL * np.maximum(spread, TINY)[:, None] ** 2
+    N = N / np.where(ok, length, 1.0)[..., None]
+    off = np.einsum('bpk,bpk->bp', N, A)
+    S = np.einsum('bmk,bpk->bpm', W, N) - off[..., None]            # (B, planes, m)
+    tol = HULL_TOL * spread[:, None, None]
+    below = ok & np.all(S <= tol, axis=2)
+    above = ok & np.all(S >= -tol, axis=2)
+    # outward: the points below the plane; a flat hull (both sides) faces away from the origin
+    flip = (above & ~below) | (above & below & (off > 0))
+    sign = np.where(flip, -1.0, 1.0)
+    return N * sign[..., None], off * sign, below | above
+
+
+def _triples(m: int) -> npt.NDArray[np.intp]:
+    """Return the ``C(m, 3)`` index triples in lexicographic order, (P, 3)."""
+    return np.array(list(itertools.combinations(range(m), 3)), dtype=np.intp).reshape(-1, 3)
+
+
 def hull_quality_many(wrenches: npt.ArrayLike) -> FloatArray:
     """
     Evaluate :func:`hull_quality` of many small hulls at once, exactly where it is positive.
 
     Every plane through three of a hull's m points with all m points on one side (within
-    ``HULL_TOL`` of the spread) is a facet plane; the result is the smallest signed distance
-    of the origin to those planes, positive on the points' side.  When the origin is strictly
-    inside a full-dimensional hull this is its distance to the boundary, exactly
-    :func:`hull_quality`.  Otherwise it is an *upper bound* of :func:`hull_quality` that is
-    ``<= 0`` (a facet plane separates the origin from the hull, or the hull is flat), which is
-    all a planner needs to compare and prune.  O(B m^4) work, vectorised over the B hulls.
+    ``HULL_TOL`` of the spread) is a facet plane (:func:`hull_facets_many`); the result is
+    the smallest signed distance of the origin to those planes, positive on the points' side.
+    When the origin is strictly inside a full-dimensional hull this is its distance to the
+    boundary, exactly :func:`hull_quality`.  Otherwise it is an *upper bound* of
+    :func:`hull_quality` that is ``<= 0`` (a facet plane separates the origin from the hull,
+    or the hull is flat), which is all a planner needs to compare and prune.  O(B m^4) work,
+    vectorised over the B hulls.
 
     Parameters
     ----------
@@ -295,24 +346,8 @@ def hull_quality_many(wrenches: npt.ArrayLike) -> FloatArray:
     (1.0, True)
 
     """
-    W = np.asarray(wrenches, dtype=float)
-    if W.ndim != 3 or W.shape[2] != 3 or W.shape[1] < 3:
-        raise InvalidParameterError(f'wrenches must have shape (B, m >= 3, 3), got {W.shape}')
-    T = np.array(list(itertools.combinations(range(W.shape[1]), 3)))
-    A, B, C = W[:, T[:, 0]], W[:, T[:, 1]], W[:, T[:, 2]]          # (B, planes, 3)
-    N = np.cross(B - A, C - A)
-    length = np.linalg.norm(N, axis=2)
-    spread = np.max(np.linalg.norm(W - W.mean(axis=1, keepdims=True), axis=2), axis=1)
-    ok = length > HULL_TOL * np.maximum(spread, TINY)[:, None] ** 2
-    N = N / np.where(ok, length, 1.0)[..., None]
-    off = np.einsum('bpk,bpk->bp', N, A)
-    S = np.einsum('bmk,bpk->bpm', W, N) - off[..., None]            # (B, planes, m)
-    tol = HULL_TOL * spread[:, None, None]
-    below = ok & np.all(S <= tol, axis=2)
-    above = ok & np.all(S >= -tol, axis=2)
-    big = np.inf
-    d = np.minimum(np.where(below, off, big), np.where(above, -off, big))
-    out: FloatArray = np.min(d, axis=1)
+    _, off, facet = hull_facets_many(wrenches)
+    out: FloatArray = np.min(np.where(facet, off, np.inf), axis=1)
     return np.where(np.isfinite(out), out, 0.0)
 
 

@@ -69,6 +69,7 @@ class EdgeGrid:
     def __init__(self, P: FloatArray) -> None:
         self.P = P
         self.Q = np.roll(P, -1, axis=0)
+        self.lo, self.hi = np.minimum(self.P, self.Q), np.maximum(self.P, self.Q)
         n = len(P)
         lo, hi = P.min(axis=0), P.max(axis=0)
         span = float(max(hi[0] - lo[0], hi[1] - lo[1]))
@@ -150,29 +151,44 @@ class EdgeGrid:
 
 
 def near_clearance(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, cap: FloatArray,
-                   skip: list[IntArray]) -> tuple[FloatArray, IntArray, int]:
+                   skip: list[IntArray], crossings: list[tuple[IntArray, IntArray]] | None = None
+                   ) -> tuple[FloatArray, IntArray, int]:
     """
     Smallest signed separation of segments ``S0S1`` from the edges not in ``skip``, capped.
 
     Returns ``(min(separation, cap), witness, work)``: ``witness`` the edge attaining it
-    (-1 where the cap is returned), ``work`` the number of segment-edge tests.  Exact
-    wherever the true value is below ``cap`` (every edge within ``cap`` is tested).
+    (-1 where the cap is returned), ``work`` the number of segment-edge pairs looked at.
+    Exact wherever the true value is below ``cap`` (every edge within ``cap`` is tested).
+    The pairs from the grid are first filtered by their bounding boxes: boxes ``cap`` or
+    more apart hold segments at least ``cap`` apart (disjoint boxes: no crossing).  With
+    ``crossings`` (a list), every ``(segment, edge)`` pair that crosses or touches
+    (separation <= 0) is appended to it, each once or more.
     """
     B = len(S0)
     out = np.array(cap, dtype=float, copy=True)
     wit = np.full(B, -1, dtype=np.intp)
     work = 0
+    lo, hi = np.minimum(S0, S1), np.maximum(S0, S1)
     for a in range(0, B, INDEX_QUERY_CHUNK):
         b = min(a + INDEX_QUERY_CHUNK, B)
-        q, e = grid.near(S0[a:b], S1[a:b], np.maximum(cap[a:b], 0.0))
+        q, e = grid.near(S0[a:b], S1[a:b], np.maximum(cap[a:b], 0.0), unique=False)
         keep = np.ones(len(q), dtype=bool)
         for sk in skip:
             keep &= e != sk[a:b][q]
         q, e = q[keep], e[keep]
         work += len(q)
+        gx = np.maximum(lo[a:b, 0][q] - grid.hi[e, 0], grid.lo[e, 0] - hi[a:b, 0][q])
+        gy = np.maximum(lo[a:b, 1][q] - grid.hi[e, 1], grid.lo[e, 1] - hi[a:b, 1][q])
+        gx, gy = np.maximum(gx, 0.0), np.maximum(gy, 0.0)
+        c = cap[a:b][q]
+        near = gx * gx + gy * gy < c * c
+        q, e = q[near], e[near]
         if not len(q):
             continue
         sep = segment_separation(S0[a:b][q], S1[a:b][q], grid.P[e], grid.Q[e])
+        if crossings is not None:
+            hit = sep <= 0
+            crossings.append((a + q[hit], e[hit]))
         local = out[a:b]                       # a view: repeats of an edge change nothing
         np.minimum.at(local, q, sep)
         hit = sep <= local[q]

@@ -41,7 +41,7 @@ import math
 
 import numpy as np
 
-from ._index import EdgeGrid, near_clearance
+from ._index import EdgeGrid, near_clearance, ragged
 from .options import GripperOptions
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..geometry.segments import is_convex_polygon
@@ -49,7 +49,8 @@ from ..geometry.wrenches import part_frame
 from ..polygon import Polygon
 from ..tolerances import CONTACT_INSET, CONVEX_TOL, DIRECTION_PAD
 
-__all__ = ['Part', 'allowed_parts', 'chord_directions_meet', 'part_of', 'wrenches_many']
+__all__ = ['Part', 'allowed_parts', 'angle_window', 'chord_directions_meet', 'cone_forces',
+           'force_hulls', 'part_of', 'sorted_angles', 'torque_slopes', 'wrenches_many']
 
 
 @dataclass(frozen=True)
@@ -118,20 +119,47 @@ def part_of(polygon: Polygon, o: GripperOptions) -> Part:
                 grid=None if convex else EdgeGrid(P))
 
 
+def cone_forces(part: Part, n: FloatArray) -> FloatArray:
+    """Return the friction-cone edges of contacts with unit inner normals ``n`` (..., 2, 2)."""
+    c, s = math.cos(part.a), math.sin(part.a)
+    perp = np.stack((-n[..., 1], n[..., 0]), axis=-1)
+    out: FloatArray = np.stack((c * n + s * perp, c * n - s * perp), axis=-2)
+    return out
+
+
 def wrenches_many(part: Part, p: FloatArray, n: FloatArray) -> FloatArray:
     """
     Cone-edge wrenches of B grasps of k contacts: (B, k, 2) points and normals -> (B, 2k, 3).
 
     Torques about the area centroid, divided by ``L`` (:func:`grasp3_core.geometry.wrenches.\
-cone_wrenches` for one grasp).
+cone_wrenches` for one grasp); contact k's two cone edges are rows ``2k`` and ``2k + 1``.
     """
-    c, s = math.cos(part.a), math.sin(part.a)
-    perp = np.stack((-n[..., 1], n[..., 0]), axis=-1)
-    F = np.stack((c * n + s * perp, c * n - s * perp), axis=2)          # (B, k, 2, 2)
+    F = cone_forces(part, n)                                            # (B, k, 2, 2)
     r = (p - part.g)[:, :, None, :]
     tau = (r[..., 0] * F[..., 1] - r[..., 1] * F[..., 0]) / part.L
     W = np.concatenate((F, tau[..., None]), axis=-1)
     out: FloatArray = W.reshape(len(p), -1, 3)
+    return out
+
+
+def torque_slopes(part: Part, n: FloatArray, dp: FloatArray) -> FloatArray:
+    """
+    Torque slopes of the cone-edge wrenches when the contacts move: (B, 2k, d).
+
+    ``n`` (B, k, 2) are the contacts' normals (fixed: a contact keeps its edge), ``dp``
+    (B, k, d, 2) the derivative of each contact's position along each of d parameters; the
+    row order is that of :func:`wrenches_many`.
+    """
+    F = cone_forces(part, n)                                            # (B, k, 2, 2)
+    cross = (dp[:, :, None, :, 0] * F[:, :, :, None, 1]
+             - dp[:, :, None, :, 1] * F[:, :, :, None, 0]) / part.L    # (B, k, 2, d)
+    out: FloatArray = cross.reshape(len(n), -1, dp.shape[2])
+    return out
+
+
+def force_hulls(part: Part, n: FloatArray) -> FloatArray:
+    """Return the cone-edge forces of B grasps of k contacts, (B, k, 2) normals -> (B, 2k, 2)."""
+    out: FloatArray = cone_forces(part, n).reshape(len(n), -1, 2)
     return out
 
 
@@ -176,3 +204,29 @@ def chord_directions_meet(part: Part, ea: IntArray, eb: IntArray, centre: FloatA
 def _wrap_angle(x: FloatArray) -> FloatArray:
     out: FloatArray = (x + math.pi) % (2 * math.pi) - math.pi
     return out
+
+
+def sorted_angles(angle: FloatArray) -> tuple[FloatArray, IntArray]:
+    """
+    Return the angles sorted and repeated over three turns, and the index of each: ``(ext,
+    idx)``, so that every window ``[t - w, t + w]`` with ``|t| <= 2 pi``, ``w < pi`` is a
+    contiguous slice found by bisection (the rotating sweep over the sorted normals).
+    """
+    order = np.argsort(angle)
+    two_pi = 2 * math.pi
+    ext = np.concatenate((angle[order] - two_pi, angle[order], angle[order] + two_pi))
+    idx: IntArray = np.concatenate((order, order, order)).astype(np.intp)
+    return ext, idx
+
+
+def angle_window(angle: FloatArray, ext: FloatArray, idx: IntArray, base: IntArray, g: float,
+                 w: float) -> tuple[IntArray, IntArray]:
+    """
+    Return ``(row, item)`` pairs: for each ``base`` item, the items whose angle lies in
+    ``angle[base] + g +- w`` (closed, each pair once), from :func:`sorted_angles`.
+    """
+    a0 = np.searchsorted(ext, angle[base] + g - w)
+    a1 = np.searchsorted(ext, angle[base] + g + w, side='right')
+    row, pos = ragged(a0, a1 - a0)
+    key = np.unique(base[row] * len(angle) + idx[pos])
+    return (key // len(angle)).astype(np.intp), (key % len(angle)).astype(np.intp)

@@ -29,13 +29,11 @@
 """
 The certified branch and bound shared by the gripper planners (``docs/grippers.md``).
 
-Each candidate (an edge pair or triple) owns a box of grasp parameters.  A hand's
-``evaluate`` rates the centres of many boxes at once and bounds, over each whole box, how far
-epsilon can rise above its centre value and whether any rule can hold there at all.  Boxes
-that cannot beat the K-th best candidate, nor their own candidate's best by more than
-``EPSILON_CERTIFY``, are dropped; the others are halved along their widest side.  When no box
-is left, every candidate's reported best is within ``EPSILON_CERTIFY`` of its supremum (or
-below the K-th best).  Work is bounded by ``GRIPPER_MAX_EVALUATIONS``.
+Each candidate (an edge pair or triple) owns a box of grasp parameters; a hand rates boxes
+(epsilon at the centre, an upper bound over the box, which rules can hold) and the search
+refines the most promising, best first, until every box is dropped: certified to
+``EPSILON_CERTIFY``.  A :class:`~grasp3_core.anytime.Budget` (work bound, deadline, progress)
+may stop it early, uncertified, with a gap.
 """
 
 from __future__ import annotations
@@ -46,10 +44,11 @@ from typing import Callable
 import numpy as np
 
 from .._arrays import BoolArray, FloatArray, IntArray
-from ..tolerances import (EPSILON_CERTIFY, GRIPPER_MAX_EVALUATIONS, GRIPPER_MAX_LIVE_CELLS,
-                          INTERVAL_MAX_CELLS, INTERVAL_TOL, SEARCH_BATCH)
+from ..anytime import Budget
+from ..tolerances import (EPSILON_CERTIFY, EPSILON_TIE, GRIPPER_MAX_EVALUATIONS,
+                          GRIPPER_MAX_LIVE_CELLS, SEARCH_BATCH, SPLIT_WAYS, WIDE_SPLIT_BOXES)
 
-__all__ = ['CellValues', 'SearchResult', 'branch_and_bound', 'certified_range', 'feasible_range']
+__all__ = ['CellValues', 'SearchResult', 'branch_and_bound']
 
 
 @dataclass
@@ -76,11 +75,18 @@ class CellValues:
 
 Cheap = Callable[[IntArray, FloatArray, FloatArray], CellValues]
 Costly = Callable[[IntArray, FloatArray, FloatArray], CellValues]
+Tight = Callable[[IntArray, FloatArray, FloatArray], FloatArray]
 
 
 @dataclass
 class SearchResult:
-    """Best value and parameters per candidate (-inf: none found), certification, work."""
+    """
+    Best value and parameters per candidate (-inf: none found), certification, work.
+
+    ``certified`` is False when the budget stopped the search (``timed_out`` tells the
+    deadline from the work bound); ``gap`` then bounds how much any grasp not found may beat
+    the best value (0 when certified).
+    """
 
     value: FloatArray
     params: FloatArray
@@ -89,6 +95,7 @@ class SearchResult:
     evaluations: int
     levels: int
     work: int = 0
+    timed_out: bool = False
 
 
 def _kth_largest(values: FloatArray, k: int) -> float:
@@ -98,43 +105,95 @@ def _kth_largest(values: FloatArray, k: int) -> float:
 
 
 class _Pool:
-    """Live boxes: candidate, centre, half-widths, cheap verdict, inherited clearance."""
+    """Live boxes: candidate, centre, half-widths, cheap verdict, clearance, tight bound."""
+
+    fields = ('c', 'x', 'h', 'eps', 'bound', 'feasible', 'clear', 'tight')
 
     def __init__(self, c: IntArray, x: FloatArray, h: FloatArray, eps: FloatArray,
-                 bound: FloatArray, feasible: BoolArray, clear: BoolArray) -> None:
+                 bound: FloatArray, feasible: BoolArray, clear: BoolArray,
+                 tight: BoolArray | None = None) -> None:
         self.c, self.x, self.h, self.eps, self.bound, self.feasible, self.clear = (
             c, x, h, eps, bound, feasible, clear)
+        self.tight = np.zeros(len(c), dtype=bool) if tight is None else tight
 
     def take(self, keep: IntArray | BoolArray) -> '_Pool':
-        return _Pool(self.c[keep], self.x[keep], self.h[keep], self.eps[keep],
-                     self.bound[keep], self.feasible[keep], self.clear[keep])
+        return _Pool(*(getattr(self, f)[keep] for f in self.fields))
 
     @staticmethod
-    def join(a: '_Pool', b: '_Pool') -> '_Pool':
-        return _Pool(*(np.concatenate((getattr(a, f), getattr(b, f)))
-                       for f in ('c', 'x', 'h', 'eps', 'bound', 'feasible', 'clear')))
+    def join(*pools: '_Pool') -> '_Pool':
+        return _Pool(*(np.concatenate([getattr(p, f) for p in pools]) for f in _Pool.fields))
+
+
+class _Best:
+    """The best value and parameters found per candidate, and the work counts."""
+
+    def __init__(self, n_cand: int, dim: int, keep: int) -> None:
+        self.value = np.full(n_cand, -np.inf)
+        self.params = np.zeros((n_cand, dim))
+        self.keep = keep
+        self.evaluations = self.work = self.levels = 0
+
+    def threshold(self) -> float:
+        """A box must beat this to matter: the K-th best less the tie band (ties are listed)."""
+        return _kth_largest(self.value, self.keep) - EPSILON_TIE - EPSILON_CERTIFY
+
+    def alive(self, c: IntArray, bound: FloatArray) -> BoolArray:
+        """Tell which boxes may still hold a better grasp of their candidate or the listing."""
+        out: BoolArray = bound > np.maximum(self.value[c] + EPSILON_CERTIFY, self.threshold())
+        return out
+
+    def record(self, b: _Pool, feasible: BoolArray) -> None:
+        """Keep, per candidate, the best feasible centre of the refined boxes ``b``."""
+        idx = np.flatnonzero(feasible)
+        if not len(idx):
+            return
+        order = idx[np.lexsort((-b.eps[idx], b.c[idx]))]
+        sel = order[np.r_[True, b.c[order][1:] != b.c[order][:-1]]]
+        c = b.c[sel]
+        better = b.eps[sel] > self.value[c]
+        self.value[c[better]] = b.eps[sel][better]
+        self.params[c[better]] = b.x[sel][better]
+
+    def top(self) -> float | None:
+        v = float(self.value.max()) if len(self.value) else -np.inf
+        return v if np.isfinite(v) else None
 
 
 def _rate(cheap: Cheap, c: IntArray, x: FloatArray, h: FloatArray, clear: BoolArray,
-          chunk: int) -> tuple[_Pool, int]:
-    """Rate boxes by the cheap rules and drop those they exclude."""
-    parts = [cheap(c[a:a + chunk], x[a:a + chunk], h[a:a + chunk])
-             for a in range(0, len(c), chunk)]
-    if not parts:
+          parent: FloatArray, chunk: int, budget: Budget,
+          best: _Best | None = None) -> tuple[_Pool, int]:
+    """
+    Rate boxes by the cheap rules and drop those they exclude; bounds at most the parent's.
+
+    With ``best`` (every rule is cheap: convex parts), feasible centres are recorded at once.
+    Rated in chunks; once the deadline passes, the boxes left keep their parent's bound
+    (a valid bound: they lie in it) and are not rated, so the gap stays true.
+    """
+    pools, rated = [], 0
+    for a in range(0, len(c), chunk):
+        s = slice(a, a + chunk)
+        if a and budget.expired():
+            n = len(c) - a
+            pools.append(_Pool(c[a:], x[a:], h[a:], np.full(n, -np.inf), parent[a:],
+                               np.zeros(n, dtype=bool), clear[a:]))
+            break
+        cv = cheap(c[s], x[s], h[s])
+        rated += len(cv.eps)
+        pool = _Pool(c[s], x[s], h[s], cv.eps, np.minimum(cv.eps + cv.lip, parent[s]),
+                     cv.feasible, clear[s])
+        if best is not None:
+            best.record(pool, pool.feasible)
+        pools.append(pool.take(~cv.excluded))
+    if not pools:
         z = np.zeros(0)
         return _Pool(c, x, h, z, z, np.zeros(0, dtype=bool), clear), 0
-    eps = np.concatenate([p.eps for p in parts])
-    lip = np.concatenate([p.lip for p in parts])
-    feas = np.concatenate([p.feasible for p in parts])
-    excl = np.concatenate([p.excluded for p in parts])
-    pool = _Pool(c, x, h, eps, eps + lip, feas, clear)
-    return pool.take(~excl), len(c)
+    return _Pool.join(*pools), rated
 
 
 def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int,
-                     cheap: Cheap, costly: Costly | None, *, keep: int = 1,
-                     chunk: int = 65536, batch: int = SEARCH_BATCH,
-                     max_evaluations: int = GRIPPER_MAX_EVALUATIONS) -> SearchResult:
+                     cheap: Cheap, costly: Costly | None, tight: Tight | None = None, *,
+                     keep: int = 1, budget: Budget | None = None, chunk: int = 65536,
+                     batch: int = SEARCH_BATCH) -> SearchResult:
     """
     Maximise epsilon over the union of the candidates' boxes, certified, best first.
 
@@ -147,167 +206,137 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
     n_cand : int
         Number of candidates.
     cheap : callable
-        ``cheap(cand, centre, half_width) -> CellValues``: epsilon, its Lipschitz bound and
-        the O(1) rules (everything but clearance), for every box rated.
+        ``cheap(cand, centre, half_width) -> CellValues``: epsilon, a quick bound of its rise
+        over the box (``lip``) and the O(1) rules (everything but clearance), for every box.
     costly : callable or None
         ``costly(cand, centre, half_width) -> CellValues``: the clearance rules (``feasible``,
         ``excluded``, ``clear``, ``work``), only for the boxes the search refines and only
         until a box is certified clear; None on convex parts (no clearance can fail).
+    tight : callable or None
+        ``tight(cand, centre, half_width) -> bound``: a tighter upper bound of epsilon over
+        each box, dearer than ``lip``: computed only for the boxes about to be refined.
     keep : int
-        Certify the best ``keep`` candidates' values (the top-K listing), not just the best.
+        Certify the best ``keep`` candidates' values and every value within the tie band
+        of the K-th (the listing applies the tie rule before cutting at K).
+    budget : Budget or None
+        Work bound (boxes rated plus segment-edge tests), deadline and progress reports;
+        default: ``GRIPPER_MAX_EVALUATIONS``, no deadline.
     chunk : int
-        Boxes per call of ``cheap`` (memory bound).
+        Boxes per call of ``cheap`` (memory bound; the deadline is checked between calls).
     batch : int
-        Boxes refined per step: the ``batch`` live boxes of largest upper bound.
-    max_evaluations : int
-        Work bound (boxes rated plus segment-edge tests): past it the search stops with
-        ``certified = False``.
+        Boxes refined per step where clearance is costly: the ``batch`` of largest bound.
 
     Returns
     -------
     SearchResult
 
     """
-    best = np.full(n_cand, -np.inf)
-    params = np.zeros((n_cand, lo.shape[1]))
-    levels = 0
-    certified = True
+    budget = budget or Budget('gripper', GRIPPER_MAX_EVALUATIONS)
+    best = _Best(n_cand, lo.shape[1], keep)
     x0, h0 = 0.5 * (lo + hi), 0.5 * (hi - lo)
-    pool, evaluations = _rate(cheap, cand, x0, h0, np.zeros(len(cand), dtype=bool), chunk)
-    work = evaluations
-    threshold = -np.inf
+    none = np.zeros(len(cand), dtype=bool)
+    complete = best if costly is None else None     # every rule cheap: record at rating
+    pool, best.evaluations = _rate(cheap, cand, x0, h0, none, np.full(len(cand), np.inf),
+                                   chunk, budget, complete)
+    best.work = best.evaluations
+    certified = True
     while True:
-        threshold = _kth_largest(best, keep)
-        pool = pool.take(pool.bound > np.maximum(best[pool.c] + EPSILON_CERTIFY, threshold))
+        pool = pool.take(best.alive(pool.c, pool.bound))
+        budget.report(best.top(), _most(pool.bound), best.work)
         if not len(pool.c):
             break
-        if work > max_evaluations or len(pool.c) > GRIPPER_MAX_LIVE_CELLS:
+        if budget.spent(best.work) or len(pool.c) > GRIPPER_MAX_LIVE_CELLS:
             certified = False
             break
-        levels += 1
-        # best first where clearance is costly (a growing share of the pool per step, so
-        # that pool upkeep stays a small part of the work); all at once on convex parts
-        size = len(pool.c) if costly is None else max(batch, len(pool.c) // 8)
-        if len(pool.c) > size:
-            top = np.zeros(len(pool.c), dtype=bool)
-            top[np.argpartition(-pool.bound, size)[:size]] = True
-            b, pool = pool.take(top), pool.take(~top)
-        else:
-            b, pool = pool, pool.take(np.zeros(len(pool.c), dtype=bool))
-        feasible, excluded, clear = b.feasible.copy(), np.zeros(len(b.c), bool), b.clear.copy()
-        todo = np.flatnonzero(~clear) if costly is not None else np.zeros(0, dtype=np.intp)
-        if costly is not None and len(todo):
-            cv = costly(b.c[todo], b.x[todo], b.h[todo])
-            feasible[todo] &= cv.feasible
-            excluded[todo] = cv.excluded
-            clear[todo] = cv.clear
-            work += cv.work
-        idx = np.flatnonzero(feasible)
-        if len(idx):
-            order = idx[np.lexsort((-b.eps[idx], b.c[idx]))]
-            first = np.r_[True, b.c[order][1:] != b.c[order][:-1]]
-            sel = order[first]
-            c = b.c[sel]
-            better = b.eps[sel] > best[c]
-            best[c[better]] = b.eps[sel][better]
-            params[c[better]] = b.x[sel][better]
-        threshold = _kth_largest(best, keep)
-        alive = (~excluded & (b.bound > np.maximum(best[b.c] + EPSILON_CERTIFY, threshold))
-                 & (b.h.max(axis=1) > 0))
-        b, clear = b.take(alive), clear[alive]
-        # halve each box along its widest side
-        axis = np.argmax(b.h, axis=1)
-        rows = np.arange(len(b.c))
-        h = b.h.copy()
-        h[rows, axis] *= 0.5
-        xa, xb = b.x.copy(), b.x.copy()
-        xa[rows, axis] -= h[rows, axis]
-        xb[rows, axis] += h[rows, axis]
-        kids, n_rated = _rate(cheap, np.concatenate((b.c, b.c)), np.concatenate((xa, xb)),
-                              np.concatenate((h, h)), np.concatenate((clear, clear)), chunk)
-        evaluations += n_rated
-        work += n_rated
-        pool = _Pool.join(pool, kids)
+        best.levels += 1
+        refined, pool = _take_best(pool, costly is None, batch)
+        if tight is not None:
+            refined = _tighten(refined, tight, best)
+        kids = _refine(refined, costly, best)
+        rated, n = _rate(cheap, *kids, chunk, budget, complete)
+        best.evaluations += n
+        best.work += n
+        pool = _Pool.join(pool, rated)
+    top = best.top()
     gap = 0.0
     if not certified and len(pool.c):
-        gap = max(float(pool.bound.max()) - max(threshold, 0.0), 0.0)
-    return SearchResult(value=best, params=params, certified=certified, gap=gap,
-                        evaluations=evaluations, levels=levels, work=work)
+        gap = max(_most(pool.bound) - (0.0 if top is None else max(top, 0.0)), 0.0)
+    budget.report(top, _most(pool.bound), best.work, True)
+    return SearchResult(value=best.value, params=best.params, certified=certified, gap=gap,
+                        evaluations=best.evaluations, levels=best.levels, work=best.work,
+                        timed_out=budget.timed_out)
 
 
-def feasible_range(feasible: Callable[[IntArray, FloatArray], BoolArray], x0: FloatArray,
-                   lo: FloatArray, hi: FloatArray, steps: int, bisections: int) -> FloatArray:
+def _most(bound: FloatArray) -> float:
+    return float(bound.max()) if len(bound) else -np.inf
+
+
+def _tighten(b: _Pool, tight: Tight, best: _Best) -> _Pool:
+    """Apply the tight bound to the boxes ``b`` that lack it; drop those it rules out."""
+    todo = np.flatnonzero(~b.tight)
+    if len(todo):
+        b.bound[todo] = np.minimum(b.bound[todo], tight(b.c[todo], b.x[todo], b.h[todo]))
+        b.tight[todo] = True
+        best.work += len(todo)
+    return b.take(best.alive(b.c, b.bound))
+
+
+def _take_best(pool: _Pool, convex: bool, batch: int) -> tuple[_Pool, _Pool]:
     """
-    Find the interval around each feasible ``x0[b]`` in ``[lo[b], hi[b]]`` where rules hold.
+    Split off the boxes to refine now: all on convex parts, else the largest bounds.
 
-    ``feasible(ids, x)`` tells for parameters ``x`` of grasps ``ids``.  Each side is scanned
-    in ``steps`` equal steps up to the first failing sample, whose boundary with the last
-    passing one is then bisected ``bisections`` times; a gap narrower than a step may be
-    missed (the interval is then too long by at most one step).  Returns (B, 2).
+    Where clearance is costly a growing share of the pool per step (``batch`` or an eighth),
+    so that pool upkeep stays a small part of the work.
     """
-    B = len(x0)
-    out = np.column_stack((x0, x0)).astype(float)
-    ids = np.arange(B)
-    for side, end in ((0, lo), (1, hi)):
-        t = np.linspace(0.0, 1.0, steps + 1)[1:]
-        X = x0[:, None] + (end - x0)[:, None] * t[None, :]                 # (B, steps)
-        ok = feasible(np.repeat(ids, steps), X.ravel()).reshape(B, steps)
-        bad = ~ok
-        first = np.where(bad.any(axis=1), np.argmax(bad, axis=1), steps)
-        good = np.where(first > 0, X[ids, np.maximum(first - 1, 0)], x0)
-        fail = np.where(first < steps, X[ids, np.minimum(first, steps - 1)], np.nan)
-        todo = first < steps
-        g, f = good.copy(), fail.copy()
-        for _ in range(bisections):
-            if not todo.any():
-                break
-            m = 0.5 * (g + f)
-            okm = np.zeros(B, dtype=bool)
-            okm[todo] = feasible(ids[todo], m[todo])
-            g = np.where(todo & okm, m, g)
-            f = np.where(todo & ~okm, m, f)
-        out[:, side] = np.where(todo, g, end)
-    return out
+    size = len(pool.c) if convex else max(batch, len(pool.c) // 8)
+    if len(pool.c) <= size:
+        return pool, pool.take(np.zeros(len(pool.c), dtype=bool))
+    top = np.zeros(len(pool.c), dtype=bool)
+    top[np.argpartition(-pool.bound, size)[:size]] = True
+    return pool.take(top), pool.take(~top)
 
 
-Rate = Callable[[IntArray, FloatArray, FloatArray], CellValues]
-
-
-def certified_range(rate: Rate, x0: FloatArray, lo: FloatArray, hi: FloatArray,
-                    tol: float = INTERVAL_TOL,
-                    max_cells: int = INTERVAL_MAX_CELLS) -> FloatArray:
+def _refine(b: _Pool, costly: Costly | None,
+            best: _Best) -> tuple[IntArray, FloatArray, FloatArray, BoolArray, FloatArray]:
     """
-    Find, around each feasible ``x0[b]`` in ``[lo[b], hi[b]]``, the interval where rules hold.
+    Test the costly rules on boxes ``b``, record their feasible centres, split the survivors.
 
-    ``rate(ids, centre, half_width)`` rates cells of grasps ``ids`` (:class:`CellValues`;
-    ``sure``: every rule holds on the whole cell).  Each side is walked outwards in cells
-    that are certified ``sure`` (so no gap, however narrow, can hide inside the reported
-    interval): a certified cell is accepted and the next one tried twice as long, any other
-    is halved, until the cell is shorter than ``tol`` or the end is reached.  The reported
-    end is then within ``tol`` of the point where some rule's margin first comes within its
-    Lipschitz bound of failing, which is the rule's boundary except at a tangency (the
-    interval is then too short, never too long).  At most ``max_cells`` cells per side.
-    Returns (B, 2).
+    Returns the children ``(cand, centre, half_width, clear, parent_bound)`` to rate.
     """
-    B = len(x0)
-    out = np.column_stack((x0, x0)).astype(float)
-    for side, end in ((0, lo), (1, hi)):
-        sgn = -1.0 if side == 0 else 1.0
-        e = x0.astype(float).copy()
-        w = np.abs(end - e)
-        steps = np.zeros(B, dtype=np.intp)
-        active = w > 0
-        while active.any():
-            ids = np.flatnonzero(active)
-            cv = rate(ids, e[ids] + sgn * 0.5 * w[ids], 0.5 * w[ids])
-            assert cv.sure is not None
-            ok = cv.sure
-            step = ids[ok]
-            e[step] = np.where(np.abs(end[step] - e[step]) <= w[step], end[step],
-                               e[step] + sgn * w[step])
-            w[step] = np.minimum(2 * w[step], np.abs(end[step] - e[step]))
-            w[ids[~ok]] *= 0.5
-            steps[ids] += 1
-            active = (w >= tol) & (w > 0) & (steps < max_cells)
-        out[:, side] = e
-    return out
+    feasible, excluded, clear = b.feasible.copy(), np.zeros(len(b.c), bool), b.clear.copy()
+    todo = np.flatnonzero(~clear) if costly is not None else np.zeros(0, dtype=np.intp)
+    if costly is not None and len(todo):
+        cv = costly(b.c[todo], b.x[todo], b.h[todo])
+        feasible[todo] &= cv.feasible
+        excluded[todo] = cv.excluded
+        clear[todo] = cv.clear
+        best.work += cv.work
+    best.record(b, feasible)
+    alive = ~excluded & best.alive(b.c, b.bound) & (b.h.max(axis=1) > 0)
+    b, clear = b.take(alive), clear[alive]
+    return _split(b, clear, SPLIT_WAYS if len(b.c) <= WIDE_SPLIT_BOXES else 2)
+
+
+def _split(b: _Pool, clear: BoolArray, ways: int
+           ) -> tuple[IntArray, FloatArray, FloatArray, BoolArray, FloatArray]:
+    """
+    Split each box into equal parts: halves along its widest side, or, when few boxes are
+    refined (their count bounds the number of steps), ``ways`` parts along every side at
+    least half as wide as the widest, so that the certificate needs fewer steps.
+    """
+    B, d = b.h.shape
+    widest = b.h.max(axis=1, keepdims=True)
+    if ways == 2:
+        f = np.where(np.arange(d)[None, :] == np.argmax(b.h, axis=1)[:, None], 2, 1)
+    else:
+        f = np.where((b.h >= 0.5 * widest) & (b.h > 0), ways, 1)
+    count = np.prod(f, axis=1)
+    rows = np.repeat(np.arange(B), count)
+    q = np.arange(len(rows)) - np.repeat(np.cumsum(count) - count, count)
+    h = b.h[rows] / f[rows]
+    x = b.x[rows] - b.h[rows] + h
+    for k in range(d):
+        digit = q % f[rows, k]
+        q = q // f[rows, k]
+        x[:, k] += 2 * h[:, k] * digit
+    return b.c[rows], x, h, clear[rows], b.bound[rows]

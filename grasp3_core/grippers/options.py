@@ -39,6 +39,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .._values import plain
+from ..anytime import check_time_limit
 from ..checks import check_count, check_real
 from ..errors import InvalidGripperError, UnknownHandError
 from ..plan import DEFAULT_MAX_GRASPS
@@ -71,6 +72,8 @@ class GripperOptions:
     top : also list the ``top`` best distinct grasps (distinct edge pairs or triples).
     max_grasps : at most this many grasps are listed (a longer listing is cut).
     max_vertices : largest accepted polygon.
+    time_limit : seconds (> 0) or None: past it the search stops and the plan is the best
+        found, ``certified = False`` with its ``gap`` (an anytime answer).
 
     """
 
@@ -84,6 +87,7 @@ class GripperOptions:
     top: int = 0
     max_grasps: int = DEFAULT_MAX_GRASPS
     max_vertices: int = DEFAULT_MAX_VERTICES
+    time_limit: float | None = None
 
 
 def check_gripper_options(o: GripperOptions) -> None:
@@ -98,7 +102,8 @@ def check_gripper_options(o: GripperOptions) -> None:
         ``mu`` not finite and > 0; a radius or opening negative or not finite; a maximum
         below its minimum or not > 0.
     InvalidParameterError
-        ``top``, ``max_grasps`` or ``max_vertices`` not a whole number in range.
+        ``top``, ``max_grasps`` or ``max_vertices`` not a whole number in range;
+        ``time_limit`` not None nor a finite number > 0.
 
     Examples
     --------
@@ -125,3 +130,4 @@ def check_gripper_options(o: GripperOptions) -> None:
     check_count(o.top, 'top', minimum=0, maximum=TOP_MAX)
     check_count(o.max_grasps, 'max_grasps', minimum=1)
     check_count(o.max_vertices, 'max_vertices', minimum=3)
+    check_time_limit(o.time_limit)

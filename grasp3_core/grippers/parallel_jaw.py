@@ -46,14 +46,18 @@ import math
 import numpy as np
 
 from ._index import EdgeGrid, near_clearance, region_clear
-from ._part import chord_directions_meet, Part, wrenches_many
-from ._search import branch_and_bound, CellValues, certified_range, SearchResult
+from ._bounds import epsilon_bound, force_bound
+from ._part import (angle_window, chord_directions_meet, force_hulls, Part, sorted_angles,
+                    torque_slopes, wrenches_many)
+from ._intervals import certified_range
+from ._search import branch_and_bound, CellValues, SearchResult
 from .._arrays import BoolArray, FloatArray, IntArray
+from ..anytime import Budget
 from ..geometry.wrenches import hull_quality_many
-from ..tolerances import CLEARANCE_CAP_CELLS, INDEX_PAD, TINY
+from ..tolerances import CLEARANCE_CAP_CELLS, CLEARANCE_STAGES, INDEX_PAD, TINY
 
-__all__ = ['candidate_pairs', 'contact_intervals', 'parallel_cheap', 'parallel_clearance',
-           'parallel_rules', 'search_parallel']
+__all__ = ['candidate_pairs', 'contact_intervals', 'parallel_bound', 'parallel_cheap',
+           'parallel_clearance', 'parallel_rules', 'search_parallel']
 
 _HALF_PI = 0.5 * math.pi
 
@@ -68,25 +72,15 @@ def candidate_pairs(part: Part, plain: bool = False) -> tuple[IntArray, IntArray
     ``plain``, pairs are also dropped when no chord between their edges' allowed parts points
     into both cones (:func:`~._part.chord_directions_meet`; necessary for rule 2).
     """
-    n = len(part.N)
     ang = np.arctan2(part.N[:, 1], part.N[:, 0])
     usable = part.ell >= 2 * part.R
-    order = np.argsort(ang)
-    sa = ang[order]
-    opp = np.arctan2(-part.N[:, 1], -part.N[:, 0])
-    E1: list[IntArray] = []
-    E2: list[IntArray] = []
-    ext = np.concatenate((sa - 2 * math.pi, sa, sa + 2 * math.pi))
-    eidx = np.concatenate((order, order, order))
     w = 2 * part.a
-    for i in range(n):
-        a0, a1 = np.searchsorted(ext, [opp[i] - w, opp[i] + w])
-        js = np.unique(eidx[a0:a1])
-        js = js[js > i]
-        E1.append(np.full(len(js), i))
-        E2.append(js)
-    pi = np.concatenate(E1) if E1 else np.zeros(0, dtype=np.intp)
-    pj = np.concatenate(E2) if E2 else np.zeros(0, dtype=np.intp)
+    # the rotating sweep: partners j with angle(n_j) within w of angle(-n_i), by bisection on
+    # the sorted angles (a window per edge, all at once)
+    ext, eidx = sorted_angles(ang)
+    pi, pj = angle_window(ang, ext, eidx, np.arange(len(ang)), math.pi, w)
+    keep = pj > pi
+    pi, pj = pi[keep], pj[keep]
     # strict angle test and usable edges
     c = np.einsum('ij,ij->i', part.N[pi], -part.N[pj])
     ok = (np.arccos(np.clip(c, -1.0, 1.0)) < w) & usable[pi] & usable[pj]
@@ -94,6 +88,7 @@ def candidate_pairs(part: Part, plain: bool = False) -> tuple[IntArray, IntArray
     if plain:
         return pi, pj
     # some chord p1 -> p2 must point into both cones: the arc of d within a of n_i and -n_j
+    opp = np.arctan2(-part.N[:, 1], -part.N[:, 0])
     ci = ang[pi]
     delta = np.arctan2(np.sin(opp[pj] - ci), np.cos(opp[pj] - ci))
     ok = chord_directions_meet(part, pi, pj, ci + 0.5 * delta, part.a - 0.5 * np.abs(delta))
@@ -118,15 +113,16 @@ class _Geometry:
                                 np.inf)
 
 
-def parallel_cheap(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
-                   H: FloatArray) -> tuple[dict[str, FloatArray], CellValues]:
+def parallel_cheap(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, H: FloatArray,
+                   epsilon: bool = True) -> tuple[dict[str, FloatArray], CellValues]:
     """
     Rate parallel grasps by every rule but clearance: cones, opening, and epsilon.
 
     ``S`` (B, 2) are edge positions (local units from each edge's start vertex), ``H`` (B, 2)
     the half-widths of the boxes around them (0 for single grasps).  Margins are > 0 (cones)
     or >= 0 (opening) when a rule holds; each comes with a Lipschitz bound over the box
-    (``docs/grippers.md``, "Bounds").
+    (``docs/grippers.md``, "Bounds").  Without ``epsilon`` only the rules are rated
+    (``eps`` is zero).
     """
     g = _Geometry(part, E1, E2, S, H)
     d, n1, n2, op = g.d, g.n1, g.n2, g.op
@@ -144,11 +140,33 @@ def parallel_cheap(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
                 | (margins['open_lo'] + dv < 0))
     sure = ((m1 - lip_ang > 0) & (m2 - lip_ang > 0) & (margins['open_hi'] - dv >= 0)
             & (margins['open_lo'] - dv >= 0))
-    W = wrenches_many(part, np.stack((g.p1, g.p2), axis=1), np.stack((n1, n2), axis=1))
-    eps = hull_quality_many(W)
+    eps = np.zeros(len(E1))
+    if epsilon:
+        eps = hull_quality_many(wrenches_many(part, np.stack((g.p1, g.p2), axis=1),
+                                              np.stack((n1, n2), axis=1)))
     return margins, CellValues(eps=eps, lip=math.cos(part.a) * g.hmax / part.L,
                                feasible=feasible, excluded=excluded,
                                clear=np.ones(len(E1), dtype=bool), sure=sure)
+
+
+def parallel_bound(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
+                   H: FloatArray) -> FloatArray:
+    """
+    Bound epsilon from above over boxes of parallel grasps, tightly (second order).
+
+    Each contact moves along its edge with its own position, so only its two cone-edge
+    torques move (:func:`~._bounds.epsilon_bound`, "Bounds of epsilon" in
+    ``docs/grippers.md``); also at most the forces' bound :func:`~._bounds.force_bound`.
+    """
+    N = np.stack((part.N[E1], part.N[E2]), axis=1)
+    p = np.stack((part.A[E1] + S[:, :1] * part.T[E1], part.A[E2] + S[:, 1:] * part.T[E2]),
+                 axis=1)
+    dp = np.zeros((len(E1), 2, 2, 2))
+    dp[:, 0, 0], dp[:, 1, 1] = part.T[E1], part.T[E2]
+    W = wrenches_many(part, p, N)
+    out: FloatArray = np.minimum(epsilon_bound(W, torque_slopes(part, N, dp), H),
+                                 force_bound(force_hulls(part, N)))
+    return out
 
 
 def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
@@ -186,28 +204,23 @@ def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
              (c1, f1, lip1, part.R, [E1], strict), (c2, f2, lip2, part.R, [E2], strict))
     found = []
     for kind, (A0, A1, lip, R, skip, st) in enumerate(rules):
-        # the chord first, then each sweep, only where no rule has excluded the box yet
-        t = np.flatnonzero(~excluded)
-        m = np.full(B, -np.inf)
-        if len(t):
-            sep, wit, w = near_clearance(grid, A0[t], A1[t], R + cap(lip[t]),
-                                         [sk[t] for sk in skip])
+        # the chord first, then each sweep, only where no rule has excluded the box yet; each
+        # in stages, from the contacts (most are blocked near them)
+        m = np.full(B, np.inf)
+        for t0, t1 in CLEARANCE_STAGES[min(kind, 1)]:
+            t = np.flatnonzero(~excluded)
+            if not len(t):
+                break
+            D = A1[t] - A0[t]
+            hits: list[tuple[IntArray, IntArray]] = []
+            sep, wit, w = near_clearance(grid, A0[t] + t0 * D, A0[t] + t1 * D,
+                                         R + cap(lip[t]), [sk[t] for sk in skip], hits)
             work += w
-            m[t] = sep - R
-            out = ~_holds(m[t] + lip[t], st) & (m[t] + lip[t] <= 0) if st else (
-                m[t] + lip[t] < 0)
-            cross = np.flatnonzero(~out & (sep < 0) & (wit >= 0))
-            if len(cross):
-                out[cross] |= corners.blocked(t[cross], wit[cross], kind)
-            if part.R == 0:
-                cross = np.flatnonzero(~out & (sep <= 0) & (wit >= 0))
-                for first in (-1, 0):
-                    if len(cross):
-                        out[cross] |= corners.chain_blocks(t[cross], wit[cross] + first,
-                                                           E1[t[cross]], E2[t[cross]])
-                        cross = cross[~out[cross]]
-            excluded[t] = out
-        found.append(m)
+            m[t] = np.minimum(m[t], sep - R)
+            excluded[t] = _excluded(corners, part, m[t], lip[t], sep, wit, t, kind, st,
+                                    E1, E2)
+            excluded[t] |= _blocked_by_any(corners, t, hits, kind, excluded[t])
+        found.append(np.where(excluded, -np.inf, m))
     chord, sw1, sw2 = found
     feasible = (chord > 0) & _holds(sw1, strict) & _holds(sw2, strict)
     clear = ((chord - lip_chord > 0) & _holds(sw1 - lip1, strict)
@@ -216,6 +229,50 @@ def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
     z = np.zeros(B)
     return margins, CellValues(eps=z, lip=z, feasible=feasible, excluded=excluded,
                                clear=clear, sure=clear, work=work)
+
+
+def _excluded(corners: '_Corners', part: Part, m: FloatArray, lip: FloatArray,
+              sep: FloatArray, wit: IntArray, t: IntArray, kind: int, strict: bool,
+              E1: IntArray, E2: IntArray) -> BoolArray:
+    """
+    Tell which boxes ``t`` a clearance rule excludes: by its margin so far (``m``, at least
+    the true one) and Lipschitz bound, or by the witness edge ``wit`` (sign tests).
+    """
+    out: BoolArray = (m + lip <= 0) if strict else (m + lip < 0)
+    cross = np.flatnonzero(~out & (sep < 0) & (wit >= 0))
+    if len(cross):
+        out[cross] |= corners.blocked(t[cross], wit[cross], kind)
+    if part.R == 0:
+        cross = np.flatnonzero(~out & (sep <= 0) & (wit >= 0))
+        for first in (-1, 0):
+            if len(cross):
+                out[cross] |= corners.chain_blocks(t[cross], wit[cross] + first,
+                                                   E1[t[cross]], E2[t[cross]])
+                cross = cross[~out[cross]]
+    return out
+
+
+def _blocked_by_any(corners: '_Corners', t: IntArray, hits: list[tuple[IntArray, IntArray]],
+                    kind: int, done: BoolArray) -> BoolArray:
+    """
+    Tell which boxes ``t`` some crossing edge blocks for every grasp (witness tests).
+
+    The deepest crossing is tried first (:func:`_excluded`); here every other crossing edge
+    of the centre's segment is a candidate witness too (a box is excluded if one passes).
+    """
+    out = np.zeros(len(t), dtype=bool)
+    if not hits:
+        return out
+    q = np.concatenate([h[0] for h in hits])
+    e = np.concatenate([h[1] for h in hits])
+    keep = ~done[q]
+    q, e = q[keep], e[keep]
+    if len(q):
+        key = np.unique(q * corners.part.P.shape[0] + e)
+        q, e = key // corners.part.P.shape[0], key % corners.part.P.shape[0]
+        ok = corners.blocked(t[q], e, kind)
+        out[q[ok]] = True
+    return out
 
 
 class _Corners:
@@ -314,14 +371,15 @@ def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
 
 
 def parallel_rules(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, H: FloatArray,
-                   clear: BoolArray | None = None) -> tuple[dict[str, FloatArray], CellValues]:
+                   clear: BoolArray | None = None,
+                   epsilon: bool = True) -> tuple[dict[str, FloatArray], CellValues]:
     """
     Rate parallel grasps by every rule: :func:`parallel_cheap`, then the clearance.
 
     ``clear`` marks boxes already certified clear: the clearance is not evaluated there.
     Clearance margins are ``+inf`` where not evaluated (convex parts, clear boxes).
     """
-    margins, cv = parallel_cheap(part, E1, E2, S, H)
+    margins, cv = parallel_cheap(part, E1, E2, S, H, epsilon)
     B = len(E1)
     for key in ('chord', 'sweep1', 'sweep2'):
         margins[key] = np.full(B, np.inf)
@@ -346,9 +404,28 @@ def _holds(margin: FloatArray, strict: bool) -> BoolArray:
     return out
 
 
-def search_parallel(part: Part, keep: int) -> tuple[IntArray, IntArray, SearchResult]:
-    """Run the certified search over every candidate pair; see :mod:`._search`."""
-    pi, pj = candidate_pairs(part)
+def search_parallel(part: Part, pi: IntArray, pj: IntArray, keep: int,
+                    budget: Budget | None = None) -> SearchResult:
+    """
+    Run the certified search over candidate pairs (:mod:`._search`).
+
+    Parameters
+    ----------
+    part : Part
+        The part and the gripper's lengths (local units).
+    pi, pj : (K,) int arrays
+        The pairs' edges, jaw 1 on ``pi`` (``pi < pj``; :func:`candidate_pairs`).
+    keep : int
+        How many best pairs to certify (the listing; ties within the band are kept too).
+    budget : Budget or None
+        Work bound, deadline and progress reports of the search.
+
+    Returns
+    -------
+    SearchResult
+        The best epsilon and edge positions ``(s1, s2)`` per pair.
+
+    """
     K = len(pi)
     lo = np.full((K, 2), part.inset)
     hi = np.column_stack((part.ell[pi] - part.inset, part.ell[pj] - part.inset))
@@ -359,9 +436,11 @@ def search_parallel(part: Part, keep: int) -> tuple[IntArray, IntArray, SearchRe
     def costly(c: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
         return parallel_clearance(part, pi[c], pj[c], x, h)[1]
 
-    res = branch_and_bound(np.arange(K), lo, hi, K, cheap, None if part.convex else costly,
-                           keep=keep)
-    return pi, pj, res
+    def tight(c: IntArray, x: FloatArray, h: FloatArray) -> FloatArray:
+        return parallel_bound(part, pi[c], pj[c], x, h)
+
+    return branch_and_bound(np.arange(K), lo, hi, K, cheap, None if part.convex else costly,
+                            tight, keep=keep, budget=budget)
 
 
 def _unit2(v: FloatArray) -> FloatArray:
@@ -424,12 +503,13 @@ def fans_clear(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, k: int,
     return ok
 
 
-def contact_intervals(part: Part, E1: IntArray, E2: IntArray, S: FloatArray) -> FloatArray:
+def contact_intervals(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
+                      budget: Budget | None = None) -> FloatArray:
     """
     Find each contact's robustness interval: edge positions where every rule still holds.
 
     With the other contact fixed; (B, 2, 2) ``[[lo1, hi1], [lo2, hi2]]``, local units.
-    Certified (:func:`~._search.certified_range`): every position in an interval passes
+    Certified (:func:`~._intervals.certified_range`): every position in an interval passes
     every rule (cones and opening by their Lipschitz bounds, clearance by
     :func:`fans_clear`), and each end is within ``INTERVAL_TOL`` of a rule's boundary.
     """
@@ -440,14 +520,20 @@ def contact_intervals(part: Part, E1: IntArray, E2: IntArray, S: FloatArray) -> 
             X[:, k] = x
             H = np.zeros_like(X)
             H[:, k] = h
-            _, cv = parallel_cheap(part, E1[ids], E2[ids], X, H)
+            _, cv = parallel_cheap(part, E1[ids], E2[ids], X, H, epsilon=False)
             assert cv.sure is not None
             t = np.flatnonzero(cv.sure)
             if len(t):
                 cv.sure[t] = fans_clear(part, E1[ids][t], E2[ids][t], X[t], k, h[t])
             return cv
 
+        def point_ok(ids: IntArray, x: FloatArray, k: int = k) -> BoolArray:
+            X = S[ids].copy()
+            X[:, k] = x
+            return parallel_rules(part, E1[ids], E2[ids], X, np.zeros_like(X),
+                                  epsilon=False)[1].feasible
+
         E = E1 if k == 0 else E2
-        out[:, k] = certified_range(rate, S[:, k], np.full(len(E1), part.inset),
-                                    part.ell[E] - part.inset)
+        out[:, k] = certified_range(rate, point_ok, S[:, k], np.full(len(E1), part.inset),
+                                    part.ell[E] - part.inset, budget=budget)
     return out

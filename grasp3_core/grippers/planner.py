@@ -27,37 +27,58 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-One gripper request: validate, search every candidate, assemble the gripper poses.
+One gripper request: validate, search the candidates (one per symmetry orbit), list, assemble.
 
-:func:`plan_gripper` is the gripper counterpart of :func:`grasp3_core.plan` (three fingers
-stay there, unchanged).  The search certifies the best ``max(1, top)`` candidates' epsilon to
-:data:`~grasp3_core.tolerances.EPSILON_CERTIFY`; ties within
-:data:`~grasp3_core.tolerances.EPSILON_TIE` go to the larger robustness.
+:func:`plan_gripper` is the gripper counterpart of :func:`grasp3_core.plan`.  The search
+certifies the best ``max(1, top)`` candidates' epsilon to ``EPSILON_CERTIFY``; the listing
+follows the tie rule (:mod:`grasp3_core.ranking`: epsilon within ``EPSILON_TIE``, then the
+larger robustness, then the smaller edges).  ``docs/grippers.md``.
 """
 
 from __future__ import annotations
 
-import math
+from dataclasses import dataclass
 import time
 from typing import Any
 
 import numpy as np
 
-from . import parallel_jaw, three_jaw
-from ._part import Part, part_of, wrenches_many
+from ._hands import Hand, HAND_PLANNERS
+from ._part import Part, part_of
+from ._search import SearchResult
 from .options import check_gripper_options, GripperOptions
 from .results import GripperGrasp, GripperPlan
 from .._arrays import FloatArray, IntArray
-from ..geometry.wrenches import hull_quality
+from ..anytime import Budget, deadline_of, ProgressCallback
 from ..polygon import Polygon, validate_polygon
-from ..tolerances import EPSILON_TIE
+from ..polygon.symmetry import edge_orbits, Symmetries, symmetries_of
+from ..ranking import tie_classes
+from ..tolerances import EPSILON_CERTIFY, GRIPPER_MAX_EVALUATIONS, ROBUSTNESS_TIE
 
 __all__ = ['plan_gripper']
 
 
-def plan_gripper(vertices: object, options: GripperOptions | None = None) -> GripperPlan:
+def plan_gripper(vertices: object, options: GripperOptions | None = None, *,
+                 deadline: float | None = None,
+                 progress: ProgressCallback | None = None) -> GripperPlan:
     """
     Plan the optimal grasp(s) of a simple polygon for a parallel-jaw or three-jaw gripper.
+
+    Parameters
+    ----------
+    vertices : (n, 2) array-like or Polygon
+        The part, input units and order (edge i joins vertex i to i + 1).
+    options : GripperOptions or None
+        The hand, its friction and lengths, the listing and ``time_limit`` [s].
+    deadline : float or None
+        A ``time.monotonic()`` value: the search stops there (the earlier of it and
+        ``time_limit``) and answers its best so far, ``certified = False``, with its gap.
+    progress : callable or None
+        Called with :class:`~grasp3_core.anytime.Progress` reports while the search runs.
+
+    Returns
+    -------
+    GripperPlan
 
     Raises the specific :class:`~grasp3_core.errors.Grasp3Error` subclass for a bad polygon
     or parameter (:func:`~grasp3_core.grippers.options.check_gripper_options`).
@@ -78,66 +99,118 @@ def plan_gripper(vertices: object, options: GripperOptions | None = None) -> Gri
     polygon = vertices if isinstance(vertices, Polygon) else validate_polygon(
         vertices, max_vertices=o.max_vertices)
     part = part_of(polygon, o)
+    hand = HAND_PLANNERS[o.hand]
+    budget = Budget(o.hand, GRIPPER_MAX_EVALUATIONS, deadline_of(o.time_limit, deadline),
+                    progress)
     keep = max(1, min(o.top, o.max_grasps))
-    if o.hand == 'parallel':
-        pi, pj, res = parallel_jaw.search_parallel(part, keep)
-        cand: tuple[IntArray, IntArray] | three_jaw.Triples = (pi, pj)
-        n_cand = len(pi)
-    else:
-        cand, res = three_jaw.search_three_jaw(part, keep)
-        n_cand = len(cand.E)
-    found = np.flatnonzero(np.isfinite(res.value))
-    stats: dict[str, Any] = {'candidates': int(n_cand), 'evaluations': res.evaluations,
-                             'levels': res.levels, 'convex': part.convex}
-    if not len(found):
-        return GripperPlan(best=None, certified=res.certified, gap=res.gap,
-                           n_vertices=polygon.n, options=o,
-                           stats={**stats, 'time_s': time.perf_counter() - t0})
-    vmax = float(res.value[found].max())
-    tied = found[res.value[found] >= vmax - EPSILON_TIE]
-    order = found[np.argsort(-res.value[found], kind='stable')]
-    listed = order[:keep] if o.top else order[:0]
-    build = np.unique(np.concatenate((tied, listed)))
-    grasps = dict(zip(build.tolist(), _assemble(part, o.hand, cand, res.params, build)))
-    best = max((grasps[int(c)] for c in tied), key=lambda g: (g.robustness, g.epsilon))
-    top: tuple[GripperGrasp, ...] = ()
-    if o.top:
-        items = sorted((grasps[int(c)] for c in listed),
-                       key=lambda g: (-round(g.epsilon / EPSILON_TIE), -g.robustness))
-        top = tuple(items)
-    truncated = bool(o.top > o.max_grasps and len(found) > o.max_grasps)
-    return GripperPlan(best=best, grasps=top, truncated=truncated, certified=res.certified,
-                       gap=res.gap, n_vertices=polygon.n, options=o,
-                       stats={**stats, 'time_s': time.perf_counter() - t0})
+    C = hand.candidates(part)
+    sym = symmetries_of(polygon)
+    found = _search(part, hand, C, keep, budget, sym)
+    chosen = _choose(part, hand, found, o, keep, budget)
+    if chosen is None:                     # an image failed its check: no symmetry after all
+        found = _search(part, hand, C, keep, budget, None)
+        chosen = _choose(part, hand, found, o, keep, budget)
+    assert chosen is not None
+    best, grasps = chosen
+    res = found.result
+    stats: dict[str, Any] = {'candidates': len(found.value), 'representatives': found.reps,
+                             'symmetry': found.order, 'evaluations': res.evaluations,
+                             'levels': res.levels, 'convex': part.convex,
+                             'timed_out': res.timed_out, 'time_s': time.perf_counter() - t0}
+    n_found = int(np.isfinite(found.value).sum())
+    return GripperPlan(best=best, grasps=grasps if o.top else (),
+                       truncated=bool(o.top > o.max_grasps and n_found > o.max_grasps),
+                       certified=res.certified, gap=res.gap, n_vertices=polygon.n, options=o,
+                       stats=stats)
 
 
-def _assemble(part: Part, hand: str, cand: tuple[IntArray, IntArray] | three_jaw.Triples,
-              params: FloatArray, which: IntArray) -> list[GripperGrasp]:
-    if isinstance(cand, three_jaw.Triples):
-        return three_jaw.assemble_three_jaw(part, cand.subset(which), params[which])
-    return _assemble_parallel(part, cand[0][which], cand[1][which], params[which])
+@dataclass
+class _Found:
+    """Every candidate's value and parameters, from the search of one per orbit."""
+
+    C: Any
+    value: FloatArray
+    params: FloatArray
+    rep: IntArray
+    f: IntArray
+    t: IntArray
+    sym: Symmetries | None
+    result: SearchResult
+    reps: int
+    order: int
 
 
-def _assemble_parallel(part: Part, E1: IntArray, E2: IntArray,
-                       S: FloatArray) -> list[GripperGrasp]:
-    poly = part.polygon
-    margins, _ = parallel_jaw.parallel_rules(part, E1, E2, S, np.zeros_like(S))
-    iv = parallel_jaw.contact_intervals(part, E1, E2, S)
-    out = []
-    for b in range(len(E1)):
-        i, j = int(E1[b]), int(E2[b])
-        p = np.array([part.A[i] + S[b, 0] * part.T[i], part.A[j] + S[b, 1] * part.T[j]])
-        n = part.N[[i, j]]
-        d = (p[1] - p[0]) / np.linalg.norm(p[1] - p[0])
-        W = wrenches_many(part, p[None], n[None])[0]
-        ends = np.array([[part.A[e] + t * part.T[e] for t in iv[b, k]]
-                         for k, e in enumerate((i, j))])
-        lengths = (iv[b, :, 1] - iv[b, :, 0]) * poly.scale
-        out.append(GripperGrasp(
-            hand='parallel', edges=(i, j), contacts=poly.to_world(p), normals=n,
-            closing=np.array([d, -d]), epsilon=hull_quality(W),
-            margins=np.array([margins['cone1'][b], margins['cone2'][b]]),
-            intervals=poly.to_world(ends), position=poly.to_world(p.mean(axis=0)),
-            yaw=math.atan2(d[1], d[0]), opening=float(np.linalg.norm(p[1] - p[0])) * poly.scale,
-            robustness=float(lengths.min())))
-    return out
+def _search(part: Part, hand: Hand, C: Any, keep: int, budget: Budget,
+            sym: Symmetries | None) -> _Found:
+    """
+    Search one candidate per orbit of the part's symmetries; give every candidate its value.
+
+    The images of a candidate under a symmetry have its epsilon and robustness (the part
+    maps onto itself), so only the orbit's first candidate is searched; ``rep``, ``f``,
+    ``t`` say which and by which element it maps onto each candidate.
+    """
+    K = len(C.E)
+    ident = np.arange(K)
+    zero = np.zeros(K, dtype=np.intp)
+    if sym is None or sym.order == 1 or K == 0:
+        res = hand.search(part, C, keep, budget)
+        return _Found(C, res.value, res.params, ident, zero, zero, None, res, K, 1)
+    key, fc, tc = edge_orbits(sym, C.E, hand.cyclic)
+    _, first, inverse = np.unique(key, return_index=True, return_inverse=True)
+    res = hand.search(part, C.subset(first), keep, budget)
+    rep = first[inverse]
+    # rep -> c is (the element taking c to the orbit's normal form)^-1 after the rep's own
+    fi, ti = fc, np.where(fc == 1, tc, -tc) % sym.n
+    f, t = sym.compose(fi, ti, fc[rep], tc[rep])
+    return _Found(C, res.value[inverse], res.params[inverse], rep, f, t, sym, res,
+                  len(first), sym.order)
+
+
+def _choose(part: Part, hand: Hand, found: _Found, o: GripperOptions, keep: int,
+            budget: Budget) -> tuple[GripperGrasp | None, tuple[GripperGrasp, ...]] | None:
+    """
+    Apply the tie rule and build the best grasp and the listing (None: an image failed).
+
+    Tie classes of epsilon (:func:`~grasp3_core.ranking.tie_classes`) covering the listing,
+    each ordered by robustness classes (``ROBUSTNESS_TIE``) and then by edges; robustness
+    is computed once per orbit (the representatives' grasps).
+    """
+    classes = tie_classes(found.value, keep)
+    if not classes:
+        return None, ()
+    members = np.concatenate(classes)
+    reps = np.unique(found.rep[members])
+    built = dict(zip(reps.tolist(), hand.assemble(part, found.C.subset(reps),
+                                                   found.params[reps], budget)))
+    rob = np.array([built[int(found.rep[c])].robustness for c in members])
+    robust = dict(zip(members.tolist(), rob.tolist()))
+    order: list[int] = []
+    scale = part.polygon.scale
+    for cls in classes:
+        for sub in tie_classes([robust[int(c)] for c in cls], tol=ROBUSTNESS_TIE * scale):
+            order += sorted((int(c) for c in cls[sub]),
+                            key=lambda c: tuple(found.C.E[c].tolist()))
+    wanted = sorted(set(order[:keep] + order[:1]))
+    grasps = _build(part, hand, found, np.array(wanted, dtype=np.intp), built, budget)
+    if grasps is None:
+        return None
+    by = dict(zip(wanted, grasps))
+    return by[order[0]], tuple(by[c] for c in order[:keep])
+
+
+def _build(part: Part, hand: Hand, found: _Found, which: IntArray,
+           built: dict[int, GripperGrasp], budget: Budget) -> list[GripperGrasp] | None:
+    """Build the grasps of candidates ``which``: images mapped and checked again."""
+    out: dict[int, GripperGrasp] = {int(c): built[int(c)] for c in which if int(c) in built}
+    todo = np.array([c for c in which if int(c) not in out], dtype=np.intp)
+    if len(todo):
+        assert found.sym is not None
+        params = hand.image(part, found.sym, found.C, found.rep[todo], todo, found.f[todo],
+                            found.t[todo], found.params[todo])
+        ok, eps = hand.holds(part, found.C.subset(todo), params)
+        if not np.all(ok & (np.abs(eps - found.value[todo]) <= EPSILON_CERTIFY)):
+            return None
+        for c, g in zip(todo.tolist(), hand.assemble(part, found.C.subset(todo), params,
+                                                     budget)):
+            out[c] = g
+    return [out[int(c)] for c in which]

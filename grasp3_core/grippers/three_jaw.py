@@ -45,10 +45,14 @@ import math
 import numpy as np
 
 from ._index import EdgeGrid, ragged, region_clear, zonotope
-from ._part import allowed_parts, chord_directions_meet, Part, wrenches_many
-from ._search import branch_and_bound, CellValues, certified_range, SearchResult
+from ._bounds import epsilon_bound, force_bound
+from ._part import (allowed_parts, angle_window, chord_directions_meet, force_hulls, Part,
+                    sorted_angles, torque_slopes, wrenches_many)
+from ._intervals import certified_range
+from ._search import branch_and_bound, CellValues, SearchResult
 from .results import GripperGrasp
 from .._arrays import AnyArray, BoolArray, FloatArray, IntArray
+from ..anytime import Budget
 from ..geometry.metrics import alpha_max_of_angles, rho_con_of_alpha
 from ..geometry.slabs import normal_angles
 from ..geometry.wrenches import hull_quality, hull_quality_many
@@ -56,7 +60,7 @@ from ..tolerances import (CLEARANCE_CAP_CELLS, CONCURRENCY_TOL, INDEX_PAD, TINY,
                           TRIPLE_PAD)
 
 __all__ = ['Triples', 'assemble_three_jaw', 'candidate_triples', 'search_three_jaw',
-           'three_jaw_rules']
+           'three_jaw_bound', 'three_jaw_rules']
 
 _TWO_PI = 2.0 * math.pi
 _GAMMA = np.array([0.0, _TWO_PI / 3, 2 * _TWO_PI / 3])
@@ -112,20 +116,8 @@ def _solve(part: Part, E: IntArray, theta: FloatArray) -> tuple[FloatArray, Floa
 def _cone_frame(part: Part) -> tuple[FloatArray, IntArray, FloatArray, IntArray, BoolArray]:
     """Return ``phi`` (the direction each tip's u must point), the sorted windows, usable."""
     phi = np.arctan2(-part.N[:, 1], -part.N[:, 0])
-    order = np.argsort(phi)
-    ext = np.concatenate((phi[order] - _TWO_PI, phi[order], phi[order] + _TWO_PI))
-    eidx = np.concatenate((order, order, order)).astype(np.intp)
-    return phi, order, ext, eidx, part.ell >= 2 * part.R
-
-
-def _window(phi: FloatArray, ext: FloatArray, eidx: IntArray, base: IntArray, g: float,
-            w: float) -> tuple[IntArray, IntArray]:
-    """Return ``(row, edge)``: for each ``base`` edge, the edges with phi in ``phi + g +- w``."""
-    a0 = np.searchsorted(ext, phi[base] + g - w)
-    a1 = np.searchsorted(ext, phi[base] + g + w)
-    row, pos = ragged(a0, a1 - a0)
-    key = np.unique(row * len(phi) + eidx[pos])
-    return (key // len(phi)).astype(np.intp), (key % len(phi)).astype(np.intp)
+    ext, eidx = sorted_angles(phi)
+    return phi, np.argsort(phi), ext, eidx, part.ell >= 2 * part.R
 
 
 def cone_triples_plain(part: Part) -> tuple[IntArray, FloatArray, FloatArray]:
@@ -189,8 +181,7 @@ def cone_triples(part: Part, grid: EdgeGrid) -> tuple[IntArray, FloatArray, Floa
     a = part.a
     phi, _, ext, eidx, usable = _cone_frame(part)
     base = np.flatnonzero(usable)
-    r, e1 = _window(phi, ext, eidx, base, float(_GAMMA[1]), 2 * a)
-    e0 = base[r]
+    e0, e1 = angle_window(phi, ext, eidx, base, float(_GAMMA[1]), 2 * a)
     ok = (e1 > e0) & usable[e1]
     e0, e1 = e0[ok], e1[ok]
     d1 = _wrap(phi[e1] - _GAMMA[1] - phi[e0])
@@ -316,8 +307,8 @@ def candidate_triples(part: Part, grid: EdgeGrid | None = None, plain: bool = Fa
 
 
 def three_jaw_rules(part: Part, T: Triples, tau: FloatArray, h: FloatArray,
-                    clear: BoolArray | None = None,
-                    costly: bool = True) -> tuple[dict[str, FloatArray], CellValues]:
+                    clear: BoolArray | None = None, costly: bool = True,
+                    epsilon: bool = True) -> tuple[dict[str, FloatArray], CellValues]:
     """
     Rate centric grasps of triples ``T`` at ``tau`` (cells of half-width ``h``; 0: points).
 
@@ -325,7 +316,8 @@ def three_jaw_rules(part: Part, T: Triples, tau: FloatArray, h: FloatArray,
     cones' ranges are in ``T.lo..T.hi`` already but checked again) and, on non-convex parts
     and unless ``costly`` is False, each tip's radial approach (from the edge grid, capped:
     ``docs/grippers.md``, "Edge index"), skipped where ``clear``.  Lipschitz bounds in tau:
-    ``docs/grippers.md``, "Bounds".
+    ``docs/grippers.md``, "Bounds".  Without ``epsilon`` only the rules are rated (``eps``
+    is zero).
     """
     p = T.Q + tau[:, None, None] * T.V
     r = T.r0 * np.sqrt(1 + tau * tau)
@@ -376,17 +368,54 @@ def three_jaw_rules(part: Part, T: Triples, tau: FloatArray, h: FloatArray,
         feasible[t] &= ok
         done[t] = safe
         sure[t] &= safe
-    W = wrenches_many(part, p, N)
-    eps = hull_quality_many(W)
+    eps = hull_quality_many(wrenches_many(part, p, N)) if epsilon else np.zeros(len(tau))
     lip = math.cos(part.a) * lip_p.max(axis=1) / part.L
     return margins, CellValues(eps=eps, lip=lip, feasible=feasible, excluded=excluded,
                                clear=done, sure=sure & done, work=work)
 
 
-def search_three_jaw(part: Part, keep: int) -> tuple[Triples, SearchResult]:
-    """Run the certified search over every candidate triple; see :mod:`._search`."""
-    T = candidate_triples(part, part.grid)
+def three_jaw_bound(part: Part, T: Triples, tau: FloatArray, h: FloatArray) -> FloatArray:
+    """
+    Bound epsilon from above over cells ``tau +- h`` of centric grasps, tightly.
+
+    The tips move affinely in tau (``p_k = Q_k + tau V_k``), so only the torques move
+    (:func:`~._bounds.epsilon_bound`: the facet planes' closed form in one parameter); also at
+    most the forces' bound :func:`~._bounds.force_bound`.
+    """
+    N = part.N[T.E]
+    W = wrenches_many(part, T.Q + tau[:, None, None] * T.V, N)
+    out: FloatArray = np.minimum(
+        epsilon_bound(W, torque_slopes(part, N, T.V[:, :, None, :]), h[:, None]),
+        force_bound(force_hulls(part, N)))
+    return out
+
+
+def search_three_jaw(part: Part, T: Triples, keep: int,
+                     budget: Budget | None = None) -> SearchResult:
+    """
+    Run the certified search over candidate triples (:mod:`._search`).
+
+    Parameters
+    ----------
+    part : Part
+        The part and the gripper's lengths (local units).
+    T : Triples
+        The candidates (:func:`candidate_triples`).
+    keep : int
+        How many best triples to certify (the listing; ties within the band are kept too).
+    budget : Budget or None
+        Work bound, deadline and progress reports of the search.
+
+    Returns
+    -------
+    SearchResult
+        The best epsilon and ``tau`` per triple.
+
+    """
     K = len(T.E)
+
+    def tight(c: IntArray, x: FloatArray, h: FloatArray) -> FloatArray:
+        return three_jaw_bound(part, T.subset(c), x[:, 0], h[:, 0])
 
     def cheap(c: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
         return three_jaw_rules(part, T.subset(c), x[:, 0], h[:, 0], costly=False)[1]
@@ -394,9 +423,8 @@ def search_three_jaw(part: Part, keep: int) -> tuple[Triples, SearchResult]:
     def costly(c: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
         return three_jaw_rules(part, T.subset(c), x[:, 0], h[:, 0])[1]
 
-    res = branch_and_bound(np.arange(K), T.lo[:, None], T.hi[:, None], K, cheap,
-                           None if part.convex else costly, keep=keep)
-    return T, res
+    return branch_and_bound(np.arange(K), T.lo[:, None], T.hi[:, None], K, cheap,
+                            None if part.convex else costly, tight, keep=keep, budget=budget)
 
 
 def sweeps_clear(part: Part, T: Triples, t0: FloatArray, t1: FloatArray) -> BoolArray:
@@ -433,20 +461,30 @@ def sweeps_clear(part: Part, T: Triples, t0: FloatArray, t1: FloatArray) -> Bool
     return out
 
 
-def assemble_three_jaw(part: Part, T: Triples, params: FloatArray) -> list[GripperGrasp]:
-    """Build the gripper grasps of triples ``T`` at ``tau = params[:, 0]``."""
+def assemble_three_jaw(part: Part, T: Triples, params: FloatArray,
+                       budget: Budget | None = None) -> list[GripperGrasp]:
+    """
+    Build the gripper grasps of triples ``T`` at ``tau = params[:, 0]`` (B, 1).
+
+    Each with its yaw arc (:func:`~._intervals.certified_range` over tau, stopped at the
+    ``budget``'s deadline), centre shift and ``rho_con``; local units in, input units out.
+    """
     tau = params[:, 0]
     margins, _ = three_jaw_rules(part, T, tau, np.zeros_like(tau))
 
     def rate(ids: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
-        cv = three_jaw_rules(part, T.subset(ids), x, h, costly=False)[1]
+        cv = three_jaw_rules(part, T.subset(ids), x, h, costly=False, epsilon=False)[1]
         assert cv.sure is not None
         t = np.flatnonzero(cv.sure)
         if len(t) and not part.convex:
             cv.sure[t] = sweeps_clear(part, T.subset(ids[t]), x[t] - h[t], x[t] + h[t])
         return cv
 
-    arc = certified_range(rate, tau, T.lo, T.hi)
+    def point_ok(ids: IntArray, x: FloatArray) -> BoolArray:
+        return three_jaw_rules(part, T.subset(ids), x, np.zeros_like(x),
+                               epsilon=False)[1].feasible
+
+    arc = certified_range(rate, point_ok, tau, T.lo, T.hi, budget=budget)
     poly = part.polygon
     out = []
     for b in range(len(tau)):

@@ -1,0 +1,300 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+Upper bounds of epsilon over a box of gripper grasps whose wrenches move only in torque.
+
+A contact keeps its edge, so its cone-edge forces are fixed and only its torques move, affinely
+in the box's parameters: ``w_j(c + d) = W_j + (A_j . d) e3``.  :func:`epsilon_bound` combines
+three valid bounds of ``sup`` epsilon over the box (fixed facet directions, the facet planes'
+closed form in one parameter, a Taylor bound of the facet planes mixed by a small LP for the
+parallel jaw's tetrahedron).  Derivations and proofs: ``docs/grippers.md``, "Bounds of epsilon".
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+from .._arrays import BoolArray, FloatArray, IntArray
+from ..geometry.wrenches import hull_facets_many
+from ..tolerances import HULL_TOL, TINY
+
+__all__ = ['direction_bound', 'epsilon_bound', 'facet_bound_1d', 'force_bound',
+           'tetrahedron_bound']
+
+#: The four triples of a tetrahedron's wrenches and the wrench opposite each.
+_TETRA = np.array([(0, 1, 2, 3), (0, 1, 3, 2), (0, 2, 3, 1), (1, 2, 3, 0)], dtype=np.intp)
+
+
+def epsilon_bound(W: FloatArray, A: FloatArray, H: FloatArray) -> FloatArray:
+    """
+    Bound epsilon from above over boxes of grasps whose wrenches move only in torque.
+
+    Parameters
+    ----------
+    W : (B, m, 3) float array
+        The wrenches ``[F_x, F_y, tau]`` at each box's centre (m >= 3).
+    A : (B, m, d) float array
+        Each wrench's torque slope along each of the box's d parameters.
+    H : (B, d) float array
+        The box's half-widths (>= 0).
+
+    Returns
+    -------
+    (B,) float array
+        ``b`` with ``eps(w(c + delta)) <= b`` for every ``|delta_k| <= H_k`` (``+inf`` where no
+        bound applies).  Tight (second order) at smooth maxima and ridges: the parallel jaw's
+        tetrahedra (m = 4) by :func:`tetrahedron_bound`, one-parameter boxes by
+        :func:`facet_bound_1d`; always at most :func:`direction_bound`.
+
+    """
+    Z, off, facet = hull_facets_many(W)
+    out = direction_bound(W, A, H, Z, facet)
+    if W.shape[1] == 4:
+        out = np.minimum(out, tetrahedron_bound(W, A, H))
+    if A.shape[2] == 1:
+        out = np.minimum(out, facet_bound_1d(W, A[..., 0], H[:, 0], Z, facet))
+    return out
+
+
+def direction_bound(W: FloatArray, A: FloatArray, H: FloatArray, Z: FloatArray,
+                    use: BoolArray) -> FloatArray:
+    """
+    Bound epsilon by the support of fixed directions: ``min_z max_j sup_box z . w_j``.
+
+    ``Z`` (B, P, 3) are unit directions (the centre's outward facet normals), ``use`` (B, P)
+    marks those to try.  Exact for each fixed z: ``z . w_j`` is affine in the box, so its
+    supremum is ``z . W_j + |z_3| sum_k |A_jk| H_k``.  Exact (no loss) on plateaus where the
+    worst disturbance is a pure force (``z_3 = 0``).
+    """
+    slack = np.einsum('bmd,bd->bm', np.abs(A), H)                        # (B, m)
+    val = np.einsum('bpk,bmk->bpm', Z, W) + np.abs(Z[..., 2:3]) * slack[:, None, :]
+    out: FloatArray = np.where(use, val.max(axis=2), np.inf).min(axis=1)
+    return out
+
+
+def _planes(W: FloatArray, A: FloatArray, tri: IntArray) -> tuple[FloatArray, FloatArray]:
+    """
+    Normals of the planes through wrench triples and their slopes: ``N0`` (B, P, 3), ``G``.
+
+    ``N = (w_b - w_a) x (w_c - w_a)`` is affine in the box (the force parts are fixed and the
+    torque parts affine, so the products of two torque parts cancel): ``N(d) = N0 + G d``,
+    ``G`` (B, P, 3, d) with a zero last row (``N_z`` depends on the forces only).
+    """
+    Wa, Wb, Wc = W[:, tri[:, 0]], W[:, tri[:, 1]], W[:, tri[:, 2]]
+    Aa, Ab, Ac = A[:, tri[:, 0]], A[:, tri[:, 1]], A[:, tri[:, 2]]
+    p, q = Wb - Wa, Wc - Wa                                              # (B, P, 3)
+    dp, dq = Ab - Aa, Ac - Aa                                            # (B, P, d) torques
+    N0 = np.cross(p, q)
+    gx = p[..., 1, None] * dq - dp * q[..., 1, None]
+    gy = dp * q[..., 0, None] - p[..., 0, None] * dq
+    G = np.stack((gx, gy, np.zeros_like(gx)), axis=2)                    # (B, P, 3, d)
+    return N0, G
+
+
+def facet_bound_1d(W: FloatArray, A: FloatArray, h: FloatArray, Z: FloatArray,
+                   facet: BoolArray) -> FloatArray:
+    """
+    Bound epsilon over one-parameter boxes ``[-h, h]`` by the moving facet planes, in closed form.
+
+    For each facet triple F of the centre's hull, ``z_F(t) = N(t) / |N(t)|`` (oriented as the
+    facet) gives ``eps(t) <= max_j z_F(t) . w_j(t) = max_j (alpha_j + beta_j t) / |N(t)|``;
+    each term has at most one critical point (its derivative's numerator is affine in t), so
+    its supremum over ``[-h, h]`` is exact.  ``A`` (B, m) torque slopes, ``h`` (B,).
+    """
+    tri = np.array(list(itertools.combinations(range(W.shape[1]), 3)), dtype=np.intp)
+    N0, G = _planes(W, A[..., None], tri)
+    N1 = G[..., 0]                                                       # (B, P, 3)
+    sign = np.where(np.einsum('bpk,bpk->bp', N0, Z) < 0, -1.0, 1.0)     # as the facet
+    N0, N1 = N0 * sign[..., None], N1 * sign[..., None]
+    # alpha_j + beta_j t = N(t) . w_j(t): the t^2 term is N1_z a_j = 0
+    alpha = np.einsum('bpk,bmk->bpm', N0, W)
+    beta = np.einsum('bpk,bmk->bpm', N1, W) + N0[..., 2:3] * A[:, None, :]
+    q0 = np.einsum('bpk,bpk->bp', N0, N0)[..., None]
+    q1 = 2 * np.einsum('bpk,bpk->bp', N0, N1)[..., None]
+    q2 = np.einsum('bpk,bpk->bp', N1, N1)[..., None]
+    hh = h[:, None, None]
+    ends = [_ratio(alpha, beta, q0, q1, q2, s * hh) for s in (-1.0, 1.0)]
+    den = beta * q1 / 2 - alpha * q2
+    with np.errstate(divide='ignore', invalid='ignore'):
+        crit = -(beta * q0 - alpha * q1 / 2) / den
+    inside = np.isfinite(crit) & (np.abs(crit) < hh)
+    mid = np.where(inside, _ratio(alpha, beta, q0, q1, q2, np.where(inside, crit, 0.0)),
+                   -np.inf)
+    sup = np.maximum(np.maximum(ends[0], ends[1]), mid).max(axis=2)      # (B, P)
+    # the plane must exist all over the box: |N(t)|^2 > 0
+    tmin = np.clip(np.where(q2[..., 0] > 0, -q1[..., 0] / (2 * np.maximum(q2[..., 0], TINY)),
+                            0.0), -h[:, None], h[:, None])
+    qmin = q0[..., 0] + q1[..., 0] * tmin + q2[..., 0] * tmin * tmin
+    ok = facet & (qmin > TINY)
+    out: FloatArray = np.where(ok, sup, np.inf).min(axis=1)
+    return out
+
+
+def _ratio(alpha: FloatArray, beta: FloatArray, q0: FloatArray, q1: FloatArray,
+           q2: FloatArray, t: FloatArray) -> FloatArray:
+    q = np.maximum(q0 + q1 * t + q2 * t * t, TINY)
+    out: FloatArray = (alpha + beta * t) / np.sqrt(q)
+    return out
+
+
+def tetrahedron_bound(W: FloatArray, A: FloatArray, H: FloatArray) -> FloatArray:
+    """
+    Bound epsilon over boxes of four moving wrenches by their face planes (second order).
+
+    While the tetrahedron keeps its orientation over the box (its volume is affine in the box),
+    each face plane F is a facet and ``eps <= f_F = D_F / |N_F|`` (signed distance of the
+    origin, positive inside).  Each ``f_F`` has a closed-form gradient and a Hessian bound
+    ``M_F``, so any convex combination ``sum lambda_F f_F`` is at most its Taylor bound; the
+    best lambda (a small LP: its optimum has at most d + 1 faces and cancels the gradient's
+    components) makes ridges and smooth maxima cost O(1) boxes per level.
+    """
+    B, _, d = A.shape
+    N0, G = _planes(W, A, _TETRA)                                        # (B, 4, 3), (B,4,3,d)
+    Wa, Wo = W[:, _TETRA[:, 0]], W[:, _TETRA[:, 3]]
+    Aa, Ao = A[:, _TETRA[:, 0]], A[:, _TETRA[:, 3]]
+    # D = N . w_a is affine: its gradient is G^T w_a + N_z A_a
+    D0 = np.einsum('bpk,bpk->bp', N0, Wa)
+    gD = np.einsum('bpkd,bpk->bpd', G, Wa) + N0[..., 2:3] * Aa
+    # orientation: the opposite wrench below each plane; the volume N.(w_o - w_a) is affine
+    vol = np.einsum('bpk,bpk->bp', N0, Wo - Wa)
+    gvol = np.einsum('bpkd,bpk->bpd', G, Wo - Wa) + N0[..., 2:3] * (Ao - Aa)
+    kept = np.abs(vol[:, 0]) > np.einsum('bd,bd->b', np.abs(gvol[:, 0]), H)
+    s = np.where(vol < 0, 1.0, -1.0)
+    N0, G, D0, gD = N0 * s[..., None], G * s[..., None, None], D0 * s, gD * s[..., None]
+    f, g, M = _face_taylor(N0, G, D0, gD, H)
+    out = _lp_min(f, g, M, H)
+    return np.where(kept, out, np.inf)
+
+
+def _face_taylor(N0: FloatArray, G: FloatArray, D0: FloatArray, gD: FloatArray,
+                 H: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Value, gradient and Hessian bound over the box of ``f = D / |N|`` per face (B, P)."""
+    n0 = np.sqrt(np.einsum('bpk,bpk->bp', N0, N0))
+    safe = np.maximum(n0, TINY)
+    f = D0 / safe
+    GtN = np.einsum('bpkd,bpk->bpd', G, N0)
+    g = gD / safe[..., None] - (D0 / safe ** 3)[..., None] * GtN
+    # over the box: |N| >= n_min (N_z fixed, |N_xy| moves by at most |G_xy| h), |D| <= D_max
+    gnorm = np.sqrt(np.einsum('bpkd,bpkd->bp', G, G))                    # Frobenius >= spectral
+    shrink = np.einsum('bpd,bd->bp', np.sqrt(np.einsum('bpkd,bpkd->bpd', G, G)), H)
+    nxy = np.hypot(N0[..., 0], N0[..., 1])
+    n_min = np.hypot(N0[..., 2], np.maximum(nxy - shrink, 0.0))
+    d_max = np.abs(D0) + np.einsum('bpd,bd->bp', np.abs(gD), H)
+    dnorm = np.sqrt(np.einsum('bpd,bpd->bp', gD, gD))
+    with np.errstate(divide='ignore', invalid='ignore', over='ignore'):
+        M = 2 * dnorm * gnorm / n_min ** 2 + 3 * d_max * gnorm ** 2 / n_min ** 3
+    M = np.where((n_min > 0) & np.isfinite(M), M, np.inf)
+    return f, g, M
+
+
+def _lp_min(f: FloatArray, g: FloatArray, M: FloatArray, H: FloatArray) -> FloatArray:
+    """
+    ``min over lambda`` of ``sum lambda f + sum_k |sum lambda g_k| H_k + (sum lambda M) |H|^2/2``.
+
+    Convex and piecewise linear on the simplex: its minimum is at a vertex of the arrangement
+    of the simplex's faces and the planes ``sum lambda g_k = 0``: lambda on one face, on two
+    with one component cancelled, or on three with two cancelled (d = 2).  All these
+    candidates are evaluated at once.
+    """
+    lam, ok = _lp_vertices(g)                                            # (B, C, P), (B, C)
+    finite = np.isfinite(M)
+    ok = ok & ~np.any((lam > 0) & ~finite[:, None, :], axis=2)
+    f0, M0 = np.where(finite, f, 0.0), np.where(finite, M, 0.0)
+    gl = np.einsum('bcp,bpd->bcd', lam, g)
+    h2 = np.einsum('bd,bd->b', H, H) / 2
+    v = (np.einsum('bcp,bp->bc', lam, f0) + np.einsum('bcd,bd->bc', np.abs(gl), H)
+         + np.einsum('bcp,bp->bc', lam, M0) * h2[:, None])
+    out: FloatArray = np.where(ok, v, np.inf).min(axis=1)
+    return out
+
+
+def _lp_vertices(g: FloatArray) -> tuple[FloatArray, BoolArray]:
+    """Return the candidate mixtures ``lambda`` (B, C, P) of :func:`_lp_min` and their validity."""
+    B, P, d = g.shape
+    cands = [np.broadcast_to(np.eye(P), (B, P, P))]
+    oks = [np.ones((B, P), dtype=bool)]
+    pairs = np.array(list(itertools.combinations(range(P), 2)), dtype=np.intp)
+    for k in range(d):
+        gi, gj = g[:, pairs[:, 0], k], g[:, pairs[:, 1], k]              # (B, pairs)
+        den = gi - gj
+        ok = den != 0
+        t = np.where(ok, -gj / np.where(ok, den, 1.0), 0.0)
+        ok &= (t >= 0) & (t <= 1)
+        lam = np.zeros((B, len(pairs), P))
+        rows = np.arange(len(pairs))
+        lam[:, rows, pairs[:, 0]] = t
+        lam[:, rows, pairs[:, 1]] = 1.0 - t
+        cands.append(lam)
+        oks.append(ok)
+    if d == 2:
+        tri = np.array(list(itertools.combinations(range(P), 3)), dtype=np.intp)
+        x, y = g[:, tri, 0], g[:, tri, 1]                                # (B, T, 3)
+        # lambda with sum 1 and sum lambda g = 0: the cofactors of [x; y; 1] (Cramer)
+        c = np.stack((x[..., 1] * y[..., 2] - x[..., 2] * y[..., 1],
+                      x[..., 2] * y[..., 0] - x[..., 0] * y[..., 2],
+                      x[..., 0] * y[..., 1] - x[..., 1] * y[..., 0]), axis=-1)
+        det = c.sum(axis=-1)
+        ok = np.abs(det) > TINY
+        sol = c / np.where(ok, det, 1.0)[..., None]
+        ok &= np.all(sol >= 0, axis=-1)
+        lam = np.zeros((B, len(tri), P))
+        rows = np.arange(len(tri))
+        for m in range(3):
+            lam[:, rows, tri[:, m]] = np.where(ok, sol[..., m], 0.0)
+        cands.append(lam)
+        oks.append(ok)
+    return np.concatenate(cands, axis=1), np.concatenate(oks, axis=1)
+
+
+def force_bound(F: FloatArray) -> FloatArray:
+    """
+    Bound epsilon by the forces alone: the inradius of their 2-D hull (B, m, 2) -> (B,).
+
+    The projection of the wrench hull on the force plane contains the projection of its
+    inscribed ball, so epsilon is at most the signed distance of the origin to the boundary of
+    the forces' hull, whatever the contacts' positions (one bound per edge pair or triple).
+    """
+    m = F.shape[1]
+    pairs = np.array(list(itertools.combinations(range(m), 2)), dtype=np.intp)
+    a, b = F[:, pairs[:, 0]], F[:, pairs[:, 1]]
+    t = b - a
+    n = np.stack((t[..., 1], -t[..., 0]), axis=-1)
+    length = np.hypot(n[..., 0], n[..., 1])
+    ok = length > 0
+    n = n / np.where(ok, length, 1.0)[..., None]
+    off = np.einsum('bpk,bpk->bp', n, a)
+    side = np.einsum('bmk,bpk->bpm', F, n) - off[..., None]
+    tol = HULL_TOL * np.maximum(length, 1.0)[..., None]
+    below = ok & np.all(side <= tol, axis=2)
+    above = ok & np.all(side >= -tol, axis=2)
+    val = np.minimum(np.where(below, off, np.inf), np.where(above, -off, np.inf))
+    out: FloatArray = np.min(val, axis=1)
+    return np.where(np.isfinite(out), out, np.inf)

@@ -435,8 +435,10 @@ FINGER_CLOSURE_MIN = 1e-12
 FINGER_COVER_SLACK = 1e-12
 
 #: Count.  Directions of the fixed spherical grid on which the branch and bound tests coverage
-#: (more: sharper pruning, more work per node).
-FINGER_DIRECTIONS = 250
+#: (more: sharper pruning, more work per node).  600 (10 words per bit set): on m = 6 of 80
+#: candidates 0.2-0.7 s against 0.3-1.1 s at 250 (4 words), no better at 1200 (19 words);
+#: bench/bench_fingers.py.
+FINGER_DIRECTIONS = 600
 
 #: Count.  Default largest number of candidate contacts of one m-finger request (memory and
 #: time bound; more raises TooManyCandidatesError).
@@ -446,8 +448,11 @@ FINGER_MAX_CANDIDATES = 2000
 #: past it the answer is the best found with ``certified = False`` and a gap.
 FINGER_MAX_EVALUATIONS = 20_000_000
 
-#: Dimensionless (a wrench norm).  The contact forces resisting the worst disturbance must
-#: reproduce its unit wrench to within this (else the force solve is refused as a bug).
+#: Relative (times ``max(1, sum of forces x largest wrench entry)``, a wrench norm).  The
+#: contact forces resisting the worst disturbance must reproduce its unit wrench to within
+#: this (else the force solve is refused as a bug); relative, because the forces' sum is
+#: ``1 / epsilon`` and the solve's rounding grows with it (float32 inputs give sets with
+#: epsilon down to 1e-12).
 FORCE_RESIDUAL_TOL = 1e-9
 
 # --- fixture search pruning (grasp3_core.fixtures; docs/fixtures.md, "Speed") ----------------

@@ -91,7 +91,10 @@ def resisting_forces(W: FloatArray) -> tuple[FloatArray, FloatArray, float]:
 
     ``forces`` (m,) are >= 0 with ``sum_j forces[j] W[j] = -disturbance``, the least total
     force doing so (``1 / epsilon``); ``disturbance`` (3,) is the worst unit disturbance
-    wrench ``-nu`` (:func:`nearest_facet`); ``residual`` the norm of the balance's error.
+    wrench ``-nu`` (:func:`nearest_facet`); ``residual`` the norm of the balance's error,
+    at most ``FORCE_RESIDUAL_TOL`` times the forces' scale ``max(1, sum f max|w|)``: the
+    rounding of a solve grows with its solution, and near-flat sets (small epsilon) need
+    large forces.
 
     >>> W = np.vstack((np.eye(3), -np.eye(3)))
     >>> f, d, res = resisting_forces(W)
@@ -104,18 +107,25 @@ def resisting_forces(W: FloatArray) -> tuple[FloatArray, FloatArray, float]:
     for trio in itertools.combinations(range(m), 3):
         A = W[list(trio)].T                     # columns: the three wrenches
         scale = float(np.abs(A).max())
-        if abs(float(np.linalg.det(A))) <= HULL_TOL * scale ** 3:
+        # a flat triple (collinear wrenches) spans no facet; its determinant, the facet's
+        # offset times its area, is small also when the origin is near the facet (small
+        # epsilon), which is no reason to skip it
+        area = float(np.linalg.norm(np.cross(A[:, 1] - A[:, 0], A[:, 2] - A[:, 0])))
+        if area <= HULL_TOL * scale ** 2 or float(np.linalg.det(A)) == 0.0:
             continue
         f3 = np.linalg.solve(A, nu)
-        if np.any(f3 < -FORCE_RESIDUAL_TOL):
+        # rounding grows with the forces (their sum is 1 / epsilon): relative tolerances
+        size = max(1.0, float(np.abs(f3).max()))
+        if np.any(f3 < -FORCE_RESIDUAL_TOL * size):
             continue
         f = np.zeros(m)
         f[list(trio)] = np.maximum(f3, 0.0)
-        if best is None or f.sum() < best.sum() - FORCE_RESIDUAL_TOL:
+        if best is None or f.sum() < best.sum() - FORCE_RESIDUAL_TOL * size:
             best = f
     if best is None:
         raise ValueError('no non-negative forces balance the worst disturbance')
     residual = float(np.linalg.norm(best @ W - nu))
-    if residual > FORCE_RESIDUAL_TOL:
+    allowed = FORCE_RESIDUAL_TOL * max(1.0, float(best.sum()) * float(np.abs(W).max()))
+    if residual > allowed:
         raise ValueError(f'the contact forces leave a residual of {residual:.3g}')
     return best, -nu, residual

@@ -45,6 +45,7 @@ from typing import Any
 import numpy.typing as npt
 
 from .._values import plain
+from ..anytime import check_time_limit
 from ..checks import check_count, check_real
 from ..errors import InvalidCandidateError, InvalidFingersError
 from ..plan import DEFAULT_MAX_GRASPS
@@ -82,6 +83,8 @@ class FingerOptions:
     max_candidates : largest accepted number of candidates (TooManyCandidatesError).
     max_evaluations : work bound of the exact search (nodes plus m-sets evaluated); past it
         the plan is the best found, ``certified = False``.
+    time_limit : seconds (> 0) or None: past it the search stops likewise (an anytime
+        answer with its ``gap``).
 
     """
 
@@ -95,6 +98,7 @@ class FingerOptions:
     max_vertices: int = DEFAULT_MAX_VERTICES
     max_candidates: int = FINGER_MAX_CANDIDATES
     max_evaluations: int = FINGER_MAX_EVALUATIONS
+    time_limit: float | None = None
 
 
 def check_finger_options(o: FingerOptions) -> None:
@@ -137,6 +141,7 @@ def check_finger_options(o: FingerOptions) -> None:
     check_count(o.max_vertices, 'max_vertices', minimum=3, error=InvalidFingersError)
     check_count(o.max_candidates, 'max_candidates', minimum=1, error=InvalidFingersError)
     check_count(o.max_evaluations, 'max_evaluations', minimum=1, error=InvalidFingersError)
+    check_time_limit(o.time_limit)
 
 
 def normalize_candidates(value: object) -> tuple[Candidate, ...]:

@@ -30,27 +30,32 @@
 One m-finger request: validate, place the candidates, search exactly, assemble the contacts.
 
 :func:`plan_fingers` is the m-finger counterpart of :func:`grasp3_core.plan` (paper VI.D,
-"preselected points"): the frictionless epsilon of the m unit normal wrenches, the same
-definition as the grippers' (:mod:`grasp3_core.geometry.wrenches`), maximised exactly over
-all m-subsets of the candidates by :func:`~grasp3_core.fingers.search.search_sets`.
+"preselected points"): the frictionless epsilon of the m unit normal wrenches maximised
+exactly over all m-subsets of the candidates (:func:`~grasp3_core.fingers.search.search_sets`,
+one root per symmetry orbit), listed by the tie rule (epsilon within ``EPSILON_TIE``, then
+the smaller sorted indices: :func:`grasp3_core.ranking.tie_order`).
 """
 
 from __future__ import annotations
 
 from dataclasses import replace
+from functools import partial
 import time
+from typing import Any
 
 import numpy as np
 
 from .candidates import Candidates, explicit_candidates, generate_candidates
 from .forces import resisting_forces
 from .options import check_finger_options, FingerOptions, normalize_candidates
+from .orbits import candidate_permutations, orbit_roots, set_images
 from .results import FingerGrasp, FingerPlan
 from .search import search_sets
 from .._arrays import FloatArray
+from ..anytime import Budget, deadline_of, ProgressCallback
 from ..geometry.wrenches import hull_quality, normal_wrenches, part_frame
 from ..polygon import Polygon, validate_polygon
-from ..tolerances import EPSILON_TIE
+from ..ranking import tie_order
 
 __all__ = ['candidate_wrenches', 'place_candidates', 'plan_fingers']
 
@@ -79,9 +84,26 @@ wrenches.part_frame`), taken in the local frame: the wrenches do not change when
     return normal_wrenches(c.local, c.normals, frame.centroid, frame.radius)
 
 
-def plan_fingers(vertices: object, options: FingerOptions) -> FingerPlan:
+def plan_fingers(vertices: object, options: FingerOptions, *, deadline: float | None = None,
+                 progress: ProgressCallback | None = None) -> FingerPlan:
     """
     Plan the optimal m-finger frictionless grasp of a polygon on preselected points.
+
+    Parameters
+    ----------
+    vertices : (n, 2) array-like or Polygon
+        The part, input units and order.
+    options : FingerOptions
+        m, the candidates, the listing, the work bound and ``time_limit`` [s].
+    deadline : float or None
+        A ``time.monotonic()`` value: the search stops there (the earlier of it and
+        ``time_limit``) and answers its best so far, ``certified = False``, with its gap.
+    progress : callable or None
+        Called with :class:`~grasp3_core.anytime.Progress` reports while the search runs.
+
+    Returns
+    -------
+    FingerPlan
 
     Raises the specific :class:`~grasp3_core.errors.Grasp3Error` subclass for a bad polygon
     or parameter (:func:`~grasp3_core.fingers.options.check_finger_options`, the candidate
@@ -104,37 +126,48 @@ def plan_fingers(vertices: object, options: FingerOptions) -> FingerPlan:
     polygon = vertices if isinstance(vertices, Polygon) else validate_polygon(
         vertices, max_vertices=o.max_vertices)
     cands = place_candidates(polygon, o)
-    # a value: keep-out polygons as tuples (validated by the candidates' sites above)
-    keep_out = tuple(tuple((float(x), float(y)) for x, y in np.asarray(k, dtype=float))
-                     for k in o.keep_out)
-    stored = replace(o, keep_out=keep_out, candidates=None if o.candidates is None
-                     else normalize_candidates(o.candidates))
     W = candidate_wrenches(polygon, cands)
     limit = min(o.top, o.max_grasps)
     keep = max(1, limit) + (1 if o.top > o.max_grasps else 0)
-    res = search_sets(W, o.m, keep, o.max_evaluations)
-    stats = {'evaluations': res.evaluations, 'nodes': res.nodes}
-    found = sorted(res.sets.items(), key=lambda kv: (-kv[1], kv[0]))
-
-    def make(best: FingerGrasp | None, grasps: tuple[FingerGrasp, ...] = (),
-             truncated: bool = False, gap: float = 0.0) -> FingerPlan:
-        return FingerPlan(best=best, grasps=grasps, truncated=truncated,
-                          certified=res.certified, gap=gap, n_vertices=polygon.n,
-                          candidate_points=cands.points, candidate_edges=cands.edge,
-                          options=stored, stats={**stats, 'time_s': time.perf_counter() - t0})
-
-    if not found:
-        return make(None, gap=0.0 if res.certified else max(0.0, res.bound))
-    top_value = found[0][1]
-    winner = min(s for s, v in found if v >= top_value - EPSILON_TIE)
-    best = _assemble(polygon, cands, W, winner)
+    budget = Budget('fingers', o.max_evaluations, deadline_of(o.time_limit, deadline),
+                    progress)
+    perms = candidate_permutations(polygon, cands)
+    res = search_sets(W, o.m, keep, budget=budget,
+                      roots=None if perms is None else orbit_roots(perms))
+    found = res.sets if perms is None else {img: res.sets[S] for img, S in
+                                            set_images(list(res.sets), perms).items()}
+    sets = list(found)
+    order = tie_order([found[S] for S in sets], sets, max(1, limit))
+    stats = {'evaluations': res.evaluations, 'nodes': res.nodes,
+             'symmetry': 1 if perms is None else len(perms), 'timed_out': budget.timed_out}
+    plan = partial(_plan, polygon, cands, _stored(o), res.certified, stats, t0)
+    if not len(order):
+        return plan(None, (), False, 0.0 if res.certified else max(0.0, res.bound))
+    best = _assemble(polygon, cands, W, sets[order[0]])
     grasps: tuple[FingerGrasp, ...] = ()
     if o.top:
-        rest = [s for s, _ in found if s != winner][:max(0, limit - 1)]
-        grasps = (best,) + tuple(_assemble(polygon, cands, W, s) for s in rest)
+        grasps = (best,) + tuple(_assemble(polygon, cands, W, sets[i])
+                                 for i in order[1:limit])
     truncated = bool(o.top > o.max_grasps and len(found) > o.max_grasps)
-    gap = 0.0 if res.certified else max(0.0, res.bound - found[0][1])
-    return make(best, grasps, truncated, gap)
+    gap = 0.0 if res.certified else max(0.0, res.bound - found[sets[order[0]]])
+    return plan(best, grasps, truncated, gap)
+
+
+def _stored(o: FingerOptions) -> FingerOptions:
+    """The options as a value: keep-out polygons and candidates as tuples."""
+    keep_out = tuple(tuple((float(x), float(y)) for x, y in np.asarray(k, dtype=float))
+                     for k in o.keep_out)
+    return replace(o, keep_out=keep_out, candidates=None if o.candidates is None
+                   else normalize_candidates(o.candidates))
+
+
+def _plan(polygon: Polygon, cands: Candidates, o: FingerOptions, certified: bool,
+          stats: dict[str, Any], t0: float, best: FingerGrasp | None,
+          grasps: tuple[FingerGrasp, ...], truncated: bool, gap: float) -> FingerPlan:
+    return FingerPlan(best=best, grasps=grasps, truncated=truncated, certified=certified,
+                      gap=gap, n_vertices=polygon.n, candidate_points=cands.points,
+                      candidate_edges=cands.edge, options=o,
+                      stats={**stats, 'time_s': time.perf_counter() - t0})
 
 
 def _assemble(polygon: Polygon, c: Candidates, W: FloatArray, chosen: tuple[int, ...]

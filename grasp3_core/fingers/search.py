@@ -53,15 +53,20 @@ import numpy as np
 import numpy.typing as npt
 
 from .._arrays import BoolArray, FloatArray, IntArray
+from ..anytime import Budget
 from ..geometry.wrenches import hull_quality_many
-from ..tolerances import EPSILON_TIE, FINGER_CLOSURE_MIN, FINGER_COVER_SLACK, FINGER_DIRECTIONS
+from ..tolerances import (EPSILON_TIE, FINGER_CLOSURE_MIN, FINGER_COVER_SLACK,
+                          FINGER_DIRECTIONS, FINGER_MAX_EVALUATIONS)
 
-__all__ = ['SearchResult', 'search_sets', 'sphere_directions']
+__all__ = ['Root', 'SearchResult', 'search_sets', 'sphere_directions', 'split_roots']
 
 #: m-sets evaluated per call of hull_quality_many (memory: about 1 kB per set at m = 6).
 _LEAF_BATCH = 16384
 #: Words per block of the pair test (memory: 8 bytes each).
 _PAIR_BLOCK = 1 << 21
+#: m-sets queued before they are evaluated together (per-call overhead against a threshold
+#: that rises a little later).
+_FLUSH = 512
 
 
 def _pack(B: BoolArray) -> npt.NDArray[np.uint64]:
@@ -111,17 +116,24 @@ class SearchResult:
     bound: float = -math.inf
 
 
+#: A root of the search: a chosen set and the candidates its completions may still use.
+Root = tuple[tuple[int, ...], BoolArray]
+
+
 class _Search:
     """State of one branch and bound (see the module docstring)."""
 
-    def __init__(self, W: FloatArray, m: int, keep: int, max_evaluations: int) -> None:
-        self.W, self.m, self.keep, self.limit = W, m, keep, max_evaluations
+    def __init__(self, W: FloatArray, m: int, keep: int, budget: Budget,
+                 floor: float = -math.inf) -> None:
+        self.W, self.m, self.keep, self.budget = W, m, keep, budget
         self.k = len(W)
         self.M = sphere_directions(FINGER_DIRECTIONS) @ W.T            # (d, k)
         self.result = SearchResult()
         self.best: list[float] = []                                    # min-heap of the K best
-        self.threshold = FINGER_CLOSURE_MIN
+        self.threshold = max(FINGER_CLOSURE_MIN, floor - EPSILON_TIE)
         self.cover = self.M >= self.threshold - FINGER_COVER_SLACK
+        self.pending: list[IntArray] = []
+        self.queued = 0
 
     def _raise_threshold(self) -> None:
         if len(self.best) < self.keep:
@@ -133,8 +145,19 @@ class _Search:
             self.result.sets = {s: v for s, v in self.result.sets.items() if v >= t}
 
     def _evaluate(self, sets: IntArray) -> None:
-        """Evaluate the exact epsilon of the m-sets (rows, ascending indices) and keep them."""
+        """Queue m-sets (rows, ascending indices) for evaluation, in batches of ``_FLUSH``."""
         self.result.evaluations += len(sets)
+        self.pending.append(sets)
+        self.queued += len(sets)
+        if self.queued >= _FLUSH or len(self.best) < self.keep:     # a threshold first
+            self.flush()
+
+    def flush(self) -> None:
+        """Evaluate the queued sets' exact epsilon and keep those above the threshold."""
+        if not self.pending:
+            return
+        sets = np.concatenate(self.pending)
+        self.pending, self.queued = [], 0
         for start in range(0, len(sets), _LEAF_BATCH):
             chunk = sets[start:start + _LEAF_BATCH]
             values = hull_quality_many(self.W[chunk])
@@ -156,7 +179,8 @@ class _Search:
 
         Child i may not use kids 0..i (each pair once).  A pair covers every uncovered
         direction iff no direction is missed by both: the missed directions are packed into
-        64-bit words and tested with one AND per word, a block of kids at a time.
+        64-bit words and tested with one AND per word, a block of kids at a time (the
+        deadline is checked between blocks).
         """
         self.result.evaluations += len(kids)
         cols = np.flatnonzero(allowed)
@@ -169,6 +193,9 @@ class _Search:
         mc = missed[cols]
         block = max(1, _PAIR_BLOCK // (len(cols) * max(1, missed.shape[1])))
         for start in range(0, len(kids), block):
+            if start and self.budget.expired():
+                self.result.certified = False
+                return
             kb = kids[start:start + block]
             ok = ~np.any(missed[kb][:, None, :] & mc[None, :, :], axis=2)
             ok &= rank[cols][None, :] > np.arange(start, start + len(kb))[:, None]
@@ -219,18 +246,46 @@ class _Search:
             return -math.inf
         return float(self.M[:, cols].max(axis=1).min())
 
-    def run(self) -> SearchResult:
-        root = self._children((), np.ones(self.k, dtype=bool))
-        if root is None:
-            return self.result
-        # frames: (chosen set, allowed for the remaining children, children, next child)
-        stack: list[tuple[tuple[int, ...], BoolArray, IntArray, list[int]]] = [
-            ((), np.ones(self.k, dtype=bool), root, [0])]
-        while stack:
-            if self.result.evaluations > self.limit:
+    def expand(self, root: Root) -> list[Root]:
+        """Return the children of a root as roots (each may be searched on its own)."""
+        S, allowed = root
+        kids = self._children(S, allowed.copy())
+        if kids is None:
+            return []
+        out, left = [], allowed.copy()
+        for c in kids.tolist():
+            left[c] = False
+            out.append((S + (c,), left.copy()))
+        return out
+
+    def run(self, roots: list[Root]) -> SearchResult:
+        """Search below every root in turn (depth first); stop at the budget."""
+        for i, (S, allowed) in enumerate(roots):
+            frames = self._root_frames(S, allowed)
+            stopped = self._depth_first(frames)
+            self.flush()
+            if stopped or not self.result.certified:
                 self.result.certified = False
-                self.result.bound = max(self.bound(S, a) for S, a, _, _ in stack)
+                self.result.bound = max([self.bound(Sf, a) for Sf, a, _, _ in frames]
+                                        + [self.bound(Sr, ar) for Sr, ar in roots[i + 1:]]
+                                        + [-math.inf])
                 break
+        top = max(self.result.sets.values(), default=None)
+        self.budget.report(top, self.result.bound if not self.result.certified else -math.inf,
+                           self.result.evaluations, force=True)
+        return self.result
+
+    def _root_frames(self, S: tuple[int, ...], allowed: BoolArray
+                     ) -> list[tuple[tuple[int, ...], BoolArray, IntArray, list[int]]]:
+        kids = self._children(S, allowed.copy())
+        return [] if kids is None else [(S, allowed.copy(), kids, [0])]
+
+    def _depth_first(self, stack: list[tuple[tuple[int, ...], BoolArray, IntArray, list[int]]]
+                     ) -> bool:
+        """Run the frames ``(chosen, allowed, children, next child)``; True: budget hit."""
+        while stack:
+            if self.budget.spent(self.result.evaluations):
+                return True
             S, allowed, kids, pos = stack[-1]
             if pos[0] >= len(kids):
                 stack.pop()
@@ -242,10 +297,15 @@ class _Search:
             grand = self._children(child, allowed)
             if grand is not None:
                 stack.append((child, allowed.copy(), grand, [0]))
-        return self.result
+            if self.budget.progress is not None:
+                top = max(self.result.sets.values(), default=None)
+                self.budget.report(top, math.inf, self.result.evaluations)
+        return False
 
 
-def search_sets(W: FloatArray, m: int, keep: int, max_evaluations: int) -> SearchResult:
+def search_sets(W: FloatArray, m: int, keep: int, max_evaluations: int | None = None,
+                budget: Budget | None = None, roots: list[Root] | None = None,
+                floor: float = -math.inf) -> SearchResult:
     """
     Find every m-subset of the wrenches ``W`` within the tie band of the ``keep`` best.
 
@@ -257,8 +317,15 @@ def search_sets(W: FloatArray, m: int, keep: int, max_evaluations: int) -> Searc
         Set size, 4..6 (any m >= 2 works; m <= k).
     keep : int
         How many best sets to certify (>= 1).
-    max_evaluations : int
-        Work bound (nodes expanded plus sets evaluated).
+    max_evaluations : int or None
+        Work bound (nodes expanded plus sets evaluated) when no ``budget`` is given.
+    budget : Budget or None
+        Work bound, deadline and progress reports (:class:`~grasp3_core.anytime.Budget`).
+    roots : list of (set, allowed) or None
+        Search only below these roots (a piece of a split search, or one per symmetry
+        orbit); default: the whole tree.
+    floor : float
+        A known epsilon of the K-th best set (from other pieces): the threshold starts there.
 
     Returns
     -------
@@ -266,6 +333,33 @@ def search_sets(W: FloatArray, m: int, keep: int, max_evaluations: int) -> Searc
         Sets with ``eps > FINGER_CLOSURE_MIN`` only: none when no m-set holds the part.
 
     """
+    if budget is None:
+        budget = Budget('fingers', FINGER_MAX_EVALUATIONS if max_evaluations is None
+                        else max_evaluations)
     if len(W) < m:
         return SearchResult()
-    return _Search(np.asarray(W, dtype=float), m, keep, max_evaluations).run()
+    search = _Search(np.asarray(W, dtype=float), m, keep, budget, floor)
+    return search.run([((), np.ones(len(W), dtype=bool))] if roots is None else roots)
+
+
+def split_roots(W: FloatArray, m: int, pieces: int,
+                roots: list[Root] | None = None) -> list[list[Root]]:
+    """
+    Split the search below ``roots`` (default: the whole tree) into about ``pieces`` parts.
+
+    Roots are expanded into their children (largest allowed set first) until there are at
+    least ``4 pieces`` of them, then dealt round-robin: each part is a list of roots for
+    :func:`search_sets`, and the union of the parts' sets is the whole search's.
+    """
+    search = _Search(np.asarray(W, dtype=float), m, 1, Budget('fingers', 1 << 62))
+    todo = list(roots) if roots is not None else [((), np.ones(len(W), dtype=bool))]
+    done: list[Root] = []
+    while todo and len(todo) + len(done) < 4 * pieces:
+        todo.sort(key=lambda r: -int(r[1].sum()))
+        root = todo.pop(0)
+        if len(root[0]) >= m - 2:
+            done.append(root)
+            continue
+        todo.extend(search.expand(root))
+    allr = done + todo
+    return [allr[p::pieces] for p in range(pieces) if allr[p::pieces]]

@@ -214,21 +214,25 @@ def _chain_lengths(d: FloatArray, width: FloatArray, ratio: FloatArray, failed: 
     """
     Return each grasp's cell lengths and which were capped by ``ratio``.
 
-    Lengths double from ``width``; towards a failing target each is at most ``ratio`` of the
-    distance left, down to ``tol``; towards the range's end the last cell reaches it.
+    Lengths double from ``width`` but each is at most ``ratio`` of the distance left, down to
+    ``tol`` from the target; when the target is the range's end, a last cell reaches it (a
+    rule may vanish there: the cells before it still approach it geometrically).
     """
     out, caps = [], []
     for b in range(len(d)):
         cells: list[float] = []
         capped: list[bool] = []
         rest, w = float(d[b]), float(width[b])
-        while len(cells) < budget[b] and (rest > tol or not failed[b]) and rest > 0:
-            cap = float(ratio[b]) * rest if failed[b] else rest
+        while len(cells) < budget[b] - 1 and rest > tol:
+            cap = float(ratio[b]) * rest
             step = min(w, cap)
             cells.append(step)
             capped.append(cap < w)
             rest -= step
             w = 2 * step
+        if not failed[b] and rest > 0:          # the range's end: the last cell reaches it
+            cells.append(rest)
+            capped.append(False)
         out.append(np.array(cells if cells else [min(float(width[b]), float(d[b]))]))
         caps.append(np.array(capped if capped else [False]))
     return out, caps

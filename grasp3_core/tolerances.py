@@ -463,7 +463,15 @@ FORCE_RESIDUAL_TOL = 1e-9
 #: ``check_clamps`` accepts.
 FIXTURE_GEN_SLACK = 1e-9
 
-__all__ += ['CLEARANCE_STAGES', 'ROBUSTNESS_TIE', 'SYMMETRY_TOL', 'FIXTURE_GEN_SLACK', 'PROGRESS_INTERVAL', 'SPLIT_WAYS', 'WIDE_SPLIT_BOXES', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
+#: Relative (times ``1 +`` the magnitude of the terms, local units).  The fixture search's fast
+#: filter of hole triples (:func:`grasp3_core.fixtures.poses.feet_may_touch`) widens its
+#: root and foot tests by this: far above the rounding of the two ways of solving (about
+#: 1e-14) and of the model's accepted residual of a pin off its line (``sqrt(FIXTURE_ROOT_TOL)
+#: = 1e-6`` of the terms, which moves a foot along its edge by less when the edges are not
+#: near parallel), so it keeps every triple the model accepts.
+FIXTURE_FILTER_SLACK = 1e-5
+
+__all__ += ['CLEARANCE_STAGES', 'FIXTURE_FILTER_SLACK', 'ROBUSTNESS_TIE', 'SYMMETRY_TOL', 'FIXTURE_GEN_SLACK', 'PROGRESS_INTERVAL', 'SPLIT_WAYS', 'WIDE_SPLIT_BOXES', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
             'INTERVAL_LADDER', 'INTERVAL_LADDER_STEPS', 'INTERVAL_SAMPLES']
 
 # --- anytime planning (grasp3_core.anytime; docs/anytime.md) ---------------------------------

@@ -346,9 +346,36 @@ def hull_quality_many(wrenches: npt.ArrayLike) -> FloatArray:
     (1.0, True)
 
     """
-    _, off, facet = hull_facets_many(wrenches)
+    W = np.asarray(wrenches, dtype=float)
+    if W.ndim == 3 and W.shape[1:] == (4, 3):
+        return _tetrahedron_quality(W)
+    _, off, facet = hull_facets_many(W)
     out: FloatArray = np.min(np.where(facet, off, np.inf), axis=1)
     return np.where(np.isfinite(out), out, 0.0)
+
+
+def _tetrahedron_quality(W: FloatArray) -> FloatArray:
+    """
+    :func:`hull_quality_many` of tetrahedra (B, 4, 3): the four faces are the facets.
+
+    Each face's plane, oriented away from the opposite vertex, is a facet; the smallest
+    signed distance of the origin (positive inside) is epsilon when the origin is inside and
+    ``<= 0`` otherwise.  A flat tetrahedron (volume within ``HULL_TOL`` of its size) has no
+    interior: 0.
+    """
+    out = np.full(len(W), np.inf)
+    spread = np.max(np.linalg.norm(W - W.mean(axis=1, keepdims=True), axis=2), axis=1)
+    flat = np.zeros(len(W), dtype=bool)
+    for a, b, c, o in ((0, 1, 2, 3), (0, 1, 3, 2), (0, 2, 3, 1), (1, 2, 3, 0)):
+        N = np.cross(W[:, b] - W[:, a], W[:, c] - W[:, a])
+        length = np.linalg.norm(N, axis=1)
+        off = np.einsum('bk,bk->b', N, W[:, a])
+        side = np.einsum('bk,bk->b', N, W[:, o]) - off                  # the volume, x6
+        flat |= np.abs(side) <= HULL_TOL * np.maximum(spread, TINY) ** 3
+        dist = np.where(side < 0, off, -off) / np.maximum(length, TINY)
+        out = np.minimum(out, dist)
+    result: FloatArray = np.where(flat, 0.0, out)
+    return result
 
 
 # --- the part's frame and the grasp's epsilon -------------------------------

@@ -49,7 +49,7 @@ from grasp3_core.fixtures.reference import brute_fixtures
 from grasp3_core.fixtures.search import search_fixtures
 from grasp3_core.geometry.wrenches import grasp_epsilon
 from grasp3_core.polygon import validate_polygon
-from grasp3_core.tolerances import FIXTURE_EPSILON_MIN
+from grasp3_core.tolerances import EPSILON_TIE, FIXTURE_EPSILON_MIN
 import numpy as np
 import polygons as pg
 from polygons import transform
@@ -152,7 +152,8 @@ def test_every_listed_fixture_checks_out(vertices):
     p = plan_fixture(vertices, o)
     assert p.feasible and p.complete and len(p.fixtures) == min(40, p.count)
     eps = [f.epsilon for f in p.fixtures]
-    assert eps == sorted(eps, reverse=True)
+    # best first by the tie rule: epsilon within EPSILON_TIE of each other is a tie
+    assert all(b <= a + EPSILON_TIE for a, b in zip(eps, eps[1:]))
     for f in p.fixtures:
         _check_fixture(f, vertices, o)
 

@@ -34,6 +34,7 @@
     grasp3 fingers FILE [--m 4|5|6] (--spacing S | --candidates FILE) [--finger-radius R]
                    [--keep-out FILE] [--top K] [--max-grasps N] [--max-evaluations N]
                    [--max-candidates N] [--max-vertices N] [--json] [--plot OUT.png|OUT.svg]
+                   [--time-limit S] [--jobs N]
 
 ``FILE`` holds the part (JSON, GeoJSON or WKT, as ``grasp3 plan`` reads it).  The candidates
 file is JSON ``{"candidates": [{"edge": i, "point": [x, y]}, ...]}`` (or the bare list), each
@@ -57,6 +58,7 @@ from grasp3_core.polygon import DEFAULT_MAX_VERTICES, validate_polygon
 from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
 from grasp3_core.tolerances import FINGER_MAX_CANDIDATES, FINGER_MAX_EVALUATIONS
 
+from .anytime import add_anytime_arguments, run_planner
 from .argtypes import int_at_least
 from .files import file_errors
 
@@ -115,6 +117,7 @@ def add_fingers_parser(sub: Any, summary: str) -> argparse.ArgumentParser:
     p.add_argument('--plot', metavar='OUT',
                    help='draw the part, the candidates and the chosen contacts into OUT.png '
                         'or OUT.svg')
+    add_anytime_arguments(p)
     p.set_defaults(handler=run_fingers)
     return p
 
@@ -171,8 +174,10 @@ def run_fingers(args: argparse.Namespace) -> int:
         m=args.m, spacing=args.spacing, candidates=candidates,
         finger_radius=args.finger_radius, keep_out=keep_out, top=args.top,
         max_grasps=args.max_grasps, max_vertices=args.max_vertices,
-        max_candidates=args.max_candidates, max_evaluations=args.max_evaluations)
-    plan = _labelled(args.candidates or args.file, lambda: plan_fingers(polygon, options))
+        max_candidates=args.max_candidates, max_evaluations=args.max_evaluations,
+        time_limit=args.time_limit)
+    plan = _labelled(args.candidates or args.file,
+                     lambda: run_planner(plan_fingers, polygon, options, args.jobs))
     if args.plot is not None:
         plot_fingers(plan, polygon.vertices, args.plot)
     if args.json:
@@ -192,7 +197,9 @@ def format_fingers(plan: FingerPlan, label: str) -> str:
     m = plan.options.m
     head = (f'{label}: {m} fingers, {plan.n_candidates} candidates, '
             f'{plan.stats.get("evaluations", 0)} evaluations, '
-            + ('certified' if plan.certified else f'NOT certified (gap {plan.gap:.3g})'))
+            + ('certified' if plan.certified else
+               f'NOT certified ({"time limit" if plan.stats.get("timed_out") else "work bound"}'
+               f' hit: the best so far, gap {plan.gap:.3g})'))
     if plan.best is None:
         return head + f'\nno form closure: every {m} candidates have epsilon <= 0'
     g = plan.best

@@ -33,7 +33,7 @@
 
     grasp3 fixture FILE [--pitch D] [--pin-radius R] [--plate W,H] [--clamp-travel T]
                    [--clamp-radius C] [--top K] [--max-grasps N] [--max-work N] [--json]
-                   [--plot OUT.png|OUT.svg]
+                   [--plot OUT.png|OUT.svg] [--time-limit S] [--jobs N]
 
 Reads the part as ``grasp3 plan`` does, enumerates every fixture (three locator pins and a
 clamp) completely (:func:`grasp3_core.plan_fixture`), and prints the best ``K`` by epsilon,
@@ -56,6 +56,7 @@ from grasp3_core.polygon import DEFAULT_MAX_VERTICES
 from grasp3_core.tolerances import FIXTURE_MAX_WORK
 import numpy as np
 
+from .anytime import add_anytime_arguments, run_planner
 from .argtypes import number
 
 __all__ = ['add_fixture_parser', 'format_fixtures', 'plot_fixture', 'run_fixture']
@@ -107,6 +108,7 @@ def add_fixture_parser(sub: Any, summary: str) -> argparse.ArgumentParser:
                         f'(default {DEFAULT_MAX_VERTICES})')
     p.add_argument('--json', action='store_true', help='print the plan as one JSON object')
     p.add_argument('--plot', metavar='OUT', help='draw the best fixture into OUT.png or .svg')
+    add_anytime_arguments(p)
     p.set_defaults(handler=run_fixture)
     return p
 
@@ -121,9 +123,10 @@ def run_fixture(args: argparse.Namespace) -> int:
     options = FixtureOptions(
         pitch=args.pitch, pin_radius=args.pin_radius, plate=args.plate,
         clamp_travel=args.clamp_travel, clamp_radius=args.clamp_radius, top=args.top,
-        max_grasps=args.max_grasps, max_work=args.max_work, max_vertices=args.max_vertices)
+        max_grasps=args.max_grasps, max_work=args.max_work, max_vertices=args.max_vertices,
+        time_limit=args.time_limit)
     start = time.perf_counter()
-    plan = plan_fixture(vertices, options)
+    plan = run_planner(plan_fixture, vertices, options, args.jobs)
     elapsed = time.perf_counter() - start
     if args.plot is not None:
         plot_fixture(plan, args.plot)
@@ -147,7 +150,10 @@ def format_fixtures(plan: FixturePlan, label: str, elapsed: float) -> str:
     o = plan.options
     lines = [f'{label}: {plan.n_vertices} vertices, plate {o.plate[0]} x {o.plate[1]} holes '
              f'at pitch {_g(o.pitch)}, searched in {elapsed:.3g} s']
-    state = 'complete' if plan.complete else 'INCOMPLETE (work limit or degenerate poses)'
+    why = ('time limit' if plan.stats.get('timed_out') else
+           'work limit or degenerate poses')
+    state = 'complete' if plan.complete else (f'INCOMPLETE ({why}: the best so far, gap '
+                                              f'{_g(plan.gap)})')
     if not plan.feasible:
         lines.append(f'no fixture: no three locators and clamp hold this part in form '
                      f'closure on this plate (search {state})')

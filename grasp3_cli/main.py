@@ -73,6 +73,7 @@ from grasp3_core.polygon.default_part import DEFAULT_PART
 from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
 from grasp3_core.result import GraspResult
 
+from .anytime import add_anytime_arguments, run_planner
 from .argtypes import int_at_least, nonnegative, number, point, positive
 from .files import file_errors
 from .formats import add_input_arguments, handles, read_part
@@ -160,6 +161,7 @@ def _build_parser(command: str | None = None) -> argparse.ArgumentParser:
     v.add_argument('--torque-length', type=positive, default=1.0, metavar='L',
                    help='with --mu: torques are divided by L (default 1, polygon units)')
     _add_gripper_arguments(plan)
+    add_anytime_arguments(plan)
     add_input_arguments(plan)
     for name, summary in _SUBCOMMANDS.items():
         if name != command:      # listed in --help and accepted as a choice, never parsed
@@ -402,6 +404,10 @@ def _refuse_gripper_only(args: argparse.Namespace) -> None:
     for dest, flag, hand in _GRIPPER_ONLY:
         if getattr(args, dest, None) is not None:
             raise _UsageError(f'{flag} goes with --gripper {hand}')
+    if getattr(args, 'time_limit', None) is not None or getattr(args, 'jobs', 1) != 1:
+        flag = '--time-limit' if getattr(args, 'time_limit', None) is not None else '--jobs'
+        raise _UsageError(f'{flag} goes with --gripper (and grasp3 fingers, grasp3 fixture): '
+                          'the three-finger plan is not anytime')
 
 
 def _gripper_options(args: argparse.Namespace) -> GripperOptions:
@@ -425,7 +431,8 @@ def _gripper_options(args: argparse.Namespace) -> GripperOptions:
         hand=hand, mu=DEFAULT_GRIPPER_MU if args.mu is None else args.mu,
         finger_radius=args.finger_radius, top=getattr(args, 'top', 0),
         max_grasps=getattr(args, 'max_grasps', DEFAULT_MAX_GRASPS),
-        max_vertices=args.max_vertices, **ranges)
+        max_vertices=args.max_vertices, time_limit=getattr(args, 'time_limit', None),
+        **ranges)
     check_gripper_options(options)
     return options
 
@@ -452,7 +459,7 @@ def _plan_gripper(args: argparse.Namespace) -> int:
     part, label, polygon = _read_polygon(args)
     start = time.perf_counter()
     from grasp3_core.grippers import plan_gripper   # the planner: only for --gripper
-    result = plan_gripper(polygon, options)
+    result = run_planner(plan_gripper, polygon, options, args.jobs)
     elapsed = time.perf_counter() - start
     if args.plot is not None:
         from .plot_gripper import plot_gripper
@@ -478,9 +485,10 @@ def format_gripper_summary(p: GripperPlan, label: str, elapsed: float) -> str:
     name = HAND_NAMES[o.hand]
     lines = [f'{label}: {p.n_vertices} vertices, {name} gripper, mu {_g(o.mu)}, '
              f'planned in {elapsed * 1e3:.3g} ms']
+    stop = 'time limit' if p.stats.get('timed_out') else 'work bound'
     certified = ('certified true (epsilon within 1e-9 of the optimum)' if p.certified else
-                 f'certified false (work bound hit: a better grasp may exist, by at most '
-                 f'{_g(p.gap)} in epsilon)')
+                 f'certified false ({stop} hit: the best found so far; a better grasp may '
+                 f'exist, by at most {_g(p.gap)} in epsilon)')
     g = p.best
     if g is None:
         lines.append(f'no {name} grasp: no contacts meet every rule (friction cones, '

@@ -58,6 +58,7 @@ __all__ = [
     'InvalidFingersError',
     'InvalidCandidateError',
     'TooManyCandidatesError',
+    'PieceFailedError',
 ]
 
 
@@ -151,3 +152,7 @@ class InvalidCandidateError(InvalidFingersError):
 
 class TooManyCandidatesError(InvalidFingersError):
     """More candidate contacts than the configured limit (``max_candidates``)."""
+
+
+class PieceFailedError(Grasp3Error):
+    """A piece of a split plan did not finish in its worker (timed out, out of memory, ...)."""

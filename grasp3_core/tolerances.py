@@ -315,6 +315,24 @@ SPLIT_WAYS = 4
 #: closed-form range decides exactly afterwards).
 TRIPLE_PAD = 1e-9
 
+#: Count.  Edge pairs completed to triples per vectorised step of the three-jaw listing
+#: (memory of one grid query; with a deadline, a 32nd of this, checked between steps: on
+#: a spiky part of 3000 vertices 8192 pairs take seconds).
+TRIPLE_PAIR_CHUNK = 8192
+
+#: Count.  First edges per chunk of that listing (its pairs are listed a chunk at a time;
+#: an eighth of this with a deadline).
+TRIPLE_BASE_CHUNK = 512
+
+#: Dimensionless (epsilon).  No grasp of any hand has a larger epsilon: the wrenches' forces
+#: are unit vectors, so the inscribed ball of their hull has at most radius 1.  The gap of a
+#: plan whose candidate listing was cut by its deadline is measured from it.
+EPSILON_MAX = 1.0
+
+#: Count.  With a deadline, the boxes of one best-first step are refined in slices of this
+#: many (the deadline is checked between them), so that one step never runs long.
+SEARCH_STEP_BOXES = 1024
+
 #: Local units (parallel: edge position; three-jaw: tau).  Robustness intervals are certified
 #: to this: every point of the reported interval passes every rule, and the true interval of
 #: the connected feasible set ends less than this beyond each reported end.
@@ -471,7 +489,7 @@ FIXTURE_GEN_SLACK = 1e-9
 #: near parallel), so it keeps every triple the model accepts.
 FIXTURE_FILTER_SLACK = 1e-5
 
-__all__ += ['CLEARANCE_STAGES', 'FIXTURE_FILTER_SLACK', 'ROBUSTNESS_TIE', 'SYMMETRY_TOL', 'FIXTURE_GEN_SLACK', 'PROGRESS_INTERVAL', 'SPLIT_WAYS', 'WIDE_SPLIT_BOXES', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
+__all__ += ['CLEARANCE_STAGES', 'EPSILON_MAX', 'SEARCH_STEP_BOXES', 'TRIPLE_BASE_CHUNK', 'TRIPLE_PAIR_CHUNK', 'FIXTURE_FILTER_SLACK', 'ROBUSTNESS_TIE', 'SYMMETRY_TOL', 'FIXTURE_GEN_SLACK', 'PROGRESS_INTERVAL', 'SPLIT_WAYS', 'WIDE_SPLIT_BOXES', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
             'INTERVAL_LADDER', 'INTERVAL_LADDER_STEPS', 'INTERVAL_SAMPLES']
 
 # --- anytime planning (grasp3_core.anytime; docs/anytime.md) ---------------------------------

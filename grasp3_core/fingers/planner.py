@@ -38,7 +38,7 @@ the smaller sorted indices: :func:`grasp3_core.ranking.tie_order`).
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from functools import partial
 import time
 from typing import Any
@@ -50,14 +50,15 @@ from .forces import resisting_forces
 from .options import check_finger_options, FingerOptions, normalize_candidates
 from .orbits import candidate_permutations, orbit_roots, set_images
 from .results import FingerGrasp, FingerPlan
-from .search import search_sets
-from .._arrays import FloatArray
+from .search import Root, search_sets, SearchResult
+from .._arrays import FloatArray, IntArray
 from ..anytime import Budget, deadline_of, ProgressCallback
 from ..geometry.wrenches import hull_quality, normal_wrenches, part_frame
 from ..polygon import Polygon, validate_polygon
 from ..ranking import tie_order
 
-__all__ = ['candidate_wrenches', 'place_candidates', 'plan_fingers']
+__all__ = ['FingerSetup', 'candidate_wrenches', 'finish_fingers', 'place_candidates',
+           'plan_fingers', 'setup_fingers']
 
 
 def place_candidates(polygon: Polygon, o: FingerOptions) -> Candidates:
@@ -120,36 +121,90 @@ def plan_fingers(vertices: object, options: FingerOptions, *, deadline: float | 
     (True, 1.0)
 
     """
-    o = options
-    check_finger_options(o)
-    t0 = time.perf_counter()
+    check_finger_options(options)
+    t0, start = time.perf_counter(), time.monotonic()
+    setup = setup_fingers(vertices, options)
+    budget = Budget('fingers', options.max_evaluations,
+                    deadline_of(options.time_limit, deadline, start), progress)
+    res = search_sets(setup.W, options.m, setup.keep, budget=budget, roots=setup.roots)
+    return finish_fingers(setup, [res], t0)
+
+
+@dataclass
+class FingerSetup:
+    """An m-finger request made ready to search: candidates, wrenches, symmetry, roots."""
+
+    options: FingerOptions
+    polygon: Polygon
+    cands: Candidates
+    W: FloatArray
+    perms: IntArray | None
+    roots: list[Root] | None
+    keep: int
+    limit: int
+
+
+def setup_fingers(vertices: object, o: FingerOptions) -> FingerSetup:
+    """
+    Validate and place the candidates; find their symmetry (deterministic: pieces agree).
+
+    Parameters
+    ----------
+    vertices : (n, 2) array-like or Polygon
+        The part.
+    o : FingerOptions
+        Checked options.
+
+    Returns
+    -------
+    FingerSetup
+        ``roots``: one per orbit of candidates when the part's symmetries permute them,
+        else None (the whole tree).
+
+    """
     polygon = vertices if isinstance(vertices, Polygon) else validate_polygon(
         vertices, max_vertices=o.max_vertices)
     cands = place_candidates(polygon, o)
-    W = candidate_wrenches(polygon, cands)
-    limit = min(o.top, o.max_grasps)
-    keep = max(1, limit) + (1 if o.top > o.max_grasps else 0)
-    budget = Budget('fingers', o.max_evaluations, deadline_of(o.time_limit, deadline),
-                    progress)
     perms = candidate_permutations(polygon, cands)
-    res = search_sets(W, o.m, keep, budget=budget,
-                      roots=None if perms is None else orbit_roots(perms))
-    found = res.sets if perms is None else {img: res.sets[S] for img, S in
-                                            set_images(list(res.sets), perms).items()}
+    limit = min(o.top, o.max_grasps)
+    return FingerSetup(options=o, polygon=polygon, cands=cands,
+                       W=candidate_wrenches(polygon, cands), perms=perms,
+                       roots=None if perms is None else orbit_roots(perms),
+                       keep=max(1, limit) + (1 if o.top > o.max_grasps else 0), limit=limit)
+
+
+def finish_fingers(setup: FingerSetup, results: list[SearchResult], t0: float) -> FingerPlan:
+    """
+    Merge searches (the pieces of a split one), add the images, list by the tie rule.
+
+    Returns the plan: ``certified`` when every piece finished; ``gap`` from the largest
+    bound left over the best set.
+    """
+    o, polygon, cands, W = setup.options, setup.polygon, setup.cands, setup.W
+    sets_found: dict[tuple[int, ...], float] = {}
+    for r in results:
+        for S, v in r.sets.items():
+            sets_found[S] = max(v, sets_found.get(S, -np.inf))
+    certified = all(r.certified for r in results)
+    bound = max([r.bound for r in results if not r.certified] + [-np.inf])
+    found = sets_found if setup.perms is None else {
+        img: sets_found[S] for img, S in set_images(list(sets_found), setup.perms).items()}
     sets = list(found)
-    order = tie_order([found[S] for S in sets], sets, max(1, limit))
-    stats = {'evaluations': res.evaluations, 'nodes': res.nodes,
-             'symmetry': 1 if perms is None else len(perms), 'timed_out': budget.timed_out}
-    plan = partial(_plan, polygon, cands, _stored(o), res.certified, stats, t0)
+    order = tie_order([found[S] for S in sets], sets, max(1, setup.limit))
+    stats = {'evaluations': sum(r.evaluations for r in results),
+             'nodes': sum(r.nodes for r in results),
+             'symmetry': 1 if setup.perms is None else len(setup.perms),
+             'timed_out': any(r.timed_out for r in results)}
+    plan = partial(_plan, polygon, cands, _stored(o), certified, stats, t0)
     if not len(order):
-        return plan(None, (), False, 0.0 if res.certified else max(0.0, res.bound))
+        return plan(None, (), False, 0.0 if certified else max(0.0, bound))
     best = _assemble(polygon, cands, W, sets[order[0]])
     grasps: tuple[FingerGrasp, ...] = ()
     if o.top:
         grasps = (best,) + tuple(_assemble(polygon, cands, W, sets[i])
-                                 for i in order[1:limit])
+                                 for i in order[1:setup.limit])
     truncated = bool(o.top > o.max_grasps and len(found) > o.max_grasps)
-    gap = 0.0 if res.certified else max(0.0, res.bound - found[sets[order[0]]])
+    gap = 0.0 if certified else max(0.0, bound - found[sets[order[0]]])
     return plan(best, grasps, truncated, gap)
 
 

@@ -114,6 +114,7 @@ class SearchResult:
     nodes: int = 0
     certified: bool = True
     bound: float = -math.inf
+    timed_out: bool = False
 
 
 #: A root of the search: a chosen set and the candidates its completions may still use.
@@ -266,6 +267,7 @@ class _Search:
             self.flush()
             if stopped or not self.result.certified:
                 self.result.certified = False
+                self.result.timed_out = self.budget.timed_out
                 self.result.bound = max([self.bound(Sf, a) for Sf, a, _, _ in frames]
                                         + [self.bound(Sr, ar) for Sr, ar in roots[i + 1:]]
                                         + [-math.inf])

@@ -71,7 +71,7 @@ class Hand(Protocol):
     cyclic: bool
     dim: int
 
-    def candidates(self, part: Part) -> Any: ...
+    def candidates(self, part: Part, budget: Budget | None = None) -> Any: ...
 
     def search(self, part: Part, C: Any, keep: int, budget: Budget) -> SearchResult: ...
 
@@ -98,8 +98,8 @@ class ParallelHand:
     cyclic = False
     dim = 2
 
-    def candidates(self, part: Part) -> Pairs:
-        """Return the candidate pairs (:func:`~.parallel_jaw.candidate_pairs`)."""
+    def candidates(self, part: Part, budget: Budget | None = None) -> Pairs:
+        """Return the candidate pairs (:func:`~.parallel_jaw.candidate_pairs`; all at once)."""
         pi, pj = parallel_jaw.candidate_pairs(part)
         return Pairs(np.column_stack((pi, pj)).astype(np.intp).reshape(-1, 2))
 
@@ -154,9 +154,10 @@ class ThreeJawHand:
     cyclic = True
     dim = 1
 
-    def candidates(self, part: Part) -> three_jaw.Triples:
-        """Return the candidate triples (:func:`~.three_jaw.candidate_triples`)."""
-        return three_jaw.candidate_triples(part, part.grid)
+    def candidates(self, part: Part, budget: Budget | None = None) -> three_jaw.Triples:
+        """Return the candidate triples (:func:`~.three_jaw.candidate_triples`, cut by the
+        budget's deadline)."""
+        return three_jaw.candidate_triples(part, part.grid, budget=budget)
 
     def search(self, part: Part, C: three_jaw.Triples, keep: int,
                budget: Budget) -> SearchResult:

@@ -223,10 +223,13 @@ def angle_window(angle: FloatArray, ext: FloatArray, idx: IntArray, base: IntArr
                  w: float) -> tuple[IntArray, IntArray]:
     """
     Return ``(row, item)`` pairs: for each ``base`` item, the items whose angle lies in
-    ``angle[base] + g +- w`` (closed, each pair once), from :func:`sorted_angles`.
+    ``angle[base] + g +- w`` (closed; ``w < pi``, so each pair once), from
+    :func:`sorted_angles`, sorted.
     """
     a0 = np.searchsorted(ext, angle[base] + g - w)
     a1 = np.searchsorted(ext, angle[base] + g + w, side='right')
     row, pos = ragged(a0, a1 - a0)
-    key = np.unique(base[row] * len(angle) + idx[pos])
-    return (key // len(angle)).astype(np.intp), (key % len(angle)).astype(np.intp)
+    # a window narrower than a turn holds each item at most once: no duplicates to remove
+    first, second = base[row].astype(np.intp), idx[pos].astype(np.intp)
+    order = np.lexsort((second, first))
+    return first[order], second[order]

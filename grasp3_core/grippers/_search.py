@@ -46,7 +46,9 @@ import numpy as np
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
 from ..tolerances import (EPSILON_CERTIFY, EPSILON_TIE, GRIPPER_MAX_EVALUATIONS,
-                          GRIPPER_MAX_LIVE_CELLS, SEARCH_BATCH, SPLIT_WAYS, WIDE_SPLIT_BOXES)
+                          EPSILON_MAX, GRIPPER_MAX_LIVE_CELLS, SEARCH_BATCH, SEARCH_STEP_BOXES,
+                          SPLIT_WAYS,
+                          WIDE_SPLIT_BOXES)
 
 __all__ = ['CellValues', 'SearchResult', 'branch_and_bound']
 
@@ -116,7 +118,7 @@ class _Pool:
             c, x, h, eps, bound, feasible, clear)
         self.tight = np.zeros(len(c), dtype=bool) if tight is None else tight
 
-    def take(self, keep: IntArray | BoolArray) -> '_Pool':
+    def take(self, keep: IntArray | BoolArray | slice) -> '_Pool':
         return _Pool(*(getattr(self, f)[keep] for f in self.fields))
 
     @staticmethod
@@ -232,11 +234,13 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
 
     """
     budget = budget or Budget('gripper', GRIPPER_MAX_EVALUATIONS)
+    if budget.deadline is not None:        # smaller calls, so that the deadline is met
+        chunk = min(chunk, 8 * SEARCH_STEP_BOXES)
     best = _Best(n_cand, lo.shape[1], keep)
     x0, h0 = 0.5 * (lo + hi), 0.5 * (hi - lo)
     none = np.zeros(len(cand), dtype=bool)
     complete = best if costly is None else None     # every rule cheap: record at rating
-    pool, best.evaluations = _rate(cheap, cand, x0, h0, none, np.full(len(cand), np.inf),
+    pool, best.evaluations = _rate(cheap, cand, x0, h0, none, np.full(len(cand), EPSILON_MAX),
                                    chunk, budget, complete)
     best.work = best.evaluations
     certified = True
@@ -250,13 +254,20 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
             break
         best.levels += 1
         refined, pool = _take_best(pool, costly is None, batch)
-        if tight is not None:
-            refined = _tighten(refined, tight, best)
-        kids = _refine(refined, costly, best)
-        rated, n = _rate(cheap, *kids, chunk, budget, complete)
-        best.evaluations += n
-        best.work += n
-        pool = _Pool.join(pool, rated)
+        # with a deadline in slices, so that a step never runs long
+        size = len(refined.c) if budget.deadline is None else SEARCH_STEP_BOXES
+        for a in range(0, len(refined.c), max(size, 1)):
+            b = refined.take(slice(a, a + size))
+            if a and budget.expired():
+                pool = _Pool.join(pool, refined.take(slice(a, None)))
+                break
+            if tight is not None:
+                b = _tighten(b, tight, best)
+            kids = _refine(b, costly, best)
+            rated, n = _rate(cheap, *kids, chunk, budget, complete)
+            best.evaluations += n
+            best.work += n
+            pool = _Pool.join(pool, rated)
     top = best.top()
     gap = 0.0
     if not certified and len(pool.c):

@@ -53,9 +53,10 @@ from ..anytime import Budget, deadline_of, ProgressCallback
 from ..polygon import Polygon, validate_polygon
 from ..polygon.symmetry import edge_orbits, Symmetries, symmetries_of
 from ..ranking import tie_classes
-from ..tolerances import EPSILON_CERTIFY, GRIPPER_MAX_EVALUATIONS, ROBUSTNESS_TIE
+from ..tolerances import EPSILON_CERTIFY, EPSILON_MAX, GRIPPER_MAX_EVALUATIONS, ROBUSTNESS_TIE
 
-__all__ = ['plan_gripper']
+__all__ = ['GripperSetup', 'finish_gripper', 'plan_gripper', 'search_representatives',
+           'setup_gripper']
 
 
 def plan_gripper(vertices: object, options: GripperOptions | None = None, *,
@@ -95,33 +96,123 @@ def plan_gripper(vertices: object, options: GripperOptions | None = None, *,
     """
     o = options or GripperOptions()
     check_gripper_options(o)
-    t0 = time.perf_counter()
+    t0, start = time.perf_counter(), time.monotonic()
+    budget = Budget(o.hand, GRIPPER_MAX_EVALUATIONS, deadline_of(o.time_limit, deadline, start),
+                    progress)
+    setup = setup_gripper(vertices, o, budget=budget)
+    res = search_representatives(setup, np.arange(len(setup.first)), budget)
+    return finish_gripper(setup, [(np.arange(len(setup.first)), res)], budget, t0)
+
+
+@dataclass
+class GripperSetup:
+    """
+    A gripper request made ready to search: the part, the hand, every candidate, the orbits.
+
+    ``first`` (R,) are the representatives (one candidate per orbit of the part's symmetry,
+    all candidates without one); ``inverse`` (K,) the orbit of each candidate; ``f``, ``t``
+    the element mapping its representative onto it.
+    """
+
+    options: GripperOptions
+    polygon: Polygon
+    part: Part
+    hand: Hand
+    C: Any
+    keep: int
+    sym: Symmetries | None
+    first: IntArray
+    inverse: IntArray
+    f: IntArray
+    t: IntArray
+    complete: bool = True
+
+
+def setup_gripper(vertices: object, o: GripperOptions, symmetric: bool = True,
+                  budget: Budget | None = None) -> GripperSetup:
+    """
+    Validate, list the candidates and their orbits (deterministic: every piece agrees).
+
+    Parameters
+    ----------
+    vertices : (n, 2) array-like or Polygon
+        The part.
+    o : GripperOptions
+        Checked options.
+    symmetric : bool
+        Use the part's symmetries (one representative per orbit of candidates).
+    budget : Budget or None
+        Its deadline may cut the candidate listing (``complete`` False).
+
+    Returns
+    -------
+    GripperSetup
+
+    """
     polygon = vertices if isinstance(vertices, Polygon) else validate_polygon(
         vertices, max_vertices=o.max_vertices)
     part = part_of(polygon, o)
     hand = HAND_PLANNERS[o.hand]
-    budget = Budget(o.hand, GRIPPER_MAX_EVALUATIONS, deadline_of(o.time_limit, deadline),
-                    progress)
+    C = hand.candidates(part, budget)
+    K = len(C.E)
+    complete = bool(getattr(C, 'complete', True))
+    sym = symmetries_of(polygon) if symmetric else None
     keep = max(1, min(o.top, o.max_grasps))
-    C = hand.candidates(part)
-    sym = symmetries_of(polygon)
-    found = _search(part, hand, C, keep, budget, sym)
-    chosen = _choose(part, hand, found, o, keep, budget)
+    if sym is None or sym.order == 1 or K == 0:
+        ident, zero = np.arange(K), np.zeros(K, dtype=np.intp)
+        return GripperSetup(o, polygon, part, hand, C, keep, None, ident, ident, zero, zero,
+                            complete)
+    key, fc, tc = edge_orbits(sym, C.E, hand.cyclic)
+    _, first, inverse = np.unique(key, return_index=True, return_inverse=True)
+    rep = first[inverse]
+    # rep -> c is (the element taking c to the orbit's normal form)^-1 after the rep's own
+    fi, ti = fc, np.where(fc == 1, tc, -tc) % sym.n
+    f, t = sym.compose(fi, ti, fc[rep], tc[rep])
+    return GripperSetup(o, polygon, part, hand, C, keep, sym, first, inverse, f, t, complete)
+
+
+def search_representatives(setup: GripperSetup, which: IntArray,
+                           budget: Budget) -> SearchResult:
+    """
+    Search the representatives ``setup.first[which]`` (all, or a piece of a split search).
+
+    Returns the search's result over those candidates, in the order of ``which``.
+    """
+    return setup.hand.search(setup.part, setup.C.subset(setup.first[which]), setup.keep,
+                             budget)
+
+
+def finish_gripper(setup: GripperSetup, results: list[tuple[IntArray, SearchResult]],
+                   budget: Budget, t0: float) -> GripperPlan:
+    """
+    Merge the searches of the representatives, spread them to the orbits, list and build.
+
+    ``results`` pairs each searched set of representatives (indices into ``setup.first``)
+    with its result.  When a mapped image fails its check (the part is symmetric only to
+    rounding there), the plan is made again without the symmetry.
+    """
+    o, part, hand = setup.options, setup.part, setup.hand
+    found = _merge(setup, results)
+    chosen = _choose(part, hand, found, o, setup.keep, budget)
     if chosen is None:                     # an image failed its check: no symmetry after all
-        found = _search(part, hand, C, keep, budget, None)
-        chosen = _choose(part, hand, found, o, keep, budget)
-    assert chosen is not None
+        plain = setup_gripper(setup.polygon, o, symmetric=False)
+        res = search_representatives(plain, np.arange(len(plain.first)), budget)
+        return finish_gripper(plain, [(np.arange(len(plain.first)), res)], budget, t0)
     best, grasps = chosen
     res = found.result
+    certified, gap = res.certified and setup.complete, res.gap
+    if not setup.complete:               # the deadline cut the listing: any grasp may be left
+        gap = max(gap, EPSILON_MAX - (0.0 if best is None else max(best.epsilon, 0.0)))
     stats: dict[str, Any] = {'candidates': len(found.value), 'representatives': found.reps,
                              'symmetry': found.order, 'evaluations': res.evaluations,
                              'levels': res.levels, 'convex': part.convex,
-                             'timed_out': res.timed_out, 'time_s': time.perf_counter() - t0}
+                             'timed_out': res.timed_out or not setup.complete,
+                             'time_s': time.perf_counter() - t0}
     n_found = int(np.isfinite(found.value).sum())
     return GripperPlan(best=best, grasps=grasps if o.top else (),
                        truncated=bool(o.top > o.max_grasps and n_found > o.max_grasps),
-                       certified=res.certified, gap=res.gap, n_vertices=polygon.n, options=o,
-                       stats=stats)
+                       certified=certified, gap=gap, n_vertices=setup.polygon.n,
+                       options=o, stats=stats)
 
 
 @dataclass
@@ -140,30 +231,31 @@ class _Found:
     order: int
 
 
-def _search(part: Part, hand: Hand, C: Any, keep: int, budget: Budget,
-            sym: Symmetries | None) -> _Found:
-    """
-    Search one candidate per orbit of the part's symmetries; give every candidate its value.
-
-    The images of a candidate under a symmetry have its epsilon and robustness (the part
-    maps onto itself), so only the orbit's first candidate is searched; ``rep``, ``f``,
-    ``t`` say which and by which element it maps onto each candidate.
-    """
-    K = len(C.E)
-    ident = np.arange(K)
-    zero = np.zeros(K, dtype=np.intp)
-    if sym is None or sym.order == 1 or K == 0:
-        res = hand.search(part, C, keep, budget)
-        return _Found(C, res.value, res.params, ident, zero, zero, None, res, K, 1)
-    key, fc, tc = edge_orbits(sym, C.E, hand.cyclic)
-    _, first, inverse = np.unique(key, return_index=True, return_inverse=True)
-    res = hand.search(part, C.subset(first), keep, budget)
-    rep = first[inverse]
-    # rep -> c is (the element taking c to the orbit's normal form)^-1 after the rep's own
-    fi, ti = fc, np.where(fc == 1, tc, -tc) % sym.n
-    f, t = sym.compose(fi, ti, fc[rep], tc[rep])
-    return _Found(C, res.value[inverse], res.params[inverse], rep, f, t, sym, res,
-                  len(first), sym.order)
+def _merge(setup: GripperSetup, results: list[tuple[IntArray, SearchResult]]) -> _Found:
+    """Gather the representatives' values; give every candidate its orbit's (one result)."""
+    R = len(setup.first)
+    value = np.full(R, -np.inf)
+    params = np.zeros((R, setup.hand.dim))
+    certified, timed_out = True, False
+    evaluations = levels = work = 0
+    bound = -np.inf
+    for which, res in results:
+        value[which], params[which] = res.value, res.params
+        certified &= res.certified
+        timed_out |= res.timed_out
+        evaluations, work = evaluations + res.evaluations, work + res.work
+        levels = max(levels, res.levels)
+        top = float(res.value.max()) if len(res.value) else -np.inf
+        if not res.certified:
+            bound = max(bound, res.gap + max(top, 0.0))
+    top = float(value.max()) if R else -np.inf
+    gap = 0.0 if certified else max(bound - max(top, 0.0), 0.0)
+    merged = SearchResult(value=value, params=params, certified=certified, gap=gap,
+                          evaluations=evaluations, levels=levels, work=work,
+                          timed_out=timed_out)
+    order = 1 if setup.sym is None else setup.sym.order
+    return _Found(setup.C, value[setup.inverse], params[setup.inverse],
+                  setup.first[setup.inverse], setup.f, setup.t, setup.sym, merged, R, order)
 
 
 def _choose(part: Part, hand: Hand, found: _Found, o: GripperOptions, keep: int,
@@ -180,9 +272,13 @@ def _choose(part: Part, hand: Hand, found: _Found, o: GripperOptions, keep: int,
         return None, ()
     members = np.concatenate(classes)
     reps = np.unique(found.rep[members])
-    built = dict(zip(reps.tolist(), hand.assemble(part, found.C.subset(reps),
-                                                   found.params[reps], budget)))
-    rob = np.array([built[int(found.rep[c])].robustness for c in members])
+    built: dict[int, GripperGrasp] = {}
+    if budget.expired():        # an anytime answer: robustness unknown, ties go by edges
+        rob = np.zeros(len(members))
+    else:
+        built = dict(zip(reps.tolist(), hand.assemble(part, found.C.subset(reps),
+                                                       found.params[reps], budget)))
+        rob = np.array([built[int(found.rep[c])].robustness for c in members])
     robust = dict(zip(members.tolist(), rob.tolist()))
     order: list[int] = []
     scale = part.polygon.scale
@@ -202,6 +298,10 @@ def _build(part: Part, hand: Hand, found: _Found, which: IntArray,
            built: dict[int, GripperGrasp], budget: Budget) -> list[GripperGrasp] | None:
     """Build the grasps of candidates ``which``: images mapped and checked again."""
     out: dict[int, GripperGrasp] = {int(c): built[int(c)] for c in which if int(c) in built}
+    own = np.array([c for c in which if int(c) not in out and found.rep[c] == c], dtype=np.intp)
+    if len(own):
+        out.update(zip(own.tolist(), hand.assemble(part, found.C.subset(own),
+                                                   found.params[own], budget)))
     todo = np.array([c for c in which if int(c) not in out], dtype=np.intp)
     if len(todo):
         assert found.sym is not None
@@ -210,7 +310,6 @@ def _build(part: Part, hand: Hand, found: _Found, which: IntArray,
         ok, eps = hand.holds(part, found.C.subset(todo), params)
         if not np.all(ok & (np.abs(eps - found.value[todo]) <= EPSILON_CERTIFY)):
             return None
-        for c, g in zip(todo.tolist(), hand.assemble(part, found.C.subset(todo), params,
-                                                     budget)):
-            out[c] = g
+        out.update(zip(todo.tolist(), hand.assemble(part, found.C.subset(todo), params,
+                                                    budget)))
     return [out[int(c)] for c in which]

@@ -57,7 +57,7 @@ from ..geometry.metrics import alpha_max_of_angles, rho_con_of_alpha
 from ..geometry.slabs import normal_angles
 from ..geometry.wrenches import hull_quality, hull_quality_many
 from ..tolerances import (CLEARANCE_CAP_CELLS, CONCURRENCY_TOL, INDEX_PAD, TINY,
-                          TRIPLE_PAD)
+                          TRIPLE_BASE_CHUNK, TRIPLE_PAD, TRIPLE_PAIR_CHUNK)
 
 __all__ = ['Triples', 'assemble_three_jaw', 'candidate_triples', 'search_three_jaw',
            'three_jaw_bound', 'three_jaw_rules']
@@ -85,18 +85,19 @@ class Triples:
     ``E`` (K, 3) edges of tips 0, 1, 2; ``theta0`` the yaw at ``tau = 0``; ``Q``, ``V``
     (K, 3, 2): tip k is at ``Q[:, k] + tau V[:, k]``; ``r0``: ``r = r0 sqrt(1 + tau^2)``;
     ``lo``, ``hi``: the closed tau range allowed by the cones, ``r <= max_radius`` and the
-    tips' edges (finger radius included).
+    tips' edges (finger radius included); ``complete``: the listing was not cut by a deadline.
     """
 
     def __init__(self, E: IntArray, theta0: FloatArray, Q: FloatArray, V: FloatArray,
-                 r0: FloatArray, lo: FloatArray, hi: FloatArray) -> None:
+                 r0: FloatArray, lo: FloatArray, hi: FloatArray, complete: bool = True) -> None:
         self.E, self.theta0, self.Q, self.V, self.r0, self.lo, self.hi = (
             E, theta0, Q, V, r0, lo, hi)
+        self.complete = complete
 
     def subset(self, keep: IntArray | BoolArray) -> 'Triples':
         """Select some triples."""
         return Triples(self.E[keep], self.theta0[keep], self.Q[keep], self.V[keep],
-                       self.r0[keep], self.lo[keep], self.hi[keep])
+                       self.r0[keep], self.lo[keep], self.hi[keep], self.complete)
 
 
 def _solve(part: Part, E: IntArray, theta: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -166,7 +167,8 @@ def cone_triples_plain(part: Part) -> tuple[IntArray, FloatArray, FloatArray]:
     return E, lo, hi
 
 
-def cone_triples(part: Part, grid: EdgeGrid) -> tuple[IntArray, FloatArray, FloatArray]:
+def cone_triples(part: Part, grid: EdgeGrid, budget: Budget | None = None
+                 ) -> tuple[IntArray, FloatArray, FloatArray, bool]:
     """
     List the cone-compatible triples whose tips can form the chuck's equilateral triangle.
 
@@ -176,11 +178,32 @@ def cone_triples(part: Part, grid: EdgeGrid) -> tuple[IntArray, FloatArray, Floa
     e1``, which the third edge's allowed part must meet (a necessary condition: nothing
     feasible is lost).  Pairs ``(e0, e1)`` come from a window over the sorted normals, third
     edges from the edge grid near each parallelogram, then the cone arcs and a separating
-    axis test: O(n log n + P + T) for P cone-compatible pairs and T listed triples.
+    axis test: O(n log n + P + T) for P cone-compatible pairs and T listed triples, in chunks
+    of first edges and of pairs (memory), the ``budget``'s deadline checked between them.  Returns ``(E, lo, hi, complete)``: complete False when the deadline cut
+    the listing.
     """
-    a = part.a
     phi, _, ext, eidx, usable = _cone_frame(part)
     base = np.flatnonzero(usable)
+    parts = []
+    step = TRIPLE_BASE_CHUNK if budget is None or budget.deadline is None else \
+        max(1, TRIPLE_BASE_CHUNK // 8)
+    for b0 in range(0, len(base), step):
+        e0, e1, lo1, hi1 = _first_pairs(part, phi, ext, eidx, usable, base[b0:b0 + step])
+        pair_step = TRIPLE_PAIR_CHUNK if step == TRIPLE_BASE_CHUNK else \
+            max(1, TRIPLE_PAIR_CHUNK // 32)
+        for c0 in range(0, len(e0), pair_step):
+            if (b0 or c0) and budget is not None and budget.expired():
+                return _joined(parts) + (False,)
+            s = slice(c0, c0 + pair_step)
+            parts.append(_third_edges(part, grid, phi, usable, e0[s], e1[s], lo1[s], hi1[s]))
+    return _joined(parts) + (True,)
+
+
+def _first_pairs(part: Part, phi: FloatArray, ext: FloatArray, eidx: IntArray,
+                 usable: BoolArray, base: IntArray
+                 ) -> tuple[IntArray, IntArray, FloatArray, FloatArray]:
+    """The pairs ``(e0, e1)`` of :func:`cone_triples` with ``e0`` in ``base``, yaw arcs."""
+    a = part.a
     e0, e1 = angle_window(phi, ext, eidx, base, float(_GAMMA[1]), 2 * a)
     ok = (e1 > e0) & usable[e1]
     e0, e1 = e0[ok], e1[ok]
@@ -191,8 +214,22 @@ def cone_triples(part: Part, grid: EdgeGrid) -> tuple[IntArray, FloatArray, Floa
     # the chord p0 -> p1 points at theta + 150 degrees
     ok = chord_directions_meet(part, e0, e1, phi[e0] + 0.5 * (lo1 + hi1) + _CHORD[0],
                                0.5 * (hi1 - lo1))
-    e0, e1, lo1, hi1 = e0[ok], e1[ok], lo1[ok], hi1[ok]
-    # allowed parts of the edges and the parallelogram of third tips
+    return e0[ok], e1[ok], lo1[ok], hi1[ok]
+
+
+def _joined(parts: list[tuple[IntArray, FloatArray, FloatArray]]
+            ) -> tuple[IntArray, FloatArray, FloatArray]:
+    if not parts:
+        return np.zeros((0, 3), dtype=np.intp), np.zeros(0), np.zeros(0)
+    return (np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts]),
+            np.concatenate([p[2] for p in parts]))
+
+
+def _third_edges(part: Part, grid: EdgeGrid, phi: FloatArray, usable: BoolArray,
+                 e0: IntArray, e1: IntArray, lo1: FloatArray,
+                 hi1: FloatArray) -> tuple[IntArray, FloatArray, FloatArray]:
+    """Complete pairs ``(e0, e1)`` with the third edges of :func:`cone_triples`."""
+    a = part.a
     S0, S1 = allowed_parts(part)
     c60, s60 = 0.5, 0.5 * math.sqrt(3.0)
     rm = np.array([[c60, s60], [-s60, c60]])                     # Rot(-60)
@@ -245,17 +282,28 @@ def _meets(Q0: FloatArray, Q1: FloatArray, C: FloatArray, hA: FloatArray,
     return out
 
 
-def candidate_triples(part: Part, grid: EdgeGrid | None = None, plain: bool = False) -> Triples:
+def candidate_triples(part: Part, grid: EdgeGrid | None = None, plain: bool = False,
+                      budget: Budget | None = None) -> Triples:
     """
     Every ordered triple (tip 0 on the lowest edge index) with a non-empty closed tau range.
 
     Directions and the equilateral rule first (:func:`cone_triples`; ``plain``: the unpruned
-    :func:`cone_triples_plain`), then the closed-form range of each triple.
+    :func:`cone_triples_plain`), then the closed-form range of each triple.  A ``budget``
+    whose deadline passes cuts the listing (``Triples.complete`` False).
     """
+    complete = True
     if plain:
         E, lo, hi = cone_triples_plain(part)
     else:
-        E, lo, hi = cone_triples(part, grid if grid is not None else EdgeGrid(part.P))
+        E, lo, hi, complete = cone_triples(part, grid if grid is not None else EdgeGrid(part.P),
+                                           budget)
+    T = _closed_form(part, E, lo, hi)
+    T.complete = complete
+    return T
+
+
+def _closed_form(part: Part, E: IntArray, lo: FloatArray, hi: FloatArray) -> Triples:
+    """The closed-form tau range of triples ``E`` (cone arcs ``lo..hi`` from tip 0's phi)."""
     phi = np.arctan2(-part.N[:, 1], -part.N[:, 0])
     ref = phi[E[:, 0]]
     ok = lo < hi

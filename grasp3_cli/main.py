@@ -361,6 +361,10 @@ def _plan(args: argparse.Namespace) -> int:
     if args.gripper is not None:
         return _plan_gripper(args)
     _refuse_gripper_only(args)
+    if args.time_limit is not None or args.jobs != 1:
+        flag = '--time-limit' if args.time_limit is not None else '--jobs'
+        raise _UsageError(f'{flag} goes with --gripper (and grasp3 fingers, grasp3 fixture): '
+                          'the three-finger plan is not anytime')
     if args.mu is not None and args.mu <= 0:
         raise _UsageError(f'argument --mu: must be > 0, got {args.mu:g}')
     if args.plot is not None:
@@ -404,10 +408,6 @@ def _refuse_gripper_only(args: argparse.Namespace) -> None:
     for dest, flag, hand in _GRIPPER_ONLY:
         if getattr(args, dest, None) is not None:
             raise _UsageError(f'{flag} goes with --gripper {hand}')
-    if getattr(args, 'time_limit', None) is not None or getattr(args, 'jobs', 1) != 1:
-        flag = '--time-limit' if getattr(args, 'time_limit', None) is not None else '--jobs'
-        raise _UsageError(f'{flag} goes with --gripper (and grasp3 fingers, grasp3 fixture): '
-                          'the three-finger plan is not anytime')
 
 
 def _gripper_options(args: argparse.Namespace) -> GripperOptions:

@@ -56,7 +56,7 @@ from grasp3_core import GripperOptions, plan, plan_gripper, PlanOptions  # noqa:
 from grasp3_core.geometry.wrenches import part_frame  # noqa: E402
 import numpy as np  # noqa: E402
 import polygons as pg  # noqa: E402  (the test suite's generators)
-from test_grippers_perf import notched_circle  # noqa: E402
+from polygons import notched_circle  # noqa: E402
 
 
 def families():

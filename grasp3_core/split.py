@@ -46,6 +46,7 @@ import numpy as np
 
 from .anytime import Budget
 from .errors import Grasp3Error, InvalidParameterError, PieceFailedError
+from .tolerances import SPLIT_FLOOR_WORK
 
 if TYPE_CHECKING:
     from .runner import Runner
@@ -71,6 +72,8 @@ class Piece:
         (fingers: ``(chosen set, allowed candidates)``) or ``(e1, e2)`` locator edge pairs
         (fixtures).
     budget : its share of the request's work bound.
+    floor : an epsilon at most the K-th best of the whole request (a short search of it all
+        found it): the piece prunes below it as the whole search would.
 
     """
 
@@ -79,6 +82,7 @@ class Piece:
     count: int
     items: tuple[Any, ...]
     budget: int
+    floor: float = -np.inf
 
 
 @dataclass(frozen=True)
@@ -127,21 +131,27 @@ def split_plan(vertices: object, options: Options, pieces: int) -> list[Piece]:
     kind = _kind(options)
     if kind == 'gripper':
         from .grippers.options import check_gripper_options
-        from .grippers.planner import setup_gripper
+        from .grippers.planner import search_representatives, setup_gripper
         from .tolerances import GRIPPER_MAX_EVALUATIONS
         check_gripper_options(options)
         setup = setup_gripper(vertices, options)
         groups = _deal(list(range(len(setup.first))), pieces)
         work = GRIPPER_MAX_EVALUATIONS
+        floor = _kth(search_representatives(setup, np.arange(len(setup.first)),
+                                            Budget(options.hand, SPLIT_FLOOR_WORK)).value,
+                     setup.keep)
     elif kind == 'fingers':
         from .fingers.options import check_finger_options
         from .fingers.planner import setup_fingers
-        from .fingers.search import split_roots
+        from .fingers.search import search_sets, split_roots
         check_finger_options(options)
         fs = setup_fingers(vertices, options)
         groups = [tuple(g) for g in split_roots(fs.W, options.m, pieces, fs.roots)] \
             if len(fs.W) >= options.m else [()]
         work = options.max_evaluations
+        pre = search_sets(fs.W, options.m, fs.keep, budget=Budget('fingers', SPLIT_FLOOR_WORK),
+                          roots=fs.roots) if len(fs.W) >= options.m else None
+        floor = -np.inf if pre is None else _kth(np.array(list(pre.sets.values())), fs.keep)
     else:
         from .fixtures.options import check_fixture_options
         from .fixtures._part import part_of
@@ -153,9 +163,16 @@ def split_plan(vertices: object, options: Options, pieces: int) -> list[Piece]:
         size = max(1, -(-len(pairs) // pieces))
         groups = [tuple(pairs[i:i + size]) for i in range(0, len(pairs), size)] or [()]
         work = options.max_work
+        floor = -np.inf                      # the fixture search lists every class anyway
     count = len(groups)
-    return [Piece(kind, i, count, tuple(g), max(1, work // count))
+    return [Piece(kind, i, count, tuple(g), max(1, work // count), floor)
             for i, g in enumerate(groups)]
+
+
+def _kth(values: Any, k: int) -> float:
+    """Return the k-th largest finite value (-inf when there are fewer)."""
+    v = np.sort(np.asarray(values, dtype=float)[np.isfinite(values)])[::-1]
+    return float(v[k - 1]) if len(v) >= k else -np.inf
 
 
 def _deal(items: list[Any], pieces: int) -> list[tuple[Any, ...]]:
@@ -178,14 +195,15 @@ def plan_piece(vertices: object, options: Options, piece: Piece,
         from .grippers.planner import search_representatives, setup_gripper
         setup = setup_gripper(vertices, options)
         which = np.array(piece.items, dtype=np.intp)
-        res = search_representatives(setup, which, Budget(options.hand, piece.budget, end))
+        res = search_representatives(setup, which, Budget(options.hand, piece.budget, end),
+                                     piece.floor)
         return PieceResult(piece, (which, res))
     if piece.kind == 'fingers':
         from .fingers.planner import setup_fingers
         from .fingers.search import search_sets
         fs = setup_fingers(vertices, options)
         res = search_sets(fs.W, options.m, fs.keep, budget=Budget('fingers', piece.budget, end),
-                          roots=list(piece.items))
+                          roots=list(piece.items), floor=piece.floor)
         return PieceResult(piece, res)
     from .fixtures._part import part_of
     from .fixtures.planner import plate_of

@@ -489,7 +489,7 @@ FIXTURE_GEN_SLACK = 1e-9
 #: near parallel), so it keeps every triple the model accepts.
 FIXTURE_FILTER_SLACK = 1e-5
 
-__all__ += ['CLEARANCE_STAGES', 'EPSILON_MAX', 'SEARCH_STEP_BOXES', 'TRIPLE_BASE_CHUNK', 'TRIPLE_PAIR_CHUNK', 'FIXTURE_FILTER_SLACK', 'ROBUSTNESS_TIE', 'SYMMETRY_TOL', 'FIXTURE_GEN_SLACK', 'PROGRESS_INTERVAL', 'SPLIT_WAYS', 'WIDE_SPLIT_BOXES', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
+__all__ += ['CLEARANCE_STAGES', 'SPLIT_FLOOR_WORK', 'EPSILON_MAX', 'SEARCH_STEP_BOXES', 'TRIPLE_BASE_CHUNK', 'TRIPLE_PAIR_CHUNK', 'FIXTURE_FILTER_SLACK', 'ROBUSTNESS_TIE', 'SYMMETRY_TOL', 'FIXTURE_GEN_SLACK', 'PROGRESS_INTERVAL', 'SPLIT_WAYS', 'WIDE_SPLIT_BOXES', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
             'INTERVAL_LADDER', 'INTERVAL_LADDER_STEPS', 'INTERVAL_SAMPLES']
 
 # --- anytime planning (grasp3_core.anytime; docs/anytime.md) ---------------------------------
@@ -497,3 +497,8 @@ __all__ += ['CLEARANCE_STAGES', 'EPSILON_MAX', 'SEARCH_STEP_BOXES', 'TRIPLE_BASE
 #: Seconds.  Least time between two progress reports of a running plan (the ROS action's
 #: feedback rate is at most 1 / this).
 PROGRESS_INTERVAL = 0.1
+
+#: Count (the hand's work units).  A split gripper or m-finger plan first searches the whole
+#: request this long: its K-th best is every piece's floor, so that a piece of poor candidates
+#: prunes them as the whole search would instead of certifying each of them.
+SPLIT_FLOOR_WORK = 20_000

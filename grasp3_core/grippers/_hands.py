@@ -73,7 +73,8 @@ class Hand(Protocol):
 
     def candidates(self, part: Part, budget: Budget | None = None) -> Any: ...
 
-    def search(self, part: Part, C: Any, keep: int, budget: Budget) -> SearchResult: ...
+    def search(self, part: Part, C: Any, keep: int, budget: Budget,
+               floor: float = -np.inf) -> SearchResult: ...
 
     def assemble(self, part: Part, C: Any, params: FloatArray,
                  budget: Budget | None = None) -> list[GripperGrasp]: ...
@@ -103,9 +104,10 @@ class ParallelHand:
         pi, pj = parallel_jaw.candidate_pairs(part)
         return Pairs(np.column_stack((pi, pj)).astype(np.intp).reshape(-1, 2))
 
-    def search(self, part: Part, C: Pairs, keep: int, budget: Budget) -> SearchResult:
+    def search(self, part: Part, C: Pairs, keep: int, budget: Budget,
+               floor: float = -np.inf) -> SearchResult:
         """Search the pairs ``C`` (:func:`~.parallel_jaw.search_parallel`)."""
-        return parallel_jaw.search_parallel(part, C.E[:, 0], C.E[:, 1], keep, budget)
+        return parallel_jaw.search_parallel(part, C.E[:, 0], C.E[:, 1], keep, budget, floor)
 
     def holds(self, part: Part, C: Pairs, S: FloatArray) -> tuple[BoolArray, FloatArray]:
         """Check every rule at positions ``S`` again; return ``(feasible, epsilon)``."""
@@ -159,10 +161,10 @@ class ThreeJawHand:
         budget's deadline)."""
         return three_jaw.candidate_triples(part, part.grid, budget=budget)
 
-    def search(self, part: Part, C: three_jaw.Triples, keep: int,
-               budget: Budget) -> SearchResult:
+    def search(self, part: Part, C: three_jaw.Triples, keep: int, budget: Budget,
+               floor: float = -np.inf) -> SearchResult:
         """Search the triples ``C`` (:func:`~.three_jaw.search_three_jaw`)."""
-        return three_jaw.search_three_jaw(part, C, keep, budget)
+        return three_jaw.search_three_jaw(part, C, keep, budget, floor)
 
     def holds(self, part: Part, C: three_jaw.Triples,
               params: FloatArray) -> tuple[BoolArray, FloatArray]:

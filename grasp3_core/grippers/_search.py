@@ -129,15 +129,16 @@ class _Pool:
 class _Best:
     """The best value and parameters found per candidate, and the work counts."""
 
-    def __init__(self, n_cand: int, dim: int, keep: int) -> None:
+    def __init__(self, n_cand: int, dim: int, keep: int, floor: float = -np.inf) -> None:
         self.value = np.full(n_cand, -np.inf)
         self.params = np.zeros((n_cand, dim))
-        self.keep = keep
+        self.keep, self.floor = keep, floor
         self.evaluations = self.work = self.levels = 0
 
     def threshold(self) -> float:
-        """A box must beat this to matter: the K-th best less the tie band (ties are listed)."""
-        return _kth_largest(self.value, self.keep) - EPSILON_TIE - EPSILON_CERTIFY
+        """Return what a box must beat to matter: the K-th best (or floor) less the tie band."""
+        kth = max(_kth_largest(self.value, self.keep), self.floor)
+        return kth - EPSILON_TIE - EPSILON_CERTIFY
 
     def alive(self, c: IntArray, bound: FloatArray) -> BoolArray:
         """Tell which boxes may still hold a better grasp of their candidate or the listing."""
@@ -195,7 +196,7 @@ def _rate(cheap: Cheap, c: IntArray, x: FloatArray, h: FloatArray, clear: BoolAr
 def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int,
                      cheap: Cheap, costly: Costly | None, tight: Tight | None = None, *,
                      keep: int = 1, budget: Budget | None = None, chunk: int = 65536,
-                     batch: int = SEARCH_BATCH) -> SearchResult:
+                     batch: int = SEARCH_BATCH, floor: float = -np.inf) -> SearchResult:
     """
     Maximise epsilon over the union of the candidates' boxes, certified, best first.
 
@@ -227,6 +228,9 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
         Boxes per call of ``cheap`` (memory bound; the deadline is checked between calls).
     batch : int
         Boxes refined per step where clearance is costly: the ``batch`` of largest bound.
+    floor : float
+        A known epsilon at most the K-th best of all candidates (a piece of a split search:
+        from the other pieces): boxes below it (less the tie band) are dropped.
 
     Returns
     -------
@@ -236,7 +240,7 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
     budget = budget or Budget('gripper', GRIPPER_MAX_EVALUATIONS)
     if budget.deadline is not None:        # smaller calls, so that the deadline is met
         chunk = min(chunk, 8 * SEARCH_STEP_BOXES)
-    best = _Best(n_cand, lo.shape[1], keep)
+    best = _Best(n_cand, lo.shape[1], keep, floor)
     x0, h0 = 0.5 * (lo + hi), 0.5 * (hi - lo)
     none = np.zeros(len(cand), dtype=bool)
     complete = best if costly is None else None     # every rule cheap: record at rating

@@ -405,7 +405,7 @@ def _holds(margin: FloatArray, strict: bool) -> BoolArray:
 
 
 def search_parallel(part: Part, pi: IntArray, pj: IntArray, keep: int,
-                    budget: Budget | None = None) -> SearchResult:
+                    budget: Budget | None = None, floor: float = -np.inf) -> SearchResult:
     """
     Run the certified search over candidate pairs (:mod:`._search`).
 
@@ -419,6 +419,8 @@ def search_parallel(part: Part, pi: IntArray, pj: IntArray, keep: int,
         How many best pairs to certify (the listing; ties within the band are kept too).
     budget : Budget or None
         Work bound, deadline and progress reports of the search.
+    floor : float
+        A known epsilon at most the K-th best (a piece of a split search).
 
     Returns
     -------
@@ -440,7 +442,7 @@ def search_parallel(part: Part, pi: IntArray, pj: IntArray, keep: int,
         return parallel_bound(part, pi[c], pj[c], x, h)
 
     return branch_and_bound(np.arange(K), lo, hi, K, cheap, None if part.convex else costly,
-                            tight, keep=keep, budget=budget)
+                            tight, keep=keep, budget=budget, floor=floor)
 
 
 def _unit2(v: FloatArray) -> FloatArray:

@@ -171,15 +171,16 @@ def setup_gripper(vertices: object, o: GripperOptions, symmetric: bool = True,
     return GripperSetup(o, polygon, part, hand, C, keep, sym, first, inverse, f, t, complete)
 
 
-def search_representatives(setup: GripperSetup, which: IntArray,
-                           budget: Budget) -> SearchResult:
+def search_representatives(setup: GripperSetup, which: IntArray, budget: Budget,
+                           floor: float = -np.inf) -> SearchResult:
     """
     Search the representatives ``setup.first[which]`` (all, or a piece of a split search).
 
+    ``floor`` is a known epsilon at most the K-th best of all candidates (a piece's start).
     Returns the search's result over those candidates, in the order of ``which``.
     """
     return setup.hand.search(setup.part, setup.C.subset(setup.first[which]), setup.keep,
-                             budget)
+                             budget, floor)
 
 
 def finish_gripper(setup: GripperSetup, results: list[tuple[IntArray, SearchResult]],

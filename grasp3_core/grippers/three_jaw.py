@@ -438,8 +438,8 @@ def three_jaw_bound(part: Part, T: Triples, tau: FloatArray, h: FloatArray) -> F
     return out
 
 
-def search_three_jaw(part: Part, T: Triples, keep: int,
-                     budget: Budget | None = None) -> SearchResult:
+def search_three_jaw(part: Part, T: Triples, keep: int, budget: Budget | None = None,
+                     floor: float = -np.inf) -> SearchResult:
     """
     Run the certified search over candidate triples (:mod:`._search`).
 
@@ -453,6 +453,8 @@ def search_three_jaw(part: Part, T: Triples, keep: int,
         How many best triples to certify (the listing; ties within the band are kept too).
     budget : Budget or None
         Work bound, deadline and progress reports of the search.
+    floor : float
+        A known epsilon at most the K-th best (a piece of a split search).
 
     Returns
     -------
@@ -472,7 +474,8 @@ def search_three_jaw(part: Part, T: Triples, keep: int,
         return three_jaw_rules(part, T.subset(c), x[:, 0], h[:, 0])[1]
 
     return branch_and_bound(np.arange(K), T.lo[:, None], T.hi[:, None], K, cheap,
-                            None if part.convex else costly, tight, keep=keep, budget=budget)
+                            None if part.convex else costly, tight, keep=keep, budget=budget,
+                            floor=floor)
 
 
 def sweeps_clear(part: Part, T: Triples, t0: FloatArray, t1: FloatArray) -> BoolArray:

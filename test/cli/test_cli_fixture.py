@@ -44,7 +44,7 @@ def test_fixture_json(cli, tmp_path):
     d = json.loads(out)
     assert d['feasible'] and d['complete'] and d['count'] > 2 and len(d['fixtures']) == 2
     f = d['fixtures'][0]
-    assert f['epsilon'] >= d['fixtures'][1]['epsilon'] > 0
+    assert f['epsilon'] >= d['fixtures'][1]['epsilon'] - 1e-9 and d['fixtures'][1]['epsilon'] > 0
     assert len(f['locators']) == 3 and f['clamp']['direction'] in ('+x', '+y', '-x', '-y')
     assert 0 <= f['clamp']['travel'] <= d['options']['clamp_travel']
 

@@ -1,0 +1,154 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+Anytime answers: every hand stops at its deadline with the best so far, uncertified, its gap.
+
+A deadline already past stops a search at its first check (deterministic: no test times the
+machine); a far deadline changes nothing; the answer given is a valid grasp or fixture; the
+progress reports carry the best so far and a bound; :class:`~grasp3_core.anytime.Budget`.
+"""
+
+import time
+
+from grasp3_core import (FingerOptions, FixtureOptions, GripperOptions, InvalidParameterError,
+                         plan_fingers, plan_fixture, plan_gripper)
+from grasp3_core.anytime import Budget, check_time_limit, deadline_of, Progress
+from grasp3_core.geometry.wrenches import grasp_epsilon
+from grasp3_core.grippers.reference import check_parallel, check_three_jaw
+import numpy as np
+from polygons import notched_circle, random_star, regular
+import pytest
+
+STAR = random_star(np.random.default_rng(3), 60)
+GRIPPERS = {'parallel': (notched_circle(80), check_parallel),
+            'three-jaw': (STAR, check_three_jaw)}
+
+
+def _gripper_options(hand, **kw):
+    return GripperOptions(hand=hand, mu=0.5, max_opening=5.0, max_radius=5.0, **kw)
+
+
+def test_a_budget_stops_at_its_work_bound_or_its_deadline():
+    b = Budget('parallel', 10)
+    assert not b.spent(10) and b.spent(11) and not b.timed_out
+    past = Budget('parallel', 10, deadline=time.monotonic() - 1)
+    assert past.spent(0) and past.timed_out
+    assert deadline_of(None, None) is None and deadline_of(2.0, 1.0, start=0.0) == 1.0
+
+
+@pytest.mark.parametrize('bad', [0, -1.0, float('nan'), float('inf'), 'soon', True])
+def test_a_bad_time_limit_is_a_parameter_error(bad):
+    with pytest.raises(InvalidParameterError, match='time_limit'):
+        check_time_limit(bad)
+    with pytest.raises(InvalidParameterError, match='time_limit'):
+        plan_gripper(regular(6), GripperOptions(time_limit=bad))
+
+
+def test_progress_gap_is_the_bound_above_the_best():
+    assert Progress('fingers', 0.3, 0.5, 1, 0.0).gap == pytest.approx(0.2)
+    assert Progress('fingers', None, 0.5, 1, 0.0).gap == 0.5
+    assert Progress('fingers', 0.3, float('-inf'), 1, 0.0).gap == 0.0
+
+
+@pytest.mark.parametrize('hand', ['parallel', 'three-jaw'])
+def test_a_gripper_past_its_deadline_answers_uncertified_with_a_valid_grasp(hand):
+    V, check = GRIPPERS[hand]
+    o = _gripper_options(hand)
+    full = plan_gripper(V, o)
+    assert full.certified and full.gap == 0
+    cut = plan_gripper(V, o, deadline=time.monotonic())
+    assert not cut.certified and cut.gap > 0 and cut.stats['timed_out']
+    if cut.best is not None:
+        assert check(V, cut.best, o) == []
+        assert cut.best.epsilon <= full.best.epsilon + 1e-9
+        assert full.best.epsilon <= cut.best.epsilon + cut.gap + 1e-9     # the gap is true
+
+
+@pytest.mark.parametrize('hand', ['parallel', 'three-jaw'])
+def test_a_far_deadline_or_time_limit_changes_nothing(hand):
+    V, _ = GRIPPERS[hand]
+    o = _gripper_options(hand, top=3)
+    plain = plan_gripper(V, o)
+    late = plan_gripper(V, _gripper_options(hand, top=3, time_limit=3600.0))
+    assert late == plain or (late.best.edges == plain.best.edges and late.certified)
+    assert plan_gripper(V, o, deadline=time.monotonic() + 3600).certified
+
+
+def test_gripper_progress_reports_the_best_so_far_and_a_bound():
+    reports = []
+    p = plan_gripper(STAR, _gripper_options('parallel'), progress=reports.append)
+    assert reports and all(r.hand == 'parallel' for r in reports)
+    assert [r.work for r in reports] == sorted(r.work for r in reports)
+    final = reports[-1]
+    assert final.best == pytest.approx(p.best.epsilon) and final.gap == 0.0
+
+
+def test_fingers_past_their_deadline_answer_uncertified():
+    V = random_star(np.random.default_rng(7), 12)
+    o = FingerOptions(m=4, spacing=0.05)
+    full = plan_fingers(V, o)
+    cut = plan_fingers(V, o, deadline=time.monotonic())
+    assert full.certified and not cut.certified and cut.gap >= 0
+    assert cut.stats['timed_out']
+    if cut.best is not None:
+        assert cut.best.epsilon <= full.best.epsilon + 1e-9
+        assert full.best.epsilon <= cut.best.epsilon + cut.gap + 1e-9
+        assert cut.best.epsilon == pytest.approx(
+            grasp_epsilon(V, cut.best.contacts, cut.best.normals, None), abs=1e-12)
+
+
+def test_finger_progress_streams_the_best_so_far():
+    reports = []
+    p = plan_fingers(random_star(np.random.default_rng(7), 12),
+                     FingerOptions(m=5, spacing=0.08), progress=reports.append)
+    assert reports and reports[-1].best == pytest.approx(p.best.epsilon)
+    bests = [r.best for r in reports if r.best is not None]
+    assert bests == sorted(bests)
+
+
+SQUARE = [[0.0, 0.0], [0.06, 0.0], [0.06, 0.05], [0.0, 0.05]]
+
+
+def test_fixtures_past_their_deadline_answer_incomplete_with_a_gap():
+    o = FixtureOptions(plate=(10, 10))
+    full = plan_fixture(SQUARE, o)
+    cut = plan_fixture(SQUARE, o, deadline=time.monotonic())
+    assert full.complete and full.certified and full.gap == 0
+    assert not cut.complete and not cut.certified and cut.stats['timed_out']
+    assert full.best.epsilon <= (cut.best.epsilon if cut.best else 0.0) + cut.gap + 1e-9
+    d = cut.to_dict()
+    assert d['certified'] is False and d['gap'] == cut.gap
+
+
+def test_a_fixture_time_limit_far_away_changes_nothing():
+    o = FixtureOptions(plate=(10, 10), top=5)
+    a, b = plan_fixture(SQUARE, o), plan_fixture(SQUARE, FixtureOptions(plate=(10, 10), top=5,
+                                                                        time_limit=3600.0))
+    assert a.count == b.count and [f.epsilon for f in a.fixtures] == \
+        [f.epsilon for f in b.fixtures]

@@ -31,13 +31,14 @@
 Grippers against three fingers on one number, and the gripper planners' timings.
 
 For each benchmark family (test/polygons.py generators, fixed seeds) prints epsilon (same
-mu) of the three-finger rho-optimal grasp (``FrictionQuality.epsilon``), the parallel-jaw
-optimum and the three-jaw optimum, with ratios, and draws docs/grippers_comparison.png.
-``--timings`` adds the planners' times at n = 100, 300 and 1000 on three families (random
-star, regular = round convex, notched circle = non-convex with narrow notches), with
-``certified``, candidates and evaluations; ``--only-timings`` skips the table.
+mu) of the three-finger rho-optimal grasp, the parallel-jaw and the three-jaw optimum, with
+ratios, and draws docs/grippers_comparison.png.  ``--timings`` adds the planners' CPU and
+wall time of one plan (a warm process) on the plateau parts of issue 21, the n = 1000
+families and parts built against the planner (``timing_parts``); ``--only-timings`` skips
+the table; ``--core DIR`` imports grasp3_core from DIR (an older checkout, for before/after
+within one run: ``git archive <commit> grasp3_core | tar -x -C DIR``).
 Usage: bench/bench_grippers.py [--mu MU] [--png PATH] [--timings] [--only-timings]
-       [--sizes 100,300,1000] [--hands parallel,three-jaw] [--families star,convex,notched]
+       [--core DIR] [--only NAME,NAME]
 """
 
 from __future__ import annotations
@@ -48,15 +49,15 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, '..'))
-sys.path.insert(0, os.path.join(HERE, '..', 'test'))
-sys.path.insert(0, os.path.join(HERE, '..', 'test', 'core'))
+if '--core' in sys.argv:                      # before anything imports grasp3_core
+    sys.path.insert(0, os.path.abspath(sys.argv[sys.argv.index('--core') + 1]))
+sys.path.insert(1, os.path.join(HERE, '..'))
+sys.path.insert(1, os.path.join(HERE, '..', 'test'))
 
 from grasp3_core import GripperOptions, plan, plan_gripper, PlanOptions  # noqa: E402
 from grasp3_core.geometry.wrenches import part_frame  # noqa: E402
 import numpy as np  # noqa: E402
 import polygons as pg  # noqa: E402  (the test suite's generators)
-from polygons import notched_circle  # noqa: E402
 
 
 def families():
@@ -121,29 +122,69 @@ def table(mu, png):
         print(f'wrote {png}')
 
 
-def timing_parts(n):
-    """Return the timing families at size n (fixed seeds)."""
-    return (('star', pg.random_star(np.random.default_rng(7 + n), n)),
-            ('convex', pg.regular(n)),
-            ('notched', notched_circle(n)))
+def notched_plate(notches: int, w: float = 4.0, h: float = 2.0, nw: float = 0.3,
+                  nd: float = 0.4) -> np.ndarray:
+    """Return a w x h plate with rectangular notches in its top edge (counter-clockwise)."""
+    pts = [(0.0, 0.0), (w, 0.0), (w, h)]
+    for x in np.linspace(0, w, notches + 2)[1:-1][::-1]:
+        pts += [(x + nw / 2, h), (x + nw / 2, h - nd), (x - nw / 2, h - nd), (x - nw / 2, h)]
+    pts.append((0.0, h))
+    return np.array(pts)
 
 
-def timings(mu, sizes, hands_, fams):
-    print('| n | part | hand | time [s] | epsilon | candidates | evaluations | certified |')
+L_SHAPE = np.array([(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)], dtype=float)
+
+
+def timing_parts():
+    """Return ``(name, hand, vertices, mu, wide)`` of every timed plan (fixed seeds)."""
+    def rng(seed):
+        return np.random.default_rng(seed)
+    jitter = pg.regular(1000) + rng(1).normal(scale=1e-9, size=(1000, 2))
+    small = [('comb 12', 'parallel', pg.many_parallel('comb', 3), 0.5),
+             ('convex 18, mu 0.05', 'parallel', pg.random_convex(rng(18), 18), 0.05),
+             ('L-shape', 'parallel', L_SHAPE, 0.5),
+             ('notched plate 3', 'parallel', notched_plate(3), 0.5),
+             ('notched plate 5', 'parallel', notched_plate(5), 0.5),
+             ('convex 20', 'parallel', pg.random_convex(rng(20), 20), 0.5),
+             ('star 20', 'parallel', pg.random_star(rng(20), 20), 0.5),
+             ('gear 48', 'parallel', pg.gear(48), 0.5),
+             ('regular 50', 'parallel', pg.regular(50), 0.5),
+             ('jittered regular 50', 'parallel',
+              pg.regular(50) + rng(2).normal(scale=1e-9, size=(50, 2)), 0.5),
+             ('sawtooth 16', 'parallel', pg.sawtooth(16), 0.5),
+             ('star 20', 'three-jaw', pg.random_star(rng(20), 20), 0.5),
+             ('convex 20', 'three-jaw', pg.random_convex(rng(20), 20), 0.5),
+             ('gear 48', 'three-jaw', pg.gear(48), 0.5),
+             ('notched circle 48', 'three-jaw', pg.notched_circle(48), 0.5),
+             ('jittered regular 50', 'three-jaw',
+              pg.regular(50) + rng(2).normal(scale=1e-9, size=(50, 2)), 0.5)]
+    large = []
+    for hand in ('parallel', 'three-jaw'):
+        large += [('star 1000', hand, pg.random_star(rng(1007), 1000), 0.5),
+                  ('regular 1000', hand, pg.regular(1000), 0.5),
+                  ('notched 1000', hand, pg.notched_circle(1000), 0.5),
+                  ('jittered regular 1000', hand, jitter, 0.5)]
+    return [(*x, True) for x in small] + [(*x, False) for x in large]
+
+
+def timings(only):
+    """Print CPU and wall time of one plan per timing part (after a warm-up plan)."""
+    plan_gripper(pg.regular(8), GripperOptions())
+    print('| part | hand | n | CPU [s] | wall [s] | epsilon | certified | candidates |')
     print('| --- | --- | --- | --- | --- | --- | --- | --- |')
-    for n in sizes:
-        for fam, V in timing_parts(n):
-            if fam not in fams:
-                continue
-            for hand in hands_:
-                o = GripperOptions(hand=hand, mu=mu, max_opening=5.0, max_radius=5.0)
-                t = time.perf_counter()
-                p = plan_gripper(V, o)
-                dt = time.perf_counter() - t
-                eps = '-' if p.best is None else f'{p.best.epsilon:.9f}'
-                c, e, ok = p.stats['candidates'], p.stats['evaluations'], p.certified
-                print(f'| {len(V)} | {fam} | {hand} | {dt:.2f} | {eps} | {c} | {e} | {ok} |',
-                      flush=True)
+    for name, hand, V, mu, wide in timing_parts():
+        if only and name not in only:
+            continue
+        L = part_frame(V).radius
+        ranges = (dict(max_opening=4 * L, max_radius=2 * L) if wide else
+                  dict(max_opening=5.0, max_radius=5.0))
+        o = GripperOptions(hand=hand, mu=mu, **ranges)
+        c, t = time.process_time(), time.perf_counter()
+        p = plan_gripper(V, o)
+        cpu, wall = time.process_time() - c, time.perf_counter() - t
+        eps = '-' if p.best is None else f'{p.best.epsilon:.9f}'
+        print(f'| {name} | {hand} | {len(V)} | {cpu:.3f} | {wall:.3f} | {eps} | '
+              f'{p.certified} | {p.stats["candidates"]} |', flush=True)
 
 
 def main():
@@ -152,15 +193,13 @@ def main():
     ap.add_argument('--png', default=os.path.join(HERE, '..', 'docs', 'grippers_comparison.png'))
     ap.add_argument('--timings', action='store_true')
     ap.add_argument('--only-timings', action='store_true')
-    ap.add_argument('--sizes', default='100,300,1000')
-    ap.add_argument('--hands', default='parallel,three-jaw')
-    ap.add_argument('--families', default='star,convex,notched')
+    ap.add_argument('--core', default=None, help='import grasp3_core from this directory')
+    ap.add_argument('--only', default='', help='comma-separated part names to time')
     args = ap.parse_args()
     if not args.only_timings:
         table(args.mu, args.png)
     if args.timings or args.only_timings:
-        timings(args.mu, [int(s) for s in args.sizes.split(',')], args.hands.split(','),
-                args.families.split(','))
+        timings([x for x in args.only.split(',') if x])
 
 
 if __name__ == '__main__':

@@ -283,6 +283,11 @@ GRID_CELLS_PER_EDGE = 4
 #: more than their exact reach, so that rounding never drops an edge from a query.
 INDEX_PAD = 1e-6
 
+#: Count.  Parts of at most this many edges test clearance against every edge in one call
+#: (B x n pairs) instead of through the grid, whose per-call cost is larger there (and
+#: without the staged approach paths: one stage).
+DIRECT_EDGES = 64
+
 #: Count.  Segments per vectorised edge-grid query (memory bound of one query).
 INDEX_QUERY_CHUNK = 4096
 
@@ -489,7 +494,7 @@ FIXTURE_GEN_SLACK = 1e-9
 #: near parallel), so it keeps every triple the model accepts.
 FIXTURE_FILTER_SLACK = 1e-5
 
-__all__ += ['CLEARANCE_STAGES', 'SPLIT_FLOOR_WORK', 'EPSILON_MAX', 'SEARCH_STEP_BOXES', 'TRIPLE_BASE_CHUNK', 'TRIPLE_PAIR_CHUNK', 'FIXTURE_FILTER_SLACK', 'ROBUSTNESS_TIE', 'SYMMETRY_TOL', 'FIXTURE_GEN_SLACK', 'PROGRESS_INTERVAL', 'SPLIT_WAYS', 'WIDE_SPLIT_BOXES', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
+__all__ += ['CLEARANCE_STAGES', 'DIRECT_EDGES', 'SPLIT_FLOOR_WORK', 'EPSILON_MAX', 'SEARCH_STEP_BOXES', 'TRIPLE_BASE_CHUNK', 'TRIPLE_PAIR_CHUNK', 'FIXTURE_FILTER_SLACK', 'ROBUSTNESS_TIE', 'SYMMETRY_TOL', 'FIXTURE_GEN_SLACK', 'PROGRESS_INTERVAL', 'SPLIT_WAYS', 'WIDE_SPLIT_BOXES', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
             'INTERVAL_LADDER', 'INTERVAL_LADDER_STEPS', 'INTERVAL_SAMPLES']
 
 # --- anytime planning (grasp3_core.anytime; docs/anytime.md) ---------------------------------

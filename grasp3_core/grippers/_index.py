@@ -44,7 +44,7 @@ import numpy as np
 
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..geometry.segments import point_segment_distance, segment_separation
-from ..tolerances import GRID_CELLS_PER_EDGE, INDEX_PAD, INDEX_QUERY_CHUNK
+from ..tolerances import DIRECT_EDGES, GRID_CELLS_PER_EDGE, INDEX_PAD, INDEX_QUERY_CHUNK
 
 __all__ = ['EdgeGrid', 'near_clearance', 'ragged', 'region_clear', 'zonotope']
 
@@ -167,6 +167,8 @@ def near_clearance(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, cap: FloatArr
     B = len(S0)
     out = np.array(cap, dtype=float, copy=True)
     wit = np.full(B, -1, dtype=np.intp)
+    if len(grid.P) <= DIRECT_EDGES:             # few edges: all of them, in one call
+        return _all_edges(grid, S0, S1, out, wit, skip, crossings)
     work = 0
     lo, hi = np.minimum(S0, S1), np.maximum(S0, S1)
     for a in range(0, B, INDEX_QUERY_CHUNK):
@@ -196,6 +198,27 @@ def near_clearance(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, cap: FloatArr
     return out, wit, work
 
 
+def _all_edges(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, out: FloatArray,
+               wit: IntArray, skip: list[IntArray],
+               crossings: list[tuple[IntArray, IntArray]] | None) -> tuple[FloatArray,
+                                                                          IntArray, int]:
+    """:func:`near_clearance` against every edge (B x n pairs at once): for small parts."""
+    n = len(grid.P)
+    sep = segment_separation(S0[:, None, :], S1[:, None, :], grid.P[None], grid.Q[None])
+    cols = np.arange(n)[None, :]
+    for sk in skip:
+        sep = np.where(cols == sk[:, None], np.inf, sep)
+    if crossings is not None:
+        q, e = np.nonzero(sep <= 0)
+        crossings.append((q.astype(np.intp), e.astype(np.intp)))
+    best = np.argmin(sep, axis=1)
+    low = sep[np.arange(len(S0)), best]
+    hit = low < out
+    out = np.where(hit, low, out)
+    wit = np.where(hit, best, wit)
+    return out, wit.astype(np.intp), len(S0) * n
+
+
 def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
                  strict: bool) -> BoolArray:
     """
@@ -213,7 +236,11 @@ def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
     rows = np.arange(B)
     S0, S1 = V[rows, far // V.shape[1]], V[rows, far % V.shape[1]]
     reach = point_segment_distance(V, S0[:, None], S1[:, None]).max(axis=1) + R
-    q, e = grid.near(S0, S1, reach)
+    if len(grid.P) <= DIRECT_EDGES:             # few edges: every one
+        q = np.repeat(np.arange(B), len(grid.P)).astype(np.intp)
+        e = np.tile(np.arange(len(grid.P)), B).astype(np.intp)
+    else:
+        q, e = grid.near(S0, S1, reach)
     keep = np.ones(len(q), dtype=bool)
     for sk in skip:
         keep &= e != sk[q]

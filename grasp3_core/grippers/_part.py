@@ -80,6 +80,11 @@ class Part:
     grid: EdgeGrid | None = None
 
     @property
+    def n(self) -> int:
+        """Return the number of edges."""
+        return len(self.P)
+
+    @property
     def inset(self) -> float:
         """Return the least distance of a contact from its edge's ends (local units)."""
         return max(self.R, CONTACT_INSET)

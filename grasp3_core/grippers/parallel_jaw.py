@@ -54,7 +54,7 @@ from ._search import branch_and_bound, CellValues, SearchResult
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
 from ..geometry.wrenches import hull_quality_many
-from ..tolerances import CLEARANCE_CAP_CELLS, CLEARANCE_STAGES, INDEX_PAD, TINY
+from ..tolerances import CLEARANCE_CAP_CELLS, CLEARANCE_STAGES, DIRECT_EDGES, INDEX_PAD, TINY
 
 __all__ = ['candidate_pairs', 'contact_intervals', 'parallel_bound', 'parallel_cheap',
            'parallel_clearance', 'parallel_rules', 'search_parallel']
@@ -207,7 +207,8 @@ def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
         # the chord first, then each sweep, only where no rule has excluded the box yet; each
         # in stages, from the contacts (most are blocked near them)
         m = np.full(B, np.inf)
-        for t0, t1 in CLEARANCE_STAGES[min(kind, 1)]:
+        stages = CLEARANCE_STAGES[min(kind, 1)] if part.n > DIRECT_EDGES else ((0.0, 1.0),)
+        for t0, t1 in stages:
             t = np.flatnonzero(~excluded)
             if not len(t):
                 break

@@ -46,6 +46,7 @@ from grasp3_core.grippers._intervals import feasible_range
 from grasp3_core.grippers.reference import (check_parallel, check_three_jaw, reference_parallel,
                                             reference_three_jaw)
 from grasp3_core.polygon import validate_polygon
+from grasp3_core.tolerances import DIRECT_EDGES
 from hypothesis import given, settings, strategies as st
 import numpy as np
 from polygons import hook, notched_circle, random_convex, random_star, regular
@@ -81,7 +82,9 @@ def test_the_grid_clearance_is_the_all_edges_clearance_below_its_cap(n):
         ref = separation_from_edges(S0, S1, P, [skip])
         assert got == pytest.approx(np.minimum(ref, cap), abs=1e-15)
         hit = wit >= 0
-        assert np.all(wit[hit] != skip[hit]) and 0 < work < 3000 * len(P)
+        assert np.all(wit[hit] != skip[hit]) and 0 < work <= 3000 * len(P)
+        if len(P) > DIRECT_EDGES:                   # the grid looks at fewer pairs than all
+            assert work < 3000 * len(P)
 
 
 # --- the pruned listings against the plain ones ------------------------------------------

@@ -276,8 +276,9 @@ INTERVAL_BISECTIONS = 60
 REFERENCE_SHRINK = 1e-6
 
 #: Count per edge.  The gripper planners' edge grid (grasp3_core.grippers._index) has about
-#: this many square cells per edge of the part.
-GRID_CELLS_PER_EDGE = 4
+#: this many square cells per edge of the part (random stars of 1000 vertices: 2 and 4 cost
+#: alike, 1 costs 20 % more).
+GRID_CELLS_PER_EDGE = 2
 
 #: Relative (times the grid cell).  Edges are registered, and queries grown, by this much
 #: more than their exact reach, so that rounding never drops an edge from a query.
@@ -364,6 +365,11 @@ INTERVAL_CHAIN_SHRINK = 4.0
 #: tiny near it finds its first certified cell in one round instead of one halving per round.
 INTERVAL_LADDER = 4.0
 INTERVAL_LADDER_STEPS = 12
+
+#: Count.  Most rounds (a point search and a chain each) per robustness interval side: one
+#: or two suffice but at a rule's tangency, where the cells stay tiny and the end stays near
+#: the grasp anyway.
+INTERVAL_MAX_ROUNDS = 4
 
 #: Radians.  The planners drop an edge pair (triple) when no chord between the allowed parts
 #: of two of its edges points within the friction cones; arcs this close still count as
@@ -495,7 +501,7 @@ FIXTURE_GEN_SLACK = 1e-9
 FIXTURE_FILTER_SLACK = 1e-5
 
 __all__ += ['CLEARANCE_STAGES', 'DIRECT_EDGES', 'SPLIT_FLOOR_WORK', 'EPSILON_MAX', 'SEARCH_STEP_BOXES', 'TRIPLE_BASE_CHUNK', 'TRIPLE_PAIR_CHUNK', 'FIXTURE_FILTER_SLACK', 'ROBUSTNESS_TIE', 'SYMMETRY_TOL', 'FIXTURE_GEN_SLACK', 'PROGRESS_INTERVAL', 'SPLIT_WAYS', 'WIDE_SPLIT_BOXES', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
-            'INTERVAL_LADDER', 'INTERVAL_LADDER_STEPS', 'INTERVAL_SAMPLES']
+            'INTERVAL_LADDER', 'INTERVAL_LADDER_STEPS', 'INTERVAL_MAX_ROUNDS', 'INTERVAL_SAMPLES']
 
 # --- anytime planning (grasp3_core.anytime; docs/anytime.md) ---------------------------------
 

@@ -173,7 +173,7 @@ def near_clearance(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, cap: FloatArr
     lo, hi = np.minimum(S0, S1), np.maximum(S0, S1)
     for a in range(0, B, INDEX_QUERY_CHUNK):
         b = min(a + INDEX_QUERY_CHUNK, B)
-        q, e = grid.near(S0[a:b], S1[a:b], np.maximum(cap[a:b], 0.0), unique=False)
+        q, e = grid.near(S0[a:b], S1[a:b], np.maximum(cap[a:b], 0.0))
         keep = np.ones(len(q), dtype=bool)
         for sk in skip:
             keep &= e != sk[a:b][q]

@@ -46,8 +46,8 @@ from ._search import CellValues
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
 from ..tolerances import (INTERVAL_CHAIN_RATIO, INTERVAL_CHAIN_SHRINK, INTERVAL_LADDER,
-                          INTERVAL_LADDER_STEPS, INTERVAL_MAX_CELLS, INTERVAL_SAMPLES,
-                          INTERVAL_TOL)
+                          INTERVAL_LADDER_STEPS, INTERVAL_MAX_CELLS, INTERVAL_MAX_ROUNDS,
+                          INTERVAL_SAMPLES, INTERVAL_TOL)
 
 __all__ = ['certified_range', 'feasible_range']
 
@@ -85,8 +85,9 @@ def certified_range(rate: Rate, point_ok: PointOk, x0: FloatArray, lo: FloatArra
     (B, 2) float array
         ``[lo_b, hi_b]``: every point of it passes every rule (tiled by certified cells).
         An end stops short of the first failure (by more than ``tol``) only at a tangency
-        of a rule, past ``max_cells``, or at a gap narrower than the point search samples
-        (the interval is then too short, never too long).
+        of a rule (its margin stays tiny), past ``max_cells`` or ``INTERVAL_MAX_ROUNDS``
+        rounds, or at a gap narrower than the point search samples (the interval is then
+        too short, never too long).
 
     """
     out = np.column_stack((x0, x0)).astype(float)
@@ -105,7 +106,10 @@ def _side(rate: Rate, point_ok: PointOk, x0: FloatArray, end: FloatArray, tol: f
     width = np.abs(end - e) * INTERVAL_CHAIN_RATIO          # the next chain's first cell
     ratio = np.full(B, INTERVAL_CHAIN_RATIO)
     active = np.abs(end - e) > 0
-    while active.any() and not (budget is not None and budget.expired()):
+    rounds = 0
+    while active.any() and rounds < INTERVAL_MAX_ROUNDS and not (
+            budget is not None and budget.expired()):
+        rounds += 1
         ids = np.flatnonzero(active)
         target, failed = _first_failure(point_ok, ids, e[ids], end[ids], tol)
         go = np.abs(target - e[ids]) > tol

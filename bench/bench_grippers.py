@@ -176,8 +176,8 @@ def timings(only):
         if only and name not in only:
             continue
         L = part_frame(V).radius
-        ranges = (dict(max_opening=4 * L, max_radius=2 * L) if wide else
-                  dict(max_opening=5.0, max_radius=5.0))
+        ranges = ({'max_opening': 4 * L, 'max_radius': 2 * L} if wide else
+                  {'max_opening': 5.0, 'max_radius': 5.0})
         o = GripperOptions(hand=hand, mu=mu, **ranges)
         c, t = time.process_time(), time.perf_counter()
         p = plan_gripper(V, o)

@@ -27,7 +27,7 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-``--time-limit`` and ``--jobs`` of ``grasp3 plan --gripper``, ``grasp3 fingers``, ``grasp3 fixture``.
+``--time-limit`` and ``--jobs``: of ``grasp3 plan --gripper``, ``fingers`` and ``fixture``.
 
 A time limit makes the planner answer its best so far when it runs out (``certified:
 false`` with its ``gap``); jobs split the search into pieces run in worker processes

@@ -29,18 +29,12 @@
 """
 ``grasp3 fingers``: the optimal m-finger frictionless grasp on preselected points (paper VI.D).
 
-::
-
-    grasp3 fingers FILE [--m 4|5|6] (--spacing S | --candidates FILE) [--finger-radius R]
-                   [--keep-out FILE] [--top K] [--max-grasps N] [--max-evaluations N]
-                   [--max-candidates N] [--max-vertices N] [--json] [--plot OUT.png|OUT.svg]
-                   [--time-limit S] [--jobs N]
-
-``FILE`` holds the part (JSON, GeoJSON or WKT, as ``grasp3 plan`` reads it).  The candidates
-file is JSON ``{"candidates": [{"edge": i, "point": [x, y]}, ...]}`` (or the bare list), each
-point on the open interior of edge i (edge i joins vertex i to vertex i + 1).  Exit status 0
-when a plan was made (also ``feasible: false``), 2 and one line for bad input; JSON and the
-algorithm: docs/fingers.md.
+``grasp3 fingers FILE [--m 4|5|6] (--spacing S | --candidates FILE) [--finger-radius R]
+[--keep-out FILE] [--top K] [--max-grasps N] [--max-evaluations N] [--max-candidates N]
+[--max-vertices N] [--json] [--plot OUT] [--time-limit S] [--jobs N]``: the part as
+``grasp3 plan`` reads it; candidates as JSON ``{"candidates": [{"edge": i, "point": [x, y]},
+...]}``.  Exit 0 when a plan was made (also ``feasible: false``), 2 and one line for bad
+input; JSON and the algorithm: docs/fingers.md.
 """
 
 from __future__ import annotations

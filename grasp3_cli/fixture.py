@@ -29,16 +29,12 @@
 """
 ``grasp3 fixture``: the best modular fixtures of a part on a lattice plate (paper VI.F).
 
-::
-
-    grasp3 fixture FILE [--pitch D] [--pin-radius R] [--plate W,H] [--clamp-travel T]
-                   [--clamp-radius C] [--top K] [--max-grasps N] [--max-work N] [--json]
-                   [--plot OUT.png|OUT.svg] [--time-limit S] [--jobs N]
-
-Reads the part as ``grasp3 plan`` does, enumerates every fixture (three locator pins and a
-clamp) completely (:func:`grasp3_core.plan_fixture`), and prints the best ``K`` by epsilon,
-the number of distinct fixtures and whether the search finished.  "no fixture" (exit 0) when
-the part has none on the plate.  Exit 2 and one line for bad input.  ``docs/fixtures.md``.
+``grasp3 fixture FILE [--pitch D] [--pin-radius R] [--plate W,H] [--clamp-travel T]
+[--clamp-radius C] [--top K] [--max-grasps N] [--max-work N] [--json] [--plot OUT]
+[--time-limit S] [--jobs N]``: enumerates every fixture (three pins and a clamp) completely
+(:func:`grasp3_core.plan_fixture`) and prints the best K, the number of distinct fixtures
+and whether the search finished; "no fixture" (exit 0) when there is none; exit 2 and one
+line for bad input.  ``docs/fixtures.md``.
 """
 
 from __future__ import annotations

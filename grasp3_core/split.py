@@ -202,17 +202,17 @@ def plan_piece(vertices: object, options: Options, piece: Piece,
         from .fingers.planner import setup_fingers
         from .fingers.search import search_sets
         fs = setup_fingers(vertices, options)
-        res = search_sets(fs.W, options.m, fs.keep, budget=Budget('fingers', piece.budget, end),
-                          roots=list(piece.items), floor=piece.floor)
-        return PieceResult(piece, res)
+        sets = search_sets(fs.W, options.m, fs.keep, budget=Budget('fingers', piece.budget, end),
+                           roots=list(piece.items), floor=piece.floor)
+        return PieceResult(piece, sets)
     from .fixtures._part import part_of
     from .fixtures.planner import plate_of
     from .fixtures.search import search_fixtures
     from .polygon import validate_polygon
     part = part_of(validate_polygon(vertices, max_vertices=options.max_vertices), options)
-    res = search_fixtures(part, plate_of(part, options), piece.budget,
-                          Budget('fixture', piece.budget, end), pairs=list(piece.items))
-    return PieceResult(piece, res)
+    found = search_fixtures(part, plate_of(part, options), piece.budget,
+                            Budget('fixture', piece.budget, end), pairs=list(piece.items))
+    return PieceResult(piece, found)
 
 
 def merge_pieces(vertices: object, options: Options, results: list[PieceResult]) -> Plan:
@@ -294,4 +294,4 @@ def plan_in_pieces(vertices: object, options: Options, jobs: int, *,
             raise o.error
         if not o.ok:
             raise PieceFailedError(f'a piece of the split plan failed: {o.message}')
-    return merge_pieces(V, options, [o.value for o in outcomes])
+    return merge_pieces(V, options, [o.value for o in outcomes if o.value is not None])

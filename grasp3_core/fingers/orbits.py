@@ -85,8 +85,10 @@ def candidate_permutations(polygon: Polygon, c: Candidates) -> IntArray | None:
 
 def orbit_roots(perms: IntArray) -> list[Root]:
     """
-    Return one search root per orbit of candidates: its least candidate chosen, earlier orbits
-    excluded (every m-set has an image in exactly the root of the first orbit it meets).
+    Return one search root per orbit of candidates.
+
+    Each root chooses its orbit's least candidate and excludes the earlier orbits: every
+    m-set has an image below exactly the root of the first orbit it meets.
     """
     k = perms.shape[1]
     orbit = perms.min(axis=0)                     # the orbit's least member, per candidate

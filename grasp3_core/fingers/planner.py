@@ -209,7 +209,7 @@ def finish_fingers(setup: FingerSetup, results: list[SearchResult], t0: float) -
 
 
 def _stored(o: FingerOptions) -> FingerOptions:
-    """The options as a value: keep-out polygons and candidates as tuples."""
+    """Return the options as a value: keep-out polygons and candidates as tuples."""
     keep_out = tuple(tuple((float(x), float(y)) for x, y in np.asarray(k, dtype=float))
                      for k in o.keep_out)
     return replace(o, keep_out=keep_out, candidates=None if o.candidates is None

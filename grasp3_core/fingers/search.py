@@ -29,17 +29,11 @@
 """
 The exact m-finger optimiser: branch and bound over candidate sets by covering the sphere.
 
-The epsilon of a set T of unit normal wrenches is ``min_z h_T(z)`` over unit directions z,
-``h_T(z) = max_{j in T} z·w_j`` (the signed distance of the origin to the hull's boundary).
-So ``eps(T) >= t`` iff the caps ``{z : z·w_j >= t}``, j in T, cover the sphere.  The search
-branches on a direction z of a fixed grid that the chosen wrenches leave uncovered: some
-wrench still to choose must cover it, so the children are the allowed candidates covering z
-(the direction with the fewest is taken), and child i may not use children 1..i-1, so that
-every m-set is reached at most once.  A node is pruned when some grid direction has no
-allowed candidate covering it or when r more candidates cannot cover all uncovered ones; its
-last level evaluates the exact epsilon of every surviving m-set at once
-(:func:`~grasp3_core.geometry.wrenches.hull_quality_many`).  The threshold t is the K-th
-best epsilon found less the tie band: every set within the band of the K best is reached.
+``eps(T) >= t`` iff the caps ``{z : z.w_j >= t}`` of T cover the sphere; the search branches
+on a grid direction the chosen wrenches leave uncovered (its covering candidates are the
+children, each excluding the ones before), prunes by coverage counts, evaluates the last two
+levels at once, and raises t to the K-th best less the tie band.  Roots (one per symmetry
+orbit, or the pieces of a split search) and a :class:`~grasp3_core.anytime.Budget` bound it.
 Proof, bounds and costs: docs/fingers.md.
 """
 
@@ -354,7 +348,7 @@ def split_roots(W: FloatArray, m: int, pieces: int,
     :func:`search_sets`, and the union of the parts' sets is the whole search's.
     """
     search = _Search(np.asarray(W, dtype=float), m, 1, Budget('fingers', 1 << 62))
-    todo = list(roots) if roots is not None else [((), np.ones(len(W), dtype=bool))]
+    todo: list[Root] = list(roots) if roots is not None else [((), np.ones(len(W), dtype=bool))]
     done: list[Root] = []
     while todo and len(todo) + len(done) < 4 * pieces:
         todo.sort(key=lambda r: -int(r[1].sum()))

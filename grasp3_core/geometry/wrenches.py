@@ -29,16 +29,12 @@
 """
 Wrench space, one definition for every hand: contact wrenches and the quality epsilon.
 
-A unit contact force ``f`` at ``p`` on a part with area centroid ``g`` and radius ``L`` (the
-largest vertex distance from ``g``) is the wrench ``[f_x, f_y, ((p - g) x f) / L]``.  With
-Coulomb friction ``mu`` a contact contributes its two friction-cone edges
-``f = cos(a) n +/- sin(a) n_perp``, ``a = atan(mu)`` (:func:`cone_wrenches`); without friction
-its unit inner normal (:func:`normal_wrenches`).  The quality ``epsilon`` of a grasp is the
-signed distance from the origin to the boundary of the convex hull of its wrenches
-(:func:`hull_quality`; :func:`hull_quality_many` for many small hulls at once): positive iff
-the contacts hold the part in force closure, dimensionless and scale-free.  Grippers
-(:mod:`grasp3_core.grippers`), the friction report of three fingers and m-finger grasps share
-it; derivation and conventions: ``docs/grippers.md`` and ``docs/friction.md``.
+A unit force ``f`` at ``p`` on a part of area centroid ``g`` and radius ``L`` is the wrench
+``[f_x, f_y, ((p - g) x f) / L]``: friction-cone edges (:func:`cone_wrenches`) or unit inner
+normals (:func:`normal_wrenches`).  Epsilon is the signed distance from the origin to the
+boundary of their convex hull (:func:`hull_quality`; many small hulls at once:
+:func:`hull_quality_many`, :func:`hull_facets_many`): positive iff force closure.
+Conventions: ``docs/grippers.md`` and ``docs/friction.md``.
 """
 
 from __future__ import annotations

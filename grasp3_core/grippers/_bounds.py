@@ -102,7 +102,7 @@ def direction_bound(W: FloatArray, A: FloatArray, H: FloatArray, Z: FloatArray,
 
 def _planes(W: FloatArray, A: FloatArray, tri: IntArray) -> tuple[FloatArray, FloatArray]:
     """
-    Normals of the planes through wrench triples and their slopes: ``N0`` (B, P, 3), ``G``.
+    Return the normals of the planes through wrench triples and their slopes: ``N0``, ``G``.
 
     ``N = (w_b - w_a) x (w_c - w_a)`` is affine in the box (the force parts are fixed and the
     torque parts affine, so the products of two torque parts cancel): ``N(d) = N0 + G d``,

@@ -157,8 +157,7 @@ class ThreeJawHand:
     dim = 1
 
     def candidates(self, part: Part, budget: Budget | None = None) -> three_jaw.Triples:
-        """Return the candidate triples (:func:`~.three_jaw.candidate_triples`, cut by the
-        budget's deadline)."""
+        """Return the candidate triples (:func:`~.three_jaw.candidate_triples`)."""
         return three_jaw.candidate_triples(part, part.grid, budget=budget)
 
     def search(self, part: Part, C: three_jaw.Triples, keep: int, budget: Budget,

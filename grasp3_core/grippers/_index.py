@@ -200,8 +200,8 @@ def near_clearance(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, cap: FloatArr
 
 def _all_edges(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, out: FloatArray,
                wit: IntArray, skip: list[IntArray],
-               crossings: list[tuple[IntArray, IntArray]] | None) -> tuple[FloatArray,
-                                                                          IntArray, int]:
+               crossings: list[tuple[IntArray, IntArray]] | None
+               ) -> tuple[FloatArray, IntArray, int]:
     """:func:`near_clearance` against every edge (B x n pairs at once): for small parts."""
     n = len(grid.P)
     sep = segment_separation(S0[:, None, :], S1[:, None, :], grid.P[None], grid.Q[None])

@@ -213,8 +213,9 @@ def _wrap_angle(x: FloatArray) -> FloatArray:
 
 def sorted_angles(angle: FloatArray) -> tuple[FloatArray, IntArray]:
     """
-    Return the angles sorted and repeated over three turns, and the index of each: ``(ext,
-    idx)``, so that every window ``[t - w, t + w]`` with ``|t| <= 2 pi``, ``w < pi`` is a
+    Return the angles sorted and repeated over three turns, and the index of each.
+
+    ``(ext, idx)``: every window ``[t - w, t + w]`` with ``|t| <= 2 pi``, ``w < pi`` is a
     contiguous slice found by bisection (the rotating sweep over the sorted normals).
     """
     order = np.argsort(angle)
@@ -227,9 +228,10 @@ def sorted_angles(angle: FloatArray) -> tuple[FloatArray, IntArray]:
 def angle_window(angle: FloatArray, ext: FloatArray, idx: IntArray, base: IntArray, g: float,
                  w: float) -> tuple[IntArray, IntArray]:
     """
-    Return ``(row, item)`` pairs: for each ``base`` item, the items whose angle lies in
-    ``angle[base] + g +- w`` (closed; ``w < pi``, so each pair once), from
-    :func:`sorted_angles`, sorted.
+    Return ``(row, item)`` pairs of items whose angles differ by ``g +- w``.
+
+    For each ``base`` item, the items whose angle lies in ``angle[base] + g +- w`` (closed;
+    ``w < pi``, so each pair once), from :func:`sorted_angles`, sorted.
     """
     a0 = np.searchsorted(ext, angle[base] + g - w)
     a1 = np.searchsorted(ext, angle[base] + g + w, side='right')

@@ -45,9 +45,8 @@ import numpy as np
 
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
-from ..tolerances import (EPSILON_CERTIFY, EPSILON_TIE, GRIPPER_MAX_EVALUATIONS,
-                          EPSILON_MAX, GRIPPER_MAX_LIVE_CELLS, SEARCH_BATCH, SEARCH_STEP_BOXES,
-                          SPLIT_WAYS,
+from ..tolerances import (EPSILON_CERTIFY, EPSILON_MAX, EPSILON_TIE, GRIPPER_MAX_EVALUATIONS,
+                          GRIPPER_MAX_LIVE_CELLS, SEARCH_BATCH, SEARCH_STEP_BOXES, SPLIT_WAYS,
                           WIDE_SPLIT_BOXES)
 
 __all__ = ['CellValues', 'SearchResult', 'branch_and_bound']
@@ -243,9 +242,9 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
     best = _Best(n_cand, lo.shape[1], keep, floor)
     x0, h0 = 0.5 * (lo + hi), 0.5 * (hi - lo)
     none = np.zeros(len(cand), dtype=bool)
-    complete = best if costly is None else None     # every rule cheap: record at rating
+    rules = _Rules(cheap, costly, tight, chunk, best if costly is None else None)
     pool, best.evaluations = _rate(cheap, cand, x0, h0, none, np.full(len(cand), EPSILON_MAX),
-                                   chunk, budget, complete)
+                                   chunk, budget, rules.complete)
     best.work = best.evaluations
     certified = True
     while True:
@@ -258,20 +257,7 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
             break
         best.levels += 1
         refined, pool = _take_best(pool, costly is None, batch)
-        # with a deadline in slices, so that a step never runs long
-        size = len(refined.c) if budget.deadline is None else SEARCH_STEP_BOXES
-        for a in range(0, len(refined.c), max(size, 1)):
-            b = refined.take(slice(a, a + size))
-            if a and budget.expired():
-                pool = _Pool.join(pool, refined.take(slice(a, None)))
-                break
-            if tight is not None:
-                b = _tighten(b, tight, best)
-            kids = _refine(b, costly, best)
-            rated, n = _rate(cheap, *kids, chunk, budget, complete)
-            best.evaluations += n
-            best.work += n
-            pool = _Pool.join(pool, rated)
+        pool = _step(refined, pool, rules, best, budget)
     top = best.top()
     gap = 0.0
     if not certified and len(pool.c):
@@ -280,6 +266,39 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
     return SearchResult(value=best.value, params=best.params, certified=certified, gap=gap,
                         evaluations=best.evaluations, levels=best.levels, work=best.work,
                         timed_out=budget.timed_out)
+
+
+@dataclass
+class _Rules:
+    """A hand's three raters, the rating chunk, and where feasible centres are recorded."""
+
+    cheap: Cheap
+    costly: Costly | None
+    tight: Tight | None
+    chunk: int
+    complete: '_Best | None'              # every rule is cheap: record centres at rating
+
+
+def _step(refined: _Pool, pool: _Pool, rules: _Rules, best: _Best, budget: Budget) -> _Pool:
+    """
+    Refine the boxes ``refined`` and add their rated children to ``pool``.
+
+    With a deadline in slices of ``SEARCH_STEP_BOXES``, so that a step never runs long; the
+    slices left when it passes go back to the pool as they are (their bounds stand).
+    """
+    size = len(refined.c) if budget.deadline is None else SEARCH_STEP_BOXES
+    for a in range(0, len(refined.c), max(size, 1)):
+        b = refined.take(slice(a, a + size))
+        if a and budget.expired():
+            return _Pool.join(pool, refined.take(slice(a, None)))
+        if rules.tight is not None:
+            b = _tighten(b, rules.tight, best)
+        kids = _refine(b, rules.costly, best)
+        rated, n = _rate(rules.cheap, *kids, rules.chunk, budget, rules.complete)
+        best.evaluations += n
+        best.work += n
+        pool = _Pool.join(pool, rated)
+    return pool
 
 
 def _most(bound: FloatArray) -> float:
@@ -335,9 +354,11 @@ def _refine(b: _Pool, costly: Costly | None,
 def _split(b: _Pool, clear: BoolArray, ways: int
            ) -> tuple[IntArray, FloatArray, FloatArray, BoolArray, FloatArray]:
     """
-    Split each box into equal parts: halves along its widest side, or, when few boxes are
-    refined (their count bounds the number of steps), ``ways`` parts along every side at
-    least half as wide as the widest, so that the certificate needs fewer steps.
+    Split each box into equal parts.
+
+    Halves along its widest side, or, when few boxes are refined (their count bounds the
+    number of steps), ``ways`` parts along every side at least half as wide as the widest,
+    so that the certificate needs fewer steps.
     """
     B, d = b.h.shape
     widest = b.h.max(axis=1, keepdims=True)

@@ -45,11 +45,11 @@ import math
 
 import numpy as np
 
-from ._index import EdgeGrid, near_clearance, region_clear
 from ._bounds import epsilon_bound, force_bound
+from ._index import EdgeGrid, near_clearance, region_clear
+from ._intervals import certified_range
 from ._part import (angle_window, chord_directions_meet, force_hulls, Part, sorted_angles,
                     torque_slopes, wrenches_many)
-from ._intervals import certified_range
 from ._search import branch_and_bound, CellValues, SearchResult
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
@@ -236,8 +236,10 @@ def _excluded(corners: '_Corners', part: Part, m: FloatArray, lip: FloatArray,
               sep: FloatArray, wit: IntArray, t: IntArray, kind: int, strict: bool,
               E1: IntArray, E2: IntArray) -> BoolArray:
     """
-    Tell which boxes ``t`` a clearance rule excludes: by its margin so far (``m``, at least
-    the true one) and Lipschitz bound, or by the witness edge ``wit`` (sign tests).
+    Tell which boxes ``t`` a clearance rule excludes.
+
+    By its margin so far (``m``, at least the true one) and Lipschitz bound, or by the
+    witness edge ``wit`` (sign tests at the box's corners).
     """
     out: BoolArray = (m + lip <= 0) if strict else (m + lip < 0)
     cross = np.flatnonzero(~out & (sep < 0) & (wit >= 0))

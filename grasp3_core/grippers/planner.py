@@ -277,8 +277,8 @@ def _choose(part: Part, hand: Hand, found: _Found, o: GripperOptions, keep: int,
     if budget.expired():        # an anytime answer: robustness unknown, ties go by edges
         rob = np.zeros(len(members))
     else:
-        built = dict(zip(reps.tolist(), hand.assemble(part, found.C.subset(reps),
-                                                       found.params[reps], budget)))
+        made = hand.assemble(part, found.C.subset(reps), found.params[reps], budget)
+        built = dict(zip(reps.tolist(), made))
         rob = np.array([built[int(found.rep[c])].robustness for c in members])
     robust = dict(zip(members.tolist(), rob.tolist()))
     order: list[int] = []

@@ -44,11 +44,11 @@ import math
 
 import numpy as np
 
-from ._index import EdgeGrid, ragged, region_clear, zonotope
 from ._bounds import epsilon_bound, force_bound
+from ._index import EdgeGrid, ragged, region_clear, zonotope
+from ._intervals import certified_range
 from ._part import (allowed_parts, angle_window, chord_directions_meet, force_hulls, Part,
                     sorted_angles, torque_slopes, wrenches_many)
-from ._intervals import certified_range
 from ._search import branch_and_bound, CellValues, SearchResult
 from .results import GripperGrasp
 from .._arrays import AnyArray, BoolArray, FloatArray, IntArray
@@ -179,12 +179,12 @@ def cone_triples(part: Part, grid: EdgeGrid, budget: Budget | None = None
     feasible is lost).  Pairs ``(e0, e1)`` come from a window over the sorted normals, third
     edges from the edge grid near each parallelogram, then the cone arcs and a separating
     axis test: O(n log n + P + T) for P cone-compatible pairs and T listed triples, in chunks
-    of first edges and of pairs (memory), the ``budget``'s deadline checked between them.  Returns ``(E, lo, hi, complete)``: complete False when the deadline cut
-    the listing.
+    of first edges and of pairs (memory), the ``budget``'s deadline checked between them.
+    Returns ``(E, lo, hi, complete)``: complete False when the deadline cut the listing.
     """
     phi, _, ext, eidx, usable = _cone_frame(part)
     base = np.flatnonzero(usable)
-    parts = []
+    parts: list[tuple[IntArray, FloatArray, FloatArray]] = []
     step = TRIPLE_BASE_CHUNK if budget is None or budget.deadline is None else \
         max(1, TRIPLE_BASE_CHUNK // 8)
     for b0 in range(0, len(base), step):
@@ -202,7 +202,7 @@ def cone_triples(part: Part, grid: EdgeGrid, budget: Budget | None = None
 def _first_pairs(part: Part, phi: FloatArray, ext: FloatArray, eidx: IntArray,
                  usable: BoolArray, base: IntArray
                  ) -> tuple[IntArray, IntArray, FloatArray, FloatArray]:
-    """The pairs ``(e0, e1)`` of :func:`cone_triples` with ``e0`` in ``base``, yaw arcs."""
+    """List the pairs ``(e0, e1)`` of :func:`cone_triples` with ``e0`` in ``base``, yaw arcs."""
     a = part.a
     e0, e1 = angle_window(phi, ext, eidx, base, float(_GAMMA[1]), 2 * a)
     ok = (e1 > e0) & usable[e1]
@@ -303,7 +303,7 @@ def candidate_triples(part: Part, grid: EdgeGrid | None = None, plain: bool = Fa
 
 
 def _closed_form(part: Part, E: IntArray, lo: FloatArray, hi: FloatArray) -> Triples:
-    """The closed-form tau range of triples ``E`` (cone arcs ``lo..hi`` from tip 0's phi)."""
+    """Bound triples ``E`` in tau in closed form (cone arcs ``lo..hi`` from tip 0's phi)."""
     phi = np.arctan2(-part.N[:, 1], -part.N[:, 0])
     ref = phi[E[:, 0]]
     ok = lo < hi
@@ -391,35 +391,52 @@ def three_jaw_rules(part: Part, T: Triples, tau: FloatArray, h: FloatArray,
     done = np.ones(len(tau), dtype=bool) if part.convex or not costly else (
         np.zeros(len(tau), dtype=bool) if clear is None else clear.copy())
     todo = np.flatnonzero(~done)
-    work = 0
     margins['sweep'] = np.full((len(tau), 3), np.inf)
+    work = 0
     if len(todo):
-        t = todo
-        strict = part.R == 0
-        ok = np.ones(len(t), dtype=bool)
-        safe = np.ones(len(t), dtype=bool)
-        grid = part.grid if part.grid is not None else EdgeGrid(part.P)
-        reach = CLEARANCE_CAP_CELLS * grid.cell
-        for k in range(3):
-            q = p[t, k] - part.R * N[t, k]
-            travel = np.maximum(part.rad_hi - r[t], 0.0)[:, None]
-            lip = lip_p[t, k] + lip_r[t] + (np.abs(part.rad_hi - r[t]) + lip_r[t]) * h[t]
-            cap = part.R + np.clip(lip, INDEX_PAD * grid.cell, reach)
-            sep, w = part.clearance(q, q + travel * U[t, k], cap, T.E[t, k])
-            sw = sep - part.R
-            work += w
-            margins['sweep'][t, k] = sw
-            hold = (sw > 0) if strict else (sw >= 0)
-            ok &= hold
-            excluded[t] |= (sw + lip <= 0) if strict else (sw + lip < 0)
-            safe &= (sw - lip > 0) if strict else (sw - lip >= 0)
-        feasible[t] &= ok
-        done[t] = safe
-        sure[t] &= safe
+        ok, safe, out, margins['sweep'][todo], work = _tip_sweeps(
+            part, T.E[todo], p[todo], N[todo], U[todo], r[todo], lip_p[todo], lip_r[todo],
+            h[todo])
+        excluded[todo] |= out
+        feasible[todo] &= ok
+        done[todo] = safe
+        sure[todo] &= safe
     eps = hull_quality_many(wrenches_many(part, p, N)) if epsilon else np.zeros(len(tau))
     lip = math.cos(part.a) * lip_p.max(axis=1) / part.L
     return margins, CellValues(eps=eps, lip=lip, feasible=feasible, excluded=excluded,
                                clear=done, sure=sure & done, work=work)
+
+
+def _tip_sweeps(part: Part, E: IntArray, p: FloatArray, N: FloatArray, U: FloatArray,
+                r: FloatArray, lip_p: FloatArray, lip_r: FloatArray, h: FloatArray
+                ) -> tuple[BoolArray, BoolArray, BoolArray, FloatArray, int]:
+    """
+    Rate each tip's radial approach (its disk from ``max_radius`` in to ``r`` along ``-u``).
+
+    Returns ``(holds, clear, excluded, margins (B, 3), work)``: the centres' sweeps miss the
+    part, the cells' do (margin minus its Lipschitz bound), some tip's is blocked everywhere.
+    """
+    strict = part.R == 0
+    ok = np.ones(len(E), dtype=bool)
+    safe = np.ones(len(E), dtype=bool)
+    out = np.zeros(len(E), dtype=bool)
+    margins = np.zeros((len(E), 3))
+    grid = part.grid if part.grid is not None else EdgeGrid(part.P)
+    reach = CLEARANCE_CAP_CELLS * grid.cell
+    work = 0
+    for k in range(3):
+        q = p[:, k] - part.R * N[:, k]
+        travel = np.maximum(part.rad_hi - r, 0.0)[:, None]
+        lip = lip_p[:, k] + lip_r + (np.abs(part.rad_hi - r) + lip_r) * h
+        cap = part.R + np.clip(lip, INDEX_PAD * grid.cell, reach)
+        sep, w = part.clearance(q, q + travel * U[:, k], cap, E[:, k])
+        sw = sep - part.R
+        work += w
+        margins[:, k] = sw
+        ok &= (sw > 0) if strict else (sw >= 0)
+        out |= (sw + lip <= 0) if strict else (sw + lip < 0)
+        safe &= (sw - lip > 0) if strict else (sw - lip >= 0)
+    return ok, safe, out, margins, work
 
 
 def three_jaw_bound(part: Part, T: Triples, tau: FloatArray, h: FloatArray) -> FloatArray:

@@ -42,10 +42,10 @@ import math
 
 import numpy as np
 
+from .validation import Polygon
 from .._arrays import FloatArray, IntArray
 from ..geometry.wrenches import part_frame
 from ..tolerances import SYMMETRY_TOL
-from .validation import Polygon
 
 __all__ = ['Symmetries', 'edge_orbits', 'symmetries_of']
 
@@ -83,7 +83,7 @@ class Symmetries:
     def apply(self, f: int | IntArray, t: int | IntArray, e: IntArray) -> IntArray:
         """Map edges ``e`` by elements ``(f, t)`` (broadcast)."""
         r = 0 if self.reflection is None else self.reflection
-        out: IntArray = (np.where(f, r - 1 - e, e) + t) % self.n
+        out: IntArray = ((np.where(f, r - 1 - e, e) + t) % self.n).astype(np.intp)
         return out
 
     def compose(self, f2: IntArray, t2: IntArray, f1: IntArray,
@@ -156,14 +156,15 @@ def _reflection_fits(X: FloatArray, r: int, tol: float) -> bool:
     return bool(np.max(np.hypot(*(Y - target).T)) <= tol)
 
 
-def edge_orbits(sym: Symmetries, E: IntArray, cyclic: bool) -> tuple[IntArray, IntArray,
-                                                                        IntArray]:
+def edge_orbits(sym: Symmetries, E: IntArray,
+                cyclic: bool) -> tuple[IntArray, IntArray, IntArray]:
     """
     Canonical forms of edge tuples under the group, and the element taking each there.
 
     Parameters
     ----------
     sym : Symmetries
+        The group (:func:`symmetries_of`).
     E : (K, k) int array
         Edge tuples: pairs as sorted ``(i < j)`` (``cyclic`` False), or ordered triples
         with the lowest first and the rest in counter-clockwise order of the hand's tips

@@ -41,8 +41,8 @@ from grasp3_core.geometry.segments import separation_from_edges
 from grasp3_core.grippers import parallel_jaw as pj
 from grasp3_core.grippers import three_jaw as tj
 from grasp3_core.grippers._index import EdgeGrid, near_clearance
-from grasp3_core.grippers._part import part_of
 from grasp3_core.grippers._intervals import feasible_range
+from grasp3_core.grippers._part import part_of
 from grasp3_core.grippers.reference import (check_parallel, check_three_jaw, reference_parallel,
                                             reference_three_jaw)
 from grasp3_core.polygon import validate_polygon

@@ -50,7 +50,7 @@ import pytest
 
 
 def _plain_gripper(V, o):
-    """The plan without the symmetry: every candidate searched and built."""
+    """Plan without the symmetry: every candidate searched and built."""
     setup = setup_gripper(V, o, symmetric=False)
     which = np.arange(len(setup.first))
     res = search_representatives(setup, which, Budget(o.hand, 10 ** 9))

@@ -29,11 +29,13 @@
 """
 Timings of the exact m-finger planner (grasp3_core.fingers) and its ratio to the plain reference.
 
-For a 12-vertex star and a 12-vertex convex part (test/polygons.py generators, fixed seeds)
-prints, per (m, k): the candidates k, the time, the work (nodes plus m-sets evaluated), the
-number of m-sets C(k, m) the brute force would evaluate, epsilon and certified; then the
-plain O(k^m) reference against the branch and bound at k = 30, m = 4 (ratio of times).
-Usage: bench/bench_fingers.py [--cases 4:100,4:400,5:60,5:100,6:40,6:60] [--brute-k 30]
+For 12-vertex star and convex parts, a square, a regular 12-gon and a 20-vertex star (the
+test suite's generators, fixed seeds) prints, per (m, k): the candidates k, the CPU and wall
+time of one plan, the work (nodes plus m-sets evaluated), C(k, m), epsilon and certified;
+then the plain O(k^m) reference against the branch and bound at k = 30, m = 4.  ``--core
+DIR`` imports grasp3_core from DIR (an older checkout: before/after within one run).
+Usage: bench/bench_fingers.py [--cases 4:100,4:400,5:60,5:100,6:40,6:60,6:80] [--brute-k 30]
+       [--core DIR] [--parts star12,convex12,square,regular12,star20]
 """
 
 from __future__ import annotations
@@ -45,8 +47,10 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, '..'))
-sys.path.insert(0, os.path.join(HERE, '..', 'test'))
+if '--core' in sys.argv:                      # before anything imports grasp3_core
+    sys.path.insert(0, os.path.abspath(sys.argv[sys.argv.index('--core') + 1]))
+sys.path.insert(1, os.path.join(HERE, '..'))
+sys.path.insert(1, os.path.join(HERE, '..', 'test'))
 
 from grasp3_core import FingerOptions, plan_fingers  # noqa: E402
 from grasp3_core.fingers import candidate_wrenches, place_candidates  # noqa: E402
@@ -67,28 +71,34 @@ def _spacing_for(V, k):
 
 def parts():
     rng = np.random.default_rng(7)
-    return {'star12': pg.random_star(rng, 12), 'convex12': pg.random_convex(rng, 12)}
+    return {'star12': pg.random_star(rng, 12), 'convex12': pg.random_convex(rng, 12),
+            'square': pg.regular(4), 'regular12': pg.regular(12),
+            'star20': pg.random_star(np.random.default_rng(3), 20)}
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
-    ap.add_argument('--cases', default='4:100,4:400,5:60,5:100,6:40,6:60')
+    ap.add_argument('--cases', default='4:100,4:400,5:60,5:100,6:40,6:60,6:80')
     ap.add_argument('--brute-k', type=int, default=30)
+    ap.add_argument('--core', default=None, help='import grasp3_core from this directory')
+    ap.add_argument('--parts', default='star12,convex12,square,regular12,star20')
     args = ap.parse_args()
     cases = [tuple(int(x) for x in c.split(':')) for c in args.cases.split(',')]
-    print(f'{"part":9s} {"m":>2s} {"k":>5s} {"time_s":>8s} {"work":>10s} {"C(k,m)":>12s} '
-          f'{"epsilon":>10s} certified')
-    for name, V in parts().items():
+    plan_fingers(pg.regular(4), FingerOptions(m=4, spacing=0.5))          # warm up
+    print('| part | m | k | CPU [s] | wall [s] | work | C(k, m) | epsilon | certified |')
+    print('| --- | --- | --- | --- | --- | --- | --- | --- | --- |')
+    chosen = {k: v for k, v in parts().items() if k in args.parts.split(',')}
+    for name, V in chosen.items():
         for m, k in cases:
-            t = time.perf_counter()
+            c, t = time.process_time(), time.perf_counter()
             p = plan_fingers(V, FingerOptions(m=m, spacing=_spacing_for(V, k)))
-            dt = time.perf_counter() - t
+            cpu, dt = time.process_time() - c, time.perf_counter() - t
             eps = p.best.epsilon if p.best else 0.0
-            print(f'{name:9s} {m:2d} {p.n_candidates:5d} {dt:8.3f} '
-                  f'{p.stats["evaluations"]:10d} {math.comb(p.n_candidates, m):12d} '
-                  f'{eps:10.6f} {p.certified}')
+            print(f'| {name} | {m} | {p.n_candidates} | {cpu:.3f} | {dt:.3f} | '
+                  f'{p.stats["evaluations"]} | {math.comb(p.n_candidates, m)} | {eps:.6f} | '
+                  f'{p.certified} |', flush=True)
     print(f'\nplain reference against the branch and bound, m = 4, k ~ {args.brute_k}:')
-    for name, V in parts().items():
+    for name, V in chosen.items():
         o = FingerOptions(m=4, spacing=_spacing_for(V, args.brute_k))
         poly = validate_polygon(V)
         W = candidate_wrenches(poly, place_candidates(poly, o))

@@ -32,8 +32,8 @@ Timings and fixture counts of the complete fixture search on a 20 x 20 plate.
 A 12-vertex part (target: under 10 s) and a 100-vertex part (random star polygons of the test
 suite's generator, fixed seed, scaled to the given radius), and with ``--rectilinear`` the
 rectilinear parts of docs/fixtures.md (an L and a comb of 12 and 100 vertices), on the default
-plate: 25 mm pitch, 5 mm pins, 10 mm clamp body, 50 mm plunger travel.  Prints the time, the
-classes found, the work, the hole pairs solved and whether the search finished.  ``--core
+plate: 25 mm pitch, 5 mm pins, 10 mm clamp body, 50 mm plunger travel.  Prints the CPU and wall
+time, the classes found, the work, the hole pairs solved and whether the search finished.  ``--core
 DIR`` imports grasp3_core from DIR instead (an older checkout: before/after ratios within one
 run; ``git archive <commit> grasp3_core | tar -x -C DIR``).  Usage:
 bench/bench_fixtures.py [--radius R] [--sizes 12,100] [--max-work N] [--rectilinear]
@@ -97,19 +97,20 @@ def main() -> int:
     if args.core:
         sys.path.insert(0, os.path.abspath(args.core))
     from grasp3_core import FixtureOptions, plan_fixture
-    print(f'{"n":>4} {"time_s":>8} {"count":>7} {"best_eps":>9} {"work":>11} '
-          f'{"pairs":>9} {"poses":>7} {"complete":>8}')
+    print('| n | CPU [s] | wall [s] | count | best epsilon | work | pairs | poses | complete |')
+    print('| --- | --- | --- | --- | --- | --- | --- | --- | --- |')
     for n in (int(s) for s in args.sizes.split(',')):
         V = rectilinear(n, args.radius * 1.4) if args.rectilinear else part(n, args.radius)
         o = FixtureOptions(plate=(20, 20), max_work=args.max_work)
-        dt = math.inf
+        dt = cpu = math.inf
         for _ in range(max(1, args.repeat)):      # the least time: the least disturbed run
-            t0 = time.perf_counter()
+            c0, t0 = time.process_time(), time.perf_counter()
             p = plan_fixture(V, o)
-            dt = min(dt, time.perf_counter() - t0)
+            cpu, dt = min(cpu, time.process_time() - c0), min(dt, time.perf_counter() - t0)
         eps = p.best.epsilon if p.best else 0.0
-        print(f'{len(V):>4} {dt:>8.2f} {p.count:>7} {eps:>9.4f} {p.stats["work"]:>11} '
-              f'{p.stats["pairs"]:>9} {p.stats["poses"]:>7} {str(p.complete):>8}', flush=True)
+        print(f'| {len(V)} | {cpu:.3f} | {dt:.3f} | {p.count} | {eps:.4f} | '
+              f'{p.stats["work"]} | {p.stats["pairs"]} | {p.stats["poses"]} | {p.complete} |',
+              flush=True)
     return 0
 
 

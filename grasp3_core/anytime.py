@@ -143,6 +143,10 @@ class Budget:
         """Tell whether the search must stop now: ``work`` past the bound or the deadline."""
         return work > self.max_work or self.expired()
 
+    def due(self) -> bool:
+        """Tell whether a report would be sent now (a callback is set and it is time)."""
+        return self.progress is not None and time.monotonic() - self._last >= self.interval
+
     def report(self, best: float | None, bound: float, work: int, force: bool = False) -> None:
         """Send a :class:`Progress` report if one is due (or ``force``) and a callback is set."""
         if self.progress is None:

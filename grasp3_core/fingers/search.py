@@ -129,6 +129,8 @@ class _Search:
         self.cover = self.M >= self.threshold - FINGER_COVER_SLACK
         self.pending: list[IntArray] = []
         self.queued = 0
+        self._rest: list[Root] = []                                    # roots not yet run
+        self._rest_bound: float | None = None
 
     def _raise_threshold(self) -> None:
         if len(self.best) < self.keep:
@@ -257,6 +259,7 @@ class _Search:
         """Search below every root in turn (depth first); stop at the budget."""
         for i, (S, allowed) in enumerate(roots):
             frames = self._root_frames(S, allowed)
+            self._rest, self._rest_bound = roots[i + 1:], None
             stopped = self._depth_first(frames)
             self.flush()
             if stopped or not self.result.certified:
@@ -293,10 +296,20 @@ class _Search:
             grand = self._children(child, allowed)
             if grand is not None:
                 stack.append((child, allowed.copy(), grand, [0]))
-            if self.budget.progress is not None:
-                top = max(self.result.sets.values(), default=None)
-                self.budget.report(top, math.inf, self.result.evaluations)
+            if self.budget.due():
+                self._report(stack)
         return False
+
+    def _report(self, stack: list[tuple[tuple[int, ...], BoolArray, IntArray, list[int]]]
+                ) -> None:
+        """Report the best so far and the bound of the frames and the roots left."""
+        self.flush()                                  # the queued sets count as found
+        if self._rest_bound is None:
+            self._rest_bound = max([self.bound(Sr, ar) for Sr, ar in self._rest] + [-math.inf])
+        top = max(self.result.sets.values(), default=None)
+        bound = max([self.bound(Sf, a) for Sf, a, _, _ in stack] + [self._rest_bound])
+        self.budget.report(top, max(bound, -math.inf if top is None else top),
+                           self.result.evaluations)
 
 
 def search_sets(W: FloatArray, m: int, keep: int, max_evaluations: int | None = None,

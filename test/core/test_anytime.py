@@ -152,3 +152,32 @@ def test_a_fixture_time_limit_far_away_changes_nothing():
                                                                         time_limit=3600.0))
     assert a.count == b.count and [f.epsilon for f in a.fixtures] == \
         [f.epsilon for f in b.fixtures]
+
+
+@pytest.fixture
+def every_report(monkeypatch):
+    """Make every budget report at every chance (no least interval)."""
+    init = Budget.__init__
+
+    def eager(self, *args, **kw):
+        init(self, *args, **kw)
+        self.interval = 0.0
+    monkeypatch.setattr(Budget, '__init__', eager)
+
+
+@pytest.mark.parametrize('hand', ['parallel', 'three-jaw', 'fingers', 'fixture'])
+def test_every_report_bounds_the_final_answer(hand, every_report):
+    reports = []
+    if hand == 'fingers':
+        p = plan_fingers(random_star(np.random.default_rng(7), 12),
+                         FingerOptions(m=4, spacing=0.05), progress=reports.append)
+    elif hand == 'fixture':
+        p = plan_fixture(SQUARE, FixtureOptions(plate=(10, 10)), progress=reports.append)
+    else:
+        p = plan_gripper(GRIPPERS[hand][0], _gripper_options(hand), progress=reports.append)
+    best = p.best.epsilon
+    assert len(reports) > 2 and all(r.hand == hand for r in reports)
+    for r in reports[:-1]:
+        assert r.best is None or r.best <= best + 1e-9
+        assert max(r.bound, r.best or -np.inf) >= best - 1e-9, r    # nothing better hidden
+    assert reports[-1].gap == 0.0 and reports[-1].best == pytest.approx(best)

@@ -277,13 +277,17 @@ def test_results_are_read_only_values_with_json():
 U_SHAPE = [[0, 0], [2.6, 0], [2.6, 2.2], [1.9, 2.2], [1.9, 0.8], [0.7, 0.8], [0.7, 2.2],
            [0, 2.2]]
 T_SHAPE = [[0, 0], [3, 0], [3, 0.8], [1.9, 0.8], [1.9, 2.4], [1.1, 2.4], [1.1, 0.8], [0, 0.8]]
+#: A slot exactly two pin radii wide: a pin in it touches both walls (allowed), its line runs
+#: along the other wall's stadium at distance exactly the radius (blocked intervals: _part.py).
+U_SLOT = [[0, 0], [2.6, 0], [2.6, 2.2], [1.5, 2.2], [1.5, 0.8], [1.1, 0.8], [1.1, 2.2], [0, 2.2]]
 
 
 def _star(seed, n, size):
     return pg.random_star(np.random.default_rng(seed), n) * size
 
 
-@pytest.mark.parametrize('vertices', [_star(11, 5, 1.4), U_SHAPE], ids=['star5', 'U'])
+@pytest.mark.parametrize('vertices', [_star(11, 5, 1.4), U_SHAPE, U_SLOT],
+                         ids=['star5', 'U', 'slot'])
 def test_pruned_search_equals_brute_reference_small(vertices):
     found, brute = _both(vertices, (4, 4))
     assert found.complete and brute.count > 0

@@ -367,8 +367,9 @@ INTERVAL_LADDER = 4.0
 INTERVAL_LADDER_STEPS = 12
 
 #: Count.  Most rounds (a point search and a chain each) per robustness interval side: one
-#: or two suffice but at a rule's tangency, where the cells stay tiny and the end stays near
-#: the grasp anyway.
+#: or two suffice (a later round searches up to the first cell that would not certify, so a
+#: gap the samples missed is found at once) but at a rule's tangency, where the cells stay
+#: tiny and the end stays near the grasp anyway (16 rounds: 10-70 % slower three-jaw plans).
 INTERVAL_MAX_ROUNDS = 4
 
 #: Radians.  The planners drop an edge pair (triple) when no chord between the allowed parts

@@ -106,44 +106,52 @@ def _side(rate: Rate, point_ok: PointOk, x0: FloatArray, end: FloatArray, tol: f
     width = np.abs(end - e) * INTERVAL_CHAIN_RATIO          # the next chain's first cell
     ratio = np.full(B, INTERVAL_CHAIN_RATIO)
     active = np.abs(end - e) > 0
+    known = end.copy()                   # a failing point found so far (else the range's end)
+    seen = np.zeros(B, dtype=bool)
     rounds = 0
     while active.any() and rounds < INTERVAL_MAX_ROUNDS and not (
             budget is not None and budget.expired()):
         rounds += 1
         ids = np.flatnonzero(active)
-        target, failed = _first_failure(point_ok, ids, e[ids], end[ids], tol)
+        # the first failure of (e, end] lies in (e, known]: a shorter search
+        target, failed = _first_failure(point_ok, ids, e[ids], known[ids], tol, seen[ids])
         go = np.abs(target - e[ids]) > tol
-        run = ids[go]
+        run, target, failed = ids[go], target[go], failed[go]
         active[ids[~go]] = False
         if len(run):
-            whole = _chain(rate, run, e, target[go], failed[go], width, ratio, tol,
-                           max_cells - spent[run], spent)
-            active[run[whole]] = False
+            whole, stuck = _chain(rate, run, e, target, failed, width, ratio, tol,
+                                  max_cells - spent[run], spent)
+            active[run[whole & (failed | (target == end[run]))]] = False
+            # the next search: up to the known failure, else up to the first cell that would
+            # not certify (a gap the samples missed is there: found in one search)
+            ahead = np.abs(stuck - e[run]) > tol
+            known[run] = np.where(failed, target, np.where(~whole & ahead, stuck, end[run]))
+            seen[run] = failed
         active &= spent < max_cells
     return e
 
 
 def _first_failure(point_ok: PointOk, ids: IntArray, e: FloatArray, end: FloatArray,
-                   tol: float) -> tuple[FloatArray, BoolArray]:
+                   tol: float, fails: BoolArray) -> tuple[FloatArray, BoolArray]:
     """
     Find the first failing point in ``(e, end]`` to within ``tol``, by many-point search.
 
-    Returns ``(target, failed)``: a failing point with every sample before it passing (where
-    ``failed``), else ``end`` (no sample failed).  ``INTERVAL_SAMPLES`` points per round:
-    about ``log(|end - e| / tol) / log(INTERVAL_SAMPLES)`` rounds.
+    ``fails`` tells where ``end`` is known to fail.  Returns ``(target, failed)``: a failing
+    point with every sample before it passing (where ``failed``), else ``end`` (no sample
+    failed).  ``INTERVAL_SAMPLES`` points per round: about ``log(|end - e| / tol) /
+    log(INTERVAL_SAMPLES)`` rounds.
     """
     S = INTERVAL_SAMPLES
     a, b = e.copy(), end.copy()
-    failed = np.zeros(len(e), dtype=bool)
+    failed = fails.copy()
+    known = fails.copy()
     todo = np.ones(len(e), dtype=bool)
-    first = True
     while todo.any():
         t = np.flatnonzero(todo)
         frac = np.arange(1, S + 1) / S
         X = a[t, None] + (b[t] - a[t])[:, None] * frac[None, :]          # (m, S): ends at b
         ok = point_ok(np.repeat(ids[t], S), X.ravel()).reshape(len(t), S)
-        if not first:
-            ok[:, -1] = False                          # b is known to fail
+        ok[known[t], -1] = False                       # b is known to fail
         bad = ~ok
         hit = bad.any(axis=1)
         j = np.argmax(bad, axis=1)
@@ -152,14 +160,14 @@ def _first_failure(point_ok: PointOk, ids: IntArray, e: FloatArray, end: FloatAr
         b[t] = np.where(hit, X[rows, j], b[t])
         a[t] = np.where(hit, prev, a[t])
         failed[t] |= hit
+        known[t] |= hit
         todo[t] = hit & (np.abs(b[t] - a[t]) > tol)
-        first = False
     return np.where(failed, b, end), failed
 
 
 def _chain(rate: Rate, ids: IntArray, e: FloatArray, target: FloatArray, failed: BoolArray,
            width: FloatArray, ratio: FloatArray, tol: float, budget: IntArray,
-           spent: IntArray) -> BoolArray:
+           spent: IntArray) -> tuple[BoolArray, FloatArray]:
     """
     Certify one chain of cells per grasp from ``e[ids]`` towards ``target``; advance over it.
 
@@ -168,7 +176,8 @@ def _chain(rate: Rate, ids: IntArray, e: FloatArray, target: FloatArray, failed:
     it; a target that is the range's end is reached by the last cell.  A ladder of shorter
     first cells (``width / INTERVAL_LADDER^j``) is certified in the same call, for when the
     first cell fails.  The longest certified prefix is accepted; ``width`` and ``ratio`` are
-    adapted for the next round.  Returns whether the whole chain was certified.
+    adapted for the next round.  Returns whether the whole chain was certified, and the far
+    end of its first uncertified cell.
     """
     sgn = np.sign(target - e[ids])
     lengths, capped = _chain_lengths(np.abs(target - e[ids]), width[ids], ratio[ids], failed,
@@ -201,6 +210,7 @@ def _chain(rate: Rate, ids: IntArray, e: FloatArray, target: FloatArray, failed:
     e[ids[moved]] = stop[(first + upto - 1)[moved]]
     # the next round starts at a quarter of the failing cell, steeper if it was capped
     bad = first + np.minimum(upto, count - 1)
+    stuck = stop[bad]
     width[ids] = np.where(moved, ell[bad] / INTERVAL_LADDER, width[ids])
     ratio[ids] = np.where(~whole & lim[bad], ratio[ids] / INTERVAL_CHAIN_SHRINK, ratio[ids])
     # no cell accepted: the ladder's longest certified first cell, or shorter ones next
@@ -210,7 +220,7 @@ def _chain(rate: Rate, ids: IntArray, e: FloatArray, target: FloatArray, failed:
     e[ids[stay[got]]] = lstop[stay[got], rung[got]]
     width[ids[stay]] = np.where(got, 2 * lad[stay, rung], lad[stay, -1] / INTERVAL_LADDER)
     out: BoolArray = whole
-    return out
+    return out, stuck
 
 
 def _chain_lengths(d: FloatArray, width: FloatArray, ratio: FloatArray, failed: BoolArray,

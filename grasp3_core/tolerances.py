@@ -296,13 +296,6 @@ INDEX_QUERY_CHUNK = 4096
 #: the finger radius: enough to certify a box clear when its Lipschitz bound is below it.
 CLEARANCE_CAP_CELLS = 1
 
-#: Pieces (fractions from the first end) of a parallel jaw's chord and of its approach paths
-#: (from the contact outward), tested in turn: a box blocked near its contacts (most, on
-#: spiky parts) is excluded before the rest is looked at (random stars of 1000 vertices:
-#: about 3x fewer segment-edge tests).
-CLEARANCE_STAGES = (((0.0, 0.15), (0.85, 1.0), (0.15, 0.85)),
-                    ((0.0, 0.1), (0.1, 0.35), (0.35, 1.0)))
-
 #: Count.  Boxes the best-first branch and bound refines per step (the most promising
 #: first; one vectorised batch).
 SEARCH_BATCH = 8192
@@ -364,6 +357,7 @@ INTERVAL_CHAIN_SHRINK = 4.0
 #: j = 1 .. INTERVAL_LADDER_STEPS, are certified in the same call: a grasp whose margins are
 #: tiny near it finds its first certified cell in one round instead of one halving per round.
 INTERVAL_LADDER = 4.0
+#: Count.  The rungs of that ladder per chain (down to ``w / 4^12``, about ``6e-8 w``).
 INTERVAL_LADDER_STEPS = 12
 
 #: Count.  Most rounds (a point search and a chain each) per robustness interval side: one
@@ -501,7 +495,7 @@ FIXTURE_GEN_SLACK = 1e-9
 #: near parallel), so it keeps every triple the model accepts.
 FIXTURE_FILTER_SLACK = 1e-5
 
-__all__ += ['CLEARANCE_STAGES', 'DIRECT_EDGES', 'EPSILON_MAX', 'FIXTURE_FILTER_SLACK',
+__all__ += ['DIRECT_EDGES', 'EPSILON_MAX', 'FIXTURE_FILTER_SLACK',
             'FIXTURE_GEN_SLACK', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
             'INTERVAL_LADDER', 'INTERVAL_LADDER_STEPS', 'INTERVAL_MAX_ROUNDS',
             'INTERVAL_SAMPLES', 'PROGRESS_INTERVAL', 'ROBUSTNESS_TIE', 'SEARCH_STEP_BOXES',

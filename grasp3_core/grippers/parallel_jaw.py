@@ -54,12 +54,20 @@ from ._search import branch_and_bound, CellValues, SearchResult
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
 from ..geometry.wrenches import hull_quality_many
-from ..tolerances import CLEARANCE_CAP_CELLS, CLEARANCE_STAGES, DIRECT_EDGES, INDEX_PAD, TINY
+from ..tolerances import CLEARANCE_CAP_CELLS, DIRECT_EDGES, INDEX_PAD, TINY
 
 __all__ = ['candidate_pairs', 'contact_intervals', 'parallel_bound', 'parallel_cheap',
            'parallel_clearance', 'parallel_rules', 'search_parallel']
 
 _HALF_PI = 0.5 * math.pi
+
+#: Pieces (fractions from the first end) of the chord and of the approach paths (from the
+#: contact outward), tested in turn on parts of more than ``DIRECT_EDGES`` edges: a box
+#: blocked near its contacts (most, on spiky parts) is excluded before the rest is looked at
+#: (random stars of 1000 vertices: about 3x fewer segment-edge tests).  A cost heuristic:
+#: the margin is the minimum over the pieces, whatever they are.
+CLEARANCE_STAGES = (((0.0, 0.15), (0.85, 1.0), (0.15, 0.85)),
+                    ((0.0, 0.1), (0.1, 0.35), (0.35, 1.0)))
 
 
 def candidate_pairs(part: Part, plain: bool = False) -> tuple[IntArray, IntArray]:

@@ -45,6 +45,7 @@ from grasp3_ros.conversions import planar_polygon_from_msg, polygon_msg_from_poi
 from grasp3_ros.gripper_conversions import gripper_in_space
 from grasp3_ros.markers import gripper_markers, GRIPPER_NAMESPACES
 import numpy as np
+from polygons import random_star
 import pytest
 from ros_support import (call, matrix_of_quaternion, NodeProcess, published_markers,
                          require_ros2_tools, ros2_environment, set_parameter, spin_until)
@@ -52,9 +53,10 @@ from visualization_msgs.msg import Marker
 
 #: A pentagon (metres): its optima are unique, found in ~0.2 s (parallel) and ~0.1 s.
 PENT = [[0.0, 0.0], [0.05, 0.004], [0.06, 0.04], [0.025, 0.06], [-0.01, 0.035]]
-#: A quadrilateral whose parallel-jaw search takes seconds (1.7e6 evaluations, docs/ros.md):
-#: what the timeout and the signal tests stop.
-SLOW = [[0.0, 0.0], [0.04, 0.0], [0.04, 0.03], [0.01, 0.05]]
+#: A spiky part of 1000 vertices (the node's max_vertices), 5 cm across, whose parallel-jaw
+#: search takes seconds (about 2 s CPU: docs/grippers.md, "Timings"): what the timeout and
+#: the signal tests stop.
+SLOW = (random_star(np.random.default_rng(1007), 1000) * 0.025).tolist()
 #: Ceiling for an answer that must come (a hang, not a speed claim).
 HANG = 60.0
 #: What the request fields mean when left at zero: the node's defaults (config/grasp3.yaml).

@@ -29,25 +29,13 @@
 """
 ``grasp3 batch``: plan a catalogue of parts, bounded, resumable, on local cores or on Dask.
 
-::
-
-    grasp3 batch PATH... [--list FILE] [--output OUT.jsonl] [--jobs N] [--timeout S]
-                 [--memory-mb M] [--dask local|ADDRESS] [--no-progress] [plan and input options]
-                 [--gripper parallel|three-jaw [--mu MU] [--finger-radius R] [gripper ranges]]
-
-Each part (a file of any format ``grasp3 plan`` reads; a directory stands for its files, walked
-in sorted order) is read *and* planned in a worker process of :class:`grasp3_core.runner.Runner`
-(``--jobs`` of them) under ``--timeout`` seconds and ``--memory-mb`` MiB: a part that fails,
-times out or runs out of memory is recorded with its status and message, and the batch goes
-on. One JSON line per part (``part``, ``status``, ``feasible``, ``rho_con``, ...) is appended
-to ``--output`` (or printed) as soon as it is done; parts already in the output are skipped,
-so an interrupted batch resumes where it stopped. A summary table goes to standard error.
-With ``--gripper`` every part is planned for that gripper instead (:func:`plan_gripper`; the
-record is ``GripperPlan.to_dict()`` with the same ``part``, ``status``, ... fields, the table
-summarises ``epsilon``; docs/grippers.md, "CLI and JSON").
-With ``--dask`` the parts go to a Dask cluster (``local``: a ``LocalCluster`` of ``--jobs``
-single-threaded worker processes; else a scheduler address), each Dask worker running them
-through a one-slot runner of its own, with the same bounds. docs/inputs.md has an example.
+Each part (any file ``grasp3 plan`` reads; directories walked in sorted order) is read and
+planned in a worker process of :class:`grasp3_core.runner.Runner` under ``--timeout`` and
+``--memory-mb``; a failure is a record, and the batch goes on. Each record is one JSON line,
+written whole; a re-run skips the parts already recorded, after dropping a line an
+interruption cut. With ``--dask`` chunks of parts go to Dask tasks, each through its worker's
+reused runner; :func:`run_tasks` runs any such task (the catalogue builds with it).
+Options, records and measurements: docs/inputs.md, "grasp3 batch".
 """
 
 from __future__ import annotations
@@ -59,7 +47,7 @@ import queue
 import sys
 import threading
 import time
-from typing import Any, Iterable, Iterator
+from typing import Any, Callable, Iterable, Iterator
 
 from grasp3_core.errors import Grasp3Error, InputFormatError
 from grasp3_core.grippers import GripperOptions, plan_gripper
@@ -67,51 +55,111 @@ from grasp3_core.plan import plan, PlanOptions
 from grasp3_core.polygon.parsing import parse_polygon_text
 from grasp3_core.runner import Outcome, Runner
 
-from .formats import EXTENSIONS, handles, read_part
+from .formats import EXTENSIONS, handles, Part, read_part
 from .formats._extra import EXTRA
 
-__all__ = ['BATCH_EXTENSIONS', 'add_batch_parser', 'done_records', 'expand', 'plan_part',
-           'run_batch', 'summarize']
+__all__ = ['BATCH_EXTENSIONS', 'add_batch_parser', 'add_runner_arguments', 'done_records',
+           'expand', 'plan_part', 'progress_bar', 'read_vertices', 'repair_output', 'run_batch',
+           'run_tasks', 'summarize']
 
 #: Files a directory contributes: the point, mask and DXF formats and the polygon text files.
 BATCH_EXTENSIONS = EXTENSIONS + ('.json', '.geojson', '.wkt', '.txt')
 #: Input options forwarded to the readers (the names of :func:`add_input_arguments`).
-_INPUT_OPTIONS = ('plane', 'noise', 'hull', 'pixel_size', 'units', 'chord')
+_INPUT_OPTIONS = ('plane', 'noise', 'hull', 'pixel_size', 'units', 'chord', 'layer', 'loop')
+#: Most parts in one Dask task (fewer when that leaves under 8 tasks per Dask thread).
+_MAX_CHUNK = 16
+#: Dask tasks per Dask thread the chunking aims at (load balance against task overhead).
+_CHUNKS_PER_THREAD = 8
+#: A task of the runner: ``fn(part, options) -> record``.
+Task = Callable[[str, dict[str, Any]], dict[str, Any]]
+
+
+def _read(path: str, options: dict[str, Any]) -> tuple[Any, list[str], Part | None]:
+    """Read one part file: ``(vertices, notes, part)`` (part: None for polygon text)."""
+    if handles(path):
+        part = read_part(path, argparse.Namespace(**{k: options.get(k)
+                                                     for k in _INPUT_OPTIONS}),
+                         max_vertices=options['max_vertices'])
+        return part.vertices, list(part.notes), part
+    try:
+        with open(path, encoding='utf-8') as fh:
+            text = fh.read()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputFormatError(f'{path}: cannot read ({exc})') from None
+    try:
+        return parse_polygon_text(text), [], None
+    except InputFormatError as exc:
+        raise InputFormatError(f'{path}: {exc}') from None
+
+
+def read_vertices(path: str, options: dict[str, Any]) -> tuple[Any, list[str]]:
+    """
+    Read one part file of any format ``grasp3 plan`` reads.
+
+    Parameters
+    ----------
+    path : str
+        The part file.
+    options : dict
+        ``max_vertices`` and the input options (:data:`_INPUT_OPTIONS`).
+
+    Returns
+    -------
+    vertices : (n, 2) array-like
+        The polygon (not yet validated).
+    notes : list of str
+        The reader's notes.
+
+    Raises
+    ------
+    Grasp3Error
+        The reader's, naming the file.
+
+    """
+    vertices, notes, _ = _read(path, options)
+    return vertices, notes
 
 
 def plan_part(path: str, options: dict[str, Any]) -> dict[str, Any]:
     """
     Read and plan one part; return its JSON record (runs in a worker process).
 
-    ``options`` holds ``algorithm``, ``max_vertices``, the input options and ``gripper`` (a
-    checked :class:`GripperOptions`, or None for three fingers). Raises the reader's or the
-    planner's :class:`~grasp3_core.errors.Grasp3Error` for a bad part.
+    Parameters
+    ----------
+    path : str
+        The part file.
+    options : dict
+        ``algorithm``, ``max_vertices``, the input options and ``gripper`` (a checked
+        :class:`GripperOptions`, or None for three fingers).
+
+    Returns
+    -------
+    dict
+        The plan's JSON fields with ``part``, ``status: 'ok'``, ``notes``, ``read_s``,
+        ``plan_s`` (and ``curves`` for a drawing whose grasp was placed on its curves).
+
+    Raises
+    ------
+    Grasp3Error
+        The reader's or the planner's, naming the file.
+
     """
     start = time.perf_counter()
-    notes: list[str] = []
-    if handles(path):
-        part = read_part(path, argparse.Namespace(**{k: options.get(k)
-                                                     for k in _INPUT_OPTIONS}),
-                         max_vertices=options['max_vertices'])
-        vertices, notes = part.vertices, part.notes
-    else:
-        try:
-            with open(path, encoding='utf-8') as fh:
-                text = fh.read()
-        except (OSError, UnicodeDecodeError) as exc:
-            raise InputFormatError(f'{path}: cannot read ({exc})') from None
-        try:
-            vertices = parse_polygon_text(text)
-        except InputFormatError as exc:
-            raise InputFormatError(f'{path}: {exc}') from None
+    vertices, notes, part = _read(path, options)
     read = time.perf_counter()
     gripper: GripperOptions | None = options.get('gripper')
     try:
         if gripper is not None:
             out = plan_gripper(vertices, gripper).to_dict()
         else:
-            out = plan(vertices, PlanOptions(algorithm=options['algorithm'],
-                                             max_vertices=options['max_vertices'])).best.to_dict()
+            result = plan(vertices, PlanOptions(algorithm=options['algorithm'],
+                                                max_vertices=options['max_vertices']))
+            if part is not None:    # a drawing's curves: the grasp placed on the true curves
+                result, held = part.hold(result)
+                notes += held
+            out = result.best.to_dict()
+            if part is not None and part.curves_report is not None:
+                out['curves'] = part.curves_report
     except Grasp3Error as exc:
         raise type(exc)(f'{path}: {exc}') from None
     out.update(part=path, status='ok', notes=notes, read_s=read - start,
@@ -129,7 +177,20 @@ def _record(path: str, outcome: Outcome[dict[str, Any]]) -> dict[str, Any]:
 
 
 def expand(paths: Iterable[str]) -> list[str]:
-    """Return the parts of ``paths``: files as given, directories' files (sorted, recursive)."""
+    """
+    Return the parts of ``paths``: files as given, directories' files (sorted, recursive).
+
+    Parameters
+    ----------
+    paths : iterable of str
+        Files and directories.
+
+    Returns
+    -------
+    list of str
+        The part files (a directory contributes its files of :data:`BATCH_EXTENSIONS`).
+
+    """
     parts: list[str] = []
     for p in paths:
         if os.path.isdir(p):
@@ -142,28 +203,99 @@ def expand(paths: Iterable[str]) -> list[str]:
     return parts
 
 
+def repair_output(output: str | None) -> str | None:
+    """
+    Drop a last line that an interruption cut (no newline, or not JSON) from ``output``.
+
+    Parameters
+    ----------
+    output : str or None
+        The JSONL file of a batch (None or missing: nothing to do).
+
+    Returns
+    -------
+    str or None
+        A note saying what was dropped, or None when the file was whole.
+
+    """
+    if output is None or not os.path.exists(output):
+        return None
+    with open(output, 'rb+') as fh:
+        size = fh.seek(0, os.SEEK_END)
+        fh.seek(max(0, size - 2**20))
+        tail = fh.read()
+        cut = tail.rstrip(b'\n').rfind(b'\n') + 1      # start of the last line in the tail
+        last = tail[cut:]
+        try:
+            whole = last.endswith(b'\n') and isinstance(json.loads(last), dict)
+        except ValueError:
+            whole = False
+        if whole or not last:
+            return None
+        fh.truncate(size - len(last))
+    return (f'{output}: dropped a partial last line ({len(last)} bytes, cut by an '
+            'interruption): its part is planned again')
+
+
 def done_records(output: str | None) -> dict[str, dict[str, Any]]:
-    """Return the records of ``output`` by ``part`` (complete JSON lines only)."""
+    """
+    Return the records already in a batch's output.
+
+    Parameters
+    ----------
+    output : str or None
+        The JSONL file (None or missing: none).
+
+    Returns
+    -------
+    dict
+        The records by ``part`` (complete JSON lines only).
+
+    """
     if output is None or not os.path.exists(output):
         return {}
     seen = {}
-    with open(output, encoding='utf-8') as fh:
+    with open(output, encoding='utf-8', errors='replace') as fh:
         for line in fh:
             try:
                 rec = json.loads(line)
                 seen[rec['part']] = rec
             except (ValueError, KeyError, TypeError):
-                continue        # a line cut by an interruption: that part runs again
+                continue        # not a record: its part (if any) runs again
     return seen
 
 
+class _Lines:
+    """Append whole JSON lines: one ``write`` per record on an ``O_APPEND`` descriptor."""
+
+    def __init__(self, output: str | None) -> None:
+        self.fd = (os.open(output, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+                   if output else None)
+
+    def write(self, rec: dict[str, Any]) -> None:
+        """Write ``rec`` as one line (the rest of a short write follows at once)."""
+        line = json.dumps(rec) + '\n'
+        if self.fd is None:
+            sys.stdout.write(line)
+            sys.stdout.flush()
+            return
+        data = line.encode('utf-8')
+        while data:
+            data = data[os.write(self.fd, data):]
+
+    def close(self) -> None:
+        """Close the file (standard output stays open)."""
+        if self.fd is not None:
+            os.close(self.fd)
+
+
 def _local(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
-           memory_mb: float) -> Iterator[dict[str, Any]]:
+           memory_mb: float, fn: Task = plan_part) -> Iterator[dict[str, Any]]:
     """Yield the records as the runner finishes them."""
     done: queue.Queue[dict[str, Any]] = queue.Queue()
     with Runner(jobs) as runner:
         for p in parts:
-            task = runner.submit(plan_part, p, options, timeout=timeout, memory_mb=memory_mb)
+            task = runner.submit(fn, p, options, timeout=timeout, memory_mb=memory_mb)
 
             def finished(t: Any, p: str = p) -> None:
                 done.put(_record(p, t.outcome))
@@ -172,43 +304,108 @@ def _local(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
             yield done.get()
 
 
-_WORKER_RUNNER: list[Runner] = []
-_WORKER_LOCK = threading.Lock()
+#: This process's runner for Dask tasks: the batch's own for a local cluster (threads in this
+#: process), else one per Dask worker process, made by its first task and kept.
+_DASK_RUNNER: list[Runner] = []
+_DASK_LOCK = threading.Lock()
 
 
-def _on_dask_worker(path: str, options: dict[str, Any], timeout: float,
-                    memory_mb: float) -> dict[str, Any]:
-    """Plan one part in a Dask worker, through that worker's own one-slot runner."""
-    with _WORKER_LOCK:
-        if not _WORKER_RUNNER:
-            _WORKER_RUNNER.append(Runner(1))
-        runner = _WORKER_RUNNER[0]
-    return _record(path, runner.run(plan_part, path, options, timeout=timeout,
-                                    memory_mb=memory_mb))
+def _dask_runner() -> Runner:
+    """Return this process's runner for Dask tasks (one slot per thread of its Dask worker)."""
+    with _DASK_LOCK:
+        if not _DASK_RUNNER:
+            from dask.distributed import get_worker
+            _DASK_RUNNER.append(Runner(max(1, int(get_worker().state.nthreads))))
+        return _DASK_RUNNER[0]
+
+
+def _on_dask_worker(paths: list[str], options: dict[str, Any], timeout: float,
+                    memory_mb: float, fn: Task = plan_part) -> list[dict[str, Any]]:
+    """Run a chunk of parts' tasks in a Dask worker, through that process's reused runner."""
+    runner = _dask_runner()
+    tasks = [runner.submit(fn, p, options, timeout=timeout, memory_mb=memory_mb)
+             for p in paths]
+    return [_record(p, t.result()) for p, t in zip(paths, tasks)]
+
+
+def _chunks(parts: list[str], threads: int) -> list[list[str]]:
+    """Split ``parts`` into chunks of at most :data:`_MAX_CHUNK`, about 8 per Dask thread."""
+    size = max(1, min(_MAX_CHUNK, -(-len(parts) // (_CHUNKS_PER_THREAD * max(1, threads)))))
+    return [parts[k:k + size] for k in range(0, len(parts), size)]
 
 
 def _dask(parts: list[str], options: dict[str, Any], jobs: int, timeout: float,
-          memory_mb: float, address: str) -> Iterator[dict[str, Any]]:
+          memory_mb: float, address: str, fn: Task = plan_part) -> Iterator[dict[str, Any]]:
+    """
+    Yield the records of ``parts`` planned on Dask, chunk by chunk as chunks finish.
+
+    ``local``: a LocalCluster of ``jobs`` threads in this process, sharing this process's
+    runner of ``jobs`` worker processes (the bounds and the parallelism are the runner's; Dask
+    processes would only add a hop). Else the scheduler at ``address``, where each Dask worker
+    process keeps a runner with a slot per thread.
+    """
+    local = address == 'local'
+    if local:       # its workers start while Dask is imported and the cluster starts
+        _DASK_RUNNER[:] = [Runner(jobs)]
+    cluster = None
     try:
-        from dask.distributed import as_completed, Client, LocalCluster
-    except ImportError:
-        raise InputFormatError('--dask needs dask[distributed], which is not installed '
-                               '(pip install grasp3-planner[dask])') from None
-    cluster = (LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
-                            dashboard_address=None) if address == 'local' else None)
-    try:
+        try:
+            from dask.distributed import as_completed, Client, LocalCluster
+        except ImportError:
+            raise InputFormatError('--dask needs dask[distributed], which is not installed '
+                                   '(pip install grasp3-planner[dask])') from None
+        if local:
+            cluster = LocalCluster(n_workers=jobs, threads_per_worker=1, processes=False,
+                                   dashboard_address=None)
         with Client(cluster if cluster is not None else address) as client:
-            futures = client.map(_on_dask_worker, parts, options=options, timeout=timeout,
-                                 memory_mb=memory_mb, pure=False)
+            threads = sum(client.nthreads().values()) or jobs
+            futures = client.map(_on_dask_worker, _chunks(parts, threads), options=options,
+                                 timeout=timeout, memory_mb=memory_mb, fn=fn, pure=False)
             for future in as_completed(futures):
-                yield future.result()
+                yield from future.result()
     finally:
+        if local:
+            for runner in _DASK_RUNNER:
+                runner.shutdown()
+            _DASK_RUNNER.clear()
         if cluster is not None:
             cluster.close()
 
 
+def run_tasks(fn: Task, parts: list[str], options: dict[str, Any], *, jobs: int,
+              timeout: float, memory_mb: float,
+              dask: str | None = None) -> Iterator[dict[str, Any]]:
+    """
+    Run ``fn(part, options)`` for every part, bounded; yield each record as it finishes.
+
+    On ``jobs`` local worker processes (:class:`~grasp3_core.runner.Runner`), or on Dask
+    (``dask``: ``'local'`` or a scheduler address), each task under ``timeout`` seconds and
+    ``memory_mb`` MiB.  A record is ``fn``'s dict, or ``{"part", "status", "error"}`` for a
+    part that failed, timed out or ran out of memory; each gains ``elapsed_s``.  ``fn`` must
+    be importable by name (a module-level function).
+    """
+    if dask:
+        return _dask(parts, options, jobs, timeout, memory_mb, dask, fn)
+    return _local(parts, options, jobs, timeout, memory_mb, fn)
+
+
 def summarize(records: list[dict[str, Any]], wall: float) -> str:
-    """Return the summary table of a batch's records (this run's and the skipped ones')."""
+    """
+    Return the summary table of a batch's records (this run's and the skipped ones').
+
+    Parameters
+    ----------
+    records : list of dict
+        The records.
+    wall : float
+        This run's wall time [s].
+
+    Returns
+    -------
+    str
+        Rows of counts, failures by kind, quantiles of rho_con (or epsilon), times.
+
+    """
     ok = [r for r in records if r.get('status') == 'ok']
     feasible = [r for r in ok if r.get('feasible')]
     failed: dict[str, int] = {}
@@ -239,7 +436,8 @@ def _quantiles(v: list[float]) -> str:
     return f'{v[0]:.4f} / {q(0.5)} / {q(0.9)} / {v[-1]:.4f}'
 
 
-def _progress(total: int, enabled: bool):
+def progress_bar(total: int, enabled: bool):
+    """Return a tqdm bar on standard error (None when disabled or without tqdm: one note)."""
     if not enabled:
         return None
     try:
@@ -254,7 +452,18 @@ def run_batch(args: argparse.Namespace, gripper: GripperOptions | None = None) -
     """
     Run ``grasp3 batch``; return the exit status (0: every part recorded).
 
-    ``gripper``: plan every part for this (checked) gripper instead of three fingers.
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options of :func:`add_batch_parser`.
+    gripper : GripperOptions or None
+        Plan every part for this (checked) gripper instead of three fingers.
+
+    Returns
+    -------
+    int
+        0 (bad parts are records; bad options raise InputFormatError).
+
     """
     paths = list(args.paths)
     if args.list is not None:
@@ -267,36 +476,31 @@ def run_batch(args: argparse.Namespace, gripper: GripperOptions | None = None) -
     if not paths:
         raise InputFormatError('no parts: give files, directories or --list FILE')
     parts = expand(paths)
+    repaired = repair_output(args.output)
+    if repaired:
+        print(f'grasp3: note: {repaired}', file=sys.stderr)
     seen = done_records(args.output)
     unique = list(dict.fromkeys(parts))
     todo = [p for p in unique if p not in seen]
     options: dict[str, Any] = {'algorithm': args.algorithm, 'max_vertices': args.max_vertices,
                                'gripper': gripper}
-    options.update({k: getattr(args, k) for k in _INPUT_OPTIONS})
+    options.update({k: getattr(args, k, None) for k in _INPUT_OPTIONS})
     start = time.monotonic()
-    bar = _progress(len(todo), not args.no_progress)
-    out = open(args.output, 'a', encoding='utf-8') if args.output else sys.stdout
-    if args.output and out.tell() > 0:
-        with open(args.output, 'rb') as fh:
-            fh.seek(-1, os.SEEK_END)
-            if fh.read(1) != b'\n':
-                out.write('\n')     # end a line cut by an interruption (it is ignored)
+    bar = progress_bar(len(todo), not args.no_progress)
+    out = _Lines(args.output)
     records = []
     try:
-        stream = (_dask(todo, options, args.jobs, args.timeout, args.memory_mb, args.dask)
-                  if args.dask else
-                  _local(todo, options, args.jobs, args.timeout, args.memory_mb))
+        stream = run_tasks(plan_part, todo, options, jobs=args.jobs, timeout=args.timeout,
+                           memory_mb=args.memory_mb, dask=args.dask)
         for rec in stream:
             records.append(rec)
-            out.write(json.dumps(rec) + '\n')
-            out.flush()
+            out.write(rec)
             if bar is not None:
                 bar.update(1)
     finally:
         if bar is not None:
             bar.close()
-        if out is not sys.stdout:
-            out.close()
+        out.close()
     skipped = len(unique) - len(todo)
     table = summarize([seen[p] for p in unique if p in seen] + records,
                       time.monotonic() - start)
@@ -321,7 +525,19 @@ def _at_least(minimum: float, kind: type):
 
 
 def add_batch_parser(sub: Any, common: Any, summary: str) -> None:
-    """Add the ``batch`` subcommand to ``sub`` (``common(parser)`` adds the plan options)."""
+    """
+    Add the ``batch`` subcommand.
+
+    Parameters
+    ----------
+    sub : argparse subparsers
+        Where to add it.
+    common : callable
+        ``common(parser)`` adds the options shared with ``grasp3 plan``.
+    summary : str
+        The one-line help.
+
+    """
     b = sub.add_parser('batch', help=summary,
                        description='Plan a catalogue of parts in bounded worker processes.')
     b.add_argument('paths', nargs='*', metavar='PATH',
@@ -330,14 +546,24 @@ def add_batch_parser(sub: Any, common: Any, summary: str) -> None:
     b.add_argument('--output', metavar='OUT.jsonl',
                    help='append one JSON line per part here (parts already in it are '
                         'skipped: resume); default: standard output')
-    b.add_argument('--jobs', type=_at_least(1, int), default=os.cpu_count() or 1, metavar='N',
+    add_runner_arguments(b, 60.0, 'part', 'read and plan')
+    common(b)
+
+
+def add_runner_arguments(p: Any, timeout: float, item: str, work: str) -> None:
+    """
+    Add ``--jobs``, ``--timeout``, ``--memory-mb``, ``--dask`` and ``--no-progress``.
+
+    ``timeout`` is the default of ``--timeout`` [s]; ``item`` and ``work`` name what one task
+    is and does, for the help (``'part'``, ``'read and plan'``).
+    """
+    p.add_argument('--jobs', type=_at_least(1, int), default=os.cpu_count() or 1, metavar='N',
                    help='worker processes (default: the number of cores)')
-    b.add_argument('--timeout', type=_at_least(0.01, float), default=60.0, metavar='S',
-                   help='seconds one part may take (read and plan; default 60)')
-    b.add_argument('--memory-mb', type=_at_least(256, float), default=2048.0, metavar='M',
+    p.add_argument('--timeout', type=_at_least(0.01, float), default=timeout, metavar='S',
+                   help=f'seconds one {item} may take ({work}; default {timeout:g})')
+    p.add_argument('--memory-mb', type=_at_least(256, float), default=2048.0, metavar='M',
                    help='memory limit of a worker [MiB] (default 2048)')
-    b.add_argument('--dask', metavar='local|ADDRESS',
+    p.add_argument('--dask', metavar='local|ADDRESS',
                    help="run on Dask: 'local' (a LocalCluster of --jobs workers) or a "
                         'scheduler address (needs grasp3-planner[dask])')
-    b.add_argument('--no-progress', action='store_true', help='no progress bar')
-    common(b)
+    p.add_argument('--no-progress', action='store_true', help='no progress bar')

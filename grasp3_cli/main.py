@@ -172,6 +172,9 @@ def _build_parser(command: str | None = None) -> argparse.ArgumentParser:
         elif name == 'fingers':
             from .fingers import add_fingers_parser
             add_fingers_parser(sub, summary)
+        elif name in ('catalogue', 'locate'):
+            from . import catalogue
+            getattr(catalogue, f'add_{name}_parser')(sub, summary)
         else:
             from .fixture import add_fixture_parser
             add_fixture_parser(sub, summary)
@@ -185,6 +188,8 @@ _SUBCOMMANDS = {
     'batch': 'plan many parts (files or directories), bounded',
     'fingers': 'plan the optimal m-finger form-closure grasp on preselected points',
     'fixture': 'plan modular fixtures (pins and a clamp) on a lattice plate',
+    'catalogue': 'build a catalogue of known parts: every model planned once, for every hand',
+    'locate': 'recognise a known part and its pose; its stored grasps, moved and checked',
 }
 
 
@@ -266,8 +271,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         except SystemExit as exc:  # --help and --version: main returns, never exits
             return EXIT_OK if exc.code is None else int(exc.code)
         if args.command is None:
-            raise _UsageError('a command is required: plan, batch, fingers or fixture '
-                              '(see grasp3 --help)')
+            raise _UsageError('a command is required: plan, batch, fingers, fixture, '
+                              'catalogue or locate (see grasp3 --help)')
         if getattr(args, 'handler', None) is not None:   # subcommands of their own modules
             return args.handler(args)
         if args.command == 'batch':
@@ -381,6 +386,10 @@ def _plan(args: argparse.Namespace) -> int:
         torque_length=args.torque_length)
     start = time.perf_counter()
     result_plan = plan(polygon, options)
+    if part is not None:        # a drawing's curves: the grasp placed on the true curves
+        result_plan, notes = part.hold(result_plan)
+        for note in notes:
+            print(f'{PROG}: note: {note}', file=sys.stderr)
     elapsed = time.perf_counter() - start
     result = result_plan.best
     if args.plot is not None:

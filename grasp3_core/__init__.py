@@ -42,10 +42,10 @@ False
 from typing import TYPE_CHECKING
 
 from ._lazy import lazy_names
-from .errors import (Grasp3Error, InputFormatError, InvalidCenterError, InvalidGripperError,
-                     InvalidKeepOutError, InvalidParameterError, InvalidPolygonError,
-                     MalformedVerticesError, NonFiniteCoordinateError, NonPlanarError,
-                     OutlineError, RepeatedVertexError, SelfIntersectionError,
+from .errors import (CatalogueError, Grasp3Error, InputFormatError, InvalidCenterError,
+                     InvalidGripperError, InvalidKeepOutError, InvalidParameterError,
+                     InvalidPolygonError, MalformedVerticesError, NonFiniteCoordinateError,
+                     NonPlanarError, OutlineError, RepeatedVertexError, SelfIntersectionError,
                      TooFewVerticesError, TooManyVerticesError, UnknownAlgorithmError,
                      UnknownHandError, ZeroAreaError)
 from .errors import (InvalidCandidateError, InvalidFingersError, InvalidFixtureError,
@@ -57,6 +57,7 @@ from .result import GraspResult
 from .solve import ALGORITHMS, DEFAULT_ALGORITHM, solve
 
 if TYPE_CHECKING:  # the optional planners below load on first use (PEP 562 __getattr__)
+    from .catalogue import Catalogue, Location
     from .fingers import FingerGrasp, FingerOptions, FingerPlan, plan_fingers
     from .fixtures import Fixture, FixtureOptions, FixturePlan, plan_fixture
     from .grippers import GripperGrasp, GripperOptions, GripperPlan, HANDS, plan_gripper
@@ -73,6 +74,7 @@ _LAZY = {
     'GripperGrasp': 'grippers', 'GripperOptions': 'grippers', 'GripperPlan': 'grippers',
     'HANDS': 'grippers', 'plan_gripper': 'grippers',
     'Outline': 'outline', 'extract_outline': 'outline',
+    'Catalogue': 'catalogue', 'Location': 'catalogue',
 }
 
 
@@ -95,4 +97,5 @@ __all__ = [
     'Fixture', 'FixtureOptions', 'FixturePlan', 'InvalidFixtureError', 'plan_fixture',
     'InvalidCandidateError', 'InvalidFingersError', 'TooManyCandidatesError',
     'FingerGrasp', 'FingerOptions', 'FingerPlan', 'plan_fingers',
+    'Catalogue', 'CatalogueError', 'Location',
 ]

@@ -59,6 +59,7 @@ __all__ = [
     'InvalidCandidateError',
     'TooManyCandidatesError',
     'PieceFailedError',
+    'CatalogueError',
 ]
 
 
@@ -156,3 +157,7 @@ class TooManyCandidatesError(InvalidFingersError):
 
 class PieceFailedError(Grasp3Error):
     """A piece of a split plan did not finish in its worker (timed out, out of memory, ...)."""
+
+
+class CatalogueError(Grasp3Error, ValueError):
+    """A catalogue grasp3 cannot use: not its format, a newer version, a malformed model."""

@@ -38,6 +38,7 @@ value here is a change of what the solvers call equal, touching, parallel or fea
 __all__ = [
     'ALPHA_SLACK',
     'ANGLE_EPS',
+    'ANGLE_GRID',
     'AREA_TOL',
     'AXIS_TOL',
     'BAND_RHO_SLACK',
@@ -50,6 +51,8 @@ __all__ = [
     'CONCURRENCY_TOL',
     'CONTACT_INSET',
     'CONVEX_TOL',
+    'CORNER_PARALLEL_TOL',
+    'CORNER_SIN_MIN',
     'COORDINATE_MAX',
     'COS_CAP',
     'DIR_EPS',
@@ -77,19 +80,20 @@ __all__ = [
     'INTERVAL_MAX_CELLS',
     'INTERVAL_STEPS',
     'INTERVAL_TOL',
-    'KEY_EPS',
     'LP_EPS',
     'LP_TOL',
     'ORIENT_TOL',
     'POINT_SITE_TOL',
     'RADIUS_MIN',
     'RADIUS_MIN_RELATIVE',
+    'RADIUS_RTOL',
     'REFERENCE_SHRINK',
     'REPEAT_TOL',
     'RHO_TIE',
     'SEARCH_BATCH',
     'SLAB_TOL',
     'THRESHOLD_SLACK',
+    'TIE_BAND',
     'TINY',
     'TOP_MAX',
     'TORQUE_LENGTH_MAX_RELATIVE',
@@ -132,6 +136,13 @@ POINT_SITE_TOL = 1e-12
 AXIS_TOL = 1e-6
 
 # --- slabs and force closure (grasp3_core.geometry) ------------------------
+
+#: Radians (2^-44, about 5.7e-14).  Every normal angle is rounded to a multiple of this
+#: (:func:`grasp3_core.geometry.normal_angles`): normals that agree to about this are one point
+#: of the circle, and all triples of three such direction classes have the same ``alpha_max``
+#: bit for bit, so ties are exact and a tie class is a union of products of classes
+#: (docs/sweep.md, "Direction classes").  Far below every angle tolerance below.
+ANGLE_GRID = 2.0 ** -44
 
 #: Radians.  Force closure needs ``alpha_max < pi - closure_eps`` with ``closure_eps`` at least
 #: this (more for parts whose float64 input cannot pin the normals down, see next).
@@ -202,16 +213,25 @@ BAND_RHO_SLACK = 1e-12
 #: (:mod:`grasp3_core.three_finger.triples`, there ``_ANGLE_EPS``).
 ANGLE_EPS = 1e-12
 
-# --- the arrangement sweep (grasp3_core.three_finger.sweep; there _KEY_EPS etc.) ----
-
-#: Radians.  Normal directions closer than this are one point of the circle.
-KEY_EPS = 1e-12
+# --- the arrangement sweep (grasp3_core.three_finger.sweep; there _DIR_EPS etc.) ----
 
 #: Radians.  Arrangement lines with directions closer than this are parallel.
 DIR_EPS = 1e-12
 
-#: Radians.  Slack of the sweep's threshold test on angles.
-GAP_EPS = 1e-12
+#: Radians.  Slack of the sweep's threshold test on angles: a quarter of ANGLE_GRID, so that
+#: on the grid's exact gaps the test passes a radius iff an active triple reaches it (the
+#: walk's alpha* is exact), whatever the rounding of the arc arithmetic (about 1e-15).
+GAP_EPS = ANGLE_GRID / 4
+
+#: Relative (times the radius).  The tie-break's bisection on a class product's inscribed
+#: radius stops once its bracket is this narrow (a few ulps above float64 rounding;
+#: :mod:`grasp3_core.three_finger.ties`).
+RADIUS_RTOL = 1e-15
+
+#: Radians.  The tie-break looks at the class triples whose ``alpha_max`` lies within this of
+#: the walk's alpha* (below) and of alpha* plus the width of RHO_TIE in ``alpha_max`` (above:
+#: ``2 RHO_TIE / sin(alpha / 2) <= 2.31 RHO_TIE`` for ``alpha >= 2 pi / 3``).
+TIE_BAND = 4 * RHO_TIE
 
 #: Relative (times ``max(1, |t|)``, local units along a line).  Crossings along an arrangement
 #: line closer than this coincide.
@@ -371,6 +391,16 @@ INTERVAL_MAX_ROUNDS = 4
 #: meeting (rounding slack: the pruning only ever keeps too much).
 DIRECTION_PAD = 1e-9
 
+# --- outlines from points (grasp3_core.outline; docs/inputs.md) ------------------------------
+
+#: Dimensionless (|sin| of the angle between two edge lines).  Two outline edges this close to
+#: parallel do not meet at a corner that a cut corner could be restored to.
+CORNER_PARALLEL_TOL = 1e-9
+
+#: Dimensionless (a sine).  The sine of a notch tip's half-opening is taken as at least this
+#: when the reach of its restoration is computed (a slit is not a corner to restore).
+CORNER_SIN_MIN = 1e-3
+
 # --- the range the solver is exact for (input units; see docs/core.md, "Exact range") ---------
 
 #: Input units.  Largest accepted ``|coordinate|`` of a vertex, keep-out point or centre:
@@ -512,3 +542,52 @@ PROGRESS_INTERVAL = 0.1
 #: request this long: its K-th best is every piece's floor, so that a piece of poor candidates
 #: prunes them as the whole search would instead of certifying each of them.
 SPLIT_FLOOR_WORK = 20_000
+
+__all__ += ['FIXTURE_GEN_SLACK']
+
+# --- known parts (grasp3_core.catalogue; docs/catalogue.md) -----------------------------------
+
+#: Relative (times the model's radius about its centroid).  Default tolerance of a model's
+#: symmetry group: a rotation or reflection is a symmetry when it moves every vertex to within
+#: this of its image.  1e-3 is 50 micrometres on a 0.1 m part: above the DXF reader's snapping
+#: (a tenth of its 0.1 mm chord, up to 7 micrometres per vertex) and far below any feature a
+#: camera sees (its noise is 0.5 mm or more).
+SYMMETRY_TOL_RELATIVE = 1e-3
+
+#: Relative (times the model's radius).  The noise of a fit is at least this, so that a
+#: noise-free observation still has a positive tolerance (its residuals are rounding, ~1e-16).
+FIT_NOISE_FLOOR = 1e-9
+
+#: Relative (times the model's radius).  The refinement stops when a Gauss-Newton step moves
+#: the part by less than this (the exact pose of a noise-free observation is reached to
+#: rounding).
+FIT_STEP_TOL = 1e-13
+
+#: Dimensionless (times the fit's robust scale).  The refinement also stops when a step moves
+#: the part by less than this much of its noise: far below any error that matters.
+FIT_STEP_OF_NOISE = 1e-3
+
+#: Relative (times the normal equations' trace).  Damping of a refinement step: keeps the 3x3
+#: system solvable when the weighted points cannot fix a rotation (a disk).
+FIT_DAMPING = 1e-12
+
+#: Relative (times the outline's radius).  First tolerance of the simplification that gives
+#: the coarse stage its simplified outlines (doubled until they have few enough edges).
+COARSE_SIMPLIFY_START = 0.002
+
+#: Dimensionless (a score's cost).  Coarse costs below this are as good as exact: every such
+#: hypothesis goes on to the fine stage (a noise-free observation of near-duplicates).
+EXACT_COST = 1e-3
+
+#: Dimensionless (descriptor units).  Models whose descriptors differ by at most this in every
+#: component are checked for being twins: congruent outlines in different poses differ by the
+#: wedges' aliasing, about 1e-4 (test/core/test_catalogue_geometry.py).
+TWIN_DESCRIPTOR_TOL = 1e-3
+
+#: Relative (times 1 + the largest |coordinate|), and radians.  A pose is the identity when
+#: its shift and turn are within this (the first symmetry of a model in a file must be).
+POSE_IDENTITY_TOL = 1e-9
+
+__all__ += ['COARSE_SIMPLIFY_START', 'EXACT_COST', 'FIT_DAMPING', 'FIT_NOISE_FLOOR',
+            'FIT_STEP_OF_NOISE', 'FIT_STEP_TOL', 'POSE_IDENTITY_TOL', 'SYMMETRY_TOL_RELATIVE',
+            'TWIN_DESCRIPTOR_TOL']

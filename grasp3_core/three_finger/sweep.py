@@ -27,41 +27,37 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-The O(n^2 log n) arrangement sweep (paper, section V), exact.
+The O(n^2 log n) arrangement sweep (paper, section V), exact, and its entry point.
 
-The paper's walk: the cells of the arrangement of the slab boundary lines are
-visited by zone walks along every line, the active set kept in angular order
-(:class:`~grasp3_core.three_finger.active_set.ActiveSet`), and after each
-addition the candidate radii above the best so far are tested in increasing
-order, each in O(log n).  In front of it, exact output-sensitive shortcuts:
-circular parts (VI.B) and a best-first listing of triples by their normals,
-which gives up early when it would cost more than the walk.  Whichever path
-decides, the reported triple is the reference's choice among the optimal ones
-(largest ``tolerance``).  The walk runs compiled (numba, :mod:`._walk_kernel`)
-when available, else in pure Python; both are the same algorithm.  Memory is
-O(n) plus bounded chunks.  Derivation, the gaps the paper leaves and why each
-step is correct: docs/sweep.md.
+The walk visits the cells of the slab boundaries' arrangement (:mod:`.arrangement`) along
+every line, keeps the active set in angular order and, after each addition, tests the
+candidate radii above the best so far (the amortised LP/RP test).  It runs in C++ when the
+extension is built, else here in Python (the reference).  In front of it, the exact paths of
+:mod:`.shortcut` (chosen by :mod:`.cost_model`); behind it, the tie-break of :mod:`.ties`.
+Derivation, the gaps the paper leaves and the bounds: docs/sweep.md; the kernels:
+docs/kernels.md.
 """
 
 from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
-import importlib
-import importlib.util
 import logging
-from math import acos, cos, inf, pi, ulp
-import sys
-from typing import Any, Iterator
+from math import cos, pi
+from typing import Any
 
 import numpy as np
 
 from .active_set import ActiveSet
-from .triples import AngleIndex, best_in_band, BestTriples
-from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
+from .arrangement import chunk_rows, count_crossings, Lines
+from .compiled import kernels
+from .cost_model import CIRCULAR_MIN_N, FIRST_ROUND_PER_SITE, shortcut_budget
+from .shortcut import circular_optimum, EQUILATERAL_DONE, equilateral_optimum, listed_optimum
+from .ties import most_robust_near
+from .triples import AngleIndex
 from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
 from ..polygon import Polygon
 from ..result import grasp_from_triple, GraspResult, no_grasp
-from ..tolerances import BAND_SLACK, DIR_EPS, GAP_EPS, KEY_EPS, T_EPS, THRESHOLD_SLACK
+from ..tolerances import GAP_EPS, T_EPS, THRESHOLD_SLACK
 
 __all__ = ['KERNELS', 'solve_sweep', 'sweep_optimal_triples']
 
@@ -69,94 +65,25 @@ _log = logging.getLogger('grasp3_core')
 _Found = tuple[float, np.ndarray, np.ndarray]
 _Walked = tuple[float, 'tuple[int, int, int] | None']
 
-#: Walk implementations: ``'auto'`` (compiled when numba works and the walk is
-#: big enough to repay its import, else Python), ``'compiled'``, ``'python'``.
+#: Walk implementations: ``'auto'`` (compiled whenever the extension imports, else Python),
+#: ``'compiled'``, ``'python'``.
 KERNELS = ('auto', 'compiled', 'python')
 
 # Tolerances (named once, with units, in grasp3_core/tolerances.py).
-_KEY_EPS = KEY_EPS
-_DIR_EPS = DIR_EPS
 _GAP_EPS = GAP_EPS
-_T_EPS = T_EPS
-_BAND_SLACK = BAND_SLACK      # radians around the walk's alpha*: the tie-break's band
 _MIN_ALPHA = 2 * pi / 3
 _LOW_ALPHA = _MIN_ALPHA - THRESHOLD_SLACK   # smallest candidate alpha_max
-_CIRCULAR_MIN_N = 64  # smallest n for which the circular test runs first
-_CHUNK = 1 << 18      # crossings generated per chunk of lines
-#: Below this many crossings 'auto' walks in Python when numba is not loaded yet: importing
-#: numba and loading the cached kernel cost about 0.45 s in a fresh process; the Python walk
-#: about 2 us per crossing, the compiled one about 0.3 us (break-even near 260,000).
-_COMPILED_MIN_EVENTS = 250_000
-#: From this many triples in the tie-break's band 'auto' values it compiled (about 15-40 ns per
-#: triple instead of about 0.5 us per triple in numpy), loading numba if needed (about 0.45 s:
-#: break-even near 900,000 triples).
-_COMPILED_MIN_BAND = 1_000_000
-#: Bounds on how far the compiled band's ``rho_con`` and radius may differ from the
-#: reference's values (the same arithmetic; a few ulps): margins of its filters.
-_RHO_MARGIN = RHO_TIE / 8
-_R_MARGIN = SLAB_TOL / 4
-#: The shortcut's budget: triples it may list per crossing the walk would cross.  A listed
-#: triple costs about 0.2 us in numpy (most are dropped by the corner test, few slab-tested),
-#: a crossing of the walk about 0.25 us compiled and 2 us in Python: a failed shortcut adds
-#: at most about 20 % (compiled) or 50 % (Python) to the walk.
-_TRIPLES_PER_CROSSING = {'compiled': 0.25, 'python': 5.0}
-#: Triples the shortcut may list for the price of loading the compiled walk in a fresh process
-#: (numba's import and the cached kernel: about 0.45 s).
-_LOAD_TRIPLES = 2_000_000
-#: Rounds of the shortcut with at least this many triples are listed in levels of sites
-#: (:func:`_add_round`); a search step: results do not depend on it.
-_LEVEL_MIN = 1 << 16
-#: The same for a round that is one level of ``alpha_max`` (ties by the thousand: the widest
-#: sites usually hold a triple that beats the rest).
-_TIE_LEVEL_MIN = 1 << 12
-#: Bisection for a round's ``rho_con`` ceiling: at most this many steps, and it stops once the
-#: bracket is this narrow (radians; the bisection then adds at most RHO_TIE / 16 to the
-#: ceiling's slack, besides the listing's ANGLE_EPS).  A search step: results do not depend on it.
-_CEILING_STEPS = 50
-_CEILING_WIDTH = RHO_TIE / 8
-#: Bisection steps for a round's bound (within about 1e-6 rad: a level of many tied
-#: triples makes the count jump, and a round then ends just below it).  A search step.
-_ROUND_STEPS = 20
-
-
-def _budget(n: int) -> int:
-    """Most triples the shortcut may test: O(n^2), whatever the walk would cost."""
-    return max(4096, 3 * n * n)
-
-
-def _clusters(values: np.ndarray, eps: float) -> tuple[np.ndarray, np.ndarray]:
-    """
-    Group sorted-order neighbours closer than eps.
-
-    Returns ``(label per value, order)``: labels 0.. in increasing value order.
-    """
-    order = np.argsort(values, kind='stable')
-    v = values[order]
-    new = np.empty(len(v), dtype=bool)
-    new[0] = True
-    new[1:] = np.diff(v) > eps
-    lab_sorted = np.cumsum(new) - 1
-    labels = np.empty(len(v), dtype=np.int64)
-    labels[order] = lab_sorted
-    return labels, order
 
 
 def _direction_keys(angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """
-    One key per distinct normal direction, keys in increasing angle.
+    One key per distinct normal angle (on the ANGLE_GRID), keys in increasing angle.
 
-    Returns ``(key of each edge, angle of each key)``.  Directions within
-    _KEY_EPS are merged, also across the 0 / 2*pi seam.
+    Returns ``(key of each edge, angle of each key)``: the direction classes of
+    :class:`~.ties.DirectionClasses`.
     """
-    labels, order = _clusters(angles, _KEY_EPS)
-    K = int(labels.max()) + 1
-    first = np.full(K, np.inf)
-    np.minimum.at(first, labels, angles)
-    if K > 1 and angles[order[0]] + TWO_PI - angles[order[-1]] <= _KEY_EPS:
-        labels = np.where(labels == K - 1, 0, labels)
-        K -= 1
-        first = first[:K]
-    return labels, first
+    A, labels = np.unique(angles, return_inverse=True)
+    return labels.astype(np.int64), A
 
 
 def _pair_thresholds(key_angles: np.ndarray, closure_eps: float) -> np.ndarray:
@@ -164,7 +91,7 @@ def _pair_thresholds(key_angles: np.ndarray, closure_eps: float) -> np.ndarray:
     List the candidate values of alpha_max: pair gaps in [2pi/3, pi), decreasing.
 
     O(K^2) memory: the Python walk's reference list (the compiled walk draws
-    the same values from a heap, :func:`._walk_kernel.init_thresholds`).
+    the same values from a heap, the extension's ``ThresholdHeap``).
     """
     A = np.asarray(key_angles)
     a, b = np.triu_indices(len(A), 1)
@@ -173,232 +100,6 @@ def _pair_thresholds(key_angles: np.ndarray, closure_eps: float) -> np.ndarray:
     gap = gap[(gap >= _LOW_ALPHA) & (gap < pi - closure_eps)]
     gap = np.unique(gap)
     return gap[::-1]
-
-
-def _generic_direction(u: np.ndarray) -> np.ndarray:
-    """
-    Pick a unit vector g no arrangement line is parallel or perpendicular to.
-
-    The normal lines of edge e have direction perpendicular to u[e]; g is
-    put in the middle of the widest angular gap (mod pi) between all line
-    directions and their perpendiculars.
-    """
-    phi = np.arctan2(u[:, 1], u[:, 0]) % pi
-    forb = np.sort(np.concatenate((phi, (phi + pi / 2) % pi)))
-    gaps = np.diff(np.concatenate((forb, [forb[0] + pi])))
-    m = int(np.argmax(gaps))
-    ang = forb[m] + gaps[m] / 2
-    return np.array([np.cos(ang), np.sin(ang)])
-
-
-def _csr(lists: list[list[int]]) -> tuple[np.ndarray, np.ndarray]:
-    ptr = np.zeros(len(lists) + 1, dtype=np.int64)
-    ptr[1:] = np.cumsum([len(x) for x in lists])
-    idx = np.fromiter((e for x in lists for e in x), dtype=np.int64, count=int(ptr[-1]))
-    return ptr, idx
-
-
-class _Zones:
-    """
-    One chunk of zone walks, as arrays.
-
-    Row r starts with the sites ``sidx[sptr[r]:sptr[r+1]]`` active, then
-    crosses ``seq[r, :nlive[r]]`` in order (site e added, ``e + m`` removed).
-    """
-
-    __slots__ = ('seq', 'nlive', 'sptr', 'sidx', 'cells')
-
-    def __init__(self, seq: np.ndarray, nlive: np.ndarray, sptr: np.ndarray, sidx: np.ndarray,
-                 cells: int):
-        self.seq, self.nlive, self.sptr, self.sidx, self.cells = seq, nlive, sptr, sidx, cells
-
-
-def _line_entries(slabs: Slabs) -> tuple[np.ndarray, ...]:
-    """
-    List the arrangement's line entries: both boundary lines of a segment site, one of a point.
-
-    Returns ``(sgn, W, edge_class, edges2, offs2, up2, on2)``: per edge the
-    sign turning u into its class normal ``W = sgn u`` (``W·g > 0``) and its
-    direction class; per entry its edge, its offset along W, whether the
-    edge's slab lies above that line, and whether it is a point site.
-    """
-    u, lo, hi = slabs.u, slabs.lo, slabs.hi
-    g = _generic_direction(u)
-    sgn = np.where(u @ g > 0, 1.0, -1.0)
-    W = u * sgn[:, None]
-    psi = np.arctan2(g[0] * W[:, 1] - g[1] * W[:, 0], W @ g)
-    edge_class, _ = _clusters(psi, _DIR_EPS)
-    point = hi <= lo
-    seg = np.flatnonzero(~point)
-    pts = np.flatnonzero(point)
-    edges2 = np.concatenate((seg, seg, pts))
-    offs2 = np.concatenate((sgn[seg] * lo[seg], sgn[seg] * hi[seg], sgn[pts] * lo[pts]))
-    up2 = np.concatenate((sgn[seg] > 0, sgn[seg] < 0, np.zeros(len(pts), dtype=bool)))
-    on2 = np.concatenate((np.zeros(2 * len(seg), dtype=bool), np.ones(len(pts), dtype=bool)))
-    return sgn, W, edge_class, edges2, offs2, up2, on2
-
-
-def count_crossings(slabs: Slabs) -> int:
-    """
-    :meth:`_Lines.crossings` without building the lines: vectorised, O(n log n).
-
-    The lines of a class are its entries' offsets grouped as :func:`_clusters`
-    groups them (sorted neighbours within SLAB_TOL).
-    """
-    _, _, edge_class, edges2, offs2, _, on2 = _line_entries(slabs)
-    cls2 = edge_class[edges2]
-    o = np.lexsort((offs2, cls2))
-    c, v, on = cls2[o], offs2[o], on2[o]
-    new = np.ones(len(o), dtype=bool)
-    new[1:] = (c[1:] != c[:-1]) | (np.diff(v) > SLAB_TOL)
-    line = np.cumsum(new) - 1
-    has_on = np.bincount(line, weights=on) > 0
-    size = np.bincount(edge_class)
-    per_line = 2 * (len(edge_class) - size[c[new]])
-    return int(per_line.sum() + per_line[has_on].sum())
-
-
-class _Lines:
-    """
-    The distinct normal lines of the arrangement, grouped by direction class.
-
-    Line l is ``{x : w[l]·x = c[l]}`` with unit normal ``w[l]``, ``w·g > 0``;
-    its upper side is ``w·x > c``.  ``up[l]``: the edges whose slab is bounded
-    by line l and lies above it; ``on[l]``: the point sites on it; ``own``:
-    all edges with a boundary on it (CSR); ``cls[l]``: its direction class
-    (edges in one class are parallel).
-    """
-
-    def __init__(self, slabs: Slabs):
-        lo, hi = slabs.lo, slabs.hi
-        sgn, W, self.edge_class, edges2, offs2, up2, on2 = _line_entries(slabs)
-        # each edge's slab along its class normal w: (span_lo, span_hi)
-        self.span_lo = np.minimum(sgn * lo, sgn * hi)
-        self.span_hi = np.maximum(sgn * lo, sgn * hi)
-        w: list[np.ndarray] = []
-        c: list[float] = []
-        cls: list[int] = []
-        up: list[list[int]] = []
-        on: list[list[int]] = []
-        own: list[list[int]] = []
-        for k in range(int(self.edge_class.max()) + 1):
-            members = np.flatnonzero(self.edge_class[edges2] == k)
-            lab, _ = _clusters(offs2[members], SLAB_TOL)
-            for m in range(int(lab.max()) + 1):
-                sel = members[lab == m]
-                w.append(W[edges2[sel[0]]])
-                c.append(float(offs2[sel].mean()))
-                cls.append(k)
-                up.append(edges2[sel][up2[sel]].tolist())
-                on.append(edges2[sel][on2[sel]].tolist())
-                own.append(sorted(set(edges2[sel].tolist())))
-        self.w = np.array(w)
-        self.c = np.array(c)
-        self.cls = np.array(cls)
-        self.up_ptr, self.up_idx = _csr(up)
-        self.on_ptr, self.on_idx = _csr(on)
-        self.own_ptr, self.own_idx = _csr(own)
-        self.has_on = np.diff(self.on_ptr) > 0
-        self.class_size = np.bincount(self.edge_class)
-
-    def __len__(self) -> int:
-        return len(self.c)
-
-    def crossings(self) -> int:
-        """Count the crossings the walks meet, at most (two per non-parallel slab and line)."""
-        m = len(self.edge_class)
-        per_line = 2 * (m - self.class_size[self.cls])
-        return int(per_line.sum() + per_line[self.has_on].sum())
-
-    def zones(self, slabs: Slabs, chunk: int = _CHUNK) -> Iterator[_Zones]:
-        """
-        Yield the walks along the lines, a chunk of lines at a time (bounded arrays).
-
-        The upper side of each line, and, for lines carrying point sites, the
-        line itself.  At a shared crossing the order is: deletions, then
-        (walks on a line) the point sites crossing there, added and then
-        removed again, then additions.
-
-        Upper side: the walk starts with the parallel slabs containing the
-        line and the slabs above it bounded by it; point sites never hold a
-        2-D cell.  On the line: the parallel slabs containing it and its point
-        sites; the faces are the open pieces of the line and the crossing
-        points, where other point sites are active.
-        """
-        u, lo, hi = slabs.u, slabs.lo, slabs.hi
-        n = len(lo)
-        rows = max(1, chunk // (2 * n))
-        point = hi <= lo
-        DEL, PASS_ADD, PASS_DEL, ADD = 0, 1, 2, 3
-        kinds = np.concatenate((np.where(point, PASS_ADD, ADD), np.where(point, PASS_DEL, DEL)))
-        big = np.iinfo(np.int64).max
-        for s in range(0, len(self), rows):
-            w, c, k = self.w[s:s + rows], self.c[s:s + rows], self.cls[s:s + rows]
-            m = len(c)
-            same = self.edge_class[None, :] == k[:, None]
-            d = np.column_stack((w[:, 1], -w[:, 0]))
-            a = d @ u.T                       # u_f · d: speed of u_f·x along the line
-            b = c[:, None] * (w @ u.T)        # u_f · x at the line's foot c*w
-            with np.errstate(divide='ignore', invalid='ignore'):
-                t1 = (lo[None, :] - b) / a
-                t2 = (hi[None, :] - b) / a
-            ts = np.concatenate((np.where(same, np.inf, np.minimum(t1, t2)),
-                                 np.where(same, np.inf, np.maximum(t1, t2))), axis=1)
-            finite_in = np.isfinite(ts[:, :n])
-            del t1, t2, a, b
-            order = np.argsort(ts, axis=1, kind='stable')
-            tsorted = np.take_along_axis(ts, order, axis=1)
-            brk = np.ones(ts.shape, dtype=np.int64)
-            with np.errstate(invalid='ignore'):
-                brk[:, 1:] = np.diff(tsorted, axis=1) > _T_EPS * np.maximum(
-                    1.0, np.abs(tsorted[:, 1:]))
-            del tsorted, ts
-            gid = np.empty_like(brk)
-            np.put_along_axis(gid, order, np.cumsum(brk, axis=1), axis=1)
-            del brk, order
-            gin, gout = gid[:, :n], gid[:, n:]
-            # segments crossing in more than a point; point sites crossing at all
-            seg_live = (gin < gout) & ~same & ~point[None, :]
-            pt_live = ~same & point[None, :] & finite_in
-            inside = (same & (self.span_lo[None, :] < c[:, None])
-                      & (c[:, None] < self.span_hi[None, :]))
-            # own boundary lines are not "inside" their own slab
-            lr = np.arange(s, s + m)
-            cnt_own = np.diff(self.own_ptr)[lr]
-            own_rows = np.repeat(np.arange(m), cnt_own)
-            own_cols = self.own_idx[np.concatenate(
-                [np.arange(self.own_ptr[x], self.own_ptr[x + 1]) for x in lr])] if m else []
-            inside[own_rows, own_cols] = False
-            for walk_on in (False, True):
-                sel = np.flatnonzero(self.has_on[lr]) if walk_on else np.arange(m)
-                if not len(sel):
-                    continue
-                live = (seg_live | pt_live)[sel] if walk_on else seg_live
-                live2 = np.concatenate((live, live), axis=1)
-                key = np.where(live2, 4 * gid[sel] + kinds[None, :], big)
-                seq = np.argsort(key, axis=1, kind='stable')
-                nlive = 2 * live.sum(axis=1)
-                keys_sorted = np.take_along_axis(key, seq, axis=1)
-                valid = np.arange(2 * n)[None, :] < nlive[:, None]
-                groups = np.count_nonzero(
-                    (np.diff(keys_sorted // 4, axis=1) != 0) & valid[:, 1:], axis=1)
-                groups = np.where(nlive > 0, groups + 1, 0)
-                cells = int(np.sum(1 + (2 * groups if walk_on else groups)))
-                # start sets: parallel slabs containing the line, then up (or on) lists
-                ri, ei = np.nonzero(inside[sel])
-                lines = lr[sel]
-                ptr, idx = (self.on_ptr, self.on_idx) if walk_on else (self.up_ptr, self.up_idx)
-                extra_cnt = ptr[lines + 1] - ptr[lines]
-                extra_rows = np.repeat(np.arange(len(sel)), extra_cnt)
-                extra = idx[np.concatenate(
-                    [np.arange(ptr[x], ptr[x + 1]) for x in lines])] if len(lines) else idx[:0]
-                rows_all = np.concatenate((ri, extra_rows))
-                sidx = np.concatenate((ei, extra)).astype(np.int64)
-                o = np.argsort(rows_all, kind='stable')
-                sidx = sidx[o]
-                sptr = np.zeros(len(sel) + 1, dtype=np.int64)
-                sptr[1:] = np.cumsum(np.bincount(rows_all, minlength=len(sel)))
-                yield _Zones(seq, nlive, sptr, sidx, cells)
 
 
 def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 'auto',
@@ -427,431 +128,182 @@ def sweep_optimal_triples(slabs: Slabs, *, shortcut: bool = True, kernel: str = 
         return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
     index = AngleIndex(slabs.angles)
     if shortcut:
-        # the LP costs a few ms whatever n; below _CIRCULAR_MIN_N the listing is cheaper
-        found = _circular(slabs, index, st) if n >= _CIRCULAR_MIN_N else None
+        found = _shortcuts(slabs, index, kernel, st)
         if found is not None:
-            st['path'] = 'circular'
-            return found
-        total = index.count_within(pi - slabs.closure_eps)
-        if total <= 16 * n:
-            budget = total      # the first round lists them all: no need to price the walk
-        else:
-            crossings = count_crossings(slabs)
-            impl = _predict_kernel(kernel, crossings)
-            budget = max(16 * n, int(crossings * _TRIPLES_PER_CROSSING[impl]))
-            if impl == 'compiled' and sys.modules.get(_KERNEL_MODULE) is None:
-                budget += _LOAD_TRIPLES   # the walk would first import numba and its kernel
-            # the ties at the least possible alpha_max (2 pi / 3): when the optimum is there
-            # the walk lists them too, for the tie-break (lattice-direction parts: n^3 / 108)
-            budget += index.count_within(_MIN_ALPHA + _BAND_SLACK)
-            budget = min(budget, _budget(n))
-        found = _shortcut(slabs, index, st, budget, total=total)
-        if found is not None:
-            st['path'] = 'shortcut'
             return found
     st['path'] = 'walk'
-    lines = _Lines(slabs)
+    lines = Lines(slabs)
     impl = _choose_kernel(kernel, lines.crossings())
     st['kernel'] = impl
     walk = _walk_compiled if impl == 'compiled' else _walk_python
     alpha, triple = walk(slabs, lines, st)
     if triple is None:
         return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
-    # the reference's choice among the ties: list the band of alpha* (output-sensitive)
-    best = BestTriples()
-    best.add(slabs, np.array([sorted(triple)], dtype=np.int64))
-    band = index.count_within(alpha + _BAND_SLACK) - index.count_within(alpha - _BAND_SLACK)
-    st['band_triples'] = band
-    loaded = sys.modules.get(_KERNEL_MODULE) is not None
-    if impl == 'compiled' or (kernel == 'auto' and (loaded or band >= _COMPILED_MIN_BAND)
-                              and _choose_kernel('compiled_if_possible', 0) == 'compiled'):
-        rho, T, R = _band_compiled(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK, st)
-    else:
-        rho, T, R = best_in_band(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK)
-    st['tie_triples'] = len(T)
-    if len(T) and rho >= best.best_rho - RHO_TIE:
+    # the reference's choice among the ties, by direction classes (cost independent of the
+    # number of ties); the walk's own triple if the band holds nothing feasible by the
+    # reference's test (a touching triple the walk's tolerances admitted)
+    rho, T, R = most_robust_near(slabs, alpha, st)
+    mine = np.array([sorted(triple)], dtype=np.int64)
+    R_mine = slab_chebyshev_radius(slabs, mine[:, 0], mine[:, 1], mine[:, 2])
+    if len(T) or not R_mine[0] > SLAB_TOL:
         return rho, T, R
-    T = np.array([sorted(triple)])
-    return cos(alpha / 2), T, slab_chebyshev_radius(slabs, T[:, 0], T[:, 1], T[:, 2])
+    return cos(alpha / 2), mine, R_mine
 
 
-_KERNEL_MODULE = __name__.rsplit('.', 1)[0] + '._walk_kernel'
-_kernel_module: Any = None
-_kernel_failed = False
+def _shortcuts(slabs: Slabs, index: AngleIndex, kernel: str, st: dict[str, Any]) -> _Found | None:
+    """
+    Try the exact paths in front of the walk (:mod:`.shortcut`) in order; None: walk.
 
-
-def _load_kernel() -> Any:
-    """Import the compiled kernel module; None if numba is missing, too old, or failing."""
-    global _kernel_module, _kernel_failed
-    if _kernel_module is None and not _kernel_failed:
-        try:
-            _kernel_module = importlib.import_module(_KERNEL_MODULE)
-        except Exception as exc:  # noqa: B902  (any numba failure: walk in Python)
-            _kernel_failed = True
-            _log.warning('grasp3: compiled sweep walk unavailable (%s); using the Python walk',
-                         exc)
-    return _kernel_module
+    Circular parts (from CIRCULAR_MIN_N sites), the equilateral level, then the best-first
+    listing within :func:`~.cost_model.shortcut_budget`.
+    """
+    n = len(slabs.lo)
+    found = circular_optimum(slabs, st) if n >= CIRCULAR_MIN_N else None
+    if found is not None:
+        st['path'] = 'circular'
+        return found
+    found = equilateral_optimum(slabs, index, st)
+    if found is not None:
+        st['path'] = 'equilateral'
+        return found
+    total = index.count_within(pi - slabs.closure_eps)
+    if total <= FIRST_ROUND_PER_SITE * n:
+        budget = total      # the first round lists them all: no need to price the walk
+    else:
+        crossings = count_crossings(slabs)
+        budget = shortcut_budget(n, total, crossings, _predict_kernel(kernel, crossings))
+    found = listed_optimum(slabs, index, st, budget, total=total, after=EQUILATERAL_DONE)
+    if found is not None:
+        st['path'] = 'shortcut'
+    return found
 
 
 def _predict_kernel(kernel: str, crossings: int) -> str:
-    """Predict the walk :func:`_choose_kernel` would pick, without importing numba."""
-    if kernel == 'python' or _kernel_failed:
-        return 'python'
-    if kernel == 'auto' and crossings < _COMPILED_MIN_EVENTS and (
-            sys.modules.get(_KERNEL_MODULE) is None):
-        return 'python'
-    return 'compiled' if importlib.util.find_spec('numba') is not None else 'python'
-
-
-def _choose_kernel(kernel: str, crossings: int) -> str:
-    if kernel == 'compiled_if_possible':
-        return 'compiled' if _load_kernel() is not None else 'python'
-    if kernel == 'python':
-        return 'python'
-    if kernel == 'auto':
-        loaded = sys.modules.get(_KERNEL_MODULE) is not None
-        if not loaded and (crossings < _COMPILED_MIN_EVENTS or _kernel_failed):
-            return 'python'
-    if _load_kernel() is None:
-        if kernel == 'compiled':
-            raise RuntimeError('the compiled sweep walk is unavailable (numba missing or old)')
+    """Predict the walk :func:`_choose_kernel` picks (importing the extension: about 1 ms)."""
+    if kernel == 'python' or kernels() is None:
         return 'python'
     return 'compiled'
 
 
-def _circular(slabs: Slabs, index: AngleIndex, st: dict[str, Any]) -> _Found | None:
+def _choose_kernel(kernel: str, crossings: int) -> str:
     """
-    Paper VI.B: if all open slabs share a point, every edge is active there.
+    Choose the walk: compiled whenever the extension imports, unless ``kernel='python'``.
 
-    Then rho* is the best triple of all normals (O(n) after the sort,
-    :func:`~grasp3_core.three_finger.circular.best_triple_on_circle`); the ties are listed
-    by their normals to report the reference's choice.  None when the slabs
-    share no point.
+    ``kernel='compiled'`` without the extension raises RuntimeError.
     """
-    from .centered import common_slab_point
-    from .circular import best_triple_on_circle
-    if common_slab_point(slabs) is None:
-        return None
-    best = best_triple_on_circle(slabs.angles, closure_eps=slabs.closure_eps)
-    if best is None:
-        return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
-    alpha = float(alpha_max_of_angles(*slabs.angles[list(best[1])]))
-    rho, T, R = best_in_band(slabs, index, alpha - _BAND_SLACK, alpha + _BAND_SLACK)
-    st['tie_triples'] = len(T)
-    return rho, T, R
+    impl = _predict_kernel(kernel, crossings)
+    if impl == 'python' and kernel == 'compiled':
+        raise RuntimeError('the compiled sweep kernels are unavailable (grasp3_core._kernels '
+                           'was not built)')
+    return impl
 
 
-def _shortcut(slabs: Slabs, index: AngleIndex, st: dict[str, Any],
-              budget: int, prune: bool = True, total: int | None = None) -> _Found | None:
+class _PythonWalk:
     """
-    Best-first listing of triples by their normals; None if it cannot decide.
+    The walk's state in plain Python (the reference of the C++ ``Walk``).
 
-    Rounds of growing bounds G_1 < G_2 < ...: round k tests the triples with
-    ``alpha_max`` in (G_{k-1}, G_k] (aimed at 16 n triples first, twice as many
-    each round after; counted first, in O(n log n), so a round
-    that would pass ``budget`` triples is not started; no triple is tested
-    twice).  It ends when a feasible triple is found whose ``rho_con`` beats
-    every untested triple by more than the tie tolerance, or when all
-    force-closure triples were tested (no grasp).  With ``prune``, the
-    tie-break is a branch and bound on the radius (:class:`~.triples.BestTriples`,
-    :func:`_add_round`); if that cannot prove its choice, the rounds are
-    listed again without it.  ``total``: ``index.count_within(pi -
-    closure_eps)``, if the caller has it.
+    ``thresholds``: the candidate ``alpha_max`` values, decreasing (pair gaps of the keys);
+    ``passed``: how many of them a visited cell's triple reached so far, so that
+    ``thresholds[passed - 1]`` is the ``alpha_max`` of the best triple ``best``.
     """
-    n = len(slabs.lo)
-    top = pi - slabs.closure_eps
-    best = BestTriples(prune)
-    done = 0                  # triples within G_prev
-    G_prev: float | None = None
-    batch = 16 * n
-    if total is None:
-        total = index.count_within(top)
-    while True:
-        left = budget - best.examined
-        want = done + min(batch, left)
-        count = total
-        level, floor = False, G_prev
-        if total <= want:
-            G: float | None = top
-        else:
-            lo, hi = (G_prev if G_prev is not None else _MIN_ALPHA), top
-            count = index.count_within(lo) if G_prev is None else done
-            if count > want:
-                # only in the first round: the ties at 2 pi / 3 alone pass the aim; they are a
-                # round (listed in levels when large, within the budget)
-                G, level = (lo, True) if G_prev is None else (None, False)
+
+    def __init__(self, slabs: Slabs):
+        self.n = len(slabs.lo)
+        keys, angles = _direction_keys(slabs.angles)
+        self.keys = keys.tolist()
+        self.angles = angles.tolist()
+        self.thresholds = _pair_thresholds(angles, slabs.closure_eps).tolist()
+        self.passed = 0
+        self.failed = 0
+        self.best: tuple[int, int, int] | None = None
+        self.active = ActiveSet(len(self.angles))
+        self.members: list[set[int]] = [set() for _ in self.angles]
+
+    def zone(self, start: list[int], events: list[int]) -> None:
+        """Walk one zone: the start set, then each event (site e added, ``e + n`` removed)."""
+        self.active = ActiveSet(len(self.angles))
+        self.members = [set() for _ in self.angles]
+        for site in start:
+            self._join(site)
+        for event in events:
+            if event >= self.n:                 # deletion: rho~ cannot improve
+                site = event - self.n
+                self.active.remove(self.keys[site])
+                self.members[self.keys[site]].discard(site)
             else:
-                for _ in range(_ROUND_STEPS):
-                    mid = 0.5 * (lo + hi)
-                    c = index.count_within(mid)
-                    if c <= want:
-                        lo, count = mid, c
-                        if 2 * (c - done) >= want - done:
-                            break       # within a factor 2 of the aim: a round's size
-                    else:
-                        hi = mid
-                G = lo
-                if count == done:
-                    # the next level of alpha_max alone passes the aim: it is the round
-                    # (a round of no new triples would only repeat the search)
-                    G, count, level, floor = hi, index.count_within(hi), True, lo
-        if G is not None and (G_prev is None or G > G_prev):
-            fits = count == done or _add_round(slabs, index, best, G, G_prev, done, count,
-                                               budget, level, floor)
-            if not fits:
-                return None     # the round would pass the budget: walk instead
-            st['shortcut_triples'] = best.examined
-            st['shortcut_tested'] = best.tested
-            done = count
-            G_prev = G
-            if G >= top or (len(best.T) and best.best_rho - RHO_TIE > cos(G / 2) + 4 * RHO_TIE):
-                if not best.exact:
-                    return _shortcut(slabs, index, st, budget, prune=False, total=total)
-                return best.result()
-        elif batch >= left:
-            return None     # no round fits in what is left of the budget: walk instead
-        batch *= 2
+                self._join(event)
+                self._tests(event)
 
+    def _join(self, site: int) -> None:
+        self.active.add(self.keys[site])
+        self.members[self.keys[site]].add(site)
 
-def _add_round(slabs: Slabs, index: AngleIndex, best: BestTriples, G: float,
-               G_prev: float | None, c_prev: int, c_G: int, budget: int,
-               level: bool = False, floor: float | None = None) -> bool:
-    """
-    Hand one round's triples (``alpha_max`` in (G_prev, G]) to ``best``, widest sites first.
-
-    A large round is listed in levels of sites by decreasing half-width
-    (the n/8 widest, n/4, n/2, all; each level lists only triples it adds).
-    A triple's radius is at most its smallest half-width, so once a kept
-    triple of radius r is surely tied with every triple of the round (its
-    ``rho_con`` within RHO_TIE of the round's ceiling, :func:`_round_ceiling`),
-    the triples with a site narrower than r cannot be the choice and are
-    not listed (recorded with :meth:`~.triples.BestTriples.skip_all`).
-    ``c_prev`` and ``c_G`` are the counts within G_prev and G; ``level``: the round
-    is one level of ``alpha_max`` (levels of sites from :data:`_TIE_LEVEL_MIN`
-    triples instead of :data:`_LEVEL_MIN`); ``floor``: a bound of at least
-    G_prev whose count is still ``c_prev``, where the ceiling's bisection may
-    start.  Returns False,
-    listing nothing more, when the next listing would take ``best.examined``
-    past ``budget``.
-    """
-    listed = 0      # triples of the round listed so far (those within the seen sites)
-
-    def listing(sites: np.ndarray, seen: np.ndarray | None) -> bool:
-        nonlocal listed
-        if len(sites) == n:
-            sub, count, local = index, c_G - c_prev, slabs
-        else:
-            sub = AngleIndex(slabs.angles[sites])
-            local = slabs.subset(sites)
-            c0 = sub.count_within(G_prev) if G_prev is not None else 0
-            count = sub.count_within(G) - c0
-        if best.examined + count - listed > budget:
-            return False
-        for T, alpha in sub.triples_and_alpha_within(G, exclude=G_prev, slabs=local):
-            assert alpha is not None
-            T = sites[T]
-            if seen is not None:
-                new = ~seen[T].all(axis=1)
-                T, alpha = T[new], alpha[new]
-            if len(T):
-                best.add(slabs, T, alpha, listed=0)
-        # the budget counts the round's fresh triples as listed, before the corner test
-        best.examined += count - listed
-        listed = count
-        return True
-
-    n = index.n
-    if not best.prune or c_G - c_prev < (_TIE_LEVEL_MIN if level else _LEVEL_MIN):
-        return listing(np.arange(n), None)
-    ceiling = _round_ceiling(index, floor if floor is not None else G_prev, c_prev, G)
-    h = slabs.half_width
-    key = np.where(h > 0, h, np.inf)
-    ranked = np.sort(key)[::-1]
-    seen = np.zeros(n, dtype=bool)
-    size = max(3, n // 8)
-    while True:
-        tau = float(ranked[size - 1]) if size < n else -inf
-        sites = np.flatnonzero(key >= tau)
-        if not listing(sites, seen if seen.any() else None):
-            return False
-        seen[sites] = True
-        if tau == -inf:
-            return True
-        r = best.sure_radius(ceiling)
-        if r > 0:
-            if r < tau and not listing(np.flatnonzero(key >= r), seen):
-                return False
-            best.skip_all(ceiling, r)
-            return True
-        size *= 2
-
-
-def _round_ceiling(index: AngleIndex, G_prev: float | None, c_prev: int, G: float) -> float:
-    """
-    Upper bound on the ``rho_con`` of the triples new in a round (``alpha_max`` in (G_prev, G]).
-
-    Bisects for the largest bound g whose count is still ``c_prev``: every
-    new triple then has a gap above ``g + ANGLE_EPS`` in the listing's
-    arithmetic, so its computed ``alpha_max`` exceeds g (the two differ by a
-    few ulps).  The first round starts below 2 pi / 3, under which no triple
-    lies.
-    """
-    a = G_prev if G_prev is not None else _LOW_ALPHA
-    if index.count_within(a) != c_prev:
-        return 1.0
-    b = G
-    for _ in range(_CEILING_STEPS):
-        m = 0.5 * (a + b)
-        if m <= a or m >= b or b - a <= _CEILING_WIDTH:
+    def _tests(self, site: int) -> None:
+        """Run the threshold tests after adding ``site``, in increasing radius (paper, V)."""
+        A, key = self.angles, self.keys[site]
+        theta = A[key]
+        while self.passed < len(self.thresholds):
+            gap = self.thresholds[self.passed] + _GAP_EPS
+            # the leftmost and rightmost partners within the gap, and whether they see
+            # each other across the rest of the circle
+            lp = self.active.next_from(bisect_left(A, (theta - gap) % TWO_PI))
+            if lp != key:
+                rp = self.active.prev_from(bisect_right(A, (theta + gap) % TWO_PI) - 1)
+                if rp != key and (A[lp] - A[rp]) % TWO_PI <= gap:
+                    self.passed += 1
+                    self.best = (site, min(self.members[lp]), min(self.members[rp]))
+                    continue
+            self.failed += 1
             break
-        if index.count_within(m) == c_prev:
-            a = m
-        else:
-            b = m
-    c = cos(a / 2)
-    return c + 8 * ulp(c)
 
 
-def _join(active: ActiveSet, members: list[set[int] | None], key: int, e: int) -> None:
-    """Add site e to the active set under its direction key (the walk's insertion)."""
-    active.add(key)
-    mk = members[key]
-    if mk is None:
-        mk = members[key] = set()
-    mk.add(e)
-
-
-def _walk_python(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
+def _walk_python(slabs: Slabs, lines: Lines, st: dict[str, Any]) -> _Walked:
     """
     Walk the zones with the amortised threshold test, in plain Python (the reference).
 
     Returns ``(alpha_star, (e1, e2, e3))`` or ``(pi, None)``.
     """
-    n = len(slabs.lo)
-    key_arr, A_arr = _direction_keys(slabs.angles)
-    A = A_arr.tolist()
-    K = len(A)
-    keys = key_arr.tolist()
-    TH = _pair_thresholds(A_arr, slabs.closure_eps).tolist()
-    nth = len(TH)
-    ip = -1                 # TH[ip] is the alpha_max of rho~; -1: nothing yet
-    best = None
-    passed = failed = cells = events = 0
-
+    walk = _PythonWalk(slabs)
+    cells = events = 0
     for z in lines.zones(slabs):
         cells += z.cells
         sptr, sidx = z.sptr.tolist(), z.sidx.tolist()
         for r in range(len(z.nlive)):
             seq = z.seq[r, :z.nlive[r]].tolist()
             events += len(seq)
-            active = ActiveSet(K)
-            members: list[set[int] | None] = [None] * K
-            for e in sidx[sptr[r]:sptr[r + 1]]:
-                _join(active, members, keys[e], e)
-            for e in seq:
-                if e >= n:                       # deletion: rho~ cannot improve
-                    e -= n
-                    ke = keys[e]
-                    active.remove(ke)
-                    mk = members[ke]
-                    assert mk is not None
-                    mk.discard(e)
-                    continue
-                ke = keys[e]
-                _join(active, members, ke, e)
-                theta = A[ke]
-                while ip + 1 < nth:              # threshold tests, increasing radius
-                    G = TH[ip + 1] + _GAP_EPS
-                    lp = active.next_from(bisect_left(A, (theta - G) % TWO_PI))
-                    if lp != ke:
-                        rp = active.prev_from(bisect_right(A, (theta + G) % TWO_PI) - 1)
-                        if rp != ke and (A[lp] - A[rp]) % TWO_PI <= G:
-                            ip += 1
-                            passed += 1
-                            ml, mr = members[lp], members[rp]
-                            assert ml is not None and mr is not None
-                            best = (e, min(ml), min(mr))
-                            continue
-                    failed += 1
-                    break
+            walk.zone(sidx[sptr[r]:sptr[r + 1]], seq)
     st.update(lines=len(lines), cells=cells, events=events,
-              tests_passed=passed, tests_failed=failed)
-    if best is None:
+              tests_passed=walk.passed, tests_failed=walk.failed)
+    if walk.best is None:
         return pi, None
-    return TH[ip], best
+    return walk.thresholds[walk.passed - 1], walk.best
 
 
-def _walk_compiled(slabs: Slabs, lines: _Lines, st: dict[str, Any]) -> _Walked:
-    """Walk the zones by the compiled kernel (:mod:`._walk_kernel`), chunk by chunk."""
-    kern = _load_kernel()
-    n = len(slabs.lo)
+def _arrangement(kern: Any, slabs: Slabs, lines: Lines) -> Any:
+    """Copy the lines and slabs into the extension's ``Arrangement`` (O(n + lines))."""
+    return kern.Arrangement(
+        slabs.u, slabs.lo, slabs.hi, lines.edge_class, lines.span_lo, lines.span_hi, lines.w,
+        lines.c, lines.cls, lines.up_ptr, lines.up_idx, lines.on_ptr, lines.on_idx,
+        lines.own_ptr, lines.own_idx, T_EPS)
+
+
+def _walk_compiled(slabs: Slabs, lines: Lines, st: dict[str, Any]) -> _Walked:
+    """
+    Walk the zones in C++ (:mod:`grasp3_core._kernels`): each line's crossings, order, walk.
+
+    The same arithmetic, events and order as :meth:`Lines.zones` and
+    :func:`_walk_python`, one line at a time (O(n) memory); docs/kernels.md.
+    """
+    kern = kernels()
     key_arr, A = _direction_keys(slabs.angles)
-    K = len(A)
-    top = pi - slabs.closure_eps
-    s = kern.new_state(K, n, A, top, _LOW_ALPHA)
-    keys = key_arr.astype(np.int64)
-    cells = events = 0
-    for z in lines.zones(slabs):
-        cells += z.cells
-        events += int(z.nlive.sum())
-        kern.walk_rows(z.seq, z.nlive, z.sptr, z.sidx, keys, A, n, _GAP_EPS, _LOW_ALPHA,
-                       s['hg'], s['ha'], s['hb'], s['hd'], s['state_i'], s['state_f'],
-                       s['tree'], s['count'], s['head'], s['nxt'], s['prv'])
-    si = s['state_i']
+    walk = kern.Walk(key_arr, A, pi - slabs.closure_eps, _LOW_ALPHA, _GAP_EPS)
+    cells, events = walk.lines(_arrangement(kern, slabs, lines), chunk_rows(len(slabs.lo)))
     st.update(lines=len(lines), cells=cells, events=events,
-              tests_passed=int(si[kern.S_PASSED]), tests_failed=int(si[kern.S_FAILED]))
-    if not si[kern.S_HAVE]:
+              tests_passed=walk.passed, tests_failed=walk.failed)
+    if walk.best is None:
         return pi, None
-    return float(s['state_f'][kern.F_ALPHA]), (int(si[kern.S_E]), int(si[kern.S_F]),
-                                               int(si[kern.S_G]))
-
-
-def _band_compiled(slabs: Slabs, index: AngleIndex, g_lo: float, g_hi: float,
-                   st: dict[str, Any]) -> tuple[float, np.ndarray, np.ndarray]:
-    """
-    :func:`~.triples.best_in_band` with the compiled kernel valuing the band.
-
-    Two compiled passes over the band (:func:`._walk_kernel.band_values`, each
-    triple once): the first finds the smallest ``alpha_max`` (no slab test),
-    the second values the triples and passes on only those that can still be
-    the reference's choice (near the best surely feasible one, and not of
-    smaller radius than one surely optimal); their exact values and the
-    choice among them are then computed as everywhere else
-    (:class:`~.triples.BestTriples`).  The returned ``rho_star`` is the
-    largest among those survivors (within RHO_TIE of the band's best).
-    """
-    from .triples import _ANGLE_EPS
-    kern = _load_kernel()
-    assert kern is not None
-    A = index.sorted
-    A2 = np.concatenate((A, A + TWO_PI))
-    mid = np.ascontiguousarray(slabs.mid, dtype=float)
-    h = np.ascontiguousarray(slabs.half_width, dtype=float)
-    u = np.ascontiguousarray(slabs.u, dtype=float)
-    order = index.order.astype(np.int64)
-    top = pi - slabs.closure_eps
-    state = np.array([np.inf, np.inf, top, -np.inf])
-    out = np.empty((1 << 12, 3), dtype=np.int64)
-    args = (A, A2, order, u, mid, h, g_lo, g_hi, _ANGLE_EPS, top, SLAB_TOL, RHO_TIE,
-            _RHO_MARGIN, _R_MARGIN)
-    kern.band_values(*args, 0.0, False, 0, state, out)
-    if not state[kern.B_ALPHA_ALL] < top:
-        return 0.0, np.zeros((0, 3), dtype=int), np.zeros(0)
-    # every optimum's rho_con is at most that of the band's smallest alpha_max
-    sure = cos(float(state[kern.B_ALPHA_ALL]) / 2) - RHO_TIE + _RHO_MARGIN
-    alpha_sure = 2 * acos(min(1.0, sure)) - _RHO_MARGIN
-    best = BestTriples(prune=False)   # the survivors are few: test them all
-    p = 0
-    while p < index.n:
-        p2, cnt = kern.band_values(*args, alpha_sure, True, p, state, out)
-        p2, cnt = int(p2), int(cnt)
-        if cnt:
-            best.add(slabs, out[:cnt].copy())
-        elif p2 == p:
-            out = np.empty((2 * len(out), 3), dtype=np.int64)   # one p fills the buffer
-        p = p2
-    st['tie_feasible'] = best.examined
-    return best.result()
+    alpha, triple = walk.best
+    return float(alpha), triple
 
 
 def solve_sweep(polygon: Polygon, *, shortcut: bool = True, kernel: str = 'auto') -> GraspResult:

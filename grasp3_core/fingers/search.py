@@ -56,6 +56,9 @@ __all__ = ['Root', 'SearchResult', 'search_sets', 'sphere_directions', 'split_ro
 
 #: m-sets evaluated per call of hull_quality_many (memory: about 1 kB per set at m = 6).
 _LEAF_BATCH = 16384
+#: The same under a deadline, checked between calls: about 0.05 s of CPU a call at m = 6
+#: (one pair block of a 400-candidate node queues 10^5 sets, 1 s of evaluations).
+_LEAF_BATCH_TIMED = 4096
 #: Words per block of the pair test (memory: 8 bytes each).
 _PAIR_BLOCK = 1 << 21
 #: m-sets queued before they are evaluated together (per-call overhead against a threshold
@@ -131,6 +134,7 @@ class _Search:
         self.queued = 0
         self._rest: list[Root] = []                                    # roots not yet run
         self._rest_bound: float | None = None
+        self._dropped = -math.inf          # a bound of the queued sets the deadline dropped
 
     def _raise_threshold(self) -> None:
         if len(self.best) < self.keep:
@@ -155,8 +159,12 @@ class _Search:
             return
         sets = np.concatenate(self.pending)
         self.pending, self.queued = [], 0
-        for start in range(0, len(sets), _LEAF_BATCH):
-            chunk = sets[start:start + _LEAF_BATCH]
+        batch = _LEAF_BATCH if self.budget.deadline is None else _LEAF_BATCH_TIMED
+        for start in range(0, len(sets), batch):
+            if self.budget.expired():
+                self._drop(sets[start:])
+                return
+            chunk = sets[start:start + batch]
             values = hull_quality_many(self.W[chunk])
             for b in np.flatnonzero(values > self.threshold).tolist():
                 v = float(values[b])
@@ -168,6 +176,17 @@ class _Search:
                 elif v > self.best[0]:
                     heapq.heapreplace(self.best, v)
                 self._raise_threshold()
+
+    def _drop(self, sets: IntArray) -> None:
+        """
+        Leave queued sets unevaluated (past the deadline), keeping a bound of their epsilon.
+
+        eps(T) <= min over the grid of max_{j in T} u . w_j, and the same over the union of
+        the sets' members is at least as large: one bound for all of them.
+        """
+        self.result.certified = False
+        members = np.unique(sets)
+        self._dropped = max(self._dropped, float(self.M[:, members].max(axis=1).min()))
 
     def _last_two(self, S: tuple[int, ...], allowed: BoolArray, CU: BoolArray,
                   kids: IntArray) -> None:
@@ -267,7 +286,7 @@ class _Search:
                 self.result.timed_out = self.budget.timed_out
                 self.result.bound = max([self.bound(Sf, a) for Sf, a, _, _ in frames]
                                         + [self.bound(Sr, ar) for Sr, ar in roots[i + 1:]]
-                                        + [-math.inf])
+                                        + [self._dropped])
                 break
         top = max(self.result.sets.values(), default=None)
         self.budget.report(top, self.result.bound if not self.result.certified else -math.inf,
@@ -307,7 +326,8 @@ class _Search:
         if self._rest_bound is None:
             self._rest_bound = max([self.bound(Sr, ar) for Sr, ar in self._rest] + [-math.inf])
         top = max(self.result.sets.values(), default=None)
-        bound = max([self.bound(Sf, a) for Sf, a, _, _ in stack] + [self._rest_bound])
+        bound = max([self.bound(Sf, a) for Sf, a, _, _ in stack]
+                    + [self._rest_bound, self._dropped])
         self.budget.report(top, max(bound, -math.inf if top is None else top),
                            self.result.evaluations)
 

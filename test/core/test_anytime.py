@@ -181,3 +181,23 @@ def test_every_report_bounds_the_final_answer(hand, every_report):
         assert r.best is None or r.best <= best + 1e-9
         assert max(r.bound, r.best or -np.inf) >= best - 1e-9, r    # nothing better hidden
     assert reports[-1].gap == 0.0 and reports[-1].best == pytest.approx(best)
+
+
+def test_fingers_past_their_deadline_in_a_batch_drop_it_with_a_true_bound(monkeypatch):
+    """A deadline met inside a batch of queued sets stops it; the dropped sets stay bounded."""
+    from grasp3_core.fingers import search
+    L = np.array([[0, 0], [0.2, 0], [0.2, 0.1], [0.1, 0.1], [0.1, 0.2], [0, 0.2]])
+    o = FingerOptions(m=6, spacing=0.01)
+    full = plan_fingers(L, o)
+    dropped = []
+    drop = search._Search._drop
+    monkeypatch.setattr(search, '_LEAF_BATCH_TIMED', 64)
+    monkeypatch.setattr(search._Search, '_drop',
+                        lambda self, sets: (dropped.append(len(sets)), drop(self, sets)))
+    calls = iter(range(10 ** 9))
+    monkeypatch.setattr(Budget, 'expired', lambda self: next(calls) >= 3 and self.deadline
+                        is not None and setattr(self, 'timed_out', True) is None)
+    cut = plan_fingers(L, o, deadline=time.monotonic() + 3600)
+    assert dropped and not cut.certified and cut.stats['timed_out']
+    best = cut.best.epsilon if cut.best is not None else 0.0
+    assert best <= full.best.epsilon + 1e-9 <= best + cut.gap + 2e-9

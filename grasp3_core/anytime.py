@@ -41,13 +41,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 import math
 import time
-from typing import Callable
+from typing import Any, Callable
 
 from .checks import check_real
 from .errors import InvalidParameterError
 from .tolerances import PROGRESS_INTERVAL
 
-__all__ = ['Budget', 'Progress', 'ProgressCallback', 'check_time_limit', 'deadline_of']
+__all__ = ['Budget', 'Progress', 'ProgressCallback', 'check_time_limit', 'deadline_of',
+           'reporting']
 
 
 @dataclass(frozen=True)
@@ -80,6 +81,18 @@ class Progress:
 
 #: A progress callback: called in the planning thread, it must return quickly.
 ProgressCallback = Callable[[Progress], None]
+
+
+def reporting(planner: Callable[..., Any], *args: Any,
+              report: ProgressCallback | None = None) -> Any:
+    """
+    Call ``planner(*args, progress=report)``: a planner under a runner's ``report=`` channel.
+
+    :meth:`grasp3_core.runner.Runner.submit` gives a task its report callable as ``report``;
+    the planners (:func:`~grasp3_core.plan_gripper`, ``plan_fingers``, ``plan_fixture``) take
+    it as ``progress``.  Picklable: ``planner`` is a module-level function.
+    """
+    return planner(*args, progress=report)
 
 
 def check_time_limit(value: object, name: str = 'time_limit') -> float | None:

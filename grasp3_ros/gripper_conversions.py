@@ -232,13 +232,17 @@ def gripper_summary(plan: GripperPlan, listed: int) -> str:
     Give the one-line message of a successful answer.
 
     E.g. ``parallel grasp on edges [0, 2], epsilon 0.248069, opening 0.04 m``, then
-    ``; not certified (gap 1e-06)`` when the search hit its work bound, and with a listing
+    ``; not certified (time limit, gap 0.0123)`` when the search stopped at its time limit
+    (or ``work bound``) first, and with a listing
     ``; 3 grasps listed`` (`` (truncated at max_grasps 2)`` when cut).
     """
     o, best = plan.options, plan.best
+    stop = 'time limit' if plan.stats.get('timed_out') else 'work bound'
     if best is not None:
         message = (f'{o.hand} grasp on edges {[int(e) for e in best.edges]}, '
                    f'epsilon {best.epsilon:.6f}, opening {best.opening:.6g} m')
+    elif not plan.certified:
+        message = f'no feasible {o.hand} grasp found before the {stop}'
     elif o.hand == 'parallel':
         message = (f'no feasible parallel grasp exists for this polygon with mu {o.mu:g}, '
                    f'finger radius {o.finger_radius:g} m and opening in '
@@ -248,7 +252,7 @@ def gripper_summary(plan: GripperPlan, listed: int) -> str:
                    f'finger radius {o.finger_radius:g} m and radius in '
                    f'[{o.min_radius:g}, {o.max_radius:g}] m')
     if not plan.certified:
-        message += f'; not certified (gap {plan.gap:.3g})'
+        message += f'; not certified ({stop}, gap {plan.gap:.3g})'
     if o.top:
         message += listed_tail(listed, 'grasp', plan.truncated, o.max_grasps)
     return message

@@ -53,8 +53,9 @@ geometry_msgs/Point[] intervals
 # length; three-jaw, center_shift.
 float64 robustness
 # true: the search finished, no feasible grasp beats this one's epsilon (for a listing: the
-# listed ones) by more than gap; false: it hit its work bound and gap bounds what it may have
-# missed. The same for every grasp of one response.
+# listed ones) by more than gap (1e-9); false: an anytime answer, the search stopped at its
+# time limit or work bound and gap bounds what it may have missed. The same for every grasp
+# of one response.
 bool certified
 # See certified (dimensionless, like epsilon).
 float64 gap

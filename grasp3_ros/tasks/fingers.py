@@ -47,7 +47,8 @@ from grasp3_core.polygon import PlanarPolygon
 from grasp3_ros.conversions import (keep_out_in_plane, listed as listed_tail, points_in_plane,
                                     pose_from_contact)
 from grasp3_ros.markers import finger_markers
-from grasp3_ros.tasks.protocol import Answer, Inputs, Job, plane_of_request, PlanTask
+from grasp3_ros.tasks.anytime import AnytimeTask, timed_out_of
+from grasp3_ros.tasks.protocol import Answer, Inputs, Job, plane_of_request
 import numpy as np
 
 __all__ = ['FingersTask', 'fill_response', 'fingers_options_from_request', 'snap_to_edges']
@@ -119,12 +120,17 @@ def fingers_options_from_request(request: Any, plane: PlanarPolygon, *, toleranc
         max_vertices=max_vertices)
 
 
+def _stop(plan: FingerPlan) -> str:
+    return 'time limit' if timed_out_of(plan) else 'work bound'
+
+
 def fill_response(response: Any, plan: FingerPlan, plane: PlanarPolygon) -> Any:
     """Fill a ``PlanFingers`` response with a plan solved on ``plane.xy`` (success true)."""
     response.success = True
     response.form_closure = plan.feasible
     response.certified = bool(plan.certified)
     response.gap = float(plan.gap)
+    response.timed_out = timed_out_of(plan)
     response.truncated = bool(plan.truncated)
     response.n_candidates = int(plan.n_candidates)
     listed = plan.grasps
@@ -134,7 +140,10 @@ def fill_response(response: Any, plan: FingerPlan, plane: PlanarPolygon) -> Any:
     if g is None:
         response.epsilon = float('nan')
         response.message = (f'no {plan.options.m} of the {plan.n_candidates} candidates hold '
-                            'the part in form closure')
+                            'the part in form closure' if plan.certified else
+                            f'no form closure found with {plan.options.m} of the '
+                            f'{plan.n_candidates} candidates before the '
+                            f'{_stop(plan)} (not certified, gap {plan.gap:.3g})')
         return response
     normals = plane.direction_to_space(g.normals)
     normals /= np.linalg.norm(normals, axis=1, keepdims=True)
@@ -147,14 +156,15 @@ def fill_response(response: Any, plan: FingerPlan, plane: PlanarPolygon) -> Any:
     response.disturbance = [float(d) for d in g.disturbance]
     response.message = (f'form closure with {plan.options.m} fingers on edges {list(g.edges)}, '
                         f'epsilon {g.epsilon:.6f}'
-                        + ('' if plan.certified else f' (not certified, gap {plan.gap:.3g})'))
+                        + ('' if plan.certified else
+                           f' (not certified: {_stop(plan)}, gap {plan.gap:.3g})'))
     if plan.options.top:
         response.message += listed_tail(len(listed), 'set', plan.truncated,
                                         plan.options.max_grasps)
     return response
 
 
-class FingersTask(PlanTask):
+class FingersTask(AnytimeTask):
     """:func:`grasp3_core.plan_fingers` of the request's polygon and candidates."""
 
     name = 'plan_fingers'
@@ -174,7 +184,8 @@ class FingersTask(PlanTask):
         options = fingers_options_from_request(
             request, plane, tolerance=s.planarity_tolerance, max_vertices=s.max_vertices,
             max_grasps=s.max_grasps, m=s.fingers_m, default_spacing=s.fingers_spacing)
-        return Job(polygon.header, plan_fingers, (plane.xy, options), s, context=plane)
+        return self.anytime_job(polygon.header, plan_fingers, plane.xy, options, request, s,
+                                context=plane)
 
     def finish(self, value: FingerPlan, job: Job, response: Any) -> Answer:
         fill_response(response, value, job.context)

@@ -46,7 +46,8 @@ from grasp3_core import FixtureOptions, FixturePlan, plan_fixture
 from grasp3_core.fixtures import check_fixture_options
 from grasp3_ros.conversions import counted, listed
 from grasp3_ros.markers import fixture_markers
-from grasp3_ros.tasks.protocol import Answer, Inputs, Job, plane_of_request, PlanTask
+from grasp3_ros.tasks.anytime import AnytimeTask, timed_out_of
+from grasp3_ros.tasks.protocol import Answer, Inputs, Job, plane_of_request
 import numpy as np
 
 __all__ = ['FixtureTask', 'fill_response', 'fixture_options_from_request', 'in_plane_points']
@@ -94,6 +95,9 @@ def fill_response(response: PlanFixture.Response, plan: FixturePlan) -> None:
     response.count = int(plan.count)
     response.complete = bool(plan.complete)
     response.truncated = bool(plan.truncated)
+    response.certified = bool(plan.complete)
+    response.gap = float(plan.gap)
+    response.timed_out = timed_out_of(plan)
     for f in plan.fixtures:
         response.poses.append(Pose2D(x=float(f.pose[0]), y=float(f.pose[1]),
                                      theta=float(f.pose[2])))
@@ -113,15 +117,23 @@ def fill_response(response: PlanFixture.Response, plan: FixturePlan) -> None:
 
 
 def _summary(plan: FixturePlan) -> str:
-    state = '' if plan.complete else ' (search incomplete: work limit or degenerate poses)'
+    if plan.complete:
+        state = ''
+    elif timed_out_of(plan):
+        state = f' (search incomplete: time limit; not certified, gap {plan.gap:.3g})'
+    else:
+        state = (' (search incomplete: work limit or degenerate poses; not certified, gap '
+                 f'{plan.gap:.3g})')
     if not plan.feasible:
-        return 'no fixture: no three locators and clamp hold this part on this plate' + state
+        if not plan.complete:
+            return 'no fixture found' + state
+        return 'no fixture: no three locators and clamp hold this part on this plate'
     return (f"{counted(plan.count, 'fixture')}, best epsilon {plan.fixtures[0].epsilon:.6f}"
             + listed(len(plan.fixtures), 'fixture', plan.truncated, plan.options.max_grasps)
             + state)
 
 
-class FixtureTask(PlanTask):
+class FixtureTask(AnytimeTask):
     """:func:`grasp3_core.plan_fixture` of the request's polygon on the request's plate."""
 
     name = 'plan_fixture'
@@ -132,12 +144,12 @@ class FixtureTask(PlanTask):
     def prepare(self, request: Any, inputs: Inputs) -> Job:
         polygon, plane = plane_of_request(request, inputs)
         options = fixture_options_from_request(request, inputs.settings)
-        return Job(polygon.header, plan_fixture, (in_plane_points(plane), options),
-                   inputs.settings)
+        return self.anytime_job(polygon.header, plan_fixture, in_plane_points(plane), options,
+                                request, inputs.settings)
 
     def finish(self, value: FixturePlan, job: Job, response: Any) -> Answer:
         fill_response(response, value)
-        return Answer(_summary(value), certified=bool(value.complete))
+        return Answer(_summary(value), certified=bool(value.complete), gap=float(value.gap))
 
     def markers(self, value: FixturePlan, job: Job) -> Any:
         return fixture_markers(value, job.header, scale=job.settings.marker_scale)

@@ -31,7 +31,8 @@ The ``plan_gripper_grasp`` task: the best grasp of a parallel-jaw or three-jaw g
 
 The request becomes :class:`grasp3_core.GripperOptions` (a field left at 0 or empty takes the
 node's ``gripper_*``; :mod:`grasp3_ros.gripper_conversions`), :func:`grasp3_core.plan_gripper`
-runs on the polygon's plane. docs/ros.md, "Grippers".
+runs on the polygon's plane under the request's time limit (:mod:`grasp3_ros.tasks.anytime`).
+docs/ros.md, "Grippers".
 """
 
 from __future__ import annotations
@@ -45,12 +46,13 @@ from grasp3_ros.gripper_conversions import (failed_gripper_grasp, gripper_in_spa
                                             gripper_messages, gripper_options_from_request,
                                             gripper_summary)
 from grasp3_ros.markers import gripper_markers
-from grasp3_ros.tasks.protocol import Answer, Inputs, Job, plane_of_request, PlanTask
+from grasp3_ros.tasks.anytime import AnytimeTask, timed_out_of
+from grasp3_ros.tasks.protocol import Answer, Inputs, Job, plane_of_request
 
 __all__ = ['GripperTask']
 
 
-class GripperTask(PlanTask):
+class GripperTask(AnytimeTask):
     """:func:`grasp3_core.plan_gripper` of the request's polygon with the request's gripper."""
 
     name = 'plan_gripper_grasp'
@@ -61,12 +63,13 @@ class GripperTask(PlanTask):
     def prepare(self, request: Any, inputs: Inputs) -> Job:
         polygon, plane = plane_of_request(request, inputs)
         options = gripper_options_from_request(request, inputs.settings)
-        return Job(polygon.header, plan_gripper, (plane.xy, options), inputs.settings,
-                   context=plane)
+        return self.anytime_job(polygon.header, plan_gripper, plane.xy, options, request,
+                                inputs.settings, context=plane)
 
     def finish(self, value: GripperPlan, job: Job, response: Any) -> Answer:
         response.grasp, response.grasps, _ = gripper_messages(value, job.context, job.header)
         response.truncated = bool(value.truncated)
+        response.timed_out = timed_out_of(value)
         return Answer(gripper_summary(value, len(response.grasps)),
                       certified=bool(value.certified), gap=float(value.gap))
 

@@ -31,8 +31,11 @@ The plan_fingers service, against the node running as its own process.
 
 Results equal the core's plan_fingers on the same (float32) points, contact poses point x
 along the push direction and z along the plane normal, a tilted plane is planned in that
-plane, and bad requests, long plans and infeasible candidates are answered, never fatal.
+plane, and bad requests, long plans (an anytime answer) and infeasible candidates are
+answered, never fatal.
 """
+
+import math
 
 from geometry_msgs.msg import Point, Point32, Polygon
 from grasp3_core import FingerOptions, plan_fingers
@@ -167,15 +170,37 @@ def test_publish_sends_the_finger_markers(client_node, client, grasp3_node):
         assert (tip.x, tip.y) == pytest.approx((pose.position.x, pose.position.y), abs=1e-12)
 
 
-def test_a_long_plan_times_out_and_the_node_goes_on(client_node, client, grasp3_node):
-    assert set_parameter(client_node, grasp3_node, 'plan_timeout', 0.3).successful
+def _assert_bounds(r, full):
+    """An anytime answer: uncertified, stopped by its time limit, its gap bounding the optimum."""
+    assert r.success, r.message
+    assert not r.certified and r.timed_out and 0.0 < r.gap < math.inf
+    assert 'not certified' in r.message and 'time limit' in r.message
+    best = r.epsilon if r.form_closure else 0.0
+    assert best <= full.best.epsilon + 1e-9 <= best + r.gap + 2e-9
+
+
+def test_a_tiny_time_limit_answers_uncertified_with_its_gap(client_node, client):
+    full = plan_fingers(_f32(L_SHAPE), FingerOptions(m=4, spacing=0.05))
+    _assert_bounds(call(client_node, client, _request(L_SHAPE, m=4, spacing=0.05,
+                                                      time_limit=1e-6)), full)
+    normal = call(client_node, client, _request(L_SHAPE, m=4, spacing=0.05))
+    assert normal.success and normal.certified and normal.gap == 0.0 and not normal.timed_out
+    assert normal.epsilon == pytest.approx(full.best.epsilon, abs=1e-9)
+    bad = call(client_node, client, _request(L_SHAPE, m=4, spacing=0.05, time_limit=-1.0))
+    assert not bad.success and bad.message.startswith('time_limit must be')
+
+
+def test_a_long_plan_is_an_anytime_answer_and_the_node_goes_on(client_node, client,
+                                                              grasp3_node):
+    """plan_timeout 1 s: m = 6 on 400 candidates stops at 0.5 s with its best so far."""
+    assert set_parameter(client_node, grasp3_node, 'plan_timeout', 1.0).successful
     try:
         r = call(client_node, client, _request(L_SHAPE, m=6, spacing=0.002))
-        assert not r.success and 'timed out' in r.message
     finally:
         assert set_parameter(client_node, grasp3_node, 'plan_timeout', 10.0).successful
+    assert r.success and not r.certified and r.timed_out and r.gap > 0, r.message
     r = call(client_node, client, _request(L_SHAPE, m=4, spacing=0.05))
-    assert r.success and r.form_closure
+    assert r.success and r.form_closure and r.certified
 
 
 def test_listing_is_cut_at_max_grasps(client_node, client, grasp3_node):

@@ -28,6 +28,8 @@
 
 """The plan_fixture service, against the node running as its own process: equals the core."""
 
+import math
+
 from grasp3_core import FixtureOptions, plan_fixture
 import numpy as np
 import pytest
@@ -108,3 +110,17 @@ def test_publish_sends_the_fixture_markers(client_node, client, grasp3_node):
     assert all(m.header.frame_id == 'plate' for m in markers) and len(markers[1].points) == 18
     for arrow, c in zip(markers[-5:-1], response.contacts):
         assert (arrow.points[1].x, arrow.points[1].y) == pytest.approx((c.x, c.y), abs=1e-9)
+
+
+def test_a_tiny_time_limit_answers_uncertified_with_its_gap(client_node, client):
+    full = plan_fixture(np.asarray(RECT, np.float32).astype(float), FixtureOptions(plate=(6, 3)))
+    cut = call(client_node, client, _request(RECT, plate_width=6, plate_height=3,
+                                             time_limit=1e-6))
+    assert cut.success, cut.message
+    assert not cut.certified and not cut.complete and cut.timed_out
+    assert 0.0 < cut.gap < math.inf and 'time limit' in cut.message
+    best = cut.epsilons[0] if cut.count else 0.0
+    assert best <= full.best.epsilon + 1e-9 <= best + cut.gap + 2e-9
+    normal = call(client_node, client, _request(RECT, plate_width=6, plate_height=3))
+    assert normal.success and normal.certified and normal.complete and normal.gap == 0.0
+    assert not normal.timed_out and normal.count == full.count

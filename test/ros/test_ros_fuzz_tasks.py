@@ -35,7 +35,8 @@ points), rounded to float32 as ``Point32`` rounds them, with odd but legal optio
 some bad ones. Claims: every request is answered with one plain line, never ``internal
 error`` (the node answers one, but a valid request must not need it), a failed answer's
 floats are NaN, and the fuzzing reached both plans and refusals. One node for the module,
-``plan_timeout`` 1 s: a slow plan is answered ``timed out``. ``-m slow``: ten times more.
+``plan_timeout`` 1 s: a slow plan is an anytime answer at 0.5 s (or, past 1 s, ``timed out``).
+``-m slow``: ten times more.
 """
 
 from __future__ import annotations
@@ -54,9 +55,6 @@ from ros_support import HANG, NodeProcess, spin_until
 
 BATCH = 4
 NUMPY_REPRS = ('np.', 'array(', 'dtype')
-#: What the fingers' float32 residual bug answers (issue 22.1, the fingers helper's core fix
-#: of grasp3_core/fingers: contact-force tolerances that hold for float32 inputs).
-CORE_FINGERS_RESIDUAL = 'the contact forces leave a residual'
 
 
 @st.composite
@@ -152,7 +150,7 @@ def node():
     yield proc
     status = proc.stop()
     assert status == 0, proc.stderr
-    assert 'Traceback' not in proc.stderr or CORE_FINGERS_RESIDUAL in proc.stderr, proc.stderr
+    assert 'Traceback' not in proc.stderr, proc.stderr
 
 
 @pytest.fixture(scope='module')
@@ -197,9 +195,6 @@ def fuzz(client_node, clients, name, examples):
 
 
 def check(name, seen, internal, least):
-    if internal and all(CORE_FINGERS_RESIDUAL in m for m in internal):
-        pytest.xfail(f'{len(internal)} internal errors, all the fingers float32 residual '
-                     f'(core fix of grasp3_core/fingers pending, issue 22.1): {internal[0]}')
     assert not internal, internal
     assert seen['planned'] >= least and seen['refused'] >= 1, seen
 

@@ -294,14 +294,43 @@ def test_top_k_lists_the_core_grasps_and_max_grasps_truncates(client_node, clien
     assert list(cut.grasps[0].edges) == list(direct.grasps[0].edges)
 
 
-def test_a_plan_past_plan_timeout_is_answered_and_the_node_goes_on(client_node, client,
-                                                                   grasp3_node):
-    assert set_parameter(client_node, grasp3_node, 'plan_timeout', 0.2).successful
+def assert_bounds(response, certified):
+    """An anytime answer's best and gap bound the certified optimum ``certified`` (GripperPlan)."""
+    g = response.grasp
+    assert response.success, response.message
+    assert not g.certified and response.timed_out and 0.0 < g.gap < math.inf
+    assert 'not certified (time limit, gap ' in response.message
+    best = g.epsilon if g.feasible else 0.0
+    assert best <= certified.best.epsilon + 1e-9
+    assert certified.best.epsilon <= best + g.gap + 1e-9       # nothing better is hidden
+
+
+@pytest.mark.parametrize('hand', ['parallel', 'three-jaw'])
+def test_a_tiny_time_limit_answers_uncertified_with_its_gap(client_node, client, hand):
+    full = plan_gripper(rounded(PENT), GripperOptions(hand=hand))
+    cut = ask(client_node, client, PENT, hand=hand, time_limit=1e-6)
+    assert_bounds(cut, full)
+    normal = ask(client_node, client, PENT, hand=hand)
+    assert normal.success and normal.grasp.certified and normal.grasp.gap == 0.0
+    assert not normal.timed_out and 'not certified' not in normal.message
+    assert normal.grasp.epsilon == pytest.approx(full.best.epsilon, abs=1e-9)
+
+
+@pytest.mark.parametrize('bad', [-1.0, math.nan, math.inf])
+def test_a_bad_time_limit_is_refused(client_node, client, bad):
+    response = ask(client_node, client, PENT, time_limit=bad)
+    assert not response.success and response.message.startswith('time_limit must be')
+
+
+def test_a_plan_past_plan_timeout_is_an_anytime_answer_and_the_node_goes_on(
+        client_node, client, grasp3_node):
+    """plan_timeout 1 s, time_limit 0: the search stops at 0.5 s and answers its best so far."""
+    assert set_parameter(client_node, grasp3_node, 'plan_timeout', 1.0).successful
     try:
         response = ask(client_node, client, SLOW)
     finally:
         assert set_parameter(client_node, grasp3_node, 'plan_timeout', 10.0).successful
-    assert_failed(response, 'plan timed out after 0.2 s (plan_timeout) and was stopped')
+    assert_bounds(response, plan_gripper(rounded(SLOW), GripperOptions()))
     assert ask(client_node, client, PENT, hand='three-jaw').success
 
 
@@ -469,10 +498,11 @@ def test_the_new_interfaces_have_the_documented_fields():
         'polygon': 'geometry_msgs/PolygonStamped', 'hand': 'string', 'mu': 'double',
         'finger_radius': 'double', 'min_opening': 'double', 'max_opening': 'double',
         'min_radius': 'double', 'max_radius': 'double', 'top_k': 'uint32',
-        'publish': 'boolean'}
+        'time_limit': 'double', 'publish': 'boolean'}
     assert PlanGripperGrasp.Response.get_fields_and_field_types() == {
         'success': 'boolean', 'message': 'string', 'grasp': 'grasp3/GripperGrasp',
-        'grasps': 'sequence<grasp3/GripperGrasp>', 'truncated': 'boolean'}
+        'grasps': 'sequence<grasp3/GripperGrasp>', 'truncated': 'boolean',
+        'timed_out': 'boolean'}
 
 
 def test_ros2_interface_show_prints_the_gripper_service():
@@ -485,4 +515,5 @@ def test_ros2_interface_show_prints_the_gripper_service():
     assert 'geometry_msgs/PolygonStamped polygon' in req and 'string hand' in req
     assert 'float64 max_opening' in req and 'uint32 top_k' in req
     assert 'bool truncated' in res and 'GripperGrasp[] grasps' in res
+    assert 'float64 time_limit' in req and 'bool timed_out' in res
     assert 'uint8 HAND_THREE_JAW=1' in res and 'float64[<=2] theta_arc' in res

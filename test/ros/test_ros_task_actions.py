@@ -33,7 +33,8 @@ Each goal and result is its service's request and response field for field; a go
 as the service plans the request (the results are equal, field for field), feedback says the
 phase (``queued``, ``running``) and the seconds elapsed, a cancel during a long plan kills its
 worker and ends the goal CANCELED (the worker is replaced: the next goal is planned), a bad
-goal is ABORTED with the service's message, and a signal aborts a goal in flight with ``node
+goal is ABORTED with the service's message, a goal past its time limit streams its best so
+far and its gap and ends with an anytime answer (certified false), and a signal aborts a goal in flight with ``node
 shutting down``.
 """
 
@@ -42,7 +43,9 @@ import os
 import signal
 import time
 
+import numpy as np
 from plans_support import star
+from polygons import random_star
 import pytest
 import ros_support
 from ros_support import call, FEEDBACK_FIELDS, HANG, NodeProcess, set_parameter, spin_until
@@ -191,6 +194,42 @@ def test_cancel_during_a_long_plan_stops_its_worker(client_node, clients, grasp3
                                                                             **small[1])))
     assert status == GoalStatus.STATUS_SUCCEEDED and result.success, result.message
     assert call(client_node, service, _request(name, small[0], **small[1])).success
+
+
+#: Anytime goals: LONG's plans and a spiky 1000-vertex gripper part (seconds to certify).
+ANYTIME = {**LONG, 'plan_gripper_grasp': (
+    random_star(np.random.default_rng(1007), 1000) * 0.025, {})}
+
+
+def _certified_best(name, result):
+    """Give a result's certified flag and best epsilon (NaN: none found)."""
+    if name == 'plan_gripper_grasp':
+        g = result.grasp
+        return g.certified, g.epsilon if g.feasible else math.nan
+    best = result.epsilon if name == 'plan_fingers' else (
+        result.epsilons[0] if result.count else math.nan)
+    return result.certified, best
+
+
+@pytest.mark.parametrize('name', sorted(ANYTIME))
+def test_a_goal_streams_its_best_and_gap_and_ends_at_its_time_limit(client_node, clients,
+                                                                    name):
+    action, _ = clients[name]
+    points, fields = ANYTIME[name]
+    feedback = []
+    handle = send(client_node, action, _goal(name, points, time_limit=1.5, **fields),
+                  feedback=lambda m: feedback.append(m.feedback))
+    status, result = result_of(client_node, handle)
+    assert status == GoalStatus.STATUS_SUCCEEDED and result.success, result.message
+    certified, best = _certified_best(name, result)
+    assert not certified and result.timed_out
+    running = [f for f in feedback if f.phase == 'running']
+    reported = [f for f in running if not math.isnan(f.gap)]
+    assert reported, [(f.phase, f.best, f.gap) for f in feedback]
+    bests = [f.best for f in reported if not math.isnan(f.best)]
+    assert bests == sorted(bests)              # the best so far only improves
+    assert all(b <= best + 1e-9 for b in bests)
+    assert all(f.gap >= 0 for f in reported)
 
 
 @pytest.mark.parametrize('name, points, fields, message', [

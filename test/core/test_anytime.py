@@ -201,3 +201,17 @@ def test_fingers_past_their_deadline_in_a_batch_drop_it_with_a_true_bound(monkey
     assert dropped and not cut.certified and cut.stats['timed_out']
     best = cut.best.epsilon if cut.best is not None else 0.0
     assert best <= full.best.epsilon + 1e-9 <= best + cut.gap + 2e-9
+
+
+def test_a_fixture_gap_bound_past_its_grace_is_the_unit_force_bound():
+    """The bound of the pairs left is cut at its time (then EPSILON_MAX, looser but true)."""
+    from grasp3_core.fixtures import search
+    from grasp3_core.fixtures._part import part_of
+    from grasp3_core.polygon import validate_polygon
+    from grasp3_core.tolerances import EPSILON_MAX
+    part = part_of(validate_polygon(SQUARE), FixtureOptions(plate=(10, 10)))
+    pairs = search.edge_pairs(part)
+    tight = search._bound_left(part, pairs)
+    assert tight <= EPSILON_MAX and search._bound_left(part, pairs, time.monotonic() + 60) == tight
+    assert search._bound_left(part, pairs, time.monotonic() - 1) == EPSILON_MAX
+    assert (search._bounds_left(part, pairs, time.monotonic() - 1) == EPSILON_MAX).all()

@@ -171,7 +171,7 @@ def test_publish_sends_the_finger_markers(client_node, client, grasp3_node):
 
 
 def _assert_bounds(r, full):
-    """An anytime answer: uncertified, stopped by its time limit, its gap bounding the optimum."""
+    """Check an anytime answer: uncertified, stopped by its time limit, its gap a true bound."""
     assert r.success, r.message
     assert not r.certified and r.timed_out and 0.0 < r.gap < math.inf
     assert 'not certified' in r.message and 'time limit' in r.message
@@ -191,7 +191,7 @@ def test_a_tiny_time_limit_answers_uncertified_with_its_gap(client_node, client)
 
 
 def test_a_long_plan_is_an_anytime_answer_and_the_node_goes_on(client_node, client,
-                                                              grasp3_node):
+                                                               grasp3_node):
     """plan_timeout 1 s: m = 6 on 400 candidates stops at 0.5 s with its best so far."""
     assert set_parameter(client_node, grasp3_node, 'plan_timeout', 1.0).successful
     try:

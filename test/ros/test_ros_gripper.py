@@ -295,7 +295,7 @@ def test_top_k_lists_the_core_grasps_and_max_grasps_truncates(client_node, clien
 
 
 def assert_bounds(response, certified):
-    """An anytime answer's best and gap bound the certified optimum ``certified`` (GripperPlan)."""
+    """Check that an anytime answer's best and gap bound ``certified`` (a GripperPlan)."""
     g = response.grasp
     assert response.success, response.message
     assert not g.certified and response.timed_out and 0.0 < g.gap < math.inf

@@ -34,8 +34,8 @@ as the service plans the request (the results are equal, field for field), feedb
 phase (``queued``, ``running``) and the seconds elapsed, a cancel during a long plan kills its
 worker and ends the goal CANCELED (the worker is replaced: the next goal is planned), a bad
 goal is ABORTED with the service's message, a goal past its time limit streams its best so
-far and its gap and ends with an anytime answer (certified false), and a signal aborts a goal in flight with ``node
-shutting down``.
+far and its gap and ends with an anytime answer (certified false), and a signal aborts a
+goal in flight with ``node shutting down``.
 """
 
 import math

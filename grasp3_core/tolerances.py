@@ -49,7 +49,10 @@ __all__ = [
     'CLEARANCE_CAP_CELLS',
     'CLOSURE_NOISE_FACTOR',
     'CONCURRENCY_TOL',
+    'CHAIN_SHRINK',
+    'CHAIN_SHRINK_STEPS',
     'CONTACT_INSET',
+    'POINT_TIP_CLEAR',
     'CONVEX_TOL',
     'CORNER_PARALLEL_TOL',
     'CORNER_SIN_MIN',
@@ -275,6 +278,19 @@ ROBUSTNESS_TIE = 1e-9
 #: It lowers the certified optimum by at most ``cos(atan mu) * CONTACT_INSET / L``, far below
 #: EPSILON_CERTIFY.
 CONTACT_INSET = 1e-12
+
+#: Local units.  The chain witness of point tips (finger_radius 0) is tried on every box whose
+#: centre's separation from an edge is at most this, not only <= 0: a line through a vertex
+#: into the part crosses both edges at their ends, separations of +-1e-17 (hypothesis seed
+#: 1835 of test_grippers_perf.py).  A cost threshold: the witness itself is exact.
+POINT_TIP_CLEAR = 1e-12
+
+#: Dimensionless, and a count.  The chain witness of point tips is also tried on the chain
+#: cut to 1 / CHAIN_SHRINK^k of each edge around its middle vertex, k = 1 .. STEPS: boxes of
+#: lines that pass through that vertex (some cross one edge, some the other) are excluded
+#: once they are that small, instead of being refined along the whole curve of such lines.
+CHAIN_SHRINK = 4.0
+CHAIN_SHRINK_STEPS = 12
 
 #: Count.  Most work one gripper request may do in its branch and bound (time bound): cells
 #: evaluated, each counted once on a convex part and n times (its clearance tests against

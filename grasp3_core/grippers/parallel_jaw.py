@@ -54,7 +54,8 @@ from ._search import branch_and_bound, CellValues, SearchResult
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
 from ..geometry.wrenches import hull_quality_many
-from ..tolerances import CLEARANCE_CAP_CELLS, DIRECT_EDGES, INDEX_PAD, TINY
+from ..tolerances import (CHAIN_SHRINK, CHAIN_SHRINK_STEPS, CLEARANCE_CAP_CELLS, DIRECT_EDGES,
+                          INDEX_PAD, POINT_TIP_CLEAR, TINY)
 
 __all__ = ['candidate_pairs', 'contact_intervals', 'parallel_bound', 'parallel_cheap',
            'parallel_clearance', 'parallel_rules', 'search_parallel']
@@ -254,7 +255,7 @@ def _excluded(corners: '_Corners', part: Part, m: FloatArray, lip: FloatArray,
     if len(cross):
         out[cross] |= corners.blocked(t[cross], wit[cross], kind)
     if part.R == 0:
-        cross = np.flatnonzero(~out & (sep <= 0) & (wit >= 0))
+        cross = np.flatnonzero(~out & (sep <= POINT_TIP_CLEAR) & (wit >= 0))
         for first in (-1, 0):
             if len(cross):
                 out[cross] |= corners.chain_blocks(t[cross], wit[cross] + first,
@@ -356,7 +357,10 @@ def _chain_blocks(self: '_Corners', t: IntArray, first: IntArray, E1: IntArray,
     ``max_opening`` around the grasp centre).  The chain's ends strictly on opposite sides of
     every corner grasp's line (bilinear: then of every line of the box) make each line cross
     the chain, and a chain within ``max_opening / 2`` of every possible centre puts the
-    crossing inside the jaws' span: some edge other than the contacted two is met.
+    crossing inside the jaws' span: some edge other than the contacted two is met.  Also
+    tried on the chain cut to ``CHAIN_SHRINK^-k`` of each edge around its middle vertex
+    (still boundary): a small box of lines through that vertex, some crossing one edge and
+    some the other, is then excluded though the whole chain reaches past the span.
     """
     part = self.part
     n = len(part.P)
@@ -365,14 +369,21 @@ def _chain_blocks(self: '_Corners', t: IntArray, first: IntArray, E1: IntArray,
     V = np.stack([part.P[(first + k) % n] for k in range(3)], axis=1)          # (m, 3, 2)
     v = self.v[t]
     anchor = np.repeat(self.q1[t][:, :, None, :], 2, axis=2).reshape(-1, 4, 2)
-    f0 = _cross(v, V[:, None, 0] - anchor)
-    f2 = _cross(v, V[:, None, 2] - anchor)
-    apart = (((f0 > 0).all(axis=1) & (f2 < 0).all(axis=1))
-             | ((f0 < 0).all(axis=1) & (f2 > 0).all(axis=1)))
     mid = 0.5 * (anchor + anchor + v)                                           # (m, 4, 2)
-    far = np.hypot(*(V[:, :, None, :] - mid[:, None, :, :]).transpose(3, 0, 1, 2)).max(
-        axis=(1, 2))
-    out: BoolArray = ok & apart & (far <= 0.5 * part.open_hi)
+    out: BoolArray = np.zeros(len(t), dtype=bool)
+    for k in range(CHAIN_SHRINK_STEPS + 1):
+        # the chain cut down to a fraction of each edge around its middle vertex: still part
+        # of the boundary, so a line that crosses it meets an edge (lines past the vertex)
+        f = CHAIN_SHRINK ** -k
+        W = np.stack((V[:, 1] + f * (V[:, 0] - V[:, 1]), V[:, 1],
+                      V[:, 1] + f * (V[:, 2] - V[:, 1])), axis=1)
+        f0 = _cross(v, W[:, None, 0] - anchor)
+        f2 = _cross(v, W[:, None, 2] - anchor)
+        apart = (((f0 > 0).all(axis=1) & (f2 < 0).all(axis=1))
+                 | ((f0 < 0).all(axis=1) & (f2 > 0).all(axis=1)))
+        far = np.hypot(*(W[:, :, None, :] - mid[:, None, :, :]).transpose(3, 0, 1, 2)).max(
+            axis=(1, 2))
+        out |= ok & apart & (far <= 0.5 * part.open_hi)
     return out
 
 

@@ -47,7 +47,7 @@ from grasp3_core.grippers.reference import (check_parallel, check_three_jaw, ref
                                             reference_three_jaw)
 from grasp3_core.polygon import validate_polygon
 from grasp3_core.tolerances import DIRECT_EDGES
-from hypothesis import given, settings, strategies as st
+from hypothesis import example, given, settings, strategies as st
 import numpy as np
 from polygons import hook, notched_circle, random_convex, random_star, regular
 import pytest
@@ -142,6 +142,7 @@ def _tiny_parts(seed, count):
 
 @settings(max_examples=5, deadline=None)
 @given(seed=st.integers(0, 2 ** 31), hand=st.sampled_from(['parallel', 'three-jaw']))
+@example(seed=1835, hand='parallel')     # a point tip's sweep through a vertex into the part
 def test_the_fast_planner_matches_the_plain_search_and_the_reference(seed, hand):
     rng = np.random.default_rng(seed)
     V = _tiny_parts(seed, 3)[seed % 3]

@@ -196,9 +196,14 @@ def test_cancel_during_a_long_plan_stops_its_worker(client_node, clients, grasp3
     assert call(client_node, service, _request(name, small[0], **small[1])).success
 
 
-#: Anytime goals: LONG's plans and a spiky 1000-vertex gripper part (seconds to certify).
-ANYTIME = {**LONG, 'plan_gripper_grasp': (
-    random_star(np.random.default_rng(1007), 1000) * 0.025, {})}
+#: Anytime goals, each several times ANYTIME_LIMIT of CPU to certify: m = 6 on 400
+#: candidates, a 200-vertex star of 6 cm on the default plate (3.5 s, 161 classes), and a
+#: spiky 1000-vertex gripper part (2-3 s).
+ANYTIME = {'plan_fingers': LONG['plan_fingers'],
+           'plan_fixture': (star(200) * 0.06, {}),
+           'plan_gripper_grasp': (random_star(np.random.default_rng(1007), 1000) * 0.025, {})}
+#: Seconds: the goals' time limit (feedback every 0.25 s: a few while they run).
+ANYTIME_LIMIT = 0.8
 
 
 def _certified_best(name, result):
@@ -217,7 +222,7 @@ def test_a_goal_streams_its_best_and_gap_and_ends_at_its_time_limit(client_node,
     action, _ = clients[name]
     points, fields = ANYTIME[name]
     feedback = []
-    handle = send(client_node, action, _goal(name, points, time_limit=1.5, **fields),
+    handle = send(client_node, action, _goal(name, points, time_limit=ANYTIME_LIMIT, **fields),
                   feedback=lambda m: feedback.append(m.feedback))
     status, result = result_of(client_node, handle)
     assert status == GoalStatus.STATUS_SUCCEEDED and result.success, result.message

@@ -29,15 +29,10 @@
 """
 ``grasp3 catalogue build`` and ``grasp3 locate``: known parts, planned once, located by shape.
 
-::
-
-    grasp3 catalogue build MODEL... --output CATALOGUE [--names FILE] [--hands LIST]
-                   [--allow-flip] [--jobs N | --dask local|ADDRESS] [hand and input options]
-    grasp3 locate CATALOGUE OBSERVATION [--json] [--plot OUT] [--plan] [--outline-noise S]
-
 Models and observations are files of any format ``grasp3 plan`` reads.  Each model is read,
 checked and planned for every hand in a bounded worker (the machinery of ``grasp3 batch``).
-The catalogue is one JSON file (docs/catalogue.md, "File format"), written atomically.
+The catalogue is one JSON file (docs/catalogue.md, "File format"), written atomically. The
+synopses and options: docs/catalogue.md, "Commands".
 """
 
 from __future__ import annotations
@@ -64,13 +59,11 @@ from grasp3_core.tolerances import SYMMETRY_TOL_RELATIVE
 from .argtypes import int_at_least, nonnegative, number, positive
 from .batch import add_runner_arguments, expand, progress_bar, read_vertices, run_tasks
 from .files import file_errors
-from .formats import add_input_arguments
+from .formats import add_input_arguments, input_options
+from .report import duration, number as _g, seconds
 
 __all__ = ['add_catalogue_parser', 'add_locate_parser', 'build_part', 'load_catalogue',
            'run_build', 'run_locate']
-
-#: Input options forwarded to the readers (as ``grasp3 batch`` forwards them).
-_INPUT_OPTIONS = ('plane', 'noise', 'hull', 'pixel_size', 'units', 'chord')
 
 
 def _fraction(text: str) -> float:
@@ -259,7 +252,7 @@ def run_build(args: argparse.Namespace) -> int:
     options: dict[str, Any] = {'hands': hands, 'allow_flip': args.allow_flip,
                                'symmetry_tolerance': args.symmetry_tolerance,
                                'max_vertices': args.max_vertices}
-    options.update({k: getattr(args, k) for k in _INPUT_OPTIONS})
+    options.update(input_options(args))
     start = time.monotonic()
     bar = progress_bar(len(parts), not args.no_progress)
     built: dict[str, Model] = {}
@@ -415,7 +408,7 @@ def run_locate(args: argparse.Namespace) -> int:
         plot_location(loc, polygon.vertices, args.plot)
     if args.json:
         out = loc.to_dict()
-        out.update(time_s=elapsed, load_s=loaded - start)
+        out.update(time_s=seconds(elapsed), load_s=seconds(loaded - start))
         if part is not None:
             out['source'] = part.info()
         print(json.dumps(out))
@@ -438,17 +431,13 @@ def _min_noise(args: argparse.Namespace, part: Any) -> float:
     return 0.0
 
 
-def _g(x: float) -> str:
-    return f'{float(x) + 0.0:.6g}'
-
-
 def format_location(loc: Location, label: str, elapsed: float) -> str:
     """Return the human-readable answer of ``grasp3 locate``."""
     s = loc.score
     fit = '' if s is None else (f'cost {_g(s.cost)}, inliers {s.inliers:.3f}, coverage '
                                 f'{s.coverage:.3f}, rms {_g(s.rms)}, tolerance '
                                 f'{_g(s.tolerance)}')
-    head = f'{label}: {loc.n_models} models searched in {elapsed * 1e3:.3g} ms'
+    head = f'{label}: {loc.n_models} models searched in {duration(elapsed)}'
     if loc.part is None or loc.pose is None:
         lines = [head, 'no model fits well enough' + (f' (best: {fit})' if fit else '')]
     else:

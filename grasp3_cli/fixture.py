@@ -29,12 +29,11 @@
 """
 ``grasp3 fixture``: the best modular fixtures of a part on a lattice plate (paper VI.F).
 
-``grasp3 fixture FILE [--pitch D] [--pin-radius R] [--plate W,H] [--clamp-travel T]
-[--clamp-radius C] [--top K] [--max-grasps N] [--max-work N] [--json] [--plot OUT]
-[--time-limit S] [--jobs N]``: enumerates every fixture (three pins and a clamp) completely
-(:func:`grasp3_core.plan_fixture`) and prints the best K, the number of distinct fixtures
-and whether the search finished; "no fixture" (exit 0) when there is none; exit 2 and one
-line for bad input.  ``docs/fixtures.md``.
+Reads the part as ``grasp3 plan`` does, enumerates every fixture (three locator pins and a
+clamp) completely (:func:`grasp3_core.plan_fixture`), and prints the best ``K`` by epsilon,
+the number of distinct fixtures and whether the search finished.  "no fixture" (exit 0) when
+the part has none on the plate.  Exit 2 and one line for bad input.  The synopsis and
+options: docs/fixtures.md, "CLI".
 """
 
 from __future__ import annotations
@@ -54,6 +53,7 @@ import numpy as np
 
 from .anytime import add_anytime_arguments, run_planner
 from .argtypes import number
+from .report import duration, number as _g, seconds
 
 __all__ = ['add_fixture_parser', 'format_fixtures', 'plot_fixture', 'run_fixture']
 
@@ -128,7 +128,7 @@ def run_fixture(args: argparse.Namespace) -> int:
         plot_fixture(plan, args.plot)
     if args.json:
         out = plan.to_dict()
-        out['time_s'] = elapsed
+        out['time_s'] = seconds(elapsed)
         print(json.dumps(out))
     else:
         print(format_fixtures(plan, label, elapsed))
@@ -137,15 +137,11 @@ def run_fixture(args: argparse.Namespace) -> int:
     return 0
 
 
-def _g(x: float) -> str:
-    return f'{float(x) + 0.0:.6g}'
-
-
 def format_fixtures(plan: FixturePlan, label: str, elapsed: float) -> str:
     """Format the human-readable report of ``grasp3 fixture``."""
     o = plan.options
     lines = [f'{label}: {plan.n_vertices} vertices, plate {o.plate[0]} x {o.plate[1]} holes '
-             f'at pitch {_g(o.pitch)}, searched in {elapsed:.3g} s']
+             f'at pitch {_g(o.pitch)}, searched in {duration(elapsed)}']
     why = ('time limit' if plan.stats.get('timed_out') else
            'work limit or degenerate poses')
     state = 'complete' if plan.complete else (f'INCOMPLETE ({why}: the best so far, gap '

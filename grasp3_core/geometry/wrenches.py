@@ -29,12 +29,14 @@
 """
 Wrench space, one definition for every hand: contact wrenches and the quality epsilon.
 
-A unit force ``f`` at ``p`` on a part of area centroid ``g`` and radius ``L`` is the wrench
-``[f_x, f_y, ((p - g) x f) / L]``: friction-cone edges (:func:`cone_wrenches`) or unit inner
-normals (:func:`normal_wrenches`).  Epsilon is the signed distance from the origin to the
-boundary of their convex hull (:func:`hull_quality`; many small hulls at once:
-:func:`hull_quality_many`, :func:`hull_facets_many`): positive iff force closure.
-Conventions: ``docs/grippers.md`` and ``docs/friction.md``.
+A unit force ``f`` at ``p`` on a part of area centroid ``g`` and radius ``L`` (the largest
+vertex distance from ``g``) is the wrench ``[f_x, f_y, ((p - g) x f) / L]``. A contact gives
+its two friction-cone edges (Coulomb ``mu``: :func:`cone_wrenches`) or, frictionless, its unit
+inner normal (:func:`normal_wrenches`). A grasp's quality ``epsilon`` is the signed distance
+from the origin to the boundary of the convex hull of its wrenches (:func:`hull_quality`;
+many small hulls: :func:`hull_quality_many`, :func:`hull_facets_many`): positive iff force
+closure, dimensionless, scale-free. Every hand shares it; derivation and conventions:
+``docs/grippers.md`` and ``docs/friction.md``.
 """
 
 from __future__ import annotations

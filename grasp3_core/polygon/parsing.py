@@ -29,27 +29,13 @@
 """
 Polygon text formats: JSON, GeoJSON and WKT, parsed into a vertex array.
 
-Pure text to numbers: no file I/O and no geometric validation.  The vertex
-array returned is what the text says, in its order; a closing vertex equal to
-the first (as GeoJSON and WKT rings write it) is left for
-:func:`~grasp3_core.polygon.validate_polygon` to drop, and so are every
-geometric check (too few vertices, NaN, self-intersection, ...).
-
-Accepted formats (detected from the text):
-
-* JSON ``{"vertices": [[x, y], ...]}`` or a bare JSON list ``[[x, y], ...]``;
-* GeoJSON: a ``Polygon`` geometry, a ``Feature`` with a ``Polygon``
-  geometry, or a ``FeatureCollection`` with exactly one ``Polygon`` feature;
-* WKT ``POLYGON ((x y, x y, ...))``.
-
-Polygons with holes (more than one ring) are rejected: the grasp planner
-works on a full-bodied part (paper, section II, assumption 1).
-
-Numbers: a literal beyond the float range (``1e400``, or an integer of thousands
-of digits, which Python's int-string limit would otherwise turn into a
-``ValueError``) is refused with :class:`~grasp3_core.errors.CoordinateRangeError`
-naming the vertex and the exact range; JSON's ``NaN``/``Infinity`` are parsed
-and left to validation (non-finite coordinate).
+Pure text to numbers, the format detected from the text: JSON ``{"vertices": [[x, y], ...]}``
+or a bare list, GeoJSON (a ``Polygon``, a ``Feature`` of one, a ``FeatureCollection`` of exactly
+one) and WKT ``POLYGON ((x y, ...))``. No file I/O and no geometric check: the vertices are what
+the text says, in its order (a closing vertex, NaN, a crossing are left to
+:func:`~grasp3_core.polygon.validate_polygon`). Holes are refused (a full-bodied part, paper II),
+and so is a literal beyond the float range (``1e400``, an integer of thousands of digits), with
+:class:`~grasp3_core.errors.CoordinateRangeError`. The formats: docs/core.md, "Input formats".
 """
 
 from __future__ import annotations
@@ -165,9 +151,22 @@ def parse_polygons_text(text: str) -> list[FloatArray]:
     FeatureCollection (every Polygon feature) or MultiPolygon, and anything
     :func:`parse_polygon_text` accepts (one polygon).
 
+    Parameters
+    ----------
+    text : str
+        The text of a keep-out file.
+
+    Returns
+    -------
+    list of (n_i, 2) float arrays
+        The polygons' vertices as written (not validated), in the file's order.
+
+    Examples
+    --------
     >>> two = '[[[0, 0], [1, 0], [0, 1]], [[5, 5], [6, 5], [5, 6]]]'
     >>> [p.shape for p in parse_polygons_text(two)]
     [(3, 2), (3, 2)]
+
     """
     if not isinstance(text, str):
         raise InputFormatError(f'polygon text must be a string, got {type(text).__name__}')
@@ -326,65 +325,15 @@ def _wkt_tokens(s: str) -> Iterator[tuple[str, str, int]]:
 
 
 def _from_wkt(s: str) -> FloatArray:
-    tokens = list(_wkt_tokens(s))
-    tokens.append(('end', '', len(s) + 1))
-    at = 0
-
-    def peek() -> tuple[str, str, int]:
-        return tokens[at]
-
-    def take(expected: str) -> None:
-        nonlocal at
-        kind, text, off = tokens[at]
-        if text != expected:
-            found = 'the end of the text' if kind == 'end' else repr(text)
-            raise InputFormatError(f'invalid WKT at character {off}: expected '
-                                   f'{expected!r}, found {found}')
-        at += 1
-
-    kind, word, off = peek()
-    if kind != 'word':
-        raise InputFormatError(f'invalid WKT at character {off}: expected POLYGON')
-    word = word.upper()
-    if word != 'POLYGON':
-        raise InputFormatError(f'WKT {word} is not supported; expected POLYGON')
-    at += 1
-    kind, word, off = peek()
-    if kind == 'word':
-        if word.upper() == 'EMPTY':
-            raise InputFormatError('WKT POLYGON EMPTY has no vertices')
-        raise InputFormatError(f'WKT POLYGON {word.upper()}: only 2-D [x y] coordinates '
-                               'are supported')
-    take('(')
-    rings: list[list[tuple[float, float]]] = []
-    while True:
-        take('(')
-        ring: list[tuple[float, float]] = []
-        while True:
-            coords = []
-            while peek()[0] == 'num':
-                coords.append(peek())
-                at += 1
-            if len(coords) != 2:
-                where = coords[0][2] if coords else peek()[2]
-                raise InputFormatError(
-                    f'invalid WKT at character {where}: vertex {len(ring)} of ring '
-                    f'{len(rings)} is not a pair of numbers (got {len(coords)})')
-            vertex = f'vertex {len(ring)} of ring {len(rings)}'
-            ring.append((_coordinate(_parse_float(coords[0][1]), vertex),
-                         _coordinate(_parse_float(coords[1][1]), vertex)))
-            if peek()[1] == ',':
-                at += 1
-                continue
-            take(')')
-            break
-        rings.append(ring)
-        if peek()[1] == ',':
-            at += 1
-            continue
-        take(')')
-        break
-    kind, text, off = peek()
+    reader = _WktReader(s)
+    reader.header()
+    reader.take('(')
+    rings = [reader.ring(0)]
+    while reader.peek()[1] == ',':
+        reader.at += 1
+        rings.append(reader.ring(len(rings)))
+    reader.take(')')
+    kind, text, off = reader.peek()
     if kind != 'end':
         raise InputFormatError(f'invalid WKT at character {off}: unexpected {text!r} after '
                                'the polygon')
@@ -392,3 +341,61 @@ def _from_wkt(s: str) -> FloatArray:
         raise InputFormatError(f'{_HOLES} (WKT POLYGON has {len(rings) - 1} '
                                f'hole{"s" if len(rings) > 2 else ""})')
     return np.array(rings[0], dtype=float).reshape(-1, 2)
+
+
+class _WktReader:
+    """The tokens of a WKT text and the reader's place in them, with one-line errors."""
+
+    def __init__(self, s: str) -> None:
+        self.tokens = list(_wkt_tokens(s))
+        self.tokens.append(('end', '', len(s) + 1))
+        self.at = 0
+
+    def peek(self) -> tuple[str, str, int]:
+        return self.tokens[self.at]
+
+    def take(self, expected: str) -> None:
+        kind, text, off = self.tokens[self.at]
+        if text != expected:
+            found = 'the end of the text' if kind == 'end' else repr(text)
+            raise InputFormatError(f'invalid WKT at character {off}: expected '
+                                   f'{expected!r}, found {found}')
+        self.at += 1
+
+    def header(self) -> None:
+        """Read ``POLYGON``: refuse other geometries, ``EMPTY`` and Z or M coordinates."""
+        kind, word, off = self.peek()
+        if kind != 'word':
+            raise InputFormatError(f'invalid WKT at character {off}: expected POLYGON')
+        word = word.upper()
+        if word != 'POLYGON':
+            raise InputFormatError(f'WKT {word} is not supported; expected POLYGON')
+        self.at += 1
+        kind, word, off = self.peek()
+        if kind == 'word':
+            if word.upper() == 'EMPTY':
+                raise InputFormatError('WKT POLYGON EMPTY has no vertices')
+            raise InputFormatError(f'WKT POLYGON {word.upper()}: only 2-D [x y] coordinates '
+                                   'are supported')
+
+    def ring(self, k: int) -> list[tuple[float, float]]:
+        """Read ring ``k``, ``(x y, x y, ...)``: its vertices as pairs of floats."""
+        self.take('(')
+        ring: list[tuple[float, float]] = []
+        while True:
+            coords = []
+            while self.peek()[0] == 'num':
+                coords.append(self.peek())
+                self.at += 1
+            if len(coords) != 2:
+                where = coords[0][2] if coords else self.peek()[2]
+                raise InputFormatError(
+                    f'invalid WKT at character {where}: vertex {len(ring)} of ring '
+                    f'{k} is not a pair of numbers (got {len(coords)})')
+            vertex = f'vertex {len(ring)} of ring {k}'
+            ring.append((_coordinate(_parse_float(coords[0][1]), vertex),
+                         _coordinate(_parse_float(coords[1][1]), vertex)))
+            if self.peek()[1] != ',':
+                self.take(')')
+                return ring
+            self.at += 1

@@ -51,6 +51,7 @@ from grasp3_core.polygon import DEFAULT_MAX_VERTICES
 from grasp3_core.tolerances import FIXTURE_MAX_WORK
 import numpy as np
 
+from .anytime import add_anytime_arguments, run_planner
 from .argtypes import number
 from .report import duration, number as _g, seconds
 
@@ -103,6 +104,7 @@ def add_fixture_parser(sub: Any, summary: str) -> argparse.ArgumentParser:
                         f'(default {DEFAULT_MAX_VERTICES})')
     p.add_argument('--json', action='store_true', help='print the plan as one JSON object')
     p.add_argument('--plot', metavar='OUT', help='draw the best fixture into OUT.png or .svg')
+    add_anytime_arguments(p)
     p.set_defaults(handler=run_fixture)
     return p
 
@@ -117,9 +119,10 @@ def run_fixture(args: argparse.Namespace) -> int:
     options = FixtureOptions(
         pitch=args.pitch, pin_radius=args.pin_radius, plate=args.plate,
         clamp_travel=args.clamp_travel, clamp_radius=args.clamp_radius, top=args.top,
-        max_grasps=args.max_grasps, max_work=args.max_work, max_vertices=args.max_vertices)
+        max_grasps=args.max_grasps, max_work=args.max_work, max_vertices=args.max_vertices,
+        time_limit=args.time_limit)
     start = time.perf_counter()
-    plan = plan_fixture(vertices, options)
+    plan = run_planner(plan_fixture, vertices, options, args.jobs)
     elapsed = time.perf_counter() - start
     if args.plot is not None:
         plot_fixture(plan, args.plot)
@@ -139,7 +142,10 @@ def format_fixtures(plan: FixturePlan, label: str, elapsed: float) -> str:
     o = plan.options
     lines = [f'{label}: {plan.n_vertices} vertices, plate {o.plate[0]} x {o.plate[1]} holes '
              f'at pitch {_g(o.pitch)}, searched in {duration(elapsed)}']
-    state = 'complete' if plan.complete else 'INCOMPLETE (work limit or degenerate poses)'
+    why = ('time limit' if plan.stats.get('timed_out') else
+           'work limit or degenerate poses')
+    state = 'complete' if plan.complete else (f'INCOMPLETE ({why}: the best so far, gap '
+                                              f'{_g(plan.gap)})')
     if not plan.feasible:
         lines.append(f'no fixture: no three locators and clamp hold this part in form '
                      f'closure on this plate (search {state})')

@@ -57,6 +57,7 @@ from grasp3_core.polygon.default_part import DEFAULT_PART
 from grasp3_core.polygon.parsing import parse_polygon_text, parse_polygons_text
 from grasp3_core.result import GraspResult
 
+from .anytime import add_anytime_arguments, run_planner
 from .argtypes import int_at_least, nonnegative, number, point, positive
 from .files import file_errors
 from .formats import add_input_arguments, handles, read_part
@@ -128,6 +129,7 @@ def _add_plan_parser(sub: Any) -> None:
                            f'(default: {DEFAULT_MAX_VERTICES})')
     _add_variant_arguments(plan)
     _add_gripper_arguments(plan)
+    add_anytime_arguments(plan)
     add_input_arguments(plan)
 
 
@@ -364,6 +366,10 @@ def _plan(args: argparse.Namespace) -> int:
     if args.gripper is not None:
         return _plan_gripper(args)
     _refuse_gripper_only(args)
+    if args.time_limit is not None or args.jobs != 1:
+        flag = '--time-limit' if args.time_limit is not None else '--jobs'
+        raise _UsageError(f'{flag} goes with --gripper (and grasp3 fingers, grasp3 fixture): '
+                          'the three-finger plan is not anytime')
     if args.mu is not None and args.mu <= 0:
         raise _UsageError(f'argument --mu: must be > 0, got {args.mu:g}')
     if args.plot is not None:
@@ -434,7 +440,8 @@ def _gripper_options(args: argparse.Namespace) -> GripperOptions:
         hand=hand, mu=DEFAULT_GRIPPER_MU if args.mu is None else args.mu,
         finger_radius=args.finger_radius, top=getattr(args, 'top', 0),
         max_grasps=getattr(args, 'max_grasps', DEFAULT_MAX_GRASPS),
-        max_vertices=args.max_vertices, **ranges)
+        max_vertices=args.max_vertices, time_limit=getattr(args, 'time_limit', None),
+        **ranges)
     check_gripper_options(options)
     return options
 
@@ -461,7 +468,7 @@ def _plan_gripper(args: argparse.Namespace) -> int:
     part, label, polygon = _read_polygon(args)
     start = time.perf_counter()
     from grasp3_core.grippers import plan_gripper   # the planner: only for --gripper
-    result = plan_gripper(polygon, options)
+    result = run_planner(plan_gripper, polygon, options, args.jobs)
     elapsed = time.perf_counter() - start
     if args.plot is not None:
         from .plot_gripper import plot_gripper
@@ -487,9 +494,10 @@ def format_gripper_summary(p: GripperPlan, label: str, elapsed: float) -> str:
     name = HAND_NAMES[o.hand]
     lines = [f'{label}: {p.n_vertices} vertices, {name} gripper, mu {_g(o.mu)}, '
              f'planned in {duration(elapsed)}']
+    stop = 'time limit' if p.stats.get('timed_out') else 'work bound'
     certified = ('certified true (epsilon within 1e-9 of the optimum)' if p.certified else
-                 f'certified false (work bound hit: a better grasp may exist, by at most '
-                 f'{_g(p.gap)} in epsilon)')
+                 f'certified false ({stop} hit: the best found so far; a better grasp may '
+                 f'exist, by at most {_g(p.gap)} in epsilon)')
     g = p.best
     if g is None:
         lines.append(f'no {name} grasp: no contacts meet every rule (friction cones, '

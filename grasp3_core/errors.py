@@ -58,6 +58,7 @@ __all__ = [
     'InvalidFingersError',
     'InvalidCandidateError',
     'TooManyCandidatesError',
+    'PieceFailedError',
     'CatalogueError',
 ]
 
@@ -152,6 +153,10 @@ class InvalidCandidateError(InvalidFingersError):
 
 class TooManyCandidatesError(InvalidFingersError):
     """More candidate contacts than the configured limit (``max_candidates``)."""
+
+
+class PieceFailedError(Grasp3Error):
+    """A piece of a split plan did not finish in its worker (timed out, out of memory, ...)."""
 
 
 class CatalogueError(Grasp3Error, ValueError):

@@ -49,7 +49,10 @@ __all__ = [
     'CLEARANCE_CAP_CELLS',
     'CLOSURE_NOISE_FACTOR',
     'CONCURRENCY_TOL',
+    'CHAIN_SHRINK',
+    'CHAIN_SHRINK_STEPS',
     'CONTACT_INSET',
+    'POINT_TIP_CLEAR',
     'CONVEX_TOL',
     'CORNER_PARALLEL_TOL',
     'CORNER_SIN_MIN',
@@ -121,6 +124,11 @@ AREA_TOL = 1e-12
 #: Local units squared (a cross product of edge vectors).  An orientation determinant below
 #: this (times the edge lengths, for the spike test) means collinear: touching, not crossing.
 ORIENT_TOL = 1e-13
+
+#: Local units.  A rotation or reflection about the centroid that maps every vertex to within
+#: this of a vertex is a symmetry of the part (:mod:`grasp3_core.polygon.symmetry`): the
+#: planners search one representative per orbit of its images, as for ``REPEAT_TOL``.
+SYMMETRY_TOL = 1e-12
 
 #: Local units.  A feasible piece of an edge shorter than this is a single point site
 #: (forbidden regions, paper VI.A).
@@ -260,11 +268,29 @@ EPSILON_CERTIFY = 1e-9
 #: goes to the larger smallest robustness interval.
 EPSILON_TIE = 1e-9
 
+#: Local units.  Gripper grasps tied in epsilon whose robustness (interval length or centre
+#: shift) differs by less than this are tied again: the lexicographically smallest edges win,
+#: so that a part's symmetric images choose alike whatever the rounding.
+ROBUSTNESS_TIE = 1e-9
+
 #: Local units.  Gripper contacts stay at least this far inside their edge even with a zero
 #: finger radius (the edges are open; at a vertex float64 cannot tell touching from crossing).
 #: It lowers the certified optimum by at most ``cos(atan mu) * CONTACT_INSET / L``, far below
 #: EPSILON_CERTIFY.
 CONTACT_INSET = 1e-12
+
+#: Local units.  The chain witness of point tips (finger_radius 0) is tried on every box whose
+#: centre's separation from an edge is at most this, not only <= 0: a line through a vertex
+#: into the part crosses both edges at their ends, separations of +-1e-17 (hypothesis seed
+#: 1835 of test_grippers_perf.py).  A cost threshold: the witness itself is exact.
+POINT_TIP_CLEAR = 1e-12
+
+#: Dimensionless, and a count.  The chain witness of point tips is also tried on the chain
+#: cut to 1 / CHAIN_SHRINK^k of each edge around its middle vertex, k = 1 .. STEPS: boxes of
+#: lines that pass through that vertex (some cross one edge, some the other) are excluded
+#: once they are that small, instead of being refined along the whole curve of such lines.
+CHAIN_SHRINK = 4.0
+CHAIN_SHRINK_STEPS = 12
 
 #: Count.  Most work one gripper request may do in its branch and bound (time bound): cells
 #: evaluated, each counted once on a convex part and n times (its clearance tests against
@@ -286,12 +312,18 @@ INTERVAL_BISECTIONS = 60
 REFERENCE_SHRINK = 1e-6
 
 #: Count per edge.  The gripper planners' edge grid (grasp3_core.grippers._index) has about
-#: this many square cells per edge of the part.
-GRID_CELLS_PER_EDGE = 1
+#: this many square cells per edge of the part (random stars of 1000 vertices: 2 and 4 cost
+#: alike, 1 costs 20 % more).
+GRID_CELLS_PER_EDGE = 2
 
 #: Relative (times the grid cell).  Edges are registered, and queries grown, by this much
 #: more than their exact reach, so that rounding never drops an edge from a query.
 INDEX_PAD = 1e-6
+
+#: Count.  Parts of at most this many edges test clearance against every edge in one call
+#: (B x n pairs) instead of through the grid, whose per-call cost is larger there (and
+#: without the staged approach paths: one stage).
+DIRECT_EDGES = 64
 
 #: Count.  Segments per vectorised edge-grid query (memory bound of one query).
 INDEX_QUERY_CHUNK = 4096
@@ -304,10 +336,37 @@ CLEARANCE_CAP_CELLS = 1
 #: first; one vectorised batch).
 SEARCH_BATCH = 8192
 
+#: Count.  When a step refines at most this many boxes, each is split into ``SPLIT_WAYS``
+#: parts along every side at least half as wide as its widest (else halved along the widest):
+#: few boxes mean the number of steps, each a few ms of numpy calls, is the cost, and a
+#: four-way split per side takes half as many steps to the certificate's box size.
+WIDE_SPLIT_BOXES = 256
+
+#: Count.  Parts per side of that split.
+SPLIT_WAYS = 4
+
 #: Local units.  The three-jaw triple listing keeps a triple when its third edge comes this
 #: close to the parallelogram of equilateral apexes of the other two (rounding slack; the
 #: closed-form range decides exactly afterwards).
 TRIPLE_PAD = 1e-9
+
+#: Count.  Edge pairs completed to triples per vectorised step of the three-jaw listing
+#: (memory of one grid query; with a deadline, a 32nd of this, checked between steps: on
+#: a spiky part of 3000 vertices 8192 pairs take seconds).
+TRIPLE_PAIR_CHUNK = 8192
+
+#: Count.  First edges per chunk of that listing (its pairs are listed a chunk at a time;
+#: an eighth of this with a deadline).
+TRIPLE_BASE_CHUNK = 512
+
+#: Dimensionless (epsilon).  No grasp of any hand has a larger epsilon: the wrenches' forces
+#: are unit vectors, so the inscribed ball of their hull has at most radius 1.  The gap of a
+#: plan whose candidate listing was cut by its deadline is measured from it.
+EPSILON_MAX = 1.0
+
+#: Count.  With a deadline, the boxes of one best-first step are refined in slices of this
+#: many (the deadline is checked between them), so that one step never runs long.
+SEARCH_STEP_BOXES = 1024
 
 #: Local units (parallel: edge position; three-jaw: tau).  Robustness intervals are certified
 #: to this: every point of the reported interval passes every rule, and the true interval of
@@ -317,6 +376,31 @@ INTERVAL_TOL = 1e-12
 #: Count.  Most cells one robustness-interval search may examine per grasp and side (time
 #: bound; past it the interval ends at the last certified cell, never too long).
 INTERVAL_MAX_CELLS = 1000
+
+#: Count.  Points per round of the robustness interval's search for its first failing point
+#: (rounds: about ``log(range / INTERVAL_TOL) / log(INTERVAL_SAMPLES)``, 7 for 64).
+INTERVAL_SAMPLES = 64
+
+#: Dimensionless.  The first chain of certified cells towards that point makes each cell this
+#: fraction of its distance to it (about 40 cells from 1 down to ``INTERVAL_TOL``) ...
+INTERVAL_CHAIN_RATIO = 0.5
+
+#: Dimensionless.  ... and each later chain (after a cell failed to certify) divides the
+#: fraction by this (cells near a rule whose Lipschitz bound is steep must be shorter).
+INTERVAL_CHAIN_SHRINK = 4.0
+
+#: Dimensionless and count.  With each chain, shorter first cells ``w / INTERVAL_LADDER^j``,
+#: j = 1 .. INTERVAL_LADDER_STEPS, are certified in the same call: a grasp whose margins are
+#: tiny near it finds its first certified cell in one round instead of one halving per round.
+INTERVAL_LADDER = 4.0
+#: Count.  The rungs of that ladder per chain (down to ``w / 4^12``, about ``6e-8 w``).
+INTERVAL_LADDER_STEPS = 12
+
+#: Count.  Most rounds (a point search and a chain each) per robustness interval side: one
+#: or two suffice (a later round searches up to the first cell that would not certify, so a
+#: gap the samples missed is found at once) but at a rule's tangency, where the cells stay
+#: tiny and the end stays near the grasp anyway (16 rounds: 10-70 % slower three-jaw plans).
+INTERVAL_MAX_ROUNDS = 4
 
 #: Radians.  The planners drop an edge pair (triple) when no chord between the allowed parts
 #: of two of its edges points within the friction cones; arcs this close still count as
@@ -421,8 +505,10 @@ FINGER_CLOSURE_MIN = 1e-12
 FINGER_COVER_SLACK = 1e-12
 
 #: Count.  Directions of the fixed spherical grid on which the branch and bound tests coverage
-#: (more: sharper pruning, more work per node).
-FINGER_DIRECTIONS = 250
+#: (more: sharper pruning, more work per node).  600 (10 words per bit set): on m = 6 of 80
+#: candidates 0.2-0.7 s against 0.3-1.1 s at 250 (4 words), no better at 1200 (19 words);
+#: bench/bench_fingers.py.
+FINGER_DIRECTIONS = 600
 
 #: Count.  Default largest number of candidate contacts of one m-finger request (memory and
 #: time bound; more raises TooManyCandidatesError).
@@ -432,8 +518,11 @@ FINGER_MAX_CANDIDATES = 2000
 #: past it the answer is the best found with ``certified = False`` and a gap.
 FINGER_MAX_EVALUATIONS = 20_000_000
 
-#: Dimensionless (a wrench norm).  The contact forces resisting the worst disturbance must
-#: reproduce its unit wrench to within this (else the force solve is refused as a bug).
+#: Relative (times ``max(1, sum of forces x largest wrench entry)``, a wrench norm).  The
+#: contact forces resisting the worst disturbance must reproduce its unit wrench to within
+#: this (else the force solve is refused as a bug); relative, because the forces' sum is
+#: ``1 / epsilon`` and the solve's rounding grows with it (float32 inputs give sets with
+#: epsilon down to 1e-12).
 FORCE_RESIDUAL_TOL = 1e-9
 
 # --- fixture search pruning (grasp3_core.fixtures; docs/fixtures.md, "Speed") ----------------
@@ -443,6 +532,32 @@ FORCE_RESIDUAL_TOL = 1e-9
 #: the float64 error of the check it feeds (about 1e-15), so it stays a superset of what
 #: ``check_clamps`` accepts.
 FIXTURE_GEN_SLACK = 1e-9
+
+#: Relative (times ``1 +`` the magnitude of the terms, local units).  The fixture search's fast
+#: filter of hole triples (:func:`grasp3_core.fixtures.poses.feet_may_touch`) widens its
+#: root and foot tests by this: far above the rounding of the two ways of solving (about
+#: 1e-14) and of the model's accepted residual of a pin off its line (``sqrt(FIXTURE_ROOT_TOL)
+#: = 1e-6`` of the terms, which moves a foot along its edge by less when the edges are not
+#: near parallel), so it keeps every triple the model accepts.
+FIXTURE_FILTER_SLACK = 1e-5
+
+__all__ += ['DIRECT_EDGES', 'EPSILON_MAX', 'FIXTURE_FILTER_SLACK',
+            'FIXTURE_GEN_SLACK', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
+            'INTERVAL_LADDER', 'INTERVAL_LADDER_STEPS', 'INTERVAL_MAX_ROUNDS',
+            'INTERVAL_SAMPLES', 'PROGRESS_INTERVAL', 'ROBUSTNESS_TIE', 'SEARCH_STEP_BOXES',
+            'SPLIT_FLOOR_WORK', 'SPLIT_WAYS', 'SYMMETRY_TOL', 'TRIPLE_BASE_CHUNK',
+            'TRIPLE_PAIR_CHUNK', 'WIDE_SPLIT_BOXES']
+
+# --- anytime planning (grasp3_core.anytime; docs/anytime.md) ---------------------------------
+
+#: Seconds.  Least time between two progress reports of a running plan (the ROS action's
+#: feedback rate is at most 1 / this).
+PROGRESS_INTERVAL = 0.1
+
+#: Count (the hand's work units).  A split gripper or m-finger plan first searches the whole
+#: request this long: its K-th best is every piece's floor, so that a piece of poor candidates
+#: prunes them as the whole search would instead of certifying each of them.
+SPLIT_FLOOR_WORK = 20_000
 
 __all__ += ['FIXTURE_GEN_SLACK']
 

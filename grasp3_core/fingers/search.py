@@ -29,17 +29,11 @@
 """
 The exact m-finger optimiser: branch and bound over candidate sets by covering the sphere.
 
-The epsilon of a set T of unit normal wrenches is ``min_z h_T(z)`` over unit directions z,
-``h_T(z) = max_{j in T} z·w_j`` (the signed distance of the origin to the hull's boundary).
-So ``eps(T) >= t`` iff the caps ``{z : z·w_j >= t}``, j in T, cover the sphere.  The search
-branches on a direction z of a fixed grid that the chosen wrenches leave uncovered: some
-wrench still to choose must cover it, so the children are the allowed candidates covering z
-(the direction with the fewest is taken), and child i may not use children 1..i-1, so that
-every m-set is reached at most once.  A node is pruned when some grid direction has no
-allowed candidate covering it or when r more candidates cannot cover all uncovered ones; its
-last level evaluates the exact epsilon of every surviving m-set at once
-(:func:`~grasp3_core.geometry.wrenches.hull_quality_many`).  The threshold t is the K-th
-best epsilon found less the tie band: every set within the band of the K best is reached.
+``eps(T) >= t`` iff the caps ``{z : z.w_j >= t}`` of T cover the sphere; the search branches
+on a grid direction the chosen wrenches leave uncovered (its covering candidates are the
+children, each excluding the ones before), prunes by coverage counts, evaluates the last two
+levels at once, and raises t to the K-th best less the tie band.  Roots (one per symmetry
+orbit, or the pieces of a split search) and a :class:`~grasp3_core.anytime.Budget` bound it.
 Proof, bounds and costs: docs/fingers.md.
 """
 
@@ -53,15 +47,23 @@ import numpy as np
 import numpy.typing as npt
 
 from .._arrays import BoolArray, FloatArray, IntArray
+from ..anytime import Budget
 from ..geometry.wrenches import hull_quality_many
-from ..tolerances import EPSILON_TIE, FINGER_CLOSURE_MIN, FINGER_COVER_SLACK, FINGER_DIRECTIONS
+from ..tolerances import (EPSILON_TIE, FINGER_CLOSURE_MIN, FINGER_COVER_SLACK,
+                          FINGER_DIRECTIONS, FINGER_MAX_EVALUATIONS)
 
-__all__ = ['SearchResult', 'search_sets', 'sphere_directions']
+__all__ = ['Root', 'SearchResult', 'search_sets', 'sphere_directions', 'split_roots']
 
 #: m-sets evaluated per call of hull_quality_many (memory: about 1 kB per set at m = 6).
 _LEAF_BATCH = 16384
+#: The same under a deadline, checked between calls: about 0.05 s of CPU a call at m = 6
+#: (one pair block of a 400-candidate node queues 10^5 sets, 1 s of evaluations).
+_LEAF_BATCH_TIMED = 4096
 #: Words per block of the pair test (memory: 8 bytes each).
 _PAIR_BLOCK = 1 << 21
+#: m-sets queued before they are evaluated together (per-call overhead against a threshold
+#: that rises a little later).
+_FLUSH = 512
 
 
 def _pack(B: BoolArray) -> npt.NDArray[np.uint64]:
@@ -109,19 +111,30 @@ class SearchResult:
     nodes: int = 0
     certified: bool = True
     bound: float = -math.inf
+    timed_out: bool = False
+
+
+#: A root of the search: a chosen set and the candidates its completions may still use.
+Root = tuple[tuple[int, ...], BoolArray]
 
 
 class _Search:
     """State of one branch and bound (see the module docstring)."""
 
-    def __init__(self, W: FloatArray, m: int, keep: int, max_evaluations: int) -> None:
-        self.W, self.m, self.keep, self.limit = W, m, keep, max_evaluations
+    def __init__(self, W: FloatArray, m: int, keep: int, budget: Budget,
+                 floor: float = -math.inf) -> None:
+        self.W, self.m, self.keep, self.budget = W, m, keep, budget
         self.k = len(W)
         self.M = sphere_directions(FINGER_DIRECTIONS) @ W.T            # (d, k)
         self.result = SearchResult()
         self.best: list[float] = []                                    # min-heap of the K best
-        self.threshold = FINGER_CLOSURE_MIN
+        self.threshold = max(FINGER_CLOSURE_MIN, floor - EPSILON_TIE)
         self.cover = self.M >= self.threshold - FINGER_COVER_SLACK
+        self.pending: list[IntArray] = []
+        self.queued = 0
+        self._rest: list[Root] = []                                    # roots not yet run
+        self._rest_bound: float | None = None
+        self._dropped = -math.inf          # a bound of the queued sets the deadline dropped
 
     def _raise_threshold(self) -> None:
         if len(self.best) < self.keep:
@@ -133,10 +146,25 @@ class _Search:
             self.result.sets = {s: v for s, v in self.result.sets.items() if v >= t}
 
     def _evaluate(self, sets: IntArray) -> None:
-        """Evaluate the exact epsilon of the m-sets (rows, ascending indices) and keep them."""
+        """Queue m-sets (rows, ascending indices) for evaluation, in batches of ``_FLUSH``."""
         self.result.evaluations += len(sets)
-        for start in range(0, len(sets), _LEAF_BATCH):
-            chunk = sets[start:start + _LEAF_BATCH]
+        self.pending.append(sets)
+        self.queued += len(sets)
+        if self.queued >= _FLUSH or len(self.best) < self.keep:     # a threshold first
+            self.flush()
+
+    def flush(self) -> None:
+        """Evaluate the queued sets' exact epsilon and keep those above the threshold."""
+        if not self.pending:
+            return
+        sets = np.concatenate(self.pending)
+        self.pending, self.queued = [], 0
+        batch = _LEAF_BATCH if self.budget.deadline is None else _LEAF_BATCH_TIMED
+        for start in range(0, len(sets), batch):
+            if self.budget.expired():
+                self._drop(sets[start:])
+                return
+            chunk = sets[start:start + batch]
             values = hull_quality_many(self.W[chunk])
             for b in np.flatnonzero(values > self.threshold).tolist():
                 v = float(values[b])
@@ -149,6 +177,17 @@ class _Search:
                     heapq.heapreplace(self.best, v)
                 self._raise_threshold()
 
+    def _drop(self, sets: IntArray) -> None:
+        """
+        Leave queued sets unevaluated (past the deadline), keeping a bound of their epsilon.
+
+        eps(T) <= min over the grid of max_{j in T} u . w_j, and the same over the union of
+        the sets' members is at least as large: one bound for all of them.
+        """
+        self.result.certified = False
+        members = np.unique(sets)
+        self._dropped = max(self._dropped, float(self.M[:, members].max(axis=1).min()))
+
     def _last_two(self, S: tuple[int, ...], allowed: BoolArray, CU: BoolArray,
                   kids: IntArray) -> None:
         """
@@ -156,7 +195,8 @@ class _Search:
 
         Child i may not use kids 0..i (each pair once).  A pair covers every uncovered
         direction iff no direction is missed by both: the missed directions are packed into
-        64-bit words and tested with one AND per word, a block of kids at a time.
+        64-bit words and tested with one AND per word, a block of kids at a time (the
+        deadline is checked between blocks).
         """
         self.result.evaluations += len(kids)
         cols = np.flatnonzero(allowed)
@@ -169,6 +209,9 @@ class _Search:
         mc = missed[cols]
         block = max(1, _PAIR_BLOCK // (len(cols) * max(1, missed.shape[1])))
         for start in range(0, len(kids), block):
+            if start and self.budget.expired():
+                self.result.certified = False
+                return
             kb = kids[start:start + block]
             ok = ~np.any(missed[kb][:, None, :] & mc[None, :, :], axis=2)
             ok &= rank[cols][None, :] > np.arange(start, start + len(kb))[:, None]
@@ -219,18 +262,48 @@ class _Search:
             return -math.inf
         return float(self.M[:, cols].max(axis=1).min())
 
-    def run(self) -> SearchResult:
-        root = self._children((), np.ones(self.k, dtype=bool))
-        if root is None:
-            return self.result
-        # frames: (chosen set, allowed for the remaining children, children, next child)
-        stack: list[tuple[tuple[int, ...], BoolArray, IntArray, list[int]]] = [
-            ((), np.ones(self.k, dtype=bool), root, [0])]
-        while stack:
-            if self.result.evaluations > self.limit:
+    def expand(self, root: Root) -> list[Root]:
+        """Return the children of a root as roots (each may be searched on its own)."""
+        S, allowed = root
+        kids = self._children(S, allowed.copy())
+        if kids is None:
+            return []
+        out, left = [], allowed.copy()
+        for c in kids.tolist():
+            left[c] = False
+            out.append((S + (c,), left.copy()))
+        return out
+
+    def run(self, roots: list[Root]) -> SearchResult:
+        """Search below every root in turn (depth first); stop at the budget."""
+        for i, (S, allowed) in enumerate(roots):
+            frames = self._root_frames(S, allowed)
+            self._rest, self._rest_bound = roots[i + 1:], None
+            stopped = self._depth_first(frames)
+            self.flush()
+            if stopped or not self.result.certified:
                 self.result.certified = False
-                self.result.bound = max(self.bound(S, a) for S, a, _, _ in stack)
+                self.result.timed_out = self.budget.timed_out
+                self.result.bound = max([self.bound(Sf, a) for Sf, a, _, _ in frames]
+                                        + [self.bound(Sr, ar) for Sr, ar in roots[i + 1:]]
+                                        + [self._dropped])
                 break
+        top = max(self.result.sets.values(), default=None)
+        self.budget.report(top, self.result.bound if not self.result.certified else -math.inf,
+                           self.result.evaluations, force=True)
+        return self.result
+
+    def _root_frames(self, S: tuple[int, ...], allowed: BoolArray
+                     ) -> list[tuple[tuple[int, ...], BoolArray, IntArray, list[int]]]:
+        kids = self._children(S, allowed.copy())
+        return [] if kids is None else [(S, allowed.copy(), kids, [0])]
+
+    def _depth_first(self, stack: list[tuple[tuple[int, ...], BoolArray, IntArray, list[int]]]
+                     ) -> bool:
+        """Run the frames ``(chosen, allowed, children, next child)``; True: budget hit."""
+        while stack:
+            if self.budget.spent(self.result.evaluations):
+                return True
             S, allowed, kids, pos = stack[-1]
             if pos[0] >= len(kids):
                 stack.pop()
@@ -242,10 +315,26 @@ class _Search:
             grand = self._children(child, allowed)
             if grand is not None:
                 stack.append((child, allowed.copy(), grand, [0]))
-        return self.result
+            if self.budget.due():
+                self._report(stack)
+        return False
+
+    def _report(self, stack: list[tuple[tuple[int, ...], BoolArray, IntArray, list[int]]]
+                ) -> None:
+        """Report the best so far and the bound of the frames and the roots left."""
+        self.flush()                                  # the queued sets count as found
+        if self._rest_bound is None:
+            self._rest_bound = max([self.bound(Sr, ar) for Sr, ar in self._rest] + [-math.inf])
+        top = max(self.result.sets.values(), default=None)
+        bound = max([self.bound(Sf, a) for Sf, a, _, _ in stack]
+                    + [self._rest_bound, self._dropped])
+        self.budget.report(top, max(bound, -math.inf if top is None else top),
+                           self.result.evaluations)
 
 
-def search_sets(W: FloatArray, m: int, keep: int, max_evaluations: int) -> SearchResult:
+def search_sets(W: FloatArray, m: int, keep: int, max_evaluations: int | None = None,
+                budget: Budget | None = None, roots: list[Root] | None = None,
+                floor: float = -math.inf) -> SearchResult:
     """
     Find every m-subset of the wrenches ``W`` within the tie band of the ``keep`` best.
 
@@ -257,8 +346,15 @@ def search_sets(W: FloatArray, m: int, keep: int, max_evaluations: int) -> Searc
         Set size, 4..6 (any m >= 2 works; m <= k).
     keep : int
         How many best sets to certify (>= 1).
-    max_evaluations : int
-        Work bound (nodes expanded plus sets evaluated).
+    max_evaluations : int or None
+        Work bound (nodes expanded plus sets evaluated) when no ``budget`` is given.
+    budget : Budget or None
+        Work bound, deadline and progress reports (:class:`~grasp3_core.anytime.Budget`).
+    roots : list of (set, allowed) or None
+        Search only below these roots (a piece of a split search, or one per symmetry
+        orbit); default: the whole tree.
+    floor : float
+        A known epsilon of the K-th best set (from other pieces): the threshold starts there.
 
     Returns
     -------
@@ -266,6 +362,33 @@ def search_sets(W: FloatArray, m: int, keep: int, max_evaluations: int) -> Searc
         Sets with ``eps > FINGER_CLOSURE_MIN`` only: none when no m-set holds the part.
 
     """
+    if budget is None:
+        budget = Budget('fingers', FINGER_MAX_EVALUATIONS if max_evaluations is None
+                        else max_evaluations)
     if len(W) < m:
         return SearchResult()
-    return _Search(np.asarray(W, dtype=float), m, keep, max_evaluations).run()
+    search = _Search(np.asarray(W, dtype=float), m, keep, budget, floor)
+    return search.run([((), np.ones(len(W), dtype=bool))] if roots is None else roots)
+
+
+def split_roots(W: FloatArray, m: int, pieces: int,
+                roots: list[Root] | None = None) -> list[list[Root]]:
+    """
+    Split the search below ``roots`` (default: the whole tree) into about ``pieces`` parts.
+
+    Roots are expanded into their children (largest allowed set first) until there are at
+    least ``4 pieces`` of them, then dealt round-robin: each part is a list of roots for
+    :func:`search_sets`, and the union of the parts' sets is the whole search's.
+    """
+    search = _Search(np.asarray(W, dtype=float), m, 1, Budget('fingers', 1 << 62))
+    todo: list[Root] = list(roots) if roots is not None else [((), np.ones(len(W), dtype=bool))]
+    done: list[Root] = []
+    while todo and len(todo) + len(done) < 4 * pieces:
+        todo.sort(key=lambda r: -int(r[1].sum()))
+        root = todo.pop(0)
+        if len(root[0]) >= m - 2:
+            done.append(root)
+            continue
+        todo.extend(search.expand(root))
+    allr = done + todo
+    return [allr[p::pieces] for p in range(pieces) if allr[p::pieces]]

@@ -44,19 +44,23 @@ import math
 
 import numpy as np
 
+from ._bounds import epsilon_bound, force_bound
 from ._index import EdgeGrid, ragged, region_clear, zonotope
-from ._part import allowed_parts, chord_directions_meet, Part, wrenches_many
-from ._search import branch_and_bound, CellValues, certified_range, SearchResult
+from ._intervals import certified_range
+from ._part import (allowed_parts, angle_window, chord_directions_meet, force_hulls, Part,
+                    sorted_angles, torque_slopes, wrenches_many)
+from ._search import branch_and_bound, CellValues, SearchResult
 from .results import GripperGrasp
 from .._arrays import AnyArray, BoolArray, FloatArray, IntArray
+from ..anytime import Budget
 from ..geometry.metrics import alpha_max_of_angles, rho_con_of_alpha
 from ..geometry.slabs import normal_angles
 from ..geometry.wrenches import hull_quality, hull_quality_many
 from ..tolerances import (CLEARANCE_CAP_CELLS, CONCURRENCY_TOL, INDEX_PAD, TINY,
-                          TRIPLE_PAD)
+                          TRIPLE_BASE_CHUNK, TRIPLE_PAD, TRIPLE_PAIR_CHUNK)
 
 __all__ = ['Triples', 'assemble_three_jaw', 'candidate_triples', 'search_three_jaw',
-           'three_jaw_rules']
+           'three_jaw_bound', 'three_jaw_rules']
 
 _TWO_PI = 2.0 * math.pi
 _GAMMA = np.array([0.0, _TWO_PI / 3, 2 * _TWO_PI / 3])
@@ -81,18 +85,19 @@ class Triples:
     ``E`` (K, 3) edges of tips 0, 1, 2; ``theta0`` the yaw at ``tau = 0``; ``Q``, ``V``
     (K, 3, 2): tip k is at ``Q[:, k] + tau V[:, k]``; ``r0``: ``r = r0 sqrt(1 + tau^2)``;
     ``lo``, ``hi``: the closed tau range allowed by the cones, ``r <= max_radius`` and the
-    tips' edges (finger radius included).
+    tips' edges (finger radius included); ``complete``: the listing was not cut by a deadline.
     """
 
     def __init__(self, E: IntArray, theta0: FloatArray, Q: FloatArray, V: FloatArray,
-                 r0: FloatArray, lo: FloatArray, hi: FloatArray) -> None:
+                 r0: FloatArray, lo: FloatArray, hi: FloatArray, complete: bool = True) -> None:
         self.E, self.theta0, self.Q, self.V, self.r0, self.lo, self.hi = (
             E, theta0, Q, V, r0, lo, hi)
+        self.complete = complete
 
     def subset(self, keep: IntArray | BoolArray) -> 'Triples':
         """Select some triples."""
         return Triples(self.E[keep], self.theta0[keep], self.Q[keep], self.V[keep],
-                       self.r0[keep], self.lo[keep], self.hi[keep])
+                       self.r0[keep], self.lo[keep], self.hi[keep], self.complete)
 
 
 def _solve(part: Part, E: IntArray, theta: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -112,20 +117,8 @@ def _solve(part: Part, E: IntArray, theta: FloatArray) -> tuple[FloatArray, Floa
 def _cone_frame(part: Part) -> tuple[FloatArray, IntArray, FloatArray, IntArray, BoolArray]:
     """Return ``phi`` (the direction each tip's u must point), the sorted windows, usable."""
     phi = np.arctan2(-part.N[:, 1], -part.N[:, 0])
-    order = np.argsort(phi)
-    ext = np.concatenate((phi[order] - _TWO_PI, phi[order], phi[order] + _TWO_PI))
-    eidx = np.concatenate((order, order, order)).astype(np.intp)
-    return phi, order, ext, eidx, part.ell >= 2 * part.R
-
-
-def _window(phi: FloatArray, ext: FloatArray, eidx: IntArray, base: IntArray, g: float,
-            w: float) -> tuple[IntArray, IntArray]:
-    """Return ``(row, edge)``: for each ``base`` edge, the edges with phi in ``phi + g +- w``."""
-    a0 = np.searchsorted(ext, phi[base] + g - w)
-    a1 = np.searchsorted(ext, phi[base] + g + w)
-    row, pos = ragged(a0, a1 - a0)
-    key = np.unique(row * len(phi) + eidx[pos])
-    return (key // len(phi)).astype(np.intp), (key % len(phi)).astype(np.intp)
+    ext, eidx = sorted_angles(phi)
+    return phi, np.argsort(phi), ext, eidx, part.ell >= 2 * part.R
 
 
 def cone_triples_plain(part: Part) -> tuple[IntArray, FloatArray, FloatArray]:
@@ -174,7 +167,8 @@ def cone_triples_plain(part: Part) -> tuple[IntArray, FloatArray, FloatArray]:
     return E, lo, hi
 
 
-def cone_triples(part: Part, grid: EdgeGrid) -> tuple[IntArray, FloatArray, FloatArray]:
+def cone_triples(part: Part, grid: EdgeGrid, budget: Budget | None = None
+                 ) -> tuple[IntArray, FloatArray, FloatArray, bool]:
     """
     List the cone-compatible triples whose tips can form the chuck's equilateral triangle.
 
@@ -184,13 +178,33 @@ def cone_triples(part: Part, grid: EdgeGrid) -> tuple[IntArray, FloatArray, Floa
     e1``, which the third edge's allowed part must meet (a necessary condition: nothing
     feasible is lost).  Pairs ``(e0, e1)`` come from a window over the sorted normals, third
     edges from the edge grid near each parallelogram, then the cone arcs and a separating
-    axis test: O(n log n + P + T) for P cone-compatible pairs and T listed triples.
+    axis test: O(n log n + P + T) for P cone-compatible pairs and T listed triples, in chunks
+    of first edges and of pairs (memory), the ``budget``'s deadline checked between them.
+    Returns ``(E, lo, hi, complete)``: complete False when the deadline cut the listing.
     """
-    a = part.a
     phi, _, ext, eidx, usable = _cone_frame(part)
     base = np.flatnonzero(usable)
-    r, e1 = _window(phi, ext, eidx, base, float(_GAMMA[1]), 2 * a)
-    e0 = base[r]
+    parts: list[tuple[IntArray, FloatArray, FloatArray]] = []
+    step = TRIPLE_BASE_CHUNK if budget is None or budget.deadline is None else \
+        max(1, TRIPLE_BASE_CHUNK // 8)
+    for b0 in range(0, len(base), step):
+        e0, e1, lo1, hi1 = _first_pairs(part, phi, ext, eidx, usable, base[b0:b0 + step])
+        pair_step = TRIPLE_PAIR_CHUNK if step == TRIPLE_BASE_CHUNK else \
+            max(1, TRIPLE_PAIR_CHUNK // 32)
+        for c0 in range(0, len(e0), pair_step):
+            if (b0 or c0) and budget is not None and budget.expired():
+                return _joined(parts) + (False,)
+            s = slice(c0, c0 + pair_step)
+            parts.append(_third_edges(part, grid, phi, usable, e0[s], e1[s], lo1[s], hi1[s]))
+    return _joined(parts) + (True,)
+
+
+def _first_pairs(part: Part, phi: FloatArray, ext: FloatArray, eidx: IntArray,
+                 usable: BoolArray, base: IntArray
+                 ) -> tuple[IntArray, IntArray, FloatArray, FloatArray]:
+    """List the pairs ``(e0, e1)`` of :func:`cone_triples` with ``e0`` in ``base``, yaw arcs."""
+    a = part.a
+    e0, e1 = angle_window(phi, ext, eidx, base, float(_GAMMA[1]), 2 * a)
     ok = (e1 > e0) & usable[e1]
     e0, e1 = e0[ok], e1[ok]
     d1 = _wrap(phi[e1] - _GAMMA[1] - phi[e0])
@@ -200,8 +214,22 @@ def cone_triples(part: Part, grid: EdgeGrid) -> tuple[IntArray, FloatArray, Floa
     # the chord p0 -> p1 points at theta + 150 degrees
     ok = chord_directions_meet(part, e0, e1, phi[e0] + 0.5 * (lo1 + hi1) + _CHORD[0],
                                0.5 * (hi1 - lo1))
-    e0, e1, lo1, hi1 = e0[ok], e1[ok], lo1[ok], hi1[ok]
-    # allowed parts of the edges and the parallelogram of third tips
+    return e0[ok], e1[ok], lo1[ok], hi1[ok]
+
+
+def _joined(parts: list[tuple[IntArray, FloatArray, FloatArray]]
+            ) -> tuple[IntArray, FloatArray, FloatArray]:
+    if not parts:
+        return np.zeros((0, 3), dtype=np.intp), np.zeros(0), np.zeros(0)
+    return (np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts]),
+            np.concatenate([p[2] for p in parts]))
+
+
+def _third_edges(part: Part, grid: EdgeGrid, phi: FloatArray, usable: BoolArray,
+                 e0: IntArray, e1: IntArray, lo1: FloatArray,
+                 hi1: FloatArray) -> tuple[IntArray, FloatArray, FloatArray]:
+    """Complete pairs ``(e0, e1)`` with the third edges of :func:`cone_triples`."""
+    a = part.a
     S0, S1 = allowed_parts(part)
     c60, s60 = 0.5, 0.5 * math.sqrt(3.0)
     rm = np.array([[c60, s60], [-s60, c60]])                     # Rot(-60)
@@ -254,17 +282,28 @@ def _meets(Q0: FloatArray, Q1: FloatArray, C: FloatArray, hA: FloatArray,
     return out
 
 
-def candidate_triples(part: Part, grid: EdgeGrid | None = None, plain: bool = False) -> Triples:
+def candidate_triples(part: Part, grid: EdgeGrid | None = None, plain: bool = False,
+                      budget: Budget | None = None) -> Triples:
     """
     Every ordered triple (tip 0 on the lowest edge index) with a non-empty closed tau range.
 
     Directions and the equilateral rule first (:func:`cone_triples`; ``plain``: the unpruned
-    :func:`cone_triples_plain`), then the closed-form range of each triple.
+    :func:`cone_triples_plain`), then the closed-form range of each triple.  A ``budget``
+    whose deadline passes cuts the listing (``Triples.complete`` False).
     """
+    complete = True
     if plain:
         E, lo, hi = cone_triples_plain(part)
     else:
-        E, lo, hi = cone_triples(part, grid if grid is not None else EdgeGrid(part.P))
+        E, lo, hi, complete = cone_triples(part, grid if grid is not None else EdgeGrid(part.P),
+                                           budget)
+    T = _closed_form(part, E, lo, hi)
+    T.complete = complete
+    return T
+
+
+def _closed_form(part: Part, E: IntArray, lo: FloatArray, hi: FloatArray) -> Triples:
+    """Bound triples ``E`` in tau in closed form (cone arcs ``lo..hi`` from tip 0's phi)."""
     phi = np.arctan2(-part.N[:, 1], -part.N[:, 0])
     ref = phi[E[:, 0]]
     ok = lo < hi
@@ -316,8 +355,8 @@ def candidate_triples(part: Part, grid: EdgeGrid | None = None, plain: bool = Fa
 
 
 def three_jaw_rules(part: Part, T: Triples, tau: FloatArray, h: FloatArray,
-                    clear: BoolArray | None = None,
-                    costly: bool = True) -> tuple[dict[str, FloatArray], CellValues]:
+                    clear: BoolArray | None = None, costly: bool = True,
+                    epsilon: bool = True) -> tuple[dict[str, FloatArray], CellValues]:
     """
     Rate centric grasps of triples ``T`` at ``tau`` (cells of half-width ``h``; 0: points).
 
@@ -325,7 +364,8 @@ def three_jaw_rules(part: Part, T: Triples, tau: FloatArray, h: FloatArray,
     cones' ranges are in ``T.lo..T.hi`` already but checked again) and, on non-convex parts
     and unless ``costly`` is False, each tip's radial approach (from the edge grid, capped:
     ``docs/grippers.md``, "Edge index"), skipped where ``clear``.  Lipschitz bounds in tau:
-    ``docs/grippers.md``, "Bounds".
+    ``docs/grippers.md``, "Bounds".  Without ``epsilon`` only the rules are rated (``eps``
+    is zero).
     """
     p = T.Q + tau[:, None, None] * T.V
     r = T.r0 * np.sqrt(1 + tau * tau)
@@ -351,42 +391,98 @@ def three_jaw_rules(part: Part, T: Triples, tau: FloatArray, h: FloatArray,
     done = np.ones(len(tau), dtype=bool) if part.convex or not costly else (
         np.zeros(len(tau), dtype=bool) if clear is None else clear.copy())
     todo = np.flatnonzero(~done)
-    work = 0
     margins['sweep'] = np.full((len(tau), 3), np.inf)
+    work = 0
     if len(todo):
-        t = todo
-        strict = part.R == 0
-        ok = np.ones(len(t), dtype=bool)
-        safe = np.ones(len(t), dtype=bool)
-        grid = part.grid if part.grid is not None else EdgeGrid(part.P)
-        reach = CLEARANCE_CAP_CELLS * grid.cell
-        for k in range(3):
-            q = p[t, k] - part.R * N[t, k]
-            travel = np.maximum(part.rad_hi - r[t], 0.0)[:, None]
-            lip = lip_p[t, k] + lip_r[t] + (np.abs(part.rad_hi - r[t]) + lip_r[t]) * h[t]
-            cap = part.R + np.clip(lip, INDEX_PAD * grid.cell, reach)
-            sep, w = part.clearance(q, q + travel * U[t, k], cap, T.E[t, k])
-            sw = sep - part.R
-            work += w
-            margins['sweep'][t, k] = sw
-            hold = (sw > 0) if strict else (sw >= 0)
-            ok &= hold
-            excluded[t] |= (sw + lip <= 0) if strict else (sw + lip < 0)
-            safe &= (sw - lip > 0) if strict else (sw - lip >= 0)
-        feasible[t] &= ok
-        done[t] = safe
-        sure[t] &= safe
-    W = wrenches_many(part, p, N)
-    eps = hull_quality_many(W)
+        ok, safe, out, margins['sweep'][todo], work = _tip_sweeps(
+            part, T.E[todo], p[todo], N[todo], U[todo], r[todo], lip_p[todo], lip_r[todo],
+            h[todo])
+        excluded[todo] |= out
+        feasible[todo] &= ok
+        done[todo] = safe
+        sure[todo] &= safe
+    eps = hull_quality_many(wrenches_many(part, p, N)) if epsilon else np.zeros(len(tau))
     lip = math.cos(part.a) * lip_p.max(axis=1) / part.L
     return margins, CellValues(eps=eps, lip=lip, feasible=feasible, excluded=excluded,
                                clear=done, sure=sure & done, work=work)
 
 
-def search_three_jaw(part: Part, keep: int) -> tuple[Triples, SearchResult]:
-    """Run the certified search over every candidate triple; see :mod:`._search`."""
-    T = candidate_triples(part, part.grid)
+def _tip_sweeps(part: Part, E: IntArray, p: FloatArray, N: FloatArray, U: FloatArray,
+                r: FloatArray, lip_p: FloatArray, lip_r: FloatArray, h: FloatArray
+                ) -> tuple[BoolArray, BoolArray, BoolArray, FloatArray, int]:
+    """
+    Rate each tip's radial approach (its disk from ``max_radius`` in to ``r`` along ``-u``).
+
+    Returns ``(holds, clear, excluded, margins (B, 3), work)``: the centres' sweeps miss the
+    part, the cells' do (margin minus its Lipschitz bound), some tip's is blocked everywhere.
+    """
+    strict = part.R == 0
+    ok = np.ones(len(E), dtype=bool)
+    safe = np.ones(len(E), dtype=bool)
+    out = np.zeros(len(E), dtype=bool)
+    margins = np.zeros((len(E), 3))
+    grid = part.grid if part.grid is not None else EdgeGrid(part.P)
+    reach = CLEARANCE_CAP_CELLS * grid.cell
+    work = 0
+    for k in range(3):
+        q = p[:, k] - part.R * N[:, k]
+        travel = np.maximum(part.rad_hi - r, 0.0)[:, None]
+        lip = lip_p[:, k] + lip_r + (np.abs(part.rad_hi - r) + lip_r) * h
+        cap = part.R + np.clip(lip, INDEX_PAD * grid.cell, reach)
+        sep, w = part.clearance(q, q + travel * U[:, k], cap, E[:, k])
+        sw = sep - part.R
+        work += w
+        margins[:, k] = sw
+        ok &= (sw > 0) if strict else (sw >= 0)
+        out |= (sw + lip <= 0) if strict else (sw + lip < 0)
+        safe &= (sw - lip > 0) if strict else (sw - lip >= 0)
+    return ok, safe, out, margins, work
+
+
+def three_jaw_bound(part: Part, T: Triples, tau: FloatArray, h: FloatArray) -> FloatArray:
+    """
+    Bound epsilon from above over cells ``tau +- h`` of centric grasps, tightly.
+
+    The tips move affinely in tau (``p_k = Q_k + tau V_k``), so only the torques move
+    (:func:`~._bounds.epsilon_bound`: the facet planes' closed form in one parameter); also at
+    most the forces' bound :func:`~._bounds.force_bound`.
+    """
+    N = part.N[T.E]
+    W = wrenches_many(part, T.Q + tau[:, None, None] * T.V, N)
+    out: FloatArray = np.minimum(
+        epsilon_bound(W, torque_slopes(part, N, T.V[:, :, None, :]), h[:, None]),
+        force_bound(force_hulls(part, N)))
+    return out
+
+
+def search_three_jaw(part: Part, T: Triples, keep: int, budget: Budget | None = None,
+                     floor: float = -np.inf) -> SearchResult:
+    """
+    Run the certified search over candidate triples (:mod:`._search`).
+
+    Parameters
+    ----------
+    part : Part
+        The part and the gripper's lengths (local units).
+    T : Triples
+        The candidates (:func:`candidate_triples`).
+    keep : int
+        How many best triples to certify (the listing; ties within the band are kept too).
+    budget : Budget or None
+        Work bound, deadline and progress reports of the search.
+    floor : float
+        A known epsilon at most the K-th best (a piece of a split search).
+
+    Returns
+    -------
+    SearchResult
+        The best epsilon and ``tau`` per triple.
+
+    """
     K = len(T.E)
+
+    def tight(c: IntArray, x: FloatArray, h: FloatArray) -> FloatArray:
+        return three_jaw_bound(part, T.subset(c), x[:, 0], h[:, 0])
 
     def cheap(c: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
         return three_jaw_rules(part, T.subset(c), x[:, 0], h[:, 0], costly=False)[1]
@@ -394,9 +490,9 @@ def search_three_jaw(part: Part, keep: int) -> tuple[Triples, SearchResult]:
     def costly(c: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
         return three_jaw_rules(part, T.subset(c), x[:, 0], h[:, 0])[1]
 
-    res = branch_and_bound(np.arange(K), T.lo[:, None], T.hi[:, None], K, cheap,
-                           None if part.convex else costly, keep=keep)
-    return T, res
+    return branch_and_bound(np.arange(K), T.lo[:, None], T.hi[:, None], K, cheap,
+                            None if part.convex else costly, tight, keep=keep, budget=budget,
+                            floor=floor)
 
 
 def sweeps_clear(part: Part, T: Triples, t0: FloatArray, t1: FloatArray) -> BoolArray:
@@ -433,20 +529,30 @@ def sweeps_clear(part: Part, T: Triples, t0: FloatArray, t1: FloatArray) -> Bool
     return out
 
 
-def assemble_three_jaw(part: Part, T: Triples, params: FloatArray) -> list[GripperGrasp]:
-    """Build the gripper grasps of triples ``T`` at ``tau = params[:, 0]``."""
+def assemble_three_jaw(part: Part, T: Triples, params: FloatArray,
+                       budget: Budget | None = None) -> list[GripperGrasp]:
+    """
+    Build the gripper grasps of triples ``T`` at ``tau = params[:, 0]`` (B, 1).
+
+    Each with its yaw arc (:func:`~._intervals.certified_range` over tau, stopped at the
+    ``budget``'s deadline), centre shift and ``rho_con``; local units in, input units out.
+    """
     tau = params[:, 0]
     margins, _ = three_jaw_rules(part, T, tau, np.zeros_like(tau))
 
     def rate(ids: IntArray, x: FloatArray, h: FloatArray) -> CellValues:
-        cv = three_jaw_rules(part, T.subset(ids), x, h, costly=False)[1]
+        cv = three_jaw_rules(part, T.subset(ids), x, h, costly=False, epsilon=False)[1]
         assert cv.sure is not None
         t = np.flatnonzero(cv.sure)
         if len(t) and not part.convex:
             cv.sure[t] = sweeps_clear(part, T.subset(ids[t]), x[t] - h[t], x[t] + h[t])
         return cv
 
-    arc = certified_range(rate, tau, T.lo, T.hi)
+    def point_ok(ids: IntArray, x: FloatArray) -> BoolArray:
+        return three_jaw_rules(part, T.subset(ids), x, np.zeros_like(x),
+                               epsilon=False)[1].feasible
+
+    arc = certified_range(rate, point_ok, tau, T.lo, T.hi, budget=budget)
     poly = part.polygon
     out = []
     for b in range(len(tau)):

@@ -49,7 +49,7 @@ from grasp3_core.fixtures.reference import brute_fixtures
 from grasp3_core.fixtures.search import search_fixtures
 from grasp3_core.geometry.wrenches import grasp_epsilon
 from grasp3_core.polygon import validate_polygon
-from grasp3_core.tolerances import FIXTURE_EPSILON_MIN
+from grasp3_core.tolerances import EPSILON_TIE, FIXTURE_EPSILON_MIN
 import numpy as np
 import polygons as pg
 from polygons import transform
@@ -152,7 +152,8 @@ def test_every_listed_fixture_checks_out(vertices):
     p = plan_fixture(vertices, o)
     assert p.feasible and p.complete and len(p.fixtures) == min(40, p.count)
     eps = [f.epsilon for f in p.fixtures]
-    assert eps == sorted(eps, reverse=True)
+    # best first by the tie rule: epsilon within EPSILON_TIE of each other is a tie
+    assert all(b <= a + EPSILON_TIE for a, b in zip(eps, eps[1:]))
     for f in p.fixtures:
         _check_fixture(f, vertices, o)
 
@@ -276,13 +277,17 @@ def test_results_are_read_only_values_with_json():
 U_SHAPE = [[0, 0], [2.6, 0], [2.6, 2.2], [1.9, 2.2], [1.9, 0.8], [0.7, 0.8], [0.7, 2.2],
            [0, 2.2]]
 T_SHAPE = [[0, 0], [3, 0], [3, 0.8], [1.9, 0.8], [1.9, 2.4], [1.1, 2.4], [1.1, 0.8], [0, 0.8]]
+#: A slot exactly two pin radii wide: a pin in it touches both walls (allowed), its line runs
+#: along the other wall's stadium at distance exactly the radius (blocked intervals: _part.py).
+U_SLOT = [[0, 0], [2.6, 0], [2.6, 2.2], [1.5, 2.2], [1.5, 0.8], [1.1, 0.8], [1.1, 2.2], [0, 2.2]]
 
 
 def _star(seed, n, size):
     return pg.random_star(np.random.default_rng(seed), n) * size
 
 
-@pytest.mark.parametrize('vertices', [_star(11, 5, 1.4), U_SHAPE], ids=['star5', 'U'])
+@pytest.mark.parametrize('vertices', [_star(11, 5, 1.4), U_SHAPE, U_SLOT],
+                         ids=['star5', 'U', 'slot'])
 def test_pruned_search_equals_brute_reference_small(vertices):
     found, brute = _both(vertices, (4, 4))
     assert found.complete and brute.count > 0

@@ -41,50 +41,16 @@ from grasp3_core.geometry.segments import separation_from_edges
 from grasp3_core.grippers import parallel_jaw as pj
 from grasp3_core.grippers import three_jaw as tj
 from grasp3_core.grippers._index import EdgeGrid, near_clearance
+from grasp3_core.grippers._intervals import feasible_range
 from grasp3_core.grippers._part import part_of
-from grasp3_core.grippers._search import feasible_range
 from grasp3_core.grippers.reference import (check_parallel, check_three_jaw, reference_parallel,
                                             reference_three_jaw)
 from grasp3_core.polygon import validate_polygon
-from hypothesis import given, settings, strategies as st
+from grasp3_core.tolerances import DIRECT_EDGES
+from hypothesis import example, given, settings, strategies as st
 import numpy as np
-from polygons import random_convex, random_star, regular, TWO_PI
+from polygons import hook, notched_circle, random_convex, random_star, regular
 import pytest
-
-
-def notched_circle(n: int, depth: float = 0.3, width: float = 1 / 3) -> np.ndarray:
-    """
-    Make a non-convex part with about n vertices: a circle with narrow radial notches.
-
-    ``n // 8`` of its ``n - 4 (n // 8)`` circle edges (every few, evenly spread) carry a
-    rectangular-ish notch of ``width`` of the edge, ``depth`` deep (radius 1, counter-clockwise).
-    """
-    k = max(1, n // 8)
-    m = n - 4 * k
-    t = TWO_PI * np.arange(m) / m
-    C = np.column_stack((np.cos(t), np.sin(t)))
-    where = set(np.linspace(0, m, k, endpoint=False).astype(int).tolist())
-    out = []
-    for e in range(m):
-        A, B = C[e], C[(e + 1) % m]
-        out.append(A)
-        if e in where:
-            x1 = A + (0.5 - 0.5 * width) * (B - A)
-            x2 = A + (0.5 + 0.5 * width) * (B - A)
-            out += [x1, x1 * (1 - depth), x2 * (1 - depth), x2]
-    return np.array(out)
-
-
-def hook(tip: float = -0.39, width: float = 1e-4) -> np.ndarray:
-    """
-    Make a C-shaped part with a thin finger (``width`` thick, ending at x = ``tip``).
-
-    A parallel jaw squeezing the inner face x = 0 against x = 2 (``max_opening = 2.8``) sweeps
-    in from x = -0.4: the finger blocks it only over a band of positions narrower than a
-    256th of the face.
-    """
-    return np.array([(0, 0), (2, 0), (2, 1.3), (-1, 1.3), (-1, 0.5), (tip, 0.5),
-                     (tip, 0.5 + width), (-0.9, 0.5 + width), (-0.9, 1.2), (0, 1.2)])
 
 
 def _part(V, **kw):
@@ -116,7 +82,9 @@ def test_the_grid_clearance_is_the_all_edges_clearance_below_its_cap(n):
         ref = separation_from_edges(S0, S1, P, [skip])
         assert got == pytest.approx(np.minimum(ref, cap), abs=1e-15)
         hit = wit >= 0
-        assert np.all(wit[hit] != skip[hit]) and 0 < work < 3000 * len(P)
+        assert np.all(wit[hit] != skip[hit]) and 0 < work <= 3000 * len(P)
+        if len(P) > DIRECT_EDGES:                   # the grid looks at fewer pairs than all
+            assert work < 3000 * len(P)
 
 
 # --- the pruned listings against the plain ones ------------------------------------------
@@ -174,6 +142,7 @@ def _tiny_parts(seed, count):
 
 @settings(max_examples=5, deadline=None)
 @given(seed=st.integers(0, 2 ** 31), hand=st.sampled_from(['parallel', 'three-jaw']))
+@example(seed=1835, hand='parallel')     # a point tip's sweep through a vertex into the part
 def test_the_fast_planner_matches_the_plain_search_and_the_reference(seed, hand):
     rng = np.random.default_rng(seed)
     V = _tiny_parts(seed, 3)[seed % 3]

@@ -49,9 +49,10 @@ import pytest
 
 #: The most lines of a module docstring (STYLE.md).
 MODULE_LINES = 10
-#: Rewritten on the ``hands`` branch (issue 21): not checked until it lands.
-NOT_YET = ('grasp3_core/grippers/', 'grasp3_core/fingers/', 'grasp3_core/fixtures/')
-SUBPACKAGES = ('catalogue', 'geometry', 'outline', 'polygon', 'runner', 'three_finger')
+#: Paths left out of the checks (none: every package is held to them).
+NOT_YET: tuple[str, ...] = ()
+SUBPACKAGES = ('catalogue', 'fingers', 'fixtures', 'geometry', 'grippers', 'outline', 'polygon',
+               'runner', 'three_finger')
 
 
 def _modules() -> list[str]:

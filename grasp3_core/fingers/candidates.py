@@ -29,19 +29,12 @@
 """
 Candidate contacts of the m-finger planner: preselected points on the edges' open interiors.
 
-Two sources, one result (:class:`Candidates`, local frame plus input coordinates):
-
-* :func:`generate_candidates`: the feasible *sites* of every edge (finger radius and keep-out
-  polygons applied by :func:`grasp3_core.polygon.sites.feasible_sites`, paper VI.A) sampled
-  at a spacing ``s``: a site of length ``l`` gets ``q = max(1, floor(l / s))`` points at the
-  centres of ``q`` equal cells, ``lo + (j + 1/2) l / q`` for ``j = 0 .. q - 1``.  So points of
-  one site are ``l / q >= s`` apart, the first and last ``l / (2q)`` inside the site's ends
-  (never on a vertex, never on a keep-out boundary), and a point site gives its one point;
-* :func:`explicit_candidates`: points the caller gives, each with its edge, checked to lie on
-  that edge's open interior and in one of its sites (specific errors otherwise).
-
-Order: generated candidates by site (edge order), then along the edge's direction; explicit
-ones in the caller's order.  Candidate indices in results refer to this order.
+Two sources, one result (:class:`Candidates`): :func:`generate_candidates` samples the
+feasible sites of every edge (paper VI.A) at a spacing ``s``, ``q = max(1, floor(l / s))``
+points at the centres of ``q`` equal cells of a site of length ``l`` (never on a vertex or a
+keep-out boundary); :func:`explicit_candidates` checks points the caller gives. Order:
+generated ones by site, then along the edge; explicit ones as given. docs/fingers.md,
+"Candidates".
 """
 
 from __future__ import annotations
@@ -123,6 +116,12 @@ def generate_candidates(polygon: Polygon, spacing: float, *, finger_radius: floa
     max_candidates : int
         Raise instead of generating more than this many.
 
+    Returns
+    -------
+    Candidates
+        The points, their edges and inward normals, local frame and input coordinates, in
+        site order, then along each edge.
+
     Raises
     ------
     TooManyCandidatesError
@@ -173,10 +172,18 @@ def explicit_candidates(polygon: Polygon, candidates: Sequence[Candidate], *,
         coordinates.  A point within
         :data:`~grasp3_core.tolerances.CANDIDATE_ON_EDGE_TOL` (local units) of its edge's line
         is projected onto it.
-    finger_radius, keep_out : as for :func:`generate_candidates`; a candidate that violates
-        them is an error, not dropped silently.
+    finger_radius : float
+        As for :func:`generate_candidates`; a candidate nearer an end is an error, not
+        dropped silently.
+    keep_out : sequence of polygons
+        As for :func:`generate_candidates`; a candidate in one is an error.
     max_candidates : int
         Largest accepted count.
+
+    Returns
+    -------
+    Candidates
+        The checked points in the caller's order, local frame and input coordinates.
 
     Raises
     ------

@@ -105,6 +105,16 @@ def check_finger_options(o: FingerOptions) -> None:
     """
     Refuse every option that is not of its documented type and range.
 
+    Parameters
+    ----------
+    o : FingerOptions
+        The options to check.
+
+    Returns
+    -------
+    None
+        The options are valid.
+
     Raises
     ------
     InvalidFingersError
@@ -153,8 +163,26 @@ def normalize_candidates(value: object) -> tuple[Candidate, ...]:
     the point lies on its edge's open interior is checked against the polygon
     (:func:`~grasp3_core.fingers.candidates.explicit_candidates`).
 
+    Parameters
+    ----------
+    value : sequence
+        The entries, as the caller wrote them.
+
+    Returns
+    -------
+    tuple of (int, (float, float))
+        One ``(edge, (x, y))`` per entry, in order.
+
+    Raises
+    ------
+    InvalidCandidateError
+        Not a sequence of such entries.
+
+    Examples
+    --------
     >>> normalize_candidates([{'edge': 1, 'point': [0.5, 0]}, (2, (1, 1.5))])
     ((1, (0.5, 0.0)), (2, (1.0, 1.5)))
+
     """
     if isinstance(value, (str, bytes, dict)) or not hasattr(value, '__len__'):
         raise InvalidCandidateError(

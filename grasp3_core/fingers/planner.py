@@ -62,7 +62,22 @@ __all__ = ['FingerSetup', 'candidate_wrenches', 'finish_fingers', 'place_candida
 
 
 def place_candidates(polygon: Polygon, o: FingerOptions) -> Candidates:
-    """Generate or check the candidates of the (checked) options ``o`` on ``polygon``."""
+    """
+    Generate or check the candidates of the (checked) options ``o`` on ``polygon``.
+
+    Parameters
+    ----------
+    polygon : Polygon
+        The validated part.
+    o : FingerOptions
+        Checked options: ``spacing`` (generated) or ``candidates`` (explicit).
+
+    Returns
+    -------
+    Candidates
+        :func:`~.candidates.generate_candidates` or :func:`~.candidates.explicit_candidates`.
+
+    """
     if o.spacing is not None:
         return generate_candidates(polygon, float(o.spacing), finger_radius=o.finger_radius,
                                    keep_out=o.keep_out, max_candidates=o.max_candidates)
@@ -78,6 +93,19 @@ def candidate_wrenches(polygon: Polygon, c: Candidates) -> FloatArray:
     ``g`` is the area centroid and ``L`` the part radius (:func:`~grasp3_core.geometry.\
 wrenches.part_frame`), taken in the local frame: the wrenches do not change when the part is
     moved, turned or scaled.
+
+    Parameters
+    ----------
+    polygon : Polygon
+        The validated part.
+    c : Candidates
+        Its candidates.
+
+    Returns
+    -------
+    ndarray, shape (k, 3)
+        One unit wrench per candidate (force and scaled torque, no unit).
+
     """
     frame = part_frame(polygon.local)
     if not len(c):

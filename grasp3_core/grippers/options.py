@@ -94,6 +94,16 @@ def check_gripper_options(o: GripperOptions) -> None:
     """
     Refuse every option that is not of its documented type and range.
 
+    Parameters
+    ----------
+    o : GripperOptions
+        The options to check.
+
+    Returns
+    -------
+    None
+        The options are valid.
+
     Raises
     ------
     UnknownHandError

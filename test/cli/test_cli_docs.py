@@ -112,8 +112,8 @@ def _expected(command: str, entry: str) -> set[str]:
     if command != 'plan':
         return flags
     gripper_only = {flag: hand for _, flag, hand in _GRIPPER_ONLY}
-    if '--gripper' not in entry:    # three fingers: no gripper options
-        return flags - {'--gripper'} - set(gripper_only)
+    if '--gripper' not in entry:    # three fingers: no gripper options, not anytime
+        return flags - {'--gripper', '--time-limit', '--jobs'} - set(gripper_only)
     named = re.search(r'--gripper ([\w|-]+)', entry)
     hands = set(named.group(1).split('|')) if named else set()
     three_finger = {flag for _, flag, _ in _THREE_FINGER_ONLY} | {'--keep-out', '--center'}

@@ -46,7 +46,7 @@ from .errors import (CatalogueError, CoordinateRangeError, Grasp3Error, InputFor
                      InvalidCandidateError, InvalidCenterError, InvalidFingersError,
                      InvalidFixtureError, InvalidGripperError, InvalidKeepOutError,
                      InvalidParameterError, InvalidPolygonError, MalformedVerticesError,
-                     NonFiniteCoordinateError, NonPlanarError, OutlineError,
+                     NonFiniteCoordinateError, NonPlanarError, OutlineError, PieceFailedError,
                      RepeatedVertexError, SelfIntersectionError, TooFewVerticesError,
                      TooManyCandidatesError, TooManyVerticesError, UnknownAlgorithmError,
                      UnknownHandError, ZeroAreaError)
@@ -98,5 +98,5 @@ __all__ = [
     'Fixture', 'FixtureOptions', 'FixturePlan', 'InvalidFixtureError', 'plan_fixture',
     'InvalidCandidateError', 'InvalidFingersError', 'TooManyCandidatesError',
     'FingerGrasp', 'FingerOptions', 'FingerPlan', 'plan_fingers',
-    'Catalogue', 'CatalogueError', 'Location',
+    'Catalogue', 'CatalogueError', 'Location', 'PieceFailedError',
 ]

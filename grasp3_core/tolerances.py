@@ -285,11 +285,14 @@ CONTACT_INSET = 1e-12
 #: 1835 of test_grippers_perf.py).  A cost threshold: the witness itself is exact.
 POINT_TIP_CLEAR = 1e-12
 
-#: Dimensionless, and a count.  The chain witness of point tips is also tried on the chain
-#: cut to 1 / CHAIN_SHRINK^k of each edge around its middle vertex, k = 1 .. STEPS: boxes of
-#: lines that pass through that vertex (some cross one edge, some the other) are excluded
-#: once they are that small, instead of being refined along the whole curve of such lines.
+#: Dimensionless.  The chain witness of point tips is also tried on the chain cut to
+#: 1 / CHAIN_SHRINK^k of each edge around its middle vertex, k = 1 .. CHAIN_SHRINK_STEPS:
+#: boxes of lines that pass through that vertex (some cross one edge, some the other) are
+#: excluded once they are that small, instead of being refined along the whole curve of
+#: such lines.
 CHAIN_SHRINK = 4.0
+#: A count: the most cuts of CHAIN_SHRINK tried (4^-12 of an edge: below any box the search
+#: refines to).
 CHAIN_SHRINK_STEPS = 12
 
 #: Count.  Most work one gripper request may do in its branch and bound (time bound): cells

@@ -30,10 +30,31 @@
 """Processes and waits in tests: whether a process is gone, waiting on conditions (no sleeps)."""
 
 import os
+import sys
 import time
 
 #: Ceiling for waits that must not hang (never a performance claim): every test's.
 HANG = 60.0
+
+
+#: Runs the Python script or module after it (``-m name``) with SIGINT as a terminal gives it to
+#: a foreground program: the default handler, unblocked. A child inherits an ignored or
+#: blocked SIGINT from its parent, and a test process may have one (something in a pytest
+#: worker left SIGINT ignored: seen twice, each time failing every test that stops a child
+#: with SIGINT); Python keeps an inherited SIG_IGN, so such a child never sees the signal.
+_INTERACTIVE = (
+    'import runpy, signal, sys; '
+    'signal.signal(signal.SIGINT, signal.default_int_handler); '
+    'signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT}); '
+    'module = sys.argv[1] == "-m"; del sys.argv[0]; '
+    'sys.argv = sys.argv[1:] if module else sys.argv; '
+    'runpy.run_module(sys.argv[0], run_name="__main__", alter_sys=True) if module '
+    'else runpy.run_path(sys.argv[0], run_name="__main__")')
+
+
+def interactive(*argv: str) -> list[str]:
+    """Give the command that runs ``argv`` (a script path, or ``-m module``) as a user would."""
+    return [sys.executable, '-c', _INTERACTIVE, *argv]
 
 
 def gone(pid: int) -> bool:

@@ -39,7 +39,6 @@ import json
 import os
 import signal
 import subprocess
-import sys
 import time
 
 from cli_support import assert_one_error_line, ROOT, run_subprocess
@@ -49,6 +48,7 @@ from grasp3_cli.batch import done_records
 from grasp3_core import plan
 import numpy as np
 import polygons as pg
+from processes import interactive
 import pytest
 
 
@@ -137,8 +137,8 @@ def test_a_batch_killed_mid_run_resumes_to_the_same_records(tmp_path, sig):
                            '--no-progress'])[0] == 0
     out = tmp_path / 'out.jsonl'
     env = dict(os.environ, PYTHONPATH=str(ROOT))
-    proc = subprocess.Popen([sys.executable, '-m', 'grasp3_cli', 'batch', str(folder), '--jobs',
-                             '1', '--output', str(out), '--no-progress'], env=env,
+    proc = subprocess.Popen(interactive('-m', 'grasp3_cli', 'batch', str(folder), '--jobs',
+                                        '1', '--output', str(out), '--no-progress'), env=env,
                             stderr=subprocess.PIPE, stdout=subprocess.DEVNULL)
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline and (not out.exists() or out.stat().st_size < 2000):

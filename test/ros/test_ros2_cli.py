@@ -39,6 +39,7 @@ import subprocess
 import uuid
 
 from grasp3_core import DEFAULT_PART
+from processes import interactive
 from ros_support import (plan, plan_client, REPO, require_ros2_tools, ros2_environment,
                          spin_until, wait_for)
 
@@ -80,7 +81,7 @@ class Launch:
 
     def __init__(self, *arguments: str) -> None:
         self.process = subprocess.Popen(
-            [str(ROS2), 'launch', 'grasp3', 'grasp3.launch.py', *arguments],
+            interactive(str(ROS2), 'launch', 'grasp3', 'grasp3.launch.py', *arguments),
             env=ros2_environment(), stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT, text=True, start_new_session=True)   # its own group
         self.output = ''

@@ -60,7 +60,7 @@ from .argtypes import int_at_least, nonnegative, number, positive
 from .batch import add_runner_arguments, expand, progress_bar, read_vertices, run_tasks
 from .files import file_errors
 from .formats import add_input_arguments, input_options
-from .report import duration, number as _g, seconds
+from .report import duration, emit, number as _g, seconds, with_source
 
 __all__ = ['add_catalogue_parser', 'add_locate_parser', 'build_part', 'load_catalogue',
            'run_build', 'run_locate']
@@ -406,17 +406,9 @@ def run_locate(args: argparse.Namespace) -> int:
     if args.plot is not None:
         from .plot_catalogue import plot_location
         plot_location(loc, polygon.vertices, args.plot)
-    if args.json:
-        out = loc.to_dict()
-        out.update(time_s=seconds(elapsed), load_s=seconds(loaded - start))
-        if part is not None:
-            out['source'] = part.info()
-        print(json.dumps(out))
-    else:
-        print(format_location(loc, label, elapsed))
-        if args.plot is not None:
-            print(f'plot written to {args.plot}')
-    sys.stdout.flush()
+    emit(args.json, lambda: with_source(
+        {**loc.to_dict(), 'time_s': seconds(elapsed), 'load_s': seconds(loaded - start)}, part),
+        lambda: format_location(loc, label, elapsed), args.plot)
     return 0
 
 

@@ -41,7 +41,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import sys
 from typing import Any
 
 from grasp3_core.errors import Grasp3Error, InputFormatError
@@ -54,7 +53,7 @@ from grasp3_core.tolerances import FINGER_MAX_CANDIDATES, FINGER_MAX_EVALUATIONS
 from .anytime import add_anytime_arguments, run_planner
 from .argtypes import int_at_least
 from .files import file_errors
-from .report import seconds
+from .report import emit, seconds
 
 __all__ = ['add_fingers_parser', 'plot_fingers', 'read_candidates', 'run_fingers']
 
@@ -174,15 +173,8 @@ def run_fingers(args: argparse.Namespace) -> int:
                      lambda: run_planner(plan_fingers, polygon, options, args.jobs))
     if args.plot is not None:
         plot_fingers(plan, polygon.vertices, args.plot)
-    if args.json:
-        out = plan.to_dict()
-        out['time_s'] = seconds(plan.stats.get('time_s', 0.0))
-        print(json.dumps(out))
-    else:
-        print(format_fingers(plan, args.file))
-        if args.plot is not None:
-            print(f'plot written to {args.plot}')
-    sys.stdout.flush()
+    emit(args.json, lambda: {**plan.to_dict(), 'time_s': seconds(plan.stats.get('time_s', 0.0))},
+         lambda: format_fingers(plan, args.file), args.plot)
     return 0
 
 

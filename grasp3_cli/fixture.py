@@ -39,7 +39,6 @@ options: docs/fixtures.md, "CLI".
 from __future__ import annotations
 
 import argparse
-import json
 import time
 from typing import Any
 
@@ -53,7 +52,7 @@ import numpy as np
 
 from .anytime import add_anytime_arguments, run_planner
 from .argtypes import number
-from .report import duration, number as _g, seconds
+from .report import duration, emit, number as _g, seconds
 
 __all__ = ['add_fixture_parser', 'format_fixtures', 'plot_fixture', 'run_fixture']
 
@@ -126,14 +125,8 @@ def run_fixture(args: argparse.Namespace) -> int:
     elapsed = time.perf_counter() - start
     if args.plot is not None:
         plot_fixture(plan, args.plot)
-    if args.json:
-        out = plan.to_dict()
-        out['time_s'] = seconds(elapsed)
-        print(json.dumps(out))
-    else:
-        print(format_fixtures(plan, label, elapsed))
-        if args.plot is not None:
-            print(f'plot written to {args.plot}')
+    emit(args.json, lambda: {**plan.to_dict(), 'time_s': seconds(elapsed)},
+         lambda: format_fixtures(plan, label, elapsed), args.plot)
     return 0
 
 

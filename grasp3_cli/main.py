@@ -40,7 +40,6 @@ traceback, 130 on Ctrl-C; never 1 (docs/core.md, "Errors and exit status").
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import sys
@@ -61,7 +60,7 @@ from .anytime import add_anytime_arguments, run_planner
 from .argtypes import int_at_least, nonnegative, number, point, positive
 from .files import file_errors
 from .formats import add_input_arguments, handles, read_part
-from .report import duration, number as _g, seconds
+from .report import duration, emit, number as _g, seconds, with_source
 
 if TYPE_CHECKING:
     from grasp3_core.grippers import GripperPlan
@@ -395,20 +394,10 @@ def _plan(args: argparse.Namespace) -> int:
     if args.plot is not None:
         from .plot import plot_grasp
         plot_grasp(result, args.plot)
-    if args.json:
-        out = result_plan.to_dict()
-        out['time_s'] = seconds(elapsed)
-        if part is not None:
-            out['source'] = part.info()
-        print(json.dumps(out))
-    else:
-        print(format_summary(result, label, elapsed))
-        extras = _format_extras(result_plan)
-        if extras:
-            print(extras)
-    if args.plot is not None and not args.json:
-        print(f'plot written to {args.plot}')
-    sys.stdout.flush()
+    emit(args.json,
+         lambda: with_source({**result_plan.to_dict(), 'time_s': seconds(elapsed)}, part),
+         lambda: '\n'.join(t for t in (format_summary(result, label, elapsed),
+                                       _format_extras(result_plan)) if t), args.plot)
     return EXIT_OK
 
 
@@ -473,17 +462,8 @@ def _plan_gripper(args: argparse.Namespace) -> int:
     if args.plot is not None:
         from .plot_gripper import plot_gripper
         plot_gripper(result, polygon.vertices, args.plot)
-    if args.json:
-        out = result.to_dict()
-        out['time_s'] = seconds(elapsed)
-        if part is not None:
-            out['source'] = part.info()
-        print(json.dumps(out))
-    else:
-        print(format_gripper_summary(result, label, elapsed))
-        if args.plot is not None:
-            print(f'plot written to {args.plot}')
-    sys.stdout.flush()
+    emit(args.json, lambda: with_source({**result.to_dict(), 'time_s': seconds(elapsed)}, part),
+         lambda: format_gripper_summary(result, label, elapsed), args.plot)
     return EXIT_OK
 
 

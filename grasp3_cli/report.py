@@ -30,7 +30,11 @@
 
 from __future__ import annotations
 
-__all__ = ['duration', 'number', 'seconds']
+import json
+import sys
+from typing import Any, Callable
+
+__all__ = ['duration', 'emit', 'number', 'seconds', 'with_source']
 
 #: Decimals of the times in the JSON outputs (``time_s``, ``load_s``, ``elapsed_s``), in
 #: seconds: a microsecond, far below the run-to-run noise of any plan.
@@ -109,3 +113,53 @@ def seconds(elapsed: float) -> float:
 
     """
     return round(elapsed, TIME_DECIMALS)
+
+
+def emit(as_json: bool, record: Callable[[], dict[str, Any]], text: Callable[[], str],
+         plot: str | None) -> None:
+    """
+    Print a subcommand's answer on standard output: its JSON record, or its report.
+
+    Parameters
+    ----------
+    as_json : bool
+        ``--json``: the record on one line, nothing else.
+    record : callable
+        Makes the JSON record (called only with ``as_json``).
+    text : callable
+        Makes the human-readable report (called only without it).
+    plot : str or None
+        ``--plot``'s file: the report ends ``plot written to FILE``.
+
+    Returns
+    -------
+    None
+
+    """
+    if as_json:
+        print(json.dumps(record()))
+    else:
+        print(text())
+        if plot is not None:
+            print(f'plot written to {plot}')
+    sys.stdout.flush()
+
+
+def with_source(record: dict[str, Any], part: Any) -> dict[str, Any]:
+    """
+    Add the input file's description (``source``: its format, frame, curves) to a record.
+
+    Parameters
+    ----------
+    record : dict
+        A JSON record.
+    part : Part or None
+        What the reader made of the input file (``formats.Part``); None: no file.
+
+    Returns
+    -------
+    dict
+        ``record``, with ``source`` last when there is a part.
+
+    """
+    return record if part is None else {**record, 'source': part.info()}

@@ -45,7 +45,7 @@ from typing import Any, Callable
 
 from .checks import check_real
 from .errors import InvalidParameterError
-from .tolerances import PROGRESS_INTERVAL
+from .tolerances import EPSILON_MAX, PROGRESS_INTERVAL
 
 __all__ = ['Budget', 'Progress', 'ProgressCallback', 'check_time_limit', 'deadline_of',
            'reporting']
@@ -131,7 +131,9 @@ class Budget:
     deadline : float or None
         A ``time.monotonic()`` value past which the search stops; None: no deadline.
     progress : callable or None
-        Called with a :class:`Progress` at most every ``interval`` seconds (and at the end).
+        Called with a :class:`Progress` at once (nothing found yet, ``bound`` EPSILON_MAX: the
+        stream starts before any costly preparation), then at most every ``interval``
+        seconds, and at the end.
     interval : float
         Least time between two reports [s].
 
@@ -145,6 +147,7 @@ class Budget:
         self.start = time.monotonic()
         self._last = -math.inf
         self.timed_out = False
+        self.report(None, EPSILON_MAX, 0, force=True)
 
     def expired(self) -> bool:
         """Tell whether the deadline has passed (remembered in ``timed_out``)."""

@@ -41,6 +41,7 @@ from grasp3_core import (FingerOptions, FixtureOptions, GripperOptions, InvalidP
 from grasp3_core.anytime import Budget, check_time_limit, deadline_of, Progress
 from grasp3_core.geometry.wrenches import grasp_epsilon
 from grasp3_core.grippers.reference import check_parallel, check_three_jaw
+from grasp3_core.tolerances import EPSILON_MAX
 import numpy as np
 from polygons import notched_circle, random_star, regular
 import pytest
@@ -215,3 +216,26 @@ def test_a_fixture_gap_bound_past_its_grace_is_the_unit_force_bound():
     assert tight <= EPSILON_MAX and search._bound_left(part, pairs, time.monotonic() + 60) == tight
     assert search._bound_left(part, pairs, time.monotonic() - 1) == EPSILON_MAX
     assert (search._bounds_left(part, pairs, time.monotonic() - 1) == EPSILON_MAX).all()
+
+
+@pytest.mark.parametrize('hand', ['parallel', 'three-jaw', 'fingers', 'fixture'])
+def test_the_first_report_comes_before_any_work_with_the_unit_bound(hand):
+    """A client sees the stream start at once: nothing found, gap EPSILON_MAX (epsilon <= 1)."""
+    reports = []
+    if hand == 'fingers':
+        plan_fingers(random_star(np.random.default_rng(7), 12), FingerOptions(m=4, spacing=0.05),
+                     progress=reports.append)
+    elif hand == 'fixture':
+        plan_fixture(SQUARE, FixtureOptions(plate=(10, 10)), progress=reports.append)
+    else:
+        plan_gripper(GRIPPERS[hand][0], _gripper_options(hand), progress=reports.append)
+    first = reports[0]
+    assert first.hand == hand and first.best is None and first.work == 0
+    assert first.bound == EPSILON_MAX and first.gap == EPSILON_MAX
+    assert len(reports) >= 2 and reports[-1].best is not None
+
+
+def test_a_budget_with_a_callback_reports_once_when_made():
+    reports = []
+    Budget('fixture', 10, progress=reports.append)
+    assert [(r.best, r.bound, r.work) for r in reports] == [(None, EPSILON_MAX, 0)]

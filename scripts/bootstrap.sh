@@ -38,6 +38,7 @@
 #      loads; the compiled kernels grasp3_core._kernels, next to the sources for the editable
 #      install; the executables, launch/, config/) installed into the venv: configured once,
 #      rebuilt only what changed (Ninja and ccache when the machine has them).
+# With --deps-only, steps 1 to 3 only (scripts/test.sh installs the test tools alongside step 4).
 # Re-running it when nothing changed takes a few seconds.  docs/kernels.md.
 set -euo pipefail
 
@@ -46,6 +47,13 @@ venv="$root/.venv"
 build="$root/build/cmake"
 req="$root/requirements"
 python="${GRASP3_PYTHON:-python3.11}"
+
+deps_only=0
+case "${1:-}" in
+  --deps-only) deps_only=1 ;;
+  '') ;;
+  *) echo "usage: bootstrap.sh [--deps-only]" >&2; exit 2 ;;
+esac
 
 say() { echo "bootstrap: $*" >&2; }
 die() { echo "bootstrap: error: $*" >&2; exit 1; }
@@ -107,6 +115,7 @@ fi
 # rewrites only what changed)
 "$vpy" -m compileall -q -j 0 "$root/grasp3_core" "$root/grasp3_cli" "$root/grasp3_ros" >/dev/null \
   || die "compiling the Python packages failed"
+[ "$deps_only" -eq 1 ] && exit 0
 
 # --- 4. CMake build and install into the venv
 # CMake reconfigures by itself when CMakeLists.txt or a file it read changes; configure here only

@@ -28,40 +28,61 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 # The whole test suite: set up (scripts/bootstrap.sh), add the test and lint tools and every
-# extra the tests use (requirements/dev.txt, when it changed), then pytest over test/.
+# extra the tests use (requirements/dev.txt, when it changed; installed while the CMake build
+# runs), then pytest over test/.
 # DDS traffic is kept on this machine and on a domain of its own, so that parallel runs and
 # other ROS programs do not see each other. Extra arguments go to pytest.
 # When ../shared/ros2-tools/ sits beside the repository (CI), its real `ros2` CLI, launch and
-# launch_ros are installed into the venv (about 35 s the first time, 1 s after) and the launch
+# launch_ros are installed into the venv (about 60 s the first time, alongside the CMake build
+# after the dev set; a few seconds after) and the launch
 # and `ros2` CLI tests must run (GRASP3_REQUIRE_ROS2_TOOLS=1); without it (a user's fresh clone)
 # they skip.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-bash "$root/scripts/bootstrap.sh"
 cd "$root"
 venv="$root/.venv"
+kit="$root/../shared/ros2-tools"
+# The venv and its wheels first; then the test tools (and the ros2-tools kit) are installed
+# alongside the package's CMake build: pip is mostly one core of unpacking, the compilers use
+# both, and neither touches what the other writes (the build runs the venv's rosidl
+# generators, none of which the dev set or the kit changes: one constraints file).
+bash "$root/scripts/bootstrap.sh" --deps-only
 stamp="$venv/.grasp3-dev.sha256"
 want="$({ cat requirements/dev.txt requirements/plot.txt requirements/inputs.txt \
   requirements/dask.txt requirements/constraints.txt; } | sha256sum | cut -d' ' -f1)"
-if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
-  echo "test: installing requirements/dev.txt (pytest, lint, mypy; the plot, inputs, dask extras)"
-  "$venv/bin/python" -m pip --disable-pip-version-check --no-input -q install \
-    -c requirements/constraints.txt -r requirements/dev.txt \
-    2> >(grep -v '^WARNING: Location .* is ignored: it is neither a file nor a directory' >&2)
-  echo "$want" > "$stamp"
-fi
+alongside() {
+  if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+    echo "test: installing requirements/dev.txt (pytest, lint, mypy; the plot, inputs, dask extras)"
+    "$venv/bin/python" -m pip --disable-pip-version-check --no-input -q install \
+      -c requirements/constraints.txt -r requirements/dev.txt \
+      2> >(grep -v '^WARNING: Location .* is ignored: it is neither a file nor a directory' >&2)
+    echo "$want" > "$stamp"
+  fi
+  if [ -f "$kit/install.sh" ]; then      # after the dev set: the kit adds pytest only if absent
+    local started=$SECONDS
+    bash "$kit/install.sh" "$venv"
+    echo "test: ros2-tools from $(cd "$kit" && pwd) ready in $((SECONDS - started)) s"
+  fi
+}
+log="$(mktemp)"
+trap 'rm -f "$log"' EXIT
+alongside > "$log" 2>&1 &
+helper=$!
+build_status=0
+bash "$root/scripts/bootstrap.sh" || build_status=$?
+helper_status=0
+wait "$helper" || helper_status=$?
+cat "$log"
+[ "$build_status" -eq 0 ] || exit "$build_status"
+[ "$helper_status" -eq 0 ] || { echo "test: error: installing the test tools failed" >&2; exit 1; }
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-$(( RANDOM % 100 + 1 ))}"
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 export GRASP3_REQUIRE_ROS=1   # the ROS tests must run here, not skip
-kit="$root/../shared/ros2-tools"
 if [ -f "$kit/install.sh" ]; then
-  started=$SECONDS
-  bash "$kit/install.sh" "$root/.venv"
   # as the kit's env.sh: the venv is the one ament prefix, its bin/ first on PATH
   export AMENT_PREFIX_PATH="$root/.venv"
   export PATH="$root/.venv/bin:$PATH"
   export GRASP3_REQUIRE_ROS2_TOOLS=1   # the launch and ros2 CLI tests must run, not skip
-  echo "test: ros2-tools from $(cd "$kit" && pwd) ready in $((SECONDS - started)) s"
 else
   echo "test: no ../shared/ros2-tools beside the repository: the launch and ros2 CLI tests skip"
 fi

@@ -318,16 +318,18 @@ def slab_chebyshev_lp(V, edges) -> tuple[float, np.ndarray]:
     Independent of grasp3_core's closed form.
     """
     rows = _slab_rows(V, edges)
-    best, centre = -np.inf, np.full(2, np.nan)
     M = np.array([[a[0], a[1], 1.0] for a, _ in rows])
     b = np.array([bb for _, bb in rows])
-    for tight in itertools.combinations(range(len(rows)), 3):
-        sub = M[list(tight)]
-        if abs(np.linalg.det(sub)) < 1e-12:
-            continue
-        x = np.linalg.solve(sub, b[list(tight)])
-        if np.all(M @ x <= b + 1e-9 * (1 + np.abs(b))) and x[2] > best:
-            best, centre = x[2], x[:2]
+    tight = np.array(list(itertools.combinations(range(len(rows)), 3)))
+    sub = M[tight]                                   # every choice at once: (C, 3, 3)
+    ok = np.abs(np.linalg.det(sub)) >= 1e-12
+    best, centre = -np.inf, np.full(2, np.nan)
+    if ok.any():
+        X = np.linalg.solve(sub[ok], b[tight[ok]][..., None])[..., 0]
+        fits = np.all(X @ M.T <= b + 1e-9 * (1 + np.abs(b)), axis=1)
+        if fits.any():
+            k = int(np.argmax(np.where(fits, X[:, 2], -np.inf)))
+            best, centre = float(X[k, 2]), X[k, :2]
     if not np.isfinite(best):
         # the three strips are pairwise parallel in a way no vertex exists; not for
         # force-closure triples (their directions span the plane)

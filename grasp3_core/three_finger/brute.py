@@ -51,11 +51,32 @@ from ..result import best_grasp, GraspResult
 __all__ = ['all_triples', 'brute_optimal_triples', 'solve_brute']
 
 
+#: Least number of triples in a chunk of :func:`all_triples` (but the last): the first indices
+#: are grouped until their triples reach it, so that a small part is rated in one numpy pass.
+BRUTE_CHUNK = 1 << 15
+
+
 def all_triples(n: int) -> Iterator[IntArray]:
-    """Yield every edge triple i < j < k of an n-gon, one chunk per first index i."""
-    for i in range(n - 2):
-        jj, kk = np.triu_indices(n - i - 1, 1)
-        yield np.column_stack((np.full(jj.size, i), jj + i + 1, kk + i + 1))
+    """
+    Yield every edge triple i < j < k of an n-gon, ascending, in chunks of whole first indices.
+
+    A chunk holds the triples of consecutive first indices, at least ``BRUTE_CHUNK`` of them
+    (but the last) and at most ``BRUTE_CHUNK + n^2 / 2``: memory O(BRUTE_CHUNK + n^2).
+    """
+    if n < 3:
+        return
+    jj, kk = np.triu_indices(n, 1)                # the pairs j < k, by ascending j
+    after = np.searchsorted(jj, np.arange(1, n + 1))  # pairs with j > i start at after[i]
+    count = len(jj) - after[:n - 2]                   # triples of first index i
+    i = 0
+    while i < n - 2:
+        stop = int(np.searchsorted(np.cumsum(count[i:]), BRUTE_CHUNK)) + i + 1
+        stop = min(stop, n - 2)
+        rows = np.repeat(np.arange(i, stop), count[i:stop])
+        first = np.cumsum(count[i:stop]) - count[i:stop]
+        pick = np.arange(len(rows)) - np.repeat(first, count[i:stop]) + after[rows]
+        yield np.column_stack((rows, jj[pick], kk[pick]))
+        i = stop
 
 
 def brute_optimal_triples(slabs: Slabs) -> tuple[float, IntArray, FloatArray]:

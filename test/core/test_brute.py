@@ -33,7 +33,7 @@ import math
 
 from grasp3_core import DEFAULT_PART, solve, validate_polygon
 from grasp3_core.geometry import edge_slabs
-from grasp3_core.three_finger.brute import brute_optimal_triples
+from grasp3_core.three_finger.brute import all_triples, BRUTE_CHUNK, brute_optimal_triples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 import numpy as np
@@ -274,3 +274,14 @@ def test_returned_grasp_has_the_largest_tolerance_among_optimal_triples(seed):
     for t in triples:
         radius, _ = slab_chebyshev_lp(V, t)
         assert r.tolerance >= radius * (1 - 1e-9)
+
+
+@pytest.mark.parametrize('n', [3, 4, 7, 12, 60, 61, 97])
+def test_the_brute_lists_every_triple_once_in_chunks_of_whole_first_indices(n):
+    chunks = list(all_triples(n))
+    T = np.concatenate(chunks)
+    assert T.tolist() == [list(t) for t in itertools.combinations(range(n), 3)]
+    assert all(len(c) >= BRUTE_CHUNK for c in chunks[:-1])
+    assert all(len(c) <= BRUTE_CHUNK + n * n // 2 for c in chunks)
+    firsts = [c[:, 0] for c in chunks]
+    assert all(a[-1] < b[0] for a, b in zip(firsts, firsts[1:]))     # a first index is whole

@@ -33,9 +33,31 @@ Shared test set-up: this folder (with the polygon generators) is on ``sys.path``
 and the tests of each module shuffled among themselves (a module's node is still started
 once), the same order in every pytest-xdist worker. Any seed must pass: no test may rely on
 another having run before it.
+
+Without it the modules that take longest run first (:data:`LONGEST`, longest first; then the
+others in their collection order): pytest-xdist hands out a module at a time in this order, so
+the two workers of ``scripts/test.sh`` end within a short module of each other instead of one
+running a long module alone at the end.
 """
 
 import random
+
+#: Seconds of the modules of at least 10 s in a fresh clone's run (quiet 2-core machine, two
+#: workers; mypy without its cache): only their order matters.
+LONGEST = {
+    'test/core/test_sweep.py': 94, 'test/core/test_outline.py': 52, 'test/test_mypy.py': 44,
+    'test/test_install.py': 37, 'test/test_flake8.py': 24, 'test/core/test_runner.py': 21,
+    'test/cli/test_formats_dxf.py': 18, 'test/core/test_friction.py': 18,
+    'test/cli/test_formats.py': 17, 'test/ros/test_ros_managed.py': 17,
+    'test/ros/test_ros_fuzz.py': 17, 'test/cli/test_batch.py': 16,
+    'test/ros/test_ros_params.py': 16, 'test/cli/test_formats_bad.py': 15,
+    'test/ros/test_ros_lifecycle.py': 14, 'test/ros/test_ros_gripper.py': 13,
+    'test/ros/test_ros_shutdown.py': 13, 'test/ros/test_ros2_cli.py': 12,
+    'test/ros/test_ros_bounded.py': 12, 'test/ros/test_ros_cloud.py': 11,
+    'test/core/test_split.py': 11, 'test/ros/test_ros_startup.py': 11,
+    'test/core/test_centered.py': 10, 'test/ros/test_ros_fuzz_tasks.py': 10,
+    'test/cli/test_cli_robust.py': 10, 'test/cli/test_cli_catalogue.py': 10,
+}
 
 
 def pytest_addoption(parser):
@@ -52,9 +74,12 @@ def pytest_report_header(config):
 
 
 def pytest_collection_modifyitems(config, items):
-    """Shuffle the modules, and the tests of each module, with the ``--shuffle`` seed."""
+    """Shuffle the modules and their tests with the ``--shuffle`` seed, else longest first."""
     seed = config.getoption('--shuffle')
     if seed is None:
+        root = config.rootpath
+        items.sort(key=lambda item: -LONGEST.get(item.path.relative_to(root).as_posix(), 0)
+                   if item.path.is_relative_to(root) else 0)     # stable: the rest in order
         return
     rng = random.Random(seed)
     modules: dict = {}

@@ -42,50 +42,26 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 venv="$root/.venv"
 kit="$root/../shared/ros2-tools"
-# The venv and its wheels first; then the test tools and the ros2-tools kit are installed
-# (at the same time, see alongside) while the package's CMake build runs: pip is mostly one
-# core of unpacking, the compilers use both, and neither touches what the other writes (the
-# build runs the venv's rosidl generators, none of which the dev set or the kit changes: one
-# constraints file).
+# The venv and its wheels first; then the test tools (and the ros2-tools kit) are installed
+# alongside the package's CMake build: pip is mostly one core of unpacking, the compilers use
+# both, and neither touches what the other writes (the build runs the venv's rosidl
+# generators, none of which the dev set or the kit changes: one constraints file).
 bash "$root/scripts/bootstrap.sh" --deps-only
 stamp="$venv/.grasp3-dev.sha256"
 want="$({ cat requirements/dev.txt requirements/plot.txt requirements/inputs.txt \
   requirements/dask.txt requirements/constraints.txt; } | sha256sum | cut -d' ' -f1)"
-quiet_pip() { "$venv/bin/python" -m pip --disable-pip-version-check --no-input -q install \
-  -c requirements/constraints.txt "$@" \
-  2> >(grep -v '^WARNING: Location .* is ignored: it is neither a file nor a directory' >&2); }
-dev_set() {
-  echo "test: installing requirements/dev.txt (pytest, lint, mypy; the plot, inputs, dask extras)"
-  quiet_pip -r requirements/dev.txt
-}
-kit_set() {
-  local started=$SECONDS
-  bash "$kit/install.sh" "$venv"
-  echo "test: ros2-tools from $(cd "$kit" && pwd) ready in $((SECONDS - started)) s"
-}
 alongside() {
-  local fresh=0 kit_log status=0
-  [ "$(cat "$stamp" 2>/dev/null)" != "$want" ] && fresh=1
-  if [ "$fresh" -eq 1 ] && [ -f "$kit/install.sh" ]; then
-    # The dev set and the kit, two pips at once: first what both would write (pytest, which
-    # the kit adds when absent; psutil, a kit pin that the dask extra needs too) and the ROS
-    # lint wheels (the kit's fingerprint lists the venv's ros-* wheels), so that the two never
-    # install one package.
-    quiet_pip psutil $(grep -E '^(pytest|ros-)[^ #]*==' requirements/dev.txt | cut -d'#' -f1)
-    kit_log="$(mktemp)"
-    kit_set > "$kit_log" 2>&1 &
-    local kit_job=$!
-    dev_set || status=$?
-    wait "$kit_job" || status=$?
-    cat "$kit_log"
-    rm -f "$kit_log"
-    [ "$status" -eq 0 ] || return "$status"
+  if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+    echo "test: installing requirements/dev.txt (pytest, lint, mypy; the plot, inputs, dask extras)"
+    "$venv/bin/python" -m pip --disable-pip-version-check --no-input -q install \
+      -c requirements/constraints.txt -r requirements/dev.txt \
+      2> >(grep -v '^WARNING: Location .* is ignored: it is neither a file nor a directory' >&2)
     echo "$want" > "$stamp"
-  elif [ "$fresh" -eq 1 ]; then
-    dev_set
-    echo "$want" > "$stamp"
-  elif [ -f "$kit/install.sh" ]; then
-    kit_set
+  fi
+  if [ -f "$kit/install.sh" ]; then      # after the dev set: the kit adds pytest only if absent
+    local started=$SECONDS
+    bash "$kit/install.sh" "$venv"
+    echo "test: ros2-tools from $(cd "$kit" && pwd) ready in $((SECONDS - started)) s"
   fi
 }
 log="$(mktemp)"

@@ -67,6 +67,12 @@ def pytest_addoption(parser):
                           'and the tests within each)')
 
 
+def pytest_configure(config):
+    """Keep this order under ``-n N --dist loadfile`` (pytest-xdist would sort by test count)."""
+    if hasattr(config.option, 'loadscopereorder'):
+        config.option.loadscopereorder = False
+
+
 def pytest_report_header(config):
     """Say the seed, so that a failing order can be run again."""
     seed = config.getoption('--shuffle')

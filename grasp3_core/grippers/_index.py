@@ -32,19 +32,22 @@ A uniform grid of a part's edges: the clearance tests look only at the edges nea
 Built once per part (O(n + cells), each edge registered in every cell its segment passes
 through); a query lists, for many segments at once, a superset of the edges within a given
 distance of each (the cells the segment's square-expanded band crosses), vectorised with
-numpy.  :func:`near_clearance` is the smallest signed separation from those edges, capped:
-``docs/grippers.md``, "Edge index", says why a capped clearance decides every rule exactly.
+numpy.  :func:`near_clearance` is the smallest signed separation from those edges, capped
+(in C++ when the extension is built, the same values): ``docs/grippers.md``, "Edge index",
+says why a capped clearance decides every rule exactly.
 """
 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
 from .._arrays import BoolArray, FloatArray, IntArray
+from ..compiled import kernels
 from ..geometry.segments import point_segment_distance, segment_separation
-from ..tolerances import DIRECT_EDGES, GRID_CELLS_PER_EDGE, INDEX_PAD, INDEX_QUERY_CHUNK
+from ..tolerances import DIRECT_EDGES, GRID_CELLS_PER_EDGE, INDEX_PAD, INDEX_QUERY_CHUNK, TINY
 
 __all__ = ['EdgeGrid', 'near_clearance', 'ragged', 'region_clear', 'zonotope']
 
@@ -83,6 +86,19 @@ class EdgeGrid:
         self.edges: IntArray = q[order]
         counts = np.bincount(c, minlength=self.nx * self.ny)
         self.start: IntArray = np.concatenate(([0], np.cumsum(counts))).astype(np.intp)
+        self._compiled: Any = None
+
+    def compiled(self) -> Any:
+        """Return this grid in the C++ extension (``_kernels.ClearanceGrid``, once), or None."""
+        if self._compiled is None:
+            k = kernels()
+            if k is None:
+                return None
+            self._compiled = k.ClearanceGrid(
+                self.P, self.Q, self.lo, self.hi, self.edges, self.start,
+                float(self.origin[0]), float(self.origin[1]), self.cell, self.nx, self.ny,
+                INDEX_PAD * self.cell, TINY)
+        return self._compiled
 
     def _cells(self, S0: FloatArray, S1: FloatArray, r: FloatArray) -> tuple[IntArray, IntArray]:
         """
@@ -151,8 +167,8 @@ class EdgeGrid:
 
 
 def near_clearance(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, cap: FloatArray,
-                   skip: list[IntArray], crossings: list[tuple[IntArray, IntArray]] | None = None
-                   ) -> tuple[FloatArray, IntArray, int]:
+                   skip: list[IntArray], crossings: list[tuple[IntArray, IntArray]] | None = None,
+                   compiled: bool | None = None) -> tuple[FloatArray, IntArray, int]:
     """
     Smallest signed separation of segments ``S0S1`` from the edges not in ``skip``, capped.
 
@@ -162,13 +178,27 @@ def near_clearance(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, cap: FloatArr
     The pairs from the grid are first filtered by their bounding boxes: boxes ``cap`` or
     more apart hold segments at least ``cap`` apart (disjoint boxes: no crossing).  With
     ``crossings`` (a list), every ``(segment, edge)`` pair that crosses or touches
-    (separation <= 0) is appended to it, each once or more.
+    (separation <= 0) is appended to it, each once or more.  The grid's query runs in C++
+    when the extension is built (``compiled=None``; True requires it, False is numpy): the
+    same pairs, values, witnesses (the largest edge index attaining the minimum) and work.
     """
     B = len(S0)
     out = np.array(cap, dtype=float, copy=True)
     wit = np.full(B, -1, dtype=np.intp)
     if len(grid.P) <= DIRECT_EDGES:             # few edges: all of them, in one call
         return _all_edges(grid, S0, S1, out, wit, skip, crossings)
+    native = grid.compiled() if compiled is not False else None
+    if compiled and native is None:
+        raise RuntimeError('the compiled clearance kernel is unavailable (grasp3_core._kernels '
+                           'did not import)')
+    if native is not None:
+        sk = (np.stack(skip) if skip else np.zeros((0, B))).astype(np.int64)
+        sep, found, work, cq, ce = native.near_clearance(
+            np.ascontiguousarray(S0, dtype=float), np.ascontiguousarray(S1, dtype=float),
+            out, sk, crossings is not None)
+        if crossings is not None:
+            crossings.append((cq.astype(np.intp), ce.astype(np.intp)))
+        return sep, found.astype(np.intp), int(work)
     work = 0
     lo, hi = np.minimum(S0, S1), np.maximum(S0, S1)
     for a in range(0, B, INDEX_QUERY_CHUNK):

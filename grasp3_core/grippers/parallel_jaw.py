@@ -53,6 +53,7 @@ from ._part import (angle_window, chord_directions_meet, force_hulls, Part, sort
 from ._search import branch_and_bound, CellValues, SearchResult
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
+from ..compiled import kernels
 from ..geometry.wrenches import hull_quality_many
 from ..tolerances import (CHAIN_SHRINK, CHAIN_SHRINK_STEPS, CLEARANCE_CAP_CELLS, DIRECT_EDGES,
                           INDEX_PAD, POINT_TIP_CLEAR, TINY)
@@ -349,7 +350,7 @@ class _Corners:
 
 
 def _chain_blocks(self: '_Corners', t: IntArray, first: IntArray, E1: IntArray,
-                  E2: IntArray) -> BoolArray:
+                  E2: IntArray, compiled: bool | None = None) -> BoolArray:
     """
     Tell whether every jaw line of boxes ``t`` meets the two-edge chain from edge ``first``.
 
@@ -360,7 +361,8 @@ def _chain_blocks(self: '_Corners', t: IntArray, first: IntArray, E1: IntArray,
     crossing inside the jaws' span: some edge other than the contacted two is met.  Also
     tried on the chain cut to ``CHAIN_SHRINK^-k`` of each edge around its middle vertex
     (still boundary): a small box of lines through that vertex, some crossing one edge and
-    some the other, is then excluded though the whole chain reaches past the span.
+    some the other, is then excluded though the whole chain reaches past the span.  In C++
+    when the extension is built (``compiled=None``), the same operations box by box.
     """
     part = self.part
     n = len(part.P)
@@ -369,8 +371,17 @@ def _chain_blocks(self: '_Corners', t: IntArray, first: IntArray, E1: IntArray,
     V = np.stack([part.P[(first + k) % n] for k in range(3)], axis=1)          # (m, 3, 2)
     v = self.v[t]
     anchor = np.repeat(self.q1[t][:, :, None, :], 2, axis=2).reshape(-1, 4, 2)
+    native = kernels() if compiled is not False else None
+    if compiled and native is None:
+        raise RuntimeError('the compiled chain test is unavailable (grasp3_core._kernels did '
+                           'not import)')
+    if native is not None:
+        factors = np.array([CHAIN_SHRINK ** -k for k in range(CHAIN_SHRINK_STEPS + 1)])
+        out: BoolArray = native.chain_blocks(V, np.ascontiguousarray(v), anchor, ok, factors,
+                                             0.5 * part.open_hi)
+        return out
     mid = 0.5 * (anchor + anchor + v)                                           # (m, 4, 2)
-    out: BoolArray = np.zeros(len(t), dtype=bool)
+    out = np.zeros(len(t), dtype=bool)
     for k in range(CHAIN_SHRINK_STEPS + 1):
         # the chain cut down to a fraction of each edge around its middle vertex: still part
         # of the boundary, so a line that crosses it meets an edge (lines past the vertex)

@@ -49,11 +49,11 @@ import numpy as np
 
 from .active_set import ActiveSet
 from .arrangement import chunk_rows, count_crossings, Lines
-from .compiled import kernels
 from .cost_model import CIRCULAR_MIN_N, FIRST_ROUND_PER_SITE, shortcut_budget
 from .shortcut import circular_optimum, EQUILATERAL_DONE, equilateral_optimum, listed_optimum
 from .ties import most_robust_near
 from .triples import AngleIndex
+from ..compiled import kernels
 from ..geometry.slabs import slab_chebyshev_radius, SLAB_TOL, Slabs, TWO_PI
 from ..polygon import Polygon
 from ..result import grasp_from_triple, GraspResult, no_grasp

@@ -42,8 +42,8 @@ from typing import Iterator, NamedTuple
 
 import numpy as np
 
-from .compiled import kernels
 from .triples import _band_chunks, _next_bound, AngleIndex, BestTriples
+from ..compiled import kernels
 from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
 from ..geometry.slabs import misses_corners, pair_corners, SLAB_TOL, Slabs, TWO_PI
 from ..tolerances import ANGLE_EPS, QUICK_CROSS_MIN, RADIUS_RTOL, TIE_BAND

@@ -45,7 +45,7 @@ from typing import Any, Iterable, Iterator
 
 import numpy as np
 
-from .compiled import kernels
+from ..compiled import kernels
 from ..geometry.metrics import alpha_max_of_angles, RHO_TIE
 from ..geometry.slabs import (misses_corners, pair_corners, slab_chebyshev_radius, SLAB_TOL,
                               Slabs, TWO_PI)

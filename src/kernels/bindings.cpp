@@ -31,6 +31,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -38,6 +39,7 @@
 #include <vector>
 
 #include "band_classes.hpp"
+#include "clearance.hpp"
 #include "listing.hpp"
 #include "threshold_heap.hpp"
 #include "ties.hpp"
@@ -227,6 +229,84 @@ py::array_t<T> to_array(const std::vector<T> & v)
   return out;
 }
 
+// An edge grid checked and copied once per part; its queries run without the GIL.
+class ClearanceGrid
+{
+public:
+  ClearanceGrid(
+    const Doubles & P, const Doubles & Q, const Doubles & lo, const Doubles & hi,
+    const Ints & edges, const Ints & start, double ox, double oy, double cell, int64_t nx,
+    int64_t ny, double pad, double tiny)
+  : P_(to_vector(P)), Q_(to_vector(Q)), lo_(to_vector(lo)), hi_(to_vector(hi)),
+    edges_(to_vector(edges)), start_(to_vector(start))
+  {
+    const py::ssize_t n = P.ndim() == 2 ? P.shape(0) : -1;
+    check_rows(P, n, 2, "P");
+    check_rows(Q, n, 2, "Q");
+    check_rows(lo, n, 2, "lo");
+    check_rows(hi, n, 2, "hi");
+    if (nx < 1 || ny < 1 || !(cell > 0) || !std::isfinite(cell)) {
+      throw std::invalid_argument("the grid has no cells");
+    }
+    check_csr(start, edges, nx * ny, n, "the grid's cells");
+    view_ = grasp3::EdgeGridView{P_.data(), Q_.data(), lo_.data(), hi_.data(), edges_.data(),
+      start_.data(), n, ox, oy, cell, nx, ny, pad, tiny};
+  }
+
+  py::tuple query(const Doubles & S0, const Doubles & S1, const Doubles & cap,
+    const Ints & skip, bool crossings) const
+  {
+    const py::ssize_t B = cap.size();
+    check_rows(cap, B, 0, "cap");
+    check_rows(S0, B, 2, "S0");
+    check_rows(S1, B, 2, "S1");
+    if (skip.ndim() != 2 || skip.shape(1) != B) {
+      throw std::invalid_argument("skip has the wrong shape");
+    }
+    grasp3::ClearanceOut out;
+    {
+      py::gil_scoped_release release;
+      grasp3::near_clearance(view_, S0.data(), S1.data(), cap.data(), B, skip.data(),
+        skip.shape(0), crossings, out);
+    }
+    return py::make_tuple(to_array(out.sep), to_array(out.witness), out.work,
+        to_array(out.cross_q), to_array(out.cross_e));
+  }
+
+private:
+  std::vector<double> P_, Q_, lo_, hi_;
+  std::vector<int64_t> edges_, start_;
+  grasp3::EdgeGridView view_{};
+};
+
+py::array_t<bool> chain_blocks(const Doubles & V, const Doubles & v, const Doubles & anchor,
+  const py::array_t<bool, py::array::c_style | py::array::forcecast> & ok,
+  const Doubles & factors, double half_open)
+{
+  const py::ssize_t m = ok.size();
+  check_rows(ok, m, 0, "ok");
+  if (V.ndim() != 3 || V.shape(0) != m || V.shape(1) != 3 || V.shape(2) != 2) {
+    throw std::invalid_argument("V has the wrong shape");
+  }
+  for (const Doubles * a : {&v, &anchor}) {
+    if (a->ndim() != 3 || a->shape(0) != m || a->shape(1) != 4 || a->shape(2) != 2) {
+      throw std::invalid_argument("v and anchor must be (m, 4, 2)");
+    }
+  }
+  if (factors.ndim() != 1 || factors.size() < 1) {
+    throw std::invalid_argument("factors has the wrong shape");
+  }
+  std::vector<uint8_t> okb(ok.data(), ok.data() + m), out(m);
+  {
+    py::gil_scoped_release release;
+    grasp3::chain_blocks(V.data(), v.data(), anchor.data(), okb.data(), m, factors.data(),
+      factors.size() - 1, half_open, out.data());
+  }
+  py::array_t<bool> res(m);
+  std::copy(out.begin(), out.end(), res.mutable_data());
+  return res;
+}
+
 py::tuple list_thirds(
   const Doubles & A, const Doubles & ux, const Doubles & uy, const Doubles & lo,
   const Doubles & hi, const Ints & p, const Ints & q, const Ints & start, const Ints & count,
@@ -342,6 +422,21 @@ PYBIND11_MODULE(_kernels, m)
   .def_property_readonly("failed", &grasp3::Walk::failed)
   .def_property_readonly("best", &best_of, "(alpha_star, (e1, e2, e3)) or None.");
 
+  py::class_<ClearanceGrid>(m, "ClearanceGrid",
+    "An edge grid (grippers._index.EdgeGrid) for the clearance query.")
+  .def(py::init<const Doubles &, const Doubles &, const Doubles &, const Doubles &,
+    const Ints &, const Ints &, double, double, double, int64_t, int64_t, double, double>(),
+    py::arg("P"), py::arg("Q"), py::arg("lo"), py::arg("hi"), py::arg("edges"),
+    py::arg("start"), py::arg("ox"), py::arg("oy"), py::arg("cell"), py::arg("nx"),
+    py::arg("ny"), py::arg("pad"), py::arg("tiny"))
+  .def("near_clearance", &ClearanceGrid::query, py::arg("S0"), py::arg("S1"),
+    py::arg("cap"), py::arg("skip"), py::arg("crossings"),
+    "Smallest separation from the edges near each segment, capped; returns (sep, witness, "
+    "work, crossing segments, crossing edges).");
+
+  m.def("chain_blocks", &chain_blocks, py::arg("V"), py::arg("v"), py::arg("anchor"),
+    py::arg("ok"), py::arg("factors"), py::arg("half_open"),
+    "parallel_jaw._chain_blocks: whether every corner line of each box crosses its cut chain.");
   m.def("pair_thresholds", &pair_thresholds, py::arg("A"), py::arg("top"), py::arg("low"),
     "The threshold heap's values in the order it yields them.");
   m.def("list_thirds", &list_thirds, py::arg("A"), py::arg("ux"), py::arg("uy"),

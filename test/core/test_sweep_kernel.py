@@ -331,7 +331,7 @@ def test_without_the_extension_the_python_walk_runs_with_one_log_line():
     assert 'unavailable' in got['refused']
     logged = [line for line in out.stderr.splitlines() if line.startswith('grasp3_core ')]
     assert len(logged) == 1, out.stderr
-    assert 'compiled sweep kernels unavailable' in logged[0]
+    assert 'compiled kernels unavailable' in logged[0]
     assert 'Python walk' in logged[0]
 
 

@@ -27,10 +27,10 @@
 # POSSIBILITY OF SUCH DAMAGE.
 
 """
-The C++ extension of the sweep's hot loops, loaded on first use (docs/kernels.md).
+The C++ extension of the hot loops (sweep, ties, clearance), loaded on first use.
 
 :func:`kernels` returns :mod:`grasp3_core._kernels`, or None when it is not built; then the
-Python references run, and ``logging.getLogger('grasp3_core')`` says so once.
+Python references run, and ``logging.getLogger('grasp3_core')`` says so once (docs/kernels.md).
 """
 
 from __future__ import annotations
@@ -42,7 +42,7 @@ from typing import Any
 __all__ = ['kernels']
 
 _log = logging.getLogger('grasp3_core')
-MODULE = __name__.rsplit('.', 2)[0] + '._kernels'
+MODULE = __name__.rsplit('.', 1)[0] + '._kernels'
 _module: Any = None
 _failed = False
 
@@ -55,6 +55,6 @@ def kernels() -> Any:
             _module = importlib.import_module(MODULE)
         except ImportError as exc:
             _failed = True
-            _log.warning('grasp3: compiled sweep kernels unavailable (%s); using the Python '
-                         'walk', exc)
+            _log.warning('grasp3: compiled kernels unavailable (%s); using the Python walk '
+                         'and references', exc)
     return _module

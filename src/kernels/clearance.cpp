@@ -1,0 +1,230 @@
+// Copyright 2026 grasp3 maintainers
+//
+// Redistribution and use in source and binary forms, with or without
+// modification, are permitted provided that the following conditions are met:
+//
+//    * Redistributions of source code must retain the above copyright
+//      notice, this list of conditions and the following disclaimer.
+//
+//    * Redistributions in binary form must reproduce the above copyright
+//      notice, this list of conditions and the following disclaimer in the
+//      documentation and/or other materials provided with the distribution.
+//
+//    * Neither the name of the grasp3 maintainers nor the names of its
+//      contributors may be used to endorse or promote products derived from
+//      this software without specific prior written permission.
+//
+// THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+// AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+// IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+// ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+// LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+// CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+// SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+// INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+// CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+// ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+// POSSIBILITY OF SUCH DAMAGE.
+
+// The clearance query of grippers._index.near_clearance, segment by segment: the same cells,
+// the same edges, the same floating-point operations, so the same values and witnesses.
+#include "clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace grasp3
+{
+
+namespace
+{
+
+double clip01(double x) {return std::min(std::max(x, 0.0), 1.0);}
+
+// numpy's floor(x).astype(intp) then clip(0, top - 1): an out-of-range or NaN cast gives
+// INT64_MIN on numpy's platforms, which the clip makes 0.
+int64_t cell_index(double x, int64_t top)
+{
+  const double f = std::floor(x);
+  if (!(f > -9.2e18 && f < 9.2e18)) {
+    return 0;
+  }
+  const int64_t i = static_cast<int64_t>(f);
+  return std::min(std::max<int64_t>(i, 0), top - 1);
+}
+
+double foot2(double px, double py, double ux, double uy, double uu)
+{
+  const double t = clip01((px * ux + py * uy) / uu);
+  const double ex = px - t * ux, ey = py - t * uy;
+  return ex * ex + ey * ey;
+}
+
+// Every cell the segment grown by the square [-r, r]^2 meets (EdgeGrid._cells), each once.
+template<typename Visit>
+void visit_cells(const EdgeGridView & g, double s0x, double s0y, double s1x, double s1y,
+  double rr, Visit visit)
+{
+  const bool xmajor = std::fabs(s1x - s0x) >= std::fabs(s1y - s0y);
+  const double a0 = xmajor ? s0x - g.ox : s0y - g.oy, a1 = xmajor ? s1x - g.ox : s1y - g.oy;
+  const double b0 = xmajor ? s0y - g.oy : s0x - g.ox, b1 = xmajor ? s1y - g.oy : s1x - g.ox;
+  const int64_t nu = xmajor ? g.nx : g.ny, nv = xmajor ? g.ny : g.nx;
+  const int64_t lo_u = cell_index((std::min(a0, a1) - rr) / g.cell, nu);
+  const int64_t hi_u = cell_index((std::max(a0, a1) + rr) / g.cell, nu);
+  const double du = a1 - a0;
+  const double safe = du != 0 ? du : 1.0;
+  for (int64_t col = lo_u; col <= hi_u; ++col) {
+    const double ta = (static_cast<double>(col) * g.cell - rr - a0) / safe;
+    const double tb = (static_cast<double>(col + 1) * g.cell + rr - a0) / safe;
+    double t0 = clip01(std::min(ta, tb)), t1 = clip01(std::max(ta, tb));
+    if (du == 0) {
+      t0 = 0.0;
+      t1 = 1.0;
+    }
+    const double va = b0 + t0 * (b1 - b0), vb = b0 + t1 * (b1 - b0);
+    const int64_t lo_v = cell_index((std::min(va, vb) - rr) / g.cell, nv);
+    const int64_t hi_v = cell_index((std::max(va, vb) + rr) / g.cell, nv);
+    for (int64_t w = lo_v; w <= hi_v; ++w) {
+      visit(xmajor ? col * g.ny + w : w * g.ny + col);
+    }
+  }
+}
+
+}  // namespace
+
+double segment_separation(double ax, double ay, double bx, double by, double cx, double cy,
+  double dx, double dy, double tiny)
+{
+  const double ux = bx - ax, uy = by - ay, vx = dx - cx, vy = dy - cy;
+  const double uu = std::max(ux * ux + uy * uy, tiny), vv = std::max(vx * vx + vy * vy, tiny);
+  const double d2 = std::min(
+    std::min(foot2(ax - cx, ay - cy, vx, vy, vv), foot2(bx - cx, by - cy, vx, vy, vv)),
+    std::min(foot2(cx - ax, cy - ay, ux, uy, uu), foot2(dx - ax, dy - ay, ux, uy, uu)));
+  const double ox = ax - cx, oy = ay - cy;
+  const double det = -(ux * vy - uy * vx);
+  const bool ok = std::fabs(det) > tiny;
+  const double safe = ok ? det : 1.0;
+  const double alpha = (-vx * oy + vy * ox) / safe;
+  const double beta = (ox * uy - oy * ux) / safe;
+  if (ok && alpha > 0 && alpha < 1 && beta > 0 && beta < 1) {
+    const double depth = std::min(std::min(alpha, 1 - alpha) * std::fabs(det) / std::sqrt(vv),
+        std::min(beta, 1 - beta) * std::fabs(det) / std::sqrt(uu));
+    return -depth;
+  }
+  return std::sqrt(d2);
+}
+
+void near_clearance(const EdgeGridView & g, const double * S0, const double * S1,
+  const double * cap, int64_t B, const int64_t * skip, int64_t nskip, bool want_crossings,
+  ClearanceOut & out)
+{
+  out.sep.assign(cap, cap + B);
+  out.witness.assign(B, -1);
+  out.work = 0;
+  out.cross_q.clear();
+  out.cross_e.clear();
+  std::vector<int64_t> seen(g.n, -1), crossing;
+  for (int64_t k = 0; k < B; ++k) {
+    const double s0x = S0[2 * k], s0y = S0[2 * k + 1], s1x = S1[2 * k], s1y = S1[2 * k + 1];
+    const double c = cap[k];
+    const double rr = std::max(c, 0.0) + g.pad;   // EdgeGrid.near's radius
+    const double lox = std::min(s0x, s1x), hix = std::max(s0x, s1x);
+    const double loy = std::min(s0y, s1y), hiy = std::max(s0y, s1y);
+    double m = c;
+    int64_t wit = -1;
+    crossing.clear();
+    visit_cells(g, s0x, s0y, s1x, s1y, rr, [&](int64_t cell) {
+        for (int64_t x = g.start[cell]; x < g.start[cell + 1]; ++x) {
+          const int64_t e = g.edges[x];
+          if (seen[e] == k) {
+            continue;
+          }
+          seen[e] = k;
+          bool skipped = false;
+          for (int64_t j = 0; j < nskip; ++j) {
+            skipped = skipped || skip[j * B + k] == e;
+          }
+          if (skipped) {
+            continue;
+          }
+          ++out.work;
+          const double gx = std::max(std::max(lox - g.hi[2 * e], g.lo[2 * e] - hix), 0.0);
+          const double gy = std::max(std::max(loy - g.hi[2 * e + 1], g.lo[2 * e + 1] - hiy),
+              0.0);
+          if (!(gx * gx + gy * gy < c * c)) {
+            continue;
+          }
+          const double s = segment_separation(s0x, s0y, s1x, s1y, g.P[2 * e], g.P[2 * e + 1],
+              g.Q[2 * e], g.Q[2 * e + 1], g.tiny);
+          if (want_crossings && s <= 0) {
+            crossing.push_back(e);
+          }
+          if (s < m || (s == m && e > wit)) {
+            m = s;
+            wit = e;
+          }
+        }
+      });
+    out.sep[k] = m;
+    out.witness[k] = wit;
+    if (!crossing.empty()) {
+      std::sort(crossing.begin(), crossing.end());
+      for (const int64_t e : crossing) {
+        out.cross_q.push_back(k);
+        out.cross_e.push_back(e);
+      }
+    }
+  }
+}
+
+void chain_blocks(const double * V, const double * v, const double * anchor,
+  const uint8_t * ok, int64_t m, const double * factors, int64_t steps, double half_open,
+  uint8_t * blocked)
+{
+  for (int64_t b = 0; b < m; ++b) {
+    blocked[b] = 0;
+    if (!ok[b]) {
+      continue;
+    }
+    const double * C = V + 6 * b;
+    const double * vv = v + 8 * b;
+    const double * an = anchor + 8 * b;
+    double mx[4], my[4];
+    for (int c = 0; c < 4; ++c) {   // mid = 0.5 * (anchor + anchor + v)
+      mx[c] = 0.5 * (an[2 * c] + an[2 * c] + vv[2 * c]);
+      my[c] = 0.5 * (an[2 * c + 1] + an[2 * c + 1] + vv[2 * c + 1]);
+    }
+    for (int64_t k = 0; k <= steps && !blocked[b]; ++k) {
+      const double f = factors[k];
+      const double wx[3] = {C[2] + f * (C[0] - C[2]), C[2], C[2] + f * (C[4] - C[2])};
+      const double wy[3] = {C[3] + f * (C[1] - C[3]), C[3], C[3] + f * (C[5] - C[3])};
+      bool pos0 = true, neg0 = true, pos2 = true, neg2 = true;
+      for (int c = 0; c < 4; ++c) {
+        const double ax = an[2 * c], ay = an[2 * c + 1], ux = vv[2 * c], uy = vv[2 * c + 1];
+        const double f0 = ux * (wy[0] - ay) - uy * (wx[0] - ax);
+        const double f2 = ux * (wy[2] - ay) - uy * (wx[2] - ax);
+        pos0 = pos0 && f0 > 0;
+        neg0 = neg0 && f0 < 0;
+        pos2 = pos2 && f2 > 0;
+        neg2 = neg2 && f2 < 0;
+      }
+      if (!((pos0 && neg2) || (neg0 && pos2))) {
+        continue;
+      }
+      double far = 0.0;
+      bool nan = false;
+      for (int w = 0; w < 3; ++w) {
+        for (int c = 0; c < 4; ++c) {
+          const double d = std::hypot(wx[w] - mx[c], wy[w] - my[c]);
+          nan = nan || std::isnan(d);
+          far = std::max(far, d);
+        }
+      }
+      blocked[b] = !nan && far <= half_open;
+    }
+  }
+}
+
+}  // namespace grasp3

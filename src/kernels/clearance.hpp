@@ -1,0 +1,84 @@
+// Copyright 2026 grasp3 maintainers
+//
+// Redistribution and use in source and binary forms, with or without
+// modification, are permitted provided that the following conditions are met:
+//
+//    * Redistributions of source code must retain the above copyright
+//      notice, this list of conditions and the following disclaimer.
+//
+//    * Redistributions in binary form must reproduce the above copyright
+//      notice, this list of conditions and the following disclaimer in the
+//      documentation and/or other materials provided with the distribution.
+//
+//    * Neither the name of the grasp3 maintainers nor the names of its
+//      contributors may be used to endorse or promote products derived from
+//      this software without specific prior written permission.
+//
+// THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+// AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+// IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+// ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+// LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+// CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+// SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+// INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+// CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+// ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+// POSSIBILITY OF SUCH DAMAGE.
+
+// The grippers' clearance query (grippers._index.near_clearance): for each segment, the
+// smallest signed separation from the part's edges near it, from the edge grid's cells, capped
+// (docs/kernels.md, "Clearance"; docs/grippers.md, "Edge index").
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace grasp3
+{
+
+// The edge grid of grippers._index.EdgeGrid, by pointer (the arrays must outlive it): edge e
+// joins P[e] to Q[e], its bounding box is [lo[e], hi[e]]; cell c = ix * ny + iy lists
+// edges[start[c] .. start[c + 1]).
+struct EdgeGridView
+{
+  const double * P;
+  const double * Q;
+  const double * lo;
+  const double * hi;
+  const int64_t * edges;
+  const int64_t * start;
+  int64_t n;
+  double ox, oy, cell;
+  int64_t nx, ny;
+  double pad;   // INDEX_PAD * cell, added to every query radius
+  double tiny;  // tolerances.TINY, the floor of a squared length
+};
+
+struct ClearanceOut
+{
+  std::vector<double> sep;        // min(separation, cap) per segment
+  std::vector<int64_t> witness;   // the edge attaining it (the largest such index), or -1
+  int64_t work = 0;               // segment-edge pairs looked at (after the skips)
+  std::vector<int64_t> cross_q, cross_e;   // pairs with separation <= 0, by segment, edge
+};
+
+// Signed separation of the closed segments A0A1 and B0B1 (geometry.segments.
+// segment_separation, the same operations in the same order).
+double segment_separation(double ax, double ay, double bx, double by, double cx, double cy,
+  double dx, double dy, double tiny);
+
+// The query for B segments S0[k]S1[k] (row-major (B, 2)), caps cap[k], skipped edges
+// skip[j * B + k] for j < nskip; crossings listed when want_crossings.
+void near_clearance(const EdgeGridView & g, const double * S0, const double * S1,
+  const double * cap, int64_t B, const int64_t * skip, int64_t nskip, bool want_crossings,
+  ClearanceOut & out);
+
+// parallel_jaw._chain_blocks for m boxes: V (m, 3, 2) the chains' vertices, v and anchor
+// (m, 4, 2) the corner grasps' directions and first contacts, ok (m) the boxes to try,
+// factors[0 .. steps] the chain's cuts; blocked[k] for box k.
+void chain_blocks(const double * V, const double * v, const double * anchor,
+  const uint8_t * ok, int64_t m, const double * factors, int64_t steps, double half_open,
+  uint8_t * blocked);
+
+}  // namespace grasp3

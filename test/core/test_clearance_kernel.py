@@ -1,0 +1,219 @@
+# Copyright 2026 grasp3 maintainers
+#
+# Redistribution and use in source and binary forms, with or without
+# modification, are permitted provided that the following conditions are met:
+#
+#    * Redistributions of source code must retain the above copyright
+#      notice, this list of conditions and the following disclaimer.
+#
+#    * Redistributions in binary form must reproduce the above copyright
+#      notice, this list of conditions and the following disclaimer in the
+#      documentation and/or other materials provided with the distribution.
+#
+#    * Neither the name of the grasp3 maintainers nor the names of its
+#      contributors may be used to endorse or promote products derived from
+#      this software without specific prior written permission.
+#
+# THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"
+# AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT LIMITED TO, THE
+# IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS FOR A PARTICULAR PURPOSE
+# ARE DISCLAIMED. IN NO EVENT SHALL THE COPYRIGHT HOLDER OR CONTRIBUTORS BE
+# LIABLE FOR ANY DIRECT, INDIRECT, INCIDENTAL, SPECIAL, EXEMPLARY, OR
+# CONSEQUENTIAL DAMAGES (INCLUDING, BUT NOT LIMITED TO, PROCUREMENT OF
+# SUBSTITUTE GOODS OR SERVICES; LOSS OF USE, DATA, OR PROFITS; OR BUSINESS
+# INTERRUPTION) HOWEVER CAUSED AND ON ANY THEORY OF LIABILITY, WHETHER IN
+# CONTRACT, STRICT LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE)
+# ARISING IN ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+# POSSIBILITY OF SUCH DAMAGE.
+
+"""
+The C++ clearance query is the numpy one: the same values bit for bit, witnesses, work, crossings.
+
+``grippers._index.near_clearance`` runs the grid query in ``grasp3_core._kernels`` when it is
+built; the numpy code is the reference (docs/kernels.md, "Clearance").  Segments are built to
+land where a port would slip: on grid lines, along and through the part's edges, from vertex
+to vertex, of zero length, far outside the grid, with caps from zero to the whole part.
+"""
+
+import math
+
+from grasp3_core import GripperOptions, plan_gripper
+from grasp3_core.compiled import kernels
+from grasp3_core.geometry.segments import segment_separation
+from grasp3_core.grippers import _index, parallel_jaw
+from grasp3_core.grippers._index import EdgeGrid, near_clearance
+from grasp3_core.polygon import validate_polygon
+from grasp3_core.tolerances import DIRECT_EDGES
+from hypothesis import given, settings, strategies as st
+import numpy as np
+import polygons as pg
+import pytest
+
+pytestmark = pytest.mark.skipif(kernels() is None, reason='grasp3_core._kernels is not built')
+
+
+def _parts():
+    rng = np.random.default_rng(21)
+    return {
+        'star': pg.random_star(rng, 300),
+        'notched': pg.notched_circle(240),
+        'lattice': pg.lattice_strip(200),              # axis-aligned edges on the grid's lines
+        'comb': pg.many_parallel('comb', 30),
+        'gear': pg.gear(120),
+        'sawtooth': pg.sawtooth(150),
+        'band': pg.thin_band(200),
+        'tilted': pg.tilted_comb(160),
+        'big': pg.transform(pg.random_star(rng, 90), scale=1e4, shift=(3e4, -2e4)),
+    }
+
+
+def _segments(P, grid, rng, B):
+    """Query segments of every awkward kind, and caps."""
+    n = len(P)
+    Q = np.roll(P, -1, axis=0)
+    kinds = []
+    S0 = rng.uniform(P.min(0) - 0.2, P.max(0) + 0.2, (B, 2))
+    kinds.append((S0, S0 + rng.normal(scale=0.3, size=(B, 2))))          # anywhere
+    i, j = rng.integers(0, n, B), rng.integers(0, n, B)
+    kinds.append((P[i], P[j]))                                            # vertex to vertex
+    t = rng.uniform(0, 1, (B, 1))
+    kinds.append((P[i] + t * (Q[i] - P[i]), P[j] + t * (Q[j] - P[j])))   # contact chords
+    kinds.append((P[i], Q[i]))                                            # along an edge
+    kinds.append((P[i], P[i]))                                            # points
+    k = rng.integers(-2, max(grid.nx, grid.ny) + 2, B).astype(float)
+    x = grid.origin[0] + k * grid.cell                                    # on grid lines
+    y0 = rng.uniform(P[:, 1].min(), P[:, 1].max(), B)
+    kinds.append((np.stack((x, y0), 1), np.stack((x, y0 + rng.uniform(0, 1, B)), 1)))
+    y = grid.origin[1] + k * grid.cell
+    kinds.append((np.stack((y0, y), 1), np.stack((y0 + 2 * grid.cell, y), 1)))
+    far = grid.origin + 1e3 * (grid.cell + 1)
+    kinds.append((np.tile(far, (B, 1)), np.tile(far, (B, 1)) + 1.0))     # off the grid
+    A0 = np.concatenate([a for a, _ in kinds])
+    A1 = np.concatenate([b for _, b in kinds])
+    m = len(A0)
+    span = float(np.ptp(P, axis=0).max())
+    cap = rng.choice([0.0, 1e-12, grid.cell, 0.05 * span, span, 10 * span], m)
+    cap = cap * rng.uniform(0.5, 1.5, m)
+    return A0, A1, cap, [i.repeat(len(kinds))[:m] % n, (j.repeat(len(kinds))[:m] + 1) % n]
+
+
+def _same(grid, S0, S1, cap, skip):
+    hits_c, hits_p = [], []
+    got = near_clearance(grid, S0, S1, cap, skip, hits_c, compiled=True)
+    ref = near_clearance(grid, S0, S1, cap, skip, hits_p, compiled=False)
+    assert np.array_equal(got[0], ref[0])                  # bit for bit, not approximately
+    assert np.array_equal(got[1], ref[1])
+    assert got[2] == ref[2]
+
+    def pairs(hits):
+        return {(int(q), int(e)) for h in hits for q, e in zip(*h)}
+    assert pairs(hits_c) == pairs(hits_p)
+    return got, pairs(hits_c)
+
+
+@pytest.mark.parametrize('name', sorted(_parts()))
+def test_the_compiled_query_is_the_numpy_query(name):
+    P = validate_polygon(_parts()[name]).local
+    assert len(P) > DIRECT_EDGES                            # the grid path, not all edges
+    grid = EdgeGrid(P)
+    rng = np.random.default_rng(len(P))
+    S0, S1, cap, skip = _segments(P, grid, rng, 400)
+    for sk in ([], skip[:1], skip):
+        (sep, wit, work), crossing = _same(grid, S0, S1, cap, sk)
+        assert work > 0 and (wit >= 0).any() and (wit < 0).any()
+        assert np.all(sep <= cap)
+    assert crossing                                          # the chords do cross edges
+
+
+def test_ties_name_the_largest_edge_as_the_witness():
+    # the centre of a square whose sides are cut in 20 pieces: two pieces per side touch the
+    # foot of the perpendicular, eight edges exactly 1 away
+    side = np.linspace(-1, 1, 21)[:-1]
+    V = np.concatenate([np.stack((side, -np.ones(20)), 1), np.stack((np.ones(20), side), 1),
+                        np.stack((-side, np.ones(20)), 1), np.stack((-np.ones(20), -side), 1)])
+    grid = EdgeGrid(V)
+    S = np.zeros((1, 2))
+    d = segment_separation(S, S, V, np.roll(V, -1, axis=0))
+    tied = np.flatnonzero(d == d.min())
+    assert len(tied) == 8
+    for compiled in (True, False):
+        sep, wit, _ = near_clearance(grid, S, S, np.array([10.0]), [], compiled=compiled)
+        assert sep[0] == 1.0 and wit[0] == tied.max()
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.sampled_from(['star', 'notched', 'lattice', 'comb']),
+       st.floats(1e-9, 3.0), st.floats(0.0, 2 * math.pi))
+def test_any_segment_any_cap(seed, name, length, angle):
+    P = validate_polygon(_parts()[name]).local
+    grid = EdgeGrid(P)
+    rng = np.random.default_rng(seed)
+    S0 = rng.uniform(P.min(0) - 0.1, P.max(0) + 0.1, (64, 2))
+    S1 = S0 + length * np.array([math.cos(angle), math.sin(angle)])
+    cap = rng.uniform(0, length + 0.5, 64)
+    _same(grid, S0, S1, cap, [rng.integers(0, len(P), 64)])
+
+
+def test_a_gripper_plan_is_the_same_with_and_without_the_kernels(monkeypatch):
+    parts = [pg.notched_circle(120), pg.random_star(np.random.default_rng(3), 90)]
+    options = [GripperOptions(hand='parallel', mu=0.4, finger_radius=0.01),
+               GripperOptions(hand='parallel', mu=0.3),
+               GripperOptions(hand='three-jaw', mu=0.5)]
+    compiled = [plan_gripper(V, o) for V in parts for o in options]
+    monkeypatch.setattr(_index, 'kernels', lambda: None)
+    monkeypatch.setattr(parallel_jaw, 'kernels', lambda: None)
+    plain = [plan_gripper(V, o) for V in parts for o in options]
+    for a, b in zip(compiled, plain):
+        assert a == b                         # every grasp, value and flag (not the timings)
+        assert a.stats['evaluations'] == b.stats['evaluations']
+        assert a.stats['levels'] == b.stats['levels']
+
+
+def test_the_compiled_chain_test_is_the_numpy_one_on_every_box_a_plan_asks(monkeypatch):
+    # point tips (R = 0) on spiky and notched parts: every _chain_blocks call of the search,
+    # answered both ways
+    plain = parallel_jaw._chain_blocks
+    seen = {'boxes': 0, 'blocked': 0}
+
+    def both(corners, t, first, E1, E2, compiled=None):
+        got = plain(corners, t, first, E1, E2, compiled=True)
+        ref = plain(corners, t, first, E1, E2, compiled=False)
+        assert np.array_equal(got, ref)
+        seen['boxes'] += len(t)
+        seen['blocked'] += int(got.sum())
+        return got
+    monkeypatch.setattr(parallel_jaw, '_chain_blocks', both)
+    rng = np.random.default_rng(5)
+    for V in (pg.random_star(rng, 300), pg.notched_circle(200), pg.sawtooth(90)):
+        plan_gripper(V, GripperOptions(hand='parallel', mu=0.5, max_opening=5.0,
+                                       max_radius=5.0))
+    assert 100 < seen['blocked'] < seen['boxes']          # both answers are compared
+
+
+def test_without_the_extension_numpy_answers_and_compiled_true_refuses(monkeypatch):
+    monkeypatch.setattr(_index, 'kernels', lambda: None)
+    P = validate_polygon(pg.notched_circle(100)).local
+    grid = EdgeGrid(P)
+    S = P[:5]
+    ref = near_clearance(grid, S, S[::-1], np.ones(5), [], compiled=False)
+    got = near_clearance(grid, S, S[::-1], np.ones(5), [])
+    assert np.array_equal(got[0], ref[0])
+    with pytest.raises(RuntimeError, match='unavailable'):
+        near_clearance(grid, S, S[::-1], np.ones(5), [], compiled=True)
+
+
+def test_the_extension_refuses_malformed_grids_and_queries():
+    P = validate_polygon(pg.notched_circle(100)).local
+    grid = EdgeGrid(P)
+    native = grid.compiled()
+    k = kernels()
+    with pytest.raises(ValueError, match='CSR|range'):
+        k.ClearanceGrid(grid.P, grid.Q, grid.lo, grid.hi, grid.edges + len(P), grid.start,
+                        0.0, 0.0, grid.cell, grid.nx, grid.ny, 1e-9, 1e-300)
+    with pytest.raises(ValueError, match='no cells'):
+        k.ClearanceGrid(grid.P, grid.Q, grid.lo, grid.hi, grid.edges, grid.start,
+                        0.0, 0.0, 0.0, grid.nx, grid.ny, 1e-9, 1e-300)
+    with pytest.raises(ValueError, match='shape'):
+        native.near_clearance(P[:3], P[:2], np.ones(3), np.zeros((0, 3)), False)
+    with pytest.raises(ValueError, match='skip'):
+        native.near_clearance(P[:3], P[:3], np.ones(3), np.zeros(3), False)

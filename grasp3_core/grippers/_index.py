@@ -250,14 +250,15 @@ def _all_edges(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, out: FloatArray,
 
 
 def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
-                 strict: bool) -> BoolArray:
+                 strict: bool, compiled: bool | None = None) -> BoolArray:
     """
     Tell whether every edge not in ``skip`` keeps off the convex polygons ``V`` (B, m, 2).
 
     Off means: no point of the edge inside the polygon and a separation from its sides
     ``> R`` (``strict``) or ``>= R``.  Candidate edges come from the grid near the segment
     joining the polygon's two farthest vertices, grown by the other vertices' distance from
-    it (which covers the polygon: it is their convex hull).
+    it (which covers the polygon: it is their convex hull).  In C++ when the extension is
+    built (``compiled`` as in :func:`near_clearance`): the same edges and tests.
     """
     B = len(V)
     # cover: the segment between the two farthest vertices, grown by the others' distance
@@ -266,6 +267,17 @@ def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
     rows = np.arange(B)
     S0, S1 = V[rows, far // V.shape[1]], V[rows, far % V.shape[1]]
     reach = point_segment_distance(V, S0[:, None], S1[:, None]).max(axis=1) + R
+    area = sum(_cross2(V[:, k], V[:, (k + 1) % V.shape[1]]) for k in range(V.shape[1]))
+    native = grid.compiled() if compiled is not False else None
+    if compiled and native is None:
+        raise RuntimeError('the compiled region test is unavailable (grasp3_core._kernels '
+                           'did not import)')
+    if native is not None and B:
+        sk = (np.stack(skip) if skip else np.zeros((0, B))).astype(np.int64)
+        out: BoolArray = native.region_clear(
+            np.ascontiguousarray(V, dtype=float), np.sign(area).astype(float), S0, S1, reach,
+            sk, float(R), bool(strict), len(grid.P) <= DIRECT_EDGES)
+        return out
     if len(grid.P) <= DIRECT_EDGES:             # few edges: every one
         q = np.repeat(np.arange(B), len(grid.P)).astype(np.intp)
         e = np.tile(np.arange(len(grid.P)), B).astype(np.intp)
@@ -281,7 +293,6 @@ def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
     m = V.shape[1]
     E0, E1 = grid.P[e], grid.Q[e]
     sep = np.full(len(q), np.inf)
-    area = sum(_cross2(V[:, k], V[:, (k + 1) % V.shape[1]]) for k in range(V.shape[1]))
     orient = np.sign(area)[q]
     inside = np.ones(len(q), dtype=bool)
     for k in range(m):

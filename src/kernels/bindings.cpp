@@ -273,6 +273,32 @@ public:
         to_array(out.cross_q), to_array(out.cross_e));
   }
 
+  py::array_t<bool> region(const Doubles & V, const Doubles & orient, const Doubles & S0,
+    const Doubles & S1, const Doubles & reach, const Ints & skip, double R, bool strict,
+    bool direct) const
+  {
+    const py::ssize_t B = orient.size();
+    if (V.ndim() != 3 || V.shape(0) != B || V.shape(1) < 1 || V.shape(2) != 2) {
+      throw std::invalid_argument("V must be (B, m, 2)");
+    }
+    check_rows(orient, B, 0, "orient");
+    check_rows(S0, B, 2, "S0");
+    check_rows(S1, B, 2, "S1");
+    check_rows(reach, B, 0, "reach");
+    if (skip.ndim() != 2 || skip.shape(1) != B) {
+      throw std::invalid_argument("skip has the wrong shape");
+    }
+    std::vector<uint8_t> out(B);
+    {
+      py::gil_scoped_release release;
+      grasp3::region_clear(view_, V.data(), B, V.shape(1), orient.data(), S0.data(), S1.data(),
+        reach.data(), skip.data(), skip.shape(0), R, strict, direct, out.data());
+    }
+    py::array_t<bool> res(B);
+    std::copy(out.begin(), out.end(), res.mutable_data());
+    return res;
+  }
+
 private:
   std::vector<double> P_, Q_, lo_, hi_;
   std::vector<int64_t> edges_, start_;
@@ -432,7 +458,11 @@ PYBIND11_MODULE(_kernels, m)
   .def("near_clearance", &ClearanceGrid::query, py::arg("S0"), py::arg("S1"),
     py::arg("cap"), py::arg("skip"), py::arg("crossings"),
     "Smallest separation from the edges near each segment, capped; returns (sep, witness, "
-    "work, crossing segments, crossing edges).");
+    "work, crossing segments, crossing edges).")
+  .def("region_clear", &ClearanceGrid::region, py::arg("V"), py::arg("orient"), py::arg("S0"),
+    py::arg("S1"), py::arg("reach"), py::arg("skip"), py::arg("R"), py::arg("strict"),
+    py::arg("direct"), "Whether every edge near each convex polygon (but the skipped) keeps "
+    "off it (grippers._index.region_clear).");
 
   m.def("chain_blocks", &chain_blocks, py::arg("V"), py::arg("v"), py::arg("anchor"),
     py::arg("ok"), py::arg("factors"), py::arg("half_open"),

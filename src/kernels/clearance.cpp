@@ -179,6 +179,55 @@ void near_clearance(const EdgeGridView & g, const double * S0, const double * S1
   }
 }
 
+void region_clear(const EdgeGridView & g, const double * V, int64_t B, int64_t m,
+  const double * orient, const double * S0, const double * S1, const double * reach,
+  const int64_t * skip, int64_t nskip, double R, bool strict, bool direct, uint8_t * clear)
+{
+  std::vector<int64_t> seen(g.n, -1);
+  for (int64_t b = 0; b < B; ++b) {
+    const double * W = V + 2 * m * b;
+    bool ok = true;
+    auto test = [&](int64_t e) {
+        if (!ok || seen[e] == b) {
+          return;
+        }
+        seen[e] = b;
+        for (int64_t j = 0; j < nskip; ++j) {
+          if (skip[j * B + b] == e) {
+            return;
+          }
+        }
+        const double e0x = g.P[2 * e], e0y = g.P[2 * e + 1];
+        const double e1x = g.Q[2 * e], e1y = g.Q[2 * e + 1];
+        double sep = INFINITY;
+        bool inside = true;
+        for (int64_t k = 0; k < m; ++k) {
+          const int64_t l = (k + 1) % m;
+          const double ax = W[2 * k], ay = W[2 * k + 1], cx = W[2 * l], cy = W[2 * l + 1];
+          const double s = segment_separation(ax, ay, cx, cy, e0x, e0y, e1x, e1y, g.tiny);
+          sep = (std::isnan(sep) || std::isnan(s)) ? NAN : std::min(sep, s);
+          inside = inside && orient[b] * ((cx - ax) * (e0y - ay) - (cy - ay) * (e0x - ax)) > 0;
+        }
+        if (inside || (strict ? sep <= R : sep < R)) {
+          ok = false;
+        }
+      };
+    if (direct) {
+      for (int64_t e = 0; e < g.n; ++e) {
+        test(e);
+      }
+    } else {
+      visit_cells(g, S0[2 * b], S0[2 * b + 1], S1[2 * b], S1[2 * b + 1], reach[b] + g.pad,
+        [&](int64_t cell) {
+          for (int64_t x = g.start[cell]; x < g.start[cell + 1]; ++x) {
+            test(g.edges[x]);
+          }
+        });
+    }
+    clear[b] = ok;
+  }
+}
+
 void chain_blocks(const double * V, const double * v, const double * anchor,
   const uint8_t * ok, int64_t m, const double * factors, int64_t steps, double half_open,
   uint8_t * blocked)

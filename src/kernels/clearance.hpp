@@ -74,6 +74,14 @@ void near_clearance(const EdgeGridView & g, const double * S0, const double * S1
   const double * cap, int64_t B, const int64_t * skip, int64_t nskip, bool want_crossings,
   ClearanceOut & out);
 
+// grippers._index.region_clear for B convex polygons V (B, m, 2) of orientation orient[b]
+// (-1, 0, 1): the candidate edges near the segment S0[b]S1[b] within reach[b] (every edge when
+// direct), less skip[j * B + b]; clear[b] when none has a point inside the polygon or a
+// separation from its sides <= R (strict) or < R.
+void region_clear(const EdgeGridView & g, const double * V, int64_t B, int64_t m,
+  const double * orient, const double * S0, const double * S1, const double * reach,
+  const int64_t * skip, int64_t nskip, double R, bool strict, bool direct, uint8_t * clear);
+
 // parallel_jaw._chain_blocks for m boxes: V (m, 3, 2) the chains' vertices, v and anchor
 // (m, 4, 2) the corner grasps' directions and first contacts, ok (m) the boxes to try,
 // factors[0 .. steps] the chain's cuts; blocked[k] for box k.

@@ -40,7 +40,7 @@ import math
 from grasp3_core import GripperOptions, plan_gripper
 from grasp3_core.compiled import kernels
 from grasp3_core.geometry.segments import segment_separation
-from grasp3_core.grippers import _index, parallel_jaw
+from grasp3_core.grippers import _index, parallel_jaw, three_jaw
 from grasp3_core.grippers._index import EdgeGrid, near_clearance
 from grasp3_core.polygon import validate_polygon
 from grasp3_core.tolerances import DIRECT_EDGES
@@ -156,10 +156,13 @@ def test_any_segment_any_cap(seed, name, length, angle):
 
 def test_a_gripper_plan_is_the_same_with_and_without_the_kernels(monkeypatch):
     parts = [pg.notched_circle(120), pg.random_star(np.random.default_rng(3), 90)]
-    options = [GripperOptions(hand='parallel', mu=0.4, finger_radius=0.01),
-               GripperOptions(hand='parallel', mu=0.3),
-               GripperOptions(hand='three-jaw', mu=0.5)]
+    wide = {'max_radius': 2.0, 'max_opening': 4.0}
+    options = [GripperOptions(hand='parallel', mu=0.4, finger_radius=0.01, **wide),
+               GripperOptions(hand='parallel', mu=0.3, **wide),
+               GripperOptions(hand='three-jaw', mu=0.5, **wide),
+               GripperOptions(hand='three-jaw', mu=0.5, finger_radius=0.01, **wide)]
     compiled = [plan_gripper(V, o) for V in parts for o in options]
+    assert sum(p.best is not None for p in compiled) >= 6     # (the star has no three-jaw grasp)
     monkeypatch.setattr(_index, 'kernels', lambda: None)
     monkeypatch.setattr(parallel_jaw, 'kernels', lambda: None)
     plain = [plan_gripper(V, o) for V in parts for o in options]
@@ -188,6 +191,51 @@ def test_the_compiled_chain_test_is_the_numpy_one_on_every_box_a_plan_asks(monke
         plan_gripper(V, GripperOptions(hand='parallel', mu=0.5, max_opening=5.0,
                                        max_radius=5.0))
     assert 100 < seen['blocked'] < seen['boxes']          # both answers are compared
+
+
+@pytest.mark.parametrize('name', ['star', 'notched', 'lattice', 'comb', 'big'])
+def test_the_compiled_region_test_is_the_numpy_one(name):
+    # random convex hexagons (zonotopes) and triangles, with R = 0 and R > 0, strict or not
+    P = validate_polygon(_parts()[name]).local
+    grid = EdgeGrid(P)
+    rng = np.random.default_rng(len(P) + 7)
+    span = float(np.ptp(P, axis=0).max())
+    B = 600
+    base = rng.uniform(P.min(0), P.max(0), (B, 2))
+    g = [rng.normal(scale=rng.choice([1e-3, 0.05, 0.3]) * span, size=(B, 2)) for _ in range(3)]
+    shapes = [_index.zonotope(base, *g), np.stack((base, base + g[0], base + g[1]), axis=1)]
+    skip = [rng.integers(0, len(P), B), rng.integers(0, len(P), B)]
+    both = 0
+    for V in shapes:
+        for R in (0.0, 1e-3 * span):
+            for strict in (True, False):
+                for sk in ([], skip):
+                    got = _index.region_clear(grid, V, sk, R, strict, compiled=True)
+                    ref = _index.region_clear(grid, V, sk, R, strict, compiled=False)
+                    assert np.array_equal(got, ref)
+                    both += bool(got.any() and not got.all())
+    assert both >= 8                                         # clear and blocked both seen
+
+
+def test_the_compiled_region_test_is_the_numpy_one_on_every_call_of_a_plan(monkeypatch):
+    # the three-jaw's sweep regions, small parts (every edge) and large (the grid)
+    plain = _index.region_clear
+    seen = {'regions': 0, 'clear': 0}
+
+    def both(grid, V, skip, R, strict, compiled=None):
+        got = plain(grid, V, skip, R, strict, compiled=True)
+        assert np.array_equal(got, plain(grid, V, skip, R, strict, compiled=False))
+        seen['regions'] += len(got)
+        seen['clear'] += int(got.sum())
+        return got
+    monkeypatch.setattr(three_jaw, 'region_clear', both)
+    rng = np.random.default_rng(6)
+    for V in (pg.notched_circle(48), pg.random_star(rng, 20), pg.notched_circle(200)):
+        for radius in (0.0, 0.01):
+            o = GripperOptions(hand='three-jaw', mu=0.5, finger_radius=radius, max_radius=2.0,
+                               max_opening=4.0)
+            assert plan_gripper(V, o).best is not None
+    assert 0 < seen['clear'] < seen['regions']
 
 
 def test_without_the_extension_numpy_answers_and_compiled_true_refuses(monkeypatch):

@@ -314,18 +314,33 @@ class _Corners:
         """Tell whether the chain of edges ``first``, ``first + 1`` blocks (see _chain_blocks)."""
         return _chain_blocks(self, t, first, E1, E2)
 
-    def blocked(self, t: IntArray, e: IntArray, kind: int) -> BoolArray:
-        """Tell whether every chord (kind 0) or sweep (1, 2) of boxes ``t`` crosses edge ``e``."""
+    def blocked(self, t: IntArray, e: IntArray, kind: int,
+                compiled: bool | None = None) -> BoolArray:
+        """
+        Tell whether every chord (kind 0) or sweep (1, 2) of boxes ``t`` crosses edge ``e``.
+
+        In C++ when the extension is built (``compiled=None``): the same tests, box by box.
+        """
         part = self.part
         E0, E1 = part.P[e], np.roll(part.P, -1, axis=0)[e]
-        te = E1 - E0
         v = self.v[t]                                                        # (m, 4, 2)
         R = part.R
         if kind == 2:
             base = self.q2[t] - R * self.n2[t][:, None]                       # (m, 2, 2)
-            anchor = np.repeat(base[:, None, :, :], 2, axis=1).reshape(-1, 4, 2)
         else:
             base = self.q1[t] - (R * self.n1[t][:, None] if kind == 1 else 0.0)
+        native = kernels() if compiled is not False else None
+        if compiled and native is None:
+            raise RuntimeError('the compiled witness test is unavailable (grasp3_core._kernels '
+                               'did not import)')
+        if native is not None:
+            out: BoolArray = native.corners_blocked(v, base, self.q2[t], E0, E1,
+                                                    self.opmax[t], kind, float(part.open_hi))
+            return out
+        te = E1 - E0
+        if kind == 2:
+            anchor = np.repeat(base[:, None, :, :], 2, axis=1).reshape(-1, 4, 2)
+        else:
             anchor = np.repeat(base[:, :, None, :], 2, axis=2).reshape(-1, 4, 2)
         # E0 and E1 strictly on opposite sides of every corner grasp's line
         f0 = _cross(v, E0[:, None] - anchor)
@@ -337,7 +352,7 @@ class _Corners:
         if kind == 0:
             g2 = _cross(te[:, None], self.q2[t] - E0[:, None])
             other = (sigma[:, None] * g2 < 0).all(axis=1)
-            out: BoolArray = apart & (sigma != 0) & other
+            out = apart & (sigma != 0) & other
             return out
         # the far end base + turn * travel * d lies strictly beyond the edge's line
         G = (sigma[:, None] * gc).max(axis=1)

@@ -305,6 +305,35 @@ private:
   grasp3::EdgeGridView view_{};
 };
 
+py::array_t<bool> corners_blocked(const Doubles & v, const Doubles & base, const Doubles & q2,
+  const Doubles & E0, const Doubles & E1, const Doubles & opmax, int kind, double open_hi)
+{
+  const py::ssize_t m = opmax.size();
+  check_rows(opmax, m, 0, "opmax");
+  check_rows(E0, m, 2, "E0");
+  check_rows(E1, m, 2, "E1");
+  if (v.ndim() != 3 || v.shape(0) != m || v.shape(1) != 4 || v.shape(2) != 2) {
+    throw std::invalid_argument("v must be (m, 4, 2)");
+  }
+  for (const Doubles * a : {&base, &q2}) {
+    if (a->ndim() != 3 || a->shape(0) != m || a->shape(1) != 2 || a->shape(2) != 2) {
+      throw std::invalid_argument("base and q2 must be (m, 2, 2)");
+    }
+  }
+  if (kind < 0 || kind > 2) {
+    throw std::invalid_argument("kind must be 0, 1 or 2");
+  }
+  std::vector<uint8_t> out(m);
+  {
+    py::gil_scoped_release release;
+    grasp3::corners_blocked(v.data(), base.data(), q2.data(), E0.data(), E1.data(),
+      opmax.data(), m, kind, open_hi, out.data());
+  }
+  py::array_t<bool> res(m);
+  std::copy(out.begin(), out.end(), res.mutable_data());
+  return res;
+}
+
 py::array_t<bool> chain_blocks(const Doubles & V, const Doubles & v, const Doubles & anchor,
   const py::array_t<bool, py::array::c_style | py::array::forcecast> & ok,
   const Doubles & factors, double half_open)
@@ -464,6 +493,9 @@ PYBIND11_MODULE(_kernels, m)
     py::arg("direct"), "Whether every edge near each convex polygon (but the skipped) keeps "
     "off it (grippers._index.region_clear).");
 
+  m.def("corners_blocked", &corners_blocked, py::arg("v"), py::arg("base"), py::arg("q2"),
+    py::arg("E0"), py::arg("E1"), py::arg("opmax"), py::arg("kind"), py::arg("open_hi"),
+    "parallel_jaw._Corners.blocked: whether every chord or sweep of each box crosses its edge.");
   m.def("chain_blocks", &chain_blocks, py::arg("V"), py::arg("v"), py::arg("anchor"),
     py::arg("ok"), py::arg("factors"), py::arg("half_open"),
     "parallel_jaw._chain_blocks: whether every corner line of each box crosses its cut chain.");

@@ -43,6 +43,10 @@ namespace
 
 double clip01(double x) {return std::min(std::max(x, 0.0), 1.0);}
 
+// numpy's maximum and minimum: a NaN wins
+double np_max(double a, double b) {return (std::isnan(a) || std::isnan(b)) ? NAN : std::max(a, b);}
+double np_min(double a, double b) {return (std::isnan(a) || std::isnan(b)) ? NAN : std::min(a, b);}
+
 // numpy's floor(x).astype(intp) then clip(0, top - 1): an out-of-range or NaN cast gives
 // INT64_MIN on numpy's platforms, which the clip makes 0.
 int64_t cell_index(double x, int64_t top)
@@ -205,7 +209,7 @@ void region_clear(const EdgeGridView & g, const double * V, int64_t B, int64_t m
           const int64_t l = (k + 1) % m;
           const double ax = W[2 * k], ay = W[2 * k + 1], cx = W[2 * l], cy = W[2 * l + 1];
           const double s = segment_separation(ax, ay, cx, cy, e0x, e0y, e1x, e1y, g.tiny);
-          sep = (std::isnan(sep) || std::isnan(s)) ? NAN : std::min(sep, s);
+          sep = np_min(sep, s);
           inside = inside && orient[b] * ((cx - ax) * (e0y - ay) - (cy - ay) * (e0x - ax)) > 0;
         }
         if (inside || (strict ? sep <= R : sep < R)) {
@@ -225,6 +229,58 @@ void region_clear(const EdgeGridView & g, const double * V, int64_t B, int64_t m
         });
     }
     clear[b] = ok;
+  }
+}
+
+void corners_blocked(const double * v, const double * base, const double * q2,
+  const double * E0, const double * E1, const double * opmax, int64_t m, int kind,
+  double open_hi, uint8_t * blocked)
+{
+  const double turn = kind == 1 ? -1.0 : 1.0;
+  for (int64_t b = 0; b < m; ++b) {
+    const double * vv = v + 8 * b;
+    const double * ba = base + 4 * b;
+    const double e0x = E0[2 * b], e0y = E0[2 * b + 1];
+    const double e1x = E1[2 * b], e1y = E1[2 * b + 1];
+    const double tx = e1x - e0x, ty = e1y - e0y;
+    // E0 and E1 strictly on opposite sides of every corner grasp's line
+    bool p0 = true, n0 = true, p1 = true, n1 = true;
+    for (int c = 0; c < 4; ++c) {
+      const int a = kind == 2 ? c % 2 : c / 2;
+      const double ax = ba[2 * a], ay = ba[2 * a + 1], ux = vv[2 * c], uy = vv[2 * c + 1];
+      const double f0 = ux * (e0y - ay) - uy * (e0x - ax);
+      const double f1 = ux * (e1y - ay) - uy * (e1x - ax);
+      p0 = p0 && f0 > 0;
+      n0 = n0 && f0 < 0;
+      p1 = p1 && f1 > 0;
+      n1 = n1 && f1 < 0;
+    }
+    const bool apart = (p0 && n1) || (n0 && p1);
+    double gc[2];
+    for (int a = 0; a < 2; ++a) {
+      gc[a] = tx * (ba[2 * a + 1] - e0y) - ty * (ba[2 * a] - e0x);
+    }
+    const double sigma = (gc[0] > 0 && gc[1] > 0) ? 1.0 :
+      ((gc[0] < 0 && gc[1] < 0) ? -1.0 : 0.0);
+    if (kind == 0) {
+      const double * q = q2 + 4 * b;
+      bool other = true;
+      for (int a = 0; a < 2; ++a) {
+        const double g2 = tx * (q[2 * a + 1] - e0y) - ty * (q[2 * a] - e0x);
+        other = other && sigma * g2 < 0;
+      }
+      blocked[b] = apart && sigma != 0 && other;
+      continue;
+    }
+    // the far end base + turn * travel * d lies strictly beyond the edge's line
+    const double G = np_max(sigma * gc[0], sigma * gc[1]);
+    double cmin = INFINITY;
+    for (int c = 0; c < 4; ++c) {
+      const double x = (-turn * sigma) * (tx * vv[2 * c + 1] - ty * vv[2 * c]);
+      cmin = np_min(cmin, x);
+    }
+    const double tmin = 0.5 * std::max(open_hi - opmax[b], 0.0);
+    blocked[b] = apart && sigma != 0 && cmin > 0 && tmin * cmin > G * opmax[b];
   }
 }
 

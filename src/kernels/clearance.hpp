@@ -82,6 +82,14 @@ void region_clear(const EdgeGridView & g, const double * V, int64_t B, int64_t m
   const double * orient, const double * S0, const double * S1, const double * reach,
   const int64_t * skip, int64_t nskip, double R, bool strict, bool direct, uint8_t * clear);
 
+// parallel_jaw._Corners.blocked for m boxes: v (m, 4, 2) the corner grasps' directions
+// (corner 2a + b), base (m, 2, 2) the rule's anchors (the corner's a-th for kinds 0 and 1, its
+// b-th for kind 2), q2 (m, 2, 2) the second contacts (kind 0), the edges E0E1 (m, 2 each),
+// opmax (m); blocked[k] when every chord (kind 0) or sweep (1, 2) of box k crosses its edge.
+void corners_blocked(const double * v, const double * base, const double * q2,
+  const double * E0, const double * E1, const double * opmax, int64_t m, int kind,
+  double open_hi, uint8_t * blocked);
+
 // parallel_jaw._chain_blocks for m boxes: V (m, 3, 2) the chains' vertices, v and anchor
 // (m, 4, 2) the corner grasps' directions and first contacts, ok (m) the boxes to try,
 // factors[0 .. steps] the chain's cuts; blocked[k] for box k.

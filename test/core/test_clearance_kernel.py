@@ -238,6 +238,27 @@ def test_the_compiled_region_test_is_the_numpy_one_on_every_call_of_a_plan(monke
     assert 0 < seen['clear'] < seen['regions']
 
 
+def test_the_compiled_witness_test_is_the_numpy_one_on_every_box_a_plan_asks(monkeypatch):
+    # chords and both sweeps (disk tips and point tips), spiky and notched parts
+    plain = parallel_jaw._Corners.blocked
+    seen = {kind: [0, 0] for kind in range(3)}
+
+    def both(corners, t, e, kind, compiled=None):
+        got = plain(corners, t, e, kind, compiled=True)
+        assert np.array_equal(got, plain(corners, t, e, kind, compiled=False))
+        seen[kind][0] += len(t)
+        seen[kind][1] += int(got.sum())
+        return got
+    monkeypatch.setattr(parallel_jaw._Corners, 'blocked', both)
+    rng = np.random.default_rng(7)
+    for V in (pg.random_star(rng, 300), pg.notched_circle(200), pg.sawtooth(90)):
+        for radius in (0.0, 0.01):
+            plan_gripper(V, GripperOptions(hand='parallel', mu=0.5, max_opening=5.0,
+                                           max_radius=5.0, finger_radius=radius))
+    for kind in range(3):                                     # both answers, every kind
+        assert 0 < seen[kind][1] < seen[kind][0], seen
+
+
 def test_without_the_extension_numpy_answers_and_compiled_true_refuses(monkeypatch):
     monkeypatch.setattr(_index, 'kernels', lambda: None)
     P = validate_polygon(pg.notched_circle(100)).local

@@ -95,6 +95,20 @@ void check_sites(const Ints & a, int64_t limit, const char * name)
   }
 }
 
+void check_boxes(const py::array & a, py::ssize_t rows, py::ssize_t k, const char * name)
+{
+  if (a.ndim() != 3 || a.shape(0) != rows || a.shape(1) != k || a.shape(2) != 2) {
+    throw std::invalid_argument(std::string(name) + " has the wrong shape");
+  }
+}
+
+py::array_t<bool> to_bools(const std::vector<uint8_t> & v)
+{
+  py::array_t<bool> out(v.size());
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
 grasp3::Arrangement make_arrangement(
   const Doubles & u, const Doubles & lo, const Doubles & hi, const Ints & edge_class,
   const Doubles & span_lo, const Doubles & span_hi, const Doubles & w, const Doubles & c,
@@ -279,7 +293,7 @@ public:
   {
     const py::ssize_t B = orient.size();
     if (V.ndim() != 3 || V.shape(0) != B || V.shape(1) < 1 || V.shape(2) != 2) {
-      throw std::invalid_argument("V must be (B, m, 2)");
+      throw std::invalid_argument("V has the wrong shape");
     }
     check_rows(orient, B, 0, "orient");
     check_rows(S0, B, 2, "S0");
@@ -294,9 +308,7 @@ public:
       grasp3::region_clear(view_, V.data(), B, V.shape(1), orient.data(), S0.data(), S1.data(),
         reach.data(), skip.data(), skip.shape(0), R, strict, direct, out.data());
     }
-    py::array_t<bool> res(B);
-    std::copy(out.begin(), out.end(), res.mutable_data());
-    return res;
+    return to_bools(out);
   }
 
 private:
@@ -312,14 +324,9 @@ py::array_t<bool> corners_blocked(const Doubles & v, const Doubles & base, const
   check_rows(opmax, m, 0, "opmax");
   check_rows(E0, m, 2, "E0");
   check_rows(E1, m, 2, "E1");
-  if (v.ndim() != 3 || v.shape(0) != m || v.shape(1) != 4 || v.shape(2) != 2) {
-    throw std::invalid_argument("v must be (m, 4, 2)");
-  }
-  for (const Doubles * a : {&base, &q2}) {
-    if (a->ndim() != 3 || a->shape(0) != m || a->shape(1) != 2 || a->shape(2) != 2) {
-      throw std::invalid_argument("base and q2 must be (m, 2, 2)");
-    }
-  }
+  check_boxes(v, m, 4, "v");
+  check_boxes(base, m, 2, "base");
+  check_boxes(q2, m, 2, "q2");
   if (kind < 0 || kind > 2) {
     throw std::invalid_argument("kind must be 0, 1 or 2");
   }
@@ -329,9 +336,7 @@ py::array_t<bool> corners_blocked(const Doubles & v, const Doubles & base, const
     grasp3::corners_blocked(v.data(), base.data(), q2.data(), E0.data(), E1.data(),
       opmax.data(), m, kind, open_hi, out.data());
   }
-  py::array_t<bool> res(m);
-  std::copy(out.begin(), out.end(), res.mutable_data());
-  return res;
+  return to_bools(out);
 }
 
 py::array_t<bool> chain_blocks(const Doubles & V, const Doubles & v, const Doubles & anchor,
@@ -340,14 +345,9 @@ py::array_t<bool> chain_blocks(const Doubles & V, const Doubles & v, const Doubl
 {
   const py::ssize_t m = ok.size();
   check_rows(ok, m, 0, "ok");
-  if (V.ndim() != 3 || V.shape(0) != m || V.shape(1) != 3 || V.shape(2) != 2) {
-    throw std::invalid_argument("V has the wrong shape");
-  }
-  for (const Doubles * a : {&v, &anchor}) {
-    if (a->ndim() != 3 || a->shape(0) != m || a->shape(1) != 4 || a->shape(2) != 2) {
-      throw std::invalid_argument("v and anchor must be (m, 4, 2)");
-    }
-  }
+  check_boxes(V, m, 3, "V");
+  check_boxes(v, m, 4, "v");
+  check_boxes(anchor, m, 4, "anchor");
   if (factors.ndim() != 1 || factors.size() < 1) {
     throw std::invalid_argument("factors has the wrong shape");
   }
@@ -357,9 +357,7 @@ py::array_t<bool> chain_blocks(const Doubles & V, const Doubles & v, const Doubl
     grasp3::chain_blocks(V.data(), v.data(), anchor.data(), okb.data(), m, factors.data(),
       factors.size() - 1, half_open, out.data());
   }
-  py::array_t<bool> res(m);
-  std::copy(out.begin(), out.end(), res.mutable_data());
-  return res;
+  return to_bools(out);
 }
 
 py::tuple list_thirds(

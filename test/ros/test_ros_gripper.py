@@ -53,10 +53,13 @@ from visualization_msgs.msg import Marker
 
 #: A pentagon (metres): its optima are unique, found in ~0.2 s (parallel) and ~0.1 s.
 PENT = [[0.0, 0.0], [0.05, 0.004], [0.06, 0.04], [0.025, 0.06], [-0.01, 0.035]]
-#: A spiky part of 1000 vertices (the node's max_vertices), 5 cm across, whose parallel-jaw
-#: search takes seconds (about 2 s CPU: docs/grippers.md, "Timings"): what the timeout and
-#: the signal tests stop.
+#: A spiky part of 1000 vertices (the node's max_vertices), 5 cm across: what the timeout, the
+#: crash and the signal tests stop.  Its parallel-jaw search at mu 0.2 (SLOW_MU) takes 2-3 s
+#: of CPU, with disk tips of 0.5 mm (SLOW_TIPS) minutes (docs/grippers.md, "Timings"); at the
+#: default mu 0.5 and point tips it takes about 1 s, too close to a 0.5 s cut.
 SLOW = (random_star(np.random.default_rng(1007), 1000) * 0.025).tolist()
+SLOW_MU = {'mu': 0.2}
+SLOW_TIPS = {'finger_radius': 0.0005}
 #: What the request fields mean when left at zero: the node's defaults (config/grasp3.yaml).
 DEFAULT_OPTIONS = GripperOptions()
 
@@ -327,10 +330,10 @@ def test_a_plan_past_plan_timeout_is_an_anytime_answer_and_the_node_goes_on(
     """plan_timeout 1 s, time_limit 0: the search stops at 0.5 s and answers its best so far."""
     assert set_parameter(client_node, grasp3_node, 'plan_timeout', 1.0).successful
     try:
-        response = ask(client_node, client, SLOW)
+        response = ask(client_node, client, SLOW, **SLOW_MU)
     finally:
         assert set_parameter(client_node, grasp3_node, 'plan_timeout', 10.0).successful
-    assert_bounds(response, plan_gripper(rounded(SLOW), GripperOptions()))
+    assert_bounds(response, plan_gripper(rounded(SLOW), GripperOptions(**SLOW_MU)))
     assert ask(client_node, client, PENT, hand='three-jaw').success
 
 
@@ -455,7 +458,7 @@ def workers_of(node):
 def test_a_crashed_worker_is_answered_and_the_node_goes_on(client_node, client, grasp3_node):
     import os
     import signal
-    future = client.call_async(request(SLOW))
+    future = client.call_async(request(SLOW, **SLOW_TIPS))
     assert grasp3_node.wait_busy(0.1)
     for pid in workers_of(grasp3_node):      # the busy one among them
         os.kill(pid, signal.SIGTERM)
@@ -472,7 +475,7 @@ def test_a_signal_mid_plan_answers_node_shutting_down(client_node):
     try:
         client = client_node.create_client(PlanGripperGrasp, node.name('plan_gripper_grasp'))
         assert client.wait_for_service(timeout_sec=HANG)
-        future = client.call_async(request(SLOW))
+        future = client.call_async(request(SLOW, **SLOW_TIPS))
         assert node.wait_busy(0.1)
         node.process.send_signal(signal.SIGINT)
         assert spin_until(client_node, future.done, timeout=HANG)

@@ -45,6 +45,7 @@ import clouds
 import locate_support
 import numpy as np
 from plans_support import star
+from polygons import random_star
 import pytest
 import ros_support
 from ros_support import (call, FEEDBACK_FIELDS, HANG, matrix_of_quaternion, NodeProcess,
@@ -62,6 +63,8 @@ from rclpy.action import ActionClient  # noqa: E402
 
 #: Fields of the JSON that are times (they differ between two runs).
 TIMES = ('time_s', 'load_s')
+#: A spiky 1000-vertex part 5 cm across, unlike every model (test_ros_gripper's SLOW).
+SPIKY = random_star(np.random.default_rng(1007), 1000) * 0.025
 
 
 @pytest.fixture(scope='module')
@@ -272,11 +275,10 @@ def test_warm_ups_queue_at_most_one_per_worker(monkeypatch):
 
 
 def test_a_locate_is_bounded_by_plan_timeout(client_node, client, node):
-    # planning an unknown 300-vertex part for the parallel jaw takes seconds
+    # planning an unknown spiky 1000-vertex part for the parallel jaw takes about 1 s of CPU
     assert set_parameter(client_node, node, 'plan_timeout', 0.3).successful
     try:
-        response = call(client_node, client, request(star(300) * 0.05, plan_unknown=True),
-                        timeout=HANG)
+        response = call(client_node, client, request(SPIKY, plan_unknown=True), timeout=HANG)
     finally:
         assert set_parameter(client_node, node, 'plan_timeout', 10.0).successful
     assert not response.success and 'timed out' in response.message, response.message

@@ -198,10 +198,11 @@ def test_cancel_during_a_long_plan_stops_its_worker(client_node, clients, grasp3
 
 #: Anytime goals, each several times ANYTIME_LIMIT of CPU to certify: m = 6 on 400
 #: candidates, a 200-vertex star of 6 cm on the default plate (3.5 s, 161 classes), and a
-#: spiky 1000-vertex gripper part (2-3 s).
+#: spiky 1000-vertex gripper part with disk tips of 0.5 mm (minutes; point tips: about 1 s).
 ANYTIME = {'plan_fingers': LONG['plan_fingers'],
            'plan_fixture': (star(200) * 0.06, {}),
-           'plan_gripper_grasp': (random_star(np.random.default_rng(1007), 1000) * 0.025, {})}
+           'plan_gripper_grasp': (random_star(np.random.default_rng(1007), 1000) * 0.025,
+                                  {'finger_radius': 0.0005})}
 #: Seconds: the goals' time limit (feedback every 0.25 s: a few while they run).
 ANYTIME_LIMIT = 0.8
 

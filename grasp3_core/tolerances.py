@@ -536,6 +536,12 @@ FORCE_RESIDUAL_TOL = 1e-9
 #: ``check_clamps`` accepts.
 FIXTURE_GEN_SLACK = 1e-9
 
+#: Count (hole triples).  The fixture search gathers the hole triples of consecutive locator
+#: edge pairs until at least this many wait, then solves, fits and files them in one set of
+#: vectorised steps, in the search's order (memory O(this + one chunk of hole pairs) for the
+#: poses and clamp placements; the deadline is checked after each such step).
+FIXTURE_BATCH = 2048
+
 #: Relative (times ``1 +`` the magnitude of the terms, local units).  The fixture search's fast
 #: filter of hole triples (:func:`grasp3_core.fixtures.poses.feet_may_touch`) widens its
 #: root and foot tests by this: far above the rounding of the two ways of solving (about
@@ -562,7 +568,7 @@ PROGRESS_INTERVAL = 0.1
 #: prunes them as the whole search would instead of certifying each of them.
 SPLIT_FLOOR_WORK = 20_000
 
-__all__ += ['FIXTURE_GEN_SLACK']
+__all__ += ['FIXTURE_BATCH', 'FIXTURE_GEN_SLACK']
 
 # --- known parts (grasp3_core.catalogue; docs/catalogue.md) -----------------------------------
 

@@ -381,3 +381,35 @@ def test_closure_pruning_only_drops_clamp_edges_without_form_closure():
     spans = gaps.max(axis=1) < np.pi - 1e-6
     assert spans.any() and mask[spans].all()
     assert not mask[:20].any()                 # one normal and a clamp: never a closure
+
+
+def _filed(result):
+    """Every class of a search in filing order, each record's fields exactly, and the stats."""
+    out = []
+    for key, items in result.catalogue.classes.items():
+        for angles, r in items:
+            out.append((key, angles, r.edges, r.pins.tolist(), r.clamp_edge, r.hole.tolist(), r.k,
+                        r.theta, r.t.tolist(), r.travel, r.contacts.tolist(), r.epsilon))
+    return out, result.complete, dict(result.stats)
+
+
+@pytest.mark.parametrize('vertices, plate', [
+    pytest.param(_star(3, 12, 2.4), (8, 8), id='star12'),
+    pytest.param(L_SHAPE, (6, 6), id='L'),
+    pytest.param(_star(8, 20, 2.0), (7, 5), id='star20', marks=pytest.mark.slow)])
+def test_batched_search_equals_chunk_by_chunk(vertices, plate, monkeypatch):
+    """Batches of many edge pairs file what one chunk at a time does, bit for bit, in order."""
+    import grasp3_core.fixtures.search as search
+    o = FixtureOptions(plate=plate, **SMALL)
+    part = part_of(validate_polygon(vertices), o)
+    full = search_fixtures(part, plate_of(part, o), 10 ** 9)
+    cuts = [1] + [full.stats['work'] * q // 7 for q in range(1, 7)] + [full.stats['work'] - 1]
+    runs = [(None, full)] + [(w, search_fixtures(part, plate_of(part, o), w)) for w in cuts]
+    pairs = search.edge_pairs(part)[1::3]
+    runs.append(('split', search_fixtures(part, plate_of(part, o), 10 ** 9, pairs=pairs)))
+    monkeypatch.setattr(search, 'FIXTURE_BATCH', 1)          # flush after every chunk
+    for w, batched in runs:
+        one = search_fixtures(part, plate_of(part, o), 10 ** 9 if w in (None, 'split') else w,
+                              pairs=pairs if w == 'split' else None)
+        assert _filed(batched) == _filed(one), w
+    assert full.catalogue.count > 0 and not runs[1][1].complete

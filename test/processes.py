@@ -85,6 +85,18 @@ def state(pid: int) -> str:
         return 'gone'
 
 
+def catches(pid: int, sig: int) -> bool:
+    """Tell whether process ``pid`` has a handler for signal ``sig`` (``SigCgt`` in /proc)."""
+    try:
+        with open(f'/proc/{pid}/status') as f:
+            for line in f:
+                if line.startswith('SigCgt:'):
+                    return bool(int(line.split()[1], 16) >> (sig - 1) & 1)
+    except OSError:
+        pass
+    return False
+
+
 def wait_for(predicate, timeout: float = HANG, interval: float = 0.02):
     """
     Poll ``predicate()`` until it is true or ``timeout`` seconds pass; return its last value.

@@ -42,7 +42,7 @@ from grasp3.srv import PlanGrasp
 from grasp3_core import DEFAULT_PART
 from grasp3_ros.conversions import polygon_msg_from_points
 import numpy as np
-from processes import children, state
+from processes import catches, children, state
 import pytest
 import ros_support
 from ros_support import NodeProcess, plan, plan_client, serving, wait_for
@@ -60,9 +60,16 @@ def test_signal_stops_the_node_cleanly(client_node, sig):
 @pytest.mark.parametrize('after', [0.05, 0.2, 0.4])
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
 def test_a_stop_while_the_node_starts_is_quiet(sig, after):
-    """A signal while rclpy and the node import (before their handlers): no traceback."""
+    """
+    A signal while rclpy and the node import (before their handlers): no traceback.
+
+    From the moment the script's first lines put in its start-up handler (SIGTERM caught):
+    before that the interpreter itself is starting (its own KeyboardInterrupt; docs/ros.md,
+    "Signals"), which a loaded machine stretches past 50 ms.
+    """
     node = NodeProcess()
-    wait_for(lambda: not node.alive(), after)         # the interpreter is importing
+    wait_for(lambda: catches(node.process.pid, signal.SIGTERM) or not node.alive())
+    wait_for(lambda: not node.alive(), after)         # rclpy and the node are importing
     status = node.stop(sig)
     assert 'Traceback' not in node.stderr, node.stderr
     # stopped while importing (128 + signal), killed before Python took the signal, or up

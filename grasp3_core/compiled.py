@@ -37,9 +37,9 @@ from __future__ import annotations
 
 import importlib
 import logging
-from typing import Any
+from typing import Any, Callable
 
-__all__ = ['kernels']
+__all__ = ['chosen', 'kernels']
 
 _log = logging.getLogger('grasp3_core')
 MODULE = __name__.rsplit('.', 1)[0] + '._kernels'
@@ -58,3 +58,17 @@ def kernels() -> Any:
             _log.warning('grasp3: compiled kernels unavailable (%s); using the Python walk '
                          'and references', exc)
     return _module
+
+
+def chosen(compiled: bool | None, load: Callable[[], Any], what: str) -> Any:
+    """
+    Return ``load()`` (a compiled kernel, or None without the extension) as a caller asked.
+
+    ``compiled``: None takes it when there, False never (the Python reference runs), True
+    requires it (RuntimeError naming ``what`` when the extension is missing).
+    """
+    native = load() if compiled is not False else None
+    if compiled and native is None:
+        raise RuntimeError(f'the compiled {what} is unavailable (grasp3_core._kernels did not '
+                           'import)')
+    return native

@@ -45,7 +45,7 @@ from typing import Any
 import numpy as np
 
 from .._arrays import BoolArray, FloatArray, IntArray
-from ..compiled import kernels
+from ..compiled import chosen, kernels
 from ..geometry.segments import point_segment_distance, segment_separation
 from ..tolerances import DIRECT_EDGES, GRID_CELLS_PER_EDGE, INDEX_PAD, INDEX_QUERY_CHUNK, TINY
 
@@ -187,15 +187,11 @@ def near_clearance(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, cap: FloatArr
     wit = np.full(B, -1, dtype=np.intp)
     if len(grid.P) <= DIRECT_EDGES:             # few edges: all of them, in one call
         return _all_edges(grid, S0, S1, out, wit, skip, crossings)
-    native = grid.compiled() if compiled is not False else None
-    if compiled and native is None:
-        raise RuntimeError('the compiled clearance kernel is unavailable (grasp3_core._kernels '
-                           'did not import)')
+    native = chosen(compiled, grid.compiled, 'clearance kernel')
     if native is not None:
-        sk = (np.stack(skip) if skip else np.zeros((0, B))).astype(np.int64)
         sep, found, work, cq, ce = native.near_clearance(
             np.ascontiguousarray(S0, dtype=float), np.ascontiguousarray(S1, dtype=float),
-            out, sk, crossings is not None)
+            out, _skip_rows(skip, B), crossings is not None)
         if crossings is not None:
             crossings.append((cq.astype(np.intp), ce.astype(np.intp)))
         return sep, found.astype(np.intp), int(work)
@@ -268,15 +264,11 @@ def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
     S0, S1 = V[rows, far // V.shape[1]], V[rows, far % V.shape[1]]
     reach = point_segment_distance(V, S0[:, None], S1[:, None]).max(axis=1) + R
     area = sum(_cross2(V[:, k], V[:, (k + 1) % V.shape[1]]) for k in range(V.shape[1]))
-    native = grid.compiled() if compiled is not False else None
-    if compiled and native is None:
-        raise RuntimeError('the compiled region test is unavailable (grasp3_core._kernels '
-                           'did not import)')
+    native = chosen(compiled, grid.compiled, 'region test')
     if native is not None and B:
-        sk = (np.stack(skip) if skip else np.zeros((0, B))).astype(np.int64)
         out: BoolArray = native.region_clear(
             np.ascontiguousarray(V, dtype=float), np.sign(area).astype(float), S0, S1, reach,
-            sk, float(R), bool(strict), len(grid.P) <= DIRECT_EDGES)
+            _skip_rows(skip, B), float(R), bool(strict), len(grid.P) <= DIRECT_EDGES)
         return out
     if len(grid.P) <= DIRECT_EDGES:             # few edges: every one
         q = np.repeat(np.arange(B), len(grid.P)).astype(np.intp)
@@ -302,6 +294,12 @@ def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
     bad = inside | ((sep <= R) if strict else (sep < R))
     ok[q[bad]] = False
     return ok
+
+
+def _skip_rows(skip: list[IntArray], B: int) -> IntArray:
+    """Give the skipped edges as the kernels take them: an int64 row per entry, (k, B)."""
+    out: IntArray = (np.stack(skip) if skip else np.zeros((0, B))).astype(np.int64)
+    return out
 
 
 def _cross2(a: FloatArray, b: FloatArray) -> FloatArray:

@@ -53,7 +53,7 @@ from ._part import (angle_window, chord_directions_meet, force_hulls, Part, sort
 from ._search import branch_and_bound, CellValues, SearchResult
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
-from ..compiled import kernels
+from ..compiled import chosen, kernels
 from ..geometry.wrenches import hull_quality_many
 from ..tolerances import (CHAIN_SHRINK, CHAIN_SHRINK_STEPS, CLEARANCE_CAP_CELLS, DIRECT_EDGES,
                           INDEX_PAD, POINT_TIP_CLEAR, TINY)
@@ -329,10 +329,7 @@ class _Corners:
             base = self.q2[t] - R * self.n2[t][:, None]                       # (m, 2, 2)
         else:
             base = self.q1[t] - (R * self.n1[t][:, None] if kind == 1 else 0.0)
-        native = kernels() if compiled is not False else None
-        if compiled and native is None:
-            raise RuntimeError('the compiled witness test is unavailable (grasp3_core._kernels '
-                               'did not import)')
+        native = chosen(compiled, kernels, 'witness test')
         if native is not None:
             out: BoolArray = native.corners_blocked(v, base, self.q2[t], E0, E1,
                                                     self.opmax[t], kind, float(part.open_hi))
@@ -386,10 +383,7 @@ def _chain_blocks(self: '_Corners', t: IntArray, first: IntArray, E1: IntArray,
     V = np.stack([part.P[(first + k) % n] for k in range(3)], axis=1)          # (m, 3, 2)
     v = self.v[t]
     anchor = np.repeat(self.q1[t][:, :, None, :], 2, axis=2).reshape(-1, 4, 2)
-    native = kernels() if compiled is not False else None
-    if compiled and native is None:
-        raise RuntimeError('the compiled chain test is unavailable (grasp3_core._kernels did '
-                           'not import)')
+    native = chosen(compiled, kernels, 'chain test')
     if native is not None:
         factors = np.array([CHAIN_SHRINK ** -k for k in range(CHAIN_SHRINK_STEPS + 1)])
         out: BoolArray = native.chain_blocks(V, np.ascontiguousarray(v), anchor, ok, factors,

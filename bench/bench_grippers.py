@@ -36,9 +36,10 @@ ratios, and draws docs/grippers_comparison.png.  ``--timings`` adds the planners
 wall time of one plan (a warm process) on the plateau parts of issue 21, the n = 1000
 families and parts built against the planner (``timing_parts``); ``--only-timings`` skips
 the table; ``--core DIR`` imports grasp3_core from DIR (an older checkout, for before/after
-within one run: ``git archive <commit> grasp3_core | tar -x -C DIR``).
+within one run: ``git archive <commit> grasp3_core | tar -x -C DIR``); each timing is the
+median of ``--repeat`` plans (3).
 Usage: bench/bench_grippers.py [--mu MU] [--png PATH] [--timings] [--only-timings]
-       [--core DIR] [--only NAME,NAME]
+       [--core DIR] [--only NAME,NAME] [--repeat N]
 """
 
 from __future__ import annotations
@@ -167,8 +168,8 @@ def timing_parts():
     return [(*x, True) for x in small] + [(*x, False) for x in large]
 
 
-def timings(only):
-    """Print CPU and wall time of one plan per timing part (after a warm-up plan)."""
+def timings(only, repeat=3):
+    """Print CPU and wall time of one plan per timing part (after a warm-up; median of runs)."""
     plan_gripper(pg.regular(8), GripperOptions())
     print('| part | hand | n | CPU [s] | wall [s] | epsilon | certified | candidates |')
     print('| --- | --- | --- | --- | --- | --- | --- | --- |')
@@ -179,9 +180,12 @@ def timings(only):
         ranges = ({'max_opening': 4 * L, 'max_radius': 2 * L} if wide else
                   {'max_opening': 5.0, 'max_radius': 5.0})
         o = GripperOptions(hand=hand, mu=mu, **ranges)
-        c, t = time.process_time(), time.perf_counter()
-        p = plan_gripper(V, o)
-        cpu, wall = time.process_time() - c, time.perf_counter() - t
+        runs = []
+        for _ in range(repeat):
+            c, t = time.process_time(), time.perf_counter()
+            p = plan_gripper(V, o)
+            runs.append((time.process_time() - c, time.perf_counter() - t))
+        cpu, wall = sorted(runs)[len(runs) // 2]         # the median run (a shared machine)
         eps = '-' if p.best is None else f'{p.best.epsilon:.9f}'
         print(f'| {name} | {hand} | {len(V)} | {cpu:.3f} | {wall:.3f} | {eps} | '
               f'{p.certified} | {p.stats["candidates"]} |', flush=True)
@@ -195,11 +199,12 @@ def main():
     ap.add_argument('--only-timings', action='store_true')
     ap.add_argument('--core', default=None, help='import grasp3_core from this directory')
     ap.add_argument('--only', default='', help='comma-separated part names to time')
+    ap.add_argument('--repeat', type=int, default=3, help='plans per part (the median is shown)')
     args = ap.parse_args()
     if not args.only_timings:
         table(args.mu, args.png)
     if args.timings or args.only_timings:
-        timings([x for x in args.only.split(',') if x])
+        timings([x for x in args.only.split(',') if x], args.repeat)
 
 
 if __name__ == '__main__':

@@ -48,10 +48,15 @@ import math
 import numpy as np
 import numpy.typing as npt
 
+from .sums import dot
 from .._arrays import BoolArray, FloatArray
 from ..checks import check_real
+from ..compiled import chosen, kernels
 from ..errors import InvalidParameterError
 from ..tolerances import HULL_TOL, TINY
+
+#: Most points per set the compiled hull kernels take (numpy adds 8 or more pairwise).
+KERNEL_POINTS = 7
 
 __all__ = [
     'PartFrame',
@@ -63,6 +68,7 @@ __all__ = [
     'grasp_epsilon',
     'hull_facets_many',
     'hull_quality',
+    'hull_quality_each',
     'hull_quality_many',
     'normal_wrenches',
     'part_frame',
@@ -298,8 +304,8 @@ def hull_facets_many(wrenches: npt.ArrayLike) -> tuple[FloatArray, FloatArray, B
     spread = np.max(np.linalg.norm(W - W.mean(axis=1, keepdims=True), axis=2), axis=1)
     ok = length > HULL_TOL * np.maximum(spread, TINY)[:, None] ** 2
     N = N / np.where(ok, length, 1.0)[..., None]
-    off = np.einsum('bpk,bpk->bp', N, A)
-    S = np.einsum('bmk,bpk->bpm', W, N) - off[..., None]            # (B, planes, m)
+    off = dot(N, A)
+    S = dot(W[:, None, :, :], N[:, :, None, :]) - off[..., None]    # (B, planes, m)
     tol = HULL_TOL * spread[:, None, None]
     below = ok & np.all(S <= tol, axis=2)
     above = ok & np.all(S >= -tol, axis=2)
@@ -314,7 +320,7 @@ def _triples(m: int) -> npt.NDArray[np.intp]:
     return np.array(list(itertools.combinations(range(m), 3)), dtype=np.intp).reshape(-1, 3)
 
 
-def hull_quality_many(wrenches: npt.ArrayLike) -> FloatArray:
+def hull_quality_many(wrenches: npt.ArrayLike, compiled: bool | None = None) -> FloatArray:
     """
     Evaluate :func:`hull_quality` of many small hulls at once, exactly where it is positive.
 
@@ -325,12 +331,16 @@ def hull_quality_many(wrenches: npt.ArrayLike) -> FloatArray:
     boundary, exactly :func:`hull_quality`.  Otherwise it is an *upper bound* of
     :func:`hull_quality` that is ``<= 0`` (a facet plane separates the origin from the hull,
     or the hull is flat), which is all a planner needs to compare and prune.  O(B m^4) work,
-    vectorised over the B hulls.
+    vectorised over the B hulls; in C++ when the extension is built (``compiled=None``) and
+    ``m <= KERNEL_POINTS``, with the same values.
 
     Parameters
     ----------
     wrenches : (B, m, 3) array, m >= 3
         B point sets of wrench space.
+    compiled : bool or None
+        The C++ kernel when built (None), never (False: the numpy reference), or required
+        (True: RuntimeError without the extension).
 
     Returns
     -------
@@ -345,11 +355,34 @@ def hull_quality_many(wrenches: npt.ArrayLike) -> FloatArray:
 
     """
     W = np.asarray(wrenches, dtype=float)
+    native = chosen(compiled, kernels, 'hull quality')
+    if (native is not None and W.ndim == 3 and W.shape[2] == 3
+            and 3 <= W.shape[1] <= KERNEL_POINTS):
+        q: FloatArray = native.hull_quality(W, HULL_TOL, TINY)
+        return q
     if W.ndim == 3 and W.shape[1:] == (4, 3):
         return _tetrahedron_quality(W)
     _, off, facet = hull_facets_many(W)
     out: FloatArray = np.min(np.where(facet, off, np.inf), axis=1)
     return np.where(np.isfinite(out), out, 0.0)
+
+
+def hull_quality_each(wrenches: npt.ArrayLike) -> FloatArray:
+    """
+    Return :func:`hull_quality` of each of B point sets (B, m, 3), batched where it is positive.
+
+    :func:`hull_quality_many` is exactly the hull quality where it is positive; the other
+    sets (origin outside or on the boundary, flat hulls) are evaluated one by one.
+
+    >>> W = np.vstack((np.eye(3), -np.eye(3)))
+    >>> [round(float(q), 6) for q in hull_quality_each(np.stack((W, W + [2, 0, 0])))]
+    [0.57735, -1.0]
+    """
+    W = np.asarray(wrenches, dtype=float)
+    out = hull_quality_many(W)
+    for b in np.flatnonzero(~(out > 0)):
+        out[b] = hull_quality(W[b])
+    return out
 
 
 def _tetrahedron_quality(W: FloatArray) -> FloatArray:
@@ -367,9 +400,10 @@ def _tetrahedron_quality(W: FloatArray) -> FloatArray:
     for a, b, c, o in ((0, 1, 2, 3), (0, 1, 3, 2), (0, 2, 3, 1), (1, 2, 3, 0)):
         N = np.cross(W[:, b] - W[:, a], W[:, c] - W[:, a])
         length = np.linalg.norm(N, axis=1)
-        off = np.einsum('bk,bk->b', N, W[:, a])
-        side = np.einsum('bk,bk->b', N, W[:, o]) - off                  # the volume, x6
-        flat |= np.abs(side) <= HULL_TOL * np.maximum(spread, TINY) ** 3
+        off = dot(N, W[:, a])
+        side = dot(N, W[:, o]) - off                                    # the volume, x6
+        floor = np.maximum(spread, TINY)
+        flat |= np.abs(side) <= HULL_TOL * (floor * floor * floor)
         dist = np.where(side < 0, off, -off) / np.maximum(length, TINY)
         out = np.minimum(out, dist)
     result: FloatArray = np.where(flat, 0.0, out)

@@ -43,7 +43,9 @@ import itertools
 import numpy as np
 
 from .._arrays import BoolArray, FloatArray, IntArray
-from ..geometry.wrenches import hull_facets_many
+from ..compiled import chosen, kernels
+from ..geometry.sums import dot, ordered_sum
+from ..geometry.wrenches import hull_facets_many, KERNEL_POINTS
 from ..tolerances import HULL_TOL, TINY
 
 __all__ = ['direction_bound', 'epsilon_bound', 'facet_bound_1d', 'force_bound',
@@ -53,7 +55,8 @@ __all__ = ['direction_bound', 'epsilon_bound', 'facet_bound_1d', 'force_bound',
 _TETRA = np.array([(0, 1, 2, 3), (0, 1, 3, 2), (0, 2, 3, 1), (1, 2, 3, 0)], dtype=np.intp)
 
 
-def epsilon_bound(W: FloatArray, A: FloatArray, H: FloatArray) -> FloatArray:
+def epsilon_bound(W: FloatArray, A: FloatArray, H: FloatArray,
+                  compiled: bool | None = None) -> FloatArray:
     """
     Bound epsilon from above over boxes of grasps whose wrenches move only in torque.
 
@@ -65,6 +68,9 @@ def epsilon_bound(W: FloatArray, A: FloatArray, H: FloatArray) -> FloatArray:
         Each wrench's torque slope along each of the box's d parameters.
     H : (B, d) float array
         The box's half-widths (>= 0).
+    compiled : bool or None
+        The C++ kernel when built (None), never (False: the numpy reference), or required
+        (True: RuntimeError without the extension).
 
     Returns
     -------
@@ -72,9 +78,14 @@ def epsilon_bound(W: FloatArray, A: FloatArray, H: FloatArray) -> FloatArray:
         ``b`` with ``eps(w(c + delta)) <= b`` for every ``|delta_k| <= H_k`` (``+inf`` where no
         bound applies).  Tight (second order) at smooth maxima and ridges: the parallel jaw's
         tetrahedra (m = 4) by :func:`tetrahedron_bound`, one-parameter boxes by
-        :func:`facet_bound_1d`; always at most :func:`direction_bound`.
+        :func:`facet_bound_1d`; always at most :func:`direction_bound`.  In C++ when the
+        extension is built (``compiled=None``) and ``m <= 7``, ``d <= 2``: the same values.
 
     """
+    native = chosen(compiled, kernels, 'epsilon bound')
+    if native is not None and 3 <= W.shape[1] <= KERNEL_POINTS and 1 <= A.shape[2] <= 2:
+        bound: FloatArray = native.epsilon_bound(W, A, H, HULL_TOL, TINY)
+        return bound
     Z, off, facet = hull_facets_many(W)
     out = direction_bound(W, A, H, Z, facet)
     if W.shape[1] == 4:
@@ -94,8 +105,8 @@ def direction_bound(W: FloatArray, A: FloatArray, H: FloatArray, Z: FloatArray,
     supremum is ``z . W_j + |z_3| sum_k |A_jk| H_k``.  Exact (no loss) on plateaus where the
     worst disturbance is a pure force (``z_3 = 0``).
     """
-    slack = np.einsum('bmd,bd->bm', np.abs(A), H)                        # (B, m)
-    val = np.einsum('bpk,bmk->bpm', Z, W) + np.abs(Z[..., 2:3]) * slack[:, None, :]
+    slack = dot(np.abs(A), H[:, None, :])                                # (B, m)
+    val = dot(Z[:, :, None, :], W[:, None, :, :]) + np.abs(Z[..., 2:3]) * slack[:, None, :]
     out: FloatArray = np.where(use, val.max(axis=2), np.inf).min(axis=1)
     return out
 
@@ -132,14 +143,14 @@ def facet_bound_1d(W: FloatArray, A: FloatArray, h: FloatArray, Z: FloatArray,
     tri = np.array(list(itertools.combinations(range(W.shape[1]), 3)), dtype=np.intp)
     N0, G = _planes(W, A[..., None], tri)
     N1 = G[..., 0]                                                       # (B, P, 3)
-    sign = np.where(np.einsum('bpk,bpk->bp', N0, Z) < 0, -1.0, 1.0)     # as the facet
+    sign = np.where(dot(N0, Z) < 0, -1.0, 1.0)                          # as the facet
     N0, N1 = N0 * sign[..., None], N1 * sign[..., None]
     # alpha_j + beta_j t = N(t) . w_j(t): the t^2 term is N1_z a_j = 0
-    alpha = np.einsum('bpk,bmk->bpm', N0, W)
-    beta = np.einsum('bpk,bmk->bpm', N1, W) + N0[..., 2:3] * A[:, None, :]
-    q0 = np.einsum('bpk,bpk->bp', N0, N0)[..., None]
-    q1 = 2 * np.einsum('bpk,bpk->bp', N0, N1)[..., None]
-    q2 = np.einsum('bpk,bpk->bp', N1, N1)[..., None]
+    alpha = dot(N0[:, :, None, :], W[:, None, :, :])
+    beta = dot(N1[:, :, None, :], W[:, None, :, :]) + N0[..., 2:3] * A[:, None, :]
+    q0 = dot(N0, N0)[..., None]
+    q1 = 2 * dot(N0, N1)[..., None]
+    q2 = dot(N1, N1)[..., None]
     hh = h[:, None, None]
     ends = [_ratio(alpha, beta, q0, q1, q2, s * hh) for s in (-1.0, 1.0)]
     den = beta * q1 / 2 - alpha * q2
@@ -181,12 +192,12 @@ def tetrahedron_bound(W: FloatArray, A: FloatArray, H: FloatArray) -> FloatArray
     Wa, Wo = W[:, _TETRA[:, 0]], W[:, _TETRA[:, 3]]
     Aa, Ao = A[:, _TETRA[:, 0]], A[:, _TETRA[:, 3]]
     # D = N . w_a is affine: its gradient is G^T w_a + N_z A_a
-    D0 = np.einsum('bpk,bpk->bp', N0, Wa)
-    gD = np.einsum('bpkd,bpk->bpd', G, Wa) + N0[..., 2:3] * Aa
+    D0 = dot(N0, Wa)
+    gD = _rows_dot(G, Wa) + N0[..., 2:3] * Aa
     # orientation: the opposite wrench below each plane; the volume N.(w_o - w_a) is affine
-    vol = np.einsum('bpk,bpk->bp', N0, Wo - Wa)
-    gvol = np.einsum('bpkd,bpk->bpd', G, Wo - Wa) + N0[..., 2:3] * (Ao - Aa)
-    kept = np.abs(vol[:, 0]) > np.einsum('bd,bd->b', np.abs(gvol[:, 0]), H)
+    vol = dot(N0, Wo - Wa)
+    gvol = _rows_dot(G, Wo - Wa) + N0[..., 2:3] * (Ao - Aa)
+    kept = np.abs(vol[:, 0]) > dot(np.abs(gvol[:, 0]), H)
     s = np.where(vol < 0, 1.0, -1.0)
     N0, G, D0, gD = N0 * s[..., None], G * s[..., None, None], D0 * s, gD * s[..., None]
     f, g, M = _face_taylor(N0, G, D0, gD, H)
@@ -194,23 +205,29 @@ def tetrahedron_bound(W: FloatArray, A: FloatArray, H: FloatArray) -> FloatArray
     return np.where(kept, out, np.inf)
 
 
+def _rows_dot(G: FloatArray, w: FloatArray) -> FloatArray:
+    """``sum_k G[..., k, j] w[..., k]`` for the (..., 3, d) slopes ``G`` of plane normals."""
+    return dot(np.swapaxes(G, -1, -2), w[..., None, :])
+
+
 def _face_taylor(N0: FloatArray, G: FloatArray, D0: FloatArray, gD: FloatArray,
                  H: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Value, gradient and Hessian bound over the box of ``f = D / |N|`` per face (B, P)."""
-    n0 = np.sqrt(np.einsum('bpk,bpk->bp', N0, N0))
+    n0 = np.sqrt(dot(N0, N0))
     safe = np.maximum(n0, TINY)
     f = D0 / safe
-    GtN = np.einsum('bpkd,bpk->bpd', G, N0)
-    g = gD / safe[..., None] - (D0 / safe ** 3)[..., None] * GtN
+    GtN = _rows_dot(G, N0)
+    with np.errstate(divide='ignore', invalid='ignore', over='ignore'):
+        g = gD / safe[..., None] - (D0 / (safe * safe * safe))[..., None] * GtN
     # over the box: |N| >= n_min (N_z fixed, |N_xy| moves by at most |G_xy| h), |D| <= D_max
-    gnorm = np.sqrt(np.einsum('bpkd,bpkd->bp', G, G))                    # Frobenius >= spectral
-    shrink = np.einsum('bpd,bd->bp', np.sqrt(np.einsum('bpkd,bpkd->bpd', G, G)), H)
+    gnorm = np.sqrt(ordered_sum((G * G).reshape(*G.shape[:2], -1)))     # Frobenius >= spectral
+    shrink = dot(np.sqrt(ordered_sum(G * G, axis=2)), H[:, None, :])
     nxy = np.hypot(N0[..., 0], N0[..., 1])
     n_min = np.hypot(N0[..., 2], np.maximum(nxy - shrink, 0.0))
-    d_max = np.abs(D0) + np.einsum('bpd,bd->bp', np.abs(gD), H)
-    dnorm = np.sqrt(np.einsum('bpd,bpd->bp', gD, gD))
+    d_max = np.abs(D0) + dot(np.abs(gD), H[:, None, :])
+    dnorm = np.sqrt(dot(gD, gD))
     with np.errstate(divide='ignore', invalid='ignore', over='ignore'):
-        M = 2 * dnorm * gnorm / n_min ** 2 + 3 * d_max * gnorm ** 2 / n_min ** 3
+        M = 2 * dnorm * gnorm / n_min ** 2 + 3 * d_max * gnorm ** 2 / (n_min * n_min * n_min)
     M = np.where((n_min > 0) & np.isfinite(M), M, np.inf)
     return f, g, M
 
@@ -228,10 +245,10 @@ def _lp_min(f: FloatArray, g: FloatArray, M: FloatArray, H: FloatArray) -> Float
     finite = np.isfinite(M)
     ok = ok & ~np.any((lam > 0) & ~finite[:, None, :], axis=2)
     f0, M0 = np.where(finite, f, 0.0), np.where(finite, M, 0.0)
-    gl = np.einsum('bcp,bpd->bcd', lam, g)
-    h2 = np.einsum('bd,bd->b', H, H) / 2
-    v = (np.einsum('bcp,bp->bc', lam, f0) + np.einsum('bcd,bd->bc', np.abs(gl), H)
-         + np.einsum('bcp,bp->bc', lam, M0) * h2[:, None])
+    gl = ordered_sum(lam[..., None] * g[:, None, :, :], axis=2)         # (B, C, d)
+    h2 = dot(H, H) / 2
+    v = (dot(lam, f0[:, None, :]) + dot(np.abs(gl), H[:, None, :])
+         + dot(lam, M0[:, None, :]) * h2[:, None])
     out: FloatArray = np.where(ok, v, np.inf).min(axis=1)
     return out
 
@@ -274,14 +291,19 @@ def _lp_vertices(g: FloatArray) -> tuple[FloatArray, BoolArray]:
     return np.concatenate(cands, axis=1), np.concatenate(oks, axis=1)
 
 
-def force_bound(F: FloatArray) -> FloatArray:
+def force_bound(F: FloatArray, compiled: bool | None = None) -> FloatArray:
     """
     Bound epsilon by the forces alone: the inradius of their 2-D hull (B, m, 2) -> (B,).
 
     The projection of the wrench hull on the force plane contains the projection of its
     inscribed ball, so epsilon is at most the signed distance of the origin to the boundary of
     the forces' hull, whatever the contacts' positions (one bound per edge pair or triple).
+    In C++ when the extension is built (``compiled=None``): the same values.
     """
+    native = chosen(compiled, kernels, 'force bound')
+    if native is not None:
+        bound: FloatArray = native.force_bound(F, HULL_TOL)
+        return bound
     m = F.shape[1]
     pairs = np.array(list(itertools.combinations(range(m), 2)), dtype=np.intp)
     a, b = F[:, pairs[:, 0]], F[:, pairs[:, 1]]
@@ -290,8 +312,8 @@ def force_bound(F: FloatArray) -> FloatArray:
     length = np.hypot(n[..., 0], n[..., 1])
     ok = length > 0
     n = n / np.where(ok, length, 1.0)[..., None]
-    off = np.einsum('bpk,bpk->bp', n, a)
-    side = np.einsum('bmk,bpk->bpm', F, n) - off[..., None]
+    off = dot(n, a)
+    side = dot(F[:, None, :, :], n[:, :, None, :]) - off[..., None]
     tol = HULL_TOL * np.maximum(length, 1.0)[..., None]
     below = ok & np.all(side <= tol, axis=2)
     above = ok & np.all(side >= -tol, axis=2)

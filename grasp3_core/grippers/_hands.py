@@ -48,7 +48,7 @@ from ._search import SearchResult
 from .results import GripperGrasp
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
-from ..geometry.wrenches import hull_quality
+from ..geometry.wrenches import hull_quality_each
 from ..polygon.symmetry import Symmetries
 
 __all__ = ['HAND_PLANNERS', 'Hand', 'Pairs', 'ParallelHand', 'ThreeJawHand']
@@ -129,19 +129,21 @@ class ParallelHand:
         poly = part.polygon
         margins, _ = parallel_jaw.parallel_rules(part, E1, E2, S, np.zeros_like(S))
         iv = parallel_jaw.contact_intervals(part, E1, E2, S, budget)
+        P = np.stack((part.A[E1] + S[:, :1] * part.T[E1], part.A[E2] + S[:, 1:] * part.T[E2]),
+                     axis=1)
+        eps = hull_quality_each(wrenches_many(part, P, np.stack((part.N[E1], part.N[E2]), 1)))
         out = []
         for b in range(len(E1)):
             i, j = int(E1[b]), int(E2[b])
-            p = np.array([part.A[i] + S[b, 0] * part.T[i], part.A[j] + S[b, 1] * part.T[j]])
+            p = P[b]
             n = part.N[[i, j]]
             d = (p[1] - p[0]) / np.linalg.norm(p[1] - p[0])
-            W = wrenches_many(part, p[None], n[None])[0]
             ends = np.array([[part.A[e] + s * part.T[e] for s in iv[b, k]]
                              for k, e in enumerate((i, j))])
             lengths = (iv[b, :, 1] - iv[b, :, 0]) * poly.scale
             out.append(GripperGrasp(
                 hand='parallel', edges=(i, j), contacts=poly.to_world(p), normals=n,
-                closing=np.array([d, -d]), epsilon=hull_quality(W),
+                closing=np.array([d, -d]), epsilon=float(eps[b]),
                 margins=np.array([margins['cone1'][b], margins['cone2'][b]]),
                 intervals=poly.to_world(ends), position=poly.to_world(p.mean(axis=0)),
                 yaw=math.atan2(d[1], d[0]),

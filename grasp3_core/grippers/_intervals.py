@@ -180,13 +180,10 @@ def _chain(rate: Rate, ids: IntArray, e: FloatArray, target: FloatArray, failed:
     end of its first uncertified cell.
     """
     sgn = np.sign(target - e[ids])
-    lengths, capped = _chain_lengths(np.abs(target - e[ids]), width[ids], ratio[ids], failed,
-                                     tol, np.maximum(budget, 1))
-    count = np.array([len(x) for x in lengths], dtype=np.intp)
+    count, ell, lim, stop_d = _chain_lengths(np.abs(target - e[ids]), width[ids], ratio[ids],
+                                             failed, tol, np.maximum(budget, 1))
     first = np.cumsum(count) - count
     rows = np.repeat(np.arange(len(ids)), count)
-    ell, lim = np.concatenate(lengths), np.concatenate(capped)
-    stop_d = np.concatenate([np.cumsum(x) for x in lengths])
     start = e[ids][rows] + sgn[rows] * (stop_d - ell)
     stop = e[ids][rows] + sgn[rows] * stop_d
     last = first + count - 1
@@ -224,32 +221,45 @@ def _chain(rate: Rate, ids: IntArray, e: FloatArray, target: FloatArray, failed:
 
 
 def _chain_lengths(d: FloatArray, width: FloatArray, ratio: FloatArray, failed: BoolArray,
-                   tol: float, budget: IntArray) -> tuple[list[FloatArray], list[BoolArray]]:
+                   tol: float, budget: IntArray
+                   ) -> tuple[IntArray, FloatArray, BoolArray, FloatArray]:
     """
-    Return each grasp's cell lengths and which were capped by ``ratio``.
+    Return each grasp's cell lengths, which were capped by ``ratio``, and their running sums.
 
     Lengths double from ``width`` but each is at most ``ratio`` of the distance left, down to
     ``tol`` from the target; when the target is the range's end, a last cell reaches it (a
-    rule may vanish there: the cells before it still approach it geometrically).
+    rule may vanish there: the cells before it still approach it geometrically).  Returns
+    ``(count, lengths, capped, ends)``: the cells of all grasps in a row, grasp by grasp
+    (``count`` each, at least one), ``ends`` their distances from the start.  All grasps
+    step together: one round of array operations per cell of the longest chain.
     """
-    out, caps = [], []
-    for b in range(len(d)):
-        cells: list[float] = []
-        capped: list[bool] = []
-        rest, w = float(d[b]), float(width[b])
-        while len(cells) < budget[b] - 1 and rest > tol:
-            cap = float(ratio[b]) * rest
-            step = min(w, cap)
-            cells.append(step)
-            capped.append(cap < w)
-            rest -= step
-            w = 2 * step
-        if not failed[b] and rest > 0:          # the range's end: the last cell reaches it
-            cells.append(rest)
-            capped.append(False)
-        out.append(np.array(cells if cells else [min(float(width[b]), float(d[b]))]))
-        caps.append(np.array(capped if capped else [False]))
-    return out, caps
+    B = len(d)
+    rest, w = np.array(d, dtype=float), np.array(width, dtype=float)
+    n = np.zeros(B, dtype=np.intp)
+    steps, caps, live = [], [], []
+    while True:
+        act = (n < budget - 1) & (rest > tol)
+        if not act.any():
+            break
+        cap = ratio * rest
+        step = np.minimum(w, cap)
+        steps.append(step)
+        caps.append(cap < w)
+        live.append(act)
+        rest = np.where(act, rest - step, rest)
+        w = np.where(act, 2 * step, w)
+        n += act
+    # the range's end: a last cell reaches it; no cell at all: one of the first width
+    end = ~failed & (rest > 0)
+    none = (n == 0) & ~end
+    steps += [rest, np.minimum(width, d)]
+    caps += [np.zeros(B, dtype=bool)] * 2
+    live += [end, none]
+    L = np.array(live).T                                                   # (B, rounds)
+    S = np.array(steps).T
+    ends = np.cumsum(np.where(L, S, 0.0), axis=1)
+    count: IntArray = L.sum(axis=1).astype(np.intp)
+    return count, S[L], np.array(caps).T[L], ends[L]
 
 
 def feasible_range(feasible: Callable[[IntArray, FloatArray], BoolArray], x0: FloatArray,

@@ -55,7 +55,7 @@ from .._arrays import AnyArray, BoolArray, FloatArray, IntArray
 from ..anytime import Budget
 from ..geometry.metrics import alpha_max_of_angles, rho_con_of_alpha
 from ..geometry.slabs import normal_angles
-from ..geometry.wrenches import hull_quality, hull_quality_many
+from ..geometry.wrenches import hull_quality_each, hull_quality_many
 from ..tolerances import (CLEARANCE_CAP_CELLS, CONCURRENCY_TOL, INDEX_PAD, TINY,
                           TRIPLE_BASE_CHUNK, TRIPLE_PAD, TRIPLE_PAIR_CHUNK)
 
@@ -554,6 +554,8 @@ def assemble_three_jaw(part: Part, T: Triples, params: FloatArray,
 
     arc = certified_range(rate, point_ok, tau, T.lo, T.hi, budget=budget)
     poly = part.polygon
+    P = T.Q + tau[:, None, None] * T.V
+    eps = hull_quality_each(wrenches_many(part, P, part.N[T.E]))
     out = []
     for b in range(len(tau)):
         E = T.E[b]
@@ -563,7 +565,6 @@ def assemble_three_jaw(part: Part, T: Triples, params: FloatArray,
         U = _unit(theta + _GAMMA)
         c = p[0] - r * U[0]
         N = part.N[E]
-        W = wrenches_many(part, p[None], N[None])[0]
         # part offset: tip k's ray lands at s_k + delta . w_k
         tv = part.T[E]
         w = tv - N * (np.einsum('ij,ij->i', U, tv) / np.einsum('ij,ij->i', N, U))[:, None]
@@ -580,7 +581,7 @@ def assemble_three_jaw(part: Part, T: Triples, params: FloatArray,
         th = T.theta0[b] + np.arctan(arc[b]) + (yaw - theta)
         out.append(GripperGrasp(
             hand='three-jaw', edges=tuple(int(e) for e in E), contacts=poly.to_world(p),
-            normals=N, closing=-U, epsilon=hull_quality(W), margins=margins['cone'][b],
+            normals=N, closing=-U, epsilon=float(eps[b]), margins=margins['cone'][b],
             intervals=poly.to_world(ends), position=poly.to_world(c),
             yaw=yaw, opening=r * poly.scale,
             robustness=shift * poly.scale, theta_arc=th, center_shift=shift * poly.scale,

@@ -65,6 +65,7 @@ if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
 endif()
 pybind11_add_module(grasp3_kernels MODULE
   band_classes.cpp
+  bounds.cpp
   clearance.cpp
   bindings.cpp
   listing.cpp

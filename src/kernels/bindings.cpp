@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "band_classes.hpp"
+#include "bounds.hpp"
 #include "clearance.hpp"
 #include "listing.hpp"
 #include "threshold_heap.hpp"
@@ -400,6 +401,72 @@ int64_t count_within(const Doubles & A, double G, double angle_eps)
   return grasp3::count_within(A.data(), n, G, angle_eps);
 }
 
+// A stack of point sets (B, m, k): checked (k columns, lo <= m <= hi); returns m.
+py::ssize_t check_sets(const py::array & a, py::ssize_t k, py::ssize_t lo, py::ssize_t hi,
+  const char * name)
+{
+  if (a.ndim() != 3 || a.shape(2) != k || a.shape(1) < lo || a.shape(1) > hi) {
+    throw std::invalid_argument(std::string(name) + " has the wrong shape");
+  }
+  return a.shape(1);
+}
+
+py::tuple hull_facets(const Doubles & W, double hull_tol, double tiny)
+{
+  const py::ssize_t B = W.shape(0), m = check_sets(W, 3, 3, 7, "W");
+  const py::ssize_t P = m * (m - 1) * (m - 2) / 6;
+  py::array_t<double> Z({B, P, py::ssize_t{3}}), off({B, P});
+  py::array_t<bool> facet({B, P});
+  {
+    py::gil_scoped_release release;
+    grasp3::hull_facets(W.data(), B, m, {hull_tol, tiny}, Z.mutable_data(),
+      off.mutable_data(), reinterpret_cast<uint8_t *>(facet.mutable_data()));
+  }
+  return py::make_tuple(Z, off, facet);
+}
+
+py::array_t<double> hull_quality(const Doubles & W, double hull_tol, double tiny)
+{
+  const py::ssize_t B = W.shape(0), m = check_sets(W, 3, 3, 7, "W");
+  py::array_t<double> out(B);
+  {
+    py::gil_scoped_release release;
+    grasp3::hull_quality(W.data(), B, m, {hull_tol, tiny}, out.mutable_data());
+  }
+  return out;
+}
+
+py::array_t<double> force_bound(const Doubles & F, double hull_tol)
+{
+  const py::ssize_t B = F.shape(0), m = check_sets(F, 2, 2, 64, "F");
+  py::array_t<double> out(B);
+  {
+    py::gil_scoped_release release;
+    grasp3::force_bound(F.data(), B, m, hull_tol, out.mutable_data());
+  }
+  return out;
+}
+
+py::array_t<double> epsilon_bound(const Doubles & W, const Doubles & A, const Doubles & H,
+  double hull_tol, double tiny)
+{
+  const py::ssize_t B = W.shape(0), m = check_sets(W, 3, 3, 7, "W");
+  if (A.ndim() != 3 || A.shape(0) != B || A.shape(1) != m || A.shape(2) < 1 ||
+    A.shape(2) > 2)
+  {
+    throw std::invalid_argument("A has the wrong shape");
+  }
+  const py::ssize_t d = A.shape(2);
+  check_rows(H, B, d, "H");
+  py::array_t<double> out(B);
+  {
+    py::gil_scoped_release release;
+    grasp3::epsilon_bound(W.data(), A.data(), H.data(), B, m, d, {hull_tol, tiny},
+      out.mutable_data());
+  }
+  return out;
+}
+
 py::tuple band_classes(
   const Doubles & A, const Doubles & A2, double g_lo, double g_hi, double eps, double top,
   bool first, bool final, const Ints & ptr, const Ints & members, const Doubles & ux,
@@ -497,6 +564,17 @@ PYBIND11_MODULE(_kernels, m)
   m.def("chain_blocks", &chain_blocks, py::arg("V"), py::arg("v"), py::arg("anchor"),
     py::arg("ok"), py::arg("factors"), py::arg("half_open"),
     "parallel_jaw._chain_blocks: whether every corner line of each box crosses its cut chain.");
+  m.def("hull_facets", &hull_facets, py::arg("W"), py::arg("hull_tol"), py::arg("tiny"),
+    "geometry.wrenches.hull_facets_many of point sets (B, m <= 7, 3): (normals, offsets, "
+    "facet).");
+  m.def("hull_quality", &hull_quality, py::arg("W"), py::arg("hull_tol"), py::arg("tiny"),
+    "geometry.wrenches.hull_quality_many of point sets (B, m <= 7, 3).");
+  m.def("force_bound", &force_bound, py::arg("F"), py::arg("hull_tol"),
+    "grippers._bounds.force_bound of force sets (B, m, 2).");
+  m.def("epsilon_bound", &epsilon_bound, py::arg("W"), py::arg("A"), py::arg("H"),
+    py::arg("hull_tol"), py::arg("tiny"),
+    "grippers._bounds.epsilon_bound of wrenches (B, m <= 7, 3), slopes (B, m, d <= 2) and "
+    "half-widths (B, d).");
   m.def("pair_thresholds", &pair_thresholds, py::arg("A"), py::arg("top"), py::arg("low"),
     "The threshold heap's values in the order it yields them.");
   m.def("list_thirds", &list_thirds, py::arg("A"), py::arg("ux"), py::arg("uy"),

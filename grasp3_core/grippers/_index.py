@@ -180,21 +180,25 @@ def near_clearance(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, cap: FloatArr
     ``crossings`` (a list), every ``(segment, edge)`` pair that crosses or touches
     (separation <= 0) is appended to it, each once or more.  The grid's query runs in C++
     when the extension is built (``compiled=None``; True requires it, False is numpy): the
-    same pairs, values, witnesses (the largest edge index attaining the minimum) and work.
+    same pairs, values, witnesses (the largest edge index attaining the minimum) and work;
+    on parts of at most ``DIRECT_EDGES`` edges every edge is measured (:func:`_all_edges`,
+    also in C++: its witness is the first edge attaining the minimum).
     """
     B = len(S0)
     out = np.array(cap, dtype=float, copy=True)
     wit = np.full(B, -1, dtype=np.intp)
-    if len(grid.P) <= DIRECT_EDGES:             # few edges: all of them, in one call
-        return _all_edges(grid, S0, S1, out, wit, skip, crossings)
+    direct = len(grid.P) <= DIRECT_EDGES        # few edges: all of them, in one call
     native = chosen(compiled, grid.compiled, 'clearance kernel')
     if native is not None:
-        sep, found, work, cq, ce = native.near_clearance(
+        query = native.all_edges if direct else native.near_clearance
+        sep, found, work, cq, ce = query(
             np.ascontiguousarray(S0, dtype=float), np.ascontiguousarray(S1, dtype=float),
             out, _skip_rows(skip, B), crossings is not None)
         if crossings is not None:
             crossings.append((cq.astype(np.intp), ce.astype(np.intp)))
         return sep, found.astype(np.intp), int(work)
+    if direct:
+        return _all_edges(grid, S0, S1, out, wit, skip, crossings)
     work = 0
     lo, hi = np.minimum(S0, S1), np.maximum(S0, S1)
     for a in range(0, B, INDEX_QUERY_CHUNK):

@@ -45,6 +45,7 @@ import numpy as np
 from ._search import CellValues
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
+from ..compiled import chosen, kernels
 from ..tolerances import (INTERVAL_CHAIN_RATIO, INTERVAL_CHAIN_SHRINK, INTERVAL_LADDER,
                           INTERVAL_LADDER_STEPS, INTERVAL_MAX_CELLS, INTERVAL_MAX_ROUNDS,
                           INTERVAL_SAMPLES, INTERVAL_TOL)
@@ -221,7 +222,7 @@ def _chain(rate: Rate, ids: IntArray, e: FloatArray, target: FloatArray, failed:
 
 
 def _chain_lengths(d: FloatArray, width: FloatArray, ratio: FloatArray, failed: BoolArray,
-                   tol: float, budget: IntArray
+                   tol: float, budget: IntArray, compiled: bool | None = None
                    ) -> tuple[IntArray, FloatArray, BoolArray, FloatArray]:
     """
     Return each grasp's cell lengths, which were capped by ``ratio``, and their running sums.
@@ -231,8 +232,13 @@ def _chain_lengths(d: FloatArray, width: FloatArray, ratio: FloatArray, failed: 
     rule may vanish there: the cells before it still approach it geometrically).  Returns
     ``(count, lengths, capped, ends)``: the cells of all grasps in a row, grasp by grasp
     (``count`` each, at least one), ``ends`` their distances from the start.  All grasps
-    step together: one round of array operations per cell of the longest chain.
+    step together: one round of array operations per cell of the longest chain; in C++ when
+    the extension is built (``compiled=None``), grasp by grasp, the same values.
     """
+    native = chosen(compiled, kernels, 'interval chains')
+    if native is not None:
+        got = native.chain_lengths(d, width, ratio, failed, tol, budget)
+        return got[0].astype(np.intp), got[1], got[2], got[3]
     B = len(d)
     rest, w = np.array(d, dtype=float), np.array(width, dtype=float)
     n = np.zeros(B, dtype=np.intp)

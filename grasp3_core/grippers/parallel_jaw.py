@@ -281,8 +281,13 @@ def _blocked_by_any(corners: '_Corners', t: IntArray, hits: list[tuple[IntArray,
     keep = ~done[q]
     q, e = q[keep], e[keep]
     if len(q):
-        key = np.unique(q * corners.part.P.shape[0] + e)
-        q, e = key // corners.part.P.shape[0], key % corners.part.P.shape[0]
+        # the query lists each pair once, by segment then edge: sort only if it did not
+        n = corners.part.P.shape[0]
+        key = q * n + e
+        if not bool(np.all(key[1:] > key[:-1])):
+            key = np.sort(key)
+            key = key[np.r_[True, key[1:] != key[:-1]]]
+        q, e = key // n, key % n
         ok = corners.blocked(t[q], e, kind)
         out[q[ok]] = True
     return out
@@ -322,7 +327,7 @@ class _Corners:
         In C++ when the extension is built (``compiled=None``): the same tests, box by box.
         """
         part = self.part
-        E0, E1 = part.P[e], np.roll(part.P, -1, axis=0)[e]
+        E0, E1 = part.P[e], part.P[(e + 1) % len(part.P)]
         v = self.v[t]                                                        # (m, 4, 2)
         R = part.R
         if kind == 2:

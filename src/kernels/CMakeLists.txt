@@ -67,6 +67,7 @@ pybind11_add_module(grasp3_kernels MODULE
   band_classes.cpp
   bounds.cpp
   clearance.cpp
+  intervals.cpp
   bindings.cpp
   listing.cpp
   threshold_heap.cpp

@@ -41,6 +41,7 @@
 #include "band_classes.hpp"
 #include "bounds.hpp"
 #include "clearance.hpp"
+#include "intervals.hpp"
 #include "listing.hpp"
 #include "threshold_heap.hpp"
 #include "ties.hpp"
@@ -271,21 +272,13 @@ public:
   py::tuple query(const Doubles & S0, const Doubles & S1, const Doubles & cap,
     const Ints & skip, bool crossings) const
   {
-    const py::ssize_t B = cap.size();
-    check_rows(cap, B, 0, "cap");
-    check_rows(S0, B, 2, "S0");
-    check_rows(S1, B, 2, "S1");
-    if (skip.ndim() != 2 || skip.shape(1) != B) {
-      throw std::invalid_argument("skip has the wrong shape");
-    }
-    grasp3::ClearanceOut out;
-    {
-      py::gil_scoped_release release;
-      grasp3::near_clearance(view_, S0.data(), S1.data(), cap.data(), B, skip.data(),
-        skip.shape(0), crossings, out);
-    }
-    return py::make_tuple(to_array(out.sep), to_array(out.witness), out.work,
-        to_array(out.cross_q), to_array(out.cross_e));
+    return measure(S0, S1, cap, skip, crossings, false);
+  }
+
+  py::tuple direct(const Doubles & S0, const Doubles & S1, const Doubles & cap,
+    const Ints & skip, bool crossings) const
+  {
+    return measure(S0, S1, cap, skip, crossings, true);
   }
 
   py::array_t<bool> region(const Doubles & V, const Doubles & orient, const Doubles & S0,
@@ -313,6 +306,32 @@ public:
   }
 
 private:
+  // The grid's query, or every edge (small parts): (sep, witness, work, crossings).
+  py::tuple measure(const Doubles & S0, const Doubles & S1, const Doubles & cap,
+    const Ints & skip, bool crossings, bool every) const
+  {
+    const py::ssize_t B = cap.size();
+    check_rows(cap, B, 0, "cap");
+    check_rows(S0, B, 2, "S0");
+    check_rows(S1, B, 2, "S1");
+    if (skip.ndim() != 2 || skip.shape(1) != B) {
+      throw std::invalid_argument("skip has the wrong shape");
+    }
+    grasp3::ClearanceOut out;
+    {
+      py::gil_scoped_release release;
+      if (every) {
+        grasp3::all_edges(view_, S0.data(), S1.data(), cap.data(), B, skip.data(),
+          skip.shape(0), crossings, out);
+      } else {
+        grasp3::near_clearance(view_, S0.data(), S1.data(), cap.data(), B, skip.data(),
+          skip.shape(0), crossings, out);
+      }
+    }
+    return py::make_tuple(to_array(out.sep), to_array(out.witness), out.work,
+        to_array(out.cross_q), to_array(out.cross_e));
+  }
+
   std::vector<double> P_, Q_, lo_, hi_;
   std::vector<int64_t> edges_, start_;
   grasp3::EdgeGridView view_{};
@@ -467,6 +486,26 @@ py::array_t<double> epsilon_bound(const Doubles & W, const Doubles & A, const Do
   return out;
 }
 
+py::tuple chain_lengths(const Doubles & d, const Doubles & width, const Doubles & ratio,
+  const py::array_t<bool, py::array::c_style | py::array::forcecast> & failed, double tol,
+  const Ints & budget)
+{
+  const py::ssize_t B = d.size();
+  check_rows(d, B, 0, "d");
+  check_rows(width, B, 0, "width");
+  check_rows(ratio, B, 0, "ratio");
+  check_rows(failed, B, 0, "failed");
+  check_rows(budget, B, 0, "budget");
+  grasp3::ChainCells out;
+  {
+    py::gil_scoped_release release;
+    grasp3::chain_lengths(d.data(), width.data(), ratio.data(),
+      reinterpret_cast<const uint8_t *>(failed.data()), tol, budget.data(), B, out);
+  }
+  return py::make_tuple(to_array(out.count), to_array(out.length), to_bools(out.capped),
+    to_array(out.end));
+}
+
 py::tuple band_classes(
   const Doubles & A, const Doubles & A2, double g_lo, double g_hi, double eps, double top,
   bool first, bool final, const Ints & ptr, const Ints & members, const Doubles & ux,
@@ -553,6 +592,10 @@ PYBIND11_MODULE(_kernels, m)
     py::arg("cap"), py::arg("skip"), py::arg("crossings"),
     "Smallest separation from the edges near each segment, capped; returns (sep, witness, "
     "work, crossing segments, crossing edges).")
+  .def("all_edges", &ClearanceGrid::direct, py::arg("S0"), py::arg("S1"), py::arg("cap"),
+    py::arg("skip"), py::arg("crossings"),
+    "Smallest separation from every edge of a small part, capped (grippers._index._all_edges); "
+    "returns (sep, witness, work, crossing segments, crossing edges).")
   .def("region_clear", &ClearanceGrid::region, py::arg("V"), py::arg("orient"), py::arg("S0"),
     py::arg("S1"), py::arg("reach"), py::arg("skip"), py::arg("R"), py::arg("strict"),
     py::arg("direct"), "Whether every edge near each convex polygon (but the skipped) keeps "
@@ -575,6 +618,10 @@ PYBIND11_MODULE(_kernels, m)
     py::arg("hull_tol"), py::arg("tiny"),
     "grippers._bounds.epsilon_bound of wrenches (B, m <= 7, 3), slopes (B, m, d <= 2) and "
     "half-widths (B, d).");
+  m.def("chain_lengths", &chain_lengths, py::arg("d"), py::arg("width"), py::arg("ratio"),
+    py::arg("failed"), py::arg("tol"), py::arg("budget"),
+    "grippers._intervals._chain_lengths: (count, lengths, capped, ends) of every grasp's "
+    "chain of cells.");
   m.def("pair_thresholds", &pair_thresholds, py::arg("A"), py::arg("top"), py::arg("low"),
     "The threshold heap's values in the order it yields them.");
   m.def("list_thirds", &list_thirds, py::arg("A"), py::arg("ux"), py::arg("uy"),

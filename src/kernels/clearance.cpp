@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace grasp3
@@ -102,10 +103,10 @@ double segment_separation(double ax, double ay, double bx, double by, double cx,
   double dx, double dy, double tiny)
 {
   const double ux = bx - ax, uy = by - ay, vx = dx - cx, vy = dy - cy;
-  const double uu = std::max(ux * ux + uy * uy, tiny), vv = std::max(vx * vx + vy * vy, tiny);
-  const double d2 = std::min(
-    std::min(foot2(ax - cx, ay - cy, vx, vy, vv), foot2(bx - cx, by - cy, vx, vy, vv)),
-    std::min(foot2(cx - ax, cy - ay, ux, uy, uu), foot2(dx - ax, dy - ay, ux, uy, uu)));
+  const double uu = np_max(ux * ux + uy * uy, tiny), vv = np_max(vx * vx + vy * vy, tiny);
+  const double d2 = np_min(
+    np_min(foot2(ax - cx, ay - cy, vx, vy, vv), foot2(bx - cx, by - cy, vx, vy, vv)),
+    np_min(foot2(cx - ax, cy - ay, ux, uy, uu), foot2(dx - ax, dy - ay, ux, uy, uu)));
   const double ox = ax - cx, oy = ay - cy;
   const double det = -(ux * vy - uy * vx);
   const bool ok = std::fabs(det) > tiny;
@@ -113,8 +114,8 @@ double segment_separation(double ax, double ay, double bx, double by, double cx,
   const double alpha = (-vx * oy + vy * ox) / safe;
   const double beta = (ox * uy - oy * ux) / safe;
   if (ok && alpha > 0 && alpha < 1 && beta > 0 && beta < 1) {
-    const double depth = std::min(std::min(alpha, 1 - alpha) * std::fabs(det) / std::sqrt(vv),
-        std::min(beta, 1 - beta) * std::fabs(det) / std::sqrt(uu));
+    const double depth = np_min(np_min(alpha, 1 - alpha) * std::fabs(det) / std::sqrt(vv),
+        np_min(beta, 1 - beta) * std::fabs(det) / std::sqrt(uu));
     return -depth;
   }
   return std::sqrt(d2);
@@ -179,6 +180,43 @@ void near_clearance(const EdgeGridView & g, const double * S0, const double * S1
         out.cross_q.push_back(k);
         out.cross_e.push_back(e);
       }
+    }
+  }
+}
+
+void all_edges(const EdgeGridView & g, const double * S0, const double * S1,
+  const double * cap, int64_t B, const int64_t * skip, int64_t nskip, bool want_crossings,
+  ClearanceOut & out)
+{
+  out.sep.assign(cap, cap + B);
+  out.witness.assign(B, -1);
+  out.work = B * g.n;
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int64_t k = 0; k < B; ++k) {
+    int64_t best = -1;
+    double low = inf;
+    bool nan = false;
+    for (int64_t e = 0; e < g.n; ++e) {
+      bool skipped = false;
+      for (int64_t j = 0; j < nskip; ++j) {
+        skipped = skipped || skip[j * B + k] == e;
+      }
+      const double s = skipped ? inf : segment_separation(S0[2 * k], S0[2 * k + 1],
+        S1[2 * k], S1[2 * k + 1], g.P[2 * e], g.P[2 * e + 1], g.Q[2 * e], g.Q[2 * e + 1],
+        g.tiny);
+      if (want_crossings && s <= 0) {
+        out.cross_q.push_back(k);
+        out.cross_e.push_back(e);
+      }
+      if (best < 0 || (!nan && (std::isnan(s) || s < low))) {
+        best = e;
+        low = s;
+        nan = std::isnan(s);
+      }
+    }
+    if (best >= 0 && low < out.sep[k]) {
+      out.sep[k] = low;
+      out.witness[k] = best;
     }
   }
 }

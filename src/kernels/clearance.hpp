@@ -74,6 +74,14 @@ void near_clearance(const EdgeGridView & g, const double * S0, const double * S1
   const double * cap, int64_t B, const int64_t * skip, int64_t nskip, bool want_crossings,
   ClearanceOut & out);
 
+// grippers._index._all_edges (parts of at most DIRECT_EDGES edges): every edge but the
+// skipped for each segment; the witness is the first edge attaining the minimum (numpy's
+// argmin: a NaN separation wins and keeps the cap), taken only below the cap; crossings in
+// row order; work B * n.
+void all_edges(const EdgeGridView & g, const double * S0, const double * S1,
+  const double * cap, int64_t B, const int64_t * skip, int64_t nskip, bool want_crossings,
+  ClearanceOut & out);
+
 // grippers._index.region_clear for B convex polygons V (B, m, 2) of orientation orient[b]
 // (-1, 0, 1): the candidate edges near the segment S0[b]S1[b] within reach[b] (every edge when
 // direct), less skip[j * B + b]; clear[b] when none has a point inside the polygon or a

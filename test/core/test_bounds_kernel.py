@@ -258,10 +258,12 @@ def test_the_interval_chains_are_the_per_grasp_chains(seed):
     ratio = rng.choice([0.5, 0.125, 1.0], B)
     failed = rng.random(B) < 0.5
     budget = rng.choice([1, 2, 3, 50, 1000], B)
-    count, ell, capped, ends = _intervals._chain_lengths(d, width, ratio, failed, 1e-9, budget)
     lengths, caps = _chain_lengths_loop(d, width, ratio, failed, 1e-9, budget)
-    assert count.tolist() == [len(x) for x in lengths]
-    assert same(ell, np.concatenate(lengths))
-    assert np.array_equal(capped, np.concatenate(caps))
-    assert same(ends, np.concatenate([np.cumsum(x) for x in lengths]))
-    assert count.max() > 20 and (count == 1).any()
+    for compiled in (False, True):                  # the array rounds, and C++ grasp by grasp
+        count, ell, capped, ends = _intervals._chain_lengths(d, width, ratio, failed, 1e-9,
+                                                             budget, compiled=compiled)
+        assert count.tolist() == [len(x) for x in lengths]
+        assert same(ell, np.concatenate(lengths))
+        assert np.array_equal(capped, np.concatenate(caps))
+        assert same(ends, np.concatenate([np.cumsum(x) for x in lengths]))
+        assert count.max() > 20 and (count == 1).any()

@@ -125,6 +125,38 @@ def test_the_compiled_query_is_the_numpy_query(name):
     assert crossing                                          # the chords do cross edges
 
 
+def _small_parts():
+    rng = np.random.default_rng(22)
+    return {
+        'triangle': pg.regular(3),
+        'comb': pg.many_parallel('comb', 3),
+        'star': pg.random_star(rng, 20),
+        'sawtooth': pg.sawtooth(16),
+        'gear': pg.gear(48),
+        'big': pg.transform(pg.random_star(rng, 30), scale=1e4, shift=(3e4, -2e4)),
+    }
+
+
+@pytest.mark.parametrize('name', sorted(_small_parts()))
+def test_the_compiled_every_edge_query_is_the_numpy_one(name):
+    # parts of at most DIRECT_EDGES edges: every edge, the first attaining the minimum, and
+    # the crossings in the same order; NaN segments keep the cap, as numpy's argmin does
+    P = validate_polygon(_small_parts()[name]).local
+    assert len(P) <= DIRECT_EDGES
+    grid = EdgeGrid(P)
+    rng = np.random.default_rng(len(P) + 1)
+    S0, S1, cap, skip = _segments(P, grid, rng, 300)
+    S1[::97] = np.nan
+    for sk in ([], skip[:1], skip):
+        hits_c, hits_p = [], []
+        got = near_clearance(grid, S0, S1, cap, sk, hits_c, compiled=True)
+        ref = near_clearance(grid, S0, S1, cap, sk, hits_p, compiled=False)
+        assert np.array_equal(got[0], ref[0]) and np.array_equal(got[1], ref[1])
+        assert got[2] == ref[2] == len(S0) * len(P)
+        assert all(np.array_equal(a, b) for a, b in zip(hits_c[0], hits_p[0]))
+        assert (got[1] >= 0).any() and (got[1] < 0).any() and len(hits_c[0][0])
+
+
 def test_ties_name_the_largest_edge_as_the_witness():
     # the centre of a square whose sides are cut in 20 pieces: two pieces per side touch the
     # foot of the perpendicular, eight edges exactly 1 away
@@ -155,14 +187,15 @@ def test_any_segment_any_cap(seed, name, length, angle):
 
 
 def test_a_gripper_plan_is_the_same_with_and_without_the_kernels(monkeypatch):
-    parts = [pg.notched_circle(120), pg.random_star(np.random.default_rng(3), 90)]
+    parts = [pg.notched_circle(120), pg.random_star(np.random.default_rng(3), 90),
+             pg.sawtooth(16), pg.random_star(np.random.default_rng(4), 20)]
     wide = {'max_radius': 2.0, 'max_opening': 4.0}
     options = [GripperOptions(hand='parallel', mu=0.4, finger_radius=0.01, **wide),
                GripperOptions(hand='parallel', mu=0.3, **wide),
                GripperOptions(hand='three-jaw', mu=0.5, **wide),
                GripperOptions(hand='three-jaw', mu=0.5, finger_radius=0.01, **wide)]
     compiled = [plan_gripper(V, o) for V in parts for o in options]
-    assert sum(p.best is not None for p in compiled) >= 6     # (the star has no three-jaw grasp)
+    assert sum(p.best is not None for p in compiled) >= 10    # (the star has no three-jaw grasp)
     monkeypatch.setattr(_index, 'kernels', lambda: None)
     monkeypatch.setattr(parallel_jaw, 'kernels', lambda: None)
     plain = [plan_gripper(V, o) for V in parts for o in options]

@@ -44,15 +44,15 @@ from typing import Any, TYPE_CHECKING
 
 import numpy as np
 
-from .anytime import Budget
+from .anytime import Budget, ProgressCallback
 from .errors import Grasp3Error, InvalidParameterError, PieceFailedError
 from .tolerances import SPLIT_FLOOR_WORK
 
 if TYPE_CHECKING:
     from .runner import Runner
 
-__all__ = ['Piece', 'PieceResult', 'merge_pieces', 'plan_in_pieces', 'plan_piece',
-           'split_plan']
+__all__ = ['Piece', 'PieceResult', 'SPLIT_KINDS', 'SplitRun', 'merge_pieces', 'plan_in_pieces',
+           'plan_piece', 'split_plan', 'split_size', 'worth_splitting']
 
 Options = Any
 #: A plan of any hand split by this module.
@@ -107,7 +107,8 @@ def _kind(options: Options) -> str:
                                 f'{type(options).__name__}')
 
 
-def split_plan(vertices: object, options: Options, pieces: int) -> list[Piece]:
+def split_plan(vertices: object, options: Options, pieces: int,
+               deadline: float | None = None) -> list[Piece]:
     """
     Cut a request into at most ``pieces`` independent pieces of about equal work.
 
@@ -119,6 +120,9 @@ def split_plan(vertices: object, options: Options, pieces: int) -> list[Piece]:
         The request (checked here); its work bound is shared among the pieces.
     pieces : int
         How many pieces (>= 1).
+    deadline : float or None
+        A ``time.monotonic()`` value that also stops the short whole search of the floor (a
+        floor found in less time is lower: still a valid floor, it prunes less).
 
     Returns
     -------
@@ -137,9 +141,9 @@ def split_plan(vertices: object, options: Options, pieces: int) -> list[Piece]:
         setup = setup_gripper(vertices, options)
         groups = _deal(list(range(len(setup.first))), pieces)
         work = GRIPPER_MAX_EVALUATIONS
-        floor = _kth(search_representatives(setup, np.arange(len(setup.first)),
-                                            Budget(options.hand, SPLIT_FLOOR_WORK)).value,
-                     setup.keep)
+        floor = _kth(search_representatives(
+            setup, np.arange(len(setup.first)),
+            Budget(options.hand, SPLIT_FLOOR_WORK, deadline)).value, setup.keep)
     elif kind == 'fingers':
         from .fingers.options import check_finger_options
         from .fingers.planner import setup_fingers
@@ -149,8 +153,8 @@ def split_plan(vertices: object, options: Options, pieces: int) -> list[Piece]:
         groups = [tuple(g) for g in split_roots(fs.W, options.m, pieces, fs.roots)] \
             if len(fs.W) >= options.m else [()]
         work = options.max_evaluations
-        pre = search_sets(fs.W, options.m, fs.keep, budget=Budget('fingers', SPLIT_FLOOR_WORK),
-                          roots=fs.roots) if len(fs.W) >= options.m else None
+        pre = search_sets(fs.W, options.m, fs.keep,
+                          budget=Budget('fingers', SPLIT_FLOOR_WORK, deadline), roots=fs.roots) if len(fs.W) >= options.m else None
         floor = -np.inf if pre is None else _kth(np.array(list(pre.sets.values())), fs.keep)
     else:
         from .fixtures.options import check_fixture_options
@@ -182,12 +186,14 @@ def _deal(items: list[Any], pieces: int) -> list[tuple[Any, ...]]:
 
 
 def plan_piece(vertices: object, options: Options, piece: Piece,
-               deadline: float | None = None) -> PieceResult:
+               deadline: float | None = None,
+               progress: ProgressCallback | None = None) -> PieceResult:
     """
     Run one piece (in any process: a runner's worker) under its share of the work bound.
 
     ``deadline`` is a ``time.monotonic()`` value of *this* process (the request's
-    ``time_limit`` counts from the piece's start).
+    ``time_limit`` counts from the piece's start); ``progress`` gets the piece's reports (its
+    best and bound), as a planner's ``progress`` does.
     """
     from .anytime import deadline_of
     end = deadline_of(options.time_limit, deadline)
@@ -195,14 +201,15 @@ def plan_piece(vertices: object, options: Options, piece: Piece,
         from .grippers.planner import search_representatives, setup_gripper
         setup = setup_gripper(vertices, options)
         which = np.array(piece.items, dtype=np.intp)
-        res = search_representatives(setup, which, Budget(options.hand, piece.budget, end),
-                                     piece.floor)
+        res = search_representatives(
+            setup, which, Budget(options.hand, piece.budget, end, progress), piece.floor)
         return PieceResult(piece, (which, res))
     if piece.kind == 'fingers':
         from .fingers.planner import setup_fingers
         from .fingers.search import search_sets
         fs = setup_fingers(vertices, options)
-        sets = search_sets(fs.W, options.m, fs.keep, budget=Budget('fingers', piece.budget, end),
+        sets = search_sets(fs.W, options.m, fs.keep,
+                           budget=Budget('fingers', piece.budget, end, progress),
                            roots=list(piece.items), floor=piece.floor)
         return PieceResult(piece, sets)
     from .fixtures._part import part_of
@@ -211,7 +218,8 @@ def plan_piece(vertices: object, options: Options, piece: Piece,
     from .polygon import validate_polygon
     part = part_of(validate_polygon(vertices, max_vertices=options.max_vertices), options)
     found = search_fixtures(part, plate_of(part, options), piece.budget,
-                            Budget('fixture', piece.budget, end), pairs=list(piece.items))
+                            Budget('fixture', piece.budget, end, progress),
+                            pairs=list(piece.items))
     return PieceResult(piece, found)
 
 
@@ -295,3 +303,257 @@ def plan_in_pieces(vertices: object, options: Options, jobs: int, *,
         if not o.ok:
             raise PieceFailedError(f'a piece of the split plan failed: {o.message}')
     return merge_pieces(V, options, [o.value for o in outcomes if o.value is not None])
+
+
+# -- a split plan served on a runner (the ROS node) ------------------------------------------
+
+def split_size(vertices: object, options: Options) -> int:
+    """
+    Estimate a request's search size from what is known before any setup (cheap: O(n)).
+
+    Grippers: the part's vertices (candidates grow as their pairs or triples); m fingers:
+    the candidate points (the given ones, or the perimeter over ``spacing``); fixtures: the
+    locator edge triples times the plate's holes, in thousands.  A request is split only from
+    :data:`~grasp3_core.tolerances.SPLIT_MIN_SIZE` of its kind (measured: docs/anytime.md,
+    "Split plans in the node").
+
+    >>> from grasp3_core import FingerOptions
+    >>> split_size([[0, 0], [1, 0], [1, 1], [0, 1]], FingerOptions(spacing=0.1))
+    40
+    """
+    V = np.asarray(vertices, dtype=float).reshape(-1, 2)
+    kind = _kind(options)
+    n = len(V)
+    if kind == 'gripper':
+        return n
+    if kind == 'fingers':
+        if options.candidates is not None:
+            return len(options.candidates)
+        spacing = options.spacing
+        if spacing is None or not spacing > 0 or not np.all(np.isfinite(V)):
+            return 0
+        perimeter = float(np.hypot(*(np.roll(V, -1, axis=0) - V).T).sum())
+        return int(min(perimeter / float(spacing), 1e9))
+    w, h = options.plate
+    return int(n * n * n * int(w) * int(h) // 1000)
+
+
+#: The kinds :func:`split_plan` splits, in the order of a ``split_min_size`` array.
+SPLIT_KINDS = ('gripper', 'fingers', 'fixture')
+
+
+def worth_splitting(vertices: object, options: Options,
+                    min_size: dict[str, int] | None = None) -> bool:
+    """
+    Tell whether a request is large enough to gain from pieces on idle workers.
+
+    ``min_size``: the least :func:`split_size` of each kind (0: never split it); default
+    :data:`~grasp3_core.tolerances.SPLIT_MIN_SIZE`. Only the three split hands are split.
+    """
+    from .tolerances import SPLIT_MIN_SIZE
+    try:
+        kind = _kind(options)
+    except InvalidParameterError:
+        return False
+    least = (SPLIT_MIN_SIZE if min_size is None else min_size).get(kind, 0)
+    return least > 0 and split_size(vertices, options) >= least
+
+
+def _stage(vertices: object, options: Options, pieces: int) -> tuple[list[Piece], float | None]:
+    """Split in a worker: the pieces, and the request's deadline (its time limit from now)."""
+    from .anytime import deadline_of
+    deadline = deadline_of(options.time_limit, None)
+    return split_plan(vertices, options, pieces, deadline), deadline
+
+
+class SplitRun:
+    """
+    A split plan on a :class:`~grasp3_core.runner.Runner`, seen as one task.
+
+    It has what a server reads of a :class:`~grasp3_core.runner.Task` (``phase``,
+    ``position``, ``report``, ``running_time``, ``wait``, ``result``, ``cancel``,
+    ``outcome``). A worker first splits the request (:func:`split_plan`, bounded as a task);
+    the pieces then run as tasks of the same ``kind`` (one per worker it was given), each
+    under the request's deadline (the time limit counted from the split's start: the workers
+    share this machine's monotonic clock) and the ``timeout`` left; the merge runs in the
+    thread that waits for the outcome (:func:`merge_pieces`, cheap).
+
+    A piece that fails (its hard stop, out of memory, a crash) is merged as a piece stopped
+    at once (its candidates' bounds only): the plan is the anytime answer, ``certified``
+    false with its gap, never a failure; the outcome's ``warnings`` say which piece failed.
+    A cancel cancels every task (their workers are killed); a runner's shutdown ends every
+    task: the outcome is ``cancelled`` or ``shutdown``.
+    """
+
+    def __init__(self, runner: 'Runner', vertices: object, options: Options, pieces: int, *,
+                 timeout: float | None = None, memory_mb: float | None = None,
+                 kind: str = '') -> None:
+        import threading
+        self._runner = runner
+        self._V = np.asarray(vertices, dtype=float)
+        self._options = options
+        self.timeout, self.memory_mb, self.kind = timeout, memory_mb, kind
+        self.submitted = time.monotonic()
+        self._lock = threading.Lock()
+        self._pieces_done = threading.Event()
+        self._merging = threading.Lock()
+        self._cancelled = False
+        self._outcome: Any = None
+        self._pieces: list[Piece] = []
+        self._tasks: list[Any] = []
+        self._left = 0
+        self._end: float | None = None
+        self._split = runner.submit(_stage, self._V, options, pieces, timeout=timeout,
+                                    memory_mb=memory_mb, kind=kind)
+        self._split.add_done_callback(self._on_split)
+
+    # -- what a server reads
+    @property
+    def phase(self) -> str:
+        """``queued`` (the split waits for a worker), ``running`` or ``done``."""
+        if self._outcome is not None:
+            return 'done'
+        return 'queued' if self._split.phase == 'queued' else 'running'
+
+    @property
+    def outcome(self) -> Any:
+        """Return the outcome, or None while not done."""
+        return self._outcome
+
+    @property
+    def pieces(self) -> int:
+        """Count the pieces submitted (0 while the request is being split)."""
+        with self._lock:
+            return len(self._tasks)
+
+    def tasks(self) -> list[Any]:
+        """Give the runner's tasks: the split, then the pieces."""
+        with self._lock:
+            return [self._split, *self._tasks]
+
+    @property
+    def report(self) -> Any:
+        """Return the pieces' reports as one (best of all, the largest bound), or None."""
+        from .anytime import Progress
+        from .tolerances import EPSILON_MAX
+        with self._lock:
+            tasks = list(self._tasks)
+        reports = [t.report for t in tasks]
+        if not any(r is not None for r in reports):
+            return None
+        bests = [r.best for r in reports if r is not None and r.best is not None]
+        hand = next(r.hand for r in reports if r is not None)
+        return Progress(hand=hand, best=max(bests) if bests else None,
+                        bound=max(EPSILON_MAX if r is None else r.bound for r in reports),
+                        work=sum(r.work for r in reports if r is not None),
+                        elapsed=self.running_time())
+
+    def position(self) -> int | None:
+        """Count the tasks that run before the split; None once it runs."""
+        return self._split.position()
+
+    def elapsed(self) -> float:
+        """Seconds since submission."""
+        return time.monotonic() - self.submitted
+
+    def running_time(self) -> float:
+        """Seconds since the split started in a worker, until the last piece ended (0: waits)."""
+        started = self._split.started
+        if started is None:
+            return 0.0
+        end = self._end
+        return max(0.0, (time.monotonic() if end is None else end) - started)
+
+    def done(self) -> bool:
+        """Tell whether the plan has an outcome."""
+        return self._outcome is not None
+
+    def wait(self, timeout: float | None = None) -> bool:
+        """Block until every piece is done (then merge them) or ``timeout`` passed."""
+        if not self._pieces_done.wait(timeout):
+            return False
+        with self._merging:
+            if self._outcome is None:
+                self._outcome = self._merge()
+        return True
+
+    def result(self, timeout: float | None = None) -> Any:
+        """Return the outcome (merging the pieces here), waiting at most ``timeout`` s."""
+        if not self.wait(timeout):
+            raise TimeoutError(f'split plan not done within {timeout} s')
+        return self._outcome
+
+    def cancel(self) -> bool:
+        """Cancel the split and every piece (a running one's worker is killed at once)."""
+        with self._lock:
+            if self._pieces_done.is_set():
+                return False
+            self._cancelled = True
+            tasks = [self._split, *self._tasks]
+        for task in tasks:
+            task.cancel()
+        return True
+
+    # -- the stages
+    def _on_split(self, task: Any) -> None:
+        outcome = task.outcome
+        with self._lock:
+            if self._cancelled or not outcome.ok:
+                self._end = time.monotonic()
+                self._pieces_done.set()
+                return
+            self._pieces, deadline = outcome.value
+            left = (None if self.timeout is None
+                    else max(self.timeout - outcome.elapsed, 0.0) or 1e-3)
+            self._left = len(self._pieces)
+            self._tasks = [self._runner.submit(
+                plan_piece, self._V, self._options, p, deadline, timeout=left,
+                memory_mb=self.memory_mb, kind=self.kind, report='progress')
+                for p in self._pieces]
+            tasks = list(self._tasks)
+        for t in tasks:
+            t.add_done_callback(self._on_piece)
+
+    def _on_piece(self, task: Any) -> None:
+        with self._lock:
+            self._left -= 1
+            if self._left == 0:
+                self._end = time.monotonic()
+                self._pieces_done.set()
+
+    def _merge(self) -> Any:
+        """Make the outcome: the split's failure, a cancel or shutdown, or the merged plan."""
+        from .runner import Outcome
+        split = self._split.outcome
+        elapsed = self.running_time()
+        if self._cancelled:
+            return Outcome('cancelled', message='cancelled', waited=split.waited,
+                           elapsed=elapsed)
+        if not split.ok:
+            return split
+        outcomes = [t.outcome for t in self._tasks]
+        for status in ('cancelled', 'shutdown'):
+            first = next((o for o in outcomes if o.status == status), None)
+            if first is not None:
+                return Outcome(status, message=first.message, waited=split.waited,
+                               elapsed=elapsed)
+        notes = list(split.warnings)
+        results = []
+        for p, o in zip(self._pieces, outcomes):
+            notes += [w for w in o.warnings if w not in notes]
+            if o.ok:
+                results.append(o.value)
+            else:
+                notes.append(f'piece {p.index + 1} of {p.count} failed ({o.message}): merged '
+                             'from its bounds only')
+                results.append(plan_piece(self._V, self._options, p, deadline=0.0))
+        report = self.report
+        try:
+            plan = merge_pieces(self._V, self._options, results)
+        except Exception as exc:   # noqa: BLE001 -- an outcome, as a worker's error is
+            import traceback
+            return Outcome('error', error=exc, message=str(exc) or type(exc).__name__,
+                           traceback=traceback.format_exc(), waited=split.waited,
+                           elapsed=elapsed, report=report)
+        return Outcome('ok', value=plan, warnings=tuple(notes[:20]), waited=split.waited,
+                       elapsed=elapsed, report=report)

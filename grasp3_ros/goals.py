@@ -40,8 +40,7 @@ from __future__ import annotations
 import time
 from typing import Any
 
-from grasp3_core.runner import Task
-from grasp3_ros.serving import MAX_HELD, Server
+from grasp3_ros.serving import MAX_HELD, Run, Server
 from grasp3_ros.tasks import PlanTask
 from rclpy.action import CancelResponse, GoalResponse
 
@@ -55,12 +54,12 @@ CANCEL_SETTLE = 1.0
 class _Goal:
     """The hooks :meth:`Server.serve` calls for one goal."""
 
-    def __init__(self, handle: Any, action: Any, runs: dict[bytes, Task[Any]]) -> None:
+    def __init__(self, handle: Any, action: Any, runs: dict[bytes, Run]) -> None:
         self.handle, self.action, self._runs = handle, action, runs
         self.key = bytes(handle.goal_id.uuid)
         self.accepted_at = time.monotonic()
 
-    def accepted(self, run: Task[Any]) -> None:
+    def accepted(self, run: Run) -> None:
         self._runs[self.key] = run
         if self.handle.is_cancel_requested:
             run.cancel()
@@ -77,7 +76,7 @@ class Goals:
 
     def __init__(self, server: Server) -> None:
         self._server = server
-        self._runs: dict[bytes, Task[Any]] = {}
+        self._runs: dict[bytes, Run] = {}
 
     def on_goal(self, goal: Any) -> GoalResponse:
         """Accept a goal, unless the node stops or holds all it can (a full kind: ABORTED)."""

@@ -48,7 +48,8 @@ from grasp3_core import (ALGORITHMS, DEFAULT_ALGORITHM, DEFAULT_MAX_GRASPS, Fixt
 from grasp3_core.catalogue.budget import MIN_COVERAGE, MIN_INLIERS
 from grasp3_core.fixtures import check_fixture_options
 from grasp3_core.outline import DEFAULT_MAX_POINTS, MAX_INPUT_POINTS
-from grasp3_core.tolerances import FIXTURE_PLATE_MAX
+from grasp3_core.split import SPLIT_KINDS
+from grasp3_core.tolerances import FIXTURE_PLATE_MAX, SPLIT_MIN_SIZE
 from grasp3_ros.known_parts import catalogue_info
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
@@ -82,6 +83,8 @@ DEFAULTS: dict[str, Any] = {
     # The queues (docs/ros.md, "Queues").
     'queue_limit': 8,
     'quick_workers': 1,
+    'split_plans': True,        # docs/anytime.md, "Split plans in the node"
+    'split_min_size': [SPLIT_MIN_SIZE[k] for k in SPLIT_KINDS],
     # The cloud path (docs/ros.md, "Point clouds").
     'cloud_enabled': False,
     'cloud_plane': [0.0, 0.0, 0.0, 0.0],     # all zero: fit the table in the cloud
@@ -186,6 +189,12 @@ _DESCRIPTIONS = {
                    'for a worker; one more is answered "busy: N plans queued" at once',
     'quick_workers': 'worker processes reserved for quick plans (small three-finger plans), '
                      'beside workers; 0: none (start-up only)',
+    'split_plans': 'run a large gripper, fingers or fixture plan as pieces on the idle workers '
+                   '(more than one, nothing waiting), merged into the same answer; false: '
+                   'every plan in one worker',
+    'split_min_size': 'least size [gripper vertices, finger candidates, fixture vertices^3 x '
+                      'plate holes / 1000] of a request split by split_plans; 0: never that '
+                      'kind',
     'cloud_enabled': 'subscribe to cloud (sensor_msgs/PointCloud2) and publish outline '
                      '(start-up only)',
     'cloud_plane': 'support plane [a, b, c, d] (a x + b y + c z + d = 0, cloud frame) of clouds '
@@ -260,6 +269,8 @@ class Settings:
     max_grasps: int
     queue_limit: int
     quick_workers: int
+    split_plans: bool
+    split_min_size: tuple[int, ...]
     cloud_enabled: bool
     cloud_plane: tuple[float, ...]
     cloud_noise: float
@@ -302,6 +313,8 @@ def _descriptor(name: str) -> ParameterDescriptor:
                                     'zero')
     elif name == 'fixture_plate':
         d.additional_constraints = f'2 whole numbers [W, H], each in [2, {FIXTURE_PLATE_MAX}]'
+    elif name == 'split_min_size':
+        d.additional_constraints = '3 whole numbers >= 0 [gripper, fingers, fixture]'
     elif name in LIMITS:
         lo, hi = LIMITS[name]
         if isinstance(DEFAULTS[name], int):
@@ -355,6 +368,9 @@ def problem_of(name: str, value: Any) -> str | None:
             2 <= v <= FIXTURE_PLATE_MAX for v in value)):
         return (f'parameter fixture_plate must be 2 whole numbers [W, H], each in '
                 f'[2, {FIXTURE_PLATE_MAX}], got {_plain(value)}')
+    if name == 'split_min_size' and (len(value) != 3 or not all(v >= 0 for v in value)):
+        return ('parameter split_min_size must be 3 whole numbers >= 0 [gripper, fingers, '
+                f'fixture], got {_plain(value)}')
     if name in LIMITS:
         lo, hi = LIMITS[name]
         if not lo <= value <= hi:
@@ -467,4 +483,5 @@ def settings_of(node: Any) -> Settings:
     values = {p.name: p.value for p in node.get_parameters(list(DEFAULTS))}
     values['cloud_plane'] = tuple(float(v) for v in values['cloud_plane'])
     values['fixture_plate'] = tuple(int(v) for v in values['fixture_plate'])
+    values['split_min_size'] = tuple(int(v) for v in values['split_min_size'])
     return Settings(**values)

@@ -46,14 +46,18 @@ from typing import Any, Protocol
 from geometry_msgs.msg import PolygonStamped
 from grasp3_core import Grasp3Error
 from grasp3_core.runner import Outcome, Runner, Task
+from grasp3_core.split import SPLIT_KINDS, SplitRun, worth_splitting
 from grasp3_ros.diagnostics import PlanStats
 from grasp3_ros.params import Settings, settings_of
 from grasp3_ros.tasks import (Answer, CloudOutline, Job, PlanTask, Progress, Refused,
                               WORKER_MODULES)
 from grasp3_ros.tasks.quick import QUICK_TIME
 
-__all__ = ['DEACTIVATING_MESSAGE', 'FEEDBACK_PERIOD', 'GoalHooks', 'MAX_HELD',
+__all__ = ['DEACTIVATING_MESSAGE', 'FEEDBACK_PERIOD', 'GoalHooks', 'MAX_HELD', 'Run',
            'SHUTDOWN_MESSAGE', 'Server', 'WARM_UP']
+
+#: A plan handed to the runner: one task, or a split plan's pieces seen as one.
+Run = Task[Any] | SplitRun
 
 #: The message of every request and goal answered because the node stops.
 SHUTDOWN_MESSAGE = 'node shutting down'
@@ -85,7 +89,7 @@ class GoalHooks(Protocol):
     #: When the goal was accepted (``time.monotonic()``).
     accepted_at: float
 
-    def accepted(self, run: Task[Any]) -> None:
+    def accepted(self, run: Run) -> None:
         """Note the goal's worker task (a cancel goes through it)."""
 
     def feedback(self, fields: dict[str, Any]) -> None:
@@ -97,7 +101,7 @@ class _Ticket:
 
     def __init__(self, kind: str) -> None:
         self.kind = kind
-        self.run: Task[Any] | None = None
+        self.run: Run | None = None
 
 
 class _Inputs:
@@ -261,14 +265,27 @@ class Server:
             self._held.append(ticket)
             return ticket
 
-    def _submit(self, kind: str, job: Job) -> Task[Any]:
-        """Queue ``job`` in the runner; or refuse it: its kind's queue is full."""
+    def _submit(self, kind: str, job: Job) -> Run:
+        """
+        Queue ``job`` in the runner; or refuse it: its kind's queue is full.
+
+        A large job that may be split (``job.split``, ``split_plans``) runs as pieces on the
+        idle workers when there are two or more and nothing waits (docs/anytime.md, "Split
+        plans in the node"); its pieces are then one request's share of the queue.
+        """
         s = job.settings
+        large = (job.split is not None and s.split_plans and s.workers > 1
+                 and worth_splitting(*job.split, dict(zip(SPLIT_KINDS, s.split_min_size))))
         with self._lock:
             queued = self.runner.waiting(kind)
             if queued >= s.queue_limit:
                 raise Busy(f'busy: {queued} plans queued for {kind} (queue_limit '
                            f'{s.queue_limit}); try again later')
+            idle = self.runner.idle() if large else 0
+            if idle > 1:
+                assert job.split is not None
+                return SplitRun(self.runner, *job.split, idle, timeout=s.plan_timeout,
+                                memory_mb=s.worker_memory_mb, kind=kind)
             return self.runner.submit(job.fn, *job.args, timeout=s.plan_timeout,
                                       memory_mb=s.worker_memory_mb, kind=kind,
                                       quick=QUICK_TIME if job.quick else None,
@@ -325,7 +342,7 @@ class Server:
             return f'{outcome.message}; worker_memory_mb is {s.worker_memory_mb}'
         return outcome.message
 
-    def _feedback(self, task: PlanTask, kind: str, job: Job, run: Task[Any], accepted_at: float,
+    def _feedback(self, task: PlanTask, kind: str, job: Job, run: Run, accepted_at: float,
                   phase: str | None = None) -> dict[str, Any]:
         """
         Give a goal's feedback fields, the same for every action (docs/ros.md, "Feedback").

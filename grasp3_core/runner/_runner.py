@@ -346,6 +346,19 @@ class Runner:
             busy = sum(1 for t in self._running if t._slot is not None and not t._slot.quick)
             return max(0, self._lanes.counts().get(kind, 0) - (self.workers - busy))
 
+    def idle(self) -> int:
+        """
+        Count the idle workers of the fair lane when nothing waits (0 when anything does).
+
+        What a split plan may take at once (:class:`grasp3_core.split.SplitRun`): its pieces
+        then run without making anything else wait longer than one piece.
+        """
+        with self._cond:
+            if len(self._lanes):
+                return 0
+            busy = sum(1 for t in self._running if t._slot is not None and not t._slot.quick)
+            return max(0, self.workers - busy)
+
     def state(self) -> RunnerState:
         """Return a snapshot: slots, live workers, tasks waiting and running by kind."""
         with self._cond:

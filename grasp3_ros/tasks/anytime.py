@@ -89,12 +89,13 @@ class AnytimeTask(PlanTask):
         Make the job of ``planner(vertices, options)`` under the request's time limit.
 
         The worker runs it through :func:`grasp3_core.anytime.reporting`, so that its progress
-        reports reach :meth:`progress` through the runner's report channel.
+        reports reach :meth:`progress` through the runner's report channel; the server may
+        run it as pieces instead (``Job.split``; docs/anytime.md, "Split plans in the node").
         """
         limit = time_limit_of(request.time_limit, settings.plan_timeout)
         options = dataclasses.replace(options, time_limit=limit)
         return Job(header, reporting, (planner, vertices, options), settings, context=context,
-                   report=True)
+                   report=True, split=(vertices, options))
 
     def progress(self, report: CoreProgress, job: Job) -> Progress:
         """Give the best epsilon so far (NaN before the first) and how much more may exist."""

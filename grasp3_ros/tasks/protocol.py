@@ -74,6 +74,9 @@ class Job:
         Expected to take milliseconds: it may run in the quick lane (docs/ros.md, "Queues").
     report : bool
         ``fn`` takes ``report=`` and reports a best-so-far value while it runs (anytime).
+    split : (vertices, options) or None
+        The plan may run as pieces (:class:`grasp3_core.split.SplitRun`): its part and
+        options, the same plan as ``fn(*args)``'s.
 
     """
 
@@ -84,6 +87,7 @@ class Job:
     context: Any = None
     quick: bool = False
     report: bool = False
+    split: tuple[Any, Any] | None = None
 
 
 @dataclass(frozen=True)

@@ -77,18 +77,19 @@ def cpu_s(pid: int) -> float:
 
 
 def star(n: int, seed: int = 3) -> list[list[float]]:
+    """Give the random star of test/polygons.py (``default_rng(seed)``), 10 cm across [m]."""
     rng = np.random.default_rng(seed)
-    t = np.sort(rng.uniform(0, 2 * np.pi, n))
-    r = rng.uniform(0.02, 0.05, n)
+    t = (np.arange(n) + rng.uniform(0.15, 0.85, n)) * 2 * np.pi / n
+    r = rng.uniform(0.25, 1.0, n) * 0.05
     return np.c_[r * np.cos(t), r * np.sin(t)].tolist()
 
 
 def requests(vertices: int) -> dict[str, tuple]:
-    """The requests: (service type, request, the answer's signature)."""
+    """Give the requests: (service type, name, request, the answer's signature)."""
     gripper = PlanGripperGrasp.Request(polygon=polygon_msg_from_points(star(vertices), 'part'),
-                                       hand='parallel', max_opening=0.2, top_k=3)
+                                       hand='parallel', max_opening=0.25, top_k=3)
     fingers = PlanFingers.Request(polygon=polygon_msg_from_points(star(20), 'part'), m=5,
-                                  spacing=0.004, top_k=3)
+                                  spacing=0.0025, top_k=3)
     square = [[0.0, 0.0], [0.06, 0.0], [0.06, 0.05], [0.03, 0.07], [0.0, 0.05]]
     fixture = PlanFixture.Request(polygon=polygon_msg_from_points(square, 'part'), top_k=3)
     return {
@@ -96,7 +97,7 @@ def requests(vertices: int) -> dict[str, tuple]:
             PlanGripperGrasp, 'plan_gripper_grasp', gripper,
             lambda r: (r.success, round(r.grasp.epsilon, 12), r.grasp.certified,
                        [round(g.epsilon, 12) for g in r.grasps])),
-        'plan_fingers, m 5, 20-vertex star': (
+        'plan_fingers, m 5, 20-vertex star, 156 candidates': (
             PlanFingers, 'plan_fingers', fingers,
             lambda r: (r.success, round(r.epsilon, 12), r.certified,
                        list(r.listed_candidates))),
@@ -116,6 +117,7 @@ def measure(node, exe: Path, split: bool, cases: dict, runs: int, ros_args: list
     namespace = f'/split{int(split)}'
     cmd = [sys.executable, str(exe), '--ros-args', '-r', f'__ns:={namespace}',
            '-p', 'workers:=2', '-p', f'split_plans:={str(split).lower()}',
+           '-p', 'split_min_size:=[3, 100, 1]', '-p', 'plan_timeout:=120.0',
            '--log-level', 'error', *ros_args]
     proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL)
     out = {}

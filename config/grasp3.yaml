@@ -13,7 +13,7 @@
     max_grasps: 1000            # most grasps a top_k / all_optimal listing returns ('truncated')
     queue_limit: 8              # plans of one kind waiting for a worker; one more: 'busy', 1..32
     quick_workers: 1            # workers reserved for quick plans, beside workers (start-up only)
-    split_plans: true           # a large gripper/fingers/fixture plan as pieces on idle workers
+    split_plans: false          # a large gripper/fingers/fixture plan as pieces on idle workers
     split_min_size: [0, 120, 2000]   # from what size [gripper, fingers, fixture]; 0: never
     cloud_enabled: false        # subscribe to cloud (sensor_msgs/PointCloud2), publish outline
     cloud_plane: [0.0, 0.0, 0.0, 0.0]   # support plane [a, b, c, d]; all zero: fit the table

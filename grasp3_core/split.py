@@ -154,7 +154,8 @@ def split_plan(vertices: object, options: Options, pieces: int,
             if len(fs.W) >= options.m else [()]
         work = options.max_evaluations
         pre = search_sets(fs.W, options.m, fs.keep,
-                          budget=Budget('fingers', SPLIT_FLOOR_WORK, deadline), roots=fs.roots) if len(fs.W) >= options.m else None
+                          budget=Budget('fingers', SPLIT_FLOOR_WORK, deadline),
+                          roots=fs.roots) if len(fs.W) >= options.m else None
         floor = -np.inf if pre is None else _kth(np.array(list(pre.sets.values())), fs.keep)
     else:
         from .fixtures.options import check_fixture_options

@@ -83,7 +83,7 @@ DEFAULTS: dict[str, Any] = {
     # The queues (docs/ros.md, "Queues").
     'queue_limit': 8,
     'quick_workers': 1,
-    'split_plans': True,        # docs/anytime.md, "Split plans in the node"
+    'split_plans': False,       # measured a loss here: docs/anytime.md, "Split plans in the node"
     'split_min_size': [SPLIT_MIN_SIZE[k] for k in SPLIT_KINDS],
     # The cloud path (docs/ros.md, "Point clouds").
     'cloud_enabled': False,

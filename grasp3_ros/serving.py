@@ -284,6 +284,7 @@ class Server:
             idle = self.runner.idle() if large else 0
             if idle > 1:
                 assert job.split is not None
+                self._node.get_logger().info(f'{kind}: split into {idle} pieces on idle workers')
                 return SplitRun(self.runner, *job.split, idle, timeout=s.plan_timeout,
                                 memory_mb=s.worker_memory_mb, kind=kind)
             return self.runner.submit(job.fn, *job.args, timeout=s.plan_timeout,

@@ -526,6 +526,7 @@ class SplitRun:
         """Make the outcome: the split's failure, a cancel or shutdown, or the merged plan."""
         from .runner import Outcome
         split = self._split.outcome
+        assert split is not None            # the pieces are done only after the split
         elapsed = self.running_time()
         if self._cancelled:
             return Outcome('cancelled', message='cancelled', waited=split.waited,

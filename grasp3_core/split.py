@@ -46,15 +46,25 @@ import numpy as np
 
 from .anytime import Budget, ProgressCallback
 from .errors import Grasp3Error, InvalidParameterError, PieceFailedError
-from .tolerances import SPLIT_FLOOR_WORK
+from .tolerances import PIECE_MIN_TIMEOUT, SPLIT_FLOOR_WORK
 
 if TYPE_CHECKING:
     from .runner import Runner
 
-__all__ = ['Piece', 'PieceResult', 'SPLIT_KINDS', 'SplitRun', 'merge_pieces', 'plan_in_pieces',
-           'plan_piece', 'split_plan', 'split_size', 'worth_splitting']
+__all__ = ['Piece', 'PieceResult', 'SPLIT_KINDS', 'SPLIT_MIN_SIZE', 'SplitRun', 'merge_pieces',
+           'plan_in_pieces', 'plan_piece', 'split_plan', 'split_size', 'worth_splitting']
 
 Options = Any
+
+#: Size (:func:`split_size`: gripper vertices, finger candidates, fixture
+#: vertices cubed times plate holes / 1000) from which the ROS node splits a request of a
+#: kind when it has idle workers (its ``split_min_size``; 0: never).  Below it the split's
+#: own costs (the setup again per piece, the floor search, the merge) take what the pieces
+#: gain.  Grippers: never, measured a loss (a piece of poor candidates without a floor
+#: certifies each of them: 55 s for a 100-vertex star's piece, 1 s unsplit).  Measured with
+#: ``bench/ros_split.py``; docs/anytime.md, "Split plans in the node".
+SPLIT_MIN_SIZE = {'gripper': 0, 'fingers': 120, 'fixture': 2000}
+
 #: A plan of any hand split by this module.
 Plan = Any
 
@@ -315,7 +325,7 @@ def split_size(vertices: object, options: Options) -> int:
     Grippers: the part's vertices (candidates grow as their pairs or triples); m fingers:
     the candidate points (the given ones, or the perimeter over ``spacing``); fixtures: the
     locator edge triples times the plate's holes, in thousands.  A request is split only from
-    :data:`~grasp3_core.tolerances.SPLIT_MIN_SIZE` of its kind (measured: docs/anytime.md,
+    :data:`SPLIT_MIN_SIZE` of its kind (measured: docs/anytime.md,
     "Split plans in the node").
 
     >>> from grasp3_core import FingerOptions
@@ -349,9 +359,8 @@ def worth_splitting(vertices: object, options: Options,
     Tell whether a request is large enough to gain from pieces on idle workers.
 
     ``min_size``: the least :func:`split_size` of each kind (0: never split it); default
-    :data:`~grasp3_core.tolerances.SPLIT_MIN_SIZE`. Only the three split hands are split.
+    :data:`SPLIT_MIN_SIZE`. Only the three split hands are split.
     """
-    from .tolerances import SPLIT_MIN_SIZE
     try:
         kind = _kind(options)
     except InvalidParameterError:
@@ -505,7 +514,7 @@ class SplitRun:
                 return
             self._pieces, deadline = outcome.value
             left = (None if self.timeout is None
-                    else max(self.timeout - outcome.elapsed, 0.0) or 1e-3)
+                    else max(self.timeout - outcome.elapsed, 0.0) or PIECE_MIN_TIMEOUT)
             self._left = len(self._pieces)
             self._tasks = [self._runner.submit(
                 plan_piece, self._V, self._options, p, deadline, timeout=left,

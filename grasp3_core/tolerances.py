@@ -554,7 +554,7 @@ __all__ += ['DIRECT_EDGES', 'EPSILON_MAX', 'FIXTURE_FILTER_SLACK',
             'FIXTURE_GEN_SLACK', 'INTERVAL_CHAIN_RATIO', 'INTERVAL_CHAIN_SHRINK',
             'INTERVAL_LADDER', 'INTERVAL_LADDER_STEPS', 'INTERVAL_MAX_ROUNDS',
             'INTERVAL_SAMPLES', 'PROGRESS_INTERVAL', 'ROBUSTNESS_TIE', 'SEARCH_STEP_BOXES',
-            'SPLIT_FLOOR_WORK', 'SPLIT_MIN_SIZE', 'SPLIT_WAYS', 'SYMMETRY_TOL',
+            'PIECE_MIN_TIMEOUT', 'SPLIT_FLOOR_WORK', 'SPLIT_WAYS', 'SYMMETRY_TOL',
             'TRIPLE_BASE_CHUNK', 'TRIPLE_PAIR_CHUNK', 'WIDE_SPLIT_BOXES']
 
 # --- anytime planning (grasp3_core.anytime; docs/anytime.md) ---------------------------------
@@ -568,14 +568,9 @@ PROGRESS_INTERVAL = 0.1
 #: prunes them as the whole search would instead of certifying each of them.
 SPLIT_FLOOR_WORK = 20_000
 
-#: Size (:func:`grasp3_core.split.split_size`: gripper vertices, finger candidates, fixture
-#: vertices cubed times plate holes / 1000) from which the ROS node splits a request of a
-#: kind when it has idle workers (its ``split_min_size``; 0: never).  Below it the split's
-#: own costs (the setup again per piece, the floor search, the merge) take what the pieces
-#: gain.  Grippers: never, measured a loss (a piece of poor candidates without a floor
-#: certifies each of them: 55 s for a 100-vertex star's piece, 1 s unsplit).  Measured with
-#: ``bench/ros_split.py``; docs/anytime.md, "Split plans in the node".
-SPLIT_MIN_SIZE = {'gripper': 0, 'fingers': 120, 'fixture': 2000}
+#: Seconds.  The least timeout a split plan's pieces get when the split itself used up the
+#: request's ``plan_timeout`` (they then stop at once and answer their bounds).
+PIECE_MIN_TIMEOUT = 1e-3
 
 __all__ += ['FIXTURE_BATCH', 'FIXTURE_GEN_SLACK']
 

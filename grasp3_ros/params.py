@@ -49,7 +49,8 @@ from grasp3_core.catalogue.budget import MIN_COVERAGE, MIN_INLIERS
 from grasp3_core.fixtures import check_fixture_options
 from grasp3_core.outline import DEFAULT_MAX_POINTS, MAX_INPUT_POINTS
 from grasp3_core.split import SPLIT_KINDS
-from grasp3_core.tolerances import FIXTURE_PLATE_MAX, SPLIT_MIN_SIZE
+from grasp3_core.split import SPLIT_MIN_SIZE
+from grasp3_core.tolerances import FIXTURE_PLATE_MAX
 from grasp3_ros.known_parts import catalogue_info
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)

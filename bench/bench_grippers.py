@@ -170,7 +170,9 @@ def timing_parts():
 
 def timings(only, repeat=3):
     """Print CPU and wall time of one plan per timing part (after a warm-up; median of runs)."""
-    plan_gripper(pg.regular(8), GripperOptions())
+    for hand in ('parallel', 'three-jaw'):   # warm: every path's imports (numpy.ma: 25 ms)
+        plan_gripper(pg.notched_circle(24), GripperOptions(hand=hand, max_radius=2.0,
+                                                           max_opening=4.0))
     print('| part | hand | n | CPU [s] | wall [s] | epsilon | certified | candidates |')
     print('| --- | --- | --- | --- | --- | --- | --- | --- |')
     for name, hand, V, mu, wide in timing_parts():

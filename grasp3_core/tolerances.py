@@ -63,6 +63,8 @@ __all__ = [
     'EPSILON_CERTIFY',
     'EPSILON_TIE',
     'FIXTURE_CLEAR_TOL',
+    'CLOSING_SLACK',
+    'CLOSING_WIDEN',
     'FIXTURE_EPSILON_MIN',
     'FIXTURE_INSET',
     'FIXTURE_MAX_WORK',
@@ -464,6 +466,14 @@ FIXTURE_CLEAR_TOL = 1e-9
 #: Dimensionless (epsilon).  Four contacts hold the part in form closure when their epsilon
 #: exceeds this (epsilon > 0 up to rounding).
 FIXTURE_EPSILON_MIN = 1e-9
+
+#: Relative.  Slack of the form-closure sign tests that bound a clamp's feet along its edge
+#: (:func:`grasp3_core.fixtures.closure.closing_feet`; their rounding is about 1e-15).
+CLOSING_SLACK = 1e-9
+
+#: Local units.  How far :func:`grasp3_core.fixtures.closure.closing_feet` widens each
+#: interval of a clamp's feet along its edge.
+CLOSING_WIDEN = 1e-7
 
 #: Dimensionless (cross product of unit normals).  Three locator edges whose normals are all
 #: within this of parallel (or antiparallel) are skipped: with the clamp they have at most

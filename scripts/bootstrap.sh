@@ -58,9 +58,6 @@ esac
 say() { echo "bootstrap: $*" >&2; }
 die() { echo "bootstrap: error: $*" >&2; exit 1; }
 hash_of() { { cat "$@" 2>/dev/null || true; } | sha256sum | cut -d' ' -f1; }
-# pip: no byte-compiling of every installed file (PIP_COMPILE=0 is --no-compile: 17 s of CPU
-# for the node's and dev sets); Python compiles what it imports, once
-export PIP_COMPILE="${PIP_COMPILE:-0}"
 # pip: drop the noise of this machine's pip configuration about absent local indexes
 quiet_pip() { "$vpy" -m pip --disable-pip-version-check --no-input -q "$@" \
   2> >(grep -v '^WARNING: Location .* is ignored: it is neither a file nor a directory' >&2); }

@@ -47,8 +47,6 @@ kit="$root/../shared/ros2-tools"
 # both, and neither touches what the other writes (the build runs the venv's rosidl
 # generators, none of which the dev set or the kit changes: one constraints file).
 bash "$root/scripts/bootstrap.sh" --deps-only
-# the dev set and the kit unbyte-compiled too (bootstrap.sh: Python compiles what it imports)
-export PIP_COMPILE="${PIP_COMPILE:-0}"
 # mypy's cache beside pip's, outside the clone: a fresh clone's mypy test then checks only what
 # changed (numpy's stubs alone take about 35 s cold); mypy checks every entry against its file
 export MYPY_CACHE_DIR="${MYPY_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/grasp3/mypy}"

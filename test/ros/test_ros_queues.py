@@ -57,7 +57,10 @@ L_SHAPE = [[0, 0], [0.2, 0], [0.2, 0.1], [0.1, 0.1], [0.1, 0.2], [0, 0.2]]
 #: A plan_fingers goal that runs until cancelled (plan_timeout is LONG_TIMEOUT here).
 LONG = {'polygon': polygon_msg_from_points(L_SHAPE, 'part'), 'm': 6, 'spacing': 0.002}
 LONG_TIMEOUT = 600.0
-RECT = [[0.2, 0.1], [0.3, 0.1], [0.3, 0.15], [0.2, 0.15]]
+#: A fixture plan of about a second (100-vertex star, 6 cm, 20 x 20 plate): it is still
+#: running when its first feedback arrives, so the goals behind it are seen waiting.
+SLOW_FIXTURE = {'polygon': polygon_msg_from_points(star(100) * 0.06, 'plate'),
+                'plate_width': 20, 'plate_height': 20}
 
 
 @pytest.fixture(scope='module')
@@ -155,8 +158,7 @@ def test_a_full_queue_is_answered_busy_at_once_and_other_kinds_still_queue(clien
         assert not any(g.result.done() for g in goals)
         # another kind has a queue of its own, and the fair lane takes the kinds in turn: the
         # fixture goal goes before the second waiting finger goal
-        other = Goal(client_node, fixtures, PlanFixtureAction.Goal(
-            polygon=polygon_msg_from_points(RECT, 'plate'), plate_width=6, plate_height=3))
+        other = Goal(client_node, fixtures, PlanFixtureAction.Goal(**SLOW_FIXTURE))
         assert spin_until(client_node, lambda: other.last() is not None, timeout=HANG)
         assert other.phase() == 'queued' and other.last().queue_position == 1
         assert spin_until(client_node, lambda: sorted(g.last().queue_position for g in queued)
@@ -165,9 +167,15 @@ def test_a_full_queue_is_answered_busy_at_once_and_other_kinds_still_queue(clien
         for g in goals:
             if g.phase() == 'running':
                 g.handle.cancel_goal_async()           # both workers free: the next two run
+        # the freed workers take the first finger goal and the fixture goal; the second
+        # finger goal waits while the fixture runs (seen then: once the fixture ends, its
+        # worker takes the second goal at once)
+        assert spin_until(client_node, lambda: other.phase() == 'running'
+                          or other.result.done(), timeout=HANG)
+        assert other.phase() == 'running', 'the fixture plan ended before it was seen running'
+        assert not second.result.done() and second.phase() == 'queued'
         assert spin_until(client_node, other.result.done, timeout=HANG)
         assert other.result.result().result.success
-        assert not second.result.done() and second.phase() == 'queued'
     finally:
         cancel_all(client_node, [g for g in goals if not g.result.done()])
         client_node.destroy_client(fingers)

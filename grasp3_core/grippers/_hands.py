@@ -129,9 +129,8 @@ class ParallelHand:
         poly = part.polygon
         margins, _ = parallel_jaw.parallel_rules(part, E1, E2, S, np.zeros_like(S))
         iv = parallel_jaw.contact_intervals(part, E1, E2, S, budget)
-        P = np.stack((part.A[E1] + S[:, :1] * part.T[E1], part.A[E2] + S[:, 1:] * part.T[E2]),
-                     axis=1)
-        eps = hull_quality_each(wrenches_many(part, P, np.stack((part.N[E1], part.N[E2]), 1)))
+        P, N = parallel_jaw.contacts(part, E1, E2, S)
+        eps = hull_quality_each(wrenches_many(part, P, N))
         out = []
         for b in range(len(E1)):
             i, j = int(E1[b]), int(E2[b])

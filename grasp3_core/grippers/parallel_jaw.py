@@ -58,7 +58,7 @@ from ..geometry.wrenches import hull_quality_many
 from ..tolerances import (CHAIN_SHRINK, CHAIN_SHRINK_STEPS, CLEARANCE_CAP_CELLS, DIRECT_EDGES,
                           INDEX_PAD, POINT_TIP_CLEAR, TINY)
 
-__all__ = ['candidate_pairs', 'contact_intervals', 'parallel_bound', 'parallel_cheap',
+__all__ = ['candidate_pairs', 'contact_intervals', 'contacts', 'parallel_bound', 'parallel_cheap',
            'parallel_clearance', 'parallel_rules', 'search_parallel']
 
 _HALF_PI = 0.5 * math.pi
@@ -159,6 +159,14 @@ def parallel_cheap(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, H: Flo
                                clear=np.ones(len(E1), dtype=bool), sure=sure)
 
 
+def contacts(part: Part, E1: IntArray, E2: IntArray, S: FloatArray
+             ) -> tuple[FloatArray, FloatArray]:
+    """Return the contacts ``(B, 2, 2)`` at edge positions ``S`` of pairs ``(E1, E2)``, normals."""
+    p = np.stack((part.A[E1] + S[:, :1] * part.T[E1], part.A[E2] + S[:, 1:] * part.T[E2]),
+                 axis=1)
+    return p, np.stack((part.N[E1], part.N[E2]), axis=1)
+
+
 def parallel_bound(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
                    H: FloatArray) -> FloatArray:
     """
@@ -168,9 +176,7 @@ def parallel_bound(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
     torques move (:func:`~._bounds.epsilon_bound`, "Bounds of epsilon" in
     ``docs/grippers.md``); also at most the forces' bound :func:`~._bounds.force_bound`.
     """
-    N = np.stack((part.N[E1], part.N[E2]), axis=1)
-    p = np.stack((part.A[E1] + S[:, :1] * part.T[E1], part.A[E2] + S[:, 1:] * part.T[E2]),
-                 axis=1)
+    p, N = contacts(part, E1, E2, S)
     dp = np.zeros((len(E1), 2, 2, 2))
     dp[:, 0, 0], dp[:, 1, 1] = part.T[E1], part.T[E2]
     W = wrenches_many(part, p, N)

@@ -45,7 +45,7 @@ from grasp3_core import ALGORITHMS, HANDS
 from grasp3_core.tolerances import FIXTURE_PLATE_MAX
 from grasp3_ros.params import CLOUD_HULLS, DEFAULTS, LIMITS, READ_ONLY
 import pytest
-from ros_support import call, HANG, plan_client, spin_until
+from ros_support import call, HANG, plan_client, require_ros2_tools, spin_until
 
 _TYPES = {'string': str, 'int': int, 'double': float, 'bool': bool,
           'double array': float, 'int array': int}
@@ -132,6 +132,16 @@ def _readme_requests() -> dict[str, dict]:
             for verb, text in out.items()}
 
 
+@pytest.fixture(scope='module')
+def ros2_tools():
+    """
+    Require the ros2-tools kit (rosidl_runtime_py fills requests as ``ros2 service call`` does).
+
+    Asked for before ``grasp3_node``: without the kit the tests skip before the node starts.
+    """
+    return require_ros2_tools()
+
+
 def _set_fields(message, values: dict) -> None:
     """Fill ``message`` from YAML values as ``ros2 service call`` does."""
     from rosidl_runtime_py.set_message import set_message_fields
@@ -145,7 +155,7 @@ def _readme_answer() -> tuple[bool, str]:
     return m.group(1) == 'True', m.group(2)
 
 
-def test_the_readme_service_call_gets_the_answer_it_shows(client_node, grasp3_node):
+def test_the_readme_service_call_gets_the_answer_it_shows(ros2_tools, client_node, grasp3_node):
     from grasp3.srv import PlanGrasp
     request = PlanGrasp.Request()
     _set_fields(request, _readme_requests()['service call'])
@@ -154,7 +164,8 @@ def test_the_readme_service_call_gets_the_answer_it_shows(client_node, grasp3_no
     assert got.grasp.header.frame_id == request.polygon.header.frame_id == 'part'
 
 
-def test_the_readme_action_goal_succeeds_with_the_same_answer(client_node, grasp3_node):
+def test_the_readme_action_goal_succeeds_with_the_same_answer(ros2_tools, client_node,
+                                                              grasp3_node):
     from action_msgs.msg import GoalStatus
     from grasp3.action import PlanGrasp
     from rclpy.action import ActionClient

@@ -134,6 +134,7 @@ def current_state(client_node, node):
 
 @pytest.fixture
 def managed():
+    require_ros2_tools()        # skipped before the node starts (a node stopped mid-start: 130)
     node = NodeProcess('-p', 'algorithm:=brute', '-p', 'plan_timeout:=600.0',
                        options=('--lifecycle',))
     yield node

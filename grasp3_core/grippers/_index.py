@@ -49,7 +49,7 @@ from ..compiled import chosen, kernels
 from ..geometry.segments import point_segment_distance, segment_separation
 from ..tolerances import DIRECT_EDGES, GRID_CELLS_PER_EDGE, INDEX_PAD, INDEX_QUERY_CHUNK, TINY
 
-__all__ = ['EdgeGrid', 'near_clearance', 'ragged', 'region_clear', 'zonotope']
+__all__ = ['EdgeGrid', 'near_clearance', 'ragged', 'region_clear', 'skip_rows', 'zonotope']
 
 
 def ragged(start: IntArray, count: IntArray) -> tuple[IntArray, IntArray]:
@@ -193,7 +193,7 @@ def near_clearance(grid: EdgeGrid, S0: FloatArray, S1: FloatArray, cap: FloatArr
         query = native.all_edges if direct else native.near_clearance
         sep, found, work, cq, ce = query(
             np.ascontiguousarray(S0, dtype=float), np.ascontiguousarray(S1, dtype=float),
-            out, _skip_rows(skip, B), crossings is not None)
+            out, skip_rows(skip, B), crossings is not None)
         if crossings is not None:
             crossings.append((cq.astype(np.intp), ce.astype(np.intp)))
         return sep, found.astype(np.intp), int(work)
@@ -272,7 +272,7 @@ def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
     if native is not None and B:
         out: BoolArray = native.region_clear(
             np.ascontiguousarray(V, dtype=float), np.sign(area).astype(float), S0, S1, reach,
-            _skip_rows(skip, B), float(R), bool(strict), len(grid.P) <= DIRECT_EDGES)
+            skip_rows(skip, B), float(R), bool(strict), len(grid.P) <= DIRECT_EDGES)
         return out
     if len(grid.P) <= DIRECT_EDGES:             # few edges: every one
         q = np.repeat(np.arange(B), len(grid.P)).astype(np.intp)
@@ -300,7 +300,7 @@ def region_clear(grid: EdgeGrid, V: FloatArray, skip: list[IntArray], R: float,
     return ok
 
 
-def _skip_rows(skip: list[IntArray], B: int) -> IntArray:
+def skip_rows(skip: list[IntArray], B: int) -> IntArray:
     """Give the skipped edges as the kernels take them: an int64 row per entry, (k, B)."""
     out: IntArray = (np.stack(skip) if skip else np.zeros((0, B))).astype(np.int64)
     return out

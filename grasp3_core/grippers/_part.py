@@ -237,6 +237,7 @@ def angle_window(angle: FloatArray, ext: FloatArray, idx: IntArray, base: IntArr
     a1 = np.searchsorted(ext, angle[base] + g + w, side='right')
     row, pos = ragged(a0, a1 - a0)
     # a window narrower than a turn holds each item at most once: no duplicates to remove
-    first, second = base[row].astype(np.intp), idx[pos].astype(np.intp)
-    order = np.lexsort((second, first))
-    return first[order], second[order]
+    # the pairs are distinct: sorting one key each gives lexsort's order
+    n = max(len(angle), 1)
+    key = np.sort(base[row].astype(np.int64) * n + idx[pos])
+    return (key // n).astype(np.intp), (key % n).astype(np.intp)

@@ -102,6 +102,8 @@ class SearchResult:
 def _kth_largest(values: FloatArray, k: int) -> float:
     if k > len(values):
         return -np.inf
+    if k == 1:
+        return float(values.max())
     return float(np.partition(values, len(values) - k)[len(values) - k])
 
 
@@ -133,11 +135,14 @@ class _Best:
         self.params = np.zeros((n_cand, dim))
         self.keep, self.floor = keep, floor
         self.evaluations = self.work = self.levels = 0
+        self._threshold: float | None = None          # known until a value changes
 
     def threshold(self) -> float:
         """Return what a box must beat to matter: the K-th best (or floor) less the tie band."""
-        kth = max(_kth_largest(self.value, self.keep), self.floor)
-        return kth - EPSILON_TIE - EPSILON_CERTIFY
+        if self._threshold is None:
+            kth = max(_kth_largest(self.value, self.keep), self.floor)
+            self._threshold = kth - EPSILON_TIE - EPSILON_CERTIFY
+        return self._threshold
 
     def alive(self, c: IntArray, bound: FloatArray) -> BoolArray:
         """Tell which boxes may still hold a better grasp of their candidate or the listing."""
@@ -149,12 +154,16 @@ class _Best:
         idx = np.flatnonzero(feasible)
         if not len(idx):
             return
-        order = idx[np.lexsort((-b.eps[idx], b.c[idx]))]
-        sel = order[np.r_[True, b.c[order][1:] != b.c[order][:-1]]]
-        c = b.c[sel]
-        better = b.eps[sel] > self.value[c]
-        self.value[c[better]] = b.eps[sel][better]
-        self.params[c[better]] = b.x[sel][better]
+        c = b.c[idx]
+        if len(c) > 1 and not bool(np.all(c[1:] > c[:-1])):     # else one box per candidate
+            idx = idx[np.lexsort((-b.eps[idx], c))]
+            idx = idx[np.r_[True, b.c[idx][1:] != b.c[idx][:-1]]]
+            c = b.c[idx]
+        better = b.eps[idx] > self.value[c]
+        if bool(better.any()):
+            self.value[c[better]] = b.eps[idx][better]
+            self.params[c[better]] = b.x[idx][better]
+            self._threshold = None
 
     def top(self) -> float | None:
         v = float(self.value.max()) if len(self.value) else -np.inf

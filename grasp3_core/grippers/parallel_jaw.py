@@ -46,7 +46,7 @@ import math
 import numpy as np
 
 from ._bounds import epsilon_bound, force_bound
-from ._index import EdgeGrid, near_clearance, region_clear
+from ._index import EdgeGrid, near_clearance, region_clear, skip_rows
 from ._intervals import certified_range
 from ._part import (angle_window, chord_directions_meet, force_hulls, Part, sorted_angles,
                     torque_slopes, wrenches_many)
@@ -54,9 +54,10 @@ from ._search import branch_and_bound, CellValues, SearchResult
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
 from ..compiled import chosen, kernels
+from ..geometry.sums import dot
 from ..geometry.wrenches import hull_quality_many
 from ..tolerances import (CHAIN_SHRINK, CHAIN_SHRINK_STEPS, CLEARANCE_CAP_CELLS, DIRECT_EDGES,
-                          INDEX_PAD, POINT_TIP_CLEAR, TINY)
+                          HULL_TOL, INDEX_PAD, POINT_TIP_CLEAR, TINY)
 
 __all__ = ['candidate_pairs', 'contact_intervals', 'contacts', 'parallel_bound', 'parallel_cheap',
            'parallel_clearance', 'parallel_rules', 'search_parallel']
@@ -118,13 +119,12 @@ class _Geometry:
         self.d = v / np.where(self.op > 0, self.op, 1.0)[:, None]
         self.dv = H[:, 0] + H[:, 1]
         self.hmax = H.max(axis=1)
-        opmin = self.op - self.dv
-        self.lip_ang = np.where(opmin > 0, _HALF_PI * self.dv / np.where(opmin > 0, opmin, 1.0),
-                                np.inf)
+        self.lip_ang = _angle_lipschitz(self.op, self.dv)
 
 
 def parallel_cheap(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, H: FloatArray,
-                   epsilon: bool = True) -> tuple[dict[str, FloatArray], CellValues]:
+                   epsilon: bool = True, compiled: bool | None = None
+                   ) -> tuple[dict[str, FloatArray], CellValues]:
     """
     Rate parallel grasps by every rule but clearance: cones, opening, and epsilon.
 
@@ -132,17 +132,27 @@ def parallel_cheap(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, H: Flo
     the half-widths of the boxes around them (0 for single grasps).  Margins are > 0 (cones)
     or >= 0 (opening) when a rule holds; each comes with a Lipschitz bound over the box
     (``docs/grippers.md``, "Bounds").  Without ``epsilon`` only the rules are rated
-    (``eps`` is zero).
+    (``eps`` is zero).  The contacts, chord and epsilon are computed in C++ when the
+    extension is built (``compiled`` as in :func:`parallel_bound`): the same values.
     """
-    g = _Geometry(part, E1, E2, S, H)
-    d, n1, n2, op = g.d, g.n1, g.n2, g.op
-    cross1 = np.abs(n1[:, 0] * d[:, 1] - n1[:, 1] * d[:, 0])
-    cross2 = np.abs(n2[:, 0] * d[:, 1] - n2[:, 1] * d[:, 0])
-    m1 = part.a - np.arctan2(cross1, np.einsum('ij,ij->i', n1, d))
-    m2 = part.a - np.arctan2(cross2, -np.einsum('ij,ij->i', n2, d))
-    m1 = np.where(op > 0, m1, -np.pi)
-    m2 = np.where(op > 0, m2, -np.pi)
-    dv, lip_ang = g.dv, g.lip_ang
+    native = chosen(compiled, kernels, 'parallel-jaw kernel')
+    if native is not None:
+        op, cross1, dot1, cross2, dot2, eps = native.parallel_grasps(
+            *_part_args(part), E1, E2, S, epsilon, HULL_TOL, TINY)
+        dv, hmax = H[:, 0] + H[:, 1], H.max(axis=1)
+        lip_ang = _angle_lipschitz(op, dv)
+    else:
+        g = _Geometry(part, E1, E2, S, H)
+        d, n1, n2, op, dv, hmax, lip_ang = g.d, g.n1, g.n2, g.op, g.dv, g.hmax, g.lip_ang
+        cross1 = np.abs(n1[:, 0] * d[:, 1] - n1[:, 1] * d[:, 0])
+        cross2 = np.abs(n2[:, 0] * d[:, 1] - n2[:, 1] * d[:, 0])
+        dot1, dot2 = dot(n1, d), -dot(n2, d)
+        eps = np.zeros(len(E1))
+        if epsilon:
+            eps = hull_quality_many(wrenches_many(part, np.stack((g.p1, g.p2), axis=1),
+                                                  np.stack((n1, n2), axis=1)), compiled=False)
+    m1 = np.where(op > 0, part.a - np.arctan2(cross1, dot1), -np.pi)
+    m2 = np.where(op > 0, part.a - np.arctan2(cross2, dot2), -np.pi)
     margins = {'cone1': m1, 'cone2': m2, 'open_hi': part.open_hi - op,
                'open_lo': op - part.open_lo}
     feasible = (m1 > 0) & (m2 > 0) & (margins['open_hi'] >= 0) & (margins['open_lo'] >= 0)
@@ -150,13 +160,24 @@ def parallel_cheap(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, H: Flo
                 | (margins['open_lo'] + dv < 0))
     sure = ((m1 - lip_ang > 0) & (m2 - lip_ang > 0) & (margins['open_hi'] - dv >= 0)
             & (margins['open_lo'] - dv >= 0))
-    eps = np.zeros(len(E1))
-    if epsilon:
-        eps = hull_quality_many(wrenches_many(part, np.stack((g.p1, g.p2), axis=1),
-                                              np.stack((n1, n2), axis=1)))
-    return margins, CellValues(eps=eps, lip=math.cos(part.a) * g.hmax / part.L,
+    return margins, CellValues(eps=eps, lip=math.cos(part.a) * hmax / part.L,
                                feasible=feasible, excluded=excluded,
                                clear=np.ones(len(E1), dtype=bool), sure=sure)
+
+
+def _angle_lipschitz(op: FloatArray, dv: FloatArray) -> FloatArray:
+    """Return how far the chord's direction may turn over a box (radians; inf if it may flip)."""
+    opmin = op - dv
+    out: FloatArray = np.where(opmin > 0, _HALF_PI * dv / np.where(opmin > 0, opmin, 1.0),
+                               np.inf)
+    return out
+
+
+def _part_args(part: Part) -> tuple[FloatArray, FloatArray, FloatArray, float, float, float,
+                                    float, float]:
+    """Return the part's edges and frame as the C++ kernels take them."""
+    return (part.A, part.T, part.N, float(part.g[0]), float(part.g[1]), part.L,
+            math.cos(part.a), math.sin(part.a))
 
 
 def contacts(part: Part, E1: IntArray, E2: IntArray, S: FloatArray
@@ -168,32 +189,43 @@ def contacts(part: Part, E1: IntArray, E2: IntArray, S: FloatArray
 
 
 def parallel_bound(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
-                   H: FloatArray) -> FloatArray:
+                   H: FloatArray, compiled: bool | None = None) -> FloatArray:
     """
     Bound epsilon from above over boxes of parallel grasps, tightly (second order).
 
     Each contact moves along its edge with its own position, so only its two cone-edge
     torques move (:func:`~._bounds.epsilon_bound`, "Bounds of epsilon" in
     ``docs/grippers.md``); also at most the forces' bound :func:`~._bounds.force_bound`.
+    In C++ when the extension is built (``compiled=None``; True requires it, False is the
+    numpy reference): the same values.
     """
+    native = chosen(compiled, kernels, 'parallel-jaw kernel')
+    if native is not None:
+        bound: FloatArray = native.parallel_bound(*_part_args(part), E1, E2, S, H, HULL_TOL,
+                                                  TINY)
+        return bound
     p, N = contacts(part, E1, E2, S)
     dp = np.zeros((len(E1), 2, 2, 2))
     dp[:, 0, 0], dp[:, 1, 1] = part.T[E1], part.T[E2]
     W = wrenches_many(part, p, N)
-    out: FloatArray = np.minimum(epsilon_bound(W, torque_slopes(part, N, dp), H),
-                                 force_bound(force_hulls(part, N)))
+    out: FloatArray = np.minimum(
+        epsilon_bound(W, torque_slopes(part, N, dp), H, compiled=False),
+        force_bound(force_hulls(part, N), compiled=False))
     return out
 
 
 def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
-                       H: FloatArray) -> tuple[dict[str, FloatArray], CellValues]:
+                       H: FloatArray, compiled: bool | None = None
+                       ) -> tuple[dict[str, FloatArray], CellValues]:
     """
     Rate the clearance rules of parallel grasps on a non-convex part (chord and sweeps).
 
     Margins from the edge grid, capped (``docs/grippers.md``, "Edge index"); a box is
     excluded by a Lipschitz bound or by a *witness edge* that every chord (sweep) of the box
     crosses (sign tests at the box's corners, "Witnesses"); clear when every margin minus
-    its Lipschitz bound holds.  ``eps`` and ``lip`` are not computed here (zeros).
+    its Lipschitz bound holds.  ``eps`` and ``lip`` are not computed here (zeros).  Each
+    stage of a rule (its query and exclusions) runs in C++ when the extension is built
+    (``compiled=None``; True requires it, False is the numpy reference): the same values.
     """
     B = len(E1)
     g = _Geometry(part, E1, E2, S, H)
@@ -214,6 +246,8 @@ def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
 
     strict = part.R == 0
     corners = _Corners(part, E1, E2, S, H)
+    native = chosen(compiled, grid.compiled, 'clearance kernel')
+    factors = np.array([CHAIN_SHRINK ** -k for k in range(CHAIN_SHRINK_STEPS + 1)])
     excluded = np.zeros(B, dtype=bool)
     work = 0
     rules = ((g.p1, g.p2, lip_chord, 0.0, [E1, E2], True),
@@ -224,14 +258,23 @@ def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
         # in stages, from the contacts (most are blocked near them)
         m = np.full(B, np.inf)
         stages = CLEARANCE_STAGES[min(kind, 1)] if part.n > DIRECT_EDGES else ((0.0, 1.0),)
+        base = corners.anchors(kind) if native is not None else None
         for t0, t1 in stages:
             t = np.flatnonzero(~excluded)
             if not len(t):
                 break
             D = A1[t] - A0[t]
+            S0, S1, c = A0[t] + t0 * D, A0[t] + t1 * D, R + cap(lip[t])
+            if native is not None:
+                _, m[t], excluded[t], w = native.clearance_stage(
+                    S0, S1, c, skip_rows([sk[t] for sk in skip], len(t)), t, m[t], lip[t],
+                    float(R), st, strict, kind, corners.v, base, corners.q1, corners.q2,
+                    corners.opmax, E1, E2, float(part.open_hi), POINT_TIP_CLEAR, factors,
+                    part.n <= DIRECT_EDGES)
+                work += int(w)
+                continue
             hits: list[tuple[IntArray, IntArray]] = []
-            sep, wit, w = near_clearance(grid, A0[t] + t0 * D, A0[t] + t1 * D,
-                                         R + cap(lip[t]), [sk[t] for sk in skip], hits)
+            sep, wit, w = near_clearance(grid, S0, S1, c, [sk[t] for sk in skip], hits, False)
             work += w
             m[t] = np.minimum(m[t], sep - R)
             excluded[t] = _excluded(corners, part, m[t], lip[t], sep, wit, t, kind, st,
@@ -260,13 +303,13 @@ def _excluded(corners: '_Corners', part: Part, m: FloatArray, lip: FloatArray,
     out: BoolArray = (m + lip <= 0) if strict else (m + lip < 0)
     cross = np.flatnonzero(~out & (sep < 0) & (wit >= 0))
     if len(cross):
-        out[cross] |= corners.blocked(t[cross], wit[cross], kind)
+        out[cross] |= corners.blocked(t[cross], wit[cross], kind, False)
     if part.R == 0:
         cross = np.flatnonzero(~out & (sep <= POINT_TIP_CLEAR) & (wit >= 0))
         for first in (-1, 0):
             if len(cross):
-                out[cross] |= corners.chain_blocks(t[cross], wit[cross] + first,
-                                                   E1[t[cross]], E2[t[cross]])
+                out[cross] |= _chain_blocks(corners, t[cross], wit[cross] + first,
+                                            E1[t[cross]], E2[t[cross]], False)
                 cross = cross[~out[cross]]
     return out
 
@@ -294,7 +337,7 @@ def _blocked_by_any(corners: '_Corners', t: IntArray, hits: list[tuple[IntArray,
             key = np.sort(key)
             key = key[np.r_[True, key[1:] != key[:-1]]]
         q, e = key // n, key % n
-        ok = corners.blocked(t[q], e, kind)
+        ok = corners.blocked(t[q], e, kind, False)
         out[q[ok]] = True
     return out
 
@@ -319,6 +362,15 @@ class _Corners:
         # corner 2a + b is (q1[a], q2[b])
         self.v = (self.q2[:, None, :, :] - self.q1[:, :, None, :]).reshape(-1, 4, 2)
         self.opmax = np.hypot(self.v[..., 0], self.v[..., 1]).max(axis=1)
+
+    def anchors(self, kind: int) -> FloatArray:
+        """Return the rule's anchors of every box (B, 2, 2), as :meth:`blocked` takes them."""
+        R = self.part.R
+        if kind == 2:
+            out: FloatArray = self.q2 - R * self.n2[:, None]
+        else:
+            out = self.q1 - (R * self.n1[:, None] if kind == 1 else 0.0)
+        return out
 
     def chain_blocks(self, t: IntArray, first: IntArray, E1: IntArray,
                      E2: IntArray) -> BoolArray:

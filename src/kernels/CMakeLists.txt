@@ -70,6 +70,7 @@ pybind11_add_module(grasp3_kernels MODULE
   intervals.cpp
   bindings.cpp
   listing.cpp
+  parallel.cpp
   threshold_heap.cpp
   ties.cpp
   walk.cpp

@@ -31,6 +31,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -43,6 +44,7 @@
 #include "clearance.hpp"
 #include "intervals.hpp"
 #include "listing.hpp"
+#include "parallel.hpp"
 #include "threshold_heap.hpp"
 #include "ties.hpp"
 #include "walk.hpp"
@@ -305,6 +307,55 @@ public:
     return to_bools(out);
   }
 
+  py::tuple stage(const Doubles & S0, const Doubles & S1, const Doubles & cap,
+    const Ints & skip, const Ints & t, const Doubles & m_prev, const Doubles & lip, double R,
+    bool strict, bool point_tips, int kind, const Doubles & v, const Doubles & base,
+    const Doubles & q1, const Doubles & q2, const Doubles & opmax, const Ints & E1, const Ints & E2,
+    double open_hi, double point_tip_clear, const Doubles & factors, bool direct) const
+  {
+    const py::ssize_t m = cap.size(), B = opmax.size();
+    check_rows(cap, m, 0, "cap");
+    check_rows(S0, m, 2, "S0");
+    check_rows(S1, m, 2, "S1");
+    check_rows(t, m, 0, "t");
+    check_rows(m_prev, m, 0, "m_prev");
+    check_rows(lip, m, 0, "lip");
+    if (skip.ndim() != 2 || skip.shape(1) != m) {
+      throw std::invalid_argument("skip has the wrong shape");
+    }
+    check_rows(opmax, B, 0, "opmax");
+    check_rows(E1, B, 0, "E1");
+    check_rows(E2, B, 0, "E2");
+    check_boxes(v, B, 4, "v");
+    check_boxes(base, B, 2, "base");
+    check_boxes(q1, B, 2, "q1");
+    check_boxes(q2, B, 2, "q2");
+    if (kind < 0 || kind > 2) {
+      throw std::invalid_argument("kind must be 0, 1 or 2");
+    }
+    if (factors.ndim() != 1 || factors.size() < 1) {
+      throw std::invalid_argument("factors has the wrong shape");
+    }
+    for (py::ssize_t k = 0; k < m; ++k) {
+      if (t.data()[k] < 0 || t.data()[k] >= B) {
+        throw std::invalid_argument("a box index is out of range");
+      }
+    }
+    const grasp3::StageRule rule{t.data(), m_prev.data(), lip.data(), R, strict, point_tips,
+      kind};
+    const grasp3::StageBoxes boxes{v.data(), base.data(), q1.data(), q2.data(), opmax.data(),
+      E1.data(), E2.data(), open_hi, 0.5 * open_hi, point_tip_clear, factors.data(),
+      static_cast<int64_t>(factors.size()) - 1};
+    grasp3::StageOut out;
+    {
+      py::gil_scoped_release release;
+      grasp3::clearance_stage(view_, direct, S0.data(), S1.data(), cap.data(), m, skip.data(),
+        skip.shape(0), rule, boxes, out);
+    }
+    return py::make_tuple(to_array(out.sep), to_array(out.margin), to_bools(out.excluded),
+        out.work);
+  }
+
 private:
   // The grid's query, or every edge (small parts): (sep, witness, work, crossings).
   py::tuple measure(const Doubles & S0, const Doubles & S1, const Doubles & cap,
@@ -486,6 +537,68 @@ py::array_t<double> epsilon_bound(const Doubles & W, const Doubles & A, const Do
   return out;
 }
 
+grasp3::PartView part_view(const Doubles & A, const Doubles & T, const Doubles & N, double gx,
+  double gy, double L, double cos_a, double sin_a)
+{
+  const py::ssize_t n = A.shape(0);
+  check_rows(A, n, 2, "A");
+  check_rows(T, n, 2, "T");
+  check_rows(N, n, 2, "N");
+  return {A.data(), T.data(), N.data(), n, gx, gy, L, cos_a, sin_a};
+}
+
+void check_pairs(const grasp3::PartView & part, const Ints & E1, const Ints & E2,
+  const Doubles & S, py::ssize_t B)
+{
+  check_rows(E1, B, 0, "E1");
+  check_rows(E2, B, 0, "E2");
+  check_rows(S, B, 2, "S");
+  for (py::ssize_t b = 0; b < B; ++b) {
+    if (E1.data()[b] < 0 || E1.data()[b] >= part.n || E2.data()[b] < 0 ||
+      E2.data()[b] >= part.n)
+    {
+      throw std::invalid_argument("an edge index is out of range");
+    }
+  }
+}
+
+py::tuple parallel_grasps(const Doubles & A, const Doubles & T, const Doubles & N, double gx,
+  double gy, double L, double cos_a, double sin_a, const Ints & E1, const Ints & E2,
+  const Doubles & S, bool epsilon, double hull_tol, double tiny)
+{
+  const grasp3::PartView part = part_view(A, T, N, gx, gy, L, cos_a, sin_a);
+  const py::ssize_t B = E1.size();
+  check_pairs(part, E1, E2, S, B);
+  py::array_t<double> op(B), c1(B), d1(B), c2(B), d2(B), eps(B);
+  {
+    py::gil_scoped_release release;
+    grasp3::parallel_grasps(part, E1.data(), E2.data(), S.data(), B, {hull_tol, tiny},
+      op.mutable_data(), c1.mutable_data(), d1.mutable_data(), c2.mutable_data(),
+      d2.mutable_data(), epsilon ? eps.mutable_data() : nullptr);
+  }
+  if (!epsilon) {
+    std::fill(eps.mutable_data(), eps.mutable_data() + B, 0.0);
+  }
+  return py::make_tuple(op, c1, d1, c2, d2, eps);
+}
+
+py::array_t<double> parallel_bound(const Doubles & A, const Doubles & T, const Doubles & N,
+  double gx, double gy, double L, double cos_a, double sin_a, const Ints & E1,
+  const Ints & E2, const Doubles & S, const Doubles & H, double hull_tol, double tiny)
+{
+  const grasp3::PartView part = part_view(A, T, N, gx, gy, L, cos_a, sin_a);
+  const py::ssize_t B = E1.size();
+  check_pairs(part, E1, E2, S, B);
+  check_rows(H, B, 2, "H");
+  py::array_t<double> out(B);
+  {
+    py::gil_scoped_release release;
+    grasp3::parallel_bound(part, E1.data(), E2.data(), S.data(), H.data(), B,
+      {hull_tol, tiny}, out.mutable_data());
+  }
+  return out;
+}
+
 py::tuple chain_lengths(const Doubles & d, const Doubles & width, const Doubles & ratio,
   const py::array_t<bool, py::array::c_style | py::array::forcecast> & failed, double tol,
   const Ints & budget)
@@ -596,6 +709,13 @@ PYBIND11_MODULE(_kernels, m)
     py::arg("skip"), py::arg("crossings"),
     "Smallest separation from every edge of a small part, capped (grippers._index._all_edges); "
     "returns (sep, witness, work, crossing segments, crossing edges).")
+  .def("clearance_stage", &ClearanceGrid::stage, py::arg("S0"), py::arg("S1"), py::arg("cap"),
+    py::arg("skip"), py::arg("t"), py::arg("m_prev"), py::arg("lip"), py::arg("R"),
+    py::arg("strict"), py::arg("point_tips"), py::arg("kind"), py::arg("v"), py::arg("base"),
+    py::arg("q1"), py::arg("q2"), py::arg("opmax"), py::arg("E1"), py::arg("E2"), py::arg("open_hi"),
+    py::arg("point_tip_clear"), py::arg("factors"), py::arg("direct"),
+    "One stage of parallel_jaw.parallel_clearance for one rule: (sep, margin, excluded, "
+    "work).")
   .def("region_clear", &ClearanceGrid::region, py::arg("V"), py::arg("orient"), py::arg("S0"),
     py::arg("S1"), py::arg("reach"), py::arg("skip"), py::arg("R"), py::arg("strict"),
     py::arg("direct"), "Whether every edge near each convex polygon (but the skipped) keeps "
@@ -618,6 +738,17 @@ PYBIND11_MODULE(_kernels, m)
     py::arg("hull_tol"), py::arg("tiny"),
     "grippers._bounds.epsilon_bound of wrenches (B, m <= 7, 3), slopes (B, m, d <= 2) and "
     "half-widths (B, d).");
+  m.def("parallel_grasps", &parallel_grasps, py::arg("A"), py::arg("T"), py::arg("N"),
+    py::arg("gx"), py::arg("gy"), py::arg("L"), py::arg("cos_a"), py::arg("sin_a"),
+    py::arg("E1"), py::arg("E2"), py::arg("S"), py::arg("epsilon"), py::arg("hull_tol"),
+    py::arg("tiny"),
+    "parallel_jaw.parallel_cheap's geometry: (opening, |n1 x d|, n1 . d, |n2 x d|, -n2 . d, "
+    "epsilon) of grasps of edge pairs at positions S (B, 2); epsilon 0 unless asked.");
+  m.def("parallel_bound", &parallel_bound, py::arg("A"), py::arg("T"), py::arg("N"),
+    py::arg("gx"), py::arg("gy"), py::arg("L"), py::arg("cos_a"), py::arg("sin_a"),
+    py::arg("E1"), py::arg("E2"), py::arg("S"), py::arg("H"), py::arg("hull_tol"),
+    py::arg("tiny"),
+    "parallel_jaw.parallel_bound: epsilon's upper bound over boxes S +- H of edge pairs.");
   m.def("chain_lengths", &chain_lengths, py::arg("d"), py::arg("width"), py::arg("ratio"),
     py::arg("failed"), py::arg("tol"), py::arg("budget"),
     "grippers._intervals._chain_lengths: (count, lengths, capped, ends) of every grasp's "

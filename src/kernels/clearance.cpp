@@ -270,56 +270,98 @@ void region_clear(const EdgeGridView & g, const double * V, int64_t B, int64_t m
   }
 }
 
+static bool corner_blocked(const double * vv, const double * ba, const double * q, double e0x,
+  double e0y, double e1x, double e1y, double opmax, int kind, double open_hi)
+{
+  const double turn = kind == 1 ? -1.0 : 1.0;
+  const double tx = e1x - e0x, ty = e1y - e0y;
+  // E0 and E1 strictly on opposite sides of every corner grasp's line
+  bool p0 = true, n0 = true, p1 = true, n1 = true;
+  for (int c = 0; c < 4; ++c) {
+    const int a = kind == 2 ? c % 2 : c / 2;
+    const double ax = ba[2 * a], ay = ba[2 * a + 1], ux = vv[2 * c], uy = vv[2 * c + 1];
+    const double f0 = ux * (e0y - ay) - uy * (e0x - ax);
+    const double f1 = ux * (e1y - ay) - uy * (e1x - ax);
+    p0 = p0 && f0 > 0;
+    n0 = n0 && f0 < 0;
+    p1 = p1 && f1 > 0;
+    n1 = n1 && f1 < 0;
+  }
+  const bool apart = (p0 && n1) || (n0 && p1);
+  double gc[2];
+  for (int a = 0; a < 2; ++a) {
+    gc[a] = tx * (ba[2 * a + 1] - e0y) - ty * (ba[2 * a] - e0x);
+  }
+  const double sigma = (gc[0] > 0 && gc[1] > 0) ? 1.0 :
+    ((gc[0] < 0 && gc[1] < 0) ? -1.0 : 0.0);
+  if (kind == 0) {
+    bool other = true;
+    for (int a = 0; a < 2; ++a) {
+      const double g2 = tx * (q[2 * a + 1] - e0y) - ty * (q[2 * a] - e0x);
+      other = other && sigma * g2 < 0;
+    }
+    return apart && sigma != 0 && other;
+  }
+  // the far end base + turn * travel * d lies strictly beyond the edge's line
+  const double G = np_max(sigma * gc[0], sigma * gc[1]);
+  double cmin = INFINITY;
+  for (int c = 0; c < 4; ++c) {
+    const double x = (-turn * sigma) * (tx * vv[2 * c + 1] - ty * vv[2 * c]);
+    cmin = np_min(cmin, x);
+  }
+  const double tmin = 0.5 * std::max(open_hi - opmax, 0.0);
+  return apart && sigma != 0 && cmin > 0 && tmin * cmin > G * opmax;
+}
+
 void corners_blocked(const double * v, const double * base, const double * q2,
   const double * E0, const double * E1, const double * opmax, int64_t m, int kind,
   double open_hi, uint8_t * blocked)
 {
-  const double turn = kind == 1 ? -1.0 : 1.0;
   for (int64_t b = 0; b < m; ++b) {
-    const double * vv = v + 8 * b;
-    const double * ba = base + 4 * b;
-    const double e0x = E0[2 * b], e0y = E0[2 * b + 1];
-    const double e1x = E1[2 * b], e1y = E1[2 * b + 1];
-    const double tx = e1x - e0x, ty = e1y - e0y;
-    // E0 and E1 strictly on opposite sides of every corner grasp's line
-    bool p0 = true, n0 = true, p1 = true, n1 = true;
+    blocked[b] = corner_blocked(v + 8 * b, base + 4 * b, q2 + 4 * b, E0[2 * b], E0[2 * b + 1],
+      E1[2 * b], E1[2 * b + 1], opmax[b], kind, open_hi);
+  }
+}
+
+static bool chain_blocked(const double * C, const double * vv, const double * an,
+  const double * factors, int64_t steps, double half_open)
+{
+  double mx[4], my[4];
+  for (int c = 0; c < 4; ++c) {   // mid = 0.5 * (anchor + anchor + v)
+    mx[c] = 0.5 * (an[2 * c] + an[2 * c] + vv[2 * c]);
+    my[c] = 0.5 * (an[2 * c + 1] + an[2 * c + 1] + vv[2 * c + 1]);
+  }
+  for (int64_t k = 0; k <= steps; ++k) {
+    const double f = factors[k];
+    const double wx[3] = {C[2] + f * (C[0] - C[2]), C[2], C[2] + f * (C[4] - C[2])};
+    const double wy[3] = {C[3] + f * (C[1] - C[3]), C[3], C[3] + f * (C[5] - C[3])};
+    bool pos0 = true, neg0 = true, pos2 = true, neg2 = true;
     for (int c = 0; c < 4; ++c) {
-      const int a = kind == 2 ? c % 2 : c / 2;
-      const double ax = ba[2 * a], ay = ba[2 * a + 1], ux = vv[2 * c], uy = vv[2 * c + 1];
-      const double f0 = ux * (e0y - ay) - uy * (e0x - ax);
-      const double f1 = ux * (e1y - ay) - uy * (e1x - ax);
-      p0 = p0 && f0 > 0;
-      n0 = n0 && f0 < 0;
-      p1 = p1 && f1 > 0;
-      n1 = n1 && f1 < 0;
+      const double ax = an[2 * c], ay = an[2 * c + 1], ux = vv[2 * c], uy = vv[2 * c + 1];
+      const double f0 = ux * (wy[0] - ay) - uy * (wx[0] - ax);
+      const double f2 = ux * (wy[2] - ay) - uy * (wx[2] - ax);
+      pos0 = pos0 && f0 > 0;
+      neg0 = neg0 && f0 < 0;
+      pos2 = pos2 && f2 > 0;
+      neg2 = neg2 && f2 < 0;
     }
-    const bool apart = (p0 && n1) || (n0 && p1);
-    double gc[2];
-    for (int a = 0; a < 2; ++a) {
-      gc[a] = tx * (ba[2 * a + 1] - e0y) - ty * (ba[2 * a] - e0x);
-    }
-    const double sigma = (gc[0] > 0 && gc[1] > 0) ? 1.0 :
-      ((gc[0] < 0 && gc[1] < 0) ? -1.0 : 0.0);
-    if (kind == 0) {
-      const double * q = q2 + 4 * b;
-      bool other = true;
-      for (int a = 0; a < 2; ++a) {
-        const double g2 = tx * (q[2 * a + 1] - e0y) - ty * (q[2 * a] - e0x);
-        other = other && sigma * g2 < 0;
-      }
-      blocked[b] = apart && sigma != 0 && other;
+    if (!((pos0 && neg2) || (neg0 && pos2))) {
       continue;
     }
-    // the far end base + turn * travel * d lies strictly beyond the edge's line
-    const double G = np_max(sigma * gc[0], sigma * gc[1]);
-    double cmin = INFINITY;
-    for (int c = 0; c < 4; ++c) {
-      const double x = (-turn * sigma) * (tx * vv[2 * c + 1] - ty * vv[2 * c]);
-      cmin = np_min(cmin, x);
+    double far = 0.0;
+    bool nan = false;
+    for (int w = 0; w < 3; ++w) {
+      for (int c = 0; c < 4; ++c) {
+        const double d = std::hypot(wx[w] - mx[c], wy[w] - my[c]);
+        nan = nan || std::isnan(d);
+        far = std::max(far, d);
+      }
     }
-    const double tmin = 0.5 * std::max(open_hi - opmax[b], 0.0);
-    blocked[b] = apart && sigma != 0 && cmin > 0 && tmin * cmin > G * opmax[b];
+    if (!nan && far <= half_open) {
+      return true;
+    }
   }
+  return false;
 }
 
 void chain_blocks(const double * V, const double * v, const double * anchor,
@@ -327,46 +369,69 @@ void chain_blocks(const double * V, const double * v, const double * anchor,
   uint8_t * blocked)
 {
   for (int64_t b = 0; b < m; ++b) {
-    blocked[b] = 0;
-    if (!ok[b]) {
-      continue;
+    blocked[b] = ok[b] && chain_blocked(V + 6 * b, v + 8 * b, anchor + 8 * b, factors, steps,
+      half_open);
+  }
+}
+
+void clearance_stage(const EdgeGridView & g, bool direct, const double * S0,
+  const double * S1, const double * cap, int64_t m, const int64_t * skip, int64_t nskip,
+  const StageRule & rule, const StageBoxes & boxes, StageOut & out)
+{
+  ClearanceOut q;
+  if (direct) {
+    all_edges(g, S0, S1, cap, m, skip, nskip, true, q);
+  } else {
+    near_clearance(g, S0, S1, cap, m, skip, nskip, true, q);
+  }
+  out.sep = q.sep;
+  out.margin.resize(m);
+  out.excluded.assign(m, 0);
+  out.work = q.work;
+  size_t x = 0;   // the crossings, by segment
+  for (int64_t k = 0; k < m; ++k) {
+    const int64_t b = rule.t[k];
+    const double sep = q.sep[k];
+    const int64_t wit = q.witness[k];
+    const double mm = np_min(rule.m_prev[k], sep - rule.R);
+    out.margin[k] = mm;
+    const double * vv = boxes.v + 8 * b;
+    const double * ba = boxes.base + 4 * b;
+    const double * q2 = boxes.q2 + 4 * b;
+    auto blocked_by = [&](int64_t e) {
+        return corner_blocked(vv, ba, q2, g.P[2 * e], g.P[2 * e + 1], g.Q[2 * e],
+          g.Q[2 * e + 1], boxes.opmax[b], rule.kind, boxes.open_hi);
+      };
+    bool ex = rule.strict ? mm + rule.lip[k] <= 0 : mm + rule.lip[k] < 0;
+    if (!ex && sep < 0 && wit >= 0) {
+      ex = blocked_by(wit);
     }
-    const double * C = V + 6 * b;
-    const double * vv = v + 8 * b;
-    const double * an = anchor + 8 * b;
-    double mx[4], my[4];
-    for (int c = 0; c < 4; ++c) {   // mid = 0.5 * (anchor + anchor + v)
-      mx[c] = 0.5 * (an[2 * c] + an[2 * c] + vv[2 * c]);
-      my[c] = 0.5 * (an[2 * c + 1] + an[2 * c + 1] + vv[2 * c + 1]);
-    }
-    for (int64_t k = 0; k <= steps && !blocked[b]; ++k) {
-      const double f = factors[k];
-      const double wx[3] = {C[2] + f * (C[0] - C[2]), C[2], C[2] + f * (C[4] - C[2])};
-      const double wy[3] = {C[3] + f * (C[1] - C[3]), C[3], C[3] + f * (C[5] - C[3])};
-      bool pos0 = true, neg0 = true, pos2 = true, neg2 = true;
-      for (int c = 0; c < 4; ++c) {
-        const double ax = an[2 * c], ay = an[2 * c + 1], ux = vv[2 * c], uy = vv[2 * c + 1];
-        const double f0 = ux * (wy[0] - ay) - uy * (wx[0] - ax);
-        const double f2 = ux * (wy[2] - ay) - uy * (wx[2] - ax);
-        pos0 = pos0 && f0 > 0;
-        neg0 = neg0 && f0 < 0;
-        pos2 = pos2 && f2 > 0;
-        neg2 = neg2 && f2 < 0;
+    if (rule.point_tips && !ex && sep <= boxes.point_tip_clear && wit >= 0) {
+      double an[8];
+      for (int c = 0; c < 4; ++c) {   // the first contacts, repeated (corner 2a + b: q1[a])
+        an[2 * c] = boxes.q1[4 * b + 2 * (c / 2)];
+        an[2 * c + 1] = boxes.q1[4 * b + 2 * (c / 2) + 1];
       }
-      if (!((pos0 && neg2) || (neg0 && pos2))) {
-        continue;
-      }
-      double far = 0.0;
-      bool nan = false;
-      for (int w = 0; w < 3; ++w) {
-        for (int c = 0; c < 4; ++c) {
-          const double d = std::hypot(wx[w] - mx[c], wy[w] - my[c]);
-          nan = nan || std::isnan(d);
-          far = std::max(far, d);
+      for (int64_t off = -1; off <= 0 && !ex; ++off) {
+        const int64_t first = ((wit + off) % g.n + g.n) % g.n;
+        const int64_t next = (first + 1) % g.n;
+        const bool ok = first != boxes.E1[b] && first != boxes.E2[b] &&
+          next != boxes.E1[b] && next != boxes.E2[b];
+        if (ok) {
+          double C[6];
+          for (int64_t j = 0; j < 3; ++j) {
+            const int64_t e = (first + j) % g.n;
+            C[2 * j] = g.P[2 * e];
+            C[2 * j + 1] = g.P[2 * e + 1];
+          }
+          ex = chain_blocked(C, vv, an, boxes.factors, boxes.steps, boxes.half_open);
         }
       }
-      blocked[b] = !nan && far <= half_open;
     }
+    for (; x < q.cross_q.size() && q.cross_q[x] == k; ++x) {
+      ex = ex || blocked_by(q.cross_e[x]);
+    }
+    out.excluded[k] = ex;
   }
 }
 

@@ -105,4 +105,44 @@ void chain_blocks(const double * V, const double * v, const double * anchor,
   const uint8_t * ok, int64_t m, const double * factors, int64_t steps, double half_open,
   uint8_t * blocked);
 
+// One stage of parallel_jaw.parallel_clearance for one rule (chord: kind 0, sweeps: 1, 2):
+// the query of segments S0S1 (grippers._index.near_clearance with crossings, or every edge
+// when direct) and the rule's exclusions (_excluded, then _blocked_by_any), box by box.
+struct StageRule
+{
+  const int64_t * t;        // the box of each segment (into StageBoxes)
+  const double * m_prev;    // the rule's margin so far per segment
+  const double * lip;       // its Lipschitz bound per segment
+  double R;                 // the rule's radius (local units; 0 for the chord)
+  bool strict;
+  bool point_tips;          // the finger radius is 0: the chains are tried too
+  int kind;
+};
+
+struct StageBoxes
+{
+  const double * v;         // (B, 4, 2) the corner grasps' directions
+  const double * base;      // (B, 2, 2) the rule's anchors
+  const double * q1;        // (B, 2, 2) the first contacts (the chains' anchors)
+  const double * q2;        // (B, 2, 2) the second contacts
+  const double * opmax;     // (B) the corners' largest opening
+  const int64_t * E1;       // (B) the contacted edges
+  const int64_t * E2;
+  double open_hi, half_open, point_tip_clear;
+  const double * factors;   // the chain's cuts factors[0 .. steps]
+  int64_t steps;
+};
+
+struct StageOut
+{
+  std::vector<double> sep;        // the query's capped separations
+  std::vector<double> margin;     // min(m_prev, sep - R)
+  std::vector<uint8_t> excluded;  // the rule excludes the box
+  int64_t work = 0;
+};
+
+void clearance_stage(const EdgeGridView & g, bool direct, const double * S0,
+  const double * S1, const double * cap, int64_t m, const int64_t * skip, int64_t nskip,
+  const StageRule & rule, const StageBoxes & boxes, StageOut & out);
+
 }  // namespace grasp3

@@ -48,6 +48,8 @@ from grasp3_core.fixtures import _part as fixture_part, search as fixture_search
 from grasp3_core.geometry import wrenches
 from grasp3_core.geometry.sums import dot, ordered_sum
 from grasp3_core.grippers import _bounds, _intervals, parallel_jaw, three_jaw
+from grasp3_core.grippers._part import part_of
+from grasp3_core.polygon import validate_polygon
 from grasp3_core.tolerances import HULL_TOL, TINY
 from hypothesis import given, settings, strategies as st
 import numpy as np
@@ -140,8 +142,58 @@ def _both(fn, seen, key):
     return call
 
 
+@pytest.mark.parametrize('name', ['star', 'jittered', 'gear', 'square'])
+def test_the_parallel_jaw_ratings_are_the_numpy_ones_on_random_boxes(name):
+    # contacts anywhere on or past their edges, at vertices, on one edge (opening 0), point
+    # boxes and wide ones: margins, epsilon, verdicts and the tight bound, bit for bit
+    rng = np.random.default_rng(12)
+    V = {'star': pg.random_star(rng, 200), 'gear': pg.gear(48), 'square': pg.regular(4),
+         'jittered': pg.regular(1000) + rng.normal(scale=1e-9, size=(1000, 2))}[name]
+    part = part_of(validate_polygon(V), GripperOptions(hand='parallel', mu=0.5,
+                                                       max_opening=5.0, max_radius=5.0))
+    B = 20000
+    E1, E2 = rng.integers(0, part.n, B), rng.integers(0, part.n, B)
+    E2[:200] = E1[:200]
+    S = rng.uniform(-0.1, 1.2, (B, 2)) * part.ell[np.stack((E1, E2), axis=1)]
+    S[200:400] = 0.0
+    H = rng.uniform(0, 0.01, (B, 2)) * rng.choice([0.0, 1e-9, 1.0, 30.0], (B, 1))
+    for epsilon in (True, False):
+        got = parallel_jaw.parallel_cheap(part, E1, E2, S, H, epsilon, compiled=True)
+        assert _same_rating(got, parallel_jaw.parallel_cheap(part, E1, E2, S, H, epsilon,
+                                                             compiled=False))
+    assert 0 < got[1].feasible.mean() < 1 and got[1].excluded.any() and got[1].sure.any()
+    bound = parallel_jaw.parallel_bound(part, E1, E2, S, H, compiled=True)
+    assert same(bound, parallel_jaw.parallel_bound(part, E1, E2, S, H, compiled=False))
+    assert np.isfinite(bound).mean() > 0.5
+
+
+def _both_parallel(fn, seen, key):
+    # a parallel-jaw rating both ways: the compiled kernel and the numpy reference (whose
+    # bounds and qualities the wrappers of _both compare in turn)
+    def call(*args, compiled=None, **kw):
+        got = fn(*args, compiled=True, **kw)
+        ref = fn(*args, compiled=False, **kw)
+        assert _same_rating(got, ref)
+        seen[key] += len(args[1])
+        return got
+    return call
+
+
+def _same_rating(a, b):
+    if isinstance(a, np.ndarray):
+        return same(a, b)
+    (ma, ca), (mb, cb) = a, b
+    return (ma.keys() == mb.keys() and all(same(ma[k], mb[k]) for k in ma)
+            and all(same(np.asarray(getattr(ca, f)), np.asarray(getattr(cb, f)))
+                    for f in ('eps', 'lip', 'feasible', 'excluded', 'clear', 'sure')))
+
+
 def test_every_bound_and_quality_of_whole_plans_is_the_same_both_ways(monkeypatch):
-    seen = {'bound': 0, 'force': 0, 'quality': 0}
+    seen = {'bound': 0, 'force': 0, 'quality': 0, 'parallel cheap': 0, 'parallel bound': 0}
+    monkeypatch.setattr(parallel_jaw, 'parallel_cheap',
+                        _both_parallel(parallel_jaw.parallel_cheap, seen, 'parallel cheap'))
+    monkeypatch.setattr(parallel_jaw, 'parallel_bound',
+                        _both_parallel(parallel_jaw.parallel_bound, seen, 'parallel bound'))
     for module in (parallel_jaw, three_jaw):
         monkeypatch.setattr(module, 'epsilon_bound', _both(_bounds.epsilon_bound, seen, 'bound'))
         monkeypatch.setattr(module, 'force_bound', _both(_bounds.force_bound, seen, 'force'))
@@ -175,6 +227,7 @@ def test_plans_are_the_same_with_and_without_the_kernels(monkeypatch):
     assert sum(p.best is not None for p in compiled[0]) >= 6 and compiled[1]
     monkeypatch.setattr(_bounds, 'kernels', lambda: None)
     monkeypatch.setattr(wrenches, 'kernels', lambda: None)
+    monkeypatch.setattr(parallel_jaw, 'kernels', lambda: None)
     plain = plans()
     for a, b in zip(compiled[0], plain[0]):
         assert a == b                         # every grasp, value and flag (not the timings)

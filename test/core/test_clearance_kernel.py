@@ -42,6 +42,7 @@ from grasp3_core.compiled import kernels
 from grasp3_core.geometry.segments import segment_separation
 from grasp3_core.grippers import _index, parallel_jaw, three_jaw
 from grasp3_core.grippers._index import EdgeGrid, near_clearance
+from grasp3_core.grippers._part import part_of
 from grasp3_core.polygon import validate_polygon
 from grasp3_core.tolerances import DIRECT_EDGES
 from hypothesis import given, settings, strategies as st
@@ -205,9 +206,66 @@ def test_a_gripper_plan_is_the_same_with_and_without_the_kernels(monkeypatch):
         assert a.stats['levels'] == b.stats['levels']
 
 
+def _clearance_both_ways(monkeypatch, seen):
+    # every clearance rating of a plan both ways: the compiled stages and the numpy reference,
+    # whose witness and chain tests the other wrappers answer both ways in turn
+    plain = parallel_jaw.parallel_clearance
+
+    def both(part, E1, E2, S, H, compiled=None):
+        got = plain(part, E1, E2, S, H, compiled=True)
+        ref = plain(part, E1, E2, S, H, compiled=False)
+        for key in ('chord', 'sweep1', 'sweep2'):
+            assert np.array_equal(got[0][key], ref[0][key], equal_nan=True)
+        for f in ('feasible', 'excluded', 'clear', 'sure', 'work'):
+            assert np.array_equal(getattr(got[1], f), getattr(ref[1], f))
+        seen['rated'] = seen.get('rated', 0) + len(E1)
+        seen['excluded'] = seen.get('excluded', 0) + int(got[1].excluded.sum())
+        return got
+    monkeypatch.setattr(parallel_jaw, 'parallel_clearance', both)
+
+
+def test_the_compiled_clearance_stages_are_the_numpy_ones_on_every_box_a_plan_asks(
+        monkeypatch):
+    # the chord and both sweeps, by stages with their witness and chain exclusions, point
+    # and disk tips, spiky, notched and small parts
+    seen: dict[str, int] = {}
+    _clearance_both_ways(monkeypatch, seen)
+    rng = np.random.default_rng(8)
+    for V in (pg.random_star(rng, 300), pg.notched_circle(200), pg.sawtooth(16),
+              pg.many_parallel('comb', 3)):
+        for radius in (0.0, 0.01):
+            plan_gripper(V, GripperOptions(hand='parallel', mu=0.5, max_opening=5.0,
+                                           max_radius=5.0, finger_radius=radius))
+    assert 1000 < seen['excluded'] < seen['rated']
+
+
+@pytest.mark.parametrize('radius', [0.0, 0.01])
+def test_the_compiled_clearance_stages_are_the_numpy_ones_on_random_boxes(radius):
+    # boxes from points to wide, most of them blocked somewhere: margins, verdicts and work
+    rng = np.random.default_rng(9)
+    parts = [pg.random_star(rng, 300), pg.random_star(rng, 40), pg.sawtooth(16),
+             pg.many_parallel('comb', 3), pg.notched_circle(200), pg.glyph_c(30)]
+    for V in parts:
+        part = part_of(validate_polygon(V), GripperOptions(
+            hand='parallel', mu=0.5, max_opening=4.0, max_radius=5.0, finger_radius=radius))
+        E1, E2 = parallel_jaw.candidate_pairs(part)
+        k = rng.integers(0, len(E1), 3000)
+        E1, E2 = E1[k], E2[k]
+        S = rng.uniform(0, 1, (3000, 2)) * part.ell[np.stack((E1, E2), axis=1)]
+        H = rng.uniform(0, 0.05, (3000, 2)) * rng.choice([0.0, 0.01, 1.0], (3000, 1))
+        got = parallel_jaw.parallel_clearance(part, E1, E2, S, H, compiled=True)
+        ref = parallel_jaw.parallel_clearance(part, E1, E2, S, H, compiled=False)
+        for key in got[0]:
+            assert np.array_equal(got[0][key], ref[0][key], equal_nan=True)
+        for f in ('feasible', 'excluded', 'clear', 'work'):
+            assert np.array_equal(getattr(got[1], f), getattr(ref[1], f))
+        assert 0 < got[1].excluded.mean() < 1
+
+
 def test_the_compiled_chain_test_is_the_numpy_one_on_every_box_a_plan_asks(monkeypatch):
-    # point tips (R = 0) on spiky and notched parts: every _chain_blocks call of the search,
-    # answered both ways
+    # point tips (R = 0) on spiky and notched parts: every _chain_blocks call of the search
+    # (the numpy reference's: the compiled stages test the same chains), answered both ways
+    _clearance_both_ways(monkeypatch, {})
     plain = parallel_jaw._chain_blocks
     seen = {'boxes': 0, 'blocked': 0}
 
@@ -272,7 +330,9 @@ def test_the_compiled_region_test_is_the_numpy_one_on_every_call_of_a_plan(monke
 
 
 def test_the_compiled_witness_test_is_the_numpy_one_on_every_box_a_plan_asks(monkeypatch):
-    # chords and both sweeps (disk tips and point tips), spiky and notched parts
+    # chords and both sweeps (disk tips and point tips), spiky and notched parts (the numpy
+    # reference's calls: the compiled stages test the same edges)
+    _clearance_both_ways(monkeypatch, {})
     plain = parallel_jaw._Corners.blocked
     seen = {kind: [0, 0] for kind in range(3)}
 

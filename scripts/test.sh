@@ -33,8 +33,8 @@
 # DDS traffic is kept on this machine and on a domain of its own, so that parallel runs and
 # other ROS programs do not see each other. Extra arguments go to pytest.
 # When ../shared/ros2-tools/ sits beside the repository (CI), its real `ros2` CLI, launch and
-# launch_ros are installed into the venv (about 50 s the first time, alongside the CMake build
-# and the dev set; a few seconds after) and the launch
+# launch_ros are installed into the venv (about 60 s the first time, alongside the CMake build
+# after the dev set; a few seconds after) and the launch
 # and `ros2` CLI tests must run (GRASP3_REQUIRE_ROS2_TOOLS=1); without it (a user's fresh clone)
 # they skip.
 set -euo pipefail
@@ -53,38 +53,22 @@ export MYPY_CACHE_DIR="${MYPY_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/grasp3/
 stamp="$venv/.grasp3-dev.sha256"
 want="$({ cat requirements/dev.txt requirements/plot.txt requirements/inputs.txt \
   requirements/dask.txt requirements/constraints.txt; } | sha256sum | cut -d' ' -f1)"
-pip_quiet() {
-  "$venv/bin/python" -m pip --disable-pip-version-check --no-input -q "$@" \
-    2> >(grep -v '^WARNING: Location .* is ignored: it is neither a file nor a directory' >&2)
-}
 alongside() {
-  local dev=0 kit_job="" kit_log="$log.kit" kit_status=0
-  [ "$(cat "$stamp" 2>/dev/null)" != "$want" ] && dev=1
-  if [ "$dev" -eq 1 ]; then
-    # the packages both the dev set and the kit install (the kit adds them only if absent),
-    # first: then the two installs below share no package and run side by side
-    pip_quiet install -c requirements/constraints.txt pytest psutil
-  fi
-  if [ -f "$kit/install.sh" ]; then
-    (started=$SECONDS; bash "$kit/install.sh" "$venv" &&
-      echo "test: ros2-tools from $(cd "$kit" && pwd) ready in $((SECONDS - started)) s") \
-      > "$kit_log" 2>&1 &
-    kit_job=$!
-  fi
-  if [ "$dev" -eq 1 ]; then
+  if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
     echo "test: installing requirements/dev.txt (pytest, lint, mypy; the plot, inputs, dask extras)"
-    pip_quiet install -c requirements/constraints.txt -r requirements/dev.txt
+    "$venv/bin/python" -m pip --disable-pip-version-check --no-input -q install \
+      -c requirements/constraints.txt -r requirements/dev.txt \
+      2> >(grep -v '^WARNING: Location .* is ignored: it is neither a file nor a directory' >&2)
     echo "$want" > "$stamp"
   fi
-  if [ -n "$kit_job" ]; then
-    wait "$kit_job" || kit_status=$?
-    cat "$kit_log"
-    rm -f "$kit_log"
-    return "$kit_status"
+  if [ -f "$kit/install.sh" ]; then      # after the dev set: the kit adds pytest only if absent
+    local started=$SECONDS
+    bash "$kit/install.sh" "$venv"
+    echo "test: ros2-tools from $(cd "$kit" && pwd) ready in $((SECONDS - started)) s"
   fi
 }
 log="$(mktemp)"
-trap 'rm -f "$log" "$log.kit"' EXIT
+trap 'rm -f "$log"' EXIT
 alongside > "$log" 2>&1 &
 helper=$!
 build_status=0

@@ -45,7 +45,7 @@ import math
 import numpy as np
 
 from ._bounds import epsilon_bound, force_bound
-from ._index import EdgeGrid, ragged, region_clear, zonotope
+from ._index import EdgeGrid, near_clearance, ragged, region_clear, zonotope
 from ._intervals import certified_range
 from ._part import (allowed_parts, angle_window, chord_directions_meet, force_hulls, Part,
                     sorted_angles, torque_slopes, wrenches_many)
@@ -54,7 +54,9 @@ from .results import GripperGrasp
 from .._arrays import AnyArray, BoolArray, FloatArray, IntArray
 from ..anytime import Budget
 from ..geometry.metrics import alpha_max_of_angles, rho_con_of_alpha
+from ..geometry.segments import segment_separation
 from ..geometry.slabs import normal_angles
+from ..geometry.sums import dot
 from ..geometry.wrenches import hull_quality_each, hull_quality_many
 from ..tolerances import (CLEARANCE_CAP_CELLS, CONCURRENCY_TOL, INDEX_PAD, TINY,
                           TRIPLE_BASE_CHUNK, TRIPLE_PAD, TRIPLE_PAIR_CHUNK)
@@ -414,7 +416,10 @@ def _tip_sweeps(part: Part, E: IntArray, p: FloatArray, N: FloatArray, U: FloatA
     Rate each tip's radial approach (its disk from ``max_radius`` in to ``r`` along ``-u``).
 
     Returns ``(holds, clear, excluded, margins (B, 3), work)``: the centres' sweeps miss the
-    part, the cells' do (margin minus its Lipschitz bound), some tip's is blocked everywhere.
+    part, the cells' do (margin minus its Lipschitz bound), some tip's is blocked everywhere:
+    by the whole sweep's margin and Lipschitz bound, or by its nearest edge (the witness)
+    against the sweep's first part only, whose bound lacks the long travel's turn
+    (:func:`_witness_blocks`; ``docs/grippers.md``, "Bounds of the rules").
     """
     strict = part.R == 0
     ok = np.ones(len(E), dtype=bool)
@@ -429,14 +434,38 @@ def _tip_sweeps(part: Part, E: IntArray, p: FloatArray, N: FloatArray, U: FloatA
         travel = np.maximum(part.rad_hi - r, 0.0)[:, None]
         lip = lip_p[:, k] + lip_r + (np.abs(part.rad_hi - r) + lip_r) * h
         cap = part.R + np.clip(lip, INDEX_PAD * grid.cell, reach)
-        sep, w = part.clearance(q, q + travel * U[:, k], cap, E[:, k])
+        sep, wit, w = near_clearance(grid, q, q + travel * U[:, k], cap, [E[:, k]])
         sw = sep - part.R
         work += w
         margins[:, k] = sw
         ok &= (sw > 0) if strict else (sw >= 0)
         out |= (sw + lip <= 0) if strict else (sw + lip < 0)
         safe &= (sw - lip > 0) if strict else (sw - lip >= 0)
+        t = np.flatnonzero(~out & ~safe & (wit >= 0))
+        if len(t):
+            out[t] = _witness_blocks(part, q[t], U[t, k], travel[t, 0] - lip_r[t], wit[t],
+                                     lip_p[t, k], h[t])
     return ok, safe, out, margins, work
+
+
+def _witness_blocks(part: Part, q: FloatArray, u: FloatArray, reach: FloatArray,
+                    e: IntArray, lip_q: FloatArray, h: FloatArray) -> BoolArray:
+    """
+    Tell whether the first part of each tip's sweep meets edge ``e`` everywhere in its cell.
+
+    The part ``q -> q + L u`` with ``L`` twice the farthest reach of the edge along ``u``
+    (at most ``reach``, the least travel over the cell): its ends move by at most
+    ``lip_q + L h`` over the cell (``|du| <= h``: the yaw is ``theta0 + atan(tau)``), so its
+    signed separation from the edge stays below its centre's plus that bound; at or below
+    the finger radius (below it for disk tips) the tip meets the edge at every ``tau``.
+    """
+    A, Bv = part.P[e], part.P[(e + 1) % part.n]
+    far = np.maximum(dot(A - q, u), dot(Bv - q, u))
+    L = np.minimum(2.0 * np.maximum(far, 0.0), reach)
+    sep = segment_separation(q, q + L[:, None] * u, A, Bv) - part.R
+    lip = lip_q + L * h
+    out: BoolArray = (L > 0) & ((sep + lip <= 0) if part.R == 0 else (sep + lip < 0))
+    return out
 
 
 def three_jaw_bound(part: Part, T: Triples, tau: FloatArray, h: FloatArray) -> FloatArray:

@@ -46,7 +46,8 @@ from grasp3_core.grippers.planner import (finish_gripper, search_representatives
 from grasp3_core.polygon import validate_polygon
 from grasp3_core.polygon.symmetry import edge_orbits, symmetries_of
 import numpy as np
-from polygons import gear, notched_circle, random_convex, random_star, rectangle, regular
+from polygons import (gear, koch_snowflake, notched_circle, random_convex, random_star,
+                      rectangle, regular, sawtooth)
 import pytest
 
 
@@ -165,3 +166,39 @@ def test_one_search_per_orbit_is_the_plain_search(hand, V):
     plain = finish_gripper(setup, [(which, res)], Budget(hand, 10 ** 9), 0.0)
     assert fast.best.epsilon == pytest.approx(plain.best.epsilon, abs=1e-9)
     assert [g.edges for g in fast.grasps] == [g.edges for g in plain.grasps]
+
+
+@pytest.mark.parametrize('radius', [0.0, 0.01])
+@pytest.mark.parametrize('name', ['sawtooth', 'long sawtooth', 'notched', 'koch', 'star'])
+def test_a_sweeps_witness_edge_excludes_only_cells_where_every_tip_position_is_blocked(
+        name, radius, monkeypatch):
+    # cells of every size across the three-jaw's candidates: each cell the rules exclude
+    # (by a sweep's witness edge or otherwise) holds no feasible grasp at any of 40 points
+    V = {'sawtooth': sawtooth(40), 'long sawtooth': sawtooth(120), 'notched': notched_circle(200),
+         'koch': koch_snowflake(192), 'star': random_star(np.random.default_rng(3), 40)}[name]
+    V = V / np.abs(V).max()
+    part = part_of(validate_polygon(V), GripperOptions(
+        hand='three-jaw', mu=0.5, max_opening=5.0, max_radius=5.0, finger_radius=radius))
+    T = three_jaw.candidate_triples(part)
+    assert len(T.E)
+    witness = {'tested': 0, 'blocked': 0}
+    plain = three_jaw._witness_blocks
+
+    def counted(*args):
+        out = plain(*args)
+        witness['tested'] += len(out)
+        witness['blocked'] += int(out.sum())
+        return out
+    monkeypatch.setattr(three_jaw, '_witness_blocks', counted)
+    rng = np.random.default_rng(len(V))
+    c = rng.integers(0, len(T.E), 3000)
+    width = T.hi[c] - T.lo[c]
+    h = 0.5 * width * rng.choice([1e-4, 1e-3, 1e-2, 0.1, 1.0], 3000)
+    x = T.lo[c] + h + rng.uniform(0, 1, 3000) * np.maximum(width - 2 * h, 0.0)
+    _, cv = three_jaw.three_jaw_rules(part, T.subset(c), x, h)
+    out = np.flatnonzero(cv.excluded)
+    assert witness['blocked'] > 0 and len(out) > 100
+    for f in np.linspace(-1.0, 1.0, 40):
+        _, pt = three_jaw.three_jaw_rules(part, T.subset(c[out]), x[out] + f * h[out],
+                                          np.zeros(len(out)))
+        assert not pt.feasible.any()

@@ -54,6 +54,7 @@ from ._search import branch_and_bound, CellValues, SearchResult
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
 from ..compiled import chosen, kernels
+from ..geometry.segments import segment_separation
 from ..geometry.sums import dot
 from ..geometry.wrenches import hull_quality_many
 from ..tolerances import (CHAIN_SHRINK, CHAIN_SHRINK_STEPS, CLEARANCE_CAP_CELLS, DIRECT_EDGES,
@@ -247,11 +248,16 @@ def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
     strict = part.R == 0
     corners = _Corners(part, E1, E2, S, H)
     native = chosen(compiled, grid.compiled, 'clearance kernel')
+    z = np.zeros(B)
     factors = np.array([CHAIN_SHRINK ** -k for k in range(CHAIN_SHRINK_STEPS + 1)])
     excluded = np.zeros(B, dtype=bool)
     work = 0
     rules = ((g.p1, g.p2, lip_chord, 0.0, [E1, E2], True),
              (c1, f1, lip1, part.R, [E1], strict), (c2, f2, lip2, part.R, [E2], strict))
+    # each sweep's first part against its witness edge: its start moves with its contact
+    # (H_k), its direction turns by at most lip_ang, its travel shrinks by at most dv / 2
+    firsts = (None, (c1, f1, H[:, 0], g.lip_ang, 0.5 * g.dv),
+              (c2, f2, H[:, 1], g.lip_ang, 0.5 * g.dv))
     found = []
     for kind, (A0, A1, lip, R, skip, st) in enumerate(rules):
         # the chord first, then each sweep, only where no rule has excluded the box yet; each
@@ -266,11 +272,12 @@ def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
             D = A1[t] - A0[t]
             S0, S1, c = A0[t] + t0 * D, A0[t] + t1 * D, R + cap(lip[t])
             if native is not None:
+                first = firsts[kind] or (A0, A1, z, z, z)
                 _, m[t], excluded[t], w = native.clearance_stage(
                     S0, S1, c, skip_rows([sk[t] for sk in skip], len(t)), t, m[t], lip[t],
                     float(R), st, strict, kind, corners.v, base, corners.q1, corners.q2,
                     corners.opmax, E1, E2, float(part.open_hi), POINT_TIP_CLEAR, factors,
-                    part.n <= DIRECT_EDGES)
+                    part.n <= DIRECT_EDGES, *first)
                 work += int(w)
                 continue
             hits: list[tuple[IntArray, IntArray]] = []
@@ -278,7 +285,7 @@ def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
             work += w
             m[t] = np.minimum(m[t], sep - R)
             excluded[t] = _excluded(corners, part, m[t], lip[t], sep, wit, t, kind, st,
-                                    E1, E2)
+                                    E1, E2, firsts[kind])
             excluded[t] |= _blocked_by_any(corners, t, hits, kind, excluded[t])
         found.append(np.where(excluded, -np.inf, m))
     chord, sw1, sw2 = found
@@ -293,12 +300,16 @@ def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
 
 def _excluded(corners: '_Corners', part: Part, m: FloatArray, lip: FloatArray,
               sep: FloatArray, wit: IntArray, t: IntArray, kind: int, strict: bool,
-              E1: IntArray, E2: IntArray) -> BoolArray:
+              E1: IntArray, E2: IntArray,
+              start: tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray] | None
+              = None) -> BoolArray:
     """
     Tell which boxes ``t`` a clearance rule excludes.
 
     By its margin so far (``m``, at least the true one) and Lipschitz bound, or by the
-    witness edge ``wit`` (sign tests at the box's corners).
+    witness edge ``wit``: sign tests at the box's corners, chains (point tips), and for a
+    sweep (``start``: its start, far end, the start's and the direction's Lipschitz bounds
+    and the travel's) its first part against the edge (:func:`_sweep_start_blocked`).
     """
     out: BoolArray = (m + lip <= 0) if strict else (m + lip < 0)
     cross = np.flatnonzero(~out & (sep < 0) & (wit >= 0))
@@ -311,6 +322,39 @@ def _excluded(corners: '_Corners', part: Part, m: FloatArray, lip: FloatArray,
                 out[cross] |= _chain_blocks(corners, t[cross], wit[cross] + first,
                                             E1[t[cross]], E2[t[cross]], False)
                 cross = cross[~out[cross]]
+    if start is not None:
+        cross = np.flatnonzero(~out & (wit >= 0))
+        if len(cross):
+            k = t[cross]
+            c, f, lip_c, turn, slack = start
+            out[cross] = _sweep_start_blocked(part, wit[cross], c[k], f[k], lip_c[k], turn[k],
+                                              slack[k], strict)
+    return out
+
+
+def _sweep_start_blocked(part: Part, e: IntArray, c: FloatArray, f: FloatArray,
+                         lip_c: FloatArray, turn: FloatArray, slack: FloatArray,
+                         strict: bool) -> BoolArray:
+    """
+    Tell whether each jaw's disk, from its contact ``c`` towards ``f``, meets edge ``e`` early.
+
+    The sweep's first part ``c -> c + L u`` (``u`` towards ``f``, ``L`` twice the edge's
+    farthest reach along ``u``, at most the travel less ``slack``: inside the sweep of every
+    grasp of the box) moves by at most ``lip_c + L turn``; its separation from the edge plus
+    that bound at most the finger radius (below it for disk tips) blocks every grasp.  The
+    whole sweep's bound has the travel's full turn instead (``docs/grippers.md``, "Bounds of
+    the rules").
+    """
+    D = f - c
+    length = np.hypot(D[:, 0], D[:, 1])
+    u = D / np.where(length > 0, length, 1.0)[:, None]
+    A, Bv = part.P[e], part.P[(e + 1) % part.n]
+    far = np.maximum(dot(A - c, u), dot(Bv - c, u))
+    L = np.minimum(2.0 * np.maximum(far, 0.0), length - slack)
+    sep = segment_separation(c, c + L[:, None] * u, A, Bv) - part.R
+    with np.errstate(invalid='ignore'):             # L <= 0 and an unbounded turn: unused
+        lip = lip_c + L * turn
+    out: BoolArray = (length > 0) & (L > 0) & ((sep + lip <= 0) if strict else (sep + lip < 0))
     return out
 
 
@@ -476,22 +520,24 @@ def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
 
 
 def parallel_rules(part: Part, E1: IntArray, E2: IntArray, S: FloatArray, H: FloatArray,
-                   clear: BoolArray | None = None,
-                   epsilon: bool = True) -> tuple[dict[str, FloatArray], CellValues]:
+                   clear: BoolArray | None = None, epsilon: bool = True,
+                   compiled: bool | None = None) -> tuple[dict[str, FloatArray], CellValues]:
     """
     Rate parallel grasps by every rule: :func:`parallel_cheap`, then the clearance.
 
     ``clear`` marks boxes already certified clear: the clearance is not evaluated there.
     Clearance margins are ``+inf`` where not evaluated (convex parts, clear boxes).
+    ``compiled`` as in :func:`parallel_cheap` and :func:`parallel_clearance`.
     """
-    margins, cv = parallel_cheap(part, E1, E2, S, H, epsilon)
+    margins, cv = parallel_cheap(part, E1, E2, S, H, epsilon, compiled=compiled)
     B = len(E1)
     for key in ('chord', 'sweep1', 'sweep2'):
         margins[key] = np.full(B, np.inf)
     todo = np.zeros(0, dtype=np.intp) if part.convex else np.flatnonzero(
         np.ones(B, dtype=bool) if clear is None else ~clear)
     if len(todo):
-        m2, cc = parallel_clearance(part, E1[todo], E2[todo], S[todo], H[todo])
+        m2, cc = parallel_clearance(part, E1[todo], E2[todo], S[todo], H[todo],
+                                    compiled=compiled)
         for key, val in m2.items():
             margins[key][todo] = val
         cv.feasible[todo] &= cc.feasible

@@ -311,7 +311,9 @@ public:
     const Ints & skip, const Ints & t, const Doubles & m_prev, const Doubles & lip, double R,
     bool strict, bool point_tips, int kind, const Doubles & v, const Doubles & base,
     const Doubles & q1, const Doubles & q2, const Doubles & opmax, const Ints & E1, const Ints & E2,
-    double open_hi, double point_tip_clear, const Doubles & factors, bool direct) const
+    double open_hi, double point_tip_clear, const Doubles & factors, bool direct,
+    const Doubles & a0, const Doubles & a1, const Doubles & lip_c, const Doubles & turn,
+    const Doubles & slack) const
   {
     const py::ssize_t m = cap.size(), B = opmax.size();
     check_rows(cap, m, 0, "cap");
@@ -330,6 +332,11 @@ public:
     check_boxes(base, B, 2, "base");
     check_boxes(q1, B, 2, "q1");
     check_boxes(q2, B, 2, "q2");
+    check_rows(a0, B, 2, "a0");
+    check_rows(a1, B, 2, "a1");
+    check_rows(lip_c, B, 0, "lip_c");
+    check_rows(turn, B, 0, "turn");
+    check_rows(slack, B, 0, "slack");
     if (kind < 0 || kind > 2) {
       throw std::invalid_argument("kind must be 0, 1 or 2");
     }
@@ -342,7 +349,7 @@ public:
       }
     }
     const grasp3::StageRule rule{t.data(), m_prev.data(), lip.data(), R, strict, point_tips,
-      kind};
+      kind, a0.data(), a1.data(), lip_c.data(), turn.data(), slack.data()};
     const grasp3::StageBoxes boxes{v.data(), base.data(), q1.data(), q2.data(), opmax.data(),
       E1.data(), E2.data(), open_hi, 0.5 * open_hi, point_tip_clear, factors.data(),
       static_cast<int64_t>(factors.size()) - 1};
@@ -713,7 +720,8 @@ PYBIND11_MODULE(_kernels, m)
     py::arg("skip"), py::arg("t"), py::arg("m_prev"), py::arg("lip"), py::arg("R"),
     py::arg("strict"), py::arg("point_tips"), py::arg("kind"), py::arg("v"), py::arg("base"),
     py::arg("q1"), py::arg("q2"), py::arg("opmax"), py::arg("E1"), py::arg("E2"), py::arg("open_hi"),
-    py::arg("point_tip_clear"), py::arg("factors"), py::arg("direct"),
+    py::arg("point_tip_clear"), py::arg("factors"), py::arg("direct"), py::arg("a0"),
+    py::arg("a1"), py::arg("lip_c"), py::arg("turn"), py::arg("slack"),
     "One stage of parallel_jaw.parallel_clearance for one rule: (sep, margin, excluded, "
     "work).")
   .def("region_clear", &ClearanceGrid::region, py::arg("V"), py::arg("orient"), py::arg("S0"),

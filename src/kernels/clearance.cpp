@@ -374,6 +374,24 @@ void chain_blocks(const double * V, const double * v, const double * anchor,
   }
 }
 
+// parallel_jaw._sweep_start_blocked for one box: the sweep's first part against edge e
+static bool sweep_start_blocked(const EdgeGridView & g, int64_t e, const double * c,
+  const double * f, double lip_c, double turn, double slack, double R, bool strict)
+{
+  const double Dx = f[0] - c[0], Dy = f[1] - c[1];
+  const double length = std::hypot(Dx, Dy);
+  const double safe = length > 0 ? length : 1.0;
+  const double ux = Dx / safe, uy = Dy / safe;
+  const double ax = g.P[2 * e], ay = g.P[2 * e + 1], bx = g.Q[2 * e], by = g.Q[2 * e + 1];
+  const double far = np_max((ax - c[0]) * ux + (ay - c[1]) * uy,
+      (bx - c[0]) * ux + (by - c[1]) * uy);
+  const double L = np_min(2.0 * np_max(far, 0.0), length - slack);
+  const double sep = segment_separation(c[0], c[1], c[0] + L * ux, c[1] + L * uy, ax, ay,
+      bx, by, g.tiny) - R;
+  const double lip = lip_c + L * turn;
+  return length > 0 && L > 0 && (strict ? sep + lip <= 0 : sep + lip < 0);
+}
+
 void clearance_stage(const EdgeGridView & g, bool direct, const double * S0,
   const double * S1, const double * cap, int64_t m, const int64_t * skip, int64_t nskip,
   const StageRule & rule, const StageBoxes & boxes, StageOut & out)
@@ -427,6 +445,10 @@ void clearance_stage(const EdgeGridView & g, bool direct, const double * S0,
           ex = chain_blocked(C, vv, an, boxes.factors, boxes.steps, boxes.half_open);
         }
       }
+    }
+    if (rule.kind != 0 && !ex && wit >= 0) {
+      ex = sweep_start_blocked(g, wit, rule.a0 + 2 * b, rule.a1 + 2 * b, rule.lip_c[b],
+        rule.turn[b], rule.slack[b], rule.R, rule.strict);
     }
     for (; x < q.cross_q.size() && q.cross_q[x] == k; ++x) {
       ex = ex || blocked_by(q.cross_e[x]);

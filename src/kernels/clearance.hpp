@@ -117,6 +117,13 @@ struct StageRule
   bool strict;
   bool point_tips;          // the finger radius is 0: the chains are tried too
   int kind;
+  // a sweep's (kinds 1, 2) start and far end, the start's, the direction's and the travel's
+  // Lipschitz bounds per box (into StageBoxes): its first part is tried against the witness
+  const double * a0;
+  const double * a1;
+  const double * lip_c;
+  const double * turn;
+  const double * slack;
 };
 
 struct StageBoxes

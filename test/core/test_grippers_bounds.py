@@ -47,7 +47,7 @@ from grasp3_core.polygon import validate_polygon
 from grasp3_core.polygon.symmetry import edge_orbits, symmetries_of
 import numpy as np
 from polygons import (gear, koch_snowflake, notched_circle, random_convex, random_star,
-                      rectangle, regular, sawtooth)
+                      rectangle, regular, sawtooth, tilted_comb)
 import pytest
 
 
@@ -202,3 +202,41 @@ def test_a_sweeps_witness_edge_excludes_only_cells_where_every_tip_position_is_b
         _, pt = three_jaw.three_jaw_rules(part, T.subset(c[out]), x[out] + f * h[out],
                                           np.zeros(len(out)))
         assert not pt.feasible.any()
+
+
+@pytest.mark.parametrize('radius', [0.0, 0.01])
+@pytest.mark.parametrize('name', ['sawtooth', 'star', 'notched', 'tilted comb'])
+def test_a_jaws_witness_edge_excludes_only_boxes_where_every_grasp_is_blocked(
+        name, radius, monkeypatch):
+    # boxes of every size across the parallel jaw's candidates: each box the rules exclude
+    # (a sweep's first part against its witness edge among them) holds no feasible grasp
+    # at any of 7 x 7 points (the numpy rules; the kernels give the same answers)
+    V = {'sawtooth': sawtooth(60), 'star': random_star(np.random.default_rng(5), 80),
+         'notched': notched_circle(120), 'tilted comb': tilted_comb(60)}[name]
+    V = V / np.abs(V).max()
+    part = part_of(validate_polygon(V), GripperOptions(
+        hand='parallel', mu=0.5, max_opening=1.5, max_radius=5.0, finger_radius=radius))
+    E1, E2 = parallel_jaw.candidate_pairs(part)
+    seen = {'blocked': 0}
+    plain = parallel_jaw._sweep_start_blocked
+
+    def counted(*args):
+        out = plain(*args)
+        seen['blocked'] += int(out.sum())
+        return out
+    monkeypatch.setattr(parallel_jaw, '_sweep_start_blocked', counted)
+    rng = np.random.default_rng(len(V))
+    k = rng.integers(0, len(E1), 3000)
+    E1, E2 = E1[k], E2[k]
+    ell = part.ell[np.stack((E1, E2), axis=1)]
+    H = 0.5 * ell * rng.choice([1e-4, 1e-3, 1e-2, 0.1, 0.5], (3000, 1))
+    S = H + rng.uniform(0, 1, (3000, 2)) * (ell - 2 * H)
+    _, cv = parallel_jaw.parallel_rules(part, E1, E2, S, H, compiled=False)
+    out = np.flatnonzero(cv.excluded)
+    assert len(out) > 100 and (radius == 0 or seen['blocked'] > 0)  # (disk tips: it blocks)
+    for f1 in np.linspace(-1.0, 1.0, 7):
+        for f2 in np.linspace(-1.0, 1.0, 7):
+            X = S[out] + np.array([f1, f2]) * H[out]
+            _, pt = parallel_jaw.parallel_rules(part, E1[out], E2[out], X, 0 * X,
+                                                compiled=False)
+            assert not pt.feasible.any()

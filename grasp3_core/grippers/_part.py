@@ -44,6 +44,7 @@ import numpy as np
 from ._index import EdgeGrid, near_clearance, ragged
 from .options import GripperOptions
 from .._arrays import BoolArray, FloatArray, IntArray
+from ..compiled import chosen, kernels
 from ..geometry.segments import is_convex_polygon
 from ..geometry.wrenches import part_frame
 from ..polygon import Polygon
@@ -176,7 +177,7 @@ def allowed_parts(part: Part) -> tuple[FloatArray, FloatArray]:
 
 
 def chord_directions_meet(part: Part, ea: IntArray, eb: IntArray, centre: FloatArray,
-                          half: FloatArray) -> BoolArray:
+                          half: FloatArray, compiled: bool | None = None) -> BoolArray:
     """
     Tell whether some chord from edge ``ea``'s allowed part to edge ``eb``'s points in an arc.
 
@@ -184,9 +185,18 @@ def chord_directions_meet(part: Part, ea: IntArray, eb: IntArray, centre: FloatA
     ``D = [eb] - [ea]``; their directions are an arc narrower than pi unless D holds the
     origin (then every direction, True).  The test is whether that arc meets the open arc of
     directions ``centre +- half`` (``half < pi / 2``), with ``DIRECTION_PAD`` slack: a
-    necessary condition of the friction-cone rules, so pruning by it loses nothing.
+    necessary condition of the friction-cone rules, so pruning by it loses nothing.  In C++
+    when the extension is built (``compiled=None``; True requires it, False is numpy) but
+    for the angles (numpy's ``arctan2`` for both): the same answers.
     """
     S0, S1 = allowed_parts(part)
+    native = chosen(compiled, kernels, 'chord-direction test')
+    if native is not None and len(ea):
+        Y, X, holds = native.chord_corners(S0, S1, ea, eb, DIRECTION_PAD)
+        out: BoolArray = native.chord_arcs(
+            np.arctan2(Y, X), holds, np.broadcast_to(centre, ea.shape),
+            np.broadcast_to(half, ea.shape), DIRECTION_PAD)
+        return out
     C = 0.5 * (S0[eb] + S1[eb]) - 0.5 * (S0[ea] + S1[ea])
     hA, hB = 0.5 * (S1[eb] - S0[eb]), -0.5 * (S1[ea] - S0[ea])
     corners = [C + sa * hA + sb * hB for sa in (-1.0, 1.0) for sb in (-1.0, 1.0)]
@@ -202,7 +212,7 @@ def chord_directions_meet(part: Part, ea: IntArray, eb: IntArray, centre: FloatA
     lo, hi = rel.min(axis=0), rel.max(axis=0)
     mid, width = ref + 0.5 * (lo + hi), 0.5 * (hi - lo)
     gap = np.abs(_wrap_angle(centre - mid))
-    out: BoolArray = holds | (gap < half + width + DIRECTION_PAD)
+    out = holds | (gap < half + width + DIRECTION_PAD)
     return out
 
 

@@ -606,6 +606,46 @@ py::array_t<double> parallel_bound(const Doubles & A, const Doubles & T, const D
   return out;
 }
 
+py::tuple chord_corners(const Doubles & S0, const Doubles & S1, const Ints & ea,
+  const Ints & eb, double pad)
+{
+  const py::ssize_t n = S0.ndim() == 2 ? S0.shape(0) : -1, B = ea.size();
+  check_rows(S0, n, 2, "S0");
+  check_rows(S1, n, 2, "S1");
+  check_rows(ea, B, 0, "ea");
+  check_rows(eb, B, 0, "eb");
+  for (py::ssize_t b = 0; b < B; ++b) {
+    if (ea.data()[b] < 0 || ea.data()[b] >= n || eb.data()[b] < 0 || eb.data()[b] >= n) {
+      throw std::invalid_argument("an edge index is out of range");
+    }
+  }
+  py::array_t<double> Y({py::ssize_t{5}, B}), X({py::ssize_t{5}, B});
+  std::vector<uint8_t> holds(B);
+  {
+    py::gil_scoped_release release;
+    grasp3::chord_corners(S0.data(), S1.data(), ea.data(), eb.data(), B, pad,
+      Y.mutable_data(), X.mutable_data(), holds.data());
+  }
+  return py::make_tuple(Y, X, to_bools(holds));
+}
+
+py::array_t<bool> chord_arcs(const Doubles & A,
+  const py::array_t<bool, py::array::c_style | py::array::forcecast> & holds,
+  const Doubles & centre, const Doubles & half, double pad)
+{
+  const py::ssize_t B = holds.size();
+  check_rows(A, 5, B, "A");
+  check_rows(holds, B, 0, "holds");
+  check_rows(centre, B, 0, "centre");
+  check_rows(half, B, 0, "half");
+  std::vector<uint8_t> h(holds.data(), holds.data() + B), out(B);
+  {
+    py::gil_scoped_release release;
+    grasp3::chord_arcs(A.data(), h.data(), centre.data(), half.data(), B, pad, out.data());
+  }
+  return to_bools(out);
+}
+
 py::tuple chain_lengths(const Doubles & d, const Doubles & width, const Doubles & ratio,
   const py::array_t<bool, py::array::c_style | py::array::forcecast> & failed, double tol,
   const Ints & budget)
@@ -757,6 +797,14 @@ PYBIND11_MODULE(_kernels, m)
     py::arg("E1"), py::arg("E2"), py::arg("S"), py::arg("H"), py::arg("hull_tol"),
     py::arg("tiny"),
     "parallel_jaw.parallel_bound: epsilon's upper bound over boxes S +- H of edge pairs.");
+  m.def("chord_corners", &chord_corners, py::arg("S0"), py::arg("S1"), py::arg("ea"),
+    py::arg("eb"), py::arg("pad"),
+    "_part.chord_directions_meet before its angles: (Y, X) of atan2's five arguments per "
+    "pair (5, B) and whether the chords' parallelogram holds the origin.");
+  m.def("chord_arcs", &chord_arcs, py::arg("A"), py::arg("holds"), py::arg("centre"),
+    py::arg("half"), py::arg("pad"),
+    "_part.chord_directions_meet after its angles A (5, B): whether each pair's chord "
+    "directions meet its arc.");
   m.def("chain_lengths", &chain_lengths, py::arg("d"), py::arg("width"), py::arg("ratio"),
     py::arg("failed"), py::arg("tol"), py::arg("budget"),
     "grippers._intervals._chain_lengths: (count, lengths, capped, ends) of every grasp's "

@@ -71,7 +71,84 @@ void grasp_wrenches(const PartView & part, int64_t e1, int64_t e2, double s1, do
   }
 }
 
+// numpy's float remainder (npy_divmod's modulus: the sign of the divisor)
+double np_remainder(double a, double b)
+{
+  double mod = std::fmod(a, b);
+  if (!b) {
+    return mod;
+  }
+  if (mod) {
+    if ((b < 0) != (mod < 0)) {
+      mod += b;
+    }
+  } else {
+    mod = std::copysign(0.0, b);
+  }
+  return mod;
+}
+
+// grippers._part._wrap_angle: (x + pi) % (2 pi) - pi
+double wrap_angle(double x)
+{
+  const double pi = 3.141592653589793;
+  return np_remainder(x + pi, 2 * pi) - pi;
+}
+
+double nan_min(double a, double b) {return (std::isnan(a) || std::isnan(b)) ? NAN : std::min(a, b);}
+double nan_max(double a, double b) {return (std::isnan(a) || std::isnan(b)) ? NAN : std::max(a, b);}
+
 }  // namespace
+
+void chord_corners(const double * S0, const double * S1, const int64_t * ea,
+  const int64_t * eb, int64_t B, double pad, double * Y, double * X, uint8_t * holds)
+{
+  for (int64_t b = 0; b < B; ++b) {
+    const double * a0 = S0 + 2 * ea[b];
+    const double * a1 = S1 + 2 * ea[b];
+    const double * b0 = S0 + 2 * eb[b];
+    const double * b1 = S1 + 2 * eb[b];
+    double C[2], hA[2], hB[2];
+    for (int j = 0; j < 2; ++j) {
+      C[j] = 0.5 * (b0[j] + b1[j]) - 0.5 * (a0[j] + a1[j]);
+      hA[j] = 0.5 * (b1[j] - b0[j]);
+      hB[j] = -0.5 * (a1[j] - a0[j]);
+    }
+    Y[b] = C[1];
+    X[b] = C[0];
+    int k = 1;
+    for (const double sa : {-1.0, 1.0}) {
+      for (const double sb : {-1.0, 1.0}) {
+        X[k * B + b] = C[0] + sa * hA[0] + sb * hB[0];
+        Y[k * B + b] = C[1] + sa * hA[1] + sb * hB[1];
+        ++k;
+      }
+    }
+    const double det = hA[0] * hB[1] - hA[1] * hB[0];
+    const double safe = det != 0 ? det : 1.0;
+    const double alpha = -(C[0] * hB[1] - C[1] * hB[0]) / safe;
+    const double beta = -(hA[0] * C[1] - hA[1] * C[0]) / safe;
+    const double slack = 1.0 + pad;
+    holds[b] = det == 0 || (std::fabs(alpha) <= slack && std::fabs(beta) <= slack);
+  }
+}
+
+void chord_arcs(const double * A, const uint8_t * holds, const double * centre,
+  const double * half, int64_t B, double pad, uint8_t * out)
+{
+  for (int64_t b = 0; b < B; ++b) {
+    const double ref = A[b];
+    double lo = 0, hi = 0;
+    for (int k = 1; k <= 4; ++k) {
+      const double rel = wrap_angle(A[k * B + b] - ref);
+      lo = k == 1 ? rel : nan_min(lo, rel);
+      hi = k == 1 ? rel : nan_max(hi, rel);
+    }
+    const double mid = ref + 0.5 * (lo + hi), width = 0.5 * (hi - lo);
+    const double gap = std::fabs(wrap_angle(centre[b] - mid));
+    out[b] = holds[b] || gap < half[b] + width + pad;
+  }
+}
 
 void parallel_grasps(const PartView & part, const int64_t * E1, const int64_t * E2,
   const double * S, int64_t B, const HullTolerances & tol, double * op, double * cross1,

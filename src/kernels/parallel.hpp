@@ -64,6 +64,19 @@ void parallel_grasps(const PartView & part, const int64_t * E1, const int64_t * 
 void parallel_bound(const PartView & part, const int64_t * E1, const int64_t * E2,
   const double * S, const double * H, int64_t B, const HullTolerances & tol, double * out);
 
+// grippers._part.chord_directions_meet, before its angles: for each pair (ea[b], eb[b]) of
+// edges with allowed parts S0[e] S1[e], the parallelogram of chords' centre C and its four
+// corners as the arguments of atan2 (Y, X: (5, B) row-major, C first, then the corners in
+// the reference's order), and whether it holds the origin (holds[b]).
+void chord_corners(const double * S0, const double * S1, const int64_t * ea,
+  const int64_t * eb, int64_t B, double pad, double * Y, double * X, uint8_t * holds);
+
+// ... and after them: A (5, B) the five angles (numpy's arctan2, as the reference takes
+// them); whether the corners' arc of directions meets the arc centre[b] +- half[b] (with pad),
+// or the parallelogram holds the origin.
+void chord_arcs(const double * A, const uint8_t * holds, const double * centre,
+  const double * half, int64_t B, double pad, uint8_t * out);
+
 }  // namespace grasp3
 
 #endif  // GRASP3_KERNELS_PARALLEL_HPP_

@@ -48,7 +48,7 @@ from grasp3_core.fixtures import _part as fixture_part, search as fixture_search
 from grasp3_core.geometry import wrenches
 from grasp3_core.geometry.sums import dot, ordered_sum
 from grasp3_core.grippers import _bounds, _intervals, parallel_jaw, three_jaw
-from grasp3_core.grippers._part import part_of
+from grasp3_core.grippers._part import chord_directions_meet, part_of
 from grasp3_core.polygon import validate_polygon
 from grasp3_core.tolerances import HULL_TOL, TINY
 from hypothesis import given, settings, strategies as st
@@ -167,6 +167,29 @@ def test_the_parallel_jaw_ratings_are_the_numpy_ones_on_random_boxes(name):
     assert np.isfinite(bound).mean() > 0.5
 
 
+@pytest.mark.parametrize('radius', [0.0, 0.02, 0.3])
+def test_the_chord_direction_test_is_the_numpy_one_on_random_pairs(radius):
+    # pairs of edges anywhere (an edge with itself, allowed parts shrunk to points or gone
+    # when the radius is large), windows of every centre and width; scalar windows broadcast
+    rng = np.random.default_rng(13)
+    both = 0
+    for V in (pg.random_star(rng, 300), pg.regular(64), pg.sawtooth(60), pg.rectangle(3, 1)):
+        part = part_of(validate_polygon(V), GripperOptions(
+            hand='parallel', mu=0.5, max_opening=5.0, max_radius=5.0, finger_radius=radius))
+        ea, eb = rng.integers(0, part.n, 20000), rng.integers(0, part.n, 20000)
+        eb[:300] = ea[:300]
+        centre, half = rng.uniform(-7, 7, 20000), rng.uniform(0, 1.6, 20000)
+        got = chord_directions_meet(part, ea, eb, centre, half, compiled=True)
+        assert np.array_equal(got, chord_directions_meet(part, ea, eb, centre, half,
+                                                         compiled=False))
+        both += bool(0.05 < got.mean() < 0.95)
+        one = chord_directions_meet(part, ea, eb, 0.3, 0.2, compiled=True)
+        assert np.array_equal(one, chord_directions_meet(part, ea, eb, 0.3, 0.2,
+                                                         compiled=False))
+    assert both >= 3                                   # meeting and missing both seen
+    assert len(chord_directions_meet(part, ea[:0], eb[:0], centre[:0], half[:0])) == 0
+
+
 def _both_parallel(fn, seen, key):
     # a parallel-jaw rating both ways: the compiled kernel and the numpy reference (whose
     # bounds and qualities the wrappers of _both compare in turn)
@@ -194,6 +217,10 @@ def test_every_bound_and_quality_of_whole_plans_is_the_same_both_ways(monkeypatc
                         _both_parallel(parallel_jaw.parallel_cheap, seen, 'parallel cheap'))
     monkeypatch.setattr(parallel_jaw, 'parallel_bound',
                         _both_parallel(parallel_jaw.parallel_bound, seen, 'parallel bound'))
+    seen['chords'] = 0
+    for module in (parallel_jaw, three_jaw):
+        monkeypatch.setattr(module, 'chord_directions_meet',
+                            _both_parallel(chord_directions_meet, seen, 'chords'))
     for module in (parallel_jaw, three_jaw):
         monkeypatch.setattr(module, 'epsilon_bound', _both(_bounds.epsilon_bound, seen, 'bound'))
         monkeypatch.setattr(module, 'force_bound', _both(_bounds.force_bound, seen, 'force'))

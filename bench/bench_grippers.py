@@ -34,10 +34,10 @@ For each benchmark family (test/polygons.py generators, fixed seeds) prints epsi
 mu) of the three-finger rho-optimal grasp, the parallel-jaw and the three-jaw optimum, with
 ratios, and draws docs/grippers_comparison.png.  ``--timings`` adds the planners' CPU and
 wall time of one plan (a warm process) on the plateau parts of issue 21, the n = 1000
-families and parts built against the planner (``timing_parts``); ``--only-timings`` skips
-the table; ``--core DIR`` imports grasp3_core from DIR (an older checkout, for before/after
-within one run: ``git archive <commit> grasp3_core | tar -x -C DIR``); each timing is the
-median of ``--repeat`` plans (3).
+families and parts built against the planner (sawtooth, combs, thin bands:
+``timing_parts``); ``--only-timings`` skips the table; ``--core DIR`` imports grasp3_core
+from DIR (an older checkout, for before/after within one run: ``git archive <commit>
+grasp3_core | tar -x -C DIR``); each timing is the median of ``--repeat`` plans (3).
 Usage: bench/bench_grippers.py [--mu MU] [--png PATH] [--timings] [--only-timings]
        [--core DIR] [--only NAME,NAME] [--repeat N]
 """
@@ -165,6 +165,14 @@ def timing_parts():
                   ('regular 1000', hand, pg.regular(1000), 0.5),
                   ('notched 1000', hand, pg.notched_circle(1000), 0.5),
                   ('jittered regular 1000', hand, jitter, 0.5)]
+    # built against the planner (scaled to a unit half-width; the jaws open to 5): repeated
+    # teeth that tie or nearly tie, long sweeps grazing them, thin and dense parts
+    against = [('sawtooth 1000', pg.sawtooth(1000)), ('comb 250 teeth', pg.many_parallel(
+        'comb', 250)), ('tilted comb 1000', pg.tilted_comb(1000)),
+        ('zigzag band 1000', pg.zigzag_band(1000)), ('lattice strip 1000', pg.lattice_strip(1000)),
+        ('gear 1000', pg.gear(1000))]
+    for hand in ('parallel', 'three-jaw'):
+        large += [(name, hand, V / np.abs(V).max(), 0.5) for name, V in against]
     return [(*x, True) for x in small] + [(*x, False) for x in large]
 
 

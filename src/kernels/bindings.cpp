@@ -70,6 +70,20 @@ void check_rows(const py::array & a, py::ssize_t rows, py::ssize_t cols, const c
   }
 }
 
+void check_kind(int kind)
+{
+  if (kind < 0 || kind > 2) {
+    throw std::invalid_argument("kind must be 0, 1 or 2");
+  }
+}
+
+void check_factors(const py::array & factors)
+{
+  if (factors.ndim() != 1 || factors.size() < 1) {
+    throw std::invalid_argument("factors has the wrong shape");
+  }
+}
+
 void check_csr(const Ints & ptr, const Ints & idx, py::ssize_t rows, int64_t n,
   const char * name)
 {
@@ -337,12 +351,8 @@ public:
     check_rows(lip_c, B, 0, "lip_c");
     check_rows(turn, B, 0, "turn");
     check_rows(slack, B, 0, "slack");
-    if (kind < 0 || kind > 2) {
-      throw std::invalid_argument("kind must be 0, 1 or 2");
-    }
-    if (factors.ndim() != 1 || factors.size() < 1) {
-      throw std::invalid_argument("factors has the wrong shape");
-    }
+    check_kind(kind);
+    check_factors(factors);
     for (py::ssize_t k = 0; k < m; ++k) {
       if (t.data()[k] < 0 || t.data()[k] >= B) {
         throw std::invalid_argument("a box index is out of range");
@@ -405,9 +415,7 @@ py::array_t<bool> corners_blocked(const Doubles & v, const Doubles & base, const
   check_boxes(v, m, 4, "v");
   check_boxes(base, m, 2, "base");
   check_boxes(q2, m, 2, "q2");
-  if (kind < 0 || kind > 2) {
-    throw std::invalid_argument("kind must be 0, 1 or 2");
-  }
+  check_kind(kind);
   std::vector<uint8_t> out(m);
   {
     py::gil_scoped_release release;
@@ -426,9 +434,7 @@ py::array_t<bool> chain_blocks(const Doubles & V, const Doubles & v, const Doubl
   check_boxes(V, m, 3, "V");
   check_boxes(v, m, 4, "v");
   check_boxes(anchor, m, 4, "anchor");
-  if (factors.ndim() != 1 || factors.size() < 1) {
-    throw std::invalid_argument("factors has the wrong shape");
-  }
+  check_factors(factors);
   std::vector<uint8_t> okb(ok.data(), ok.data() + m), out(m);
   {
     py::gil_scoped_release release;

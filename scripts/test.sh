@@ -81,10 +81,11 @@ cat "$log"
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-$(( RANDOM % 100 + 1 ))}"
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 export GRASP3_REQUIRE_ROS=1   # the ROS tests must run here, not skip
+# as the kit's env.sh: the venv is the one ament prefix (the package's share/ is installed
+# there), its bin/ first on PATH; also without the kit, for a venv that has it already
+export AMENT_PREFIX_PATH="$root/.venv"
+export PATH="$root/.venv/bin:$PATH"
 if [ -f "$kit/install.sh" ]; then
-  # as the kit's env.sh: the venv is the one ament prefix, its bin/ first on PATH
-  export AMENT_PREFIX_PATH="$root/.venv"
-  export PATH="$root/.venv/bin:$PATH"
   export GRASP3_REQUIRE_ROS2_TOOLS=1   # the launch and ros2 CLI tests must run, not skip
 else
   echo "test: no ../shared/ros2-tools beside the repository: the launch and ros2 CLI tests skip"

@@ -49,7 +49,7 @@ from ..geometry.wrenches import hull_facets_many, KERNEL_POINTS
 from ..tolerances import HULL_TOL, TINY
 
 __all__ = ['direction_bound', 'epsilon_bound', 'facet_bound_1d', 'force_bound',
-           'tetrahedron_bound']
+           'tetrahedron_bound', 'tetrahedron_peak']
 
 #: The four triples of a tetrahedron's wrenches and the wrench opposite each.
 _TETRA = np.array([(0, 1, 2, 3), (0, 1, 3, 2), (0, 2, 3, 1), (1, 2, 3, 0)], dtype=np.intp)
@@ -320,3 +320,68 @@ def force_bound(F: FloatArray, compiled: bool | None = None) -> FloatArray:
     val = np.minimum(np.where(below, off, np.inf), np.where(above, -off, np.inf))
     out: FloatArray = np.min(val, axis=1)
     return np.where(np.isfinite(out), out, np.inf)
+
+
+#: Face pairs and triples of a tetrahedron (:func:`tetrahedron_peak`'s candidate points).
+_FACE_PAIRS = np.array(list(itertools.combinations(range(4), 2)), dtype=np.intp)
+_FACE_TRIPLES = np.array(list(itertools.combinations(range(4), 3)), dtype=np.intp)
+
+
+def tetrahedron_peak(W: FloatArray, A: FloatArray, H: FloatArray
+                     ) -> tuple[FloatArray, FloatArray]:
+    """
+    Find where in each box the faces' first-order model of epsilon peaks (d = 2, m = 4).
+
+    Epsilon is the least face distance ``min_F f_F`` while the tetrahedron holds the origin;
+    to first order ``f_F(delta) ~ f_F + g_F . delta`` (:func:`tetrahedron_bound`'s values and
+    gradients).  The model ``min_F (f_F + g_F . delta)`` is concave and piecewise affine, so
+    its maximum over ``|delta_k| <= H_k`` is at a corner, where two faces meet on a side, or
+    where three faces meet: those points (clipped to the box) are tried.  Returns
+    ``(delta, t)``: the best offset and the model there (``-inf`` where the tetrahedron does
+    not keep its orientation).  A point to try, not a bound: the search rates it exactly.
+    """
+    N0, G = _planes(W, A, _TETRA)
+    Wa, Wo = W[:, _TETRA[:, 0]], W[:, _TETRA[:, 3]]
+    Aa, Ao = A[:, _TETRA[:, 0]], A[:, _TETRA[:, 3]]
+    D0 = dot(N0, Wa)
+    gD = _rows_dot(G, Wa) + N0[..., 2:3] * Aa
+    vol = dot(N0, Wo - Wa)
+    gvol = _rows_dot(G, Wo - Wa) + N0[..., 2:3] * (Ao - Aa)
+    kept = np.abs(vol[:, 0]) > dot(np.abs(gvol[:, 0]), H)
+    s = np.where(vol < 0, 1.0, -1.0)
+    N0, G, D0, gD = N0 * s[..., None], G * s[..., None, None], D0 * s, gD * s[..., None]
+    f, g, _ = _face_taylor(N0, G, D0, gD, H)                             # (B, 4), (B, 4, 2)
+    B = len(f)
+    h1, h2 = H[:, 0:1], H[:, 1:2]
+    corners = np.stack([np.concatenate((a * h1, b * h2), axis=1)
+                        for a in (-1.0, 1.0) for b in (-1.0, 1.0)], axis=1)    # (B, 4, 2)
+    # two faces equal on a side: the side's coordinate k fixed, the other solved
+    fa, fb = f[:, _FACE_PAIRS[:, 0]], f[:, _FACE_PAIRS[:, 1]]
+    dg = g[:, _FACE_PAIRS[:, 0]] - g[:, _FACE_PAIRS[:, 1]]               # (B, 6, 2)
+    sides = []
+    with np.errstate(divide='ignore', invalid='ignore'):
+        for k in range(2):
+            o = 1 - k
+            for sign in (-1.0, 1.0):
+                fixed = sign * H[:, k:k + 1]                             # (B, 1)
+                free = -(fa - fb + dg[..., k] * fixed) / dg[..., o]
+                pt = np.zeros((B, len(_FACE_PAIRS), 2))
+                pt[..., k] = fixed
+                pt[..., o] = free
+                sides.append(pt)
+        # three faces equal: (g_a - g_b) . delta = f_b - f_a, (g_a - g_c) . delta = f_c - f_a
+        ta, tb, tc = (_FACE_TRIPLES[:, i] for i in range(3))
+        u, v = g[:, ta] - g[:, tb], g[:, ta] - g[:, tc]                  # (B, 4, 2)
+        ru, rv = f[:, tb] - f[:, ta], f[:, tc] - f[:, ta]
+        det = u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
+        inner = np.stack(((ru * v[..., 1] - rv * u[..., 1]) / det,
+                          (u[..., 0] * rv - v[..., 0] * ru) / det), axis=-1)
+    pts = np.concatenate([corners] + sides + [inner], axis=1)            # (B, 32, 2)
+    pts = np.where(np.isfinite(pts), pts, 0.0)
+    pts = np.clip(pts, -H[:, None, :], H[:, None, :])
+    model = (f[:, None, :] + np.einsum('bfk,bpk->bpf', g, pts)).min(axis=2)   # (B, 32)
+    model = np.where(np.isfinite(model), model, -np.inf)
+    best = np.argmax(model, axis=1)
+    rows = np.arange(B)
+    top = np.where(kept, model[rows, best], -np.inf)
+    return np.where(np.isfinite(top)[:, None], pts[rows, best], 0.0), top

@@ -46,8 +46,8 @@ import numpy as np
 from .._arrays import BoolArray, FloatArray, IntArray
 from ..anytime import Budget
 from ..tolerances import (EPSILON_CERTIFY, EPSILON_MAX, EPSILON_TIE, GRIPPER_MAX_EVALUATIONS,
-                          GRIPPER_MAX_LIVE_CELLS, SEARCH_BATCH, SEARCH_STEP_BOXES, SPLIT_WAYS,
-                          WIDE_SPLIT_BOXES)
+                          GRIPPER_MAX_LIVE_CELLS, PEAK_GAP, SEARCH_BATCH, SEARCH_STEP_BOXES,
+                          SPLIT_WAYS, WIDE_SPLIT_BOXES)
 
 __all__ = ['CellValues', 'SearchResult', 'branch_and_bound']
 
@@ -77,6 +77,7 @@ class CellValues:
 Cheap = Callable[[IntArray, FloatArray, FloatArray], CellValues]
 Costly = Callable[[IntArray, FloatArray, FloatArray], CellValues]
 Tight = Callable[[IntArray, FloatArray, FloatArray], FloatArray]
+Probe = Callable[[IntArray, FloatArray, FloatArray], tuple[FloatArray, FloatArray]]
 
 
 @dataclass
@@ -204,7 +205,8 @@ def _rate(cheap: Cheap, c: IntArray, x: FloatArray, h: FloatArray, clear: BoolAr
 def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int,
                      cheap: Cheap, costly: Costly | None, tight: Tight | None = None, *,
                      keep: int = 1, budget: Budget | None = None, chunk: int = 65536,
-                     batch: int = SEARCH_BATCH, floor: float = -np.inf) -> SearchResult:
+                     batch: int = SEARCH_BATCH, floor: float = -np.inf,
+                     probe: Probe | None = None) -> SearchResult:
     """
     Maximise epsilon over the union of the candidates' boxes, certified, best first.
 
@@ -239,6 +241,12 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
     floor : float
         A known epsilon at most the K-th best of all candidates (a piece of a split search:
         from the other pieces): boxes below it (less the tie band) are dropped.
+    probe : callable or None
+        ``probe(cand, centre, half_width) -> (point, model)``: a point of each box where a
+        model of epsilon peaks, and the model's value there.  Where the model beats the best
+        value of the box's candidate by more than ``EPSILON_CERTIFY``, the point is rated
+        exactly (every rule) and kept if feasible, so that the best values reach a flat ridge's
+        top at once and the boxes along it are dropped (``docs/grippers.md``, "Peaks").
 
     Returns
     -------
@@ -251,7 +259,7 @@ def branch_and_bound(cand: IntArray, lo: FloatArray, hi: FloatArray, n_cand: int
     best = _Best(n_cand, lo.shape[1], keep, floor)
     x0, h0 = 0.5 * (lo + hi), 0.5 * (hi - lo)
     none = np.zeros(len(cand), dtype=bool)
-    rules = _Rules(cheap, costly, tight, chunk, best if costly is None else None)
+    rules = _Rules(cheap, costly, tight, chunk, best if costly is None else None, probe)
     pool, best.evaluations = _rate(cheap, cand, x0, h0, none, np.full(len(cand), EPSILON_MAX),
                                    chunk, budget, rules.complete)
     best.work = best.evaluations
@@ -286,6 +294,7 @@ class _Rules:
     tight: Tight | None
     chunk: int
     complete: '_Best | None'              # every rule is cheap: record centres at rating
+    probe: Probe | None = None
 
 
 def _step(refined: _Pool, pool: _Pool, rules: _Rules, best: _Best, budget: Budget) -> _Pool:
@@ -302,6 +311,8 @@ def _step(refined: _Pool, pool: _Pool, rules: _Rules, best: _Best, budget: Budge
             return _Pool.join(pool, refined.take(slice(a, None)))
         if rules.tight is not None:
             b = _tighten(b, rules.tight, best)
+        if rules.probe is not None and len(b.c):
+            _try_peaks(b, rules, best)
         kids = _refine(b, rules.costly, best)
         rated, n = _rate(rules.cheap, *kids, rules.chunk, budget, rules.complete)
         best.evaluations += n
@@ -322,6 +333,40 @@ def _tighten(b: _Pool, tight: Tight, best: _Best) -> _Pool:
         b.tight[todo] = True
         best.work += len(todo)
     return b.take(best.alive(b.c, b.bound))
+
+
+def _try_peaks(b: _Pool, rules: _Rules, best: _Best) -> None:
+    """
+    Rate the peaks of the boxes ``b`` near their candidate's best; keep the feasible ones.
+
+    Only boxes whose bound is within ``PEAK_GAP`` of the best value (or the threshold) are
+    probed, and only peaks whose model beats it by more than ``EPSILON_CERTIFY`` are rated:
+    at most one more rating per refined box, counted as work.
+    """
+    assert rules.probe is not None
+    base = np.maximum(np.where(b.feasible, b.eps, -np.inf), best.value[b.c])
+    base = np.maximum(base, best.threshold())
+    near = np.flatnonzero(b.bound - base < PEAK_GAP)
+    if not len(near):
+        return
+    x, model = rules.probe(b.c[near], b.x[near], b.h[near])
+    keep = model > base[near] + EPSILON_CERTIFY
+    todo = near[keep]
+    if not len(todo):
+        return
+    c, x = b.c[todo], x[keep]
+    h = np.zeros_like(x)
+    cv = rules.cheap(c, x, h)
+    feasible = cv.feasible.copy()
+    if rules.costly is not None and bool(feasible.any()):
+        k = np.flatnonzero(feasible)
+        cc = rules.costly(c[k], x[k], h[k])
+        feasible[k] &= cc.feasible
+        best.work += cc.work
+    best.evaluations += len(todo)
+    best.work += len(todo)
+    best.record(_Pool(c, x, h, cv.eps, cv.eps, feasible, np.zeros(len(c), dtype=bool)),
+                feasible)
 
 
 def _take_best(pool: _Pool, convex: bool, batch: int) -> tuple[_Pool, _Pool]:

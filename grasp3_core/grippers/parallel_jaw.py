@@ -45,7 +45,7 @@ import math
 
 import numpy as np
 
-from ._bounds import epsilon_bound, force_bound
+from ._bounds import epsilon_bound, force_bound, tetrahedron_peak
 from ._index import EdgeGrid, near_clearance, region_clear, skip_rows
 from ._intervals import certified_range
 from ._part import (angle_window, chord_directions_meet, force_hulls, Part, sorted_angles,
@@ -61,7 +61,7 @@ from ..tolerances import (CHAIN_SHRINK, CHAIN_SHRINK_STEPS, CLEARANCE_CAP_CELLS,
                           HULL_TOL, INDEX_PAD, POINT_TIP_CLEAR, TINY)
 
 __all__ = ['candidate_pairs', 'contact_intervals', 'contacts', 'parallel_bound', 'parallel_cheap',
-           'parallel_clearance', 'parallel_rules', 'search_parallel']
+           'parallel_clearance', 'parallel_peak', 'parallel_rules', 'search_parallel']
 
 _HALF_PI = 0.5 * math.pi
 
@@ -556,7 +556,8 @@ def _holds(margin: FloatArray, strict: bool) -> BoolArray:
 
 
 def search_parallel(part: Part, pi: IntArray, pj: IntArray, keep: int,
-                    budget: Budget | None = None, floor: float = -np.inf) -> SearchResult:
+                    budget: Budget | None = None, floor: float = -np.inf,
+                    peaks: bool = True) -> SearchResult:
     """
     Run the certified search over candidate pairs (:mod:`._search`).
 
@@ -572,6 +573,9 @@ def search_parallel(part: Part, pi: IntArray, pj: IntArray, keep: int,
         Work bound, deadline and progress reports of the search.
     floor : float
         A known epsilon at most the K-th best (a piece of a split search).
+    peaks : bool
+        Also rate the peak of the first-order model in boxes near their pair's best
+        (:func:`parallel_peak`); False: box centres only (the plain search).
 
     Returns
     -------
@@ -592,8 +596,28 @@ def search_parallel(part: Part, pi: IntArray, pj: IntArray, keep: int,
     def tight(c: IntArray, x: FloatArray, h: FloatArray) -> FloatArray:
         return parallel_bound(part, pi[c], pj[c], x, h)
 
+    def probe(c: IntArray, x: FloatArray, h: FloatArray) -> tuple[FloatArray, FloatArray]:
+        return parallel_peak(part, pi[c], pj[c], x, h)
+
     return branch_and_bound(np.arange(K), lo, hi, K, cheap, None if part.convex else costly,
-                            tight, keep=keep, budget=budget, floor=floor)
+                            tight, keep=keep, budget=budget, floor=floor,
+                            probe=probe if peaks else None)
+
+
+def parallel_peak(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
+                  H: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """
+    Return where in each box the first-order model of epsilon peaks, and the model's value.
+
+    The tetrahedron of the four cone-edge wrenches at the box's centre, its faces moved to
+    first order (:func:`~._bounds.tetrahedron_peak`); the point is inside the box and on the
+    edges' allowed parts.  A point to try: the search rates it exactly.
+    """
+    p, N = contacts(part, E1, E2, S)
+    dp = np.zeros((len(E1), 2, 2, 2))
+    dp[:, 0, 0], dp[:, 1, 1] = part.T[E1], part.T[E2]
+    delta, model = tetrahedron_peak(wrenches_many(part, p, N), torque_slopes(part, N, dp), H)
+    return S + delta, model
 
 
 def _unit2(v: FloatArray) -> FloatArray:

@@ -65,13 +65,18 @@ __all__ = ['candidate_pairs', 'contact_intervals', 'contacts', 'parallel_bound',
 
 _HALF_PI = 0.5 * math.pi
 
-#: Pieces (fractions from the first end) of the chord and of the approach paths (from the
-#: contact outward), tested in turn on parts of more than ``DIRECT_EDGES`` edges: a box
-#: blocked near its contacts (most, on spiky parts) is excluded before the rest is looked at
-#: (random stars of 1000 vertices: about 3x fewer segment-edge tests).  A cost heuristic:
-#: the margin is the minimum over the pieces, whatever they are.
-CLEARANCE_STAGES = (((0.0, 0.15), (0.85, 1.0), (0.15, 0.85)),
-                    ((0.0, 0.1), (0.1, 0.35), (0.35, 1.0)))
+#: Pieces of the chord and of the approach paths (from the contact outward), tested in turn
+#: on parts of more than ``DIRECT_EDGES`` edges: a box blocked near its contacts (most, on
+#: spiky parts) is excluded before the rest is looked at (random stars of 1000 vertices: about
+#: 3x fewer segment-edge tests).  Each end of a piece is ``(base, k)``: the fraction
+#: ``base + k a`` of the segment, where ``a`` is ``CHORD_END_SHARE`` of the chord or
+#: ``CHORD_END_CELLS`` grid cells, whichever is shorter (long chords across dense teeth are
+#: blocked within a cell of a contact: a 1000-vertex sawtooth 5.2 -> 2.9 million tests).  A
+#: cost heuristic: the margin is the minimum over the pieces, whatever they are.
+CLEARANCE_STAGES = ((((0.0, 0), (0.0, 1)), ((1.0, -1), (1.0, 0)), ((0.0, 1), (1.0, -1))),
+                    (((0.0, 0), (0.1, 0)), ((0.1, 0), (0.35, 0)), ((0.35, 0), (1.0, 0))))
+CHORD_END_CELLS = 1.0
+CHORD_END_SHARE = 0.15
 
 
 def candidate_pairs(part: Part, plain: bool = False) -> tuple[IntArray, IntArray]:
@@ -263,14 +268,16 @@ def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
         # the chord first, then each sweep, only where no rule has excluded the box yet; each
         # in stages, from the contacts (most are blocked near them)
         m = np.full(B, np.inf)
-        stages = CLEARANCE_STAGES[min(kind, 1)] if part.n > DIRECT_EDGES else ((0.0, 1.0),)
+        stages = (CLEARANCE_STAGES[min(kind, 1)] if part.n > DIRECT_EDGES
+                  else (((0.0, 0), (1.0, 0)),))
         base = corners.anchors(kind) if native is not None else None
         for t0, t1 in stages:
             t = np.flatnonzero(~excluded)
             if not len(t):
                 break
             D = A1[t] - A0[t]
-            S0, S1, c = A0[t] + t0 * D, A0[t] + t1 * D, R + cap(lip[t])
+            f0, f1 = _piece(t0, D, grid.cell), _piece(t1, D, grid.cell)   # (B, 1) columns
+            S0, S1, c = A0[t] + f0 * D, A0[t] + f1 * D, R + cap(lip[t])
             if native is not None:
                 first = firsts[kind] or (A0, A1, z, z, z)
                 _, m[t], excluded[t], w = native.clearance_stage(
@@ -296,6 +303,21 @@ def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
     z = np.zeros(B)
     return margins, CellValues(eps=z, lip=z, feasible=feasible, excluded=excluded,
                                clear=clear, sure=clear, work=work)
+
+
+def _piece(end: tuple[float, int], D: FloatArray, cell: float) -> FloatArray:
+    """
+    Return one end of a clearance piece as fractions ``base + k a`` of the segments ``D``.
+
+    ``a = min(CHORD_END_SHARE, CHORD_END_CELLS * cell / |D|)`` per segment; a (B, 1) column.
+    """
+    base, k = end
+    if k == 0:
+        return np.full((len(D), 1), base)
+    length = np.hypot(D[:, 0], D[:, 1])
+    a = np.minimum(CHORD_END_SHARE, CHORD_END_CELLS * cell / np.where(length > 0, length, 1.0))
+    out: FloatArray = (base + k * a)[:, None]
+    return out
 
 
 def _excluded(corners: '_Corners', part: Part, m: FloatArray, lip: FloatArray,

@@ -379,3 +379,40 @@ def test_the_extension_refuses_malformed_grids_and_queries():
         native.near_clearance(P[:3], P[:2], np.ones(3), np.zeros((0, 3)), False)
     with pytest.raises(ValueError, match='skip'):
         native.near_clearance(P[:3], P[:3], np.ones(3), np.zeros(3), False)
+
+
+def test_the_staged_clearance_is_the_one_piece_clearance(monkeypatch):
+    # the pieces are a cost heuristic: at points (zero-width boxes) every verdict is the
+    # one-piece test's; where neither excludes a box, its margins have the one-piece signs and,
+    # where positive (clearances, not depths of a crossing), its values (to rounding: a piece's
+    # distance is computed from its own ends); no box the pieces exclude has a feasible centre
+    rng = np.random.default_rng(10)
+    parts = [pg.sawtooth(400), pg.tilted_comb(400), pg.random_star(rng, 300),
+             pg.notched_circle(200)]
+    whole = ((((0.0, 0), (1.0, 0)),), (((0.0, 0), (1.0, 0)),))
+    rated = excluded = positive = 0
+    for V in parts:
+        V = V / np.abs(V).max()
+        part = part_of(validate_polygon(V), GripperOptions(
+            hand='parallel', mu=0.5, max_opening=5.0, max_radius=5.0))
+        E1, E2 = parallel_jaw.candidate_pairs(part)
+        k = rng.integers(0, len(E1), 3000)
+        E1, E2 = E1[k], E2[k]
+        S = rng.uniform(0, 1, (3000, 2)) * part.ell[np.stack((E1, E2), axis=1)]
+        for H in (np.zeros((3000, 2)), rng.uniform(0, 0.01, (3000, 2))):
+            staged = parallel_jaw.parallel_clearance(part, E1, E2, S, H)
+            with monkeypatch.context() as m:
+                m.setattr(parallel_jaw, 'CLEARANCE_STAGES', whole)
+                one = parallel_jaw.parallel_clearance(part, E1, E2, S, H)
+                centre = parallel_jaw.parallel_clearance(part, E1, E2, S, np.zeros_like(H))
+            both = ~staged[1].excluded & ~one[1].excluded
+            for key in ('chord', 'sweep1', 'sweep2'):
+                a, b = staged[0][key][both], one[0][key][both]
+                assert np.array_equal(a > 0, b > 0)
+                assert np.allclose(a[a > 0], b[a > 0], rtol=0, atol=1e-13)
+                positive += int((a > 0).sum())
+            if not H.any():
+                assert np.array_equal(staged[1].feasible, one[1].feasible)
+            assert not np.any(staged[1].excluded & centre[1].feasible)
+            rated, excluded = rated + len(E1), excluded + int(staged[1].excluded.sum())
+    assert 0 < excluded < rated and positive > 300

@@ -187,7 +187,20 @@ def tetrahedron_bound(W: FloatArray, A: FloatArray, H: FloatArray) -> FloatArray
     best lambda (a small LP: its optimum has at most d + 1 faces and cancels the gradient's
     components) makes ridges and smooth maxima cost O(1) boxes per level.
     """
-    B, _, d = A.shape
+    f, g, M, kept = _tetra_faces(W, A, H)
+    out = _lp_min(f, g, M, H)
+    return np.where(kept, out, np.inf)
+
+
+def _tetra_faces(W: FloatArray, A: FloatArray, H: FloatArray
+                 ) -> tuple[FloatArray, FloatArray, FloatArray, BoolArray]:
+    """
+    Return the tetrahedron's face distances, gradients, Hessian bounds and kept orientation.
+
+    ``f`` (B, 4) signed distances of the origin to the faces (positive inside), ``g`` (B, 4, d)
+    their gradients at the centre, ``M`` (B, 4) their Hessian bounds over the box, ``kept``
+    (B,) whether the tetrahedron keeps its orientation over the box.
+    """
     N0, G = _planes(W, A, _TETRA)                                        # (B, 4, 3), (B,4,3,d)
     Wa, Wo = W[:, _TETRA[:, 0]], W[:, _TETRA[:, 3]]
     Aa, Ao = A[:, _TETRA[:, 0]], A[:, _TETRA[:, 3]]
@@ -197,12 +210,11 @@ def tetrahedron_bound(W: FloatArray, A: FloatArray, H: FloatArray) -> FloatArray
     # orientation: the opposite wrench below each plane; the volume N.(w_o - w_a) is affine
     vol = dot(N0, Wo - Wa)
     gvol = _rows_dot(G, Wo - Wa) + N0[..., 2:3] * (Ao - Aa)
-    kept = np.abs(vol[:, 0]) > dot(np.abs(gvol[:, 0]), H)
+    kept: BoolArray = np.abs(vol[:, 0]) > dot(np.abs(gvol[:, 0]), H)
     s = np.where(vol < 0, 1.0, -1.0)
     N0, G, D0, gD = N0 * s[..., None], G * s[..., None, None], D0 * s, gD * s[..., None]
     f, g, M = _face_taylor(N0, G, D0, gD, H)
-    out = _lp_min(f, g, M, H)
-    return np.where(kept, out, np.inf)
+    return f, g, M, kept
 
 
 def _rows_dot(G: FloatArray, w: FloatArray) -> FloatArray:
@@ -340,17 +352,7 @@ def tetrahedron_peak(W: FloatArray, A: FloatArray, H: FloatArray
     ``(delta, t)``: the best offset and the model there (``-inf`` where the tetrahedron does
     not keep its orientation).  A point to try, not a bound: the search rates it exactly.
     """
-    N0, G = _planes(W, A, _TETRA)
-    Wa, Wo = W[:, _TETRA[:, 0]], W[:, _TETRA[:, 3]]
-    Aa, Ao = A[:, _TETRA[:, 0]], A[:, _TETRA[:, 3]]
-    D0 = dot(N0, Wa)
-    gD = _rows_dot(G, Wa) + N0[..., 2:3] * Aa
-    vol = dot(N0, Wo - Wa)
-    gvol = _rows_dot(G, Wo - Wa) + N0[..., 2:3] * (Ao - Aa)
-    kept = np.abs(vol[:, 0]) > dot(np.abs(gvol[:, 0]), H)
-    s = np.where(vol < 0, 1.0, -1.0)
-    N0, G, D0, gD = N0 * s[..., None], G * s[..., None, None], D0 * s, gD * s[..., None]
-    f, g, _ = _face_taylor(N0, G, D0, gD, H)                             # (B, 4), (B, 4, 2)
+    f, g, _, kept = _tetra_faces(W, A, H)                               # (B, 4), (B, 4, 2)
     B = len(f)
     h1, h2 = H[:, 0:1], H[:, 1:2]
     corners = np.stack([np.concatenate((a * h1, b * h2), axis=1)

@@ -40,7 +40,7 @@ value reaches the ridge's top and the search rates several times fewer boxes.
 from grasp3_core import GripperOptions, plan_gripper
 from grasp3_core.anytime import Budget
 from grasp3_core.grippers import parallel_jaw
-from grasp3_core.grippers._bounds import _face_taylor, _planes, _rows_dot, _TETRA
+from grasp3_core.grippers._bounds import _tetra_faces
 from grasp3_core.grippers._bounds import tetrahedron_peak
 from grasp3_core.grippers._part import part_of
 from grasp3_core.polygon import validate_polygon
@@ -52,13 +52,7 @@ import pytest
 
 def _model(W, A, H, delta):
     """Evaluate the faces' first-order model ``min_F f_F + g_F . delta`` at offsets (B, P, 2)."""
-    N0, G = _planes(W, A, _TETRA)
-    D0 = np.einsum('bfk,bfk->bf', N0, W[:, _TETRA[:, 0]])
-    gD = _rows_dot(G, W[:, _TETRA[:, 0]]) + N0[..., 2:3] * A[:, _TETRA[:, 0]]
-    vol = np.einsum('bfk,bfk->bf', N0, W[:, _TETRA[:, 3]] - W[:, _TETRA[:, 0]])
-    s = np.where(vol < 0, 1.0, -1.0)
-    f, g, _ = _face_taylor(N0 * s[..., None], G * s[..., None, None], D0 * s,
-                           gD * s[..., None], H)
+    f, g, _, _ = _tetra_faces(W, A, H)
     return (f[:, None, :] + np.einsum('bfk,bpk->bpf', g, delta)).min(axis=2)
 
 

@@ -120,21 +120,25 @@ def test_peaks_change_no_certified_optimum(name):
     assert np.allclose(cv.eps, peaked.value[found], rtol=0, atol=1e-12)
 
 
-def test_a_flat_ridge_costs_few_boxes():
+@pytest.fixture(scope='module')
+def ridge():
+    """Return a zigzag band of 400 vertices (unit half-width) and its plain search."""
     V = zigzag_band(400)
     V = V / np.abs(V).max()
-    _, _, _, plain = _search(V, False, keep=1)
+    return V, _search(V, False, keep=1)[3]
+
+
+def test_a_flat_ridge_costs_few_boxes(ridge):
+    V, plain = ridge
     _, _, _, peaked = _search(V, True, keep=1)
     assert plain.certified and peaked.certified
     assert peaked.value.max() >= plain.value.max() - EPSILON_CERTIFY
     assert 3 * peaked.evaluations < plain.evaluations
 
 
-def test_the_plan_reaches_the_ridge_and_returns_a_feasible_grasp():
-    V = zigzag_band(400)
-    V = V / np.abs(V).max()
+def test_the_plan_reaches_the_ridge_and_returns_a_feasible_grasp(ridge):
+    V, plain = ridge
     p = plan_gripper(V, GripperOptions(hand='parallel', max_opening=5.0, max_radius=5.0))
-    _, _, _, plain = _search(V, False, keep=1)
     assert p.certified and p.best.epsilon >= plain.value.max() - EPSILON_CERTIFY
     o = GripperOptions(hand='parallel', max_opening=5.0, max_radius=5.0)
     part = part_of(validate_polygon(V), o)

@@ -341,11 +341,12 @@ CLEARANCE_CAP_CELLS = 1
 #: first; one vectorised batch).
 SEARCH_BATCH = 8192
 
-#: Absolute (epsilon).  A box about to be refined whose bound is within this much of its
-#: candidate's best value (or of the listing's threshold) has its model's peak rated too
-#: (the parallel jaw, ``docs/grippers.md``, "Peaks"): on a flat ridge the best value then
-#: reaches the ridge's top and the boxes along it drop at once.  Far boxes are not tried
-#: (their peaks seldom matter): zigzag band 1000 1.1 -> 0.28 s, jittered regular 1000 as it was.
+#: Absolute (epsilon).  Of the boxes about to be refined whose bound is within this much of
+#: their candidate's best value (or of the listing's threshold), the one of largest bound per
+#: candidate has its model's peak rated too (the parallel jaw, ``docs/grippers.md``,
+#: "Peaks"): on a flat ridge the best value then reaches the ridge's top and the boxes along
+#: it drop at once.  Far boxes are not tried (their peaks seldom matter): zigzag band 1000
+#: 1.0 -> 0.3 s, jittered regular 1000 as it was.
 PEAK_GAP = 1000 * EPSILON_CERTIFY
 
 #: Count.  When a step refines at most this many boxes, each is split into ``SPLIT_WAYS``

@@ -339,14 +339,18 @@ def _try_peaks(b: _Pool, rules: _Rules, best: _Best) -> None:
     """
     Rate the peaks of the boxes ``b`` near their candidate's best; keep the feasible ones.
 
-    Only boxes whose bound is within ``PEAK_GAP`` of the best value (or the threshold) are
-    probed, and only peaks whose model beats it by more than ``EPSILON_CERTIFY`` are rated:
-    at most one more rating per refined box, counted as work.
+    Of the boxes whose bound is within ``PEAK_GAP`` of the best value (or the threshold),
+    the one of largest bound per candidate is probed, and its peak rated if the model beats
+    that value by more than ``EPSILON_CERTIFY``: at most one more rating per candidate and
+    step, counted as work.
     """
     assert rules.probe is not None
     base = np.maximum(np.where(b.feasible, b.eps, -np.inf), best.value[b.c])
     base = np.maximum(base, best.threshold())
     near = np.flatnonzero(b.bound - base < PEAK_GAP)
+    if len(near) > 1:                     # one box per candidate: the one of largest bound
+        near = near[np.lexsort((-b.bound[near], b.c[near]))]
+        near = near[np.r_[True, b.c[near][1:] != b.c[near][:-1]]]
     if not len(near):
         return
     x, model = rules.probe(b.c[near], b.x[near], b.h[near])

@@ -57,6 +57,8 @@ LONGEST = {
     'test/core/test_split.py': 11, 'test/ros/test_ros_startup.py': 11,
     'test/core/test_centered.py': 10, 'test/ros/test_ros_fuzz_tasks.py': 10,
     'test/cli/test_cli_robust.py': 10, 'test/cli/test_cli_catalogue.py': 10,
+    'test/core/test_clearance_kernel.py': 17, 'test/core/test_grippers_bounds.py': 17,
+    'test/ros/test_ros_split.py': 13, 'test/core/test_grippers_peaks.py': 10,
 }
 
 

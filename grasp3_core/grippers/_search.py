@@ -157,8 +157,7 @@ class _Best:
             return
         c = b.c[idx]
         if len(c) > 1 and not bool(np.all(c[1:] > c[:-1])):     # else one box per candidate
-            idx = idx[np.lexsort((-b.eps[idx], c))]
-            idx = idx[np.r_[True, b.c[idx][1:] != b.c[idx][:-1]]]
+            idx = _top_per_candidate(idx, b.c, b.eps)
             c = b.c[idx]
         better = b.eps[idx] > self.value[c]
         if bool(better.any()):
@@ -169,6 +168,13 @@ class _Best:
     def top(self) -> float | None:
         v = float(self.value.max()) if len(self.value) else -np.inf
         return v if np.isfinite(v) else None
+
+
+def _top_per_candidate(idx: IntArray, c: IntArray, key: FloatArray) -> IntArray:
+    """Keep of the boxes ``idx`` the one of largest ``key`` per candidate, by candidate."""
+    idx = idx[np.lexsort((-key[idx], c[idx]))]
+    out: IntArray = idx[np.r_[True, c[idx][1:] != c[idx][:-1]]]
+    return out
 
 
 def _rate(cheap: Cheap, c: IntArray, x: FloatArray, h: FloatArray, clear: BoolArray,
@@ -349,8 +355,7 @@ def _try_peaks(b: _Pool, rules: _Rules, best: _Best) -> None:
     base = np.maximum(base, best.threshold())
     near = np.flatnonzero(b.bound - base < PEAK_GAP)
     if len(near) > 1:                     # one box per candidate: the one of largest bound
-        near = near[np.lexsort((-b.bound[near], b.c[near]))]
-        near = near[np.r_[True, b.c[near][1:] != b.c[near][:-1]]]
+        near = _top_per_candidate(near, b.c, b.bound)
     if not len(near):
         return
     x, model = rules.probe(b.c[near], b.x[near], b.h[near])

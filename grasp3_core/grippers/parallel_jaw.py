@@ -210,14 +210,19 @@ def parallel_bound(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
         bound: FloatArray = native.parallel_bound(*_part_args(part), E1, E2, S, H, HULL_TOL,
                                                   TINY)
         return bound
+    W, A, N = _box_wrenches(part, E1, E2, S)
+    out: FloatArray = np.minimum(epsilon_bound(W, A, H, compiled=False),
+                                 force_bound(force_hulls(part, N), compiled=False))
+    return out
+
+
+def _box_wrenches(part: Part, E1: IntArray, E2: IntArray, S: FloatArray
+                  ) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Return the centres' cone-edge wrenches, their torque slopes along ``(s1, s2)``, normals."""
     p, N = contacts(part, E1, E2, S)
     dp = np.zeros((len(E1), 2, 2, 2))
     dp[:, 0, 0], dp[:, 1, 1] = part.T[E1], part.T[E2]
-    W = wrenches_many(part, p, N)
-    out: FloatArray = np.minimum(
-        epsilon_bound(W, torque_slopes(part, N, dp), H, compiled=False),
-        force_bound(force_hulls(part, N), compiled=False))
-    return out
+    return wrenches_many(part, p, N), torque_slopes(part, N, dp), N
 
 
 def parallel_clearance(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
@@ -635,10 +640,8 @@ def parallel_peak(part: Part, E1: IntArray, E2: IntArray, S: FloatArray,
     first order (:func:`~._bounds.tetrahedron_peak`); the point is inside the box and on the
     edges' allowed parts.  A point to try: the search rates it exactly.
     """
-    p, N = contacts(part, E1, E2, S)
-    dp = np.zeros((len(E1), 2, 2, 2))
-    dp[:, 0, 0], dp[:, 1, 1] = part.T[E1], part.T[E2]
-    delta, model = tetrahedron_peak(wrenches_many(part, p, N), torque_slopes(part, N, dp), H)
+    W, A, _ = _box_wrenches(part, E1, E2, S)
+    delta, model = tetrahedron_peak(W, A, H)
     return S + delta, model
 
 

@@ -147,3 +147,16 @@ def test_the_plan_reaches_the_ridge_and_returns_a_feasible_grasp(ridge):
     S = np.array([[(c[0] - part.A[i]) @ part.T[i], (c[1] - part.A[j]) @ part.T[j]]])
     cv = parallel_jaw.parallel_rules(part, np.array([i]), np.array([j]), S, np.zeros((1, 2)))[1]
     assert cv.feasible[0] and abs(cv.eps[0] - p.best.epsilon) <= 1e-9
+
+
+def test_peaks_count_as_work_and_a_work_bound_stops_the_search(ridge):
+    # bounded: the peaks rated are work, so the search stops at its work bound (uncertified,
+    # with a gap), having spent at most the bound and one step more
+    V, plain = ridge
+    o = GripperOptions(hand='parallel', max_opening=5.0, max_radius=5.0)
+    part = part_of(validate_polygon(V), o)
+    pi, pj = parallel_jaw.candidate_pairs(part)
+    bound = plain.work // 20
+    res = parallel_jaw.search_parallel(part, pi, pj, 1, Budget('gripper', bound))
+    assert not res.certified and res.gap > 0
+    assert bound <= res.work < plain.work
